@@ -1,0 +1,43 @@
+# Granular-chain pulse validation workflow.
+# Loads the config, checks it before any job starts, includes the topic rule files and
+# defines the default target.  See README.md.
+import os
+import sys
+from pathlib import Path
+
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+# Tools of this environment (lmp, python) come first on PATH for every rule.
+os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
+
+from analysis.config import SPACINGS, check_config, run_scene
+
+# The default config, unless one is given with --configfile (then that one alone counts,
+# instead of being merged into the default's scenes).
+if not config:
+
+    configfile: "config.yaml"
+
+
+check_config(config)  # messages that name key, value and allowed range
+validate(config, "config.schema.yaml")
+
+SCENES = sorted(config["scenes"])
+
+wildcard_constraints:
+    scene="|".join(SCENES),
+    spacing="|".join(SPACINGS),
+
+
+include: "rules/simulate.smk"
+include: "rules/analyse.smk"
+include: "rules/report.smk"
+
+
+rule all:
+    input:
+        "results/report.md",
+        "results/verdicts.json",
+    default_target: True

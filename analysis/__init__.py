@@ -1,0 +1,1 @@
+"""Reading, storing, measuring, comparing and reporting LAMMPS runs of the chain."""

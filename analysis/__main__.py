@@ -1,0 +1,74 @@
+"""Command line of the analysis stages, one sub-command per Snakemake rule.
+
+    python -m analysis store DIR                 dump + log -> DIR/run.h5
+    python -m analysis compare SCENE RUN COARSE OUT
+    python -m analysis plot-short-chain RUN FIG2 FIG3
+    python -m analysis report OUT_JSON OUT_MD SCENE_JSON... -- VERDICTS...
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+
+def _wall_seconds(bench: Path) -> float | None:
+    """The 's' column of a Snakemake benchmark file, when there is one."""
+    if not bench.exists():
+        return None
+    head, row = bench.read_text().splitlines()[:2]
+    return float(row.split("\t")[head.split("\t").index("s")])
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m analysis")
+    sub = p.add_subparsers(dest="cmd", required=True)
+    s = sub.add_parser("store", help="read a run directory's dump into run.h5")
+    s.add_argument("rundir", type=Path)
+    c = sub.add_parser("compare", help="verdicts of one scene")
+    c.add_argument("scene")
+    c.add_argument("run", type=Path)
+    c.add_argument("coarse", type=Path)
+    c.add_argument("out", type=Path)
+    f = sub.add_parser("plot-short-chain", help="Figs. 2 and 3")
+    f.add_argument("run", type=Path)
+    f.add_argument("fig2", type=Path)
+    f.add_argument("fig3", type=Path)
+    r = sub.add_parser("report", help="verdicts.json and report.md")
+    r.add_argument("out_json", type=Path)
+    r.add_argument("out_md", type=Path)
+    r.add_argument("--scenes", type=Path, nargs="+", required=True, help="scene.json of each scene")
+    r.add_argument("--verdicts", type=Path, nargs="+", required=True)
+    r.add_argument("--figures", nargs="*", default=[], help="figure paths relative to the report")
+    a = p.parse_args(argv)
+
+    if a.cmd == "store":
+        from .store import store_run
+
+        meta = json.loads((a.rundir / "scene.json").read_text())
+        store_run(a.rundir / "chain.dump", a.rundir / "lammps.log", a.rundir / "chain.in",
+                  meta["name"], meta["scene"], meta["config_sha256"], a.rundir / "run.h5",
+                  wall_s=_wall_seconds(a.rundir / "benchmark.tsv"))
+    elif a.cmd == "compare":
+        from .compare import compare_scene, write_json
+
+        write_json(a.out, compare_scene(a.scene, a.run, a.coarse))
+    elif a.cmd == "plot-short-chain":
+        from .plot import short_chain_figures
+
+        short_chain_figures(a.run, a.fig2, a.fig3)
+    elif a.cmd == "report":
+        from .report import build_report
+
+        scenes = {}
+        for sj in a.scenes:
+            meta = json.loads(sj.read_text())
+            figs = [x for x in a.figures if x.startswith(meta["name"] + "/")]
+            scenes[meta["name"]] = {"why": meta["scene"].get("why", ""), "figures": figs}
+        build_report(a.verdicts, scenes, a.out_json, a.out_md)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,155 @@
+"""Checks of the workflow config, run before any simulation starts.
+
+Structure, types and allowed ranges live in one place, ``config.schema.yaml``; this
+module turns its violations into messages that name the key, the value and the allowed
+range.  Checks that combine several keys (Verlet stability, the compression against the
+spacing, round-off of absolute positions, the run length a claim needs) follow.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+SCHEMA = ROOT / "config.schema.yaml"
+
+#: Velocity Verlet on this chain is stable for omega*dt < 1 (its highest frequency is 2 omega).
+VERLET_LIMIT = 1.0
+#: The error estimate reruns every scene at twice its step, which must be stable too.
+COARSE_FACTOR = 2
+#: Largest compression, about v0/omega, allowed as a fraction of the spacing d.
+MAX_COMPRESSION_RATIO = 0.1
+#: Smallest ratio of v0/omega to the round-off of absolute positions, N d 2^-52.
+MIN_ROUNDOFF_RATIO = 1e7
+
+
+class ConfigError(ValueError):
+    """A config value outside its allowed range."""
+
+
+def load_schema() -> dict:
+    return yaml.safe_load(SCHEMA.read_text())
+
+
+def config_hash(config: dict) -> str:
+    """sha256 of the config in canonical JSON, for provenance."""
+    return hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()
+
+
+def _key(path) -> str:
+    return ".".join(str(p) for p in path) or "(top level)"
+
+
+def _schema_message(err: jsonschema.ValidationError) -> str:
+    key, value, s = _key(err.absolute_path), err.instance, err.schema
+    v = err.validator
+    if v == "required":
+        missing = err.message.split("'")[1]
+        return f"{_key(list(err.absolute_path) + [missing])}: missing key (required)"
+    if v == "additionalProperties":
+        extra = sorted(set(err.instance) - set(s.get("properties", {})))
+        where = _key(err.absolute_path)
+        if where == "scenes":
+            return (f"scenes: unknown scene {', '.join(map(repr, extra))}; "
+                    f"allowed scenes: {', '.join(sorted(s['properties']))}")
+        return (f"{_key(list(err.absolute_path) + [extra[0]]) if extra else where}: unknown key; "
+                f"allowed keys: {', '.join(sorted(s.get('properties', {})))}")
+    if v in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
+        lo = s.get("minimum", s.get("exclusiveMinimum"))
+        hi = s.get("maximum", s.get("exclusiveMaximum"))
+        lb = "[" if "minimum" in s else "("
+        rb = "]" if "maximum" in s else ")"
+        rng = f"{lb}{lo if lo is not None else '-inf'}, {hi if hi is not None else 'inf'}{rb}"
+        return f"{key} = {value!r} is out of range; allowed range {rng}"
+    if v == "enum":
+        return f"{key} = {value!r}; allowed values: {', '.join(map(repr, s['enum']))}"
+    if v == "const":
+        return f"{key} = {value!r}; allowed value: {s['const']!r} ({s.get('description', '')})"
+    if v == "type":
+        return f"{key} = {value!r} has the wrong type; expected {s['type']}"
+    return f"{key} = {value!r}: {err.message}"
+
+
+def _physics_messages(name: str, sc: dict) -> list[str]:
+    from theory.registry import _chain  # only when the structure is valid
+
+    msgs = []
+    key = f"scenes.{name}"
+    odt = sc["omega_dt"]
+    if odt >= VERLET_LIMIT:
+        msgs.append(f"{key}.omega_dt = {odt!r} is at or beyond velocity Verlet's stability limit "
+                    f"for this chain (omega*dt < {VERLET_LIMIT}, the highest chain frequency is 2 omega); "
+                    f"allowed range (0, {VERLET_LIMIT / COARSE_FACTOR})")
+    elif odt * COARSE_FACTOR >= VERLET_LIMIT:
+        msgs.append(f"{key}.omega_dt = {odt!r}: the error-estimate rerun at {COARSE_FACTOR}*omega_dt = "
+                    f"{odt * COARSE_FACTOR!r} would be unstable (omega*dt < {VERLET_LIMIT}); "
+                    f"allowed range (0, {VERLET_LIMIT / COARSE_FACTOR})")
+    omega = math.sqrt(sc["k"] / sc["m"])
+    compression = sc["v0"] / omega
+    if compression > MAX_COMPRESSION_RATIO * sc["d"]:
+        msgs.append(f"{key}: v0/omega = {compression:.6g} (v0 = {sc['v0']!r}, k = {sc['k']!r}, m = {sc['m']!r}) "
+                    f"is {compression / sc['d']:.3g} d; the largest compression must stay below "
+                    f"{MAX_COMPRESSION_RATIO} d = {MAX_COMPRESSION_RATIO * sc['d']:.6g} so that particles "
+                    f"cannot pass through each other; allowed v0/(omega d) in (0, {MAX_COMPRESSION_RATIO}]")
+    roundoff = sc["n"] * sc["d"] * 2.0 ** -52
+    if compression < MIN_ROUNDOFF_RATIO * roundoff:
+        msgs.append(f"{key}: v0/omega = {compression:.6g} is only {compression / roundoff:.3g} times the "
+                    f"round-off of absolute positions (N d 2^-52 = {roundoff:.3g}); allowed ratio >= "
+                    f"{MIN_ROUNDOFF_RATIO:.0e}: raise v0 or lower k/m")
+    if name == "ten_particle" and not msgs:
+        need = _chain(sc["n"]).last_detachment + 1.0
+        if sc["omega_t_end"] < need:
+            msgs.append(f"{key}.omega_t_end = {sc['omega_t_end']!r} is too short for the claims n10.*: "
+                        f"the last contact of the {sc['n']}-particle chain opens at omega*t = "
+                        f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
+                        f"allowed range [{need:.4f}, inf)")
+    if sc["frame_interval"] < odt:
+        msgs.append(f"{key}.frame_interval = {sc['frame_interval']!r} is shorter than omega_dt = {odt!r}; "
+                    f"allowed range [{odt!r}, omega_t_end]")
+    return msgs
+
+
+def check_config(config: dict) -> None:
+    """Raise ConfigError listing every bad value; return None when the config is valid."""
+    validator = jsonschema.Draft7Validator(load_schema())
+    msgs = [_schema_message(e) for e in sorted(validator.iter_errors(config), key=lambda e: list(e.path))]
+    if not msgs:
+        for name, sc in config["scenes"].items():
+            msgs += _physics_messages(name, sc)
+    if msgs:
+        raise ConfigError("invalid config:\n  " + "\n  ".join(msgs))
+
+
+def main(argv=None) -> int:
+    """``python -m analysis.config FILE``: check a config file, exit 2 on a bad value."""
+    import sys
+
+    args = sys.argv[1:] if argv is None else argv
+    try:
+        check_config(yaml.safe_load(Path(args[0]).read_text()))
+    except ConfigError as e:
+        print(e, file=sys.stderr)
+        return 2
+    print(f"{args[0]}: valid")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
+
+
+#: The runs of every scene: at its own step, and at twice it for the error estimate.
+SPACINGS = {"dt": 1, "2dt": COARSE_FACTOR}
+
+
+def run_scene(config: dict, name: str, spacing: str) -> dict:
+    """The resolved scene of one run: the config's scene with omega_dt scaled for ``spacing``."""
+    scene = dict(config["scenes"][name])
+    scene["omega_dt"] = scene["omega_dt"] * SPACINGS[spacing]
+    scene["frame_interval"] = max(scene["frame_interval"], scene["omega_dt"])
+    return {"name": name, "spacing": spacing, "scene": scene, "config_sha256": config_hash(config)}

@@ -1,0 +1,108 @@
+"""The HDF5 record of one run (h5py): float64 time series with units and provenance.
+
+Layout of ``run.h5``:
+
+* ``time`` (frames,)            units 1/omega
+* ``displacement`` (frames, N)  units v0/omega, from the lattice site
+* ``velocity`` (frames, N)      units v0
+* attributes: the scene (JSON), its name and config hash, the physical k, m, d, v0 and
+  omega in lj units, the LAMMPS version, the sha256 of the generated input, the cost
+  (loop and wall seconds, atom-steps, MPI ranks) and the energy drift of the run.
+"""
+from __future__ import annotations
+
+import datetime
+import hashlib
+import json
+import math
+import os
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from .dump import read_dump
+from .lammps_log import parse_log
+
+UNITS = {"time": "1/omega", "displacement": "v0/omega", "velocity": "v0"}
+
+
+class DivergedRunError(RuntimeError):
+    """The run's energy drifted beyond what a stable Verlet run can show."""
+
+
+def energy_drift_limit(omega_dt: float) -> float:
+    """Largest relative energy excursion of a stable run.
+
+    Velocity Verlet's energy error oscillates with relative amplitude about
+    (omega_max dt)^2 / 8 = (omega dt)^2 / 2 on this chain (omega_max = 2 omega); twice
+    that, plus 1e-3 for the contact kinks, separates a stable run from a diverging one.
+    """
+    return omega_dt ** 2 + 1e-3
+
+
+def sha256(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def write_run(out: Path, data: dict, attrs: dict) -> None:
+    """Write the record atomically: a failed write never replaces an existing file."""
+    out = Path(out)
+    tmp = out.with_name(out.name + ".tmp")
+    with h5py.File(tmp, "w") as f:
+        for name in ("time", "displacement", "velocity"):
+            ds = f.create_dataset(name, data=np.asarray(data[name], dtype=np.float64))
+            ds.attrs["units"] = UNITS[name]
+        for key, val in attrs.items():
+            f.attrs[key] = json.dumps(val) if isinstance(val, (dict, list)) else val
+    os.replace(tmp, out)
+
+
+def read_run(path: Path) -> dict:
+    """Datasets as float64 arrays, attributes decoded (JSON ones into dicts)."""
+    with h5py.File(path, "r") as f:
+        run = {name: f[name][()] for name in ("time", "displacement", "velocity")}
+        run["units"] = {name: f[name].attrs["units"] for name in UNITS}
+        attrs = {}
+        for key, val in f.attrs.items():
+            if isinstance(val, str) and val[:1] in "{[":
+                val = json.loads(val)
+            attrs[key] = val.item() if hasattr(val, "item") else val
+    run["attrs"] = attrs
+    return run
+
+
+def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene: dict,
+              config_sha256: str, out: Path, wall_s: float | None = None) -> dict:
+    """Read the dump through MDAnalysis, scale to v0 and 1/omega, check energy, write run.h5."""
+    raw = read_dump(dump)
+    info = parse_log(log)
+    omega = math.sqrt(scene["k"] / scene["m"])
+    dt = scene["omega_dt"] / omega
+    data = {
+        "time": raw["step"] * dt * omega,
+        "displacement": raw["ux"] * omega / scene["v0"],
+        "velocity": raw["vx"] / scene["v0"],
+    }
+    etot = info["thermo"].get("TotEng")
+    drift = float(np.max(np.abs(etot / etot[0] - 1.0))) if etot is not None and etot.size else float("nan")
+    limit = energy_drift_limit(scene["omega_dt"])
+    if not np.isfinite(drift) or drift > limit or not np.all(np.isfinite(data["velocity"])):
+        raise DivergedRunError(
+            f"scene {scene_name}: relative energy drift {drift:.3g} exceeds {limit:.3g} at "
+            f"omega*dt = {scene['omega_dt']}: the run diverged; no result is written")
+    attrs = {
+        "scene_name": scene_name,
+        "scene": scene,
+        "config_sha256": config_sha256,
+        "input_sha256": sha256(lammps_input),
+        "lammps_version": info["version"] or "unknown",
+        "physical": {"k": scene["k"], "m": scene["m"], "d": scene["d"], "v0": scene["v0"],
+                     "omega": omega, "dt": dt, "units": "lj"},
+        "cost": {"loop_s": info["loop_s"], "wall_s": wall_s if wall_s is not None else info["loop_s"],
+                 "atom_steps": info["atom_steps"], "procs": info["procs"]},
+        "energy_drift": drift,
+        "created": datetime.datetime.now(datetime.timezone.utc).isoformat(),
+    }
+    write_run(out, data, attrs)
+    return attrs

@@ -1,0 +1,1 @@
+"""LAMMPS inputs for 1-D chains with repulsive-only harmonic contacts."""

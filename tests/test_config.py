@@ -1,0 +1,98 @@
+"""Refusals of bad input: each names the key, the value and the allowed range."""
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from analysis.config import ConfigError, check_config
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def refused(config, *fragments):
+    with pytest.raises(ConfigError) as e:
+        check_config(config)
+    for frag in fragments:
+        assert frag in str(e.value), str(e.value)
+    return str(e.value)
+
+
+def scene(config):
+    return config["scenes"]["ten_particle"]
+
+
+def test_default_config_is_valid(config):
+    check_config(config)
+
+
+def test_missing_key(config):
+    del scene(config)["k"]
+    refused(config, "scenes.ten_particle.k", "missing key")
+
+
+def test_unknown_key(config):
+    scene(config)["stiffness"] = 2.0
+    refused(config, "scenes.ten_particle.stiffness", "unknown key", "allowed keys")
+
+
+def test_unknown_scene(config):
+    config["scenes"]["fig99"] = dict(scene(config))
+    refused(config, "unknown scene 'fig99'", "allowed scenes: ten_particle")
+
+
+def test_n_below_one(config):
+    scene(config)["n"] = 0
+    refused(config, "scenes.ten_particle.n = 0", "allowed range [1, inf)")
+
+
+@pytest.mark.parametrize("key", ["k", "m", "omega_dt"])
+@pytest.mark.parametrize("value", [0.0, -1.0])
+def test_non_positive_k_m_dt(config, key, value):
+    scene(config)[key] = value
+    refused(config, f"scenes.ten_particle.{key} = {value}", "allowed range (0, inf)")
+
+
+@pytest.mark.parametrize("odt", [1.0, 1.5])
+def test_step_at_or_beyond_verlet_limit(config, odt):
+    scene(config)["omega_dt"] = odt
+    refused(config, f"omega_dt = {odt}", "stability limit", "omega*dt < 1.0", "allowed range (0, 0.5)")
+
+
+def test_step_whose_error_rerun_would_be_unstable(config):
+    scene(config)["omega_dt"] = 0.6
+    refused(config, "omega_dt = 0.6", "2*omega_dt", "allowed range (0, 0.5)")
+
+
+def test_run_too_short_for_its_claims(config):
+    scene(config)["omega_t_end"] = 8.0
+    msg = refused(config, "omega_t_end = 8.0", "too short", "n10.*", "allowed range [12.06")
+    assert "11.0689" in msg  # the theory's last detachment, computed
+
+
+def test_compression_near_the_spacing(config):
+    scene(config)["v0"] = 0.5
+    refused(config, "v0/omega = 0.5", "allowed v0/(omega d) in (0, 0.1]")
+
+
+def test_displacements_below_position_roundoff(config):
+    scene(config)["v0"] = 1e-12
+    refused(config, "round-off of absolute positions", "allowed ratio >= 1e+07")
+
+
+def test_wrong_type(config):
+    scene(config)["n"] = "ten"
+    refused(config, "scenes.ten_particle.n = 'ten'", "wrong type")
+
+
+def test_snakemake_refuses_before_any_job(tmp_path, config):
+    scene(config)["omega_dt"] = 1.0
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(config))
+    r = subprocess.run([str(Path(sys.executable).parent / "snakemake"), "-n", "--cores", "1",
+                        "--configfile", str(bad), "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path)],
+                       capture_output=True, text=True)
+    assert r.returncode != 0
+    assert "scenes.ten_particle.omega_dt = 1.0" in r.stdout + r.stderr
+    assert not (tmp_path / "results").exists()

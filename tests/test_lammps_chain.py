@@ -1,0 +1,80 @@
+"""LAMMPS chain: the generated input, both contact models, and agreement with theory."""
+import numpy as np
+import pytest
+
+from analysis.dump import DumpPrecisionError, check_full_precision, read_dump
+from analysis.lammps_api import lammps
+from lammps_inputs.chain import chain_input
+from theory.exact import solve_chain
+
+from .conftest import run_chain
+
+pytestmark = pytest.mark.lammps
+
+
+def test_input_is_commented_and_full_precision(ten_scene):
+    text = chain_input("ten_particle", ten_scene, "abc123")
+    assert "config sha256 abc123" in text.splitlines()[0]
+    for block in ("Lattice", "Contact model", "Impact", "Integrator", "Outputs"):
+        assert f"# --- {block}" in text
+    assert "format float %.16e" in text
+    assert 'step(-r)' in text
+
+
+def test_bond_and_pair_models_give_the_same_trajectory(tmp_path, ten_scene):
+    bond = read_dump(run_chain(tmp_path / "bond", dict(ten_scene, contact_model="bond")) / "chain.dump")
+    pair = read_dump(run_chain(tmp_path / "pair", dict(ten_scene, contact_model="pair")) / "chain.dump")
+    assert np.array_equal(bond["step"], pair["step"])
+    scale = np.abs(bond["vx"]).max()
+    assert np.abs(bond["vx"] - pair["vx"]).max() <= 1e-12 * scale
+    assert np.abs(bond["ux"] - pair["ux"]).max() <= 1e-12 * scale * bond["step"][-1]
+
+
+def test_motion_stays_on_the_x_axis(tmp_path, ten_scene):
+    run = run_chain(tmp_path, ten_scene)
+    rows = [line.split() for line in (run / "chain.dump").read_text().splitlines()
+            if line[:1].isdigit() and len(line.split()) == 6]
+    assert rows and all(float(r[2]) == 0.0 and float(r[3]) == 0.0 for r in rows)
+
+
+def _final_velocities(tmp, scene, omega_dt):
+    s = dict(scene, omega_dt=omega_dt, frame_interval=scene["omega_t_end"])
+    data = read_dump(run_chain(tmp, s) / "chain.dump")
+    return data["vx"][-1] / scene["v0"]
+
+
+def test_lammps_matches_theory_within_the_verlet_dt2_error(tmp_path, ten_scene):
+    exact = solve_chain(10).final_velocities
+    vel = {odt: _final_velocities(tmp_path / str(odt), ten_scene, odt) for odt in (0.01, 0.02, 0.04)}
+    err = {odt: np.abs(v - exact).max() for odt, v in vel.items()}
+    # Global error C dt^2: halving dt divides the error by about 4.
+    for a, b in ((0.02, 0.01), (0.04, 0.02)):
+        assert 2.5 < err[a] / err[b] < 6.5, err
+    # The workflow's tolerance: 3 x the Richardson bound max|v(2dt) - v(dt)|/3 (analysis.compare).
+    bound = np.abs(vel[0.02] - vel[0.01]).max() / 3
+    assert err[0.01] <= 3 * bound
+    assert err[0.01] < 1e-4
+
+
+def test_reader_refuses_a_six_digit_dump(tmp_path, ten_scene):
+    run = run_chain(tmp_path, ten_scene)
+    check_full_precision(run / "chain.dump")
+    text = (run / "chain.dump").read_text()
+    lines = []
+    for line in text.splitlines():
+        parts = line.split()
+        if line[:1].isdigit() and len(parts) == 6:
+            line = " ".join([parts[0]] + [f"{float(p):g}" for p in parts[1:]])
+        lines.append(line)
+    (tmp_path / "six.dump").write_text("\n".join(lines) + "\n")
+    with pytest.raises(DumpPrecisionError, match="17-digit"):
+        read_dump(tmp_path / "six.dump")
+
+
+def test_python_module_loads_with_its_mpi_library():
+    lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
+    try:
+        assert lmp.version() >= 20250722
+        assert "LEPTON" in lmp.installed_packages and "MOLECULE" in lmp.installed_packages
+    finally:
+        lmp.close()

@@ -1,0 +1,120 @@
+"""theory: modes, the exact event-driven solver and the 10-particle claims (Sec. III)."""
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from theory import registry
+from theory.exact import solve_chain
+from theory.modes import eigenfrequencies, eigenvectors, impact_coefficients, propagate, stiffness_matrix
+
+
+def one_sided_rhs(t, y, n):
+    """Eq. 1 with m = k = 1: the reference the solver is checked against."""
+    u = y[:n]
+    s = np.maximum(u[:-1] - u[1:], 0.0)
+    a = np.zeros(n)
+    a[:-1] -= s
+    a[1:] += s
+    return np.concatenate([y[n:], a])
+
+
+def dop853(n, t_end):
+    y0 = np.zeros(2 * n)
+    y0[n] = 1.0
+    opening = lambda t, y, n: y[0] - y[1]
+    opening.direction = -1
+    return solve_ivp(one_sided_rhs, (0, t_end), y0, method="DOP853", rtol=1e-12, atol=1e-14,
+                     args=(n,), events=[opening])
+
+
+@pytest.mark.parametrize("n", [1, 2, 7, 10])
+def test_modes_closed_form_match_numerical_eigensystem(n):
+    w2, vecs = np.linalg.eigh(stiffness_matrix(n))
+    assert np.allclose(np.sqrt(np.clip(w2, 0, None)), eigenfrequencies(n), atol=1e-7)
+    overlap = np.abs(vecs.T @ eigenvectors(n))
+    assert np.allclose(overlap, np.eye(n), atol=1e-10)
+
+
+def test_propagate_is_the_matrix_exponential():
+    from scipy.linalg import expm
+
+    n = 7
+    rng = np.random.default_rng(1)
+    u, v = rng.normal(size=n), rng.normal(size=n)
+    h = np.block([[np.zeros((n, n)), np.eye(n)], [-stiffness_matrix(n), np.zeros((n, n))]])
+    ref = expm(h * 2.3) @ np.concatenate([u, v])
+    uu, vv = propagate(u, v, 2.3)
+    assert np.abs(np.concatenate([uu, vv]) - ref).max() < 1e-13
+
+
+def test_impact_coefficients_reproduce_table_iii_structure():
+    b = impact_coefficients(7)
+    # Mirror symmetry b_{8-i,j} = (-1)^j b_ij, and b_4j = 0 for odd j (Table III).
+    j = np.arange(1, 7)
+    assert np.allclose(b[::-1], b * (-1.0) ** j)
+    assert np.allclose(b[3, ::2], 0.0, atol=1e-15)
+    # zeta_i(t) of Eq. 11 at t -> 0 has slope 1 for particle 1 and 0 for the rest.
+    lam = eigenfrequencies(7)[1:]
+    slope = 1 / 7 + (b * lam).sum(axis=1)
+    assert np.allclose(slope, np.eye(7)[0], atol=1e-14)
+
+
+@pytest.mark.parametrize("n", [2, 3, 10, 40])
+def test_solver_matches_dop853(n):
+    sol = solve_chain(n)
+    ref = dop853(n, sol.last_detachment + 5)
+    assert np.abs(ref.y[n:, -1] - sol.final_velocities).max() < 1e-8
+    assert abs(ref.t_events[0][0] - sol.t_star) < 1e-9
+
+
+@pytest.mark.parametrize("n", [3, 10, 60])
+def test_solver_conserves_energy_and_momentum(n):
+    sol = solve_chain(n, times=np.linspace(0, 1.5 * n, 200))
+    v, u = sol.velocities, sol.displacements
+    comp = np.clip(u[:, :-1] - u[:, 1:], 0, None)
+    energy = 0.5 * (v ** 2).sum(axis=1) + 0.5 * (comp ** 2).sum(axis=1)
+    assert np.abs(energy - 0.5).max() < 1e-12
+    assert np.abs(v.sum(axis=1) - 1.0).max() < 1e-12
+    assert abs(0.5 * (sol.final_velocities ** 2).sum() - 0.5) < 1e-12
+
+
+def test_single_particle_and_pair_are_exact():
+    one = solve_chain(1)
+    assert one.final_velocities.tolist() == [1.0] and one.events == []
+    two = solve_chain(2)
+    # Two masses, one spring: the contact opens after half a period of sqrt(2) omega.
+    assert abs(two.t_star - np.pi / np.sqrt(2)) < 1e-13
+    assert np.allclose(two.final_velocities, [0.0, 1.0], atol=1e-14)
+
+
+def test_solver_refuses_bad_n():
+    for bad in (0, -3, 2.5):
+        with pytest.raises(ValueError):
+            solve_chain(bad)
+
+
+@pytest.mark.parametrize("cid", ["n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"])
+def test_ten_particle_claims_agree_with_printed_values(cid):
+    entry = registry.claim(cid)
+    assert registry.agrees(entry, registry.compute(entry))
+
+
+def test_t_star_finding_is_pinned():
+    """Printed t* = 2.5681 for N = 10 (and 7); the exact value is 2.56781, as printed for N = 6.
+
+    Checked independently by DOP853 (test_solver_matches_dop853).  A finding, not a tolerance.
+    """
+    entry = registry.claim("n10.t_star")
+    assert entry["printed"] == 2.5681
+    value = registry.compute(entry)
+    assert 2.567811 < value < 2.567812
+    assert not registry.agrees(entry, value)
+    # N = 6, 7 and 10 give the same t* to 1e-9: the wave has not reached particle 7 yet.
+    assert abs(solve_chain(6).t_star - value) < 1e-9 and abs(solve_chain(7).t_star - value) < 1e-9
+
+
+def test_second_detachment_finding_is_pinned():
+    """Eq. 10 says particle 2 leaves at omega t = 3.8912; the exact chain gives 3.98584."""
+    sol = solve_chain(10)
+    t2 = [t for t, c, kind in sol.events if c == 1 and kind == "open"][0]
+    assert abs(t2 - 3.98584) < 1e-5 and abs(t2 - 3.8912) > 0.09

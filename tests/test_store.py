@@ -1,0 +1,57 @@
+"""HDF5 records: float64 round trip, units, provenance, atomic writes, divergence."""
+import h5py
+import numpy as np
+import pytest
+
+from analysis.store import DivergedRunError, read_run, store_run, write_run
+
+from .conftest import run_chain
+
+
+def test_round_trip_is_float64_with_units(tmp_path):
+    rng = np.random.default_rng(0)
+    data = {"time": np.linspace(0, 1, 5), "displacement": rng.normal(size=(5, 3)) * 1e-3 + 1e3,
+            "velocity": rng.normal(size=(5, 3))}
+    write_run(tmp_path / "r.h5", data, {"scene": {"n": 3}, "note": "x"})
+    back = read_run(tmp_path / "r.h5")
+    for key in data:
+        assert back[key].dtype == np.float64
+        assert np.array_equal(back[key], data[key])
+    assert back["units"] == {"time": "1/omega", "displacement": "v0/omega", "velocity": "v0"}
+    assert back["attrs"]["scene"] == {"n": 3}
+
+
+def test_failed_write_keeps_the_existing_record(tmp_path):
+    good = {"time": np.zeros(2), "displacement": np.zeros((2, 2)), "velocity": np.ones((2, 2))}
+    write_run(tmp_path / "r.h5", good, {})
+    with pytest.raises(KeyError):
+        write_run(tmp_path / "r.h5", {"time": np.zeros(2)}, {})
+    assert np.array_equal(read_run(tmp_path / "r.h5")["velocity"], good["velocity"])
+
+
+@pytest.mark.lammps
+def test_store_records_provenance_and_scaled_units(tmp_path, ten_scene):
+    scene = dict(ten_scene, k=4.0, m=1.0, v0=0.02)  # omega = 2: times scale by 2
+    run = run_chain(tmp_path, scene)
+    attrs = store_run(run / "chain.dump", run / "lammps.log", run / "chain.in", "ten_particle", scene,
+                      "cfg", run / "run.h5")
+    rec = read_run(run / "run.h5")
+    assert rec["attrs"]["lammps_version"].startswith("22 Jul 2025")
+    assert len(rec["attrs"]["input_sha256"]) == 64 and rec["attrs"]["config_sha256"] == "cfg"
+    assert rec["attrs"]["physical"]["omega"] == 2.0 and rec["attrs"]["physical"]["v0"] == 0.02
+    assert rec["attrs"]["cost"]["atom_steps"] == 10 * round(scene["omega_t_end"] / scene["omega_dt"])
+    assert attrs["energy_drift"] < 1e-4
+    assert abs(rec["time"][-1] - scene["omega_t_end"]) < 1e-12
+    assert abs(rec["velocity"][0, 0] - 1.0) < 1e-15  # v0 is the unit
+    with h5py.File(run / "run.h5") as f:
+        assert f["velocity"].dtype == np.float64
+
+
+@pytest.mark.lammps
+def test_a_diverging_run_is_refused(tmp_path, ten_scene):
+    scene = dict(ten_scene, omega_dt=1.02, frame_interval=1.02, omega_t_end=60.0)  # beyond the limit
+    run = run_chain(tmp_path, scene)
+    with pytest.raises(DivergedRunError, match="diverged"):
+        store_run(run / "chain.dump", run / "lammps.log", run / "chain.in", "ten_particle", scene,
+                  "cfg", run / "run.h5")
+    assert not (run / "run.h5").exists()

@@ -1,0 +1,80 @@
+"""End to end: the Snakemake workflow on a tiny config in a temporary directory."""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+FIELDS = {"claim", "scene", "paper", "theory", "simulation", "difference", "tolerance",
+          "tolerance_reason", "verdict", "note", "cost"}
+
+pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
+
+
+def snakemake(workdir, configfile, *extra):
+    return subprocess.run([str(Path(sys.executable).parent / "snakemake"), "--cores", "2",
+                           "-s", str(ROOT / "Snakefile"), "-d", str(workdir),
+                           "--configfile", str(configfile), *extra],
+                          capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    work = tmp_path_factory.mktemp("wf")
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.1, omega_t_end=12.5,
+                                         contact_model="pair")
+    (work / "tiny.yaml").write_text(yaml.safe_dump(cfg))
+    r = snakemake(work, work / "tiny.yaml")
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    return work
+
+
+def test_verdicts_of_the_ten_particle_scene(tiny_run):
+    records = json.loads((tiny_run / "results/verdicts.json").read_text())
+    by_id = {r["claim"]: r for r in records}
+    assert set(by_id) == {"n10.t_star", "n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"}
+    for r in records:
+        assert FIELDS <= set(r)
+        assert r["scene"] == "ten_particle"
+        assert r["cost"]["atom_steps"] == 10 * (1250 + 625) and r["cost"]["wall_s"] > 0
+    # The printed t* = 2.5681 is contradicted by theory and simulation alike (a finding).
+    t = by_id["n10.t_star"]
+    assert t["verdict"] == "fail" and abs(t["theory"] - 2.567811) < 1e-6
+    assert abs(t["simulation"] - t["theory"]) < 3e-4 < abs(t["simulation"] - 2.5681)
+    assert "contradicted by both" in t["note"]
+    for cid in ("n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"):
+        assert by_id[cid]["verdict"] == "pass", by_id[cid]
+    assert len(by_id["n10.final_velocities"]["simulation"]) == 10
+
+
+def test_report_opens_with_the_verdict_table_and_links_figures(tiny_run):
+    md = (tiny_run / "results/report.md").read_text()
+    first_table = md.split("\n|")[1]
+    assert first_table.startswith(" claim | scene | paper")
+    assert md.index("n10.t_star") < md.index("## Findings")
+    for fig in ("ten_particle/fig2_displacements.png", "ten_particle/fig3_velocities.png"):
+        assert f"({fig})" in md and (tiny_run / "results" / fig).stat().st_size > 10_000
+
+
+def test_rerun_does_nothing_and_keeps_results(tiny_run):
+    before = (tiny_run / "results/verdicts.json").read_text()
+    r = snakemake(tiny_run, tiny_run / "tiny.yaml")
+    assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr
+    assert (tiny_run / "results/verdicts.json").read_text() == before
+
+
+def test_a_failing_run_keeps_earlier_results(tiny_run, tmp_path):
+    """A LAMMPS failure fails its rule; the verdicts already computed stay as they were."""
+    before = (tiny_run / "results/verdicts.json").read_text()
+    cfg = yaml.safe_load((tiny_run / "tiny.yaml").read_text())
+    cfg["lammps"]["command"] = "false"
+    cfg["scenes"]["ten_particle"]["omega_t_end"] = 12.6  # params change: reruns everything
+    (tmp_path / "broken.yaml").write_text(yaml.safe_dump(cfg))
+    r = snakemake(tiny_run, tmp_path / "broken.yaml")
+    assert r.returncode != 0
+    assert "simulate" in r.stdout + r.stderr
+    assert (tiny_run / "results/verdicts.json").read_text() == before

@@ -1,0 +1,236 @@
+"""Exact event-driven solution of the one-sided linear chain (Eqs. 1-10, generalised to any N).
+
+Units: m = k = v0 = 1 (omega = 1).  Displacements u_i are measured from the touching
+lattice sites, so the compression of contact i (between particles i and i+1) is
+s_i = u_i - u_{i+1}; the contact pushes with force s_i while s_i > 0 and with zero
+force otherwise (Eq. 1).
+
+Between events every cluster of particles in mutual contact is a free harmonic chain,
+propagated exactly through its normal modes (theory.modes, the paper's Eqs. 5-7).
+Two kinds of event change the clusters:
+
+* a contact opens: its compression falls through zero (the paper's detachment, Eq. 9);
+* a gap closes: two clusters meet again.
+
+Events are bracketed on a time grid of step ``h`` (a cubic Hermite test on the exact
+values and slopes at both ends of each step flags any pair that might cross within it),
+then each flagged pair is sampled exactly and its crossing refined with Brent's method
+to round-off.  The solver stops when no contact is left and no gap can ever close.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import brentq
+
+from .modes import propagate
+
+#: The sampling grid of the event search, in units of 1/omega.  The fastest mode has
+#: frequency 2, so one grid step advances its phase by 0.1 rad.
+DEFAULT_STEP = 0.05
+_SUBSAMPLES = 16
+
+
+@dataclass
+class ChainSolution:
+    """Result of :func:`solve_chain` (scaled units: v0, 1/omega, v0/omega)."""
+
+    n: int
+    final_velocities: np.ndarray
+    detach_times: np.ndarray  #: per particle: time after which it never touches again
+    events: list = field(default_factory=list)  #: (time, contact index 0-based, "open"|"close")
+    times: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    displacements: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    velocities: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    final_displacements: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    t_end: float = 0.0  #: time of the last event
+
+    @property
+    def t_star(self) -> float:
+        """First detachment time t* (contact 1-2 opens), Sec. III; 0 for a single particle."""
+        for t, c, kind in self.events:
+            if c == 0 and kind == "open":
+                return t
+        return 0.0
+
+    @property
+    def last_detachment(self) -> float:
+        """Time after which every particle moves ballistically for ever."""
+        return float(self.detach_times.max()) if self.n else 0.0
+
+
+def _clusters(bonded: np.ndarray) -> list[tuple[int, int]]:
+    """Maximal runs [a, b) of particles joined by active contacts, with b - a >= 2."""
+    out, a = [], None
+    for i, on in enumerate(bonded):
+        if on and a is None:
+            a = i
+        elif not on and a is not None:
+            out.append((a, i + 1))
+            a = None
+    if a is not None:
+        out.append((a, len(bonded) + 1))
+    return out
+
+
+class _State:
+    """Positions, velocities and contact topology, with exact propagation."""
+
+    def __init__(self, u, v, bonded):
+        self.u, self.v, self.bonded = u, v, bonded
+        self.refresh()
+
+    def refresh(self):
+        self.clusters = _clusters(self.bonded)
+        self.single = np.ones(self.u.size, bool)
+        self.owner = np.full(self.u.size, -1)
+        for k, (a, b) in enumerate(self.clusters):
+            self.single[a:b] = False
+            self.owner[a:b] = k
+
+    def advanced(self, tau: float) -> tuple[np.ndarray, np.ndarray]:
+        u = self.u + self.v * tau * self.single
+        v = self.v.copy()
+        for a, b in self.clusters:
+            u[a:b], v[a:b] = propagate(self.u[a:b], self.v[a:b], tau)
+        return u, v
+
+    def _particle_at(self, i, taus):
+        """u_i, v_i at times taus (1-D), exactly."""
+        k = self.owner[i]
+        if k < 0:
+            return self.u[i] + self.v[i] * taus, np.full(taus.shape, self.v[i])
+        a, b = self.clusters[k]
+        uu, vv = propagate(self.u[a:b], self.v[a:b], taus)
+        return uu[:, i - a], vv[:, i - a]
+
+    def pair_margin(self, i, taus):
+        """f_i = +s_i for an active contact, -s_i for a gap: an event is f_i falling below 0."""
+        ui, _ = self._particle_at(i, taus)
+        uj, _ = self._particle_at(i + 1, taus)
+        sign = 1.0 if self.bonded[i] else -1.0
+        return sign * (ui - uj)
+
+
+def _hermite_min(f0, d0, f1, d1, h):
+    """Minimum over [0, h] of the cubic Hermite interpolant of (f, f') at both ends."""
+    c0, c1 = f0, h * d0
+    c2 = -3 * f0 - 2 * h * d0 + 3 * f1 - h * d1
+    c3 = 2 * f0 + h * d0 - 2 * f1 + h * d1
+    best = np.minimum(f0, f1)
+    a, b, c = 3 * c3, 2 * c2, c1
+    disc = b * b - 4 * a * c
+    ok = disc >= 0
+    sq = np.sqrt(np.where(ok, disc, 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for r in ((-b + sq) / (2 * a), (-b - sq) / (2 * a), -c / np.where(b != 0, b, np.inf)):
+            r = np.where(ok & np.isfinite(r) & (r > 0) & (r < 1), r, 0.0)
+            best = np.minimum(best, c0 + c1 * r + c2 * r * r + c3 * r ** 3)
+    return best
+
+
+def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | None = None) -> ChainSolution:
+    """Exact motion of an n-particle chain after particle 1 hits it at speed 1 (Eqs. 1-2).
+
+    ``times``: instants (units 1/omega) at which to return displacements and velocities.
+    Returns final velocities, every contact event and each particle's detachment time.
+    """
+    if int(n) != n or n < 1:
+        raise ValueError(f"n must be a positive integer, got {n!r}")
+    n = int(n)
+    times = np.sort(np.asarray(times, dtype=float))
+    out_u = np.zeros((times.size, n))
+    out_v = np.zeros((times.size, n))
+    next_out = 0
+
+    u = np.zeros(n)
+    v = np.zeros(n)
+    v[0] = 1.0
+    st = _State(u, v, np.ones(n - 1, bool))
+    detach = np.zeros(n)
+    events: list = []
+    t = 0.0
+    limit = max_time if max_time is not None else 50.0 * n + 100.0
+
+    def record_until(t_new, tau_of):
+        nonlocal next_out
+        while next_out < times.size and times[next_out] <= t_new:
+            out_u[next_out], out_v[next_out] = tau_of(times[next_out] - t)
+            next_out += 1
+
+    while t < limit:
+        bonded = st.bonded
+        if not st.clusters:
+            # Everything is ballistic: the next event, if any, is a gap closing.
+            dv = st.v[:-1] - st.v[1:]
+            gap = st.u[1:] - st.u[:-1]
+            closing = dv > 0
+            if not closing.any():
+                break
+            tau_c = np.where(closing, np.maximum(gap, 0.0) / np.where(closing, dv, 1.0), np.inf)
+            i = int(np.argmin(tau_c))
+            tau = float(tau_c[i])
+            record_until(t + tau, lambda tt: st.advanced(tt))
+            st.u, st.v = st.advanced(tau)
+            t += tau
+            bonded[i] = True
+            events.append((t, i, "close"))
+            st.refresh()
+            continue
+
+        u1, v1 = st.advanced(h)
+        sign = np.where(bonded, 1.0, -1.0)
+        f0 = sign * (st.u[:-1] - st.u[1:])
+        d0 = sign * (st.v[:-1] - st.v[1:])
+        f1 = sign * (u1[:-1] - u1[1:])
+        d1 = sign * (v1[:-1] - v1[1:])
+        eps = 1e-12 * (1.0 + np.abs(st.u).max() + np.abs(u1).max())
+        fmin = _hermite_min(f0, d0, f1, d1, h)
+        motion = h * (np.abs(d0) + np.abs(d1))
+        flagged = (f1 < -eps) | (fmin < -eps) | ((fmin < 1e-3 * motion) & (motion > eps))
+        # A pair moving apart (or resting) at both ends with clear margin cannot cross.
+        best_tau, best_i = None, None
+        for i in np.flatnonzero(flagged):
+            taus = np.linspace(0.0, h, _SUBSAMPLES + 1)
+            f = st.pair_margin(i, taus)
+            below = np.flatnonzero(f[1:] < -eps)
+            if below.size == 0:
+                continue
+            k = below[0] + 1
+            if best_tau is not None and taus[k - 1] >= best_tau:
+                continue
+            left = np.flatnonzero(f[:k] >= 0.0)
+            fun = lambda x, i=i: st.pair_margin(i, np.array([x]))[0]
+            if left.size:
+                lo = taus[left[-1]]
+                root = brentq(fun, lo, taus[k], xtol=1e-15, rtol=4 * np.finfo(float).eps)
+            else:  # every earlier sample sits inside the round-off band (-eps, 0)
+                root = brentq(lambda x: fun(x) + eps, 0.0, taus[k], xtol=1e-15)
+            if best_tau is None or root < best_tau:
+                best_tau, best_i = root, i
+
+        if best_tau is None:
+            record_until(t + h, lambda tt: st.advanced(tt))
+            st.u, st.v = u1, v1
+            t += h
+            continue
+
+        record_until(t + best_tau, lambda tt: st.advanced(tt))
+        st.u, st.v = st.advanced(best_tau)
+        t += best_tau
+        opened = bool(bonded[best_i])
+        bonded[best_i] = not opened
+        events.append((t, int(best_i), "open" if opened else "close"))
+        if opened:
+            detach[best_i] = detach[best_i + 1] = t
+        st.refresh()
+    else:
+        raise RuntimeError(f"chain of {n} still interacting at t = {t:.6g} (limit {limit:.6g})")
+
+    # Requested times after the last event: ballistic.
+    record_until(np.inf, lambda tt: st.advanced(tt))
+    return ChainSolution(
+        n=n, final_velocities=st.v.copy(), detach_times=detach, events=events, times=times,
+        displacements=out_u, velocities=out_v, final_displacements=st.u.copy(),
+        t_end=events[-1][0] if events else 0.0)

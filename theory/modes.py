@@ -1,0 +1,81 @@
+"""Normal modes of a free harmonic chain (Sec. II, Eqs. 3-7; Tables I and II).
+
+Units: m = k = 1, so omega = sqrt(k/m) = 1 and every frequency is in units of omega.
+A free chain of n equal masses joined by n-1 equal springs has the stiffness matrix
+L = tridiag(-1, [1, 2, ..., 2, 1], -1).  Its modes are the DCT-II basis:
+
+    lambda_j = 2 sin(j pi / 2n),   phi_j(i) = c_j cos(j pi (i - 1/2) / n),   j = 0..n-1,
+
+which is why a cluster can be propagated exactly in O(n log n) with scipy's DCT.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.fft import dct, idct
+
+
+def stiffness_matrix(n: int) -> np.ndarray:
+    """The matrix L of Eq. 3 (the lower-left block of H is -omega^2 L)."""
+    if n < 1:
+        raise ValueError(f"n must be >= 1, got {n}")
+    lap = np.zeros((n, n))
+    for i in range(n - 1):
+        lap[i, i] += 1.0
+        lap[i + 1, i + 1] += 1.0
+        lap[i, i + 1] -= 1.0
+        lap[i + 1, i] -= 1.0
+    return lap
+
+
+def eigenfrequencies(n: int) -> np.ndarray:
+    """lambda_j = 2 sin(j pi / 2n), j = 0..n-1, in units of omega (Tables I and II list j >= 1)."""
+    j = np.arange(n)
+    return 2.0 * np.sin(j * np.pi / (2.0 * n))
+
+
+def eigenvectors(n: int) -> np.ndarray:
+    """Orthonormal mode shapes, column j is phi_j(i) for i = 1..n (closed form)."""
+    i = np.arange(1, n + 1)[:, None]
+    j = np.arange(n)[None, :]
+    phi = np.cos(j * np.pi * (i - 0.5) / n)
+    phi *= np.where(j == 0, np.sqrt(1.0 / n), np.sqrt(2.0 / n))
+    return phi
+
+
+def impact_coefficients(n: int) -> np.ndarray:
+    """b_ij of Eqs. 8a, 11 and 12: zeta_i = t/n + sum_j b_ij sin(lambda_j t).
+
+    Returns an (n, n-1) array, row i = particle i, column j-1 = mode j >= 1
+    (Table III for n = 7, Fig. 5 for n = 10).  For an impact on particle 1,
+    b_ij = phi_j(i) phi_j(1) / lambda_j.
+    """
+    lam = eigenfrequencies(n)[1:]
+    phi = eigenvectors(n)[:, 1:]
+    return phi * phi[0][None, :] / lam[None, :]
+
+
+def to_modes(x: np.ndarray) -> np.ndarray:
+    """Modal coordinates of a displacement or velocity field along the last axis."""
+    return dct(x, type=2, norm="ortho", axis=-1)
+
+
+def from_modes(q: np.ndarray) -> np.ndarray:
+    """Inverse of to_modes."""
+    return idct(q, type=2, norm="ortho", axis=-1)
+
+
+def propagate(u: np.ndarray, v: np.ndarray, tau) -> tuple[np.ndarray, np.ndarray]:
+    """Exact free evolution of one cluster (a free chain) by time(s) tau.
+
+    u, v: shape (n,). tau: scalar or 1-D array. Returns arrays of shape (n,) or (len(tau), n).
+    """
+    lam = eigenfrequencies(u.shape[-1])
+    q0, p0 = to_modes(u), to_modes(v)
+    tau_a = np.asarray(tau, dtype=float)
+    t = tau_a[..., None]
+    c, s = np.cos(lam * t), np.sin(lam * t)
+    safe = np.where(lam > 0, lam, 1.0)
+    sinc = np.where(lam > 0, s / safe, t)  # sin(lam t)/lam -> t for the rigid mode
+    q = q0 * c + p0 * sinc
+    p = -q0 * lam * s + p0 * c
+    return from_modes(q), from_modes(p)
