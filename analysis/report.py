@@ -20,6 +20,21 @@ def _maxabs(x):
     return float(np.max(np.abs(np.asarray(x, dtype=float))))
 
 
+def theory_table() -> list[str]:
+    """Every registry claim: the printed value against the value theory recomputes."""
+    from theory import registry
+
+    lines = ["", "## Theory against the paper (every claim of the registry)", "",
+             "Recomputed from first principles by `theory/` (exact solver, modes, profile, laws); "
+             "`differs` means beyond the printed precision.", "",
+             "| claim | where | printed | theory | HSJ | agrees |", "|---|---|---|---|---|---|"]
+    for entry in registry.claims():
+        value = registry.compute(entry)
+        lines.append(f"| {entry['id']} | {entry['where']} | {_short(entry['printed'])} | {_short(value, 7)} | "
+                     f"{entry.get('hsj', '')} | {'yes' if registry.agrees(entry, value) else '**differs**'} |")
+    return lines
+
+
 def build_report(verdict_files: list[Path], scene_dirs: dict[str, dict], out_json: Path,
                  out_md: Path) -> list[dict]:
     """Merge per-scene verdicts into verdicts.json and write report.md."""
@@ -38,6 +53,7 @@ def build_report(verdict_files: list[Path], scene_dirs: dict[str, dict], out_jso
     lines += ["", "## Findings", ""]
     for r in records:
         lines.append(f"- `{r['claim']}` ({r['verdict']}): {r['note']}")
+    lines += theory_table()
     for scene, info in scene_dirs.items():
         lines += ["", f"## Scene `{scene}`", "", info.get("why", "").strip(), ""]
         cost = next((r["cost"] for r in records if r["scene"] == scene), None)

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from .modes import propagate
+from .modes import evolve_modes, from_modes, mode_shape_at, to_modes
 
 #: The sampling grid of the event search, in units of 1/omega.  The fastest mode has
 #: frequency 2, so one grid step advances its phase by 0.1 rad.
@@ -75,42 +75,61 @@ def _clusters(bonded: np.ndarray) -> list[tuple[int, int]]:
 
 
 class _State:
-    """Positions, velocities and contact topology, with exact propagation."""
+    """Positions, velocities and contact topology, with exact propagation.
+
+    Each multi-particle cluster keeps its modal coordinates at the current time, so
+    that the state at any later instant of the step, or one particle's path at many
+    instants, costs one inverse transform or one dot product.
+    """
 
     def __init__(self, u, v, bonded):
         self.u, self.v, self.bonded = u, v, bonded
         self.refresh()
 
     def refresh(self):
+        """Recompute clusters after a topology change."""
         self.clusters = _clusters(self.bonded)
         self.single = np.ones(self.u.size, bool)
         self.owner = np.full(self.u.size, -1)
         for k, (a, b) in enumerate(self.clusters):
             self.single[a:b] = False
             self.owner[a:b] = k
+        self.set(self.u, self.v)
 
-    def advanced(self, tau: float) -> tuple[np.ndarray, np.ndarray]:
+    def set(self, u, v, modes=None):
+        """Move to a new state with the same topology.
+
+        Passing the rotated modal coordinates avoids a transform round trip per step, so
+        that round-off does not random-walk the energy and momentum of a cluster.
+        """
+        self.u, self.v = u, v
+        self.modes = modes if modes is not None else [
+            (to_modes(u[a:b]), to_modes(v[a:b])) for a, b in self.clusters]
+
+    def advanced(self, tau: float, with_modes: bool = False):
+        """State after tau (and, on request, the clusters' modal coordinates then)."""
         u = self.u + self.v * tau * self.single
         v = self.v.copy()
-        for a, b in self.clusters:
-            u[a:b], v[a:b] = propagate(self.u[a:b], self.v[a:b], tau)
-        return u, v
+        modes = []
+        for (a, b), (q0, p0) in zip(self.clusters, self.modes):
+            q, p = evolve_modes(q0, p0, tau)
+            u[a:b], v[a:b] = from_modes(q), from_modes(p)
+            modes.append((q, p))
+        return (u, v, modes) if with_modes else (u, v)
 
     def _particle_at(self, i, taus):
-        """u_i, v_i at times taus (1-D), exactly."""
+        """u_i at times taus (1-D), exactly."""
         k = self.owner[i]
         if k < 0:
-            return self.u[i] + self.v[i] * taus, np.full(taus.shape, self.v[i])
+            return self.u[i] + self.v[i] * taus
         a, b = self.clusters[k]
-        uu, vv = propagate(self.u[a:b], self.v[a:b], taus)
-        return uu[:, i - a], vv[:, i - a]
+        q, _ = evolve_modes(*self.modes[k], taus)
+        return q @ mode_shape_at(b - a, i - a)
 
     def pair_margin(self, i, taus):
         """f_i = +s_i for an active contact, -s_i for a gap: an event is f_i falling below 0."""
-        ui, _ = self._particle_at(i, taus)
-        uj, _ = self._particle_at(i + 1, taus)
         sign = 1.0 if self.bonded[i] else -1.0
-        return sign * (ui - uj)
+        return sign * (self._particle_at(i, taus) - self._particle_at(i + 1, taus))
 
 
 def _hermite_min(f0, d0, f1, d1, h):
@@ -179,19 +198,26 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
             st.refresh()
             continue
 
-        u1, v1 = st.advanced(h)
+        u1, v1, modes1 = st.advanced(h, with_modes=True)
         sign = np.where(bonded, 1.0, -1.0)
         f0 = sign * (st.u[:-1] - st.u[1:])
         d0 = sign * (st.v[:-1] - st.v[1:])
         f1 = sign * (u1[:-1] - u1[1:])
         d1 = sign * (v1[:-1] - v1[1:])
         eps = 1e-12 * (1.0 + np.abs(st.u).max() + np.abs(u1).max())
-        fmin = _hermite_min(f0, d0, f1, d1, h)
         motion = h * (np.abs(d0) + np.abs(d1))
-        flagged = (f1 < -eps) | (fmin < -eps) | ((fmin < 1e-3 * motion) & (motion > eps))
-        # A pair moving apart (or resting) at both ends with clear margin cannot cross.
+        # The cubic Hermite interpolant never dips more than (4/27)(h|d0| + h|d1|) below
+        # min(f0, f1); pairs that stay clear of zero by that much need no closer look.
+        lower = np.minimum(f0, f1) - (4.0 / 27.0) * motion
+        near = np.flatnonzero(~((lower >= 1e-3 * motion) | ((lower >= -eps) & (motion <= eps))))
+        if near.size:
+            fmin = _hermite_min(f0[near], d0[near], f1[near], d1[near], h)
+            m = motion[near]
+            flagged = near[(f1[near] < -eps) | (fmin < -eps) | ((fmin < 1e-3 * m) & (m > eps))]
+        else:
+            flagged = near
         best_tau, best_i = None, None
-        for i in np.flatnonzero(flagged):
+        for i in flagged:
             taus = np.linspace(0.0, h, _SUBSAMPLES + 1)
             f = st.pair_margin(i, taus)
             below = np.flatnonzero(f[1:] < -eps)
@@ -212,7 +238,7 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
 
         if best_tau is None:
             record_until(t + h, lambda tt: st.advanced(tt))
-            st.u, st.v = u1, v1
+            st.set(u1, v1, modes1)
             t += h
             continue
 

@@ -10,6 +10,8 @@ which is why a cluster can be propagated exactly in O(n log n) with scipy's DCT.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from scipy.fft import dct, idct
 
@@ -27,10 +29,45 @@ def stiffness_matrix(n: int) -> np.ndarray:
     return lap
 
 
+@lru_cache(maxsize=64)
+def _frequencies(n: int) -> np.ndarray:
+    lam = 2.0 * np.sin(np.arange(n) * np.pi / (2.0 * n))
+    lam.flags.writeable = False
+    return lam
+
+
 def eigenfrequencies(n: int) -> np.ndarray:
     """lambda_j = 2 sin(j pi / 2n), j = 0..n-1, in units of omega (Tables I and II list j >= 1)."""
+    return _frequencies(n).copy()
+
+
+def mode_shape_at(n: int, i: int) -> np.ndarray:
+    """phi_j(i) for all j: the (0-based) particle i's row of eigenvectors(n)."""
     j = np.arange(n)
-    return 2.0 * np.sin(j * np.pi / (2.0 * n))
+    return np.cos(j * np.pi * (i + 0.5) / n) * np.where(j == 0, np.sqrt(1.0 / n), np.sqrt(2.0 / n))
+
+
+def _rotation(lam: np.ndarray, tau) -> tuple:
+    t = np.asarray(tau, dtype=float)[..., None]
+    c, s = np.cos(lam * t), np.sin(lam * t)
+    safe = np.where(lam > 0, lam, 1.0)
+    sinc = np.where(lam > 0, s / safe, t)  # sin(lam t)/lam -> t for the rigid mode
+    return c, sinc, lam * s
+
+
+@lru_cache(maxsize=256)
+def _step_rotation(n: int, tau: float) -> tuple:
+    return _rotation(_frequencies(n), tau)
+
+
+def evolve_modes(q0: np.ndarray, p0: np.ndarray, tau) -> tuple[np.ndarray, np.ndarray]:
+    """Modal coordinates and momenta after time(s) tau: each mode rotates at lambda_j."""
+    n = q0.shape[-1]
+    if np.ndim(tau) == 0:
+        c, sinc, ls = _step_rotation(n, float(tau))  # a solver reuses its grid step
+    else:
+        c, sinc, ls = _rotation(_frequencies(n), tau)
+    return q0 * c + p0 * sinc, -q0 * ls + p0 * c
 
 
 def eigenvectors(n: int) -> np.ndarray:
@@ -69,13 +106,5 @@ def propagate(u: np.ndarray, v: np.ndarray, tau) -> tuple[np.ndarray, np.ndarray
 
     u, v: shape (n,). tau: scalar or 1-D array. Returns arrays of shape (n,) or (len(tau), n).
     """
-    lam = eigenfrequencies(u.shape[-1])
-    q0, p0 = to_modes(u), to_modes(v)
-    tau_a = np.asarray(tau, dtype=float)
-    t = tau_a[..., None]
-    c, s = np.cos(lam * t), np.sin(lam * t)
-    safe = np.where(lam > 0, lam, 1.0)
-    sinc = np.where(lam > 0, s / safe, t)  # sin(lam t)/lam -> t for the rigid mode
-    q = q0 * c + p0 * sinc
-    p = -q0 * lam * s + p0 * c
+    q, p = evolve_modes(to_modes(u), to_modes(v), tau)
     return from_modes(q), from_modes(p)

@@ -11,7 +11,10 @@ from importlib import resources
 
 import numpy as np
 
+from . import pulse, wave
 from .exact import solve_chain
+from .modes import eigenfrequencies, impact_coefficients
+from .profile import initial_pulse
 
 
 @lru_cache(maxsize=None)
@@ -40,7 +43,99 @@ def energy_share_last(n: int, last: int) -> float:
     return float(np.sum(v[-last:] ** 2))  # impact energy is 1/2 in units m = v0 = 1
 
 
-THEORY = {f.__name__: f for f in (t_star, rebound_velocity, final_velocities, energy_share_last)}
+def eigenvalues(n: int) -> list[float]:
+    """lambda_1..lambda_{n-1} of the free n-chain (Tables I and II)."""
+    return eigenfrequencies(n)[1:].tolist()
+
+
+def b_coefficients(n: int) -> list[float]:
+    """b_ij of Eq. 11 (Table III), row by row."""
+    return impact_coefficients(n).ravel().tolist()
+
+
+def ballistic_intercept(n: int, particle: int) -> float:
+    """c in zeta_i(t) = c - |v_i| t after particle i's last detachment (Eqs. 9 and 10)."""
+    sol = _chain(n)
+    i = particle - 1
+    return float(sol.final_displacements[i] - sol.final_velocities[i] * sol.t_end)
+
+
+def detachment_time(n: int, particle: int) -> float:
+    """When particle i loses its last contact (Eq. 10 for i = 2), units 1/omega."""
+    return float(_chain(n).detach_times[particle - 1])
+
+
+def t_star_difference(n_long: int, n_short: int) -> float:
+    """t*(n_long) - t*(n_short) (Sec. IV)."""
+    return t_star(n_long) - t_star(n_short)
+
+
+def last_velocity_at_t_star(n: int) -> float:
+    """eta_n(t*): the last particle's velocity when particle 1 detaches (Sec. IV)."""
+    sol = solve_chain(n, times=[t_star(n)])
+    return float(sol.velocities[0, -1])
+
+
+def profile_amplitudes(n: int) -> list[float]:
+    """A_j of Eqs. 15a-f."""
+    return initial_pulse(n).amplitudes.tolist()
+
+
+def profile_s_coefficients(n: int) -> list[float]:
+    """Coefficients of s(x) in Eq. 20: A_j lambda_j cos(lambda_j t*)."""
+    p = initial_pulse(n)
+    return (p.amplitudes * p.frequencies * np.cos(p.frequencies * p.t_star)).tolist()
+
+
+def profile_landmark(which: str) -> float:
+    """x_f, x_b, x_max or g(x_max) of g(x) (Sec. VI, after Eq. 20)."""
+    p = initial_pulse(7)
+    return {"front": lambda: p.front, "rear": lambda: p.rear, "x_max": lambda: p.crest[0],
+            "g_max": lambda: p.crest[1]}[which]()
+
+
+def pulse_law(law: str) -> float:
+    """A coefficient of Secs. VI-VII, computed by theory.pulse."""
+    return float(getattr(pulse, law)())
+
+
+def pulse_exponent(which: str) -> float:
+    """The exponents of Eqs. 33, 39 and 40, derived from Eq. 32's a' ~ -a^7."""
+    return {"amplitude": pulse.AMPLITUDE_EXPONENT, "width": pulse.WIDTH_EXPONENT,
+            "momentum": pulse.MOMENTUM_EXPONENT, "rebound": pulse.REBOUND_EXPONENT}[which]
+
+
+def wave_coefficients(n: int) -> list[float]:
+    """P_1..P_{n-1} of Eq. 18."""
+    return wave.wave_coefficients(n).tolist()
+
+
+def laplacian_taylor(terms: int) -> list[float]:
+    """The HSJ Taylor coefficients behind Eq. 19."""
+    return wave.laplacian_taylor(terms).tolist()
+
+
+def equipartition_ratio(t: float) -> float:
+    """KE/PE of the pulse V(x, t) on the lattice (Eq. 38)."""
+    return pulse.equipartition_ratio(t)
+
+
+def rebound_first_particle_error(n: int, valid: int) -> float:
+    """Largest 1 - eta(i)/v(i) over the first ``valid`` particles of an exact n-chain (Fig. 11).
+
+    eta(i) is the exact rebound velocity, v(i) Eq. 40; ``valid`` keeps the far end's
+    reflection out.  Returns the error at its maximum (the paper: the first particle).
+    """
+    eta = _chain(n).final_velocities[:valid]
+    law = pulse.rebound_coefficient() * np.arange(1, valid + 1) ** pulse.REBOUND_EXPONENT
+    return float(np.max(np.abs(1.0 - eta / law)))
+
+
+THEORY = {f.__name__: f for f in (
+    t_star, rebound_velocity, final_velocities, energy_share_last, eigenvalues, b_coefficients,
+    ballistic_intercept, detachment_time, t_star_difference, last_velocity_at_t_star,
+    profile_amplitudes, profile_s_coefficients, profile_landmark, pulse_law, pulse_exponent,
+    wave_coefficients, laplacian_taylor, equipartition_ratio, rebound_first_particle_error)}
 
 
 @lru_cache(maxsize=1)
@@ -61,9 +156,13 @@ def claim(claim_id: str) -> dict:
     raise KeyError(f"no claim {claim_id!r} in the registry")
 
 
-def rounding(entry: dict) -> float:
-    """Half a unit of the printed value's last digit."""
-    return 0.5 * 10.0 ** (-entry["decimals"])
+def rounding(entry: dict):
+    """Half a unit of the printed value's last digit (elementwise for significant figures)."""
+    if "decimals" in entry:
+        return 0.5 * 10.0 ** (-entry["decimals"])
+    p = np.abs(np.asarray(entry["printed"], float))
+    exp = np.floor(np.log10(np.where(p > 0, p, 1.0)))
+    return 0.5 * 10.0 ** (exp - (entry["significant"] - 1))
 
 
 def compute(entry: dict):

@@ -1,0 +1,220 @@
+"""theory: the claims registry, the profile, the wave equation and the pulse laws (Secs. III-VII)."""
+import ast
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from theory import pulse, registry, wave
+from theory.exact import solve_chain
+from theory.profile import initial_pulse
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# Claims where the recomputed value differs from the printed one, beyond its printed
+# precision: (printed, recomputed, how close the recomputed value is pinned).  Each is
+# a finding of the report; a change of either number fails this test.
+FINDINGS = {
+    "n10.t_star": (2.5681, 2.567811, 1e-6),
+    "n7.t_star": (2.5681, 2.567811, 1e-6),
+    "n6.t_star_shortening": (0.0003, 1.1e-11, 1e-11),
+    "n10.zeta1_intercept": (1.3737, 1.373618, 1e-6),
+    "n10.t_second_detachment": (3.8912, 3.985837, 1e-6),
+    "n10.zeta2_intercept": (0.2643, 1.449785, 1e-6),
+    "profile.x_front": (6.0622, 6.061505, 1e-6),
+    "profile.x_rear": (1.2928, 1.292719, 1e-6),
+    "profile.x_max": (2.6835, 2.683227, 1e-6),
+    "profile.g_max": (0.5818, 0.581851, 1e-6),
+    "profile.shift": (5.2515, 5.251038, 1e-6),
+    "pulse.width_coefficient": (0.7302, 0.730262, 1e-6),
+    "pulse.front_coefficient": (0.5920, 0.591854, 1e-6),
+    "pulse.wavelength_coefficient": (3.4826, 3.482466, 1e-6),
+    "rebound.first_particle_error": (0.18, 0.171092, 1e-6),
+    "flyoff.count_coefficient": (1.7413, 1.741233, 1e-6),
+    "flyoff.end_velocity_coefficient": (1.386, 0.048712, 1e-6),
+    "flyoff.end_velocity_crest": (1.386, 1.361766, 1e-6),
+}
+# List claims with some elements off: the indices that differ.
+LIST_FINDINGS = {
+    "n7.b_coefficients": [0, 2, 4, 6, 9, 12, 25, 33, 40],
+    "profile.amplitudes": [1],
+    "profile.s_coefficients": [1, 2, 3, 4],
+    "wave.P_coefficients": [3, 4, 5],
+}
+
+
+@pytest.fixture(scope="module")
+def computed():
+    return {c["id"]: (c, registry.compute(c)) for c in registry.claims()}
+
+
+def test_registry_has_at_least_30_computed_claims(computed):
+    assert len(computed) >= 30
+    for cid, (entry, value) in computed.items():
+        assert np.all(np.isfinite(value)), cid
+        assert np.shape(value) == np.shape(entry["printed"]), cid
+        assert entry["theory"] in registry.THEORY
+
+
+def test_every_claim_agrees_or_is_a_pinned_finding(computed):
+    for cid, (entry, value) in computed.items():
+        if cid in FINDINGS:
+            printed, recomputed, pin = FINDINGS[cid]
+            assert entry["printed"] == printed
+            assert abs(value - recomputed) <= pin, (cid, value)
+            assert not registry.agrees(entry, value), cid
+        elif cid in LIST_FINDINGS:
+            diff = np.abs(np.asarray(value) - np.asarray(entry["printed"]))
+            bad = np.flatnonzero(diff > np.asarray(registry.rounding(entry)) * (1 + 1e-9))
+            assert bad.tolist() == LIST_FINDINGS[cid], cid
+        else:
+            assert registry.agrees(entry, value), (cid, value, entry["printed"])
+
+
+def test_findings_are_explained_by_the_printed_t_star():
+    """Several 4th-digit findings disappear when g is built with the printed t* = 2.5681."""
+    from dataclasses import replace
+
+    p = replace(initial_pulse(7), t_star=2.5681)
+    assert round(p.crest[0], 4) == 2.6836 and round(p.crest[1], 4) == 0.5818
+    assert round(p.rear, 4) == 1.2929
+    assert round(2.5681 ** (-1 / 3), 4) == 0.7302
+    # x_f does not move with t*: 6.0615, not the printed 6.0622.
+    assert round(p.front, 4) == 6.0615
+
+
+def test_registry_covers_sections_iii_to_vii():
+    where = " ".join(c["where"] for c in registry.claims())
+    for ref in ("Table I", "Table II", "Table III", "Eq. 9", "Eq. 10", "Eqs. 15a", "Eq. 20", "Eq. 21",
+                "Eq. 23", "Eq. 25", "Eq. 33", "Eq. 34", "Eq. 38", "Eq. 39", "Eq. 40", "Eq. 41",
+                "Sec. IV", "Sec. V", "Fig. 7", "Fig. 9", "Fig. 10", "Fig. 11", "Fig. 12"):
+        assert ref in where, ref
+    hsj = {c["id"]: c["hsj"] for c in registry.claims() if "hsj" in c}
+    assert hsj["rebound.coefficient"] == -0.158 and hsj["flyoff.count_coefficient"] == 1.5
+    assert hsj["flyoff.end_velocity_coefficient"] == 1.397
+
+
+def test_theory_imports_only_numpy_and_scipy():
+    allowed = {"numpy", "scipy", "__future__", "dataclasses", "functools", "importlib", "tomllib",
+               "math", "argparse", "json", "sys"}
+    for path in (ROOT / "theory").glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                names = [a.name.split(".")[0] for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0:
+                names = [node.module.split(".")[0]]
+            else:
+                continue
+            assert set(names) <= allowed, (path.name, names)
+
+
+def test_theory_code_never_holds_a_printed_value():
+    printed = set()
+    for c in registry.claims():
+        for x in np.atleast_1d(c["printed"]):
+            if abs(x) > 0 and x not in (1.0, 0.5, -1.0):
+                printed.add(repr(float(x)).rstrip("0"))
+    for path in (ROOT / "theory").glob("*.py"):
+        text = path.read_text()
+        for p in printed:
+            if len(p.replace("-", "").replace(".", "")) >= 4:
+                assert p not in text, (path.name, p)
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "theory", *args], capture_output=True, text=True)
+
+
+def test_cli_claims_json():
+    r = _cli("claims", "--json")
+    assert r.returncode == 0
+    rows = json.loads(r.stdout)
+    assert len(rows) >= 30
+    assert {"id", "printed", "computed", "agrees"} <= set(rows[0])
+    assert {row["id"]: row["agrees"] for row in rows}["n10.t_star"] is False
+
+
+def test_cli_exact_json():
+    r = _cli("exact", "--n", "10", "--json")
+    out = json.loads(r.stdout)
+    assert out["n"] == 10 and len(out["final_velocities"]) == 10 and len(out["detach_times"]) == 10
+    assert out["final_velocities"] == solve_chain(10).final_velocities.tolist()
+    assert abs(out["t_star"] - 2.567811) < 1e-6
+
+
+@pytest.mark.parametrize("bad", ["0", "-4", "2.5", "ten"])
+def test_cli_refuses_bad_n(bad):
+    r = _cli("exact", "--n", bad, "--json")
+    assert r.returncode == 2 and r.stdout == ""
+    assert len(r.stderr.strip().splitlines()) == 1 and "--n must be an integer >= 1" in r.stderr
+
+
+@pytest.mark.parametrize("k,m,v0", [(3.7, 0.2, 5.0), (1e4, 2.5, 1e-3)])
+def test_scaled_results_do_not_depend_on_k_m_v0(k, m, v0):
+    """Sec. III: omega does not change the final speeds; times scale as 1/omega."""
+    n = 10
+    omega = np.sqrt(k / m)
+
+    def rhs(t, y):
+        u = y[:n]
+        f = k * np.maximum(u[:-1] - u[1:], 0.0)
+        a = np.zeros(n)
+        a[:-1] -= f / m
+        a[1:] += f / m
+        return np.concatenate([y[n:], a])
+
+    y0 = np.zeros(2 * n)
+    y0[n] = v0
+    opening = lambda t, y: y[0] - y[1]
+    opening.direction = -1
+    r = solve_ivp(rhs, (0, 15 / omega), y0, method="DOP853", rtol=1e-12, atol=1e-14 * v0 / omega,
+                  events=[opening])
+    sol = solve_chain(n)
+    assert np.abs(r.y[n:, -1] / v0 - sol.final_velocities).max() < 1e-8
+    assert abs(r.t_events[0][0] * omega - sol.t_star) < 1e-8
+
+
+def test_wave_coefficients_approach_the_taylor_series():
+    """Eqs. 17-19: the first three P_k equal 1, 1/12, 1/360; later ones converge with n."""
+    taylor = wave.laplacian_taylor(6)
+    p7 = wave.wave_coefficients(7)
+    assert np.allclose(p7[:3], taylor[:3], rtol=1e-5)
+    p12 = wave.wave_coefficients(12)
+    assert abs(p12[3] / taylor[3] - 1) < abs(p7[3] / taylor[3] - 1)
+    q = np.linspace(0.05, 0.5, 10)
+    assert np.abs(wave.dispersion_eq19(q) - 4 * np.sin(q / 2) ** 2).max() < 0.5 ** 6 / 360 * 1.01
+
+
+def test_profile_reproduces_the_seven_chain_before_t_star():
+    """Fig. 6: du/dt of Eq. 16 at the particles against the exact 7-chain at 0.8, 2 and t*."""
+    p = initial_pulse(7)
+    times = [0.8, 2.0, p.t_star]
+    exact = solve_chain(7, times=times)
+    cont = np.array([p.u_dot(np.arange(1, 8), t) for t in times])
+    err = np.abs(cont - exact.velocities).max(axis=1)
+    assert err.max() < 0.01, err  # the least-squares fit misses by under 1 % of v0
+    assert abs(p.g(p.rear)) < 1e-12 and abs(p.g(p.front)) < 1e-12
+
+
+def test_pulse_law_consistency():
+    t = np.array([3.0, 10.0, 1e3, 1e6])
+    assert np.allclose(pulse.amplitude(t) ** 2 * pulse.width(t), 1.0)  # Eq. 26
+    p = initial_pulse(7)
+    assert abs(pulse.amplitude(p.t_star) - 1) < 1e-14 and abs(pulse.width(p.t_star) - 1) < 1e-14
+    x = np.linspace(p.rear + 0.01, p.front - 0.01, 50)
+    assert np.allclose(pulse.pulse_velocity(x, p.t_star), p.g(x))  # V(x, t*) = g(x)
+    # K_f from summing V over the lattice at a late time follows Eq. 39.
+    for tt in (1e3, 1e5):
+        sites = np.arange(int(tt - 10 * tt ** (1 / 3)), int(tt + 10 * tt ** (1 / 3)))
+        kf = pulse.pulse_velocity(sites, tt).sum()
+        assert abs(kf / (pulse.momentum_coefficient() * tt ** (1 / 6)) - 1) < 5e-3
+    assert abs(pulse.rebound_coefficient() + pulse.momentum_coefficient() / 6) < 1e-15
+
+
+def test_equipartition_tends_to_one():
+    r = [pulse.equipartition_ratio(t) for t in (10.0, 100.0, 1000.0)]
+    assert r[0] > r[1] > r[2] > 1.0 and r[2] - 1 < 2e-3

@@ -1,0 +1,73 @@
+"""Command line of the theory package.
+
+    python -m theory claims [--json]     every registry claim: printed, computed, agrees
+    python -m theory exact --n N [--json] the exact N-particle chain (units v0, 1/omega)
+
+Bad arguments give a one-line message and exit code 2.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+import numpy as np
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2
+        print(f"python -m theory: {message}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+def _positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--n must be an integer >= 1, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"--n must be an integer >= 1, got {n}")
+    return n
+
+
+def main(argv=None) -> int:
+    p = _Parser(prog="python -m theory")
+    sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
+    c = sub.add_parser("claims", help="every claim of the registry, recomputed")
+    c.add_argument("--json", action="store_true")
+    e = sub.add_parser("exact", help="exact solution of an N-particle chain")
+    e.add_argument("--n", type=_positive_int, required=True)
+    e.add_argument("--json", action="store_true")
+    a = p.parse_args(argv)
+
+    if a.cmd == "claims":
+        from .registry import agrees, claims, compute
+
+        rows = []
+        for entry in claims():
+            value = compute(entry)
+            rows.append({"id": entry["id"], "where": entry["where"], "printed": entry["printed"],
+                         "computed": value, "agrees": agrees(entry, value),
+                         **({"hsj": entry["hsj"]} if "hsj" in entry else {})})
+        if a.json:
+            print(json.dumps(rows, indent=1))
+        else:
+            for r in rows:
+                comp = np.round(np.asarray(r["computed"], float), 6)
+                print(f"{'agrees  ' if r['agrees'] else 'DIFFERS '} {r['id']:34s} printed {r['printed']} "
+                      f"computed {comp.tolist()}")
+    else:
+        from .exact import solve_chain
+
+        sol = solve_chain(a.n)
+        out = {"n": a.n, "final_velocities": sol.final_velocities.tolist(),
+               "detach_times": sol.detach_times.tolist(), "t_star": sol.t_star}
+        if a.json:
+            print(json.dumps(out))
+        else:
+            print(f"n = {a.n}: t* = {sol.t_star!r}; final velocities {np.round(sol.final_velocities, 6).tolist()}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,139 @@
+"""The travelling pulse: amplitude, width, front, rear, momentum, rebound, fly-off (Secs. VI-VII).
+
+Everything follows from the initial profile g(x) (theory.profile) and t* (theory.exact):
+
+* Eq. 32 gives a' ~ -a^7, so a ~ t^(-1/(7-1)) = t^(-1/6); with a(t*) = 1 (Eq. 21),
+  a(t) = (t/t*)^(-1/6), i.e. the coefficient of Eq. 33 is t*^(1/6).
+* Energy conservation in the pulse (Eq. 26) gives lambda = a^-2 = (t/t*)^(1/3).
+* The argument of g in Eq. 21 is (x - x_max - t)/lambda + x_max + t*; setting it to
+  x_f or x_b gives the front and rear of Eq. 34.
+* K_f = a lambda int g (Eq. 39); v(n) = -dK_f/dt at t = n (Eq. 40).
+* A finite chain: half a wavelength flies off, at twice the pulse velocity (Eq. 41).
+
+Units: omega = v0 = 1; positions in particle indices.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .profile import initial_pulse
+
+#: The power of a in Eq. 32's balance -72 g a' ~ a^7 g''''.
+_A_POWER = 7
+AMPLITUDE_EXPONENT = -1.0 / (_A_POWER - 1)
+WIDTH_EXPONENT = -2.0 * AMPLITUDE_EXPONENT  # lambda = a^-2 (Eq. 26)
+MOMENTUM_EXPONENT = AMPLITUDE_EXPONENT + WIDTH_EXPONENT  # K_f ~ a lambda (Eq. 39)
+REBOUND_EXPONENT = MOMENTUM_EXPONENT - 1.0  # v(n) = -dK_f/dt (Eq. 40)
+FLYOFF_EXPONENT = WIDTH_EXPONENT  # half a wavelength (Sec. VII)
+
+
+def amplitude_coefficient(n: int = 7) -> float:
+    """a(t) = c (omega t)^(-1/6) with a(t*) = 1: c = t*^(1/6) (Eq. 33)."""
+    return initial_pulse(n).t_star ** -AMPLITUDE_EXPONENT
+
+
+def width_coefficient(n: int = 7) -> float:
+    """lambda(t) = c (omega t)^(1/3) with a^2 lambda = 1: c = t*^(-1/3) (Eqs. 26, 33)."""
+    return amplitude_coefficient(n) ** -2
+
+
+def amplitude(t, n: int = 7):
+    """a(t), Eq. 33."""
+    return amplitude_coefficient(n) * np.asarray(t, float) ** AMPLITUDE_EXPONENT
+
+
+def width(t, n: int = 7):
+    """lambda(t), Eq. 33."""
+    return width_coefficient(n) * np.asarray(t, float) ** WIDTH_EXPONENT
+
+
+def shift(n: int = 7) -> float:
+    """x_max + omega t*, the constant added to the argument of g in Eq. 21."""
+    p = initial_pulse(n)
+    return p.crest[0] + p.t_star
+
+
+def pulse_velocity(x, t, n: int = 7):
+    """V(x, t) of Eqs. 21 and 27 inside x_b <= argument <= x_f, zero outside."""
+    p = initial_pulse(n)
+    y = (np.asarray(x, float) - p.crest[0] - t) / width(t, n) + shift(n)
+    inside = (y >= p.rear) & (y <= p.front)
+    return np.where(inside, amplitude(t, n) * p.g(y), 0.0)
+
+
+def front_coefficient(n: int = 7) -> float:
+    """n_front = x_max + omega t + c (omega t)^(1/3): c = (x_f - x_max - t*) lambda_0 (Eq. 34)."""
+    return (initial_pulse(n).front - shift(n)) * width_coefficient(n)
+
+
+def rear_coefficient(n: int = 7) -> float:
+    """n_rear = x_max + omega t + c (omega t)^(1/3), c < 0: c = (x_b - x_max - t*) lambda_0."""
+    return (initial_pulse(n).rear - shift(n)) * width_coefficient(n)
+
+
+def wavelength_coefficient(n: int = 7) -> float:
+    """(x_f - x_b) lambda(t) = c (omega t)^(1/3) (Eq. 34)."""
+    p = initial_pulse(n)
+    return (p.front - p.rear) * width_coefficient(n)
+
+
+def pulse_energy_fraction(n: int = 7) -> float:
+    """E/E0 of the pulse: int g^2 (Eqs. 23-25, with E0 = 1/2 and a^2 lambda = 1)."""
+    return initial_pulse(n).integral(2)
+
+
+def momentum_coefficient(n: int = 7) -> float:
+    """K_f = a lambda int g = c (omega t)^(1/6) (Eq. 39)."""
+    return amplitude_coefficient(n) * width_coefficient(n) * initial_pulse(n).integral(1)
+
+
+def rebound_coefficient(n: int = 7) -> float:
+    """v(n) = -dK_f/dt at t = n = c n^(-5/6), c < 0 (Eq. 40)."""
+    return -MOMENTUM_EXPONENT * momentum_coefficient(n)
+
+
+def flyoff_count_coefficient(n: int = 7) -> float:
+    """Particles flying off the end of an N-chain: half a wavelength at t = N (Sec. VII)."""
+    return 0.5 * wavelength_coefficient(n)
+
+
+def flyoff_prefactor(n: int = 7) -> float:
+    """2 a(N) = c N^(-1/6): the prefactor of Eq. 41."""
+    return 2.0 * amplitude_coefficient(n)
+
+
+def flyoff_velocity_eq41(n_particle, chain_length, n: int = 7):
+    """Eq. 41 as printed: v(n) = 2 a(N) g((n - N)/lambda(N) + x_max + t*)."""
+    p = initial_pulse(n)
+    y = (np.asarray(n_particle, float) - chain_length) / width(chain_length, n) + shift(n)
+    return flyoff_prefactor(n) * chain_length ** AMPLITUDE_EXPONENT * p.g(y)
+
+
+def flyoff_end_velocity_eq41(n: int = 7) -> float:
+    """Eq. 41 evaluated at the last particle n = N: coefficient of N^(-1/6)."""
+    return float(flyoff_prefactor(n) * initial_pulse(n).g(shift(n)))
+
+
+def flyoff_end_velocity_crest(n: int = 7) -> float:
+    """Twice the pulse crest, 2 a(N) g(x_max): the free end doubles the arriving velocity."""
+    return flyoff_prefactor(n) * initial_pulse(n).crest[1]
+
+
+def equipartition_ratio(t: float = 1000.0, n: int = 7) -> float:
+    """Kinetic over potential energy of the pulse V(x, t) on the lattice (Eqs. 35-38).
+
+    A pulse moving at unit speed has u_n - u_{n+1} = int_n^{n+1} V dx, so
+    KE = sum V(n)^2 / 2 and PE = sum (int_n^{n+1} V dx)^2 / 2; the ratio tends to 1
+    as lambda grows (Eq. 38 keeps only the first Taylor term).
+    """
+    p = initial_pulse(n)
+    lo = int(np.floor(p.crest[0] + t + rear_coefficient(n) * t ** WIDTH_EXPONENT)) - 2
+    hi = int(np.ceil(p.crest[0] + t + front_coefficient(n) * t ** WIDTH_EXPONENT)) + 2
+    sites = np.arange(lo, hi + 1, dtype=float)
+    ke = 0.5 * np.sum(pulse_velocity(sites, t, n) ** 2)
+    # Gauss-Legendre on each cell for the compressions.
+    xg, wg = np.polynomial.legendre.leggauss(16)
+    cells = sites[:-1, None] + 0.5 * (xg[None, :] + 1.0)
+    comp = 0.5 * np.sum(wg[None, :] * pulse_velocity(cells, t, n), axis=1)
+    pe = 0.5 * np.sum(comp ** 2)
+    return float(ke / pe)
