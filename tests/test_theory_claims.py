@@ -44,6 +44,7 @@ LIST_FINDINGS = {
     "profile.amplitudes": [1],
     "profile.s_coefficients": [1, 2, 3, 4],
     "wave.P_coefficients": [3, 4, 5],
+    "n10.eq10_frequencies": [0, 1, 2, 3, 4, 5, 6, 7],  # the 10-chain's, not the 9-chain's
 }
 
 
