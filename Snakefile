@@ -1,6 +1,7 @@
 # Granular-chain pulse validation workflow.
 # Loads the config, checks it before any job starts, includes the topic rule files and
 # defines the default target.  See README.md.
+import json
 import os
 import sys
 from pathlib import Path
@@ -12,7 +13,8 @@ min_version("9.0")
 # Tools of this environment (lmp, python) come first on PATH for every rule.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
-from analysis.config import SPACINGS, check_config, run_scene
+from analysis.config import check_config, run_scene
+from analysis.scenes import FIGURES, SPACINGS, chain_lengths
 
 # The default config, unless one is given with --configfile (then that one alone counts,
 # instead of being merged into the default's scenes).
@@ -29,6 +31,7 @@ SCENES = sorted(config["scenes"])
 wildcard_constraints:
     scene="|".join(SCENES),
     spacing="|".join(SPACINGS),
+    n=r"\d+",
 
 
 include: "rules/simulate.smk"

@@ -1,10 +1,13 @@
 $schema: "http://json-schema.org/draft-07/schema#"
 description: >
   Config of the granular-chain pulse validation workflow.  Every allowed range lives
-  here; analysis/config.py turns a violation into a message naming key, value and range.
+  here; analysis/config.py turns a violation into a message naming key, value and range,
+  and adds the checks that combine keys (Verlet limit, compression, run length, N).
 type: object
 additionalProperties: false
 required: [scenes, lammps]
+patternProperties:
+  "^x-": {description: "YAML anchors shared by scenes (ignored)"}
 properties:
   lammps:
     type: object
@@ -21,24 +24,60 @@ properties:
     minProperties: 1
     properties:
       ten_particle: {$ref: "#/definitions/ten_particle"}
+      short_chains: {$ref: "#/definitions/short_chains"}
+      pulse: {$ref: "#/definitions/pulse"}
+      flyoff: {$ref: "#/definitions/flyoff"}
+
+x-common: &common
+  why: {type: string, description: why this chain, run and output are enough}
+  k: {type: number, exclusiveMinimum: 0, description: contact stiffness (lj units)}
+  m: {type: number, exclusiveMinimum: 0, description: particle mass (lj units)}
+  d: {type: number, exclusiveMinimum: 0, description: particle spacing (lj units)}
+  v0: {type: number, exclusiveMinimum: 0, description: impact speed (lj units)}
+  contact_model: {enum: [bond, pair], description: one-sided bond (lepton) or pair harmonic/cut}
+  omega_dt: {type: number, exclusiveMinimum: 0, description: time step in units of 1/omega}
+  thermo_interval: {type: number, exclusiveMinimum: 0, description: time between thermo rows, 1/omega}
+
 definitions:
-  chain:
+  ten_particle:
     type: object
     additionalProperties: false
     required: [why, n, k, m, d, v0, contact_model, omega_dt, omega_t_end, frame_interval]
     properties:
-      why: {type: string, description: why this chain, run and output are enough}
-      n: {type: integer, minimum: 1, description: number of particles N}
-      k: {type: number, exclusiveMinimum: 0, description: contact stiffness (lj units)}
-      m: {type: number, exclusiveMinimum: 0, description: particle mass (lj units)}
-      d: {type: number, exclusiveMinimum: 0, description: particle spacing (lj units)}
-      v0: {type: number, exclusiveMinimum: 0, description: impact speed (lj units)}
-      contact_model: {enum: [bond, pair], description: one-sided bond (lepton) or pair harmonic/cut}
-      omega_dt: {type: number, exclusiveMinimum: 0, description: time step in units of 1/omega}
+      <<: *common
+      n: {type: integer, minimum: 1, const: 10, description: "the claims n10.* are about a 10-particle chain"}
       omega_t_end: {type: number, exclusiveMinimum: 0, description: run length in units of 1/omega}
       frame_interval: {type: number, exclusiveMinimum: 0, description: time between dumped frames, 1/omega}
-  ten_particle:
-    allOf:
-      - $ref: "#/definitions/chain"
-      - properties:
-          n: {const: 10, description: "the claims n10.* are about a 10-particle chain"}
+  short_chains:
+    type: object
+    additionalProperties: false
+    required: [why, n, k, m, d, v0, contact_model, omega_dt, omega_t_end, frame_interval]
+    properties:
+      <<: *common
+      n: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 200}}
+      omega_t_end: {type: number, exclusiveMinimum: 0}
+      frame_interval: {type: number, exclusiveMinimum: 0}
+  pulse:
+    type: object
+    additionalProperties: false
+    required: [why, n, k, m, d, v0, contact_model, omega_dt, omega_t_end, frame_times, thermo_interval,
+               fit_range, rebound_fit_range]
+    properties:
+      <<: *common
+      n: {type: integer, minimum: 1}
+      omega_t_end: {type: number, exclusiveMinimum: 0}
+      frame_times: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0},
+                    description: the instants (1/omega) at which the pulse profile is dumped}
+      fit_range: {type: array, minItems: 2, maxItems: 2, items: {type: number},
+                  description: "omega t range of the power-law fits of a, lambda, front, rear, K_f"}
+      rebound_fit_range: {type: array, minItems: 2, maxItems: 2, items: {type: integer},
+                          description: "particle range n of the fit of v(n)"}
+  flyoff:
+    type: object
+    additionalProperties: false
+    required: [why, n, k, m, d, v0, contact_model, omega_dt, run_beyond]
+    properties:
+      <<: *common
+      n: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
+      run_beyond: {type: number, exclusiveMinimum: 0,
+                   description: "each N-chain runs to omega t = N + run_beyond * N^(1/3)"}

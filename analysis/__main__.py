@@ -1,8 +1,8 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
-    python -m analysis store DIR                 dump + log -> DIR/run.h5
-    python -m analysis compare SCENE RUN COARSE OUT
-    python -m analysis plot-short-chain RUN FIG2 FIG3
+    python -m analysis store DIR...              dump + log -> DIR/run.h5, each
+    python -m analysis compare SCENE OUT RUN.h5...
+    python -m analysis plot SCENE OUTDIR RUN.h5...
     python -m analysis report OUT_JSON OUT_MD SCENE_JSON... -- VERDICTS...
 """
 from __future__ import annotations
@@ -24,17 +24,16 @@ def _wall_seconds(bench: Path) -> float | None:
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m analysis")
     sub = p.add_subparsers(dest="cmd", required=True)
-    s = sub.add_parser("store", help="read a run directory's dump into run.h5")
-    s.add_argument("rundir", type=Path)
+    s = sub.add_parser("store", help="read each run directory's dump into its run.h5")
+    s.add_argument("rundirs", type=Path, nargs="+")
     c = sub.add_parser("compare", help="verdicts of one scene")
     c.add_argument("scene")
-    c.add_argument("run", type=Path)
-    c.add_argument("coarse", type=Path)
     c.add_argument("out", type=Path)
-    f = sub.add_parser("plot-short-chain", help="Figs. 2 and 3")
-    f.add_argument("run", type=Path)
-    f.add_argument("fig2", type=Path)
-    f.add_argument("fig3", type=Path)
+    c.add_argument("runs", type=Path, nargs="+", help="run.h5 of every chain length and spacing")
+    f = sub.add_parser("plot", help="the figures of one scene")
+    f.add_argument("scene")
+    f.add_argument("outdir", type=Path)
+    f.add_argument("runs", type=Path, nargs="+", help="run.h5 of every chain length (spacing dt)")
     r = sub.add_parser("report", help="verdicts.json and report.md")
     r.add_argument("out_json", type=Path)
     r.add_argument("out_md", type=Path)
@@ -46,18 +45,19 @@ def main(argv=None) -> int:
     if a.cmd == "store":
         from .store import store_run
 
-        meta = json.loads((a.rundir / "scene.json").read_text())
-        store_run(a.rundir / "chain.dump", a.rundir / "lammps.log", a.rundir / "chain.in",
-                  meta["name"], meta["scene"], meta["config_sha256"], a.rundir / "run.h5",
-                  wall_s=_wall_seconds(a.rundir / "benchmark.tsv"))
+        for d in a.rundirs:
+            meta = json.loads((d / "scene.json").read_text())
+            store_run(d / "chain.dump", d / "lammps.log", d / "chain.in", meta["name"], meta["scene"],
+                      meta["config_sha256"], d / "run.h5", wall_s=_wall_seconds(d / "benchmark.tsv"),
+                      spacing=meta["spacing"])
     elif a.cmd == "compare":
         from .compare import compare_scene, write_json
 
-        write_json(a.out, compare_scene(a.scene, a.run, a.coarse))
-    elif a.cmd == "plot-short-chain":
-        from .plot import short_chain_figures
+        write_json(a.out, compare_scene(a.scene, a.runs))
+    elif a.cmd == "plot":
+        from .plot import PLOTS
 
-        short_chain_figures(a.run, a.fig2, a.fig3)
+        PLOTS[a.scene](a.runs, a.outdir)
     elif a.cmd == "report":
         from .report import build_report
 

@@ -76,7 +76,7 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
 
 
 def _physics_messages(name: str, sc: dict) -> list[str]:
-    from theory.registry import _chain  # only when the structure is valid
+    from .scenes import chain_lengths, requirement_messages
 
     msgs = []
     key = f"scenes.{name}"
@@ -96,21 +96,16 @@ def _physics_messages(name: str, sc: dict) -> list[str]:
                     f"is {compression / sc['d']:.3g} d; the largest compression must stay below "
                     f"{MAX_COMPRESSION_RATIO} d = {MAX_COMPRESSION_RATIO * sc['d']:.6g} so that particles "
                     f"cannot pass through each other; allowed v0/(omega d) in (0, {MAX_COMPRESSION_RATIO}]")
-    roundoff = sc["n"] * sc["d"] * 2.0 ** -52
+    roundoff = max(chain_lengths(sc)) * sc["d"] * 2.0 ** -52
     if compression < MIN_ROUNDOFF_RATIO * roundoff:
         msgs.append(f"{key}: v0/omega = {compression:.6g} is only {compression / roundoff:.3g} times the "
                     f"round-off of absolute positions (N d 2^-52 = {roundoff:.3g}); allowed ratio >= "
                     f"{MIN_ROUNDOFF_RATIO:.0e}: raise v0 or lower k/m")
-    if name == "ten_particle" and not msgs:
-        need = _chain(sc["n"]).last_detachment + 1.0
-        if sc["omega_t_end"] < need:
-            msgs.append(f"{key}.omega_t_end = {sc['omega_t_end']!r} is too short for the claims n10.*: "
-                        f"the last contact of the {sc['n']}-particle chain opens at omega*t = "
-                        f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
-                        f"allowed range [{need:.4f}, inf)")
-    if sc["frame_interval"] < odt:
+    if "frame_interval" in sc and sc["frame_interval"] < odt:
         msgs.append(f"{key}.frame_interval = {sc['frame_interval']!r} is shorter than omega_dt = {odt!r}; "
                     f"allowed range [{odt!r}, omega_t_end]")
+    if not msgs:
+        msgs += requirement_messages(name, key, sc)
     return msgs
 
 
@@ -143,13 +138,16 @@ if __name__ == "__main__":
     raise SystemExit(main())
 
 
-#: The runs of every scene: at its own step, and at twice it for the error estimate.
-SPACINGS = {"dt": 1, "2dt": COARSE_FACTOR}
+def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
+    """The resolved scene of one run: chain length n, omega_dt scaled for ``spacing``."""
+    from .scenes import SPACINGS, run_length
 
-
-def run_scene(config: dict, name: str, spacing: str) -> dict:
-    """The resolved scene of one run: the config's scene with omega_dt scaled for ``spacing``."""
     scene = dict(config["scenes"][name])
+    scene["n"] = int(n)
+    scene["omega_t_end"] = run_length(name, scene, int(n))
+    scene.pop("run_beyond", None)
     scene["omega_dt"] = scene["omega_dt"] * SPACINGS[spacing]
-    scene["frame_interval"] = max(scene["frame_interval"], scene["omega_dt"])
-    return {"name": name, "spacing": spacing, "scene": scene, "config_sha256": config_hash(config)}
+    if "frame_interval" in scene:
+        scene["frame_interval"] = max(scene["frame_interval"], scene["omega_dt"])
+    return {"name": name, "n": int(n), "spacing": spacing, "scene": scene,
+            "config_sha256": config_hash(config)}

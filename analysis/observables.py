@@ -1,16 +1,40 @@
-"""Observables measured on a stored run, one per claim (named in theory/claims.toml).
+"""Observables measured on stored runs, one per claim (named in theory/claims.toml).
 
-Each takes the record of analysis.store.read_run (time in 1/omega, displacement in
-v0/omega, velocity in v0) and returns a float or a list.
+Each takes ``runs`` (chain length n -> record of analysis.store.read_run, in units of
+v0 and 1/omega) and the scene's config, and returns a float, a list, or a
+:class:`Measured` when the value comes from a fit and has a fit uncertainty.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
+from scipy.interpolate import CubicSpline
+
+#: Where the pulse front is read: the first point ahead of the crest where the velocity
+#: falls to this fraction of the crest (the MD front never reaches zero; theory.pulse
+#: applies the same fraction to g when it is compared).
+FRONT_FRACTION = 0.01
 
 
 class ObservableError(ValueError):
     """The run does not contain what the observable needs."""
 
+
+@dataclass
+class Measured:
+    """A fitted value with its one-sigma fit uncertainty and the range it was fitted over."""
+
+    value: float
+    sigma: float = 0.0
+    fit_range: str = ""
+
+
+def value_of(x):
+    return x.value if isinstance(x, Measured) else x
+
+
+# ----------------------------------------------------------------- short chains (Secs. III-IV)
 
 def hermite_root(t0, t1, f0, d0, f1, d1) -> float:
     """Root in [t0, t1] of the cubic Hermite interpolant of f and its slope f'."""
@@ -34,34 +58,299 @@ def contact_opening_time(run: dict, contact: int = 0) -> float:
     return hermite_root(t[k], t[k + 1], s[k], ds[k], s[k + 1], ds[k + 1])
 
 
-def t_star(run: dict) -> float:
-    """t*, when particle 1 leaves the chain (Sec. III)."""
-    return contact_opening_time(run, 0)
-
-
-def final_velocities(run: dict) -> list[float]:
-    """Velocities at the last frame, after checking that every contact has opened."""
-    u, v = run["displacement"][-1], run["velocity"][-1]
+def settled_velocities(run: dict, first: int = 0) -> np.ndarray:
+    """Last-frame velocities of particles first.., after checking they move apart for ever."""
+    u, v = run["displacement"][-1, first:], run["velocity"][-1, first:]
     closed = np.flatnonzero(u[:-1] - u[1:] >= 0) if u.size > 1 else []
     if len(closed):
-        raise ObservableError(f"run too short: contact {closed[0] + 1}-{closed[0] + 2} is still "
-                              f"closed at omega*t = {run['time'][-1]:.4g}")
+        raise ObservableError(f"run too short: contact {first + closed[0] + 1}-{first + closed[0] + 2} is "
+                              f"still closed at omega*t = {run['time'][-1]:.4g}")
     approaching = np.flatnonzero(v[:-1] > v[1:])
     if len(approaching):
-        raise ObservableError(f"run too short: particles {approaching[0] + 1} and "
-                              f"{approaching[0] + 2} still approach each other")
-    return v.tolist()
+        raise ObservableError(f"run too short: particles {first + approaching[0] + 1} and "
+                              f"{first + approaching[0] + 2} still approach each other")
+    return v
 
 
-def rebound_velocity(run: dict) -> float:
+def _only(runs: dict, n: int | None = None) -> dict:
+    if n is None:
+        if len(runs) != 1:
+            raise ObservableError(f"expected one chain length, got {sorted(runs)}")
+        return next(iter(runs.values()))
+    if n not in runs:
+        raise ObservableError(f"the scene has no {n}-particle run (it has {sorted(runs)})")
+    return runs[n]
+
+
+def t_star(runs, scene, n: int | None = None) -> float:
+    """t*, when particle 1 leaves the chain (Sec. III)."""
+    return contact_opening_time(_only(runs, n), 0)
+
+
+def t_star_difference(runs, scene, n_long: int, n_short: int) -> float:
+    """t*(n_long) - t*(n_short) (Sec. IV)."""
+    return t_star(runs, scene, n_long) - t_star(runs, scene, n_short)
+
+
+def last_velocity_at_t_star(runs, scene, n: int) -> float:
+    """eta_n(t*), the last particle's velocity when particle 1 detaches, by a cubic spline."""
+    run = _only(runs, n)
+    ts = contact_opening_time(run, 0)
+    return float(CubicSpline(run["time"], run["velocity"][:, -1])(ts))
+
+
+def final_velocities(runs, scene) -> list[float]:
+    """Velocities at the last frame, after checking that every contact has opened."""
+    return settled_velocities(_only(runs)).tolist()
+
+
+def rebound_velocity(runs, scene) -> float:
     """eta_1 after detachment (Eq. 9): particle 1's final velocity."""
-    return final_velocities(run)[0]
+    return final_velocities(runs, scene)[0]
 
 
-def energy_share_last3(run: dict) -> float:
+def energy_share_last3(runs, scene) -> float:
     """Share of the impact energy v0^2/2 held by the last three particles at the end."""
-    v = np.asarray(final_velocities(run))
+    v = np.asarray(final_velocities(runs, scene))
     return float(np.sum(v[-3:] ** 2))
 
 
-OBSERVABLES = {f.__name__: f for f in (t_star, final_velocities, rebound_velocity, energy_share_last3)}
+# ----------------------------------------------------------------- the travelling pulse (Secs. VI-VII)
+
+def power_fit(x, y, exponent: float | None = None) -> tuple[Measured, Measured]:
+    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma errors."""
+    lx, ly = np.log(np.asarray(x, float)), np.log(np.abs(np.asarray(y, float)))
+    sign = float(np.sign(np.asarray(y, float)[0]))
+    rng = f"{np.min(x):g}..{np.max(x):g} ({len(lx)} points)"
+    if exponent is not None:
+        r = ly - exponent * lx
+        c = float(np.exp(r.mean()))
+        sig = float(c * r.std(ddof=1) / np.sqrt(r.size)) if r.size > 1 else 0.0
+        return Measured(sign * c, sig, rng), Measured(exponent, 0.0, rng)
+    (p, lc), cov = np.polyfit(lx, ly, 1, cov=True)
+    c = float(np.exp(lc))
+    return Measured(sign * c, float(c * np.sqrt(cov[1, 1])), rng), Measured(float(p), float(np.sqrt(cov[0, 0])), rng)
+
+
+def mean_of(values, rng: str) -> Measured:
+    a = np.asarray(values, float)
+    return Measured(float(a.mean()), float(a.std(ddof=1) / np.sqrt(a.size)) if a.size > 1 else 0.0, rng)
+
+
+@dataclass
+class PulseShape:
+    """Crest, rear and front of one frame's velocity profile (positions in particle numbers)."""
+
+    time: float
+    crest: float
+    peak: float
+    rear: float
+    front: float
+    energy_ratio: float
+
+
+def pulse_shape(time: float, u: np.ndarray, v: np.ndarray) -> PulseShape:
+    """Read the pulse of one frame: the crest by a parabola through the top three particles,
+    the rear where v crosses zero behind it, the front where v falls to FRONT_FRACTION of it."""
+    i = int(np.argmax(v))
+    if i == 0 or i == v.size - 1:
+        raise ObservableError(f"the crest at omega*t = {time:g} is at the chain's end")
+    a, b, c = v[i - 1], v[i], v[i + 1]
+    shift = 0.5 * (a - c) / (a - 2 * b + c)
+    crest = i + 1 + shift
+    peak = b - 0.25 * (a - c) * shift
+    behind = np.flatnonzero(v[:i] <= 0.0)
+    if behind.size == 0:
+        raise ObservableError(f"no rebounding particle behind the crest at omega*t = {time:g}")
+    j = behind[-1]  # v[j] <= 0 < v[j+1]
+    rear = j + 1 + v[j] / (v[j] - v[j + 1])
+    level = FRONT_FRACTION * peak
+    ahead = np.flatnonzero(v[i:] <= level)
+    if ahead.size == 0:
+        raise ObservableError(f"the front at omega*t = {time:g} has reached the chain's end")
+    k = i + ahead[0]  # v[k-1] > level >= v[k]
+    front = k + (v[k - 1] - level) / (v[k - 1] - v[k])
+    lo, hi = int(np.floor(rear)), int(np.ceil(front))
+    ke = 0.5 * np.sum(v[lo:hi] ** 2)
+    pe = 0.5 * np.sum(np.clip(u[lo - 1:hi] - u[lo:hi + 1], 0, None) ** 2)
+    return PulseShape(time, crest, peak, rear, front, float(ke / pe))
+
+
+def pulse_shapes(run: dict, scene: dict) -> list[PulseShape]:
+    lo, hi = scene["fit_range"]
+    return [pulse_shape(t, run["displacement"][k], run["velocity"][k])
+            for k, t in enumerate(run["time"]) if lo - 1e-9 <= t <= hi + 1e-9]
+
+
+def _shapes(runs, scene):
+    run = _only(runs)
+    shapes = pulse_shapes(run, scene)
+    if len(shapes) < 3:
+        raise ObservableError(f"only {len(shapes)} frames inside fit_range {scene['fit_range']}")
+    return shapes, f"omega t = {scene['fit_range'][0]:g}..{scene['fit_range'][1]:g} ({len(shapes)} frames)"
+
+
+def _theory_profile():
+    from theory.profile import initial_pulse
+
+    return initial_pulse(7)
+
+
+def amplitude(runs, scene, fixed: bool = True) -> Measured:
+    """a(t) = crest / g(x_max) (Eq. 21), fitted as c (omega t)^p (Eq. 33)."""
+    from theory import pulse
+
+    shapes, rng = _shapes(runs, scene)
+    g_max = _theory_profile().crest[1]
+    c, p = power_fit([s.time for s in shapes], [s.peak / g_max for s in shapes],
+                     pulse.AMPLITUDE_EXPONENT if fixed else None)
+    return c if fixed else p
+
+
+def amplitude_exponent(runs, scene) -> Measured:
+    return amplitude(runs, scene, fixed=False)
+
+
+def width(runs, scene, fixed: bool = True) -> Measured:
+    """lambda(t) = wavelength / (x_f - x_b) of g (Eq. 34), fitted as c (omega t)^p (Eq. 33)."""
+    from theory import pulse
+
+    shapes, rng = _shapes(runs, scene)
+    p = _theory_profile()
+    c, e = power_fit([s.time for s in shapes], [(s.front - s.rear) / (p.front - p.rear) for s in shapes],
+                     pulse.WIDTH_EXPONENT if fixed else None)
+    return c if fixed else e
+
+
+def width_exponent(runs, scene) -> Measured:
+    return width(runs, scene, fixed=False)
+
+
+def _offset_coefficient(runs, scene, edge: str) -> Measured:
+    shapes, rng = _shapes(runs, scene)
+    x_max = _theory_profile().crest[0]
+    return mean_of([(getattr(s, edge) - x_max - s.time) / s.time ** (1 / 3) for s in shapes], rng)
+
+
+def front_coefficient(runs, scene) -> Measured:
+    """c in n_front = x_max + omega t + c (omega t)^(1/3) (Sec. VI, Fig. 9)."""
+    return _offset_coefficient(runs, scene, "front")
+
+
+def rear_coefficient(runs, scene) -> Measured:
+    """c in n_rear = x_max + omega t + c (omega t)^(1/3), c < 0 (Sec. VI, Fig. 9)."""
+    return _offset_coefficient(runs, scene, "rear")
+
+
+def wavelength_coefficient(runs, scene) -> Measured:
+    """c in wavelength = c (omega t)^(1/3) (Eq. 34)."""
+    shapes, rng = _shapes(runs, scene)
+    return mean_of([(s.front - s.rear) / s.time ** (1 / 3) for s in shapes], rng)
+
+
+def equipartition(runs, scene) -> Measured:
+    """Kinetic over potential energy of the particles between rear and front (Eq. 38)."""
+    shapes, rng = _shapes(runs, scene)
+    return mean_of([s.energy_ratio for s in shapes], rng)
+
+
+def _thermo_window(runs, scene, name):
+    run = _only(runs)
+    th = run["thermo"]
+    lo, hi = scene["fit_range"]
+    sel = (th["time"] >= lo) & (th["time"] <= hi)
+    return th["time"][sel], th[name][sel], f"omega t = {lo:g}..{hi:g} ({int(sel.sum())} thermo rows)"
+
+
+def forward_energy(runs, scene) -> Measured:
+    """Kinetic energy of the forward-moving particles over E0 = m v0^2/2 (Fig. 7), late-time mean."""
+    t, e, rng = _thermo_window(runs, scene, "forward_kinetic_energy")
+    return mean_of(e, rng)
+
+
+def momentum(runs, scene, fixed: bool = True) -> Measured:
+    """Forward momentum K_f over m v0, fitted as c (omega t)^p (Eq. 39, Fig. 10)."""
+    from theory import pulse
+
+    t, p, rng = _thermo_window(runs, scene, "forward_momentum")
+    c, e = power_fit(t, p, pulse.MOMENTUM_EXPONENT if fixed else None)
+    c.fit_range = e.fit_range = rng
+    return c if fixed else e
+
+
+def momentum_exponent(runs, scene) -> Measured:
+    return momentum(runs, scene, fixed=False)
+
+
+def rebound_velocities(run: dict, upto: int) -> np.ndarray:
+    """Final velocities of the particles 1..upto left behind by the pulse."""
+    v = run["velocity"][-1, :upto]
+    u = run["displacement"][-1, :upto + 1]
+    if np.any(u[:-1] - u[1:] >= 0):
+        raise ObservableError(f"a contact among particles 1..{upto} is still closed at the end")
+    return v
+
+
+def rebound(runs, scene, fixed: bool = True) -> Measured:
+    """v(n) = c n^p over rebound_fit_range (Eq. 40, Fig. 11)."""
+    from theory import pulse
+
+    lo, hi = scene["rebound_fit_range"]
+    v = rebound_velocities(_only(runs), hi)
+    n = np.arange(lo, hi + 1)
+    c, e = power_fit(n, v[lo - 1:hi], pulse.REBOUND_EXPONENT if fixed else None)
+    c.fit_range = e.fit_range = f"n = {lo}..{hi}"
+    return c if fixed else e
+
+
+def rebound_exponent(runs, scene) -> Measured:
+    return rebound(runs, scene, fixed=False)
+
+
+def rebound_first_particle_error(runs, scene) -> float:
+    """Largest |1 - eta(n)/v(n)| with v(n) of Eq. 40 (theory's coefficient), n <= the fit range."""
+    from theory import pulse
+
+    hi = scene["rebound_fit_range"][1]
+    eta = rebound_velocities(_only(runs), hi)
+    law = pulse.rebound_coefficient() * np.arange(1, hi + 1) ** pulse.REBOUND_EXPONENT
+    return float(np.max(np.abs(1 - eta / law)))
+
+
+# ----------------------------------------------------------------- fly-off (Sec. VII, Fig. 12)
+
+def flyoff_velocities(run: dict) -> np.ndarray:
+    """Final velocities of the particles flying off the end (positive, separating)."""
+    v = run["velocity"][-1]
+    k = np.flatnonzero(v <= 0)
+    first = int(k[-1]) + 1 if k.size else 0
+    return settled_velocities(run, first)
+
+
+def flyoff_count(runs, scene) -> Measured:
+    """Number of particles flying off, fitted as c N^(1/3) (Sec. VII)."""
+    from theory import pulse
+
+    ns = sorted(runs)
+    counts = [flyoff_velocities(runs[n]).size for n in ns]
+    c, _ = power_fit(ns, counts, pulse.FLYOFF_EXPONENT)
+    c.fit_range = f"N = {', '.join(map(str, ns))}"
+    return c
+
+
+def flyoff_end_velocity(runs, scene) -> Measured:
+    """The last particle's velocity v(N), fitted as c N^(-1/6) (Sec. VII, Fig. 12)."""
+    from theory import pulse
+
+    ns = sorted(runs)
+    c, _ = power_fit(ns, [flyoff_velocities(runs[n])[-1] for n in ns], pulse.AMPLITUDE_EXPONENT)
+    c.fit_range = f"N = {', '.join(map(str, ns))}"
+    return c
+
+
+OBSERVABLES = {f.__name__: f for f in (
+    t_star, t_star_difference, last_velocity_at_t_star, final_velocities, rebound_velocity,
+    energy_share_last3, amplitude, amplitude_exponent, width, width_exponent, front_coefficient,
+    rear_coefficient, wavelength_coefficient, equipartition, forward_energy, momentum,
+    momentum_exponent, rebound, rebound_exponent, rebound_first_particle_error, flyoff_count,
+    flyoff_end_velocity)}

@@ -1,4 +1,4 @@
-"""Comparison plots: the paper's figures redrawn with theory as lines, LAMMPS as points."""
+"""Comparison plots: the paper's figures redrawn, theory as lines, LAMMPS as points."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -9,30 +9,172 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from theory import pulse  # noqa: E402
 from theory.exact import solve_chain  # noqa: E402
+from theory.profile import initial_pulse  # noqa: E402
 
+from . import observables as obs  # noqa: E402
 from .store import read_run  # noqa: E402
 
 
-def short_chain_figures(run_path: Path, fig2: Path, fig3: Path, max_points: int = 60) -> None:
+def _runs(paths) -> dict:
+    out = {}
+    for p in paths:
+        rec = read_run(p)
+        out[int(rec["attrs"]["scene"]["n"])] = rec
+    return out
+
+
+def _save(fig, path: Path, title: str):
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def ten_particle(paths, outdir: Path, max_points: int = 60) -> None:
     """Figs. 2 and 3: displacement and velocity of every particle against omega t."""
-    run = read_run(run_path)
+    run = _runs(paths)[10]
     t, u, v = run["time"], run["displacement"], run["velocity"]
     n = u.shape[1]
     fine = np.linspace(0.0, t[-1], 1500)
     exact = solve_chain(n, times=fine)
     every = max(1, t.size // max_points)
     colors = plt.cm.viridis(np.linspace(0, 0.95, n))
-    for path, sim, th, label, fig_no in ((fig2, u, exact.displacements, r"$u_i\,\omega/v_0$", 2),
-                                          (fig3, v, exact.velocities, r"$\dot u_i/v_0$", 3)):
+    for name, sim, th, label, no in (("fig2_displacements.png", u, exact.displacements, r"$u_i\,\omega/v_0$", 2),
+                                      ("fig3_velocities.png", v, exact.velocities, r"$\dot u_i/v_0$", 3)):
         fig, ax = plt.subplots(figsize=(6.4, 4.2))
         for i in range(n):
             ax.plot(fine, th[:, i], color=colors[i], lw=1.2, label=f"{i + 1}" if i in (0, n - 1) else None)
             ax.plot(t[::every], sim[::every, i], "o", ms=2.5, color=colors[i])
         ax.set_xlabel(r"$\omega t$")
         ax.set_ylabel(label)
-        ax.set_title(f"Fig. {fig_no}: {n}-particle chain — lines theory.exact, points LAMMPS")
         ax.legend(title="particle", fontsize=8)
-        fig.tight_layout()
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        _save(fig, outdir / name, f"Fig. {no}: {n}-particle chain (lines theory.exact, points LAMMPS)")
+
+
+def short_chains(paths, outdir: Path) -> None:
+    """Fig. 4 (10th particle for N = 10..20) and Fig. 6 (continuous profile against N = 7)."""
+    runs = _runs(paths)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    lengths = [n for n in sorted(runs) if n >= 10]
+    colors = plt.cm.plasma(np.linspace(0, 0.9, len(lengths)))
+    for c, n in zip(colors, lengths):
+        run = runs[n]
+        t = run["time"]
+        ex = solve_chain(n, times=np.linspace(0, t[-1], 600))
+        ax.plot(ex.times, ex.displacements[:, 9], color=c, lw=1, label=f"N={n}")
+        ax.plot(t[::10], run["displacement"][::10, 9], "o", ms=2, color=c)
+    ax.set_xlabel(r"$\omega t$")
+    ax.set_ylabel(r"$u_{10}\,\omega/v_0$")
+    ax.legend(fontsize=6, ncol=2)
+    _save(fig, outdir / "fig4_tenth_particle.png", "Fig. 4: the 10th particle (lines theory, points LAMMPS)")
+
+    p = initial_pulse(7)
+    run = runs[7]
+    x = np.linspace(0.5, 7.5, 300)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for t0, c in zip((0.8, 2.0, p.t_star), ("C0", "C1", "C2")):
+        ax.plot(x, p.u_dot(x, t0), color=c, label=fr"Eq. 16, $\omega t$={t0:.4g}")
+        k = int(np.argmin(np.abs(run["time"] - t0)))
+        ax.plot(np.arange(1, 8), run["velocity"][k], "o", color=c, ms=4)
+    ax.set_xlabel("x (particle)")
+    ax.set_ylabel(r"$\dot u/v_0$")
+    ax.legend(fontsize=8)
+    _save(fig, outdir / "fig6_profile.png", "Fig. 6: continuous profile (lines) against the 7-chain (LAMMPS)")
+
+
+def pulse_scene(paths, outdir: Path) -> None:
+    """Figs. 7-11 from the long-chain run."""
+    run = next(iter(_runs(paths).values()))
+    scene = run["attrs"]["scene"]
+    th = run["thermo"]
+    prof = initial_pulse(7)
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(th["time"], th["forward_kinetic_energy"], label="LAMMPS")
+    ax.axhline(pulse.pulse_energy_fraction(), color="k", ls="--", label=r"theory $\int g^2$")
+    ax.set_xlabel(r"$\omega t$")
+    ax.set_ylabel(r"$E_{forward}/E_0$")
+    ax.legend()
+    _save(fig, outdir / "fig7_forward_energy.png", f"Fig. 7: forward kinetic energy, N = {scene['n']}")
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    y = np.linspace(prof.rear - 1, prof.front + 1, 400)
+    ax.plot(y, np.where((y >= prof.rear) & (y <= prof.front), prof.g(y), np.nan), "k", lw=2, label="g(y)")
+    for k, t in enumerate(run["time"]):
+        if t < 5:
+            continue
+        n = np.arange(1, run["velocity"].shape[1] + 1)
+        yy = (n - prof.crest[0] - t) / pulse.width(t) + pulse.shift()
+        sel = (yy > prof.rear - 1) & (yy < prof.front + 1)
+        ax.plot(yy[sel], run["velocity"][k, sel] / pulse.amplitude(t), "o", ms=3, label=fr"$\omega t$={t:g}")
+    ax.set_xlabel(r"$y = (n - x_{max} - \omega t)/\lambda(t) + x_{max} + \omega t^*$")
+    ax.set_ylabel(r"$\dot u / a(t)$")
+    ax.legend(fontsize=7)
+    _save(fig, outdir / "fig8_collapse.png", "Fig. 8: scaled profiles collapse onto g (Eq. 27)")
+
+    shapes = [obs.pulse_shape(t, run["displacement"][k], run["velocity"][k])
+              for k, t in enumerate(run["time"]) if t >= 5]
+    tt = np.array([s.time for s in shapes])
+    tl = np.linspace(tt.min(), tt.max(), 200)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    base = prof.crest[0] + tl
+    ax.plot(tl, pulse.front_coefficient() * tl ** (1 / 3), "C0-", label="front, theory")
+    ax.plot(tl, pulse.rear_coefficient() * tl ** (1 / 3), "C1-", label="rear, theory")
+    ax.plot(tt, [s.front - prof.crest[0] - s.time for s in shapes], "C0o",
+            label=f"front (v = {obs.FRONT_FRACTION:g} crest), LAMMPS")
+    ax.plot(tt, [s.rear - prof.crest[0] - s.time for s in shapes], "C1o", label="rear (v = 0), LAMMPS")
+    del base
+    ax.set_xscale("log")
+    ax.set_xlabel(r"$\omega t$")
+    ax.set_ylabel(r"$n - x_{max} - \omega t$")
+    ax.legend(fontsize=7)
+    _save(fig, outdir / "fig9_front_rear.png", "Fig. 9: front and rear of the pulse (Eq. 34)")
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(th["time"], th["forward_momentum"], label="LAMMPS")
+    t1 = th["time"][th["time"] > 1]
+    ax.plot(t1, pulse.momentum_coefficient() * t1 ** pulse.MOMENTUM_EXPONENT, "k--", label="theory, Eq. 39")
+    ax.set_xlabel(r"$\omega t$")
+    ax.set_ylabel(r"$K_f/(m v_0)$")
+    ax.legend()
+    _save(fig, outdir / "fig10_momentum.png", "Fig. 10: forward momentum")
+
+    hi = scene["rebound_fit_range"][1]
+    eta = obs.rebound_velocities(run, hi)
+    n = np.arange(1, hi + 1)
+    law = pulse.rebound_coefficient() * n ** pulse.REBOUND_EXPONENT
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    axes[0].loglog(n, -eta, "o", ms=2, label="LAMMPS")
+    axes[0].loglog(n, -law, "k--", label="Eq. 40")
+    axes[0].set_xlabel("n")
+    axes[0].set_ylabel(r"$-v(n)/v_0$")
+    axes[0].legend()
+    axes[1].semilogx(n, eta / law, "o", ms=2)
+    axes[1].axhline(1, color="k", lw=0.5)
+    axes[1].set_xlabel("n")
+    axes[1].set_ylabel(r"$\eta(n)/v(n)$")
+    _save(fig, outdir / "fig11_rebound.png", "Fig. 11: rebound velocities and their ratio to Eq. 40")
+
+
+def flyoff(paths, outdir: Path) -> None:
+    """Fig. 12: fly-off velocities against Eq. 41, in the scaled variables."""
+    runs = _runs(paths)
+    prof = initial_pulse(7)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for nn, run in sorted(runs.items()):
+        v = run["velocity"][-1]
+        k = np.arange(1, nn + 1)
+        y = (k - nn) / pulse.width(nn) + pulse.shift()
+        sel = y > prof.rear - 2
+        ax.plot(y[sel], v[sel] / nn ** pulse.AMPLITUDE_EXPONENT, "o", ms=3, label=f"N = {nn}")
+    yl = np.linspace(prof.rear, pulse.shift(), 200)
+    ax.plot(yl, pulse.flyoff_prefactor() * prof.g(yl), "k-", label="Eq. 41")
+    ax.set_xlabel(r"$(n - N)/\lambda(N) + x_{max} + \omega t^*$")
+    ax.set_ylabel(r"$v(n)\,N^{1/6}/v_0$")
+    ax.legend(fontsize=7)
+    _save(fig, outdir / "fig12_flyoff.png", "Fig. 12: fly-off velocities (points LAMMPS, line Eq. 41)")
+
+
+PLOTS = {"ten_particle": ten_particle, "short_chains": short_chains, "pulse": pulse_scene, "flyoff": flyoff}

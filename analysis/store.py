@@ -5,6 +5,8 @@ Layout of ``run.h5``:
 * ``time`` (frames,)            units 1/omega
 * ``displacement`` (frames, N)  units v0/omega, from the lattice site
 * ``velocity`` (frames, N)      units v0
+* ``thermo/`` time, forward_momentum (m v0), forward_kinetic_energy (E0 = m v0^2/2),
+  total_energy (E0): scalars LAMMPS reduced every thermo row
 * attributes: the scene (JSON), its name and config hash, the physical k, m, d, v0 and
   omega in lj units, the LAMMPS version, the sha256 of the generated input, the cost
   (loop and wall seconds, atom-steps, MPI ranks) and the energy drift of the run.
@@ -25,6 +27,8 @@ from .dump import read_dump
 from .lammps_log import parse_log
 
 UNITS = {"time": "1/omega", "displacement": "v0/omega", "velocity": "v0"}
+THERMO_UNITS = {"time": "1/omega", "forward_momentum": "m v0", "forward_kinetic_energy": "E0 = m v0^2/2",
+                "total_energy": "E0 = m v0^2/2"}
 
 
 class DivergedRunError(RuntimeError):
@@ -53,6 +57,9 @@ def write_run(out: Path, data: dict, attrs: dict) -> None:
         for name in ("time", "displacement", "velocity"):
             ds = f.create_dataset(name, data=np.asarray(data[name], dtype=np.float64))
             ds.attrs["units"] = UNITS[name]
+        for name, values in data.get("thermo", {}).items():
+            ds = f.create_dataset(f"thermo/{name}", data=np.asarray(values, dtype=np.float64))
+            ds.attrs["units"] = THERMO_UNITS[name]
         for key, val in attrs.items():
             f.attrs[key] = json.dumps(val) if isinstance(val, (dict, list)) else val
     os.replace(tmp, out)
@@ -63,6 +70,7 @@ def read_run(path: Path) -> dict:
     with h5py.File(path, "r") as f:
         run = {name: f[name][()] for name in ("time", "displacement", "velocity")}
         run["units"] = {name: f[name].attrs["units"] for name in UNITS}
+        run["thermo"] = {name: ds[()] for name, ds in f["thermo"].items()} if "thermo" in f else {}
         attrs = {}
         for key, val in f.attrs.items():
             if isinstance(val, str) and val[:1] in "{[":
@@ -73,7 +81,7 @@ def read_run(path: Path) -> dict:
 
 
 def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene: dict,
-              config_sha256: str, out: Path, wall_s: float | None = None) -> dict:
+              config_sha256: str, out: Path, wall_s: float | None = None, spacing: str = "dt") -> dict:
     """Read the dump through MDAnalysis, scale to v0 and 1/omega, check energy, write run.h5."""
     raw = read_dump(dump)
     info = parse_log(log)
@@ -84,7 +92,13 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
         "displacement": raw["ux"] * omega / scene["v0"],
         "velocity": raw["vx"] / scene["v0"],
     }
-    etot = info["thermo"].get("TotEng")
+    th = info["thermo"]
+    e0 = 0.5 * scene["m"] * scene["v0"] ** 2
+    if "c_p_fwd" in th:
+        data["thermo"] = {"time": th["Step"] * dt * omega,
+                          "forward_momentum": th["c_p_fwd"] / (scene["m"] * scene["v0"]),
+                          "forward_kinetic_energy": th["c_ke_fwd"] / e0, "total_energy": th["TotEng"] / e0}
+    etot = th.get("TotEng")
     drift = float(np.max(np.abs(etot / etot[0] - 1.0))) if etot is not None and etot.size else float("nan")
     limit = energy_drift_limit(scene["omega_dt"])
     if not np.isfinite(drift) or drift > limit or not np.all(np.isfinite(data["velocity"])):
@@ -94,6 +108,7 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
     attrs = {
         "scene_name": scene_name,
         "scene": scene,
+        "spacing": spacing,
         "config_sha256": config_sha256,
         "input_sha256": sha256(lammps_input),
         "lammps_version": info["version"] or "unknown",

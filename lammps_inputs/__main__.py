@@ -1,23 +1,23 @@
-"""``python -m lammps_inputs SCENE_JSON OUTDIR``: write chain.in and chain.data for one run.
+"""``python -m lammps_inputs META OUTDIR``: write scene.json, chain.in and chain.data for one run.
 
-SCENE_JSON holds {"name": ..., "scene": {...}, "config_sha256": ...}, as the workflow's
-``lammps_input`` rule writes it.
+META is the resolved run as JSON text, or the path of a file holding it:
+{"name": ..., "n": ..., "spacing": ..., "scene": {...}, "config_sha256": ...}, as the
+workflow's ``lammps_input`` rule passes it.
 """
 import json
 import sys
 from pathlib import Path
 
-from .chain import write_chain
+from .chain import write_run
 
 
 def main(argv=None) -> int:
     args = sys.argv[1:] if argv is None else argv
     if len(args) != 2:
-        print("usage: python -m lammps_inputs SCENE_JSON OUTDIR", file=sys.stderr)
+        print("usage: python -m lammps_inputs META OUTDIR", file=sys.stderr)
         return 2
-    meta = json.loads(Path(args[0]).read_text())
-    out = Path(args[1])
-    write_chain(meta["name"], meta["scene"], meta["config_sha256"], out / "chain.in", out / "chain.data")
+    text = args[0] if args[0].lstrip().startswith("{") else Path(args[0]).read_text()
+    write_run(json.loads(text), Path(args[1]))
     return 0
 
 

@@ -25,11 +25,38 @@ def _num(x: float) -> str:
 
 
 def run_lengths(scene: dict) -> dict:
-    """Steps of the run and between frames, and the physical time step (lj units)."""
+    """Steps of the run, of the frames and of the thermo rows, and the time step (lj units).
+
+    Frames come every ``frame_interval`` (1/omega), or else at the listed ``frame_times``
+    and the last step.
+    """
     omega = math.sqrt(scene["k"] / scene["m"])
-    steps = math.ceil(scene["omega_t_end"] / scene["omega_dt"] - 1e-9)  # reach omega_t_end
-    every = max(1, int(round(scene["frame_interval"] / scene["omega_dt"])))
-    return {"omega": omega, "dt": scene["omega_dt"] / omega, "steps": steps, "every": every}
+    odt = scene["omega_dt"]
+    steps = math.ceil(scene["omega_t_end"] / odt - 1e-9)  # reach omega_t_end
+    if "frame_interval" not in scene:  # listed instants, or only the final state
+        marks = sorted({min(steps, max(1, round(t / odt))) for t in scene.get("frame_times", [])} | {steps})
+        every = None
+    else:
+        marks, every = None, max(1, int(round(scene["frame_interval"] / odt)))
+    thermo = max(1, int(round(scene["thermo_interval"] / odt))) if "thermo_interval" in scene \
+        else max(1, steps // 100)
+    return {"omega": omega, "dt": odt / omega, "steps": steps, "every": every, "marks": marks,
+            "thermo": thermo}
+
+
+def _dump_cadence(r: dict) -> str:
+    """dump_modify lines that set the frame steps."""
+    if r["marks"] is None:
+        return ""
+    terms = []
+    prev = 0
+    for m in r["marks"]:
+        terms.append(f"(step>={prev})*(step<{m})*{m}")
+        prev = m
+    formula = " + ".join(terms) + f" + (step>={prev})*{r['steps'] + 1}"
+    return (f"# Frames only at the steps the scene's claims need: {', '.join(map(str, r['marks']))}\n"
+            f"variable        next_frame equal \"{formula}\"\n"
+            f"dump_modify     traj every v_next_frame\n")
 
 
 def contact_block(scene: dict) -> str:
@@ -91,15 +118,20 @@ fix             integrate all nve
 timestep        {_num(r['dt'])}
 
 # --- Outputs ----------------------------------------------------------------
+# Forward (vx > 0) momentum and kinetic energy are reduced here, not dumped (Figs. 7, 10).
+variable        p_fwd atom "mass*vx*(vx>0)"
+variable        ke_fwd atom "0.5*mass*vx*vx*(vx>0)"
+compute         p_fwd all reduce sum v_p_fwd
+compute         ke_fwd all reduce sum v_ke_fwd
+thermo_style    custom step time pe ke etotal c_p_fwd c_ke_fwd
+thermo_modify   norm no format float {FULL_PRECISION}
+thermo          {r['thermo']}
 # ux is the displacement from the lattice site, kept small so that no digits are
 # lost to the absolute position; every float is printed with 17 digits.
 compute         u all displace/atom
-thermo_style    custom step time pe ke etotal
-thermo_modify   norm no format float {FULL_PRECISION}
-thermo          {max(1, r['steps'] // 100)}
-dump            traj all custom {r['every']} {dump_file} id x y z vx c_u[1]
+dump            traj all custom {r['every'] or r['steps']} {dump_file} id x y z vx c_u[1]
 dump_modify     traj colname c_u[1] ux format float {FULL_PRECISION} sort id
-
+{_dump_cadence(r)}
 run             {r['steps']}
 """
 

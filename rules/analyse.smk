@@ -1,51 +1,60 @@
 # From dumps to HDF5 records, verdicts and figures.
 
 
-rule store:
-    input:
-        meta=f"{RUN}/scene.json",
-        inp=f"{RUN}/chain.in",
-        dump=f"{RUN}/chain.dump",
-        log=f"{RUN}/lammps.log",
-        bench=f"{RUN}/benchmark.tsv",
-    output:
-        f"{RUN}/run.h5",
-    log:
-        f"{RUN}/logs/store.txt",
-    resources:
-        runtime=5,
-        mem_mb=1000,
-    shell:
-        "python -m analysis store $(dirname {output}) > {log} 2>&1"
+# One store job per scene and spacing: MDAnalysis and h5py load once for all its chains.
+for _scene in SCENES:
+    for _spacing in SPACINGS:
+        _dirs = [f"results/{_scene}/n{n}/{_spacing}" for n in chain_lengths(config["scenes"][_scene])]
+
+        rule:
+            name:
+                f"store_{_scene}_{_spacing}"
+            input:
+                [f"{d}/{f}" for d in _dirs for f in ("scene.json", "chain.in", "chain.dump", "lammps.log",
+                                                      "benchmark.tsv")],
+            output:
+                [f"{d}/run.h5" for d in _dirs],
+            params:
+                dirs=_dirs,
+            log:
+                f"results/{_scene}/logs/store_{_spacing}.txt",
+            resources:
+                runtime=10,
+                mem_mb=2000,
+            shell:
+                "python -m analysis store {params.dirs} > {log} 2>&1"
 
 
 rule compare:
     input:
-        run="results/{scene}/dt/run.h5",
-        coarse="results/{scene}/2dt/run.h5",
+        lambda wc: scene_runs(wc.scene),
     output:
         "results/{scene}/verdicts.json",
     log:
         "results/{scene}/logs/compare.txt",
     resources:
         runtime=5,
-        mem_mb=500,
+        mem_mb=1000,
     shell:
-        "python -m analysis compare {wildcards.scene} {input.run} {input.coarse} {output} > {log} 2>&1"
+        "python -m analysis compare {wildcards.scene} {output} {input} > {log} 2>&1"
 
 
-rule plot_short_chain:
-    input:
-        "results/{scene}/dt/run.h5",
-    output:
-        fig2="results/{scene}/fig2_displacements.png",
-        fig3="results/{scene}/fig3_velocities.png",
-    log:
-        "results/{scene}/logs/plot.txt",
-    wildcard_constraints:
-        scene="ten_particle",
-    resources:
-        runtime=5,
-        mem_mb=500,
-    shell:
-        "python -m analysis plot-short-chain {input} {output.fig2} {output.fig3} > {log} 2>&1"
+# One plot rule per scene: each draws its paper figures with theory overlaid.
+for _scene in SCENES:
+
+    rule:
+        name:
+            f"plot_{_scene}"
+        input:
+            scene_runs(_scene, ["dt"]),
+        output:
+            [f"results/{_scene}/{fig}" for fig in FIGURES[_scene]],
+        params:
+            scene=_scene,
+        log:
+            f"results/{_scene}/logs/plot.txt",
+        resources:
+            runtime=5,
+            mem_mb=1000,
+        shell:
+            "python -m analysis plot {params.scene} results/{params.scene} {input} > {log} 2>&1"

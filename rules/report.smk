@@ -1,18 +1,14 @@
 # The report: verdict table first, then a section per scene.
 
-FIGURES = {
-    "ten_particle": ["fig2_displacements.png", "fig3_velocities.png"],
-}
-
 
 def scene_figures(scenes):
-    return [f"{s}/{f}" for s in scenes for f in FIGURES.get(s, [])]
+    return [f"{s}/{f}" for s in scenes for f in FIGURES[s]]
 
 
 rule report:
     input:
         verdicts=expand("results/{scene}/verdicts.json", scene=SCENES),
-        scenes=expand("results/{scene}/dt/scene.json", scene=SCENES),
+        scenes=[f"results/{s}/n{chain_lengths(config['scenes'][s])[0]}/dt/scene.json" for s in SCENES],
         figures=expand("results/{fig}", fig=scene_figures(SCENES)),
     output:
         json="results/verdicts.json",

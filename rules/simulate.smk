@@ -1,6 +1,12 @@
-# Inputs and LAMMPS runs: one directory per scene and step spacing.
+# Inputs and LAMMPS runs: one directory per scene, chain length and step spacing.
 
-RUN = "results/{scene}/{spacing}"
+RUN = "results/{scene}/n{n}/{spacing}"
+
+
+def scene_runs(scene, spacings=SPACINGS):
+    """run.h5 of every chain length of a scene, at the given spacings."""
+    return [f"results/{scene}/n{n}/{sp}/run.h5"
+            for n in chain_lengths(config["scenes"][scene]) for sp in spacings]
 
 
 rule lammps_input:
@@ -9,16 +15,14 @@ rule lammps_input:
         inp=f"{RUN}/chain.in",
         data=f"{RUN}/chain.data",
     params:
-        meta=lambda wc: run_scene(config, wc.scene, wc.spacing),
+        meta=lambda wc: json.dumps(run_scene(config, wc.scene, int(wc.n), wc.spacing), sort_keys=True),
     log:
         f"{RUN}/logs/lammps_input.txt",
     resources:
         runtime=1,
         mem_mb=200,
-    run:
-        from lammps_inputs.chain import write_run
-
-        write_run(params.meta, Path(output.inp).parent)
+    shell:
+        "python -m lammps_inputs {params.meta:q} $(dirname {output.inp}) > {log} 2>&1"
 
 
 rule simulate:
@@ -35,8 +39,8 @@ rule simulate:
     params:
         lmp=config["lammps"]["command"],
     resources:
-        runtime=10,
+        runtime=30,
         mem_mb=500,
     shell:
-        "cd results/{wildcards.scene}/{wildcards.spacing}"
+        "cd results/{wildcards.scene}/n{wildcards.n}/{wildcards.spacing}"
         " && {params.lmp} -in chain.in -log lammps.log -screen none > $OLDPWD/{log} 2>&1"

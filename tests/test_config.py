@@ -39,7 +39,7 @@ def test_unknown_key(config):
 
 def test_unknown_scene(config):
     config["scenes"]["fig99"] = dict(scene(config))
-    refused(config, "unknown scene 'fig99'", "allowed scenes: ten_particle")
+    refused(config, "unknown scene 'fig99'", "allowed scenes: flyoff, pulse, short_chains, ten_particle")
 
 
 def test_n_below_one(config):
@@ -67,7 +67,8 @@ def test_step_whose_error_rerun_would_be_unstable(config):
 
 def test_run_too_short_for_its_claims(config):
     scene(config)["omega_t_end"] = 8.0
-    msg = refused(config, "omega_t_end = 8.0", "too short", "n10.*", "allowed range [12.06")
+    msg = refused(config, "omega_t_end = 8.0", "too short", "n10.final_velocities",
+                  "allowed range [12.06")
     assert "11.0689" in msg  # the theory's last detachment, computed
 
 
@@ -96,3 +97,28 @@ def test_snakemake_refuses_before_any_job(tmp_path, config):
     assert r.returncode != 0
     assert "scenes.ten_particle.omega_dt = 1.0" in r.stdout + r.stderr
     assert not (tmp_path / "results").exists()
+
+
+def test_pulse_chain_too_short_for_its_run(config):
+    config["scenes"]["pulse"]["n"] = 700
+    refused(config, "scenes.pulse.n = 700", "front reaches 808", "allowed range [837, inf)")
+
+
+def test_pulse_fit_range_needs_frames(config):
+    config["scenes"]["pulse"]["frame_times"] = [10, 20, 800]
+    refused(config, "a power-law fit needs at least 3 frames inside fit_range")
+
+
+def test_rebound_range_must_lie_behind_the_pulse(config):
+    config["scenes"]["pulse"]["rebound_fit_range"] = [20, 790]
+    refused(config, "rebound_fit_range = [20, 790]", "whose rear is at 775.8")
+
+
+def test_short_chains_need_six_and_seven(config):
+    config["scenes"]["short_chains"]["n"] = [10, 12]
+    refused(config, "lacks [6, 7]")
+
+
+def test_flyoff_needs_three_lengths(config):
+    config["scenes"]["flyoff"]["n"] = [200, 400]
+    refused(config, "needs at least 3 chain lengths")

@@ -27,14 +27,36 @@ def tiny_run(tmp_path_factory):
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
     cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.1, omega_t_end=12.5,
                                          contact_model="pair")
+    # Every scene, reduced: short runs and chains, still long enough for their claims.
+    cfg["scenes"]["short_chains"].update(n=[6, 7, 10], omega_t_end=12.5)
+    cfg["scenes"]["pulse"].update(n=140, omega_t_end=100.0, frame_times=[10, 20, 40, 70, 100],
+                                  fit_range=[20, 100], rebound_fit_range=[10, 60], omega_dt=0.02)
+    cfg["scenes"]["flyoff"].update(n=[50, 100, 150], omega_dt=0.02)
     (work / "tiny.yaml").write_text(yaml.safe_dump(cfg))
     r = snakemake(work, work / "tiny.yaml")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     return work
 
 
-def test_verdicts_of_the_ten_particle_scene(tiny_run):
+def test_every_simulated_claim_has_a_verdict(tiny_run):
+    from theory import registry
+
     records = json.loads((tiny_run / "results/verdicts.json").read_text())
+    expected = {c["id"] for c in registry.claims() if "observable" in c}
+    assert {r["claim"] for r in records} == expected and len(records) == len(expected)
+    for r in records:
+        assert FIELDS <= set(r) and r["verdict"] in ("pass", "fail")
+        assert r["cost"]["atom_steps"] > 0 and r["cost"]["wall_s"] > 0
+    fits = [r for r in records if "fit_range" in r]
+    assert fits and all(r["uncertainty"] > 0 for r in fits)
+    hsj = {r["claim"]: r["hsj_inside"] for r in records if "hsj" in r}
+    assert set(hsj) == {"rebound.coefficient", "flyoff.count_coefficient", "flyoff.end_velocity_coefficient",
+                        "flyoff.end_velocity_crest"}
+
+
+def test_verdicts_of_the_ten_particle_scene(tiny_run):
+    records = [r for r in json.loads((tiny_run / "results/verdicts.json").read_text())
+               if r["scene"] == "ten_particle"]
     by_id = {r["claim"]: r for r in records}
     assert set(by_id) == {"n10.t_star", "n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"}
     for r in records:
@@ -56,8 +78,11 @@ def test_report_opens_with_the_verdict_table_and_links_figures(tiny_run):
     first_table = md.split("\n|")[1]
     assert first_table.startswith(" claim | scene | paper")
     assert md.index("n10.t_star") < md.index("## Findings")
-    for fig in ("ten_particle/fig2_displacements.png", "ten_particle/fig3_velocities.png"):
-        assert f"({fig})" in md and (tiny_run / "results" / fig).stat().st_size > 10_000
+    from analysis.scenes import FIGURES
+
+    for scene, figs in FIGURES.items():
+        for fig in figs:
+            assert f"({scene}/{fig})" in md and (tiny_run / "results" / scene / fig).stat().st_size > 10_000
 
 
 def test_rerun_does_nothing_and_keeps_results(tiny_run):

@@ -45,6 +45,8 @@ class ChainSolution:
     velocities: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     final_displacements: np.ndarray = field(default_factory=lambda: np.zeros(0))
     t_end: float = 0.0  #: time of the last event
+    complete: bool = True  #: False when stopped at max_time with contacts left
+    time: float = 0.0  #: the time the solver stopped at
 
     @property
     def t_star(self) -> float:
@@ -153,6 +155,8 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
     """Exact motion of an n-particle chain after particle 1 hits it at speed 1 (Eqs. 1-2).
 
     ``times``: instants (units 1/omega) at which to return displacements and velocities.
+    ``max_time``: stop there (``complete`` is then False if contacts remain) instead of
+    running until no contact is left.
     Returns final velocities, every contact event and each particle's detachment time.
     """
     if int(n) != n or n < 1:
@@ -170,7 +174,8 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
     detach = np.zeros(n)
     events: list = []
     t = 0.0
-    limit = max_time if max_time is not None else 50.0 * n + 100.0
+    limit = 50.0 * n + 100.0  # a chain always comes apart long before this
+    complete = True
 
     def record_until(t_new, tau_of):
         nonlocal next_out
@@ -179,6 +184,9 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
             next_out += 1
 
     while t < limit:
+        if max_time is not None and t >= max_time:
+            complete = not st.clusters and not np.any(st.v[:-1] > st.v[1:])
+            break
         bonded = st.bonded
         if not st.clusters:
             # Everything is ballistic: the next event, if any, is a gap closing.
@@ -259,4 +267,4 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
     return ChainSolution(
         n=n, final_velocities=st.v.copy(), detach_times=detach, events=events, times=times,
         displacements=out_u, velocities=out_v, final_displacements=st.u.copy(),
-        t_end=events[-1][0] if events else 0.0)
+        t_end=events[-1][0] if events else 0.0, complete=complete, time=t)

@@ -1,0 +1,94 @@
+"""Scene kinds: what each scene runs and what its claims require of the run.
+
+A scene is one figure or table of the paper.  Its config gives one chain length ``n`` or
+a list of them; every length runs at omega*dt and 2*omega*dt.  The requirements here
+are computed from theory (detachment times, the pulse front), so that a config that
+cannot support its claims is refused before anything runs.
+"""
+from __future__ import annotations
+
+import math
+
+#: The runs of every scene: at its own step, and at twice it for the error estimate.
+SPACINGS = {"dt": 1, "2dt": 2}
+#: Airy length of the front, (t/8)^(1/3) for the dispersion q - q^3/24; the precursor
+#: beyond the front falls below 1e-5 of the crest within 6 Airy lengths (Ai(6)/Ai(0)).
+PRECURSOR_AIRY_LENGTHS = 6.0
+
+
+def chain_lengths(scene: dict) -> list[int]:
+    n = scene["n"]
+    return sorted(n) if isinstance(n, list) else [n]
+
+
+def run_length(kind: str, scene: dict, n: int) -> float:
+    """omega*t_end of the run of an n-chain: flyoff runs scale with n, the others are fixed."""
+    if kind == "flyoff":
+        return n + scene["run_beyond"] * n ** (1.0 / 3.0)
+    return scene["omega_t_end"]
+
+
+def front_position(t: float) -> float:
+    """Where the pulse front stands at omega*t (Eq. 34 with the computed coefficients)."""
+    from theory import pulse
+    from theory.profile import initial_pulse
+
+    return initial_pulse(7).crest[0] + t + pulse.front_coefficient() * t ** (1.0 / 3.0)
+
+
+def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
+    """Why a scene's chain or run is too small for its claims (empty when it is enough)."""
+    from theory.registry import _chain, claims
+
+    msgs = []
+    ids = ", ".join(c["id"] for c in claims() if c.get("scene") == kind)
+    lengths = chain_lengths(scene)
+    if kind in ("ten_particle", "short_chains"):
+        need = max(_chain(n).last_detachment for n in lengths) + 1.0
+        if scene["omega_t_end"] < need:
+            msgs.append(f"{key}.omega_t_end = {scene['omega_t_end']!r} is too short for the claims "
+                        f"{ids}: the last contact of the {max(lengths)}-particle chain opens at omega*t = "
+                        f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
+                        f"allowed range [{need:.4f}, inf)")
+    if kind == "short_chains":
+        missing = {6, 7} - set(lengths)
+        if missing:
+            msgs.append(f"{key}.n = {scene['n']!r} lacks {sorted(missing)}: the claims n6.* and n7.* need them")
+    if kind == "pulse":
+        t_end = scene["omega_t_end"]
+        need = math.ceil(front_position(t_end) + PRECURSOR_AIRY_LENGTHS * (t_end / 8.0) ** (1.0 / 3.0))
+        if scene["n"] < need:
+            msgs.append(f"{key}.n = {scene['n']!r} is too short for a run to omega*t = {t_end!r}: the front "
+                        f"reaches {front_position(t_end):.1f} and its precursor needs "
+                        f"{PRECURSOR_AIRY_LENGTHS:g} Airy lengths (t/8)^(1/3) more before the far end; "
+                        f"allowed range [{need}, inf)")
+        lo, hi = scene["fit_range"]
+        if not 0 < lo < hi <= t_end:
+            msgs.append(f"{key}.fit_range = {scene['fit_range']!r}: allowed 0 < lo < hi <= omega_t_end = {t_end!r}")
+        times = scene.get("frame_times", [])
+        if sum(lo <= t <= hi for t in times) < 3:
+            msgs.append(f"{key}.frame_times = {times!r}: a power-law fit needs at least 3 frames inside "
+                        f"fit_range {scene['fit_range']!r}")
+        nlo, nhi = scene["rebound_fit_range"]
+        # Particle n has left the pulse once the rear has passed it: n < rear(t_end).
+        from theory import pulse
+        from theory.profile import initial_pulse
+
+        rear = initial_pulse(7).crest[0] + t_end + pulse.rear_coefficient() * t_end ** (1.0 / 3.0)
+        if not 1 <= nlo < nhi < rear:
+            msgs.append(f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
+                        f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
+                        f"allowed 1 <= lo < hi < {rear:.1f}")
+    if kind == "flyoff" and len(lengths) < 3:
+        msgs.append(f"{key}.n = {scene['n']!r}: fitting N^(1/3) and N^(-1/6) needs at least 3 chain lengths")
+    return msgs
+
+
+#: Figures of each scene kind, relative to results/{scene}/.
+FIGURES = {
+    "ten_particle": ["fig2_displacements.png", "fig3_velocities.png"],
+    "short_chains": ["fig4_tenth_particle.png", "fig6_profile.png"],
+    "pulse": ["fig7_forward_energy.png", "fig8_collapse.png", "fig9_front_rear.png",
+              "fig10_momentum.png", "fig11_rebound.png"],
+    "flyoff": ["fig12_flyoff.png"],
+}
