@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= $(shell nproc)
 
-.PHONY: run test venv clean
+.PHONY: run test venv clean report
 
 venv: $(STAMP)
 
@@ -18,6 +18,10 @@ $(STAMP): pyproject.toml requirements.lock
 
 run: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml
+
+# The HTML report of the last run (figures and provenance), after make run.
+report: $(STAMP)
+	$(BIN)/snakemake --cores 1 --configfile config.yaml --report results/report.html
 
 test: $(STAMP)
 	$(BIN)/python -m pytest

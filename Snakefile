@@ -15,6 +15,7 @@ os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.
 
 from analysis.config import check_config, run_scene
 from analysis.scenes import FIGURES, SPACINGS, chain_lengths
+from lammps_inputs.chain import DUMP_FILES
 
 # The default config, unless one is given with --configfile (then that one alone counts,
 # instead of being merged into the default's scenes).
@@ -27,6 +28,8 @@ check_config(config)  # messages that name key, value and allowed range
 validate(config, "config.schema.yaml")
 
 SCENES = sorted(config["scenes"])
+
+report: "report/workflow.rst"
 
 wildcard_constraints:
     scene="|".join(SCENES),

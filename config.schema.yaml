@@ -17,6 +17,9 @@ properties:
       command:
         type: string
         description: "the LAMMPS executable, e.g. lmp, or 'mpirun -np 2 lmp'"
+      dump:
+        enum: [binary, text]
+        description: "trajectory dumps: binary float64 (default, exact and fast) or 17-digit text"
   scenes:
     type: object
     description: the scenes to run; each name is one figure or table of the paper

@@ -47,7 +47,8 @@ def main(argv=None) -> int:
 
         for d in a.rundirs:
             meta = json.loads((d / "scene.json").read_text())
-            store_run(d / "chain.dump", d / "lammps.log", d / "chain.in", meta["name"], meta["scene"],
+            dump = next(p for p in (d / "chain.bin", d / "chain.dump") if p.exists())
+            store_run(dump, d / "lammps.log", d / "chain.in", meta["name"], meta["scene"],
                       meta["config_sha256"], d / "run.h5", wall_s=_wall_seconds(d / "benchmark.tsv"),
                       spacing=meta["spacing"])
     elif a.cmd == "compare":

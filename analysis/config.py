@@ -147,6 +147,7 @@ def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
     scene["omega_t_end"] = run_length(name, scene, int(n))
     scene.pop("run_beyond", None)
     scene["omega_dt"] = scene["omega_dt"] * SPACINGS[spacing]
+    scene["dump_format"] = config["lammps"].get("dump", "binary")
     if "frame_interval" in scene:
         scene["frame_interval"] = max(scene["frame_interval"], scene["omega_dt"])
     return {"name": name, "n": int(n), "spacing": spacing, "scene": scene,

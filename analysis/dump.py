@@ -44,15 +44,26 @@ def check_full_precision(path: Path) -> None:
 
 
 def read_dump(path: Path) -> dict:
-    """Steps, displacements ux and velocities vx (frames x atoms, sorted by id), float64."""
+    """Steps, displacements ux and velocities vx (frames x atoms, sorted by id), float64.
+
+    A ``.bin`` dump is read through analysis.binary_dump's MDAnalysis reader (exact and
+    fast); a text dump through MDAnalysis's LAMMPSDUMP reader, after its digits are checked.
+    """
     import MDAnalysis as mda
 
     path = Path(path)
-    check_full_precision(path)
+    if path.suffix == ".bin":
+        from .binary_dump import binary_universe
+
+        uni = binary_universe(path)
+    else:
+        check_full_precision(path)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # no masses/types/dt in a bare dump: none is used
+            uni = mda.Universe(str(path), format="LAMMPSDUMP", topology_format="LAMMPSDUMP",
+                               additional_columns=["ux", "vx"])
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # no masses/types/dt in a bare dump: none is used
-        uni = mda.Universe(str(path), format="LAMMPSDUMP", topology_format="LAMMPSDUMP",
-                           additional_columns=["ux", "vx"])
+        warnings.simplefilter("ignore")
         nf, na = len(uni.trajectory), uni.atoms.n_atoms
         steps = np.empty(nf, dtype=np.int64)
         ux = np.empty((nf, na))

@@ -10,7 +10,7 @@ for _scene in SCENES:
             name:
                 f"store_{_scene}_{_spacing}"
             input:
-                [f"{d}/{f}" for d in _dirs for f in ("scene.json", "chain.in", "chain.dump", "lammps.log",
+                [f"{d}/{f}" for d in _dirs for f in ("scene.json", "chain.in", DUMP, "lammps.log",
                                                       "benchmark.tsv")],
             output:
                 [f"{d}/run.h5" for d in _dirs],
@@ -48,7 +48,7 @@ for _scene in SCENES:
         input:
             scene_runs(_scene, ["dt"]),
         output:
-            [f"results/{_scene}/{fig}" for fig in FIGURES[_scene]],
+            [report(f"results/{_scene}/{fig}", category=_scene) for fig in FIGURES[_scene]],
         params:
             scene=_scene,
         log:

@@ -1,6 +1,7 @@
 # Inputs and LAMMPS runs: one directory per scene, chain length and step spacing.
 
 RUN = "results/{scene}/n{n}/{spacing}"
+DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]
 
 
 def scene_runs(scene, spacings=SPACINGS):
@@ -30,7 +31,7 @@ rule simulate:
         inp=f"{RUN}/chain.in",
         data=f"{RUN}/chain.data",
     output:
-        dump=f"{RUN}/chain.dump",
+        dump=f"{RUN}/{DUMP}",
         log=f"{RUN}/lammps.log",
     log:
         f"{RUN}/logs/simulate.txt",

@@ -43,3 +43,8 @@ def run_chain(tmp: Path, scene: dict, name: str = "ten_particle", launcher=()) -
 @pytest.fixture
 def ten_scene(default_config) -> dict:
     return dict(default_config["scenes"]["ten_particle"])
+
+
+def dump_of(run: Path) -> Path:
+    """The trajectory dump a run wrote: binary by default, text when asked."""
+    return next(p for p in (run / "chain.bin", run / "chain.dump") if p.exists())

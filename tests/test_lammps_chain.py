@@ -7,7 +7,7 @@ from analysis.lammps_api import lammps
 from lammps_inputs.chain import chain_input
 from theory.exact import solve_chain
 
-from .conftest import run_chain
+from .conftest import dump_of, run_chain
 
 pytestmark = pytest.mark.lammps
 
@@ -22,8 +22,8 @@ def test_input_is_commented_and_full_precision(ten_scene):
 
 
 def test_bond_and_pair_models_give_the_same_trajectory(tmp_path, ten_scene):
-    bond = read_dump(run_chain(tmp_path / "bond", dict(ten_scene, contact_model="bond")) / "chain.dump")
-    pair = read_dump(run_chain(tmp_path / "pair", dict(ten_scene, contact_model="pair")) / "chain.dump")
+    bond = read_dump(dump_of(run_chain(tmp_path / "bond", dict(ten_scene, contact_model="bond"))))
+    pair = read_dump(dump_of(run_chain(tmp_path / "pair", dict(ten_scene, contact_model="pair"))))
     assert np.array_equal(bond["step"], pair["step"])
     scale = np.abs(bond["vx"]).max()
     assert np.abs(bond["vx"] - pair["vx"]).max() <= 1e-12 * scale
@@ -31,7 +31,7 @@ def test_bond_and_pair_models_give_the_same_trajectory(tmp_path, ten_scene):
 
 
 def test_motion_stays_on_the_x_axis(tmp_path, ten_scene):
-    run = run_chain(tmp_path, ten_scene)
+    run = run_chain(tmp_path, dict(ten_scene, dump_format="text"))
     rows = [line.split() for line in (run / "chain.dump").read_text().splitlines()
             if line[:1].isdigit() and len(line.split()) == 6]
     assert rows and all(float(r[2]) == 0.0 and float(r[3]) == 0.0 for r in rows)
@@ -39,7 +39,7 @@ def test_motion_stays_on_the_x_axis(tmp_path, ten_scene):
 
 def _final_velocities(tmp, scene, omega_dt):
     s = dict(scene, omega_dt=omega_dt, frame_interval=scene["omega_t_end"])
-    data = read_dump(run_chain(tmp, s) / "chain.dump")
+    data = read_dump(dump_of(run_chain(tmp, s)))
     return data["vx"][-1] / scene["v0"]
 
 
@@ -56,8 +56,27 @@ def test_lammps_matches_theory_within_the_verlet_dt2_error(tmp_path, ten_scene):
     assert err[0.01] < 1e-4
 
 
+def test_binary_and_text_dumps_read_the_same_float64_numbers(tmp_path, ten_scene):
+    """Both paths go through MDAnalysis; the text dump's 17 digits round-trip every float64."""
+    binary = read_dump(dump_of(run_chain(tmp_path / "b", ten_scene)))
+    text = read_dump(dump_of(run_chain(tmp_path / "t", dict(ten_scene, dump_format="text"))))
+    for key in ("step", "ux", "vx"):
+        assert np.array_equal(binary[key], text[key])
+    assert binary["vx"].dtype == np.float64
+
+
+def test_binary_reader_is_an_mdanalysis_trajectory(tmp_path, ten_scene):
+    from analysis.binary_dump import binary_universe
+
+    uni = binary_universe(dump_of(run_chain(tmp_path, ten_scene)))
+    assert uni.atoms.n_atoms == 10 and len(uni.trajectory) == 261
+    ts = uni.trajectory[-1]
+    assert ts.data["step"] == 1300 and ts.data["ux"].dtype == np.float64
+    assert np.allclose(ts.positions[:, 0], np.arange(10) + ts.data["ux"], atol=1e-5)  # float32
+
+
 def test_reader_refuses_a_six_digit_dump(tmp_path, ten_scene):
-    run = run_chain(tmp_path, ten_scene)
+    run = run_chain(tmp_path, dict(ten_scene, dump_format="text"))
     check_full_precision(run / "chain.dump")
     text = (run / "chain.dump").read_text()
     lines = []

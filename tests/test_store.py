@@ -5,7 +5,7 @@ import pytest
 
 from analysis.store import DivergedRunError, read_run, store_run, write_run
 
-from .conftest import run_chain
+from .conftest import dump_of, run_chain
 
 
 def test_round_trip_is_float64_with_units(tmp_path):
@@ -33,7 +33,7 @@ def test_failed_write_keeps_the_existing_record(tmp_path):
 def test_store_records_provenance_and_scaled_units(tmp_path, ten_scene):
     scene = dict(ten_scene, k=4.0, m=1.0, v0=0.02)  # omega = 2: times scale by 2
     run = run_chain(tmp_path, scene)
-    attrs = store_run(run / "chain.dump", run / "lammps.log", run / "chain.in", "ten_particle", scene,
+    attrs = store_run(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene,
                       "cfg", run / "run.h5")
     rec = read_run(run / "run.h5")
     assert rec["attrs"]["lammps_version"].startswith("22 Jul 2025")
@@ -52,6 +52,6 @@ def test_a_diverging_run_is_refused(tmp_path, ten_scene):
     scene = dict(ten_scene, omega_dt=1.02, frame_interval=1.02, omega_t_end=60.0)  # beyond the limit
     run = run_chain(tmp_path, scene)
     with pytest.raises(DivergedRunError, match="diverged"):
-        store_run(run / "chain.dump", run / "lammps.log", run / "chain.in", "ten_particle", scene,
+        store_run(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene,
                   "cfg", run / "run.h5")
     assert not (run / "run.h5").exists()
