@@ -93,9 +93,9 @@ def _reader_class():
         format = "LAMMPSBIN"
         units = {"time": None, "length": None, "velocity": None}
 
-        def __init__(self, filename, **kwargs):
+        def __init__(self, filename, parsed=None, **kwargs):
             super().__init__(filename, **kwargs)
-            self._dump = parse_binary_dump(filename)
+            self._dump = parsed if parsed is not None else parse_binary_dump(filename)
             cols = self._dump["columns"]
             self.n_atoms = self._dump["values"].shape[1]
             self._xyz = [cols.index(c) for c in ("x", "y", "z")] if {"x", "y", "z"} <= set(cols) else None
@@ -134,8 +134,7 @@ def binary_universe(path: Path):
     """An MDAnalysis Universe over a binary dump (one atom type, no bonds)."""
     import MDAnalysis as mda
 
-    reader = _reader_class()
-    n = parse_binary_dump(path)["values"].shape[1]
-    uni = mda.Universe.empty(n, trajectory=False)
-    uni.trajectory = reader(str(path))
+    reader = _reader_class()(str(path), parsed=parse_binary_dump(path))
+    uni = mda.Universe.empty(reader.n_atoms, trajectory=False)
+    uni.trajectory = reader
     return uni

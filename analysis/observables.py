@@ -99,6 +99,22 @@ def last_velocity_at_t_star(runs, scene, n: int) -> float:
     return float(CubicSpline(run["time"], run["velocity"][:, -1])(ts))
 
 
+def detachment_time(runs, scene, particle: int) -> float:
+    """When particle i loses its last contact: the later opening of its two contacts (Eq. 10)."""
+    run = _only(runs)
+    i = particle - 1
+    times = [contact_opening_time(run, c) for c in (i - 1, i) if 0 <= c < run["velocity"].shape[1] - 1]
+    return max(times)
+
+
+def ballistic_intercept(runs, scene, particle: int) -> float:
+    """c in zeta_i(t) = c + v_i t after particle i's detachment (Eqs. 9 and 10)."""
+    run = _only(runs)
+    v = settled_velocities(run)
+    i = particle - 1
+    return float(run["displacement"][-1, i] - v[i] * run["time"][-1])
+
+
 def final_velocities(runs, scene) -> list[float]:
     """Velocities at the last frame, after checking that every contact has opened."""
     return settled_velocities(_only(runs)).tolist()
@@ -117,24 +133,47 @@ def energy_share_last3(runs, scene) -> float:
 
 # ----------------------------------------------------------------- the travelling pulse (Secs. VI-VII)
 
-def power_fit(x, y, exponent: float | None = None) -> tuple[Measured, Measured]:
-    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma errors."""
-    lx, ly = np.log(np.asarray(x, float)), np.log(np.abs(np.asarray(y, float)))
-    sign = float(np.sign(np.asarray(y, float)[0]))
-    rng = f"{np.min(x):g}..{np.max(x):g} ({len(lx)} points)"
+def _fit_log(lx, ly, exponent):
     if exponent is not None:
         r = ly - exponent * lx
-        c = float(np.exp(r.mean()))
-        sig = float(c * r.std(ddof=1) / np.sqrt(r.size)) if r.size > 1 else 0.0
-        return Measured(sign * c, sig, rng), Measured(exponent, 0.0, rng)
+        sig = r.std(ddof=1) / np.sqrt(r.size) if r.size > 1 else 0.0
+        return float(r.mean()), float(sig), float(exponent), 0.0
+    if lx.size < 3:
+        p, lc = np.polyfit(lx, ly, 1)
+        return float(lc), 0.0, float(p), 0.0
     (p, lc), cov = np.polyfit(lx, ly, 1, cov=True)
+    return float(lc), float(np.sqrt(cov[1, 1])), float(p), float(np.sqrt(cov[0, 0]))
+
+
+def power_fit(x, y, exponent: float | None = None) -> tuple[Measured, Measured]:
+    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma errors.
+
+    The paper's laws are asymptotic, so a fit also drifts with its range: the error of
+    each parameter combines the fit's own with half the difference between fits over
+    the lower and the upper half of the range (in log x), when there are 6 points or more.
+    """
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    lx, ly = np.log(x), np.log(np.abs(y))
+    sign = float(np.sign(y[0]))
+    rng = f"{x.min():g}..{x.max():g} ({x.size} points)"
+    lc, s_lc, p, s_p = _fit_log(lx, ly, exponent)
+    if x.size >= 6:
+        mid = np.median(lx)
+        lo, hi = _fit_log(lx[lx <= mid], ly[lx <= mid], exponent), _fit_log(lx[lx >= mid], ly[lx >= mid], exponent)
+        s_lc = float(np.hypot(s_lc, abs(hi[0] - lo[0]) / 2))
+        s_p = float(np.hypot(s_p, abs(hi[2] - lo[2]) / 2))
     c = float(np.exp(lc))
-    return Measured(sign * c, float(c * np.sqrt(cov[1, 1])), rng), Measured(float(p), float(np.sqrt(cov[0, 0])), rng)
+    return Measured(sign * c, c * s_lc, rng), Measured(p, s_p, rng)
 
 
 def mean_of(values, rng: str) -> Measured:
+    """Mean with its standard error and, from 6 values on, half the drift between halves."""
     a = np.asarray(values, float)
-    return Measured(float(a.mean()), float(a.std(ddof=1) / np.sqrt(a.size)) if a.size > 1 else 0.0, rng)
+    sig = a.std(ddof=1) / np.sqrt(a.size) if a.size > 1 else 0.0
+    if a.size >= 6:
+        h = a.size // 2
+        sig = np.hypot(sig, abs(a[h:].mean() - a[:h].mean()) / 2)
+    return Measured(float(a.mean()), float(sig), rng)
 
 
 @dataclass
@@ -350,6 +389,7 @@ def flyoff_end_velocity(runs, scene) -> Measured:
 
 OBSERVABLES = {f.__name__: f for f in (
     t_star, t_star_difference, last_velocity_at_t_star, final_velocities, rebound_velocity,
+    detachment_time, ballistic_intercept,
     energy_share_last3, amplitude, amplitude_exponent, width, width_exponent, front_coefficient,
     rear_coefficient, wavelength_coefficient, equipartition, forward_energy, momentum,
     momentum_exponent, rebound, rebound_exponent, rebound_first_particle_error, flyoff_count,

@@ -18,6 +18,8 @@ for _scene in SCENES:
                 dirs=_dirs,
             log:
                 f"results/{_scene}/logs/store_{_spacing}.txt",
+            benchmark:
+                f"results/{_scene}/bench/store_{_spacing}.tsv"
             resources:
                 runtime=10,
                 mem_mb=2000,
@@ -32,6 +34,8 @@ rule compare:
         "results/{scene}/verdicts.json",
     log:
         "results/{scene}/logs/compare.txt",
+    benchmark:
+        "results/{scene}/bench/compare.tsv"
     resources:
         runtime=5,
         mem_mb=1000,
@@ -53,6 +57,8 @@ for _scene in SCENES:
             scene=_scene,
         log:
             f"results/{_scene}/logs/plot.txt",
+        benchmark:
+            f"results/{_scene}/bench/plot.tsv"
         resources:
             runtime=5,
             mem_mb=1000,

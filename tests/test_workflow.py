@@ -58,7 +58,7 @@ def test_verdicts_of_the_ten_particle_scene(tiny_run):
     records = [r for r in json.loads((tiny_run / "results/verdicts.json").read_text())
                if r["scene"] == "ten_particle"]
     by_id = {r["claim"]: r for r in records}
-    assert set(by_id) == {"n10.t_star", "n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"}
+    assert {"n10.t_star", "n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"} <= set(by_id)
     for r in records:
         assert FIELDS <= set(r)
         assert r["scene"] == "ten_particle"
@@ -70,6 +70,9 @@ def test_verdicts_of_the_ten_particle_scene(tiny_run):
     assert "contradicted by both" in t["note"]
     for cid in ("n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"):
         assert by_id[cid]["verdict"] == "pass", by_id[cid]
+    # Eq. 10: particle 2 leaves at 3.9858, not the printed 3.8912.
+    assert by_id["n10.t_second_detachment"]["verdict"] == "fail"
+    assert abs(by_id["n10.t_second_detachment"]["simulation"] - 3.98584) < 3e-4
     assert len(by_id["n10.final_velocities"]["simulation"]) == 10
 
 
