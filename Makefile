@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= $(shell nproc)
 
-.PHONY: run test venv clean report
+.PHONY: run test venv clean report tradeoff
 
 venv: $(STAMP)
 
@@ -18,6 +18,10 @@ $(STAMP): pyproject.toml requirements.lock
 
 run: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml
+
+# Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run).
+tradeoff: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml tradeoff
 
 # The HTML report of the last run (figures and provenance), after make run.
 report: $(STAMP)

@@ -13,7 +13,7 @@ min_version("9.0")
 # Tools of this environment (lmp, python) come first on PATH for every rule.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
-from analysis.config import check_config, run_scene
+from analysis.config import check_config, run_scene, tradeoff_run
 from analysis.scenes import FIGURES, SPACINGS, chain_lengths
 from lammps_inputs.chain import DUMP_FILES
 
@@ -35,10 +35,12 @@ wildcard_constraints:
     scene="|".join(SCENES),
     spacing="|".join(SPACINGS),
     n=r"\d+",
+    odt=r"[0-9.e-]+",
 
 
 include: "rules/simulate.smk"
 include: "rules/analyse.smk"
+include: "rules/tradeoff.smk"
 include: "rules/report.smk"
 
 

@@ -5,7 +5,7 @@ description: >
   and adds the checks that combine keys (Verlet limit, compression, run length, N).
 type: object
 additionalProperties: false
-required: [scenes, lammps]
+required: [scenes, lammps, preset, presets]
 patternProperties:
   "^x-": {description: "YAML anchors shared by scenes (ignored)"}
 properties:
@@ -20,6 +20,41 @@ properties:
       dump:
         enum: [binary, text]
         description: "trajectory dumps: binary float64 (default, exact and fast) or 17-digit text"
+  preset:
+    type: string
+    description: the entry of presets that gives every scene its omega_dt
+  presets:
+    type: object
+    minProperties: 1
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [omega_dt]
+      properties:
+        omega_dt: {type: number, exclusiveMinimum: 0, description: time step in units of 1/omega}
+  tradeoff:
+    type: object
+    additionalProperties: false
+    required: [why, k, m, d, v0, contact_model, omega_dts, cases]
+    properties:
+      why: {type: string}
+      k: {type: number, exclusiveMinimum: 0}
+      m: {type: number, exclusiveMinimum: 0}
+      d: {type: number, exclusiveMinimum: 0}
+      v0: {type: number, exclusiveMinimum: 0}
+      contact_model: {enum: [bond, pair]}
+      omega_dts:
+        type: array
+        minItems: 3
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1,
+                description: "omega*dt of each run of the sweep; Verlet is stable below 1"}
+      cases:
+        type: object
+        minProperties: 1
+        additionalProperties: false
+        properties:
+          ten_particle: {$ref: "#/definitions/tradeoff_case"}
+          rebound: {$ref: "#/definitions/tradeoff_case"}
   scenes:
     type: object
     description: the scenes to run; each name is one figure or table of the paper
@@ -38,14 +73,22 @@ x-common: &common
   d: {type: number, exclusiveMinimum: 0, description: particle spacing (lj units)}
   v0: {type: number, exclusiveMinimum: 0, description: impact speed (lj units)}
   contact_model: {enum: [bond, pair], description: one-sided bond (lepton) or pair harmonic/cut}
-  omega_dt: {type: number, exclusiveMinimum: 0, description: time step in units of 1/omega}
+  omega_dt: {type: number, exclusiveMinimum: 0, description: "time step in units of 1/omega (default: the preset's)"}
   thermo_interval: {type: number, exclusiveMinimum: 0, description: time between thermo rows, 1/omega}
 
 definitions:
+  tradeoff_case:
+    type: object
+    additionalProperties: false
+    required: [n, omega_t_end, particles]
+    properties:
+      n: {type: integer, minimum: 1, maximum: 2000, description: "chain length (the exact solver's reach)"}
+      omega_t_end: {type: number, exclusiveMinimum: 0}
+      particles: {type: integer, minimum: 1, description: "particles 1..particles are compared"}
   ten_particle:
     type: object
     additionalProperties: false
-    required: [why, n, k, m, d, v0, contact_model, omega_dt, omega_t_end, frame_interval]
+    required: [why, n, k, m, d, v0, contact_model, omega_t_end, frame_interval]
     properties:
       <<: *common
       n: {type: integer, minimum: 1, const: 10, description: "the claims n10.* are about a 10-particle chain"}
@@ -54,7 +97,7 @@ definitions:
   short_chains:
     type: object
     additionalProperties: false
-    required: [why, n, k, m, d, v0, contact_model, omega_dt, omega_t_end, frame_interval]
+    required: [why, n, k, m, d, v0, contact_model, omega_t_end, frame_interval]
     properties:
       <<: *common
       n: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 200}}
@@ -63,7 +106,7 @@ definitions:
   pulse:
     type: object
     additionalProperties: false
-    required: [why, n, k, m, d, v0, contact_model, omega_dt, omega_t_end, frame_times, thermo_interval,
+    required: [why, n, k, m, d, v0, contact_model, omega_t_end, frame_times, thermo_interval,
                fit_range, rebound_fit_range]
     properties:
       <<: *common
@@ -78,7 +121,7 @@ definitions:
   flyoff:
     type: object
     additionalProperties: false
-    required: [why, n, k, m, d, v0, contact_model, omega_dt, run_beyond]
+    required: [why, n, k, m, d, v0, contact_model, run_beyond]
     properties:
       <<: *common
       n: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}

@@ -4,12 +4,19 @@
 lammps:
   command: lmp
 
+# The step of every scene, unless a scene sets its own omega_dt.  Measured error and
+# cost of each preset: the "Speed against accuracy" section of results/report.md.
+preset: standard
+presets:
+  fast: {omega_dt: 0.05}
+  standard: {omega_dt: 0.01}
+  precise: {omega_dt: 0.0025}
+
 x-material: &material
   k: 1.0
   m: 1.0
   d: 1.0
   v0: 0.01
-  omega_dt: 0.01
 
 scenes:
   ten_particle:
@@ -60,3 +67,17 @@ scenes:
     n: [200, 400, 600, 800, 1000]
     contact_model: pair
     run_beyond: 6.0
+
+# Error against the exact solver for each step: results/tradeoff.json and tradeoff.png.
+tradeoff:
+  why: >
+    The 10-particle chain's final velocities and the rebound velocities of particles
+    1..150 of a 300-particle chain have exact answers (theory.exact).  The 300-chain runs
+    to omega t = 230, when the pulse's rear (at 215) has left particle 150 behind and the
+    front (at 236) has not reached the far end.  Steps come in pairs dt, dt/2 for Richardson.
+  <<: *material
+  contact_model: pair
+  omega_dts: [0.00125, 0.0025, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.35, 0.5]
+  cases:
+    ten_particle: {n: 10, omega_t_end: 13.0, particles: 10}
+    rebound: {n: 300, omega_t_end: 230.0, particles: 150}

@@ -40,6 +40,13 @@ def main(argv=None) -> int:
     r.add_argument("--scenes", type=Path, nargs="+", required=True, help="scene.json of each scene")
     r.add_argument("--verdicts", type=Path, nargs="+", required=True)
     r.add_argument("--figures", nargs="*", default=[], help="figure paths relative to the report")
+    r.add_argument("--tradeoff", type=Path, help="tradeoff.json, for the speed-against-accuracy section")
+    r.add_argument("--presets", type=json.loads, default={}, help="the config's presets, as JSON")
+    t = sub.add_parser("tradeoff", help="tradeoff.json and tradeoff.png")
+    t.add_argument("out_json", type=Path)
+    t.add_argument("out_png", type=Path)
+    t.add_argument("--cases", nargs="+", required=True, help="CASE=PARTICLES")
+    t.add_argument("--runs", type=Path, nargs="+", required=True)
     a = p.parse_args(argv)
 
     if a.cmd == "store":
@@ -67,7 +74,17 @@ def main(argv=None) -> int:
             meta = json.loads(sj.read_text())
             figs = [x for x in a.figures if x.startswith(meta["name"] + "/")]
             scenes[meta["name"]] = {"why": meta["scene"].get("why", ""), "figures": figs}
-        build_report(a.verdicts, scenes, a.out_json, a.out_md)
+        extra = []
+        if a.tradeoff:
+            from .tradeoff import tradeoff_summary
+
+            extra = tradeoff_summary(json.loads(a.tradeoff.read_text()), a.presets)
+        build_report(a.verdicts, scenes, a.out_json, a.out_md, extra=extra)
+    elif a.cmd == "tradeoff":
+        from .tradeoff import build_tradeoff
+
+        cases = {c.split("=")[0]: int(c.split("=")[1]) for c in a.cases}
+        build_tradeoff(cases, a.runs, a.out_json, a.out_png)
     return 0
 
 

@@ -109,13 +109,53 @@ def _physics_messages(name: str, sc: dict) -> list[str]:
     return msgs
 
 
+def resolved_scene(config: dict, name: str) -> dict:
+    """A scene with the preset's step unless it sets its own omega_dt."""
+    return {**config["presets"][config["preset"]], **config["scenes"][name]}
+
+
+def _tradeoff_messages(config: dict) -> list[str]:
+    from theory.registry import _chain
+
+    tr, msgs = config["tradeoff"], []
+    dts = tr["omega_dts"]
+    for name, p in config["presets"].items():
+        if not any(abs(p["omega_dt"] - x) < 1e-12 for x in dts):
+            msgs.append(f"tradeoff.omega_dts = {dts!r} lacks presets.{name}.omega_dt = {p['omega_dt']!r}: "
+                        f"the report gives each preset's measured error")
+    for case, c in tr["cases"].items():
+        key = f"tradeoff.cases.{case}"
+        if c["particles"] > c["n"]:
+            msgs.append(f"{key}.particles = {c['particles']} exceeds n = {c['n']}; allowed range [1, {c['n']}]")
+        elif case == "ten_particle" and c["omega_t_end"] < _chain(c["n"]).last_detachment + 1:
+            need = _chain(c["n"]).last_detachment + 1
+            msgs.append(f"{key}.omega_t_end = {c['omega_t_end']!r} ends before the final velocities; "
+                        f"allowed range [{need:.4f}, inf)")
+        elif case == "rebound":
+            from .scenes import front_position, rear_position
+
+            t = c["omega_t_end"]
+            if rear_position(t) <= c["particles"]:
+                msgs.append(f"{key}.particles = {c['particles']}: the pulse's rear is at {rear_position(t):.1f} at "
+                            f"omega*t = {t!r}, so they have not all rebounded; allowed range [1, "
+                            f"{int(rear_position(t))}]")
+            if front_position(t) >= c["n"]:
+                msgs.append(f"{key}.n = {c['n']}: the front reaches {front_position(t):.1f} by omega*t = {t!r}; "
+                            f"allowed range [{int(front_position(t)) + 1}, 2000]")
+    return msgs
+
+
 def check_config(config: dict) -> None:
     """Raise ConfigError listing every bad value; return None when the config is valid."""
     validator = jsonschema.Draft7Validator(load_schema())
     msgs = [_schema_message(e) for e in sorted(validator.iter_errors(config), key=lambda e: list(e.path))]
+    if not msgs and config["preset"] not in config["presets"]:
+        msgs.append(f"preset = {config['preset']!r}; allowed values: {', '.join(map(repr, config['presets']))}")
     if not msgs:
-        for name, sc in config["scenes"].items():
-            msgs += _physics_messages(name, sc)
+        for name in config["scenes"]:
+            msgs += _physics_messages(name, resolved_scene(config, name))
+        if "tradeoff" in config:
+            msgs += _tradeoff_messages(config)
     if msgs:
         raise ConfigError("invalid config:\n  " + "\n  ".join(msgs))
 
@@ -142,7 +182,7 @@ def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
     """The resolved scene of one run: chain length n, omega_dt scaled for ``spacing``."""
     from .scenes import SPACINGS, run_length
 
-    scene = dict(config["scenes"][name])
+    scene = resolved_scene(config, name)
     scene["n"] = int(n)
     scene["omega_t_end"] = run_length(name, scene, int(n))
     scene.pop("run_beyond", None)
@@ -151,4 +191,15 @@ def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
     if "frame_interval" in scene:
         scene["frame_interval"] = max(scene["frame_interval"], scene["omega_dt"])
     return {"name": name, "n": int(n), "spacing": spacing, "scene": scene,
+            "config_sha256": config_hash(config)}
+
+
+def tradeoff_run(config: dict, case: str, omega_dt: float) -> dict:
+    """The resolved run of one tradeoff case at one step: only the final frame is dumped."""
+    tr = config["tradeoff"]
+    c = tr["cases"][case]
+    scene = {key: tr[key] for key in ("k", "m", "d", "v0", "contact_model")}
+    scene.update(n=c["n"], omega_t_end=c["omega_t_end"], omega_dt=float(omega_dt),
+                 dump_format=config["lammps"].get("dump", "binary"))
+    return {"name": case, "n": c["n"], "spacing": f"dt{omega_dt:g}", "scene": scene,
             "config_sha256": config_hash(config)}

@@ -36,7 +36,7 @@ def theory_table() -> list[str]:
 
 
 def build_report(verdict_files: list[Path], scene_dirs: dict[str, dict], out_json: Path,
-                 out_md: Path) -> list[dict]:
+                 out_md: Path, extra: list[str] = ()) -> list[dict]:
     """Merge per-scene verdicts into verdicts.json and write report.md."""
     records = []
     for f in verdict_files:
@@ -53,6 +53,7 @@ def build_report(verdict_files: list[Path], scene_dirs: dict[str, dict], out_jso
     lines += ["", "## Findings", ""]
     for r in records:
         lines.append(f"- `{r['claim']}` ({r['verdict']}): {r['note']}")
+    lines += list(extra)
     lines += theory_table()
     for scene, info in scene_dirs.items():
         lines += ["", f"## Scene `{scene}`", "", info.get("why", "").strip(), ""]

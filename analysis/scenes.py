@@ -36,6 +36,14 @@ def front_position(t: float) -> float:
     return initial_pulse(7).crest[0] + t + pulse.front_coefficient() * t ** (1.0 / 3.0)
 
 
+def rear_position(t: float) -> float:
+    """Where the pulse rear stands at omega*t (Eq. 34 with the computed coefficients)."""
+    from theory import pulse
+    from theory.profile import initial_pulse
+
+    return initial_pulse(7).crest[0] + t + pulse.rear_coefficient() * t ** (1.0 / 3.0)
+
+
 def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
     """Why a scene's chain or run is too small for its claims (empty when it is enough)."""
     from theory.registry import _chain, claims
@@ -71,10 +79,7 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
                         f"fit_range {scene['fit_range']!r}")
         nlo, nhi = scene["rebound_fit_range"]
         # Particle n has left the pulse once the rear has passed it: n < rear(t_end).
-        from theory import pulse
-        from theory.profile import initial_pulse
-
-        rear = initial_pulse(7).crest[0] + t_end + pulse.rear_coefficient() * t_end ** (1.0 / 3.0)
+        rear = rear_position(t_end)
         if not 1 <= nlo < nhi < rear:
             msgs.append(f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
                         f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "

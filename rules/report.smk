@@ -10,11 +10,14 @@ rule report:
         verdicts=expand("results/{scene}/verdicts.json", scene=SCENES),
         scenes=[f"results/{s}/n{chain_lengths(config['scenes'][s])[0]}/dt/scene.json" for s in SCENES],
         figures=expand("results/{fig}", fig=scene_figures(SCENES)),
+        tradeoff=["results/tradeoff.json"] if TR_CASES else [],
     output:
         json="results/verdicts.json",
         md="results/report.md",
     params:
         figures=scene_figures(SCENES),
+        tradeoff=lambda wc, input: f"--tradeoff {input.tradeoff[0]} --presets {json.dumps(config['presets'])!r}"
+        if TR_CASES else "",
     log:
         "results/logs/report.txt",
     resources:
@@ -22,4 +25,4 @@ rule report:
         mem_mb=300,
     shell:
         "python -m analysis report {output.json} {output.md} --scenes {input.scenes}"
-        " --verdicts {input.verdicts} --figures {params.figures} > {log} 2>&1"
+        " --verdicts {input.verdicts} --figures {params.figures} {params.tradeoff} > {log} 2>&1"

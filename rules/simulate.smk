@@ -43,5 +43,5 @@ rule simulate:
         runtime=30,
         mem_mb=500,
     shell:
-        "cd results/{wildcards.scene}/n{wildcards.n}/{wildcards.spacing}"
+        "cd $(dirname {input.inp})"
         " && {params.lmp} -in chain.in -log lammps.log -screen none > $OLDPWD/{log} 2>&1"

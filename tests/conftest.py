@@ -42,7 +42,9 @@ def run_chain(tmp: Path, scene: dict, name: str = "ten_particle", launcher=()) -
 
 @pytest.fixture
 def ten_scene(default_config) -> dict:
-    return dict(default_config["scenes"]["ten_particle"])
+    from analysis.config import resolved_scene
+
+    return resolved_scene(default_config, "ten_particle")
 
 
 def dump_of(run: Path) -> Path:

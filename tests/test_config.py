@@ -122,3 +122,23 @@ def test_short_chains_need_six_and_seven(config):
 def test_flyoff_needs_three_lengths(config):
     config["scenes"]["flyoff"]["n"] = [200, 400]
     refused(config, "needs at least 3 chain lengths")
+
+
+def test_unknown_preset(config):
+    config["preset"] = "turbo"
+    refused(config, "preset = 'turbo'", "allowed values: 'fast', 'standard', 'precise'")
+
+
+def test_preset_step_is_checked_like_a_scene_step(config):
+    config["presets"]["standard"]["omega_dt"] = 0.7
+    refused(config, "scenes.ten_particle.omega_dt = 0.7", "allowed range (0, 0.5)")
+
+
+def test_tradeoff_must_measure_every_preset(config):
+    config["presets"]["precise"]["omega_dt"] = 0.003
+    refused(config, "lacks presets.precise.omega_dt = 0.003")
+
+
+def test_tradeoff_step_beyond_the_limit(config):
+    config["tradeoff"]["omega_dts"].append(1.2)
+    refused(config, "tradeoff.omega_dts.10 = 1.2 is out of range", "allowed range (0, 1)")

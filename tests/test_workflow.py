@@ -32,6 +32,9 @@ def tiny_run(tmp_path_factory):
     cfg["scenes"]["pulse"].update(n=140, omega_t_end=100.0, frame_times=[10, 20, 40, 70, 100],
                                   fit_range=[20, 100], rebound_fit_range=[10, 60], omega_dt=0.02)
     cfg["scenes"]["flyoff"].update(n=[50, 100, 150], omega_dt=0.02)
+    cfg["presets"] = {"fast": {"omega_dt": 0.04}, "standard": {"omega_dt": 0.01}}
+    cfg["tradeoff"].update(omega_dts=[0.01, 0.02, 0.04])
+    cfg["tradeoff"]["cases"] = {"ten_particle": cfg["tradeoff"]["cases"]["ten_particle"]}
     (work / "tiny.yaml").write_text(yaml.safe_dump(cfg))
     r = snakemake(work, work / "tiny.yaml")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
@@ -106,3 +109,14 @@ def test_a_failing_run_keeps_earlier_results(tiny_run, tmp_path):
     assert r.returncode != 0
     assert "simulate" in r.stdout + r.stderr
     assert (tiny_run / "results/verdicts.json").read_text() == before
+
+
+def test_tradeoff_table_and_report_section(tiny_run):
+    records = json.loads((tiny_run / "results/tradeoff.json").read_text())
+    assert {(r["method"], r["omega_dt"]) for r in records} == {
+        ("verlet", 0.01), ("verlet", 0.02), ("verlet", 0.04), ("richardson", 0.02), ("richardson", 0.04)}
+    err = {r["omega_dt"]: r["error_max"] for r in records if r["method"] == "verlet"}
+    assert 2.5 < err[0.02] / err[0.01] < 6.5  # dt^2
+    md = (tiny_run / "results/report.md").read_text()
+    assert "## Speed against accuracy" in md and "| standard | 0.01 |" in md
+    assert (tiny_run / "results/tradeoff.png").stat().st_size > 10_000

@@ -1,0 +1,145 @@
+"""Speed against accuracy: the error of LAMMPS runs against the exact solver, per step.
+
+Each case is a chain whose exact answer theory.exact gives: the 10-particle chain's
+final velocities, and the rebound velocities of the first particles of a long chain.
+For every omega*dt of the sweep the error (max and RMS over the case's numbers) and the
+cost (wall seconds, atom-steps) are recorded; Richardson extrapolation combines each dt
+with dt/2 when both were run, (4 x(dt/2) - x(dt))/3, at the cost of both runs.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from theory.exact import solve_chain
+
+from .store import read_run
+
+#: Fit the order p of error ~ dt^p over steps small enough to be asymptotic.
+ORDER_FIT_MAX_DT = 0.1
+
+
+def case_values(run: dict, particles: int) -> np.ndarray:
+    """The case's numbers: final velocities of the first ``particles`` particles."""
+    return run["velocity"][-1, :particles]
+
+
+def reference_values(n: int, particles: int) -> np.ndarray:
+    return solve_chain(n).final_velocities[:particles]
+
+
+def _record(case, odt, method, err, ref_name, wall, steps):
+    return {"scene": case, "omega_dt": odt, "method": method, "error_max": float(np.max(np.abs(err))),
+            "error_rms": float(np.sqrt(np.mean(err ** 2))), "reference": ref_name,
+            "wall_s": float(wall), "atom_steps": int(steps)}
+
+
+def tradeoff_records(case: str, runs: list[dict], particles: int) -> list[dict]:
+    """Verlet and Richardson records of one case; runs are read_run records of one chain."""
+    runs = sorted(runs, key=lambda r: r["attrs"]["scene"]["omega_dt"])
+    n = int(runs[0]["attrs"]["scene"]["n"])
+    ref = reference_values(n, particles)
+    ref_name = f"theory.exact, N = {n}: final velocities of particles 1..{particles}"
+    by_dt = {}
+    out = []
+    for r in runs:
+        odt = float(r["attrs"]["scene"]["omega_dt"])
+        vals = case_values(r, particles)
+        cost = r["attrs"]["cost"]
+        by_dt[round(odt, 12)] = (vals, cost)
+        out.append(_record(case, odt, "verlet", vals - ref, ref_name, cost["wall_s"], cost["atom_steps"]))
+    for odt, (vals, cost) in by_dt.items():
+        half = by_dt.get(round(odt / 2, 12))
+        if half is None:
+            continue
+        rich = (4 * half[0] - vals) / 3
+        out.append(_record(case, odt, "richardson", rich - ref, ref_name, cost["wall_s"] + half[1]["wall_s"],
+                           cost["atom_steps"] + half[1]["atom_steps"]))
+    return out
+
+
+def fitted_order(records: list[dict], case: str, method: str = "verlet") -> float:
+    """p in error_max ~ dt^p over omega*dt <= ORDER_FIT_MAX_DT."""
+    pts = [(r["omega_dt"], r["error_max"]) for r in records
+           if r["scene"] == case and r["method"] == method and r["omega_dt"] <= ORDER_FIT_MAX_DT]
+    x, y = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
+    return float(np.polyfit(x, y, 1)[0])
+
+
+def cost_at_accuracy(records: list[dict], case: str, method: str, target: float) -> float | None:
+    """Atom-steps needed to reach error_max <= target, by log-log interpolation of the sweep."""
+    pts = sorted((r["atom_steps"], r["error_max"]) for r in records
+                 if r["scene"] == case and r["method"] == method)
+    for (c0, e0), (c1, e1) in zip(pts, pts[1:]):
+        if e0 > target >= e1:
+            f = (np.log(target) - np.log(e0)) / (np.log(e1) - np.log(e0))
+            return float(np.exp(np.log(c0) + f * (np.log(c1) - np.log(c0))))
+    return pts[0][0] if pts and pts[0][1] <= target else None
+
+
+def plot_tradeoff(records: list[dict], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for (case, method), marker in zip(sorted({(r["scene"], r["method"]) for r in records}), "osd^vx"):
+        pts = sorted((r["atom_steps"], r["error_max"], r["omega_dt"]) for r in records
+                     if r["scene"] == case and r["method"] == method)
+        ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker + "-", label=f"{case}, {method}")
+        for c, e, odt in pts:
+            ax.annotate(f"{odt:g}", (c, e), fontsize=6, xytext=(2, 2), textcoords="offset points")
+    ax.set_xlabel("cost (LAMMPS atom-steps)")
+    ax.set_ylabel("max error against theory.exact (v0)")
+    ax.set_title("Speed against accuracy (labels: omega*dt)", fontsize=10)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def build_tradeoff(cases: dict[str, int], run_paths: list[Path], out_json: Path, out_png: Path) -> list[dict]:
+    """cases: case name -> number of particles compared.  Writes tradeoff.json and .png."""
+    runs: dict[str, list] = {c: [] for c in cases}
+    for p in run_paths:
+        rec = read_run(p)
+        runs[rec["attrs"]["scene_name"]].append(rec)
+    records = []
+    for case, particles in cases.items():
+        records += tradeoff_records(case, runs[case], particles)
+    tmp = Path(out_json).with_suffix(".tmp")
+    tmp.write_text(json.dumps(records, indent=1) + "\n")
+    tmp.replace(out_json)
+    plot_tradeoff(records, out_png)
+    return records
+
+
+def tradeoff_summary(records: list[dict], presets: dict) -> list[str]:
+    """Markdown: the order p, Richardson's gain, and each preset's error and cost."""
+    lines = ["", "## Speed against accuracy", "", "![tradeoff](tradeoff.png)", ""]
+    cases = sorted({r["scene"] for r in records})
+    for case in cases:
+        lines.append(f"- `{case}`: plain Verlet error ~ (omega dt)^p with p = "
+                     f"{fitted_order(records, case):.2f} (fitted for omega*dt <= {ORDER_FIT_MAX_DT:g}).")
+        for target in (1e-4, 1e-6):
+            v = cost_at_accuracy(records, case, "verlet", target)
+            r = cost_at_accuracy(records, case, "richardson", target)
+            fmt = lambda c: f"{c:.3g} atom-steps" if c else "not reached in the sweep"
+            ratio = f", ratio {r / v:.2f}" if v and r else ""
+            lines.append(f"  - to reach max error {target:g}: Verlet {fmt(v)}, Richardson {fmt(r)}{ratio}")
+        best = min((r for r in records if r["scene"] == case), key=lambda r: r["error_max"])
+        lines.append(f"  - smallest error of the sweep: {best['error_max']:.2g} ({best['method']}, "
+                     f"omega*dt = {best['omega_dt']:g})")
+    lines += ["", "| preset | omega*dt | " + " | ".join(f"{c} max error | {c} atom-steps" for c in cases) + " |",
+              "|---|---|" + "---|---|" * len(cases)]
+    for name, p in presets.items():
+        row = f"| {name} | {p['omega_dt']:g} |"
+        for case in cases:
+            r = next((r for r in records if r["scene"] == case and r["method"] == "verlet"
+                      and abs(r["omega_dt"] - p["omega_dt"]) < 1e-12), None)
+            row += f" {r['error_max']:.2g} | {r['atom_steps']:.3g} |" if r else " (not in the sweep) | |"
+        lines.append(row)
+    return lines

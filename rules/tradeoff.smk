@@ -1,0 +1,71 @@
+# Speed against accuracy: every tradeoff case at every step of the sweep (make tradeoff).
+
+TR_RUN = "results/tradeoff/{case}/dt{odt}"
+TR_CASES = sorted(config["tradeoff"]["cases"]) if "tradeoff" in config else []
+
+
+def tradeoff_dirs(case):
+    return [f"results/tradeoff/{case}/dt{odt:g}" for odt in config["tradeoff"]["omega_dts"]]
+
+
+use rule lammps_input as tradeoff_input with:
+    output:
+        meta=f"{TR_RUN}/scene.json",
+        inp=f"{TR_RUN}/chain.in",
+        data=f"{TR_RUN}/chain.data",
+    params:
+        meta=lambda wc: json.dumps(tradeoff_run(config, wc.case, float(wc.odt)), sort_keys=True),
+    log:
+        f"{TR_RUN}/logs/lammps_input.txt",
+
+
+use rule simulate as tradeoff_simulate with:
+    input:
+        inp=f"{TR_RUN}/chain.in",
+        data=f"{TR_RUN}/chain.data",
+    output:
+        dump=f"{TR_RUN}/{DUMP}",
+        log=f"{TR_RUN}/lammps.log",
+    log:
+        f"{TR_RUN}/logs/simulate.txt",
+    benchmark:
+        f"{TR_RUN}/benchmark.tsv"
+
+
+for _case in TR_CASES:
+
+    rule:
+        name:
+            f"tradeoff_store_{_case}"
+        input:
+            [f"{d}/{f}" for d in tradeoff_dirs(_case) for f in ("scene.json", "chain.in", DUMP, "lammps.log",
+                                                                  "benchmark.tsv")],
+        output:
+            [f"{d}/run.h5" for d in tradeoff_dirs(_case)],
+        params:
+            dirs=tradeoff_dirs(_case),
+        log:
+            f"results/tradeoff/logs/store_{_case}.txt",
+        resources:
+            runtime=10,
+            mem_mb=2000,
+        shell:
+            "python -m analysis store {params.dirs} > {log} 2>&1"
+
+
+rule tradeoff:
+    input:
+        [f"{d}/run.h5" for c in TR_CASES for d in tradeoff_dirs(c)],
+    output:
+        json="results/tradeoff.json",
+        png=report("results/tradeoff.png", category="tradeoff"),
+    params:
+        cases=" ".join(f"{c}={config['tradeoff']['cases'][c]['particles']}" for c in TR_CASES),
+    log:
+        "results/logs/tradeoff.txt",
+    resources:
+        runtime=10,
+        mem_mb=2000,
+    shell:
+        "python -m analysis tradeoff {output.json} {output.png} --cases {params.cases}"
+        " --runs {input} > {log} 2>&1"
