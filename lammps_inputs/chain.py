@@ -59,10 +59,27 @@ def _dump_cadence(r: dict) -> str:
             f"dump_modify     traj every v_next_frame\n")
 
 
+def ghost_cutoff(scene: dict) -> float:
+    """Communication cutoff that covers the longest bond a run can make (lj units).
+
+    Energy conservation bounds every speed by v0, so two neighbours separate at most at
+    2 v0 and no bond stretches beyond 2 v0 t_end; 0.3 d more covers the neighbour skin.
+    """
+    stretch = 2.0 * scene["v0"] * scene["omega_t_end"] / math.sqrt(scene["k"] / scene["m"])
+    return max(2.0, 1.3 + stretch / scene["d"]) * scene["d"]
+
+
 def contact_block(scene: dict) -> str:
     """The contact model: force k*delta in compression, exactly zero in tension."""
     k, d = scene["k"], scene["d"]
     model = scene["contact_model"]
+    if scene["n"] == 1:
+        return """# --- Contact model: a single particle has no contact -------------------------
+# (its shrink-wrapped box has no width, so neighbours are found without bins)
+pair_style      zero 1.0
+pair_coeff      * *
+neighbor        0.3 nsq
+"""
     if model == "bond":
         return f"""# --- Contact model: one-sided harmonic bond ---------------------------------
 # Lepton's r is the stretch r - r0.  E = k r^2 / 2 for r < 0 (compression),
@@ -72,8 +89,9 @@ bond_coeff      1 {_num(d)} "0.5*{_num(k)}*r^2*step(-r)"
 pair_style      zero {_num(d)}
 pair_coeff      * *
 special_bonds   lj/coul 0.0 1.0 1.0
-# Serial runs hold every atom; under MPI a bond longer than this cutoff would be lost.
-comm_modify     cutoff {_num(2.0 * d)}
+# Under MPI a bond longer than the ghost cutoff would be lost ("Bond atoms missing"):
+# no speed exceeds v0, so no bond stretches beyond 2 v0 t_end; the cutoff covers that.
+comm_modify     cutoff {_num(ghost_cutoff(scene))}
 neighbor        {_num(0.3 * d)} bin
 neigh_modify    every 1 delay 0 check yes
 """
@@ -157,6 +175,8 @@ def chain_data(scene: dict) -> str:
              f"{n} atoms", "1 atom types"]
     if bonds:
         lines += [f"{n - 1} bonds", "1 bond types"]
+    # The box holds the chain with room on both sides; boundary s (shrink-wrap) follows
+    # the particles from there.
     lines += ["", f"{_num(-d)} {_num(n * d)} xlo xhi", f"{_num(-d / 2)} {_num(d / 2)} ylo yhi",
               f"{_num(-d / 2)} {_num(d / 2)} zlo zhi", "", "Atoms # bond", ""]
     lines += [f"{i} 1 1 {_num((i - 1) * d)} 0.0 0.0" for i in range(1, n + 1)]
