@@ -98,3 +98,26 @@ def test_the_ghost_cutoff_covers_the_longest_bond_of_a_fragmenting_chain(tmp_pat
     longest = scene["d"] + np.max(serial["ux"][:, 1:] - serial["ux"][:, :-1])
     assert longest > 3.0 * scene["d"]  # far beyond the 2 d a fixed cutoff would give
     assert longest < ghost_cutoff(scene)
+
+
+def test_the_one_float32_stage_feeds_no_claim(tmp_path, ten_scene):
+    """MDAnalysis keeps positions as float32: near 840 d that is 6e-5 d, i.e. 6e-3 v0/omega at
+    v0/omega = 0.01 d, far above the claims' tolerances.  So no observable uses them: the
+    stored displacement is the dump's float64 ux, bit for bit."""
+    from analysis.binary_dump import binary_universe
+    from analysis.store import read_run, store_run
+
+    scene = dict(ten_scene, n=840, omega_t_end=20.0, frame_times=[10.0], contact_model="pair")
+    scene.pop("frame_interval")
+    run = run_chain(tmp_path, scene)
+    store_run(dump_of(run), run / "lammps.log", run / "chain.in", "pulse", scene, "t", run / "run.h5")
+    rec = read_run(run / "run.h5")
+    uni = binary_universe(dump_of(run))
+    ts = uni.trajectory[-1]
+    lattice = np.arange(840) * scene["d"]
+    loss32 = np.abs(ts.positions[:, 0].astype(np.float64) - (lattice + ts.data["ux"])).max()
+    assert 0 < loss32 <= 840 * scene["d"] * 2.0 ** -24
+    # Where the pulse is near 800 d, float32 spacing is 6.1e-5 d = 6.1e-3 v0/omega.
+    worst = float(np.spacing(np.float32(800.0)))
+    assert worst / (scene["v0"] / np.sqrt(scene["k"] / scene["m"])) > 1e-3
+    assert np.array_equal(rec["displacement"][-1] * scene["v0"], ts.data["ux"])
