@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= $(shell nproc)
 
-.PHONY: run test venv clean report tradeoff
+.PHONY: run test venv clean report tradeoff test-slurm
 
 venv: $(STAMP)
 
@@ -32,3 +32,9 @@ test: $(STAMP)
 
 clean:
 	rm -rf results .snakemake
+
+# The workflow through SLURM: installs Debian's SLURM, runs a one-node cluster on
+# localhost, compares with a local run, and stops every daemon it started.
+test-slurm: $(STAMP)
+	bash tests/slurm/cluster.sh install
+	GCV_SLURM=1 $(BIN)/python -m pytest tests/slurm -v -p no:cacheprovider

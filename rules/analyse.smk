@@ -23,6 +23,7 @@ for _scene in SCENES:
             resources:
                 runtime=10,
                 mem_mb=2000,
+                cpus_per_task=1,
             shell:
                 "python -m analysis store {params.dirs} > {log} 2>&1"
 
@@ -39,6 +40,7 @@ rule compare:
     resources:
         runtime=5,
         mem_mb=1000,
+        cpus_per_task=1,
     shell:
         "python -m analysis compare {wildcards.scene} {output} {input} > {log} 2>&1"
 
@@ -62,5 +64,6 @@ for _scene in SCENES:
         resources:
             runtime=5,
             mem_mb=1000,
+            cpus_per_task=1,
         shell:
             "python -m analysis plot {params.scene} results/{params.scene} {input} > {log} 2>&1"

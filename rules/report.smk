@@ -22,7 +22,8 @@ rule report:
         "results/logs/report.txt",
     resources:
         runtime=2,
-        mem_mb=300,
+        mem_mb=500,
+        cpus_per_task=1,
     shell:
         "python -m analysis report {output.json} {output.md} --scenes {input.scenes}"
         " --verdicts {input.verdicts} --figures {params.figures} {params.tradeoff} > {log} 2>&1"

@@ -1,6 +1,15 @@
 # Inputs and LAMMPS runs: one directory per scene, chain length and step spacing.
 
 RUN = "results/{scene}/n{n}/{spacing}"
+
+
+def lammps_launcher(wildcards, resources):
+    """On a cluster the profile sets resources.mpi (srun): LAMMPS starts through it; locally
+    the config's lammps.command (lmp, or mpirun -np 2 lmp from the MPICH wheel)."""
+    mpi = getattr(resources, "mpi", "")
+    if mpi:
+        return f"{mpi} -n {resources.tasks} lmp"
+    return config["lammps"]["command"]
 DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]
 
 
@@ -19,9 +28,12 @@ rule lammps_input:
         meta=lambda wc: json.dumps(run_scene(config, wc.scene, int(wc.n), wc.spacing), sort_keys=True),
     log:
         f"{RUN}/logs/lammps_input.txt",
+    group:
+        "lammps"
     resources:
-        runtime=1,
-        mem_mb=200,
+        runtime=2,
+        mem_mb=300,
+        cpus_per_task=1,
     shell:
         "python -m lammps_inputs {params.meta:q} $(dirname {output.inp}) > {log} 2>&1"
 
@@ -38,10 +50,13 @@ rule simulate:
     benchmark:
         f"{RUN}/benchmark.tsv"
     params:
-        lmp=config["lammps"]["command"],
+        lmp=lammps_launcher,
+    group:
+        "lammps"
     resources:
         runtime=30,
-        mem_mb=500,
+        mem_mb=1000,
+        cpus_per_task=1,
     shell:
         "cd $(dirname {input.inp})"
         " && {params.lmp} -in chain.in -log lammps.log -screen none > $OLDPWD/{log} 2>&1"

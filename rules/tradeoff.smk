@@ -49,6 +49,7 @@ for _case in TR_CASES:
         resources:
             runtime=10,
             mem_mb=2000,
+            cpus_per_task=1,
         shell:
             "python -m analysis store {params.dirs} > {log} 2>&1"
 
@@ -66,6 +67,7 @@ rule tradeoff:
     resources:
         runtime=10,
         mem_mb=2000,
+        cpus_per_task=1,
     shell:
         "python -m analysis tradeoff {output.json} {output.png} --cases {params.cases}"
         " --runs {input} > {log} 2>&1"

@@ -1,0 +1,3 @@
+# Local runs (make run): all cores of this machine.
+cores: all
+scheduler: greedy
