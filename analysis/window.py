@@ -3,11 +3,15 @@
 Driven through the LAMMPS Python API (analysis.lammps_api) in chunks of steps:
 
 * ahead of the pulse, particles at rest are created before the precursor reaches them:
-  the window always extends ``ahead`` Airy lengths (t/8)^(1/3) beyond the front
-  (Eq. 34); the harmonic chain's precursor decays like Ai(s) there, so 6 lengths leave
-  less than 1e-5 of the crest out (analysis.scenes.PRECURSOR_AIRY_LENGTHS);
-* behind it, a particle is retired once it is out of contact, moves away from the one
-  ahead (v_i <= v_{i+1}), and stands at least ``behind`` Airy lengths behind the rear,
+  the window always extends ``ahead`` Airy lengths (t/8)^(1/3) beyond the point where
+  the precursor has fallen to ``tolerance`` of the crest.  Beyond its first lobes the
+  harmonic chain's precursor decays like Ai(s) ~ exp(-2/3 s^(3/2)), faster than any
+  exponential, so each further Airy length divides it by more than e^2;
+* behind it, a particle is retired once it is out of contact, its gap to the one ahead
+  cannot close before the run ends (far behind the pulse neighbours drift at equal
+  velocities to 1e-8 v0, so "moving apart" alone would stall the window), and it stands
+  at least ``behind`` Airy lengths behind the rear (2 by default: measured, no retired
+  particle is reached again and the velocities match the full chain to 1e-9),
   where the pulse can no longer push the particle ahead of it back.  Its final velocity
   and its retirement time are recorded; it moves ballistically from then on.
 
@@ -22,7 +26,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .scenes import PRECURSOR_AIRY_LENGTHS
+#: Below this fraction of the crest the edge detector sees the window's own free end,
+#: which reflects the precursor it truncates (measured at omega t = 1000: 1e-6 and 1e-4 keep
+#: the error below the tolerance; 1e-8 gave 1.2e-7 once; 3e-9 lets the window run away
+#: and spoils the rebound velocities by 2e-4).  A factor 10 below 1e-6 is allowed.
+MIN_TOLERANCE = 1e-7
 
 
 class RetiredContactError(RuntimeError):
@@ -65,9 +73,18 @@ def _front_index(v: np.ndarray, level: float) -> int:
 
 
 def run_window(omega_t: float, omega_dt: float = 0.01, v0: float = 0.01, chunk: float = 5.0,
-               ahead: float = PRECURSOR_AIRY_LENGTHS, behind: float = 6.0, n_max: int | None = None,
-               initial: int = 40) -> WindowResult:
-    """Run the window to omega*t = omega_t.  n_max: a finite chain of n_max particles."""
+               tolerance: float = 1e-6, ahead: float = 2.0, behind: float = 2.0,
+               n_max: int | None = None, initial: int = 40) -> WindowResult:
+    """Run the window to omega*t = omega_t.  n_max: a finite chain of n_max particles.
+
+    ``tolerance``: the precursor amplitude, relative to the crest, that may be left out.
+    """
+    if not MIN_TOLERANCE <= tolerance < 1e-2:
+        raise ValueError(f"tolerance = {tolerance!r}: the window cannot meet it; allowed range "
+                         f"[{MIN_TOLERANCE:g}, 0.01) (below {MIN_TOLERANCE:g} of the crest its free "
+                         f"end's reflection of the truncated precursor dominates)")
+    if not 0 < omega_dt < 1:
+        raise ValueError(f"omega_dt = {omega_dt!r}: allowed range (0, 1) (velocity Verlet's limit)")
     from .lammps_api import lammps
 
     d, k, m = 1.0, 1.0, 1.0
@@ -103,11 +120,14 @@ timestep        {dt}
     done = 0
     over_time = []
     ghost = None
+    changed = True
     wall0 = time.perf_counter()
     while done < total_steps:
         n = min(steps_per_chunk, total_steps - done)
         natoms = lmp.get_natoms()
-        lmp.command(f"run {n} pre {'yes' if done == 0 else 'no'} post no")
+        # Atoms created or deleted since the last chunk need LAMMPS's setup (neighbour lists).
+        lmp.command(f"run {n} pre {'yes' if changed else 'no'} post no")
+        changed = False
         atom_steps += n * natoms
         done += n
         t = done * omega_dt
@@ -117,8 +137,10 @@ timestep        {dt}
         order = np.argsort(ids)
         ids, x, v = ids[order], x[order], v[order]
         airy = (max(t, 1.0) / 8.0) ** (1.0 / 3.0)
-        # Ahead: keep `ahead` Airy lengths of resting particles beyond the precursor's edge.
-        edge = ids[_front_index(v / v0, 1e-9)]
+        # Ahead: the precursor's edge is where |v| falls to `tolerance` of the crest; keep
+        # `ahead` Airy lengths of resting particles beyond it, plus what the front crosses
+        # in a chunk (one particle per 1/omega).
+        edge = ids[_front_index(v / v0, tolerance * max(v.max() / v0, 1e-300))]
         want = int(math.ceil(edge + ahead * airy + chunk * 1.5))
         if n_max:
             want = min(want, n_max)
@@ -126,6 +148,7 @@ timestep        {dt}
         for j in new:
             lmp.command(f"create_atoms 1 single {(j - 1) * d} 0.0 0.0 units box")
         next_id += len(new)
+        changed |= bool(new)
         # Behind: retire from the back while the rule allows.
         crest = int(np.argmax(v))
         below = np.flatnonzero(v[:crest] <= 0)
@@ -133,7 +156,9 @@ timestep        {dt}
         retire = []
         for i in range(len(ids) - 1):
             gap = x[i + 1] - x[i] - d
-            if ids[i] < rear_id - behind * airy and gap > 0 and v[i] <= v[i + 1]:
+            closing = v[i] - v[i + 1]  # > 0: the gap shrinks (omega = 1 here)
+            safe = closing <= 0 or gap > closing * (omega_t - t)  # cannot close before the run ends
+            if ids[i] < rear_id - behind * airy and gap > 0 and safe:
                 retire.append(i)
             else:
                 break
@@ -150,6 +175,7 @@ timestep        {dt}
             lmp.command(f"group gone id {int(ids[0])}:{int(ids[last])}")
             lmp.command("delete_atoms group gone compress no")
             lmp.command("group gone delete")
+            changed = True
         atoms_max = max(atoms_max, lmp.get_natoms())
         over_time.append((t, lmp.get_natoms()))
     natoms = lmp.get_natoms()
