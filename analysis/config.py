@@ -20,8 +20,6 @@ SCHEMA = ROOT / "config.schema.yaml"
 
 #: Velocity Verlet on this chain is stable for omega*dt < 1 (its highest frequency is 2 omega).
 VERLET_LIMIT = 1.0
-#: The error estimate reruns every scene at twice its step, which must be stable too.
-COARSE_FACTOR = 2
 #: Largest compression, about v0/omega, allowed as a fraction of the spacing d.
 MAX_COMPRESSION_RATIO = 0.1
 #: Smallest ratio of v0/omega to the round-off of absolute positions, N d 2^-52.
@@ -76,19 +74,20 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
 
 
 def _physics_messages(name: str, sc: dict) -> list[str]:
-    from .scenes import chain_lengths, requirement_messages
+    from .scenes import SPACINGS, chain_lengths, requirement_messages
 
+    coarse = SPACINGS["2dt"]  # the error estimate reruns every scene at twice its step
     msgs = []
     key = f"scenes.{name}"
     odt = sc["omega_dt"]
     if odt >= VERLET_LIMIT:
         msgs.append(f"{key}.omega_dt = {odt!r} is at or beyond velocity Verlet's stability limit "
                     f"for this chain (omega*dt < {VERLET_LIMIT}, the highest chain frequency is 2 omega); "
-                    f"allowed range (0, {VERLET_LIMIT / COARSE_FACTOR})")
-    elif odt * COARSE_FACTOR >= VERLET_LIMIT:
-        msgs.append(f"{key}.omega_dt = {odt!r}: the error-estimate rerun at {COARSE_FACTOR}*omega_dt = "
-                    f"{odt * COARSE_FACTOR!r} would be unstable (omega*dt < {VERLET_LIMIT}); "
-                    f"allowed range (0, {VERLET_LIMIT / COARSE_FACTOR})")
+                    f"allowed range (0, {VERLET_LIMIT / coarse})")
+    elif odt * coarse >= VERLET_LIMIT:
+        msgs.append(f"{key}.omega_dt = {odt!r}: the error-estimate rerun at {coarse}*omega_dt = "
+                    f"{odt * coarse!r} would be unstable (omega*dt < {VERLET_LIMIT}); "
+                    f"allowed range (0, {VERLET_LIMIT / coarse})")
     omega = math.sqrt(sc["k"] / sc["m"])
     compression = sc["v0"] / omega
     if compression > MAX_COMPRESSION_RATIO * sc["d"]:

@@ -119,13 +119,11 @@ def pulse_scene(paths, outdir: Path) -> None:
     tt = np.array([s.time for s in shapes])
     tl = np.linspace(tt.min(), tt.max(), 200)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    base = prof.crest[0] + tl
     ax.plot(tl, pulse.front_coefficient() * tl ** (1 / 3), "C0-", label="front, theory")
     ax.plot(tl, pulse.rear_coefficient() * tl ** (1 / 3), "C1-", label="rear, theory")
     ax.plot(tt, [s.front - prof.crest[0] - s.time for s in shapes], "C0o",
             label=f"front (v = {obs.FRONT_FRACTION:g} crest), LAMMPS")
     ax.plot(tt, [s.rear - prof.crest[0] - s.time for s in shapes], "C1o", label="rear (v = 0), LAMMPS")
-    del base
     ax.set_xscale("log")
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$n - x_{max} - \omega t$")

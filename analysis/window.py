@@ -49,7 +49,6 @@ class WindowResult:
     peak_velocity: float = 0.0
     forward_momentum: float = 0.0
     atoms_over_time: list = field(default_factory=list)  #: (omega t, atoms)
-    back: tuple = ()  #: ids, gaps and velocities (v0) of the last live particles at the back
 
 
 def check_retired(ghost, x_first: float, t: float, d: float, n_retired: int, behind: float) -> None:
@@ -180,10 +179,9 @@ timestep        {dt}
         over_time.append((t, lmp.get_natoms()))
     natoms = lmp.get_natoms()
     v = np.asarray(lmp.numpy.extract_atom("v")[:natoms, 0]).copy() / v0
-    back = (ids[:6].tolist(), (x[1:7] - x[:6] - d).tolist(), (v[:6]).tolist())
     wall = time.perf_counter() - wall0
     lmp.close()
     return WindowResult(omega_t=omega_t, omega_dt=omega_dt, wall_s=wall, atom_steps=atom_steps,
                         atoms_max=atoms_max, rebound_velocities=retired_v, retire_times=retired_t,
                         peak_velocity=float(v.max()), forward_momentum=float(v[v > 0].sum()),
-                        atoms_over_time=over_time, back=back)
+                        atoms_over_time=over_time)
