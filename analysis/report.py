@@ -43,7 +43,9 @@ def build_report(verdict_files: list[Path], scene_dirs: dict[str, dict], out_jso
         records += json.loads(Path(f).read_text())
     lines = ["# Granular-chain pulse validation: report", "",
              "One verdict per claim: `pass` when the LAMMPS simulation supports the paper's printed "
-             "value within the tolerance (printed rounding plus 3x the measured dt^2 error).", "",
+             "value within the tolerance: the printed rounding plus 3 x the uncertainty (the dt^2 error "
+             "measured from runs at dt and 2 dt and, for fitted laws, the fit's error and its drift over "
+             "the fit range; each record in verdicts.json names its fit range).", "",
              "| claim | scene | paper | theory | simulation | max abs diff | tolerance | verdict |",
              "|---|---|---|---|---|---|---|---|"]
     for r in records:
