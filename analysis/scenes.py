@@ -28,20 +28,25 @@ def run_length(kind: str, scene: dict, n: int) -> float:
     return scene["omega_t_end"]
 
 
+def _edge_position(t: float, coefficient: float) -> float:
+    """x_max + omega t + c (omega t)^(1/3): a pulse edge of Eq. 34."""
+    from theory.profile import initial_pulse
+
+    return initial_pulse(7).crest[0] + t + coefficient * t ** (1.0 / 3.0)
+
+
 def front_position(t: float) -> float:
     """Where the pulse front stands at omega*t (Eq. 34 with the computed coefficients)."""
     from theory import pulse
-    from theory.profile import initial_pulse
 
-    return initial_pulse(7).crest[0] + t + pulse.front_coefficient() * t ** (1.0 / 3.0)
+    return _edge_position(t, pulse.front_coefficient())
 
 
 def rear_position(t: float) -> float:
     """Where the pulse rear stands at omega*t (Eq. 34 with the computed coefficients)."""
     from theory import pulse
-    from theory.profile import initial_pulse
 
-    return initial_pulse(7).crest[0] + t + pulse.rear_coefficient() * t ** (1.0 / 3.0)
+    return _edge_position(t, pulse.rear_coefficient())
 
 
 def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
