@@ -13,7 +13,8 @@ min_version("9.0")
 # Tools of this environment (lmp, python) come first on PATH for every rule.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
-from analysis.config import check_config, run_scene, tradeoff_run
+from analysis.config import check_config, run_scene, tradeoff_run, window_cases, window_run
+from analysis.plot import WINDOW_FIGURES
 from analysis.scenes import FIGURES, SPACINGS, chain_lengths
 from lammps_inputs.chain import DUMP_FILES
 
@@ -41,6 +42,7 @@ wildcard_constraints:
 include: "rules/simulate.smk"
 include: "rules/analyse.smk"
 include: "rules/tradeoff.smk"
+include: "rules/window.smk"
 include: "rules/report.smk"
 
 

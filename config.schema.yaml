@@ -32,6 +32,14 @@ properties:
       required: [omega_dt]
       properties:
         omega_dt: {type: number, exclusiveMinimum: 0, description: time step in units of 1/omega}
+        window:
+          type: object
+          additionalProperties: false
+          description: "overrides of the window section (the long preset's horizon)"
+          properties:
+            omega_t: {$ref: "#/definitions/window_omega_t"}
+            flyoff_n: {$ref: "#/definitions/window_flyoff_n"}
+            omega_dt: {$ref: "#/definitions/window_omega_dt"}
   tradeoff:
     type: object
     additionalProperties: false
@@ -55,6 +63,24 @@ properties:
         properties:
           ten_particle: {$ref: "#/definitions/tradeoff_case"}
           rebound: {$ref: "#/definitions/tradeoff_case"}
+  window:
+    type: object
+    additionalProperties: false
+    description: "the moving window (analysis/window.py): long-time laws, k = m = d = 1"
+    required: [why, v0, omega_dt, tolerance, ahead, behind, omega_t, samples_per_decade, flyoff_n, run_beyond]
+    properties:
+      why: {type: string}
+      v0: {type: number, exclusiveMinimum: 0, description: "impact speed in units of omega d"}
+      omega_dt: {$ref: "#/definitions/window_omega_dt"}
+      tolerance: {type: number, minimum: 1.0e-07, exclusiveMaximum: 0.01,
+                  description: "precursor amplitude, relative to the crest, that may be left out ahead"}
+      ahead: {type: number, minimum: 0, maximum: 20, description: "extra Airy lengths kept beyond the precursor's edge"}
+      behind: {type: number, minimum: 0, maximum: 20, description: "extra Airy lengths behind the rear before retiring"}
+      omega_t: {$ref: "#/definitions/window_omega_t"}
+      samples_per_decade: {type: integer, minimum: 4, maximum: 40, description: "pulse samples per decade of omega t"}
+      flyoff_n: {$ref: "#/definitions/window_flyoff_n"}
+      run_beyond: {type: number, exclusiveMinimum: 0,
+                   description: "each fly-off chain runs to omega t = N + run_beyond * N^(1/3)"}
   scenes:
     type: object
     description: the scenes to run; each name is one figure or table of the paper
@@ -77,6 +103,16 @@ x-common: &common
   thermo_interval: {type: number, exclusiveMinimum: 0, description: time between thermo rows, 1/omega}
 
 definitions:
+  window_omega_t: {type: number, minimum: 1000, maximum: 10000000,
+                   description: "horizon of the pulse run; the fits need two decades beyond omega t = 10"}
+  window_omega_dt: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5,
+                    description: "time step, 1/omega; the error estimate reruns at twice it"}
+  window_flyoff_n:
+    type: array
+    minItems: 3
+    uniqueItems: true
+    items: {type: integer, minimum: 100, maximum: 1000000}
+    description: "fly-off chain lengths N"
   tradeoff_case:
     type: object
     additionalProperties: false

@@ -11,6 +11,13 @@ presets:
   fast: {omega_dt: 0.05}
   standard: {omega_dt: 0.01}
   precise: {omega_dt: 0.0025}
+  # The moving window to omega t = 10^6 and fly-off chains to N = 10^5 (about 15 min
+  # on 2 cores); every other scene at the standard step.
+  long:
+    omega_dt: 0.01
+    window:
+      omega_t: 1000000.0
+      flyoff_n: [100, 300, 1000, 3000, 10000, 30000, 100000]
 
 x-material: &material
   k: 1.0
@@ -67,6 +74,28 @@ scenes:
     n: [200, 400, 600, 800, 1000]
     contact_model: pair
     run_beyond: 6.0
+
+# Long times (Eqs. 33, 34, 39-41) with the moving window of analysis/window.py: only the
+# particles the pulse touches are simulated.  The default horizon keeps `make run` short;
+# `preset: long` (or --config preset=long) takes it to omega t = 10^6 and N = 10^5.
+window:
+  why: >
+    The laws are asymptotic, so they are checked as far out as the window reaches:
+    the pulse is sampled 8 times per decade of omega t from 10, and the rebound velocities
+    of every particle left behind give v(n) for n up to omega t.  omega*dt = 0.05: Verlet's
+    dispersion q - q^3 (1 - (omega dt)^2)/24 biases the laws by a constant factor, measured
+    0.25 (omega dt)^2 on the crest and about 0.4 (omega dt)^2 on the width (6e-4 and 1e-3
+    here), below the fits' errors; the 2 dt run measures it.  Exponents are unbiased.
+    The precursor ahead is kept down to 1e-6 of the crest.
+  v0: 0.01
+  omega_dt: 0.05
+  tolerance: 1.0e-06
+  ahead: 0.0
+  behind: 0.0
+  omega_t: 10000.0
+  samples_per_decade: 8
+  flyoff_n: [100, 300, 1000, 3000, 10000]
+  run_beyond: 6.0
 
 # Error against the exact solver for each step: results/tradeoff.json and tradeoff.png.
 tradeoff:

@@ -4,6 +4,8 @@
     python -m analysis compare SCENE OUT RUN.h5...
     python -m analysis plot SCENE OUTDIR RUN.h5...
     python -m analysis report OUT_JSON OUT_MD SCENE_JSON... -- VERDICTS...
+    python -m analysis window RUN_JSON OUT.h5        one moving-window run (config.window_run)
+    python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5...
 """
 from __future__ import annotations
 
@@ -42,11 +44,20 @@ def main(argv=None) -> int:
     r.add_argument("--figures", nargs="*", default=[], help="figure paths relative to the report")
     r.add_argument("--tradeoff", type=Path, help="tradeoff.json, for the speed-against-accuracy section")
     r.add_argument("--presets", type=json.loads, default={}, help="the config's presets, as JSON")
+    r.add_argument("--window", type=Path, help="asymptotics.json, for the long-time section")
     t = sub.add_parser("tradeoff", help="tradeoff.json and tradeoff.png")
     t.add_argument("out_json", type=Path)
     t.add_argument("out_png", type=Path)
     t.add_argument("--cases", nargs="+", required=True, help="CASE=PARTICLES")
     t.add_argument("--runs", type=Path, nargs="+", required=True)
+    w = sub.add_parser("window", help="one moving-window run into an HDF5 record")
+    w.add_argument("run", type=json.loads, help="JSON of analysis.config.window_run")
+    w.add_argument("out", type=Path)
+    y = sub.add_parser("asymptotics", help="long-time fits, verdicts and figures from window runs")
+    y.add_argument("out_json", type=Path)
+    y.add_argument("outdir", type=Path)
+    y.add_argument("runs", type=Path, nargs="+")
+    y.add_argument("--why", default="", help="the window section's why, for the report")
     a = p.parse_args(argv)
 
     if a.cmd == "store":
@@ -79,12 +90,41 @@ def main(argv=None) -> int:
             from .tradeoff import tradeoff_summary
 
             extra = tradeoff_summary(json.loads(a.tradeoff.read_text()), a.presets)
+        if a.window:
+            from .asymptotics import summary_lines
+            from .plot import WINDOW_FIGURES
+
+            extra = list(extra) + summary_lines(json.loads(a.window.read_text()))
+            extra += [f"![{Path(f).stem}](window/{f})" for f in WINDOW_FIGURES]
         build_report(a.verdicts, scenes, a.out_json, a.out_md, extra=extra)
     elif a.cmd == "tradeoff":
         from .tradeoff import build_tradeoff
 
         cases = {c.split("=")[0]: int(c.split("=")[1]) for c in a.cases}
         build_tradeoff(cases, a.runs, a.out_json, a.out_png)
+    elif a.cmd == "window":
+        from .store import write_window
+        from .window import run_window
+
+        r = run_window(**a.run["args"])
+        attrs = {"case": a.run["case"], "spacing": a.run["spacing"], "config_sha256": a.run["config_sha256"],
+                 "args": a.run["args"], "omega_t": r.omega_t, "n_max": a.run["args"].get("n_max", 0),
+                 "lammps_version": r.lammps_version, "atoms_max": r.atoms_max,
+                 "recontacts_neglected": r.recontacts_neglected, "max_swap_ratio": r.max_swap_ratio,
+                 "physical": {"k": 1.0, "m": 1.0, "d": 1.0, "v0": a.run["args"]["v0"], "omega": 1.0, "units": "lj"},
+                 "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1}}
+        write_window(a.out, r, attrs)
+        print(f"{a.run['case']} {a.run['spacing']}: {r.wall_s:.1f} s, {r.atom_steps:.3g} atom-steps, "
+              f"at most {r.atoms_max} atoms, {len(r.rebound_velocities)} retired")
+    elif a.cmd == "asymptotics":
+        from .asymptotics import analyse, read_runs
+        from .compare import write_json
+        from .plot import window_figures
+
+        result = analyse(*read_runs(a.runs))
+        result["why"] = a.why
+        window_figures(result, a.outdir)
+        write_json(a.out_json, result)
     return 0
 
 

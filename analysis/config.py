@@ -13,6 +13,7 @@ import math
 from pathlib import Path
 
 import jsonschema
+import numpy as np
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -144,6 +145,71 @@ def _tradeoff_messages(config: dict) -> list[str]:
     return msgs
 
 
+def resolved_window(config: dict) -> dict:
+    """The window section with the preset's overrides (the long preset's horizon)."""
+    return {**config["window"], **config["presets"][config["preset"]].get("window", {})}
+
+
+def window_cases(config: dict) -> list[str]:
+    """The window runs: the pulse, and one fly-off run per chain length."""
+    if "window" not in config:
+        return []
+    return ["pulse"] + [f"flyoff_n{n}" for n in sorted(resolved_window(config)["flyoff_n"])]
+
+
+def window_run(config: dict, case: str, spacing: str) -> dict:
+    """Arguments of analysis.window.run_window for one case and spacing, plus provenance."""
+    from .scenes import SPACINGS
+
+    w = resolved_window(config)
+    odt = w["omega_dt"] * SPACINGS[spacing]
+    args = {"omega_dt": odt, "v0": w["v0"], "tolerance": w["tolerance"], "ahead": w["ahead"],
+            "behind": w["behind"]}
+    if case == "pulse":
+        top = math.log10(w["omega_t"])
+        k = np.arange(w["samples_per_decade"], int(round(top * w["samples_per_decade"])) + 1)  # from 10
+        args.update(omega_t=w["omega_t"], samples=sorted({float(x) for x in 10 ** (k / w["samples_per_decade"])}))
+    else:
+        n = int(case.removeprefix("flyoff_n"))
+        args.update(omega_t=n + w["run_beyond"] * n ** (1.0 / 3.0), n_max=n)
+    return {"case": case, "spacing": spacing, "args": args, "config_sha256": config_hash(config)}
+
+
+def _window_messages(config: dict) -> list[str]:
+    """Window values that run_window would refuse, at both spacings, before anything runs."""
+    from .scenes import SPACINGS
+    from .window import SWAP_FLOOR, check_window_args
+
+    w, msgs = resolved_window(config), []
+    src = f"presets.{config['preset']}.window" if config["presets"][config["preset"]].get("window") else "window"
+    if w["v0"] > MAX_COMPRESSION_RATIO:
+        msgs.append(f"window.v0 = {w['v0']!r}: v0/(omega d) must stay below {MAX_COMPRESSION_RATIO} (k = m = d = 1 "
+                    f"in the window); allowed range (0, {MAX_COMPRESSION_RATIO}]")
+    coarse = SPACINGS["2dt"]
+    if not w["omega_dt"] * coarse < VERLET_LIMIT:
+        msgs.append(f"{src if 'omega_dt' in config['presets'][config['preset']].get('window', {}) else 'window'}"
+                    f".omega_dt = {w['omega_dt']!r}: the error-estimate run at {coarse} x omega_dt would be "
+                    f"unstable; allowed range (0, {VERLET_LIMIT / coarse})")
+        return msgs
+    keys = {"tolerance": "tolerance", "behind": "behind", "ahead": "ahead", "omega_t": "omega_t",
+            "n_max": "flyoff_n"}
+    for case in window_cases(config):
+        for spacing in SPACINGS:
+            a = window_run(config, case, spacing)["args"]
+            try:
+                check_window_args(a["omega_t"], a["omega_dt"], a["tolerance"], SWAP_FLOOR * a["omega_dt"] ** 2,
+                                  a["behind"], a["ahead"], a.get("n_max"))
+            except ValueError as e:
+                name = keys.get(str(e).split()[0], "omega_dt")
+                where = src if name in config["presets"][config["preset"]].get("window", {}) else "window"
+                msgs.append(f"{where}.{name} (case {case}): {e}")
+                return msgs
+    if len(w["flyoff_n"]) < 3:
+        msgs.append(f"{src}.flyoff_n = {w['flyoff_n']!r}: fitting N^(1/3) and N^(-1/6) needs at least 3 chain "
+                    f"lengths")
+    return msgs
+
+
 def check_config(config: dict) -> None:
     """Raise ConfigError listing every bad value; return None when the config is valid."""
     validator = jsonschema.Draft7Validator(load_schema())
@@ -155,6 +221,8 @@ def check_config(config: dict) -> None:
             msgs += _physics_messages(name, resolved_scene(config, name))
         if "tradeoff" in config:
             msgs += _tradeoff_messages(config)
+        if "window" in config:
+            msgs += _window_messages(config)
     if msgs:
         raise ConfigError("invalid config:\n  " + "\n  ".join(msgs))
 

@@ -176,3 +176,57 @@ def flyoff(paths, outdir: Path) -> None:
 
 
 PLOTS = {"ten_particle": ten_particle, "short_chains": short_chains, "pulse": pulse_scene, "flyoff": flyoff}
+
+
+#: Figures of the long-time section, relative to results/window/.
+WINDOW_FIGURES = ["window_laws.png", "window_local_exponents.png"]
+
+
+def window_figures(result: dict, outdir: Path) -> None:
+    """The long-time laws (Eqs. 33, 39, 40, 41) on log axes and their local exponents."""
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    laws = {law["law"]: law for law in result["laws"]}
+    s = {k: np.asarray(v) for k, v in result["series"].items()}
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
+    for ax, key, name in ((axes[0, 0], "amplitude", "amplitude a(t)"), (axes[0, 0], "width", "width lambda(t)"),
+                          (axes[0, 1], "momentum", "forward momentum K_f(t)")):
+        law = laws[name]
+        ax.loglog(s["time"], s[key], "o", ms=3, label=f"window: {name}")
+        c = law["coefficient"][0]
+        ax.loglog(s["time"], c * s["time"] ** law["theory_exponent"], "-", lw=1,
+                  label=f"{c:.4g} t^{law['theory_exponent']:.3g} (last decade)")
+    axes[0, 0].set_xlabel("omega t")
+    axes[0, 1].set_xlabel("omega t")
+    v = -np.asarray(result["rebound"])
+    n = np.arange(1, v.size + 1)
+    law = laws["rebound velocity v(n)"]
+    axes[1, 0].loglog(n, v, ".", ms=1, label="-v(n), window")
+    axes[1, 0].loglog(n, -law["coefficient"][0] * n ** law["theory_exponent"], "-", lw=1,
+                      label=f"{law['coefficient'][0]:.4g} n^(-5/6)")
+    axes[1, 0].loglog(n, -pulse.rebound_coefficient() * n ** pulse.REBOUND_EXPONENT, "--", lw=1,
+                      label=f"theory {pulse.rebound_coefficient():.4g}")
+    axes[1, 0].set_xlabel("particle n")
+    for name, mark in (("fly-off count", "s"), ("end velocity v(N)", "^")):
+        if name in laws:
+            ns, y = (np.asarray(a, float) for a in laws[name]["series"])
+            axes[1, 1].loglog(ns, y, mark, label=f"{name}: {laws[name]['coefficient'][0]:.4g} "
+                              f"N^{laws[name]['theory_exponent']:.3g}")
+            axes[1, 1].loglog(ns, laws[name]["coefficient"][0] * ns ** laws[name]["theory_exponent"], "-", lw=1)
+    axes[1, 1].set_xlabel("chain length N")
+    for ax in axes.ravel():
+        ax.legend(fontsize=7)
+    _save(fig, outdir / WINDOW_FIGURES[0], "Long-time laws from the moving window (Eqs. 33, 39, 40, 41)")
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for law in result["laws"]:
+        loc = law.get("local_exponents")
+        if loc:
+            x, p, sp = (np.array(a) for a in zip(*loc))
+            line = ax.errorbar(x, p - law["theory_exponent"], yerr=sp, fmt="o-", ms=3, label=law["law"])
+            line[0].set_label(f"{law['law']} (theory {law['theory_exponent']:.4g})")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_xlabel("omega t (pulse) or n (rebound), centre of a one-decade fit")
+    ax.set_ylabel("local exponent - theory")
+    ax.legend(fontsize=7)
+    _save(fig, outdir / WINDOW_FIGURES[1], "Approach of the local exponents to -1/6, 1/3, 1/6, -5/6")

@@ -49,20 +49,26 @@ def sha256(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
-def write_run(out: Path, data: dict, attrs: dict) -> None:
-    """Write the record atomically: a failed write never replaces an existing file."""
+def _write_h5(out: Path, datasets: dict, attrs: dict) -> None:
+    """Write float64 datasets {name: (values, units)} and attributes atomically: a failed
+    write never replaces an existing file."""
     out = Path(out)
     tmp = out.with_name(out.name + ".tmp")
     with h5py.File(tmp, "w") as f:
-        for name in ("time", "displacement", "velocity"):
-            ds = f.create_dataset(name, data=np.asarray(data[name], dtype=np.float64))
-            ds.attrs["units"] = UNITS[name]
-        for name, values in data.get("thermo", {}).items():
-            ds = f.create_dataset(f"thermo/{name}", data=np.asarray(values, dtype=np.float64))
-            ds.attrs["units"] = THERMO_UNITS[name]
+        for name, (values, units) in datasets.items():
+            ds = f.create_dataset(name, data=np.asarray(values, dtype=np.float64))
+            ds.attrs["units"] = units
         for key, val in attrs.items():
             f.attrs[key] = json.dumps(val) if isinstance(val, (dict, list)) else val
     os.replace(tmp, out)
+
+
+def write_run(out: Path, data: dict, attrs: dict) -> None:
+    """Write the record of one LAMMPS run (layout in the module docstring)."""
+    datasets = {name: (data[name], UNITS[name]) for name in ("time", "displacement", "velocity")}
+    datasets.update({f"thermo/{name}": (values, THERMO_UNITS[name])
+                     for name, values in data.get("thermo", {}).items()})
+    _write_h5(out, datasets, attrs)
 
 
 def read_run(path: Path) -> dict:
@@ -71,13 +77,18 @@ def read_run(path: Path) -> dict:
         run = {name: f[name][()] for name in ("time", "displacement", "velocity")}
         run["units"] = {name: f[name].attrs["units"] for name in UNITS}
         run["thermo"] = {name: ds[()] for name, ds in f["thermo"].items()} if "thermo" in f else {}
-        attrs = {}
-        for key, val in f.attrs.items():
-            if isinstance(val, str) and val[:1] in "{[":
-                val = json.loads(val)
-            attrs[key] = val.item() if hasattr(val, "item") else val
-    run["attrs"] = attrs
+        run["attrs"] = _attrs(f)
     return run
+
+
+def _attrs(f) -> dict:
+    """A record's attributes, JSON ones decoded into dicts and lists."""
+    attrs = {}
+    for key, val in f.attrs.items():
+        if isinstance(val, str) and val[:1] in "{[":
+            val = json.loads(val)
+        attrs[key] = val.item() if hasattr(val, "item") else val
+    return attrs
 
 
 def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene: dict,
@@ -121,3 +132,44 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
     }
     write_run(out, data, attrs)
     return attrs
+
+
+#: Datasets of a window record (analysis.window.WindowResult) and their units.
+WINDOW_UNITS = {
+    "rebound/velocity": "v0", "rebound/retire_time": "1/omega", "rebound/displacement": "v0/omega",
+    "rebound/detach_lo": "1/omega", "rebound/detach_hi": "1/omega",
+    "samples/time": "1/omega", "samples/peak": "v0", "samples/crest": "particle number",
+    "samples/rear": "particle number", "samples/front": "particle number",
+    "samples/energy_ratio": "1 (kinetic over potential)", "samples/forward_momentum": "m v0",
+    "samples/forward_kinetic_energy": "E0 = m v0^2/2",
+    "final/id": "particle number", "final/displacement": "v0/omega", "final/velocity": "v0",
+    "atoms/time": "1/omega", "atoms/count": "atoms",
+}
+
+
+def write_window(out: Path, result, attrs: dict) -> None:
+    """The HDF5 record of one moving-window run (analysis.window), written atomically."""
+    samples = [s for s in result.samples if "peak" in s]
+    br = np.asarray(result.detach_brackets, float).reshape(-1, 2)
+    data = {
+        "rebound/velocity": result.rebound_velocities, "rebound/retire_time": result.retire_times,
+        "rebound/displacement": result.retire_positions, "rebound/detach_lo": br[:, 0],
+        "rebound/detach_hi": br[:, 1],
+        "final/id": result.final_ids, "final/displacement": result.final_displacement,
+        "final/velocity": result.final_velocity,
+        "atoms/time": [a[0] for a in result.atoms_over_time], "atoms/count": [a[1] for a in result.atoms_over_time],
+    }
+    for name in ("time", "peak", "crest", "rear", "front", "energy_ratio", "forward_momentum",
+                 "forward_kinetic_energy"):
+        data[f"samples/{name}"] = [s[name] for s in samples]
+    _write_h5(out, {name: (values, WINDOW_UNITS[name]) for name, values in data.items()}, attrs)
+
+
+def read_window(path: Path) -> dict:
+    """A window record: {"rebound": {...}, "samples": {...}, "final": {...}, "atoms": {...}, "attrs"}."""
+    rec = {}
+    with h5py.File(path, "r") as f:
+        for group in ("rebound", "samples", "final", "atoms"):
+            rec[group] = {name: ds[()] for name, ds in f[group].items()}
+        rec["attrs"] = _attrs(f)
+    return rec

@@ -1,22 +1,42 @@
 """A moving window around the pulse: simulate only the particles the pulse touches.
 
-Driven through the LAMMPS Python API (analysis.lammps_api) in chunks of steps:
+Driven through the LAMMPS Python API (analysis.lammps_api) in chunks of steps, in
+reduced units k = m = d = 1 (omega = 1; v0 is a parameter, results are in v0 and 1/omega):
 
-* ahead of the pulse, particles at rest are created before the precursor reaches them:
-  the window always extends ``ahead`` Airy lengths (t/8)^(1/3) beyond the point where
-  the precursor has fallen to ``tolerance`` of the crest.  Beyond its first lobes the
-  harmonic chain's precursor decays like Ai(s) ~ exp(-2/3 s^(3/2)), faster than any
-  exponential, so each further Airy length divides it by more than e^2;
-* behind it, a particle is retired once it is out of contact, its gap to the one ahead
-  cannot close before the run ends (far behind the pulse neighbours drift at equal
-  velocities to 1e-8 v0, so "moving apart" alone would stall the window), and it stands
-  at least ``behind`` Airy lengths behind the rear (2 by default: measured, no retired
-  particle is reached again and the velocities match the full chain to 1e-9),
-  where the pulse can no longer push the particle ahead of it back.  Its final velocity
-  and its retirement time are recorded; it moves ballistically from then on.
+* **Ahead** of the pulse, particles at rest are created before the precursor reaches
+  them.  The precursor's edge is where |v| has fallen to ``tolerance`` of the crest; it
+  moves at most at the largest group velocity of the chain, omega d, so a window that
+  ends one chunk length (plus 2 particles) beyond the edge at every pass never lets an
+  amplitude above the tolerance reach its free end, whose reflection is then below the
+  tolerance too.  ``ahead`` adds optional Airy lengths (t/8)^(1/3) of safety: beyond its
+  first lobes the precursor decays like Ai(s) ~ exp(-2/3 s^(3/2)).  Measured at
+  omega t = 10^4 against a window with 4 extra Airy lengths and a 1e-7 tolerance: the
+  rebound velocities differ by 2.5e-8 v0 with ahead = 0, 6e-9 with 0.5, 1.7e-9 with 1,
+  all below tolerance x crest = 2.5e-7 v0; against the full chain in tests/test_window.py.
+* **Behind** it, a particle is retired once (i) it is out of contact with the particle
+  ahead, (ii) it stands ``behind`` Airy lengths behind the rear (0 by default), and (iii)
+  the pair cannot meet again in a way that matters: it separates, or its gap cannot close
+  before the run ends at the present speeds, or it closes slower than ``swap_tolerance``
+  times the particle's speed.  No margin behind the rear is needed: the particle ahead
+  is still pushed back by the pulse, but v(n) increases with n (Eq. 40), so it ends
+  faster than the one retired behind it (measured: behind = -5 ... 4 Airy lengths give
+  identical records at omega t = 2000 and 10^4, and no re-contact).  The last case of
+  (iii) is real: far behind the pulse neighbours leave with velocities that differ by
+  less than Verlet's own error (at omega dt = 0.05, 3e-7 v0 at n = 400), so a strict
+  "separating" rule stalls the window (see SWAP_FLOOR).  Two equal masses that meet
+  through a linear contact exchange their velocities, so a neglected meeting changes
+  each record by the closing speed, below swap_tolerance of it.
+* On retirement the particle's velocity, position and time are recorded exactly (it is
+  ballistic from then on, so this is its whole future), and its detachment time as the
+  bracket (lo, hi] between the last chunk end at which one of its contacts was closed and
+  the next one.  The bracket is one chunk wide (max(5, Airy length)/omega): a contact
+  opens within 1/omega, far below a chunk, so interpolating between chunk ends is not
+  exact and is not attempted.
+* The window is re-centred by whole spacings (exact in float64) so that absolute
+  positions stay below a few 10^3 d whatever omega t: the round-off of the contact
+  force stays at 1e-13 d instead of growing to 1e-10 d at omega t = 10^6.
 
-Units: scene values in lj units as elsewhere; results in v0 and 1/omega.  The contact
-model is pair harmonic/cut (no bonds to re-wire when atoms come and go).
+The contact model is pair harmonic/cut (no bonds to re-wire when atoms come and go).
 """
 from __future__ import annotations
 
@@ -31,10 +51,32 @@ import numpy as np
 #: the error below the tolerance; 1e-8 gave 1.2e-7 once; 3e-9 lets the window run away
 #: and spoils the rebound velocities by 2e-4).  A factor 10 below 1e-6 is allowed.
 MIN_TOLERANCE = 1e-7
+#: Re-centre the window once its first particle is this far (in d) from the origin.
+RECENTRE_AT = 1000.0
+#: The window may hold at most this many Airy lengths plus WINDOW_SLACK particles;
+#: more means the retirement rule stalled (a bug or a margin that cannot be met).
+WINDOW_AIRY_LENGTHS = 60.0
+WINDOW_SLACK = 200
+#: Verlet scatters the rebound velocities of neighbours, relative to their value, by about
+#: 0.2-0.4 (omega dt)^2 up to omega t = 10^4 (measured 0.20, 0.28, 0.36 (omega dt)^2 at
+#: omega dt = 0.025, 0.05, 0.1) and 0.73 (omega dt)^2 at n = 6.6e5: far behind the pulse
+#: the physical velocity difference of neighbours (5/6) v(n)/n is 1e-6 of that scatter.
+#: A pair may therefore approach that fast without any physics in it; the swap tolerance
+#: must be at least SWAP_FLOOR (omega dt)^2, or the window stalls.
+SWAP_FLOOR = 2.0
 
 
 class RetiredContactError(RuntimeError):
     """A retired particle would have been touched again: the margin behind was too small."""
+
+
+class WindowStalledError(RuntimeError):
+    """The window grew far beyond the pulse's need: particles behind cannot be retired."""
+
+
+def airy_length(t: float) -> float:
+    """(omega t / 8)^(1/3): the length over which the pulse front changes (dispersion q^3/24)."""
+    return (max(t, 1.0) / 8.0) ** (1.0 / 3.0)
 
 
 @dataclass
@@ -45,24 +87,56 @@ class WindowResult:
     atom_steps: int
     atoms_max: int
     rebound_velocities: list = field(default_factory=list)  #: particles 1, 2, ... in order, v0
-    retire_times: list = field(default_factory=list)
+    retire_times: list = field(default_factory=list)        #: 1/omega
+    retire_positions: list = field(default_factory=list)    #: displacement from the site, v0/omega
+    detach_brackets: list = field(default_factory=list)     #: (lo, hi]: the last opening, 1/omega
     peak_velocity: float = 0.0
     forward_momentum: float = 0.0
-    atoms_over_time: list = field(default_factory=list)  #: (omega t, atoms)
+    atoms_over_time: list = field(default_factory=list)     #: (omega t, atoms)
+    samples: list = field(default_factory=list)             #: dicts, one per sample time
+    final_ids: list = field(default_factory=list)           #: particles alive at the end
+    final_displacement: list = field(default_factory=list)  #: v0/omega
+    final_velocity: list = field(default_factory=list)      #: v0
+    recontacts_neglected: int = 0
+    max_swap_ratio: float = 0.0                             #: largest closing/|v| accepted
+    lammps_version: str = ""
 
 
-def check_retired(ghost, x_first: float, t: float, d: float, n_retired: int, behind: float) -> None:
-    """Raise if the first live particle has reached the newest retired one.
+def check_retired(ghost, x_first: float, v_first: float, t: float, n_retired: int, behind: float,
+                  swap_tolerance: float) -> bool:
+    """Raise if the first live particle has reached the newest retired one and matters.
 
     ghost: (position, velocity, retirement time) of that particle, which moves ballistically.
+    Returns True when the two met at a closing speed within swap_tolerance (neglected).
     """
     if ghost is None:
-        return
-    gap = x_first - (ghost[0] + ghost[1] * (t - ghost[2])) - d
-    if gap <= 0:
-        raise RetiredContactError(f"particle {n_retired} was retired at omega t = {ghost[2]:g} but particle "
-                                  f"{n_retired + 1} reaches it at omega t = {t:g} (gap {gap:.3g}): "
-                                  f"behind = {behind} Airy lengths is too small a margin")
+        return False
+    gap = x_first - (ghost[0] + ghost[1] * (t - ghost[2])) - 1.0
+    if gap > 0:
+        return False
+    closing = ghost[1] - v_first
+    if closing <= swap_tolerance * abs(ghost[1]):
+        return True
+    raise RetiredContactError(f"particle {n_retired} was retired at omega t = {ghost[2]:g} but particle "
+                              f"{n_retired + 1} reaches it at omega t = {t:g} (gap {gap:.3g}, closing at "
+                              f"{closing:.3g}, {closing / abs(ghost[1]):.3g} of its speed, more than "
+                              f"swap_tolerance = {swap_tolerance:g}): behind = {behind} Airy lengths is "
+                              f"too small a margin")
+
+
+def check_retired_pairs(ids, gap, closing, v, t: float, omega_t: float, swap_tolerance: float) -> None:
+    """Raise if two neighbours about to be retired would meet before the run ends and matter.
+
+    ids, gap, closing, v: the particles retired now (and the newest retired before them),
+    the gaps and closing speeds of their pairs, their velocities (lj units, omega = 1).
+    """
+    meets = (closing > 0) & (gap <= closing * (omega_t - t)) & (closing > swap_tolerance * np.abs(v))
+    if meets.any():
+        i = int(np.flatnonzero(meets)[0])
+        raise RetiredContactError(
+            f"particles {int(ids[i])} and {int(ids[i]) + 1}, retired at omega t = {t:g}, would meet again at "
+            f"omega t = {t + gap[i] / closing[i]:g} < {omega_t:g} (closing at {closing[i] / abs(v[i]):.3g} of "
+            f"their speed, more than swap_tolerance = {swap_tolerance:g}): the retirement margin is too small")
 
 
 def _front_index(v: np.ndarray, level: float) -> int:
@@ -71,25 +145,75 @@ def _front_index(v: np.ndarray, level: float) -> int:
     return int(k[-1]) if k.size else 0
 
 
-def run_window(omega_t: float, omega_dt: float = 0.01, v0: float = 0.01, chunk: float = 5.0,
-               tolerance: float = 1e-6, ahead: float = 2.0, behind: float = 2.0,
-               n_max: int | None = None, initial: int = 40) -> WindowResult:
-    """Run the window to omega*t = omega_t.  n_max: a finite chain of n_max particles.
+def _sample(t: float, ids, u, v) -> dict:
+    """The pulse at one instant, in particle numbers, v0 and v0/omega (Eqs. 33-39)."""
+    from .observables import ObservableError, pulse_shape
 
-    ``tolerance``: the precursor amplitude, relative to the crest, that may be left out.
-    """
+    rec = {"time": t, "forward_momentum": float(v[v > 0].sum()),
+           "forward_kinetic_energy": float(np.sum(v[v > 0] ** 2)), "first": int(ids[0]),
+           "last": int(ids[-1])}
+    try:
+        s = pulse_shape(t, u, v)
+    except ObservableError as e:
+        rec["error"] = str(e)
+        return rec
+    off = int(ids[0]) - 1
+    rec.update(crest=s.crest + off, peak=s.peak, rear=s.rear + off, front=s.front + off,
+               energy_ratio=s.energy_ratio)
+    return rec
+
+
+def check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahead, n_max) -> None:
+    """Refuse, before anything runs, margins that cannot meet the tolerance."""
     if not MIN_TOLERANCE <= tolerance < 1e-2:
         raise ValueError(f"tolerance = {tolerance!r}: the window cannot meet it; allowed range "
                          f"[{MIN_TOLERANCE:g}, 0.01) (below {MIN_TOLERANCE:g} of the crest its free "
                          f"end's reflection of the truncated precursor dominates)")
     if not 0 < omega_dt < 1:
         raise ValueError(f"omega_dt = {omega_dt!r}: allowed range (0, 1) (velocity Verlet's limit)")
+    floor = SWAP_FLOOR * omega_dt ** 2
+    if not floor <= swap_tolerance <= max(0.05, floor):
+        raise ValueError(f"swap_tolerance = {swap_tolerance!r}: allowed range [{floor:.3g}, "
+                         f"{max(0.05, floor):.3g}] (the "
+                         f"relative error a neglected meeting of two retired particles may cause; below "
+                         f"{SWAP_FLOOR:g} (omega dt)^2 Verlet's own scatter of the rebound velocities at "
+                         f"omega_dt = {omega_dt:g} stalls the window)")
+    if not 0.0 <= behind <= 20.0:
+        raise ValueError(f"behind = {behind!r} Airy lengths: allowed range [0, 20] (an extra distance "
+                         f"behind the pulse's rear before a particle may retire)")
+    if not 0.0 <= ahead <= 20.0:
+        raise ValueError(f"ahead = {ahead!r} Airy lengths: allowed range [0, 20] (an extra distance "
+                         f"beyond the precursor's edge and what it crosses in a chunk)")
+    if not omega_t > 0:
+        raise ValueError(f"omega_t = {omega_t!r}: allowed range (0, inf)")
+    if n_max is not None and n_max < 2:
+        raise ValueError(f"n_max = {n_max!r}: allowed range [2, inf)")
+
+
+def run_window(omega_t: float, omega_dt: float = 0.01, v0: float = 0.01, chunk: float = 5.0,
+               tolerance: float = 1e-6, ahead: float = 0.0, behind: float = 0.0,
+               n_max: int | None = None, initial: int = 40, samples=(), swap_tolerance: float | None = None,
+               retire: bool = True, horizon: float | None = None) -> WindowResult:
+    """Run the window to omega*t = omega_t.  n_max: a finite chain of n_max particles.
+
+    ``tolerance``: the precursor amplitude, relative to the crest, that may be left out.
+    ``samples``: times at which the pulse is measured (see ``_sample``).  ``chunk``: the
+    shortest time between two bookkeeping passes; it grows as one Airy length.
+    ``retire=False`` keeps every particle (the same run without the window behind).
+    ``swap_tolerance``: default SWAP_FLOOR (omega dt)^2, the integrator's own scatter.
+    ``horizon``: until when a retired pair must stay apart at its present speeds (default
+    omega_t; a shorter one is a margin too small, which the driver's checks catch).
+    """
+    horizon = omega_t if horizon is None else horizon
+    if swap_tolerance is None:
+        swap_tolerance = SWAP_FLOOR * omega_dt ** 2
+    check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahead, n_max)
     from .lammps_api import lammps
 
-    d, k, m = 1.0, 1.0, 1.0
-    dt = omega_dt
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
-    span = (omega_t + 100.0) * 2.0
+    hi = 3 * RECENTRE_AT + WINDOW_AIRY_LENGTHS * airy_length(omega_t) + WINDOW_SLACK
+    if not retire:
+        hi = max(hi, (n_max or omega_t + 100.0) + 2 * RECENTRE_AT)
     n0 = min(initial, n_max) if n_max else initial
     lmp.commands_string(f"""
 units           lj
@@ -97,91 +221,143 @@ dimension       3
 boundary        f f f
 atom_style      atomic
 atom_modify     map array
-region          box block {-span} {span} -0.5 0.5 -0.5 0.5
+region          box block {-RECENTRE_AT} {hi} -0.5 0.5 -0.5 0.5
 create_box      1 box
-mass            1 {m}
+mass            1 1.0
 pair_style      harmonic/cut
-pair_coeff      * * {k / 2} {d}
+pair_coeff      * * 0.5 1.0
 neighbor        0.3 nsq
 neigh_modify    every 1 delay 0 check yes
 fix             integrate all nve
-timestep        {dt}
+timestep        {omega_dt}
 """)
-    for i in range(n0):
-        lmp.command(f"create_atoms 1 single {i * d} 0.0 0.0 units box")
+    origin = 0  # true position = LAMMPS position + origin (whole spacings)
+
+    def create(first: int, last: int) -> None:
+        ids_new = list(range(first, last + 1))
+        xs = np.zeros(3 * len(ids_new))
+        xs[0::3] = np.asarray(ids_new, float) - 1.0 - origin
+        lmp.create_atoms(len(ids_new), ids_new, [1] * len(ids_new), xs.tolist())
+
+    create(1, n0)
     lmp.command("group impactor id 1")
     lmp.command(f"velocity impactor set {v0} 0.0 0.0 units box")
     next_id = n0 + 1
-    retired_v, retired_t = [], []
-    atoms_max, atom_steps = n0, 0
-    steps_per_chunk = max(1, int(round(chunk / omega_dt)))
+    res = WindowResult(omega_t=omega_t, omega_dt=omega_dt, wall_s=0.0, atom_steps=0, atoms_max=n0,
+                       lammps_version=str(lmp.version()))
+    # Contact (j, j+1): last chunk end at which it was closed, first one after that it was open.
+    last_closed = np.zeros(next_id + 1)
+    first_open = np.full(next_id + 1, np.nan)
     total_steps = int(math.ceil(omega_t / omega_dt - 1e-9))
-    done = 0
-    over_time = []
-    ghost = None
-    changed = True
+    sample_steps = sorted({min(total_steps, int(round(s / omega_dt))) for s in samples if s > 0})
+    done, ghost, changed = 0, None, True
     wall0 = time.perf_counter()
-    while done < total_steps:
-        n = min(steps_per_chunk, total_steps - done)
-        natoms = lmp.get_natoms()
-        # Atoms created or deleted since the last chunk need LAMMPS's setup (neighbour lists).
-        lmp.command(f"run {n} pre {'yes' if changed else 'no'} post no")
-        changed = False
-        atom_steps += n * natoms
-        done += n
-        t = done * omega_dt
-        ids = np.asarray(lmp.numpy.extract_atom("id")[:natoms]).copy()
-        x = np.asarray(lmp.numpy.extract_atom("x")[:natoms, 0]).copy()
-        v = np.asarray(lmp.numpy.extract_atom("v")[:natoms, 0]).copy()
-        order = np.argsort(ids)
-        ids, x, v = ids[order], x[order], v[order]
-        airy = (max(t, 1.0) / 8.0) ** (1.0 / 3.0)
-        # Ahead: the precursor's edge is where |v| falls to `tolerance` of the crest; keep
-        # `ahead` Airy lengths of resting particles beyond it, plus what the front crosses
-        # in a chunk (one particle per 1/omega).
-        edge = ids[_front_index(v / v0, tolerance * max(v.max() / v0, 1e-300))]
-        want = int(math.ceil(edge + ahead * airy + chunk * 1.5))
-        if n_max:
-            want = min(want, n_max)
-        new = list(range(next_id, want + 1))
-        for j in new:
-            lmp.command(f"create_atoms 1 single {(j - 1) * d} 0.0 0.0 units box")
-        next_id += len(new)
-        changed |= bool(new)
-        # Behind: retire from the back while the rule allows.
-        crest = int(np.argmax(v))
-        below = np.flatnonzero(v[:crest] <= 0)
-        rear_id = ids[below[-1]] if below.size else ids[0]
-        retire = []
-        for i in range(len(ids) - 1):
-            gap = x[i + 1] - x[i] - d
-            closing = v[i] - v[i + 1]  # > 0: the gap shrinks (omega = 1 here)
-            safe = closing <= 0 or gap > closing * (omega_t - t)  # cannot close before the run ends
-            if ids[i] < rear_id - behind * airy and gap > 0 and safe:
-                retire.append(i)
-            else:
-                break
-        try:
-            check_retired(ghost, x[0], t, d, len(retired_v), behind)
-        except RetiredContactError:
-            lmp.close()
-            raise
-        if retire:
-            last = retire[-1]
-            ghost = (x[last], v[last], t)  # the newest retired particle, moving ballistically
-            retired_v += (v[: last + 1] / v0).tolist()
-            retired_t += [t] * (last + 1)
-            lmp.command(f"group gone id {int(ids[0])}:{int(ids[last])}")
-            lmp.command("delete_atoms group gone compress no")
-            lmp.command("group gone delete")
-            changed = True
-        atoms_max = max(atoms_max, lmp.get_natoms())
-        over_time.append((t, lmp.get_natoms()))
+    try:
+        while done < total_steps:
+            t_now = done * omega_dt
+            n = max(1, int(round(max(chunk, airy_length(t_now)) / omega_dt)))
+            target = min(done + n, total_steps)
+            nxt = [s for s in sample_steps if s > done]
+            if nxt and nxt[0] < target:
+                target = nxt[0]
+            n = target - done
+            natoms = lmp.get_natoms()
+            # Atoms created or deleted since the last chunk need LAMMPS's setup (neighbour lists).
+            lmp.command(f"run {n} pre {'yes' if changed else 'no'} post no")
+            changed = False
+            res.atom_steps += n * natoms
+            done += n
+            t = done * omega_dt
+            ids = np.asarray(lmp.numpy.extract_atom("id")[:natoms]).copy()
+            x = np.asarray(lmp.numpy.extract_atom("x")[:natoms, 0]).copy() + origin
+            v = np.asarray(lmp.numpy.extract_atom("v")[:natoms, 0]).copy()
+            order = np.argsort(ids)
+            ids, x, v = ids[order], x[order], v[order]
+            gap = x[1:] - x[:-1] - 1.0
+            # Contact history at chunk ends: last seen closed (gap <= 0), first seen open after it.
+            keys = ids[:-1]
+            closed = gap <= 0
+            last_closed[keys[closed]] = t
+            fresh = ~closed & ~(first_open[keys] > last_closed[keys])
+            first_open[keys[fresh]] = t
+            if done in sample_steps:
+                res.samples.append(_sample(t, ids, (x - (ids - 1)) / v0, v / v0))
+            airy = airy_length(t)
+            # Ahead: keep `ahead` Airy lengths of resting particles beyond the precursor's edge,
+            # plus what the front crosses before the next pass (one particle per 1/omega).
+            edge = ids[_front_index(v / v0, tolerance * max(v.max() / v0, 1e-300))]
+            span = max(chunk, airy_length(t + airy))  # the next chunk's length
+            want = int(math.ceil(edge + ahead * airy + span)) + 2
+            if n_max:
+                want = min(want, n_max)
+            if want >= next_id:
+                if want >= last_closed.size:
+                    grow = want + 1 - last_closed.size + 1000
+                    last_closed = np.concatenate([last_closed, np.full(grow, np.nan)])
+                    first_open = np.concatenate([first_open, np.full(grow, np.nan)])
+                last_closed[next_id - 1:want + 1] = t  # created touching, at rest: closed
+                create(next_id, want)
+                next_id = want + 1
+                changed = True
+            # Behind: retire from the back while the rule allows.
+            if retire:
+                met = check_retired(ghost, x[0], v[0], t, len(res.rebound_velocities), behind, swap_tolerance)
+                if met:
+                    res.recontacts_neglected += 1
+                    ghost = None
+                crest = int(np.argmax(v))
+                below = np.flatnonzero(v[:crest] <= 0)
+                rear_id = ids[below[-1]] if below.size else ids[0]
+                closing = v[:-1] - v[1:]  # > 0: the gap shrinks
+                ratio = np.where(closing > 0, closing / np.maximum(np.abs(v[:-1]), 1e-300), 0.0)
+                ok = ((ids[:-1] < rear_id - behind * airy) & (gap > 0)
+                      & ((closing <= 0) | (gap > closing * (horizon - t)) | (ratio <= swap_tolerance)))
+                bad = np.flatnonzero(~ok)
+                count = int(bad[0]) if bad.size else len(ok)
+                if count:
+                    last = count - 1
+                    check_retired_pairs(ids[:count], gap[:count], closing[:count], v[:count], t, omega_t,
+                                        swap_tolerance)
+                    ghost = (x[last], v[last], t)  # the newest retired particle, moving ballistically
+                    res.max_swap_ratio = max(res.max_swap_ratio, float(ratio[:count].max()))
+                    res.rebound_velocities += (v[:count] / v0).tolist()
+                    res.retire_times += [t] * count
+                    res.retire_positions += ((x[:count] - (ids[:count] - 1)) / v0).tolist()
+                    for j in ids[:count]:
+                        c = j if j == 1 or last_closed[j] >= last_closed[j - 1] else j - 1
+                        res.detach_brackets.append((float(last_closed[c]), float(first_open[c])))
+                    lmp.command(f"group gone id {int(ids[0])}:{int(ids[last])}")
+                    lmp.command("delete_atoms group gone compress no")
+                    lmp.command("group gone delete")
+                    changed = True
+                live = lmp.get_natoms()
+                if live > WINDOW_AIRY_LENGTHS * airy + WINDOW_SLACK:
+                    i = count
+                    raise WindowStalledError(
+                        f"the window holds {live} particles at omega t = {t:g}, more than "
+                        f"{WINDOW_AIRY_LENGTHS:g} Airy lengths + {WINDOW_SLACK}: particle {int(ids[i])} cannot be "
+                        f"retired (gap {gap[i]:.3g}, closing {closing[i]:.3g}, rear at {rear_id})")
+                if x[0] - origin > RECENTRE_AT:
+                    shift = int(math.floor(x[0] - origin)) - 10
+                    lmp.command(f"displace_atoms all move {-shift} 0 0 units box")
+                    origin += shift
+                    changed = True
+            res.atoms_max = max(res.atoms_max, lmp.get_natoms())
+            res.atoms_over_time.append((t, lmp.get_natoms()))
+    except Exception:
+        lmp.close()
+        raise
     natoms = lmp.get_natoms()
-    v = np.asarray(lmp.numpy.extract_atom("v")[:natoms, 0]).copy() / v0
-    wall = time.perf_counter() - wall0
+    ids = np.asarray(lmp.numpy.extract_atom("id")[:natoms]).copy()
+    x = np.asarray(lmp.numpy.extract_atom("x")[:natoms, 0]).copy() + origin
+    v = np.asarray(lmp.numpy.extract_atom("v")[:natoms, 0]).copy()
+    order = np.argsort(ids)
+    ids, x, v = ids[order], x[order], v[order] / v0
+    res.wall_s = time.perf_counter() - wall0
     lmp.close()
-    return WindowResult(omega_t=omega_t, omega_dt=omega_dt, wall_s=wall, atom_steps=atom_steps,
-                        atoms_max=atoms_max, rebound_velocities=retired_v, retire_times=retired_t,
-                        peak_velocity=float(v.max()), forward_momentum=float(v[v > 0].sum()),
-                        atoms_over_time=over_time)
+    res.final_ids = ids.tolist()
+    res.final_displacement = ((x - (ids - 1)) / v0).tolist()
+    res.final_velocity = v.tolist()
+    res.peak_velocity = float(v.max())
+    res.forward_momentum = float(v[v > 0].sum())
+    return res

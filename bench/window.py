@@ -1,16 +1,21 @@
-"""Benchmark: the moving window to omega t = T, against the full chain's cost.
+"""Benchmark: the moving window to omega t = T, against the full chain.
 
-    .venv/bin/python bench/window.py --omega-t T [--json] [--omega-dt 0.01]
+    .venv/bin/python bench/window.py --omega-t T [--json] [--omega-dt 0.05] [--full]
 
 With --json, prints one object: omega_t, omega_dt, wall_s, atom_steps, atoms_max,
 rebound_velocities (retired particles 1, 2, ..., in v0), peak_velocity and
 forward_momentum at the end.  Without it: the window's atom count over time, its cost
-against the full chain (which needs about T + 4 T^(1/3) particles for all T/dt steps),
-and its throughput.
+and throughput, and its cost against the full chain (T + 4 T^(1/3) + 20 particles for
+all T/dt steps).  --full also runs that full chain in the same process (same driver,
+every particle present from the start, none retired) and prints the measured wall-time
+and atom-step ratios and the largest differences of the rebound velocities, the peak
+velocity and the forward momentum.
 """
 import argparse
 import json
 import math
+
+import numpy as np
 
 from analysis.window import run_window
 
@@ -18,11 +23,14 @@ from analysis.window import run_window
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--omega-t", type=float, required=True)
-    ap.add_argument("--omega-dt", type=float, default=0.01)
+    ap.add_argument("--omega-dt", type=float, default=0.05)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--full", action="store_true", help="also run the full chain and compare")
     a = ap.parse_args()
     if not 0 < a.omega_dt < 1:
         ap.error(f"--omega-dt = {a.omega_dt}: allowed range (0, 1) (velocity Verlet's limit)")
+    if not a.omega_t > 0:
+        ap.error(f"--omega-t = {a.omega_t}: allowed range (0, inf)")
     r = run_window(a.omega_t, a.omega_dt)
     if a.json:
         print(json.dumps({"omega_t": r.omega_t, "omega_dt": r.omega_dt, "wall_s": r.wall_s,
@@ -30,15 +38,27 @@ def main():
                           "rebound_velocities": r.rebound_velocities, "peak_velocity": r.peak_velocity,
                           "forward_momentum": r.forward_momentum}))
         return
-    full_n = a.omega_t + 4 * a.omega_t ** (1 / 3) + 20
-    full = full_n * a.omega_t / a.omega_dt
+    full_n = math.ceil(a.omega_t + 4 * a.omega_t ** (1 / 3) + 20)
+    full = full_n * math.ceil(a.omega_t / a.omega_dt)
     step = max(1, len(r.atoms_over_time) // 12)
     print("omega t   atoms")
     for t, n in r.atoms_over_time[::step]:
         print(f"{t:8.0f} {n:7d}")
     print(f"window: {r.atom_steps:.3g} atom-steps in {r.wall_s:.1f} s ({r.atom_steps / r.wall_s / 1e6:.2f} "
-          f"Matom-steps/s), at most {r.atoms_max} atoms, {len(r.rebound_velocities)} particles retired")
-    print(f"full chain of {math.ceil(full_n)} particles: {full:.3g} atom-steps; ratio {full / r.atom_steps:.0f}")
+          f"Matom-steps/s), at most {r.atoms_max} atoms, {len(r.rebound_velocities)} particles retired, "
+          f"{r.recontacts_neglected} re-contacts neglected, largest accepted closing/|v| "
+          f"{r.max_swap_ratio:.3g} = {r.max_swap_ratio / a.omega_dt ** 2:.2f} (omega dt)^2")
+    print(f"full chain of {full_n} particles: {full:.3g} atom-steps; ratio {full / r.atom_steps:.0f}")
+    if a.full:
+        f = run_window(a.omega_t, a.omega_dt, n_max=full_n, initial=full_n, retire=False)
+        n = len(r.rebound_velocities)
+        v = np.asarray(f.final_velocity)
+        print(f"full chain run: {f.atom_steps:.3g} atom-steps in {f.wall_s:.1f} s; measured ratios: "
+              f"atom-steps {f.atom_steps / r.atom_steps:.0f}, wall {f.wall_s / r.wall_s:.0f}")
+        print(f"window - full: rebound velocities of particles 1..{n} max "
+              f"{np.abs(np.asarray(r.rebound_velocities) - v[:n]).max():.2g} v0, peak velocity "
+              f"{abs(r.peak_velocity - v.max()):.2g} v0, forward momentum "
+              f"{abs(r.forward_momentum - v[v > 0].sum()):.2g} m v0")
 
 
 if __name__ == "__main__":

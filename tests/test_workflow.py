@@ -4,6 +4,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import h5py
 import pytest
 import yaml
 
@@ -35,6 +36,7 @@ def tiny_run(tmp_path_factory):
     cfg["presets"] = {"fast": {"omega_dt": 0.04}, "standard": {"omega_dt": 0.01}}
     cfg["tradeoff"].update(omega_dts=[0.01, 0.02, 0.04])
     cfg["tradeoff"]["cases"] = {"ten_particle": cfg["tradeoff"]["cases"]["ten_particle"]}
+    cfg["window"].update(omega_t=1000.0, flyoff_n=[100, 200, 300], samples_per_decade=6)
     (work / "tiny.yaml").write_text(yaml.safe_dump(cfg))
     r = snakemake(work, work / "tiny.yaml")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
@@ -120,3 +122,22 @@ def test_tradeoff_table_and_report_section(tiny_run):
     md = (tiny_run / "results/report.md").read_text()
     assert "## Speed against accuracy" in md and "| standard | 0.01 |" in md
     assert (tiny_run / "results/tradeoff.png").stat().st_size > 10_000
+
+
+def test_the_long_time_section(tiny_run):
+    """Window runs at dt and 2 dt become fits with verdicts, local exponents and figures."""
+    res = json.loads((tiny_run / "results/window/asymptotics.json").read_text())
+    claims = {r["claim"] for r in res["records"]}
+    assert {"pulse.amplitude_exponent", "rebound.coefficient", "flyoff.count_coefficient"} <= claims
+    for r in res["records"]:
+        assert r["scene"] == "window" and r["uncertainty"] > 0 and r["statement"]
+    laws = {law["law"]: law for law in res["laws"]}
+    assert abs(laws["rebound velocity v(n)"]["exponent"][0] + 5 / 6) < 0.05
+    assert laws["amplitude a(t)"]["local_exponents"]
+    report = (tiny_run / "results/report.md").read_text()
+    assert "## Long times: the moving window" in report and "window/window_local_exponents.png" in report
+    for f in ("window_laws.png", "window_local_exponents.png"):
+        assert (tiny_run / "results/window" / f).stat().st_size > 10000
+    with h5py.File(tiny_run / "results/window/pulse/dt/window.h5") as f:
+        assert f["rebound/velocity"].attrs["units"] == "v0" and f.attrs["config_sha256"]
+        assert json.loads(f.attrs["cost"])["atom_steps"] > 0

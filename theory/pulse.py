@@ -137,3 +137,16 @@ def equipartition_ratio(t: float = 1000.0, n: int = 7) -> float:
     comp = 0.5 * np.sum(wg[None, :] * pulse_velocity(cells, t, n), axis=1)
     pe = 0.5 * np.sum(comp ** 2)
     return float(ke / pe)
+
+
+def verlet_dispersion_bias(omega_dt: float, power: float) -> float:
+    """Relative change of a law c (beta t)^power when Verlet turns beta into beta (1 - (omega dt)^2).
+
+    Far from the impact the pulse evolves by the dispersion alone, so a quantity that grows
+    as t^power through beta t is off by (1 - h^2)^power - 1 at every time: about
+    -h^2/3 for the width (power 1/3), +h^2/6 for the amplitude (-1/6), -h^2/6 for K_f
+    and for v(n) (both scale as beta^(1/6)).  Exponents are unchanged.
+    """
+    from .wave import verlet_cubic_ratio
+
+    return verlet_cubic_ratio(omega_dt) ** power - 1.0

@@ -31,3 +31,22 @@ def dispersion_eq19(q):
     """omega(q)^2 of the truncated wave equation Eq. 19: q^2 - q^4/12."""
     q = np.asarray(q, float)
     return q ** 2 - q ** 4 * laplacian_taylor(2)[1]
+
+
+def verlet_dispersion(q, omega_dt: float):
+    """Frequency Omega(q) that velocity Verlet gives the harmonic chain (omega = 1).
+
+    Each mode of omega(q) = 2 sin(q/2) is a Verlet oscillator, whose discrete frequency
+    obeys sin(Omega dt/2) = (dt/2) omega(q).
+    """
+    q = np.asarray(q, float)
+    return 2.0 / omega_dt * np.arcsin(omega_dt * np.sin(q / 2.0))
+
+
+def verlet_cubic_ratio(omega_dt: float) -> float:
+    """beta(dt)/beta(0) in Omega = q - beta q^3 + O(q^5): 1 - (omega dt)^2.
+
+    Series of verlet_dispersion: h sin(q/2) = h q/2 - h q^3/48 + ..., arcsin y = y + y^3/6,
+    so Omega = q - q^3/24 + h^2 q^3/24 + O(q^5): beta(0) = 1/24, beta(h) = (1 - h^2)/24.
+    """
+    return 1.0 - omega_dt ** 2

@@ -1,0 +1,258 @@
+"""Long-time laws from moving-window runs (analysis.window): Eqs. 33, 34, 39, 40, 41.
+
+Inputs are window records (analysis.store.read_window) at omega*dt and 2*omega*dt: one
+for the pulse to omega t = T and one per fly-off chain length N.  Each law is fitted
+
+* with a free exponent over the whole range (omega t from 10, n from 10, all N): the
+  exponent and coefficient with one-sigma errors that include the drift between the two
+  halves of the range (observables.power_fit);
+* with the theory's exponent over the last decade only, for the coefficient the paper
+  prints (the laws are asymptotic);
+* as a local exponent, a free fit over one decade sliding along the range, which shows
+  whether and how fast the law approaches its exponent.
+
+The coefficient fits become verdict records (analysis.compare.verdict) whose
+uncertainty combines the fit error and the dt^2 error from the 2 dt run.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from theory import pulse, registry
+
+from .compare import COVERAGE, verdict
+from .observables import flyoff_velocities, mean_of, power_fit
+
+#: The fits start at omega t = 10 (the issue's range) and at particle 10.
+FIRST_TIME = 10.0
+FIRST_PARTICLE = 10
+
+
+def _profile():
+    from theory.profile import initial_pulse
+
+    return initial_pulse(7)
+
+
+def pulse_series(samples: dict) -> dict:
+    """Time series of the pulse laws from window samples (units of Eqs. 33, 34, 39)."""
+    p = _profile()
+    t = samples["time"]
+    return {
+        "time": t,
+        "amplitude": samples["peak"] / p.crest[1],
+        "width": (samples["front"] - samples["rear"]) / (p.front - p.rear),
+        "front_offset": (samples["front"] - p.crest[0] - t) / t ** (1 / 3),
+        "rear_offset": (samples["rear"] - p.crest[0] - t) / t ** (1 / 3),
+        "wavelength": (samples["front"] - samples["rear"]) / t ** (1 / 3),
+        "momentum": samples["forward_momentum"],
+        "equipartition": samples["energy_ratio"],
+    }
+
+
+#: name -> (series key, claim of the coefficient, claim of the exponent, theory exponent)
+PULSE_LAWS = {
+    "amplitude a(t)": ("amplitude", "pulse.amplitude_coefficient", "pulse.amplitude_exponent",
+                       pulse.AMPLITUDE_EXPONENT),
+    "width lambda(t)": ("width", "pulse.width_coefficient", "pulse.width_exponent", pulse.WIDTH_EXPONENT),
+    "forward momentum K_f(t)": ("momentum", "pulse.momentum_coefficient", "pulse.momentum_exponent",
+                                pulse.MOMENTUM_EXPONENT),
+}
+#: Offsets of Eq. 34, constants over (omega t)^(1/3): name -> (series key, claim).
+PULSE_OFFSETS = {
+    "front, (n_f - x_max - t)/t^(1/3)": ("front_offset", "pulse.front_coefficient"),
+    "rear, (n_b - x_max - t)/t^(1/3)": ("rear_offset", "pulse.rear_coefficient"),
+    "wavelength / t^(1/3)": ("wavelength", "pulse.wavelength_coefficient"),
+}
+
+
+def local_exponents(x, y, decade: float = 1.0) -> list[tuple[float, float, float]]:
+    """(geometric centre, exponent, one-sigma) of free fits over ``decade`` sliding along x."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    lx = np.log10(x)
+    out = []
+    starts = np.arange(lx.min(), lx.max() - decade + 1e-9, decade / 4)
+    for s in starts:
+        sel = (lx >= s - 1e-9) & (lx <= s + decade + 1e-9)
+        if sel.sum() < 3:
+            continue
+        (p, _), cov = np.polyfit(lx[sel], np.log10(np.abs(y[sel])), 1, cov=True) if sel.sum() > 3 else \
+            (np.polyfit(lx[sel], np.log10(np.abs(y[sel])), 1), np.zeros((2, 2)))
+        out.append((float(10 ** (s + decade / 2)), float(p), float(np.sqrt(max(cov[0, 0], 0.0)))))
+    return out
+
+
+def approach(local: list, exponent: float) -> dict:
+    """How the local exponent approaches the theory's: its deviation at the first and last
+    windows and the rate gamma of |deviation| ~ x^-gamma over the last two decades (only
+    when the deviation keeps one sign there; otherwise it is noise around the exponent)."""
+    xs = np.array([c for c, _, _ in local])
+    dev = np.array([p - exponent for _, p, _ in local])
+    res = {"first": [float(xs[0]), float(dev[0])], "last": [float(xs[-1]), float(dev[-1])]}
+    sel = xs >= xs[-1] / 100
+    if sel.sum() >= 3 and (np.all(dev[sel] > 0) or np.all(dev[sel] < 0)):
+        res["rate"] = float(-np.polyfit(np.log(xs[sel]), np.log(np.abs(dev[sel])), 1)[0])
+    return res
+
+
+def _last_decade(x, y, exponent):
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    sel = x >= x.max() / 10 * (1 - 1e-9)
+    c, _ = power_fit(x[sel], y[sel], exponent)
+    return c
+
+
+def _law(name, x, y, y2, x2, claim_c, claim_p, exponent, cost, what):
+    """Fits of one power law at dt (x, y) and 2 dt (x2, y2) and their verdict records."""
+    c_free, p_free = power_fit(x, y)
+    c_free2, p_free2 = power_fit(x2, y2)
+    coef, coef2 = _last_decade(x, y, exponent), _last_decade(x2, y2, exponent)
+    loc = local_exponents(x, y)
+    law = {"law": name, "variable": what, "range": p_free.fit_range, "theory_exponent": exponent,
+           "exponent": [p_free.value, p_free.sigma], "coefficient_free": [c_free.value, c_free.sigma],
+           "coefficient": [coef.value, coef.sigma], "coefficient_range": coef.fit_range,
+           "local_exponents": loc, "approach": approach(loc, exponent) if loc else {}}
+    records = []
+    if claim_c:
+        records.append(_record(claim_c, coef, coef2, cost))
+    if claim_p:
+        records.append(_record(claim_p, p_free, p_free2, cost))
+    return law, records
+
+
+def _record(claim_id, m, m2, cost):
+    entry = registry.claim(claim_id)
+    r = verdict(dict(entry, scene="window"), registry.compute(entry), m, m2, cost)
+    r["statement"] = statement(entry, r, entry.get("hsj"))
+    return r
+
+
+def statement(entry, r, hsj) -> str:
+    """Plain words: is the paper's (and Hinch and Saint-Jean's) value supported or contradicted?"""
+    sim, unc = float(np.asarray(r["simulation"]).ravel()[0]), float(np.asarray(r["uncertainty"]).ravel()[0])
+    tol = float(np.asarray(r["tolerance"]).ravel()[0])
+    words = [f"long runs give {sim:.5g} +- {COVERAGE * unc:.2g} ({COVERAGE:g} sigma; fit range {r.get('fit_range', '')})"]
+    words.append(f"the paper's {entry['printed']:g} is {'supported' if r['verdict'] == 'pass' else 'contradicted'}"
+                 f" (difference {float(np.asarray(r['difference']).ravel()[0]):.3g}, tolerance {tol:.2g})")
+    words.append(f"the theory's {float(np.asarray(r['theory']).ravel()[0]):.5g} is "
+                 f"{'supported' if abs(sim - float(np.asarray(r['theory']).ravel()[0])) <= COVERAGE * unc else 'contradicted'}")
+    if hsj is not None:
+        words.append(f"Hinch and Saint-Jean's {hsj:g} is {'supported' if r['hsj_inside'] else 'contradicted'}")
+    return "; ".join(words) + "."
+
+
+def _cost(*recs) -> dict:
+    return {"wall_s": float(sum(r["attrs"]["cost"]["wall_s"] for r in recs)),
+            "atom_steps": int(sum(r["attrs"]["cost"]["atom_steps"] for r in recs))}
+
+
+def analyse(pulse_runs: dict, flyoff_runs: dict) -> dict:
+    """pulse_runs: spacing -> window record; flyoff_runs: spacing -> {N: record}."""
+    laws, records = [], []
+    fine, coarse = pulse_runs["dt"], pulse_runs["2dt"]
+    cost = _cost(fine, coarse)
+    s, s2 = pulse_series(fine["samples"]), pulse_series(coarse["samples"])
+    k, k2 = s["time"] >= FIRST_TIME, s2["time"] >= FIRST_TIME
+    for name, (key, cc, cp, e) in PULSE_LAWS.items():
+        law, recs = _law(name, s["time"][k], s[key][k], s2[key][k2], s2["time"][k2], cc, cp, e, cost, "omega t")
+        laws.append(law)
+        records += recs
+    for name, (key, cc) in PULSE_OFFSETS.items():
+        last, last2 = s["time"] >= s["time"].max() / 10, s2["time"] >= s2["time"].max() / 10
+        rng = f"omega t = {s['time'][last].min():g}..{s['time'].max():g} ({int(last.sum())} samples)"
+        m, m2 = mean_of(s[key][last], rng), mean_of(s2[key][last2], rng)
+        laws.append({"law": name, "variable": "omega t", "coefficient": [m.value, m.sigma],
+                     "coefficient_range": rng, "series": [s["time"].tolist(), s[key].tolist()]})
+        records.append(_record(cc, m, m2, cost))
+    eq = s["equipartition"][s["time"] >= s["time"].max() / 10]
+    laws.append({"law": "equipartition KE/PE", "variable": "omega t",
+                 "coefficient": [float(eq.mean()), float(eq.std())], "theory": pulse.equipartition_ratio(1e3)})
+    # v(n), Eq. 40: the retired particles' final velocities.
+    v, v2 = fine["rebound"]["velocity"], coarse["rebound"]["velocity"]
+    m = min(v.size, v2.size)
+    n = np.arange(1, m + 1)
+    sel = n >= FIRST_PARTICLE
+    law, recs = _law("rebound velocity v(n)", n[sel], v[:m][sel], v2[:m][sel], n[sel], "rebound.coefficient",
+                     "rebound.exponent", pulse.REBOUND_EXPONENT, cost, "n")
+    laws.append(law)
+    records += recs
+    # Fly-off, Eq. 41 and Sec. VII.
+    flyoff = {}
+    if flyoff_runs.get("dt"):
+        fcost = _cost(*flyoff_runs["dt"].values(), *flyoff_runs["2dt"].values())
+        ns = sorted(flyoff_runs["dt"])
+        series = {}
+        for sp in ("dt", "2dt"):
+            counts, ends = [], []
+            for N in ns:
+                fin = flyoff_runs[sp][N]["final"]
+                run = {"velocity": fin["velocity"][None, :], "displacement": fin["displacement"][None, :],
+                       "time": np.array([flyoff_runs[sp][N]["attrs"]["omega_t"]])}
+                fly = flyoff_velocities(run)
+                counts.append(fly.size)
+                ends.append(fly[-1])
+            series[sp] = (np.array(counts, float), np.array(ends))
+        for name, idx, cc, e in (("fly-off count", 0, "flyoff.count_coefficient", pulse.FLYOFF_EXPONENT),
+                                 ("end velocity v(N)", 1, "flyoff.end_velocity_coefficient",
+                                  pulse.AMPLITUDE_EXPONENT)):
+            y, y2 = series["dt"][idx], series["2dt"][idx]
+            c, p = power_fit(ns, y)
+            cf, cf2 = power_fit(ns, y, e)[0], power_fit(ns, y2, e)[0]
+            law = {"law": name, "variable": "N", "range": p.fit_range, "theory_exponent": e,
+                   "exponent": [p.value, p.sigma], "coefficient_free": [c.value, c.sigma],
+                   "coefficient": [cf.value, cf.sigma], "coefficient_range": cf.fit_range,
+                   "series": [ns, y.tolist()]}
+            laws.append(law)
+            records.append(_record(cc, cf, cf2, fcost))
+        flyoff = {"cost": fcost}
+    return {"laws": laws, "records": records, "cost": cost, "flyoff": flyoff,
+            "series": {key: s[key].tolist() for key in s}, "rebound": v.tolist()}
+
+
+def read_runs(paths: list[Path]) -> tuple[dict, dict]:
+    from .store import read_window
+
+    pulse_runs, flyoff_runs = {}, {"dt": {}, "2dt": {}}
+    for p in paths:
+        rec = read_window(p)
+        a = rec["attrs"]
+        if a["case"] == "pulse":
+            pulse_runs[a["spacing"]] = rec
+        else:
+            flyoff_runs[a["spacing"]][int(a["n_max"])] = rec
+    return pulse_runs, flyoff_runs
+
+
+def summary_lines(result: dict) -> list[str]:
+    """The report's section on the long-time laws."""
+    lines = ["", "## Long times: the moving window (Eqs. 33, 34, 39-41)", "", result.get("why", "").strip(), "",
+             f"Cost: pulse {result['cost']['wall_s']:.3g} s, {result['cost']['atom_steps']:.3g} atom-steps"
+             + (f"; fly-off {result['flyoff']['cost']['wall_s']:.3g} s, "
+                f"{result['flyoff']['cost']['atom_steps']:.3g} atom-steps" if result["flyoff"] else "")
+             + " (runs at omega*dt and 2*omega*dt).", "",
+             "| claim | paper | HSJ | theory | long runs | 3 sigma | fit range | verdict |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in result["records"]:
+        lines.append(f"| {r['claim']} | {r['paper']:.5g} | {r.get('hsj', '')} | {r['theory']:.5g} | "
+                     f"{r['simulation']:.5g} | {COVERAGE * r['uncertainty']:.2g} | {r.get('fit_range', '')} | "
+                     f"**{r['verdict']}** |")
+    lines += ["", "Free power-law fits over the whole range and the approach of the local exponent "
+              "(a free fit over one decade) to the theory's:", "",
+              "| law | range | exponent | theory | local exponent - theory: first | last | rate |",
+              "|---|---|---|---|---|---|---|"]
+    for law in result["laws"]:
+        if "exponent" not in law:
+            continue
+        ap = law.get("approach", {})
+        first = f"{ap['first'][1]:+.4f} at {ap['first'][0]:.3g}" if ap else ""
+        last = f"{ap['last'][1]:+.4f} at {ap['last'][0]:.3g}" if ap else ""
+        rate = ("" if "rate" not in ap else f"falls as x^-{ap['rate']:.2f}" if ap["rate"] > 0.1
+                else "does not fall")
+        lines.append(f"| {law['law']} | {law['range']} | {law['exponent'][0]:.4f} +- {law['exponent'][1]:.2g} | "
+                     f"{law['theory_exponent']:.4f} | {first} | {last} | {rate} |")
+    lines += ["", "Statements:", ""]
+    for r in result["records"]:
+        lines.append(f"- `{r['claim']}`: {r['statement']}")
+    return lines

@@ -1,0 +1,39 @@
+# Long times with the moving window (analysis/window.py): one job per case and spacing,
+# then the fits, verdicts and figures of the long-time laws.
+
+WINDOW_CASES = window_cases(config)
+
+
+rule window_run:
+    output:
+        "results/window/{case,pulse|flyoff_n[0-9]+}/{spacing}/window.h5",
+    params:
+        run=lambda wc: json.dumps(window_run(config, wc.case, wc.spacing), sort_keys=True),
+    log:
+        "results/window/{case}/{spacing}/logs/window.txt",
+    benchmark:
+        "results/window/{case}/{spacing}/benchmark.tsv"
+    resources:
+        runtime=30,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis window {params.run:q} {output} > {log} 2>&1"
+
+
+rule asymptotics:
+    input:
+        expand("results/window/{case}/{spacing}/window.h5", case=WINDOW_CASES, spacing=SPACINGS),
+    output:
+        json="results/window/asymptotics.json",
+        figures=[report(f"results/window/{f}", category="window") for f in WINDOW_FIGURES],
+    params:
+        why=config["window"]["why"] if WINDOW_CASES else "",
+    log:
+        "results/window/logs/asymptotics.txt",
+    resources:
+        runtime=5,
+        mem_mb=2000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis asymptotics {output.json} results/window {input} --why {params.why:q} > {log} 2>&1"
