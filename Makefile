@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= $(shell nproc)
 
-.PHONY: run test venv clean report tradeoff test-slurm
+.PHONY: run run-long test venv clean report tradeoff test-slurm
 
 venv: $(STAMP)
 
@@ -19,6 +19,11 @@ $(STAMP): pyproject.toml requirements.lock
 run: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml
 
+# The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
+# (about 10 min on 2 cores), in long/results/ so that the default results stay.
+run-long: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml --config preset=long --directory long
+
 # Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run).
 tradeoff: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml tradeoff
@@ -31,7 +36,7 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 clean:
-	rm -rf results .snakemake
+	rm -rf results long .snakemake
 
 # The workflow through SLURM: installs Debian's SLURM, runs a one-node cluster on
 # localhost, compares with a local run, and stops every daemon it started.

@@ -111,6 +111,7 @@ def main(argv=None) -> int:
                  "args": a.run["args"], "omega_t": r.omega_t, "n_max": a.run["args"].get("n_max", 0),
                  "lammps_version": r.lammps_version, "atoms_max": r.atoms_max,
                  "recontacts_neglected": r.recontacts_neglected, "max_swap_ratio": r.max_swap_ratio,
+                 "approaching_retired": r.approaching_retired, "swap_tolerance": r.swap_tolerance,
                  "physical": {"k": 1.0, "m": 1.0, "d": 1.0, "v0": a.run["args"]["v0"], "omega": 1.0, "units": "lj"},
                  "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1}}
         write_window(a.out, r, attrs)

@@ -84,6 +84,40 @@ def local_exponents(x, y, decade: float = 1.0) -> list[tuple[float, float, float
     return out
 
 
+def local_coefficients(x, y, exponent: float, decade: float = 1.0) -> list[tuple[float, float]]:
+    """(geometric centre, coefficient) of fits with the theory's exponent over sliding decades."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    lx = np.log10(x)
+    out = []
+    for s in np.arange(lx.min(), lx.max() - decade + 1e-9, decade / 4):
+        sel = (lx >= s - 1e-9) & (lx <= s + decade + 1e-9)
+        if sel.sum() >= 3:
+            c = np.exp(np.mean(np.log(np.abs(y[sel])) - exponent * np.log(x[sel]))) * np.sign(y[sel][0])
+            out.append((float(10 ** (s + decade / 2)), float(c)))
+    return out
+
+
+def extrapolate(local: list) -> dict | None:
+    """c(x) = c_inf + b x^-gamma fitted to the local coefficients of the last three decades:
+    the coefficient the law tends to, with its one-sigma error (None when it does not fit)."""
+    from scipy.optimize import curve_fit
+
+    xs, cs = (np.array(a) for a in zip(*local)) if local else (np.array([]), np.array([]))
+    sel = xs >= xs.max() / 1000 if xs.size else xs
+    if sel.sum() < 5:
+        return None
+    x, c = xs[sel], cs[sel]
+    try:
+        p, cov = curve_fit(lambda x, ci, b, g: ci + b * (x / x[0]) ** -g, x, c, p0=[c[-1], c[0] - c[-1], 0.5],
+                           maxfev=20000)
+    except (RuntimeError, ValueError):
+        return None
+    err = np.sqrt(np.diag(cov))
+    if not np.all(np.isfinite(err)) or p[2] <= 0:
+        return None
+    return {"c_inf": float(p[0]), "sigma": float(err[0]), "gamma": float(p[2]), "range": f"{x[0]:.3g}..{x[-1]:.3g}"}
+
+
 def approach(local: list, exponent: float) -> dict:
     """How the local exponent approaches the theory's: its deviation at the first and last
     windows and the rate gamma of |deviation| ~ x^-gamma over the last two decades (only
@@ -110,22 +144,35 @@ def _law(name, x, y, y2, x2, claim_c, claim_p, exponent, cost, what):
     c_free2, p_free2 = power_fit(x2, y2)
     coef, coef2 = _last_decade(x, y, exponent), _last_decade(x2, y2, exponent)
     loc = local_exponents(x, y)
+    loc_c = local_coefficients(x, y, exponent)
     law = {"law": name, "variable": what, "range": p_free.fit_range, "theory_exponent": exponent,
            "exponent": [p_free.value, p_free.sigma], "coefficient_free": [c_free.value, c_free.sigma],
            "coefficient": [coef.value, coef.sigma], "coefficient_range": coef.fit_range,
-           "local_exponents": loc, "approach": approach(loc, exponent) if loc else {}}
+           "local_exponents": loc, "approach": approach(loc, exponent) if loc else {},
+           "local_coefficients": loc_c, "extrapolated": extrapolate(loc_c)}
     records = []
     if claim_c:
-        records.append(_record(claim_c, coef, coef2, cost))
+        records.append(_record(claim_c, coef, coef2, cost, law["extrapolated"]))
     if claim_p:
         records.append(_record(claim_p, p_free, p_free2, cost))
     return law, records
 
 
-def _record(claim_id, m, m2, cost):
+def _record(claim_id, m, m2, cost, extrapolated=None):
     entry = registry.claim(claim_id)
     r = verdict(dict(entry, scene="window"), registry.compute(entry), m, m2, cost)
     r["statement"] = statement(entry, r, entry.get("hsj"))
+    if extrapolated:
+        r["extrapolated"] = extrapolated
+        e = extrapolated
+        near = []
+        for who, val in (("the paper's", entry["printed"]), ("Hinch and Saint-Jean's", entry.get("hsj"))):
+            if val is not None:
+                inside = abs(val - e["c_inf"]) <= COVERAGE * e["sigma"] + float(registry.rounding(entry))
+                near.append(f"{who} {val:g} {'inside' if inside else 'outside'}")
+        r["statement"] += (f" The coefficient per decade drifts as c_inf + b x^-{e['gamma']:.2f} over "
+                           f"{e['range']}; extrapolated, c_inf = {e['c_inf']:.5g} +- {COVERAGE * e['sigma']:.2g} "
+                           f"(3 sigma, fit error only): {', '.join(near)}.")
     return r
 
 
@@ -205,10 +252,33 @@ def analyse(pulse_runs: dict, flyoff_runs: dict) -> dict:
                    "coefficient": [cf.value, cf.sigma], "coefficient_range": cf.fit_range,
                    "series": [ns, y.tolist()]}
             laws.append(law)
-            records.append(_record(cc, cf, cf2, fcost))
+            rec = _record(cc, cf, cf2, fcost)
+            inside = abs(p.value - e) <= COVERAGE * p.sigma
+            rec["statement"] += (f" The free fit over N = {ns[0]}..{ns[-1]} gives the exponent {p.value:.4f} +- "
+                                 f"{COVERAGE * p.sigma:.2g} (3 sigma): the theory's {e:.4f} is "
+                                 f"{'supported' if inside else 'contradicted'}.")
+            records.append(rec)
         flyoff = {"cost": fcost}
     return {"laws": laws, "records": records, "cost": cost, "flyoff": flyoff,
-            "series": {key: s[key].tolist() for key in s}, "rebound": v.tolist()}
+            "series": {key: s[key].tolist() for key in s}, "rebound": v.tolist(),
+            "verlet_bias": verlet_bias(records, fine["attrs"]["args"]["omega_dt"])}
+
+
+#: Claims whose coefficient scales as beta^power through the dispersion (theory.pulse).
+BETA_POWERS = {"pulse.amplitude_coefficient": pulse.AMPLITUDE_EXPONENT, "pulse.width_coefficient": pulse.WIDTH_EXPONENT,
+               "pulse.momentum_coefficient": pulse.MOMENTUM_EXPONENT, "rebound.coefficient": pulse.MOMENTUM_EXPONENT}
+
+
+def verlet_bias(records: list, omega_dt: float) -> list[dict]:
+    """Each coefficient's change from omega*dt to 2*omega*dt against the dispersion estimate
+    (1 - (2h)^2)^p / (1 - h^2)^p - 1 of theory.pulse.verlet_dispersion_bias."""
+    out = []
+    for r in records:
+        if r["claim"] in BETA_POWERS:
+            p = BETA_POWERS[r["claim"]]
+            est = (1 + pulse.verlet_dispersion_bias(2 * omega_dt, p)) / (1 + pulse.verlet_dispersion_bias(omega_dt, p)) - 1
+            out.append({"claim": r["claim"], "measured": r["simulation_2dt"] / r["simulation"] - 1, "dispersion": est})
+    return out
 
 
 def read_runs(paths: list[Path]) -> tuple[dict, dict]:
@@ -252,6 +322,12 @@ def summary_lines(result: dict) -> list[str]:
                 else "does not fall")
         lines.append(f"| {law['law']} | {law['range']} | {law['exponent'][0]:.4f} +- {law['exponent'][1]:.2g} | "
                      f"{law['theory_exponent']:.4f} | {first} | {last} | {rate} |")
+    lines += ["", f"Verlet's bias: each coefficient at 2 omega*dt against omega*dt, and the dispersion "
+              "estimate (1 - (2h)^2)^p / (1 - h^2)^p - 1 for a law that depends on beta t as (beta t)^p "
+              "(theory.pulse.verlet_dispersion_bias).  The exponents carry no such bias.", "",
+              "| coefficient | measured | dispersion alone |", "|---|---|---|"]
+    for b in result.get("verlet_bias", []):
+        lines.append(f"| {b['claim']} | {b['measured']:+.3g} | {b['dispersion']:+.3g} |")
     lines += ["", "Statements:", ""]
     for r in result["records"]:
         lines.append(f"- `{r['claim']}`: {r['statement']}")

@@ -49,6 +49,11 @@ def rear_position(t: float) -> float:
     return _edge_position(t, pulse.rear_coefficient())
 
 
+def full_chain_length(t: float) -> int:
+    """The smallest chain whose far end the front and its precursor cannot reach by omega*t."""
+    return math.ceil(front_position(t) + PRECURSOR_AIRY_LENGTHS * (t / 8.0) ** (1.0 / 3.0))
+
+
 def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
     """Why a scene's chain or run is too small for its claims (empty when it is enough)."""
     from theory.registry import _chain, claims
@@ -69,7 +74,7 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
             msgs.append(f"{key}.n = {scene['n']!r} lacks {sorted(missing)}: the claims n6.* and n7.* need them")
     if kind == "pulse":
         t_end = scene["omega_t_end"]
-        need = math.ceil(front_position(t_end) + PRECURSOR_AIRY_LENGTHS * (t_end / 8.0) ** (1.0 / 3.0))
+        need = full_chain_length(t_end)
         if scene["n"] < need:
             msgs.append(f"{key}.n = {scene['n']!r} is too short for a run to omega*t = {t_end!r}: the front "
                         f"reaches {front_position(t_end):.1f} and its precursor needs "

@@ -57,13 +57,17 @@ RECENTRE_AT = 1000.0
 #: more means the retirement rule stalled (a bug or a margin that cannot be met).
 WINDOW_AIRY_LENGTHS = 60.0
 WINDOW_SLACK = 200
-#: Verlet scatters the rebound velocities of neighbours, relative to their value, by about
-#: 0.2-0.4 (omega dt)^2 up to omega t = 10^4 (measured 0.20, 0.28, 0.36 (omega dt)^2 at
-#: omega dt = 0.025, 0.05, 0.1) and 0.73 (omega dt)^2 at n = 6.6e5: far behind the pulse
-#: the physical velocity difference of neighbours (5/6) v(n)/n is 1e-6 of that scatter.
-#: A pair may therefore approach that fast without any physics in it; the swap tolerance
-#: must be at least SWAP_FLOOR (omega dt)^2, or the window stalls.
-SWAP_FLOOR = 2.0
+#: Verlet scatters the rebound velocities of neighbours; relative to their value the
+#: scatter grows with n, because Verlet's absolute error is set by the pulse while v(n)
+#: falls as n^(-5/6): measured 0.11 (omega dt)^2 at n = 400, 0.28 at 10^4 (0.20, 0.28,
+#: 0.36 (omega dt)^2 at omega dt = 0.025, 0.05, 0.1), 0.73 at 6.6e5 and 2.0 at 3.7e5 (a
+#: stall at SWAP_FLOOR = 2 in the long run).  Far behind the pulse the physical velocity
+#: difference of neighbours, (5/6) v(n)/n, is 1e-6 of that scatter, so pairs approach that
+#: fast without any physics in it; the swap tolerance must exceed SWAP_FLOOR (omega dt)^2,
+#: or the window stalls.  A neglected meeting would exchange two neighbours' records
+#: (each by less than the closing speed) and leaves the set of velocities, hence a fit of
+#: v(n) over thousands of particles, unchanged to first order.
+SWAP_FLOOR = 8.0
 
 
 class RetiredContactError(RuntimeError):
@@ -99,6 +103,8 @@ class WindowResult:
     final_velocity: list = field(default_factory=list)      #: v0
     recontacts_neglected: int = 0
     max_swap_ratio: float = 0.0                             #: largest closing/|v| accepted
+    approaching_retired: int = 0                            #: retired pairs that still close
+    swap_tolerance: float = 0.0
     lammps_version: str = ""
 
 
@@ -244,7 +250,7 @@ timestep        {omega_dt}
     lmp.command(f"velocity impactor set {v0} 0.0 0.0 units box")
     next_id = n0 + 1
     res = WindowResult(omega_t=omega_t, omega_dt=omega_dt, wall_s=0.0, atom_steps=0, atoms_max=n0,
-                       lammps_version=str(lmp.version()))
+                       lammps_version=str(lmp.version()), swap_tolerance=swap_tolerance)
     # Contact (j, j+1): last chunk end at which it was closed, first one after that it was open.
     last_closed = np.zeros(next_id + 1)
     first_open = np.full(next_id + 1, np.nan)
@@ -320,6 +326,7 @@ timestep        {omega_dt}
                                         swap_tolerance)
                     ghost = (x[last], v[last], t)  # the newest retired particle, moving ballistically
                     res.max_swap_ratio = max(res.max_swap_ratio, float(ratio[:count].max()))
+                    res.approaching_retired += int(np.count_nonzero(closing[:count] > 0))
                     res.rebound_velocities += (v[:count] / v0).tolist()
                     res.retire_times += [t] * count
                     res.retire_positions += ((x[:count] - (ids[:count] - 1)) / v0).tolist()

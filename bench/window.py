@@ -5,8 +5,8 @@
 With --json, prints one object: omega_t, omega_dt, wall_s, atom_steps, atoms_max,
 rebound_velocities (retired particles 1, 2, ..., in v0), peak_velocity and
 forward_momentum at the end.  Without it: the window's atom count over time, its cost
-and throughput, and its cost against the full chain (T + 4 T^(1/3) + 20 particles for
-all T/dt steps).  --full also runs that full chain in the same process (same driver,
+and throughput, and its cost against the full chain (the smallest chain its precursor
+cannot cross by T, analysis.scenes.full_chain_length, for all T/dt steps).  --full also runs that full chain in the same process (same driver,
 every particle present from the start, none retired) and prints the measured wall-time
 and atom-step ratios and the largest differences of the rebound velocities, the peak
 velocity and the forward momentum.
@@ -17,6 +17,7 @@ import math
 
 import numpy as np
 
+from analysis.scenes import full_chain_length
 from analysis.window import run_window
 
 
@@ -38,7 +39,7 @@ def main():
                           "rebound_velocities": r.rebound_velocities, "peak_velocity": r.peak_velocity,
                           "forward_momentum": r.forward_momentum}))
         return
-    full_n = math.ceil(a.omega_t + 4 * a.omega_t ** (1 / 3) + 20)
+    full_n = full_chain_length(a.omega_t)
     full = full_n * math.ceil(a.omega_t / a.omega_dt)
     step = max(1, len(r.atoms_over_time) // 12)
     print("omega t   atoms")
@@ -46,8 +47,9 @@ def main():
         print(f"{t:8.0f} {n:7d}")
     print(f"window: {r.atom_steps:.3g} atom-steps in {r.wall_s:.1f} s ({r.atom_steps / r.wall_s / 1e6:.2f} "
           f"Matom-steps/s), at most {r.atoms_max} atoms, {len(r.rebound_velocities)} particles retired, "
-          f"{r.recontacts_neglected} re-contacts neglected, largest accepted closing/|v| "
-          f"{r.max_swap_ratio:.3g} = {r.max_swap_ratio / a.omega_dt ** 2:.2f} (omega dt)^2")
+          f"{r.recontacts_neglected} re-contacts neglected, {r.approaching_retired} retired pairs still "
+          f"closing, largest accepted closing/|v| {r.max_swap_ratio:.3g} = "
+          f"{r.max_swap_ratio / a.omega_dt ** 2:.2f} (omega dt)^2")
     print(f"full chain of {full_n} particles: {full:.3g} atom-steps; ratio {full / r.atom_steps:.0f}")
     if a.full:
         f = run_window(a.omega_t, a.omega_dt, n_max=full_n, initial=full_n, retire=False)
@@ -55,10 +57,13 @@ def main():
         v = np.asarray(f.final_velocity)
         print(f"full chain run: {f.atom_steps:.3g} atom-steps in {f.wall_s:.1f} s; measured ratios: "
               f"atom-steps {f.atom_steps / r.atom_steps:.0f}, wall {f.wall_s / r.wall_s:.0f}")
-        print(f"window - full: rebound velocities of particles 1..{n} max "
-              f"{np.abs(np.asarray(r.rebound_velocities) - v[:n]).max():.2g} v0, peak velocity "
-              f"{abs(r.peak_velocity - v.max()):.2g} v0, forward momentum "
-              f"{abs(r.forward_momentum - v[v > 0].sum()):.2g} m v0")
+        w = np.asarray(r.rebound_velocities)
+        d = np.abs(w - v[:n])
+        print(f"window - full: rebound velocities of particles 1..{n} max {d.max():.2g} v0 "
+              f"({(d / np.abs(w)).max():.2g} of the velocity; swap_tolerance {r.swap_tolerance:.2g}), the same "
+              f"velocities sorted (neighbours that met in the full chain exchanged theirs) max "
+              f"{np.abs(np.sort(w) - np.sort(v[:n])).max():.2g} v0, peak velocity {abs(r.peak_velocity - v.max()):.2g}"
+              f" v0, forward momentum {abs(r.forward_momentum - v[v > 0].sum()):.2g} m v0")
 
 
 if __name__ == "__main__":

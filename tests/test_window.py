@@ -132,7 +132,7 @@ def test_a_late_recontact_is_caught_and_the_default_margin_prevents_it(monkeypat
 @pytest.mark.parametrize("kwargs, match", [
     ({"tolerance": 1e-8}, r"tolerance = 1e-08: .*allowed range \[1e-07, 0.01\)"),
     ({"tolerance": 0.05}, r"allowed range \[1e-07, 0.01\)"),
-    ({"swap_tolerance": 1e-4, "omega_dt": 0.05}, r"swap_tolerance = 0.0001: allowed range \[0.005, 0.05\]"),
+    ({"swap_tolerance": 1e-4, "omega_dt": 0.05}, r"swap_tolerance = 0.0001: allowed range \[0.02, 0.05\]"),
     ({"behind": -1.0}, r"behind = -1.0 Airy lengths: allowed range \[0, 20\]"),
     ({"ahead": 30.0}, r"ahead = 30.0 Airy lengths: allowed range \[0, 20\]"),
     ({"omega_dt": 1.0}, r"omega_dt = 1.0: allowed range \(0, 1\)"),
