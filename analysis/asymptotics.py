@@ -23,7 +23,7 @@ import numpy as np
 from theory import pulse, registry
 
 from .compare import COVERAGE, verdict
-from .observables import flyoff_velocities, mean_of, power_fit
+from .observables import flyoff_velocities, power_fit
 
 #: The fits start at omega t = 10 (the issue's range) and at particle 10.
 FIRST_TIME = 10.0
@@ -44,30 +44,26 @@ def pulse_series(samples: dict) -> dict:
         "time": t,
         "amplitude": samples["peak"] / p.crest[1],
         "width": (samples["front"] - samples["rear"]) / (p.front - p.rear),
-        "front_offset": (samples["front"] - p.crest[0] - t) / t ** (1 / 3),
-        "rear_offset": (samples["rear"] - p.crest[0] - t) / t ** (1 / 3),
-        "wavelength": (samples["front"] - samples["rear"]) / t ** (1 / 3),
+        "front_offset": samples["front"] - p.crest[0] - t,
+        "rear_offset": samples["rear"] - p.crest[0] - t,
+        "wavelength": samples["front"] - samples["rear"],
         "momentum": samples["forward_momentum"],
         "equipartition": samples["energy_ratio"],
     }
 
 
-#: name -> (series key, claim of the coefficient, claim of the exponent, theory exponent)
+#: name -> (series key, claim of the coefficient, claim of the exponent or None, theory exponent)
 PULSE_LAWS = {
     "amplitude a(t)": ("amplitude", "pulse.amplitude_coefficient", "pulse.amplitude_exponent",
                        pulse.AMPLITUDE_EXPONENT),
     "width lambda(t)": ("width", "pulse.width_coefficient", "pulse.width_exponent", pulse.WIDTH_EXPONENT),
     "forward momentum K_f(t)": ("momentum", "pulse.momentum_coefficient", "pulse.momentum_exponent",
                                 pulse.MOMENTUM_EXPONENT),
+    # Eq. 34: the edges stand at x_max + omega t + c (omega t)^(1/3).
+    "front n_f - x_max - omega t": ("front_offset", "pulse.front_coefficient", None, pulse.WIDTH_EXPONENT),
+    "rear n_b - x_max - omega t": ("rear_offset", "pulse.rear_coefficient", None, pulse.WIDTH_EXPONENT),
+    "wavelength n_f - n_b": ("wavelength", "pulse.wavelength_coefficient", None, pulse.WIDTH_EXPONENT),
 }
-#: Offsets of Eq. 34, constants over (omega t)^(1/3): name -> (series key, claim).
-PULSE_OFFSETS = {
-    "front, (n_f - x_max - t)/t^(1/3)": ("front_offset", "pulse.front_coefficient"),
-    "rear, (n_b - x_max - t)/t^(1/3)": ("rear_offset", "pulse.rear_coefficient"),
-    "wavelength / t^(1/3)": ("wavelength", "pulse.wavelength_coefficient"),
-}
-
-
 def local_exponents(x, y, decade: float = 1.0) -> list[tuple[float, float, float]]:
     """(geometric centre, exponent, one-sigma) of free fits over ``decade`` sliding along x."""
     x, y = np.asarray(x, float), np.asarray(y, float)
@@ -206,13 +202,6 @@ def analyse(pulse_runs: dict, flyoff_runs: dict) -> dict:
         law, recs = _law(name, s["time"][k], s[key][k], s2[key][k2], s2["time"][k2], cc, cp, e, cost, "omega t")
         laws.append(law)
         records += recs
-    for name, (key, cc) in PULSE_OFFSETS.items():
-        last, last2 = s["time"] >= s["time"].max() / 10, s2["time"] >= s2["time"].max() / 10
-        rng = f"omega t = {s['time'][last].min():g}..{s['time'].max():g} ({int(last.sum())} samples)"
-        m, m2 = mean_of(s[key][last], rng), mean_of(s2[key][last2], rng)
-        laws.append({"law": name, "variable": "omega t", "coefficient": [m.value, m.sigma],
-                     "coefficient_range": rng, "series": [s["time"].tolist(), s[key].tolist()]})
-        records.append(_record(cc, m, m2, cost))
     eq = s["equipartition"][s["time"] >= s["time"].max() / 10]
     laws.append({"law": "equipartition KE/PE", "variable": "omega t",
                  "coefficient": [float(eq.mean()), float(eq.std())], "theory": pulse.equipartition_ratio(1e3)})

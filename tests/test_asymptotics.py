@@ -40,5 +40,5 @@ def test_pulse_series_reads_the_laws_of_eqs_33_and_34():
     out = pulse_series(s)
     assert np.allclose(out["amplitude"], pulse.amplitude(t))
     assert np.allclose(out["width"], pulse.width(t))
-    assert np.allclose(out["front_offset"], pulse.front_coefficient())
-    assert np.allclose(out["wavelength"], pulse.wavelength_coefficient())
+    assert np.allclose(out["front_offset"], pulse.front_coefficient() * t ** (1 / 3))
+    assert np.allclose(out["wavelength"], pulse.wavelength_coefficient() * t ** (1 / 3))
