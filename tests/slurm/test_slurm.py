@@ -40,6 +40,7 @@ def reduced_config(**lammps) -> dict:
                      "short_chains": dict(cfg["scenes"]["short_chains"], n=[6, 7, 10], omega_t_end=12.5,
                                           frame_interval=0.1)}
     cfg.pop("tradeoff")
+    cfg.pop("window")  # plain rules like the others; tests/test_workflow.py runs them locally
     cfg["lammps"].update(lammps)
     return cfg
 
