@@ -199,7 +199,8 @@ def window_figures(result: dict, outdir: Path) -> None:
     axes[0, 0].set_xlabel("omega t")
     axes[0, 1].set_xlabel("omega t")
     v = -np.asarray(result["rebound"])
-    n = np.arange(1, v.size + 1)
+    n = np.unique(np.geomspace(1, v.size, 3000).astype(int))  # log-spaced particles
+    v = v[n - 1]
     law = laws["rebound velocity v(n)"]
     axes[1, 0].loglog(n, v, ".", ms=1, label="-v(n), window")
     axes[1, 0].loglog(n, -law["coefficient"][0] * n ** law["theory_exponent"], "-", lw=1,
@@ -222,8 +223,8 @@ def window_figures(result: dict, outdir: Path) -> None:
         loc = law.get("local_exponents")
         if loc:
             x, p, sp = (np.array(a) for a in zip(*loc))
-            line = ax.errorbar(x, p - law["theory_exponent"], yerr=sp, fmt="o-", ms=3, label=law["law"])
-            line[0].set_label(f"{law['law']} (theory {law['theory_exponent']:.4g})")
+            ax.errorbar(x, p - law["theory_exponent"], yerr=sp, fmt="o-", ms=3,
+                        label=f"{law['law']} (theory {law['theory_exponent']:.4g})")
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_xscale("log")
     ax.set_xlabel("omega t (pulse) or n (rebound), centre of a one-decade fit")
