@@ -28,10 +28,10 @@ reduced units k = m = d = 1 (omega = 1; v0 is a parameter, results are in v0 and
   each record by the closing speed, below swap_tolerance of it.
 * On retirement the particle's velocity, position and time are recorded exactly (it is
   ballistic from then on, so this is its whole future), and its detachment time as the
-  bracket (lo, hi] between the last chunk end at which one of its contacts was closed and
-  the next one.  The bracket is one chunk wide (max(5, Airy length)/omega): a contact
-  opens within 1/omega, far below a chunk, so interpolating between chunk ends is not
-  exact and is not attempted.
+  bracket (lo, hi]: lo is the last step at which LAMMPS saw one of its contacts
+  compressed (pair energy per atom > 0, sampled every ``detach_resolution`` (1/omega by
+  default) by fix store/state), hi = lo + that interval.  Sampling every step would make
+  it exact to one step but costs 4x per step (measured, N = 300).
 * The window is re-centred by whole spacings (exact in float64) so that absolute
   positions stay below a few 10^3 d whatever omega t: the round-off of the contact
   force stays at 1e-13 d instead of growing to 1e-10 d at omega t = 10^6.
@@ -199,7 +199,8 @@ def check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahea
 def run_window(omega_t: float, omega_dt: float = 0.01, v0: float = 0.01, chunk: float = 5.0,
                tolerance: float = 1e-6, ahead: float = 0.0, behind: float = 0.0,
                n_max: int | None = None, initial: int = 40, samples=(), swap_tolerance: float | None = None,
-               retire: bool = True, horizon: float | None = None) -> WindowResult:
+               retire: bool = True, horizon: float | None = None,
+               detach_resolution: float = 1.0) -> WindowResult:
     """Run the window to omega*t = omega_t.  n_max: a finite chain of n_max particles.
 
     ``tolerance``: the precursor amplitude, relative to the crest, that may be left out.
@@ -209,7 +210,12 @@ def run_window(omega_t: float, omega_dt: float = 0.01, v0: float = 0.01, chunk: 
     ``swap_tolerance``: default SWAP_FLOOR (omega dt)^2, the integrator's own scatter.
     ``horizon``: until when a retired pair must stay apart at its present speeds (default
     omega_t; a shorter one is a margin too small, which the driver's checks catch).
+    ``detach_resolution``: time (1/omega) between LAMMPS's samples of each particle's
+    contact, the width of the detachment brackets (measured cost per step against no
+    sampling: 4x every step, +30 % every 10 steps at N = 300; +48 % at 10 steps and
+    omega dt = 0.05 in the window to omega t = 10^5).
     """
+    detach_every = max(1, int(round(detach_resolution / omega_dt)))
     horizon = omega_t if horizon is None else horizon
     if swap_tolerance is None:
         swap_tolerance = SWAP_FLOOR * omega_dt ** 2
@@ -251,9 +257,14 @@ timestep        {omega_dt}
     next_id = n0 + 1
     res = WindowResult(omega_t=omega_t, omega_dt=omega_dt, wall_s=0.0, atom_steps=0, atoms_max=n0,
                        lammps_version=str(lmp.version()), swap_tolerance=swap_tolerance)
-    # Contact (j, j+1): last chunk end at which it was closed, first one after that it was open.
-    last_closed = np.zeros(next_id + 1)
-    first_open = np.full(next_id + 1, np.nan)
+    # Each particle's last contact, sampled inside LAMMPS every `detach_every` steps: the
+    # pair energy per atom is positive exactly while one of its contacts is compressed.
+    lmp.commands_string(f"""
+compute         contact_energy all pe/atom pair
+fix             contact_energy all ave/atom {detach_every} 1 {detach_every} c_contact_energy
+variable        last_contact atom (f_contact_energy>0)*time+(f_contact_energy<=0)*f_last_contact
+fix             last_contact all store/state {detach_every} v_last_contact
+""")
     total_steps = int(math.ceil(omega_t / omega_dt - 1e-9))
     sample_steps = sorted({min(total_steps, int(round(s / omega_dt))) for s in samples if s > 0})
     done, ghost, changed = 0, None, True
@@ -280,12 +291,6 @@ timestep        {omega_dt}
             order = np.argsort(ids)
             ids, x, v = ids[order], x[order], v[order]
             gap = x[1:] - x[:-1] - 1.0
-            # Contact history at chunk ends: last seen closed (gap <= 0), first seen open after it.
-            keys = ids[:-1]
-            closed = gap <= 0
-            last_closed[keys[closed]] = t
-            fresh = ~closed & ~(first_open[keys] > last_closed[keys])
-            first_open[keys[fresh]] = t
             if done in sample_steps:
                 res.samples.append(_sample(t, ids, (x - (ids - 1)) / v0, v / v0))
             airy = airy_length(t)
@@ -297,11 +302,6 @@ timestep        {omega_dt}
             if n_max:
                 want = min(want, n_max)
             if want >= next_id:
-                if want >= last_closed.size:
-                    grow = want + 1 - last_closed.size + 1000
-                    last_closed = np.concatenate([last_closed, np.full(grow, np.nan)])
-                    first_open = np.concatenate([first_open, np.full(grow, np.nan)])
-                last_closed[next_id - 1:want + 1] = t  # created touching, at rest: closed
                 create(next_id, want)
                 next_id = want + 1
                 changed = True
@@ -330,9 +330,9 @@ timestep        {omega_dt}
                     res.rebound_velocities += (v[:count] / v0).tolist()
                     res.retire_times += [t] * count
                     res.retire_positions += ((x[:count] - (ids[:count] - 1)) / v0).tolist()
-                    for j in ids[:count]:
-                        c = j if j == 1 or last_closed[j] >= last_closed[j - 1] else j - 1
-                        res.detach_brackets.append((float(last_closed[c]), float(first_open[c])))
+                    touched = np.asarray(lmp.numpy.extract_fix("last_contact", 1, 1))[:natoms][order][:count]
+                    lo = np.minimum(touched, t)
+                    res.detach_brackets += list(zip(lo.tolist(), np.minimum(lo + detach_every * omega_dt, t).tolist()))
                     lmp.command(f"group gone id {int(ids[0])}:{int(ids[last])}")
                     lmp.command("delete_atoms group gone compress no")
                     lmp.command("group gone delete")

@@ -27,15 +27,16 @@ def test_window_rebound_velocities_match_the_exact_chain(window200):
 
 def test_every_retired_particle_has_the_right_final_velocity_at_1000():
     """1000 particles retired by omega t = 1000 against the exact 1200-chain; the recorded
-    detachment bracket holds the exact detachment time."""
-    r = run_window(1000.0)
+    detachment bracket, 10 steps wide, holds the exact detachment time up to Verlet's
+    timing error (5e-4 at omega dt = 0.01: 3 of 981 fall that far beyond a bracket)."""
+    r = run_window(1000.0, detach_resolution=0.1)
     n = len(r.rebound_velocities)
     assert n > 900
     exact = solve_chain(1200)
     assert np.abs(np.array(r.rebound_velocities) - exact.final_velocities[:n]).max() < 5e-6
     lo, hi = np.array(r.detach_brackets).T
     d = exact.detach_times[:n]
-    assert np.all((lo < d) & (d <= hi + 1e-9)) and (hi - lo).max() <= 5.0 + 1e-9
+    assert np.all((lo - 1e-3 < d) & (d <= hi + 1e-3)) and np.allclose(hi - lo, 0.1)
 
 
 def test_a_finite_chain_flies_off_like_the_full_and_the_exact_chain():
