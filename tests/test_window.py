@@ -167,3 +167,23 @@ def test_verlet_biases_the_pulse_by_a_constant_factor():
         (1 + verlet_dispersion_bias(0.05, AMPLITUDE_EXPONENT)) - 1
     assert np.ptp(bias) < 0.1 * bias.mean()
     assert 1.0 * estimate < bias.mean() < 2.0 * estimate
+
+
+def test_the_benchmark_prints_one_json_object():
+    """bench/window.py --omega-t T --json: the fields DESIGN.md and the issue name."""
+    import json
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    out = subprocess.run([sys.executable, str(ROOT / "bench/window.py"), "--omega-t", "200", "--json"],
+                         capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    rec = json.loads(out)
+    assert set(rec) == {"omega_t", "omega_dt", "wall_s", "atom_steps", "atoms_max", "rebound_velocities",
+                        "peak_velocity", "forward_momentum"}
+    assert rec["omega_t"] == 200 and rec["atoms_max"] < 100 and len(rec["rebound_velocities"]) > 150
+    assert rec["rebound_velocities"][0] == pytest.approx(-0.1323, abs=2e-4)
+    bad = subprocess.run([sys.executable, str(ROOT / "bench/window.py"), "--omega-t", "-5", "--json"],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert bad.returncode == 2 and "--omega-t = -5.0: allowed range (0, inf)" in bad.stderr
