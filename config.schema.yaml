@@ -103,8 +103,9 @@ x-common: &common
   thermo_interval: {type: number, exclusiveMinimum: 0, description: time between thermo rows, 1/omega}
 
 definitions:
-  window_omega_t: {type: number, minimum: 1000, maximum: 10000000,
-                   description: "horizon of the pulse run; the fits need two decades beyond omega t = 10"}
+  window_omega_t: {type: number, minimum: 1000, maximum: 1000000,
+                   description: "horizon of the pulse run; the fits need two decades beyond omega t = 10,
+                     and beyond 10^6 Verlet's scatter of the rebound velocities reaches the swap floor"}
   window_omega_dt: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5,
                     description: "time step, 1/omega; the error estimate reruns at twice it"}
   window_flyoff_n:

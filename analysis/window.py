@@ -60,8 +60,8 @@ WINDOW_SLACK = 200
 #: Verlet scatters the rebound velocities of neighbours; relative to their value the
 #: scatter grows with n, because Verlet's absolute error is set by the pulse while v(n)
 #: falls as n^(-5/6): measured 0.11 (omega dt)^2 at n = 400, 0.28 at 10^4 (0.20, 0.28,
-#: 0.36 (omega dt)^2 at omega dt = 0.025, 0.05, 0.1), 0.73 at 6.6e5 and 2.0 at 3.7e5 (a
-#: stall at SWAP_FLOOR = 2 in the long run).  Far behind the pulse the physical velocity
+#: 0.36 (omega dt)^2 at omega dt = 0.025, 0.05, 0.1), 1.1 at 10^5, 2.0 at 3.7e5 (a stall
+#: at SWAP_FLOOR = 2 in the long run) and 5.85 at 10^6, the config's largest horizon.  Far behind the pulse the physical velocity
 #: difference of neighbours, (5/6) v(n)/n, is 1e-6 of that scatter, so pairs approach that
 #: fast without any physics in it; the swap tolerance must exceed SWAP_FLOOR (omega dt)^2,
 #: or the window stalls.  A neglected meeting would exchange two neighbours' records

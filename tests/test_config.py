@@ -147,7 +147,7 @@ def test_tradeoff_step_beyond_the_limit(config):
 @pytest.mark.parametrize("key, value, fragments", [
     ("tolerance", 1e-9, ["window.tolerance = 1e-09", "allowed range [1e-07, 0.01)"]),
     ("omega_dt", 0.6, ["window.omega_dt = 0.6", "allowed range (0, 0.5)"]),
-    ("omega_t", 100.0, ["window.omega_t = 100.0", "allowed range [1000, 10000000]"]),
+    ("omega_t", 100.0, ["window.omega_t = 100.0", "allowed range [1000, 1000000]"]),
     ("flyoff_n", [100, 200], ["window.flyoff_n", "[100, 200]"]),
     ("flyoff_n", [10, 200, 300], ["window.flyoff_n.0 = 10", "allowed range [100, 1000000]"]),
     ("behind", -1.0, ["window.behind = -1.0", "allowed range [0, 20]"]),
@@ -166,5 +166,5 @@ def test_the_long_preset_reaches_omega_t_a_million(config):
     pulse = window_run(config, "pulse", "dt")["args"]
     assert pulse["omega_t"] == 1e6 and pulse["samples"][0] == 10.0 and pulse["samples"][-1] == 1e6
     assert "flyoff_n100000" in window_cases(config)
-    config["presets"]["long"]["window"]["omega_t"] = 1e8
-    refused(config, "presets.long.window.omega_t = 100000000.0", "allowed range [1000, 10000000]")
+    config["presets"]["long"]["window"]["omega_t"] = 1e7
+    refused(config, "presets.long.window.omega_t = 10000000.0", "allowed range [1000, 1000000]")
