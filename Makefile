@@ -20,7 +20,7 @@ run: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
-# (about 10 min on 2 cores), in long/results/ so that the default results stay.
+# (about 7 min on 2 cores), in long/results/ so that the default results stay.
 run-long: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml --config preset=long --directory long
 

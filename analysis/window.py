@@ -211,9 +211,9 @@ def run_window(omega_t: float, omega_dt: float = 0.01, v0: float = 0.01, chunk: 
     ``horizon``: until when a retired pair must stay apart at its present speeds (default
     omega_t; a shorter one is a margin too small, which the driver's checks catch).
     ``detach_resolution``: time (1/omega) between LAMMPS's samples of each particle's
-    contact, the width of the detachment brackets (measured cost per step against no
-    sampling: 4x every step, +30 % every 10 steps at N = 300; +48 % at 10 steps and
-    omega dt = 0.05 in the window to omega t = 10^5).
+    contact, the width of the detachment brackets (measured cost against no sampling:
+    4x every step and +30 % every 10 steps on a 300-chain; +16 % for the default 1/omega
+    (20 steps) and +21 % for 0.5/omega in the window to omega t = 3e4 at omega dt = 0.05).
     """
     detach_every = max(1, int(round(detach_resolution / omega_dt)))
     horizon = omega_t if horizon is None else horizon
@@ -339,7 +339,7 @@ fix             last_contact all store/state {detach_every} v_last_contact
                     changed = True
                 live = lmp.get_natoms()
                 if live > WINDOW_AIRY_LENGTHS * airy + WINDOW_SLACK:
-                    i = count
+                    i = min(count, gap.size - 1)
                     raise WindowStalledError(
                         f"the window holds {live} particles at omega t = {t:g}, more than "
                         f"{WINDOW_AIRY_LENGTHS:g} Airy lengths + {WINDOW_SLACK}: particle {int(ids[i])} cannot be "
