@@ -23,22 +23,16 @@ import numpy as np
 from theory import pulse, registry
 
 from .compare import COVERAGE, verdict
-from .observables import flyoff_velocities, power_fit
+from .observables import flyoff_velocities, power_fit, theory_profile
 
 #: The fits start at omega t = 10 (the issue's range) and at particle 10.
 FIRST_TIME = 10.0
 FIRST_PARTICLE = 10
 
 
-def _profile():
-    from theory.profile import initial_pulse
-
-    return initial_pulse(7)
-
-
 def pulse_series(samples: dict) -> dict:
     """Time series of the pulse laws from window samples (units of Eqs. 33, 34, 39)."""
-    p = _profile()
+    p = theory_profile()
     t = samples["time"]
     return {
         "time": t,
@@ -64,33 +58,35 @@ PULSE_LAWS = {
     "rear n_b - x_max - omega t": ("rear_offset", "pulse.rear_coefficient", None, pulse.WIDTH_EXPONENT),
     "wavelength n_f - n_b": ("wavelength", "pulse.wavelength_coefficient", None, pulse.WIDTH_EXPONENT),
 }
+def _decades(x, decade: float):
+    """(geometric centre, selection) of windows one ``decade`` wide sliding by a quarter of it."""
+    lx = np.log10(x)
+    for s in np.arange(lx.min(), lx.max() - decade + 1e-9, decade / 4):
+        sel = (lx >= s - 1e-9) & (lx <= s + decade + 1e-9)
+        if sel.sum() >= 3:
+            yield float(10 ** (s + decade / 2)), sel
+
+
 def local_exponents(x, y, decade: float = 1.0) -> list[tuple[float, float, float]]:
     """(geometric centre, exponent, one-sigma) of free fits over ``decade`` sliding along x."""
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    lx = np.log10(x)
+    x, y = np.asarray(x, float), np.log10(np.abs(np.asarray(y, float)))
     out = []
-    starts = np.arange(lx.min(), lx.max() - decade + 1e-9, decade / 4)
-    for s in starts:
-        sel = (lx >= s - 1e-9) & (lx <= s + decade + 1e-9)
-        if sel.sum() < 3:
-            continue
-        (p, _), cov = np.polyfit(lx[sel], np.log10(np.abs(y[sel])), 1, cov=True) if sel.sum() > 3 else \
-            (np.polyfit(lx[sel], np.log10(np.abs(y[sel])), 1), np.zeros((2, 2)))
-        out.append((float(10 ** (s + decade / 2)), float(p), float(np.sqrt(max(cov[0, 0], 0.0)))))
+    for centre, sel in _decades(x, decade):
+        lx = np.log10(x[sel])
+        if sel.sum() > 3:
+            (p, _), cov = np.polyfit(lx, y[sel], 1, cov=True)
+            sigma = float(np.sqrt(max(cov[0, 0], 0.0)))
+        else:
+            p, sigma = np.polyfit(lx, y[sel], 1)[0], 0.0
+        out.append((centre, float(p), sigma))
     return out
 
 
 def local_coefficients(x, y, exponent: float, decade: float = 1.0) -> list[tuple[float, float]]:
     """(geometric centre, coefficient) of fits with the theory's exponent over sliding decades."""
     x, y = np.asarray(x, float), np.asarray(y, float)
-    lx = np.log10(x)
-    out = []
-    for s in np.arange(lx.min(), lx.max() - decade + 1e-9, decade / 4):
-        sel = (lx >= s - 1e-9) & (lx <= s + decade + 1e-9)
-        if sel.sum() >= 3:
-            c = np.exp(np.mean(np.log(np.abs(y[sel])) - exponent * np.log(x[sel]))) * np.sign(y[sel][0])
-            out.append((float(10 ** (s + decade / 2)), float(c)))
-    return out
+    return [(centre, float(np.sign(y[sel][0]) * np.exp(np.mean(np.log(np.abs(y[sel])) - exponent * np.log(x[sel])))))
+            for centre, sel in _decades(x, decade)]
 
 
 def extrapolate(local: list) -> dict | None:
@@ -137,7 +133,7 @@ def _last_decade(x, y, exponent):
 def _law(name, x, y, y2, x2, claim_c, claim_p, exponent, cost, what):
     """Fits of one power law at dt (x, y) and 2 dt (x2, y2) and their verdict records."""
     c_free, p_free = power_fit(x, y)
-    c_free2, p_free2 = power_fit(x2, y2)
+    p_free2 = power_fit(x2, y2)[1]
     coef, coef2 = _last_decade(x, y, exponent), _last_decade(x2, y2, exponent)
     loc = local_exponents(x, y)
     loc_c = local_coefficients(x, y, exponent)

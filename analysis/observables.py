@@ -229,7 +229,8 @@ def _shapes(runs, scene):
     return shapes, f"omega t = {scene['fit_range'][0]:g}..{scene['fit_range'][1]:g} ({len(shapes)} frames)"
 
 
-def _theory_profile():
+def theory_profile():
+    """The initial pulse g(x) of Sec. V (7-particle eigenvalues, Table II), as theory computes it."""
     from theory.profile import initial_pulse
 
     return initial_pulse(7)
@@ -240,7 +241,7 @@ def amplitude(runs, scene, fixed: bool = True) -> Measured:
     from theory import pulse
 
     shapes, rng = _shapes(runs, scene)
-    g_max = _theory_profile().crest[1]
+    g_max = theory_profile().crest[1]
     c, p = power_fit([s.time for s in shapes], [s.peak / g_max for s in shapes],
                      pulse.AMPLITUDE_EXPONENT if fixed else None)
     return c if fixed else p
@@ -255,7 +256,7 @@ def width(runs, scene, fixed: bool = True) -> Measured:
     from theory import pulse
 
     shapes, rng = _shapes(runs, scene)
-    p = _theory_profile()
+    p = theory_profile()
     c, e = power_fit([s.time for s in shapes], [(s.front - s.rear) / (p.front - p.rear) for s in shapes],
                      pulse.WIDTH_EXPONENT if fixed else None)
     return c if fixed else e
@@ -267,7 +268,7 @@ def width_exponent(runs, scene) -> Measured:
 
 def _offset_coefficient(runs, scene, edge: str) -> Measured:
     shapes, rng = _shapes(runs, scene)
-    x_max = _theory_profile().crest[0]
+    x_max = theory_profile().crest[0]
     return mean_of([(getattr(s, edge) - x_max - s.time) / s.time ** (1 / 3) for s in shapes], rng)
 
 

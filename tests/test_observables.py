@@ -75,7 +75,7 @@ def test_pulse_observables_follow_a_scaled_triangle():
     runs = {n: record(times, us, vs)}
     scene = {"fit_range": [50, 400]}
     a = obs.amplitude(runs, scene)
-    g_max = obs._theory_profile().crest[1]
+    g_max = obs.theory_profile().crest[1]
     assert abs(a.value - 0.7 / g_max) < 1e-3 * a.value
     assert abs(obs.amplitude_exponent(runs, scene).value + 1 / 6) < 1e-3
     assert abs(obs.width_exponent(runs, scene).value - 1 / 3) < 2e-2
