@@ -246,7 +246,11 @@ def analyse(pulse_runs: dict, flyoff_runs: dict) -> dict:
         flyoff = {"cost": fcost}
     return {"laws": laws, "records": records, "cost": cost, "flyoff": flyoff,
             "series": {key: s[key].tolist() for key in s}, "rebound": v.tolist(),
-            "verlet_bias": verlet_bias(records, fine["attrs"]["args"]["omega_dt"])}
+            "verlet_bias": verlet_bias(records, fine["attrs"]["args"]["omega_dt"]),
+            "window": {key: fine["attrs"].get(key) for key in ("atoms_max", "max_swap_ratio", "approaching_retired",
+                                                               "swap_tolerance", "recontacts_neglected")}
+            | {"tolerance": fine["attrs"]["args"]["tolerance"], "omega_dt": fine["attrs"]["args"]["omega_dt"],
+               "omega_t": fine["attrs"]["omega_t"], "retired": int(v.size)}}
 
 
 #: Claims whose coefficient scales as beta^power through the dispersion (theory.pulse).
@@ -280,13 +284,25 @@ def read_runs(paths: list[Path]) -> tuple[dict, dict]:
     return pulse_runs, flyoff_runs
 
 
+def _accuracy(w: dict | None) -> list[str]:
+    """What the window itself leaves out, in the report's words."""
+    if not w:
+        return []
+    return [f"The window to omega t = {w['omega_t']:g} at omega*dt = {w['omega_dt']:g} held at most "
+            f"{w['atoms_max']} particles and retired {w['retired']}; it leaves out the precursor below "
+            f"{w['tolerance']:g} of the crest, and {w['approaching_retired']} retired pairs still close slowly "
+            f"(at most {w['max_swap_ratio']:.2g} of their speed, allowed {w['swap_tolerance']:.2g}: Verlet's "
+            f"scatter), whose meeting would exchange two neighbours' records; "
+            f"{w['recontacts_neglected']} such meetings happened at the window's back.", ""]
+
+
 def summary_lines(result: dict) -> list[str]:
     """The report's section on the long-time laws."""
     lines = ["", "## Long times: the moving window (Eqs. 33, 34, 39-41)", "", result.get("why", "").strip(), "",
              f"Cost: pulse {result['cost']['wall_s']:.3g} s, {result['cost']['atom_steps']:.3g} atom-steps"
              + (f"; fly-off {result['flyoff']['cost']['wall_s']:.3g} s, "
                 f"{result['flyoff']['cost']['atom_steps']:.3g} atom-steps" if result["flyoff"] else "")
-             + " (runs at omega*dt and 2*omega*dt).", "",
+             + " (runs at omega*dt and 2*omega*dt).", ""] + _accuracy(result.get("window")) + [
              "| claim | paper | HSJ | theory | long runs | 3 sigma | fit range | verdict |",
              "|---|---|---|---|---|---|---|---|"]
     for r in result["records"]:
