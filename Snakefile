@@ -14,8 +14,7 @@ min_version("9.0")
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
 from analysis.config import check_config, run_scene, tradeoff_run, window_cases, window_run
-from analysis.plot import WINDOW_FIGURES
-from analysis.scenes import FIGURES, SPACINGS, chain_lengths
+from analysis.scenes import FIGURES, SPACINGS, WINDOW_FIGURES, chain_lengths
 from lammps_inputs.chain import DUMP_FILES
 
 # The default config, unless one is given with --configfile (then that one alone counts,

@@ -92,7 +92,7 @@ def main(argv=None) -> int:
             extra = tradeoff_summary(json.loads(a.tradeoff.read_text()), a.presets)
         if a.window:
             from .asymptotics import summary_lines
-            from .plot import WINDOW_FIGURES
+            from .scenes import WINDOW_FIGURES
 
             extra = list(extra) + summary_lines(json.loads(a.window.read_text()))
             extra += [f"![{Path(f).stem}](window/{f})" for f in WINDOW_FIGURES]

@@ -14,6 +14,7 @@ from theory.exact import solve_chain  # noqa: E402
 from theory.profile import initial_pulse  # noqa: E402
 
 from . import observables as obs  # noqa: E402
+from .scenes import WINDOW_FIGURES  # noqa: E402
 from .store import read_run  # noqa: E402
 
 
@@ -176,10 +177,6 @@ def flyoff(paths, outdir: Path) -> None:
 
 
 PLOTS = {"ten_particle": ten_particle, "short_chains": short_chains, "pulse": pulse_scene, "flyoff": flyoff}
-
-
-#: Figures of the long-time section, relative to results/window/.
-WINDOW_FIGURES = ["window_laws.png", "window_local_exponents.png"]
 
 
 def window_figures(result: dict, outdir: Path) -> None:

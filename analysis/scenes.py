@@ -107,3 +107,6 @@ FIGURES = {
               "fig10_momentum.png", "fig11_rebound.png"],
     "flyoff": ["fig12_flyoff.png"],
 }
+
+#: Figures of the long-time section (the window), relative to results/window/.
+WINDOW_FIGURES = ["window_laws.png", "window_local_exponents.png"]
