@@ -69,6 +69,8 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
         return f"{key} = {value!r}; allowed values: {', '.join(map(repr, s['enum']))}"
     if v == "const":
         return f"{key} = {value!r}; allowed value: {s['const']!r} ({s.get('description', '')})"
+    if v == "minItems":
+        return f"{key} = {value!r} has {len(value)} entries; allowed: at least {s['minItems']}"
     if v == "type":
         return f"{key} = {value!r} has the wrong type; expected {s['type']}"
     return f"{key} = {value!r}: {err.message}"
@@ -175,21 +177,25 @@ def window_run(config: dict, case: str, spacing: str) -> dict:
     return {"case": case, "spacing": spacing, "args": args, "config_sha256": config_hash(config)}
 
 
+def _window_key(config: dict, name: str) -> str:
+    """Where a window value comes from: the preset's override or the window section."""
+    preset = config["preset"]
+    return f"presets.{preset}.window.{name}" if name in config["presets"][preset].get("window", {}) else f"window.{name}"
+
+
 def _window_messages(config: dict) -> list[str]:
     """Window values that run_window would refuse, at both spacings, before anything runs."""
     from .scenes import SPACINGS
     from .window import SWAP_FLOOR, check_window_args
 
     w, msgs = resolved_window(config), []
-    src = f"presets.{config['preset']}.window" if config["presets"][config["preset"]].get("window") else "window"
     if w["v0"] > MAX_COMPRESSION_RATIO:
         msgs.append(f"window.v0 = {w['v0']!r}: v0/(omega d) must stay below {MAX_COMPRESSION_RATIO} (k = m = d = 1 "
                     f"in the window); allowed range (0, {MAX_COMPRESSION_RATIO}]")
     coarse = SPACINGS["2dt"]
     if not w["omega_dt"] * coarse < VERLET_LIMIT:
-        msgs.append(f"{src if 'omega_dt' in config['presets'][config['preset']].get('window', {}) else 'window'}"
-                    f".omega_dt = {w['omega_dt']!r}: the error-estimate run at {coarse} x omega_dt would be "
-                    f"unstable; allowed range (0, {VERLET_LIMIT / coarse})")
+        msgs.append(f"{_window_key(config, 'omega_dt')} = {w['omega_dt']!r}: the error-estimate run at {coarse} x "
+                    f"omega_dt would be unstable; allowed range (0, {VERLET_LIMIT / coarse})")
         return msgs
     keys = {"tolerance": "tolerance", "behind": "behind", "ahead": "ahead", "omega_t": "omega_t",
             "n_max": "flyoff_n"}
@@ -200,13 +206,11 @@ def _window_messages(config: dict) -> list[str]:
                 check_window_args(a["omega_t"], a["omega_dt"], a["tolerance"], SWAP_FLOOR * a["omega_dt"] ** 2,
                                   a["behind"], a["ahead"], a.get("n_max"))
             except ValueError as e:
-                name = keys.get(str(e).split()[0], "omega_dt")
-                where = src if name in config["presets"][config["preset"]].get("window", {}) else "window"
-                msgs.append(f"{where}.{name} (case {case}): {e}")
+                msgs.append(f"{_window_key(config, keys.get(str(e).split()[0], 'omega_dt'))} (case {case}): {e}")
                 return msgs
     if len(w["flyoff_n"]) < 3:
-        msgs.append(f"{src}.flyoff_n = {w['flyoff_n']!r}: fitting N^(1/3) and N^(-1/6) needs at least 3 chain "
-                    f"lengths")
+        msgs.append(f"{_window_key(config, 'flyoff_n')} = {w['flyoff_n']!r}: fitting N^(1/3) and N^(-1/6) needs "
+                    f"at least 3 chain lengths")
     return msgs
 
 

@@ -148,7 +148,7 @@ def test_tradeoff_step_beyond_the_limit(config):
     ("tolerance", 1e-9, ["window.tolerance = 1e-09", "allowed range [1e-07, 0.01)"]),
     ("omega_dt", 0.6, ["window.omega_dt = 0.6", "allowed range (0, 0.5)"]),
     ("omega_t", 100.0, ["window.omega_t = 100.0", "allowed range [1000, 1000000]"]),
-    ("flyoff_n", [100, 200], ["window.flyoff_n", "[100, 200]"]),
+    ("flyoff_n", [100, 200], ["window.flyoff_n = [100, 200]", "allowed: at least 3"]),
     ("flyoff_n", [10, 200, 300], ["window.flyoff_n.0 = 10", "allowed range [100, 1000000]"]),
     ("behind", -1.0, ["window.behind = -1.0", "allowed range [0, 20]"]),
     ("v0", 0.5, ["window.v0 = 0.5", "allowed range (0, 0.1]"]),
