@@ -170,13 +170,12 @@ def _record(claim_id, m, m2, cost, extrapolated=None):
 
 def statement(entry, r, hsj) -> str:
     """Plain words: is the paper's (and Hinch and Saint-Jean's) value supported or contradicted?"""
-    sim, unc = float(np.asarray(r["simulation"]).ravel()[0]), float(np.asarray(r["uncertainty"]).ravel()[0])
-    tol = float(np.asarray(r["tolerance"]).ravel()[0])
-    words = [f"long runs give {sim:.5g} +- {COVERAGE * unc:.2g} ({COVERAGE:g} sigma; fit range {r.get('fit_range', '')})"]
-    words.append(f"the paper's {entry['printed']:g} is {'supported' if r['verdict'] == 'pass' else 'contradicted'}"
-                 f" (difference {float(np.asarray(r['difference']).ravel()[0]):.3g}, tolerance {tol:.2g})")
-    words.append(f"the theory's {float(np.asarray(r['theory']).ravel()[0]):.5g} is "
-                 f"{'supported' if abs(sim - float(np.asarray(r['theory']).ravel()[0])) <= COVERAGE * unc else 'contradicted'}")
+    sim, unc, tol, th, diff = (float(np.ravel(r[k])[0]) for k in
+                               ("simulation", "uncertainty", "tolerance", "theory", "difference"))
+    words = [f"long runs give {sim:.5g} +- {COVERAGE * unc:.2g} ({COVERAGE:g} sigma; fit range {r.get('fit_range', '')})",
+             f"the paper's {entry['printed']:g} is {'supported' if r['verdict'] == 'pass' else 'contradicted'}"
+             f" (difference {diff:.3g}, tolerance {tol:.2g})",
+             f"the theory's {th:.5g} is {'supported' if abs(sim - th) <= COVERAGE * unc else 'contradicted'}"]
     if hsj is not None:
         words.append(f"Hinch and Saint-Jean's {hsj:g} is {'supported' if r['hsj_inside'] else 'contradicted'}")
     return "; ".join(words) + "."

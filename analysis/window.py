@@ -145,6 +145,15 @@ def check_retired_pairs(ids, gap, closing, v, t: float, omega_t: float, swap_tol
             f"their speed, more than swap_tolerance = {swap_tolerance:g}): the retirement margin is too small")
 
 
+def _chain_state(lmp, natoms: int, origin: float):
+    """LAMMPS's local order, and ids, true x positions and velocities sorted along the chain."""
+    ids = np.asarray(lmp.numpy.extract_atom("id")[:natoms]).copy()
+    x = np.asarray(lmp.numpy.extract_atom("x")[:natoms, 0]).copy() + origin
+    v = np.asarray(lmp.numpy.extract_atom("v")[:natoms, 0]).copy()
+    order = np.argsort(ids)
+    return order, ids[order], x[order], v[order]
+
+
 def _front_index(v: np.ndarray, level: float) -> int:
     """Index of the last particle moving faster than ``level`` (the precursor's edge)."""
     k = np.flatnonzero(np.abs(v) > level)
@@ -285,11 +294,7 @@ fix             last_contact all store/state {detach_every} v_last_contact
             res.atom_steps += n * natoms
             done += n
             t = done * omega_dt
-            ids = np.asarray(lmp.numpy.extract_atom("id")[:natoms]).copy()
-            x = np.asarray(lmp.numpy.extract_atom("x")[:natoms, 0]).copy() + origin
-            v = np.asarray(lmp.numpy.extract_atom("v")[:natoms, 0]).copy()
-            order = np.argsort(ids)
-            ids, x, v = ids[order], x[order], v[order]
+            order, ids, x, v = _chain_state(lmp, natoms, origin)
             gap = x[1:] - x[:-1] - 1.0
             if done in sample_steps:
                 res.samples.append(_sample(t, ids, (x - (ids - 1)) / v0, v / v0))
@@ -354,12 +359,8 @@ fix             last_contact all store/state {detach_every} v_last_contact
     except Exception:
         lmp.close()
         raise
-    natoms = lmp.get_natoms()
-    ids = np.asarray(lmp.numpy.extract_atom("id")[:natoms]).copy()
-    x = np.asarray(lmp.numpy.extract_atom("x")[:natoms, 0]).copy() + origin
-    v = np.asarray(lmp.numpy.extract_atom("v")[:natoms, 0]).copy()
-    order = np.argsort(ids)
-    ids, x, v = ids[order], x[order], v[order] / v0
+    _, ids, x, v = _chain_state(lmp, lmp.get_natoms(), origin)
+    v = v / v0
     res.wall_s = time.perf_counter() - wall0
     lmp.close()
     res.final_ids = ids.tolist()
