@@ -130,6 +130,20 @@ def check_retired(ghost, x_first: float, v_first: float, t: float, n_retired: in
                               f"too small a margin")
 
 
+def retirable(ids, gap, closing, ratio, before: float, remaining: float, swap_tolerance: float) -> int:
+    """How many particles, from the back, the rule retires now.
+
+    A particle goes when it stands before ``before`` (the rear less the margin), is out of
+    contact with the one ahead (gap > 0), and the pair separates, cannot close within
+    ``remaining`` at its present speeds, or closes slower than ``swap_tolerance`` of its
+    speed (``ratio``); the first particle that fails stops the count.
+    """
+    ok = ((ids[:-1] < before) & (gap > 0)
+          & ((closing <= 0) | (gap > closing * remaining) | (ratio <= swap_tolerance)))
+    bad = np.flatnonzero(~ok)
+    return int(bad[0]) if bad.size else len(ok)
+
+
 def check_retired_pairs(ids, gap, closing, v, t: float, omega_t: float, swap_tolerance: float) -> None:
     """Raise if two neighbours about to be retired would meet before the run ends and matter.
 
@@ -321,10 +335,7 @@ fix             last_contact all store/state {detach_every} v_last_contact
                 rear_id = ids[below[-1]] if below.size else ids[0]
                 closing = v[:-1] - v[1:]  # > 0: the gap shrinks
                 ratio = np.where(closing > 0, closing / np.maximum(np.abs(v[:-1]), 1e-300), 0.0)
-                ok = ((ids[:-1] < rear_id - behind * airy) & (gap > 0)
-                      & ((closing <= 0) | (gap > closing * (horizon - t)) | (ratio <= swap_tolerance)))
-                bad = np.flatnonzero(~ok)
-                count = int(bad[0]) if bad.size else len(ok)
+                count = retirable(ids, gap, closing, ratio, rear_id - behind * airy, horizon - t, swap_tolerance)
                 if count:
                     last = count - 1
                     check_retired_pairs(ids[:count], gap[:count], closing[:count], v[:count], t, omega_t,

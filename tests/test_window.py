@@ -187,3 +187,22 @@ def test_the_benchmark_prints_one_json_object():
     bad = subprocess.run([sys.executable, str(ROOT / "bench/window.py"), "--omega-t", "-5", "--json"],
                          capture_output=True, text=True, cwd=ROOT)
     assert bad.returncode == 2 and "--omega-t = -5.0: allowed range (0, inf)" in bad.stderr
+
+
+def test_the_retirement_rule_particle_by_particle():
+    """Each clause of the rule stops the count where it fails.  In real runs the contact and
+    rear clauses never bind (detachment happens behind the rear; measured), so they are
+    checked here: a compressed pair, a particle ahead of the rear, a pair closing fast."""
+    from analysis.window import retirable
+
+    ids = np.arange(1, 6)
+    gap = np.array([1e-3, 1e-3, 1e-3, 1e-3])
+    closing = np.array([-1e-4, -1e-4, -1e-4, -1e-4])  # separating
+    ratio = np.zeros(4)
+    assert retirable(ids, gap, closing, ratio, 100.0, 1e3, 1e-3) == 4
+    assert retirable(ids, gap, closing, ratio, 3.0, 1e3, 1e-3) == 2  # particles 3, 4 not behind the rear
+    assert retirable(ids, np.array([1e-3, -1e-6, 1e-3, 1e-3]), closing, ratio, 100.0, 1e3, 1e-3) == 1  # compressed
+    fast = np.array([-1e-4, 1e-4, -1e-4, -1e-4])  # pair 2-3 closes: meets after 10 < 1e3
+    assert retirable(ids, gap, fast, np.array([0, 1e-2, 0, 0]), 100.0, 1e3, 1e-3) == 1
+    assert retirable(ids, gap, fast, np.array([0, 1e-2, 0, 0]), 100.0, 5.0, 1e-3) == 4  # cannot meet in time
+    assert retirable(ids, gap, fast, np.array([0, 1e-4, 0, 0]), 100.0, 1e3, 1e-3) == 4  # slow: a harmless swap
