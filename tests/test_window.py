@@ -96,6 +96,9 @@ def test_recentring_changes_only_the_round_off(monkeypatch):
     assert len(a.rebound_velocities) == len(b.rebound_velocities)
     assert np.abs(np.subtract(a.rebound_velocities, b.rebound_velocities)).max() < 1e-8
     assert abs(a.peak_velocity - b.peak_velocity) < 1e-8
+    # positions come back in true coordinates (displacements in v0/omega; 1e-13 d is 1e-11 of them)
+    assert np.abs(np.subtract(a.retire_positions, b.retire_positions)).max() < 1e-6
+    assert np.abs(np.subtract(a.final_displacement, b.final_displacement)).max() < 1e-6
 
 
 def test_the_recontact_guards():
