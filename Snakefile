@@ -14,7 +14,8 @@ min_version("9.0")
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
 from analysis.config import check_config, run_scene, tradeoff_run, window_cases, window_run
-from analysis.scenes import FIGURES, SPACINGS, WINDOW_FIGURES, chain_lengths
+from analysis.report import caption_name
+from analysis.scenes import FIGURES, SPACINGS, WINDOW_FIGURES, chain_lengths, law_claims, limit_figure
 from lammps_inputs.chain import DUMP_FILES
 
 # The default config, unless one is given with --configfile (then that one alone counts,
@@ -29,13 +30,23 @@ validate(config, "config.schema.yaml")
 
 SCENES = sorted(config["scenes"])
 
-report: "report/workflow.rst"
+# The HTML report's first page: the Findings and verdict table the report rule writes, once
+# there is one (snakemake --report reads it only then); the static description before.
+_FRONT = Path("results/report_front.rst").resolve()
+
+
+report: str(_FRONT) if _FRONT.exists() else "report/workflow.rst"
 
 wildcard_constraints:
     scene="|".join(SCENES),
     spacing="|".join(SPACINGS),
     n=r"\d+",
     odt=r"[0-9.e-]+",
+
+
+def caption(fig):
+    """A figure's caption in the HTML report (written by the report rule): its claims and verdicts."""
+    return os.path.abspath(f"results/captions/{caption_name(fig)}")
 
 
 include: "rules/simulate.smk"
@@ -48,5 +59,6 @@ include: "rules/report.smk"
 rule all:
     input:
         "results/report.md",
+        "results/report_front.rst",
         "results/verdicts.json",
     default_target: True

@@ -17,7 +17,7 @@ presets:
     omega_dt: 0.01
     window:
       omega_t: 1000000.0
-      flyoff_n: [100, 300, 1000, 3000, 10000, 30000, 100000]
+      flyoff_n: [100, 200, 300, 500, 1000, 2000, 3000, 5000, 10000, 20000, 30000, 50000, 100000]
 
 x-material: &material
   k: 1.0
@@ -94,7 +94,7 @@ window:
   behind: 0.0
   omega_t: 10000.0
   samples_per_decade: 8
-  flyoff_n: [100, 300, 1000, 3000, 10000]
+  flyoff_n: [100, 200, 300, 500, 1000, 2000, 3000, 5000, 10000]
   run_beyond: 6.0
 
 # Error against the exact solver for each step: results/tradeoff.json and tradeoff.png.

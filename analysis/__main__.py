@@ -3,7 +3,9 @@
     python -m analysis store DIR...              dump + log -> DIR/run.h5, each
     python -m analysis compare SCENE OUT RUN.h5...
     python -m analysis plot SCENE OUTDIR RUN.h5...
-    python -m analysis report OUT_JSON OUT_MD SCENE_JSON... -- VERDICTS...
+    python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json]
+    python -m analysis limit-figures LAWS_JSON OUTDIR
+    python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE_JSON...
     python -m analysis window RUN_JSON OUT.h5        one moving-window run (config.window_run)
     python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5...
 """
@@ -36,12 +38,22 @@ def main(argv=None) -> int:
     f.add_argument("scene")
     f.add_argument("outdir", type=Path)
     f.add_argument("runs", type=Path, nargs="+", help="run.h5 of every chain length (spacing dt)")
-    r = sub.add_parser("report", help="verdicts.json and report.md")
-    r.add_argument("out_json", type=Path)
+    v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
+    v.add_argument("out_json", type=Path)
+    v.add_argument("out_laws", type=Path)
+    v.add_argument("--scene-verdicts", type=Path, nargs="+", required=True)
+    v.add_argument("--window", type=Path, help="asymptotics.json of the moving window")
+    lf = sub.add_parser("limit-figures", help="the compensated figure of every law")
+    lf.add_argument("laws", type=Path)
+    lf.add_argument("outdir", type=Path)
+    r = sub.add_parser("report", help="report.md, the HTML report's front page and figure captions")
+    r.add_argument("verdicts", type=Path)
     r.add_argument("out_md", type=Path)
+    r.add_argument("out_rst", type=Path)
+    r.add_argument("--captions", type=Path, required=True, help="directory of the figures' captions")
     r.add_argument("--scenes", type=Path, nargs="+", required=True, help="scene.json of each scene")
-    r.add_argument("--verdicts", type=Path, nargs="+", required=True)
     r.add_argument("--figures", nargs="*", default=[], help="figure paths relative to the report")
+    r.add_argument("--limit-figures", nargs="*", default=[], help="compensated figures relative to the report")
     r.add_argument("--tradeoff", type=Path, help="tradeoff.json, for the speed-against-accuracy section")
     r.add_argument("--presets", type=json.loads, default={}, help="the config's presets, as JSON")
     r.add_argument("--window", type=Path, help="asymptotics.json, for the long-time section")
@@ -70,16 +82,31 @@ def main(argv=None) -> int:
                       meta["config_sha256"], d / "run.h5", wall_s=_wall_seconds(d / "benchmark.tsv"),
                       spacing=meta["spacing"])
     elif a.cmd == "compare":
-        from .compare import compare_scene, write_json
+        from .compare import compare_scene
+        from .report import write_json
 
         write_json(a.out, compare_scene(a.scene, a.runs))
     elif a.cmd == "plot":
         from .plot import PLOTS
 
         PLOTS[a.scene](a.runs, a.outdir)
-    elif a.cmd == "report":
-        from .report import build_report
+    elif a.cmd == "verdicts":
+        from .report import write_json
+        from .verdicts import final_records
 
+        scene_records = [r for f in a.scene_verdicts for r in json.loads(f.read_text())]
+        window = json.loads(a.window.read_text()) if a.window else None
+        records, laws = final_records(scene_records, window)
+        write_json(a.out_laws, laws)
+        write_json(a.out_json, records)
+    elif a.cmd == "limit-figures":
+        from .plot import limit_figures
+
+        limit_figures(json.loads(a.laws.read_text()), a.outdir)
+    elif a.cmd == "report":
+        from .report import build_report, write_captions
+
+        records = json.loads(a.verdicts.read_text())
         scenes = {}
         for sj in a.scenes:
             meta = json.loads(sj.read_text())
@@ -96,7 +123,8 @@ def main(argv=None) -> int:
 
             extra = list(extra) + summary_lines(json.loads(a.window.read_text()))
             extra += [f"![{Path(f).stem}](window/{f})" for f in WINDOW_FIGURES]
-        build_report(a.verdicts, scenes, a.out_json, a.out_md, extra=extra)
+        build_report(records, scenes, a.out_md, a.out_rst, a.limit_figures, extra)
+        write_captions(records, scenes, a.limit_figures, a.captions)
     elif a.cmd == "tradeoff":
         from .tradeoff import build_tradeoff
 
@@ -119,8 +147,8 @@ def main(argv=None) -> int:
               f"at most {r.atoms_max} atoms, {len(r.rebound_velocities)} retired")
     elif a.cmd == "asymptotics":
         from .asymptotics import analyse, read_runs
-        from .compare import write_json
         from .plot import window_figures
+        from .report import write_json
 
         result = analyse(*read_runs(a.runs))
         result["why"] = a.why

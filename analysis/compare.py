@@ -11,14 +11,13 @@ of the paper's number plus three times that bound.
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
-from theory import registry
+from theory import pulse, registry
 
-from .observables import OBSERVABLES, Measured, value_of
+from .observables import EDGE_FRACTIONS, OBSERVABLES, Measured, edge_coefficients, law_series, value_of
 from .store import read_run
 
 #: Coverage factor on the Richardson estimate of the discretisation error.
@@ -62,10 +61,6 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
     tol = rnd + COVERAGE * uncertainty
     diff = s - paper
     ok = bool(np.all(np.abs(diff) <= tol))
-    theory_ok = bool(np.all(np.abs(th - paper) <= rnd * (1 + 1e-9)))
-    sim_theory = np.abs(s - th)
-    sim_matches_theory = bool(np.all(sim_theory <= COVERAGE * uncertainty + 1e-9))
-    note = _note(entry, paper, th, s, rnd, ok, theory_ok, sim_matches_theory, sim_theory, uncertainty)
     record = {
         "claim": entry["id"], "scene": entry["scene"], "paper": _out(paper), "theory": _out(th),
         "simulation": _out(s), "simulation_2dt": _out(sc),
@@ -74,7 +69,7 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
                              f"(Richardson, |x(2dt) - x(dt)|/3" +
                              (", the scene's largest" if fit is None and error_bound is not None else "") +
                              ")" + (f" with the fit's one-sigma error {sigma:.2g} in quadrature" if fit else "")),
-        "verdict": "pass" if ok else "fail", "note": note, "units": entry.get("units", ""),
+        "verdict": "pass" if ok else "fail", "units": entry.get("units", ""),
         "cost": cost,
     }
     if fit is None:
@@ -84,34 +79,7 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
     if "hsj" in entry:
         record["hsj"] = entry["hsj"]
         record["hsj_inside"] = bool(abs(float(s) - entry["hsj"]) <= float(tol))
-        record["note"] += (f" Hinch and Saint-Jean's {entry['hsj']:g} is "
-                           f"{'inside' if record['hsj_inside'] else 'outside'} the tolerance.")
     return record
-
-
-def _fmt(a):
-    return np.array2string(a, precision=6) if a.ndim else f"{float(a):.6g}"
-
-
-def _note(entry, paper, th, s, rnd, ok, theory_ok, sim_matches_theory, sim_theory, unc) -> str:
-    parts = []
-    if sim_matches_theory:
-        parts.append(f"simulation and theory agree (max |sim - theory| = {sim_theory.max():.2g}, "
-                     f"within {COVERAGE:g} x the uncertainty {unc.max():.2g})")
-    else:
-        parts.append(f"simulation and theory differ by up to {sim_theory.max():.3g}, more than "
-                     f"{COVERAGE:g} x the uncertainty {unc.max():.2g}: a finding")
-    if theory_ok and ok:
-        parts.append(f"both support the printed value within its rounding {float(np.max(rnd)):g}")
-    elif not theory_ok:
-        bad = np.flatnonzero(np.atleast_1d(np.abs(th - paper) > rnd * (1 + 1e-9)))
-        where = "" if paper.ndim == 0 else f" at element(s) {', '.join(str(i + 1) for i in bad)}"
-        parts.append(f"theory gives {_fmt(th if paper.ndim == 0 else th[bad])} against the printed "
-                     f"{_fmt(paper if paper.ndim == 0 else paper[bad])}{where}: the printed value is "
-                     f"contradicted" + (" by both" if not ok else ""))
-    else:
-        parts.append("theory supports the printed value but the simulation does not")
-    return "; ".join(parts) + "."
 
 
 def compare_scene(scene: str, run_paths: list[Path], cost: dict | None = None) -> list[dict]:
@@ -139,12 +107,27 @@ def compare_scene(scene: str, run_paths: list[Path], cost: dict | None = None) -
     plain = [richardson_error(value_of(a), value_of(b)).max() for a, b in measured
              if not isinstance(a, Measured)]
     bound = float(max(plain)) if plain else None
-    return [verdict(e, registry.compute(e), a, b, dict(cost), error_bound=bound)
-            for e, (a, b) in zip(entries, measured)]
+    records = []
+    for e, (a, b) in zip(entries, measured):
+        r = verdict(e, registry.compute(e), a, b, dict(cost), error_bound=bound)
+        if "limit" in e:
+            r["series"] = {sp: [np.asarray(v).tolist() if v is not None else None
+                                for v in law_series(e["limit"]["series"], runs[sp], config)] for sp in runs}
+        if e["observable"] in ("front_coefficient", "rear_coefficient"):
+            r["thresholds"] = edge_thresholds(e, runs, config)
+        records.append(r)
+    return records
 
 
-def write_json(path: Path, obj) -> None:
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(obj, indent=2) + "\n")
-    tmp.replace(path)
+def edge_thresholds(entry: dict, runs: dict, config: dict) -> list[dict]:
+    """The edge coefficient of Eq. 34 read at each crest fraction, in the simulation (dt, with
+    the 2 dt run's Richardson error) and in theory (the same definition applied to g)."""
+    side = "front" if entry["observable"] == "front_coefficient" else "rear"
+    fine, coarse = (edge_coefficients(runs[sp], config, side) for sp in ("dt", "2dt"))
+    out = []
+    for f, a, b in zip(EDGE_FRACTIONS, fine, coarse):
+        sigma = float(np.hypot(a.sigma, richardson_error(a.value, b.value)))
+        th = pulse.edge_coefficient(f, side)
+        out.append({"fraction": f, "simulation": a.value, "uncertainty": sigma, "theory": th,
+                    "differs": bool(abs(a.value - th) > COVERAGE * sigma)})
+    return out

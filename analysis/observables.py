@@ -11,6 +11,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from theory import pulse
+from theory.profile import initial_pulse
+
 #: Where the pulse front is read: the first point ahead of the crest where the velocity
 #: falls to this fraction of the crest (the MD front never reaches zero; theory.pulse
 #: applies the same fraction to g when it is compared).
@@ -125,6 +128,11 @@ def rebound_velocity(runs, scene) -> float:
     return final_velocities(runs, scene)[0]
 
 
+def cluster_drift_velocity(runs, scene) -> float:
+    """Centre-of-mass velocity of particles 2..N after particle 1 has left (Eq. 10's middle branch)."""
+    return float(np.mean(final_velocities(runs, scene)[1:]))
+
+
 def energy_share_last3(runs, scene) -> float:
     """Share of the impact energy v0^2/2 held by the last three particles at the end."""
     v = np.asarray(final_velocities(runs, scene))
@@ -146,33 +154,24 @@ def _fit_log(lx, ly, exponent):
 
 
 def power_fit(x, y, exponent: float | None = None) -> tuple[Measured, Measured]:
-    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma errors.
+    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma fit errors.
 
-    The paper's laws are asymptotic, so a fit also drifts with its range: the error of
-    each parameter combines the fit's own with half the difference between fits over
-    the lower and the upper half of the range (in log x), when there are 6 points or more.
+    The error is the fit's own: a law that still drifts over the range is a measurement of
+    the drift (analysis.limits), never an error bar here.
     """
     x, y = np.asarray(x, float), np.asarray(y, float)
     lx, ly = np.log(x), np.log(np.abs(y))
     sign = float(np.sign(y[0]))
     rng = f"{x.min():g}..{x.max():g} ({x.size} points)"
     lc, s_lc, p, s_p = _fit_log(lx, ly, exponent)
-    if x.size >= 6:
-        mid = np.median(lx)
-        lo, hi = _fit_log(lx[lx <= mid], ly[lx <= mid], exponent), _fit_log(lx[lx >= mid], ly[lx >= mid], exponent)
-        s_lc = float(np.hypot(s_lc, abs(hi[0] - lo[0]) / 2))
-        s_p = float(np.hypot(s_p, abs(hi[2] - lo[2]) / 2))
     c = float(np.exp(lc))
     return Measured(sign * c, c * s_lc, rng), Measured(p, s_p, rng)
 
 
 def mean_of(values, rng: str) -> Measured:
-    """Mean with its standard error and, from 6 values on, half the drift between halves."""
+    """Mean with its standard error."""
     a = np.asarray(values, float)
     sig = a.std(ddof=1) / np.sqrt(a.size) if a.size > 1 else 0.0
-    if a.size >= 6:
-        h = a.size // 2
-        sig = np.hypot(sig, abs(a[h:].mean() - a[:h].mean()) / 2)
     return Measured(float(a.mean()), float(sig), rng)
 
 
@@ -188,6 +187,22 @@ class PulseShape:
     energy_ratio: float
 
 
+def pulse_edge(time: float, v: np.ndarray, i: int, level: float, side: str) -> float:
+    """Where the velocity falls to ``level`` ahead of (``side`` "front") or behind ("rear") the
+    crest particle i, linearly interpolated, in particle numbers (1-based)."""
+    if side == "rear":
+        behind = np.flatnonzero(v[:i] <= level)
+        if behind.size == 0:
+            raise ObservableError(f"no particle behind the crest at omega*t = {time:g} is below {level:.3g}")
+        j = behind[-1]  # v[j] <= level < v[j+1]
+        return float(j + 1 + (level - v[j]) / (v[j + 1] - v[j]))
+    ahead = np.flatnonzero(v[i:] <= level)
+    if ahead.size == 0:
+        raise ObservableError(f"the front at omega*t = {time:g} has reached the chain's end")
+    k = i + ahead[0]  # v[k-1] > level >= v[k]
+    return float(k + (v[k - 1] - level) / (v[k - 1] - v[k]))
+
+
 def pulse_shape(time: float, u: np.ndarray, v: np.ndarray) -> PulseShape:
     """Read the pulse of one frame: the crest by a parabola through the top three particles,
     the rear where v crosses zero behind it, the front where v falls to FRONT_FRACTION of it."""
@@ -198,17 +213,8 @@ def pulse_shape(time: float, u: np.ndarray, v: np.ndarray) -> PulseShape:
     shift = 0.5 * (a - c) / (a - 2 * b + c)
     crest = i + 1 + shift
     peak = b - 0.25 * (a - c) * shift
-    behind = np.flatnonzero(v[:i] <= 0.0)
-    if behind.size == 0:
-        raise ObservableError(f"no rebounding particle behind the crest at omega*t = {time:g}")
-    j = behind[-1]  # v[j] <= 0 < v[j+1]
-    rear = j + 1 + v[j] / (v[j] - v[j + 1])
-    level = FRONT_FRACTION * peak
-    ahead = np.flatnonzero(v[i:] <= level)
-    if ahead.size == 0:
-        raise ObservableError(f"the front at omega*t = {time:g} has reached the chain's end")
-    k = i + ahead[0]  # v[k-1] > level >= v[k]
-    front = k + (v[k - 1] - level) / (v[k - 1] - v[k])
+    rear = pulse_edge(time, v, i, 0.0, "rear")
+    front = pulse_edge(time, v, i, FRONT_FRACTION * peak, "front")
     lo, hi = int(np.floor(rear)), int(np.ceil(front))
     ke = 0.5 * np.sum(v[lo:hi] ** 2)
     pe = 0.5 * np.sum(np.clip(u[lo - 1:hi] - u[lo:hi + 1], 0, None) ** 2)
@@ -231,20 +237,23 @@ def _shapes(runs, scene):
 
 def theory_profile():
     """The initial pulse g(x) of Sec. V (7-particle eigenvalues, Table II), as theory computes it."""
-    from theory.profile import initial_pulse
-
     return initial_pulse(7)
 
 
 def amplitude(runs, scene, fixed: bool = True) -> Measured:
     """a(t) = crest / g(x_max) (Eq. 21), fitted as c (omega t)^p (Eq. 33)."""
-    from theory import pulse
-
     shapes, rng = _shapes(runs, scene)
     g_max = theory_profile().crest[1]
     c, p = power_fit([s.time for s in shapes], [s.peak / g_max for s in shapes],
                      pulse.AMPLITUDE_EXPONENT if fixed else None)
     return c if fixed else p
+
+
+def crest_velocity(runs, scene) -> Measured:
+    """The crest velocity a(t) g(x_max), fitted as c (omega t)^(-1/6) (Eqs. 21, 33; Fig. 8's peaks)."""
+    shapes, rng = _shapes(runs, scene)
+    c, _ = power_fit([s.time for s in shapes], [s.peak for s in shapes], pulse.AMPLITUDE_EXPONENT)
+    return c
 
 
 def amplitude_exponent(runs, scene) -> Measured:
@@ -253,8 +262,6 @@ def amplitude_exponent(runs, scene) -> Measured:
 
 def width(runs, scene, fixed: bool = True) -> Measured:
     """lambda(t) = wavelength / (x_f - x_b) of g (Eq. 34), fitted as c (omega t)^p (Eq. 33)."""
-    from theory import pulse
-
     shapes, rng = _shapes(runs, scene)
     p = theory_profile()
     c, e = power_fit([s.time for s in shapes], [(s.front - s.rear) / (p.front - p.rear) for s in shapes],
@@ -310,8 +317,6 @@ def forward_energy(runs, scene) -> Measured:
 
 def momentum(runs, scene, fixed: bool = True) -> Measured:
     """Forward momentum K_f over m v0, fitted as c (omega t)^p (Eq. 39, Fig. 10)."""
-    from theory import pulse
-
     t, p, rng = _thermo_window(runs, scene, "forward_momentum")
     c, e = power_fit(t, p, pulse.MOMENTUM_EXPONENT if fixed else None)
     c.fit_range = e.fit_range = rng
@@ -333,8 +338,6 @@ def rebound_velocities(run: dict, upto: int) -> np.ndarray:
 
 def rebound(runs, scene, fixed: bool = True) -> Measured:
     """v(n) = c n^p over rebound_fit_range (Eq. 40, Fig. 11)."""
-    from theory import pulse
-
     lo, hi = scene["rebound_fit_range"]
     v = rebound_velocities(_only(runs), hi)
     n = np.arange(lo, hi + 1)
@@ -349,12 +352,9 @@ def rebound_exponent(runs, scene) -> Measured:
 
 def rebound_first_particle_error(runs, scene) -> float:
     """Largest |1 - eta(n)/v(n)| with v(n) of Eq. 40 (theory's coefficient), n <= the fit range."""
-    from theory import pulse
-
     hi = scene["rebound_fit_range"][1]
     eta = rebound_velocities(_only(runs), hi)
-    law = pulse.rebound_coefficient() * np.arange(1, hi + 1) ** pulse.REBOUND_EXPONENT
-    return float(np.max(np.abs(1 - eta / law)))
+    return float(np.max(np.abs(1 - eta / pulse.rebound_velocity(np.arange(1, hi + 1)))))
 
 
 # ----------------------------------------------------------------- fly-off (Sec. VII, Fig. 12)
@@ -369,8 +369,6 @@ def flyoff_velocities(run: dict) -> np.ndarray:
 
 def flyoff_count(runs, scene) -> Measured:
     """Number of particles flying off, fitted as c N^(1/3) (Sec. VII)."""
-    from theory import pulse
-
     ns = sorted(runs)
     counts = [flyoff_velocities(runs[n]).size for n in ns]
     c, _ = power_fit(ns, counts, pulse.FLYOFF_EXPONENT)
@@ -378,19 +376,105 @@ def flyoff_count(runs, scene) -> Measured:
     return c
 
 
+def flyoff_count_exponent(runs, scene) -> Measured:
+    """The exponent of the fly-off count's free power-law fit over N (Sec. VII: 1/3)."""
+    ns = sorted(runs)
+    _, p = power_fit(ns, [flyoff_velocities(runs[n]).size for n in ns])
+    p.fit_range = f"N = {', '.join(map(str, ns))}"
+    return p
+
+
 def flyoff_end_velocity(runs, scene) -> Measured:
     """The last particle's velocity v(N), fitted as c N^(-1/6) (Sec. VII, Fig. 12)."""
-    from theory import pulse
-
     ns = sorted(runs)
-    c, _ = power_fit(ns, [flyoff_velocities(runs[n])[-1] for n in ns], pulse.AMPLITUDE_EXPONENT)
+    c, _ = power_fit(ns, [flyoff_velocities(runs[n])[-1] for n in ns], pulse.FLYOFF_VELOCITY_EXPONENT)
     c.fit_range = f"N = {', '.join(map(str, ns))}"
     return c
+
+
+# ----------------------------------------------------------------- series of the asymptotic laws
+
+#: The laws' series start at omega t = 10 and at particle 10, past the impact's transient.
+FIRST_TIME = 10.0
+FIRST_PARTICLE = 10
+#: An integer count measures a continuous law c N^(1/3) to within its rounding: sd 1/sqrt(12).
+COUNT_ROUNDING_SIGMA = 1.0 / np.sqrt(12.0)
+
+
+def pulse_series(samples: dict) -> dict:
+    """Time series of the pulse laws (Eqs. 21, 33, 34, 38, 39; Fig. 7) from samples of the pulse:
+    arrays ``time``, ``peak``, ``front``, ``rear``, ``energy_ratio`` and, where measured,
+    ``forward_momentum`` and ``forward_kinetic_energy``."""
+    p = theory_profile()
+    t = np.asarray(samples["time"], float)
+    out = {"time": t, "amplitude": samples["peak"] / p.crest[1], "crest": np.asarray(samples["peak"], float),
+           "width": (samples["front"] - samples["rear"]) / (p.front - p.rear),
+           "front_offset": samples["front"] - p.crest[0] - t, "rear_offset": samples["rear"] - p.crest[0] - t,
+           "wavelength": samples["front"] - samples["rear"], "equipartition": samples["energy_ratio"]}
+    if "forward_momentum" in samples:
+        out["momentum"] = samples["forward_momentum"]
+    if "forward_kinetic_energy" in samples:
+        out["forward_energy"] = samples["forward_kinetic_energy"]
+    return {k: np.asarray(v, float) for k, v in out.items()}
+
+
+def _shape_samples(shapes: list[PulseShape]) -> dict:
+    return {key: np.array([getattr(s, key) for s in shapes]) for key in ("time", "peak", "front", "rear",
+                                                                        "energy_ratio")}
+
+
+def law_series(series: str, runs: dict, scene: dict) -> tuple:
+    """(x, y, one-sigma of y or None) of one law along a scene's full chains (omega t, n or N)."""
+    if series in ("flyoff_count", "flyoff_end_velocity"):
+        ns = sorted(runs)
+        fly = [flyoff_velocities(runs[n]) for n in ns]
+        if series == "flyoff_count":
+            return np.array(ns, float), np.array([f.size for f in fly], float), np.full(len(ns), COUNT_ROUNDING_SIGMA)
+        return np.array(ns, float), np.array([f[-1] for f in fly]), None
+    run = _only(runs)
+    if series == "rebound":
+        hi = scene["rebound_fit_range"][1]
+        n = np.arange(1, hi + 1)
+        return n[FIRST_PARTICLE - 1:].astype(float), rebound_velocities(run, hi)[FIRST_PARTICLE - 1:], None
+    if series in ("momentum", "forward_energy"):
+        th = run["thermo"]
+        key = "forward_momentum" if series == "momentum" else "forward_kinetic_energy"
+        sel = th["time"] >= FIRST_TIME
+        return th["time"][sel], th[key][sel], None
+    shapes = [pulse_shape(t, run["displacement"][k], run["velocity"][k])
+              for k, t in enumerate(run["time"]) if t >= FIRST_TIME - 1e-9]
+    s = pulse_series(_shape_samples(shapes))
+    return s["time"], s[series], None
+
+
+#: Crest fractions at which the edges are read for the threshold study of Eq. 34.
+EDGE_FRACTIONS = (0.1, 0.01, 0.001)
+
+
+def edge_coefficients(runs, scene, side: str, fractions=EDGE_FRACTIONS) -> list[Measured]:
+    """c of n_edge = x_max + omega t + c (omega t)^(1/3) with the edge read where the velocity
+    falls to each fraction of the crest (Sec. VI; theory.pulse.edge_coefficient applies the
+    same definition to g)."""
+    run = _only(runs)
+    lo, hi = scene["fit_range"]
+    x_max = theory_profile().crest[0]
+    frames = [(k, t) for k, t in enumerate(run["time"]) if lo - 1e-9 <= t <= hi + 1e-9]
+    out = []
+    for f in fractions:
+        vals = []
+        for k, t in frames:
+            v = run["velocity"][k]
+            i = int(np.argmax(v))
+            peak = pulse_shape(t, run["displacement"][k], v).peak
+            vals.append((pulse_edge(t, v, i, f * peak, side) - x_max - t) / t ** (1 / 3))
+        out.append(mean_of(vals, f"omega t = {lo:g}..{hi:g} ({len(frames)} frames)"))
+    return out
 
 
 OBSERVABLES = {f.__name__: f for f in (
     t_star, t_star_difference, last_velocity_at_t_star, final_velocities, rebound_velocity,
     detachment_time, ballistic_intercept,
+    cluster_drift_velocity, crest_velocity, flyoff_count_exponent,
     energy_share_last3, amplitude, amplitude_exponent, width, width_exponent, front_coefficient,
     rear_coefficient, wavelength_coefficient, equipartition, forward_energy, momentum,
     momentum_exponent, rebound, rebound_exponent, rebound_first_particle_error, flyoff_count,

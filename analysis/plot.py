@@ -228,3 +228,50 @@ def window_figures(result: dict, outdir: Path) -> None:
     ax.set_ylabel("local exponent - theory")
     ax.legend(fontsize=7)
     _save(fig, outdir / WINDOW_FIGURES[1], "Approach of the local exponents to -1/6, 1/3, 1/6, -5/6")
+
+
+def compensated_figure(law: dict, path: Path) -> None:
+    """One law's local coefficient y/x^p against log x: full chains and window as points, the
+    paper's and Hinch and Saint-Jean's constants as lines, the band of the limit, and where the
+    printed value is crossed (analysis.verdicts)."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    styles = {"full": ("o", "C0", "full chains (LAMMPS)"), "window": (".", "C1", "moving window (LAMMPS)")}
+    for source, per_spacing in law["local"].items():
+        mark, color, label = styles[source]
+        x, c, s = per_spacing["dt"]
+        if s is not None and any(v > 0 for v in s):
+            ax.errorbar(x, c, yerr=np.asarray(s) * 3, fmt=mark, color=color, ms=4, label=label + ", 3 sigma")
+        else:
+            ax.plot(x, c, mark, color=color, ms=4, label=label)
+    a = law["asymptotic"]
+    if "value" in a:
+        ax.axhspan(a["value"] - a["uncertainty"], a["value"] + a["uncertainty"], color="C2", alpha=0.25,
+                   label=f"limit {a['value']:.5g} +- {a['uncertainty']:.2g} (3 sigma)")
+    else:
+        ax.plot([a["last"][0]], [a["last"][1]], "x", color="C3", ms=8, label="no limit determined: last value")
+    ax.axhline(law["printed"], color="k", ls="--", lw=1, label=f"paper {law['printed']:g}")
+    if law.get("hsj") is not None:
+        ax.axhline(law["hsj"], color="C4", ls=":", lw=1.2, label=f"Hinch and Saint-Jean {law['hsj']:g}")
+    ax.axhline(law["theory"], color="C5", ls="-.", lw=0.8, label=f"theory {law['theory']:.5g}")
+    for key, color in (("printed_value_matches_at", "k"), ("hsj_matches_at", "C4")):
+        x0 = law.get(key)
+        if x0:
+            ax.axvline(x0, color=color, lw=0.6, alpha=0.7)
+            ax.annotate(f"{x0:.3g}", (x0, law["printed"] if key.startswith("printed") else law["hsj"]),
+                        fontsize=7, xytext=(3, 3), textcoords="offset points")
+    ax.set_xscale("log")
+    ax.set_xlabel(law["variable"])
+    what = "local exponent" if law["quantity"] == "exponent" else f"y / {law['variable']}^({law['power']:.4g})"
+    ax.set_ylabel(what)
+    ax.legend(fontsize=7)
+    _save(fig, path, f"{law['claim']}: {what} along the range")
+
+
+def limit_figures(laws: list[dict], outdir: Path) -> None:
+    """Every law's compensated figure, named after its claim (analysis.scenes.limit_figure)."""
+    from .scenes import limit_figure
+
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    for law in laws:
+        compensated_figure(law, outdir / limit_figure(law["claim"]))

@@ -1,13 +1,200 @@
-"""The report: a verdict table first, then one section per scene with its figures and cost."""
+"""The report's words: one decision table for every note, Findings, the verdict table, sections.
+
+"Theory" is the paper's own model recomputed by ``theory/`` (exact solver, modes, profile
+g(x), the laws of Secs. VI-VII); "simulation" is LAMMPS (full chains and the moving window).
+"""
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import numpy as np
 
-from .compare import write_json
+from theory import registry
 
+#: Coverage factor of the simulation's uncertainty in a verdict.
+COVERAGE = 3.0
+
+# ------------------------------------------------------------------ the decision table
+
+#: (simulation against the printed value, theory against it, simulation against theory) -> sentence.
+#: Simulation: "agree" (the verdict passes), "last_digit" (fails by at most one unit of the last
+#: printed digit beyond its uncertainty), "contradict", or "no_limit" (a law whose limit the
+#: data do not determine).  Theory: "agree" (rounds to the printed value), "last_digit",
+#: "contradict".  Simulation against theory: "agree" within 3 sigma, or "differ".
+SENTENCES = {
+    ("agree", "agree", "agree"):
+        "Agreement: the simulation ({s}) and theory ({t}) both support the printed {p}.",
+    ("agree", "agree", "differ"):
+        "The printed {p} is supported: the simulation ({s}) and theory ({t}) are both within its tolerance, "
+        "though they differ from each other by {rst} relative.",
+    ("agree", "last_digit", "agree"):
+        "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
+        "printed digit only ({rt} relative).",
+    ("agree", "last_digit", "differ"):
+        "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
+        "printed digit only ({rt} relative), and differs from the simulation by {rst} relative.",
+    ("agree", "contradict", "agree"):
+        "The printed {p} is supported by the simulation ({s}) within its uncertainty; theory gives {t}, "
+        "{rt} relative away.",
+    ("agree", "contradict", "differ"):
+        "The printed {p} is supported by the simulation ({s}) but not by theory, which gives {t} "
+        "({rt} relative away).",
+    ("last_digit", "agree", "agree"):
+        "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+        "rounds to the printed value.",
+    ("last_digit", "agree", "differ"):
+        "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+        "rounds to the printed value and differs from the simulation by {rst} relative.",
+    ("last_digit", "last_digit", "agree"):
+        "Last printed digit: the simulation ({s}) and theory ({t}) agree and differ from the printed {p} "
+        "in its last digit only ({rs} relative), a rounding or truncation.",
+    ("last_digit", "last_digit", "differ"):
+        "Last printed digit: the simulation ({s}, {rs} relative) and theory ({t}, {rt} relative) both differ "
+        "from the printed {p} in its last digit only, and from each other by {rst} relative.",
+    ("last_digit", "contradict", "agree"):
+        "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
+        "theory gives {t}, contradicting it by {rt} relative.",
+    ("last_digit", "contradict", "differ"):
+        "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
+        "theory gives {t}, contradicting it by {rt} relative, and differs from the simulation by {rst}.",
+    ("contradict", "agree", "agree"):
+        "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+        "rounds to the printed value.",
+    ("contradict", "agree", "differ"):
+        "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}, while theory "
+        "({t}) reproduces the printed value; the paper's model is off by {rst}.",
+    ("contradict", "last_digit", "agree"):
+        "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+        "differs from the printed value in its last digit only.",
+    ("contradict", "last_digit", "differ"):
+        "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory gives {t}, "
+        "the printed value to its last digit ({rt} relative), so the paper's model is off by {rst}.",
+    ("contradict", "contradict", "agree"):
+        "Contradiction by both: the simulation ({s}) and theory ({t}) agree with each other and differ from "
+        "the printed {p} by {rs} relative.",
+    ("contradict", "contradict", "differ"):
+        "Contradiction by both: the simulation gives {s} ({rs} relative from the printed {p}) and theory "
+        "gives {t} ({rt} relative); they also differ from each other by {rst}.",
+    ("no_limit", "agree", None):
+        "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+        "from the printed {p}; theory ({t}) rounds to the printed value.",
+    ("no_limit", "last_digit", None):
+        "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+        "from the printed {p}; theory gives {t}, the printed value to its last digit.",
+    ("no_limit", "contradict", None):
+        "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+        "from the printed {p}; theory gives {t}, {rt} relative from it.",
+}
+
+#: Which side of the comparison a contradiction rests on, for the Findings.
+SHORT_CHAIN_SCENES = ("ten_particle", "short_chains")
+
+
+def _rel(a, b) -> float:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    d = np.abs(a - b)
+    return float(np.max(np.where(b != 0, d / np.where(b != 0, np.abs(b), 1.0), d)))
+
+
+def _category(diff, rnd, extra=0.0) -> str:
+    """"agree" within the printed rounding (half a unit of the last digit), "last_digit" when
+    the value rounded to the printed digits is at most one unit off (rounding or truncation:
+    |diff| <= 1.5 units), "contradict" beyond; ``extra`` widens both by the estimate's 3 sigma."""
+    diff = np.abs(np.asarray(diff, float))
+    if np.all(diff <= rnd * (1 + 1e-9) + extra):
+        return "agree"
+    if np.all(diff <= 3 * rnd * (1 + 1e-9) + extra):
+        return "last_digit"
+    return "contradict"
+
+
+def classify(entry: dict, r: dict) -> dict:
+    """The decision table's inputs for one record, with the relative sizes."""
+    p = np.asarray(entry["printed"], float)
+    rnd = np.asarray(registry.rounding(entry), float)
+    s, t = np.asarray(r["simulation"], float), np.asarray(r["theory"], float)
+    sigma = float(np.max(r["uncertainty"]))
+    theory = _category(t - p, rnd)
+    if "not_extrapolable" in r.get("asymptotic", {}):
+        sim = "no_limit"
+    elif r["verdict"] == "pass":
+        sim = "agree"
+    else:
+        sim = "last_digit" if _category(s - p, rnd, COVERAGE * sigma) != "contradict" else "contradict"
+    st = "agree" if np.all(np.abs(s - t) <= COVERAGE * sigma + 1e-12) else "differ"
+    return {"simulation": sim, "theory": theory, "simulation_theory": st,
+            "rel_simulation": _rel(s, p), "rel_theory": _rel(t, p), "rel_simulation_theory": _rel(s, t)}
+
+
+def _fmt(x, digits=6) -> str:
+    a = np.asarray(x, float)
+    if a.ndim == 0:
+        return f"{float(a):.{digits}g}"
+    return "[" + ", ".join(f"{v:.{digits - 1}g}" for v in a) + "]"
+
+
+def relative(r: float) -> str:
+    """A relative size in words: a percentage from 0.1 % on, else one significant figure."""
+    return f"{100 * r:.2g} %" if r >= 1e-3 else f"{r:.1g}"
+
+
+def sentence(classes: dict, printed, simulation, theory, why: str = "") -> str:
+    """The decision table: exactly one sentence for each combination of the classes."""
+    key = (classes["simulation"], classes["theory"],
+           None if classes["simulation"] == "no_limit" else classes["simulation_theory"])
+    return SENTENCES[key].format(p=_fmt(printed), s=_fmt(simulation), t=_fmt(theory), why=why,
+                                 rs=relative(classes["rel_simulation"]), rt=relative(classes["rel_theory"]),
+                                 rst=relative(classes["rel_simulation_theory"]))
+
+
+def _where(x, var) -> str:
+    return f"{var} ≈ {x:.3g}"
+
+
+def note(entry: dict, r: dict) -> str:
+    """The record's note: the decision table's sentence, then for a law where its numbers stand."""
+    asym = r.get("asymptotic", {})
+    words = [sentence(r["classes"], entry["printed"], r["simulation"], r["theory"], asym.get("not_extrapolable", ""))]
+    if "at_paper_range" in r:
+        a = r["at_paper_range"]
+        var = "N" if entry["limit"]["series"].startswith("flyoff") else "n" if entry["limit"]["series"] == "rebound" \
+            else "omega t"
+        words.append(f"Over the paper's range ({a['range']}) the fit gives {a['value']:.5g} +- {a['uncertainty']:.2g} "
+                     f"({a['verdict']} there); the limit is "
+                     + (f"{asym['value']:.5g} +- {asym['uncertainty']:.2g} (3 sigma)." if "value" in asym
+                        else "not determined."))
+        m = r.get("printed_value_matches_at")
+        words.append(f"The local value equals the printed {entry['printed']:g} at {_where(m, var)}." if m
+                     else f"The local value never equals the printed {entry['printed']:g} in the range measured.")
+        if entry.get("hsj") is not None:
+            h = r.get("hsj_matches_at")
+            words.append(f"Hinch and Saint-Jean's {entry['hsj']:g} is the local value at {_where(h, var)}." if h
+                         else f"Hinch and Saint-Jean's {entry['hsj']:g} is never the local value in the range measured.")
+    return " ".join(words)
+
+
+def threshold_sentence(rows: list[dict]) -> str:
+    """Whether the edge's disagreement with theory survives the choice of the crest fraction."""
+    differs = [row["differs"] for row in rows]
+    vals = "; ".join(f"at {row['fraction']:g} of the crest {row['simulation']:.4g} against theory's "
+                     f"{row['theory']:.4g}" for row in rows)
+    verdict = ("the difference from theory survives every threshold" if all(differs) else
+               "the simulation agrees with theory at every threshold" if not any(differs) else
+               "the difference from theory depends on the threshold")
+    return f"Read at other thresholds (paper's range, full chain): {vals}: {verdict}."
+
+
+def evidence(entry: dict, classes: dict) -> str:
+    """What contradicts the printed value: LAMMPS, the exact solver (or the recomputed model), or both."""
+    sim = classes["simulation"] in ("contradict", "no_limit")
+    th = classes["theory"] == "contradict"
+    model = "exact solver" if entry.get("scene") in SHORT_CHAIN_SCENES else "recomputed model"
+    return "both" if sim and th else "LAMMPS" if sim else model
+
+
+# ------------------------------------------------------------------ the report
 
 def _short(x, digits=5):
     a = np.asarray(x, dtype=float)
@@ -20,10 +207,54 @@ def _maxabs(x):
     return float(np.max(np.abs(np.asarray(x, dtype=float))))
 
 
+INTRO = ("A verdict is `pass` when the LAMMPS simulation supports the paper's printed value within the "
+         "tolerance: the printed rounding plus 3 sigma of the estimate (fit, dt from runs at dt and 2 dt, sampling, "
+         "and for a law the choice of the fitted tail).  A law's claim (Eqs. 33, 34, 38-41, Fig. 7's share) is about "
+         "its limit: its verdict is on the extrapolated limit of the local coefficient, and a coefficient that "
+         "still moves at the end of the range fails.  **Theory** throughout is the paper's own model recomputed "
+         "by `theory/` (exact solver, modes, profile g(x), the laws of Secs. VI-VII), not the printed numbers.")
+
+
+def findings(records: list[dict]) -> list[str]:
+    """Every contradicted claim, one line each, largest relative difference first."""
+    rows, digits = [], []
+    for r in records:
+        c = r["classes"]
+        entry = registry.claim(r["claim"])
+        if c["simulation"] in ("contradict", "no_limit") or c["theory"] == "contradict":
+            size = max(c["rel_simulation"] if c["simulation"] != "agree" else 0.0,
+                       c["rel_theory"] if c["theory"] == "contradict" else 0.0)
+            rows.append((size, f"- `{r['claim']}` ({r['verdict']}; evidence: {evidence(entry, c)}): printed "
+                               f"{_short(entry['printed'])}, simulation {_short(r['simulation'], 6)}, theory "
+                               f"{_short(r['theory'], 6)}: {relative(size)}."))
+        elif "last_digit" in (c["simulation"], c["theory"]):
+            size = max(c["rel_simulation"] if c["simulation"] == "last_digit" else 0.0,
+                       c["rel_theory"] if c["theory"] == "last_digit" else 0.0)
+            digits.append(f"`{r['claim']}` ({relative(size)})")
+    lines = ["## Findings", "", "Contradicted claims, largest relative difference first:", ""]
+    lines += [line for _, line in sorted(rows, key=lambda x: -x[0])] or ["- none"]
+    if digits:
+        lines += ["", "Differences in the last printed digit only (relative size): " + ", ".join(digits) + "."]
+    return lines
+
+
+def verdict_table(records: list[dict]) -> list[str]:
+    lines = ["## Verdicts", "",
+             "For a law, `simulation` is the limit (or the last local value where no limit is determined) "
+             "and `at paper's range` the fit over the paper's own range.", "",
+             "| claim | scene | paper | theory | simulation | 3 sigma | at paper's range | verdict |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in records:
+        a = r.get("at_paper_range")
+        at = f"{a['value']:.5g} ({a['verdict']})" if a else ""
+        lines.append(f"| {r['claim']} | {r['scene']} | {_short(r['paper'])} | {_short(r['theory'], 7)} | "
+                     f"{_short(r['simulation'], 7)} | {COVERAGE * _maxabs(r['uncertainty']):.2g} | {at} | "
+                     f"**{r['verdict']}** |")
+    return lines
+
+
 def theory_table() -> list[str]:
     """Every registry claim: the printed value against the value theory recomputes."""
-    from theory import registry
-
     lines = ["", "## Theory against the paper (every claim of the registry)", "",
              "Recomputed from first principles by `theory/` (exact solver, modes, profile, laws); "
              "`differs` means beyond the printed precision.", "",
@@ -35,38 +266,127 @@ def theory_table() -> list[str]:
     return lines
 
 
-def build_report(verdict_files: list[Path], scene_dirs: dict[str, dict], out_json: Path,
-                 out_md: Path, extra: list[str] = ()) -> list[dict]:
-    """Merge per-scene verdicts into verdicts.json and write report.md."""
-    records = []
-    for f in verdict_files:
-        records += json.loads(Path(f).read_text())
-    lines = ["# Granular-chain pulse validation: report", "",
-             "One verdict per claim: `pass` when the LAMMPS simulation supports the paper's printed "
-             "value within the tolerance: the printed rounding plus 3 x the uncertainty (the dt^2 error "
-             "measured from runs at dt and 2 dt and, for fitted laws, the fit's error and its drift over "
-             "the fit range; each record in verdicts.json names its fit range).", "",
-             "| claim | scene | paper | theory | simulation | max abs diff | tolerance | verdict |",
-             "|---|---|---|---|---|---|---|---|"]
+def limits_section(records: list[dict], figures: list[str]) -> list[str]:
+    """The laws' limits, where the printed values stand, and the compensated figures."""
+    lines = ["", "## Limits of the laws", "",
+             "Each law's local coefficient y/x^p (p the claimed exponent) or local exponent, along the full "
+             "chains and the moving window; the limit with 3 sigma, or why none is determined.", "",
+             "| claim | at paper's range | limit (3 sigma) | method or reason | printed value is local at |",
+             "|---|---|---|---|---|"]
     for r in records:
-        lines.append(f"| {r['claim']} | {r['scene']} | {_short(r['paper'])} | {_short(r['theory'], 7)} | "
-                     f"{_short(r['simulation'], 7)} | {_maxabs(r['difference']):.2g} | "
-                     f"{_maxabs(r['tolerance']):.2g} | **{r['verdict']}** |")
-    lines += ["", "## Findings", ""]
-    for r in records:
-        lines.append(f"- `{r['claim']}` ({r['verdict']}): {r['note']}")
+        if "asymptotic" not in r:
+            continue
+        a, s = r["asymptotic"], r["at_paper_range"]
+        lim = (f"{a['value']:.5g} +- {a['uncertainty']:.2g}" if "value" in a
+               else f"none; last {a['last'][1]:.5g} at {a['last'][0]:.3g}")
+        how = a.get("method", a.get("not_extrapolable", ""))
+        at = r.get("printed_value_matches_at")
+        lines.append(f"| {r['claim']} | {s['value']:.5g} +- {s['uncertainty']:.2g} ({s['range']}) | {lim} | {how} | "
+                     f"{'' if at is None else f'{at:.3g}'} |")
+    lines.append("")
+    lines += [f"![{Path(f).stem}]({f})" for f in figures]
+    return lines
+
+
+def thresholds_section(records: list[dict]) -> list[str]:
+    rows = [r for r in records if "thresholds" in r]
+    if not rows:
+        return []
+    lines = ["", "## Edges of the pulse: the threshold decides the number", "",
+             "The MD pulse has a precursor ahead and a rebounding tail behind, g(x) has neither; each edge is read "
+             "where the velocity falls to a fraction of the crest, in LAMMPS and in theory (the same definition "
+             "applied to g).", "", "| claim | fraction | simulation | theory | differs |", "|---|---|---|---|---|"]
+    for r in rows:
+        for t in r["thresholds"]:
+            lines.append(f"| {r['claim']} | {t['fraction']:g} | {t['simulation']:.4g} +- {COVERAGE * t['uncertainty']:.2g}"
+                         f" | {t['theory']:.4g} | {'yes' if t['differs'] else 'no'} |")
+    return lines
+
+
+def write_text(path: Path, text: str) -> None:
+    """Write atomically: a failed write never leaves half a file."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def write_json(path: Path, obj) -> None:
+    write_text(path, json.dumps(obj, indent=2) + "\n")
+
+
+def report_lines(records: list[dict], scene_dirs: dict[str, dict], limit_figures=(), extra=()) -> list[str]:
+    """report.md: Findings, the verdict table, notes, limits, thresholds, theory, then sections."""
+    lines = ["# Granular-chain pulse validation: report", "", INTRO, ""] + findings(records) + [""]
+    lines += verdict_table(records)
+    lines += ["", "## Notes", ""] + [f"- `{r['claim']}` ({r['verdict']}): {r['note']}" for r in records]
+    lines += limits_section(records, list(limit_figures))
+    lines += thresholds_section(records)
     lines += list(extra)
     lines += theory_table()
     for scene, info in scene_dirs.items():
         lines += ["", f"## Scene `{scene}`", "", info.get("why", "").strip(), ""]
         cost = next((r["cost"] for r in records if r["scene"] == scene), None)
         if cost:
-            lines.append(f"Cost: {cost['wall_s']:.3g} s wall in LAMMPS, {cost['atom_steps']:.3g} atom-steps "
-                         f"(runs at omega*dt and 2*omega*dt).")
-            lines.append("")
+            lines += [f"Cost: {cost['wall_s']:.3g} s wall in LAMMPS, {cost['atom_steps']:.3g} atom-steps "
+                      f"(runs at omega*dt and 2*omega*dt).", ""]
         for fig in info.get("figures", []):
-            lines.append(f"![{Path(fig).stem}]({fig})")
-            lines.append("")
-    write_json(out_json, records)
-    Path(out_md).write_text("\n".join(lines) + "\n")
-    return records
+            lines += [f"![{Path(fig).stem}]({fig})", ""]
+    return lines
+
+
+def front_page_rst(records: list[dict]) -> str:
+    """The HTML report's first page (Snakemake's workflow description): Findings and verdicts."""
+    def cell(x):
+        return str(x).replace("|", "/")
+
+    out = ["Granular-chain pulse validation", "===============================", "",
+           INTRO.replace("**", "").replace("`", "``"), "", "Findings", "--------", ""]
+    for line in findings(records)[4:]:
+        if line.startswith("- "):
+            out.append("* " + line[2:].replace("`", "``"))
+        elif line:
+            out += ["", line.replace("`", "``")]
+    out += ["", "Verdicts", "--------", "", ".. list-table::", "   :header-rows: 1", "",
+            "   * - claim", "     - scene", "     - paper", "     - theory", "     - simulation", "     - 3 sigma",
+            "     - verdict"]
+    for r in records:
+        out += [f"   * - {cell(r['claim'])}", f"     - {cell(r['scene'])}", f"     - {cell(_short(r['paper']))}",
+                f"     - {cell(_short(r['theory'], 7))}", f"     - {cell(_short(r['simulation'], 7))}",
+                f"     - {COVERAGE * _maxabs(r['uncertainty']):.2g}", f"     - {r['verdict']}"]
+    out += ["", "The notes behind each verdict, the limits of the laws and every figure are in results/report.md "
+            "and, here, under Results.", ""]
+    return "\n".join(out) + "\n"
+
+
+def build_report(records: list[dict], scene_dirs: dict[str, dict], out_md: Path, out_rst: Path | None = None,
+                 limit_figures=(), extra=()) -> None:
+    write_text(out_md, "\n".join(report_lines(records, scene_dirs, limit_figures, extra)) + "\n")
+    if out_rst is not None:
+        write_text(out_rst, front_page_rst(records))
+
+
+def figure_caption(records: list[dict]) -> str:
+    """A figure's caption in the HTML report: the claims it shows and their verdicts."""
+    lines = ["Claims shown:", ""]
+    lines += [f"* ``{r['claim']}``: **{r['verdict']}**. {r['note']}" for r in records] or ["* none"]
+    return "\n".join(lines) + "\n"
+
+
+def caption_name(figure: str) -> str:
+    """The caption file of a figure path relative to results/ (one file per figure)."""
+    return figure.replace("/", "__").rsplit(".", 1)[0] + ".rst"
+
+
+def write_captions(records: list[dict], scene_dirs: dict[str, dict], limit_figures, outdir: Path) -> None:
+    """One caption per figure: a scene's figures show that scene's claims, a law's figure its claim."""
+    from .scenes import limit_figure
+
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    for scene, info in scene_dirs.items():
+        for fig in info.get("figures", []):
+            write_text(outdir / caption_name(fig), figure_caption([r for r in records if r["scene"] == scene]))
+    for fig in limit_figures:
+        rs = [r for r in records if f"limits/{limit_figure(r['claim'])}" == fig]
+        write_text(outdir / caption_name(fig), figure_caption(rs))

@@ -110,3 +110,15 @@ FIGURES = {
 
 #: Figures of the long-time section (the window), relative to results/window/.
 WINDOW_FIGURES = ["window_laws.png", "window_local_exponents.png"]
+
+
+def limit_figure(claim_id: str) -> str:
+    """File name of a law's compensated figure, relative to results/limits/."""
+    return claim_id.replace(".", "_") + ".png"
+
+
+def law_claims(scenes) -> list[str]:
+    """The law claims measured by the given scenes (registry entries with ``limit``)."""
+    from theory.registry import claims
+
+    return [c["id"] for c in claims() if "limit" in c and c.get("scene") in set(scenes) and "observable" in c]

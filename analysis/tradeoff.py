@@ -8,13 +8,13 @@ with dt/2 when both were run, (4 x(dt/2) - x(dt))/3, at the cost of both runs.
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
 from theory.exact import solve_chain
 
+from .report import write_json
 from .store import read_run
 
 #: Fit the order p of error ~ dt^p over steps small enough to be asymptotic.
@@ -110,9 +110,7 @@ def build_tradeoff(cases: dict[str, int], run_paths: list[Path], out_json: Path,
     records = []
     for case, particles in cases.items():
         records += tradeoff_records(case, runs[case], particles)
-    tmp = Path(out_json).with_suffix(".tmp")
-    tmp.write_text(json.dumps(records, indent=1) + "\n")
-    tmp.replace(out_json)
+    write_json(out_json, records)
     plot_tradeoff(records, out_png)
     return records
 

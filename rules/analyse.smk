@@ -54,7 +54,8 @@ for _scene in SCENES:
         input:
             scene_runs(_scene, ["dt"]),
         output:
-            [report(f"results/{_scene}/{fig}", category=_scene) for fig in FIGURES[_scene]],
+            [report(f"results/{_scene}/{fig}", category=_scene, caption=caption(f"{_scene}/{fig}"))
+             for fig in FIGURES[_scene]],
         params:
             scene=_scene,
         log:

@@ -1,31 +1,82 @@
-# The report: verdict table first, then a section per scene.
+# One verdict record per claim, the laws' compensated figures, then the report:
+# Findings and the verdict table first, then a section per scene.
 
 
 def scene_figures(scenes):
     return [f"{s}/{f}" for s in scenes for f in FIGURES[s]]
 
 
-rule report:
+LAW_CLAIMS = law_claims(SCENES)
+LIMIT_FIGURES = [f"limits/{limit_figure(c)}" for c in LAW_CLAIMS]
+
+
+rule verdicts:
     input:
-        verdicts=expand("results/{scene}/verdicts.json", scene=SCENES),
-        scenes=[f"results/{s}/n{chain_lengths(config['scenes'][s])[0]}/dt/scene.json" for s in SCENES],
-        figures=expand("results/{fig}", fig=scene_figures(SCENES)),
-        tradeoff=["results/tradeoff.json"] if TR_CASES else [],
+        scenes=expand("results/{scene}/verdicts.json", scene=SCENES),
         window=["results/window/asymptotics.json"] if WINDOW_CASES else [],
     output:
         json="results/verdicts.json",
+        laws="results/limits/laws.json",
+    params:
+        window=lambda wc, input: f"--window {input.window[0]}" if WINDOW_CASES else "",
+    log:
+        "results/logs/verdicts.txt",
+    benchmark:
+        "results/bench/verdicts.tsv"
+    resources:
+        runtime=5,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis verdicts {output.json} {output.laws} --scene-verdicts {input.scenes}"
+        " {params.window} > {log} 2>&1"
+
+
+rule limit_figures:
+    input:
+        "results/limits/laws.json",
+    output:
+        [report(f"results/{f}", category="Limits of the laws", subcategory=c, caption=caption(f))
+         for c, f in zip(LAW_CLAIMS, LIMIT_FIGURES)],
+    log:
+        "results/logs/limit_figures.txt",
+    benchmark:
+        "results/bench/limit_figures.tsv"
+    resources:
+        runtime=5,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis limit-figures {input} results/limits > {log} 2>&1"
+
+
+rule report:
+    input:
+        verdicts="results/verdicts.json",
+        scenes=[f"results/{s}/n{chain_lengths(config['scenes'][s])[0]}/dt/scene.json" for s in SCENES],
+        figures=expand("results/{fig}", fig=scene_figures(SCENES)),
+        limits=expand("results/{fig}", fig=LIMIT_FIGURES),
+        tradeoff=["results/tradeoff.json"] if TR_CASES else [],
+        window=["results/window/asymptotics.json"] if WINDOW_CASES else [],
+    output:
         md="results/report.md",
+        rst="results/report_front.rst",
+        captions=[f"results/captions/{caption_name(f)}" for f in scene_figures(SCENES) + LIMIT_FIGURES],
     params:
         figures=scene_figures(SCENES),
+        limits=LIMIT_FIGURES,
         tradeoff=lambda wc, input: f"--tradeoff {input.tradeoff[0]} --presets {json.dumps(config['presets'])!r}"
         if TR_CASES else "",
         window=lambda wc, input: f"--window {input.window[0]}" if WINDOW_CASES else "",
     log:
         "results/logs/report.txt",
+    benchmark:
+        "results/bench/report.tsv"
     resources:
         runtime=2,
         mem_mb=500,
         cpus_per_task=1,
     shell:
-        "python -m analysis report {output.json} {output.md} --scenes {input.scenes}"
-        " --verdicts {input.verdicts} --figures {params.figures} {params.tradeoff} {params.window} > {log} 2>&1"
+        "python -m analysis report {input.verdicts} {output.md} {output.rst} --captions results/captions"
+        " --scenes {input.scenes} --figures {params.figures} --limit-figures {params.limits}"
+        " {params.tradeoff} {params.window} > {log} 2>&1"

@@ -1,7 +1,8 @@
 """The long-time fits (analysis.asymptotics) on synthetic laws with known answers."""
 import numpy as np
 
-from analysis.asymptotics import approach, local_exponents, pulse_series
+from analysis.asymptotics import approach, local_exponents
+from analysis.observables import pulse_series
 
 
 def test_local_exponent_of_an_exact_power_law():

@@ -37,6 +37,8 @@ FINDINGS = {
     "flyoff.count_coefficient": (1.7413, 1.741233, 1e-6),
     "flyoff.end_velocity_coefficient": (1.386, 0.048712, 1e-6),
     "flyoff.end_velocity_crest": (1.386, 1.361766, 1e-6),
+    "n10.eq10_drift_velocity": (0.8878, 0.125809, 1e-6),
+    "pulse.crest_coefficient": (0.6808, 0.680883, 1e-6),
 }
 # List claims with some elements off: the indices that differ.
 LIST_FINDINGS = {
@@ -45,6 +47,7 @@ LIST_FINDINGS = {
     "profile.s_coefficients": [1, 2, 3, 4],
     "wave.P_coefficients": [3, 4, 5],
     "n10.eq10_frequencies": [0, 1, 2, 3, 4, 5, 6, 7],  # the 10-chain's, not the 9-chain's
+    "n10.eq10_amplitudes": [0, 1, 2, 3, 4, 5, 6, 7, 8],  # the 9-cluster's modes; it has no ninth
 }
 
 
@@ -219,3 +222,37 @@ def test_pulse_law_consistency():
 def test_equipartition_tends_to_one():
     r = [pulse.equipartition_ratio(t) for t in (10.0, 100.0, 1000.0)]
     assert r[0] > r[1] > r[2] > 1.0 and r[2] - 1 < 2e-3
+
+
+def test_eq10_middle_branch_reproduces_the_exact_motion_of_particle_2():
+    """The recomputed branch (drift, amplitudes and phases of the 9-particle cluster) is the exact
+    zeta_2 between t* and particle 2's detachment; its drift is the cluster's momentum (1 - eta_1)/9."""
+    from theory.modes import eigenfrequencies, to_modes
+
+    sol = solve_chain(10)
+    t0, t2 = sol.t_star, sol.detach_times[1]
+    tau = np.linspace(0.0, t2 - t0, 40)
+    exact = solve_chain(10, times=t0 + tau)
+    drift, amp, lam = registry.second_particle_branch(10)
+    assert abs(drift - (1.0 - sol.final_velocities[0]) / 9) < 1e-12
+    assert np.allclose(lam, eigenfrequencies(9)[1:])
+    start = solve_chain(10, times=[t0])
+    q, p = to_modes(start.displacements[0, 1:]), to_modes(start.velocities[0, 1:])
+    phase = np.arctan2(q[1:], p[1:] / lam)  # amplitude x sin(lam tau + phase), sign in phi_j(2)
+    j = np.arange(9)
+    phi = np.cos(j * np.pi * 0.5 / 9) * np.where(j == 0, 1 / 3, np.sqrt(2 / 9))
+    branch = (start.displacements[0, 1:].mean() + drift * tau
+              + (np.sign(phi[1:]) * amp * np.sin(lam * tau[:, None] + phase)).sum(axis=1))
+    assert np.abs(branch - exact.displacements[:, 1]).max() < 1e-9
+
+
+def test_edges_at_a_fraction_of_the_crest():
+    p = initial_pulse(7)
+    assert pulse.edge_coefficient(0.0, "front") == pulse.front_coefficient()
+    for f in (0.1, 0.01, 0.001):
+        for side in ("front", "rear"):
+            x = pulse.profile_edge(f, side)
+            assert abs(p.g(x) - f * p.crest[1]) < 1e-10
+            assert (x > p.crest[0]) == (side == "front")
+    # the edge moves outwards as the fraction falls
+    assert pulse.edge_coefficient(0.1, "front") < pulse.edge_coefficient(0.001, "front") < pulse.front_coefficient()

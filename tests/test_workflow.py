@@ -54,6 +54,10 @@ def test_every_simulated_claim_has_a_verdict(tiny_run):
         assert r["cost"]["atom_steps"] > 0 and r["cost"]["wall_s"] > 0
     fits = [r for r in records if "fit_range" in r]
     assert fits and all(r["uncertainty"] > 0 for r in fits)
+    laws = [r for r in records if "limit" in registry.claim(r["claim"])]
+    assert laws and all({"at_paper_range", "asymptotic", "printed_value_matches_at"} <= set(r) for r in laws)
+    for r in laws:  # the verdict is the limit's: a law without one never passes
+        assert "value" in r["asymptotic"] or r["verdict"] == "fail"
     hsj = {r["claim"]: r["hsj_inside"] for r in records if "hsj" in r}
     assert set(hsj) == {"rebound.coefficient", "flyoff.count_coefficient", "flyoff.end_velocity_coefficient",
                         "flyoff.end_velocity_crest"}
@@ -72,7 +76,7 @@ def test_verdicts_of_the_ten_particle_scene(tiny_run):
     t = by_id["n10.t_star"]
     assert t["verdict"] == "fail" and abs(t["theory"] - 2.567811) < 1e-6
     assert abs(t["simulation"] - t["theory"]) < 3e-4 < abs(t["simulation"] - 2.5681)
-    assert "contradicted by both" in t["note"]
+    assert t["note"].startswith("Contradiction by both")
     for cid in ("n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"):
         assert by_id[cid]["verdict"] == "pass", by_id[cid]
     # Eq. 10: particle 2 leaves at 3.9858, not the printed 3.8912.
@@ -81,16 +85,20 @@ def test_verdicts_of_the_ten_particle_scene(tiny_run):
     assert len(by_id["n10.final_velocities"]["simulation"]) == 10
 
 
-def test_report_opens_with_the_verdict_table_and_links_figures(tiny_run):
+def test_report_opens_with_findings_then_the_verdict_table_and_links_figures(tiny_run):
     md = (tiny_run / "results/report.md").read_text()
     first_table = md.split("\n|")[1]
     assert first_table.startswith(" claim | scene | paper")
-    assert md.index("n10.t_star") < md.index("## Findings")
-    from analysis.scenes import FIGURES
+    assert md.index("## Findings") < md.index("## Verdicts") < md.index("| claim | scene")
+    assert "- `n10.t_star` (fail; evidence: both)" in md.split("## Verdicts")[0]
+    from analysis.scenes import FIGURES, law_claims, limit_figure
 
     for scene, figs in FIGURES.items():
         for fig in figs:
             assert f"({scene}/{fig})" in md and (tiny_run / "results" / scene / fig).stat().st_size > 10_000
+    for claim in law_claims(FIGURES):
+        assert f"(limits/{limit_figure(claim)})" in md
+        assert (tiny_run / "results/limits" / limit_figure(claim)).stat().st_size > 10_000
 
 
 def test_rerun_does_nothing_and_keeps_results(tiny_run):
@@ -127,10 +135,9 @@ def test_tradeoff_table_and_report_section(tiny_run):
 def test_the_long_time_section(tiny_run):
     """Window runs at dt and 2 dt become fits with verdicts, local exponents and figures."""
     res = json.loads((tiny_run / "results/window/asymptotics.json").read_text())
-    claims = {r["claim"] for r in res["records"]}
-    assert {"pulse.amplitude_exponent", "rebound.coefficient", "flyoff.count_coefficient"} <= claims
-    for r in res["records"]:
-        assert r["scene"] == "window" and r["uncertainty"] > 0 and r["statement"]
+    assert {"amplitude", "rebound", "flyoff_count", "forward_energy"} <= set(res["law_series"]["dt"])
+    records = {r["claim"]: r for r in json.loads((tiny_run / "results/verdicts.json").read_text())}
+    assert records["rebound.coefficient"]["asymptotic"]["source"] == "window"
     laws = {law["law"]: law for law in res["laws"]}
     assert abs(laws["rebound velocity v(n)"]["exponent"][0] + 5 / 6) < 0.05
     assert laws["amplitude a(t)"]["local_exponents"]

@@ -15,6 +15,7 @@ Units: omega = v0 = 1; positions in particle indices.
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import brentq
 
 from .profile import initial_pulse
 
@@ -25,6 +26,7 @@ WIDTH_EXPONENT = -2.0 * AMPLITUDE_EXPONENT  # lambda = a^-2 (Eq. 26)
 MOMENTUM_EXPONENT = AMPLITUDE_EXPONENT + WIDTH_EXPONENT  # K_f ~ a lambda (Eq. 39)
 REBOUND_EXPONENT = MOMENTUM_EXPONENT - 1.0  # v(n) = -dK_f/dt (Eq. 40)
 FLYOFF_EXPONENT = WIDTH_EXPONENT  # half a wavelength (Sec. VII)
+FLYOFF_VELOCITY_EXPONENT = AMPLITUDE_EXPONENT  # twice the arriving crest (Eq. 41)
 
 
 def amplitude_coefficient(n: int = 7) -> float:
@@ -63,18 +65,41 @@ def pulse_velocity(x, t, n: int = 7):
 
 def front_coefficient(n: int = 7) -> float:
     """n_front = x_max + omega t + c (omega t)^(1/3): c = (x_f - x_max - t*) lambda_0 (Eq. 34)."""
-    return (initial_pulse(n).front - shift(n)) * width_coefficient(n)
+    return edge_coefficient(0.0, "front", n)
 
 
 def rear_coefficient(n: int = 7) -> float:
     """n_rear = x_max + omega t + c (omega t)^(1/3), c < 0: c = (x_b - x_max - t*) lambda_0."""
-    return (initial_pulse(n).rear - shift(n)) * width_coefficient(n)
+    return edge_coefficient(0.0, "rear", n)
 
 
 def wavelength_coefficient(n: int = 7) -> float:
     """(x_f - x_b) lambda(t) = c (omega t)^(1/3) (Eq. 34)."""
     p = initial_pulse(n)
     return (p.front - p.rear) * width_coefficient(n)
+
+
+def crest_velocity_coefficient(n: int = 7) -> float:
+    """The crest velocity a(t) g(x_max) = c (omega t)^(-1/6) (Eqs. 21 and 33, the peaks of Fig. 8)."""
+    return amplitude_coefficient(n) * initial_pulse(n).crest[1]
+
+
+def profile_edge(fraction: float, side: str, n: int = 7) -> float:
+    """Where g(x) falls to ``fraction`` of its crest ahead of (side "front") or behind ("rear")
+    the crest (Sec. VI); fraction 0 gives x_f and x_b of the paper.  The MD pulse has a
+    precursor ahead and a rebounding tail behind, so its edges are read at a fraction."""
+    p = initial_pulse(n)
+    if fraction == 0.0:
+        return p.front if side == "front" else p.rear
+    x_max, g_max = p.crest
+    end = p.front if side == "front" else p.rear
+    return float(brentq(lambda x: p.g(x) - fraction * g_max, x_max, end, xtol=1e-13))
+
+
+def edge_coefficient(fraction: float, side: str, n: int = 7) -> float:
+    """c in n_edge = x_max + omega t + c (omega t)^(1/3) for the edge at ``fraction`` of the
+    crest (Eq. 34 with profile_edge in place of x_f or x_b)."""
+    return (profile_edge(fraction, side, n) - shift(n)) * width_coefficient(n)
 
 
 def pulse_energy_fraction(n: int = 7) -> float:
@@ -92,6 +117,11 @@ def rebound_coefficient(n: int = 7) -> float:
     return -MOMENTUM_EXPONENT * momentum_coefficient(n)
 
 
+def rebound_velocity(n_particle, n: int = 7):
+    """Eq. 40: v(n) = c n^(-5/6), the final velocity of the n-th particle left behind."""
+    return rebound_coefficient(n) * np.asarray(n_particle, float) ** REBOUND_EXPONENT
+
+
 def flyoff_count_coefficient(n: int = 7) -> float:
     """Particles flying off the end of an N-chain: half a wavelength at t = N (Sec. VII)."""
     return 0.5 * wavelength_coefficient(n)
@@ -106,7 +136,7 @@ def flyoff_velocity_eq41(n_particle, chain_length, n: int = 7):
     """Eq. 41 as printed: v(n) = 2 a(N) g((n - N)/lambda(N) + x_max + t*)."""
     p = initial_pulse(n)
     y = (np.asarray(n_particle, float) - chain_length) / width(chain_length, n) + shift(n)
-    return flyoff_prefactor(n) * chain_length ** AMPLITUDE_EXPONENT * p.g(y)
+    return flyoff_prefactor(n) * chain_length ** FLYOFF_VELOCITY_EXPONENT * p.g(y)
 
 
 def flyoff_end_velocity_eq41(n: int = 7) -> float:

@@ -13,7 +13,7 @@ import numpy as np
 
 from . import pulse, wave
 from .exact import solve_chain
-from .modes import eigenfrequencies, impact_coefficients
+from .modes import eigenfrequencies, impact_coefficients, to_modes
 from .profile import initial_pulse
 
 
@@ -76,6 +76,41 @@ def last_velocity_at_t_star(n: int) -> float:
     return float(sol.velocities[0, -1])
 
 
+def second_particle_branch(n: int) -> tuple[float, np.ndarray, np.ndarray]:
+    """Eq. 10's middle branch recomputed: after t* particles 2..n form one free cluster, so
+
+        zeta_2(tau) = zeta_0 + V tau + sum_j phi_j(2) (q_j cos(l_j tau) + p_j sin(l_j tau) / l_j),
+
+    with l_j the frequencies of the (n-1)-particle chain (Sec. III).  Returns the drift V
+    (the cluster's centre-of-mass velocity), the amplitudes |phi_j(2)| sqrt(q_j^2 + (p_j/l_j)^2)
+    and the frequencies l_j, j = 1..n-2, from the exact state at t*.
+    """
+    sol = solve_chain(n, times=[t_star(n)])
+    u, v = sol.displacements[0, 1:], sol.velocities[0, 1:]
+    q, p = to_modes(u), to_modes(v)
+    m = n - 1
+    lam = eigenfrequencies(m)
+    j = np.arange(m)
+    phi = np.cos(j * np.pi * 0.5 / m) * np.where(j == 0, np.sqrt(1.0 / m), np.sqrt(2.0 / m))
+    amp = np.abs(phi[1:]) * np.hypot(q[1:], p[1:] / lam[1:])
+    return float(v.mean()), amp, lam[1:]
+
+
+def eq10_drift_velocity(n: int) -> float:
+    """The drift velocity of Eq. 10's middle branch: the (n-1)-cluster's centre of mass, units v0."""
+    return second_particle_branch(n)[0]
+
+
+def eq10_amplitudes(n: int, printed_terms: int) -> list[float]:
+    """Amplitudes of Eq. 10's middle branch, in the order of the cluster's frequencies.
+
+    The (n-1)-particle cluster has n-2 oscillating modes; the paper prints ``printed_terms``
+    (it uses the n-chain's frequencies), so the terms the cluster lacks are 0.
+    """
+    amp = second_particle_branch(n)[1]
+    return np.concatenate([amp, np.zeros(max(0, printed_terms - amp.size))]).tolist()
+
+
 def profile_amplitudes(n: int) -> list[float]:
     """A_j of Eqs. 15a-f."""
     return initial_pulse(n).amplitudes.tolist()
@@ -99,10 +134,16 @@ def pulse_law(law: str) -> float:
     return float(getattr(pulse, law)())
 
 
+#: The exponents of Eqs. 33, 39-41 and Sec. VII by name; "none" for a law that tends to a constant.
+EXPONENTS = {"amplitude": pulse.AMPLITUDE_EXPONENT, "width": pulse.WIDTH_EXPONENT,
+             "momentum": pulse.MOMENTUM_EXPONENT, "rebound": pulse.REBOUND_EXPONENT,
+             "flyoff_count": pulse.FLYOFF_EXPONENT, "flyoff_velocity": pulse.FLYOFF_VELOCITY_EXPONENT,
+             "none": 0.0}
+
+
 def pulse_exponent(which: str) -> float:
-    """The exponents of Eqs. 33, 39 and 40, derived from Eq. 32's a' ~ -a^7."""
-    return {"amplitude": pulse.AMPLITUDE_EXPONENT, "width": pulse.WIDTH_EXPONENT,
-            "momentum": pulse.MOMENTUM_EXPONENT, "rebound": pulse.REBOUND_EXPONENT}[which]
+    """The exponents of Eqs. 33, 39-41 and Sec. VII, derived from Eq. 32's a' ~ -a^7."""
+    return EXPONENTS[which]
 
 
 def wave_coefficients(n: int) -> list[float]:
@@ -134,6 +175,7 @@ def rebound_first_particle_error(n: int, valid: int) -> float:
 THEORY = {f.__name__: f for f in (
     t_star, rebound_velocity, final_velocities, energy_share_last, eigenvalues, b_coefficients,
     ballistic_intercept, detachment_time, t_star_difference, last_velocity_at_t_star,
+    eq10_drift_velocity, eq10_amplitudes,
     profile_amplitudes, profile_s_coefficients, profile_landmark, pulse_law, pulse_exponent,
     wave_coefficients, laplacian_taylor, equipartition_ratio, rebound_first_particle_error)}
 

@@ -1,0 +1,219 @@
+"""The limit of an asymptotic law, measured: local coefficients, their extrapolation, crossings.
+
+A law y = c x^p (Eqs. 33, 34, 38-41, Fig. 7's share) is a claim about x -> infinity.  The
+local coefficient c(x) = y(x)/x^p (p the claimed exponent) or the local exponent
+d ln|y| / d ln x is measured along the whole range the workflow reaches.  Its limit is
+estimated by fitting
+
+    c(x) = c_inf + b (x / x_s)^(-gamma)
+
+to the tail x >= x_s, for several tail starts x_s.  The uncertainty of c_inf combines
+the fit's own error, the spread over the tail starts and the dt error (the same estimate
+from the run at 2 dt, Richardson: |c_inf(2dt) - c_inf(dt)| / 3).  A tail whose drift has
+stopped (no trend beyond its scatter) gives its mean instead.  Where the tail does not
+determine a limit, the result says why and gives the last local value and its trend;
+the drift itself is never counted as uncertainty.
+"""
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+from scipy.optimize import OptimizeWarning, curve_fit
+
+#: Tail starts, in decades below the end of the range.
+TAIL_DECADES = (3.0, 2.5, 2.0, 1.5, 1.0)
+#: Points a fit of c_inf + b x^-gamma needs (three parameters and three degrees of freedom).
+MIN_TAIL_POINTS = 6
+#: Accepted tail starts needed for a spread (the range's contribution to the uncertainty).
+MIN_TAILS = 2
+#: The correction exponent must lie inside (GAMMA_MIN, GAMMA_MAX) and be fixed to this
+#: relative one-sigma error; a smaller gamma is a coefficient still moving at the end.
+GAMMA_MIN, GAMMA_MAX, GAMMA_REL_ERROR = 0.05, 4.0, 0.5
+#: Binning of long series (v(n) of 10^4 particles): bins per decade of x.
+BINS_PER_DECADE = 8
+#: Series longer than this are binned before the fits.
+BIN_ABOVE = 200
+#: Coverage factor of a verdict.
+COVERAGE = 3.0
+
+
+def binned(x, y, per_decade: int = BINS_PER_DECADE):
+    """(geometric-mean x, mean y, standard error of y) in log-spaced bins of x."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    edges = 10 ** np.arange(np.floor(np.log10(x.min()) * per_decade) / per_decade,
+                            np.log10(x.max()) + 1.0 / per_decade, 1.0 / per_decade)
+    idx = np.digitize(x, edges)
+    out = []
+    for k in np.unique(idx):
+        sel = idx == k
+        if sel.sum() >= 2:
+            out.append((float(np.exp(np.log(x[sel]).mean())), float(y[sel].mean()),
+                        float(y[sel].std(ddof=1) / np.sqrt(sel.sum()))))
+    xs, ys, es = (np.array(a) for a in zip(*out))
+    return xs, ys, es
+
+
+def local_coefficients(x, y, power: float, sigma_y=None):
+    """(x, c(x) = y/x^power, one-sigma of c or None): binned for long series."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    c = y / x ** power
+    if sigma_y is not None:
+        return x, c, np.asarray(sigma_y, float) / x ** power
+    if x.size > BIN_ABOVE:
+        return binned(x, c)
+    return x, c, None
+
+
+def local_exponents(x, y, sigma_y=None):
+    """(geometric midpoints, d ln|y| / d ln x between neighbouring points or bins, sigma or None)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ly, sig = np.log(np.abs(y)), None
+    if sigma_y is not None:
+        sig = np.asarray(sigma_y, float) / np.abs(y)
+    elif x.size > BIN_ABOVE:
+        x, ly, sig = binned(x, ly)
+    lx = np.log(x)
+    p = np.diff(ly) / np.diff(lx)
+    if sig is not None:
+        sig = np.hypot(sig[1:], sig[:-1]) / np.diff(lx)
+    return np.exp(0.5 * (lx[1:] + lx[:-1])), p, sig
+
+
+def _trend(x, c, sigma):
+    """Slope of c against log10 x and its one-sigma error (least squares, scaled by scatter)."""
+    lx = np.log10(x)
+    w = None if sigma is None else 1.0 / np.maximum(sigma, 1e-300)
+    (s, _), cov = np.polyfit(lx, c, 1, w=w, cov="unscaled" if sigma is not None else True)
+    return float(s), float(np.sqrt(max(cov[0, 0], 0.0)))
+
+
+def _tail_fit(x, c, sigma, xs):
+    """c_inf, its one-sigma error and gamma of one tail, or the reason it does not fix them."""
+    sel = x >= xs * (1 - 1e-9)
+    xt, ct = x[sel], c[sel]
+    st = None if sigma is None else sigma[sel]
+    drift = abs(ct[-1] - ct[0])
+    model = lambda x, ci, b, g: ci + b * (x / xs) ** -g  # noqa: E731
+    best = None
+    for g0 in (0.2, 0.5, 1.0, 2.0):
+        b0 = (ct[0] - ct[-1]) / max(1.0 - (xt[-1] / xs) ** -g0, 1e-3)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", OptimizeWarning)
+                p, cov = curve_fit(model, xt, ct, p0=[ct[-1] - b0 * (xt[-1] / xs) ** -g0, b0, g0],
+                                   sigma=st, absolute_sigma=st is not None,
+                                   bounds=([-np.inf, -np.inf, GAMMA_MIN / 2], [np.inf, np.inf, 2 * GAMMA_MAX]),
+                                   maxfev=20000)
+        except (RuntimeError, ValueError):
+            continue
+        r = ct - model(xt, *p)
+        chi = float(np.sum((r if st is None else r / st) ** 2))
+        if best is None or chi < best[0]:
+            best = (chi, p, cov)
+    if best is None:
+        return None, "the fit of c_inf + b x^-gamma did not converge"
+    _, p, cov = best
+    err = np.sqrt(np.abs(np.diag(cov)))
+    ci, b, g = (float(v) for v in p)
+    if not np.all(np.isfinite(err)):
+        return None, "the fit's covariance is singular (the tail does not fix c_inf, b and gamma)"
+    if not GAMMA_MIN < g < GAMMA_MAX:
+        return None, (f"the correction exponent gamma = {g:.3g} is outside ({GAMMA_MIN:g}, {GAMMA_MAX:g}): "
+                      + ("the coefficient is still moving at the end of the range" if g <= GAMMA_MIN
+                         else "no power-law approach"))
+    if err[2] > GAMMA_REL_ERROR * g:
+        return None, f"the data do not fix the decay exponent (gamma = {g:.3g} +- {err[2]:.2g})"
+    if abs(ci - ct[-1]) > drift:
+        return None, (f"c_inf = {ci:.5g} lies farther from the last local value {ct[-1]:.5g} than the "
+                      f"drift {drift:.2g} seen over the tail")
+    if COVERAGE * err[0] > drift:
+        return None, (f"the interval {COVERAGE:g} x {err[0]:.2g} is wider than the drift {drift:.2g} it "
+                      f"should explain")
+    return {"c_inf": ci, "sigma": float(err[0]), "gamma": g, "start": float(xs), "points": int(sel.sum())}, ""
+
+
+def extrapolate(x, c, sigma=None) -> dict:
+    """The limit of a local series: {value, sigma_fit, sigma_range, method, range, fits} or
+    {not_extrapolable: reason, last: [x, c], trend_per_decade: [slope, sigma]}."""
+    x, c = np.asarray(x, float), np.asarray(c, float)
+    sigma = None if sigma is None else np.asarray(sigma, float)
+    order = np.argsort(x)
+    x, c = x[order], c[order]
+    sigma = None if sigma is None else sigma[order]
+    last = [float(x[-1]), float(c[-1])]
+    rng = f"{x[0]:.3g}..{x[-1]:.3g}"
+    if x.size < MIN_TAIL_POINTS:
+        return {"not_extrapolable": f"{x.size} points over {rng}: a tail fit needs {MIN_TAIL_POINTS}",
+                "last": last, "range": rng}
+    # The last decade (at least MIN_TAIL_POINTS points): a drift that has stopped.
+    k = max(int(np.sum(x >= x[-1] / 10 * (1 - 1e-9))), MIN_TAIL_POINTS)
+    xt, ct, st = x[-k:], c[-k:], None if sigma is None else sigma[-k:]
+    slope, s_slope = _trend(xt, ct, st)
+    trend = [slope, s_slope]
+    if abs(slope) <= 2.0 * s_slope:
+        scatter = ct.std(ddof=1) / np.sqrt(ct.size) if st is None else 1.0 / np.sqrt(np.sum(st ** -2.0))
+        return {"value": float(ct.mean() if st is None else np.average(ct, weights=st ** -2.0)),
+                "sigma_fit": float(scatter), "sigma_range": 0.0,
+                "method": (f"converged: no trend over {xt[0]:.3g}..{xt[-1]:.3g} (slope {slope:.2g} +- "
+                           f"{s_slope:.2g} per decade); the mean of that tail"),
+                "range": f"{xt[0]:.3g}..{xt[-1]:.3g}", "fits": [], "trend_per_decade": trend}
+    fits, reasons = [], []
+    for d in TAIL_DECADES:
+        xs = x[-1] / 10 ** d
+        if xs < x[0] * (1 - 1e-9) or np.sum(x >= xs * (1 - 1e-9)) < MIN_TAIL_POINTS:
+            continue
+        xs = float(x[x >= xs * (1 - 1e-9)][0])
+        if any(abs(f["start"] - xs) < 1e-9 * xs for f in fits):
+            continue
+        fit, why = _tail_fit(x, c, sigma, xs)
+        if fit:
+            fits.append(fit)
+        else:
+            reasons.append(f"from {xs:.3g}: {why}")
+    if len(fits) < MIN_TAILS:
+        why = reasons[0] if reasons else "too few points for two tail starts"
+        return {"not_extrapolable": why, "last": last, "range": rng, "trend_per_decade": trend,
+                "fits": fits}
+    vals = np.array([f["c_inf"] for f in fits])
+    starts = ", ".join(f"{f['start']:.3g}" for f in fits)
+    gammas = ", ".join(f"{f['gamma']:.2f}" for f in fits)
+    return {"value": float(vals.mean()), "sigma_fit": float(max(f["sigma"] for f in fits)),
+            "sigma_range": float((vals.max() - vals.min()) / 2),
+            "method": f"c_inf + b x^-gamma fitted from {len(fits)} tail starts ({starts}; gamma {gammas})",
+            "range": f"{min(f['start'] for f in fits):.3g}..{x[-1]:.3g}", "fits": fits,
+            "trend_per_decade": trend}
+
+
+def limit_with_dt(fine: dict, coarse: dict | None) -> dict:
+    """Combine the limit at dt with the one at 2 dt: the dt error (Richardson) joins the
+    fit and range errors in quadrature; ``uncertainty`` is 3 sigma."""
+    out = dict(fine)
+    if "value" not in fine:
+        return out
+    if coarse is not None and "value" in coarse:
+        dt_err = abs(coarse["value"] - fine["value"]) / 3.0
+    elif coarse is not None and "last" in coarse:
+        dt_err = abs(coarse["last"][1] - fine.get("last", [0, fine["value"]])[1]) / 3.0
+    else:
+        dt_err = 0.0
+    out["sigma_dt"] = float(dt_err)
+    sigma = float(np.sqrt(fine["sigma_fit"] ** 2 + fine["sigma_range"] ** 2 + dt_err ** 2))
+    out["sigma"] = sigma
+    out["uncertainty"] = COVERAGE * sigma
+    return out
+
+
+def crossing(x, c, value) -> float | None:
+    """The largest x at which the local series c(x) passes through ``value`` (log-linear
+    interpolation between neighbours), or None when it never does."""
+    x, c = np.asarray(x, float), np.asarray(c, float) - value
+    order = np.argsort(x)
+    x, c = x[order], c[order]
+    k = np.flatnonzero(np.sign(c[1:]) != np.sign(c[:-1]))
+    if k.size == 0:
+        exact = np.flatnonzero(c == 0)
+        return float(x[exact[-1]]) if exact.size else None
+    i = int(k[-1])
+    f = c[i] / (c[i] - c[i + 1])
+    return float(np.exp(np.log(x[i]) + f * (np.log(x[i + 1]) - np.log(x[i]))))

@@ -1,0 +1,69 @@
+"""analysis.limits: the limit of a law from its local coefficients, on series with known answers."""
+import numpy as np
+import pytest
+
+from analysis import limits
+
+X = np.geomspace(10, 1e4, 25)
+
+
+def test_synthetic_limits_are_recovered_within_the_stated_interval_in_95_of_100_seeds():
+    """c_inf + b x^-gamma with noise: the 3-sigma interval holds the true c_inf."""
+    hits = 0
+    for seed in range(100):
+        rng = np.random.default_rng(seed)
+        c = 1.2 + 0.3 * X ** -0.5 + 2e-4 * rng.standard_normal(X.size)
+        r = limits.limit_with_dt(limits.extrapolate(X, c), None)
+        assert "value" in r, r
+        hits += abs(r["value"] - 1.2) <= r["uncertainty"]
+    assert hits >= 95
+
+
+def test_a_growing_coefficient_is_not_extrapolable():
+    """count / N^(1/3) growing as N^0.037 (the fly-off count): no limit, and the reason says so."""
+    r = limits.extrapolate(X, 1.7 * X ** 0.037)
+    assert "value" not in r and "still moving" in r["not_extrapolable"]
+    assert r["last"] == [X[-1], pytest.approx(1.7 * X[-1] ** 0.037)]
+    assert r["trend_per_decade"][0] > 0
+
+
+def test_an_ill_conditioned_fit_is_refused():
+    """A drift that bends the wrong way over too short a tail does not fix gamma: refused, no number."""
+    x = np.geomspace(30, 3000, 9)
+    c = 1.2 + 0.05 * np.log10(x) ** 2 * np.sin(np.log10(x))  # no power-law approach
+    r = limits.extrapolate(x, c)
+    assert "value" not in r and r["not_extrapolable"]
+
+
+def test_a_converged_series_gives_its_mean():
+    rng = np.random.default_rng(3)
+    c = 1.0 + 1e-4 * rng.standard_normal(X.size)
+    r = limits.extrapolate(X, c)
+    assert r["method"].startswith("converged") and abs(r["value"] - 1.0) < 1e-4
+
+
+def test_dt_error_enters_the_uncertainty():
+    fine = limits.extrapolate(X, 1.2 + 0.3 * X ** -0.5)
+    coarse = limits.extrapolate(X, 1.203 + 0.3 * X ** -0.5)
+    r = limits.limit_with_dt(fine, coarse)
+    assert r["sigma_dt"] == pytest.approx(0.001, rel=1e-3) and r["uncertainty"] >= 3 * 0.001
+
+
+def test_too_few_points_are_not_extrapolable():
+    r = limits.extrapolate(X[:5], 1.2 + 0.3 * X[:5] ** -0.5)
+    assert "needs 6" in r["not_extrapolable"]
+
+
+def test_crossing_finds_where_the_local_value_equals_the_printed_one():
+    c = 1.41 - 0.3 * X ** -0.5
+    x0 = limits.crossing(X, c, 1.39)
+    assert x0 == pytest.approx((0.3 / 0.02) ** 2, rel=0.02)
+    assert limits.crossing(X, c, 2.0) is None
+
+
+def test_local_exponents_of_a_power_law_and_binning():
+    n = np.arange(10, 10001, dtype=float)
+    x, p, s = limits.local_exponents(n, -0.16 * n ** (-5 / 6))
+    assert np.allclose(p, -5 / 6, atol=1e-6) and s is not None
+    x, c, s = limits.local_coefficients(n, -0.16 * n ** (-5 / 6), -5 / 6)
+    assert np.allclose(c, -0.16) and x.size < 40

@@ -1,0 +1,103 @@
+"""The verdict layer: law records from limits, one record per claim, one sentence per case."""
+import itertools
+
+import numpy as np
+import pytest
+
+from analysis import report, verdicts
+from theory import registry
+
+
+def _scene_record(claim, x, y, y2, sim_at_range=1.0, sigma=1e-3, verdict="fail", sy=None):
+    entry = registry.claim(claim)
+    return {"claim": claim, "scene": entry["scene"], "paper": entry["printed"], "theory": registry.compute(entry),
+            "simulation": sim_at_range, "uncertainty": sigma, "tolerance": 0.01, "verdict": verdict,
+            "difference": 0.0, "tolerance_reason": "", "cost": {"wall_s": 1.0, "atom_steps": 1},
+            "fit_range": "N = 200..1000", "series": {"dt": [x, y, sy], "2dt": [x, y2, sy]}}
+
+
+N = np.geomspace(100, 1e4, 12)
+
+
+def test_a_drifting_coefficient_fails():
+    """v(N) N^(1/6) still rising as N^0.02 at the end: no limit, fail, though it passes 1.386 near N = 200."""
+    y = 1.386 * (N / 200) ** 0.02 * N ** (-1 / 6)
+    r, fig = verdicts.law_record(_scene_record("flyoff.end_velocity_coefficient", N, y, y, verdict="pass"), None)
+    assert r["verdict"] == "fail" and "not_extrapolable" in r["asymptotic"]
+    assert r["at_paper_range"]["verdict"] == "pass"
+    assert r["printed_value_matches_at"] == pytest.approx(200, rel=0.05)
+
+
+def test_a_converging_coefficient_passes():
+    y = (1.386 + 0.05 * N ** -0.5) * N ** (-1 / 6)
+    r, _ = verdicts.law_record(_scene_record("flyoff.end_velocity_coefficient", N, y, y), None)
+    assert r["verdict"] == "pass", r["asymptotic"]
+    assert abs(r["asymptotic"]["value"] - 1.386) < r["asymptotic"]["uncertainty"]
+
+
+def test_a_coefficient_converging_elsewhere_fails_with_its_crossing():
+    """Converging to 1.406 from below: it passes through 1.386 on the way (the crossing), then fails."""
+    y = (1.406 - 0.3 * N ** -0.5) * N ** (-1 / 6)
+    r, _ = verdicts.law_record(_scene_record("flyoff.end_velocity_coefficient", N, y, y), None)
+    assert r["verdict"] == "fail" and abs(r["asymptotic"]["value"] - 1.406) < 1e-3
+    assert r["printed_value_matches_at"] == pytest.approx((0.3 / 0.02) ** 2, rel=0.05)
+
+
+def test_a_truncation_in_the_last_digit():
+    """0.730262 against the printed 0.7302 is a last-digit difference, not a contradiction."""
+    entry = registry.claim("pulse.width_coefficient")
+    rec = {"simulation": 0.730262, "theory": 0.730262, "uncertainty": 1e-7, "verdict": "fail"}
+    c = report.classify(entry, rec)
+    assert c["theory"] == "last_digit" and c["simulation"] == "last_digit"
+    text = report.sentence(c, entry["printed"], 0.730262, 0.730262)
+    assert "last digit" in text and "8e-05" in text and "ontradict" not in text
+
+
+CLASSES = {"simulation": ["agree", "last_digit", "contradict", "no_limit"],
+           "theory": ["agree", "last_digit", "contradict"], "simulation_theory": ["agree", "differ"]}
+
+
+@pytest.mark.parametrize("sim,th,st", list(itertools.product(*CLASSES.values())))
+def test_every_case_has_one_sentence_that_agrees_with_its_verdict(sim, th, st):
+    c = {"simulation": sim, "theory": th, "simulation_theory": st, "rel_simulation": 0.01, "rel_theory": 0.02,
+         "rel_simulation_theory": 0.03}
+    text = report.sentence(c, 1.0, 1.01, 1.02, why="a reason")
+    assert text.count(".") >= 1 and text
+    first = text.split(":")[0] + text.split(";")[0]
+    if sim == "agree":  # pass: the sentence says the printed value is supported
+        assert "support" in text and "Contradiction by" not in text and "Not supported" not in text
+    else:  # fail: never says the simulation supports the printed value
+        assert "supported by the simulation" not in text and "both support" not in text
+        assert "Agreement" not in first
+
+
+def test_the_table_covers_exactly_the_cases():
+    keys = {(s, t, None if s == "no_limit" else st) for s, t, st in itertools.product(*CLASSES.values())}
+    assert set(report.SENTENCES) == keys
+
+
+def test_one_record_per_claim_and_every_measured_claim_has_one():
+    scene_records = []
+    for entry in registry.claims():
+        if "observable" not in entry:
+            continue
+        v = registry.compute(entry)
+        if "limit" in entry:
+            y = np.full(N.size, float(v)) * (N ** registry.EXPONENTS[entry["limit"]["power"]]
+                                             if entry["limit"]["quantity"] == "coefficient" else 1.0)
+            if entry["limit"]["quantity"] == "exponent":
+                y = N ** float(v)
+            scene_records.append(_scene_record(entry["id"], N, y, y, sim_at_range=float(v)))
+        else:
+            scene_records.append({"claim": entry["id"], "scene": entry["scene"], "paper": entry["printed"],
+                                  "theory": v, "simulation": v, "uncertainty": 1e-6, "verdict": "pass",
+                                  "tolerance": 1e-3, "difference": 0.0, "tolerance_reason": "", "cost": {}})
+    records, figures = verdicts.final_records(scene_records)
+    ids = [r["claim"] for r in records]
+    assert len(ids) == len(set(ids)) == len([c for c in registry.claims() if "observable" in c])
+    for r in records:
+        assert r["note"] and r["verdict"] in ("pass", "fail")
+        if "limit" in registry.claim(r["claim"]):
+            assert {"at_paper_range", "asymptotic", "printed_value_matches_at"} <= set(r)
+    with pytest.raises(ValueError, match="two scenes"):
+        verdicts.final_records(scene_records + scene_records[:1])
