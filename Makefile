@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= $(shell nproc)
 
-.PHONY: run run-long test venv clean report tradeoff test-slurm
+.PHONY: run run-long test venv clean report tradeoff test-slurm test-browser
 
 venv: $(STAMP)
 
@@ -43,3 +43,9 @@ clean:
 test-slurm: $(STAMP)
 	bash tests/slurm/cluster.sh install
 	GCV_SLURM=1 $(BIN)/python -m pytest tests/slurm -v -p no:cacheprovider
+
+# The HTML report in a real browser: installs Debian's chromium when it is missing, renders
+# a tiny run's report.html headless and checks its verdict table and images.
+test-browser: $(STAMP)
+	command -v chromium >/dev/null || (apt-get update -qq && apt-get install -y -qq chromium)
+	GCV_BROWSER=1 $(BIN)/python -m pytest tests/browser -v -p no:cacheprovider

@@ -252,7 +252,16 @@ def compensated_figure(law: dict, path: Path) -> None:
     ax.axhline(law["printed"], color="k", ls="--", lw=1, label=f"paper {law['printed']:g}")
     if law.get("hsj") is not None:
         ax.axhline(law["hsj"], color="C4", ls=":", lw=1.2, label=f"Hinch and Saint-Jean {law['hsj']:g}")
-    ax.axhline(law["theory"], color="C5", ls="-.", lw=0.8, label=f"theory {law['theory']:.5g}")
+    # The scale is the data's and the printed values': a theory far off is named, not drawn.
+    ys = [v for src in law["local"].values() for v in src["dt"][1]] + [law["printed"]]
+    ys += [law["hsj"]] if law.get("hsj") is not None else []
+    ys += [a["value"] - a["uncertainty"], a["value"] + a["uncertainty"]] if "value" in a else []
+    lo, hi = min(ys), max(ys)
+    pad = 0.15 * (hi - lo) or 0.01 * abs(hi)
+    ax.set_ylim(lo - pad, hi + pad)
+    off = not lo - pad <= law["theory"] <= hi + pad
+    ax.axhline(law["theory"], color="C5", ls="-.", lw=0.8,
+               label=f"theory {law['theory']:.5g}" + (" (off scale)" if off else ""))
     for key, color in (("printed_value_matches_at", "k"), ("hsj_matches_at", "C4")):
         x0 = law.get(key)
         if x0:

@@ -137,6 +137,8 @@ def _fmt(x, digits=6) -> str:
 
 def relative(r: float) -> str:
     """A relative size in words: a percentage from 0.1 % on, else one significant figure."""
+    if r >= 1.0:
+        return f"{100 * r:.0f} %"
     return f"{100 * r:.2g} %" if r >= 1e-3 else f"{r:.1g}"
 
 
@@ -335,27 +337,54 @@ def report_lines(records: list[dict], scene_dirs: dict[str, dict], limit_figures
     return lines
 
 
-def front_page_rst(records: list[dict]) -> str:
-    """The HTML report's first page (Snakemake's workflow description): Findings and verdicts."""
+def _rst(text: str) -> str:
+    return text.replace("`", "``").replace("**", "").replace("*", "\\*")
+
+
+def _image(png: Path) -> list[str]:
+    """A figure embedded in the page (the report is one self-contained file)."""
+    import base64
+
+    # Wrapped base64: docutils limits a line's length, and URL parsing drops the newlines.
+    data = base64.encodebytes(Path(png).read_bytes()).decode().splitlines()
+    return ["", ".. raw:: html", "", f'   <img alt="{Path(png).stem}" width="640" src="data:image/png;base64,',
+            *(f"   {line}" for line in data), '   ">', ""]
+
+
+def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Path, limit_figures=()) -> str:
+    """The HTML report's first page (Snakemake's workflow description): the Findings, the verdict
+    table, then every claim with its note and its figures, scene by scene."""
+    from .scenes import limit_figure
+
     def cell(x):
         return str(x).replace("|", "/")
 
-    out = ["Granular-chain pulse validation", "===============================", "",
-           INTRO.replace("**", "").replace("`", "``"), "", "Findings", "--------", ""]
+    out = ["Granular-chain pulse validation", "===============================", "", _rst(INTRO), "",
+           "Findings", "--------", ""]
     for line in findings(records)[4:]:
         if line.startswith("- "):
-            out.append("* " + line[2:].replace("`", "``"))
+            out.append("* " + _rst(line[2:]))
         elif line:
-            out += ["", line.replace("`", "``")]
-    out += ["", "Verdicts", "--------", "", ".. list-table::", "   :header-rows: 1", "",
+            out += ["", _rst(line), ""]
+    out += ["", "Verdicts", "--------", "", ".. list-table:: One verdict per claim", "   :header-rows: 1", "",
             "   * - claim", "     - scene", "     - paper", "     - theory", "     - simulation", "     - 3 sigma",
             "     - verdict"]
     for r in records:
         out += [f"   * - {cell(r['claim'])}", f"     - {cell(r['scene'])}", f"     - {cell(_short(r['paper']))}",
                 f"     - {cell(_short(r['theory'], 7))}", f"     - {cell(_short(r['simulation'], 7))}",
                 f"     - {COVERAGE * _maxabs(r['uncertainty']):.2g}", f"     - {r['verdict']}"]
-    out += ["", "The notes behind each verdict, the limits of the laws and every figure are in results/report.md "
-            "and, here, under Results.", ""]
+    out += ["", "Claims and their figures", "------------------------", ""]
+    limits = set(limit_figures)
+    for scene, info in scene_dirs.items():
+        title = f"Scene {scene}"
+        out += [title, "~" * len(title), "", _rst(info.get("why", "").strip()), ""]
+        for r in (r for r in records if r["scene"] == scene):
+            out += [f"* {r['claim']}: {r['verdict'].upper()}. {_rst(r['note'])}", ""]
+            fig = f"limits/{limit_figure(r['claim'])}"
+            if fig in limits:
+                out += _image(Path(results) / fig)
+        for fig in info.get("figures", []):
+            out += _image(Path(results) / fig)
     return "\n".join(out) + "\n"
 
 
@@ -363,7 +392,7 @@ def build_report(records: list[dict], scene_dirs: dict[str, dict], out_md: Path,
                  limit_figures=(), extra=()) -> None:
     write_text(out_md, "\n".join(report_lines(records, scene_dirs, limit_figures, extra)) + "\n")
     if out_rst is not None:
-        write_text(out_rst, front_page_rst(records))
+        write_text(out_rst, front_page_rst(records, scene_dirs, Path(out_md).parent, limit_figures))
 
 
 def figure_caption(records: list[dict]) -> str:

@@ -50,3 +50,26 @@ def ten_scene(default_config) -> dict:
 def dump_of(run: Path) -> Path:
     """The trajectory dump a run wrote: binary by default, text when asked."""
     return next(p for p in (run / "chain.bin", run / "chain.dump") if p.exists())
+
+
+def tiny_config() -> dict:
+    """Every scene of config.yaml, reduced: short runs and chains, still long enough for their claims."""
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.1, omega_t_end=12.5,
+                                         contact_model="pair")
+    cfg["scenes"]["short_chains"].update(n=[6, 7, 10], omega_t_end=12.5)
+    cfg["scenes"]["pulse"].update(n=140, omega_t_end=100.0, frame_times=[10, 20, 40, 70, 100],
+                                  fit_range=[20, 100], rebound_fit_range=[10, 60], omega_dt=0.02)
+    cfg["scenes"]["flyoff"].update(n=[50, 100, 150], omega_dt=0.02)
+    cfg["presets"] = {"fast": {"omega_dt": 0.04}, "standard": {"omega_dt": 0.01}}
+    cfg["tradeoff"].update(omega_dts=[0.01, 0.02, 0.04])
+    cfg["tradeoff"]["cases"] = {"ten_particle": cfg["tradeoff"]["cases"]["ten_particle"]}
+    cfg["window"].update(omega_t=1000.0, flyoff_n=[100, 200, 300], samples_per_decade=6)
+    return cfg
+
+
+def snakemake(workdir, configfile, *extra, cores: int = 2):
+    """The workflow's Snakefile run in ``workdir`` on ``configfile`` (targets go in ``extra``, before it)."""
+    return subprocess.run([str(BIN / "snakemake"), "--cores", str(cores), "-s", str(ROOT / "Snakefile"),
+                           "-d", str(workdir), *extra, "--configfile", str(configfile)],
+                          capture_output=True, text=True)

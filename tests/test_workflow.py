@@ -1,12 +1,12 @@
 """End to end: the Snakemake workflow on a tiny config in a temporary directory."""
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import h5py
 import pytest
 import yaml
+
+from tests.conftest import snakemake, tiny_config
 
 ROOT = Path(__file__).resolve().parent.parent
 FIELDS = {"claim", "scene", "paper", "theory", "simulation", "difference", "tolerance",
@@ -15,29 +15,12 @@ FIELDS = {"claim", "scene", "paper", "theory", "simulation", "difference", "tole
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
 
-def snakemake(workdir, configfile, *extra):
-    return subprocess.run([str(Path(sys.executable).parent / "snakemake"), "--cores", "2",
-                           "-s", str(ROOT / "Snakefile"), "-d", str(workdir),
-                           "--configfile", str(configfile), *extra],
-                          capture_output=True, text=True)
 
 
 @pytest.fixture(scope="module")
 def tiny_run(tmp_path_factory):
     work = tmp_path_factory.mktemp("wf")
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
-    cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.1, omega_t_end=12.5,
-                                         contact_model="pair")
-    # Every scene, reduced: short runs and chains, still long enough for their claims.
-    cfg["scenes"]["short_chains"].update(n=[6, 7, 10], omega_t_end=12.5)
-    cfg["scenes"]["pulse"].update(n=140, omega_t_end=100.0, frame_times=[10, 20, 40, 70, 100],
-                                  fit_range=[20, 100], rebound_fit_range=[10, 60], omega_dt=0.02)
-    cfg["scenes"]["flyoff"].update(n=[50, 100, 150], omega_dt=0.02)
-    cfg["presets"] = {"fast": {"omega_dt": 0.04}, "standard": {"omega_dt": 0.01}}
-    cfg["tradeoff"].update(omega_dts=[0.01, 0.02, 0.04])
-    cfg["tradeoff"]["cases"] = {"ten_particle": cfg["tradeoff"]["cases"]["ten_particle"]}
-    cfg["window"].update(omega_t=1000.0, flyoff_n=[100, 200, 300], samples_per_decade=6)
-    (work / "tiny.yaml").write_text(yaml.safe_dump(cfg))
+    (work / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
     r = snakemake(work, work / "tiny.yaml")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     return work

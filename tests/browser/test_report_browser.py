@@ -1,0 +1,104 @@
+"""The HTML report as a reader sees it: headless Chromium renders report.html (make test-browser).
+
+The page's own JavaScript builds the report, so the checks run on the DOM after it has run:
+the first page carries the verdict table (one row per claim of verdicts.json, with its
+verdict), and every image on it has loaded.
+"""
+import json
+import os
+import shutil
+import subprocess
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+import yaml
+
+from tests.conftest import snakemake, tiny_config
+
+pytestmark = pytest.mark.skipif(not os.environ.get("GCV_BROWSER"), reason="make test-browser runs these")
+
+#: Appended to a copy of the report: after the app has rendered, count the images that failed.
+IMAGE_CHECK = """<script>window.addEventListener("load", () => setTimeout(() => {
+  const imgs = [...document.images];
+  const bad = imgs.filter(i => !(i.complete && i.naturalWidth > 0)).length;
+  const d = document.createElement("div"); d.id = "image-check";
+  d.textContent = `images ${imgs.length} broken ${bad}`; document.body.appendChild(d);
+}, 3000));</script>"""
+
+
+class Tables(HTMLParser):
+    """Rows of every table (cell texts), keyed by the table's caption."""
+
+    def __init__(self):
+        super().__init__()
+        self.tables, self._rows, self._cell, self._caption, self._in_caption = {}, None, None, "", False
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "table":
+            self._rows, self._caption = [], ""
+        elif tag == "caption":
+            self._in_caption = True
+        elif tag == "tr" and self._rows is not None:
+            self._rows.append([])
+        elif tag in ("td", "th") and self._rows is not None:
+            self._cell = ""
+
+    def handle_endtag(self, tag):
+        if tag == "caption":
+            self._in_caption = False
+        elif tag in ("td", "th") and self._cell is not None:
+            self._rows[-1].append(self._cell.strip())
+            self._cell = None
+        elif tag == "table" and self._rows is not None:
+            self.tables[self._caption.strip()] = self._rows
+            self._rows = None
+
+    def handle_data(self, data):
+        if self._in_caption:
+            self._caption += data
+        elif self._cell is not None:
+            self._cell += data
+
+
+def chromium() -> str:
+    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    assert exe, "make test-browser installs Debian's chromium"
+    return exe
+
+
+@pytest.fixture(scope="module")
+def rendered(tmp_path_factory):
+    work = tmp_path_factory.mktemp("browser")
+    (work / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
+    r = snakemake(work, work / "tiny.yaml")
+    assert r.returncode == 0, r.stderr[-3000:]
+    r = snakemake(work, work / "tiny.yaml", "--report", str(work / "results/report.html"))
+    assert r.returncode == 0, r.stderr[-3000:]
+    page = work / "page.html"
+    page.write_text((work / "results/report.html").read_text() + IMAGE_CHECK)
+    dom = subprocess.run([chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=20000",
+                          "--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=300)
+    assert dom.returncode == 0, dom.stderr[-2000:]
+    return work, dom.stdout
+
+
+def test_the_first_page_carries_the_verdict_table(rendered):
+    work, dom = rendered
+    parser = Tables()
+    parser.feed(dom)
+    rows = parser.tables.get("One verdict per claim")
+    assert rows, f"no verdict table in the rendered page (tables: {list(parser.tables)})"
+    head, body = rows[0], rows[1:]
+    assert head[0] == "claim" and head[-1] == "verdict"
+    records = json.loads((work / "results/verdicts.json").read_text())
+    assert {row[0]: row[-1] for row in body} == {r["claim"]: r["verdict"] for r in records}
+    assert "Findings" in dom
+
+
+def test_every_figure_on_the_page_loads(rendered):
+    work, dom = rendered
+    check = dom.split('id="image-check">')[1].split("<")[0]
+    n, broken = int(check.split()[1]), int(check.split()[3])
+    figures = list((work / "results").glob("*/fig*.png")) + list((work / "results/limits").glob("*.png"))
+    assert broken == 0 and n >= len(figures), check
