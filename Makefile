@@ -5,32 +5,52 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= $(shell nproc)
 
-.PHONY: run run-long test venv clean report tradeoff test-slurm test-browser
+.PHONY: run run-long test venv clean report tradeoff test-slurm test-browser unlock-stale
 
 venv: $(STAMP)
 
+# The interpreter the pins were resolved for; a .venv of another version is refused, not reused.
+NEED_PY := 3.11
+define check_python
+	@$(1) -c 'import sys; v = "%d.%d" % sys.version_info[:2]; sys.exit(0 if v == "$(NEED_PY)" else \
+	  "$(1) is Python " + v + "; this project needs Python $(NEED_PY) (make PYTHON=python$(NEED_PY) ...$(2))")'
+endef
+
 # Rebuilt only when the pinned dependencies change: a no-op when up to date.
 $(STAMP): pyproject.toml requirements.lock
+	$(call check_python,$(PYTHON),)
+	test ! -x $(BIN)/python || $(BIN)/python -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' || \
+	  { echo "$(VENV) holds Python $$($(BIN)/python -V 2>&1); this project needs $(NEED_PY): remove $(VENV) and rerun"; exit 1; }
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e .
 	touch $(STAMP)
 
-run: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml
+# After a kill: a lock that no running Snakemake holds is cleared, and jobs cut short rerun
+# (--rerun-incomplete); a second make run while one is going waits for nothing and fails on the lock.
+SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --rerun-incomplete --show-failed-logs
+CONFIG ?= config.yaml
+WORKDIR ?= .
+
+unlock-stale: $(STAMP)
+	@$(BIN)/python tools/stale_lock.py $(WORKDIR) && $(BIN)/snakemake --unlock --cores 1 -d $(WORKDIR) \
+	  --configfile $(CONFIG) -q all || true
+
+run: $(STAMP) unlock-stale
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) --configfile $(CONFIG)
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
 # (about 7 min on 2 cores), in long/results/ so that the default results stay.
 run-long: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml --config preset=long --directory long
+	$(SNAKEMAKE) $(SNAKEFLAGS) --directory long --configfile $(CURDIR)/config.yaml --config preset=long
 
 # Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run).
 tradeoff: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES) --configfile config.yaml tradeoff
+	$(SNAKEMAKE) $(SNAKEFLAGS) tradeoff --configfile config.yaml
 
 # The HTML report of the last run (figures and provenance), after make run.
 report: $(STAMP)
-	$(BIN)/snakemake --cores 1 --configfile config.yaml --report results/report.html
+	$(BIN)/snakemake --cores 1 -d $(WORKDIR) --report $(abspath $(WORKDIR))/results/report.html --configfile $(CONFIG)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest

@@ -6,27 +6,27 @@ import os
 import sys
 from pathlib import Path
 
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("9.0")
 
 # Tools of this environment (lmp, python) come first on PATH for every rule.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
-from analysis.config import check_config, run_scene, tradeoff_run, window_cases, window_run
+from analysis.config import check_config, check_config_files, run_scene, tradeoff_run, window_cases, window_run
 from analysis.report import caption_name
 from analysis.scenes import FIGURES, SPACINGS, WINDOW_FIGURES, chain_lengths, law_claims, limit_figure
 from lammps_inputs.chain import DUMP_FILES
 
-# The default config, unless one is given with --configfile (then that one alone counts,
-# instead of being merged into the default's scenes).
-if not config:
+# config.yaml, unless --configfile names another (that one alone counts, instead of being
+# merged into the default's scenes); --config key=value overrides either.
+if not workflow.overwrite_configfiles:
 
     configfile: "config.yaml"
 
 
-check_config(config)  # messages that name key, value and allowed range
-validate(config, "config.schema.yaml")
+check_config_files(workflow.configfiles)  # a key given twice: both lines named
+check_config(config)  # the schema, then messages that name key, value and allowed range
 
 SCENES = sorted(config["scenes"])
 

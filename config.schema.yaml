@@ -9,6 +9,10 @@ required: [scenes, lammps, preset, presets]
 patternProperties:
   "^x-": {description: "YAML anchors shared by scenes (ignored)"}
 properties:
+  max_atom_steps:
+    type: number
+    minimum: 1000000
+    description: "ceiling of the config's estimated cost in atom-steps (every run at dt and 2 dt); default 1e11, about 22 core-minutes at 13 ns per atom-step"
   lammps:
     type: object
     additionalProperties: false

@@ -157,5 +157,19 @@ def main(argv=None) -> int:
     return 0
 
 
+def run(argv=None) -> int:
+    """main, with a record that cannot be read removed (so the next run rebuilds it) and named."""
+    from .store import CorruptRecordError
+
+    try:
+        return main(argv)
+    except CorruptRecordError as e:
+        path = Path(str(e).split(":")[0])
+        if path.exists():
+            path.unlink()
+        print(f"python -m analysis: {e}; removed it, so that the next run rebuilds it", file=sys.stderr)
+        return 1
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run())

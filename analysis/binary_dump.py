@@ -37,40 +37,47 @@ def parse_binary_dump(path: Path) -> dict:
     pos, steps, frames, columns = 0, [], [], None  # frames: views into buf, no copy
     u8, i4 = struct.Struct("<q"), struct.Struct("<i")
     while pos < len(buf):
-        (step,) = u8.unpack_from(buf, pos)
-        pos += 8
-        revision = 1
-        if step < 0:
-            magic = buf[pos:pos - step]
-            pos += -step
-            if magic != MAGIC:
-                raise BinaryDumpError(f"{path}: magic string {magic!r}, expected {MAGIC!r}")
-            _, revision = struct.unpack_from("<ii", buf, pos)
-            pos += 8
+        start = pos
+        try:
             (step,) = u8.unpack_from(buf, pos)
             pos += 8
-        natoms, triclinic = struct.unpack_from("<qi", buf, pos)
-        pos += 12 + 24 + 8 * (9 if triclinic else 6)
-        (size_one,) = i4.unpack_from(buf, pos)
-        pos += 4
-        if revision > 1:
-            (n,) = i4.unpack_from(buf, pos)
-            pos += 4 + n
-            flag = buf[pos]
-            pos += 1 + (8 if flag else 0)
-            (n,) = i4.unpack_from(buf, pos)
-            columns = buf[pos + 4:pos + 4 + n].decode().split()
-            pos += 4 + n
-        (nchunk,) = i4.unpack_from(buf, pos)
-        pos += 4
-        chunks = []
-        for _ in range(nchunk):
-            (n,) = i4.unpack_from(buf, pos)
-            chunks.append(np.frombuffer(buf, dtype="<f8", count=n, offset=pos + 4))
-            pos += 4 + 8 * n
-        values = np.concatenate(chunks).reshape(natoms, size_one) if chunks else np.zeros((0, size_one))
-        steps.append(step)
-        frames.append(values)
+            revision = 1
+            if step < 0:
+                magic = buf[pos:pos - step]
+                pos += -step
+                if magic != MAGIC:
+                    raise BinaryDumpError(f"{path}: magic string {magic!r}, expected {MAGIC!r}")
+                _, revision = struct.unpack_from("<ii", buf, pos)
+                pos += 8
+                (step,) = u8.unpack_from(buf, pos)
+                pos += 8
+            natoms, triclinic = struct.unpack_from("<qi", buf, pos)
+            pos += 12 + 24 + 8 * (9 if triclinic else 6)
+            (size_one,) = i4.unpack_from(buf, pos)
+            pos += 4
+            if revision > 1:
+                (n,) = i4.unpack_from(buf, pos)
+                pos += 4 + n
+                flag = buf[pos]
+                pos += 1 + (8 if flag else 0)
+                (n,) = i4.unpack_from(buf, pos)
+                columns = buf[pos + 4:pos + 4 + n].decode().split()
+                pos += 4 + n
+            (nchunk,) = i4.unpack_from(buf, pos)
+            pos += 4
+            chunks = []
+            for _ in range(nchunk):
+                (n,) = i4.unpack_from(buf, pos)
+                chunks.append(np.frombuffer(buf, dtype="<f8", count=n, offset=pos + 4))
+                pos += 4 + 8 * n
+            values = np.concatenate(chunks).reshape(natoms, size_one) if chunks else np.zeros((0, size_one))
+            steps.append(step)
+            frames.append(values)
+        except BinaryDumpError:
+            raise
+        except (struct.error, ValueError) as e:
+            raise BinaryDumpError(f"{path}: cut inside frame {len(frames) + 1} (byte {start} of {len(buf)}): "
+                                  f"{e}; the run did not finish writing it, delete the dump and rerun") from None
     if not frames:
         raise BinaryDumpError(f"{path}: no frame")
     columns = columns or [f"c{i}" for i in range(frames[0].shape[1])]

@@ -40,7 +40,20 @@ def richardson_error(sim, sim_coarse) -> np.ndarray:
     return np.abs(_num(sim_coarse) - _num(sim)) / (2 ** VERLET_ORDER - 1)
 
 
-def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float | None = None) -> dict:
+def every_other_frame(run: dict) -> dict:
+    """The run as if its frames came twice as far apart (the last frame kept)."""
+    keep = np.unique(np.r_[np.arange(0, run["time"].size, 2), run["time"].size - 1])
+    return {**run, **{k: run[k][keep] for k in ("time", "displacement", "velocity")}}
+
+
+def sampling_error(value, value_sparse) -> np.ndarray:
+    """Error of a frame-read value from its frame interval: |x(h) - x(2h)|, the difference when
+    every other frame is dropped (a bound for any interpolation order)."""
+    return np.abs(_num(value_sparse) - _num(value))
+
+
+def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float | None = None,
+            sampling=0.0) -> dict:
     """One verdict record (the fields DESIGN.md names).
 
     ``sim`` and ``sim_coarse`` are values or Measured fits.  ``error_bound``: the scene's
@@ -57,7 +70,8 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
     else:
         dt_err = error_bound
     sigma = fit.sigma if fit is not None else 0.0
-    uncertainty = np.full(own.shape, float(np.hypot(dt_err, sigma)))
+    sampling = float(np.max(sampling))
+    uncertainty = np.full(own.shape, float(np.sqrt(dt_err ** 2 + sigma ** 2 + sampling ** 2)))
     tol = rnd + COVERAGE * uncertainty
     diff = s - paper
     ok = bool(np.all(np.abs(diff) <= tol))
@@ -68,7 +82,9 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
         "tolerance_reason": (f"printed rounding plus {COVERAGE:g} x the uncertainty: the dt^2 error "
                              f"(Richardson, |x(2dt) - x(dt)|/3" +
                              (", the scene's largest" if fit is None and error_bound is not None else "") +
-                             ")" + (f" with the fit's one-sigma error {sigma:.2g} in quadrature" if fit else "")),
+                             ")" + (f" with the fit's one-sigma error {sigma:.2g} in quadrature" if fit else "")
+                             + (f" and the frame sampling error {sampling:.2g} (every other frame dropped)"
+                                if sampling else "")),
         "verdict": "pass" if ok else "fail", "units": entry.get("units", ""),
         "cost": cost,
     }
@@ -107,9 +123,13 @@ def compare_scene(scene: str, run_paths: list[Path], cost: dict | None = None) -
     plain = [richardson_error(value_of(a), value_of(b)).max() for a, b in measured
              if not isinstance(a, Measured)]
     bound = float(max(plain)) if plain else None
+    sparse = {n: every_other_frame(rec) for n, rec in runs["dt"].items()}
     records = []
     for e, (a, b) in zip(entries, measured):
-        r = verdict(e, registry.compute(e), a, b, dict(cost), error_bound=bound)
+        samp = 0.0
+        if not isinstance(a, Measured) and "frame_interval" in config:
+            samp = sampling_error(value_of(a), OBSERVABLES[e["observable"]](sparse, config, **e.get("obs_args", {})))
+        r = verdict(e, registry.compute(e), a, b, dict(cost), error_bound=bound, sampling=samp)
         if "limit" in e:
             r["series"] = {sp: [np.asarray(v).tolist() if v is not None else None
                                 for v in law_series(e["limit"]["series"], runs[sp], config)] for sp in runs}

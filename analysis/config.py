@@ -27,12 +27,85 @@ MAX_COMPRESSION_RATIO = 0.1
 MIN_ROUNDOFF_RATIO = 1e7
 
 
+#: LAMMPS cost per atom-step on this kind of machine, for the cost estimate (measured by
+#: bench/contact_models.py for the pair model; a cluster's cores are of the same order).
+NS_PER_ATOM_STEP = 13.0
+#: Default ceiling of a config's estimated atom-steps (raise it with the key max_atom_steps).
+MAX_ATOM_STEPS = 1.0e11
+#: The moving window's measured cost: 1.92e7 atom-steps to omega t = 10^4 at omega*dt = 0.05,
+#: growing as (omega t)^(4/3) (bench/window.py).
+WINDOW_ATOM_STEPS_AT_1E4 = 1.92e7
+#: Points a fitted law needs inside its range (thermo rows of K_f and of the forward energy).
+MIN_FIT_ROWS = 20
+#: A frame interval is refused when interpolating the exact solution sampled at it misses a
+#: claim's value by more than this fraction of the claim's printed rounding.
+SAMPLING_SHARE = 0.1
+
+
 class ConfigError(ValueError):
     """A config value outside its allowed range."""
 
 
+class _StrictLoader(yaml.SafeLoader):
+    """YAML's safe loader, refusing a key given twice in one mapping (PyYAML keeps the last)."""
+
+
+def _strict_mapping(loader, node, deep=False):
+    seen = {}
+    for key_node, _ in node.value:
+        if key_node.tag == "tag:yaml.org,2002:merge":  # "<<: *anchor": merged keys may be overridden
+            continue
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise ConfigError(f"{node.start_mark.name}: key {key!r} appears twice, on lines {seen[key] + 1} and "
+                              f"{key_node.start_mark.line + 1}; keep one")
+        seen[key] = key_node.start_mark.line
+    loader.flatten_mapping(node)
+    return yaml.SafeLoader.construct_mapping(loader, node, deep=deep)
+
+
+_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _strict_mapping)
+
+
+def load_config(path) -> dict:
+    """A config file, refusing duplicate keys (with both lines) and YAML errors, with the file named."""
+    try:
+        with open(path) as f:
+            return yaml.load(f, Loader=_StrictLoader)  # noqa: S506 (a safe loader)
+    except yaml.YAMLError as e:
+        raise ConfigError(f"{path}: not valid YAML: {e}") from None
+
+
+def check_config_files(paths) -> None:
+    """Refuse a config file with a key given twice (Snakemake's own loader keeps the last)."""
+    for path in paths:
+        if str(path).endswith((".yaml", ".yml")):
+            load_config(path)
+
+
 def load_schema() -> dict:
     return yaml.safe_load(SCHEMA.read_text())
+
+
+def _non_finite(value, path=()) -> list[str]:
+    """Keys holding NaN or +-inf: jsonschema's minimum lets NaN through and every comparison fails."""
+    if isinstance(value, dict):
+        return [m for k, v in value.items() for m in _non_finite(v, (*path, k))]
+    if isinstance(value, list):
+        return [m for i, v in enumerate(value) for m in _non_finite(v, (*path, i))]
+    if isinstance(value, float) and not math.isfinite(value):
+        return [f"{_key(path)} = {value!r} is not a finite number; allowed: a finite number in the key's range"]
+    return []
+
+
+def _is_integer(checker, instance) -> bool:
+    """An integer is an int, not 10.0: a float chain length would name runs n10.0."""
+    return isinstance(instance, int) and not isinstance(instance, bool)
+
+
+_Validator = jsonschema.validators.extend(
+    jsonschema.Draft7Validator,
+    type_checker=jsonschema.Draft7Validator.TYPE_CHECKER.redefine("integer", _is_integer))
 
 
 def config_hash(config: dict) -> str:
@@ -106,6 +179,13 @@ def _physics_messages(name: str, sc: dict) -> list[str]:
     if "frame_interval" in sc and sc["frame_interval"] < odt:
         msgs.append(f"{key}.frame_interval = {sc['frame_interval']!r} is shorter than omega_dt = {odt!r}; "
                     f"allowed range [{odt!r}, omega_t_end]")
+    if "thermo_interval" in sc and "fit_range" in sc:
+        lo, hi = sc["fit_range"]
+        rows = int((hi - lo) / sc["thermo_interval"]) + 1
+        if rows < MIN_FIT_ROWS:
+            msgs.append(f"{key}.thermo_interval = {sc['thermo_interval']!r} leaves {rows} thermo rows in fit_range "
+                        f"{sc['fit_range']!r}; the fits of K_f and the forward energy need {MIN_FIT_ROWS}: allowed "
+                        f"range (0, {(hi - lo) / (MIN_FIT_ROWS - 1):.4g}]")
     if not msgs:
         msgs += requirement_messages(name, key, sc)
     return msgs
@@ -214,9 +294,46 @@ def _window_messages(config: dict) -> list[str]:
     return msgs
 
 
+def atom_steps(config: dict) -> dict:
+    """Estimated atom-steps of each part of a config (every run at omega*dt and 2 omega*dt)."""
+    from .scenes import SPACINGS, chain_lengths, run_length
+
+    est = {}
+    for name in config["scenes"]:
+        sc = resolved_scene(config, name)
+        est[f"scenes.{name}"] = sum(n * run_length(name, sc, n) / (sc["omega_dt"] * f)
+                                    for n in chain_lengths(sc) for f in SPACINGS.values())
+    if "tradeoff" in config:
+        tr = config["tradeoff"]
+        est["tradeoff"] = sum(c["n"] * c["omega_t_end"] / odt for c in tr["cases"].values() for odt in tr["omega_dts"])
+    if "window" in config:
+        w = resolved_window(config)
+        horizons = [w["omega_t"]] + [n + w["run_beyond"] * n ** (1 / 3) for n in w["flyoff_n"]]
+        est["window"] = sum(WINDOW_ATOM_STEPS_AT_1E4 * (t / 1e4) ** (4 / 3) * 0.05 / (w["omega_dt"] * f)
+                            for t in horizons for f in SPACINGS.values())
+    return est
+
+
+def cost_messages(config: dict) -> list[str]:
+    """Refuse a config whose estimated cost exceeds max_atom_steps, stating atom-steps and hours."""
+    limit = config.get("max_atom_steps", MAX_ATOM_STEPS)
+    est = atom_steps(config)
+    total = sum(est.values())
+    if total <= limit:
+        return []
+    parts = ", ".join(f"{k} {v:.2g}" for k, v in sorted(est.items(), key=lambda kv: -kv[1]))
+    hours = total * NS_PER_ATOM_STEP * 1e-9 / 3600
+    return [f"max_atom_steps = {limit:.3g}: the config needs about {total:.3g} atom-steps ({parts}), about "
+            f"{hours:.3g} core-hours at {NS_PER_ATOM_STEP:g} ns per atom-step; shrink the chains or runs, or raise "
+            f"max_atom_steps (allowed range [1e6, inf))"]
+
+
 def check_config(config: dict) -> None:
     """Raise ConfigError listing every bad value; return None when the config is valid."""
-    validator = jsonschema.Draft7Validator(load_schema())
+    msgs = _non_finite(config)
+    if msgs:
+        raise ConfigError("invalid config:\n  " + "\n  ".join(msgs))
+    validator = _Validator(load_schema())
     msgs = [_schema_message(e) for e in sorted(validator.iter_errors(config), key=lambda e: list(e.path))]
     if not msgs and config["preset"] not in config["presets"]:
         msgs.append(f"preset = {config['preset']!r}; allowed values: {', '.join(map(repr, config['presets']))}")
@@ -227,21 +344,32 @@ def check_config(config: dict) -> None:
             msgs += _tradeoff_messages(config)
         if "window" in config:
             msgs += _window_messages(config)
+    if not msgs:
+        msgs += cost_messages(config)
     if msgs:
         raise ConfigError("invalid config:\n  " + "\n  ".join(msgs))
 
 
 def main(argv=None) -> int:
-    """``python -m analysis.config FILE``: check a config file, exit 2 on a bad value."""
+    """``python -m analysis.config FILE``: check a config file as the workflow does; exit 2 on a bad one."""
+    import argparse
     import sys
 
-    args = sys.argv[1:] if argv is None else argv
+    p = argparse.ArgumentParser(prog="python -m analysis.config",
+                                description="Check a workflow config: schema, ranges, the claims' needs, cost.")
+    p.add_argument("config", type=Path, help="the YAML config file, e.g. config.yaml")
+    a = p.parse_args(argv)
     try:
-        check_config(yaml.safe_load(Path(args[0]).read_text()))
+        if not a.config.is_file():
+            raise ConfigError(f"{a.config}: no such file")
+        cfg = load_config(a.config)
+        if not isinstance(cfg, dict):
+            raise ConfigError(f"{a.config}: not a mapping of keys")
+        check_config(cfg)
     except ConfigError as e:
-        print(e, file=sys.stderr)
+        print(f"python -m analysis.config: {e}", file=sys.stderr)
         return 2
-    print(f"{args[0]}: valid")
+    print(f"{a.config}: valid; about {sum(atom_steps(cfg).values()):.3g} atom-steps")
     return 0
 
 

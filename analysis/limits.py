@@ -80,15 +80,29 @@ def local_exponents(x, y, sigma_y=None):
     return np.exp(0.5 * (lx[1:] + lx[:-1])), p, sig
 
 
-def _trend(x, c, sigma):
-    """Slope of c against log10 x and its one-sigma error (least squares, scaled by scatter)."""
+def noise_weights(x, c):
+    """Relative one-sigma of each point of a series without its own errors, from the scatter of
+    its second differences: |c_{i-1} - 2 c_i + c_{i+1}| / sqrt(6), fitted as a power of x.  The
+    pulse's readings scatter (the crest and edges fall between lattice sites) by an amount that
+    shrinks as the pulse widens; weighting by it keeps the early scatter from steering the tail."""
+    d2 = np.abs(c[2:] - 2 * c[1:-1] + c[:-2]) / np.sqrt(6.0)
+    if d2.size < 3 or not np.any(d2 > 0):
+        return None
+    floor = max(float(np.median(d2[d2 > 0])) * 1e-3, 1e-300)
+    a, b = np.polyfit(np.log(x[1:-1]), np.log(np.maximum(d2, floor)), 1)
+    return np.exp(b + a * np.log(x))
+
+
+def _trend(x, c, sigma, absolute: bool):
+    """Slope of c against log10 x and its one-sigma error (weighted least squares; the errors
+    are the points' own when ``absolute``, else scaled by the scatter)."""
     lx = np.log10(x)
     w = None if sigma is None else 1.0 / np.maximum(sigma, 1e-300)
-    (s, _), cov = np.polyfit(lx, c, 1, w=w, cov="unscaled" if sigma is not None else True)
+    (s, _), cov = np.polyfit(lx, c, 1, w=w, cov="unscaled" if absolute else True)
     return float(s), float(np.sqrt(max(cov[0, 0], 0.0)))
 
 
-def _tail_fit(x, c, sigma, xs):
+def _tail_fit(x, c, sigma, xs, absolute: bool):
     """c_inf, its one-sigma error and gamma of one tail, or the reason it does not fix them."""
     sel = x >= xs * (1 - 1e-9)
     xt, ct = x[sel], c[sel]
@@ -102,7 +116,7 @@ def _tail_fit(x, c, sigma, xs):
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", OptimizeWarning)
                 p, cov = curve_fit(model, xt, ct, p0=[ct[-1] - b0 * (xt[-1] / xs) ** -g0, b0, g0],
-                                   sigma=st, absolute_sigma=st is not None,
+                                   sigma=st, absolute_sigma=absolute,
                                    bounds=([-np.inf, -np.inf, GAMMA_MIN / 2], [np.inf, np.inf, 2 * GAMMA_MAX]),
                                    maxfev=20000)
         except (RuntimeError, ValueError):
@@ -141,6 +155,9 @@ def extrapolate(x, c, sigma=None) -> dict:
     order = np.argsort(x)
     x, c = x[order], c[order]
     sigma = None if sigma is None else sigma[order]
+    absolute = sigma is not None
+    if sigma is None and x.size >= MIN_TAIL_POINTS:
+        sigma = noise_weights(x, c)
     last = [float(x[-1]), float(c[-1])]
     rng = f"{x[0]:.3g}..{x[-1]:.3g}"
     if x.size < MIN_TAIL_POINTS:
@@ -149,11 +166,14 @@ def extrapolate(x, c, sigma=None) -> dict:
     # The last decade (at least MIN_TAIL_POINTS points): a drift that has stopped.
     k = max(int(np.sum(x >= x[-1] / 10 * (1 - 1e-9))), MIN_TAIL_POINTS)
     xt, ct, st = x[-k:], c[-k:], None if sigma is None else sigma[-k:]
-    slope, s_slope = _trend(xt, ct, st)
+    slope, s_slope = _trend(xt, ct, st, absolute)
     trend = [slope, s_slope]
     if abs(slope) <= 2.0 * s_slope:
-        scatter = ct.std(ddof=1) / np.sqrt(ct.size) if st is None else 1.0 / np.sqrt(np.sum(st ** -2.0))
-        return {"value": float(ct.mean() if st is None else np.average(ct, weights=st ** -2.0)),
+        if absolute:
+            value, scatter = np.average(ct, weights=st ** -2.0), 1.0 / np.sqrt(np.sum(st ** -2.0))
+        else:
+            value, scatter = ct.mean(), ct.std(ddof=1) / np.sqrt(ct.size)
+        return {"value": float(value),
                 "sigma_fit": float(scatter), "sigma_range": 0.0,
                 "method": (f"converged: no trend over {xt[0]:.3g}..{xt[-1]:.3g} (slope {slope:.2g} +- "
                            f"{s_slope:.2g} per decade); the mean of that tail"),
@@ -166,7 +186,7 @@ def extrapolate(x, c, sigma=None) -> dict:
         xs = float(x[x >= xs * (1 - 1e-9)][0])
         if any(abs(f["start"] - xs) < 1e-9 * xs for f in fits):
             continue
-        fit, why = _tail_fit(x, c, sigma, xs)
+        fit, why = _tail_fit(x, c, sigma, xs, absolute)
         if fit:
             fits.append(fit)
         else:

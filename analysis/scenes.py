@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 #: The runs of every scene: at its own step, and at twice it for the error estimate.
 SPACINGS = {"dt": 1, "2dt": 2}
 #: Airy length of the front, (t/8)^(1/3) for the dispersion q - q^3/24; the precursor
@@ -54,6 +56,44 @@ def full_chain_length(t: float) -> int:
     return math.ceil(front_position(t) + PRECURSOR_AIRY_LENGTHS * (t / 8.0) ** (1.0 / 3.0))
 
 
+#: Sampling of frames is checked against the claims' printed rounding (5e-5, the finest).
+SAMPLED_ROUNDING = 5e-5
+#: The share of it the interpolation of sampled frames may take.
+SAMPLING_SHARE = 0.1
+
+
+def sampling_error(n: int, frame_interval: float, t_end: float) -> float:
+    """Largest error of the frame-interpolated observables (t*, particle 2's detachment, eta_n(t*))
+    when the exact n-chain is sampled every ``frame_interval``, as a run's frames would be."""
+    from theory.exact import solve_chain
+
+    from .observables import contact_opening_time, last_velocity_at_t_star
+
+    times = np.arange(0.0, t_end + 1e-9, frame_interval)
+    sol = solve_chain(n, times=times)
+    run = {"time": times, "displacement": sol.displacements, "velocity": sol.velocities}
+    errs = [abs(contact_opening_time(run, 0) - sol.t_star)]
+    if n >= 3:
+        errs.append(abs(max(contact_opening_time(run, c) for c in (0, 1)) - sol.detach_times[1]))
+    exact_v = solve_chain(n, times=[sol.t_star]).velocities[0, -1]
+    errs.append(abs(last_velocity_at_t_star({n: run}, None, n) - exact_v))
+    return float(max(errs))
+
+
+def flyoff_min_length() -> int:
+    """The shortest chain for the fly-off laws of Sec. VII: by omega t = N the pulse must have
+    formed (omega t >= 10, where the laws' series start) and its rear must have left the
+    7 particles whose modes shape g (Sec. V), rear(N) >= 7."""
+    from theory.profile import initial_pulse
+
+    from .observables import FIRST_TIME
+
+    n = int(FIRST_TIME)
+    while rear_position(n) < initial_pulse(7).n:
+        n += 1
+    return n
+
+
 def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
     """Why a scene's chain or run is too small for its claims (empty when it is enough)."""
     from theory.registry import _chain, claims
@@ -68,6 +108,14 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
                         f"{ids}: the last contact of the {max(lengths)}-particle chain opens at omega*t = "
                         f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
                         f"allowed range [{need:.4f}, inf)")
+    if kind in ("ten_particle", "short_chains"):
+        h = scene["frame_interval"]
+        worst = max((sampling_error(n, h, scene["omega_t_end"]), n) for n in sorted({6, 7, 10} & set(lengths)))
+        if worst[0] > SAMPLING_SHARE * SAMPLED_ROUNDING:
+            msgs.append(f"{key}.frame_interval = {h!r}: interpolating frames that far apart misses t* and the "
+                        f"other frame-read values of the {worst[1]}-particle chain by {worst[0]:.2g} (the exact "
+                        f"solution sampled the same way), above {SAMPLING_SHARE:g} of the printed rounding "
+                        f"{SAMPLED_ROUNDING:g}; allowed range [omega_dt, {_largest_interval(lengths, scene):.3g}]")
     if kind == "short_chains":
         missing = {6, 7} - set(lengths)
         if missing:
@@ -94,9 +142,22 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
             msgs.append(f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
                         f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
                         f"allowed 1 <= lo < hi < {rear:.1f}")
+    if kind == "flyoff" and min(lengths) < flyoff_min_length():
+        msgs.append(f"{key}.n = {scene['n']!r}: the {min(lengths)}-particle chain is too short for the claims {ids}: "
+                    f"the pulse must have formed (omega t >= 10) with its rear past the 7 particles that shape g by "
+                    f"omega t = N; allowed range [{flyoff_min_length()}, inf)")
     if kind == "flyoff" and len(lengths) < 3:
         msgs.append(f"{key}.n = {scene['n']!r}: fitting N^(1/3) and N^(-1/6) needs at least 3 chain lengths")
     return msgs
+
+
+def _largest_interval(lengths, scene) -> float:
+    """The largest frame interval, on a grid of halvings from 0.4, that the sampling check accepts."""
+    h = 0.4
+    while h > 1e-3 and max(sampling_error(n, h, scene["omega_t_end"]) for n in sorted({6, 7, 10} & set(lengths))) \
+            > SAMPLING_SHARE * SAMPLED_ROUNDING:
+        h /= 2
+    return h
 
 
 #: Figures of each scene kind, relative to results/{scene}/.

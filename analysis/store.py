@@ -23,6 +23,8 @@ from pathlib import Path
 import h5py
 import numpy as np
 
+from lammps_inputs.chain import frame_steps, run_lengths
+
 from .dump import read_dump
 from .lammps_log import parse_log
 
@@ -33,6 +35,14 @@ THERMO_UNITS = {"time": "1/omega", "forward_momentum": "m v0", "forward_kinetic_
 
 class DivergedRunError(RuntimeError):
     """The run's energy drifted beyond what a stable Verlet run can show."""
+
+
+class IncompleteRunError(RuntimeError):
+    """A dump or log holds fewer frames or steps than the input asked for (a cut or killed run)."""
+
+
+class CorruptRecordError(RuntimeError):
+    """An HDF5 record cannot be read (a cut or damaged file)."""
 
 
 def energy_drift_limit(omega_dt: float) -> float:
@@ -71,13 +81,24 @@ def write_run(out: Path, data: dict, attrs: dict) -> None:
     _write_h5(out, datasets, attrs)
 
 
+def _open(path: Path):
+    """Open an HDF5 record, or name the file that cannot be read."""
+    try:
+        return h5py.File(path, "r")
+    except OSError as e:
+        raise CorruptRecordError(f"{path}: not a readable HDF5 record ({e})") from None
+
+
 def read_run(path: Path) -> dict:
     """Datasets as float64 arrays, attributes decoded (JSON ones into dicts)."""
-    with h5py.File(path, "r") as f:
-        run = {name: f[name][()] for name in ("time", "displacement", "velocity")}
-        run["units"] = {name: f[name].attrs["units"] for name in UNITS}
-        run["thermo"] = {name: ds[()] for name, ds in f["thermo"].items()} if "thermo" in f else {}
-        run["attrs"] = _attrs(f)
+    try:
+        with _open(path) as f:
+            run = {name: f[name][()] for name in ("time", "displacement", "velocity")}
+            run["units"] = {name: f[name].attrs["units"] for name in UNITS}
+            run["thermo"] = {name: ds[()] for name, ds in f["thermo"].items()} if "thermo" in f else {}
+            run["attrs"] = _attrs(f)
+    except (KeyError, OSError) as e:
+        raise CorruptRecordError(f"{path}: an incomplete record ({e})") from None
     return run
 
 
@@ -96,6 +117,15 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
     """Read the dump through MDAnalysis, scale to v0 and 1/omega, check energy, write run.h5."""
     raw = read_dump(dump)
     info = parse_log(log)
+    expected = frame_steps(scene)
+    got = [int(x) for x in raw["step"]]
+    if got != expected:
+        raise IncompleteRunError(
+            f"{dump}: holds {len(got)} frames (steps {got[:1]}..{got[-1:]}) where {lammps_input} asks for "
+            f"{len(expected)} (steps {expected[0]}..{expected[-1]}): a cut or stale dump; delete it and rerun")
+    if info["steps"] != run_lengths(scene)["steps"]:
+        raise IncompleteRunError(f"{log}: {info['steps']} steps run where {lammps_input} asks for "
+                                 f"{run_lengths(scene)['steps']}: the run did not finish; delete it and rerun")
     omega = math.sqrt(scene["k"] / scene["m"])
     dt = scene["omega_dt"] / omega
     data = {
@@ -108,8 +138,11 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
     if "c_p_fwd" in th:
         data["thermo"] = {"time": th["Step"] * dt * omega,
                           "forward_momentum": th["c_p_fwd"] / (scene["m"] * scene["v0"]),
-                          "forward_kinetic_energy": th["c_ke_fwd"] / e0, "total_energy": th["TotEng"] / e0}
-    etot = th.get("TotEng")
+                          "forward_kinetic_energy": th["c_ke_fwd"] / e0}
+    # Total energy from the directly summed kinetic energy (thermo's ke is 0 for one atom).
+    etot = th["PotEng"] + th["c_ke_all"] if "c_ke_all" in th else th.get("TotEng")
+    if "thermo" in data and etot is not None:
+        data["thermo"]["total_energy"] = etot / e0
     drift = float(np.max(np.abs(etot / etot[0] - 1.0))) if etot is not None and etot.size else float("nan")
     limit = energy_drift_limit(scene["omega_dt"])
     if not np.isfinite(drift) or drift > limit or not np.all(np.isfinite(data["velocity"])):
@@ -168,8 +201,11 @@ def write_window(out: Path, result, attrs: dict) -> None:
 def read_window(path: Path) -> dict:
     """A window record: {"rebound": {...}, "samples": {...}, "final": {...}, "atoms": {...}, "attrs"}."""
     rec = {}
-    with h5py.File(path, "r") as f:
-        for group in ("rebound", "samples", "final", "atoms"):
-            rec[group] = {name: ds[()] for name, ds in f[group].items()}
-        rec["attrs"] = _attrs(f)
+    try:
+        with _open(path) as f:
+            for group in ("rebound", "samples", "final", "atoms"):
+                rec[group] = {name: ds[()] for name, ds in f[group].items()}
+            rec["attrs"] = _attrs(f)
+    except (KeyError, OSError) as e:
+        raise CorruptRecordError(f"{path}: an incomplete record ({e})") from None
     return rec

@@ -21,17 +21,26 @@ from analysis.scenes import full_chain_length
 from analysis.window import run_window
 
 
+def _largest_horizon() -> float:
+    """The largest horizon the workflow's config allows (config.schema.yaml): beyond it Verlet's
+    scatter of the rebound velocities reaches the swap floor."""
+    from analysis.config import load_schema
+
+    return load_schema()["definitions"]["window_omega_t"]["maximum"]
+
+
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--omega-t", type=float, required=True)
-    ap.add_argument("--omega-dt", type=float, default=0.05)
-    ap.add_argument("--json", action="store_true")
+    lo, hi = 0.0, _largest_horizon()
+    ap = argparse.ArgumentParser(description="The moving window to omega t = T, against the full chain.")
+    ap.add_argument("--omega-t", type=float, required=True, help=f"the horizon T, in (0, {hi:g}]")
+    ap.add_argument("--omega-dt", type=float, default=0.05, help="time step, 1/omega, in (0, 0.5)")
+    ap.add_argument("--json", action="store_true", help="print one JSON object")
     ap.add_argument("--full", action="store_true", help="also run the full chain and compare")
     a = ap.parse_args()
-    if not 0 < a.omega_dt < 1:
-        ap.error(f"--omega-dt = {a.omega_dt}: allowed range (0, 1) (velocity Verlet's limit)")
-    if not a.omega_t > 0:
-        ap.error(f"--omega-t = {a.omega_t}: allowed range (0, inf)")
+    if not 0 < a.omega_dt < 0.5:  # NaN fails every comparison, so it is refused too
+        ap.error(f"--omega-dt = {a.omega_dt}: allowed range (0, 0.5) (velocity Verlet's limit, for the 2 dt rerun)")
+    if not lo < a.omega_t <= hi:
+        ap.error(f"--omega-t = {a.omega_t}: allowed range (0, {hi:g}] (the config's largest window.omega_t)")
     r = run_window(a.omega_t, a.omega_dt)
     if a.json:
         print(json.dumps({"omega_t": r.omega_t, "omega_dt": r.omega_dt, "wall_s": r.wall_s,

@@ -44,6 +44,15 @@ def run_lengths(scene: dict) -> dict:
             "thermo": thermo}
 
 
+def frame_steps(scene: dict) -> list[int]:
+    """The step of every frame the generated input dumps: every ``every`` steps from step 0, or
+    the listed marks only.  The store checks a dump against it, so a truncated dump is refused."""
+    r = run_lengths(scene)
+    if r["marks"] is None:
+        return list(range(0, r["steps"] + 1, r["every"]))
+    return list(r["marks"])
+
+
 def _dump_cadence(r: dict) -> str:
     """dump_modify lines that set the frame steps."""
     if r["marks"] is None:
@@ -159,7 +168,10 @@ variable        p_fwd atom "mass*vx*(vx>0)"
 variable        ke_fwd atom "0.5*mass*vx*vx*(vx>0)"
 compute         p_fwd all reduce sum v_p_fwd
 compute         ke_fwd all reduce sum v_ke_fwd
-thermo_style    custom step time pe ke etotal c_p_fwd c_ke_fwd
+# The total kinetic energy summed directly (thermo's ke comes from a temperature, which one
+# atom, with no degrees of freedom, does not have).
+compute         ke_all all ke
+thermo_style    custom step time pe ke etotal c_p_fwd c_ke_fwd c_ke_all
 thermo_modify   norm no format float {FULL_PRECISION}
 thermo          {r['thermo']}
 {dump_block(scene, r, dump_file)}

@@ -57,6 +57,9 @@ rule simulate:
         runtime=30,
         mem_mb=1000,
         cpus_per_task=1,
+    # On failure LAMMPS's own message (in lammps.log, an output Snakemake deletes) goes to the
+    # rule's log and to the error Snakemake prints.
     shell:
         "cd $(dirname {input.inp})"
-        " && {params.lmp} -in chain.in -log lammps.log -screen none > $OLDPWD/{log} 2>&1"
+        " && {{ {params.lmp} -in chain.in -log lammps.log -screen none > $OLDPWD/{log} 2>&1"
+        " || {{ tail -n 20 lammps.log 2>/dev/null | tee -a $OLDPWD/{log} >&2; exit 1; }}; }}"

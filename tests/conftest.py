@@ -55,7 +55,7 @@ def dump_of(run: Path) -> Path:
 def tiny_config() -> dict:
     """Every scene of config.yaml, reduced: short runs and chains, still long enough for their claims."""
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
-    cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.1, omega_t_end=12.5,
+    cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.05, omega_t_end=12.5,
                                          contact_model="pair")
     cfg["scenes"]["short_chains"].update(n=[6, 7, 10], omega_t_end=12.5)
     cfg["scenes"]["pulse"].update(n=140, omega_t_end=100.0, frame_times=[10, 20, 40, 70, 100],

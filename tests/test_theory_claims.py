@@ -154,7 +154,7 @@ def test_cli_exact_json():
 def test_cli_refuses_bad_n(bad):
     r = _cli("exact", "--n", bad, "--json")
     assert r.returncode == 2 and r.stdout == ""
-    assert len(r.stderr.strip().splitlines()) == 1 and "--n must be an integer >= 1" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and "allowed range [1, 20000]" in r.stderr
 
 
 @pytest.mark.parametrize("k,m,v0", [(3.7, 0.2, 5.0), (1e4, 2.5, 1e-3)])

@@ -189,7 +189,7 @@ def test_the_benchmark_prints_one_json_object():
     assert rec["rebound_velocities"][0] == pytest.approx(-0.1323, abs=2e-4)
     bad = subprocess.run([sys.executable, str(ROOT / "bench/window.py"), "--omega-t", "-5", "--json"],
                          capture_output=True, text=True, cwd=ROOT)
-    assert bad.returncode == 2 and "--omega-t = -5.0: allowed range (0, inf)" in bad.stderr
+    assert bad.returncode == 2 and "--omega-t = -5.0: allowed range (0, 1e+06]" in bad.stderr
 
 
 def test_the_retirement_rule_particle_by_particle():

@@ -131,3 +131,25 @@ def test_the_long_time_section(tiny_run):
     with h5py.File(tiny_run / "results/window/pulse/dt/window.h5") as f:
         assert f["rebound/velocity"].attrs["units"] == "v0" and f.attrs["config_sha256"]
         assert json.loads(f.attrs["cost"])["atom_steps"] > 0
+
+
+def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_run):
+    """A run.h5 cut in half: the run that reads it fails naming the file and removes it; the next
+    run rebuilds it and every verdict, equal to before; nothing is reported as done while stale."""
+    before = numbers(tiny_run)
+    h5 = tiny_run / "results/pulse/n140/dt/run.h5"
+    data = h5.read_bytes()
+    h5.write_bytes(data[:len(data) // 2])
+    r = snakemake(tiny_run, tiny_run / "tiny.yaml")
+    assert r.returncode != 0 and str(h5.relative_to(tiny_run)) in r.stdout + r.stderr
+    assert not h5.exists()
+    r = snakemake(tiny_run, tiny_run / "tiny.yaml")
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert "Nothing to be done" not in r.stdout + r.stderr
+    assert numbers(tiny_run) == before
+
+
+def numbers(work) -> dict:
+    """Each claim's verdict and numbers (the wall-clock cost left out: it is measured anew)."""
+    return {r["claim"]: {k: v for k, v in r.items() if k != "cost"}
+            for r in json.loads((work / "results/verdicts.json").read_text())}

@@ -20,13 +20,19 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
+#: The largest chain the exact solver is asked for: its cost grows as about N^1.5 (N = 2000
+#: takes 20 s, bench/exact_solver.py), so 20000 is about ten minutes.
+MAX_N = 20000
+
+
 def _positive_int(text: str) -> int:
     try:
         n = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--n must be an integer >= 1, got {text!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"--n must be an integer >= 1, got {n}")
+        raise argparse.ArgumentTypeError(f"--n = {text!r}: allowed range [1, {MAX_N}], a whole number") from None
+    if not 1 <= n <= MAX_N:
+        raise argparse.ArgumentTypeError(f"--n = {n}: allowed range [1, {MAX_N}] (the exact solver's cost grows "
+                                         f"as about N^1.5: N = 2000 takes 20 s here)")
     return n
 
 
