@@ -42,11 +42,12 @@ run: $(STAMP) unlock-stale
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
 # (about 7 min on 2 cores), in long/results/ so that the default results stay.
 run-long: $(STAMP)
-	$(SNAKEMAKE) $(SNAKEFLAGS) --directory long --configfile $(CURDIR)/config.yaml --config preset=long
+	$(SNAKEMAKE) $(SNAKEFLAGS) --directory $(WORKDIR)/long --configfile $(abspath $(CONFIG)) --config preset=long
 
 # Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run).
+# Every target takes CONFIG= (a config file) and WORKDIR= (where results/ goes).
 tradeoff: $(STAMP)
-	$(SNAKEMAKE) $(SNAKEFLAGS) tradeoff --configfile config.yaml
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) tradeoff --configfile $(CONFIG)
 
 # The HTML report of the last run (figures and provenance), after make run.
 report: $(STAMP)
@@ -56,7 +57,7 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 clean:
-	rm -rf results long .snakemake
+	rm -rf $(WORKDIR)/results $(WORKDIR)/long $(WORKDIR)/.snakemake
 
 # The workflow through SLURM: installs Debian's SLURM, runs a one-node cluster on
 # localhost, compares with a local run, and stops every daemon it started.

@@ -22,7 +22,7 @@ from lammps_inputs.chain import DUMP_FILES
 # merged into the default's scenes); --config key=value overrides either.
 if not workflow.overwrite_configfiles:
 
-    configfile: "config.yaml"
+    configfile: os.path.join(workflow.basedir, "config.yaml")  # also with --directory elsewhere
 
 
 check_config_files(workflow.configfiles)  # a key given twice: both lines named

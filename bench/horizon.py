@@ -1,0 +1,38 @@
+"""The default horizon against the long one: do the law verdicts change with the range?
+
+    .venv/bin/python bench/horizon.py results/verdicts.json long/results/verdicts.json [OTHER ...]
+
+Prints, for every law claim, the verdict and the limit (or why there is none) in each
+verdicts.json, and the number of verdicts that differ from the first file's.  The default
+horizon is the shortest whose verdicts all equal those of the longest (README).
+"""
+import json
+import sys
+from pathlib import Path
+
+
+def law_rows(path: Path) -> dict:
+    return {r["claim"]: r for r in json.loads(Path(path).read_text()) if "asymptotic" in r}
+
+
+def limit_text(r: dict) -> str:
+    a = r["asymptotic"]
+    return f"{a['value']:.5g} +- {a['uncertainty']:.2g}" if "value" in a else "no limit"
+
+
+def main(paths) -> int:
+    if len(paths) < 2:
+        print(__doc__.strip().splitlines()[2].strip(), file=sys.stderr)
+        return 2
+    runs = [law_rows(p) for p in paths]
+    print(f"{'claim':34s} " + " | ".join(f"{Path(p).parent.parent.name or p:>24s}" for p in paths))
+    for claim in runs[0]:
+        print(f"{claim:34s} " + " | ".join(f"{r[claim]['verdict']:4s} {limit_text(r[claim]):>19s}" for r in runs))
+    for p, r in zip(paths[1:], runs[1:]):
+        diff = [c for c in runs[0] if r[c]["verdict"] != runs[0][c]["verdict"]]
+        print(f"{p}: {len(diff)} verdicts differ from {paths[0]}" + (f": {', '.join(diff)}" if diff else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,107 @@
+"""Every command in the README's code blocks runs: for real on a tiny config where a run is
+needed, as a dry run where one shows enough (the long preset, the SLURM profiles, the test
+targets that CI runs for real).  A README command no rule here knows fails the test: this
+is the guard for every future README change."""
+import os
+import re
+import shlex
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from tests.conftest import ROOT, tiny_config
+
+pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
+
+
+def readme_commands() -> list[str]:
+    """Each line of the README's sh blocks, comments stripped, optional [...] parts both ways."""
+    out = []
+    for block in re.findall(r"```sh\n(.*?)```", (ROOT / "README.md").read_text(), re.S):
+        for line in block.splitlines():
+            cmd = line.split("  #")[0].split(" # ")[0].strip()
+            if not cmd:
+                continue
+            out.append(re.sub(r"\s*\[([^]]*)\]", r" \1", cmd).strip())
+            if "[" in cmd:
+                out.append(re.sub(r"\s*\[[^]]*\]", "", cmd).strip())
+    return out
+
+
+@pytest.fixture(scope="module")
+def work(tmp_path_factory):
+    w = tmp_path_factory.mktemp("readme")
+    (w / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
+    return w
+
+
+def how_to_run(cmd: str, work: Path) -> tuple[list[str], str]:
+    """The command as the test runs it, and how (real, dry)."""
+    cfg = str(work / "tiny.yaml")
+    args = shlex.split(cmd.replace("my.yaml", cfg))
+    if args[:1] == ["make"]:
+        target = args[1]
+        if target in ("test", "test-browser", "test-slurm"):
+            return ["make", "-n", target], "dry (CI runs it for real)"
+        if target == "run-long":
+            return ["make", "run-long", f"WORKDIR={work}", "SNAKEFLAGS=-n"], "dry, on config.yaml"
+        if target == "clean":
+            scratch = work / "scratch"
+            (scratch / "results").mkdir(parents=True, exist_ok=True)
+            return ["make", "clean", f"WORKDIR={scratch}"], "real, on a scratch directory"
+        if target in ("run", "report", "tradeoff"):
+            return ["make", target, f"CONFIG={cfg}", f"WORKDIR={work / 'main'}"], "real"
+    if args[0].endswith("/snakemake"):
+        extra = ["-d", str(work / ("profile" if "--profile" in args else "main"))]
+        if "--profile" in args and "-n" not in args:
+            extra.append("-n")  # a dry run of the SLURM profiles (make test-slurm runs them)
+        return [args[0], *extra, *args[1:]], "real" if "-n" not in extra + args else "dry"
+    if args[0].endswith("/python"):
+        if "bench/horizon.py" in args:  # two verdicts.json: the tiny run's, twice
+            v = str(work / "main/results/verdicts.json")
+            args = [args[0], "bench/horizon.py", v, v]
+        return args, "real"
+    raise AssertionError(f"README command {cmd!r} has no rule in tests/test_readme_commands.py: add one")
+
+
+def test_every_readme_command_runs(work):
+    cmds = readme_commands()
+    assert "make run" in cmds and "make test" in cmds
+    # make run first: the commands that read its results follow
+    order = sorted(cmds, key=lambda c: (c != "make run", "horizon" in c or c == "make report"))
+    for cmd in order:
+        args, how = how_to_run(cmd, work)
+        r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
+        assert r.returncode == 0, f"{cmd} ({how}: {' '.join(args)}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
+    assert (work / "main/results/report.html").stat().st_size > 100_000
+    assert not (work / "scratch/results").exists()
+
+
+def test_make_run_recovers_after_a_kill(work):
+    """SIGKILL the whole make run mid-run; the next make run, without flags, gives the same verdicts."""
+    main = work / "main/results/verdicts.json"
+    if not main.exists():
+        pytest.skip("needs test_every_readme_command_runs' run")
+    killed = work / "killed"
+    args = ["make", "run", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={killed}"]
+    proc = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and len(list(killed.glob("results/*/n*/dt/run.h5"))) < 2:
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (killed / "results/verdicts.json").exists(), "the run finished before the kill"
+    r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+
+    def numbers(path):
+        import json
+
+        return {x["claim"]: {k: v for k, v in x.items() if k != "cost"} for x in json.loads(path.read_text())}
+
+    assert numbers(killed / "results/verdicts.json") == numbers(main)
