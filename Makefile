@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= $(shell nproc)
 
-.PHONY: run run-long test venv clean report tradeoff test-slurm test-browser unlock-stale
+.PHONY: run run-long test test-fast lint venv clean report tradeoff test-slurm test-browser unlock-stale
 
 venv: $(STAMP)
 
@@ -23,7 +23,7 @@ $(STAMP): pyproject.toml requirements.lock
 	  { echo "$(VENV) holds Python $$($(BIN)/python -V 2>&1); this project needs $(NEED_PY): remove $(VENV) and rerun"; exit 1; }
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c requirements.lock -e .
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e ".[test]"
 	touch $(STAMP)
 
 # After a kill: a lock that no running Snakemake holds is cleared, and jobs cut short rerun
@@ -55,6 +55,15 @@ report: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# Theory, config, limits, verdicts and words: no LAMMPS, no Snakemake run (a few seconds).
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -q -m "not lammps and not workflow"
+
+# ruff: lint and format (pyproject.toml [tool.ruff]).
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
 
 clean:
 	rm -rf $(WORKDIR)/results $(WORKDIR)/long $(WORKDIR)/.snakemake

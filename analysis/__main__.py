@@ -1,14 +1,15 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
-    python -m analysis store DIR...              dump + log -> DIR/run.h5, each
-    python -m analysis compare SCENE OUT RUN.h5...
-    python -m analysis plot SCENE OUTDIR RUN.h5...
-    python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json]
-    python -m analysis limit-figures LAWS_JSON OUTDIR
-    python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE_JSON...
-    python -m analysis window RUN_JSON OUT.h5        one moving-window run (config.window_run)
-    python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5...
+python -m analysis store DIR...              dump + log -> DIR/run.h5, each
+python -m analysis compare SCENE OUT RUN.h5...
+python -m analysis plot SCENE OUTDIR RUN.h5...
+python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json]
+python -m analysis limit-figures LAWS_JSON OUTDIR
+python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE_JSON...
+python -m analysis window RUN_JSON OUT.h5        one moving-window run (config.window_run)
+python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5...
 """
+
 from __future__ import annotations
 
 import argparse
@@ -78,9 +79,17 @@ def main(argv=None) -> int:
         for d in a.rundirs:
             meta = json.loads((d / "scene.json").read_text())
             dump = next(p for p in (d / "chain.bin", d / "chain.dump") if p.exists())
-            store_run(dump, d / "lammps.log", d / "chain.in", meta["name"], meta["scene"],
-                      meta["config_sha256"], d / "run.h5", wall_s=_wall_seconds(d / "benchmark.tsv"),
-                      spacing=meta["spacing"])
+            store_run(
+                dump,
+                d / "lammps.log",
+                d / "chain.in",
+                meta["name"],
+                meta["scene"],
+                meta["config_sha256"],
+                d / "run.h5",
+                wall_s=_wall_seconds(d / "benchmark.tsv"),
+                spacing=meta["spacing"],
+            )
     elif a.cmd == "compare":
         from .compare import compare_scene
         from .report import write_json
@@ -135,16 +144,27 @@ def main(argv=None) -> int:
         from .window import run_window
 
         r = run_window(**a.run["args"])
-        attrs = {"case": a.run["case"], "spacing": a.run["spacing"], "config_sha256": a.run["config_sha256"],
-                 "args": a.run["args"], "omega_t": r.omega_t, "n_max": a.run["args"].get("n_max", 0),
-                 "lammps_version": r.lammps_version, "atoms_max": r.atoms_max,
-                 "recontacts_neglected": r.recontacts_neglected, "max_swap_ratio": r.max_swap_ratio,
-                 "approaching_retired": r.approaching_retired, "swap_tolerance": r.swap_tolerance,
-                 "physical": {"k": 1.0, "m": 1.0, "d": 1.0, "v0": a.run["args"]["v0"], "omega": 1.0, "units": "lj"},
-                 "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1}}
+        attrs = {
+            "case": a.run["case"],
+            "spacing": a.run["spacing"],
+            "config_sha256": a.run["config_sha256"],
+            "args": a.run["args"],
+            "omega_t": r.omega_t,
+            "n_max": a.run["args"].get("n_max", 0),
+            "lammps_version": r.lammps_version,
+            "atoms_max": r.atoms_max,
+            "recontacts_neglected": r.recontacts_neglected,
+            "max_swap_ratio": r.max_swap_ratio,
+            "approaching_retired": r.approaching_retired,
+            "swap_tolerance": r.swap_tolerance,
+            "physical": {"k": 1.0, "m": 1.0, "d": 1.0, "v0": a.run["args"]["v0"], "omega": 1.0, "units": "lj"},
+            "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1},
+        }
         write_window(a.out, r, attrs)
-        print(f"{a.run['case']} {a.run['spacing']}: {r.wall_s:.1f} s, {r.atom_steps:.3g} atom-steps, "
-              f"at most {r.atoms_max} atoms, {len(r.rebound_velocities)} retired")
+        print(
+            f"{a.run['case']} {a.run['spacing']}: {r.wall_s:.1f} s, {r.atom_steps:.3g} atom-steps, "
+            f"at most {r.atoms_max} atoms, {len(r.rebound_velocities)} retired"
+        )
     elif a.cmd == "asymptotics":
         from .asymptotics import analyse, read_runs
         from .plot import window_figures

@@ -7,6 +7,7 @@ into limits and verdicts, and figure data: a free power-law fit over the whole r
 last decade's coefficient and the local exponent (a free fit over one decade sliding
 along the range), which shows whether and how fast a law approaches its exponent.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -15,10 +16,7 @@ import numpy as np
 
 from theory import pulse
 
-from .observables import (COUNT_ROUNDING_SIGMA, FIRST_PARTICLE, FIRST_TIME, flyoff_velocities, power_fit,
-                          pulse_series)
-
-
+from .observables import COUNT_ROUNDING_SIGMA, FIRST_PARTICLE, FIRST_TIME, flyoff_velocities, power_fit, pulse_series
 
 #: name -> (series key, theory exponent) of the free power-law fits and local exponents.
 PULSE_LAWS = {
@@ -82,15 +80,25 @@ def free_law(name: str, x, y, exponent: float, what: str) -> dict:
     c_free, p_free = power_fit(x, y)
     coef = _last_decade(x, y, exponent)
     loc = local_exponents(x, y)
-    return {"law": name, "variable": what, "range": p_free.fit_range, "theory_exponent": exponent,
-            "exponent": [p_free.value, p_free.sigma], "coefficient_free": [c_free.value, c_free.sigma],
-            "coefficient": [coef.value, coef.sigma], "coefficient_range": coef.fit_range,
-            "local_exponents": loc, "approach": approach(loc, exponent) if loc else {}}
+    return {
+        "law": name,
+        "variable": what,
+        "range": p_free.fit_range,
+        "theory_exponent": exponent,
+        "exponent": [p_free.value, p_free.sigma],
+        "coefficient_free": [c_free.value, c_free.sigma],
+        "coefficient": [coef.value, coef.sigma],
+        "coefficient_range": coef.fit_range,
+        "local_exponents": loc,
+        "approach": approach(loc, exponent) if loc else {},
+    }
 
 
 def _cost(*recs) -> dict:
-    return {"wall_s": float(sum(r["attrs"]["cost"]["wall_s"] for r in recs)),
-            "atom_steps": int(sum(r["attrs"]["cost"]["atom_steps"] for r in recs))}
+    return {
+        "wall_s": float(sum(r["attrs"]["cost"]["wall_s"] for r in recs)),
+        "atom_steps": int(sum(r["attrs"]["cost"]["atom_steps"] for r in recs)),
+    }
 
 
 def _pulse_law_series(rec: dict) -> dict:
@@ -111,8 +119,11 @@ def _flyoff_series(runs: dict) -> dict:
     counts, ends = [], []
     for N in ns:
         fin = runs[N]["final"]
-        run = {"velocity": fin["velocity"][None, :], "displacement": fin["displacement"][None, :],
-               "time": np.array([runs[N]["attrs"]["omega_t"]])}
+        run = {
+            "velocity": fin["velocity"][None, :],
+            "displacement": fin["displacement"][None, :],
+            "time": np.array([runs[N]["attrs"]["omega_t"]]),
+        }
         fly = flyoff_velocities(run)
         counts.append(float(fly.size))
         ends.append(float(fly[-1]))
@@ -126,8 +137,9 @@ def analyse(pulse_runs: dict, flyoff_runs: dict) -> dict:
     Returns the laws' series at dt and 2 dt (``law_series``, read by analysis.verdicts),
     free fits and local exponents for the figures, and the window's own accounting."""
     fine, coarse = pulse_runs["dt"], pulse_runs["2dt"]
-    series = {sp: _pulse_law_series(pulse_runs[sp]) | {"rebound": _rebound_series(pulse_runs[sp])}
-              for sp in ("dt", "2dt")}
+    series = {
+        sp: _pulse_law_series(pulse_runs[sp]) | {"rebound": _rebound_series(pulse_runs[sp])} for sp in ("dt", "2dt")
+    }
     cost = _cost(fine, coarse)
     flyoff = {}
     if flyoff_runs.get("dt"):
@@ -139,18 +151,32 @@ def analyse(pulse_runs: dict, flyoff_runs: dict) -> dict:
     for name, (key, e) in PULSE_LAWS.items():
         laws.append(free_law(name, s[key][0], s[key][1], e, "omega t"))
     laws.append(free_law("rebound velocity v(n)", s["rebound"][0], s["rebound"][1], pulse.REBOUND_EXPONENT, "n"))
-    for name, key, e in (("fly-off count", "flyoff_count", pulse.FLYOFF_EXPONENT),
-                         ("end velocity v(N)", "flyoff_end_velocity", pulse.FLYOFF_VELOCITY_EXPONENT)):
+    for name, key, e in (
+        ("fly-off count", "flyoff_count", pulse.FLYOFF_EXPONENT),
+        ("end velocity v(N)", "flyoff_end_velocity", pulse.FLYOFF_VELOCITY_EXPONENT),
+    ):
         if key in s:
             laws.append(free_law(name, s[key][0], s[key][1], e, "N") | {"series": s[key][:2]})
     v = np.asarray(fine["rebound"]["velocity"], float)
-    return {"law_series": series, "laws": laws, "cost": cost, "flyoff": flyoff,
-            "series": {key: val[1] for key, val in s.items() if key not in ("rebound",) and not key.startswith("flyoff")}
-            | {"time": s["amplitude"][0]}, "rebound": v.tolist(),
-            "window": {key: fine["attrs"].get(key) for key in ("atoms_max", "max_swap_ratio", "approaching_retired",
-                                                               "swap_tolerance", "recontacts_neglected")}
-            | {"tolerance": fine["attrs"]["args"]["tolerance"], "omega_dt": fine["attrs"]["args"]["omega_dt"],
-               "omega_t": fine["attrs"]["omega_t"], "retired": int(v.size)}}
+    return {
+        "law_series": series,
+        "laws": laws,
+        "cost": cost,
+        "flyoff": flyoff,
+        "series": {key: val[1] for key, val in s.items() if key not in ("rebound",) and not key.startswith("flyoff")}
+        | {"time": s["amplitude"][0]},
+        "rebound": v.tolist(),
+        "window": {
+            key: fine["attrs"].get(key)
+            for key in ("atoms_max", "max_swap_ratio", "approaching_retired", "swap_tolerance", "recontacts_neglected")
+        }
+        | {
+            "tolerance": fine["attrs"]["args"]["tolerance"],
+            "omega_dt": fine["attrs"]["args"]["omega_dt"],
+            "omega_t": fine["attrs"]["omega_t"],
+            "retired": int(v.size),
+        },
+    }
 
 
 def read_runs(paths: list[Path]) -> tuple[dict, dict]:
@@ -171,31 +197,52 @@ def _accuracy(w: dict | None) -> list[str]:
     """What the window itself leaves out, in the report's words."""
     if not w:
         return []
-    return [f"The window to omega t = {w['omega_t']:g} at omega*dt = {w['omega_dt']:g} held at most "
-            f"{w['atoms_max']} particles and retired {w['retired']}; it leaves out the precursor below "
-            f"{w['tolerance']:g} of the crest, and {w['approaching_retired']} retired pairs still close slowly "
-            f"(at most {w['max_swap_ratio']:.2g} of their speed, allowed {w['swap_tolerance']:.2g}: Verlet's "
-            f"scatter), whose meeting would exchange two neighbours' records; "
-            f"{w['recontacts_neglected']} such meetings happened at the window's back.", ""]
+    return [
+        f"The window to omega t = {w['omega_t']:g} at omega*dt = {w['omega_dt']:g} held at most "
+        f"{w['atoms_max']} particles and retired {w['retired']}; it leaves out the precursor below "
+        f"{w['tolerance']:g} of the crest, and {w['approaching_retired']} retired pairs still close slowly "
+        f"(at most {w['max_swap_ratio']:.2g} of their speed, allowed {w['swap_tolerance']:.2g}: Verlet's "
+        f"scatter), whose meeting would exchange two neighbours' records; "
+        f"{w['recontacts_neglected']} such meetings happened at the window's back.",
+        "",
+    ]
 
 
 def summary_lines(result: dict) -> list[str]:
     """The report's section on the window: what it simulated, what it leaves out, the free fits."""
-    lines = ["", "## Long times: the moving window (Eqs. 33, 34, 39-41)", "", result.get("why", "").strip(), "",
-             f"Cost: pulse {result['cost']['wall_s']:.3g} s, {result['cost']['atom_steps']:.3g} atom-steps"
-             + (f"; fly-off {result['flyoff']['cost']['wall_s']:.3g} s, "
-                f"{result['flyoff']['cost']['atom_steps']:.3g} atom-steps" if result["flyoff"] else "")
-             + " (runs at omega*dt and 2*omega*dt).", ""] + _accuracy(result.get("window")) + [
-             "Free power-law fits over the whole range and the approach of the local exponent "
-             "(a free fit over one decade) to the theory's; the verdicts on the limits are in the first table.", "",
-             "| law | range | exponent (1 sigma) | theory | local exponent - theory: first | last | rate |",
-             "|---|---|---|---|---|---|---|"]
+    lines = (
+        [
+            "",
+            "## Long times: the moving window (Eqs. 33, 34, 39-41)",
+            "",
+            result.get("why", "").strip(),
+            "",
+            f"Cost: pulse {result['cost']['wall_s']:.3g} s, {result['cost']['atom_steps']:.3g} atom-steps"
+            + (
+                f"; fly-off {result['flyoff']['cost']['wall_s']:.3g} s, "
+                f"{result['flyoff']['cost']['atom_steps']:.3g} atom-steps"
+                if result["flyoff"]
+                else ""
+            )
+            + " (runs at omega*dt and 2*omega*dt).",
+            "",
+        ]
+        + _accuracy(result.get("window"))
+        + [
+            "Free power-law fits over the whole range and the approach of the local exponent "
+            "(a free fit over one decade) to the theory's; the verdicts on the limits are in the first table.",
+            "",
+            "| law | range | exponent (1 sigma) | theory | local exponent - theory: first | last | rate |",
+            "|---|---|---|---|---|---|---|",
+        ]
+    )
     for law in result["laws"]:
         ap = law.get("approach", {})
         first = f"{ap['first'][1]:+.4f} at {ap['first'][0]:.3g}" if ap else ""
         last = f"{ap['last'][1]:+.4f} at {ap['last'][0]:.3g}" if ap else ""
-        rate = ("" if "rate" not in ap else f"falls as x^-{ap['rate']:.2f}" if ap["rate"] > 0.1
-                else "does not fall")
-        lines.append(f"| {law['law']} | {law['range']} | {law['exponent'][0]:.4f} +- {law['exponent'][1]:.2g} | "
-                     f"{law['theory_exponent']:.4f} | {first} | {last} | {rate} |")
+        rate = "" if "rate" not in ap else f"falls as x^-{ap['rate']:.2f}" if ap["rate"] > 0.1 else "does not fall"
+        lines.append(
+            f"| {law['law']} | {law['range']} | {law['exponent'][0]:.4f} +- {law['exponent'][1]:.2g} | "
+            f"{law['theory_exponent']:.4f} | {first} | {last} | {rate} |"
+        )
     return lines

@@ -14,6 +14,7 @@ the one of LAMMPS's tools/binary2txt.cpp (format revision 2, bigint = int64):
 that MDAnalysis stays the trajectory interface: its float32 ``positions`` serve
 selections and plots, while every column is in ``ts.data`` at float64.
 """
+
 from __future__ import annotations
 
 import struct
@@ -43,7 +44,7 @@ def parse_binary_dump(path: Path) -> dict:
             pos += 8
             revision = 1
             if step < 0:
-                magic = buf[pos:pos - step]
+                magic = buf[pos : pos - step]
                 pos += -step
                 if magic != MAGIC:
                     raise BinaryDumpError(f"{path}: magic string {magic!r}, expected {MAGIC!r}")
@@ -61,7 +62,7 @@ def parse_binary_dump(path: Path) -> dict:
                 flag = buf[pos]
                 pos += 1 + (8 if flag else 0)
                 (n,) = i4.unpack_from(buf, pos)
-                columns = buf[pos + 4:pos + 4 + n].decode().split()
+                columns = buf[pos + 4 : pos + 4 + n].decode().split()
                 pos += 4 + n
             (nchunk,) = i4.unpack_from(buf, pos)
             pos += 4
@@ -76,8 +77,10 @@ def parse_binary_dump(path: Path) -> dict:
         except BinaryDumpError:
             raise
         except (struct.error, ValueError) as e:
-            raise BinaryDumpError(f"{path}: cut inside frame {len(frames) + 1} (byte {start} of {len(buf)}): "
-                                  f"{e}; the run did not finish writing it, delete the dump and rerun") from None
+            raise BinaryDumpError(
+                f"{path}: cut inside frame {len(frames) + 1} (byte {start} of {len(buf)}): "
+                f"{e}; the run did not finish writing it, delete the dump and rerun"
+            ) from None
     if not frames:
         raise BinaryDumpError(f"{path}: no frame")
     columns = columns or [f"c{i}" for i in range(frames[0].shape[1])]
@@ -115,7 +118,7 @@ def _reader_class():
 
         def _read_frame(self, frame):
             if frame >= self.n_frames:
-                raise IOError
+                raise OSError
             vals = self._dump["values"][frame]
             self.ts.frame = frame
             self.ts.data["step"] = int(self._dump["step"][frame])

@@ -9,6 +9,7 @@ estimate over all its numbers (all O(1) in units of v0 and 1/omega) is therefore
 dt^2 error bound of each of them.  The tolerance of a verdict is the printed rounding
 of the paper's number plus three times that bound.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -37,7 +38,7 @@ def _out(x):
 
 def richardson_error(sim, sim_coarse) -> np.ndarray:
     """Estimated error of the run at dt from the run at 2 dt, for a dt^p method."""
-    return np.abs(_num(sim_coarse) - _num(sim)) / (2 ** VERLET_ORDER - 1)
+    return np.abs(_num(sim_coarse) - _num(sim)) / (2**VERLET_ORDER - 1)
 
 
 def every_other_frame(run: dict) -> dict:
@@ -52,8 +53,7 @@ def sampling_error(value, value_sparse) -> np.ndarray:
     return np.abs(_num(value_sparse) - _num(value))
 
 
-def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float | None = None,
-            sampling=0.0) -> dict:
+def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float | None = None, sampling=0.0) -> dict:
     """One verdict record (the fields DESIGN.md names).
 
     ``sim`` and ``sim_coarse`` are values or Measured fits.  ``error_bound``: the scene's
@@ -71,25 +71,34 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
         dt_err = error_bound
     sigma = fit.sigma if fit is not None else 0.0
     sampling = float(np.max(sampling))
-    uncertainty = np.full(own.shape, float(np.sqrt(dt_err ** 2 + sigma ** 2 + sampling ** 2)))
+    uncertainty = np.full(own.shape, float(np.sqrt(dt_err**2 + sigma**2 + sampling**2)))
     tol = rnd + COVERAGE * uncertainty
     diff = s - paper
     ok = bool(np.all(np.abs(diff) <= tol))
     record = {
-        "claim": entry["id"], "scene": entry["scene"], "paper": _out(paper), "theory": _out(th),
-        "simulation": _out(s), "simulation_2dt": _out(sc),
-        "uncertainty": _out(uncertainty), "difference": _out(diff), "tolerance": _out(tol),
-        "tolerance_reason": (f"printed rounding plus {COVERAGE:g} x the uncertainty: the dt^2 error "
-                             f"(Richardson, |x(2dt) - x(dt)|/3" +
-                             (", the scene's largest" if fit is None and error_bound is not None else "") +
-                             ")" + (f" with the fit's one-sigma error {sigma:.2g} in quadrature" if fit else "")
-                             + (f" and the frame sampling error {sampling:.2g} (every other frame dropped)"
-                                if sampling else "")),
-        "verdict": "pass" if ok else "fail", "units": entry.get("units", ""),
+        "claim": entry["id"],
+        "scene": entry["scene"],
+        "paper": _out(paper),
+        "theory": _out(th),
+        "simulation": _out(s),
+        "simulation_2dt": _out(sc),
+        "uncertainty": _out(uncertainty),
+        "difference": _out(diff),
+        "tolerance": _out(tol),
+        "tolerance_reason": (
+            f"printed rounding plus {COVERAGE:g} x the uncertainty: the dt^2 error "
+            f"(Richardson, |x(2dt) - x(dt)|/3"
+            + (", the scene's largest" if fit is None and error_bound is not None else "")
+            + ")"
+            + (f" with the fit's one-sigma error {sigma:.2g} in quadrature" if fit else "")
+            + (f" and the frame sampling error {sampling:.2g} (every other frame dropped)" if sampling else "")
+        ),
+        "verdict": "pass" if ok else "fail",
+        "units": entry.get("units", ""),
         "cost": cost,
     }
     if fit is None:
-        record["simulation_extrapolated"] = _out(s + (s - sc) / (2 ** VERLET_ORDER - 1))
+        record["simulation_extrapolated"] = _out(s + (s - sc) / (2**VERLET_ORDER - 1))
     else:
         record["fit_range"] = fit.fit_range
     if "hsj" in entry:
@@ -120,8 +129,7 @@ def compare_scene(scene: str, run_paths: list[Path], cost: dict | None = None) -
         measure = OBSERVABLES[e["observable"]]
         args = e.get("obs_args", {})
         measured.append((measure(runs["dt"], config, **args), measure(runs["2dt"], config, **args)))
-    plain = [richardson_error(value_of(a), value_of(b)).max() for a, b in measured
-             if not isinstance(a, Measured)]
+    plain = [richardson_error(value_of(a), value_of(b)).max() for a, b in measured if not isinstance(a, Measured)]
     bound = float(max(plain)) if plain else None
     sparse = {n: every_other_frame(rec) for n, rec in runs["dt"].items()}
     records = []
@@ -131,8 +139,13 @@ def compare_scene(scene: str, run_paths: list[Path], cost: dict | None = None) -
             samp = sampling_error(value_of(a), OBSERVABLES[e["observable"]](sparse, config, **e.get("obs_args", {})))
         r = verdict(e, registry.compute(e), a, b, dict(cost), error_bound=bound, sampling=samp)
         if "limit" in e:
-            r["series"] = {sp: [np.asarray(v).tolist() if v is not None else None
-                                for v in law_series(e["limit"]["series"], runs[sp], config)] for sp in runs}
+            r["series"] = {
+                sp: [
+                    np.asarray(v).tolist() if v is not None else None
+                    for v in law_series(e["limit"]["series"], runs[sp], config)
+                ]
+                for sp in runs
+            }
         if e["observable"] in ("front_coefficient", "rear_coefficient"):
             r["thresholds"] = edge_thresholds(e, runs, config)
         records.append(r)
@@ -148,6 +161,13 @@ def edge_thresholds(entry: dict, runs: dict, config: dict) -> list[dict]:
     for f, a, b in zip(EDGE_FRACTIONS, fine, coarse):
         sigma = float(np.hypot(a.sigma, richardson_error(a.value, b.value)))
         th = pulse.edge_coefficient(f, side)
-        out.append({"fraction": f, "simulation": a.value, "uncertainty": sigma, "theory": th,
-                    "differs": bool(abs(a.value - th) > COVERAGE * sigma)})
+        out.append(
+            {
+                "fraction": f,
+                "simulation": a.value,
+                "uncertainty": sigma,
+                "theory": th,
+                "differs": bool(abs(a.value - th) > COVERAGE * sigma),
+            }
+        )
     return out

@@ -5,6 +5,7 @@ module turns its violations into messages that name the key, the value and the a
 range.  Checks that combine several keys (Verlet stability, the compression against the
 spacing, round-off of absolute positions, the run length a claim needs) follow.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -37,9 +38,6 @@ MAX_ATOM_STEPS = 1.0e11
 WINDOW_ATOM_STEPS_AT_1E4 = 1.92e7
 #: Points a fitted law needs inside its range (thermo rows of K_f and of the forward energy).
 MIN_FIT_ROWS = 20
-#: A frame interval is refused when interpolating the exact solution sampled at it misses a
-#: claim's value by more than this fraction of the claim's printed rounding.
-SAMPLING_SHARE = 0.1
 
 
 class ConfigError(ValueError):
@@ -57,8 +55,10 @@ def _strict_mapping(loader, node, deep=False):
             continue
         key = loader.construct_object(key_node, deep=deep)
         if key in seen:
-            raise ConfigError(f"{node.start_mark.name}: key {key!r} appears twice, on lines {seen[key] + 1} and "
-                              f"{key_node.start_mark.line + 1}; keep one")
+            raise ConfigError(
+                f"{node.start_mark.name}: key {key!r} appears twice, on lines {seen[key] + 1} and "
+                f"{key_node.start_mark.line + 1}; keep one"
+            )
         seen[key] = key_node.start_mark.line
     loader.flatten_mapping(node)
     return yaml.SafeLoader.construct_mapping(loader, node, deep=deep)
@@ -104,8 +104,8 @@ def _is_integer(checker, instance) -> bool:
 
 
 _Validator = jsonschema.validators.extend(
-    jsonschema.Draft7Validator,
-    type_checker=jsonschema.Draft7Validator.TYPE_CHECKER.redefine("integer", _is_integer))
+    jsonschema.Draft7Validator, type_checker=jsonschema.Draft7Validator.TYPE_CHECKER.redefine("integer", _is_integer)
+)
 
 
 def config_hash(config: dict) -> str:
@@ -127,10 +127,14 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
         extra = sorted(set(err.instance) - set(s.get("properties", {})))
         where = _key(err.absolute_path)
         if where == "scenes":
-            return (f"scenes: unknown scene {', '.join(map(repr, extra))}; "
-                    f"allowed scenes: {', '.join(sorted(s['properties']))}")
-        return (f"{_key(list(err.absolute_path) + [extra[0]]) if extra else where}: unknown key; "
-                f"allowed keys: {', '.join(sorted(s.get('properties', {})))}")
+            return (
+                f"scenes: unknown scene {', '.join(map(repr, extra))}; "
+                f"allowed scenes: {', '.join(sorted(s['properties']))}"
+            )
+        return (
+            f"{_key(list(err.absolute_path) + [extra[0]]) if extra else where}: unknown key; "
+            f"allowed keys: {', '.join(sorted(s.get('properties', {})))}"
+        )
     if v in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
         lo = s.get("minimum", s.get("exclusiveMinimum"))
         hi = s.get("maximum", s.get("exclusiveMaximum"))
@@ -157,35 +161,47 @@ def _physics_messages(name: str, sc: dict) -> list[str]:
     key = f"scenes.{name}"
     odt = sc["omega_dt"]
     if odt >= VERLET_LIMIT:
-        msgs.append(f"{key}.omega_dt = {odt!r} is at or beyond velocity Verlet's stability limit "
-                    f"for this chain (omega*dt < {VERLET_LIMIT}, the highest chain frequency is 2 omega); "
-                    f"allowed range (0, {VERLET_LIMIT / coarse})")
+        msgs.append(
+            f"{key}.omega_dt = {odt!r} is at or beyond velocity Verlet's stability limit "
+            f"for this chain (omega*dt < {VERLET_LIMIT}, the highest chain frequency is 2 omega); "
+            f"allowed range (0, {VERLET_LIMIT / coarse})"
+        )
     elif odt * coarse >= VERLET_LIMIT:
-        msgs.append(f"{key}.omega_dt = {odt!r}: the error-estimate rerun at {coarse}*omega_dt = "
-                    f"{odt * coarse!r} would be unstable (omega*dt < {VERLET_LIMIT}); "
-                    f"allowed range (0, {VERLET_LIMIT / coarse})")
+        msgs.append(
+            f"{key}.omega_dt = {odt!r}: the error-estimate rerun at {coarse}*omega_dt = "
+            f"{odt * coarse!r} would be unstable (omega*dt < {VERLET_LIMIT}); "
+            f"allowed range (0, {VERLET_LIMIT / coarse})"
+        )
     omega = math.sqrt(sc["k"] / sc["m"])
     compression = sc["v0"] / omega
     if compression > MAX_COMPRESSION_RATIO * sc["d"]:
-        msgs.append(f"{key}: v0/omega = {compression:.6g} (v0 = {sc['v0']!r}, k = {sc['k']!r}, m = {sc['m']!r}) "
-                    f"is {compression / sc['d']:.3g} d; the largest compression must stay below "
-                    f"{MAX_COMPRESSION_RATIO} d = {MAX_COMPRESSION_RATIO * sc['d']:.6g} so that particles "
-                    f"cannot pass through each other; allowed v0/(omega d) in (0, {MAX_COMPRESSION_RATIO}]")
-    roundoff = max(chain_lengths(sc)) * sc["d"] * 2.0 ** -52
+        msgs.append(
+            f"{key}: v0/omega = {compression:.6g} (v0 = {sc['v0']!r}, k = {sc['k']!r}, m = {sc['m']!r}) "
+            f"is {compression / sc['d']:.3g} d; the largest compression must stay below "
+            f"{MAX_COMPRESSION_RATIO} d = {MAX_COMPRESSION_RATIO * sc['d']:.6g} so that particles "
+            f"cannot pass through each other; allowed v0/(omega d) in (0, {MAX_COMPRESSION_RATIO}]"
+        )
+    roundoff = max(chain_lengths(sc)) * sc["d"] * 2.0**-52
     if compression < MIN_ROUNDOFF_RATIO * roundoff:
-        msgs.append(f"{key}: v0/omega = {compression:.6g} is only {compression / roundoff:.3g} times the "
-                    f"round-off of absolute positions (N d 2^-52 = {roundoff:.3g}); allowed ratio >= "
-                    f"{MIN_ROUNDOFF_RATIO:.0e}: raise v0 or lower k/m")
+        msgs.append(
+            f"{key}: v0/omega = {compression:.6g} is only {compression / roundoff:.3g} times the "
+            f"round-off of absolute positions (N d 2^-52 = {roundoff:.3g}); allowed ratio >= "
+            f"{MIN_ROUNDOFF_RATIO:.0e}: raise v0 or lower k/m"
+        )
     if "frame_interval" in sc and sc["frame_interval"] < odt:
-        msgs.append(f"{key}.frame_interval = {sc['frame_interval']!r} is shorter than omega_dt = {odt!r}; "
-                    f"allowed range [{odt!r}, omega_t_end]")
+        msgs.append(
+            f"{key}.frame_interval = {sc['frame_interval']!r} is shorter than omega_dt = {odt!r}; "
+            f"allowed range [{odt!r}, omega_t_end]"
+        )
     if "thermo_interval" in sc and "fit_range" in sc:
         lo, hi = sc["fit_range"]
         rows = int((hi - lo) / sc["thermo_interval"]) + 1
         if rows < MIN_FIT_ROWS:
-            msgs.append(f"{key}.thermo_interval = {sc['thermo_interval']!r} leaves {rows} thermo rows in fit_range "
-                        f"{sc['fit_range']!r}; the fits of K_f and the forward energy need {MIN_FIT_ROWS}: allowed "
-                        f"range (0, {(hi - lo) / (MIN_FIT_ROWS - 1):.4g}]")
+            msgs.append(
+                f"{key}.thermo_interval = {sc['thermo_interval']!r} leaves {rows} thermo rows in fit_range "
+                f"{sc['fit_range']!r}; the fits of K_f and the forward energy need {MIN_FIT_ROWS}: allowed "
+                f"range (0, {(hi - lo) / (MIN_FIT_ROWS - 1):.4g}]"
+            )
     if not msgs:
         msgs += requirement_messages(name, key, sc)
     return msgs
@@ -203,27 +219,35 @@ def _tradeoff_messages(config: dict) -> list[str]:
     dts = tr["omega_dts"]
     for name, p in config["presets"].items():
         if not any(abs(p["omega_dt"] - x) < 1e-12 for x in dts):
-            msgs.append(f"tradeoff.omega_dts = {dts!r} lacks presets.{name}.omega_dt = {p['omega_dt']!r}: "
-                        f"the report gives each preset's measured error")
+            msgs.append(
+                f"tradeoff.omega_dts = {dts!r} lacks presets.{name}.omega_dt = {p['omega_dt']!r}: "
+                f"the report gives each preset's measured error"
+            )
     for case, c in tr["cases"].items():
         key = f"tradeoff.cases.{case}"
         if c["particles"] > c["n"]:
             msgs.append(f"{key}.particles = {c['particles']} exceeds n = {c['n']}; allowed range [1, {c['n']}]")
         elif case == "ten_particle" and c["omega_t_end"] < _chain(c["n"]).last_detachment + 1:
             need = _chain(c["n"]).last_detachment + 1
-            msgs.append(f"{key}.omega_t_end = {c['omega_t_end']!r} ends before the final velocities; "
-                        f"allowed range [{need:.4f}, inf)")
+            msgs.append(
+                f"{key}.omega_t_end = {c['omega_t_end']!r} ends before the final velocities; "
+                f"allowed range [{need:.4f}, inf)"
+            )
         elif case == "rebound":
             from .scenes import front_position, rear_position
 
             t = c["omega_t_end"]
             if rear_position(t) <= c["particles"]:
-                msgs.append(f"{key}.particles = {c['particles']}: the pulse's rear is at {rear_position(t):.1f} at "
-                            f"omega*t = {t!r}, so they have not all rebounded; allowed range [1, "
-                            f"{int(rear_position(t))}]")
+                msgs.append(
+                    f"{key}.particles = {c['particles']}: the pulse's rear is at {rear_position(t):.1f} at "
+                    f"omega*t = {t!r}, so they have not all rebounded; allowed range [1, "
+                    f"{int(rear_position(t))}]"
+                )
             if front_position(t) >= c["n"]:
-                msgs.append(f"{key}.n = {c['n']}: the front reaches {front_position(t):.1f} by omega*t = {t!r}; "
-                            f"allowed range [{int(front_position(t)) + 1}, 2000]")
+                msgs.append(
+                    f"{key}.n = {c['n']}: the front reaches {front_position(t):.1f} by omega*t = {t!r}; "
+                    f"allowed range [{int(front_position(t)) + 1}, 2000]"
+                )
     return msgs
 
 
@@ -245,8 +269,7 @@ def window_run(config: dict, case: str, spacing: str) -> dict:
 
     w = resolved_window(config)
     odt = w["omega_dt"] * SPACINGS[spacing]
-    args = {"omega_dt": odt, "v0": w["v0"], "tolerance": w["tolerance"], "ahead": w["ahead"],
-            "behind": w["behind"]}
+    args = {"omega_dt": odt, "v0": w["v0"], "tolerance": w["tolerance"], "ahead": w["ahead"], "behind": w["behind"]}
     if case == "pulse":
         top = math.log10(w["omega_t"])
         k = np.arange(w["samples_per_decade"], int(round(top * w["samples_per_decade"])) + 1)  # from 10
@@ -260,7 +283,9 @@ def window_run(config: dict, case: str, spacing: str) -> dict:
 def _window_key(config: dict, name: str) -> str:
     """Where a window value comes from: the preset's override or the window section."""
     preset = config["preset"]
-    return f"presets.{preset}.window.{name}" if name in config["presets"][preset].get("window", {}) else f"window.{name}"
+    return (
+        f"presets.{preset}.window.{name}" if name in config["presets"][preset].get("window", {}) else f"window.{name}"
+    )
 
 
 def _window_messages(config: dict) -> list[str]:
@@ -270,27 +295,39 @@ def _window_messages(config: dict) -> list[str]:
 
     w, msgs = resolved_window(config), []
     if w["v0"] > MAX_COMPRESSION_RATIO:
-        msgs.append(f"window.v0 = {w['v0']!r}: v0/(omega d) must stay below {MAX_COMPRESSION_RATIO} (k = m = d = 1 "
-                    f"in the window); allowed range (0, {MAX_COMPRESSION_RATIO}]")
+        msgs.append(
+            f"window.v0 = {w['v0']!r}: v0/(omega d) must stay below {MAX_COMPRESSION_RATIO} (k = m = d = 1 "
+            f"in the window); allowed range (0, {MAX_COMPRESSION_RATIO}]"
+        )
     coarse = SPACINGS["2dt"]
     if not w["omega_dt"] * coarse < VERLET_LIMIT:
-        msgs.append(f"{_window_key(config, 'omega_dt')} = {w['omega_dt']!r}: the error-estimate run at {coarse} x "
-                    f"omega_dt would be unstable; allowed range (0, {VERLET_LIMIT / coarse})")
+        msgs.append(
+            f"{_window_key(config, 'omega_dt')} = {w['omega_dt']!r}: the error-estimate run at {coarse} x "
+            f"omega_dt would be unstable; allowed range (0, {VERLET_LIMIT / coarse})"
+        )
         return msgs
-    keys = {"tolerance": "tolerance", "behind": "behind", "ahead": "ahead", "omega_t": "omega_t",
-            "n_max": "flyoff_n"}
+    keys = {"tolerance": "tolerance", "behind": "behind", "ahead": "ahead", "omega_t": "omega_t", "n_max": "flyoff_n"}
     for case in window_cases(config):
         for spacing in SPACINGS:
             a = window_run(config, case, spacing)["args"]
             try:
-                check_window_args(a["omega_t"], a["omega_dt"], a["tolerance"], SWAP_FLOOR * a["omega_dt"] ** 2,
-                                  a["behind"], a["ahead"], a.get("n_max"))
+                check_window_args(
+                    a["omega_t"],
+                    a["omega_dt"],
+                    a["tolerance"],
+                    SWAP_FLOOR * a["omega_dt"] ** 2,
+                    a["behind"],
+                    a["ahead"],
+                    a.get("n_max"),
+                )
             except ValueError as e:
                 msgs.append(f"{_window_key(config, keys.get(str(e).split()[0], 'omega_dt'))} (case {case}): {e}")
                 return msgs
     if len(w["flyoff_n"]) < 3:
-        msgs.append(f"{_window_key(config, 'flyoff_n')} = {w['flyoff_n']!r}: fitting N^(1/3) and N^(-1/6) needs "
-                    f"at least 3 chain lengths")
+        msgs.append(
+            f"{_window_key(config, 'flyoff_n')} = {w['flyoff_n']!r}: fitting N^(1/3) and N^(-1/6) needs "
+            f"at least 3 chain lengths"
+        )
     return msgs
 
 
@@ -301,16 +338,20 @@ def atom_steps(config: dict) -> dict:
     est = {}
     for name in config["scenes"]:
         sc = resolved_scene(config, name)
-        est[f"scenes.{name}"] = sum(n * run_length(name, sc, n) / (sc["omega_dt"] * f)
-                                    for n in chain_lengths(sc) for f in SPACINGS.values())
+        est[f"scenes.{name}"] = sum(
+            n * run_length(name, sc, n) / (sc["omega_dt"] * f) for n in chain_lengths(sc) for f in SPACINGS.values()
+        )
     if "tradeoff" in config:
         tr = config["tradeoff"]
         est["tradeoff"] = sum(c["n"] * c["omega_t_end"] / odt for c in tr["cases"].values() for odt in tr["omega_dts"])
     if "window" in config:
         w = resolved_window(config)
         horizons = [w["omega_t"]] + [n + w["run_beyond"] * n ** (1 / 3) for n in w["flyoff_n"]]
-        est["window"] = sum(WINDOW_ATOM_STEPS_AT_1E4 * (t / 1e4) ** (4 / 3) * 0.05 / (w["omega_dt"] * f)
-                            for t in horizons for f in SPACINGS.values())
+        est["window"] = sum(
+            WINDOW_ATOM_STEPS_AT_1E4 * (t / 1e4) ** (4 / 3) * 0.05 / (w["omega_dt"] * f)
+            for t in horizons
+            for f in SPACINGS.values()
+        )
     return est
 
 
@@ -323,9 +364,11 @@ def cost_messages(config: dict) -> list[str]:
         return []
     parts = ", ".join(f"{k} {v:.2g}" for k, v in sorted(est.items(), key=lambda kv: -kv[1]))
     hours = total * NS_PER_ATOM_STEP * 1e-9 / 3600
-    return [f"max_atom_steps = {limit:.3g}: the config needs about {total:.3g} atom-steps ({parts}), about "
-            f"{hours:.3g} core-hours at {NS_PER_ATOM_STEP:g} ns per atom-step; shrink the chains or runs, or raise "
-            f"max_atom_steps (allowed range [1e6, inf))"]
+    return [
+        f"max_atom_steps = {limit:.3g}: the config needs about {total:.3g} atom-steps ({parts}), about "
+        f"{hours:.3g} core-hours at {NS_PER_ATOM_STEP:g} ns per atom-step; shrink the chains or runs, or raise "
+        f"max_atom_steps (allowed range [1e6, inf))"
+    ]
 
 
 def check_config(config: dict) -> None:
@@ -355,8 +398,10 @@ def main(argv=None) -> int:
     import argparse
     import sys
 
-    p = argparse.ArgumentParser(prog="python -m analysis.config",
-                                description="Check a workflow config: schema, ranges, the claims' needs, cost.")
+    p = argparse.ArgumentParser(
+        prog="python -m analysis.config",
+        description="Check a workflow config: schema, ranges, the claims' needs, cost.",
+    )
     p.add_argument("config", type=Path, help="the YAML config file, e.g. config.yaml")
     a = p.parse_args(argv)
     try:
@@ -389,8 +434,7 @@ def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
     scene["dump_format"] = config["lammps"].get("dump", "binary")
     if "frame_interval" in scene:
         scene["frame_interval"] = max(scene["frame_interval"], scene["omega_dt"])
-    return {"name": name, "n": int(n), "spacing": spacing, "scene": scene,
-            "config_sha256": config_hash(config)}
+    return {"name": name, "n": int(n), "spacing": spacing, "scene": scene, "config_sha256": config_hash(config)}
 
 
 def tradeoff_run(config: dict, case: str, omega_dt: float) -> dict:
@@ -398,7 +442,16 @@ def tradeoff_run(config: dict, case: str, omega_dt: float) -> dict:
     tr = config["tradeoff"]
     c = tr["cases"][case]
     scene = {key: tr[key] for key in ("k", "m", "d", "v0", "contact_model")}
-    scene.update(n=c["n"], omega_t_end=c["omega_t_end"], omega_dt=float(omega_dt),
-                 dump_format=config["lammps"].get("dump", "binary"))
-    return {"name": case, "n": c["n"], "spacing": f"dt{omega_dt:g}", "scene": scene,
-            "config_sha256": config_hash(config)}
+    scene.update(
+        n=c["n"],
+        omega_t_end=c["omega_t_end"],
+        omega_dt=float(omega_dt),
+        dump_format=config["lammps"].get("dump", "binary"),
+    )
+    return {
+        "name": case,
+        "n": c["n"],
+        "spacing": f"dt{omega_dt:g}",
+        "scene": scene,
+        "config_sha256": config_hash(config),
+    }

@@ -6,6 +6,7 @@ carries the displacement ``ux`` from the lattice site (compute displace/atom) an
 velocity ``vx``; both are read as MDAnalysis *additional columns*, which it parses into
 float64 arrays.  Its float32 ``positions`` are not used for any observable.
 """
+
 from __future__ import annotations
 
 import re
@@ -40,7 +41,8 @@ def check_full_precision(path: Path) -> None:
         if not m or len(m.group(1)) + 1 < FULL_DIGITS:
             raise DumpPrecisionError(
                 f"{path}: column {name} holds {tok!r}, not a {FULL_DIGITS}-digit float; "
-                f"write the dump with 'dump_modify format float %.16e'")
+                f"write the dump with 'dump_modify format float %.16e'"
+            )
 
 
 def read_dump(path: Path) -> dict:
@@ -60,8 +62,9 @@ def read_dump(path: Path) -> dict:
         check_full_precision(path)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # no masses/types/dt in a bare dump: none is used
-            uni = mda.Universe(str(path), format="LAMMPSDUMP", topology_format="LAMMPSDUMP",
-                               additional_columns=["ux", "vx"])
+            uni = mda.Universe(
+                str(path), format="LAMMPSDUMP", topology_format="LAMMPSDUMP", additional_columns=["ux", "vx"]
+            )
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         nf, na = len(uni.trajectory), uni.atoms.n_atoms

@@ -5,6 +5,7 @@ the venv's lib/ directory; the dynamic loader does not look there.  Loading it f
 with RTLD_GLOBAL, lets the lammps module find it.  The ``lmp`` console script needs
 nothing: it sets its own library path.
 """
+
 from __future__ import annotations
 
 import ctypes

@@ -1,4 +1,5 @@
 """What a LAMMPS log says about a run: version, atoms, steps, loop time, thermo table."""
+
 from __future__ import annotations
 
 import re

@@ -14,6 +14,7 @@ stopped (no trend beyond its scatter) gives its mean instead.  Where the tail do
 determine a limit, the result says why and gives the last local value and its trend;
 the drift itself is never counted as uncertainty.
 """
+
 from __future__ import annotations
 
 import warnings
@@ -41,15 +42,21 @@ COVERAGE = 3.0
 def binned(x, y, per_decade: int = BINS_PER_DECADE):
     """(geometric-mean x, mean y, standard error of y) in log-spaced bins of x."""
     x, y = np.asarray(x, float), np.asarray(y, float)
-    edges = 10 ** np.arange(np.floor(np.log10(x.min()) * per_decade) / per_decade,
-                            np.log10(x.max()) + 1.0 / per_decade, 1.0 / per_decade)
+    edges = 10 ** np.arange(
+        np.floor(np.log10(x.min()) * per_decade) / per_decade, np.log10(x.max()) + 1.0 / per_decade, 1.0 / per_decade
+    )
     idx = np.digitize(x, edges)
     out = []
     for k in np.unique(idx):
         sel = idx == k
         if sel.sum() >= 2:
-            out.append((float(np.exp(np.log(x[sel]).mean())), float(y[sel].mean()),
-                        float(y[sel].std(ddof=1) / np.sqrt(sel.sum()))))
+            out.append(
+                (
+                    float(np.exp(np.log(x[sel]).mean())),
+                    float(y[sel].mean()),
+                    float(y[sel].std(ddof=1) / np.sqrt(sel.sum())),
+                )
+            )
     xs, ys, es = (np.array(a) for a in zip(*out))
     return xs, ys, es
 
@@ -57,9 +64,9 @@ def binned(x, y, per_decade: int = BINS_PER_DECADE):
 def local_coefficients(x, y, power: float, sigma_y=None):
     """(x, c(x) = y/x^power, one-sigma of c or None): binned for long series."""
     x, y = np.asarray(x, float), np.asarray(y, float)
-    c = y / x ** power
+    c = y / x**power
     if sigma_y is not None:
-        return x, c, np.asarray(sigma_y, float) / x ** power
+        return x, c, np.asarray(sigma_y, float) / x**power
     if x.size > BIN_ABOVE:
         return binned(x, c)
     return x, c, None
@@ -115,10 +122,16 @@ def _tail_fit(x, c, sigma, xs, absolute: bool):
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", OptimizeWarning)
-                p, cov = curve_fit(model, xt, ct, p0=[ct[-1] - b0 * (xt[-1] / xs) ** -g0, b0, g0],
-                                   sigma=st, absolute_sigma=absolute,
-                                   bounds=([-np.inf, -np.inf, GAMMA_MIN / 2], [np.inf, np.inf, 2 * GAMMA_MAX]),
-                                   maxfev=20000)
+                p, cov = curve_fit(
+                    model,
+                    xt,
+                    ct,
+                    p0=[ct[-1] - b0 * (xt[-1] / xs) ** -g0, b0, g0],
+                    sigma=st,
+                    absolute_sigma=absolute,
+                    bounds=([-np.inf, -np.inf, GAMMA_MIN / 2], [np.inf, np.inf, 2 * GAMMA_MAX]),
+                    maxfev=20000,
+                )
         except (RuntimeError, ValueError):
             continue
         r = ct - model(xt, *p)
@@ -133,17 +146,19 @@ def _tail_fit(x, c, sigma, xs, absolute: bool):
     if not np.all(np.isfinite(err)):
         return None, "the fit's covariance is singular (the tail does not fix c_inf, b and gamma)"
     if not GAMMA_MIN < g < GAMMA_MAX:
-        return None, (f"the correction exponent gamma = {g:.3g} is outside ({GAMMA_MIN:g}, {GAMMA_MAX:g}): "
-                      + ("the coefficient is still moving at the end of the range" if g <= GAMMA_MIN
-                         else "no power-law approach"))
+        return None, (
+            f"the correction exponent gamma = {g:.3g} is outside ({GAMMA_MIN:g}, {GAMMA_MAX:g}): "
+            + ("the coefficient is still moving at the end of the range" if g <= GAMMA_MIN else "no power-law approach")
+        )
     if err[2] > GAMMA_REL_ERROR * g:
         return None, f"the data do not fix the decay exponent (gamma = {g:.3g} +- {err[2]:.2g})"
     if abs(ci - ct[-1]) > drift:
-        return None, (f"c_inf = {ci:.5g} lies farther from the last local value {ct[-1]:.5g} than the "
-                      f"drift {drift:.2g} seen over the tail")
+        return None, (
+            f"c_inf = {ci:.5g} lies farther from the last local value {ct[-1]:.5g} than the "
+            f"drift {drift:.2g} seen over the tail"
+        )
     if COVERAGE * err[0] > drift:
-        return None, (f"the interval {COVERAGE:g} x {err[0]:.2g} is wider than the drift {drift:.2g} it "
-                      f"should explain")
+        return None, (f"the interval {COVERAGE:g} x {err[0]:.2g} is wider than the drift {drift:.2g} it should explain")
     return {"c_inf": ci, "sigma": float(err[0]), "gamma": g, "start": float(xs), "points": int(sel.sum())}, ""
 
 
@@ -161,8 +176,11 @@ def extrapolate(x, c, sigma=None) -> dict:
     last = [float(x[-1]), float(c[-1])]
     rng = f"{x[0]:.3g}..{x[-1]:.3g}"
     if x.size < MIN_TAIL_POINTS:
-        return {"not_extrapolable": f"{x.size} points over {rng}: a tail fit needs {MIN_TAIL_POINTS}",
-                "last": last, "range": rng}
+        return {
+            "not_extrapolable": f"{x.size} points over {rng}: a tail fit needs {MIN_TAIL_POINTS}",
+            "last": last,
+            "range": rng,
+        }
     # The last decade (at least MIN_TAIL_POINTS points): a drift that has stopped.
     k = max(int(np.sum(x >= x[-1] / 10 * (1 - 1e-9))), MIN_TAIL_POINTS)
     xt, ct, st = x[-k:], c[-k:], None if sigma is None else sigma[-k:]
@@ -170,17 +188,24 @@ def extrapolate(x, c, sigma=None) -> dict:
     trend = [slope, s_slope]
     if abs(slope) <= 2.0 * s_slope:
         if absolute:
-            value, scatter = np.average(ct, weights=st ** -2.0), 1.0 / np.sqrt(np.sum(st ** -2.0))
+            value, scatter = np.average(ct, weights=st**-2.0), 1.0 / np.sqrt(np.sum(st**-2.0))
         else:
             value, scatter = ct.mean(), ct.std(ddof=1) / np.sqrt(ct.size)
-        return {"value": float(value),
-                "sigma_fit": float(scatter), "sigma_range": 0.0,
-                "method": (f"converged: no trend over {xt[0]:.3g}..{xt[-1]:.3g} (slope {slope:.2g} +- "
-                           f"{s_slope:.2g} per decade); the mean of that tail"),
-                "range": f"{xt[0]:.3g}..{xt[-1]:.3g}", "fits": [], "trend_per_decade": trend}
+        return {
+            "value": float(value),
+            "sigma_fit": float(scatter),
+            "sigma_range": 0.0,
+            "method": (
+                f"converged: no trend over {xt[0]:.3g}..{xt[-1]:.3g} (slope {slope:.2g} +- "
+                f"{s_slope:.2g} per decade); the mean of that tail"
+            ),
+            "range": f"{xt[0]:.3g}..{xt[-1]:.3g}",
+            "fits": [],
+            "trend_per_decade": trend,
+        }
     fits, reasons = [], []
     for d in TAIL_DECADES:
-        xs = x[-1] / 10 ** d
+        xs = x[-1] / 10**d
         if xs < x[0] * (1 - 1e-9) or np.sum(x >= xs * (1 - 1e-9)) < MIN_TAIL_POINTS:
             continue
         xs = float(x[x >= xs * (1 - 1e-9)][0])
@@ -193,16 +218,19 @@ def extrapolate(x, c, sigma=None) -> dict:
             reasons.append(f"from {xs:.3g}: {why}")
     if len(fits) < MIN_TAILS:
         why = reasons[0] if reasons else "too few points for two tail starts"
-        return {"not_extrapolable": why, "last": last, "range": rng, "trend_per_decade": trend,
-                "fits": fits}
+        return {"not_extrapolable": why, "last": last, "range": rng, "trend_per_decade": trend, "fits": fits}
     vals = np.array([f["c_inf"] for f in fits])
     starts = ", ".join(f"{f['start']:.3g}" for f in fits)
     gammas = ", ".join(f"{f['gamma']:.2f}" for f in fits)
-    return {"value": float(vals.mean()), "sigma_fit": float(max(f["sigma"] for f in fits)),
-            "sigma_range": float((vals.max() - vals.min()) / 2),
-            "method": f"c_inf + b x^-gamma fitted from {len(fits)} tail starts ({starts}; gamma {gammas})",
-            "range": f"{min(f['start'] for f in fits):.3g}..{x[-1]:.3g}", "fits": fits,
-            "trend_per_decade": trend}
+    return {
+        "value": float(vals.mean()),
+        "sigma_fit": float(max(f["sigma"] for f in fits)),
+        "sigma_range": float((vals.max() - vals.min()) / 2),
+        "method": f"c_inf + b x^-gamma fitted from {len(fits)} tail starts ({starts}; gamma {gammas})",
+        "range": f"{min(f['start'] for f in fits):.3g}..{x[-1]:.3g}",
+        "fits": fits,
+        "trend_per_decade": trend,
+    }
 
 
 def limit_with_dt(fine: dict, coarse: dict | None) -> dict:
@@ -218,7 +246,7 @@ def limit_with_dt(fine: dict, coarse: dict | None) -> dict:
     else:
         dt_err = 0.0
     out["sigma_dt"] = float(dt_err)
-    sigma = float(np.sqrt(fine["sigma_fit"] ** 2 + fine["sigma_range"] ** 2 + dt_err ** 2))
+    sigma = float(np.sqrt(fine["sigma_fit"] ** 2 + fine["sigma_range"] ** 2 + dt_err**2))
     out["sigma"] = sigma
     out["uncertainty"] = COVERAGE * sigma
     return out

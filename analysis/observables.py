@@ -4,6 +4,7 @@ Each takes ``runs`` (chain length n -> record of analysis.store.read_run, in uni
 v0 and 1/omega) and the scene's config, and returns a float, a list, or a
 :class:`Measured` when the value comes from a fit and has a fit uncertainty.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -39,6 +40,7 @@ def value_of(x):
 
 # ----------------------------------------------------------------- short chains (Secs. III-IV)
 
+
 def hermite_root(t0, t1, f0, d0, f1, d1) -> float:
     """Root in [t0, t1] of the cubic Hermite interpolant of f and its slope f'."""
     h = t1 - t0
@@ -66,12 +68,16 @@ def settled_velocities(run: dict, first: int = 0) -> np.ndarray:
     u, v = run["displacement"][-1, first:], run["velocity"][-1, first:]
     closed = np.flatnonzero(u[:-1] - u[1:] >= 0) if u.size > 1 else []
     if len(closed):
-        raise ObservableError(f"run too short: contact {first + closed[0] + 1}-{first + closed[0] + 2} is "
-                              f"still closed at omega*t = {run['time'][-1]:.4g}")
+        raise ObservableError(
+            f"run too short: contact {first + closed[0] + 1}-{first + closed[0] + 2} is "
+            f"still closed at omega*t = {run['time'][-1]:.4g}"
+        )
     approaching = np.flatnonzero(v[:-1] > v[1:])
     if len(approaching):
-        raise ObservableError(f"run too short: particles {first + approaching[0] + 1} and "
-                              f"{first + approaching[0] + 2} still approach each other")
+        raise ObservableError(
+            f"run too short: particles {first + approaching[0] + 1} and "
+            f"{first + approaching[0] + 2} still approach each other"
+        )
     return v
 
 
@@ -140,6 +146,7 @@ def energy_share_last3(runs, scene) -> float:
 
 
 # ----------------------------------------------------------------- the travelling pulse (Secs. VI-VII)
+
 
 def _fit_log(lx, ly, exponent):
     if exponent is not None:
@@ -217,14 +224,17 @@ def pulse_shape(time: float, u: np.ndarray, v: np.ndarray) -> PulseShape:
     front = pulse_edge(time, v, i, FRONT_FRACTION * peak, "front")
     lo, hi = int(np.floor(rear)), int(np.ceil(front))
     ke = 0.5 * np.sum(v[lo:hi] ** 2)
-    pe = 0.5 * np.sum(np.clip(u[lo - 1:hi] - u[lo:hi + 1], 0, None) ** 2)
+    pe = 0.5 * np.sum(np.clip(u[lo - 1 : hi] - u[lo : hi + 1], 0, None) ** 2)
     return PulseShape(time, crest, peak, rear, front, float(ke / pe))
 
 
 def pulse_shapes(run: dict, scene: dict) -> list[PulseShape]:
     lo, hi = scene["fit_range"]
-    return [pulse_shape(t, run["displacement"][k], run["velocity"][k])
-            for k, t in enumerate(run["time"]) if lo - 1e-9 <= t <= hi + 1e-9]
+    return [
+        pulse_shape(t, run["displacement"][k], run["velocity"][k])
+        for k, t in enumerate(run["time"])
+        if lo - 1e-9 <= t <= hi + 1e-9
+    ]
 
 
 def _shapes(runs, scene):
@@ -244,8 +254,9 @@ def amplitude(runs, scene, fixed: bool = True) -> Measured:
     """a(t) = crest / g(x_max) (Eq. 21), fitted as c (omega t)^p (Eq. 33)."""
     shapes, rng = _shapes(runs, scene)
     g_max = theory_profile().crest[1]
-    c, p = power_fit([s.time for s in shapes], [s.peak / g_max for s in shapes],
-                     pulse.AMPLITUDE_EXPONENT if fixed else None)
+    c, p = power_fit(
+        [s.time for s in shapes], [s.peak / g_max for s in shapes], pulse.AMPLITUDE_EXPONENT if fixed else None
+    )
     return c if fixed else p
 
 
@@ -264,8 +275,11 @@ def width(runs, scene, fixed: bool = True) -> Measured:
     """lambda(t) = wavelength / (x_f - x_b) of g (Eq. 34), fitted as c (omega t)^p (Eq. 33)."""
     shapes, rng = _shapes(runs, scene)
     p = theory_profile()
-    c, e = power_fit([s.time for s in shapes], [(s.front - s.rear) / (p.front - p.rear) for s in shapes],
-                     pulse.WIDTH_EXPONENT if fixed else None)
+    c, e = power_fit(
+        [s.time for s in shapes],
+        [(s.front - s.rear) / (p.front - p.rear) for s in shapes],
+        pulse.WIDTH_EXPONENT if fixed else None,
+    )
     return c if fixed else e
 
 
@@ -330,7 +344,7 @@ def momentum_exponent(runs, scene) -> Measured:
 def rebound_velocities(run: dict, upto: int) -> np.ndarray:
     """Final velocities of the particles 1..upto left behind by the pulse."""
     v = run["velocity"][-1, :upto]
-    u = run["displacement"][-1, :upto + 1]
+    u = run["displacement"][-1, : upto + 1]
     if np.any(u[:-1] - u[1:] >= 0):
         raise ObservableError(f"a contact among particles 1..{upto} is still closed at the end")
     return v
@@ -341,7 +355,7 @@ def rebound(runs, scene, fixed: bool = True) -> Measured:
     lo, hi = scene["rebound_fit_range"]
     v = rebound_velocities(_only(runs), hi)
     n = np.arange(lo, hi + 1)
-    c, e = power_fit(n, v[lo - 1:hi], pulse.REBOUND_EXPONENT if fixed else None)
+    c, e = power_fit(n, v[lo - 1 : hi], pulse.REBOUND_EXPONENT if fixed else None)
     c.fit_range = e.fit_range = f"n = {lo}..{hi}"
     return c if fixed else e
 
@@ -358,6 +372,7 @@ def rebound_first_particle_error(runs, scene) -> float:
 
 
 # ----------------------------------------------------------------- fly-off (Sec. VII, Fig. 12)
+
 
 def flyoff_velocities(run: dict) -> np.ndarray:
     """Final velocities of the particles flying off the end (positive, separating)."""
@@ -407,10 +422,16 @@ def pulse_series(samples: dict) -> dict:
     ``forward_momentum`` and ``forward_kinetic_energy``."""
     p = theory_profile()
     t = np.asarray(samples["time"], float)
-    out = {"time": t, "amplitude": samples["peak"] / p.crest[1], "crest": np.asarray(samples["peak"], float),
-           "width": (samples["front"] - samples["rear"]) / (p.front - p.rear),
-           "front_offset": samples["front"] - p.crest[0] - t, "rear_offset": samples["rear"] - p.crest[0] - t,
-           "wavelength": samples["front"] - samples["rear"], "equipartition": samples["energy_ratio"]}
+    out = {
+        "time": t,
+        "amplitude": samples["peak"] / p.crest[1],
+        "crest": np.asarray(samples["peak"], float),
+        "width": (samples["front"] - samples["rear"]) / (p.front - p.rear),
+        "front_offset": samples["front"] - p.crest[0] - t,
+        "rear_offset": samples["rear"] - p.crest[0] - t,
+        "wavelength": samples["front"] - samples["rear"],
+        "equipartition": samples["energy_ratio"],
+    }
     if "forward_momentum" in samples:
         out["momentum"] = samples["forward_momentum"]
     if "forward_kinetic_energy" in samples:
@@ -419,8 +440,9 @@ def pulse_series(samples: dict) -> dict:
 
 
 def _shape_samples(shapes: list[PulseShape]) -> dict:
-    return {key: np.array([getattr(s, key) for s in shapes]) for key in ("time", "peak", "front", "rear",
-                                                                        "energy_ratio")}
+    return {
+        key: np.array([getattr(s, key) for s in shapes]) for key in ("time", "peak", "front", "rear", "energy_ratio")
+    }
 
 
 def law_series(series: str, runs: dict, scene: dict) -> tuple:
@@ -435,14 +457,17 @@ def law_series(series: str, runs: dict, scene: dict) -> tuple:
     if series == "rebound":
         hi = scene["rebound_fit_range"][1]
         n = np.arange(1, hi + 1)
-        return n[FIRST_PARTICLE - 1:].astype(float), rebound_velocities(run, hi)[FIRST_PARTICLE - 1:], None
+        return n[FIRST_PARTICLE - 1 :].astype(float), rebound_velocities(run, hi)[FIRST_PARTICLE - 1 :], None
     if series in ("momentum", "forward_energy"):
         th = run["thermo"]
         key = "forward_momentum" if series == "momentum" else "forward_kinetic_energy"
         sel = th["time"] >= FIRST_TIME
         return th["time"][sel], th[key][sel], None
-    shapes = [pulse_shape(t, run["displacement"][k], run["velocity"][k])
-              for k, t in enumerate(run["time"]) if t >= FIRST_TIME - 1e-9]
+    shapes = [
+        pulse_shape(t, run["displacement"][k], run["velocity"][k])
+        for k, t in enumerate(run["time"])
+        if t >= FIRST_TIME - 1e-9
+    ]
     s = pulse_series(_shape_samples(shapes))
     return s["time"], s[series], None
 
@@ -471,11 +496,35 @@ def edge_coefficients(runs, scene, side: str, fractions=EDGE_FRACTIONS) -> list[
     return out
 
 
-OBSERVABLES = {f.__name__: f for f in (
-    t_star, t_star_difference, last_velocity_at_t_star, final_velocities, rebound_velocity,
-    detachment_time, ballistic_intercept,
-    cluster_drift_velocity, crest_velocity, flyoff_count_exponent,
-    energy_share_last3, amplitude, amplitude_exponent, width, width_exponent, front_coefficient,
-    rear_coefficient, wavelength_coefficient, equipartition, forward_energy, momentum,
-    momentum_exponent, rebound, rebound_exponent, rebound_first_particle_error, flyoff_count,
-    flyoff_end_velocity)}
+OBSERVABLES = {
+    f.__name__: f
+    for f in (
+        t_star,
+        t_star_difference,
+        last_velocity_at_t_star,
+        final_velocities,
+        rebound_velocity,
+        detachment_time,
+        ballistic_intercept,
+        cluster_drift_velocity,
+        crest_velocity,
+        flyoff_count_exponent,
+        energy_share_last3,
+        amplitude,
+        amplitude_exponent,
+        width,
+        width_exponent,
+        front_coefficient,
+        rear_coefficient,
+        wavelength_coefficient,
+        equipartition,
+        forward_energy,
+        momentum,
+        momentum_exponent,
+        rebound,
+        rebound_exponent,
+        rebound_first_particle_error,
+        flyoff_count,
+        flyoff_end_velocity,
+    )
+}

@@ -1,4 +1,5 @@
 """Comparison plots: the paper's figures redrawn, theory as lines, LAMMPS as points."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -42,8 +43,10 @@ def ten_particle(paths, outdir: Path, max_points: int = 60) -> None:
     exact = solve_chain(n, times=fine)
     every = max(1, t.size // max_points)
     colors = plt.cm.viridis(np.linspace(0, 0.95, n))
-    for name, sim, th, label, no in (("fig2_displacements.png", u, exact.displacements, r"$u_i\,\omega/v_0$", 2),
-                                      ("fig3_velocities.png", v, exact.velocities, r"$\dot u_i/v_0$", 3)):
+    for name, sim, th, label, no in (
+        ("fig2_displacements.png", u, exact.displacements, r"$u_i\,\omega/v_0$", 2),
+        ("fig3_velocities.png", v, exact.velocities, r"$\dot u_i/v_0$", 3),
+    ):
         fig, ax = plt.subplots(figsize=(6.4, 4.2))
         for i in range(n):
             ax.plot(fine, th[:, i], color=colors[i], lw=1.2, label=f"{i + 1}" if i in (0, n - 1) else None)
@@ -76,7 +79,7 @@ def short_chains(paths, outdir: Path) -> None:
     x = np.linspace(0.5, 7.5, 300)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for t0, c in zip((0.8, 2.0, p.t_star), ("C0", "C1", "C2")):
-        ax.plot(x, p.u_dot(x, t0), color=c, label=fr"Eq. 16, $\omega t$={t0:.4g}")
+        ax.plot(x, p.u_dot(x, t0), color=c, label=rf"Eq. 16, $\omega t$={t0:.4g}")
         k = int(np.argmin(np.abs(run["time"] - t0)))
         ax.plot(np.arange(1, 8), run["velocity"][k], "o", color=c, ms=4)
     ax.set_xlabel("x (particle)")
@@ -109,21 +112,26 @@ def pulse_scene(paths, outdir: Path) -> None:
         n = np.arange(1, run["velocity"].shape[1] + 1)
         yy = (n - prof.crest[0] - t) / pulse.width(t) + pulse.shift()
         sel = (yy > prof.rear - 1) & (yy < prof.front + 1)
-        ax.plot(yy[sel], run["velocity"][k, sel] / pulse.amplitude(t), "o", ms=3, label=fr"$\omega t$={t:g}")
+        ax.plot(yy[sel], run["velocity"][k, sel] / pulse.amplitude(t), "o", ms=3, label=rf"$\omega t$={t:g}")
     ax.set_xlabel(r"$y = (n - x_{max} - \omega t)/\lambda(t) + x_{max} + \omega t^*$")
     ax.set_ylabel(r"$\dot u / a(t)$")
     ax.legend(fontsize=7)
     _save(fig, outdir / "fig8_collapse.png", "Fig. 8: scaled profiles collapse onto g (Eq. 27)")
 
-    shapes = [obs.pulse_shape(t, run["displacement"][k], run["velocity"][k])
-              for k, t in enumerate(run["time"]) if t >= 5]
+    shapes = [
+        obs.pulse_shape(t, run["displacement"][k], run["velocity"][k]) for k, t in enumerate(run["time"]) if t >= 5
+    ]
     tt = np.array([s.time for s in shapes])
     tl = np.linspace(tt.min(), tt.max(), 200)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(tl, pulse.front_coefficient() * tl ** (1 / 3), "C0-", label="front, theory")
     ax.plot(tl, pulse.rear_coefficient() * tl ** (1 / 3), "C1-", label="rear, theory")
-    ax.plot(tt, [s.front - prof.crest[0] - s.time for s in shapes], "C0o",
-            label=f"front (v = {obs.FRONT_FRACTION:g} crest), LAMMPS")
+    ax.plot(
+        tt,
+        [s.front - prof.crest[0] - s.time for s in shapes],
+        "C0o",
+        label=f"front (v = {obs.FRONT_FRACTION:g} crest), LAMMPS",
+    )
     ax.plot(tt, [s.rear - prof.crest[0] - s.time for s in shapes], "C1o", label="rear (v = 0), LAMMPS")
     ax.set_xscale("log")
     ax.set_xlabel(r"$\omega t$")
@@ -134,7 +142,7 @@ def pulse_scene(paths, outdir: Path) -> None:
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(th["time"], th["forward_momentum"], label="LAMMPS")
     t1 = th["time"][th["time"] > 1]
-    ax.plot(t1, pulse.momentum_coefficient() * t1 ** pulse.MOMENTUM_EXPONENT, "k--", label="theory, Eq. 39")
+    ax.plot(t1, pulse.momentum_coefficient() * t1**pulse.MOMENTUM_EXPONENT, "k--", label="theory, Eq. 39")
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$K_f/(m v_0)$")
     ax.legend()
@@ -143,7 +151,7 @@ def pulse_scene(paths, outdir: Path) -> None:
     hi = scene["rebound_fit_range"][1]
     eta = obs.rebound_velocities(run, hi)
     n = np.arange(1, hi + 1)
-    law = pulse.rebound_coefficient() * n ** pulse.REBOUND_EXPONENT
+    law = pulse.rebound_coefficient() * n**pulse.REBOUND_EXPONENT
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
     axes[0].loglog(n, -eta, "o", ms=2, label="LAMMPS")
     axes[0].loglog(n, -law, "k--", label="Eq. 40")
@@ -167,7 +175,7 @@ def flyoff(paths, outdir: Path) -> None:
         k = np.arange(1, nn + 1)
         y = (k - nn) / pulse.width(nn) + pulse.shift()
         sel = y > prof.rear - 2
-        ax.plot(y[sel], v[sel] / nn ** pulse.AMPLITUDE_EXPONENT, "o", ms=3, label=f"N = {nn}")
+        ax.plot(y[sel], v[sel] / nn**pulse.AMPLITUDE_EXPONENT, "o", ms=3, label=f"N = {nn}")
     yl = np.linspace(prof.rear, pulse.shift(), 200)
     ax.plot(yl, pulse.flyoff_prefactor() * prof.g(yl), "k-", label="Eq. 41")
     ax.set_xlabel(r"$(n - N)/\lambda(N) + x_{max} + \omega t^*$")
@@ -186,13 +194,21 @@ def window_figures(result: dict, outdir: Path) -> None:
     laws = {law["law"]: law for law in result["laws"]}
     s = {k: np.asarray(v) for k, v in result["series"].items()}
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
-    for ax, key, name in ((axes[0, 0], "amplitude", "amplitude a(t)"), (axes[0, 0], "width", "width lambda(t)"),
-                          (axes[0, 1], "momentum", "forward momentum K_f(t)")):
+    for ax, key, name in (
+        (axes[0, 0], "amplitude", "amplitude a(t)"),
+        (axes[0, 0], "width", "width lambda(t)"),
+        (axes[0, 1], "momentum", "forward momentum K_f(t)"),
+    ):
         law = laws[name]
         ax.loglog(s["time"], s[key], "o", ms=3, label=f"window: {name}")
         c = law["coefficient"][0]
-        ax.loglog(s["time"], c * s["time"] ** law["theory_exponent"], "-", lw=1,
-                  label=f"{c:.4g} t^{law['theory_exponent']:.3g} (last decade)")
+        ax.loglog(
+            s["time"],
+            c * s["time"] ** law["theory_exponent"],
+            "-",
+            lw=1,
+            label=f"{c:.4g} t^{law['theory_exponent']:.3g} (last decade)",
+        )
     axes[0, 0].set_xlabel("omega t")
     axes[0, 1].set_xlabel("omega t")
     v = -np.asarray(result["rebound"])
@@ -200,16 +216,27 @@ def window_figures(result: dict, outdir: Path) -> None:
     v = v[n - 1]
     law = laws["rebound velocity v(n)"]
     axes[1, 0].loglog(n, v, ".", ms=1, label="-v(n), window")
-    axes[1, 0].loglog(n, -law["coefficient"][0] * n ** law["theory_exponent"], "-", lw=1,
-                      label=f"{law['coefficient'][0]:.4g} n^(-5/6)")
-    axes[1, 0].loglog(n, -pulse.rebound_coefficient() * n ** pulse.REBOUND_EXPONENT, "--", lw=1,
-                      label=f"theory {pulse.rebound_coefficient():.4g}")
+    axes[1, 0].loglog(
+        n,
+        -law["coefficient"][0] * n ** law["theory_exponent"],
+        "-",
+        lw=1,
+        label=f"{law['coefficient'][0]:.4g} n^(-5/6)",
+    )
+    axes[1, 0].loglog(
+        n,
+        -pulse.rebound_coefficient() * n**pulse.REBOUND_EXPONENT,
+        "--",
+        lw=1,
+        label=f"theory {pulse.rebound_coefficient():.4g}",
+    )
     axes[1, 0].set_xlabel("particle n")
     for name, mark in (("fly-off count", "s"), ("end velocity v(N)", "^")):
         if name in laws:
             ns, y = (np.asarray(a, float) for a in laws[name]["series"])
-            axes[1, 1].loglog(ns, y, mark, label=f"{name}: {laws[name]['coefficient'][0]:.4g} "
-                              f"N^{laws[name]['theory_exponent']:.3g}")
+            axes[1, 1].loglog(
+                ns, y, mark, label=f"{name}: {laws[name]['coefficient'][0]:.4g} N^{laws[name]['theory_exponent']:.3g}"
+            )
             axes[1, 1].loglog(ns, laws[name]["coefficient"][0] * ns ** laws[name]["theory_exponent"], "-", lw=1)
     axes[1, 1].set_xlabel("chain length N")
     for ax in axes.ravel():
@@ -220,8 +247,14 @@ def window_figures(result: dict, outdir: Path) -> None:
         loc = law.get("local_exponents")
         if loc:
             x, p, sp = (np.array(a) for a in zip(*loc))
-            ax.errorbar(x, p - law["theory_exponent"], yerr=sp, fmt="o-", ms=3,
-                        label=f"{law['law']} (theory {law['theory_exponent']:.4g})")
+            ax.errorbar(
+                x,
+                p - law["theory_exponent"],
+                yerr=sp,
+                fmt="o-",
+                ms=3,
+                label=f"{law['law']} (theory {law['theory_exponent']:.4g})",
+            )
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_xscale("log")
     ax.set_xlabel("omega t (pulse) or n (rebound), centre of a one-decade fit")
@@ -245,8 +278,13 @@ def compensated_figure(law: dict, path: Path) -> None:
             ax.plot(x, c, mark, color=color, ms=4, label=label)
     a = law["asymptotic"]
     if "value" in a:
-        ax.axhspan(a["value"] - a["uncertainty"], a["value"] + a["uncertainty"], color="C2", alpha=0.25,
-                   label=f"limit {a['value']:.5g} +- {a['uncertainty']:.2g} (3 sigma)")
+        ax.axhspan(
+            a["value"] - a["uncertainty"],
+            a["value"] + a["uncertainty"],
+            color="C2",
+            alpha=0.25,
+            label=f"limit {a['value']:.5g} +- {a['uncertainty']:.2g} (3 sigma)",
+        )
     else:
         ax.plot([a["last"][0]], [a["last"][1]], "x", color="C3", ms=8, label="no limit determined: last value")
     ax.axhline(law["printed"], color="k", ls="--", lw=1, label=f"paper {law['printed']:g}")
@@ -260,14 +298,24 @@ def compensated_figure(law: dict, path: Path) -> None:
     pad = 0.15 * (hi - lo) or 0.01 * abs(hi)
     ax.set_ylim(lo - pad, hi + pad)
     off = not lo - pad <= law["theory"] <= hi + pad
-    ax.axhline(law["theory"], color="C5", ls="-.", lw=0.8,
-               label=f"theory {law['theory']:.5g}" + (" (off scale)" if off else ""))
+    ax.axhline(
+        law["theory"],
+        color="C5",
+        ls="-.",
+        lw=0.8,
+        label=f"theory {law['theory']:.5g}" + (" (off scale)" if off else ""),
+    )
     for key, color in (("printed_value_matches_at", "k"), ("hsj_matches_at", "C4")):
         x0 = law.get(key)
         if x0:
             ax.axvline(x0, color=color, lw=0.6, alpha=0.7)
-            ax.annotate(f"{x0:.3g}", (x0, law["printed"] if key.startswith("printed") else law["hsj"]),
-                        fontsize=7, xytext=(3, 3), textcoords="offset points")
+            ax.annotate(
+                f"{x0:.3g}",
+                (x0, law["printed"] if key.startswith("printed") else law["hsj"]),
+                fontsize=7,
+                xytext=(3, 3),
+                textcoords="offset points",
+            )
     ax.set_xscale("log")
     ax.set_xlabel(law["variable"])
     what = "local exponent" if law["quantity"] == "exponent" else f"y / {law['variable']}^({law['power']:.4g})"

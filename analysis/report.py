@@ -3,6 +3,7 @@
 "Theory" is the paper's own model recomputed by ``theory/`` (exact solver, modes, profile
 g(x), the laws of Secs. VI-VII); "simulation" is LAMMPS (full chains and the moving window).
 """
+
 from __future__ import annotations
 
 import json
@@ -24,68 +25,126 @@ COVERAGE = 3.0
 #: data do not determine).  Theory: "agree" (rounds to the printed value), "last_digit",
 #: "contradict".  Simulation against theory: "agree" within 3 sigma, or "differ".
 SENTENCES = {
-    ("agree", "agree", "agree"):
-        "Agreement: the simulation ({s}) and theory ({t}) both support the printed {p}.",
-    ("agree", "agree", "differ"):
-        "The printed {p} is supported: the simulation ({s}) and theory ({t}) are both within its tolerance, "
-        "though they differ from each other by {rst} relative.",
-    ("agree", "last_digit", "agree"):
-        "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
-        "printed digit only ({rt} relative).",
-    ("agree", "last_digit", "differ"):
-        "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
-        "printed digit only ({rt} relative), and differs from the simulation by {rst} relative.",
-    ("agree", "contradict", "agree"):
-        "The printed {p} is supported by the simulation ({s}) within its uncertainty; theory gives {t}, "
-        "{rt} relative away.",
-    ("agree", "contradict", "differ"):
-        "The printed {p} is supported by the simulation ({s}) but not by theory, which gives {t} "
-        "({rt} relative away).",
-    ("last_digit", "agree", "agree"):
-        "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
-        "rounds to the printed value.",
-    ("last_digit", "agree", "differ"):
-        "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
-        "rounds to the printed value and differs from the simulation by {rst} relative.",
-    ("last_digit", "last_digit", "agree"):
-        "Last printed digit: the simulation ({s}) and theory ({t}) agree and differ from the printed {p} "
-        "in its last digit only ({rs} relative), a rounding or truncation.",
-    ("last_digit", "last_digit", "differ"):
-        "Last printed digit: the simulation ({s}, {rs} relative) and theory ({t}, {rt} relative) both differ "
-        "from the printed {p} in its last digit only, and from each other by {rst} relative.",
-    ("last_digit", "contradict", "agree"):
-        "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
-        "theory gives {t}, contradicting it by {rt} relative.",
-    ("last_digit", "contradict", "differ"):
-        "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
-        "theory gives {t}, contradicting it by {rt} relative, and differs from the simulation by {rst}.",
-    ("contradict", "agree", "agree"):
-        "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
-        "rounds to the printed value.",
-    ("contradict", "agree", "differ"):
-        "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}, while theory "
-        "({t}) reproduces the printed value; the paper's model is off by {rst}.",
-    ("contradict", "last_digit", "agree"):
-        "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
-        "differs from the printed value in its last digit only.",
-    ("contradict", "last_digit", "differ"):
-        "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory gives {t}, "
-        "the printed value to its last digit ({rt} relative), so the paper's model is off by {rst}.",
-    ("contradict", "contradict", "agree"):
-        "Contradiction by both: the simulation ({s}) and theory ({t}) agree with each other and differ from "
-        "the printed {p} by {rs} relative.",
-    ("contradict", "contradict", "differ"):
-        "Contradiction by both: the simulation gives {s} ({rs} relative from the printed {p}) and theory "
-        "gives {t} ({rt} relative); they also differ from each other by {rst}.",
-    ("no_limit", "agree", None):
-        "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
-        "from the printed {p}; theory ({t}) rounds to the printed value.",
-    ("no_limit", "last_digit", None):
-        "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
-        "from the printed {p}; theory gives {t}, the printed value to its last digit.",
-    ("no_limit", "contradict", None):
-        "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
-        "from the printed {p}; theory gives {t}, {rt} relative from it.",
+    ("agree", "agree", "agree"): "Agreement: the simulation ({s}) and theory ({t}) both support the printed {p}.",
+    (
+        "agree",
+        "agree",
+        "differ",
+    ): "The printed {p} is supported: the simulation ({s}) and theory ({t}) are both within its tolerance, "
+    "though they differ from each other by {rst} relative.",
+    (
+        "agree",
+        "last_digit",
+        "agree",
+    ): "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
+    "printed digit only ({rt} relative).",
+    (
+        "agree",
+        "last_digit",
+        "differ",
+    ): "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
+    "printed digit only ({rt} relative), and differs from the simulation by {rst} relative.",
+    (
+        "agree",
+        "contradict",
+        "agree",
+    ): "The printed {p} is supported by the simulation ({s}) within its uncertainty; theory gives {t}, "
+    "{rt} relative away.",
+    (
+        "agree",
+        "contradict",
+        "differ",
+    ): "The printed {p} is supported by the simulation ({s}) but not by theory, which gives {t} ({rt} relative away).",
+    (
+        "last_digit",
+        "agree",
+        "agree",
+    ): "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    "rounds to the printed value.",
+    (
+        "last_digit",
+        "agree",
+        "differ",
+    ): "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    "rounds to the printed value and differs from the simulation by {rst} relative.",
+    (
+        "last_digit",
+        "last_digit",
+        "agree",
+    ): "Last printed digit: the simulation ({s}) and theory ({t}) agree and differ from the printed {p} "
+    "in its last digit only ({rs} relative), a rounding or truncation.",
+    (
+        "last_digit",
+        "last_digit",
+        "differ",
+    ): "Last printed digit: the simulation ({s}, {rs} relative) and theory ({t}, {rt} relative) both differ "
+    "from the printed {p} in its last digit only, and from each other by {rst} relative.",
+    (
+        "last_digit",
+        "contradict",
+        "agree",
+    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
+    "theory gives {t}, contradicting it by {rt} relative.",
+    (
+        "last_digit",
+        "contradict",
+        "differ",
+    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
+    "theory gives {t}, contradicting it by {rt} relative, and differs from the simulation by {rst}.",
+    (
+        "contradict",
+        "agree",
+        "agree",
+    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    "rounds to the printed value.",
+    (
+        "contradict",
+        "agree",
+        "differ",
+    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}, while theory "
+    "({t}) reproduces the printed value; the paper's model is off by {rst}.",
+    (
+        "contradict",
+        "last_digit",
+        "agree",
+    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    "differs from the printed value in its last digit only.",
+    (
+        "contradict",
+        "last_digit",
+        "differ",
+    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory gives {t}, "
+    "the printed value to its last digit ({rt} relative), so the paper's model is off by {rst}.",
+    (
+        "contradict",
+        "contradict",
+        "agree",
+    ): "Contradiction by both: the simulation ({s}) and theory ({t}) agree with each other and differ from "
+    "the printed {p} by {rs} relative.",
+    (
+        "contradict",
+        "contradict",
+        "differ",
+    ): "Contradiction by both: the simulation gives {s} ({rs} relative from the printed {p}) and theory "
+    "gives {t} ({rt} relative); they also differ from each other by {rst}.",
+    (
+        "no_limit",
+        "agree",
+        None,
+    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+    "from the printed {p}; theory ({t}) rounds to the printed value.",
+    (
+        "no_limit",
+        "last_digit",
+        None,
+    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+    "from the printed {p}; theory gives {t}, the printed value to its last digit.",
+    (
+        "no_limit",
+        "contradict",
+        None,
+    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+    "from the printed {p}; theory gives {t}, {rt} relative from it.",
 }
 
 #: Which side of the comparison a contradiction rests on, for the Findings.
@@ -99,7 +158,7 @@ def _rel(a, b) -> float:
 
 
 def _category(diff, rnd, extra=0.0) -> str:
-    """"agree" within the printed rounding (half a unit of the last digit), "last_digit" when
+    """ "agree" within the printed rounding (half a unit of the last digit), "last_digit" when
     the value rounded to the printed digits is at most one unit off (rounding or truncation:
     |diff| <= 1.5 units), "contradict" beyond; ``extra`` widens both by the estimate's 3 sigma."""
     diff = np.abs(np.asarray(diff, float))
@@ -124,8 +183,14 @@ def classify(entry: dict, r: dict) -> dict:
     else:
         sim = "last_digit" if _category(s - p, rnd, COVERAGE * sigma) != "contradict" else "contradict"
     st = "agree" if np.all(np.abs(s - t) <= COVERAGE * sigma + 1e-12) else "differ"
-    return {"simulation": sim, "theory": theory, "simulation_theory": st,
-            "rel_simulation": _rel(s, p), "rel_theory": _rel(t, p), "rel_simulation_theory": _rel(s, t)}
+    return {
+        "simulation": sim,
+        "theory": theory,
+        "simulation_theory": st,
+        "rel_simulation": _rel(s, p),
+        "rel_theory": _rel(t, p),
+        "rel_simulation_theory": _rel(s, t),
+    }
 
 
 def _fmt(x, digits=6) -> str:
@@ -144,11 +209,20 @@ def relative(r: float) -> str:
 
 def sentence(classes: dict, printed, simulation, theory, why: str = "") -> str:
     """The decision table: exactly one sentence for each combination of the classes."""
-    key = (classes["simulation"], classes["theory"],
-           None if classes["simulation"] == "no_limit" else classes["simulation_theory"])
-    return SENTENCES[key].format(p=_fmt(printed), s=_fmt(simulation), t=_fmt(theory), why=why,
-                                 rs=relative(classes["rel_simulation"]), rt=relative(classes["rel_theory"]),
-                                 rst=relative(classes["rel_simulation_theory"]))
+    key = (
+        classes["simulation"],
+        classes["theory"],
+        None if classes["simulation"] == "no_limit" else classes["simulation_theory"],
+    )
+    return SENTENCES[key].format(
+        p=_fmt(printed),
+        s=_fmt(simulation),
+        t=_fmt(theory),
+        why=why,
+        rs=relative(classes["rel_simulation"]),
+        rt=relative(classes["rel_theory"]),
+        rst=relative(classes["rel_simulation_theory"]),
+    )
 
 
 def _where(x, var) -> str:
@@ -161,30 +235,48 @@ def note(entry: dict, r: dict) -> str:
     words = [sentence(r["classes"], entry["printed"], r["simulation"], r["theory"], asym.get("not_extrapolable", ""))]
     if "at_paper_range" in r:
         a = r["at_paper_range"]
-        var = "N" if entry["limit"]["series"].startswith("flyoff") else "n" if entry["limit"]["series"] == "rebound" \
+        var = (
+            "N"
+            if entry["limit"]["series"].startswith("flyoff")
+            else "n"
+            if entry["limit"]["series"] == "rebound"
             else "omega t"
-        words.append(f"Over the paper's range ({a['range']}) the fit gives {a['value']:.5g} +- {a['uncertainty']:.2g} "
-                     f"({a['verdict']} there); the limit is "
-                     + (f"{asym['value']:.5g} +- {asym['uncertainty']:.2g} (3 sigma)." if "value" in asym
-                        else "not determined."))
+        )
+        words.append(
+            f"Over the paper's range ({a['range']}) the fit gives {a['value']:.5g} +- {a['uncertainty']:.2g} "
+            f"({a['verdict']} there); the limit is "
+            + (f"{asym['value']:.5g} +- {asym['uncertainty']:.2g} (3 sigma)." if "value" in asym else "not determined.")
+        )
         m = r.get("printed_value_matches_at")
-        words.append(f"The local value equals the printed {entry['printed']:g} at {_where(m, var)}." if m
-                     else f"The local value never equals the printed {entry['printed']:g} in the range measured.")
+        words.append(
+            f"The local value equals the printed {entry['printed']:g} at {_where(m, var)}."
+            if m
+            else f"The local value never equals the printed {entry['printed']:g} in the range measured."
+        )
         if entry.get("hsj") is not None:
             h = r.get("hsj_matches_at")
-            words.append(f"Hinch and Saint-Jean's {entry['hsj']:g} is the local value at {_where(h, var)}." if h
-                         else f"Hinch and Saint-Jean's {entry['hsj']:g} is never the local value in the range measured.")
+            words.append(
+                f"Hinch and Saint-Jean's {entry['hsj']:g} is the local value at {_where(h, var)}."
+                if h
+                else f"Hinch and Saint-Jean's {entry['hsj']:g} is never the local value in the range measured."
+            )
     return " ".join(words)
 
 
 def threshold_sentence(rows: list[dict]) -> str:
     """Whether the edge's disagreement with theory survives the choice of the crest fraction."""
     differs = [row["differs"] for row in rows]
-    vals = "; ".join(f"at {row['fraction']:g} of the crest {row['simulation']:.4g} against theory's "
-                     f"{row['theory']:.4g}" for row in rows)
-    verdict = ("the difference from theory survives every threshold" if all(differs) else
-               "the simulation agrees with theory at every threshold" if not any(differs) else
-               "the difference from theory depends on the threshold")
+    vals = "; ".join(
+        f"at {row['fraction']:g} of the crest {row['simulation']:.4g} against theory's {row['theory']:.4g}"
+        for row in rows
+    )
+    verdict = (
+        "the difference from theory survives every threshold"
+        if all(differs)
+        else "the simulation agrees with theory at every threshold"
+        if not any(differs)
+        else "the difference from theory depends on the threshold"
+    )
     return f"Read at other thresholds (paper's range, full chain): {vals}: {verdict}."
 
 
@@ -198,6 +290,7 @@ def evidence(entry: dict, classes: dict) -> str:
 
 # ------------------------------------------------------------------ the report
 
+
 def _short(x, digits=5):
     a = np.asarray(x, dtype=float)
     if a.ndim == 0:
@@ -209,12 +302,14 @@ def _maxabs(x):
     return float(np.max(np.abs(np.asarray(x, dtype=float))))
 
 
-INTRO = ("A verdict is `pass` when the LAMMPS simulation supports the paper's printed value within the "
-         "tolerance: the printed rounding plus 3 sigma of the estimate (fit, dt from runs at dt and 2 dt, sampling, "
-         "and for a law the choice of the fitted tail).  A law's claim (Eqs. 33, 34, 38-41, Fig. 7's share) is about "
-         "its limit: its verdict is on the extrapolated limit of the local coefficient, and a coefficient that "
-         "still moves at the end of the range fails.  **Theory** throughout is the paper's own model recomputed "
-         "by `theory/` (exact solver, modes, profile g(x), the laws of Secs. VI-VII), not the printed numbers.")
+INTRO = (
+    "A verdict is `pass` when the LAMMPS simulation supports the paper's printed value within the "
+    "tolerance: the printed rounding plus 3 sigma of the estimate (fit, dt from runs at dt and 2 dt, sampling, "
+    "and for a law the choice of the fitted tail).  A law's claim (Eqs. 33, 34, 38-41, Fig. 7's share) is about "
+    "its limit: its verdict is on the extrapolated limit of the local coefficient, and a coefficient that "
+    "still moves at the end of the range fails.  **Theory** throughout is the paper's own model recomputed "
+    "by `theory/` (exact solver, modes, profile g(x), the laws of Secs. VI-VII), not the printed numbers."
+)
 
 
 def findings(records: list[dict]) -> list[str]:
@@ -224,14 +319,23 @@ def findings(records: list[dict]) -> list[str]:
         c = r["classes"]
         entry = registry.claim(r["claim"])
         if c["simulation"] in ("contradict", "no_limit") or c["theory"] == "contradict":
-            size = max(c["rel_simulation"] if c["simulation"] != "agree" else 0.0,
-                       c["rel_theory"] if c["theory"] == "contradict" else 0.0)
-            rows.append((size, f"- `{r['claim']}` ({r['verdict']}; evidence: {evidence(entry, c)}): printed "
-                               f"{_short(entry['printed'])}, simulation {_short(r['simulation'], 6)}, theory "
-                               f"{_short(r['theory'], 6)}: {relative(size)}."))
+            size = max(
+                c["rel_simulation"] if c["simulation"] != "agree" else 0.0,
+                c["rel_theory"] if c["theory"] == "contradict" else 0.0,
+            )
+            rows.append(
+                (
+                    size,
+                    f"- `{r['claim']}` ({r['verdict']}; evidence: {evidence(entry, c)}): printed "
+                    f"{_short(entry['printed'])}, simulation {_short(r['simulation'], 6)}, theory "
+                    f"{_short(r['theory'], 6)}: {relative(size)}.",
+                )
+            )
         elif "last_digit" in (c["simulation"], c["theory"]):
-            size = max(c["rel_simulation"] if c["simulation"] == "last_digit" else 0.0,
-                       c["rel_theory"] if c["theory"] == "last_digit" else 0.0)
+            size = max(
+                c["rel_simulation"] if c["simulation"] == "last_digit" else 0.0,
+                c["rel_theory"] if c["theory"] == "last_digit" else 0.0,
+            )
             digits.append(f"`{r['claim']}` ({relative(size)})")
     lines = ["## Findings", "", "Contradicted claims, largest relative difference first:", ""]
     lines += [line for _, line in sorted(rows, key=lambda x: -x[0])] or ["- none"]
@@ -241,50 +345,74 @@ def findings(records: list[dict]) -> list[str]:
 
 
 def verdict_table(records: list[dict]) -> list[str]:
-    lines = ["## Verdicts", "",
-             "For a law, `simulation` is the limit (or the last local value where no limit is determined) "
-             "and `at paper's range` the fit over the paper's own range.", "",
-             "| claim | scene | paper | theory | simulation | 3 sigma | at paper's range | verdict |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "## Verdicts",
+        "",
+        "For a law, `simulation` is the limit (or the last local value where no limit is determined) "
+        "and `at paper's range` the fit over the paper's own range.",
+        "",
+        "| claim | scene | paper | theory | simulation | 3 sigma | at paper's range | verdict |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     for r in records:
         a = r.get("at_paper_range")
         at = f"{a['value']:.5g} ({a['verdict']})" if a else ""
-        lines.append(f"| {r['claim']} | {r['scene']} | {_short(r['paper'])} | {_short(r['theory'], 7)} | "
-                     f"{_short(r['simulation'], 7)} | {COVERAGE * _maxabs(r['uncertainty']):.2g} | {at} | "
-                     f"**{r['verdict']}** |")
+        lines.append(
+            f"| {r['claim']} | {r['scene']} | {_short(r['paper'])} | {_short(r['theory'], 7)} | "
+            f"{_short(r['simulation'], 7)} | {COVERAGE * _maxabs(r['uncertainty']):.2g} | {at} | "
+            f"**{r['verdict']}** |"
+        )
     return lines
 
 
 def theory_table() -> list[str]:
     """Every registry claim: the printed value against the value theory recomputes."""
-    lines = ["", "## Theory against the paper (every claim of the registry)", "",
-             "Recomputed from first principles by `theory/` (exact solver, modes, profile, laws); "
-             "`differs` means beyond the printed precision.", "",
-             "| claim | where | printed | theory | HSJ | agrees |", "|---|---|---|---|---|---|"]
+    lines = [
+        "",
+        "## Theory against the paper (every claim of the registry)",
+        "",
+        "Recomputed from first principles by `theory/` (exact solver, modes, profile, laws); "
+        "`differs` means beyond the printed precision.",
+        "",
+        "| claim | where | printed | theory | HSJ | agrees |",
+        "|---|---|---|---|---|---|",
+    ]
     for entry in registry.claims():
         value = registry.compute(entry)
-        lines.append(f"| {entry['id']} | {entry['where']} | {_short(entry['printed'])} | {_short(value, 7)} | "
-                     f"{entry.get('hsj', '')} | {'yes' if registry.agrees(entry, value) else '**differs**'} |")
+        lines.append(
+            f"| {entry['id']} | {entry['where']} | {_short(entry['printed'])} | {_short(value, 7)} | "
+            f"{entry.get('hsj', '')} | {'yes' if registry.agrees(entry, value) else '**differs**'} |"
+        )
     return lines
 
 
 def limits_section(records: list[dict], figures: list[str]) -> list[str]:
     """The laws' limits, where the printed values stand, and the compensated figures."""
-    lines = ["", "## Limits of the laws", "",
-             "Each law's local coefficient y/x^p (p the claimed exponent) or local exponent, along the full "
-             "chains and the moving window; the limit with 3 sigma, or why none is determined.", "",
-             "| claim | at paper's range | limit (3 sigma) | method or reason | printed value is local at |",
-             "|---|---|---|---|---|"]
+    lines = [
+        "",
+        "## Limits of the laws",
+        "",
+        "Each law's local coefficient y/x^p (p the claimed exponent) or local exponent, along the full "
+        "chains and the moving window; the limit with 3 sigma, or why none is determined.",
+        "",
+        "| claim | at paper's range | limit (3 sigma) | method or reason | printed value is local at |",
+        "|---|---|---|---|---|",
+    ]
     for r in records:
         if "asymptotic" not in r:
             continue
         a, s = r["asymptotic"], r["at_paper_range"]
-        lim = (f"{a['value']:.5g} +- {a['uncertainty']:.2g}" if "value" in a
-               else f"none; last {a['last'][1]:.5g} at {a['last'][0]:.3g}")
+        lim = (
+            f"{a['value']:.5g} +- {a['uncertainty']:.2g}"
+            if "value" in a
+            else f"none; last {a['last'][1]:.5g} at {a['last'][0]:.3g}"
+        )
         how = a.get("method", a.get("not_extrapolable", ""))
         at = r.get("printed_value_matches_at")
-        lines.append(f"| {r['claim']} | {s['value']:.5g} +- {s['uncertainty']:.2g} ({s['range']}) | {lim} | {how} | "
-                     f"{'' if at is None else f'{at:.3g}'} |")
+        lines.append(
+            f"| {r['claim']} | {s['value']:.5g} +- {s['uncertainty']:.2g} ({s['range']}) | {lim} | {how} | "
+            f"{'' if at is None else f'{at:.3g}'} |"
+        )
     lines.append("")
     lines += [f"![{Path(f).stem}]({f})" for f in figures]
     return lines
@@ -294,14 +422,23 @@ def thresholds_section(records: list[dict]) -> list[str]:
     rows = [r for r in records if "thresholds" in r]
     if not rows:
         return []
-    lines = ["", "## Edges of the pulse: the threshold decides the number", "",
-             "The MD pulse has a precursor ahead and a rebounding tail behind, g(x) has neither; each edge is read "
-             "where the velocity falls to a fraction of the crest, in LAMMPS and in theory (the same definition "
-             "applied to g).", "", "| claim | fraction | simulation | theory | differs |", "|---|---|---|---|---|"]
+    lines = [
+        "",
+        "## Edges of the pulse: the threshold decides the number",
+        "",
+        "The MD pulse has a precursor ahead and a rebounding tail behind, g(x) has neither; each edge is read "
+        "where the velocity falls to a fraction of the crest, in LAMMPS and in theory (the same definition "
+        "applied to g).",
+        "",
+        "| claim | fraction | simulation | theory | differs |",
+        "|---|---|---|---|---|",
+    ]
     for r in rows:
         for t in r["thresholds"]:
-            lines.append(f"| {r['claim']} | {t['fraction']:g} | {t['simulation']:.4g} +- {COVERAGE * t['uncertainty']:.2g}"
-                         f" | {t['theory']:.4g} | {'yes' if t['differs'] else 'no'} |")
+            lines.append(
+                f"| {r['claim']} | {t['fraction']:g} | {t['simulation']:.4g} +- {COVERAGE * t['uncertainty']:.2g}"
+                f" | {t['theory']:.4g} | {'yes' if t['differs'] else 'no'} |"
+            )
     return lines
 
 
@@ -330,8 +467,11 @@ def report_lines(records: list[dict], scene_dirs: dict[str, dict], limit_figures
         lines += ["", f"## Scene `{scene}`", "", info.get("why", "").strip(), ""]
         cost = next((r["cost"] for r in records if r["scene"] == scene), None)
         if cost:
-            lines += [f"Cost: {cost['wall_s']:.3g} s wall in LAMMPS, {cost['atom_steps']:.3g} atom-steps "
-                      f"(runs at omega*dt and 2*omega*dt).", ""]
+            lines += [
+                f"Cost: {cost['wall_s']:.3g} s wall in LAMMPS, {cost['atom_steps']:.3g} atom-steps "
+                f"(runs at omega*dt and 2*omega*dt).",
+                "",
+            ]
         for fig in info.get("figures", []):
             lines += [f"![{Path(fig).stem}]({fig})", ""]
     return lines
@@ -347,8 +487,15 @@ def _image(png: Path) -> list[str]:
 
     # Wrapped base64: docutils limits a line's length, and URL parsing drops the newlines.
     data = base64.encodebytes(Path(png).read_bytes()).decode().splitlines()
-    return ["", ".. raw:: html", "", f'   <img alt="{Path(png).stem}" width="640" src="data:image/png;base64,',
-            *(f"   {line}" for line in data), '   ">', ""]
+    return [
+        "",
+        ".. raw:: html",
+        "",
+        f'   <img alt="{Path(png).stem}" width="640" src="data:image/png;base64,',
+        *(f"   {line}" for line in data),
+        '   ">',
+        "",
+    ]
 
 
 def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Path, limit_figures=()) -> str:
@@ -359,20 +506,47 @@ def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Pa
     def cell(x):
         return str(x).replace("|", "/")
 
-    out = ["Granular-chain pulse validation", "===============================", "", _rst(INTRO), "",
-           "Findings", "--------", ""]
+    out = [
+        "Granular-chain pulse validation",
+        "===============================",
+        "",
+        _rst(INTRO),
+        "",
+        "Findings",
+        "--------",
+        "",
+    ]
     for line in findings(records)[4:]:
         if line.startswith("- "):
             out.append("* " + _rst(line[2:]))
         elif line:
             out += ["", _rst(line), ""]
-    out += ["", "Verdicts", "--------", "", ".. list-table:: One verdict per claim", "   :header-rows: 1", "",
-            "   * - claim", "     - scene", "     - paper", "     - theory", "     - simulation", "     - 3 sigma",
-            "     - verdict"]
+    out += [
+        "",
+        "Verdicts",
+        "--------",
+        "",
+        ".. list-table:: One verdict per claim",
+        "   :header-rows: 1",
+        "",
+        "   * - claim",
+        "     - scene",
+        "     - paper",
+        "     - theory",
+        "     - simulation",
+        "     - 3 sigma",
+        "     - verdict",
+    ]
     for r in records:
-        out += [f"   * - {cell(r['claim'])}", f"     - {cell(r['scene'])}", f"     - {cell(_short(r['paper']))}",
-                f"     - {cell(_short(r['theory'], 7))}", f"     - {cell(_short(r['simulation'], 7))}",
-                f"     - {COVERAGE * _maxabs(r['uncertainty']):.2g}", f"     - {r['verdict']}"]
+        out += [
+            f"   * - {cell(r['claim'])}",
+            f"     - {cell(r['scene'])}",
+            f"     - {cell(_short(r['paper']))}",
+            f"     - {cell(_short(r['theory'], 7))}",
+            f"     - {cell(_short(r['simulation'], 7))}",
+            f"     - {COVERAGE * _maxabs(r['uncertainty']):.2g}",
+            f"     - {r['verdict']}",
+        ]
     out += ["", "Claims and their figures", "------------------------", ""]
     limits = set(limit_figures)
     for scene, info in scene_dirs.items():
@@ -388,8 +562,14 @@ def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Pa
     return "\n".join(out) + "\n"
 
 
-def build_report(records: list[dict], scene_dirs: dict[str, dict], out_md: Path, out_rst: Path | None = None,
-                 limit_figures=(), extra=()) -> None:
+def build_report(
+    records: list[dict],
+    scene_dirs: dict[str, dict],
+    out_md: Path,
+    out_rst: Path | None = None,
+    limit_figures=(),
+    extra=(),
+) -> None:
     write_text(out_md, "\n".join(report_lines(records, scene_dirs, limit_figures, extra)) + "\n")
     if out_rst is not None:
         write_text(out_rst, front_page_rst(records, scene_dirs, Path(out_md).parent, limit_figures))

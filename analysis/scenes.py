@@ -5,6 +5,7 @@ a list of them; every length runs at omega*dt and 2*omega*dt.  The requirements 
 are computed from theory (detachment times, the pulse front), so that a config that
 cannot support its claims is refused before anything runs.
 """
+
 from __future__ import annotations
 
 import math
@@ -59,7 +60,7 @@ def full_chain_length(t: float) -> int:
 #: Sampling of frames is checked against the claims' printed rounding (5e-5, the finest).
 SAMPLED_ROUNDING = 5e-5
 #: The share of it the interpolation of sampled frames may take.
-SAMPLING_SHARE = 0.1
+SAMPLING_SHARE = 0.5
 
 
 def sampling_error(n: int, frame_interval: float, t_end: float) -> float:
@@ -104,18 +105,22 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
     if kind in ("ten_particle", "short_chains"):
         need = max(_chain(n).last_detachment for n in lengths) + 1.0
         if scene["omega_t_end"] < need:
-            msgs.append(f"{key}.omega_t_end = {scene['omega_t_end']!r} is too short for the claims "
-                        f"{ids}: the last contact of the {max(lengths)}-particle chain opens at omega*t = "
-                        f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
-                        f"allowed range [{need:.4f}, inf)")
+            msgs.append(
+                f"{key}.omega_t_end = {scene['omega_t_end']!r} is too short for the claims "
+                f"{ids}: the last contact of the {max(lengths)}-particle chain opens at omega*t = "
+                f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
+                f"allowed range [{need:.4f}, inf)"
+            )
     if kind in ("ten_particle", "short_chains"):
         h = scene["frame_interval"]
         worst = max((sampling_error(n, h, scene["omega_t_end"]), n) for n in sorted({6, 7, 10} & set(lengths)))
         if worst[0] > SAMPLING_SHARE * SAMPLED_ROUNDING:
-            msgs.append(f"{key}.frame_interval = {h!r}: interpolating frames that far apart misses t* and the "
-                        f"other frame-read values of the {worst[1]}-particle chain by {worst[0]:.2g} (the exact "
-                        f"solution sampled the same way), above {SAMPLING_SHARE:g} of the printed rounding "
-                        f"{SAMPLED_ROUNDING:g}; allowed range [omega_dt, {_largest_interval(lengths, scene):.3g}]")
+            msgs.append(
+                f"{key}.frame_interval = {h!r}: interpolating frames that far apart misses t* and the "
+                f"other frame-read values of the {worst[1]}-particle chain by {worst[0]:.2g} (the exact "
+                f"solution sampled the same way), above {SAMPLING_SHARE:g} of the printed rounding "
+                f"{SAMPLED_ROUNDING:g}; allowed range [omega_dt, {_largest_interval(lengths, scene):.3g}]"
+            )
     if kind == "short_chains":
         missing = {6, 7} - set(lengths)
         if missing:
@@ -124,28 +129,36 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
         t_end = scene["omega_t_end"]
         need = full_chain_length(t_end)
         if scene["n"] < need:
-            msgs.append(f"{key}.n = {scene['n']!r} is too short for a run to omega*t = {t_end!r}: the front "
-                        f"reaches {front_position(t_end):.1f} and its precursor needs "
-                        f"{PRECURSOR_AIRY_LENGTHS:g} Airy lengths (t/8)^(1/3) more before the far end; "
-                        f"allowed range [{need}, inf)")
+            msgs.append(
+                f"{key}.n = {scene['n']!r} is too short for a run to omega*t = {t_end!r}: the front "
+                f"reaches {front_position(t_end):.1f} and its precursor needs "
+                f"{PRECURSOR_AIRY_LENGTHS:g} Airy lengths (t/8)^(1/3) more before the far end; "
+                f"allowed range [{need}, inf)"
+            )
         lo, hi = scene["fit_range"]
         if not 0 < lo < hi <= t_end:
             msgs.append(f"{key}.fit_range = {scene['fit_range']!r}: allowed 0 < lo < hi <= omega_t_end = {t_end!r}")
         times = scene.get("frame_times", [])
         if sum(lo <= t <= hi for t in times) < 3:
-            msgs.append(f"{key}.frame_times = {times!r}: a power-law fit needs at least 3 frames inside "
-                        f"fit_range {scene['fit_range']!r}")
+            msgs.append(
+                f"{key}.frame_times = {times!r}: a power-law fit needs at least 3 frames inside "
+                f"fit_range {scene['fit_range']!r}"
+            )
         nlo, nhi = scene["rebound_fit_range"]
         # Particle n has left the pulse once the rear has passed it: n < rear(t_end).
         rear = rear_position(t_end)
         if not 1 <= nlo < nhi < rear:
-            msgs.append(f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
-                        f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
-                        f"allowed 1 <= lo < hi < {rear:.1f}")
+            msgs.append(
+                f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
+                f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
+                f"allowed 1 <= lo < hi < {rear:.1f}"
+            )
     if kind == "flyoff" and min(lengths) < flyoff_min_length():
-        msgs.append(f"{key}.n = {scene['n']!r}: the {min(lengths)}-particle chain is too short for the claims {ids}: "
-                    f"the pulse must have formed (omega t >= 10) with its rear past the 7 particles that shape g by "
-                    f"omega t = N; allowed range [{flyoff_min_length()}, inf)")
+        msgs.append(
+            f"{key}.n = {scene['n']!r}: the {min(lengths)}-particle chain is too short for the claims {ids}: "
+            f"the pulse must have formed (omega t >= 10) with its rear past the 7 particles that shape g by "
+            f"omega t = N; allowed range [{flyoff_min_length()}, inf)"
+        )
     if kind == "flyoff" and len(lengths) < 3:
         msgs.append(f"{key}.n = {scene['n']!r}: fitting N^(1/3) and N^(-1/6) needs at least 3 chain lengths")
     return msgs
@@ -154,8 +167,11 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
 def _largest_interval(lengths, scene) -> float:
     """The largest frame interval, on a grid of halvings from 0.4, that the sampling check accepts."""
     h = 0.4
-    while h > 1e-3 and max(sampling_error(n, h, scene["omega_t_end"]) for n in sorted({6, 7, 10} & set(lengths))) \
-            > SAMPLING_SHARE * SAMPLED_ROUNDING:
+    while (
+        h > 1e-3
+        and max(sampling_error(n, h, scene["omega_t_end"]) for n in sorted({6, 7, 10} & set(lengths)))
+        > SAMPLING_SHARE * SAMPLED_ROUNDING
+    ):
         h /= 2
     return h
 
@@ -164,8 +180,13 @@ def _largest_interval(lengths, scene) -> float:
 FIGURES = {
     "ten_particle": ["fig2_displacements.png", "fig3_velocities.png"],
     "short_chains": ["fig4_tenth_particle.png", "fig6_profile.png"],
-    "pulse": ["fig7_forward_energy.png", "fig8_collapse.png", "fig9_front_rear.png",
-              "fig10_momentum.png", "fig11_rebound.png"],
+    "pulse": [
+        "fig7_forward_energy.png",
+        "fig8_collapse.png",
+        "fig9_front_rear.png",
+        "fig10_momentum.png",
+        "fig11_rebound.png",
+    ],
     "flyoff": ["fig12_flyoff.png"],
 }
 

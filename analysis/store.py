@@ -11,6 +11,7 @@ Layout of ``run.h5``:
   omega in lj units, the LAMMPS version, the sha256 of the generated input, the cost
   (loop and wall seconds, atom-steps, MPI ranks) and the energy drift of the run.
 """
+
 from __future__ import annotations
 
 import datetime
@@ -29,8 +30,12 @@ from .dump import read_dump
 from .lammps_log import parse_log
 
 UNITS = {"time": "1/omega", "displacement": "v0/omega", "velocity": "v0"}
-THERMO_UNITS = {"time": "1/omega", "forward_momentum": "m v0", "forward_kinetic_energy": "E0 = m v0^2/2",
-                "total_energy": "E0 = m v0^2/2"}
+THERMO_UNITS = {
+    "time": "1/omega",
+    "forward_momentum": "m v0",
+    "forward_kinetic_energy": "E0 = m v0^2/2",
+    "total_energy": "E0 = m v0^2/2",
+}
 
 
 class DivergedRunError(RuntimeError):
@@ -52,7 +57,7 @@ def energy_drift_limit(omega_dt: float) -> float:
     (omega_max dt)^2 / 8 = (omega dt)^2 / 2 on this chain (omega_max = 2 omega); twice
     that, plus 1e-3 for the contact kinks, separates a stable run from a diverging one.
     """
-    return omega_dt ** 2 + 1e-3
+    return omega_dt**2 + 1e-3
 
 
 def sha256(path: Path) -> str:
@@ -76,8 +81,7 @@ def _write_h5(out: Path, datasets: dict, attrs: dict) -> None:
 def write_run(out: Path, data: dict, attrs: dict) -> None:
     """Write the record of one LAMMPS run (layout in the module docstring)."""
     datasets = {name: (data[name], UNITS[name]) for name in ("time", "displacement", "velocity")}
-    datasets.update({f"thermo/{name}": (values, THERMO_UNITS[name])
-                     for name, values in data.get("thermo", {}).items()})
+    datasets.update({f"thermo/{name}": (values, THERMO_UNITS[name]) for name, values in data.get("thermo", {}).items()})
     _write_h5(out, datasets, attrs)
 
 
@@ -112,8 +116,17 @@ def _attrs(f) -> dict:
     return attrs
 
 
-def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene: dict,
-              config_sha256: str, out: Path, wall_s: float | None = None, spacing: str = "dt") -> dict:
+def store_run(
+    dump: Path,
+    log: Path,
+    lammps_input: Path,
+    scene_name: str,
+    scene: dict,
+    config_sha256: str,
+    out: Path,
+    wall_s: float | None = None,
+    spacing: str = "dt",
+) -> dict:
     """Read the dump through MDAnalysis, scale to v0 and 1/omega, check energy, write run.h5."""
     raw = read_dump(dump)
     info = parse_log(log)
@@ -122,10 +135,13 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
     if got != expected:
         raise IncompleteRunError(
             f"{dump}: holds {len(got)} frames (steps {got[:1]}..{got[-1:]}) where {lammps_input} asks for "
-            f"{len(expected)} (steps {expected[0]}..{expected[-1]}): a cut or stale dump; delete it and rerun")
+            f"{len(expected)} (steps {expected[0]}..{expected[-1]}): a cut or stale dump; delete it and rerun"
+        )
     if info["steps"] != run_lengths(scene)["steps"]:
-        raise IncompleteRunError(f"{log}: {info['steps']} steps run where {lammps_input} asks for "
-                                 f"{run_lengths(scene)['steps']}: the run did not finish; delete it and rerun")
+        raise IncompleteRunError(
+            f"{log}: {info['steps']} steps run where {lammps_input} asks for "
+            f"{run_lengths(scene)['steps']}: the run did not finish; delete it and rerun"
+        )
     omega = math.sqrt(scene["k"] / scene["m"])
     dt = scene["omega_dt"] / omega
     data = {
@@ -136,9 +152,11 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
     th = info["thermo"]
     e0 = 0.5 * scene["m"] * scene["v0"] ** 2
     if "c_p_fwd" in th:
-        data["thermo"] = {"time": th["Step"] * dt * omega,
-                          "forward_momentum": th["c_p_fwd"] / (scene["m"] * scene["v0"]),
-                          "forward_kinetic_energy": th["c_ke_fwd"] / e0}
+        data["thermo"] = {
+            "time": th["Step"] * dt * omega,
+            "forward_momentum": th["c_p_fwd"] / (scene["m"] * scene["v0"]),
+            "forward_kinetic_energy": th["c_ke_fwd"] / e0,
+        }
     # Total energy from the directly summed kinetic energy (thermo's ke is 0 for one atom).
     etot = th["PotEng"] + th["c_ke_all"] if "c_ke_all" in th else th.get("TotEng")
     if "thermo" in data and etot is not None:
@@ -148,7 +166,8 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
     if not np.isfinite(drift) or drift > limit or not np.all(np.isfinite(data["velocity"])):
         raise DivergedRunError(
             f"scene {scene_name}: relative energy drift {drift:.3g} exceeds {limit:.3g} at "
-            f"omega*dt = {scene['omega_dt']}: the run diverged; no result is written")
+            f"omega*dt = {scene['omega_dt']}: the run diverged; no result is written"
+        )
     attrs = {
         "scene_name": scene_name,
         "scene": scene,
@@ -156,12 +175,23 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
         "config_sha256": config_sha256,
         "input_sha256": sha256(lammps_input),
         "lammps_version": info["version"] or "unknown",
-        "physical": {"k": scene["k"], "m": scene["m"], "d": scene["d"], "v0": scene["v0"],
-                     "omega": omega, "dt": dt, "units": "lj"},
-        "cost": {"loop_s": info["loop_s"], "wall_s": wall_s if wall_s is not None else info["loop_s"],
-                 "atom_steps": info["atom_steps"], "procs": info["procs"]},
+        "physical": {
+            "k": scene["k"],
+            "m": scene["m"],
+            "d": scene["d"],
+            "v0": scene["v0"],
+            "omega": omega,
+            "dt": dt,
+            "units": "lj",
+        },
+        "cost": {
+            "loop_s": info["loop_s"],
+            "wall_s": wall_s if wall_s is not None else info["loop_s"],
+            "atom_steps": info["atom_steps"],
+            "procs": info["procs"],
+        },
         "energy_drift": drift,
-        "created": datetime.datetime.now(datetime.timezone.utc).isoformat(),
+        "created": datetime.datetime.now(datetime.UTC).isoformat(),
     }
     write_run(out, data, attrs)
     return attrs
@@ -169,14 +199,24 @@ def store_run(dump: Path, log: Path, lammps_input: Path, scene_name: str, scene:
 
 #: Datasets of a window record (analysis.window.WindowResult) and their units.
 WINDOW_UNITS = {
-    "rebound/velocity": "v0", "rebound/retire_time": "1/omega", "rebound/displacement": "v0/omega",
-    "rebound/detach_lo": "1/omega", "rebound/detach_hi": "1/omega",
-    "samples/time": "1/omega", "samples/peak": "v0", "samples/crest": "particle number",
-    "samples/rear": "particle number", "samples/front": "particle number",
-    "samples/energy_ratio": "1 (kinetic over potential)", "samples/forward_momentum": "m v0",
+    "rebound/velocity": "v0",
+    "rebound/retire_time": "1/omega",
+    "rebound/displacement": "v0/omega",
+    "rebound/detach_lo": "1/omega",
+    "rebound/detach_hi": "1/omega",
+    "samples/time": "1/omega",
+    "samples/peak": "v0",
+    "samples/crest": "particle number",
+    "samples/rear": "particle number",
+    "samples/front": "particle number",
+    "samples/energy_ratio": "1 (kinetic over potential)",
+    "samples/forward_momentum": "m v0",
     "samples/forward_kinetic_energy": "E0 = m v0^2/2",
-    "final/id": "particle number", "final/displacement": "v0/omega", "final/velocity": "v0",
-    "atoms/time": "1/omega", "atoms/count": "atoms",
+    "final/id": "particle number",
+    "final/displacement": "v0/omega",
+    "final/velocity": "v0",
+    "atoms/time": "1/omega",
+    "atoms/count": "atoms",
 }
 
 
@@ -185,15 +225,27 @@ def write_window(out: Path, result, attrs: dict) -> None:
     samples = [s for s in result.samples if "peak" in s]
     br = np.asarray(result.detach_brackets, float).reshape(-1, 2)
     data = {
-        "rebound/velocity": result.rebound_velocities, "rebound/retire_time": result.retire_times,
-        "rebound/displacement": result.retire_positions, "rebound/detach_lo": br[:, 0],
+        "rebound/velocity": result.rebound_velocities,
+        "rebound/retire_time": result.retire_times,
+        "rebound/displacement": result.retire_positions,
+        "rebound/detach_lo": br[:, 0],
         "rebound/detach_hi": br[:, 1],
-        "final/id": result.final_ids, "final/displacement": result.final_displacement,
+        "final/id": result.final_ids,
+        "final/displacement": result.final_displacement,
         "final/velocity": result.final_velocity,
-        "atoms/time": [a[0] for a in result.atoms_over_time], "atoms/count": [a[1] for a in result.atoms_over_time],
+        "atoms/time": [a[0] for a in result.atoms_over_time],
+        "atoms/count": [a[1] for a in result.atoms_over_time],
     }
-    for name in ("time", "peak", "crest", "rear", "front", "energy_ratio", "forward_momentum",
-                 "forward_kinetic_energy"):
+    for name in (
+        "time",
+        "peak",
+        "crest",
+        "rear",
+        "front",
+        "energy_ratio",
+        "forward_momentum",
+        "forward_kinetic_energy",
+    ):
         data[f"samples/{name}"] = [s[name] for s in samples]
     _write_h5(out, {name: (values, WINDOW_UNITS[name]) for name, values in data.items()}, attrs)
 

@@ -6,6 +6,7 @@ For every omega*dt of the sweep the error (max and RMS over the case's numbers) 
 cost (wall seconds, atom-steps) are recorded; Richardson extrapolation combines each dt
 with dt/2 when both were run, (4 x(dt/2) - x(dt))/3, at the cost of both runs.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -31,9 +32,16 @@ def reference_values(n: int, particles: int) -> np.ndarray:
 
 
 def _record(case, odt, method, err, ref_name, wall, steps):
-    return {"scene": case, "omega_dt": odt, "method": method, "error_max": float(np.max(np.abs(err))),
-            "error_rms": float(np.sqrt(np.mean(err ** 2))), "reference": ref_name,
-            "wall_s": float(wall), "atom_steps": int(steps)}
+    return {
+        "scene": case,
+        "omega_dt": odt,
+        "method": method,
+        "error_max": float(np.max(np.abs(err))),
+        "error_rms": float(np.sqrt(np.mean(err**2))),
+        "reference": ref_name,
+        "wall_s": float(wall),
+        "atom_steps": int(steps),
+    }
 
 
 def tradeoff_records(case: str, runs: list[dict], particles: int) -> list[dict]:
@@ -55,23 +63,34 @@ def tradeoff_records(case: str, runs: list[dict], particles: int) -> list[dict]:
         if half is None:
             continue
         rich = (4 * half[0] - vals) / 3
-        out.append(_record(case, odt, "richardson", rich - ref, ref_name, cost["wall_s"] + half[1]["wall_s"],
-                           cost["atom_steps"] + half[1]["atom_steps"]))
+        out.append(
+            _record(
+                case,
+                odt,
+                "richardson",
+                rich - ref,
+                ref_name,
+                cost["wall_s"] + half[1]["wall_s"],
+                cost["atom_steps"] + half[1]["atom_steps"],
+            )
+        )
     return out
 
 
 def fitted_order(records: list[dict], case: str, method: str = "verlet") -> float:
     """p in error_max ~ dt^p over omega*dt <= ORDER_FIT_MAX_DT."""
-    pts = [(r["omega_dt"], r["error_max"]) for r in records
-           if r["scene"] == case and r["method"] == method and r["omega_dt"] <= ORDER_FIT_MAX_DT]
+    pts = [
+        (r["omega_dt"], r["error_max"])
+        for r in records
+        if r["scene"] == case and r["method"] == method and r["omega_dt"] <= ORDER_FIT_MAX_DT
+    ]
     x, y = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
     return float(np.polyfit(x, y, 1)[0])
 
 
 def cost_at_accuracy(records: list[dict], case: str, method: str, target: float) -> float | None:
     """Atom-steps needed to reach error_max <= target, by log-log interpolation of the sweep."""
-    pts = sorted((r["atom_steps"], r["error_max"]) for r in records
-                 if r["scene"] == case and r["method"] == method)
+    pts = sorted((r["atom_steps"], r["error_max"]) for r in records if r["scene"] == case and r["method"] == method)
     for (c0, e0), (c1, e1) in zip(pts, pts[1:]):
         if e0 > target >= e1:
             f = (np.log(target) - np.log(e0)) / (np.log(e1) - np.log(e0))
@@ -87,8 +106,11 @@ def plot_tradeoff(records: list[dict], path: Path) -> None:
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for (case, method), marker in zip(sorted({(r["scene"], r["method"]) for r in records}), "osd^vx"):
-        pts = sorted((r["atom_steps"], r["error_max"], r["omega_dt"]) for r in records
-                     if r["scene"] == case and r["method"] == method)
+        pts = sorted(
+            (r["atom_steps"], r["error_max"], r["omega_dt"])
+            for r in records
+            if r["scene"] == case and r["method"] == method
+        )
         ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker + "-", label=f"{case}, {method}")
         for c, e, odt in pts:
             ax.annotate(f"{odt:g}", (c, e), fontsize=6, xytext=(2, 2), textcoords="offset points")
@@ -120,8 +142,10 @@ def tradeoff_summary(records: list[dict], presets: dict) -> list[str]:
     lines = ["", "## Speed against accuracy", "", "![tradeoff](tradeoff.png)", ""]
     cases = sorted({r["scene"] for r in records})
     for case in cases:
-        lines.append(f"- `{case}`: plain Verlet error ~ (omega dt)^p with p = "
-                     f"{fitted_order(records, case):.2f} (fitted for omega*dt <= {ORDER_FIT_MAX_DT:g}).")
+        lines.append(
+            f"- `{case}`: plain Verlet error ~ (omega dt)^p with p = "
+            f"{fitted_order(records, case):.2f} (fitted for omega*dt <= {ORDER_FIT_MAX_DT:g})."
+        )
         for target in (1e-4, 1e-6):
             v = cost_at_accuracy(records, case, "verlet", target)
             r = cost_at_accuracy(records, case, "richardson", target)
@@ -129,15 +153,26 @@ def tradeoff_summary(records: list[dict], presets: dict) -> list[str]:
             ratio = f", ratio {r / v:.2f}" if v and r else ""
             lines.append(f"  - to reach max error {target:g}: Verlet {fmt(v)}, Richardson {fmt(r)}{ratio}")
         best = min((r for r in records if r["scene"] == case), key=lambda r: r["error_max"])
-        lines.append(f"  - smallest error of the sweep: {best['error_max']:.2g} ({best['method']}, "
-                     f"omega*dt = {best['omega_dt']:g})")
-    lines += ["", "| preset | omega*dt | " + " | ".join(f"{c} max error | {c} atom-steps" for c in cases) + " |",
-              "|---|---|" + "---|---|" * len(cases)]
+        lines.append(
+            f"  - smallest error of the sweep: {best['error_max']:.2g} ({best['method']}, "
+            f"omega*dt = {best['omega_dt']:g})"
+        )
+    lines += [
+        "",
+        "| preset | omega*dt | " + " | ".join(f"{c} max error | {c} atom-steps" for c in cases) + " |",
+        "|---|---|" + "---|---|" * len(cases),
+    ]
     for name, p in presets.items():
         row = f"| {name} | {p['omega_dt']:g} |"
         for case in cases:
-            r = next((r for r in records if r["scene"] == case and r["method"] == "verlet"
-                      and abs(r["omega_dt"] - p["omega_dt"]) < 1e-12), None)
+            r = next(
+                (
+                    r
+                    for r in records
+                    if r["scene"] == case and r["method"] == "verlet" and abs(r["omega_dt"] - p["omega_dt"]) < 1e-12
+                ),
+                None,
+            )
             row += f" {r['error_max']:.2g} | {r['atom_steps']:.3g} |" if r else " (not in the sweep) | |"
         lines.append(row)
     return lines

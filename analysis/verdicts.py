@@ -9,6 +9,7 @@ of the limit; a coefficient whose limit cannot be estimated is not supported (fa
 
 Every record's ``note`` comes from one decision table (analysis.report.note).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -39,8 +40,13 @@ def law_series(entry: dict, scene_record: dict, window: dict | None) -> dict:
         sources["window"] = {sp: window["law_series"][sp][lim["series"]] for sp in ("dt", "2dt")}
     for name, per_spacing in sources.items():
         if per_spacing:
-            out[name] = {sp: [np.asarray(a).tolist() if a is not None else None
-                              for a in _local(per_spacing[sp], lim["quantity"], power)] for sp in per_spacing}
+            out[name] = {
+                sp: [
+                    np.asarray(a).tolist() if a is not None else None
+                    for a in _local(per_spacing[sp], lim["quantity"], power)
+                ]
+                for sp in per_spacing
+            }
     return out
 
 
@@ -53,16 +59,26 @@ def law_record(scene_record: dict, window: dict | None) -> tuple[dict, dict]:
     asym = limits.limit_with_dt(limits.extrapolate(*fine), limits.extrapolate(*coarse))
     printed, rnd = float(entry["printed"]), float(registry.rounding(entry))
     r = {k: v for k, v in scene_record.items() if k != "series"}
-    r["at_paper_range"] = {"value": scene_record["simulation"], "uncertainty": 3 * scene_record["uncertainty"],
-                           "range": scene_record.get("fit_range", ""), "verdict": scene_record["verdict"],
-                           "tolerance": scene_record["tolerance"]}
+    r["at_paper_range"] = {
+        "value": scene_record["simulation"],
+        "uncertainty": 3 * scene_record["uncertainty"],
+        "range": scene_record.get("fit_range", ""),
+        "verdict": scene_record["verdict"],
+        "tolerance": scene_record["tolerance"],
+    }
     what = {"window": "the moving window", "full": "the full chains"}[source]
     if "value" in asym:
         value, sigma = asym["value"], asym["sigma"]
-        r["asymptotic"] = {"value": value, "uncertainty": asym["uncertainty"], "sigma": sigma,
-                           "method": f"{asym['method']}, along {what}; one sigma of fit "
-                                     f"{asym['sigma_fit']:.2g}, tail start {asym['sigma_range']:.2g} and dt "
-                                     f"{asym['sigma_dt']:.2g}", "range": asym["range"], "source": source}
+        r["asymptotic"] = {
+            "value": value,
+            "uncertainty": asym["uncertainty"],
+            "sigma": sigma,
+            "method": f"{asym['method']}, along {what}; one sigma of fit "
+            f"{asym['sigma_fit']:.2g}, tail start {asym['sigma_range']:.2g} and dt "
+            f"{asym['sigma_dt']:.2g}",
+            "range": asym["range"],
+            "source": source,
+        }
         ok = abs(value - printed) <= rnd + limits.COVERAGE * sigma
     else:
         x_last, value = asym["last"]
@@ -70,28 +86,44 @@ def law_record(scene_record: dict, window: dict | None) -> tuple[dict, dict]:
         own = 0.0 if fine[2] is None else float(fine[2][k])
         sigma = float(np.hypot(abs(coarse[1][int(np.argmax(coarse[0]))] - value) / 3.0, own))
         trend = asym.get("trend_per_decade")
-        r["asymptotic"] = {"not_extrapolable": asym["not_extrapolable"], "last": [x_last, value],
-                           "trend_per_decade": trend, "range": asym["range"], "source": source}
+        r["asymptotic"] = {
+            "not_extrapolable": asym["not_extrapolable"],
+            "last": [x_last, value],
+            "trend_per_decade": trend,
+            "range": asym["range"],
+            "source": source,
+        }
         ok = False
     r["simulation"], r["uncertainty"] = float(value), float(sigma)
     r["difference"] = float(value - printed)
     r["tolerance"] = float(rnd + limits.COVERAGE * sigma)
-    r["tolerance_reason"] = (f"printed rounding {rnd:g} plus 3 sigma of the limit (fit, tail start, dt)"
-                             if "value" in asym else
-                             f"printed rounding {rnd:g} plus 3 sigma of the last local value (dt, and its "
-                             f"own error); "
-                             f"no limit could be estimated, so the printed constant is not supported")
+    r["tolerance_reason"] = (
+        f"printed rounding {rnd:g} plus 3 sigma of the limit (fit, tail start, dt)"
+        if "value" in asym
+        else f"printed rounding {rnd:g} plus 3 sigma of the last local value (dt, and its "
+        f"own error); "
+        f"no limit could be estimated, so the printed constant is not supported"
+    )
     r["verdict"] = "pass" if ok else "fail"
     x, c = np.asarray(fine[0]), np.asarray(fine[1])
     r["printed_value_matches_at"] = limits.crossing(x, c, printed)
     if "hsj" in entry:
         r["hsj_matches_at"] = limits.crossing(x, c, entry["hsj"])
         r["hsj_inside"] = bool(abs(value - entry["hsj"]) <= r["tolerance"]) if "value" in asym else False
-    figure = {"claim": entry["id"], "series": entry["limit"]["series"], "quantity": entry["limit"]["quantity"],
-              "power": registry.EXPONENTS[entry["limit"]["power"]], "variable": VARIABLE.get(
-                  entry["limit"]["series"], "omega t"), "local": local, "asymptotic": r["asymptotic"],
-              "printed": printed, "hsj": entry.get("hsj"), "theory": r["theory"],
-              "printed_value_matches_at": r["printed_value_matches_at"], "hsj_matches_at": r.get("hsj_matches_at")}
+    figure = {
+        "claim": entry["id"],
+        "series": entry["limit"]["series"],
+        "quantity": entry["limit"]["quantity"],
+        "power": registry.EXPONENTS[entry["limit"]["power"]],
+        "variable": VARIABLE.get(entry["limit"]["series"], "omega t"),
+        "local": local,
+        "asymptotic": r["asymptotic"],
+        "printed": printed,
+        "hsj": entry.get("hsj"),
+        "theory": r["theory"],
+        "printed_value_matches_at": r["printed_value_matches_at"],
+        "hsj_matches_at": r.get("hsj_matches_at"),
+    }
     return r, figure
 
 

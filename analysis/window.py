@@ -38,6 +38,7 @@ reduced units k = m = d = 1 (omega = 1; v0 is a parameter, results are in v0 and
 
 The contact model is pair harmonic/cut (no bonds to re-wire when atoms come and go).
 """
+
 from __future__ import annotations
 
 import math
@@ -57,13 +58,12 @@ RECENTRE_AT = 1000.0
 #: more means the retirement rule stalled (a bug or a margin that cannot be met).
 WINDOW_AIRY_LENGTHS = 60.0
 WINDOW_SLACK = 200
-#: Verlet scatters the rebound velocities of neighbours; relative to their value the
-#: scatter grows with n, because Verlet's absolute error is set by the pulse while v(n)
-#: falls as n^(-5/6): measured 0.11 (omega dt)^2 at n = 400, 0.28 at 10^4 (0.20, 0.28,
-#: 0.36 (omega dt)^2 at omega dt = 0.025, 0.05, 0.1), 1.1 at 10^5, 2.0 at 3.7e5 (a stall
-#: at SWAP_FLOOR = 2 in the long run) and 5.85 at 10^6, the config's largest horizon.  Far behind the pulse the physical velocity
-#: difference of neighbours, (5/6) v(n)/n, is 1e-6 of that scatter, so pairs approach that
-#: fast without any physics in it; the swap tolerance must exceed SWAP_FLOOR (omega dt)^2,
+#: Verlet scatters the rebound velocities of neighbours by an amount that, relative to
+#: their value, grows with n: Verlet's absolute error is set by the pulse while v(n) falls
+#: as n^(-5/6) (README, "Long times", gives the measured scatter).  Far behind the pulse the
+#: physical velocity difference of neighbours, (5/6) v(n)/n, is far below that scatter, so
+#: pairs approach that fast without any physics in it; the swap tolerance must exceed
+#: SWAP_FLOOR (omega dt)^2,
 #: or the window stalls.  A neglected meeting would exchange two neighbours' records
 #: (each by less than the closing speed) and leaves the set of velocities, hence a fit of
 #: v(n) over thousands of particles, unchanged to first order.
@@ -91,25 +91,26 @@ class WindowResult:
     atom_steps: int
     atoms_max: int
     rebound_velocities: list = field(default_factory=list)  #: particles 1, 2, ... in order, v0
-    retire_times: list = field(default_factory=list)        #: 1/omega
-    retire_positions: list = field(default_factory=list)    #: displacement from the site, v0/omega
-    detach_brackets: list = field(default_factory=list)     #: (lo, hi]: the last opening, 1/omega
+    retire_times: list = field(default_factory=list)  #: 1/omega
+    retire_positions: list = field(default_factory=list)  #: displacement from the site, v0/omega
+    detach_brackets: list = field(default_factory=list)  #: (lo, hi]: the last opening, 1/omega
     peak_velocity: float = 0.0
     forward_momentum: float = 0.0
-    atoms_over_time: list = field(default_factory=list)     #: (omega t, atoms)
-    samples: list = field(default_factory=list)             #: dicts, one per sample time
-    final_ids: list = field(default_factory=list)           #: particles alive at the end
+    atoms_over_time: list = field(default_factory=list)  #: (omega t, atoms)
+    samples: list = field(default_factory=list)  #: dicts, one per sample time
+    final_ids: list = field(default_factory=list)  #: particles alive at the end
     final_displacement: list = field(default_factory=list)  #: v0/omega
-    final_velocity: list = field(default_factory=list)      #: v0
+    final_velocity: list = field(default_factory=list)  #: v0
     recontacts_neglected: int = 0
-    max_swap_ratio: float = 0.0                             #: largest closing/|v| accepted
-    approaching_retired: int = 0                            #: retired pairs that still close
+    max_swap_ratio: float = 0.0  #: largest closing/|v| accepted
+    approaching_retired: int = 0  #: retired pairs that still close
     swap_tolerance: float = 0.0
     lammps_version: str = ""
 
 
-def check_retired(ghost, x_first: float, v_first: float, t: float, n_retired: int, behind: float,
-                  swap_tolerance: float) -> bool:
+def check_retired(
+    ghost, x_first: float, v_first: float, t: float, n_retired: int, behind: float, swap_tolerance: float
+) -> bool:
     """Raise if the first live particle has reached the newest retired one and matters.
 
     ghost: (position, velocity, retirement time) of that particle, which moves ballistically.
@@ -123,11 +124,13 @@ def check_retired(ghost, x_first: float, v_first: float, t: float, n_retired: in
     closing = ghost[1] - v_first
     if closing <= swap_tolerance * abs(ghost[1]):
         return True
-    raise RetiredContactError(f"particle {n_retired} was retired at omega t = {ghost[2]:g} but particle "
-                              f"{n_retired + 1} reaches it at omega t = {t:g} (gap {gap:.3g}, closing at "
-                              f"{closing:.3g}, {closing / abs(ghost[1]):.3g} of its speed, more than "
-                              f"swap_tolerance = {swap_tolerance:g}): behind = {behind} Airy lengths is "
-                              f"too small a margin")
+    raise RetiredContactError(
+        f"particle {n_retired} was retired at omega t = {ghost[2]:g} but particle "
+        f"{n_retired + 1} reaches it at omega t = {t:g} (gap {gap:.3g}, closing at "
+        f"{closing:.3g}, {closing / abs(ghost[1]):.3g} of its speed, more than "
+        f"swap_tolerance = {swap_tolerance:g}): behind = {behind} Airy lengths is "
+        f"too small a margin"
+    )
 
 
 def retirable(ids, gap, closing, ratio, before: float, remaining: float, swap_tolerance: float) -> int:
@@ -138,8 +141,7 @@ def retirable(ids, gap, closing, ratio, before: float, remaining: float, swap_to
     ``remaining`` at its present speeds, or closes slower than ``swap_tolerance`` of its
     speed (``ratio``); the first particle that fails stops the count.
     """
-    ok = ((ids[:-1] < before) & (gap > 0)
-          & ((closing <= 0) | (gap > closing * remaining) | (ratio <= swap_tolerance)))
+    ok = (ids[:-1] < before) & (gap > 0) & ((closing <= 0) | (gap > closing * remaining) | (ratio <= swap_tolerance))
     bad = np.flatnonzero(~ok)
     return int(bad[0]) if bad.size else len(ok)
 
@@ -156,7 +158,8 @@ def check_retired_pairs(ids, gap, closing, v, t: float, omega_t: float, swap_tol
         raise RetiredContactError(
             f"particles {int(ids[i])} and {int(ids[i]) + 1}, retired at omega t = {t:g}, would meet again at "
             f"omega t = {t + gap[i] / closing[i]:g} < {omega_t:g} (closing at {closing[i] / abs(v[i]):.3g} of "
-            f"their speed, more than swap_tolerance = {swap_tolerance:g}): the retirement margin is too small")
+            f"their speed, more than swap_tolerance = {swap_tolerance:g}): the retirement margin is too small"
+        )
 
 
 def _chain_state(lmp, natoms: int, origin: float):
@@ -178,52 +181,74 @@ def _sample(t: float, ids, u, v) -> dict:
     """The pulse at one instant, in particle numbers, v0 and v0/omega (Eqs. 33-39)."""
     from .observables import ObservableError, pulse_shape
 
-    rec = {"time": t, "forward_momentum": float(v[v > 0].sum()),
-           "forward_kinetic_energy": float(np.sum(v[v > 0] ** 2)), "first": int(ids[0]),
-           "last": int(ids[-1])}
+    rec = {
+        "time": t,
+        "forward_momentum": float(v[v > 0].sum()),
+        "forward_kinetic_energy": float(np.sum(v[v > 0] ** 2)),
+        "first": int(ids[0]),
+        "last": int(ids[-1]),
+    }
     try:
         s = pulse_shape(t, u, v)
     except ObservableError as e:
         rec["error"] = str(e)
         return rec
     off = int(ids[0]) - 1
-    rec.update(crest=s.crest + off, peak=s.peak, rear=s.rear + off, front=s.front + off,
-               energy_ratio=s.energy_ratio)
+    rec.update(crest=s.crest + off, peak=s.peak, rear=s.rear + off, front=s.front + off, energy_ratio=s.energy_ratio)
     return rec
 
 
 def check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahead, n_max) -> None:
     """Refuse, before anything runs, margins that cannot meet the tolerance."""
     if not MIN_TOLERANCE <= tolerance < 1e-2:
-        raise ValueError(f"tolerance = {tolerance!r}: the window cannot meet it; allowed range "
-                         f"[{MIN_TOLERANCE:g}, 0.01) (below {MIN_TOLERANCE:g} of the crest its free "
-                         f"end's reflection of the truncated precursor dominates)")
+        raise ValueError(
+            f"tolerance = {tolerance!r}: the window cannot meet it; allowed range "
+            f"[{MIN_TOLERANCE:g}, 0.01) (below {MIN_TOLERANCE:g} of the crest its free "
+            f"end's reflection of the truncated precursor dominates)"
+        )
     if not 0 < omega_dt < 1:
         raise ValueError(f"omega_dt = {omega_dt!r}: allowed range (0, 1) (velocity Verlet's limit)")
-    floor = SWAP_FLOOR * omega_dt ** 2
+    floor = SWAP_FLOOR * omega_dt**2
     if not floor <= swap_tolerance <= max(0.05, floor):
-        raise ValueError(f"swap_tolerance = {swap_tolerance!r}: allowed range [{floor:.3g}, "
-                         f"{max(0.05, floor):.3g}] (the "
-                         f"relative error a neglected meeting of two retired particles may cause; below "
-                         f"{SWAP_FLOOR:g} (omega dt)^2 Verlet's own scatter of the rebound velocities at "
-                         f"omega_dt = {omega_dt:g} stalls the window)")
+        raise ValueError(
+            f"swap_tolerance = {swap_tolerance!r}: allowed range [{floor:.3g}, "
+            f"{max(0.05, floor):.3g}] (the "
+            f"relative error a neglected meeting of two retired particles may cause; below "
+            f"{SWAP_FLOOR:g} (omega dt)^2 Verlet's own scatter of the rebound velocities at "
+            f"omega_dt = {omega_dt:g} stalls the window)"
+        )
     if not 0.0 <= behind <= 20.0:
-        raise ValueError(f"behind = {behind!r} Airy lengths: allowed range [0, 20] (an extra distance "
-                         f"behind the pulse's rear before a particle may retire)")
+        raise ValueError(
+            f"behind = {behind!r} Airy lengths: allowed range [0, 20] (an extra distance "
+            f"behind the pulse's rear before a particle may retire)"
+        )
     if not 0.0 <= ahead <= 20.0:
-        raise ValueError(f"ahead = {ahead!r} Airy lengths: allowed range [0, 20] (an extra distance "
-                         f"beyond the precursor's edge and what it crosses in a chunk)")
+        raise ValueError(
+            f"ahead = {ahead!r} Airy lengths: allowed range [0, 20] (an extra distance "
+            f"beyond the precursor's edge and what it crosses in a chunk)"
+        )
     if not omega_t > 0:
         raise ValueError(f"omega_t = {omega_t!r}: allowed range (0, inf)")
     if n_max is not None and n_max < 2:
         raise ValueError(f"n_max = {n_max!r}: allowed range [2, inf)")
 
 
-def run_window(omega_t: float, omega_dt: float = 0.01, v0: float = 0.01, chunk: float = 5.0,
-               tolerance: float = 1e-6, ahead: float = 0.0, behind: float = 0.0,
-               n_max: int | None = None, initial: int = 40, samples=(), swap_tolerance: float | None = None,
-               retire: bool = True, horizon: float | None = None,
-               detach_resolution: float = 1.0) -> WindowResult:
+def run_window(
+    omega_t: float,
+    omega_dt: float = 0.01,
+    v0: float = 0.01,
+    chunk: float = 5.0,
+    tolerance: float = 1e-6,
+    ahead: float = 0.0,
+    behind: float = 0.0,
+    n_max: int | None = None,
+    initial: int = 40,
+    samples=(),
+    swap_tolerance: float | None = None,
+    retire: bool = True,
+    horizon: float | None = None,
+    detach_resolution: float = 1.0,
+) -> WindowResult:
     """Run the window to omega*t = omega_t.  n_max: a finite chain of n_max particles.
 
     ``tolerance``: the precursor amplitude, relative to the crest, that may be left out.
@@ -241,7 +266,7 @@ def run_window(omega_t: float, omega_dt: float = 0.01, v0: float = 0.01, chunk: 
     detach_every = max(1, int(round(detach_resolution / omega_dt)))
     horizon = omega_t if horizon is None else horizon
     if swap_tolerance is None:
-        swap_tolerance = SWAP_FLOOR * omega_dt ** 2
+        swap_tolerance = SWAP_FLOOR * omega_dt**2
     check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahead, n_max)
     from .lammps_api import lammps
 
@@ -278,8 +303,15 @@ timestep        {omega_dt}
     lmp.command("group impactor id 1")
     lmp.command(f"velocity impactor set {v0} 0.0 0.0 units box")
     next_id = n0 + 1
-    res = WindowResult(omega_t=omega_t, omega_dt=omega_dt, wall_s=0.0, atom_steps=0, atoms_max=n0,
-                       lammps_version=str(lmp.version()), swap_tolerance=swap_tolerance)
+    res = WindowResult(
+        omega_t=omega_t,
+        omega_dt=omega_dt,
+        wall_s=0.0,
+        atom_steps=0,
+        atoms_max=n0,
+        lammps_version=str(lmp.version()),
+        swap_tolerance=swap_tolerance,
+    )
     # Each particle's last contact, sampled inside LAMMPS every `detach_every` steps: the
     # pair energy per atom is positive exactly while one of its contacts is compressed.
     lmp.commands_string(f"""
@@ -338,8 +370,9 @@ fix             last_contact all store/state {detach_every} v_last_contact
                 count = retirable(ids, gap, closing, ratio, rear_id - behind * airy, horizon - t, swap_tolerance)
                 if count:
                     last = count - 1
-                    check_retired_pairs(ids[:count], gap[:count], closing[:count], v[:count], t, omega_t,
-                                        swap_tolerance)
+                    check_retired_pairs(
+                        ids[:count], gap[:count], closing[:count], v[:count], t, omega_t, swap_tolerance
+                    )
                     ghost = (x[last], v[last], t)  # the newest retired particle, moving ballistically
                     res.max_swap_ratio = max(res.max_swap_ratio, float(ratio[:count].max()))
                     res.approaching_retired += int(np.count_nonzero(closing[:count] > 0))
@@ -359,7 +392,8 @@ fix             last_contact all store/state {detach_every} v_last_contact
                     raise WindowStalledError(
                         f"the window holds {live} particles at omega t = {t:g}, more than "
                         f"{WINDOW_AIRY_LENGTHS:g} Airy lengths + {WINDOW_SLACK}: particle {int(ids[i])} cannot be "
-                        f"retired (gap {gap[i]:.3g}, closing {closing[i]:.3g}, rear at {rear_id})")
+                        f"retired (gap {gap[i]:.3g}, closing {closing[i]:.3g}, rear at {rear_id})"
+                    )
                 if x[0] - origin > RECENTRE_AT:
                     shift = int(math.floor(x[0] - origin)) - 10
                     lmp.command(f"displace_atoms all move {-shift} 0 0 units box")

@@ -9,6 +9,7 @@ Runs the same N-chain (default 20000 particles, 2000 steps, no dump) with
 and a few tunings of each: the neighbor skin and check cadence, atom_modify map, and
 the OPENMP suffix (-sf omp).  Prints ns per atom-step and the ratio to the two-sided ceiling.
 """
+
 import re
 import subprocess
 import sys
@@ -39,8 +40,9 @@ def variant(base: str, model: str, tuning: str) -> str:
 
 def run(d: Path, text: str, extra=()) -> float:
     (d / "bench.in").write_text(text)
-    subprocess.run([str(BIN / "lmp"), "-in", "bench.in", "-log", "bench.log", "-screen", "none", *extra],
-                   cwd=d, check=True)
+    subprocess.run(
+        [str(BIN / "lmp"), "-in", "bench.in", "-log", "bench.log", "-screen", "none", *extra], cwd=d, check=True
+    )
     log = (d / "bench.log").read_text()
     m = re.search(r"Loop time of (\S+) on \d+ procs for (\d+) steps with (\d+) atoms", log)
     return float(m.group(1)) / (int(m.group(2)) * int(m.group(3))) * 1e9
@@ -51,15 +53,28 @@ def main(n=20000, steps=2000):
     rows = []
     for model in ("bond", "pair", "two-sided"):
         d = work / model
-        scene = {"n": n, "k": 1.0, "m": 1.0, "d": 1.0, "v0": 0.01, "omega_dt": 0.01,
-                 "omega_t_end": steps * 0.01, "contact_model": "pair" if model == "pair" else "bond"}
+        scene = {
+            "n": n,
+            "k": 1.0,
+            "m": 1.0,
+            "d": 1.0,
+            "v0": 0.01,
+            "omega_dt": 0.01,
+            "omega_t_end": steps * 0.01,
+            "contact_model": "pair" if model == "pair" else "bond",
+        }
         write_run({"name": "bench", "scene": scene, "config_sha256": "bench"}, d)
         base = (d / "chain.in").read_text()
         for tuning in ("as generated", "skin 1.0, check every 10", "map hash"):
             rows.append((model, tuning, run(d, variant(base, model, tuning))))
         try:
-            rows.append((model, "-sf omp (1 thread)", run(d, variant(base, model, "as generated"),
-                                                            ("-sf", "omp", "-pk", "omp", "1"))))
+            rows.append(
+                (
+                    model,
+                    "-sf omp (1 thread)",
+                    run(d, variant(base, model, "as generated"), ("-sf", "omp", "-pk", "omp", "1")),
+                )
+            )
         except subprocess.CalledProcessError:
             rows.append((model, "-sf omp (1 thread)", float("nan")))
     ceiling = min(ns for m, t, ns in rows if m == "two-sided")

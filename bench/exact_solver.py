@@ -4,10 +4,9 @@
 
 Prints N, seconds, events, and the energy and momentum errors.  Figures, not a test.
 """
+
 import sys
 import time
-
-import numpy as np
 
 from theory.exact import solve_chain
 
@@ -19,8 +18,10 @@ def main(sizes):
         sol = solve_chain(n)
         dt = time.perf_counter() - t0
         v = sol.final_velocities
-        print(f"{n:6d} {dt:9.2f} {len(sol.events):7d} {abs(0.5 * (v ** 2).sum() - 0.5):11.2e} "
-              f"{abs(v.sum() - 1):13.2e} {dt / n:9.2e}")
+        print(
+            f"{n:6d} {dt:9.2f} {len(sol.events):7d} {abs(0.5 * (v**2).sum() - 0.5):11.2e} "
+            f"{abs(v.sum() - 1):13.2e} {dt / n:9.2e}"
+        )
 
 
 if __name__ == "__main__":

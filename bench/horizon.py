@@ -6,6 +6,7 @@ Prints, for every law claim, the verdict and the limit (or why there is none) in
 verdicts.json, and the number of verdicts that differ from the first file's.  The default
 horizon is the shortest whose verdicts all equal those of the longest (README).
 """
+
 import json
 import sys
 from pathlib import Path

@@ -10,6 +10,7 @@
 2. Size: N = 10^5, 2000 steps, serial and under mpirun -np 2: ns per atom-step, the
    speed-up, LAMMPS's memory per rank and the peak resident memory of the process.
 """
+
 import re
 import resource
 import subprocess
@@ -29,8 +30,17 @@ BIN = Path(sys.executable).parent
 def ring(steps: int) -> None:
     d = Path(tempfile.mkdtemp(prefix="ring-"))
     n = 100
-    scene = {"n": n, "k": 1.0, "m": 1.0, "d": 1.0, "v0": 0.01, "omega_dt": 0.01, "omega_t_end": steps * 0.01,
-             "thermo_interval": steps * 0.01 / 200, "contact_model": "pair"}
+    scene = {
+        "n": n,
+        "k": 1.0,
+        "m": 1.0,
+        "d": 1.0,
+        "v0": 0.01,
+        "omega_dt": 0.01,
+        "omega_t_end": steps * 0.01,
+        "thermo_interval": steps * 0.01 / 200,
+        "contact_model": "pair",
+    }
     write_run({"name": "ring", "scene": scene, "config_sha256": "bench"}, d)
     text = (d / "chain.in").read_text().replace("boundary        s f f", "boundary        p f f")
     text = re.sub(r"\ndump .*|\ndump_modify .*|\nvariable\s+next_frame.*", "", text)
@@ -38,35 +48,47 @@ def ring(steps: int) -> None:
     data = (d / "chain.data").read_text().replace(f"-1.0 {float(n)!r} xlo xhi", f"-0.5 {n - 0.5!r} xlo xhi")
     (d / "chain.data").write_text(data)
     t0 = time.perf_counter()
-    subprocess.run([str(BIN / "lmp"), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"], cwd=d,
-                   check=True)
+    subprocess.run([str(BIN / "lmp"), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"], cwd=d, check=True)
     wall = time.perf_counter() - t0
     th = parse_log(d / "lammps.log")["thermo"]
     e = th["TotEng"] / th["TotEng"][0] - 1.0
     drift = np.polyfit(th["Step"], e, 1)[0] * 1e6
-    print(f"ring of {n}, {steps:.3g} steps (omega t = {steps * 0.01:.3g}) in {wall:.1f} s: "
-          f"max |E/E0 - 1| = {np.abs(e).max():.3g}, drift {drift:.2g} per 10^6 steps, "
-          f"last {e[-1]:.3g}; bound (omega dt)^2 + 1e-3 = {0.01 ** 2 + 1e-3:.3g}")
+    print(
+        f"ring of {n}, {steps:.3g} steps (omega t = {steps * 0.01:.3g}) in {wall:.1f} s: "
+        f"max |E/E0 - 1| = {np.abs(e).max():.3g}, drift {drift:.2g} per 10^6 steps, "
+        f"last {e[-1]:.3g}; bound (omega dt)^2 + 1e-3 = {0.01**2 + 1e-3:.3g}"
+    )
 
 
 def large(n=100_000, steps=2000) -> None:
     d = Path(tempfile.mkdtemp(prefix="large-"))
-    scene = {"n": n, "k": 1.0, "m": 1.0, "d": 1.0, "v0": 0.01, "omega_dt": 0.01, "omega_t_end": steps * 0.01,
-             "contact_model": "pair"}
+    scene = {
+        "n": n,
+        "k": 1.0,
+        "m": 1.0,
+        "d": 1.0,
+        "v0": 0.01,
+        "omega_dt": 0.01,
+        "omega_t_end": steps * 0.01,
+        "contact_model": "pair",
+    }
     write_run({"name": "large", "scene": scene, "config_sha256": "bench"}, d)
     out = {}
     for label, launcher in (("serial", []), ("mpirun -np 2", [str(BIN / "mpirun"), "-np", "2"])):
         before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-        subprocess.run([*launcher, str(BIN / "lmp"), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"],
-                       cwd=d, check=True)
+        subprocess.run(
+            [*launcher, str(BIN / "lmp"), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"], cwd=d, check=True
+        )
         rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
         log = (d / "lammps.log").read_text()
         info = parse_log(d / "lammps.log")
         mem = re.search(r"Per MPI rank memory allocation \(min/avg/max\) = (\S+) \| (\S+) \| (\S+) Mbytes", log)
         out[label] = info["loop_s"]
-        print(f"N = {n}, {steps} steps, {label}: {info['loop_s']:.2f} s loop = "
-              f"{info['loop_s'] / info['atom_steps'] * 1e9:.1f} ns/atom-step; LAMMPS memory per rank "
-              f"{mem.group(3) if mem else '?'} MB; peak RSS of a child process {max(rss, before) / 1024:.0f} MB")
+        print(
+            f"N = {n}, {steps} steps, {label}: {info['loop_s']:.2f} s loop = "
+            f"{info['loop_s'] / info['atom_steps'] * 1e9:.1f} ns/atom-step; LAMMPS memory per rank "
+            f"{mem.group(3) if mem else '?'} MB; peak RSS of a child process {max(rss, before) / 1024:.0f} MB"
+        )
     print(f"speed-up of 2 ranks: {out['serial'] / out['mpirun -np 2']:.2f}")
 
 

@@ -6,11 +6,13 @@ With --json, prints one object: omega_t, omega_dt, wall_s, atom_steps, atoms_max
 rebound_velocities (retired particles 1, 2, ..., in v0), peak_velocity and
 forward_momentum at the end.  Without it: the window's atom count over time, its cost
 and throughput, and its cost against the full chain (the smallest chain its precursor
-cannot cross by T, analysis.scenes.full_chain_length, for all T/dt steps).  --full also runs that full chain in the same process (same driver,
-every particle present from the start, none retired) and prints the measured wall-time
+cannot cross by T, analysis.scenes.full_chain_length, for all T/dt steps).  --full also
+runs that full chain in the same process (same driver, every particle present from the
+start, none retired) and prints the measured wall-time
 and atom-step ratios and the largest differences of the rebound velocities, the peak
 velocity and the forward momentum.
 """
+
 import argparse
 import json
 import math
@@ -43,10 +45,20 @@ def main():
         ap.error(f"--omega-t = {a.omega_t}: allowed range (0, {hi:g}] (the config's largest window.omega_t)")
     r = run_window(a.omega_t, a.omega_dt)
     if a.json:
-        print(json.dumps({"omega_t": r.omega_t, "omega_dt": r.omega_dt, "wall_s": r.wall_s,
-                          "atom_steps": r.atom_steps, "atoms_max": r.atoms_max,
-                          "rebound_velocities": r.rebound_velocities, "peak_velocity": r.peak_velocity,
-                          "forward_momentum": r.forward_momentum}))
+        print(
+            json.dumps(
+                {
+                    "omega_t": r.omega_t,
+                    "omega_dt": r.omega_dt,
+                    "wall_s": r.wall_s,
+                    "atom_steps": r.atom_steps,
+                    "atoms_max": r.atoms_max,
+                    "rebound_velocities": r.rebound_velocities,
+                    "peak_velocity": r.peak_velocity,
+                    "forward_momentum": r.forward_momentum,
+                }
+            )
+        )
         return
     full_n = full_chain_length(a.omega_t)
     full = full_n * math.ceil(a.omega_t / a.omega_dt)
@@ -54,25 +66,31 @@ def main():
     print("omega t   atoms")
     for t, n in r.atoms_over_time[::step]:
         print(f"{t:8.0f} {n:7d}")
-    print(f"window: {r.atom_steps:.3g} atom-steps in {r.wall_s:.1f} s ({r.atom_steps / r.wall_s / 1e6:.2f} "
-          f"Matom-steps/s), at most {r.atoms_max} atoms, {len(r.rebound_velocities)} particles retired, "
-          f"{r.recontacts_neglected} re-contacts neglected, {r.approaching_retired} retired pairs still "
-          f"closing, largest accepted closing/|v| {r.max_swap_ratio:.3g} = "
-          f"{r.max_swap_ratio / a.omega_dt ** 2:.2f} (omega dt)^2")
+    print(
+        f"window: {r.atom_steps:.3g} atom-steps in {r.wall_s:.1f} s ({r.atom_steps / r.wall_s / 1e6:.2f} "
+        f"Matom-steps/s), at most {r.atoms_max} atoms, {len(r.rebound_velocities)} particles retired, "
+        f"{r.recontacts_neglected} re-contacts neglected, {r.approaching_retired} retired pairs still "
+        f"closing, largest accepted closing/|v| {r.max_swap_ratio:.3g} = "
+        f"{r.max_swap_ratio / a.omega_dt**2:.2f} (omega dt)^2"
+    )
     print(f"full chain of {full_n} particles: {full:.3g} atom-steps; ratio {full / r.atom_steps:.0f}")
     if a.full:
         f = run_window(a.omega_t, a.omega_dt, n_max=full_n, initial=full_n, retire=False)
         n = len(r.rebound_velocities)
         v = np.asarray(f.final_velocity)
-        print(f"full chain run: {f.atom_steps:.3g} atom-steps in {f.wall_s:.1f} s; measured ratios: "
-              f"atom-steps {f.atom_steps / r.atom_steps:.0f}, wall {f.wall_s / r.wall_s:.0f}")
+        print(
+            f"full chain run: {f.atom_steps:.3g} atom-steps in {f.wall_s:.1f} s; measured ratios: "
+            f"atom-steps {f.atom_steps / r.atom_steps:.0f}, wall {f.wall_s / r.wall_s:.0f}"
+        )
         w = np.asarray(r.rebound_velocities)
         d = np.abs(w - v[:n])
-        print(f"window - full: rebound velocities of particles 1..{n} max {d.max():.2g} v0 "
-              f"({(d / np.abs(w)).max():.2g} of the velocity; swap_tolerance {r.swap_tolerance:.2g}), the same "
-              f"velocities sorted (neighbours that met in the full chain exchanged theirs) max "
-              f"{np.abs(np.sort(w) - np.sort(v[:n])).max():.2g} v0, peak velocity {abs(r.peak_velocity - v.max()):.2g}"
-              f" v0, forward momentum {abs(r.forward_momentum - v[v > 0].sum()):.2g} m v0")
+        print(
+            f"window - full: rebound velocities of particles 1..{n} max {d.max():.2g} v0 "
+            f"({(d / np.abs(w)).max():.2g} of the velocity; swap_tolerance {r.swap_tolerance:.2g}), the same "
+            f"velocities sorted (neighbours that met in the full chain exchanged theirs) max "
+            f"{np.abs(np.sort(w) - np.sort(v[:n])).max():.2g} v0, peak velocity {abs(r.peak_velocity - v.max()):.2g}"
+            f" v0, forward momentum {abs(r.forward_momentum - v[v > 0].sum()):.2g} m v0"
+        )
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ workflow's ``lammps_input`` rule passes it.  A META that cannot make a sensible 
 (bad JSON, a missing key, a non-positive or non-finite number) is refused with one line
 and exit code 2.
 """
+
 import argparse
 import json
 import math
@@ -15,8 +16,16 @@ from pathlib import Path
 from .chain import write_run
 
 #: Keys of META["scene"] every input needs, and whether each must be a positive number.
-REQUIRED = {"n": True, "k": True, "m": True, "d": True, "v0": True, "omega_dt": True, "omega_t_end": True,
-            "contact_model": False}
+REQUIRED = {
+    "n": True,
+    "k": True,
+    "m": True,
+    "d": True,
+    "v0": True,
+    "omega_dt": True,
+    "omega_t_end": True,
+    "contact_model": False,
+}
 
 
 def check_meta(meta) -> None:
@@ -44,8 +53,9 @@ def check_meta(meta) -> None:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m lammps_inputs",
-                                description="Write scene.json, chain.in and chain.data for one LAMMPS run.")
+    p = argparse.ArgumentParser(
+        prog="python -m lammps_inputs", description="Write scene.json, chain.in and chain.data for one LAMMPS run."
+    )
     p.add_argument("meta", help="the resolved run as JSON text, or a file holding it")
     p.add_argument("outdir", type=Path, help="directory to write the three files into")
     a = p.parse_args(argv)

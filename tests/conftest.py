@@ -1,4 +1,5 @@
 """Shared fixtures: running a small LAMMPS chain in a temporary directory."""
+
 from __future__ import annotations
 
 import copy
@@ -35,8 +36,12 @@ def run_chain(tmp: Path, scene: dict, name: str = "ten_particle", launcher=()) -
 
     tmp.mkdir(parents=True, exist_ok=True)
     write_run({"name": name, "spacing": "dt", "scene": scene, "config_sha256": "test"}, tmp)
-    subprocess.run([*launcher, lmp(), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"],
-                   cwd=tmp, check=True, capture_output=True)
+    subprocess.run(
+        [*launcher, lmp(), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"],
+        cwd=tmp,
+        check=True,
+        capture_output=True,
+    )
     return tmp
 
 
@@ -55,11 +60,16 @@ def dump_of(run: Path) -> Path:
 def tiny_config() -> dict:
     """Every scene of config.yaml, reduced: short runs and chains, still long enough for their claims."""
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
-    cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.05, omega_t_end=12.5,
-                                         contact_model="pair")
+    cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.05, omega_t_end=12.5, contact_model="pair")
     cfg["scenes"]["short_chains"].update(n=[6, 7, 10], omega_t_end=12.5)
-    cfg["scenes"]["pulse"].update(n=140, omega_t_end=100.0, frame_times=[10, 20, 40, 70, 100],
-                                  fit_range=[20, 100], rebound_fit_range=[10, 60], omega_dt=0.02)
+    cfg["scenes"]["pulse"].update(
+        n=140,
+        omega_t_end=100.0,
+        frame_times=[10, 20, 40, 70, 100],
+        fit_range=[20, 100],
+        rebound_fit_range=[10, 60],
+        omega_dt=0.02,
+    )
     cfg["scenes"]["flyoff"].update(n=[50, 100, 150], omega_dt=0.02)
     cfg["presets"] = {"fast": {"omega_dt": 0.04}, "standard": {"omega_dt": 0.01}}
     cfg["tradeoff"].update(omega_dts=[0.01, 0.02, 0.04])
@@ -70,6 +80,19 @@ def tiny_config() -> dict:
 
 def snakemake(workdir, configfile, *extra, cores: int = 2):
     """The workflow's Snakefile run in ``workdir`` on ``configfile`` (targets go in ``extra``, before it)."""
-    return subprocess.run([str(BIN / "snakemake"), "--cores", str(cores), "-s", str(ROOT / "Snakefile"),
-                           "-d", str(workdir), *extra, "--configfile", str(configfile)],
-                          capture_output=True, text=True)
+    return subprocess.run(
+        [
+            str(BIN / "snakemake"),
+            "--cores",
+            str(cores),
+            "-s",
+            str(ROOT / "Snakefile"),
+            "-d",
+            str(workdir),
+            *extra,
+            "--configfile",
+            str(configfile),
+        ],
+        capture_output=True,
+        text=True,
+    )

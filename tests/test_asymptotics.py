@@ -1,4 +1,5 @@
 """The long-time fits (analysis.asymptotics) on synthetic laws with known answers."""
+
 import numpy as np
 
 from analysis.asymptotics import approach, local_exponents
@@ -15,7 +16,7 @@ def test_local_exponent_of_an_exact_power_law():
 def test_approach_recovers_the_correction_exponent():
     """y = x^(1/3) (1 + 0.5 x^-0.5): the local exponent is 1/3 - 0.25 x^-0.5 / (1 + ...)."""
     x = np.logspace(1, 6, 41)
-    ap = approach(local_exponents(x, x ** (1 / 3) * (1 + 0.5 * x ** -0.5)), 1 / 3)
+    ap = approach(local_exponents(x, x ** (1 / 3) * (1 + 0.5 * x**-0.5)), 1 / 3)
     assert ap["first"][1] < 0 and abs(ap["last"][1]) < abs(ap["first"][1]) / 10
     assert abs(ap["rate"] - 0.5) < 0.05
 
@@ -34,10 +35,14 @@ def test_pulse_series_reads_the_laws_of_eqs_33_and_34():
 
     p = initial_pulse(7)
     t = np.array([100.0, 1000.0])
-    s = {"time": t, "peak": pulse.amplitude(t) * p.crest[1],
-         "front": p.crest[0] + t + pulse.front_coefficient() * t ** (1 / 3),
-         "rear": p.crest[0] + t + pulse.rear_coefficient() * t ** (1 / 3),
-         "forward_momentum": pulse.momentum_coefficient() * t ** (1 / 6), "energy_ratio": np.ones(2)}
+    s = {
+        "time": t,
+        "peak": pulse.amplitude(t) * p.crest[1],
+        "front": p.crest[0] + t + pulse.front_coefficient() * t ** (1 / 3),
+        "rear": p.crest[0] + t + pulse.rear_coefficient() * t ** (1 / 3),
+        "forward_momentum": pulse.momentum_coefficient() * t ** (1 / 6),
+        "energy_ratio": np.ones(2),
+    }
     out = pulse_series(s)
     assert np.allclose(out["amplitude"], pulse.amplitude(t))
     assert np.allclose(out["width"], pulse.width(t))

@@ -1,4 +1,5 @@
 """Refusals of bad input: each names the key, the value and the allowed range."""
+
 import subprocess
 import sys
 from pathlib import Path
@@ -67,8 +68,7 @@ def test_step_whose_error_rerun_would_be_unstable(config):
 
 def test_run_too_short_for_its_claims(config):
     scene(config)["omega_t_end"] = 8.0
-    msg = refused(config, "omega_t_end = 8.0", "too short", "n10.final_velocities",
-                  "allowed range [12.06")
+    msg = refused(config, "omega_t_end = 8.0", "too short", "n10.final_velocities", "allowed range [12.06")
     assert "11.0689" in msg  # the theory's last detachment, computed
 
 
@@ -87,13 +87,27 @@ def test_wrong_type(config):
     refused(config, "scenes.ten_particle.n = 'ten'", "wrong type")
 
 
+@pytest.mark.workflow
 def test_snakemake_refuses_before_any_job(tmp_path, config):
     scene(config)["omega_dt"] = 1.0
     bad = tmp_path / "bad.yaml"
     bad.write_text(yaml.safe_dump(config))
-    r = subprocess.run([str(Path(sys.executable).parent / "snakemake"), "-n", "--cores", "1",
-                        "--configfile", str(bad), "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path)],
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            str(Path(sys.executable).parent / "snakemake"),
+            "-n",
+            "--cores",
+            "1",
+            "--configfile",
+            str(bad),
+            "-s",
+            str(ROOT / "Snakefile"),
+            "-d",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode != 0
     assert "scenes.ten_particle.omega_dt = 1.0" in r.stdout + r.stderr
     assert not (tmp_path / "results").exists()
@@ -144,15 +158,18 @@ def test_tradeoff_step_beyond_the_limit(config):
     refused(config, "tradeoff.omega_dts.10 = 1.2 is out of range", "allowed range (0, 1)")
 
 
-@pytest.mark.parametrize("key, value, fragments", [
-    ("tolerance", 1e-9, ["window.tolerance = 1e-09", "allowed range [1e-07, 0.01)"]),
-    ("omega_dt", 0.6, ["window.omega_dt = 0.6", "allowed range (0, 0.5)"]),
-    ("omega_t", 100.0, ["window.omega_t = 100.0", "allowed range [1000, 1000000]"]),
-    ("flyoff_n", [100, 200], ["window.flyoff_n = [100, 200]", "allowed: at least 3"]),
-    ("flyoff_n", [10, 200, 300], ["window.flyoff_n.0 = 10", "allowed range [100, 1000000]"]),
-    ("behind", -1.0, ["window.behind = -1.0", "allowed range [0, 20]"]),
-    ("v0", 0.5, ["window.v0 = 0.5", "allowed range (0, 0.1]"]),
-])
+@pytest.mark.parametrize(
+    "key, value, fragments",
+    [
+        ("tolerance", 1e-9, ["window.tolerance = 1e-09", "allowed range [1e-07, 0.01)"]),
+        ("omega_dt", 0.6, ["window.omega_dt = 0.6", "allowed range (0, 0.5)"]),
+        ("omega_t", 100.0, ["window.omega_t = 100.0", "allowed range [1000, 1000000]"]),
+        ("flyoff_n", [100, 200], ["window.flyoff_n = [100, 200]", "allowed: at least 3"]),
+        ("flyoff_n", [10, 200, 300], ["window.flyoff_n.0 = 10", "allowed range [100, 1000000]"]),
+        ("behind", -1.0, ["window.behind = -1.0", "allowed range [0, 20]"]),
+        ("v0", 0.5, ["window.v0 = 0.5", "allowed range (0, 0.1]"]),
+    ],
+)
 def test_window_refusals(config, key, value, fragments):
     config["window"][key] = value
     refused(config, *fragments)

@@ -1,4 +1,5 @@
 """LAMMPS chain: the generated input, both contact models, and agreement with theory."""
+
 import numpy as np
 import pytest
 
@@ -18,7 +19,7 @@ def test_input_is_commented_and_full_precision(ten_scene):
     for block in ("Lattice", "Contact model", "Impact", "Integrator", "Outputs"):
         assert f"# --- {block}" in text
     assert "format float %.16e" in text
-    assert 'step(-r)' in text
+    assert "step(-r)" in text
 
 
 def test_bond_and_pair_models_give_the_same_trajectory(tmp_path, ten_scene):
@@ -32,8 +33,11 @@ def test_bond_and_pair_models_give_the_same_trajectory(tmp_path, ten_scene):
 
 def test_motion_stays_on_the_x_axis(tmp_path, ten_scene):
     run = run_chain(tmp_path, dict(ten_scene, dump_format="text"))
-    rows = [line.split() for line in (run / "chain.dump").read_text().splitlines()
-            if line[:1].isdigit() and len(line.split()) == 6]
+    rows = [
+        line.split()
+        for line in (run / "chain.dump").read_text().splitlines()
+        if line[:1].isdigit() and len(line.split()) == 6
+    ]
     assert rows and all(float(r[2]) == 0.0 and float(r[3]) == 0.0 for r in rows)
 
 

@@ -1,4 +1,5 @@
 """analysis.limits: the limit of a law from its local coefficients, on series with known answers."""
+
 import numpy as np
 import pytest
 
@@ -12,7 +13,7 @@ def test_synthetic_limits_are_recovered_within_the_stated_interval_in_95_of_100_
     hits = 0
     for seed in range(100):
         rng = np.random.default_rng(seed)
-        c = 1.2 + 0.3 * X ** -0.5 + 2e-4 * rng.standard_normal(X.size)
+        c = 1.2 + 0.3 * X**-0.5 + 2e-4 * rng.standard_normal(X.size)
         r = limits.limit_with_dt(limits.extrapolate(X, c), None)
         assert "value" in r, r
         hits += abs(r["value"] - 1.2) <= r["uncertainty"]
@@ -21,7 +22,7 @@ def test_synthetic_limits_are_recovered_within_the_stated_interval_in_95_of_100_
 
 def test_a_growing_coefficient_is_not_extrapolable():
     """count / N^(1/3) growing as N^0.037 (the fly-off count): no limit, and the reason says so."""
-    r = limits.extrapolate(X, 1.7 * X ** 0.037)
+    r = limits.extrapolate(X, 1.7 * X**0.037)
     assert "value" not in r and "still moving" in r["not_extrapolable"]
     assert r["last"] == [X[-1], pytest.approx(1.7 * X[-1] ** 0.037)]
     assert r["trend_per_decade"][0] > 0
@@ -43,8 +44,8 @@ def test_a_converged_series_gives_its_mean():
 
 
 def test_dt_error_enters_the_uncertainty():
-    fine = limits.extrapolate(X, 1.2 + 0.3 * X ** -0.5)
-    coarse = limits.extrapolate(X, 1.203 + 0.3 * X ** -0.5)
+    fine = limits.extrapolate(X, 1.2 + 0.3 * X**-0.5)
+    coarse = limits.extrapolate(X, 1.203 + 0.3 * X**-0.5)
     r = limits.limit_with_dt(fine, coarse)
     assert r["sigma_dt"] == pytest.approx(0.001, rel=1e-3) and r["uncertainty"] >= 3 * 0.001
 
@@ -55,7 +56,7 @@ def test_too_few_points_are_not_extrapolable():
 
 
 def test_crossing_finds_where_the_local_value_equals_the_printed_one():
-    c = 1.41 - 0.3 * X ** -0.5
+    c = 1.41 - 0.3 * X**-0.5
     x0 = limits.crossing(X, c, 1.39)
     assert x0 == pytest.approx((0.3 / 0.02) ** 2, rel=0.02)
     assert limits.crossing(X, c, 2.0) is None

@@ -1,4 +1,5 @@
 """Observable extraction on small synthetic trajectories with known answers."""
+
 import numpy as np
 import pytest
 
@@ -7,8 +8,12 @@ from theory.exact import solve_chain
 
 
 def record(time, u, v, thermo=None):
-    return {"time": np.asarray(time, float), "displacement": np.asarray(u, float),
-            "velocity": np.asarray(v, float), "thermo": thermo or {}}
+    return {
+        "time": np.asarray(time, float),
+        "displacement": np.asarray(u, float),
+        "velocity": np.asarray(v, float),
+        "thermo": thermo or {},
+    }
 
 
 def test_t_star_of_the_exact_two_particle_chain():

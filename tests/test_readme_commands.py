@@ -2,6 +2,7 @@
 needed, as a dry run where one shows enough (the long preset, the SLURM profiles, the test
 targets that CI runs for real).  A README command no rule here knows fails the test: this
 is the guard for every future README change."""
+
 import os
 import re
 import shlex
@@ -88,8 +89,9 @@ def test_make_run_recovers_after_a_kill(work):
         pytest.skip("needs test_every_readme_command_runs' run")
     killed = work / "killed"
     args = ["make", "run", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={killed}"]
-    proc = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
+    proc = subprocess.Popen(
+        args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
     deadline = time.time() + 120
     while time.time() < deadline and len(list(killed.glob("results/*/n*/dt/run.h5"))) < 2:
         time.sleep(0.2)

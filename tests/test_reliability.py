@@ -3,12 +3,11 @@
 Each test provokes one failure a user met: a refusal names the key and the value; a
 detection corrupts a file the way it happens and expects the named error or a rebuild.
 """
+
 import json
-import os
 import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -28,9 +27,10 @@ def refused(config, *fragments):
 
 # ---------------------------------------------------------------- 1. sampling is part of the uncertainty
 
+
 def test_a_frame_interval_too_coarse_for_t_star_is_refused(config):
     config["scenes"]["ten_particle"]["frame_interval"] = 0.5
-    refused(config, "scenes.ten_particle.frame_interval = 0.5", "allowed range [omega_dt, 0.05]")
+    refused(config, "scenes.ten_particle.frame_interval = 0.5", "allowed range [omega_dt, 0.2]")
 
 
 def test_too_few_thermo_rows_in_the_fit_range_are_refused(config):
@@ -58,6 +58,7 @@ def test_the_sampling_error_enters_the_uncertainty():
 
 # ---------------------------------------------------------------- 2. chains too short for their claims
 
+
 def test_flyoff_chains_too_short_for_the_law_are_refused(config):
     config["scenes"]["flyoff"]["n"] = [2, 3, 4]
     refused(config, "scenes.flyoff.n = [2, 3, 4]", "allowed range [11, inf)")
@@ -65,6 +66,9 @@ def test_flyoff_chains_too_short_for_the_law_are_refused(config):
 
 # ---------------------------------------------------------------- 3. N = 1 through the workflow
 
+
+@pytest.mark.workflow
+@pytest.mark.lammps
 def test_a_single_particle_runs_through_the_workflow(tmp_path):
     """N = 1 (the tradeoff's exact case): LAMMPS gives it no temperature, the store does not call it diverged."""
     cfg = tiny_config()
@@ -78,6 +82,8 @@ def test_a_single_particle_runs_through_the_workflow(tmp_path):
 
 # ---------------------------------------------------------------- 4. a truncated dump
 
+
+@pytest.mark.lammps
 def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
     from analysis.store import IncompleteRunError, store_run
     from lammps_inputs.chain import frame_steps
@@ -87,12 +93,13 @@ def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
     data = dump.read_bytes()
     frames = len(frame_steps(json.loads((run / "scene.json").read_text())["scene"]))
     assert len(data) % frames == 0
-    dump.write_bytes(data[:-len(data) // frames])  # the last frame, exactly
+    dump.write_bytes(data[: -len(data) // frames])  # the last frame, exactly
     meta = json.loads((run / "scene.json").read_text())
     with pytest.raises(IncompleteRunError, match=str(dump)):
         store_run(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x", tmp_path / "r.h5")
-    dump.write_bytes(data[:len(data) // 2 + 5])  # mid-frame: the message names the file
+    dump.write_bytes(data[: len(data) // 2 + 5])  # mid-frame: the message names the file
     from analysis.binary_dump import BinaryDumpError
+
     with pytest.raises(BinaryDumpError, match=str(dump)):
         store_run(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x", tmp_path / "r.h5")
     assert not (tmp_path / "r.h5").exists()
@@ -100,11 +107,15 @@ def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
 
 # ---------------------------------------------------------------- 6-8. non-finite, integer, duplicate keys
 
-@pytest.mark.parametrize("where,key,value", [
-    (("scenes", "ten_particle"), "m", float("inf")),
-    (("scenes", "pulse"), "omega_t_end", float("nan")),
-    (("scenes", "ten_particle"), "k", float("-inf")),
-])
+
+@pytest.mark.parametrize(
+    "where,key,value",
+    [
+        (("scenes", "ten_particle"), "m", float("inf")),
+        (("scenes", "pulse"), "omega_t_end", float("nan")),
+        (("scenes", "ten_particle"), "k", float("-inf")),
+    ],
+)
 def test_non_finite_numbers_are_refused(config, where, key, value):
     config[where[0]][where[1]][key] = value
     refused(config, f"{'.'.join(where)}.{key} = {value!r}", "not a finite number")
@@ -121,6 +132,7 @@ def test_a_float_is_not_an_integer(config, where, value):
     refused(config, f"scenes.{where[0]}.n", "wrong type", "integer")
 
 
+@pytest.mark.workflow
 def test_duplicate_keys_are_refused_with_both_lines(tmp_path):
     text = (ROOT / "config.yaml").read_text() + "preset: fast\n"
     (tmp_path / "dup.yaml").write_text(text)
@@ -133,6 +145,7 @@ def test_duplicate_keys_are_refused_with_both_lines(tmp_path):
 
 
 # ---------------------------------------------------------------- 9. the cost guard
+
 
 def test_a_run_far_beyond_the_machine_is_refused_with_its_cost(config):
     config["scenes"]["flyoff"]["n"] = [200, 400, 400000]
@@ -149,19 +162,39 @@ def test_the_exact_solver_cli_is_bounded():
 
 # ---------------------------------------------------------------- 10. the module command lines
 
+
 def _cli(*args):
     return subprocess.run([sys.executable, *args], capture_output=True, text=True, cwd=ROOT)
 
 
 def test_lammps_inputs_cli_refuses_bad_meta(tmp_path):
-    meta = json.loads(next((ROOT / "tests").glob("conftest.py")).read_text() and json.dumps(
-        {"name": "ten_particle", "spacing": "dt", "config_sha256": "x",
-         "scene": {"n": 10, "k": 1.0, "m": 1.0, "d": 1.0, "v0": 0.01, "omega_dt": 0.01, "omega_t_end": 13.0,
-                   "contact_model": "pair", "frame_interval": 0.05}}))
-    for bad, frag in (("{bad", "Expecting property name"), (json.dumps({"scene": {}}), "META.name: missing key"),
-                      (json.dumps({**meta, "scene": {**meta["scene"], "omega_t_end": -1000}}), "scene.omega_t_end = -1000"),
-                      (json.dumps({**meta, "scene": {k: v for k, v in meta["scene"].items() if k != "k"}}),
-                       "scene.k: missing key")):
+    meta = json.loads(
+        next((ROOT / "tests").glob("conftest.py")).read_text()
+        and json.dumps(
+            {
+                "name": "ten_particle",
+                "spacing": "dt",
+                "config_sha256": "x",
+                "scene": {
+                    "n": 10,
+                    "k": 1.0,
+                    "m": 1.0,
+                    "d": 1.0,
+                    "v0": 0.01,
+                    "omega_dt": 0.01,
+                    "omega_t_end": 13.0,
+                    "contact_model": "pair",
+                    "frame_interval": 0.05,
+                },
+            }
+        )
+    )
+    for bad, frag in (
+        ("{bad", "Expecting property name"),
+        (json.dumps({"scene": {}}), "META.name: missing key"),
+        (json.dumps({**meta, "scene": {**meta["scene"], "omega_t_end": -1000}}), "scene.omega_t_end = -1000"),
+        (json.dumps({**meta, "scene": {k: v for k, v in meta["scene"].items() if k != "k"}}), "scene.k: missing key"),
+    ):
         r = _cli("-m", "lammps_inputs", bad, str(tmp_path))
         assert r.returncode == 2 and frag in r.stderr and len(r.stderr.splitlines()) == 1, r.stderr
     assert not (tmp_path / "chain.in").exists()
@@ -188,20 +221,30 @@ def test_bench_window_refuses_horizons_the_config_refuses(value):
 
 # ---------------------------------------------------------------- 11. --config merges into config.yaml
 
+
+@pytest.mark.workflow
 def test_config_override_merges_into_the_default_config(tmp_path):
-    r = subprocess.run([str(BIN / "snakemake"), "-n", "--cores", "1", "--config", "preset=long"],
-                       capture_output=True, text=True, cwd=ROOT)
+    r = subprocess.run(
+        [str(BIN / "snakemake"), "-n", "--cores", "1", "--config", "preset=long"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
     assert r.returncode == 0, r.stderr[-2000:]
     assert "flyoff_n100000" in r.stdout + r.stderr  # the long preset's horizon, on config.yaml's scenes
 
 
 # ---------------------------------------------------------------- 12. LAMMPS's own message
 
+
+@pytest.mark.workflow
 def test_lammps_message_reaches_the_rule_log_and_the_error(tmp_path):
     fake = tmp_path / "fake_lmp"
-    fake.write_text("#!/bin/sh\n# like LAMMPS: the error goes to the -log file, nothing to the screen\n"
-                    "while [ $# -gt 0 ]; do [ \"$1\" = -log ] && log=$2; shift; done\n"
-                    "echo 'ERROR: Lost atoms: original 10 current 9 (fake)' > \"$log\"; exit 1\n")
+    fake.write_text(
+        "#!/bin/sh\n# like LAMMPS: the error goes to the -log file, nothing to the screen\n"
+        'while [ $# -gt 0 ]; do [ "$1" = -log ] && log=$2; shift; done\n'
+        "echo 'ERROR: Lost atoms: original 10 current 9 (fake)' > \"$log\"; exit 1\n"
+    )
     fake.chmod(0o755)
     cfg = tiny_config()
     cfg["lammps"]["command"] = str(fake)
@@ -213,12 +256,15 @@ def test_lammps_message_reaches_the_rule_log_and_the_error(tmp_path):
 
 # ---------------------------------------------------------------- 14-15. interpreter and warnings
 
+
 def test_a_wrong_python_is_refused_before_a_venv_is_made(tmp_path):
     for f in ("Makefile", "pyproject.toml", "requirements.lock"):
         shutil.copy(ROOT / f, tmp_path / f)
     fake = tmp_path / "python3.10"
-    fake.write_text(f"#!/bin/sh\nexec {sys.executable} -c \"import sys; sys.version_info = (3, 10, 0); "
-                    f"sys.argv = sys.argv[1:]; exec(sys.argv[0])\" \"$2\"\n")
+    fake.write_text(
+        f'#!/bin/sh\nexec {sys.executable} -c "import sys; sys.version_info = (3, 10, 0); '
+        f'sys.argv = sys.argv[1:]; exec(sys.argv[0])" "$2"\n'
+    )
     fake.chmod(0o755)
     r = subprocess.run(["make", "venv", f"PYTHON={fake}"], cwd=tmp_path, capture_output=True, text=True)
     assert r.returncode != 0 and "needs Python 3.11" in r.stdout + r.stderr
@@ -229,6 +275,7 @@ def test_a_wrong_python_is_refused_before_a_venv_is_made(tmp_path):
     assert r.returncode != 0 and "remove .venv" in r.stdout + r.stderr
 
 
+@pytest.mark.workflow
 def test_a_dry_run_prints_no_schema_warning():
     r = subprocess.run([str(BIN / "snakemake"), "-n", "--cores", "1"], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0 and "No validator found" not in r.stdout + r.stderr

@@ -1,4 +1,5 @@
 """theory: modes, the exact event-driven solver and the 10-particle claims (Sec. III)."""
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -23,8 +24,9 @@ def dop853(n, t_end):
     y0[n] = 1.0
     opening = lambda t, y, n: y[0] - y[1]
     opening.direction = -1
-    return solve_ivp(one_sided_rhs, (0, t_end), y0, method="DOP853", rtol=1e-12, atol=1e-14,
-                     args=(n,), events=[opening])
+    return solve_ivp(
+        one_sided_rhs, (0, t_end), y0, method="DOP853", rtol=1e-12, atol=1e-14, args=(n,), events=[opening]
+    )
 
 
 @pytest.mark.parametrize("n", [1, 2, 7, 10])
@@ -72,10 +74,10 @@ def test_solver_conserves_energy_and_momentum(n):
     sol = solve_chain(n, times=np.linspace(0, 1.5 * n, 200))
     v, u = sol.velocities, sol.displacements
     comp = np.clip(u[:, :-1] - u[:, 1:], 0, None)
-    energy = 0.5 * (v ** 2).sum(axis=1) + 0.5 * (comp ** 2).sum(axis=1)
+    energy = 0.5 * (v**2).sum(axis=1) + 0.5 * (comp**2).sum(axis=1)
     assert np.abs(energy - 0.5).max() < 1e-12
     assert np.abs(v.sum(axis=1) - 1.0).max() < 1e-12
-    assert abs(0.5 * (sol.final_velocities ** 2).sum() - 0.5) < 1e-12
+    assert abs(0.5 * (sol.final_velocities**2).sum() - 0.5) < 1e-12
 
 
 def test_single_particle_and_pair_are_exact():

@@ -1,6 +1,4 @@
 """Numerical stability at the extremes: scales, sizes, MPI, the ghost cutoff (issue 5)."""
-import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,8 +18,15 @@ def final_scaled(tmp, scene):
 
 
 # Each of k, m and v0 over 1e-6..1e6, with v0/omega kept inside the allowed window.
-SCALES = [(1e6, 1.0, 10.0), (1e-6, 1.0, 1e-5), (1.0, 1e6, 1e-5), (1.0, 1e-6, 10.0), (1.0, 1.0, 1e-6),
-          (1e6, 1e-6, 1e4), (1e-6, 1e6, 1e-8)]
+SCALES = [
+    (1e6, 1.0, 10.0),
+    (1e-6, 1.0, 1e-5),
+    (1.0, 1e6, 1e-5),
+    (1.0, 1e-6, 10.0),
+    (1.0, 1.0, 1e-6),
+    (1e6, 1e-6, 1e4),
+    (1e-6, 1e6, 1e-8),
+]
 
 
 @pytest.mark.parametrize("k,m,v0", SCALES)
@@ -34,14 +39,13 @@ def test_scaled_results_do_not_depend_on_k_m_v0(tmp_path, ten_scene, k, m, v0):
     ref = dict(ten_scene, contact_model="pair")
     exact = solve_chain(10).final_velocities
     got, base = final_scaled(tmp_path / "s", scene), final_scaled(tmp_path / "b", ref)
-    roundoff = 10 * scene["d"] * 2.0 ** -52 / (v0 / np.sqrt(k / m))
+    roundoff = 10 * scene["d"] * 2.0**-52 / (v0 / np.sqrt(k / m))
     assert np.abs(got - base).max() < 1e-9 + 100 * roundoff
     assert np.abs(got - exact).max() < 5e-5
 
 
 def test_scales_outside_the_physics_are_refused(config):
-    for v0, frag in ((1e6, "particles cannot pass through each other"),
-                     (1e-16, "round-off of absolute positions")):
+    for v0, frag in ((1e6, "particles cannot pass through each other"), (1e-16, "round-off of absolute positions")):
         config["x-material"] = None
         for name in config["scenes"]:
             config["scenes"][name]["v0"] = v0
@@ -65,8 +69,9 @@ def test_smallest_chains_match_the_exact_answers(tmp_path, ten_scene, n, model):
 
 def _mpi_scene(ten_scene, model):
     # v0/omega = 0.1 d (the largest allowed) and omega t = 40: bonds stretch to 8 d.
-    return dict(ten_scene, n=200, v0=0.1, omega_t_end=40.0, frame_times=[20.0], contact_model=model,
-                frame_interval=None)
+    return dict(
+        ten_scene, n=200, v0=0.1, omega_t_end=40.0, frame_times=[20.0], contact_model=model, frame_interval=None
+    )
 
 
 def _clean(scene):
@@ -90,8 +95,9 @@ def test_the_ghost_cutoff_covers_the_longest_bond_of_a_fragmenting_chain(tmp_pat
     bond model runs, matches serial, and no bond ever grew longer than the cutoff."""
     from lammps_inputs.chain import ghost_cutoff
 
-    scene = _clean(dict(_mpi_scene(ten_scene, "bond"), n=20, omega_t_end=200.0,
-                        frame_times=list(np.arange(10.0, 200.0, 10.0))))
+    scene = _clean(
+        dict(_mpi_scene(ten_scene, "bond"), n=20, omega_t_end=200.0, frame_times=list(np.arange(10.0, 200.0, 10.0)))
+    )
     serial = read_dump(dump_of(run_chain(tmp_path / "serial", scene)))
     mpi = read_dump(dump_of(run_chain(tmp_path / "mpi", scene, launcher=(str(BIN / "mpirun"), "-np", "2"))))
     assert np.abs(serial["vx"] - mpi["vx"]).max() <= 1e-10 * 0.1
@@ -116,7 +122,7 @@ def test_the_one_float32_stage_feeds_no_claim(tmp_path, ten_scene):
     ts = uni.trajectory[-1]
     lattice = np.arange(840) * scene["d"]
     loss32 = np.abs(ts.positions[:, 0].astype(np.float64) - (lattice + ts.data["ux"])).max()
-    assert 0 < loss32 <= 840 * scene["d"] * 2.0 ** -24
+    assert 0 < loss32 <= 840 * scene["d"] * 2.0**-24
     # Where the pulse is near 800 d, float32 spacing is 6.1e-5 d = 6.1e-3 v0/omega.
     worst = float(np.spacing(np.float32(800.0)))
     assert worst / (scene["v0"] / np.sqrt(scene["k"] / scene["m"])) > 1e-3

@@ -1,4 +1,5 @@
 """HDF5 records: float64 round trip, units, provenance, atomic writes, divergence."""
+
 import h5py
 import numpy as np
 import pytest
@@ -10,8 +11,11 @@ from .conftest import dump_of, run_chain
 
 def test_round_trip_is_float64_with_units(tmp_path):
     rng = np.random.default_rng(0)
-    data = {"time": np.linspace(0, 1, 5), "displacement": rng.normal(size=(5, 3)) * 1e-3 + 1e3,
-            "velocity": rng.normal(size=(5, 3))}
+    data = {
+        "time": np.linspace(0, 1, 5),
+        "displacement": rng.normal(size=(5, 3)) * 1e-3 + 1e3,
+        "velocity": rng.normal(size=(5, 3)),
+    }
     write_run(tmp_path / "r.h5", data, {"scene": {"n": 3}, "note": "x"})
     back = read_run(tmp_path / "r.h5")
     for key in data:
@@ -33,8 +37,7 @@ def test_failed_write_keeps_the_existing_record(tmp_path):
 def test_store_records_provenance_and_scaled_units(tmp_path, ten_scene):
     scene = dict(ten_scene, k=4.0, m=1.0, v0=0.02)  # omega = 2: times scale by 2
     run = run_chain(tmp_path, scene)
-    attrs = store_run(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene,
-                      "cfg", run / "run.h5")
+    attrs = store_run(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene, "cfg", run / "run.h5")
     rec = read_run(run / "run.h5")
     assert rec["attrs"]["lammps_version"].startswith("22 Jul 2025")
     assert len(rec["attrs"]["input_sha256"]) == 64 and rec["attrs"]["config_sha256"] == "cfg"
@@ -52,6 +55,5 @@ def test_a_diverging_run_is_refused(tmp_path, ten_scene):
     scene = dict(ten_scene, omega_dt=1.02, frame_interval=1.02, omega_t_end=60.0)  # beyond the limit
     run = run_chain(tmp_path, scene)
     with pytest.raises(DivergedRunError, match="diverged"):
-        store_run(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene,
-                  "cfg", run / "run.h5")
+        store_run(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene, "cfg", run / "run.h5")
     assert not (run / "run.h5").exists()

@@ -1,4 +1,5 @@
 """theory: the claims registry, the profile, the wave equation and the pulse laws (Secs. III-VII)."""
+
 import ast
 import json
 import subprocess
@@ -93,9 +94,31 @@ def test_findings_are_explained_by_the_printed_t_star():
 
 def test_registry_covers_sections_iii_to_vii():
     where = " ".join(c["where"] for c in registry.claims())
-    for ref in ("Table I", "Table II", "Table III", "Eq. 9", "Eq. 10", "Eqs. 15a", "Eq. 20", "Eq. 21",
-                "Eq. 23", "Eq. 25", "Eq. 33", "Eq. 34", "Eq. 38", "Eq. 39", "Eq. 40", "Eq. 41",
-                "Sec. IV", "Sec. V", "Fig. 7", "Fig. 9", "Fig. 10", "Fig. 11", "Fig. 12"):
+    for ref in (
+        "Table I",
+        "Table II",
+        "Table III",
+        "Eq. 9",
+        "Eq. 10",
+        "Eqs. 15a",
+        "Eq. 20",
+        "Eq. 21",
+        "Eq. 23",
+        "Eq. 25",
+        "Eq. 33",
+        "Eq. 34",
+        "Eq. 38",
+        "Eq. 39",
+        "Eq. 40",
+        "Eq. 41",
+        "Sec. IV",
+        "Sec. V",
+        "Fig. 7",
+        "Fig. 9",
+        "Fig. 10",
+        "Fig. 11",
+        "Fig. 12",
+    ):
         assert ref in where, ref
     hsj = {c["id"]: c["hsj"] for c in registry.claims() if "hsj" in c}
     assert hsj["rebound.coefficient"] == -0.158 and hsj["flyoff.count_coefficient"] == 1.5
@@ -103,8 +126,19 @@ def test_registry_covers_sections_iii_to_vii():
 
 
 def test_theory_imports_only_numpy_and_scipy():
-    allowed = {"numpy", "scipy", "__future__", "dataclasses", "functools", "importlib", "tomllib",
-               "math", "argparse", "json", "sys"}
+    allowed = {
+        "numpy",
+        "scipy",
+        "__future__",
+        "dataclasses",
+        "functools",
+        "importlib",
+        "tomllib",
+        "math",
+        "argparse",
+        "json",
+        "sys",
+    }
     for path in (ROOT / "theory").glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.Import):
@@ -175,8 +209,7 @@ def test_scaled_results_do_not_depend_on_k_m_v0(k, m, v0):
     y0[n] = v0
     opening = lambda t, y: y[0] - y[1]
     opening.direction = -1
-    r = solve_ivp(rhs, (0, 15 / omega), y0, method="DOP853", rtol=1e-12, atol=1e-14 * v0 / omega,
-                  events=[opening])
+    r = solve_ivp(rhs, (0, 15 / omega), y0, method="DOP853", rtol=1e-12, atol=1e-14 * v0 / omega, events=[opening])
     sol = solve_chain(n)
     assert np.abs(r.y[n:, -1] / v0 - sol.final_velocities).max() < 1e-8
     assert abs(r.t_events[0][0] * omega - sol.t_star) < 1e-8
@@ -190,7 +223,7 @@ def test_wave_coefficients_approach_the_taylor_series():
     p12 = wave.wave_coefficients(12)
     assert abs(p12[3] / taylor[3] - 1) < abs(p7[3] / taylor[3] - 1)
     q = np.linspace(0.05, 0.5, 10)
-    assert np.abs(wave.dispersion_eq19(q) - 4 * np.sin(q / 2) ** 2).max() < 0.5 ** 6 / 360 * 1.01
+    assert np.abs(wave.dispersion_eq19(q) - 4 * np.sin(q / 2) ** 2).max() < 0.5**6 / 360 * 1.01
 
 
 def test_profile_reproduces_the_seven_chain_before_t_star():
@@ -241,8 +274,11 @@ def test_eq10_middle_branch_reproduces_the_exact_motion_of_particle_2():
     phase = np.arctan2(q[1:], p[1:] / lam)  # amplitude x sin(lam tau + phase), sign in phi_j(2)
     j = np.arange(9)
     phi = np.cos(j * np.pi * 0.5 / 9) * np.where(j == 0, 1 / 3, np.sqrt(2 / 9))
-    branch = (start.displacements[0, 1:].mean() + drift * tau
-              + (np.sign(phi[1:]) * amp * np.sin(lam * tau[:, None] + phase)).sum(axis=1))
+    branch = (
+        start.displacements[0, 1:].mean()
+        + drift * tau
+        + (np.sign(phi[1:]) * amp * np.sin(lam * tau[:, None] + phase)).sum(axis=1)
+    )
     assert np.abs(branch - exact.displacements[:, 1]).max() < 1e-9
 
 

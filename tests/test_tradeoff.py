@@ -1,4 +1,5 @@
 """Speed against accuracy: records, the fitted order, Richardson, and costs at accuracy."""
+
 import numpy as np
 
 from analysis import tradeoff as tr
@@ -8,10 +9,12 @@ from theory.exact import solve_chain
 def fake_run(odt, error_scale=1.0):
     """A run whose final velocities miss the exact ones by error_scale * dt^2 (a Verlet model)."""
     exact = solve_chain(10).final_velocities
-    v = exact + error_scale * odt ** 2 * np.linspace(-1, 1, 10)
+    v = exact + error_scale * odt**2 * np.linspace(-1, 1, 10)
     steps = int(round(13 / odt))
-    return {"velocity": v[None, :], "attrs": {"scene": {"omega_dt": odt, "n": 10},
-                                              "cost": {"wall_s": 0.1, "atom_steps": 10 * steps}}}
+    return {
+        "velocity": v[None, :],
+        "attrs": {"scene": {"omega_dt": odt, "n": 10}, "cost": {"wall_s": 0.1, "atom_steps": 10 * steps}},
+    }
 
 
 def test_records_order_and_richardson():
@@ -26,12 +29,22 @@ def test_records_order_and_richardson():
     assert all(r["error_max"] < 1e-12 for r in rich)
     assert rich[0]["atom_steps"] == verlet[0]["atom_steps"] + verlet[1]["atom_steps"]
     assert abs(tr.fitted_order(recs, "ten_particle") - 2.0) < 1e-9
-    assert set(recs[0]) == {"scene", "omega_dt", "method", "error_max", "error_rms", "reference", "wall_s",
-                            "atom_steps"}
+    assert set(recs[0]) == {
+        "scene",
+        "omega_dt",
+        "method",
+        "error_max",
+        "error_rms",
+        "reference",
+        "wall_s",
+        "atom_steps",
+    }
 
 
 def test_cost_at_accuracy_interpolates_in_log_log():
-    recs = [{"scene": "c", "method": "verlet", "atom_steps": s, "error_max": e}
-            for s, e in ((100, 1e-2), (1000, 1e-4), (10000, 1e-6))]
-    assert abs(tr.cost_at_accuracy(recs, "c", "verlet", 1e-5) - 10 ** 3.5) < 1e-6
+    recs = [
+        {"scene": "c", "method": "verlet", "atom_steps": s, "error_max": e}
+        for s, e in ((100, 1e-2), (1000, 1e-4), (10000, 1e-6))
+    ]
+    assert abs(tr.cost_at_accuracy(recs, "c", "verlet", 1e-5) - 10**3.5) < 1e-6
     assert tr.cost_at_accuracy(recs, "c", "verlet", 1e-8) is None

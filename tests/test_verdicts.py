@@ -1,4 +1,5 @@
 """The verdict layer: law records from limits, one record per claim, one sentence per case."""
+
 import itertools
 
 import numpy as np
@@ -10,10 +11,21 @@ from theory import registry
 
 def _scene_record(claim, x, y, y2, sim_at_range=1.0, sigma=1e-3, verdict="fail", sy=None):
     entry = registry.claim(claim)
-    return {"claim": claim, "scene": entry["scene"], "paper": entry["printed"], "theory": registry.compute(entry),
-            "simulation": sim_at_range, "uncertainty": sigma, "tolerance": 0.01, "verdict": verdict,
-            "difference": 0.0, "tolerance_reason": "", "cost": {"wall_s": 1.0, "atom_steps": 1},
-            "fit_range": "N = 200..1000", "series": {"dt": [x, y, sy], "2dt": [x, y2, sy]}}
+    return {
+        "claim": claim,
+        "scene": entry["scene"],
+        "paper": entry["printed"],
+        "theory": registry.compute(entry),
+        "simulation": sim_at_range,
+        "uncertainty": sigma,
+        "tolerance": 0.01,
+        "verdict": verdict,
+        "difference": 0.0,
+        "tolerance_reason": "",
+        "cost": {"wall_s": 1.0, "atom_steps": 1},
+        "fit_range": "N = 200..1000",
+        "series": {"dt": [x, y, sy], "2dt": [x, y2, sy]},
+    }
 
 
 N = np.geomspace(100, 1e4, 12)
@@ -29,7 +41,7 @@ def test_a_drifting_coefficient_fails():
 
 
 def test_a_converging_coefficient_passes():
-    y = (1.386 + 0.05 * N ** -0.5) * N ** (-1 / 6)
+    y = (1.386 + 0.05 * N**-0.5) * N ** (-1 / 6)
     r, _ = verdicts.law_record(_scene_record("flyoff.end_velocity_coefficient", N, y, y), None)
     assert r["verdict"] == "pass", r["asymptotic"]
     assert abs(r["asymptotic"]["value"] - 1.386) < r["asymptotic"]["uncertainty"]
@@ -37,7 +49,7 @@ def test_a_converging_coefficient_passes():
 
 def test_a_coefficient_converging_elsewhere_fails_with_its_crossing():
     """Converging to 1.406 from below: it passes through 1.386 on the way (the crossing), then fails."""
-    y = (1.406 - 0.3 * N ** -0.5) * N ** (-1 / 6)
+    y = (1.406 - 0.3 * N**-0.5) * N ** (-1 / 6)
     r, _ = verdicts.law_record(_scene_record("flyoff.end_velocity_coefficient", N, y, y), None)
     assert r["verdict"] == "fail" and abs(r["asymptotic"]["value"] - 1.406) < 1e-3
     assert r["printed_value_matches_at"] == pytest.approx((0.3 / 0.02) ** 2, rel=0.05)
@@ -53,14 +65,23 @@ def test_a_truncation_in_the_last_digit():
     assert "last digit" in text and "8e-05" in text and "ontradict" not in text
 
 
-CLASSES = {"simulation": ["agree", "last_digit", "contradict", "no_limit"],
-           "theory": ["agree", "last_digit", "contradict"], "simulation_theory": ["agree", "differ"]}
+CLASSES = {
+    "simulation": ["agree", "last_digit", "contradict", "no_limit"],
+    "theory": ["agree", "last_digit", "contradict"],
+    "simulation_theory": ["agree", "differ"],
+}
 
 
 @pytest.mark.parametrize("sim,th,st", list(itertools.product(*CLASSES.values())))
 def test_every_case_has_one_sentence_that_agrees_with_its_verdict(sim, th, st):
-    c = {"simulation": sim, "theory": th, "simulation_theory": st, "rel_simulation": 0.01, "rel_theory": 0.02,
-         "rel_simulation_theory": 0.03}
+    c = {
+        "simulation": sim,
+        "theory": th,
+        "simulation_theory": st,
+        "rel_simulation": 0.01,
+        "rel_theory": 0.02,
+        "rel_simulation_theory": 0.03,
+    }
     text = report.sentence(c, 1.0, 1.01, 1.02, why="a reason")
     assert text.count(".") >= 1 and text
     first = text.split(":")[0] + text.split(";")[0]
@@ -83,15 +104,28 @@ def test_one_record_per_claim_and_every_measured_claim_has_one():
             continue
         v = registry.compute(entry)
         if "limit" in entry:
-            y = np.full(N.size, float(v)) * (N ** registry.EXPONENTS[entry["limit"]["power"]]
-                                             if entry["limit"]["quantity"] == "coefficient" else 1.0)
+            y = np.full(N.size, float(v)) * (
+                N ** registry.EXPONENTS[entry["limit"]["power"]] if entry["limit"]["quantity"] == "coefficient" else 1.0
+            )
             if entry["limit"]["quantity"] == "exponent":
                 y = N ** float(v)
             scene_records.append(_scene_record(entry["id"], N, y, y, sim_at_range=float(v)))
         else:
-            scene_records.append({"claim": entry["id"], "scene": entry["scene"], "paper": entry["printed"],
-                                  "theory": v, "simulation": v, "uncertainty": 1e-6, "verdict": "pass",
-                                  "tolerance": 1e-3, "difference": 0.0, "tolerance_reason": "", "cost": {}})
+            scene_records.append(
+                {
+                    "claim": entry["id"],
+                    "scene": entry["scene"],
+                    "paper": entry["printed"],
+                    "theory": v,
+                    "simulation": v,
+                    "uncertainty": 1e-6,
+                    "verdict": "pass",
+                    "tolerance": 1e-3,
+                    "difference": 0.0,
+                    "tolerance_reason": "",
+                    "cost": {},
+                }
+            )
     records, figures = verdicts.final_records(scene_records)
     ids = [r["claim"] for r in records]
     assert len(ids) == len(set(ids)) == len([c for c in registry.claims() if "observable" in c])

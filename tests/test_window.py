@@ -1,5 +1,6 @@
 """The moving window (issue 7): against the exact solver and the full chain, its margins,
 its guards, its refusals and Verlet's long-time dispersion."""
+
 import numpy as np
 import pytest
 
@@ -130,18 +131,21 @@ def test_a_late_recontact_is_caught_and_the_default_margin_prevents_it(monkeypat
         run_window(2000.0, omega_dt=0.1, swap_tolerance=0.0)
     monkeypatch.undo()
     r = run_window(2000.0, omega_dt=0.1)
-    assert r.atoms_max < 110 and r.max_swap_ratio <= window.SWAP_FLOOR * 0.1 ** 2
+    assert r.atoms_max < 110 and r.max_swap_ratio <= window.SWAP_FLOOR * 0.1**2
 
 
-@pytest.mark.parametrize("kwargs, match", [
-    ({"tolerance": 1e-8}, r"tolerance = 1e-08: .*allowed range \[1e-07, 0.01\)"),
-    ({"tolerance": 0.05}, r"allowed range \[1e-07, 0.01\)"),
-    ({"swap_tolerance": 1e-4, "omega_dt": 0.05}, r"swap_tolerance = 0.0001: allowed range \[0.02, 0.05\]"),
-    ({"behind": -1.0}, r"behind = -1.0 Airy lengths: allowed range \[0, 20\]"),
-    ({"ahead": 30.0}, r"ahead = 30.0 Airy lengths: allowed range \[0, 20\]"),
-    ({"omega_dt": 1.0}, r"omega_dt = 1.0: allowed range \(0, 1\)"),
-    ({"n_max": 1}, r"n_max = 1: allowed range \[2, inf\)"),
-])
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"tolerance": 1e-8}, r"tolerance = 1e-08: .*allowed range \[1e-07, 0.01\)"),
+        ({"tolerance": 0.05}, r"allowed range \[1e-07, 0.01\)"),
+        ({"swap_tolerance": 1e-4, "omega_dt": 0.05}, r"swap_tolerance = 0.0001: allowed range \[0.02, 0.05\]"),
+        ({"behind": -1.0}, r"behind = -1.0 Airy lengths: allowed range \[0, 20\]"),
+        ({"ahead": 30.0}, r"ahead = 30.0 Airy lengths: allowed range \[0, 20\]"),
+        ({"omega_dt": 1.0}, r"omega_dt = 1.0: allowed range \(0, 1\)"),
+        ({"n_max": 1}, r"n_max = 1: allowed range \[2, inf\)"),
+    ],
+)
 def test_margins_that_cannot_meet_the_tolerance_are_refused(kwargs, match):
     with pytest.raises(ValueError, match=match):
         run_window(10.0, **kwargs)
@@ -153,7 +157,7 @@ def test_verlet_dispersion_series():
 
     q = np.linspace(1e-3, 0.02, 20)
     for h in (0.05, 0.2, 0.5):
-        beta = np.polyfit(q, (q - verlet_dispersion(q, h)) / q ** 3, 1)[1]
+        beta = np.polyfit(q, (q - verlet_dispersion(q, h)) / q**3, 1)[1]
         assert abs(24 * beta - verlet_cubic_ratio(h)) < 1e-5
 
 
@@ -166,8 +170,9 @@ def test_verlet_biases_the_pulse_by_a_constant_factor():
     times = [300.0, 1000.0, 3000.0]
     fine, coarse = (run_window(3000.0, omega_dt=h, samples=times).samples for h in (0.05, 0.25))
     bias = np.array([c["peak"] / f["peak"] - 1 for f, c in zip(fine, coarse)])
-    estimate = (1 + verlet_dispersion_bias(0.25, AMPLITUDE_EXPONENT)) / \
-        (1 + verlet_dispersion_bias(0.05, AMPLITUDE_EXPONENT)) - 1
+    estimate = (1 + verlet_dispersion_bias(0.25, AMPLITUDE_EXPONENT)) / (
+        1 + verlet_dispersion_bias(0.05, AMPLITUDE_EXPONENT)
+    ) - 1
     assert np.ptp(bias) < 0.1 * bias.mean()
     assert 1.0 * estimate < bias.mean() < 2.0 * estimate
 
@@ -180,15 +185,32 @@ def test_the_benchmark_prints_one_json_object():
 
     from .conftest import ROOT
 
-    out = subprocess.run([sys.executable, str(ROOT / "bench/window.py"), "--omega-t", "200", "--json"],
-                         capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "bench/window.py"), "--omega-t", "200", "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=ROOT,
+    ).stdout
     rec = json.loads(out)
-    assert set(rec) == {"omega_t", "omega_dt", "wall_s", "atom_steps", "atoms_max", "rebound_velocities",
-                        "peak_velocity", "forward_momentum"}
+    assert set(rec) == {
+        "omega_t",
+        "omega_dt",
+        "wall_s",
+        "atom_steps",
+        "atoms_max",
+        "rebound_velocities",
+        "peak_velocity",
+        "forward_momentum",
+    }
     assert rec["omega_t"] == 200 and rec["atoms_max"] < 100 and len(rec["rebound_velocities"]) > 150
     assert rec["rebound_velocities"][0] == pytest.approx(-0.1323, abs=2e-4)
-    bad = subprocess.run([sys.executable, str(ROOT / "bench/window.py"), "--omega-t", "-5", "--json"],
-                         capture_output=True, text=True, cwd=ROOT)
+    bad = subprocess.run(
+        [sys.executable, str(ROOT / "bench/window.py"), "--omega-t", "-5", "--json"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
     assert bad.returncode == 2 and "--omega-t = -5.0: allowed range (0, 1e+06]" in bad.stderr
 
 

@@ -1,4 +1,5 @@
 """End to end: the Snakemake workflow on a tiny config in a temporary directory."""
+
 import json
 from pathlib import Path
 
@@ -9,12 +10,21 @@ import yaml
 from tests.conftest import snakemake, tiny_config
 
 ROOT = Path(__file__).resolve().parent.parent
-FIELDS = {"claim", "scene", "paper", "theory", "simulation", "difference", "tolerance",
-          "tolerance_reason", "verdict", "note", "cost"}
+FIELDS = {
+    "claim",
+    "scene",
+    "paper",
+    "theory",
+    "simulation",
+    "difference",
+    "tolerance",
+    "tolerance_reason",
+    "verdict",
+    "note",
+    "cost",
+}
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
-
-
 
 
 @pytest.fixture(scope="module")
@@ -42,13 +52,16 @@ def test_every_simulated_claim_has_a_verdict(tiny_run):
     for r in laws:  # the verdict is the limit's: a law without one never passes
         assert "value" in r["asymptotic"] or r["verdict"] == "fail"
     hsj = {r["claim"]: r["hsj_inside"] for r in records if "hsj" in r}
-    assert set(hsj) == {"rebound.coefficient", "flyoff.count_coefficient", "flyoff.end_velocity_coefficient",
-                        "flyoff.end_velocity_crest"}
+    assert set(hsj) == {
+        "rebound.coefficient",
+        "flyoff.count_coefficient",
+        "flyoff.end_velocity_coefficient",
+        "flyoff.end_velocity_crest",
+    }
 
 
 def test_verdicts_of_the_ten_particle_scene(tiny_run):
-    records = [r for r in json.loads((tiny_run / "results/verdicts.json").read_text())
-               if r["scene"] == "ten_particle"]
+    records = [r for r in json.loads((tiny_run / "results/verdicts.json").read_text()) if r["scene"] == "ten_particle"]
     by_id = {r["claim"]: r for r in records}
     assert {"n10.t_star", "n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"} <= set(by_id)
     for r in records:
@@ -107,7 +120,12 @@ def test_a_failing_run_keeps_earlier_results(tiny_run, tmp_path):
 def test_tradeoff_table_and_report_section(tiny_run):
     records = json.loads((tiny_run / "results/tradeoff.json").read_text())
     assert {(r["method"], r["omega_dt"]) for r in records} == {
-        ("verlet", 0.01), ("verlet", 0.02), ("verlet", 0.04), ("richardson", 0.02), ("richardson", 0.04)}
+        ("verlet", 0.01),
+        ("verlet", 0.02),
+        ("verlet", 0.04),
+        ("richardson", 0.02),
+        ("richardson", 0.04),
+    }
     err = {r["omega_dt"]: r["error_max"] for r in records if r["method"] == "verlet"}
     assert 2.5 < err[0.02] / err[0.01] < 6.5  # dt^2
     md = (tiny_run / "results/report.md").read_text()
@@ -139,7 +157,7 @@ def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_run):
     before = numbers(tiny_run)
     h5 = tiny_run / "results/pulse/n140/dt/run.h5"
     data = h5.read_bytes()
-    h5.write_bytes(data[:len(data) // 2])
+    h5.write_bytes(data[: len(data) // 2])
     r = snakemake(tiny_run, tiny_run / "tiny.yaml")
     assert r.returncode != 0 and str(h5.relative_to(tiny_run)) in r.stdout + r.stderr
     assert not h5.exists()
@@ -151,5 +169,7 @@ def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_run):
 
 def numbers(work) -> dict:
     """Each claim's verdict and numbers (the wall-clock cost left out: it is measured anew)."""
-    return {r["claim"]: {k: v for k, v in r.items() if k != "cost"}
-            for r in json.loads((work / "results/verdicts.json").read_text())}
+    return {
+        r["claim"]: {k: v for k, v in r.items() if k != "cost"}
+        for r in json.loads((work / "results/verdicts.json").read_text())
+    }

@@ -5,6 +5,7 @@
 
 Bad arguments give a one-line message and exit code 2.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -31,8 +32,10 @@ def _positive_int(text: str) -> int:
     except ValueError:
         raise argparse.ArgumentTypeError(f"--n = {text!r}: allowed range [1, {MAX_N}], a whole number") from None
     if not 1 <= n <= MAX_N:
-        raise argparse.ArgumentTypeError(f"--n = {n}: allowed range [1, {MAX_N}] (the exact solver's cost grows "
-                                         f"as about N^1.5: N = 2000 takes 20 s here)")
+        raise argparse.ArgumentTypeError(
+            f"--n = {n}: allowed range [1, {MAX_N}] (the exact solver's cost grows "
+            f"as about N^1.5: N = 2000 takes 20 s here)"
+        )
     return n
 
 
@@ -52,22 +55,35 @@ def main(argv=None) -> int:
         rows = []
         for entry in claims():
             value = compute(entry)
-            rows.append({"id": entry["id"], "where": entry["where"], "printed": entry["printed"],
-                         "computed": value, "agrees": agrees(entry, value),
-                         **({"hsj": entry["hsj"]} if "hsj" in entry else {})})
+            rows.append(
+                {
+                    "id": entry["id"],
+                    "where": entry["where"],
+                    "printed": entry["printed"],
+                    "computed": value,
+                    "agrees": agrees(entry, value),
+                    **({"hsj": entry["hsj"]} if "hsj" in entry else {}),
+                }
+            )
         if a.json:
             print(json.dumps(rows, indent=1))
         else:
             for r in rows:
                 comp = np.round(np.asarray(r["computed"], float), 6)
-                print(f"{'agrees  ' if r['agrees'] else 'DIFFERS '} {r['id']:34s} printed {r['printed']} "
-                      f"computed {comp.tolist()}")
+                print(
+                    f"{'agrees  ' if r['agrees'] else 'DIFFERS '} {r['id']:34s} printed {r['printed']} "
+                    f"computed {comp.tolist()}"
+                )
     else:
         from .exact import solve_chain
 
         sol = solve_chain(a.n)
-        out = {"n": a.n, "final_velocities": sol.final_velocities.tolist(),
-               "detach_times": sol.detach_times.tolist(), "t_star": sol.t_star}
+        out = {
+            "n": a.n,
+            "final_velocities": sol.final_velocities.tolist(),
+            "detach_times": sol.detach_times.tolist(),
+            "t_star": sol.t_star,
+        }
         if a.json:
             print(json.dumps(out))
         else:

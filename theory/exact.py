@@ -17,6 +17,7 @@ values and slopes at both ends of each step flags any pair that might cross with
 then each flagged pair is sampled exactly and its crossing refined with Brent's method
 to round-off.  The solver stops when no contact is left and no gap can ever close.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -105,8 +106,7 @@ class _State:
         that round-off does not random-walk the energy and momentum of a cluster.
         """
         self.u, self.v = u, v
-        self.modes = modes if modes is not None else [
-            (to_modes(u[a:b]), to_modes(v[a:b])) for a, b in self.clusters]
+        self.modes = modes if modes is not None else [(to_modes(u[a:b]), to_modes(v[a:b])) for a, b in self.clusters]
 
     def advanced(self, tau: float, with_modes: bool = False):
         """State after tau (and, on request, the clusters' modal coordinates then)."""
@@ -147,7 +147,7 @@ def _hermite_min(f0, d0, f1, d1, h):
     with np.errstate(divide="ignore", invalid="ignore"):
         for r in ((-b + sq) / (2 * a), (-b - sq) / (2 * a), -c / np.where(b != 0, b, np.inf)):
             r = np.where(ok & np.isfinite(r) & (r > 0) & (r < 1), r, 0.0)
-            best = np.minimum(best, c0 + c1 * r + c2 * r * r + c3 * r ** 3)
+            best = np.minimum(best, c0 + c1 * r + c2 * r * r + c3 * r**3)
     return best
 
 
@@ -240,7 +240,7 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
                 lo = taus[left[-1]]
                 root = brentq(fun, lo, taus[k], xtol=1e-15, rtol=4 * np.finfo(float).eps)
             else:  # every earlier sample sits inside the round-off band (-eps, 0)
-                root = brentq(lambda x: fun(x) + eps, 0.0, taus[k], xtol=1e-15)
+                root = brentq(lambda x, fun=fun, eps=eps: fun(x) + eps, 0.0, taus[k], xtol=1e-15)
             if best_tau is None or root < best_tau:
                 best_tau, best_i = root, i
 
@@ -265,6 +265,15 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
     # Requested times after the last event: ballistic.
     record_until(np.inf, lambda tt: st.advanced(tt))
     return ChainSolution(
-        n=n, final_velocities=st.v.copy(), detach_times=detach, events=events, times=times,
-        displacements=out_u, velocities=out_v, final_displacements=st.u.copy(),
-        t_end=events[-1][0] if events else 0.0, complete=complete, time=t)
+        n=n,
+        final_velocities=st.v.copy(),
+        detach_times=detach,
+        events=events,
+        times=times,
+        displacements=out_u,
+        velocities=out_v,
+        final_displacements=st.u.copy(),
+        t_end=events[-1][0] if events else 0.0,
+        complete=complete,
+        time=t,
+    )

@@ -8,6 +8,7 @@ L = tridiag(-1, [1, 2, ..., 2, 1], -1).  Its modes are the DCT-II basis:
 
 which is why a cluster can be propagated exactly in O(n log n) with scipy's DCT.
 """
+
 from __future__ import annotations
 
 from functools import lru_cache

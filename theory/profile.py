@@ -4,10 +4,11 @@ Built from the exact n-particle solution before the first detachment (n = 7 in t
 paper): zeta_i = t/n + sum_j b_ij sin(lambda_j t) (Eq. 11), with b_ij and lambda_j from
 theory.modes and t* from theory.exact.  Units: omega = v0 = 1, x in particle indices.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 from scipy.integrate import quad
@@ -62,8 +63,7 @@ class InitialPulse:
     @property
     def crest(self) -> tuple[float, float]:
         """(x_max, g(x_max)): the crest of g between the first particles and the front."""
-        res = minimize_scalar(lambda x: -self.g(x), bounds=(1.0, self.n), method="bounded",
-                              options={"xatol": 1e-12})
+        res = minimize_scalar(lambda x: -self.g(x), bounds=(1.0, self.n), method="bounded", options={"xatol": 1e-12})
         return float(res.x), float(self.g(res.x))
 
     def _zero(self, lo, hi):
@@ -91,8 +91,9 @@ class InitialPulse:
         return float(val)
 
 
-@lru_cache(maxsize=None)
+@cache
 def initial_pulse(n: int = 7) -> InitialPulse:
     """g(x) from the n-particle chain, with t* computed by the exact solver."""
-    return InitialPulse(n=n, amplitudes=fitted_amplitudes(n), frequencies=eigenfrequencies(n)[1:],
-                        t_star=solve_chain(n).t_star)
+    return InitialPulse(
+        n=n, amplitudes=fitted_amplitudes(n), frequencies=eigenfrequencies(n)[1:], t_star=solve_chain(n).t_star
+    )

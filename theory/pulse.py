@@ -12,6 +12,7 @@ Everything follows from the initial profile g(x) (theory.profile) and t* (theory
 
 Units: omega = v0 = 1; positions in particle indices.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -136,7 +137,7 @@ def flyoff_velocity_eq41(n_particle, chain_length, n: int = 7):
     """Eq. 41 as printed: v(n) = 2 a(N) g((n - N)/lambda(N) + x_max + t*)."""
     p = initial_pulse(n)
     y = (np.asarray(n_particle, float) - chain_length) / width(chain_length, n) + shift(n)
-    return flyoff_prefactor(n) * chain_length ** FLYOFF_VELOCITY_EXPONENT * p.g(y)
+    return flyoff_prefactor(n) * chain_length**FLYOFF_VELOCITY_EXPONENT * p.g(y)
 
 
 def flyoff_end_velocity_eq41(n: int = 7) -> float:
@@ -157,15 +158,15 @@ def equipartition_ratio(t: float = 1000.0, n: int = 7) -> float:
     as lambda grows (Eq. 38 keeps only the first Taylor term).
     """
     p = initial_pulse(n)
-    lo = int(np.floor(p.crest[0] + t + rear_coefficient(n) * t ** WIDTH_EXPONENT)) - 2
-    hi = int(np.ceil(p.crest[0] + t + front_coefficient(n) * t ** WIDTH_EXPONENT)) + 2
+    lo = int(np.floor(p.crest[0] + t + rear_coefficient(n) * t**WIDTH_EXPONENT)) - 2
+    hi = int(np.ceil(p.crest[0] + t + front_coefficient(n) * t**WIDTH_EXPONENT)) + 2
     sites = np.arange(lo, hi + 1, dtype=float)
     ke = 0.5 * np.sum(pulse_velocity(sites, t, n) ** 2)
     # Gauss-Legendre on each cell for the compressions.
     xg, wg = np.polynomial.legendre.leggauss(16)
     cells = sites[:-1, None] + 0.5 * (xg[None, :] + 1.0)
     comp = 0.5 * np.sum(wg[None, :] * pulse_velocity(cells, t, n), axis=1)
-    pe = 0.5 * np.sum(comp ** 2)
+    pe = 0.5 * np.sum(comp**2)
     return float(ke / pe)
 
 

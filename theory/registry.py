@@ -3,10 +3,11 @@
 The printed values in the registry are references only: every ``THEORY`` function
 recomputes its claim from first principles.
 """
+
 from __future__ import annotations
 
 import tomllib
-from functools import lru_cache
+from functools import cache, lru_cache
 from importlib import resources
 
 import numpy as np
@@ -17,7 +18,7 @@ from .modes import eigenfrequencies, impact_coefficients, to_modes
 from .profile import initial_pulse
 
 
-@lru_cache(maxsize=None)
+@cache
 def _chain(n: int):
     return solve_chain(n)
 
@@ -125,8 +126,9 @@ def profile_s_coefficients(n: int) -> list[float]:
 def profile_landmark(which: str) -> float:
     """x_f, x_b, x_max or g(x_max) of g(x) (Sec. VI, after Eq. 20)."""
     p = initial_pulse(7)
-    return {"front": lambda: p.front, "rear": lambda: p.rear, "x_max": lambda: p.crest[0],
-            "g_max": lambda: p.crest[1]}[which]()
+    return {"front": lambda: p.front, "rear": lambda: p.rear, "x_max": lambda: p.crest[0], "g_max": lambda: p.crest[1]}[
+        which
+    ]()
 
 
 def pulse_law(law: str) -> float:
@@ -135,10 +137,15 @@ def pulse_law(law: str) -> float:
 
 
 #: The exponents of Eqs. 33, 39-41 and Sec. VII by name; "none" for a law that tends to a constant.
-EXPONENTS = {"amplitude": pulse.AMPLITUDE_EXPONENT, "width": pulse.WIDTH_EXPONENT,
-             "momentum": pulse.MOMENTUM_EXPONENT, "rebound": pulse.REBOUND_EXPONENT,
-             "flyoff_count": pulse.FLYOFF_EXPONENT, "flyoff_velocity": pulse.FLYOFF_VELOCITY_EXPONENT,
-             "none": 0.0}
+EXPONENTS = {
+    "amplitude": pulse.AMPLITUDE_EXPONENT,
+    "width": pulse.WIDTH_EXPONENT,
+    "momentum": pulse.MOMENTUM_EXPONENT,
+    "rebound": pulse.REBOUND_EXPONENT,
+    "flyoff_count": pulse.FLYOFF_EXPONENT,
+    "flyoff_velocity": pulse.FLYOFF_VELOCITY_EXPONENT,
+    "none": 0.0,
+}
 
 
 def pulse_exponent(which: str) -> float:
@@ -172,12 +179,32 @@ def rebound_first_particle_error(n: int, valid: int) -> float:
     return float(np.max(np.abs(1.0 - eta / law)))
 
 
-THEORY = {f.__name__: f for f in (
-    t_star, rebound_velocity, final_velocities, energy_share_last, eigenvalues, b_coefficients,
-    ballistic_intercept, detachment_time, t_star_difference, last_velocity_at_t_star,
-    eq10_drift_velocity, eq10_amplitudes,
-    profile_amplitudes, profile_s_coefficients, profile_landmark, pulse_law, pulse_exponent,
-    wave_coefficients, laplacian_taylor, equipartition_ratio, rebound_first_particle_error)}
+THEORY = {
+    f.__name__: f
+    for f in (
+        t_star,
+        rebound_velocity,
+        final_velocities,
+        energy_share_last,
+        eigenvalues,
+        b_coefficients,
+        ballistic_intercept,
+        detachment_time,
+        t_star_difference,
+        last_velocity_at_t_star,
+        eq10_drift_velocity,
+        eq10_amplitudes,
+        profile_amplitudes,
+        profile_s_coefficients,
+        profile_landmark,
+        pulse_law,
+        pulse_exponent,
+        wave_coefficients,
+        laplacian_taylor,
+        equipartition_ratio,
+        rebound_first_particle_error,
+    )
+}
 
 
 @lru_cache(maxsize=1)

@@ -1,4 +1,5 @@
 """The wave equation of the continuum chain (Sec. V, Eqs. 17-19)."""
+
 from __future__ import annotations
 
 from math import factorial
@@ -30,7 +31,7 @@ def laplacian_taylor(terms: int) -> np.ndarray:
 def dispersion_eq19(q):
     """omega(q)^2 of the truncated wave equation Eq. 19: q^2 - q^4/12."""
     q = np.asarray(q, float)
-    return q ** 2 - q ** 4 * laplacian_taylor(2)[1]
+    return q**2 - q**4 * laplacian_taylor(2)[1]
 
 
 def verlet_dispersion(q, omega_dt: float):
@@ -49,4 +50,4 @@ def verlet_cubic_ratio(omega_dt: float) -> float:
     Series of verlet_dispersion: h sin(q/2) = h q/2 - h q^3/48 + ..., arcsin y = y + y^3/6,
     so Omega = q - q^3/24 + h^2 q^3/24 + O(q^5): beta(0) = 1/24, beta(h) = (1 - h^2)/24.
     """
-    return 1.0 - omega_dt ** 2
+    return 1.0 - omega_dt**2

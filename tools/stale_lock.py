@@ -4,6 +4,7 @@
 every later run would refuse to start.  A lock of a Snakemake still running in the same
 directory is kept (exit 1), so two runs never write the same results.
 """
+
 import os
 import sys
 from pathlib import Path

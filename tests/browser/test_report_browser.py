@@ -4,12 +4,12 @@ The page's own JavaScript builds the report, so the checks run on the DOM after 
 the first page carries the verdict table (one row per claim of verdicts.json, with its
 verdict), and every image on it has loaded.
 """
+
 import json
 import os
 import shutil
 import subprocess
 from html.parser import HTMLParser
-from pathlib import Path
 
 import pytest
 import yaml
@@ -77,8 +77,20 @@ def rendered(tmp_path_factory):
     assert r.returncode == 0, r.stderr[-3000:]
     page = work / "page.html"
     page.write_text((work / "results/report.html").read_text() + IMAGE_CHECK)
-    dom = subprocess.run([chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=20000",
-                          "--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=300)
+    dom = subprocess.run(
+        [
+            chromium(),
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--virtual-time-budget=20000",
+            "--dump-dom",
+            page.as_uri(),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert dom.returncode == 0, dom.stderr[-2000:]
     return work, dom.stdout
 

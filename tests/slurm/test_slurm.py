@@ -4,6 +4,7 @@ Run by ``make test-slurm`` (which installs SLURM from Debian's packages); skippe
 plain ``make test`` unless GCV_SLURM=1.  The fixture starts munged, slurmctld and slurmd
 by hand and stops every daemon it started, by PID, whatever the outcome.
 """
+
 import json
 import os
 import subprocess
@@ -18,8 +19,10 @@ ROOT = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
 CLUSTER = ROOT / "tests/slurm/cluster.sh"
 
-pytestmark = [pytest.mark.slurm,
-              pytest.mark.skipif(os.environ.get("GCV_SLURM") != "1", reason="make test-slurm runs these")]
+pytestmark = [
+    pytest.mark.slurm,
+    pytest.mark.skipif(os.environ.get("GCV_SLURM") != "1", reason="make test-slurm runs these"),
+]
 
 
 @pytest.fixture(scope="module")
@@ -36,9 +39,10 @@ def cluster(tmp_path_factory):
 
 def reduced_config(**lammps) -> dict:
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
-    cfg["scenes"] = {"ten_particle": dict(cfg["scenes"]["ten_particle"], frame_interval=0.1, omega_t_end=12.5),
-                     "short_chains": dict(cfg["scenes"]["short_chains"], n=[6, 7, 10], omega_t_end=12.5,
-                                          frame_interval=0.1)}
+    cfg["scenes"] = {
+        "ten_particle": dict(cfg["scenes"]["ten_particle"], frame_interval=0.1, omega_t_end=12.5),
+        "short_chains": dict(cfg["scenes"]["short_chains"], n=[6, 7, 10], omega_t_end=12.5, frame_interval=0.1),
+    }
     cfg.pop("tradeoff")
     cfg.pop("window")  # plain rules like the others; tests/test_workflow.py runs them locally
     cfg["lammps"].update(lammps)
@@ -48,11 +52,29 @@ def reduced_config(**lammps) -> dict:
 def snakemake(work: Path, cfg: dict, *extra, slurm=True, background=False, profile="slurm"):
     work.mkdir(parents=True, exist_ok=True)
     (work / "cfg.yaml").write_text(yaml.safe_dump(cfg))
-    args = [str(BIN / "snakemake"), "-s", str(ROOT / "Snakefile"), "-d", str(work), "--configfile",
-            str(work / "cfg.yaml"), *extra]
+    args = [
+        str(BIN / "snakemake"),
+        "-s",
+        str(ROOT / "Snakefile"),
+        "-d",
+        str(work),
+        "--configfile",
+        str(work / "cfg.yaml"),
+        *extra,
+    ]
     # Test-only: poll every 2 s (the defaults suit a busy site, not a unit test).
-    args += (["--profile", str(ROOT / "profiles" / profile), "--seconds-between-status-checks", "2",
-              "--slurm-init-seconds-before-status-checks", "2"] if slurm else ["--cores", "2"])
+    args += (
+        [
+            "--profile",
+            str(ROOT / "profiles" / profile),
+            "--seconds-between-status-checks",
+            "2",
+            "--slurm-init-seconds-before-status-checks",
+            "2",
+        ]
+        if slurm
+        else ["--cores", "2"]
+    )
     env = dict(os.environ, PATH=f"{BIN}:{os.environ['PATH']}")
     if background:
         return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
@@ -76,8 +98,10 @@ def test_slurm_run_gives_the_local_verdicts(cluster, tmp_path):
     assert remote.returncode == 0, remote.stdout[-3000:] + remote.stderr[-3000:]
     batch = len(list((tmp_path / "slurm/.snakemake/slurm_logs").rglob("*.log")))
     # Submission overhead, printed for the README (pytest -s): per batch job.
-    print(f"\nlocal {t_local:.1f} s; SLURM {t_slurm:.1f} s in {batch} batch jobs "
-          f"({(t_slurm - t_local) / max(batch, 1):.1f} s overhead per batch job)")
+    print(
+        f"\nlocal {t_local:.1f} s; SLURM {t_slurm:.1f} s in {batch} batch jobs "
+        f"({(t_slurm - t_local) / max(batch, 1):.1f} s overhead per batch job)"
+    )
     assert verdicts(tmp_path / "slurm") == verdicts(tmp_path / "local")
     # The LAMMPS runs went through srun inside batch jobs, grouped.
     log = (tmp_path / "slurm/results/ten_particle/n10/dt/lammps.log").read_text()
