@@ -70,7 +70,7 @@ properties:
   window:
     type: object
     additionalProperties: false
-    description: "the moving window (analysis/window.py): long-time laws, k = m = d = 1"
+    description: "the moving window (lammps_inputs/window.py): long-time laws, k = m = d = 1"
     required: [why, v0, omega_dt, tolerance, ahead, behind, omega_t, samples_per_decade, flyoff_n, run_beyond]
     properties:
       why: {type: string}

@@ -75,7 +75,7 @@ scenes:
     contact_model: pair
     run_beyond: 6.0
 
-# Long times (Eqs. 33, 34, 39-41) with the moving window of analysis/window.py: only the
+# Long times (Eqs. 33, 34, 39-41) with the moving window of lammps_inputs/window.py: only the
 # particles the pulse touches are simulated.  The default horizon keeps `make run` short;
 # `preset: long` (or --config preset=long) takes it to omega t = 10^6 and N = 10^5.
 window:

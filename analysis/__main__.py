@@ -96,9 +96,9 @@ def main(argv=None) -> int:
 
         write_json(a.out, compare_scene(a.scene, a.runs))
     elif a.cmd == "plot":
-        from .plot import PLOTS
+        from .plot import scene_figures
 
-        PLOTS[a.scene](a.runs, a.outdir)
+        scene_figures(a.scene, a.runs, a.outdir)
     elif a.cmd == "verdicts":
         from .report import write_json
         from .verdicts import final_records
@@ -140,10 +140,12 @@ def main(argv=None) -> int:
         cases = {c.split("=")[0]: int(c.split("=")[1]) for c in a.cases}
         build_tradeoff(cases, a.runs, a.out_json, a.out_png)
     elif a.cmd == "window":
-        from .store import write_window
-        from .window import run_window
+        from lammps_inputs.window import run_window
 
-        r = run_window(**a.run["args"])
+        from .observables import window_sample
+        from .store import write_window
+
+        r = run_window(**a.run["args"], sampler=window_sample)
         attrs = {
             "case": a.run["case"],
             "spacing": a.run["spacing"],

@@ -1,4 +1,4 @@
-"""Long-time series from moving-window runs (analysis.window): Eqs. 33, 34, 38-41, Fig. 7.
+"""Long-time series from moving-window runs (lammps_inputs.window): Eqs. 33, 34, 38-41, Fig. 7.
 
 Inputs are window records (analysis.store.read_window) at omega*dt and 2*omega*dt: one
 for the pulse to omega t = T and one per fly-off chain length N.  The output

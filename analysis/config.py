@@ -213,7 +213,7 @@ def resolved_scene(config: dict, name: str) -> dict:
 
 
 def _tradeoff_messages(config: dict) -> list[str]:
-    from theory.registry import _chain
+    from theory.registry import exact_chain
 
     tr, msgs = config["tradeoff"], []
     dts = tr["omega_dts"]
@@ -227,8 +227,8 @@ def _tradeoff_messages(config: dict) -> list[str]:
         key = f"tradeoff.cases.{case}"
         if c["particles"] > c["n"]:
             msgs.append(f"{key}.particles = {c['particles']} exceeds n = {c['n']}; allowed range [1, {c['n']}]")
-        elif case == "ten_particle" and c["omega_t_end"] < _chain(c["n"]).last_detachment + 1:
-            need = _chain(c["n"]).last_detachment + 1
+        elif case == "ten_particle" and c["omega_t_end"] < exact_chain(c["n"]).last_detachment + 1:
+            need = exact_chain(c["n"]).last_detachment + 1
             msgs.append(
                 f"{key}.omega_t_end = {c['omega_t_end']!r} ends before the final velocities; "
                 f"allowed range [{need:.4f}, inf)"
@@ -264,7 +264,7 @@ def window_cases(config: dict) -> list[str]:
 
 
 def window_run(config: dict, case: str, spacing: str) -> dict:
-    """Arguments of analysis.window.run_window for one case and spacing, plus provenance."""
+    """Arguments of lammps_inputs.window.run_window for one case and spacing, plus provenance."""
     from .scenes import SPACINGS
 
     w = resolved_window(config)
@@ -290,8 +290,9 @@ def _window_key(config: dict, name: str) -> str:
 
 def _window_messages(config: dict) -> list[str]:
     """Window values that run_window would refuse, at both spacings, before anything runs."""
+    from lammps_inputs.window import SWAP_FLOOR, check_window_args
+
     from .scenes import SPACINGS
-    from .window import SWAP_FLOOR, check_window_args
 
     w, msgs = resolved_window(config), []
     if w["v0"] > MAX_COMPRESSION_RATIO:

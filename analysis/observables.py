@@ -407,6 +407,27 @@ def flyoff_end_velocity(runs, scene) -> Measured:
     return c
 
 
+def window_sample(t: float, ids, u, v) -> dict:
+    """The moving window's reading of the pulse at one instant (lammps_inputs.window's sampler):
+    crest, peak, edges and KE/PE by pulse_shape, forward momentum and energy, in particle
+    numbers, v0 and v0/omega (Eqs. 33-39)."""
+    rec = {
+        "time": t,
+        "forward_momentum": float(v[v > 0].sum()),
+        "forward_kinetic_energy": float(np.sum(v[v > 0] ** 2)),
+        "first": int(ids[0]),
+        "last": int(ids[-1]),
+    }
+    try:
+        s = pulse_shape(t, u, v)
+    except ObservableError as e:
+        rec["error"] = str(e)
+        return rec
+    off = int(ids[0]) - 1
+    rec.update(crest=s.crest + off, peak=s.peak, rear=s.rear + off, front=s.front + off, energy_ratio=s.energy_ratio)
+    return rec
+
+
 # ----------------------------------------------------------------- series of the asymptotic laws
 
 #: The laws' series start at omega t = 10 and at particle 10, past the impact's transient.

@@ -15,7 +15,7 @@ from theory.exact import solve_chain  # noqa: E402
 from theory.profile import initial_pulse  # noqa: E402
 
 from . import observables as obs  # noqa: E402
-from .scenes import WINDOW_FIGURES  # noqa: E402
+from .scenes import FIGURES, WINDOW_FIGURES  # noqa: E402
 from .store import read_run  # noqa: E402
 
 
@@ -34,32 +34,36 @@ def _save(fig, path: Path, title: str):
     plt.close(fig)
 
 
-def ten_particle(paths, outdir: Path, max_points: int = 60) -> None:
-    """Figs. 2 and 3: displacement and velocity of every particle against omega t."""
-    run = _runs(paths)[10]
-    t, u, v = run["time"], run["displacement"], run["velocity"]
-    n = u.shape[1]
+def _short_chain_figure(run: dict, path: Path, which: str, number: int, label: str, max_points: int = 60) -> None:
+    """Displacements or velocities of every particle of a short chain: theory.exact as lines."""
+    t, sim = run["time"], run[which]
+    n = sim.shape[1]
     fine = np.linspace(0.0, t[-1], 1500)
-    exact = solve_chain(n, times=fine)
+    th = getattr(solve_chain(n, times=fine), {"displacement": "displacements", "velocity": "velocities"}[which])
     every = max(1, t.size // max_points)
     colors = plt.cm.viridis(np.linspace(0, 0.95, n))
-    for name, sim, th, label, no in (
-        ("fig2_displacements.png", u, exact.displacements, r"$u_i\,\omega/v_0$", 2),
-        ("fig3_velocities.png", v, exact.velocities, r"$\dot u_i/v_0$", 3),
-    ):
-        fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        for i in range(n):
-            ax.plot(fine, th[:, i], color=colors[i], lw=1.2, label=f"{i + 1}" if i in (0, n - 1) else None)
-            ax.plot(t[::every], sim[::every, i], "o", ms=2.5, color=colors[i])
-        ax.set_xlabel(r"$\omega t$")
-        ax.set_ylabel(label)
-        ax.legend(title="particle", fontsize=8)
-        _save(fig, outdir / name, f"Fig. {no}: {n}-particle chain (lines theory.exact, points LAMMPS)")
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for i in range(n):
+        ax.plot(fine, th[:, i], color=colors[i], lw=1.2, label=f"{i + 1}" if i in (0, n - 1) else None)
+        ax.plot(t[::every], sim[::every, i], "o", ms=2.5, color=colors[i])
+    ax.set_xlabel(r"$\omega t$")
+    ax.set_ylabel(label)
+    ax.legend(title="particle", fontsize=8)
+    _save(fig, path, f"Fig. {number}: {n}-particle chain (lines theory.exact, points LAMMPS)")
 
 
-def short_chains(paths, outdir: Path) -> None:
-    """Fig. 4 (10th particle for N = 10..20) and Fig. 6 (continuous profile against N = 7)."""
-    runs = _runs(paths)
+def fig2_displacements(runs: dict, path: Path) -> None:
+    """Fig. 2: the displacement of every particle of the 10-chain (Eqs. 8-10)."""
+    _short_chain_figure(runs[10], path, "displacement", 2, r"$u_i\,\omega/v_0$")
+
+
+def fig3_velocities(runs: dict, path: Path) -> None:
+    """Fig. 3: the velocity of every particle of the 10-chain; the final ones of Sec. III."""
+    _short_chain_figure(runs[10], path, "velocity", 3, r"$\dot u_i/v_0$")
+
+
+def fig4_tenth_particle(runs: dict, path: Path) -> None:
+    """Fig. 4: the 10th particle for N = 10..20 (Sec. IV)."""
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     lengths = [n for n in sorted(runs) if n >= 10]
     colors = plt.cm.plasma(np.linspace(0, 0.9, len(lengths)))
@@ -72,8 +76,11 @@ def short_chains(paths, outdir: Path) -> None:
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$u_{10}\,\omega/v_0$")
     ax.legend(fontsize=6, ncol=2)
-    _save(fig, outdir / "fig4_tenth_particle.png", "Fig. 4: the 10th particle (lines theory, points LAMMPS)")
+    _save(fig, path, "Fig. 4: the 10th particle (lines theory, points LAMMPS)")
 
+
+def fig6_profile(runs: dict, path: Path) -> None:
+    """Fig. 6: the continuous profile of Eq. 16 against the 7-chain."""
     p = initial_pulse(7)
     run = runs[7]
     x = np.linspace(0.5, 7.5, 300)
@@ -85,24 +92,30 @@ def short_chains(paths, outdir: Path) -> None:
     ax.set_xlabel("x (particle)")
     ax.set_ylabel(r"$\dot u/v_0$")
     ax.legend(fontsize=8)
-    _save(fig, outdir / "fig6_profile.png", "Fig. 6: continuous profile (lines) against the 7-chain (LAMMPS)")
+    _save(fig, path, "Fig. 6: continuous profile (lines) against the 7-chain (LAMMPS)")
 
 
-def pulse_scene(paths, outdir: Path) -> None:
-    """Figs. 7-11 from the long-chain run."""
-    run = next(iter(_runs(paths).values()))
-    scene = run["attrs"]["scene"]
+def _one(runs: dict) -> dict:
+    return next(iter(runs.values()))
+
+
+def fig7_forward_energy(runs: dict, path: Path) -> None:
+    """Fig. 7: kinetic energy of the forward-moving particles against int g^2 (Eq. 25)."""
+    run = _one(runs)
     th = run["thermo"]
-    prof = initial_pulse(7)
-
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(th["time"], th["forward_kinetic_energy"], label="LAMMPS")
     ax.axhline(pulse.pulse_energy_fraction(), color="k", ls="--", label=r"theory $\int g^2$")
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$E_{forward}/E_0$")
     ax.legend()
-    _save(fig, outdir / "fig7_forward_energy.png", f"Fig. 7: forward kinetic energy, N = {scene['n']}")
+    _save(fig, path, f"Fig. 7: forward kinetic energy, N = {run['attrs']['scene']['n']}")
 
+
+def fig8_collapse(runs: dict, path: Path) -> None:
+    """Fig. 8: the profiles scaled by a(t) and lambda(t) (Eq. 27) against g."""
+    run = _one(runs)
+    prof = initial_pulse(7)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     y = np.linspace(prof.rear - 1, prof.front + 1, 400)
     ax.plot(y, np.where((y >= prof.rear) & (y <= prof.front), prof.g(y), np.nan), "k", lw=2, label="g(y)")
@@ -116,8 +129,13 @@ def pulse_scene(paths, outdir: Path) -> None:
     ax.set_xlabel(r"$y = (n - x_{max} - \omega t)/\lambda(t) + x_{max} + \omega t^*$")
     ax.set_ylabel(r"$\dot u / a(t)$")
     ax.legend(fontsize=7)
-    _save(fig, outdir / "fig8_collapse.png", "Fig. 8: scaled profiles collapse onto g (Eq. 27)")
+    _save(fig, path, "Fig. 8: scaled profiles collapse onto g (Eq. 27)")
 
+
+def fig9_front_rear(runs: dict, path: Path) -> None:
+    """Fig. 9: the front and rear of the pulse against Eq. 34."""
+    run = _one(runs)
+    prof = initial_pulse(7)
     shapes = [
         obs.pulse_shape(t, run["displacement"][k], run["velocity"][k]) for k, t in enumerate(run["time"]) if t >= 5
     ]
@@ -137,8 +155,12 @@ def pulse_scene(paths, outdir: Path) -> None:
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$n - x_{max} - \omega t$")
     ax.legend(fontsize=7)
-    _save(fig, outdir / "fig9_front_rear.png", "Fig. 9: front and rear of the pulse (Eq. 34)")
+    _save(fig, path, "Fig. 9: front and rear of the pulse (Eq. 34)")
 
+
+def fig10_momentum(runs: dict, path: Path) -> None:
+    """Fig. 10: the forward momentum against Eq. 39."""
+    th = _one(runs)["thermo"]
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(th["time"], th["forward_momentum"], label="LAMMPS")
     t1 = th["time"][th["time"] > 1]
@@ -146,12 +168,16 @@ def pulse_scene(paths, outdir: Path) -> None:
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$K_f/(m v_0)$")
     ax.legend()
-    _save(fig, outdir / "fig10_momentum.png", "Fig. 10: forward momentum")
+    _save(fig, path, "Fig. 10: forward momentum")
 
-    hi = scene["rebound_fit_range"][1]
+
+def fig11_rebound(runs: dict, path: Path) -> None:
+    """Fig. 11: the rebound velocities and their ratio to Eq. 40."""
+    run = _one(runs)
+    hi = run["attrs"]["scene"]["rebound_fit_range"][1]
     eta = obs.rebound_velocities(run, hi)
     n = np.arange(1, hi + 1)
-    law = pulse.rebound_coefficient() * n**pulse.REBOUND_EXPONENT
+    law = pulse.rebound_velocity(n)
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
     axes[0].loglog(n, -eta, "o", ms=2, label="LAMMPS")
     axes[0].loglog(n, -law, "k--", label="Eq. 40")
@@ -162,12 +188,11 @@ def pulse_scene(paths, outdir: Path) -> None:
     axes[1].axhline(1, color="k", lw=0.5)
     axes[1].set_xlabel("n")
     axes[1].set_ylabel(r"$\eta(n)/v(n)$")
-    _save(fig, outdir / "fig11_rebound.png", "Fig. 11: rebound velocities and their ratio to Eq. 40")
+    _save(fig, path, "Fig. 11: rebound velocities and their ratio to Eq. 40")
 
 
-def flyoff(paths, outdir: Path) -> None:
-    """Fig. 12: fly-off velocities against Eq. 41, in the scaled variables."""
-    runs = _runs(paths)
+def fig12_flyoff(runs: dict, path: Path) -> None:
+    """Fig. 12: the fly-off velocities against Eq. 41, in its scaled variables."""
     prof = initial_pulse(7)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for nn, run in sorted(runs.items()):
@@ -175,16 +200,39 @@ def flyoff(paths, outdir: Path) -> None:
         k = np.arange(1, nn + 1)
         y = (k - nn) / pulse.width(nn) + pulse.shift()
         sel = y > prof.rear - 2
-        ax.plot(y[sel], v[sel] / nn**pulse.AMPLITUDE_EXPONENT, "o", ms=3, label=f"N = {nn}")
+        ax.plot(y[sel], v[sel] / nn**pulse.FLYOFF_VELOCITY_EXPONENT, "o", ms=3, label=f"N = {nn}")
+    # Eq. 41 in its own variables, v N^(1/6) against y, is the same curve for every N: drawn at N = 1.
     yl = np.linspace(prof.rear, pulse.shift(), 200)
-    ax.plot(yl, pulse.flyoff_prefactor() * prof.g(yl), "k-", label="Eq. 41")
+    ax.plot(yl, pulse.flyoff_velocity_eq41(1.0 + (yl - pulse.shift()) * pulse.width(1.0), 1.0), "k-", label="Eq. 41")
     ax.set_xlabel(r"$(n - N)/\lambda(N) + x_{max} + \omega t^*$")
     ax.set_ylabel(r"$v(n)\,N^{1/6}/v_0$")
     ax.legend(fontsize=7)
-    _save(fig, outdir / "fig12_flyoff.png", "Fig. 12: fly-off velocities (points LAMMPS, line Eq. 41)")
+    _save(fig, path, "Fig. 12: fly-off velocities (points LAMMPS, line Eq. 41)")
 
 
-PLOTS = {"ten_particle": ten_particle, "short_chains": short_chains, "pulse": pulse_scene, "flyoff": flyoff}
+#: One function per figure, named after it (the file names of analysis.scenes.FIGURES).
+FIGURE_FUNCTIONS = {
+    f.__name__: f
+    for f in (
+        fig2_displacements,
+        fig3_velocities,
+        fig4_tenth_particle,
+        fig6_profile,
+        fig7_forward_energy,
+        fig8_collapse,
+        fig9_front_rear,
+        fig10_momentum,
+        fig11_rebound,
+        fig12_flyoff,
+    )
+}
+
+
+def scene_figures(scene: str, paths, outdir: Path) -> None:
+    """Every figure of a scene (analysis.scenes.FIGURES), from its runs at dt."""
+    runs = _runs(paths)
+    for name in FIGURES[scene]:
+        FIGURE_FUNCTIONS[Path(name).stem](runs, Path(outdir) / name)
 
 
 def window_figures(result: dict, outdir: Path) -> None:

@@ -12,6 +12,8 @@ import math
 
 import numpy as np
 
+from theory import pulse
+
 #: The runs of every scene: at its own step, and at twice it for the error estimate.
 SPACINGS = {"dt": 1, "2dt": 2}
 #: Airy length of the front, (t/8)^(1/3) for the dispersion q - q^3/24; the precursor
@@ -31,30 +33,19 @@ def run_length(kind: str, scene: dict, n: int) -> float:
     return scene["omega_t_end"]
 
 
-def _edge_position(t: float, coefficient: float) -> float:
-    """x_max + omega t + c (omega t)^(1/3): a pulse edge of Eq. 34."""
-    from theory.profile import initial_pulse
-
-    return initial_pulse(7).crest[0] + t + coefficient * t ** (1.0 / 3.0)
-
-
 def front_position(t: float) -> float:
     """Where the pulse front stands at omega*t (Eq. 34 with the computed coefficients)."""
-    from theory import pulse
-
-    return _edge_position(t, pulse.front_coefficient())
+    return float(pulse.front_position(t))
 
 
 def rear_position(t: float) -> float:
     """Where the pulse rear stands at omega*t (Eq. 34 with the computed coefficients)."""
-    from theory import pulse
-
-    return _edge_position(t, pulse.rear_coefficient())
+    return float(pulse.rear_position(t))
 
 
 def full_chain_length(t: float) -> int:
     """The smallest chain whose far end the front and its precursor cannot reach by omega*t."""
-    return math.ceil(front_position(t) + PRECURSOR_AIRY_LENGTHS * (t / 8.0) ** (1.0 / 3.0))
+    return math.ceil(front_position(t) + PRECURSOR_AIRY_LENGTHS * pulse.airy_length(t))
 
 
 #: Sampling of frames is checked against the claims' printed rounding (5e-5, the finest).
@@ -97,13 +88,13 @@ def flyoff_min_length() -> int:
 
 def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
     """Why a scene's chain or run is too small for its claims (empty when it is enough)."""
-    from theory.registry import _chain, claims
+    from theory.registry import claims, exact_chain
 
     msgs = []
     ids = ", ".join(c["id"] for c in claims() if c.get("scene") == kind)
     lengths = chain_lengths(scene)
     if kind in ("ten_particle", "short_chains"):
-        need = max(_chain(n).last_detachment for n in lengths) + 1.0
+        need = max(exact_chain(n).last_detachment for n in lengths) + 1.0
         if scene["omega_t_end"] < need:
             msgs.append(
                 f"{key}.omega_t_end = {scene['omega_t_end']!r} is too short for the claims "

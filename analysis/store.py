@@ -197,7 +197,7 @@ def store_run(
     return attrs
 
 
-#: Datasets of a window record (analysis.window.WindowResult) and their units.
+#: Datasets of a window record (lammps_inputs.window.WindowResult) and their units.
 WINDOW_UNITS = {
     "rebound/velocity": "v0",
     "rebound/retire_time": "1/omega",
@@ -221,7 +221,7 @@ WINDOW_UNITS = {
 
 
 def write_window(out: Path, result, attrs: dict) -> None:
-    """The HDF5 record of one moving-window run (analysis.window), written atomically."""
+    """The HDF5 record of one moving-window run (lammps_inputs.window), written atomically."""
     samples = [s for s in result.samples if "peak" in s]
     br = np.asarray(result.detach_brackets, float).reshape(-1, 2)
     data = {

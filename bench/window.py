@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from analysis.scenes import full_chain_length
-from analysis.window import run_window
+from lammps_inputs.window import run_window
 
 
 def _largest_horizon() -> float:

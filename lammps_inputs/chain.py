@@ -79,6 +79,17 @@ def ghost_cutoff(scene: dict) -> float:
     return max(2.0, 1.3 + stretch / scene["d"]) * scene["d"]
 
 
+def pair_contact(k: float, d: float, neighbor_style: str = "bin") -> str:
+    """The one-sided pair contact, k*delta in compression and zero in tension: harmonic/cut
+    with K = k/2 and rc = d (its force is 2K (rc - r)); the full chain and the window share it.
+    The window's box is wide and nearly empty, so it finds neighbours without bins (nsq)."""
+    return f"""pair_style      harmonic/cut
+pair_coeff      * * {_num(k / 2)} {_num(d)}
+neighbor        {_num(0.3 * d)} {neighbor_style}
+neigh_modify    every 1 delay 0 check yes
+"""
+
+
 def contact_block(scene: dict) -> str:
     """The contact model: force k*delta in compression, exactly zero in tension."""
     k, d = scene["k"], scene["d"]
@@ -109,11 +120,7 @@ neigh_modify    every 1 delay 0 check yes
         return f"""# --- Contact model: pair harmonic/cut -------------------------------------
 # E = K (rc - r)^2 for r < rc, so the force is 2K (rc - r).  With K = k/2 and
 # rc = d this is k*delta in compression and zero once the particles separate.
-pair_style      harmonic/cut
-pair_coeff      * * {_num(k / 2)} {_num(d)}
-neighbor        {_num(0.3 * d)} bin
-neigh_modify    every 1 delay 0 check yes
-"""
+{pair_contact(k, d)}"""
     raise ValueError(f"contact_model = {model!r}; allowed: {', '.join(CONTACT_MODELS)}")
 
 

@@ -1,4 +1,4 @@
-# Long times with the moving window (analysis/window.py): one job per case and spacing,
+# Long times with the moving window (lammps_inputs/window.py): one job per case and spacing,
 # then the fits, verdicts and figures of the long-time laws.
 
 WINDOW_CASES = window_cases(config)

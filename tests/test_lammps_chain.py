@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from analysis.dump import DumpPrecisionError, check_full_precision, read_dump
-from analysis.lammps_api import lammps
 from lammps_inputs.chain import chain_input
+from lammps_inputs.lammps_api import lammps
 from theory.exact import solve_chain
 
 from .conftest import dump_of, run_chain

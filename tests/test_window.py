@@ -4,8 +4,9 @@ its guards, its refusals and Verlet's long-time dispersion."""
 import numpy as np
 import pytest
 
-from analysis import window
-from analysis.window import RetiredContactError, WindowStalledError, run_window
+from analysis.observables import window_sample
+from lammps_inputs import window
+from lammps_inputs.window import RetiredContactError, WindowStalledError, run_window
 from theory.exact import solve_chain
 
 from .conftest import dump_of, run_chain
@@ -105,7 +106,7 @@ def test_recentring_changes_only_the_round_off(monkeypatch):
 def test_the_recontact_guards():
     """A retired particle (at 10.0, moving at -0.1 from t = 5) and the first live one behind
     the gap: caught once the live one has closed the gap faster than swap_tolerance allows."""
-    from analysis.window import check_retired, check_retired_pairs
+    from lammps_inputs.window import check_retired, check_retired_pairs
 
     ghost = (10.0, -0.1, 5.0)
     assert not check_retired(ghost, 11.2, -0.2, 6.0, 3, 0.0, 1e-3)  # gap 0.3: fine
@@ -168,7 +169,7 @@ def test_verlet_biases_the_pulse_by_a_constant_factor():
     from theory.pulse import AMPLITUDE_EXPONENT, verlet_dispersion_bias
 
     times = [300.0, 1000.0, 3000.0]
-    fine, coarse = (run_window(3000.0, omega_dt=h, samples=times).samples for h in (0.05, 0.25))
+    fine, coarse = (run_window(3000.0, omega_dt=h, samples=times, sampler=window_sample).samples for h in (0.05, 0.25))
     bias = np.array([c["peak"] / f["peak"] - 1 for f, c in zip(fine, coarse)])
     estimate = (1 + verlet_dispersion_bias(0.25, AMPLITUDE_EXPONENT)) / (
         1 + verlet_dispersion_bias(0.05, AMPLITUDE_EXPONENT)
@@ -218,7 +219,7 @@ def test_the_retirement_rule_particle_by_particle():
     """Each clause of the rule stops the count where it fails.  In real runs the contact and
     rear clauses never bind (detachment happens behind the rear; measured), so they are
     checked here: a compressed pair, a particle ahead of the rear, a pair closing fast."""
-    from analysis.window import retirable
+    from lammps_inputs.window import retirable
 
     ids = np.arange(1, 6)
     gap = np.array([1e-3, 1e-3, 1e-3, 1e-3])

@@ -103,6 +103,28 @@ def edge_coefficient(fraction: float, side: str, n: int = 7) -> float:
     return (profile_edge(fraction, side, n) - shift(n)) * width_coefficient(n)
 
 
+def edge_position(t, coefficient: float, n: int = 7):
+    """x_max + omega t + c (omega t)^(1/3): where an edge of the pulse stands (Eq. 34), particle numbers."""
+    t = np.asarray(t, float)
+    return initial_pulse(n).crest[0] + t + coefficient * t**WIDTH_EXPONENT
+
+
+def front_position(t, n: int = 7):
+    """The front of Eq. 34 (g = 0 ahead of the crest) at omega t."""
+    return edge_position(t, front_coefficient(n), n)
+
+
+def rear_position(t, n: int = 7):
+    """The rear of Eq. 34 (g = 0 behind the crest) at omega t."""
+    return edge_position(t, rear_coefficient(n), n)
+
+
+def airy_length(t) -> float:
+    """(omega t / 8)^(1/3): the scale of the front's Airy precursor for the lattice dispersion
+    omega(q) = q - q^3/24 + ... (Sec. V; theory.wave); at least that of omega t = 1."""
+    return float((max(float(t), 1.0) / 8.0) ** (1.0 / 3.0))
+
+
 def pulse_energy_fraction(n: int = 7) -> float:
     """E/E0 of the pulse: int g^2 (Eqs. 23-25, with E0 = 1/2 and a^2 lambda = 1)."""
     return initial_pulse(n).integral(2)
@@ -157,9 +179,8 @@ def equipartition_ratio(t: float = 1000.0, n: int = 7) -> float:
     KE = sum V(n)^2 / 2 and PE = sum (int_n^{n+1} V dx)^2 / 2; the ratio tends to 1
     as lambda grows (Eq. 38 keeps only the first Taylor term).
     """
-    p = initial_pulse(n)
-    lo = int(np.floor(p.crest[0] + t + rear_coefficient(n) * t**WIDTH_EXPONENT)) - 2
-    hi = int(np.ceil(p.crest[0] + t + front_coefficient(n) * t**WIDTH_EXPONENT)) + 2
+    lo = int(np.floor(rear_position(t, n))) - 2
+    hi = int(np.ceil(front_position(t, n))) + 2
     sites = np.arange(lo, hi + 1, dtype=float)
     ke = 0.5 * np.sum(pulse_velocity(sites, t, n) ** 2)
     # Gauss-Legendre on each cell for the compressions.

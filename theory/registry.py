@@ -19,28 +19,28 @@ from .profile import initial_pulse
 
 
 @cache
-def _chain(n: int):
+def exact_chain(n: int):
     return solve_chain(n)
 
 
 def t_star(n: int) -> float:
     """t*: contact 1-2 opens (Sec. III, zeta_1(t*) = zeta_2(t*)), units 1/omega."""
-    return _chain(n).t_star
+    return exact_chain(n).t_star
 
 
 def rebound_velocity(n: int) -> float:
     """eta_1(t*), particle 1's velocity after it detaches (Eq. 9), units v0."""
-    return float(_chain(n).final_velocities[0])
+    return float(exact_chain(n).final_velocities[0])
 
 
 def final_velocities(n: int) -> list[float]:
     """Final velocity of every particle once all contacts are lost (Sec. III), units v0."""
-    return _chain(n).final_velocities.tolist()
+    return exact_chain(n).final_velocities.tolist()
 
 
 def energy_share_last(n: int, last: int) -> float:
     """Share of the impact energy v0^2/2 carried by the last ``last`` particles (Sec. III)."""
-    v = _chain(n).final_velocities
+    v = exact_chain(n).final_velocities
     return float(np.sum(v[-last:] ** 2))  # impact energy is 1/2 in units m = v0 = 1
 
 
@@ -56,14 +56,14 @@ def b_coefficients(n: int) -> list[float]:
 
 def ballistic_intercept(n: int, particle: int) -> float:
     """c in zeta_i(t) = c - |v_i| t after particle i's last detachment (Eqs. 9 and 10)."""
-    sol = _chain(n)
+    sol = exact_chain(n)
     i = particle - 1
     return float(sol.final_displacements[i] - sol.final_velocities[i] * sol.t_end)
 
 
 def detachment_time(n: int, particle: int) -> float:
     """When particle i loses its last contact (Eq. 10 for i = 2), units 1/omega."""
-    return float(_chain(n).detach_times[particle - 1])
+    return float(exact_chain(n).detach_times[particle - 1])
 
 
 def t_star_difference(n_long: int, n_short: int) -> float:
@@ -174,8 +174,8 @@ def rebound_first_particle_error(n: int, valid: int) -> float:
     eta(i) is the exact rebound velocity, v(i) Eq. 40; ``valid`` keeps the far end's
     reflection out.  Returns the error at its maximum (the paper: the first particle).
     """
-    eta = _chain(n).final_velocities[:valid]
-    law = pulse.rebound_coefficient() * np.arange(1, valid + 1) ** pulse.REBOUND_EXPONENT
+    eta = exact_chain(n).final_velocities[:valid]
+    law = pulse.rebound_velocity(np.arange(1, valid + 1))
     return float(np.max(np.abs(1.0 - eta / law)))
 
 

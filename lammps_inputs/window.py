@@ -1,6 +1,6 @@
 """A moving window around the pulse: simulate only the particles the pulse touches.
 
-Driven through the LAMMPS Python API (analysis.lammps_api) in chunks of steps, in
+Driven through the LAMMPS Python API (lammps_inputs.lammps_api) in chunks of steps, in
 reduced units k = m = d = 1 (omega = 1; v0 is a parameter, results are in v0 and 1/omega):
 
 * **Ahead** of the pulse, particles at rest are created before the precursor reaches
@@ -47,6 +47,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from theory import pulse
+
+from .chain import pair_contact
+
 #: Below this fraction of the crest the edge detector sees the window's own free end,
 #: which reflects the precursor it truncates (measured at omega t = 1000: 1e-6 and 1e-4 keep
 #: the error below the tolerance; 1e-8 gave 1.2e-7 once; 3e-9 lets the window run away
@@ -79,8 +83,8 @@ class WindowStalledError(RuntimeError):
 
 
 def airy_length(t: float) -> float:
-    """(omega t / 8)^(1/3): the length over which the pulse front changes (dispersion q^3/24)."""
-    return (max(t, 1.0) / 8.0) ** (1.0 / 3.0)
+    """The front's Airy length (theory.pulse.airy_length), the window's unit of margin."""
+    return pulse.airy_length(t)
 
 
 @dataclass
@@ -177,27 +181,6 @@ def _front_index(v: np.ndarray, level: float) -> int:
     return int(k[-1]) if k.size else 0
 
 
-def _sample(t: float, ids, u, v) -> dict:
-    """The pulse at one instant, in particle numbers, v0 and v0/omega (Eqs. 33-39)."""
-    from .observables import ObservableError, pulse_shape
-
-    rec = {
-        "time": t,
-        "forward_momentum": float(v[v > 0].sum()),
-        "forward_kinetic_energy": float(np.sum(v[v > 0] ** 2)),
-        "first": int(ids[0]),
-        "last": int(ids[-1]),
-    }
-    try:
-        s = pulse_shape(t, u, v)
-    except ObservableError as e:
-        rec["error"] = str(e)
-        return rec
-    off = int(ids[0]) - 1
-    rec.update(crest=s.crest + off, peak=s.peak, rear=s.rear + off, front=s.front + off, energy_ratio=s.energy_ratio)
-    return rec
-
-
 def check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahead, n_max) -> None:
     """Refuse, before anything runs, margins that cannot meet the tolerance."""
     if not MIN_TOLERANCE <= tolerance < 1e-2:
@@ -244,6 +227,7 @@ def run_window(
     n_max: int | None = None,
     initial: int = 40,
     samples=(),
+    sampler=None,
     swap_tolerance: float | None = None,
     retire: bool = True,
     horizon: float | None = None,
@@ -252,7 +236,9 @@ def run_window(
     """Run the window to omega*t = omega_t.  n_max: a finite chain of n_max particles.
 
     ``tolerance``: the precursor amplitude, relative to the crest, that may be left out.
-    ``samples``: times at which the pulse is measured (see ``_sample``).  ``chunk``: the
+    ``samples``: times at which ``sampler(t, ids, u, v)`` measures the pulse (ids the particle
+    numbers, u the displacements in v0/omega, v the velocities in v0; the caller's function,
+    analysis.observables.window_sample in the workflow, returns a dict).  ``chunk``: the
     shortest time between two bookkeeping passes; it grows as one Airy length.
     ``retire=False`` keeps every particle (the same run without the window behind).
     ``swap_tolerance``: default SWAP_FLOOR (omega dt)^2, the integrator's own scatter.
@@ -268,6 +254,8 @@ def run_window(
     if swap_tolerance is None:
         swap_tolerance = SWAP_FLOOR * omega_dt**2
     check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahead, n_max)
+    if len(samples) and sampler is None:
+        raise ValueError("samples need a sampler: the function that reads the pulse at each sample time")
     from .lammps_api import lammps
 
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
@@ -284,11 +272,7 @@ atom_modify     map array
 region          box block {-RECENTRE_AT} {hi} -0.5 0.5 -0.5 0.5
 create_box      1 box
 mass            1 1.0
-pair_style      harmonic/cut
-pair_coeff      * * 0.5 1.0
-neighbor        0.3 nsq
-neigh_modify    every 1 delay 0 check yes
-fix             integrate all nve
+{pair_contact(1.0, 1.0, neighbor_style="nsq")}fix             integrate all nve
 timestep        {omega_dt}
 """)
     origin = 0  # true position = LAMMPS position + origin (whole spacings)
@@ -343,7 +327,7 @@ fix             last_contact all store/state {detach_every} v_last_contact
             order, ids, x, v = _chain_state(lmp, natoms, origin)
             gap = x[1:] - x[:-1] - 1.0
             if done in sample_steps:
-                res.samples.append(_sample(t, ids, (x - (ids - 1)) / v0, v / v0))
+                res.samples.append(sampler(t, ids, (x - (ids - 1)) / v0, v / v0))
             airy = airy_length(t)
             # Ahead: keep `ahead` Airy lengths of resting particles beyond the precursor's edge,
             # plus what the front crosses before the next pass (one particle per 1/omega).
