@@ -113,7 +113,7 @@ def main(argv=None) -> int:
 
         limit_figures(json.loads(a.laws.read_text()), a.outdir)
     elif a.cmd == "report":
-        from .report import build_report, write_captions
+        from .report import build_report, tradeoff_section, window_figures_lines, window_section, write_captions
 
         records = json.loads(a.verdicts.read_text())
         scenes = {}
@@ -123,15 +123,9 @@ def main(argv=None) -> int:
             scenes[meta["name"]] = {"why": meta["scene"].get("why", ""), "figures": figs}
         extra = []
         if a.tradeoff:
-            from .tradeoff import tradeoff_summary
-
-            extra = tradeoff_summary(json.loads(a.tradeoff.read_text()), a.presets)
+            extra += tradeoff_section(json.loads(a.tradeoff.read_text()), a.presets)
         if a.window:
-            from .asymptotics import summary_lines
-            from .scenes import WINDOW_FIGURES
-
-            extra = list(extra) + summary_lines(json.loads(a.window.read_text()))
-            extra += [f"![{Path(f).stem}](window/{f})" for f in WINDOW_FIGURES]
+            extra += window_section(json.loads(a.window.read_text())) + window_figures_lines()
         build_report(records, scenes, a.out_md, a.out_rst, a.limit_figures, extra)
         write_captions(records, scenes, a.limit_figures, a.captions)
     elif a.cmd == "tradeoff":

@@ -18,11 +18,10 @@ import numpy as np
 
 from theory import pulse, registry
 
+from .limits import COVERAGE
 from .observables import EDGE_FRACTIONS, OBSERVABLES, Measured, edge_coefficients, law_series, value_of
 from .store import read_run
 
-#: Coverage factor on the Richardson estimate of the discretisation error.
-COVERAGE = 3.0
 #: Order of velocity Verlet's global error.
 VERLET_ORDER = 2
 

@@ -14,8 +14,7 @@ import numpy as np
 
 from theory import registry
 
-#: Coverage factor of the simulation's uncertainty in a verdict.
-COVERAGE = 3.0
+from .limits import COVERAGE
 
 # ------------------------------------------------------------------ the decision table
 
@@ -440,6 +439,110 @@ def thresholds_section(records: list[dict]) -> list[str]:
                 f" | {t['theory']:.4g} | {'yes' if t['differs'] else 'no'} |"
             )
     return lines
+
+
+def tradeoff_section(records: list[dict], presets: dict) -> list[str]:
+    """Speed against accuracy: the order p, Richardson's gain, each preset's error and cost."""
+    from .tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order
+
+    lines = ["", "## Speed against accuracy", "", "![tradeoff](tradeoff.png)", ""]
+    cases = sorted({r["scene"] for r in records})
+    for case in cases:
+        lines.append(
+            f"- `{case}`: plain Verlet error ~ (omega dt)^p with p = "
+            f"{fitted_order(records, case):.2f} (fitted for omega*dt <= {ORDER_FIT_MAX_DT:g})."
+        )
+        for target in (1e-4, 1e-6):
+            v = cost_at_accuracy(records, case, "verlet", target)
+            r = cost_at_accuracy(records, case, "richardson", target)
+            fmt = lambda c: f"{c:.3g} atom-steps" if c else "not reached in the sweep"
+            ratio = f", ratio {r / v:.2f}" if v and r else ""
+            lines.append(f"  - to reach max error {target:g}: Verlet {fmt(v)}, Richardson {fmt(r)}{ratio}")
+        best = min((r for r in records if r["scene"] == case), key=lambda r: r["error_max"])
+        lines.append(
+            f"  - smallest error of the sweep: {best['error_max']:.2g} ({best['method']}, "
+            f"omega*dt = {best['omega_dt']:g})"
+        )
+    lines += [
+        "",
+        "| preset | omega*dt | " + " | ".join(f"{c} max error | {c} atom-steps" for c in cases) + " |",
+        "|---|---|" + "---|---|" * len(cases),
+    ]
+    for name, p in presets.items():
+        row = f"| {name} | {p['omega_dt']:g} |"
+        for case in cases:
+            r = next(
+                (
+                    r
+                    for r in records
+                    if r["scene"] == case and r["method"] == "verlet" and abs(r["omega_dt"] - p["omega_dt"]) < 1e-12
+                ),
+                None,
+            )
+            row += f" {r['error_max']:.2g} | {r['atom_steps']:.3g} |" if r else " (not in the sweep) | |"
+        lines.append(row)
+    return lines
+
+
+def _window_accuracy(w: dict | None) -> list[str]:
+    """What the window itself leaves out, in the report's words."""
+    if not w:
+        return []
+    return [
+        f"The window to omega t = {w['omega_t']:g} at omega*dt = {w['omega_dt']:g} held at most "
+        f"{w['atoms_max']} particles and retired {w['retired']}; it leaves out the precursor below "
+        f"{w['tolerance']:g} of the crest, and {w['approaching_retired']} retired pairs still close slowly "
+        f"(at most {w['max_swap_ratio']:.2g} of their speed, allowed {w['swap_tolerance']:.2g}: Verlet's "
+        f"scatter), whose meeting would exchange two neighbours' records; "
+        f"{w['recontacts_neglected']} such meetings happened at the window's back.",
+        "",
+    ]
+
+
+def window_section(result: dict) -> list[str]:
+    """The report's section on the window: what it simulated, what it leaves out, the free fits."""
+    lines = (
+        [
+            "",
+            "## Long times: the moving window (Eqs. 33, 34, 39-41)",
+            "",
+            result.get("why", "").strip(),
+            "",
+            f"Cost: pulse {result['cost']['wall_s']:.3g} s, {result['cost']['atom_steps']:.3g} atom-steps"
+            + (
+                f"; fly-off {result['flyoff']['cost']['wall_s']:.3g} s, "
+                f"{result['flyoff']['cost']['atom_steps']:.3g} atom-steps"
+                if result["flyoff"]
+                else ""
+            )
+            + " (runs at omega*dt and 2*omega*dt).",
+            "",
+        ]
+        + _window_accuracy(result.get("window"))
+        + [
+            "Free power-law fits over the whole range and the approach of the local exponent "
+            "(a free fit over one decade) to the theory's; the verdicts on the limits are in the first table.",
+            "",
+            "| law | range | exponent (1 sigma) | theory | local exponent - theory: first | last | rate |",
+            "|---|---|---|---|---|---|---|",
+        ]
+    )
+    for law in result["laws"]:
+        ap = law.get("approach", {})
+        first = f"{ap['first'][1]:+.4f} at {ap['first'][0]:.3g}" if ap else ""
+        last = f"{ap['last'][1]:+.4f} at {ap['last'][0]:.3g}" if ap else ""
+        rate = "" if "rate" not in ap else f"falls as x^-{ap['rate']:.2f}" if ap["rate"] > 0.1 else "does not fall"
+        lines.append(
+            f"| {law['law']} | {law['range']} | {law['exponent'][0]:.4f} +- {law['exponent'][1]:.2g} | "
+            f"{law['theory_exponent']:.4f} | {first} | {last} | {rate} |"
+        )
+    return lines
+
+
+def window_figures_lines() -> list[str]:
+    from .scenes import WINDOW_FIGURES
+
+    return [f"![{Path(f).stem}](window/{f})" for f in WINDOW_FIGURES]
 
 
 def write_text(path: Path, text: str) -> None:

@@ -1,0 +1,48 @@
+"""The shape the design promises: data flows one way, every registry name resolves."""
+
+import ast
+import re
+from pathlib import Path
+
+from analysis.observables import OBSERVABLES
+from theory import registry
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _imports(package: str) -> set[str]:
+    names = set()
+    for path in (ROOT / package).glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                names |= {a.name.split(".")[0] for a in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                names.add(node.module.split(".")[0])
+    return names
+
+
+def test_the_simulation_side_never_imports_analysis():
+    assert "analysis" not in _imports("lammps_inputs")
+    assert not {"analysis", "lammps_inputs"} & _imports("theory")
+
+
+def test_every_observable_and_theory_function_of_the_registry_exists():
+    for c in registry.claims():
+        assert c["theory"] in registry.THEORY, c["id"]
+        if "observable" in c:
+            assert c["observable"] in OBSERVABLES, c["id"]
+            assert "scene" in c, c["id"]
+        if "limit" in c:
+            assert c["limit"]["power"] in registry.EXPONENTS and c["limit"]["quantity"] in ("coefficient", "exponent")
+
+
+def test_every_named_rule_keeps_a_log():
+    """Each rule written out by name keeps a log (the generated store and plot rules do too)."""
+    text = (ROOT / "Snakefile").read_text() + "".join(p.read_text() for p in (ROOT / "rules").glob("*.smk"))
+    rules = re.findall(r"^(?:rule|use rule) .*?(?=^(?:rule|use rule|\S)|\Z)", text, re.S | re.M)
+    named = re.findall(r"^rule (\w+):", text, re.M)
+    assert named and len(named) == len(set(named))
+    for block in rules:
+        name = block.split(":")[0]
+        if name.strip() != "rule all":
+            assert "log:" in block, f"{name} has no log"
