@@ -51,9 +51,10 @@ scenes:
 
   pulse:
     why: >
-      Figs. 7-11 and Eq. 38 follow one pulse.  N = 840 is the smallest chain whose far
-      end the front and its precursor (6 Airy lengths, below 1e-5 of the crest) cannot
-      reach by omega t = 800, the paper's last time; the paper used N = 1000.  Profiles
+      Figs. 7-11 and Eq. 38 follow one pulse.  The smallest chain whose far end the front
+      and its precursor (6 Airy lengths, below 1e-5 of the crest) cannot reach by
+      omega t = 800, the paper's last time, is N = 837 (computed, and refused below); 840
+      is that rounded up to ten.  The paper used N = 1000.  Profiles
       are dumped only at the 10 instants the fits and Fig. 8 need; forward momentum and
       energy are reduced inside LAMMPS every 1/omega.
     <<: *material

@@ -53,7 +53,7 @@ def sampling_error(value, value_sparse) -> np.ndarray:
 
 
 def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float | None = None, sampling=0.0) -> dict:
-    """One verdict record (the fields DESIGN.md names).
+    """One verdict record of a scene (the fields of verdicts.json, README).
 
     ``sim`` and ``sim_coarse`` are values or Measured fits.  ``error_bound``: the scene's
     dt^2 error bound for unfitted numbers; a fitted value uses its own Richardson

@@ -250,14 +250,16 @@ def theory_profile():
     return initial_pulse(7)
 
 
-def amplitude(runs, scene, fixed: bool = True) -> Measured:
-    """a(t) = crest / g(x_max) (Eq. 21), fitted as c (omega t)^p (Eq. 33)."""
-    shapes, rng = _shapes(runs, scene)
+def _amplitude_series(runs, scene):
+    """(omega t, a(t) = crest / g(x_max)) over the fit range (Eq. 21)."""
+    shapes, _ = _shapes(runs, scene)
     g_max = theory_profile().crest[1]
-    c, p = power_fit(
-        [s.time for s in shapes], [s.peak / g_max for s in shapes], pulse.AMPLITUDE_EXPONENT if fixed else None
-    )
-    return c if fixed else p
+    return [s.time for s in shapes], [s.peak / g_max for s in shapes]
+
+
+def amplitude_coefficient(runs, scene) -> Measured:
+    """c of a(t) = c (omega t)^(-1/6) (Eq. 33), the exponent fixed."""
+    return power_fit(*_amplitude_series(runs, scene), pulse.AMPLITUDE_EXPONENT)[0]
 
 
 def crest_velocity(runs, scene) -> Measured:
@@ -268,23 +270,25 @@ def crest_velocity(runs, scene) -> Measured:
 
 
 def amplitude_exponent(runs, scene) -> Measured:
-    return amplitude(runs, scene, fixed=False)
+    """The exponent of a free power-law fit of a(t) (Eq. 33: -1/6)."""
+    return power_fit(*_amplitude_series(runs, scene))[1]
 
 
-def width(runs, scene, fixed: bool = True) -> Measured:
-    """lambda(t) = wavelength / (x_f - x_b) of g (Eq. 34), fitted as c (omega t)^p (Eq. 33)."""
-    shapes, rng = _shapes(runs, scene)
+def _width_series(runs, scene):
+    """(omega t, lambda(t) = wavelength / (x_f - x_b) of g) over the fit range (Eq. 34)."""
+    shapes, _ = _shapes(runs, scene)
     p = theory_profile()
-    c, e = power_fit(
-        [s.time for s in shapes],
-        [(s.front - s.rear) / (p.front - p.rear) for s in shapes],
-        pulse.WIDTH_EXPONENT if fixed else None,
-    )
-    return c if fixed else e
+    return [s.time for s in shapes], [(s.front - s.rear) / (p.front - p.rear) for s in shapes]
+
+
+def width_coefficient(runs, scene) -> Measured:
+    """c of lambda(t) = c (omega t)^(1/3) (Eq. 33), the exponent fixed."""
+    return power_fit(*_width_series(runs, scene), pulse.WIDTH_EXPONENT)[0]
 
 
 def width_exponent(runs, scene) -> Measured:
-    return width(runs, scene, fixed=False)
+    """The exponent of a free power-law fit of lambda(t) (Eq. 33: 1/3)."""
+    return power_fit(*_width_series(runs, scene))[1]
 
 
 def _offset_coefficient(runs, scene, edge: str) -> Measured:
@@ -329,16 +333,21 @@ def forward_energy(runs, scene) -> Measured:
     return mean_of(e, rng)
 
 
-def momentum(runs, scene, fixed: bool = True) -> Measured:
-    """Forward momentum K_f over m v0, fitted as c (omega t)^p (Eq. 39, Fig. 10)."""
+def _momentum_fit(runs, scene, exponent) -> tuple[Measured, Measured]:
     t, p, rng = _thermo_window(runs, scene, "forward_momentum")
-    c, e = power_fit(t, p, pulse.MOMENTUM_EXPONENT if fixed else None)
+    c, e = power_fit(t, p, exponent)
     c.fit_range = e.fit_range = rng
-    return c if fixed else e
+    return c, e
+
+
+def momentum_coefficient(runs, scene) -> Measured:
+    """c of the forward momentum K_f = c (omega t)^(1/6), units m v0 (Eq. 39, Fig. 10)."""
+    return _momentum_fit(runs, scene, pulse.MOMENTUM_EXPONENT)[0]
 
 
 def momentum_exponent(runs, scene) -> Measured:
-    return momentum(runs, scene, fixed=False)
+    """The exponent of a free power-law fit of K_f (Eq. 39: 1/6)."""
+    return _momentum_fit(runs, scene, None)[1]
 
 
 def rebound_velocities(run: dict, upto: int) -> np.ndarray:
@@ -350,18 +359,22 @@ def rebound_velocities(run: dict, upto: int) -> np.ndarray:
     return v
 
 
-def rebound(runs, scene, fixed: bool = True) -> Measured:
-    """v(n) = c n^p over rebound_fit_range (Eq. 40, Fig. 11)."""
+def _rebound_fit(runs, scene, exponent) -> tuple[Measured, Measured]:
     lo, hi = scene["rebound_fit_range"]
     v = rebound_velocities(_only(runs), hi)
-    n = np.arange(lo, hi + 1)
-    c, e = power_fit(n, v[lo - 1 : hi], pulse.REBOUND_EXPONENT if fixed else None)
+    c, e = power_fit(np.arange(lo, hi + 1), v[lo - 1 : hi], exponent)
     c.fit_range = e.fit_range = f"n = {lo}..{hi}"
-    return c if fixed else e
+    return c, e
+
+
+def rebound_coefficient(runs, scene) -> Measured:
+    """c of v(n) = c n^(-5/6) over rebound_fit_range (Eq. 40, Fig. 11)."""
+    return _rebound_fit(runs, scene, pulse.REBOUND_EXPONENT)[0]
 
 
 def rebound_exponent(runs, scene) -> Measured:
-    return rebound(runs, scene, fixed=False)
+    """The exponent of a free power-law fit of v(n) (Eq. 40: -5/6)."""
+    return _rebound_fit(runs, scene, None)[1]
 
 
 def rebound_first_particle_error(runs, scene) -> float:
@@ -531,18 +544,18 @@ OBSERVABLES = {
         crest_velocity,
         flyoff_count_exponent,
         energy_share_last3,
-        amplitude,
+        amplitude_coefficient,
         amplitude_exponent,
-        width,
+        width_coefficient,
         width_exponent,
         front_coefficient,
         rear_coefficient,
         wavelength_coefficient,
         equipartition,
         forward_energy,
-        momentum,
+        momentum_coefficient,
         momentum_exponent,
-        rebound,
+        rebound_coefficient,
         rebound_exponent,
         rebound_first_particle_error,
         flyoff_count,

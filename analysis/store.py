@@ -78,7 +78,7 @@ def _write_h5(out: Path, datasets: dict, attrs: dict) -> None:
     os.replace(tmp, out)
 
 
-def write_run(out: Path, data: dict, attrs: dict) -> None:
+def write_run_record(out: Path, data: dict, attrs: dict) -> None:
     """Write the record of one LAMMPS run (layout in the module docstring)."""
     datasets = {name: (data[name], UNITS[name]) for name in ("time", "displacement", "velocity")}
     datasets.update({f"thermo/{name}": (values, THERMO_UNITS[name]) for name, values in data.get("thermo", {}).items()})
@@ -193,7 +193,7 @@ def store_run(
         "energy_drift": drift,
         "created": datetime.datetime.now(datetime.UTC).isoformat(),
     }
-    write_run(out, data, attrs)
+    write_run_record(out, data, attrs)
     return attrs
 
 

@@ -16,7 +16,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from lammps_inputs.chain import write_run
+from lammps_inputs.chain import write_input_files
 
 BIN = Path(sys.executable).parent
 
@@ -63,7 +63,7 @@ def main(n=20000, steps=2000):
             "omega_t_end": steps * 0.01,
             "contact_model": "pair" if model == "pair" else "bond",
         }
-        write_run({"name": "bench", "scene": scene, "config_sha256": "bench"}, d)
+        write_input_files({"name": "bench", "scene": scene, "config_sha256": "bench"}, d)
         base = (d / "chain.in").read_text()
         for tuning in ("as generated", "skin 1.0, check every 10", "map hash"):
             rows.append((model, tuning, run(d, variant(base, model, tuning))))

@@ -94,7 +94,7 @@ def dump_throughput() -> None:
 
     print(f"MDAnalysis import: {time.perf_counter() - t0:.2f} s (paid once per store job)")
     from analysis.dump import read_dump
-    from lammps_inputs.chain import write_run
+    from lammps_inputs.chain import write_input_files
 
     work = Path(tempfile.mkdtemp(prefix="dumpread-"))
     base = {
@@ -111,7 +111,7 @@ def dump_throughput() -> None:
     rates = {}
     for fmt in ("binary", "text"):
         d = work / fmt
-        write_run({"name": "bench", "scene": dict(base, dump_format=fmt), "config_sha256": "bench"}, d)
+        write_input_files({"name": "bench", "scene": dict(base, dump_format=fmt), "config_sha256": "bench"}, d)
         t0 = time.perf_counter()
         subprocess.run(
             [str(BIN / "lmp"), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"], cwd=d, check=True

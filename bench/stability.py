@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.lammps_log import parse_log
-from lammps_inputs.chain import write_run
+from lammps_inputs.chain import write_input_files
 
 BIN = Path(sys.executable).parent
 
@@ -41,7 +41,7 @@ def ring(steps: int) -> None:
         "thermo_interval": steps * 0.01 / 200,
         "contact_model": "pair",
     }
-    write_run({"name": "ring", "scene": scene, "config_sha256": "bench"}, d)
+    write_input_files({"name": "ring", "scene": scene, "config_sha256": "bench"}, d)
     text = (d / "chain.in").read_text().replace("boundary        s f f", "boundary        p f f")
     text = re.sub(r"\ndump .*|\ndump_modify .*|\nvariable\s+next_frame.*", "", text)
     (d / "chain.in").write_text(text)
@@ -72,7 +72,7 @@ def large(n=100_000, steps=2000) -> None:
         "omega_t_end": steps * 0.01,
         "contact_model": "pair",
     }
-    write_run({"name": "large", "scene": scene, "config_sha256": "bench"}, d)
+    write_input_files({"name": "large", "scene": scene, "config_sha256": "bench"}, d)
     out = {}
     for label, launcher in (("serial", []), ("mpirun -np 2", [str(BIN / "mpirun"), "-np", "2"])):
         before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss

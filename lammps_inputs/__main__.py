@@ -13,7 +13,7 @@ import math
 import sys
 from pathlib import Path
 
-from .chain import write_run
+from .chain import write_input_files
 
 #: Keys of META["scene"] every input needs, and whether each must be a positive number.
 REQUIRED = {
@@ -66,7 +66,7 @@ def main(argv=None) -> int:
     except (OSError, ValueError) as e:  # json.JSONDecodeError is a ValueError
         print(f"python -m lammps_inputs: {e}", file=sys.stderr)
         return 2
-    write_run(meta, a.outdir)
+    write_input_files(meta, a.outdir)
     return 0
 
 

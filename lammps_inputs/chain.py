@@ -220,7 +220,7 @@ def write_chain(scene_name: str, scene: dict, config_hash: str, input_path: Path
     input_path.write_text(chain_input(scene_name, scene, config_hash, data_file=data_path.name))
 
 
-def write_run(meta: dict, outdir: Path) -> None:
+def write_input_files(meta: dict, outdir: Path) -> None:
     """Write scene.json (the resolved scene of one run), chain.in and chain.data into outdir."""
     import json
 

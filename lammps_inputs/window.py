@@ -113,25 +113,25 @@ class WindowResult:
 
 
 def check_retired(
-    ghost, x_first: float, v_first: float, t: float, n_retired: int, behind: float, swap_tolerance: float
+    last_retired, x_first: float, v_first: float, t: float, n_retired: int, behind: float, swap_tolerance: float
 ) -> bool:
     """Raise if the first live particle has reached the newest retired one and matters.
 
-    ghost: (position, velocity, retirement time) of that particle, which moves ballistically.
+    last_retired: (position, velocity, retirement time) of that particle, which moves ballistically.
     Returns True when the two met at a closing speed within swap_tolerance (neglected).
     """
-    if ghost is None:
+    if last_retired is None:
         return False
-    gap = x_first - (ghost[0] + ghost[1] * (t - ghost[2])) - 1.0
+    gap = x_first - (last_retired[0] + last_retired[1] * (t - last_retired[2])) - 1.0
     if gap > 0:
         return False
-    closing = ghost[1] - v_first
-    if closing <= swap_tolerance * abs(ghost[1]):
+    closing = last_retired[1] - v_first
+    if closing <= swap_tolerance * abs(last_retired[1]):
         return True
     raise RetiredContactError(
-        f"particle {n_retired} was retired at omega t = {ghost[2]:g} but particle "
+        f"particle {n_retired} was retired at omega t = {last_retired[2]:g} but particle "
         f"{n_retired + 1} reaches it at omega t = {t:g} (gap {gap:.3g}, closing at "
-        f"{closing:.3g}, {closing / abs(ghost[1]):.3g} of its speed, more than "
+        f"{closing:.3g}, {closing / abs(last_retired[1]):.3g} of its speed, more than "
         f"swap_tolerance = {swap_tolerance:g}): behind = {behind} Airy lengths is "
         f"too small a margin"
     )
@@ -306,7 +306,7 @@ fix             last_contact all store/state {detach_every} v_last_contact
 """)
     total_steps = int(math.ceil(omega_t / omega_dt - 1e-9))
     sample_steps = sorted({min(total_steps, int(round(s / omega_dt))) for s in samples if s > 0})
-    done, ghost, changed = 0, None, True
+    done, last_retired, changed = 0, None, True
     wall0 = time.perf_counter()
     try:
         while done < total_steps:
@@ -342,10 +342,10 @@ fix             last_contact all store/state {detach_every} v_last_contact
                 changed = True
             # Behind: retire from the back while the rule allows.
             if retire:
-                met = check_retired(ghost, x[0], v[0], t, len(res.rebound_velocities), behind, swap_tolerance)
+                met = check_retired(last_retired, x[0], v[0], t, len(res.rebound_velocities), behind, swap_tolerance)
                 if met:
                     res.recontacts_neglected += 1
-                    ghost = None
+                    last_retired = None
                 crest = int(np.argmax(v))
                 below = np.flatnonzero(v[:crest] <= 0)
                 rear_id = ids[below[-1]] if below.size else ids[0]
@@ -357,7 +357,7 @@ fix             last_contact all store/state {detach_every} v_last_contact
                     check_retired_pairs(
                         ids[:count], gap[:count], closing[:count], v[:count], t, omega_t, swap_tolerance
                     )
-                    ghost = (x[last], v[last], t)  # the newest retired particle, moving ballistically
+                    last_retired = (x[last], v[last], t)  # the newest retired particle, moving ballistically
                     res.max_swap_ratio = max(res.max_swap_ratio, float(ratio[:count].max()))
                     res.approaching_retired += int(np.count_nonzero(closing[:count] > 0))
                     res.rebound_velocities += (v[:count] / v0).tolist()

@@ -32,10 +32,10 @@ def lmp() -> str:
 
 def run_chain(tmp: Path, scene: dict, name: str = "ten_particle", launcher=()) -> Path:
     """Generate and run one chain in tmp; return the run directory."""
-    from lammps_inputs.chain import write_run
+    from lammps_inputs.chain import write_input_files
 
     tmp.mkdir(parents=True, exist_ok=True)
-    write_run({"name": name, "spacing": "dt", "scene": scene, "config_sha256": "test"}, tmp)
+    write_input_files({"name": name, "spacing": "dt", "scene": scene, "config_sha256": "test"}, tmp)
     subprocess.run(
         [*launcher, lmp(), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"],
         cwd=tmp,

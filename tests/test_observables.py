@@ -79,7 +79,7 @@ def test_pulse_observables_follow_a_scaled_triangle():
         vs.append(v)
     runs = {n: record(times, us, vs)}
     scene = {"fit_range": [50, 400]}
-    a = obs.amplitude(runs, scene)
+    a = obs.amplitude_coefficient(runs, scene)
     g_max = obs.theory_profile().crest[1]
     assert abs(a.value - 0.7 / g_max) < 1e-3 * a.value
     assert abs(obs.amplitude_exponent(runs, scene).value + 1 / 6) < 1e-3
@@ -93,7 +93,7 @@ def test_momentum_and_energy_from_thermo():
     thermo = {"time": t, "forward_momentum": 0.95 * t ** (1 / 6), "forward_kinetic_energy": 0.48 + 0 * t}
     runs = {900: record([0.0], [[0.0]], [[0.0]], thermo)}
     scene = {"fit_range": [50, 800]}
-    assert abs(obs.momentum(runs, scene).value - 0.95) < 1e-12
+    assert abs(obs.momentum_coefficient(runs, scene).value - 0.95) < 1e-12
     assert abs(obs.momentum_exponent(runs, scene).value - 1 / 6) < 1e-12
     assert abs(obs.forward_energy(runs, scene).value - 0.48) < 1e-15
 
@@ -106,7 +106,7 @@ def test_rebound_fit_of_known_final_velocities():
     u = -np.arange(n)[::-1] * 0.01  # every contact open: u_i < u_{i+1}
     runs = {n: record([10.0], [u], [v])}
     scene = {"rebound_fit_range": [5, 60]}
-    c = obs.rebound(runs, scene)
+    c = obs.rebound_coefficient(runs, scene)
     assert abs(c.value + 0.158) < 1e-12 and c.fit_range == "n = 5..60"
     assert abs(obs.rebound_exponent(runs, scene).value + 5 / 6) < 1e-12
 

@@ -1,4 +1,4 @@
-"""Numerical stability at the extremes: scales, sizes, MPI, the ghost cutoff (issue 5)."""
+"""Numerical stability at the extremes: scales, sizes, MPI, the ghost cutoff."""
 
 import numpy as np
 import pytest
@@ -30,7 +30,7 @@ SCALES = [
 
 
 @pytest.mark.parametrize("k,m,v0", SCALES)
-def test_scaled_results_do_not_depend_on_k_m_v0(tmp_path, ten_scene, k, m, v0):
+def test_lammps_results_in_scaled_units_do_not_depend_on_k_m_v0(tmp_path, ten_scene, k, m, v0):
     """In units of v0 and 1/omega the run is the same, up to the round-off of absolute
     positions: N d 2^-52 against displacements of v0/omega, accumulated over the run
     (measured: 6 times that ratio at v0/omega = 1e-6 d).  At the config's limit, a ratio of

@@ -4,7 +4,7 @@ import h5py
 import numpy as np
 import pytest
 
-from analysis.store import DivergedRunError, read_run, store_run, write_run
+from analysis.store import DivergedRunError, read_run, store_run, write_run_record
 
 from .conftest import dump_of, run_chain
 
@@ -16,7 +16,7 @@ def test_round_trip_is_float64_with_units(tmp_path):
         "displacement": rng.normal(size=(5, 3)) * 1e-3 + 1e3,
         "velocity": rng.normal(size=(5, 3)),
     }
-    write_run(tmp_path / "r.h5", data, {"scene": {"n": 3}, "note": "x"})
+    write_run_record(tmp_path / "r.h5", data, {"scene": {"n": 3}, "note": "x"})
     back = read_run(tmp_path / "r.h5")
     for key in data:
         assert back[key].dtype == np.float64
@@ -27,9 +27,9 @@ def test_round_trip_is_float64_with_units(tmp_path):
 
 def test_failed_write_keeps_the_existing_record(tmp_path):
     good = {"time": np.zeros(2), "displacement": np.zeros((2, 2)), "velocity": np.ones((2, 2))}
-    write_run(tmp_path / "r.h5", good, {})
+    write_run_record(tmp_path / "r.h5", good, {})
     with pytest.raises(KeyError):
-        write_run(tmp_path / "r.h5", {"time": np.zeros(2)}, {})
+        write_run_record(tmp_path / "r.h5", {"time": np.zeros(2)}, {})
     assert np.array_equal(read_run(tmp_path / "r.h5")["velocity"], good["velocity"])
 
 

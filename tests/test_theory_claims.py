@@ -192,7 +192,7 @@ def test_cli_refuses_bad_n(bad):
 
 
 @pytest.mark.parametrize("k,m,v0", [(3.7, 0.2, 5.0), (1e4, 2.5, 1e-3)])
-def test_scaled_results_do_not_depend_on_k_m_v0(k, m, v0):
+def test_the_equations_of_motion_in_physical_units_scale_with_omega(k, m, v0):
     """Sec. III: omega does not change the final speeds; times scale as 1/omega."""
     n = 10
     omega = np.sqrt(k / m)
@@ -292,3 +292,13 @@ def test_edges_at_a_fraction_of_the_crest():
             assert (x > p.crest[0]) == (side == "front")
     # the edge moves outwards as the fraction falls
     assert pulse.edge_coefficient(0.1, "front") < pulse.edge_coefficient(0.001, "front") < pulse.front_coefficient()
+
+
+def test_verlet_dispersion_series():
+    """theory.wave: the q^3 coefficient of Verlet's Omega(q) is (1 - (omega dt)^2)/24."""
+    from theory.wave import verlet_cubic_ratio, verlet_dispersion
+
+    q = np.linspace(1e-3, 0.02, 20)
+    for h in (0.05, 0.2, 0.5):
+        beta = np.polyfit(q, (q - verlet_dispersion(q, h)) / q**3, 1)[1]
+        assert abs(24 * beta - verlet_cubic_ratio(h)) < 1e-5

@@ -1,4 +1,4 @@
-"""The moving window (issue 7): against the exact solver and the full chain, its margins,
+"""The moving window: against the exact solver and the full chain, its margins,
 its guards, its refusals and Verlet's long-time dispersion."""
 
 import numpy as np
@@ -108,11 +108,11 @@ def test_the_recontact_guards():
     the gap: caught once the live one has closed the gap faster than swap_tolerance allows."""
     from lammps_inputs.window import check_retired, check_retired_pairs
 
-    ghost = (10.0, -0.1, 5.0)
-    assert not check_retired(ghost, 11.2, -0.2, 6.0, 3, 0.0, 1e-3)  # gap 0.3: fine
-    assert check_retired(ghost, 10.8, -0.10001, 7.0, 3, 0.0, 1e-3)  # met at 1e-4 of its speed: neglected
+    last_retired = (10.0, -0.1, 5.0)
+    assert not check_retired(last_retired, 11.2, -0.2, 6.0, 3, 0.0, 1e-3)  # gap 0.3: fine
+    assert check_retired(last_retired, 10.8, -0.10001, 7.0, 3, 0.0, 1e-3)  # met at 1e-4 of its speed: neglected
     with pytest.raises(RetiredContactError, match="too small a margin"):
-        check_retired(ghost, 10.8, -0.2, 7.0, 3, 0.0, 1e-3)  # met at 100 % of its speed
+        check_retired(last_retired, 10.8, -0.2, 7.0, 3, 0.0, 1e-3)  # met at 100 % of its speed
     ids, v = np.array([7, 8]), np.array([-0.1, -0.09])
     check_retired_pairs(ids, np.array([1e-3, 1e-3]), np.array([-0.01, 1e-9]), v, 5.0, 100.0, 1e-3)
     with pytest.raises(RetiredContactError, match="would meet again"):
@@ -152,16 +152,6 @@ def test_margins_that_cannot_meet_the_tolerance_are_refused(kwargs, match):
         run_window(10.0, **kwargs)
 
 
-def test_verlet_dispersion_series():
-    """theory.wave: the q^3 coefficient of Verlet's Omega(q) is (1 - (omega dt)^2)/24."""
-    from theory.wave import verlet_cubic_ratio, verlet_dispersion
-
-    q = np.linspace(1e-3, 0.02, 20)
-    for h in (0.05, 0.2, 0.5):
-        beta = np.polyfit(q, (q - verlet_dispersion(q, h)) / q**3, 1)[1]
-        assert abs(24 * beta - verlet_cubic_ratio(h)) < 1e-5
-
-
 def test_verlet_biases_the_pulse_by_a_constant_factor():
     """The crest at omega dt = 0.25 against 0.05: a bias independent of t (within 10 %), of the
     sign and order of the dispersion estimate (1 - h^2)^(-1/6); measured 1.5 x it, because the
@@ -179,7 +169,7 @@ def test_verlet_biases_the_pulse_by_a_constant_factor():
 
 
 def test_the_benchmark_prints_one_json_object():
-    """bench/window.py --omega-t T --json: the fields DESIGN.md and the issue name."""
+    """bench/window.py --omega-t T --json prints one object with the documented fields (README)."""
     import json
     import subprocess
     import sys
