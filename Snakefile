@@ -26,7 +26,9 @@ if not workflow.overwrite_configfiles:
 
 
 check_config_files(workflow.configfiles)  # a key given twice: both lines named
-check_config(config)  # the schema, then messages that name key, value and allowed range
+# The schema, then messages that name key, value and allowed range; the checks that solve
+# exact chains run in the main process only, not again in every job.
+check_config(config, with_theory=workflow.is_main_process)
 
 SCENES = sorted(config["scenes"])
 

@@ -74,7 +74,8 @@ properties:
     required: [why, v0, omega_dt, tolerance, ahead, behind, omega_t, samples_per_decade, flyoff_n, run_beyond]
     properties:
       why: {type: string}
-      v0: {type: number, exclusiveMinimum: 0, description: "impact speed in units of omega d"}
+      v0: {type: number, exclusiveMinimum: 0, maximum: 0.1,
+           description: "impact speed in units of omega d (k = m = d = 1); compressions stay below 0.1 d"}
       omega_dt: {$ref: "#/definitions/window_omega_dt"}
       tolerance: {type: number, minimum: 1.0e-07, exclusiveMaximum: 0.01,
                   description: "precursor amplitude, relative to the crest, that may be left out ahead"}

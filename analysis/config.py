@@ -153,7 +153,7 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
     return f"{key} = {value!r}: {err.message}"
 
 
-def _physics_messages(name: str, sc: dict) -> list[str]:
+def _physics_messages(name: str, sc: dict, with_theory: bool = True) -> list[str]:
     from .scenes import SPACINGS, chain_lengths, requirement_messages
 
     coarse = SPACINGS["2dt"]  # the error estimate reruns every scene at twice its step
@@ -202,7 +202,7 @@ def _physics_messages(name: str, sc: dict) -> list[str]:
                 f"{sc['fit_range']!r}; the fits of K_f and the forward energy need {MIN_FIT_ROWS}: allowed "
                 f"range (0, {(hi - lo) / (MIN_FIT_ROWS - 1):.4g}]"
             )
-    if not msgs:
+    if not msgs and with_theory:
         msgs += requirement_messages(name, key, sc)
     return msgs
 
@@ -280,58 +280,6 @@ def window_run(config: dict, case: str, spacing: str) -> dict:
     return {"case": case, "spacing": spacing, "args": args, "config_sha256": config_hash(config)}
 
 
-def _window_key(config: dict, name: str) -> str:
-    """Where a window value comes from: the preset's override or the window section."""
-    preset = config["preset"]
-    return (
-        f"presets.{preset}.window.{name}" if name in config["presets"][preset].get("window", {}) else f"window.{name}"
-    )
-
-
-def _window_messages(config: dict) -> list[str]:
-    """Window values that run_window would refuse, at both spacings, before anything runs."""
-    from lammps_inputs.window import SWAP_FLOOR, check_window_args
-
-    from .scenes import SPACINGS
-
-    w, msgs = resolved_window(config), []
-    if w["v0"] > MAX_COMPRESSION_RATIO:
-        msgs.append(
-            f"window.v0 = {w['v0']!r}: v0/(omega d) must stay below {MAX_COMPRESSION_RATIO} (k = m = d = 1 "
-            f"in the window); allowed range (0, {MAX_COMPRESSION_RATIO}]"
-        )
-    coarse = SPACINGS["2dt"]
-    if not w["omega_dt"] * coarse < VERLET_LIMIT:
-        msgs.append(
-            f"{_window_key(config, 'omega_dt')} = {w['omega_dt']!r}: the error-estimate run at {coarse} x "
-            f"omega_dt would be unstable; allowed range (0, {VERLET_LIMIT / coarse})"
-        )
-        return msgs
-    keys = {"tolerance": "tolerance", "behind": "behind", "ahead": "ahead", "omega_t": "omega_t", "n_max": "flyoff_n"}
-    for case in window_cases(config):
-        for spacing in SPACINGS:
-            a = window_run(config, case, spacing)["args"]
-            try:
-                check_window_args(
-                    a["omega_t"],
-                    a["omega_dt"],
-                    a["tolerance"],
-                    SWAP_FLOOR * a["omega_dt"] ** 2,
-                    a["behind"],
-                    a["ahead"],
-                    a.get("n_max"),
-                )
-            except ValueError as e:
-                msgs.append(f"{_window_key(config, keys.get(str(e).split()[0], 'omega_dt'))} (case {case}): {e}")
-                return msgs
-    if len(w["flyoff_n"]) < 3:
-        msgs.append(
-            f"{_window_key(config, 'flyoff_n')} = {w['flyoff_n']!r}: fitting N^(1/3) and N^(-1/6) needs "
-            f"at least 3 chain lengths"
-        )
-    return msgs
-
-
 def atom_steps(config: dict) -> dict:
     """Estimated atom-steps of each part of a config (every run at omega*dt and 2 omega*dt)."""
     from .scenes import SPACINGS, chain_lengths, run_length
@@ -372,8 +320,12 @@ def cost_messages(config: dict) -> list[str]:
     ]
 
 
-def check_config(config: dict) -> None:
-    """Raise ConfigError listing every bad value; return None when the config is valid."""
+def check_config(config: dict, with_theory: bool = True) -> None:
+    """Raise ConfigError listing every bad value; return None when the config is valid.
+
+    ``with_theory=False`` leaves out the checks that solve exact chains and build g(x) (a
+    scene's needs, the tradeoff's cases): the Snakefile runs them once, in the main process,
+    not again in every job that parses it."""
     msgs = _non_finite(config)
     if msgs:
         raise ConfigError("invalid config:\n  " + "\n  ".join(msgs))
@@ -383,11 +335,9 @@ def check_config(config: dict) -> None:
         msgs.append(f"preset = {config['preset']!r}; allowed values: {', '.join(map(repr, config['presets']))}")
     if not msgs:
         for name in config["scenes"]:
-            msgs += _physics_messages(name, resolved_scene(config, name))
-        if "tradeoff" in config:
+            msgs += _physics_messages(name, resolved_scene(config, name), with_theory)
+        if "tradeoff" in config and with_theory:
             msgs += _tradeoff_messages(config)
-        if "window" in config:
-            msgs += _window_messages(config)
     if not msgs:
         msgs += cost_messages(config)
     if msgs:
