@@ -46,11 +46,7 @@ wildcard_constraints:
     odt=r"[0-9.e-]+",
 
 
-def caption(fig):
-    """A figure's caption in the HTML report (written by the report rule): its claims and verdicts."""
-    return os.path.abspath(f"results/captions/{caption_name(fig)}")
-
-
+include: "rules/common.smk"
 include: "rules/simulate.smk"
 include: "rules/analyse.smk"
 include: "rules/tradeoff.smk"

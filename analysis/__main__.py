@@ -18,14 +18,6 @@ import sys
 from pathlib import Path
 
 
-def _wall_seconds(bench: Path) -> float | None:
-    """The 's' column of a Snakemake benchmark file, when there is one."""
-    if not bench.exists():
-        return None
-    head, row = bench.read_text().splitlines()[:2]
-    return float(row.split("\t")[head.split("\t").index("s")])
-
-
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m analysis")
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -87,7 +79,6 @@ def main(argv=None) -> int:
                 meta["scene"],
                 meta["config_sha256"],
                 d / "run.h5",
-                wall_s=_wall_seconds(d / "benchmark.tsv"),
                 spacing=meta["spacing"],
             )
     elif a.cmd == "compare":

@@ -186,6 +186,7 @@ def store_run(
         },
         "cost": {
             "loop_s": info["loop_s"],
+            # LAMMPS's own loop time (lammps.log), not the Snakemake job's: the cost of the physics.
             "wall_s": wall_s if wall_s is not None else info["loop_s"],
             "atom_steps": info["atom_steps"],
             "procs": info["procs"],

@@ -10,8 +10,7 @@ for _scene in SCENES:
             name:
                 f"store_{_scene}_{_spacing}"
             input:
-                [f"{d}/{f}" for d in _dirs for f in ("scene.json", "chain.in", DUMP, "lammps.log",
-                                                      "benchmark.tsv")],
+                [f"{d}/{f}" for d in _dirs for f in ("scene.json", "chain.in", DUMP, "lammps.log")],
             output:
                 [f"{d}/run.h5" for d in _dirs],
             params:

@@ -2,14 +2,6 @@
 # Findings and the verdict table first, then a section per scene.
 
 
-def scene_figures(scenes):
-    return [f"{s}/{f}" for s in scenes for f in FIGURES[s]]
-
-
-LAW_CLAIMS = law_claims(SCENES)
-LIMIT_FIGURES = [f"limits/{limit_figure(c)}" for c in LAW_CLAIMS]
-
-
 rule verdicts:
     input:
         scenes=expand("results/{scene}/verdicts.json", scene=SCENES),

@@ -1,23 +1,5 @@
 # Inputs and LAMMPS runs: one directory per scene, chain length and step spacing.
 
-RUN = "results/{scene}/n{n}/{spacing}"
-
-
-def lammps_launcher(wildcards, resources):
-    """On a cluster the profile sets resources.mpi (srun): LAMMPS starts through it; locally
-    the config's lammps.command (lmp, or mpirun -np 2 lmp from the MPICH wheel)."""
-    mpi = getattr(resources, "mpi", "")
-    if mpi:
-        return f"{mpi} -n {resources.tasks} lmp"
-    return config["lammps"]["command"]
-DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]
-
-
-def scene_runs(scene, spacings=SPACINGS):
-    """run.h5 of every chain length of a scene, at the given spacings."""
-    return [f"results/{scene}/n{n}/{sp}/run.h5"
-            for n in chain_lengths(config["scenes"][scene]) for sp in spacings]
-
 
 rule lammps_input:
     output:

@@ -1,13 +1,5 @@
 # Speed against accuracy: every tradeoff case at every step of the sweep (make tradeoff).
 
-TR_RUN = "results/tradeoff/{case}/dt{odt}"
-TR_CASES = sorted(config["tradeoff"]["cases"]) if "tradeoff" in config else []
-
-
-def tradeoff_dirs(case):
-    return [f"results/tradeoff/{case}/dt{odt:g}" for odt in config["tradeoff"]["omega_dts"]]
-
-
 use rule lammps_input as tradeoff_input with:
     output:
         meta=f"{TR_RUN}/scene.json",
@@ -38,14 +30,15 @@ for _case in TR_CASES:
         name:
             f"tradeoff_store_{_case}"
         input:
-            [f"{d}/{f}" for d in tradeoff_dirs(_case) for f in ("scene.json", "chain.in", DUMP, "lammps.log",
-                                                                  "benchmark.tsv")],
+            [f"{d}/{f}" for d in tradeoff_dirs(_case) for f in ("scene.json", "chain.in", DUMP, "lammps.log")],
         output:
             [f"{d}/run.h5" for d in tradeoff_dirs(_case)],
         params:
             dirs=tradeoff_dirs(_case),
         log:
             f"results/tradeoff/logs/store_{_case}.txt",
+        benchmark:
+            f"results/tradeoff/bench/store_{_case}.tsv"
         resources:
             runtime=10,
             mem_mb=2000,
@@ -64,6 +57,8 @@ rule tradeoff:
         cases=" ".join(f"{c}={config['tradeoff']['cases'][c]['particles']}" for c in TR_CASES),
     log:
         "results/logs/tradeoff.txt",
+    benchmark:
+        "results/bench/tradeoff.tsv"
     resources:
         runtime=10,
         mem_mb=2000,

@@ -1,9 +1,6 @@
 # Long times with the moving window (lammps_inputs/window.py): one job per case and spacing,
 # then the fits, verdicts and figures of the long-time laws.
 
-WINDOW_CASES = window_cases(config)
-
-
 rule window_run:
     output:
         "results/window/{case,pulse|flyoff_n[0-9]+}/{spacing}/window.h5",
@@ -31,6 +28,8 @@ rule asymptotics:
         why=config["window"]["why"] if WINDOW_CASES else "",
     log:
         "results/window/logs/asymptotics.txt",
+    benchmark:
+        "results/window/bench/asymptotics.tsv"
     resources:
         runtime=5,
         mem_mb=2000,

@@ -1,0 +1,46 @@
+# What the topic rule files share: paths, the runs of a scene, the cases of the tradeoff and
+# the window, the figures and their captions.  Included first by the Snakefile.
+
+RUN = "results/{scene}/n{n}/{spacing}"
+TR_RUN = "results/tradeoff/{case}/dt{odt}"
+
+
+def lammps_launcher(wildcards, resources):
+    """On a cluster the profile sets resources.mpi (srun): LAMMPS starts through it; locally
+    the config's lammps.command (lmp, or mpirun -np 2 lmp from the MPICH wheel)."""
+    mpi = getattr(resources, "mpi", "")
+    if mpi:
+        return f"{mpi} -n {resources.tasks} lmp"
+    return config["lammps"]["command"]
+
+
+DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]
+
+
+def scene_runs(scene, spacings=SPACINGS):
+    """run.h5 of every chain length of a scene, at the given spacings."""
+    return [f"results/{scene}/n{n}/{sp}/run.h5"
+            for n in chain_lengths(config["scenes"][scene]) for sp in spacings]
+
+
+TR_CASES = sorted(config["tradeoff"]["cases"]) if "tradeoff" in config else []
+
+
+def tradeoff_dirs(case):
+    return [f"results/tradeoff/{case}/dt{odt:g}" for odt in config["tradeoff"]["omega_dts"]]
+
+
+WINDOW_CASES = window_cases(config)
+
+
+def scene_figures(scenes):
+    return [f"{s}/{f}" for s in scenes for f in FIGURES[s]]
+
+
+LAW_CLAIMS = law_claims(SCENES)
+LIMIT_FIGURES = [f"limits/{limit_figure(c)}" for c in LAW_CLAIMS]
+
+
+def caption(fig):
+    """A figure's caption in the HTML report (written by the report rule): its claims and verdicts."""
+    return os.path.abspath(f"results/captions/{caption_name(fig)}")
