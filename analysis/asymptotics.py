@@ -17,6 +17,7 @@ import numpy as np
 from theory import pulse
 
 from .observables import COUNT_ROUNDING_SIGMA, FIRST_PARTICLE, FIRST_TIME, flyoff_velocities, power_fit, pulse_series
+from .store import read_window
 
 #: name -> (series key, theory exponent) of the free power-law fits and local exponents.
 PULSE_LAWS = {
@@ -180,8 +181,6 @@ def analyse(pulse_runs: dict, flyoff_runs: dict) -> dict:
 
 
 def read_runs(paths: list[Path]) -> tuple[dict, dict]:
-    from .store import read_window
-
     pulse_runs, flyoff_runs = {}, {"dt": {}, "2dt": {}}
     for p in paths:
         rec = read_window(p)

@@ -8,14 +8,20 @@ spacing, round-off of absolute positions, the run length a claim needs) follow.
 
 from __future__ import annotations
 
+import argparse
 import hashlib
 import json
 import math
+import sys
 from pathlib import Path
 
 import jsonschema
 import numpy as np
 import yaml
+
+from theory.registry import exact_chain
+
+from .scenes import SPACINGS, chain_lengths, front_position, rear_position, requirement_messages, run_length
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config.schema.yaml"
@@ -154,8 +160,6 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
 
 
 def _physics_messages(name: str, sc: dict, with_theory: bool = True) -> list[str]:
-    from .scenes import SPACINGS, chain_lengths, requirement_messages
-
     coarse = SPACINGS["2dt"]  # the error estimate reruns every scene at twice its step
     msgs = []
     key = f"scenes.{name}"
@@ -213,8 +217,6 @@ def resolved_scene(config: dict, name: str) -> dict:
 
 
 def _tradeoff_messages(config: dict) -> list[str]:
-    from theory.registry import exact_chain
-
     tr, msgs = config["tradeoff"], []
     dts = tr["omega_dts"]
     for name, p in config["presets"].items():
@@ -234,8 +236,6 @@ def _tradeoff_messages(config: dict) -> list[str]:
                 f"allowed range [{need:.4f}, inf)"
             )
         elif case == "rebound":
-            from .scenes import front_position, rear_position
-
             t = c["omega_t_end"]
             if rear_position(t) <= c["particles"]:
                 msgs.append(
@@ -265,8 +265,6 @@ def window_cases(config: dict) -> list[str]:
 
 def window_run(config: dict, case: str, spacing: str) -> dict:
     """Arguments of lammps_inputs.window.run_window for one case and spacing, plus provenance."""
-    from .scenes import SPACINGS
-
     w = resolved_window(config)
     odt = w["omega_dt"] * SPACINGS[spacing]
     args = {"omega_dt": odt, "v0": w["v0"], "tolerance": w["tolerance"], "ahead": w["ahead"], "behind": w["behind"]}
@@ -282,8 +280,6 @@ def window_run(config: dict, case: str, spacing: str) -> dict:
 
 def atom_steps(config: dict) -> dict:
     """Estimated atom-steps of each part of a config (every run at omega*dt and 2 omega*dt)."""
-    from .scenes import SPACINGS, chain_lengths, run_length
-
     est = {}
     for name in config["scenes"]:
         sc = resolved_scene(config, name)
@@ -346,9 +342,6 @@ def check_config(config: dict, with_theory: bool = True) -> None:
 
 def main(argv=None) -> int:
     """``python -m analysis.config FILE``: check a config file as the workflow does; exit 2 on a bad one."""
-    import argparse
-    import sys
-
     p = argparse.ArgumentParser(
         prog="python -m analysis.config",
         description="Check a workflow config: schema, ranges, the claims' needs, cost.",
@@ -375,8 +368,6 @@ if __name__ == "__main__":
 
 def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
     """The resolved scene of one run: chain length n, omega_dt scaled for ``spacing``."""
-    from .scenes import SPACINGS, run_length
-
     scene = resolved_scene(config, name)
     scene["n"] = int(n)
     scene["omega_t_end"] = run_length(name, scene, int(n))

@@ -15,7 +15,7 @@ from theory.exact import solve_chain  # noqa: E402
 from theory.profile import initial_pulse  # noqa: E402
 
 from . import observables as obs  # noqa: E402
-from .scenes import FIGURES, WINDOW_FIGURES  # noqa: E402
+from .scenes import FIGURES, WINDOW_FIGURES, limit_figure  # noqa: E402
 from .store import read_run  # noqa: E402
 
 
@@ -374,8 +374,6 @@ def compensated_figure(law: dict, path: Path) -> None:
 
 def limit_figures(laws: list[dict], outdir: Path) -> None:
     """Every law's compensated figure, named after its claim (analysis.scenes.limit_figure)."""
-    from .scenes import limit_figure
-
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     for law in laws:

@@ -6,6 +6,7 @@ g(x), the laws of Secs. VI-VII); "simulation" is LAMMPS (full chains and the mov
 
 from __future__ import annotations
 
+import base64
 import json
 import os
 from pathlib import Path
@@ -15,6 +16,7 @@ import numpy as np
 from theory import registry
 
 from .limits import COVERAGE
+from .scenes import WINDOW_FIGURES, limit_figure
 
 # ------------------------------------------------------------------ the decision table
 
@@ -443,7 +445,7 @@ def thresholds_section(records: list[dict]) -> list[str]:
 
 def tradeoff_section(records: list[dict], presets: dict) -> list[str]:
     """Speed against accuracy: the order p, Richardson's gain, each preset's error and cost."""
-    from .tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order
+    from .tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order  # tradeoff imports report
 
     lines = ["", "## Speed against accuracy", "", "![tradeoff](tradeoff.png)", ""]
     cases = sorted({r["scene"] for r in records})
@@ -540,8 +542,6 @@ def window_section(result: dict) -> list[str]:
 
 
 def window_figures_lines() -> list[str]:
-    from .scenes import WINDOW_FIGURES
-
     return [f"![{Path(f).stem}](window/{f})" for f in WINDOW_FIGURES]
 
 
@@ -586,8 +586,6 @@ def _rst(text: str) -> str:
 
 def _image(png: Path) -> list[str]:
     """A figure embedded in the page (the report is one self-contained file)."""
-    import base64
-
     # Wrapped base64: docutils limits a line's length, and URL parsing drops the newlines.
     data = base64.encodebytes(Path(png).read_bytes()).decode().splitlines()
     return [
@@ -604,7 +602,6 @@ def _image(png: Path) -> list[str]:
 def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Path, limit_figures=()) -> str:
     """The HTML report's first page (Snakemake's workflow description): the Findings, the verdict
     table, then every claim with its note and its figures, scene by scene."""
-    from .scenes import limit_figure
 
     def cell(x):
         return str(x).replace("|", "/")
@@ -692,8 +689,6 @@ def caption_name(figure: str) -> str:
 
 def write_captions(records: list[dict], scene_dirs: dict[str, dict], limit_figures, outdir: Path) -> None:
     """One caption per figure: a scene's figures show that scene's claims, a law's figure its claim."""
-    from .scenes import limit_figure
-
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     for scene, info in scene_dirs.items():

@@ -13,6 +13,11 @@ import math
 import numpy as np
 
 from theory import pulse
+from theory.exact import solve_chain
+from theory.profile import initial_pulse
+from theory.registry import claims, exact_chain
+
+from .observables import FIRST_TIME, contact_opening_time, last_velocity_at_t_star
 
 #: The runs of every scene: at its own step, and at twice it for the error estimate.
 SPACINGS = {"dt": 1, "2dt": 2}
@@ -57,10 +62,6 @@ SAMPLING_SHARE = 0.5
 def sampling_error(n: int, frame_interval: float, t_end: float) -> float:
     """Largest error of the frame-interpolated observables (t*, particle 2's detachment, eta_n(t*))
     when the exact n-chain is sampled every ``frame_interval``, as a run's frames would be."""
-    from theory.exact import solve_chain
-
-    from .observables import contact_opening_time, last_velocity_at_t_star
-
     times = np.arange(0.0, t_end + 1e-9, frame_interval)
     sol = solve_chain(n, times=times)
     run = {"time": times, "displacement": sol.displacements, "velocity": sol.velocities}
@@ -76,10 +77,6 @@ def flyoff_min_length() -> int:
     """The shortest chain for the fly-off laws of Sec. VII: by omega t = N the pulse must have
     formed (omega t >= 10, where the laws' series start) and its rear must have left the
     7 particles whose modes shape g (Sec. V), rear(N) >= 7."""
-    from theory.profile import initial_pulse
-
-    from .observables import FIRST_TIME
-
     n = int(FIRST_TIME)
     while rear_position(n) < initial_pulse(7).n:
         n += 1
@@ -88,8 +85,6 @@ def flyoff_min_length() -> int:
 
 def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
     """Why a scene's chain or run is too small for its claims (empty when it is enough)."""
-    from theory.registry import claims, exact_chain
-
     msgs = []
     ids = ", ".join(c["id"] for c in claims() if c.get("scene") == kind)
     lengths = chain_lengths(scene)
@@ -192,6 +187,4 @@ def limit_figure(claim_id: str) -> str:
 
 def law_claims(scenes) -> list[str]:
     """The law claims measured by the given scenes (registry entries with ``limit``)."""
-    from theory.registry import claims
-
     return [c["id"] for c in claims() if "limit" in c and c.get("scene") in set(scenes) and "observable" in c]

@@ -10,6 +10,7 @@ omega*dt, omega*t_end and the frame interval in units of 1/omega = sqrt(m/k).
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
@@ -222,8 +223,6 @@ def write_chain(scene_name: str, scene: dict, config_hash: str, input_path: Path
 
 def write_input_files(meta: dict, outdir: Path) -> None:
     """Write scene.json (the resolved scene of one run), chain.in and chain.data into outdir."""
-    import json
-
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     (outdir / "scene.json").write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n")

@@ -19,6 +19,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .profile import initial_pulse
+from .wave import verlet_cubic_ratio
 
 #: The power of a in Eq. 32's balance -72 g a' ~ a^7 g''''.
 _A_POWER = 7
@@ -199,6 +200,4 @@ def verlet_dispersion_bias(omega_dt: float, power: float) -> float:
     -h^2/3 for the width (power 1/3), +h^2/6 for the amplitude (-1/6), -h^2/6 for K_f
     and for v(n) (both scale as beta^(1/6)).  Exponents are unchanged.
     """
-    from .wave import verlet_cubic_ratio
-
     return verlet_cubic_ratio(omega_dt) ** power - 1.0
