@@ -18,7 +18,8 @@ import sys
 from pathlib import Path
 
 
-def main(argv=None) -> int:
+def parser() -> argparse.ArgumentParser:
+    """The sub-commands, one per Snakemake rule."""
     p = argparse.ArgumentParser(prog="python -m analysis")
     sub = p.add_subparsers(dest="cmd", required=True)
     s = sub.add_parser("store", help="read each run directory's dump into its run.h5")
@@ -63,104 +64,149 @@ def main(argv=None) -> int:
     y.add_argument("outdir", type=Path)
     y.add_argument("runs", type=Path, nargs="+")
     y.add_argument("--why", default="", help="the window section's why, for the report")
-    a = p.parse_args(argv)
+    return p
 
-    if a.cmd == "store":
-        from .store import store_run
 
-        for d in a.rundirs:
-            meta = json.loads((d / "scene.json").read_text())
-            dump = next(p for p in (d / "chain.bin", d / "chain.dump") if p.exists())
-            store_run(
-                dump,
-                d / "lammps.log",
-                d / "chain.in",
-                meta["name"],
-                meta["scene"],
-                meta["config_sha256"],
-                d / "run.h5",
-                spacing=meta["spacing"],
-            )
-    elif a.cmd == "compare":
-        from .compare import compare_scene
-        from .report import write_json
+def cmd_store(a) -> None:
+    """Each run directory's dump and log into its run.h5 (rule store_{scene}_{spacing})."""
+    from .store import store_run
 
-        write_json(a.out, compare_scene(a.scene, a.runs))
-    elif a.cmd == "plot":
-        from .plot import scene_figures
-
-        scene_figures(a.scene, a.runs, a.outdir)
-    elif a.cmd == "verdicts":
-        from .report import write_json
-        from .verdicts import final_records
-
-        scene_records = [r for f in a.scene_verdicts for r in json.loads(f.read_text())]
-        window = json.loads(a.window.read_text()) if a.window else None
-        records, laws = final_records(scene_records, window)
-        write_json(a.out_laws, laws)
-        write_json(a.out_json, records)
-    elif a.cmd == "limit-figures":
-        from .plot import limit_figures
-
-        limit_figures(json.loads(a.laws.read_text()), a.outdir)
-    elif a.cmd == "report":
-        from .report import build_report, tradeoff_section, window_figures_lines, window_section, write_captions
-
-        records = json.loads(a.verdicts.read_text())
-        scenes = {}
-        for sj in a.scenes:
-            meta = json.loads(sj.read_text())
-            figs = [x for x in a.figures if x.startswith(meta["name"] + "/")]
-            scenes[meta["name"]] = {"why": meta["scene"].get("why", ""), "figures": figs}
-        extra = []
-        if a.tradeoff:
-            extra += tradeoff_section(json.loads(a.tradeoff.read_text()), a.presets)
-        if a.window:
-            extra += window_section(json.loads(a.window.read_text())) + window_figures_lines()
-        build_report(records, scenes, a.out_md, a.out_rst, a.limit_figures, extra)
-        write_captions(records, scenes, a.limit_figures, a.captions)
-    elif a.cmd == "tradeoff":
-        from .tradeoff import build_tradeoff
-
-        cases = {c.split("=")[0]: int(c.split("=")[1]) for c in a.cases}
-        build_tradeoff(cases, a.runs, a.out_json, a.out_png)
-    elif a.cmd == "window":
-        from lammps_inputs.window import run_window
-
-        from .observables import window_sample
-        from .store import write_window
-
-        r = run_window(**a.run["args"], sampler=window_sample)
-        attrs = {
-            "case": a.run["case"],
-            "spacing": a.run["spacing"],
-            "config_sha256": a.run["config_sha256"],
-            "args": a.run["args"],
-            "omega_t": r.omega_t,
-            "n_max": a.run["args"].get("n_max", 0),
-            "lammps_version": r.lammps_version,
-            "atoms_max": r.atoms_max,
-            "recontacts_neglected": r.recontacts_neglected,
-            "max_swap_ratio": r.max_swap_ratio,
-            "approaching_retired": r.approaching_retired,
-            "swap_tolerance": r.swap_tolerance,
-            "physical": {"k": 1.0, "m": 1.0, "d": 1.0, "v0": a.run["args"]["v0"], "omega": 1.0, "units": "lj"},
-            "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1},
-        }
-        write_window(a.out, r, attrs)
-        print(
-            f"{a.run['case']} {a.run['spacing']}: {r.wall_s:.1f} s, {r.atom_steps:.3g} atom-steps, "
-            f"at most {r.atoms_max} atoms, {len(r.rebound_velocities)} retired"
+    for d in a.rundirs:
+        meta = json.loads((d / "scene.json").read_text())
+        dump = next(p for p in (d / "chain.bin", d / "chain.dump") if p.exists())
+        store_run(
+            dump,
+            d / "lammps.log",
+            d / "chain.in",
+            meta["name"],
+            meta["scene"],
+            meta["config_sha256"],
+            d / "run.h5",
+            spacing=meta["spacing"],
         )
-    elif a.cmd == "asymptotics":
-        from .asymptotics import analyse, read_runs
-        from .plot import window_figures
-        from .report import write_json
 
-        result = analyse(*read_runs(a.runs))
-        result["why"] = a.why
-        window_figures(result, a.outdir)
-        write_json(a.out_json, result)
+
+def cmd_compare(a) -> None:
+    """A scene's verdict records at the paper's range (rule compare)."""
+    from .compare import compare_scene
+    from .report import write_json
+
+    write_json(a.out, compare_scene(a.scene, a.runs))
+
+
+def cmd_plot(a) -> None:
+    """The paper's figures of one scene (rule plot_{scene})."""
+    from .plot import scene_figures
+
+    scene_figures(a.scene, a.runs, a.outdir)
+
+
+def cmd_verdicts(a) -> None:
+    """verdicts.json, one record per claim, and the laws' figure data (rule verdicts)."""
+    from .report import write_json
+    from .verdicts import final_records
+
+    scene_records = [r for f in a.scene_verdicts for r in json.loads(f.read_text())]
+    window = json.loads(a.window.read_text()) if a.window else None
+    records, laws = final_records(scene_records, window)
+    write_json(a.out_laws, laws)
+    write_json(a.out_json, records)
+
+
+def cmd_limit_figures(a) -> None:
+    """The compensated figure of every law (rule limit_figures)."""
+    from .plot import limit_figures
+
+    limit_figures(json.loads(a.laws.read_text()), a.outdir)
+
+
+def cmd_report(a) -> None:
+    """report.md, the HTML report's front page and the figures' captions (rule report)."""
+    from .report import build_report, tradeoff_section, window_figures_lines, window_section, write_captions
+
+    records = json.loads(a.verdicts.read_text())
+    scenes = {}
+    for sj in a.scenes:
+        meta = json.loads(sj.read_text())
+        figs = [x for x in a.figures if x.startswith(meta["name"] + "/")]
+        scenes[meta["name"]] = {"why": meta["scene"].get("why", ""), "figures": figs}
+    extra = []
+    if a.tradeoff:
+        extra += tradeoff_section(json.loads(a.tradeoff.read_text()), a.presets)
+    if a.window:
+        extra += window_section(json.loads(a.window.read_text())) + window_figures_lines()
+    build_report(records, scenes, a.out_md, a.out_rst, a.limit_figures, extra)
+    write_captions(records, scenes, a.limit_figures, a.captions)
+
+
+def cmd_tradeoff(a) -> None:
+    """tradeoff.json and tradeoff.png from the sweep (rule tradeoff)."""
+    from .tradeoff import build_tradeoff
+
+    cases = {c.split("=")[0]: int(c.split("=")[1]) for c in a.cases}
+    build_tradeoff(cases, a.runs, a.out_json, a.out_png)
+
+
+def cmd_window(a) -> None:
+    """One moving-window run into its HDF5 record (rule window_run)."""
+    from lammps_inputs.window import run_window
+
+    from .observables import window_sample
+    from .store import write_window
+
+    r = run_window(**a.run["args"], sampler=window_sample)
+    attrs = {
+        "case": a.run["case"],
+        "spacing": a.run["spacing"],
+        "config_sha256": a.run["config_sha256"],
+        "args": a.run["args"],
+        "omega_t": r.omega_t,
+        "n_max": a.run["args"].get("n_max", 0),
+        "lammps_version": r.lammps_version,
+        "atoms_max": r.atoms_max,
+        "recontacts_neglected": r.recontacts_neglected,
+        "max_swap_ratio": r.max_swap_ratio,
+        "approaching_retired": r.approaching_retired,
+        "swap_tolerance": r.swap_tolerance,
+        "physical": {"k": 1.0, "m": 1.0, "d": 1.0, "v0": a.run["args"]["v0"], "omega": 1.0, "units": "lj"},
+        "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1},
+    }
+    write_window(a.out, r, attrs)
+    print(
+        f"{a.run['case']} {a.run['spacing']}: {r.wall_s:.1f} s, {r.atom_steps:.3g} atom-steps, "
+        f"at most {r.atoms_max} atoms, {len(r.rebound_velocities)} retired"
+    )
+
+
+def cmd_asymptotics(a) -> None:
+    """The laws' series, free fits and window figures from the window runs (rule asymptotics)."""
+    from .asymptotics import analyse, read_runs
+    from .plot import window_figures
+    from .report import write_json
+
+    result = analyse(*read_runs(a.runs))
+    result["why"] = a.why
+    window_figures(result, a.outdir)
+    write_json(a.out_json, result)
+
+
+#: Sub-command -> the function that does it.
+COMMANDS = {
+    "store": cmd_store,
+    "compare": cmd_compare,
+    "plot": cmd_plot,
+    "verdicts": cmd_verdicts,
+    "limit-figures": cmd_limit_figures,
+    "report": cmd_report,
+    "tradeoff": cmd_tradeoff,
+    "window": cmd_window,
+    "asymptotics": cmd_asymptotics,
+}
+
+
+def main(argv=None) -> int:
+    a = parser().parse_args(argv)
+    COMMANDS[a.cmd](a)
     return 0
 
 
