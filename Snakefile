@@ -54,9 +54,16 @@ include: "rules/window.smk"
 include: "rules/report.smk"
 
 
+# Everything the report stands on is a target of its own: Snakemake does not rebuild a
+# missing intermediate file while the files made from it are up to date.
 rule all:
     input:
         "results/report.md",
         "results/report_front.rst",
         "results/verdicts.json",
+        "results/limits/laws.json",
+        expand("results/{scene}/verdicts.json", scene=SCENES),
+        expand("results/{fig}", fig=scene_figures(SCENES) + LIMIT_FIGURES),
+        ["results/tradeoff.json", "results/tradeoff.png"] if TR_CASES else [],
+        ["results/window/asymptotics.json"] + [f"results/window/{f}" for f in WINDOW_FIGURES] if WINDOW_CASES else [],
     default_target: True

@@ -249,21 +249,60 @@ def run_window(
     4x every step and +30 % every 10 steps on a 300-chain; +16 % for the default 1/omega
     (20 steps) and +21 % for 0.5/omega in the window to omega t = 3e4 at omega dt = 0.05).
     """
-    detach_every = max(1, int(round(detach_resolution / omega_dt)))
     horizon = omega_t if horizon is None else horizon
     if swap_tolerance is None:
         swap_tolerance = SWAP_FLOOR * omega_dt**2
     check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahead, n_max)
     if len(samples) and sampler is None:
         raise ValueError("samples need a sampler: the function that reads the pulse at each sample time")
-    from .lammps_api import lammps
+    w = _Window(omega_t, omega_dt, v0, n_max, initial, retire, swap_tolerance, detach_resolution)
+    total_steps = int(math.ceil(omega_t / omega_dt - 1e-9))
+    sample_steps = sorted({min(total_steps, int(round(s / omega_dt))) for s in samples if s > 0})
+    wall0 = time.perf_counter()
+    try:
+        while w.done < total_steps:
+            t = w.run_chunk(_chunk_end(w.done, total_steps, omega_dt, chunk, sample_steps))
+            order, ids, x, v = _chain_state(w.lmp, w.natoms, w.origin)
+            if w.done in sample_steps:
+                w.res.samples.append(sampler(t, ids, (x - (ids - 1)) / v0, v / v0))
+            w.grow_ahead(t, ids, v, tolerance, ahead, chunk)
+            if retire:
+                w.retire_behind(t, order, ids, x, v, behind, horizon)
+                w.recentre(x)
+            w.res.atoms_max = max(w.res.atoms_max, w.lmp.get_natoms())
+            w.res.atoms_over_time.append((t, w.lmp.get_natoms()))
+    except Exception:
+        w.lmp.close()
+        raise
+    w.res.wall_s = time.perf_counter() - wall0
+    return w.finish()
 
-    lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
-    hi = 3 * RECENTRE_AT + WINDOW_AIRY_LENGTHS * airy_length(omega_t) + WINDOW_SLACK
-    if not retire:
-        hi = max(hi, (n_max or omega_t + 100.0) + 2 * RECENTRE_AT)
-    n0 = min(initial, n_max) if n_max else initial
-    lmp.commands_string(f"""
+
+def _chunk_end(done: int, total_steps: int, omega_dt: float, chunk: float, sample_steps) -> int:
+    """The step the next chunk runs to: one chunk of max(chunk, one Airy length), cut at the
+    next sample time and at the end."""
+    n = max(1, int(round(max(chunk, airy_length(done * omega_dt)) / omega_dt)))
+    target = min(done + n, total_steps)
+    nxt = [s for s in sample_steps if s > done]
+    return nxt[0] if nxt and nxt[0] < target else target
+
+
+class _Window:
+    """The LAMMPS instance of one window run and its bookkeeping: which particles exist, where
+    the origin of the positions is, and what has been recorded of the retired ones."""
+
+    def __init__(self, omega_t, omega_dt, v0, n_max, initial, retire, swap_tolerance, detach_resolution):
+        from .lammps_api import lammps
+
+        self.omega_t, self.omega_dt, self.v0, self.n_max = omega_t, omega_dt, v0, n_max
+        self.swap_tolerance = swap_tolerance
+        self.detach_every = max(1, int(round(detach_resolution / omega_dt)))
+        self.lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
+        hi = 3 * RECENTRE_AT + WINDOW_AIRY_LENGTHS * airy_length(omega_t) + WINDOW_SLACK
+        if not retire:
+            hi = max(hi, (n_max or omega_t + 100.0) + 2 * RECENTRE_AT)
+        n0 = min(initial, n_max) if n_max else initial
+        self.lmp.commands_string(f"""
 units           lj
 dimension       3
 boundary        f f f
@@ -275,126 +314,123 @@ mass            1 1.0
 {pair_contact(1.0, 1.0, neighbor_style="nsq")}fix             integrate all nve
 timestep        {omega_dt}
 """)
-    origin = 0  # true position = LAMMPS position + origin (whole spacings)
+        self.origin = 0  # true position = LAMMPS position + origin (whole spacings)
+        self.create(1, n0)
+        self.lmp.command("group impactor id 1")
+        self.lmp.command(f"velocity impactor set {v0} 0.0 0.0 units box")
+        self.next_id = n0 + 1
+        self.res = WindowResult(
+            omega_t=omega_t,
+            omega_dt=omega_dt,
+            wall_s=0.0,
+            atom_steps=0,
+            atoms_max=n0,
+            lammps_version=str(self.lmp.version()),
+            swap_tolerance=swap_tolerance,
+        )
+        # Each particle's last contact, sampled inside LAMMPS every `detach_every` steps: the
+        # pair energy per atom is positive exactly while one of its contacts is compressed.
+        self.lmp.commands_string(f"""
+compute         contact_energy all pe/atom pair
+fix             contact_energy all ave/atom {self.detach_every} 1 {self.detach_every} c_contact_energy
+variable        last_contact atom (f_contact_energy>0)*time+(f_contact_energy<=0)*f_last_contact
+fix             last_contact all store/state {self.detach_every} v_last_contact
+""")
+        self.done, self.last_retired, self.changed, self.natoms = 0, None, True, n0
 
-    def create(first: int, last: int) -> None:
+    def create(self, first: int, last: int) -> None:
+        """Resting particles first..last on their lattice sites."""
         ids_new = list(range(first, last + 1))
         xs = np.zeros(3 * len(ids_new))
-        xs[0::3] = np.asarray(ids_new, float) - 1.0 - origin
-        lmp.create_atoms(len(ids_new), ids_new, [1] * len(ids_new), xs.tolist())
+        xs[0::3] = np.asarray(ids_new, float) - 1.0 - self.origin
+        self.lmp.create_atoms(len(ids_new), ids_new, [1] * len(ids_new), xs.tolist())
 
-    create(1, n0)
-    lmp.command("group impactor id 1")
-    lmp.command(f"velocity impactor set {v0} 0.0 0.0 units box")
-    next_id = n0 + 1
-    res = WindowResult(
-        omega_t=omega_t,
-        omega_dt=omega_dt,
-        wall_s=0.0,
-        atom_steps=0,
-        atoms_max=n0,
-        lammps_version=str(lmp.version()),
-        swap_tolerance=swap_tolerance,
-    )
-    # Each particle's last contact, sampled inside LAMMPS every `detach_every` steps: the
-    # pair energy per atom is positive exactly while one of its contacts is compressed.
-    lmp.commands_string(f"""
-compute         contact_energy all pe/atom pair
-fix             contact_energy all ave/atom {detach_every} 1 {detach_every} c_contact_energy
-variable        last_contact atom (f_contact_energy>0)*time+(f_contact_energy<=0)*f_last_contact
-fix             last_contact all store/state {detach_every} v_last_contact
-""")
-    total_steps = int(math.ceil(omega_t / omega_dt - 1e-9))
-    sample_steps = sorted({min(total_steps, int(round(s / omega_dt))) for s in samples if s > 0})
-    done, last_retired, changed = 0, None, True
-    wall0 = time.perf_counter()
-    try:
-        while done < total_steps:
-            t_now = done * omega_dt
-            n = max(1, int(round(max(chunk, airy_length(t_now)) / omega_dt)))
-            target = min(done + n, total_steps)
-            nxt = [s for s in sample_steps if s > done]
-            if nxt and nxt[0] < target:
-                target = nxt[0]
-            n = target - done
-            natoms = lmp.get_natoms()
-            # Atoms created or deleted since the last chunk need LAMMPS's setup (neighbour lists).
-            lmp.command(f"run {n} pre {'yes' if changed else 'no'} post no")
-            changed = False
-            res.atom_steps += n * natoms
-            done += n
-            t = done * omega_dt
-            order, ids, x, v = _chain_state(lmp, natoms, origin)
-            gap = x[1:] - x[:-1] - 1.0
-            if done in sample_steps:
-                res.samples.append(sampler(t, ids, (x - (ids - 1)) / v0, v / v0))
-            airy = airy_length(t)
-            # Ahead: keep `ahead` Airy lengths of resting particles beyond the precursor's edge,
-            # plus what the front crosses before the next pass (one particle per 1/omega).
-            edge = ids[_front_index(v / v0, tolerance * max(v.max() / v0, 1e-300))]
-            span = max(chunk, airy_length(t + airy))  # the next chunk's length
-            want = int(math.ceil(edge + ahead * airy + span)) + 2
-            if n_max:
-                want = min(want, n_max)
-            if want >= next_id:
-                create(next_id, want)
-                next_id = want + 1
-                changed = True
-            # Behind: retire from the back while the rule allows.
-            if retire:
-                met = check_retired(last_retired, x[0], v[0], t, len(res.rebound_velocities), behind, swap_tolerance)
-                if met:
-                    res.recontacts_neglected += 1
-                    last_retired = None
-                crest = int(np.argmax(v))
-                below = np.flatnonzero(v[:crest] <= 0)
-                rear_id = ids[below[-1]] if below.size else ids[0]
-                closing = v[:-1] - v[1:]  # > 0: the gap shrinks
-                ratio = np.where(closing > 0, closing / np.maximum(np.abs(v[:-1]), 1e-300), 0.0)
-                count = retirable(ids, gap, closing, ratio, rear_id - behind * airy, horizon - t, swap_tolerance)
-                if count:
-                    last = count - 1
-                    check_retired_pairs(
-                        ids[:count], gap[:count], closing[:count], v[:count], t, omega_t, swap_tolerance
-                    )
-                    last_retired = (x[last], v[last], t)  # the newest retired particle, moving ballistically
-                    res.max_swap_ratio = max(res.max_swap_ratio, float(ratio[:count].max()))
-                    res.approaching_retired += int(np.count_nonzero(closing[:count] > 0))
-                    res.rebound_velocities += (v[:count] / v0).tolist()
-                    res.retire_times += [t] * count
-                    res.retire_positions += ((x[:count] - (ids[:count] - 1)) / v0).tolist()
-                    touched = np.asarray(lmp.numpy.extract_fix("last_contact", 1, 1))[:natoms][order][:count]
-                    lo = np.minimum(touched, t)
-                    res.detach_brackets += list(zip(lo.tolist(), np.minimum(lo + detach_every * omega_dt, t).tolist()))
-                    lmp.command(f"group gone id {int(ids[0])}:{int(ids[last])}")
-                    lmp.command("delete_atoms group gone compress no")
-                    lmp.command("group gone delete")
-                    changed = True
-                live = lmp.get_natoms()
-                if live > WINDOW_AIRY_LENGTHS * airy + WINDOW_SLACK:
-                    i = min(count, gap.size - 1)
-                    raise WindowStalledError(
-                        f"the window holds {live} particles at omega t = {t:g}, more than "
-                        f"{WINDOW_AIRY_LENGTHS:g} Airy lengths + {WINDOW_SLACK}: particle {int(ids[i])} cannot be "
-                        f"retired (gap {gap[i]:.3g}, closing {closing[i]:.3g}, rear at {rear_id})"
-                    )
-                if x[0] - origin > RECENTRE_AT:
-                    shift = int(math.floor(x[0] - origin)) - 10
-                    lmp.command(f"displace_atoms all move {-shift} 0 0 units box")
-                    origin += shift
-                    changed = True
-            res.atoms_max = max(res.atoms_max, lmp.get_natoms())
-            res.atoms_over_time.append((t, lmp.get_natoms()))
-    except Exception:
-        lmp.close()
-        raise
-    _, ids, x, v = _chain_state(lmp, lmp.get_natoms(), origin)
-    v = v / v0
-    res.wall_s = time.perf_counter() - wall0
-    lmp.close()
-    res.final_ids = ids.tolist()
-    res.final_displacement = ((x - (ids - 1)) / v0).tolist()
-    res.final_velocity = v.tolist()
-    res.peak_velocity = float(v.max())
-    res.forward_momentum = float(v[v > 0].sum())
-    return res
+    def run_chunk(self, target: int) -> float:
+        """Run to step ``target``; returns omega t."""
+        n = target - self.done
+        self.natoms = self.lmp.get_natoms()
+        # Atoms created or deleted since the last chunk need LAMMPS's setup (neighbour lists).
+        self.lmp.command(f"run {n} pre {'yes' if self.changed else 'no'} post no")
+        self.changed = False
+        self.res.atom_steps += n * self.natoms
+        self.done += n
+        return self.done * self.omega_dt
+
+    def grow_ahead(self, t, ids, v, tolerance, ahead, chunk) -> None:
+        """Keep ``ahead`` Airy lengths of resting particles beyond the precursor's edge, plus
+        what the front crosses before the next pass (one particle per 1/omega)."""
+        airy = airy_length(t)
+        edge = ids[_front_index(v / self.v0, tolerance * max(v.max() / self.v0, 1e-300))]
+        span = max(chunk, airy_length(t + airy))  # the next chunk's length
+        want = int(math.ceil(edge + ahead * airy + span)) + 2
+        if self.n_max:
+            want = min(want, self.n_max)
+        if want >= self.next_id:
+            self.create(self.next_id, want)
+            self.next_id = want + 1
+            self.changed = True
+
+    def retire_behind(self, t, order, ids, x, v, behind, horizon) -> None:
+        """Retire from the back while the rule allows (``retirable``), record the retired
+        particles, and stop a window that grows beyond its bound."""
+        res, airy = self.res, airy_length(t)
+        gap = x[1:] - x[:-1] - 1.0
+        met = check_retired(self.last_retired, x[0], v[0], t, len(res.rebound_velocities), behind, self.swap_tolerance)
+        if met:
+            res.recontacts_neglected += 1
+            self.last_retired = None
+        crest = int(np.argmax(v))
+        below = np.flatnonzero(v[:crest] <= 0)
+        rear_id = ids[below[-1]] if below.size else ids[0]
+        closing = v[:-1] - v[1:]  # > 0: the gap shrinks
+        ratio = np.where(closing > 0, closing / np.maximum(np.abs(v[:-1]), 1e-300), 0.0)
+        count = retirable(ids, gap, closing, ratio, rear_id - behind * airy, horizon - t, self.swap_tolerance)
+        if count:
+            self._record_retired(t, order, ids, x, v, gap, closing, ratio, count)
+        live = self.lmp.get_natoms()
+        if live > WINDOW_AIRY_LENGTHS * airy + WINDOW_SLACK:
+            i = min(count, gap.size - 1)
+            raise WindowStalledError(
+                f"the window holds {live} particles at omega t = {t:g}, more than "
+                f"{WINDOW_AIRY_LENGTHS:g} Airy lengths + {WINDOW_SLACK}: particle {int(ids[i])} cannot be "
+                f"retired (gap {gap[i]:.3g}, closing {closing[i]:.3g}, rear at {rear_id})"
+            )
+
+    def _record_retired(self, t, order, ids, x, v, gap, closing, ratio, count) -> None:
+        res, v0, last = self.res, self.v0, count - 1
+        check_retired_pairs(ids[:count], gap[:count], closing[:count], v[:count], t, self.omega_t, self.swap_tolerance)
+        self.last_retired = (x[last], v[last], t)  # the newest retired particle, moving ballistically
+        res.max_swap_ratio = max(res.max_swap_ratio, float(ratio[:count].max()))
+        res.approaching_retired += int(np.count_nonzero(closing[:count] > 0))
+        res.rebound_velocities += (v[:count] / v0).tolist()
+        res.retire_times += [t] * count
+        res.retire_positions += ((x[:count] - (ids[:count] - 1)) / v0).tolist()
+        touched = np.asarray(self.lmp.numpy.extract_fix("last_contact", 1, 1))[: self.natoms][order][:count]
+        lo = np.minimum(touched, t)
+        res.detach_brackets += list(zip(lo.tolist(), np.minimum(lo + self.detach_every * self.omega_dt, t).tolist()))
+        self.lmp.command(f"group gone id {int(ids[0])}:{int(ids[last])}")
+        self.lmp.command("delete_atoms group gone compress no")
+        self.lmp.command("group gone delete")
+        self.changed = True
+
+    def recentre(self, x) -> None:
+        """Shift every position by whole spacings (exact in float64) once the window is
+        RECENTRE_AT from the origin, so round-off stays that of small positions."""
+        if x[0] - self.origin > RECENTRE_AT:
+            shift = int(math.floor(x[0] - self.origin)) - 10
+            self.lmp.command(f"displace_atoms all move {-shift} 0 0 units box")
+            self.origin += shift
+            self.changed = True
+
+    def finish(self) -> WindowResult:
+        """The final window's state into the result; LAMMPS closed."""
+        _, ids, x, v = _chain_state(self.lmp, self.lmp.get_natoms(), self.origin)
+        v = v / self.v0
+        self.lmp.close()
+        res = self.res
+        res.final_ids = ids.tolist()
+        res.final_displacement = ((x - (ids - 1)) / self.v0).tolist()
+        res.final_velocity = v.tolist()
+        res.peak_velocity = float(v.max())
+        res.forward_momentum = float(v[v > 0].sum())
+        return res

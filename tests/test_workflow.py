@@ -173,3 +173,15 @@ def numbers(work) -> dict:
         r["claim"]: {k: v for k, v in r.items() if k != "cost"}
         for r in json.loads((work / "results/verdicts.json").read_text())
     }
+
+
+def test_a_missing_intermediate_result_is_rebuilt(tiny_run):
+    """A scene's verdicts.json or the window's series gone while the report is newer: Snakemake
+    alone would call the report up to date; every result the report stands on is a target."""
+    before = numbers(tiny_run)
+    for rel in ("results/flyoff/verdicts.json", "results/window/asymptotics.json"):
+        (tiny_run / rel).unlink()
+        r = snakemake(tiny_run, tiny_run / "tiny.yaml")
+        assert r.returncode == 0 and "Nothing to be done" not in r.stdout + r.stderr, r.stderr[-2000:]
+        assert (tiny_run / rel).exists()
+    assert numbers(tiny_run) == before
