@@ -154,7 +154,7 @@ def cmd_window(a) -> None:
     from .observables import window_sample
     from .store import write_window
 
-    r = run_window(**a.run["args"], sampler=window_sample)
+    r = run_window(**a.run["args"], sampler=window_sample, progress=lambda line: print(line, flush=True))
     attrs = {
         "case": a.run["case"],
         "spacing": a.run["spacing"],

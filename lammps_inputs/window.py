@@ -228,6 +228,7 @@ def run_window(
     initial: int = 40,
     samples=(),
     sampler=None,
+    progress=None,
     swap_tolerance: float | None = None,
     retire: bool = True,
     horizon: float | None = None,
@@ -241,6 +242,7 @@ def run_window(
     analysis.observables.window_sample in the workflow, returns a dict).  ``chunk``: the
     shortest time between two bookkeeping passes; it grows as one Airy length.
     ``retire=False`` keeps every particle (the same run without the window behind).
+    ``progress``: called with a line of text every half decade of omega t (``progress_line``).
     ``swap_tolerance``: default SWAP_FLOOR (omega dt)^2, the integrator's own scatter.
     ``horizon``: until when a retired pair must stay apart at its present speeds (default
     omega_t; a shorter one is a margin too small, which the driver's checks catch).
@@ -259,9 +261,13 @@ def run_window(
     total_steps = int(math.ceil(omega_t / omega_dt - 1e-9))
     sample_steps = sorted({min(total_steps, int(round(s / omega_dt))) for s in samples if s > 0})
     wall0 = time.perf_counter()
+    next_report = 10.0
     try:
         while w.done < total_steps:
             t = w.run_chunk(_chunk_end(w.done, total_steps, omega_dt, chunk, sample_steps))
+            if progress and t >= next_report:
+                progress(progress_line(t, omega_t, w.natoms, w.res.atom_steps, time.perf_counter() - wall0))
+                next_report *= 10**0.5
             order, ids, x, v = _chain_state(w.lmp, w.natoms, w.origin)
             if w.done in sample_steps:
                 w.res.samples.append(sampler(t, ids, (x - (ids - 1)) / v0, v / v0))
@@ -276,6 +282,16 @@ def run_window(
         raise
     w.res.wall_s = time.perf_counter() - wall0
     return w.finish()
+
+
+def progress_line(t: float, omega_t: float, atoms: int, atom_steps: int, wall_s: float) -> str:
+    """Where a window run stands: the time reached, the atoms held, the throughput and the time
+    left, from its cost growing as (omega t)^(4/3) (atoms ~ one Airy length, (omega t)^(1/3))."""
+    rate = atom_steps / max(wall_s, 1e-9)
+    left = atom_steps * ((omega_t / t) ** (4 / 3) - 1.0) / rate
+    return (
+        f"window: omega t = {t:.4g} of {omega_t:.4g}, {atoms} atoms, {rate:.3g} atom-steps/s, about {left:.0f} s left"
+    )
 
 
 def _chunk_end(done: int, total_steps: int, omega_dt: float, chunk: float, sample_steps) -> int:

@@ -222,3 +222,11 @@ def test_the_retirement_rule_particle_by_particle():
     assert retirable(ids, gap, fast, np.array([0, 1e-2, 0, 0]), 100.0, 1e3, 1e-3) == 1
     assert retirable(ids, gap, fast, np.array([0, 1e-2, 0, 0]), 100.0, 5.0, 1e-3) == 4  # cannot meet in time
     assert retirable(ids, gap, fast, np.array([0, 1e-4, 0, 0]), 100.0, 1e3, 1e-3) == 4  # slow: a harmless swap
+
+
+def test_a_long_window_reports_its_progress_every_half_decade():
+    lines = []
+    run_window(1000.0, omega_dt=0.05, progress=lines.append)
+    assert 4 <= len(lines) <= 5  # omega t = 10, 32, 100, 316 (and 1000)
+    assert all("atoms" in line and "atom-steps/s" in line and "s left" in line for line in lines)
+    assert "omega t = 1" in lines[0]
