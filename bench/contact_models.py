@@ -16,7 +16,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from lammps_inputs.chain import write_input_files
+from lammps_inputs.chain import unit_scene, write_input_files
 
 BIN = Path(sys.executable).parent
 
@@ -53,16 +53,7 @@ def main(n=20000, steps=2000):
     rows = []
     for model in ("bond", "pair", "two-sided"):
         d = work / model
-        scene = {
-            "n": n,
-            "k": 1.0,
-            "m": 1.0,
-            "d": 1.0,
-            "v0": 0.01,
-            "omega_dt": 0.01,
-            "omega_t_end": steps * 0.01,
-            "contact_model": "pair" if model == "pair" else "bond",
-        }
+        scene = unit_scene(n, steps * 0.01, "pair" if model == "pair" else "bond")
         write_input_files({"name": "bench", "scene": scene, "config_sha256": "bench"}, d)
         base = (d / "chain.in").read_text()
         for tuning in ("as generated", "skin 1.0, check every 10", "map hash"):

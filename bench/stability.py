@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.lammps_log import parse_log
-from lammps_inputs.chain import write_input_files
+from lammps_inputs.chain import unit_scene, write_input_files
 
 BIN = Path(sys.executable).parent
 
@@ -30,17 +30,7 @@ BIN = Path(sys.executable).parent
 def ring(steps: int) -> None:
     d = Path(tempfile.mkdtemp(prefix="ring-"))
     n = 100
-    scene = {
-        "n": n,
-        "k": 1.0,
-        "m": 1.0,
-        "d": 1.0,
-        "v0": 0.01,
-        "omega_dt": 0.01,
-        "omega_t_end": steps * 0.01,
-        "thermo_interval": steps * 0.01 / 200,
-        "contact_model": "pair",
-    }
+    scene = unit_scene(n, steps * 0.01, thermo_interval=steps * 0.01 / 200)
     write_input_files({"name": "ring", "scene": scene, "config_sha256": "bench"}, d)
     text = (d / "chain.in").read_text().replace("boundary        s f f", "boundary        p f f")
     text = re.sub(r"\ndump .*|\ndump_modify .*|\nvariable\s+next_frame.*", "", text)
@@ -62,16 +52,7 @@ def ring(steps: int) -> None:
 
 def large(n=100_000, steps=2000) -> None:
     d = Path(tempfile.mkdtemp(prefix="large-"))
-    scene = {
-        "n": n,
-        "k": 1.0,
-        "m": 1.0,
-        "d": 1.0,
-        "v0": 0.01,
-        "omega_dt": 0.01,
-        "omega_t_end": steps * 0.01,
-        "contact_model": "pair",
-    }
+    scene = unit_scene(n, steps * 0.01)
     write_input_files({"name": "large", "scene": scene, "config_sha256": "bench"}, d)
     out = {}
     for label, launcher in (("serial", []), ("mpirun -np 2", [str(BIN / "mpirun"), "-np", "2"])):

@@ -44,6 +44,21 @@ def run_lengths(scene: dict) -> dict:
     return {"omega": omega, "dt": odt / omega, "steps": steps, "every": every, "marks": marks, "thermo": thermo}
 
 
+def unit_scene(n: int, omega_t_end: float, contact_model: str = "pair", omega_dt: float = 0.01, **extra) -> dict:
+    """A scene in reduced units (k = m = d = 1, v0 = 0.01 d omega) for benchmarks and tests."""
+    return {
+        "n": n,
+        "k": 1.0,
+        "m": 1.0,
+        "d": 1.0,
+        "v0": 0.01,
+        "omega_dt": omega_dt,
+        "omega_t_end": omega_t_end,
+        "contact_model": contact_model,
+        **extra,
+    }
+
+
 def frame_steps(scene: dict) -> list[int]:
     """The step of every frame the generated input dumps: every ``every`` steps from step 0, or
     the listed marks only.  The store checks a dump against it, so a truncated dump is refused."""

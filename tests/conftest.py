@@ -96,3 +96,14 @@ def snakemake(workdir, configfile, *extra, cores: int = 2):
         capture_output=True,
         text=True,
     )
+
+
+def refused(config, *fragments) -> str:
+    """check_config refuses ``config`` with a message holding every fragment (key, value, range)."""
+    from analysis.config import ConfigError, check_config
+
+    with pytest.raises(ConfigError) as e:
+        check_config(config)
+    for frag in fragments:
+        assert frag in str(e.value), str(e.value)
+    return str(e.value)

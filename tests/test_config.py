@@ -7,17 +7,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from analysis.config import ConfigError, check_config
+from analysis.config import check_config
+from tests.conftest import refused
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def refused(config, *fragments):
-    with pytest.raises(ConfigError) as e:
-        check_config(config)
-    for frag in fragments:
-        assert frag in str(e.value), str(e.value)
-    return str(e.value)
 
 
 def scene(config):

@@ -14,16 +14,7 @@ import pytest
 import yaml
 
 from analysis.config import ConfigError, check_config, load_config
-from tests.conftest import BIN, ROOT, dump_of, run_chain, snakemake, tiny_config
-
-
-def refused(config, *fragments):
-    with pytest.raises(ConfigError) as e:
-        check_config(config)
-    for frag in fragments:
-        assert frag in str(e.value), str(e.value)
-    return str(e.value)
-
+from tests.conftest import BIN, ROOT, dump_of, refused, run_chain, snakemake, tiny_config
 
 # ---------------------------------------------------------------- 1. sampling is part of the uncertainty
 
