@@ -108,7 +108,15 @@ def test_snakemake_refuses_before_any_job(tmp_path, config):
 
 def test_pulse_chain_too_short_for_its_run(config):
     config["scenes"]["pulse"]["n"] = 700
-    refused(config, "scenes.pulse.n = 700", "front reaches 808", "allowed range [837, inf)")
+    from analysis.scenes import front_position, full_chain_length
+
+    t_end = config["scenes"]["pulse"]["omega_t_end"]  # the front and 6 Airy lengths must stay inside
+    refused(
+        config,
+        "scenes.pulse.n = 700",
+        f"front reaches {front_position(t_end):.1f}",
+        f"allowed range [{full_chain_length(t_end)}, inf)",
+    )
 
 
 def test_pulse_fit_range_needs_frames(config):

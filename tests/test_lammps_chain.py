@@ -73,7 +73,9 @@ def test_binary_reader_is_an_mdanalysis_trajectory(tmp_path, ten_scene):
     from analysis.binary_dump import binary_universe
 
     uni = binary_universe(dump_of(run_chain(tmp_path, ten_scene)))
-    assert uni.atoms.n_atoms == 10 and len(uni.trajectory) == 261
+    from lammps_inputs.chain import frame_steps
+
+    assert uni.atoms.n_atoms == 10 and len(uni.trajectory) == len(frame_steps(ten_scene))  # every frame asked for
     ts = uni.trajectory[-1]
     assert ts.data["step"] == 1300 and ts.data["ux"].dtype == np.float64
     assert np.allclose(ts.positions[:, 0], np.arange(10) + ts.data["ux"], atol=1e-5)  # float32

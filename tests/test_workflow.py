@@ -61,13 +61,18 @@ def test_every_simulated_claim_has_a_verdict(tiny_run):
 
 
 def test_verdicts_of_the_ten_particle_scene(tiny_run):
+    from analysis.scenes import SPACINGS
+    from lammps_inputs.chain import run_lengths
+
+    cfg = yaml.safe_load((tiny_run / "tiny.yaml").read_text())["scenes"]["ten_particle"]
     records = [r for r in json.loads((tiny_run / "results/verdicts.json").read_text()) if r["scene"] == "ten_particle"]
     by_id = {r["claim"]: r for r in records}
     assert {"n10.t_star", "n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"} <= set(by_id)
     for r in records:
         assert FIELDS <= set(r)
         assert r["scene"] == "ten_particle"
-        assert r["cost"]["atom_steps"] == 10 * (1250 + 625) and r["cost"]["wall_s"] > 0
+        steps = [run_lengths(dict(cfg, omega_dt=cfg["omega_dt"] * f))["steps"] for f in SPACINGS.values()]
+        assert r["cost"]["atom_steps"] == 10 * sum(steps) and r["cost"]["wall_s"] > 0  # both runs, every step
     # The printed t* = 2.5681 is contradicted by theory and simulation alike (a finding).
     t = by_id["n10.t_star"]
     assert t["verdict"] == "fail" and abs(t["theory"] - 2.567811) < 1e-6
