@@ -44,10 +44,12 @@ run: $(STAMP) unlock-stale
 run-long: $(STAMP)
 	$(SNAKEMAKE) $(SNAKEFLAGS) --directory $(WORKDIR)/long --configfile $(abspath $(CONFIG)) --config preset=long
 
-# Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run).
+# Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run), and
+# the verdicts at every preset (results/tradeoff_verdicts.json), then the report with them.
 # Every target takes CONFIG= (a config file) and WORKDIR= (where results/ goes).
 tradeoff: $(STAMP)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) tradeoff --configfile $(CONFIG)
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) tradeoff tradeoff_verdicts --configfile $(CONFIG)
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) --configfile $(CONFIG)
 
 # The HTML report of the last run (figures and provenance), after make run.
 report: $(STAMP)

@@ -51,6 +51,7 @@ include: "rules/simulate.smk"
 include: "rules/analyse.smk"
 include: "rules/tradeoff.smk"
 include: "rules/window.smk"
+include: "rules/presets.smk"
 include: "rules/report.smk"
 
 

@@ -4,10 +4,12 @@
 lammps:
   command: lmp
 
-# The step of every scene, unless a scene sets its own omega_dt.  Measured error and
-# cost of each preset: the "Speed against accuracy" section of results/report.md.
+# The step of every scene, unless a scene sets its own omega_dt (a frame interval below the
+# step is raised to it).  Measured error, verdicts and cost of each preset: make tradeoff,
+# results/tradeoff_verdicts.json and the report's "Verdicts at every preset".
 preset: standard
 presets:
+  rough: {omega_dt: 0.1}
   fast: {omega_dt: 0.05}
   standard: {omega_dt: 0.01}
   precise: {omega_dt: 0.0025}
@@ -31,9 +33,13 @@ scenes:
       Figs. 2-3 and Sec. III are about exactly 10 particles.  The run ends one 1/omega
       after the last contact opens (omega t = 11.07, from theory.exact), so the final
       velocities are ballistic; frames every 0.05/omega resolve t* by Hermite
-      interpolation far below the dt^2 error.
+      interpolation far below the dt^2 error.  The step is the scene's own, 0.0025/omega at
+      any preset: its claims are printed to 4 decimals, and at 0.01 the dt^2 bound (4e-5)
+      cannot resolve the last-digit finding of Eq. 9's intercept (make tradeoff measured
+      it); the finer step costs 1e5 atom-steps.
     <<: *material
     n: 10
+    omega_dt: 0.0025
     contact_model: bond
     omega_t_end: 13.0
     frame_interval: 0.05

@@ -51,11 +51,18 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--tradeoff", type=Path, help="tradeoff.json, for the speed-against-accuracy section")
     r.add_argument("--presets", type=json.loads, default={}, help="the config's presets, as JSON")
     r.add_argument("--window", type=Path, help="asymptotics.json, for the long-time section")
+    r.add_argument("--presets-table", type=Path, help="tradeoff_verdicts.json, for the verdicts at every preset")
     t = sub.add_parser("tradeoff", help="tradeoff.json and tradeoff.png")
     t.add_argument("out_json", type=Path)
     t.add_argument("out_png", type=Path)
     t.add_argument("--cases", nargs="+", required=True, help="CASE=PARTICLES")
     t.add_argument("--runs", type=Path, nargs="+", required=True)
+    pv = sub.add_parser("tradeoff-verdicts", help="the verdict table at every preset and its Pareto figure")
+    pv.add_argument("out_json", type=Path)
+    pv.add_argument("out_png", type=Path)
+    pv.add_argument("--runs", nargs="+", required=True, help="PRESET=WORKDIR")
+    pv.add_argument("--presets", type=json.loads, required=True, help="the config's presets, as JSON")
+    pv.add_argument("--default", required=True, help="the config's preset")
     w = sub.add_parser("window", help="one moving-window run into an HDF5 record")
     w.add_argument("run", type=json.loads, help="JSON of analysis.config.window_run")
     w.add_argument("out", type=Path)
@@ -122,7 +129,14 @@ def cmd_limit_figures(a) -> None:
 
 def cmd_report(a) -> None:
     """report.md, the HTML report's front page and the figures' captions (rule report)."""
-    from .report import build_report, tradeoff_section, window_figures_lines, window_section, write_captions
+    from .report import (
+        build_report,
+        presets_section,
+        tradeoff_section,
+        window_figures_lines,
+        window_section,
+        write_captions,
+    )
 
     records = json.loads(a.verdicts.read_text())
     scenes = {}
@@ -133,6 +147,8 @@ def cmd_report(a) -> None:
     extra = []
     if a.tradeoff:
         extra += tradeoff_section(json.loads(a.tradeoff.read_text()), a.presets)
+    if a.presets_table:
+        extra += presets_section(json.loads(a.presets_table.read_text()))
     if a.window:
         extra += window_section(json.loads(a.window.read_text())) + window_figures_lines()
     build_report(records, scenes, a.out_md, a.out_rst, a.limit_figures, extra)
@@ -145,6 +161,17 @@ def cmd_tradeoff(a) -> None:
 
     cases = {c.split("=")[0]: int(c.split("=")[1]) for c in a.cases}
     build_tradeoff(cases, a.runs, a.out_json, a.out_png)
+
+
+def cmd_tradeoff_verdicts(a) -> None:
+    """The verdict table at every preset and its Pareto figure (rule tradeoff_verdicts)."""
+    from .presets import plot_pareto, tradeoff_verdicts
+    from .report import write_json
+
+    runs = {r.split("=")[0]: Path(r.split("=", 1)[1]) for r in a.runs}
+    result = tradeoff_verdicts(runs, a.presets, a.default)
+    plot_pareto(result, a.out_png)
+    write_json(a.out_json, result)
 
 
 def cmd_window(a) -> None:
@@ -199,6 +226,7 @@ COMMANDS = {
     "limit-figures": cmd_limit_figures,
     "report": cmd_report,
     "tradeoff": cmd_tradeoff,
+    "tradeoff-verdicts": cmd_tradeoff_verdicts,
     "window": cmd_window,
     "asymptotics": cmd_asymptotics,
 }

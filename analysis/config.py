@@ -192,11 +192,6 @@ def _physics_messages(name: str, sc: dict, with_theory: bool = True) -> list[str
             f"round-off of absolute positions (N d 2^-52 = {roundoff:.3g}); allowed ratio >= "
             f"{MIN_ROUNDOFF_RATIO:.0e}: raise v0 or lower k/m"
         )
-    if "frame_interval" in sc and sc["frame_interval"] < odt:
-        msgs.append(
-            f"{key}.frame_interval = {sc['frame_interval']!r} is shorter than omega_dt = {odt!r}; "
-            f"allowed range [{odt!r}, omega_t_end]"
-        )
     if "thermo_interval" in sc and "fit_range" in sc:
         lo, hi = sc["fit_range"]
         rows = int((hi - lo) / sc["thermo_interval"]) + 1

@@ -541,6 +541,59 @@ def window_section(result: dict) -> list[str]:
     return lines
 
 
+def presets_section(result: dict) -> list[str]:
+    """Verdicts at every preset: one row per claim, one column group per preset; a verdict that
+    differs from the reference preset's is marked; the order of each claim's dt error."""
+    names = sorted(result["presets"], key=lambda n: result["presets"][n]["omega_dt"])
+    ref = result["reference"]
+    by = {n: {r["claim"]: r for r in result["presets"][n]["records"]} for n in names}
+    head = " | ".join(f"{n} (omega*dt {result['presets'][n]['omega_dt']:g}): value, Richardson, verdict" for n in names)
+    lines = [
+        "",
+        "## Verdicts at every preset",
+        "",
+        f"`make tradeoff` runs the whole workflow at each preset; **≠** marks a verdict that differs from "
+        f"`{ref}`.  Richardson (4 x(dt) - x(2 dt))/3 is given where the claim's dt error follows dt^2 across the "
+        f"presets (fitted order p, smooth when |p - 2| <= {0.5:g}); a law's value is its limit, which the "
+        "moving window measures at its own step, and its Richardson value that of its fit over the paper's range.",
+        "",
+        f"| claim | dt order p | {head} |",
+        "|---|---|" + "---|" * len(names),
+    ]
+    for c in by[ref]:
+        o = result["orders"].get(c)
+        order = "" if o is None else f"{o['order']:.2f} +- {o['sigma']:.2f}" + ("" if o["smooth"] else " (not smooth)")
+        cells = []
+        for n in names:
+            r = by[n][c]
+            rich = "" if r["richardson"] is None or (o is not None and not o["smooth"]) else _short(r["richardson"], 6)
+            mark = " **≠**" if r["verdict"] != by[ref][c]["verdict"] else ""
+            cells.append(f"{_short(r['simulation'], 6)}, {rich}, {r['verdict']}{mark}")
+        lines.append(f"| {c} | {order} | " + " | ".join(cells) + " |")
+    cost = {n: result["presets"][n]["cost"] for n in names}
+    lines += [
+        "",
+        "| preset | omega*dt | LAMMPS s | atom-steps | verdicts differing from " + ref + " |",
+        "|---|---|---|---|---|",
+    ]
+    for n in names:
+        d = result["differs"][n]
+        lines.append(
+            f"| {n} | {result['presets'][n]['omega_dt']:g} | {cost[n]['wall_s']:.3g} | "
+            f"{cost[n]['atom_steps']:.3g} | {len(d)}{': ' + ', '.join(d) if d else ''} |"
+        )
+    m = result["measured_default"]
+    lines += [
+        "",
+        f"The cheapest preset whose verdicts all equal `{ref}`'s: **{m}**, at "
+        f"{cost[m]['atom_steps'] / cost[ref]['atom_steps']:.2g} of its atom-steps (the config's default: "
+        f"`{result['default']}`).",
+        "",
+        "![tradeoff_pareto](tradeoff_pareto.png)",
+    ]
+    return lines
+
+
 def window_figures_lines() -> list[str]:
     return [f"![{Path(f).stem}](window/{f})" for f in WINDOW_FIGURES]
 

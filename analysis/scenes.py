@@ -98,7 +98,7 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
                 f"allowed range [{need:.4f}, inf)"
             )
     if kind in ("ten_particle", "short_chains"):
-        h = scene["frame_interval"]
+        h = max(scene["frame_interval"], scene["omega_dt"])  # frames come at most once a step
         worst = max((sampling_error(n, h, scene["omega_t_end"]), n) for n in sorted({6, 7, 10} & set(lengths)))
         if worst[0] > SAMPLING_SHARE * SAMPLED_ROUNDING:
             msgs.append(

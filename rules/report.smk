@@ -50,6 +50,8 @@ rule report:
         limits=expand("results/{fig}", fig=LIMIT_FIGURES),
         tradeoff=["results/tradeoff.json"] if TR_CASES else [],
         window=["results/window/asymptotics.json"] if WINDOW_CASES else [],
+        # the verdicts at every preset, once make tradeoff has made them
+        presets=["results/tradeoff_verdicts.json"] if os.path.exists("results/tradeoff_verdicts.json") else [],
     output:
         md="results/report.md",
         rst="results/report_front.rst",
@@ -60,6 +62,7 @@ rule report:
         tradeoff=lambda wc, input: f"--tradeoff {input.tradeoff[0]} --presets {json.dumps(config['presets'])!r}"
         if TR_CASES else "",
         window=lambda wc, input: f"--window {input.window[0]}" if WINDOW_CASES else "",
+        presets=lambda wc, input: f"--presets-table {input.presets[0]}" if input.presets else "",
     log:
         "results/logs/report.txt",
     benchmark:
@@ -71,4 +74,4 @@ rule report:
     shell:
         "python -m analysis report {input.verdicts} {output.md} {output.rst} --captions results/captions"
         " --scenes {input.scenes} --figures {params.figures} --limit-figures {params.limits}"
-        " {params.tradeoff} {params.window} > {log} 2>&1"
+        " {params.tradeoff} {params.window} {params.presets} > {log} 2>&1"

@@ -1,0 +1,208 @@
+"""The verdict table at every preset: which step gives the same verdicts, at what cost.
+
+``make tradeoff`` runs the whole workflow at each preset (fast, standard, precise and one
+step beyond fast) in its own directory, ``results/presets/{preset}/``.  This module reads
+their verdicts.json and gives, per preset and claim, the value, its Richardson value from
+the runs at dt and 2 dt, the uncertainty, the tolerance and the verdict, and per claim the
+order of its dt error across the presets: |x(2 dt) - x(dt)| ~ dt^p.  An average over many
+contact events (a fitted law) is smooth in dt (p near 2) and Richardson pays; a single event
+(a detachment time) is not, and Richardson is not used there.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from theory import registry
+
+#: The preset every other one is compared with.
+REFERENCE = "precise"
+#: A claim's dt error follows Verlet's dt^2 when its fitted order is within this of 2.
+ORDER_SMOOTH = 0.5
+#: Groups of the Pareto figure: name -> test on a claim id and its scene.
+GROUPS = {
+    "short chains": lambda c, s: s in ("ten_particle", "short_chains"),
+    "pulse laws": lambda c, s: s == "pulse" and not c.startswith("rebound."),
+    "rebound": lambda c, s: c.startswith("rebound."),
+    "fly-off": lambda c, s: s == "flyoff",
+}
+
+
+def _scalar(x):
+    a = np.asarray(x, float)
+    return float(a) if a.ndim == 0 else a.tolist()
+
+
+def preset_records(records: list[dict]) -> list[dict]:
+    """Each claim at one preset: value, Richardson value (where the 2 dt run exists), uncertainty,
+    tolerance, verdict; a law's value is its limit and its Richardson value that of its fit over
+    the paper's range (the limit comes from the window at its own step)."""
+    out = []
+    for r in records:
+        fine = r["at_paper_range"]["value"] if "at_paper_range" in r else r["simulation"]
+        coarse = r.get("simulation_2dt")
+        rich = None if coarse is None else _scalar((4 * np.asarray(fine, float) - np.asarray(coarse, float)) / 3)
+        out.append(
+            {
+                "claim": r["claim"],
+                "scene": r["scene"],
+                "simulation": r["simulation"],
+                "at_paper_range": r.get("at_paper_range", {}).get("value"),
+                "simulation_2dt": coarse,
+                "richardson": rich,
+                "uncertainty": r["uncertainty"],
+                "tolerance": r["tolerance"],
+                "verdict": r["verdict"],
+            }
+        )
+    return out
+
+
+def run_cost(workdir: Path) -> dict:
+    """LAMMPS wall seconds and atom-steps of one preset's runs: every scene and the window."""
+    wall, steps = 0.0, 0
+    seen = set()
+    for r in json.loads((workdir / "results/verdicts.json").read_text()):
+        if r["scene"] not in seen:
+            seen.add(r["scene"])
+            wall += r["cost"]["wall_s"]
+            steps += r["cost"]["atom_steps"]
+    window = workdir / "results/window/asymptotics.json"
+    if window.exists():
+        w = json.loads(window.read_text())
+        for c in [w["cost"]] + ([w["flyoff"]["cost"]] if w.get("flyoff") else []):
+            wall += c["wall_s"]
+            steps += c["atom_steps"]
+    return {"wall_s": wall, "atom_steps": int(steps)}
+
+
+def dt_order(steps: list[float], fine: list, coarse: list) -> dict | None:
+    """p and its one-sigma of |x(2h) - x(h)| ~ h^p across the presets (None below 3 usable steps)."""
+    pts = [
+        (h, float(np.max(np.abs(np.asarray(c, float) - np.asarray(f, float)))))
+        for h, f, c in zip(steps, fine, coarse)
+        if f is not None and c is not None
+    ]
+    pts = [(h, d) for h, d in pts if d > 0]
+    if len(pts) < 3 or np.ptp(np.log([p[1] for p in pts])) < 1e-9:
+        return None  # too few steps, or a scene whose own step does not change with the preset
+    lx, ly = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
+    (p, _), cov = np.polyfit(lx, ly, 1, cov=True) if len(pts) > 3 else (np.polyfit(lx, ly, 1), np.zeros((2, 2)))
+    sigma = float(np.sqrt(max(cov[0, 0], 0.0)))
+    # Smooth: the order is fixed by the presets and is Verlet's 2 (an undetermined order is not smooth).
+    return {"order": float(p), "sigma": sigma, "smooth": bool(abs(p - 2.0) <= ORDER_SMOOTH and sigma <= ORDER_SMOOTH)}
+
+
+def _error(r: dict, reference) -> float | None:
+    """Relative error of a value against the reference (exact solver or precise + Richardson)."""
+    if r is None or reference is None:
+        return None
+    a, b = np.asarray(r, float), np.asarray(reference, float)
+    # A floor for values that vanish in exact arithmetic (t*(7) - t*(6) is 1e-11): no relative size there.
+    return float(np.max(np.abs(a - b) / np.maximum(np.abs(b), 1e-6)))
+
+
+def tradeoff_verdicts(runs: dict[str, Path], presets: dict, default: str) -> dict:
+    """The file results/tradeoff_verdicts.json: {"default", "measured_default", "presets": {name:
+    {"omega_dt", "cost", "records"}}, "orders": {claim: order}, "differs": {name: [claims]}}."""
+    out = {"default": default, "presets": {}}
+    for name, workdir in runs.items():
+        records = preset_records(json.loads((Path(workdir) / "results/verdicts.json").read_text()))
+        out["presets"][name] = {
+            "omega_dt": presets[name]["omega_dt"],
+            "cost": run_cost(Path(workdir)),
+            "records": records,
+        }
+    names = sorted(out["presets"], key=lambda n: out["presets"][n]["omega_dt"])
+    by = {n: {r["claim"]: r for r in out["presets"][n]["records"]} for n in names}
+    claims = list(by[names[0]])
+    out["orders"] = {}
+    for c in claims:
+        fine = [
+            by[n][c]["at_paper_range"] if by[n][c]["at_paper_range"] is not None else by[n][c]["simulation"]
+            for n in names
+        ]
+        out["orders"][c] = dt_order(
+            [out["presets"][n]["omega_dt"] for n in names], fine, [by[n][c]["simulation_2dt"] for n in names]
+        )
+    ref = REFERENCE if REFERENCE in by else names[0]
+    out["reference"] = ref
+    out["differs"] = {n: [c for c in claims if by[n][c]["verdict"] != by[ref][c]["verdict"]] for n in names}
+    same = [n for n in names if not out["differs"][n]]
+    out["measured_default"] = min(same, key=lambda n: out["presets"][n]["cost"]["atom_steps"]) if same else ref
+    out["errors"] = pareto_points(out, by, names, ref)
+    return out
+
+
+def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
+    """Each group's largest relative error at each preset, plain Verlet and Richardson, against
+    the exact solver (short chains) or the precise preset's Richardson value (everything else)."""
+    rows = []
+    for group, member in GROUPS.items():
+        claims = [c for c, r in by[ref].items() if member(c, r["scene"])]
+        if not claims:
+            continue
+        for n in names:
+            for method in ("verlet", "richardson"):
+                errs = []
+                for c in claims:
+                    entry = registry.claim(c)
+                    exact = registry.compute(entry) if group == "short chains" and "limit" not in entry else None
+                    reference = exact if exact is not None else by[ref][c]["richardson"]
+                    r = by[n][c]
+                    value = (
+                        r["richardson"]
+                        if method == "richardson"
+                        else (r["at_paper_range"] if r["at_paper_range"] is not None else r["simulation"])
+                    )
+                    if method == "richardson" and r["richardson"] is None:
+                        continue
+                    if n == ref and exact is None and method == "richardson":
+                        continue  # the reference itself
+                    e = _error(value, reference)
+                    if e is not None:
+                        errs.append(e)
+                if errs:
+                    rows.append(
+                        {
+                            "group": group,
+                            "preset": n,
+                            "method": method,
+                            "error": max(errs),
+                            "atom_steps": out["presets"][n]["cost"]["atom_steps"],
+                        }
+                    )
+    return rows
+
+
+def plot_pareto(result: dict, path: Path) -> None:
+    """Error against cost, one panel per group, plain Verlet and Richardson (labels: presets)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    groups = [g for g in GROUPS if any(r["group"] == g for r in result["errors"])]
+    fig, axes = plt.subplots(1, max(1, len(groups)), figsize=(4 * max(1, len(groups)), 3.8), squeeze=False)
+    for ax, g in zip(axes[0], groups):
+        for method, mark in (("verlet", "o-"), ("richardson", "s--")):
+            pts = sorted(
+                (r["atom_steps"], max(r["error"], 1e-16), r["preset"])
+                for r in result["errors"]
+                if r["group"] == g and r["method"] == method
+            )
+            if pts:
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts], mark, label=method)
+                for c, e, name in pts:
+                    ax.annotate(name, (c, e), fontsize=6, xytext=(2, 2), textcoords="offset points")
+        ax.set_title(g, fontsize=9)
+        ax.set_xlabel("atom-steps (dt and 2 dt runs)")
+        ax.legend(fontsize=7)
+    axes[0][0].set_ylabel("largest relative error of the group")
+    fig.suptitle("Verdicts' numbers against cost, per preset (make tradeoff)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

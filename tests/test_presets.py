@@ -1,0 +1,56 @@
+"""The verdict table at every preset (analysis.presets) on synthetic runs with known answers."""
+
+import json
+
+import pytest
+
+from analysis import presets
+
+
+def _write(dir_, records):
+    (dir_ / "results").mkdir(parents=True)
+    (dir_ / "results/verdicts.json").write_text(json.dumps(records))
+
+
+def _rec(claim, scene, value, value_2dt, verdict, steps):
+    return {
+        "claim": claim,
+        "scene": scene,
+        "simulation": value,
+        "simulation_2dt": value_2dt,
+        "uncertainty": 1e-6,
+        "tolerance": 1e-4,
+        "verdict": verdict,
+        "cost": {"wall_s": 1.0, "atom_steps": steps},
+    }
+
+
+def test_orders_differences_and_the_measured_default(tmp_path):
+    """t* with error 0.3 h^2: Richardson removes it, order 2; the coarsest preset flips a verdict."""
+    from theory import registry
+
+    exact = registry.compute(registry.claim("n10.t_star"))
+    steps = {"rough": 0.1, "fast": 0.05, "standard": 0.01, "precise": 0.0025}
+    runs = {}
+    for name, h in steps.items():
+        value, coarse = exact + 0.3 * h**2, exact + 0.3 * (2 * h) ** 2
+        verdict = "pass" if name == "rough" else "fail"
+        d = tmp_path / name
+        _write(d, [_rec("n10.t_star", "ten_particle", value, coarse, verdict, int(1e6 / h))])
+        runs[name] = d
+    result = presets.tradeoff_verdicts(runs, {n: {"omega_dt": h} for n, h in steps.items()}, "standard")
+    order = result["orders"]["n10.t_star"]
+    assert order["order"] == pytest.approx(2.0, abs=1e-6) and order["smooth"]
+    assert result["differs"]["rough"] == ["n10.t_star"] and result["differs"]["fast"] == []
+    assert result["measured_default"] == "fast"  # the cheapest with precise's verdicts
+    rich = {n: result["presets"][n]["records"][0]["richardson"] for n in steps}
+    assert all(abs(r - exact) < 1e-12 for r in rich.values())
+    errs = {(e["preset"], e["method"]): e["error"] for e in result["errors"] if e["group"] == "short chains"}
+    assert errs[("fast", "richardson")] < 1e-12 < errs[("fast", "verlet")]
+
+
+def test_a_single_event_quantity_is_not_smooth_in_dt():
+    h = [0.0025, 0.01, 0.05, 0.1]
+    fine = [1.0, 1.0, 1.0, 1.0]
+    coarse = [1.0 + d for d in (4.7e-6, 1e-8, 3e-4, 1e-9)]  # where an event falls between steps: no power law
+    assert not presets.dt_order(h, fine, coarse)["smooth"]
