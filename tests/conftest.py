@@ -49,7 +49,12 @@ def run_chain(tmp: Path, scene: dict, name: str = "ten_particle", launcher=()) -
 def ten_scene(default_config) -> dict:
     from analysis.config import resolved_scene
 
-    return resolved_scene(default_config, "ten_particle")
+    # At the standard preset's step (the scene itself runs finer): the step the window and
+    # the tests' reference numbers use.
+    return {
+        **resolved_scene(default_config, "ten_particle"),
+        "omega_dt": default_config["presets"]["standard"]["omega_dt"],
+    }
 
 
 def dump_of(run: Path) -> Path:

@@ -141,12 +141,12 @@ def test_flyoff_needs_three_lengths(config):
 
 def test_unknown_preset(config):
     config["preset"] = "turbo"
-    refused(config, "preset = 'turbo'", "allowed values: 'fast', 'standard', 'precise'")
+    refused(config, "preset = 'turbo'", "allowed values: " + ", ".join(map(repr, config["presets"])))
 
 
 def test_preset_step_is_checked_like_a_scene_step(config):
     config["presets"]["standard"]["omega_dt"] = 0.7
-    refused(config, "scenes.ten_particle.omega_dt = 0.7", "allowed range (0, 0.5)")
+    refused(config, "scenes.short_chains.omega_dt = 0.7", "allowed range (0, 0.5)")
 
 
 def test_tradeoff_must_measure_every_preset(config):
