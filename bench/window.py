@@ -23,6 +23,26 @@ from analysis.scenes import full_chain_length
 from lammps_inputs.window import run_window
 
 
+def plain_chain_ns(n: int, steps: int, omega_dt: float) -> float:
+    """ns per atom-step of a plain pair-model chain of n particles over ``steps`` steps, run by
+    the lmp binary with the workflow's input (LAMMPS's own loop time): the window's floor."""
+    import subprocess
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    from analysis.lammps_log import parse_log
+    from lammps_inputs.chain import unit_scene, write_input_files
+
+    d = Path(tempfile.mkdtemp(prefix="plain-"))
+    scene = unit_scene(n, steps * omega_dt, omega_dt=omega_dt, frame_times=[])
+    write_input_files({"name": "plain", "spacing": "dt", "scene": scene, "config_sha256": "bench"}, d)
+    lmp = str(Path(sys.executable).parent / "lmp")
+    subprocess.run([lmp, "-in", "chain.in", "-log", "lammps.log", "-screen", "none"], cwd=d, check=True)
+    info = parse_log(d / "lammps.log")
+    return info["loop_s"] / info["atom_steps"] * 1e9
+
+
 def _largest_horizon() -> float:
     """The largest horizon the workflow's config allows (config.schema.yaml): beyond it Verlet's
     scatter of the rebound velocities reaches the swap floor."""
@@ -74,6 +94,13 @@ def main():
         f"{r.max_swap_ratio / a.omega_dt**2:.2f} (omega dt)^2"
     )
     print(f"full chain of {full_n} particles: {full:.3g} atom-steps; ratio {full / r.atom_steps:.0f}")
+    steps = int(math.ceil(a.omega_t / a.omega_dt))
+    window_ns = r.wall_s / r.atom_steps * 1e9
+    plain_ns = plain_chain_ns(r.atoms_max, min(steps, int(2e8 // max(r.atoms_max, 1))), a.omega_dt)
+    print(
+        f"cost per atom-step, same run: window {window_ns:.3g} ns, a plain chain of its largest size "
+        f"({r.atoms_max} particles) {plain_ns:.3g} ns; ratio {window_ns / plain_ns:.2f}"
+    )
     if a.full:
         f = run_window(a.omega_t, a.omega_dt, n_max=full_n, initial=full_n, retire=False)
         n = len(r.rebound_velocities)
