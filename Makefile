@@ -49,7 +49,7 @@ run-long: $(STAMP)
 # Every target takes CONFIG= (a config file) and WORKDIR= (where results/ goes).
 tradeoff: $(STAMP)
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) tradeoff tradeoff_verdicts --configfile $(CONFIG)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) --configfile $(CONFIG)
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) --forcerun report --configfile $(CONFIG)
 
 # The HTML report of the last run (figures and provenance), after make run.
 report: $(STAMP)

@@ -75,7 +75,7 @@ def parser() -> argparse.ArgumentParser:
 
 
 def cmd_store(a) -> None:
-    """Each run directory's dump and log into its run.h5 (rule store_{scene}_{spacing})."""
+    """Each run directory's dump and log into its run.h5 (rules store_{scene})."""
     from .store import store_run
 
     for d in a.rundirs:
@@ -102,7 +102,7 @@ def cmd_compare(a) -> None:
 
 
 def cmd_plot(a) -> None:
-    """The paper's figures of one scene (rule plot_{scene})."""
+    """The paper's figures of one scene (rules plot_{scene})."""
     from .plot import scene_figures
 
     scene_figures(a.scene, a.runs, a.outdir)

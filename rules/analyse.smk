@@ -2,29 +2,82 @@
 
 
 # One store job per scene and spacing: MDAnalysis and h5py load once for all its chains.
-for _scene in SCENES:
-    for _spacing in SPACINGS:
-        _dirs = [f"results/{_scene}/n{n}/{_spacing}" for n in chain_lengths(config["scenes"][_scene])]
 
-        rule:
-            name:
-                f"store_{_scene}_{_spacing}"
-            input:
-                [f"{d}/{f}" for d in _dirs for f in ("scene.json", "chain.in", DUMP, "lammps.log")],
-            output:
-                [f"{d}/run.h5" for d in _dirs],
-            params:
-                dirs=_dirs,
-            log:
-                f"results/{_scene}/logs/store_{_spacing}.txt",
-            benchmark:
-                f"results/{_scene}/bench/store_{_spacing}.tsv"
-            resources:
-                runtime=10,
-                mem_mb=2000,
-                cpus_per_task=1,
-            shell:
-                "python -m analysis store {params.dirs} > {log} 2>&1"
+
+rule store_ten_particle:
+    input:
+        lambda wc: store_inputs("ten_particle", wc.spacing),
+    output:
+        store_outputs("ten_particle"),
+    params:
+        dirs=lambda wc: scene_dirs("ten_particle", wc.spacing),
+    log:
+        "results/ten_particle/logs/store_{spacing}.txt",
+    benchmark:
+        "results/ten_particle/bench/store_{spacing}.tsv"
+    resources:
+        runtime=10,
+        mem_mb=2000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis store {params.dirs} > {log} 2>&1"
+
+
+rule store_short_chains:
+    input:
+        lambda wc: store_inputs("short_chains", wc.spacing),
+    output:
+        store_outputs("short_chains"),
+    params:
+        dirs=lambda wc: scene_dirs("short_chains", wc.spacing),
+    log:
+        "results/short_chains/logs/store_{spacing}.txt",
+    benchmark:
+        "results/short_chains/bench/store_{spacing}.tsv"
+    resources:
+        runtime=10,
+        mem_mb=2000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis store {params.dirs} > {log} 2>&1"
+
+
+rule store_pulse:
+    input:
+        lambda wc: store_inputs("pulse", wc.spacing),
+    output:
+        store_outputs("pulse"),
+    params:
+        dirs=lambda wc: scene_dirs("pulse", wc.spacing),
+    log:
+        "results/pulse/logs/store_{spacing}.txt",
+    benchmark:
+        "results/pulse/bench/store_{spacing}.tsv"
+    resources:
+        runtime=10,
+        mem_mb=2000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis store {params.dirs} > {log} 2>&1"
+
+
+rule store_flyoff:
+    input:
+        lambda wc: store_inputs("flyoff", wc.spacing),
+    output:
+        store_outputs("flyoff"),
+    params:
+        dirs=lambda wc: scene_dirs("flyoff", wc.spacing),
+    log:
+        "results/flyoff/logs/store_{spacing}.txt",
+    benchmark:
+        "results/flyoff/bench/store_{spacing}.tsv"
+    resources:
+        runtime=10,
+        mem_mb=2000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis store {params.dirs} > {log} 2>&1"
 
 
 rule compare:
@@ -45,25 +98,71 @@ rule compare:
 
 
 # One plot rule per scene: each draws its paper figures with theory overlaid.
-for _scene in SCENES:
 
-    rule:
-        name:
-            f"plot_{_scene}"
-        input:
-            scene_runs(_scene, ["dt"]),
-        output:
-            [report(f"results/{_scene}/{fig}", category=_scene, caption=caption(f"{_scene}/{fig}"))
-             for fig in FIGURES[_scene]],
-        params:
-            scene=_scene,
-        log:
-            f"results/{_scene}/logs/plot.txt",
-        benchmark:
-            f"results/{_scene}/bench/plot.tsv"
-        resources:
-            runtime=5,
-            mem_mb=1000,
-            cpus_per_task=1,
-        shell:
-            "python -m analysis plot {params.scene} results/{params.scene} {input} > {log} 2>&1"
+
+rule plot_ten_particle:
+    input:
+        lambda wc: scene_runs("ten_particle", ["dt"]),
+    output:
+        [report(f"results/ten_particle/{fig}", category="ten_particle", caption=caption(f"ten_particle/{fig}")) for fig in FIGURES["ten_particle"]],
+    log:
+        "results/ten_particle/logs/plot.txt",
+    benchmark:
+        "results/ten_particle/bench/plot.tsv"
+    resources:
+        runtime=5,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis plot ten_particle results/ten_particle {input} > {log} 2>&1"
+
+
+rule plot_short_chains:
+    input:
+        lambda wc: scene_runs("short_chains", ["dt"]),
+    output:
+        [report(f"results/short_chains/{fig}", category="short_chains", caption=caption(f"short_chains/{fig}")) for fig in FIGURES["short_chains"]],
+    log:
+        "results/short_chains/logs/plot.txt",
+    benchmark:
+        "results/short_chains/bench/plot.tsv"
+    resources:
+        runtime=5,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis plot short_chains results/short_chains {input} > {log} 2>&1"
+
+
+rule plot_pulse:
+    input:
+        lambda wc: scene_runs("pulse", ["dt"]),
+    output:
+        [report(f"results/pulse/{fig}", category="pulse", caption=caption(f"pulse/{fig}")) for fig in FIGURES["pulse"]],
+    log:
+        "results/pulse/logs/plot.txt",
+    benchmark:
+        "results/pulse/bench/plot.tsv"
+    resources:
+        runtime=5,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis plot pulse results/pulse {input} > {log} 2>&1"
+
+
+rule plot_flyoff:
+    input:
+        lambda wc: scene_runs("flyoff", ["dt"]),
+    output:
+        [report(f"results/flyoff/{fig}", category="flyoff", caption=caption(f"flyoff/{fig}")) for fig in FIGURES["flyoff"]],
+    log:
+        "results/flyoff/logs/plot.txt",
+    benchmark:
+        "results/flyoff/bench/plot.tsv"
+    resources:
+        runtime=5,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis plot flyoff results/flyoff {input} > {log} 2>&1"

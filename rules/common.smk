@@ -17,6 +17,22 @@ def lammps_launcher(wildcards, resources):
 DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]
 
 
+def scene_dirs(scene, spacing):
+    """Run directories of a scene's chains at one spacing."""
+    return [f"results/{scene}/n{n}/{spacing}" for n in chain_lengths(config["scenes"][scene])]
+
+
+def store_inputs(scene, spacing):
+    return [f"{d}/{f}" for d in scene_dirs(scene, spacing) for f in ("scene.json", "chain.in", DUMP, "lammps.log")]
+
+
+def store_outputs(scene):
+    """run.h5 of every chain of a scene at each spacing.  A scene the config leaves out gets a
+    path no rule asks for, so that every rule can be written out by name."""
+    lengths = chain_lengths(config["scenes"][scene]) if scene in config["scenes"] else ["_absent"]
+    return [f"results/{scene}/n{n}/{{spacing}}/run.h5" for n in lengths]
+
+
 def scene_runs(scene, spacings=SPACINGS):
     """run.h5 of every chain length of a scene, at the given spacings."""
     return [f"results/{scene}/n{n}/{sp}/run.h5"
@@ -28,6 +44,11 @@ TR_CASES = sorted(config["tradeoff"]["cases"]) if "tradeoff" in config else []
 
 def tradeoff_dirs(case):
     return [f"results/tradeoff/{case}/dt{odt:g}" for odt in config["tradeoff"]["omega_dts"]]
+
+
+def tradeoff_outputs(case):
+    """run.h5 of a tradeoff case at every step (a path no rule asks for when the case is absent)."""
+    return [f"{d}/run.h5" for d in tradeoff_dirs(case)] if case in TR_CASES else [f"results/tradeoff/{case}/absent"]
 
 
 WINDOW_CASES = window_cases(config)

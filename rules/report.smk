@@ -50,8 +50,6 @@ rule report:
         limits=expand("results/{fig}", fig=LIMIT_FIGURES),
         tradeoff=["results/tradeoff.json"] if TR_CASES else [],
         window=["results/window/asymptotics.json"] if WINDOW_CASES else [],
-        # the verdicts at every preset, once make tradeoff has made them
-        presets=["results/tradeoff_verdicts.json"] if os.path.exists("results/tradeoff_verdicts.json") else [],
     output:
         md="results/report.md",
         rst="results/report_front.rst",
@@ -62,7 +60,9 @@ rule report:
         tradeoff=lambda wc, input: f"--tradeoff {input.tradeoff[0]} --presets {json.dumps(config['presets'])!r}"
         if TR_CASES else "",
         window=lambda wc, input: f"--window {input.window[0]}" if WINDOW_CASES else "",
-        presets=lambda wc, input: f"--presets-table {input.presets[0]}" if input.presets else "",
+        # The verdicts at every preset once make tradeoff has made them: a parameter, not an
+        # input, so that make run never starts the preset runs.
+        presets="--presets-table results/tradeoff_verdicts.json" if os.path.exists("results/tradeoff_verdicts.json") else "",
     log:
         "results/logs/report.txt",
     benchmark:

@@ -24,27 +24,42 @@ use rule simulate as tradeoff_simulate with:
         f"{TR_RUN}/benchmark.tsv"
 
 
-for _case in TR_CASES:
+rule tradeoff_store_ten_particle:
+    input:
+        lambda wc: [f"{d}/{f}" for d in tradeoff_dirs("ten_particle") for f in ("scene.json", "chain.in", DUMP, "lammps.log")],
+    output:
+        tradeoff_outputs("ten_particle"),
+    params:
+        dirs=lambda wc: tradeoff_dirs("ten_particle"),
+    log:
+        "results/tradeoff/logs/store_ten_particle.txt",
+    benchmark:
+        "results/tradeoff/bench/store_ten_particle.tsv"
+    resources:
+        runtime=10,
+        mem_mb=2000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis store {params.dirs} > {log} 2>&1"
 
-    rule:
-        name:
-            f"tradeoff_store_{_case}"
-        input:
-            [f"{d}/{f}" for d in tradeoff_dirs(_case) for f in ("scene.json", "chain.in", DUMP, "lammps.log")],
-        output:
-            [f"{d}/run.h5" for d in tradeoff_dirs(_case)],
-        params:
-            dirs=tradeoff_dirs(_case),
-        log:
-            f"results/tradeoff/logs/store_{_case}.txt",
-        benchmark:
-            f"results/tradeoff/bench/store_{_case}.tsv"
-        resources:
-            runtime=10,
-            mem_mb=2000,
-            cpus_per_task=1,
-        shell:
-            "python -m analysis store {params.dirs} > {log} 2>&1"
+
+rule tradeoff_store_rebound:
+    input:
+        lambda wc: [f"{d}/{f}" for d in tradeoff_dirs("rebound") for f in ("scene.json", "chain.in", DUMP, "lammps.log")],
+    output:
+        tradeoff_outputs("rebound"),
+    params:
+        dirs=lambda wc: tradeoff_dirs("rebound"),
+    log:
+        "results/tradeoff/logs/store_rebound.txt",
+    benchmark:
+        "results/tradeoff/bench/store_rebound.tsv"
+    resources:
+        runtime=10,
+        mem_mb=2000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis store {params.dirs} > {log} 2>&1"
 
 
 rule tradeoff:

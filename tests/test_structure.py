@@ -36,12 +36,17 @@ def test_every_observable_and_theory_function_of_the_registry_exists():
             assert c["limit"]["power"] in registry.EXPONENTS and c["limit"]["quantity"] in ("coefficient", "exponent")
 
 
-def test_every_named_rule_keeps_a_log():
-    """Each rule written out by name keeps a log (the generated store and plot rules do too)."""
+def test_every_rule_is_written_out_by_name_and_keeps_a_log():
+    """grep -n '^rule ' rules/*.smk finds every rule (none is generated in a loop); each keeps a log."""
+    from analysis.scenes import FIGURES
+
     text = (ROOT / "Snakefile").read_text() + "".join(p.read_text() for p in (ROOT / "rules").glob("*.smk"))
     rules = re.findall(r"^(?:rule|use rule) .*?(?=^(?:rule|use rule|\S)|\Z)", text, re.S | re.M)
     named = re.findall(r"^rule (\w+):", text, re.M)
     assert named and len(named) == len(set(named))
+    assert not re.search(r"^\s+rule:", text, re.M), "a rule generated in a loop"
+    for scene in FIGURES:
+        assert {f"store_{scene}", f"plot_{scene}"} <= set(named)
     for block in rules:
         name = block.split(":")[0]
         if name.strip() != "rule all":
