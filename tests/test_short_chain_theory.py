@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from theory import registry
 from theory.exact import solve_chain
 from theory.modes import eigenfrequencies, eigenvectors, impact_coefficients, propagate, stiffness_matrix
 
@@ -95,28 +94,16 @@ def test_solver_refuses_bad_n():
             solve_chain(bad)
 
 
-@pytest.mark.parametrize("cid", ["n10.v1_rebound", "n10.final_velocities", "n10.energy_share_last3"])
-def test_ten_particle_claims_agree_with_printed_values(cid):
-    entry = registry.claim(cid)
-    assert registry.agrees(entry, registry.compute(entry))
+def test_t_star_does_not_depend_on_the_chain_length_from_six_on():
+    """N = 6, 7 and 10 give the same t* to 1e-9: the wave has not reached particle 7 yet
+    (the registry pins the value itself, test_theory_claims)."""
+    t10 = solve_chain(10).t_star
+    assert abs(solve_chain(6).t_star - t10) < 1e-9 and abs(solve_chain(7).t_star - t10) < 1e-9
 
 
-def test_t_star_finding_is_pinned():
-    """Printed t* = 2.5681 for N = 10 (and 7); the exact value is 2.56781, as printed for N = 6.
-
-    Checked independently by DOP853 (test_solver_matches_dop853).  A finding, not a tolerance.
-    """
-    entry = registry.claim("n10.t_star")
-    assert entry["printed"] == 2.5681
-    value = registry.compute(entry)
-    assert 2.567811 < value < 2.567812
-    assert not registry.agrees(entry, value)
-    # N = 6, 7 and 10 give the same t* to 1e-9: the wave has not reached particle 7 yet.
-    assert abs(solve_chain(6).t_star - value) < 1e-9 and abs(solve_chain(7).t_star - value) < 1e-9
-
-
-def test_second_detachment_finding_is_pinned():
-    """Eq. 10 says particle 2 leaves at omega t = 3.8912; the exact chain gives 3.98584."""
+def test_second_detachment_from_the_event_list():
+    """Particle 2's detachment read from the solver's contact events (not its detach_times, which
+    the registry uses): 3.98584, not Eq. 10's 3.8912."""
     sol = solve_chain(10)
     t2 = [t for t, c, kind in sol.events if c == 1 and kind == "open"][0]
     assert abs(t2 - 3.98584) < 1e-5 and abs(t2 - 3.8912) > 0.09

@@ -151,6 +151,62 @@ def _hermite_min(f0, d0, f1, d1, h):
     return best
 
 
+def _next_closing(st: _State):
+    """(tau, contact) of the first gap to close when every particle moves freely, or None."""
+    dv = st.v[:-1] - st.v[1:]
+    gap = st.u[1:] - st.u[:-1]
+    closing = dv > 0
+    if not closing.any():
+        return None
+    tau_c = np.where(closing, np.maximum(gap, 0.0) / np.where(closing, dv, 1.0), np.inf)
+    i = int(np.argmin(tau_c))
+    return float(tau_c[i]), i
+
+
+def _first_event_in_step(st: _State, u1, v1, h: float):
+    """(tau, contact) of the first contact to open or close within the step h from st to (u1, v1),
+    or (None, None).  A cubic Hermite screen skips the pairs that cannot cross zero; the rest are
+    sampled and refined by Brent to round-off."""
+    bonded = st.bonded
+    sign = np.where(bonded, 1.0, -1.0)
+    f0 = sign * (st.u[:-1] - st.u[1:])
+    d0 = sign * (st.v[:-1] - st.v[1:])
+    f1 = sign * (u1[:-1] - u1[1:])
+    d1 = sign * (v1[:-1] - v1[1:])
+    eps = 1e-12 * (1.0 + np.abs(st.u).max() + np.abs(u1).max())
+    motion = h * (np.abs(d0) + np.abs(d1))
+    # The cubic Hermite interpolant never dips more than (4/27)(h|d0| + h|d1|) below
+    # min(f0, f1); pairs that stay clear of zero by that much need no closer look.
+    lower = np.minimum(f0, f1) - (4.0 / 27.0) * motion
+    near = np.flatnonzero(~((lower >= 1e-3 * motion) | ((lower >= -eps) & (motion <= eps))))
+    if near.size:
+        fmin = _hermite_min(f0[near], d0[near], f1[near], d1[near], h)
+        m = motion[near]
+        flagged = near[(f1[near] < -eps) | (fmin < -eps) | ((fmin < 1e-3 * m) & (m > eps))]
+    else:
+        flagged = near
+    best_tau, best_i = None, None
+    for i in flagged:
+        taus = np.linspace(0.0, h, _SUBSAMPLES + 1)
+        f = st.pair_margin(i, taus)
+        below = np.flatnonzero(f[1:] < -eps)
+        if below.size == 0:
+            continue
+        k = below[0] + 1
+        if best_tau is not None and taus[k - 1] >= best_tau:
+            continue
+        left = np.flatnonzero(f[:k] >= 0.0)
+        fun = lambda x, i=i: st.pair_margin(i, np.array([x]))[0]
+        if left.size:
+            lo = taus[left[-1]]
+            root = brentq(fun, lo, taus[k], xtol=1e-15, rtol=4 * np.finfo(float).eps)
+        else:  # every earlier sample sits inside the round-off band (-eps, 0)
+            root = brentq(lambda x, fun=fun, eps=eps: fun(x) + eps, 0.0, taus[k], xtol=1e-15)
+        if best_tau is None or root < best_tau:
+            best_tau, best_i = root, i
+    return best_tau, best_i
+
+
 def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | None = None) -> ChainSolution:
     """Exact motion of an n-particle chain after particle 1 hits it at speed 1 (Eqs. 1-2).
 
@@ -189,15 +245,10 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
             break
         bonded = st.bonded
         if not st.clusters:
-            # Everything is ballistic: the next event, if any, is a gap closing.
-            dv = st.v[:-1] - st.v[1:]
-            gap = st.u[1:] - st.u[:-1]
-            closing = dv > 0
-            if not closing.any():
+            nxt = _next_closing(st)
+            if nxt is None:
                 break
-            tau_c = np.where(closing, np.maximum(gap, 0.0) / np.where(closing, dv, 1.0), np.inf)
-            i = int(np.argmin(tau_c))
-            tau = float(tau_c[i])
+            tau, i = nxt
             record_until(t + tau, lambda tt: st.advanced(tt))
             st.u, st.v = st.advanced(tau)
             t += tau
@@ -207,42 +258,7 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
             continue
 
         u1, v1, modes1 = st.advanced(h, with_modes=True)
-        sign = np.where(bonded, 1.0, -1.0)
-        f0 = sign * (st.u[:-1] - st.u[1:])
-        d0 = sign * (st.v[:-1] - st.v[1:])
-        f1 = sign * (u1[:-1] - u1[1:])
-        d1 = sign * (v1[:-1] - v1[1:])
-        eps = 1e-12 * (1.0 + np.abs(st.u).max() + np.abs(u1).max())
-        motion = h * (np.abs(d0) + np.abs(d1))
-        # The cubic Hermite interpolant never dips more than (4/27)(h|d0| + h|d1|) below
-        # min(f0, f1); pairs that stay clear of zero by that much need no closer look.
-        lower = np.minimum(f0, f1) - (4.0 / 27.0) * motion
-        near = np.flatnonzero(~((lower >= 1e-3 * motion) | ((lower >= -eps) & (motion <= eps))))
-        if near.size:
-            fmin = _hermite_min(f0[near], d0[near], f1[near], d1[near], h)
-            m = motion[near]
-            flagged = near[(f1[near] < -eps) | (fmin < -eps) | ((fmin < 1e-3 * m) & (m > eps))]
-        else:
-            flagged = near
-        best_tau, best_i = None, None
-        for i in flagged:
-            taus = np.linspace(0.0, h, _SUBSAMPLES + 1)
-            f = st.pair_margin(i, taus)
-            below = np.flatnonzero(f[1:] < -eps)
-            if below.size == 0:
-                continue
-            k = below[0] + 1
-            if best_tau is not None and taus[k - 1] >= best_tau:
-                continue
-            left = np.flatnonzero(f[:k] >= 0.0)
-            fun = lambda x, i=i: st.pair_margin(i, np.array([x]))[0]
-            if left.size:
-                lo = taus[left[-1]]
-                root = brentq(fun, lo, taus[k], xtol=1e-15, rtol=4 * np.finfo(float).eps)
-            else:  # every earlier sample sits inside the round-off band (-eps, 0)
-                root = brentq(lambda x, fun=fun, eps=eps: fun(x) + eps, 0.0, taus[k], xtol=1e-15)
-            if best_tau is None or root < best_tau:
-                best_tau, best_i = root, i
+        best_tau, best_i = _first_event_in_step(st, u1, v1, h)
 
         if best_tau is None:
             record_until(t + h, lambda tt: st.advanced(tt))
