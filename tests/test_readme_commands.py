@@ -46,7 +46,9 @@ def how_to_run(cmd: str, work: Path) -> tuple[list[str], str]:
     args = shlex.split(cmd.replace("my.yaml", cfg))
     if args[:1] == ["make"]:
         target = args[1]
-        if target in ("test", "test-browser", "test-slurm"):
+        if target == "lint":
+            return ["make", "lint"], "real"
+        if target in ("test", "test-fast", "test-browser", "test-slurm"):
             return ["make", "-n", target], "dry (CI runs it for real)"
         if target == "run-long":
             return ["make", "run-long", f"WORKDIR={work}", "SNAKEFLAGS=-n"], "dry, on config.yaml"
