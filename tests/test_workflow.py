@@ -159,6 +159,9 @@ def test_the_long_time_section(tiny_run):
 def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_run):
     """A run.h5 cut in half: the run that reads it fails naming the file and removes it; the next
     run rebuilds it and every verdict, equal to before; nothing is reported as done while stale."""
+    # Up to date first: an earlier test's config may have left upstream jobs to rerun, which
+    # would rebuild the record before anything reads it.
+    assert snakemake(tiny_run, tiny_run / "tiny.yaml").returncode == 0
     before = numbers(tiny_run)
     h5 = tiny_run / "results/pulse/n140/dt/run.h5"
     data = h5.read_bytes()
