@@ -194,11 +194,12 @@ def classify(entry: dict, r: dict) -> dict:
     }
 
 
-def _fmt(x, digits=6) -> str:
-    a = np.asarray(x, float)
-    if a.ndim == 0:
-        return f"{float(a):.{digits}g}"
-    return "[" + ", ".join(f"{v:.{digits - 1}g}" for v in a) + "]"
+#: The variable a law's series runs along, for the words and the figures.
+LAW_VARIABLE = {"rebound": "n", "flyoff_count": "N", "flyoff_end_velocity": "N"}
+
+
+def law_variable(series: str) -> str:
+    return LAW_VARIABLE.get(series, "omega t")
 
 
 def relative(r: float) -> str:
@@ -216,9 +217,9 @@ def sentence(classes: dict, printed, simulation, theory, why: str = "") -> str:
         None if classes["simulation"] == "no_limit" else classes["simulation_theory"],
     )
     return SENTENCES[key].format(
-        p=_fmt(printed),
-        s=_fmt(simulation),
-        t=_fmt(theory),
+        p=_short(printed, 6),
+        s=_short(simulation, 6),
+        t=_short(theory, 6),
         why=why,
         rs=relative(classes["rel_simulation"]),
         rt=relative(classes["rel_theory"]),
@@ -236,13 +237,7 @@ def note(entry: dict, r: dict) -> str:
     words = [sentence(r["classes"], entry["printed"], r["simulation"], r["theory"], asym.get("not_extrapolable", ""))]
     if "at_paper_range" in r:
         a = r["at_paper_range"]
-        var = (
-            "N"
-            if entry["limit"]["series"].startswith("flyoff")
-            else "n"
-            if entry["limit"]["series"] == "rebound"
-            else "omega t"
-        )
+        var = law_variable(entry["limit"]["series"])
         words.append(
             f"Over the paper's range ({a['range']}) the fit gives {a['value']:.5g} +- {a['uncertainty']:.2g} "
             f"({a['verdict']} there); the limit is "

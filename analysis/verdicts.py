@@ -17,10 +17,7 @@ import numpy as np
 from theory import registry
 
 from . import limits
-from .report import classify, note, threshold_sentence
-
-#: Where a law's x comes from, for the words.
-VARIABLE = {"rebound": "n", "flyoff_count": "N", "flyoff_end_velocity": "N"}
+from .report import classify, law_variable, note, threshold_sentence
 
 
 def _local(series, quantity: str, power: float):
@@ -115,7 +112,7 @@ def law_record(scene_record: dict, window: dict | None) -> tuple[dict, dict]:
         "series": entry["limit"]["series"],
         "quantity": entry["limit"]["quantity"],
         "power": registry.EXPONENTS[entry["limit"]["power"]],
-        "variable": VARIABLE.get(entry["limit"]["series"], "omega t"),
+        "variable": law_variable(entry["limit"]["series"]),
         "local": local,
         "asymptotic": r["asymptotic"],
         "printed": printed,
