@@ -109,8 +109,20 @@ def test_the_first_page_carries_the_verdict_table(rendered):
 
 
 def test_every_figure_on_the_page_loads(rendered):
+    """Every image decodes in the browser, and the page carries every figure whole: the bytes
+    behind each img are those of a figure file (a cut image still shows its size)."""
+    import base64
+    import hashlib
+    import re
+
     work, dom = rendered
     check = dom.split('id="image-check">')[1].split("<")[0]
     n, broken = int(check.split()[1]), int(check.split()[3])
     figures = list((work / "results").glob("*/fig*.png")) + list((work / "results/limits").glob("*.png"))
     assert broken == 0 and n >= len(figures), check
+    shown = {
+        hashlib.sha256(base64.b64decode(re.sub(r"\s", "", m))).hexdigest()
+        for m in re.findall(r'src="data:image/png;base64,([^"]+)"', dom)
+    }
+    for fig in figures:
+        assert hashlib.sha256(fig.read_bytes()).hexdigest() in shown, f"{fig.name} is not on the page whole"
