@@ -13,9 +13,11 @@ min_version("9.0")
 # Tools of this environment (lmp, python) come first on PATH for every rule.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
-from analysis.config import check_config, check_config_files, run_scene, tradeoff_run, window_cases, window_run
+from analysis.figures import FIGURES, WINDOW_FIGURES, law_claims, limit_figure
 from analysis.report import caption_name
-from analysis.scenes import FIGURES, SPACINGS, WINDOW_FIGURES, chain_lengths, law_claims, limit_figure
+from pipeline.config import check_config, check_config_files
+from pipeline.runs import run_scene, tradeoff_run, window_cases, window_run
+from pipeline.scenes import SPACINGS, chain_lengths
 from lammps_inputs.chain import DUMP_FILES
 
 # config.yaml, unless --configfile names another (that one alone counts, instead of being

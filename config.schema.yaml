@@ -1,7 +1,7 @@
 $schema: "http://json-schema.org/draft-07/schema#"
 description: >
   Config of the granular-chain pulse validation workflow.  Every allowed range lives
-  here; analysis/config.py turns a violation into a message naming key, value and range,
+  here; pipeline/config.py turns a violation into a message naming key, value and range,
   and adds the checks that combine keys (Verlet limit, compression, run length, N).
 type: object
 additionalProperties: false

@@ -64,7 +64,7 @@ def parser() -> argparse.ArgumentParser:
     pv.add_argument("--presets", type=json.loads, required=True, help="the config's presets, as JSON")
     pv.add_argument("--default", required=True, help="the config's preset")
     w = sub.add_parser("window", help="one moving-window run into an HDF5 record")
-    w.add_argument("run", type=json.loads, help="JSON of analysis.config.window_run")
+    w.add_argument("run", type=json.loads, help="JSON of pipeline.runs.window_run")
     w.add_argument("out", type=Path)
     y = sub.add_parser("asymptotics", help="long-time fits, verdicts and figures from window runs")
     y.add_argument("out_json", type=Path)

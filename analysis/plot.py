@@ -15,7 +15,7 @@ from theory.exact import solve_chain  # noqa: E402
 from theory.profile import initial_pulse  # noqa: E402
 
 from . import observables as obs  # noqa: E402
-from .scenes import FIGURES, WINDOW_FIGURES, limit_figure  # noqa: E402
+from .figures import FIGURES, WINDOW_FIGURES, limit_figure  # noqa: E402
 from .store import read_run  # noqa: E402
 
 
@@ -210,7 +210,7 @@ def fig12_flyoff(runs: dict, path: Path) -> None:
     _save(fig, path, "Fig. 12: fly-off velocities (points LAMMPS, line Eq. 41)")
 
 
-#: One function per figure, named after it (the file names of analysis.scenes.FIGURES).
+#: One function per figure, named after it (the file names of analysis.figures.FIGURES).
 FIGURE_FUNCTIONS = {
     f.__name__: f
     for f in (
@@ -229,7 +229,7 @@ FIGURE_FUNCTIONS = {
 
 
 def scene_figures(scene: str, paths, outdir: Path) -> None:
-    """Every figure of a scene (analysis.scenes.FIGURES), from its runs at dt."""
+    """Every figure of a scene (analysis.figures.FIGURES), from its runs at dt."""
     runs = _runs(paths)
     for name in FIGURES[scene]:
         FIGURE_FUNCTIONS[Path(name).stem](runs, Path(outdir) / name)
@@ -373,7 +373,7 @@ def compensated_figure(law: dict, path: Path) -> None:
 
 
 def limit_figures(laws: list[dict], outdir: Path) -> None:
-    """Every law's compensated figure, named after its claim (analysis.scenes.limit_figure)."""
+    """Every law's compensated figure, named after its claim (analysis.figures.limit_figure)."""
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     for law in laws:

@@ -15,8 +15,8 @@ import numpy as np
 
 from theory import registry
 
+from .figures import WINDOW_FIGURES, limit_figure
 from .limits import COVERAGE
-from .scenes import WINDOW_FIGURES, limit_figure
 
 # ------------------------------------------------------------------ the decision table
 

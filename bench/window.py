@@ -6,7 +6,7 @@ With --json, prints one object: omega_t, omega_dt, wall_s, atom_steps, atoms_max
 rebound_velocities (retired particles 1, 2, ..., in v0), peak_velocity and
 forward_momentum at the end.  Without it: the window's atom count over time, its cost
 and throughput, and its cost against the full chain (the smallest chain its precursor
-cannot cross by T, analysis.scenes.full_chain_length, for all T/dt steps).  --full also
+cannot cross by T, pipeline.scenes.full_chain_length, for all T/dt steps).  --full also
 runs that full chain in the same process (same driver, every particle present from the
 start, none retired) and prints the measured wall-time
 and atom-step ratios and the largest differences of the rebound velocities, the peak
@@ -19,8 +19,8 @@ import math
 
 import numpy as np
 
-from analysis.scenes import full_chain_length
 from lammps_inputs.window import run_window
+from pipeline.scenes import full_chain_length
 
 
 def plain_chain_ns(n: int, steps: int, omega_dt: float) -> float:
@@ -46,7 +46,7 @@ def plain_chain_ns(n: int, steps: int, omega_dt: float) -> float:
 def _largest_horizon() -> float:
     """The largest horizon the workflow's config allows (config.schema.yaml): beyond it Verlet's
     scatter of the rebound velocities reaches the swap floor."""
-    from analysis.config import load_schema
+    from pipeline.config import load_schema
 
     return load_schema()["definitions"]["window_omega_t"]["maximum"]
 

@@ -14,6 +14,16 @@ def lammps_launcher(wildcards, resources):
     return config["lammps"]["command"]
 
 
+# The two steps of every LAMMPS run (scenes and tradeoff alike): write its input from the
+# run's JSON, then run it.  On failure LAMMPS's own message (in lammps.log, an output
+# Snakemake deletes) goes to the rule's log and to the error Snakemake prints.
+LAMMPS_INPUT_SHELL = "python -m lammps_inputs {params.meta:q} $(dirname {output.inp}) > {log} 2>&1"
+SIMULATE_SHELL = (
+    "cd $(dirname {input.inp})"
+    " && {{ {params.lmp} -in chain.in -log lammps.log -screen none > $OLDPWD/{log} 2>&1"
+    " || {{ tail -n 20 lammps.log 2>/dev/null | tee -a $OLDPWD/{log} >&2; exit 1; }}; }}"
+)
+
 DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]
 
 

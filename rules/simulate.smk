@@ -17,7 +17,7 @@ rule lammps_input:
         mem_mb=300,
         cpus_per_task=1,
     shell:
-        "python -m lammps_inputs {params.meta:q} $(dirname {output.inp}) > {log} 2>&1"
+        LAMMPS_INPUT_SHELL
 
 
 rule simulate:
@@ -39,9 +39,5 @@ rule simulate:
         runtime=30,
         mem_mb=1000,
         cpus_per_task=1,
-    # On failure LAMMPS's own message (in lammps.log, an output Snakemake deletes) goes to the
-    # rule's log and to the error Snakemake prints.
     shell:
-        "cd $(dirname {input.inp})"
-        " && {{ {params.lmp} -in chain.in -log lammps.log -screen none > $OLDPWD/{log} 2>&1"
-        " || {{ tail -n 20 lammps.log 2>/dev/null | tee -a $OLDPWD/{log} >&2; exit 1; }}; }}"
+        SIMULATE_SHELL

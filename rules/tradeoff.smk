@@ -1,6 +1,6 @@
 # Speed against accuracy: every tradeoff case at every step of the sweep (make tradeoff).
 
-use rule lammps_input as tradeoff_input with:
+rule tradeoff_input:
     output:
         meta=f"{TR_RUN}/scene.json",
         inp=f"{TR_RUN}/chain.in",
@@ -9,9 +9,17 @@ use rule lammps_input as tradeoff_input with:
         meta=lambda wc: json.dumps(tradeoff_run(config, wc.case, float(wc.odt)), sort_keys=True),
     log:
         f"{TR_RUN}/logs/lammps_input.txt",
+    group:
+        "lammps"
+    resources:
+        runtime=2,
+        mem_mb=300,
+        cpus_per_task=1,
+    shell:
+        LAMMPS_INPUT_SHELL
 
 
-use rule simulate as tradeoff_simulate with:
+rule tradeoff_simulate:
     input:
         inp=f"{TR_RUN}/chain.in",
         data=f"{TR_RUN}/chain.data",
@@ -22,6 +30,16 @@ use rule simulate as tradeoff_simulate with:
         f"{TR_RUN}/logs/simulate.txt",
     benchmark:
         f"{TR_RUN}/benchmark.tsv"
+    params:
+        lmp=lammps_launcher,
+    group:
+        "lammps"
+    resources:
+        runtime=30,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        SIMULATE_SHELL
 
 
 rule tradeoff_store_ten_particle:

@@ -47,7 +47,7 @@ def run_chain(tmp: Path, scene: dict, name: str = "ten_particle", launcher=()) -
 
 @pytest.fixture
 def ten_scene(default_config) -> dict:
-    from analysis.config import resolved_scene
+    from pipeline.runs import resolved_scene
 
     # At the standard preset's step (the scene itself runs finer): the step the window and
     # the tests' reference numbers use.
@@ -103,12 +103,17 @@ def snakemake(workdir, configfile, *extra, cores: int = 2):
     )
 
 
-def refused(config, *fragments) -> str:
-    """check_config refuses ``config`` with a message holding every fragment (key, value, range)."""
-    from analysis.config import ConfigError, check_config
+def refused(config, *fragments, key: str | None = None) -> str:
+    """check_config refuses ``config`` with a message holding every fragment (key, value, range);
+    every problem carries its key, which its sentence names, and ``key`` is among them."""
+    from pipeline.config import ConfigError, check_config
 
     with pytest.raises(ConfigError) as e:
         check_config(config)
     for frag in fragments:
         assert frag in str(e.value), str(e.value)
+    for p in e.value.problems:
+        assert p.key and (p.key in p.text or p.key.rsplit(".", 1)[0] in p.text), p
+    if key is not None:
+        assert key in e.value.keys, (key, e.value.keys)
     return str(e.value)

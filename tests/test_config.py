@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from analysis.config import check_config
+from pipeline.config import check_config
 from tests.conftest import refused
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -23,12 +23,12 @@ def test_default_config_is_valid(config):
 
 def test_missing_key(config):
     del scene(config)["k"]
-    refused(config, "scenes.ten_particle.k", "missing key")
+    refused(config, "scenes.ten_particle.k", "missing key", key="scenes.ten_particle.k")
 
 
 def test_unknown_key(config):
     scene(config)["stiffness"] = 2.0
-    refused(config, "scenes.ten_particle.stiffness", "unknown key", "allowed keys")
+    refused(config, "scenes.ten_particle.stiffness", "unknown key", "allowed keys", key="scenes.ten_particle.stiffness")
 
 
 def test_unknown_scene(config):
@@ -56,7 +56,7 @@ def test_step_at_or_beyond_verlet_limit(config, odt):
 
 def test_step_whose_error_rerun_would_be_unstable(config):
     scene(config)["omega_dt"] = 0.6
-    refused(config, "omega_dt = 0.6", "2*omega_dt", "allowed range (0, 0.5)")
+    refused(config, "omega_dt = 0.6", "2*omega_dt", "allowed range (0, 0.5)", key="scenes.ten_particle.omega_dt")
 
 
 def test_run_too_short_for_its_claims(config):
@@ -67,7 +67,7 @@ def test_run_too_short_for_its_claims(config):
 
 def test_compression_near_the_spacing(config):
     scene(config)["v0"] = 0.5
-    refused(config, "v0/omega = 0.5", "allowed v0/(omega d) in (0, 0.1]")
+    refused(config, "v0/omega = 0.5", "allowed v0/(omega d) in (0, 0.1]", key="scenes.ten_particle.v0")
 
 
 def test_displacements_below_position_roundoff(config):
@@ -108,7 +108,7 @@ def test_snakemake_refuses_before_any_job(tmp_path, config):
 
 def test_pulse_chain_too_short_for_its_run(config):
     config["scenes"]["pulse"]["n"] = 700
-    from analysis.scenes import front_position, full_chain_length
+    from pipeline.scenes import front_position, full_chain_length
 
     t_end = config["scenes"]["pulse"]["omega_t_end"]  # the front and 6 Airy lengths must stay inside
     refused(
@@ -141,7 +141,8 @@ def test_flyoff_needs_three_lengths(config):
 
 def test_unknown_preset(config):
     config["preset"] = "turbo"
-    refused(config, "preset = 'turbo'", "allowed values: " + ", ".join(map(repr, config["presets"])))
+    allowed = "allowed values: " + ", ".join(map(repr, config["presets"]))
+    refused(config, "preset = 'turbo'", allowed, key="preset")
 
 
 def test_preset_step_is_checked_like_a_scene_step(config):
@@ -177,7 +178,7 @@ def test_window_refusals(config, key, value, fragments):
 
 
 def test_the_long_preset_reaches_omega_t_a_million(config):
-    from analysis.config import window_cases, window_run
+    from pipeline.runs import window_cases, window_run
 
     config["preset"] = "long"
     check_config(config)

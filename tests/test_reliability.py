@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import yaml
 
-from analysis.config import ConfigError, check_config, load_config
+from pipeline.config import ConfigError, check_config, load_config
 from tests.conftest import BIN, ROOT, dump_of, refused, run_chain, snakemake, tiny_config
 
 # ---------------------------------------------------------------- 1. sampling is part of the uncertainty
@@ -114,7 +114,7 @@ def test_non_finite_numbers_are_refused(config, where, key, value):
 
 def test_nan_in_a_list_is_refused(config):
     config["tradeoff"]["omega_dts"][2] = float("nan")
-    refused(config, "tradeoff.omega_dts.2 = nan", "not a finite number")
+    refused(config, "tradeoff.omega_dts.2 = nan", "not a finite number", key="tradeoff.omega_dts.2")
 
 
 @pytest.mark.parametrize("where,value", [(("ten_particle", "n"), 10.0), (("short_chains", "n"), [6.0, 7, 10])])
@@ -130,6 +130,7 @@ def test_duplicate_keys_are_refused_with_both_lines(tmp_path):
     with pytest.raises(ConfigError) as e:
         load_config(tmp_path / "dup.yaml")
     first = next(i for i, line in enumerate(text.splitlines(), 1) if line.startswith("preset:"))
+    assert e.value.keys == ["preset"]
     assert f"key 'preset' appears twice, on lines {first} and {len(text.splitlines())}" in str(e.value)
     r = snakemake(tmp_path, tmp_path / "dup.yaml", "-n")
     assert r.returncode != 0 and "appears twice" in r.stdout + r.stderr
@@ -140,7 +141,7 @@ def test_duplicate_keys_are_refused_with_both_lines(tmp_path):
 
 def test_a_run_far_beyond_the_machine_is_refused_with_its_cost(config):
     config["scenes"]["flyoff"]["n"] = [200, 400, 400000]
-    msg = refused(config, "max_atom_steps = 1e+11", "atom-steps", "core-hours", "scenes.flyoff")
+    msg = refused(config, "max_atom_steps = 1e+11", "atom-steps", "core-hours", "scenes.flyoff", key="max_atom_steps")
     config["max_atom_steps"] = 1e14
     check_config(config)  # the key raises the ceiling
     assert "e+13" in msg
@@ -197,11 +198,11 @@ def test_config_cli(tmp_path):
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
     cfg["scenes"]["pulse"]["omega_t_end"] = float("nan")
     (tmp_path / "nan.yaml").write_text(yaml.safe_dump(cfg))
-    r = _cli("-m", "analysis.config", str(tmp_path / "nan.yaml"))
+    r = _cli("-m", "pipeline.config", str(tmp_path / "nan.yaml"))
     assert r.returncode == 2 and "scenes.pulse.omega_t_end = nan" in r.stderr
-    r = _cli("-m", "analysis.config")
+    r = _cli("-m", "pipeline.config")
     assert r.returncode == 2 and "usage" in r.stderr
-    assert _cli("-m", "analysis.config", "config.yaml").returncode == 0
+    assert _cli("-m", "pipeline.config", "config.yaml").returncode == 0
 
 
 @pytest.mark.parametrize("value", ["1e7", "inf", "nan", "-5"])

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from analysis.config import ConfigError, check_config
 from analysis.dump import read_dump
+from pipeline.config import ConfigError, check_config
 from theory.exact import solve_chain
 
 from .conftest import BIN, dump_of, run_chain

@@ -22,8 +22,14 @@ def _imports(package: str) -> set[str]:
 
 
 def test_the_simulation_side_never_imports_analysis():
-    assert "analysis" not in _imports("lammps_inputs")
-    assert not {"analysis", "lammps_inputs"} & _imports("theory")
+    assert not {"analysis", "pipeline"} & _imports("lammps_inputs")
+    assert not {"analysis", "lammps_inputs", "pipeline"} & _imports("theory")
+
+
+def test_the_workflow_glue_sits_above_the_rest():
+    """pipeline/ (the config's checks and runs) imports the others; none of them imports it."""
+    assert "pipeline" not in _imports("analysis")
+    assert {"theory", "analysis"} <= _imports("pipeline")
 
 
 def test_every_observable_and_theory_function_of_the_registry_exists():
@@ -38,13 +44,14 @@ def test_every_observable_and_theory_function_of_the_registry_exists():
 
 def test_every_rule_is_written_out_by_name_and_keeps_a_log():
     """grep -n '^rule ' rules/*.smk finds every rule (none is generated in a loop); each keeps a log."""
-    from analysis.scenes import FIGURES
+    from analysis.figures import FIGURES
 
     text = (ROOT / "Snakefile").read_text() + "".join(p.read_text() for p in (ROOT / "rules").glob("*.smk"))
     rules = re.findall(r"^(?:rule|use rule) .*?(?=^(?:rule|use rule|\S)|\Z)", text, re.S | re.M)
     named = re.findall(r"^rule (\w+):", text, re.M)
     assert named and len(named) == len(set(named))
     assert not re.search(r"^\s+rule:", text, re.M), "a rule generated in a loop"
+    assert not re.search(r"^use rule", text, re.M), "a rule derived from another: grep cannot find its body"
     for scene in FIGURES:
         assert {f"store_{scene}", f"plot_{scene}"} <= set(named)
     for block in rules:

@@ -61,8 +61,8 @@ def test_every_simulated_claim_has_a_verdict(tiny_run):
 
 
 def test_verdicts_of_the_ten_particle_scene(tiny_run):
-    from analysis.scenes import SPACINGS
     from lammps_inputs.chain import run_lengths
+    from pipeline.scenes import SPACINGS
 
     cfg = yaml.safe_load((tiny_run / "tiny.yaml").read_text())["scenes"]["ten_particle"]
     records = [r for r in json.loads((tiny_run / "results/verdicts.json").read_text()) if r["scene"] == "ten_particle"]
@@ -92,7 +92,7 @@ def test_report_opens_with_findings_then_the_verdict_table_and_links_figures(tin
     assert first_table.startswith(" claim | scene | paper")
     assert md.index("## Findings") < md.index("## Verdicts") < md.index("| claim | scene")
     assert "- `n10.t_star` (fail; evidence: both)" in md.split("## Verdicts")[0]
-    from analysis.scenes import FIGURES, law_claims, limit_figure
+    from analysis.figures import FIGURES, law_claims, limit_figure
 
     for scene, figs in FIGURES.items():
         for fig in figs:

@@ -1,10 +1,11 @@
-"""Benchmark: the default workflow, stage by stage, and the dump-to-HDF5 throughput.
+"""Benchmark: the default workflow (make run), its LAMMPS time and store stage per scene, and
+the dump-to-HDF5 throughput.
 
-    .venv/bin/python bench/pipeline.py [--configfile config.yaml] [--skip-workflow]
+    .venv/bin/python bench/make_run.py [--configfile config.yaml] [--skip-workflow]
 
 1. Runs Snakemake on the config in a fresh temporary directory (all cores) and prints,
-   per scene, the wall seconds of each stage (Snakemake benchmark files), the LAMMPS
-   throughput in atom-steps/s and ns per atom-step, and LAMMPS's share of the run.
+   per scene, LAMMPS's loop seconds and ns per atom-step (its lammps.log), the store
+   stage's seconds and atom-frames/s (rerun here on the scene's runs), and LAMMPS's share.
 2. Writes one dump of 10^6 atom-frames (N = 1000, 1001 frames) both binary and as
    17-digit text, and reads each through MDAnalysis (analysis.dump.read_dump), in the
    same run, so that the ratio is meaningful on a noisy machine.
@@ -26,64 +27,48 @@ ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
 
 
-def _seconds(tsv: Path) -> float:
-    head, row = tsv.read_text().splitlines()[:2]
-    return float(row.split("\t")[head.split("\t").index("s")])
+def _timed(cmd: list[str]) -> float:
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, capture_output=True)
+    return time.perf_counter() - t0
 
 
 def workflow(configfile: Path) -> None:
+    """The workflow's wall time, then per scene LAMMPS's loop time and atom-steps (from each
+    lammps.log) and the store stage timed here, by rerunning it on the scene's runs at dt."""
     from analysis.lammps_log import parse_log
 
-    work = Path(tempfile.mkdtemp(prefix="pipeline-"))
-    t0 = time.perf_counter()
-    subprocess.run(
-        [
-            str(BIN / "snakemake"),
-            "--cores",
-            "2",
-            "-q",
-            "-s",
-            str(ROOT / "Snakefile"),
-            "-d",
-            str(work),
-            "--configfile",
-            str(configfile),
-        ],
-        check=True,
-    )
-    total = time.perf_counter() - t0
+    work = Path(tempfile.mkdtemp(prefix="make-run-"))
+    snakemake = [str(BIN / "snakemake"), "--cores", "2", "-q", "-s", str(ROOT / "Snakefile"), "-d", str(work)]
+    total = _timed([*snakemake, "--configfile", str(configfile)])
     res = work / "results"
-    stages = defaultdict(lambda: defaultdict(float))
     lammps = defaultdict(lambda: [0.0, 0])
     frames = defaultdict(int)
-    for tsv in res.glob("*/n*/*/benchmark.tsv"):
-        scene = tsv.parts[-4]
-        stages[scene]["simulate"] += _seconds(tsv)
-        info = parse_log(tsv.parent / "lammps.log")
+    for log in res.glob("*/n*/*/lammps.log"):
+        scene = log.parts[-4]
+        info = parse_log(log)
         lammps[scene][0] += info["loop_s"]
         lammps[scene][1] += info["atom_steps"]
-        with h5py.File(tsv.parent / "run.h5") as f:
-            frames[scene] += f["velocity"].size
-    for tsv in res.glob("*/bench/*.tsv"):
-        stages[tsv.parts[-3]][tsv.stem.split("_")[0]] += _seconds(tsv)
+        if log.parts[-2] == "dt":
+            with h5py.File(log.parent / "run.h5") as f:
+                frames[scene] += f["velocity"].size
     print(f"workflow on {configfile.name}: {total:.1f} s wall on 2 cores (including Snakemake start-up)")
     print(
-        f"{'scene':14s} {'simulate':>9s} {'store':>7s} {'compare':>8s} {'plot':>6s} "
-        f"{'atom-steps':>11s} {'Matom-st/s':>10s} {'ns/atom-st':>10s} {'atom-frames/s':>14s}"
+        f"{'scene':14s} {'LAMMPS s':>9s} {'atom-steps':>11s} {'ns/atom-st':>10s} {'store s':>8s} {'atom-frames/s':>14s}"
     )
-    sim_total = 0.0
-    for scene in sorted(stages):
-        s = stages[scene]
+    loop_total = 0.0
+    for scene in sorted(lammps):
         loop, steps = lammps[scene]
-        sim_total += s["simulate"]
+        loop_total += loop
+        dirs = sorted(str(p.parent) for p in res.glob(f"{scene}/n*/dt/lammps.log"))
+        store = _timed([str(BIN / "python"), "-m", "analysis", "store", *dirs])
         print(
-            f"{scene:14s} {s['simulate']:9.2f} {s['store']:7.2f} {s['compare']:8.2f} {s['plot']:6.2f} "
-            f"{steps:11.3g} {steps / loop / 1e6:10.2f} {loop / steps * 1e9:10.1f} "
-            f"{frames[scene] / max(s['store'], 1e-9):14.3g}"
+            f"{scene:14s} {loop:9.2f} {steps:11.3g} {loop / steps * 1e9:10.1f} {store:8.2f} "
+            f"{frames[scene] / store:14.3g}"
         )
     print(
-        f"LAMMPS runs: {sim_total:.1f} s summed over jobs = {sim_total / total:.0%} of the wall time "
-        f"({sim_total / (2 * total):.0%} of the 2 cores' time)"
+        f"LAMMPS loops: {loop_total:.1f} s summed over runs = {loop_total / total:.0%} of the wall time "
+        f"({loop_total / (2 * total):.0%} of the 2 cores' time)"
     )
     shutil.rmtree(work)
 

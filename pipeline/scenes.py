@@ -12,12 +12,13 @@ import math
 
 import numpy as np
 
+from analysis.observables import FIRST_TIME, contact_opening_time, last_velocity_at_t_star
 from theory import pulse
 from theory.exact import solve_chain
 from theory.profile import initial_pulse
 from theory.registry import claims, exact_chain
 
-from .observables import FIRST_TIME, contact_opening_time, last_velocity_at_t_star
+from .problems import Problem
 
 #: The runs of every scene: at its own step, and at twice it for the error estimate.
 SPACINGS = {"dt": 1, "2dt": 2}
@@ -83,7 +84,7 @@ def flyoff_min_length() -> int:
     return n
 
 
-def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
+def requirement_messages(kind: str, key: str, scene: dict) -> list[Problem]:
     """Why a scene's chain or run is too small for its claims (empty when it is enough)."""
     msgs = []
     ids = ", ".join(c["id"] for c in claims() if c.get("scene") == kind)
@@ -92,61 +93,92 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[str]:
         need = max(exact_chain(n).last_detachment for n in lengths) + 1.0
         if scene["omega_t_end"] < need:
             msgs.append(
-                f"{key}.omega_t_end = {scene['omega_t_end']!r} is too short for the claims "
-                f"{ids}: the last contact of the {max(lengths)}-particle chain opens at omega*t = "
-                f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
-                f"allowed range [{need:.4f}, inf)"
+                Problem(
+                    f"{key}.omega_t_end",
+                    f"{key}.omega_t_end = {scene['omega_t_end']!r} is too short for the claims "
+                    f"{ids}: the last contact of the {max(lengths)}-particle chain opens at omega*t = "
+                    f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
+                    f"allowed range [{need:.4f}, inf)",
+                )
             )
     if kind in ("ten_particle", "short_chains"):
         h = max(scene["frame_interval"], scene["omega_dt"])  # frames come at most once a step
         worst = max((sampling_error(n, h, scene["omega_t_end"]), n) for n in sorted({6, 7, 10} & set(lengths)))
         if worst[0] > SAMPLING_SHARE * SAMPLED_ROUNDING:
             msgs.append(
-                f"{key}.frame_interval = {h!r}: interpolating frames that far apart misses t* and the "
-                f"other frame-read values of the {worst[1]}-particle chain by {worst[0]:.2g} (the exact "
-                f"solution sampled the same way), above {SAMPLING_SHARE:g} of the printed rounding "
-                f"{SAMPLED_ROUNDING:g}; allowed range [omega_dt, {_largest_interval(lengths, scene):.3g}]"
+                Problem(
+                    f"{key}.frame_interval",
+                    f"{key}.frame_interval = {h!r}: interpolating frames that far apart misses t* and the "
+                    f"other frame-read values of the {worst[1]}-particle chain by {worst[0]:.2g} (the exact "
+                    f"solution sampled the same way), above {SAMPLING_SHARE:g} of the printed rounding "
+                    f"{SAMPLED_ROUNDING:g}; allowed range [omega_dt, {_largest_interval(lengths, scene):.3g}]",
+                )
             )
     if kind == "short_chains":
         missing = {6, 7} - set(lengths)
         if missing:
-            msgs.append(f"{key}.n = {scene['n']!r} lacks {sorted(missing)}: the claims n6.* and n7.* need them")
+            msgs.append(
+                Problem(
+                    f"{key}.n", f"{key}.n = {scene['n']!r} lacks {sorted(missing)}: the claims n6.* and n7.* need them"
+                )
+            )
     if kind == "pulse":
         t_end = scene["omega_t_end"]
         need = full_chain_length(t_end)
         if scene["n"] < need:
             msgs.append(
-                f"{key}.n = {scene['n']!r} is too short for a run to omega*t = {t_end!r}: the front "
-                f"reaches {front_position(t_end):.1f} and its precursor needs "
-                f"{PRECURSOR_AIRY_LENGTHS:g} Airy lengths (t/8)^(1/3) more before the far end; "
-                f"allowed range [{need}, inf)"
+                Problem(
+                    f"{key}.n",
+                    f"{key}.n = {scene['n']!r} is too short for a run to omega*t = {t_end!r}: the front "
+                    f"reaches {front_position(t_end):.1f} and its precursor needs "
+                    f"{PRECURSOR_AIRY_LENGTHS:g} Airy lengths (t/8)^(1/3) more before the far end; "
+                    f"allowed range [{need}, inf)",
+                )
             )
         lo, hi = scene["fit_range"]
         if not 0 < lo < hi <= t_end:
-            msgs.append(f"{key}.fit_range = {scene['fit_range']!r}: allowed 0 < lo < hi <= omega_t_end = {t_end!r}")
+            msgs.append(
+                Problem(
+                    f"{key}.fit_range",
+                    f"{key}.fit_range = {scene['fit_range']!r}: allowed 0 < lo < hi <= omega_t_end = {t_end!r}",
+                )
+            )
         times = scene.get("frame_times", [])
         if sum(lo <= t <= hi for t in times) < 3:
             msgs.append(
-                f"{key}.frame_times = {times!r}: a power-law fit needs at least 3 frames inside "
-                f"fit_range {scene['fit_range']!r}"
+                Problem(
+                    f"{key}.frame_times",
+                    f"{key}.frame_times = {times!r}: a power-law fit needs at least 3 frames inside "
+                    f"fit_range {scene['fit_range']!r}",
+                )
             )
         nlo, nhi = scene["rebound_fit_range"]
         # Particle n has left the pulse once the rear has passed it: n < rear(t_end).
         rear = rear_position(t_end)
         if not 1 <= nlo < nhi < rear:
             msgs.append(
-                f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
-                f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
-                f"allowed 1 <= lo < hi < {rear:.1f}"
+                Problem(
+                    f"{key}.rebound_fit_range",
+                    f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
+                    f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
+                    f"allowed 1 <= lo < hi < {rear:.1f}",
+                )
             )
     if kind == "flyoff" and min(lengths) < flyoff_min_length():
         msgs.append(
-            f"{key}.n = {scene['n']!r}: the {min(lengths)}-particle chain is too short for the claims {ids}: "
-            f"the pulse must have formed (omega t >= 10) with its rear past the 7 particles that shape g by "
-            f"omega t = N; allowed range [{flyoff_min_length()}, inf)"
+            Problem(
+                f"{key}.n",
+                f"{key}.n = {scene['n']!r}: the {min(lengths)}-particle chain is too short for the claims {ids}: "
+                f"the pulse must have formed (omega t >= 10) with its rear past the 7 particles that shape g by "
+                f"omega t = N; allowed range [{flyoff_min_length()}, inf)",
+            )
         )
     if kind == "flyoff" and len(lengths) < 3:
-        msgs.append(f"{key}.n = {scene['n']!r}: fitting N^(1/3) and N^(-1/6) needs at least 3 chain lengths")
+        msgs.append(
+            Problem(
+                f"{key}.n", f"{key}.n = {scene['n']!r}: fitting N^(1/3) and N^(-1/6) needs at least 3 chain lengths"
+            )
+        )
     return msgs
 
 
@@ -160,31 +192,3 @@ def _largest_interval(lengths, scene) -> float:
     ):
         h /= 2
     return h
-
-
-#: Figures of each scene kind, relative to results/{scene}/.
-FIGURES = {
-    "ten_particle": ["fig2_displacements.png", "fig3_velocities.png"],
-    "short_chains": ["fig4_tenth_particle.png", "fig6_profile.png"],
-    "pulse": [
-        "fig7_forward_energy.png",
-        "fig8_collapse.png",
-        "fig9_front_rear.png",
-        "fig10_momentum.png",
-        "fig11_rebound.png",
-    ],
-    "flyoff": ["fig12_flyoff.png"],
-}
-
-#: Figures of the long-time section (the window), relative to results/window/.
-WINDOW_FIGURES = ["window_laws.png", "window_local_exponents.png"]
-
-
-def limit_figure(claim_id: str) -> str:
-    """File name of a law's compensated figure, relative to results/limits/."""
-    return claim_id.replace(".", "_") + ".png"
-
-
-def law_claims(scenes) -> list[str]:
-    """The law claims measured by the given scenes (registry entries with ``limit``)."""
-    return [c["id"] for c in claims() if "limit" in c and c.get("scene") in set(scenes) and "observable" in c]

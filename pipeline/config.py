@@ -9,18 +9,17 @@ spacing, round-off of absolute positions, the run length a claim needs) follow.
 from __future__ import annotations
 
 import argparse
-import hashlib
-import json
 import math
 import sys
 from pathlib import Path
 
 import jsonschema
-import numpy as np
 import yaml
 
 from theory.registry import exact_chain
 
+from .problems import Problem
+from .runs import resolved_scene, resolved_window
 from .scenes import SPACINGS, chain_lengths, front_position, rear_position, requirement_messages, run_length
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -47,7 +46,16 @@ MIN_FIT_ROWS = 20
 
 
 class ConfigError(ValueError):
-    """A config value outside its allowed range."""
+    """A config that cannot run: every problem with the key it concerns (``keys``), and in the
+    text the value and the allowed range."""
+
+    def __init__(self, problems: list[Problem], title: str = "invalid config"):
+        self.problems = list(problems)
+        super().__init__(f"{title}:\n  " + "\n  ".join(p.text for p in self.problems))
+
+    @property
+    def keys(self) -> list[str]:
+        return [p.key for p in self.problems]
 
 
 class _StrictLoader(yaml.SafeLoader):
@@ -61,10 +69,8 @@ def _strict_mapping(loader, node, deep=False):
             continue
         key = loader.construct_object(key_node, deep=deep)
         if key in seen:
-            raise ConfigError(
-                f"{node.start_mark.name}: key {key!r} appears twice, on lines {seen[key] + 1} and "
-                f"{key_node.start_mark.line + 1}; keep one"
-            )
+            text = f"key {key!r} appears twice, on lines {seen[key] + 1} and {key_node.start_mark.line + 1}; keep one"
+            raise ConfigError([Problem(str(key), text)], title=node.start_mark.name)
         seen[key] = key_node.start_mark.line
     loader.flatten_mapping(node)
     return yaml.SafeLoader.construct_mapping(loader, node, deep=deep)
@@ -79,7 +85,7 @@ def load_config(path) -> dict:
         with open(path) as f:
             return yaml.load(f, Loader=_StrictLoader)  # noqa: S506 (a safe loader)
     except yaml.YAMLError as e:
-        raise ConfigError(f"{path}: not valid YAML: {e}") from None
+        raise ConfigError([Problem("(top level)", f"not valid YAML: {e}")], title=str(path)) from None
 
 
 def check_config_files(paths) -> None:
@@ -93,14 +99,15 @@ def load_schema() -> dict:
     return yaml.safe_load(SCHEMA.read_text())
 
 
-def _non_finite(value, path=()) -> list[str]:
+def _non_finite(value, path=()) -> list[Problem]:
     """Keys holding NaN or +-inf: jsonschema's minimum lets NaN through and every comparison fails."""
     if isinstance(value, dict):
         return [m for k, v in value.items() for m in _non_finite(v, (*path, k))]
     if isinstance(value, list):
         return [m for i, v in enumerate(value) for m in _non_finite(v, (*path, i))]
     if isinstance(value, float) and not math.isfinite(value):
-        return [f"{_key(path)} = {value!r} is not a finite number; allowed: a finite number in the key's range"]
+        text = f"{_key(path)} = {value!r} is not a finite number; allowed: a finite number in the key's range"
+        return [Problem(_key(path), text)]
     return []
 
 
@@ -114,13 +121,19 @@ _Validator = jsonschema.validators.extend(
 )
 
 
-def config_hash(config: dict) -> str:
-    """sha256 of the config in canonical JSON, for provenance."""
-    return hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()
-
-
 def _key(path) -> str:
     return ".".join(str(p) for p in path) or "(top level)"
+
+
+def _error_key(err: jsonschema.ValidationError) -> list:
+    """The path of the key a schema error concerns: the missing or unknown key itself."""
+    path = list(err.absolute_path)
+    if err.validator == "required":
+        return path + [err.message.split("'")[1]]
+    if err.validator == "additionalProperties" and _key(path) != "scenes":
+        extra = sorted(set(err.instance) - set(err.schema.get("properties", {})))
+        return path + extra[:1]
+    return path
 
 
 def _schema_message(err: jsonschema.ValidationError) -> str:
@@ -159,118 +172,118 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
     return f"{key} = {value!r}: {err.message}"
 
 
-def _physics_messages(name: str, sc: dict, with_theory: bool = True) -> list[str]:
+def _physics_messages(name: str, sc: dict, with_theory: bool = True) -> list[Problem]:
     coarse = SPACINGS["2dt"]  # the error estimate reruns every scene at twice its step
     msgs = []
     key = f"scenes.{name}"
     odt = sc["omega_dt"]
     if odt >= VERLET_LIMIT:
         msgs.append(
-            f"{key}.omega_dt = {odt!r} is at or beyond velocity Verlet's stability limit "
-            f"for this chain (omega*dt < {VERLET_LIMIT}, the highest chain frequency is 2 omega); "
-            f"allowed range (0, {VERLET_LIMIT / coarse})"
+            Problem(
+                f"{key}.omega_dt",
+                f"{key}.omega_dt = {odt!r} is at or beyond velocity Verlet's stability limit "
+                f"for this chain (omega*dt < {VERLET_LIMIT}, the highest chain frequency is 2 omega); "
+                f"allowed range (0, {VERLET_LIMIT / coarse})",
+            )
         )
     elif odt * coarse >= VERLET_LIMIT:
         msgs.append(
-            f"{key}.omega_dt = {odt!r}: the error-estimate rerun at {coarse}*omega_dt = "
-            f"{odt * coarse!r} would be unstable (omega*dt < {VERLET_LIMIT}); "
-            f"allowed range (0, {VERLET_LIMIT / coarse})"
+            Problem(
+                f"{key}.omega_dt",
+                f"{key}.omega_dt = {odt!r}: the error-estimate rerun at {coarse}*omega_dt = "
+                f"{odt * coarse!r} would be unstable (omega*dt < {VERLET_LIMIT}); "
+                f"allowed range (0, {VERLET_LIMIT / coarse})",
+            )
         )
     omega = math.sqrt(sc["k"] / sc["m"])
     compression = sc["v0"] / omega
     if compression > MAX_COMPRESSION_RATIO * sc["d"]:
         msgs.append(
-            f"{key}: v0/omega = {compression:.6g} (v0 = {sc['v0']!r}, k = {sc['k']!r}, m = {sc['m']!r}) "
-            f"is {compression / sc['d']:.3g} d; the largest compression must stay below "
-            f"{MAX_COMPRESSION_RATIO} d = {MAX_COMPRESSION_RATIO * sc['d']:.6g} so that particles "
-            f"cannot pass through each other; allowed v0/(omega d) in (0, {MAX_COMPRESSION_RATIO}]"
+            Problem(
+                f"{key}.v0",
+                f"{key}: v0/omega = {compression:.6g} (v0 = {sc['v0']!r}, k = {sc['k']!r}, m = {sc['m']!r}) "
+                f"is {compression / sc['d']:.3g} d; the largest compression must stay below "
+                f"{MAX_COMPRESSION_RATIO} d = {MAX_COMPRESSION_RATIO * sc['d']:.6g} so that particles "
+                f"cannot pass through each other; allowed v0/(omega d) in (0, {MAX_COMPRESSION_RATIO}]",
+            )
         )
     roundoff = max(chain_lengths(sc)) * sc["d"] * 2.0**-52
     if compression < MIN_ROUNDOFF_RATIO * roundoff:
         msgs.append(
-            f"{key}: v0/omega = {compression:.6g} is only {compression / roundoff:.3g} times the "
-            f"round-off of absolute positions (N d 2^-52 = {roundoff:.3g}); allowed ratio >= "
-            f"{MIN_ROUNDOFF_RATIO:.0e}: raise v0 or lower k/m"
+            Problem(
+                f"{key}.v0",
+                f"{key}: v0/omega = {compression:.6g} is only {compression / roundoff:.3g} times the "
+                f"round-off of absolute positions (N d 2^-52 = {roundoff:.3g}); allowed ratio >= "
+                f"{MIN_ROUNDOFF_RATIO:.0e}: raise v0 or lower k/m",
+            )
         )
     if "thermo_interval" in sc and "fit_range" in sc:
         lo, hi = sc["fit_range"]
         rows = int((hi - lo) / sc["thermo_interval"]) + 1
         if rows < MIN_FIT_ROWS:
             msgs.append(
-                f"{key}.thermo_interval = {sc['thermo_interval']!r} leaves {rows} thermo rows in fit_range "
-                f"{sc['fit_range']!r}; the fits of K_f and the forward energy need {MIN_FIT_ROWS}: allowed "
-                f"range (0, {(hi - lo) / (MIN_FIT_ROWS - 1):.4g}]"
+                Problem(
+                    f"{key}.thermo_interval",
+                    f"{key}.thermo_interval = {sc['thermo_interval']!r} leaves {rows} thermo rows in fit_range "
+                    f"{sc['fit_range']!r}; the fits of K_f and the forward energy need {MIN_FIT_ROWS}: allowed "
+                    f"range (0, {(hi - lo) / (MIN_FIT_ROWS - 1):.4g}]",
+                )
             )
     if not msgs and with_theory:
         msgs += requirement_messages(name, key, sc)
     return msgs
 
 
-def resolved_scene(config: dict, name: str) -> dict:
-    """A scene with the preset's step unless it sets its own omega_dt."""
-    return {**config["presets"][config["preset"]], **config["scenes"][name]}
-
-
-def _tradeoff_messages(config: dict) -> list[str]:
+def _tradeoff_messages(config: dict) -> list[Problem]:
     tr, msgs = config["tradeoff"], []
     dts = tr["omega_dts"]
     for name, p in config["presets"].items():
         if not any(abs(p["omega_dt"] - x) < 1e-12 for x in dts):
             msgs.append(
-                f"tradeoff.omega_dts = {dts!r} lacks presets.{name}.omega_dt = {p['omega_dt']!r}: "
-                f"the report gives each preset's measured error"
+                Problem(
+                    "tradeoff.omega_dts",
+                    f"tradeoff.omega_dts = {dts!r} lacks presets.{name}.omega_dt = {p['omega_dt']!r}: "
+                    f"the report gives each preset's measured error",
+                )
             )
     for case, c in tr["cases"].items():
         key = f"tradeoff.cases.{case}"
         if c["particles"] > c["n"]:
-            msgs.append(f"{key}.particles = {c['particles']} exceeds n = {c['n']}; allowed range [1, {c['n']}]")
+            msgs.append(
+                Problem(
+                    f"{key}.particles",
+                    f"{key}.particles = {c['particles']} exceeds n = {c['n']}; allowed range [1, {c['n']}]",
+                )
+            )
         elif case == "ten_particle" and c["omega_t_end"] < exact_chain(c["n"]).last_detachment + 1:
             need = exact_chain(c["n"]).last_detachment + 1
             msgs.append(
-                f"{key}.omega_t_end = {c['omega_t_end']!r} ends before the final velocities; "
-                f"allowed range [{need:.4f}, inf)"
+                Problem(
+                    f"{key}.omega_t_end",
+                    f"{key}.omega_t_end = {c['omega_t_end']!r} ends before the final velocities; "
+                    f"allowed range [{need:.4f}, inf)",
+                )
             )
         elif case == "rebound":
             t = c["omega_t_end"]
             if rear_position(t) <= c["particles"]:
                 msgs.append(
-                    f"{key}.particles = {c['particles']}: the pulse's rear is at {rear_position(t):.1f} at "
-                    f"omega*t = {t!r}, so they have not all rebounded; allowed range [1, "
-                    f"{int(rear_position(t))}]"
+                    Problem(
+                        f"{key}.particles",
+                        f"{key}.particles = {c['particles']}: the pulse's rear is at {rear_position(t):.1f} at "
+                        f"omega*t = {t!r}, so they have not all rebounded; allowed range [1, "
+                        f"{int(rear_position(t))}]",
+                    )
                 )
             if front_position(t) >= c["n"]:
                 msgs.append(
-                    f"{key}.n = {c['n']}: the front reaches {front_position(t):.1f} by omega*t = {t!r}; "
-                    f"allowed range [{int(front_position(t)) + 1}, 2000]"
+                    Problem(
+                        f"{key}.n",
+                        f"{key}.n = {c['n']}: the front reaches {front_position(t):.1f} by omega*t = {t!r}; "
+                        f"allowed range [{int(front_position(t)) + 1}, 2000]",
+                    )
                 )
     return msgs
-
-
-def resolved_window(config: dict) -> dict:
-    """The window section with the preset's overrides (the long preset's horizon)."""
-    return {**config["window"], **config["presets"][config["preset"]].get("window", {})}
-
-
-def window_cases(config: dict) -> list[str]:
-    """The window runs: the pulse, and one fly-off run per chain length."""
-    if "window" not in config:
-        return []
-    return ["pulse"] + [f"flyoff_n{n}" for n in sorted(resolved_window(config)["flyoff_n"])]
-
-
-def window_run(config: dict, case: str, spacing: str) -> dict:
-    """Arguments of lammps_inputs.window.run_window for one case and spacing, plus provenance."""
-    w = resolved_window(config)
-    odt = w["omega_dt"] * SPACINGS[spacing]
-    args = {"omega_dt": odt, "v0": w["v0"], "tolerance": w["tolerance"], "ahead": w["ahead"], "behind": w["behind"]}
-    if case == "pulse":
-        top = math.log10(w["omega_t"])
-        k = np.arange(w["samples_per_decade"], int(round(top * w["samples_per_decade"])) + 1)  # from 10
-        args.update(omega_t=w["omega_t"], samples=sorted({float(x) for x in 10 ** (k / w["samples_per_decade"])}))
-    else:
-        n = int(case.removeprefix("flyoff_n"))
-        args.update(omega_t=n + w["run_beyond"] * n ** (1.0 / 3.0), n_max=n)
-    return {"case": case, "spacing": spacing, "args": args, "config_sha256": config_hash(config)}
 
 
 def atom_steps(config: dict) -> dict:
@@ -295,7 +308,7 @@ def atom_steps(config: dict) -> dict:
     return est
 
 
-def cost_messages(config: dict) -> list[str]:
+def cost_messages(config: dict) -> list[Problem]:
     """Refuse a config whose estimated cost exceeds max_atom_steps, stating atom-steps and hours."""
     limit = config.get("max_atom_steps", MAX_ATOM_STEPS)
     est = atom_steps(config)
@@ -304,11 +317,12 @@ def cost_messages(config: dict) -> list[str]:
         return []
     parts = ", ".join(f"{k} {v:.2g}" for k, v in sorted(est.items(), key=lambda kv: -kv[1]))
     hours = total * NS_PER_ATOM_STEP * 1e-9 / 3600
-    return [
+    text = (
         f"max_atom_steps = {limit:.3g}: the config needs about {total:.3g} atom-steps ({parts}), about "
         f"{hours:.3g} core-hours at {NS_PER_ATOM_STEP:g} ns per atom-step; shrink the chains or runs, or raise "
         f"max_atom_steps (allowed range [1e6, inf))"
-    ]
+    )
+    return [Problem("max_atom_steps", text)]
 
 
 def check_config(config: dict, with_theory: bool = True) -> None:
@@ -319,11 +333,18 @@ def check_config(config: dict, with_theory: bool = True) -> None:
     not again in every job that parses it."""
     msgs = _non_finite(config)
     if msgs:
-        raise ConfigError("invalid config:\n  " + "\n  ".join(msgs))
+        raise ConfigError(msgs)
     validator = _Validator(load_schema())
-    msgs = [_schema_message(e) for e in sorted(validator.iter_errors(config), key=lambda e: list(e.path))]
+    msgs = [
+        Problem(_key(_error_key(e)), _schema_message(e))
+        for e in sorted(validator.iter_errors(config), key=lambda e: list(e.path))
+    ]
     if not msgs and config["preset"] not in config["presets"]:
-        msgs.append(f"preset = {config['preset']!r}; allowed values: {', '.join(map(repr, config['presets']))}")
+        msgs.append(
+            Problem(
+                "preset", f"preset = {config['preset']!r}; allowed values: {', '.join(map(repr, config['presets']))}"
+            )
+        )
     if not msgs:
         for name in config["scenes"]:
             msgs += _physics_messages(name, resolved_scene(config, name), with_theory)
@@ -332,26 +353,26 @@ def check_config(config: dict, with_theory: bool = True) -> None:
     if not msgs:
         msgs += cost_messages(config)
     if msgs:
-        raise ConfigError("invalid config:\n  " + "\n  ".join(msgs))
+        raise ConfigError(msgs)
 
 
 def main(argv=None) -> int:
-    """``python -m analysis.config FILE``: check a config file as the workflow does; exit 2 on a bad one."""
+    """``python -m pipeline.config FILE``: check a config file as the workflow does; exit 2 on a bad one."""
     p = argparse.ArgumentParser(
-        prog="python -m analysis.config",
+        prog="python -m pipeline.config",
         description="Check a workflow config: schema, ranges, the claims' needs, cost.",
     )
     p.add_argument("config", type=Path, help="the YAML config file, e.g. config.yaml")
     a = p.parse_args(argv)
     try:
         if not a.config.is_file():
-            raise ConfigError(f"{a.config}: no such file")
+            raise ConfigError([Problem("(file)", "no such file")], title=str(a.config))
         cfg = load_config(a.config)
         if not isinstance(cfg, dict):
-            raise ConfigError(f"{a.config}: not a mapping of keys")
+            raise ConfigError([Problem("(top level)", "not a mapping of keys")], title=str(a.config))
         check_config(cfg)
     except ConfigError as e:
-        print(f"python -m analysis.config: {e}", file=sys.stderr)
+        print(f"python -m pipeline.config: {e}", file=sys.stderr)
         return 2
     print(f"{a.config}: valid; about {sum(atom_steps(cfg).values()):.3g} atom-steps")
     return 0
@@ -359,36 +380,3 @@ def main(argv=None) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main())
-
-
-def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
-    """The resolved scene of one run: chain length n, omega_dt scaled for ``spacing``."""
-    scene = resolved_scene(config, name)
-    scene["n"] = int(n)
-    scene["omega_t_end"] = run_length(name, scene, int(n))
-    scene.pop("run_beyond", None)
-    scene["omega_dt"] = scene["omega_dt"] * SPACINGS[spacing]
-    scene["dump_format"] = config["lammps"].get("dump", "binary")
-    if "frame_interval" in scene:
-        scene["frame_interval"] = max(scene["frame_interval"], scene["omega_dt"])
-    return {"name": name, "n": int(n), "spacing": spacing, "scene": scene, "config_sha256": config_hash(config)}
-
-
-def tradeoff_run(config: dict, case: str, omega_dt: float) -> dict:
-    """The resolved run of one tradeoff case at one step: only the final frame is dumped."""
-    tr = config["tradeoff"]
-    c = tr["cases"][case]
-    scene = {key: tr[key] for key in ("k", "m", "d", "v0", "contact_model")}
-    scene.update(
-        n=c["n"],
-        omega_t_end=c["omega_t_end"],
-        omega_dt=float(omega_dt),
-        dump_format=config["lammps"].get("dump", "binary"),
-    )
-    return {
-        "name": case,
-        "n": c["n"],
-        "spacing": f"dt{omega_dt:g}",
-        "scene": scene,
-        "config_sha256": config_hash(config),
-    }

@@ -1,0 +1,33 @@
+"""The figures of each scene and of the long-time laws: their file names, one home for the
+plots, the report's captions and the workflow's targets."""
+
+from __future__ import annotations
+
+from theory.registry import claims
+
+#: Figures of each scene kind, relative to results/{scene}/.
+FIGURES = {
+    "ten_particle": ["fig2_displacements.png", "fig3_velocities.png"],
+    "short_chains": ["fig4_tenth_particle.png", "fig6_profile.png"],
+    "pulse": [
+        "fig7_forward_energy.png",
+        "fig8_collapse.png",
+        "fig9_front_rear.png",
+        "fig10_momentum.png",
+        "fig11_rebound.png",
+    ],
+    "flyoff": ["fig12_flyoff.png"],
+}
+
+#: Figures of the long-time section (the window), relative to results/window/.
+WINDOW_FIGURES = ["window_laws.png", "window_local_exponents.png"]
+
+
+def limit_figure(claim_id: str) -> str:
+    """File name of a law's compensated figure, relative to results/limits/."""
+    return claim_id.replace(".", "_") + ".png"
+
+
+def law_claims(scenes) -> list[str]:
+    """The law claims measured by the given scenes (registry entries with ``limit``)."""
+    return [c["id"] for c in claims() if "limit" in c and c.get("scene") in set(scenes) and "observable" in c]

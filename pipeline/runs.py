@@ -1,0 +1,83 @@
+"""The runs the workflow makes of a config: one resolved scene per chain length and spacing,
+one moving-window run per case and spacing, one tradeoff run per case and step.  Each is
+the JSON a rule hands to its job (lammps_inputs writes the input, the window runs it)."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+
+import numpy as np
+
+from .scenes import SPACINGS, run_length
+
+
+def config_hash(config: dict) -> str:
+    """sha256 of the config in canonical JSON, for provenance."""
+    return hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()
+
+
+def resolved_scene(config: dict, name: str) -> dict:
+    """A scene with the preset's step unless it sets its own omega_dt."""
+    return {**config["presets"][config["preset"]], **config["scenes"][name]}
+
+
+def resolved_window(config: dict) -> dict:
+    """The window section with the preset's overrides (the long preset's horizon)."""
+    return {**config["window"], **config["presets"][config["preset"]].get("window", {})}
+
+
+def window_cases(config: dict) -> list[str]:
+    """The window runs: the pulse, and one fly-off run per chain length."""
+    if "window" not in config:
+        return []
+    return ["pulse"] + [f"flyoff_n{n}" for n in sorted(resolved_window(config)["flyoff_n"])]
+
+
+def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
+    """The resolved scene of one run: chain length n, omega_dt scaled for ``spacing``."""
+    scene = resolved_scene(config, name)
+    scene["n"] = int(n)
+    scene["omega_t_end"] = run_length(name, scene, int(n))
+    scene.pop("run_beyond", None)
+    scene["omega_dt"] = scene["omega_dt"] * SPACINGS[spacing]
+    scene["dump_format"] = config["lammps"].get("dump", "binary")
+    if "frame_interval" in scene:
+        scene["frame_interval"] = max(scene["frame_interval"], scene["omega_dt"])
+    return {"name": name, "n": int(n), "spacing": spacing, "scene": scene, "config_sha256": config_hash(config)}
+
+
+def window_run(config: dict, case: str, spacing: str) -> dict:
+    """Arguments of lammps_inputs.window.run_window for one case and spacing, plus provenance."""
+    w = resolved_window(config)
+    odt = w["omega_dt"] * SPACINGS[spacing]
+    args = {"omega_dt": odt, "v0": w["v0"], "tolerance": w["tolerance"], "ahead": w["ahead"], "behind": w["behind"]}
+    if case == "pulse":
+        top = math.log10(w["omega_t"])
+        k = np.arange(w["samples_per_decade"], int(round(top * w["samples_per_decade"])) + 1)  # from 10
+        args.update(omega_t=w["omega_t"], samples=sorted({float(x) for x in 10 ** (k / w["samples_per_decade"])}))
+    else:
+        n = int(case.removeprefix("flyoff_n"))
+        args.update(omega_t=n + w["run_beyond"] * n ** (1.0 / 3.0), n_max=n)
+    return {"case": case, "spacing": spacing, "args": args, "config_sha256": config_hash(config)}
+
+
+def tradeoff_run(config: dict, case: str, omega_dt: float) -> dict:
+    """The resolved run of one tradeoff case at one step: only the final frame is dumped."""
+    tr = config["tradeoff"]
+    c = tr["cases"][case]
+    scene = {key: tr[key] for key in ("k", "m", "d", "v0", "contact_model")}
+    scene.update(
+        n=c["n"],
+        omega_t_end=c["omega_t_end"],
+        omega_dt=float(omega_dt),
+        dump_format=config["lammps"].get("dump", "binary"),
+    )
+    return {
+        "name": case,
+        "n": c["n"],
+        "spacing": f"dt{omega_dt:g}",
+        "scene": scene,
+        "config_sha256": config_hash(config),
+    }
