@@ -196,12 +196,13 @@ def cmd_window(a) -> None:
         "approaching_retired": r.approaching_retired,
         "swap_tolerance": r.swap_tolerance,
         "physical": {"k": 1.0, "m": 1.0, "d": 1.0, "v0": a.run["args"]["v0"], "omega": 1.0, "units": "lj"},
-        "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1},
+        "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1, "lammps_s": r.lammps_s},
     }
     write_window(a.out, r, attrs)
     print(
-        f"{a.run['case']} {a.run['spacing']}: {r.wall_s:.1f} s, {r.atom_steps:.3g} atom-steps, "
-        f"at most {r.atoms_max} atoms, {len(r.rebound_velocities)} retired"
+        f"{a.run['case']} {a.run['spacing']}: {r.wall_s:.1f} s ({r.lammps_s:.1f} s in LAMMPS's runs, the rest "
+        f"bookkeeping over {r.chunks} chunks), {r.atom_steps:.3g} atom-steps, at most {r.atoms_max} atoms, "
+        f"{len(r.rebound_velocities)} retired"
     )
 
 

@@ -2,15 +2,17 @@
 
     .venv/bin/python bench/window.py --omega-t T [--json] [--omega-dt 0.05] [--full]
 
-With --json, prints one object: omega_t, omega_dt, wall_s, atom_steps, atoms_max,
-rebound_velocities (retired particles 1, 2, ..., in v0), peak_velocity and
-forward_momentum at the end.  Without it: the window's atom count over time, its cost
-and throughput, and its cost against the full chain (the smallest chain its precursor
-cannot cross by T, pipeline.scenes.full_chain_length, for all T/dt steps).  --full also
-runs that full chain in the same process (same driver, every particle present from the
-start, none retired) and prints the measured wall-time
-and atom-step ratios and the largest differences of the rebound velocities, the peak
-velocity and the forward momentum.
+With --json, prints one object: omega_t, omega_dt, wall_s, lammps_s (inside LAMMPS's
+runs), atom_steps, atoms_max, rebound_velocities (retired particles 1, 2, ..., in v0),
+peak_velocity and forward_momentum at the end.  Without it: the window's atom count over
+time, its cost and throughput, where the time goes (LAMMPS's runs against the bookkeeping
+between chunks), its ns per atom-step beside a plain chain of its largest size run in the
+same process's session (the lmp binary, the workflow's input), and its cost against the
+full chain (the smallest chain its precursor cannot cross by T,
+pipeline.scenes.full_chain_length, for all T/dt steps).  --full also runs that full chain
+in the same process (same driver, every particle present from the start, none retired)
+and prints the measured wall-time and atom-step ratios and the largest differences of the
+rebound velocities, the peak velocity and the forward momentum.
 """
 
 import argparse
@@ -19,7 +21,7 @@ import math
 
 import numpy as np
 
-from lammps_inputs.window import run_window
+from lammps_inputs.window import airy_length, run_window
 from pipeline.scenes import full_chain_length
 
 
@@ -41,6 +43,35 @@ def plain_chain_ns(n: int, steps: int, omega_dt: float) -> float:
     subprocess.run([lmp, "-in", "chain.in", "-log", "lammps.log", "-screen", "none"], cwd=d, check=True)
     info = parse_log(d / "lammps.log")
     return info["loop_s"] / info["atom_steps"] * 1e9
+
+
+def own_atoms_ns(r, v0: float, steps: int, sampling: bool = True) -> float:
+    """ns per atom-step of the window's own final atoms (same state, same LAMMPS settings and
+    contact sampling), run for ``steps`` steps in one piece in a fresh instance: the window
+    without its bookkeeping, chunk set-ups or changing atom set."""
+    import time
+
+    from lammps_inputs.lammps_api import lammps
+    from lammps_inputs.window import RECENTRE_AT, contact_sampling, window_box
+
+    ids = np.asarray(r.final_ids)
+    x = (ids - ids[0]) + np.asarray(r.final_displacement) * v0  # shifted by whole spacings
+    n = ids.size
+    xs, vs = np.zeros(3 * n), np.zeros(3 * n)
+    xs[0::3], vs[0::3] = x, np.asarray(r.final_velocity) * v0
+    best = math.inf
+    for _ in range(5):  # a fresh instance each time, the same start; the fastest counts (a noisy machine)
+        lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
+        lmp.commands_string(window_box(-RECENTRE_AT, 3 * RECENTRE_AT + n, r.omega_dt))
+        lmp.create_atoms(n, ids.tolist(), [1] * n, xs.tolist(), vs.tolist())
+        if sampling:
+            lmp.commands_string(contact_sampling(max(1, round(1.0 / r.omega_dt))))
+        lmp.command("run 0 post no")
+        t0 = time.perf_counter()
+        lmp.command(f"run {steps} pre no post no")
+        best = min(best, time.perf_counter() - t0)
+        lmp.close()
+    return best / (steps * n) * 1e9
 
 
 def _largest_horizon() -> float:
@@ -71,6 +102,7 @@ def main():
                     "omega_t": r.omega_t,
                     "omega_dt": r.omega_dt,
                     "wall_s": r.wall_s,
+                    "lammps_s": r.lammps_s,
                     "atom_steps": r.atom_steps,
                     "atoms_max": r.atoms_max,
                     "rebound_velocities": r.rebound_velocities,
@@ -96,10 +128,26 @@ def main():
     print(f"full chain of {full_n} particles: {full:.3g} atom-steps; ratio {full / r.atom_steps:.0f}")
     steps = int(math.ceil(a.omega_t / a.omega_dt))
     window_ns = r.wall_s / r.atom_steps * 1e9
+    in_runs = r.lammps_s / r.atom_steps * 1e9
+    per_chunk = (r.wall_s - r.lammps_s) / r.chunks * 1e6
+    print(
+        f"where the time goes: {r.lammps_s:.3g} s in LAMMPS's runs ({in_runs:.3g} ns per atom-step, each chunk's "
+        f"set-up included), {r.wall_s - r.lammps_s:.3g} s of bookkeeping over {r.chunks} chunks "
+        f"({per_chunk:.0f} us per chunk: reading the chain, creating and retiring atoms, the checks)"
+    )
     plain_ns = plain_chain_ns(r.atoms_max, min(steps, int(2e8 // max(r.atoms_max, 1))), a.omega_dt)
+    chunk = max(1, round(airy_length(a.omega_t) / a.omega_dt))
+    own_ns, bare_ns = (own_atoms_ns(r, 0.01, chunk, sampling) for sampling in (True, False))
     print(
         f"cost per atom-step, same run: window {window_ns:.3g} ns, a plain chain of its largest size "
-        f"({r.atoms_max} particles) {plain_ns:.3g} ns; ratio {window_ns / plain_ns:.2f}"
+        f"({r.atoms_max} particles) {plain_ns:.3g} ns; ratio {window_ns / plain_ns:.2f} "
+        f"(LAMMPS's runs alone {in_runs / plain_ns:.2f})"
+    )
+    print(
+        f"the window's own final atoms run in one piece for one chunk ({chunk} steps): {own_ns:.3g} ns, "
+        f"{bare_ns:.3g} ns without the contact sampling (ratios to the plain chain {own_ns / plain_ns:.2f} and "
+        f"{bare_ns / plain_ns:.2f}: the window keeps the contacts that are compressed); the window costs "
+        f"{window_ns / own_ns:.2f} times its own atoms in one piece"
     )
     if a.full:
         f = run_window(a.omega_t, a.omega_dt, n_max=full_n, initial=full_n, retire=False)

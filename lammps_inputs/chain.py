@@ -95,15 +95,18 @@ def ghost_cutoff(scene: dict) -> float:
     return max(2.0, 1.3 + stretch / scene["d"]) * scene["d"]
 
 
-def pair_contact(k: float, d: float, neighbor_style: str = "bin") -> str:
+def pair_contact(k: float, d: float, binsize: float | None = None) -> str:
     """The one-sided pair contact, k*delta in compression and zero in tension: harmonic/cut
     with K = k/2 and rc = d (its force is 2K (rc - r)); the full chain and the window share it.
-    The window's box is wide and nearly empty, so it finds neighbours without bins (nsq)."""
+    ``binsize``: neighbour bins wider than LAMMPS's default (half the cutoff), for the window,
+    whose box is wide and nearly empty and whose neighbour lists are rebuilt at every chunk:
+    the build clears every bin, so fewer bins build faster (nsq would cost N^2)."""
+    bins = f"neigh_modify    binsize {_num(binsize * d)}\n" if binsize else ""
     return f"""pair_style      harmonic/cut
 pair_coeff      * * {_num(k / 2)} {_num(d)}
-neighbor        {_num(0.3 * d)} {neighbor_style}
+neighbor        {_num(0.3 * d)} bin
 neigh_modify    every 1 delay 0 check yes
-"""
+{bins}"""
 
 
 def contact_block(scene: dict) -> str:

@@ -9,21 +9,18 @@ reduced units k = m = d = 1 (omega = 1; v0 is a parameter, results are in v0 and
   ends one chunk length (plus 2 particles) beyond the edge at every pass never lets an
   amplitude above the tolerance reach its free end, whose reflection is then below the
   tolerance too.  ``ahead`` adds optional Airy lengths (t/8)^(1/3) of safety: beyond its
-  first lobes the precursor decays like Ai(s) ~ exp(-2/3 s^(3/2)).  Measured at
-  omega t = 10^4 against a window with 4 extra Airy lengths and a 1e-7 tolerance: the
-  rebound velocities differ by 2.5e-8 v0 with ahead = 0, 6e-9 with 0.5, 1.7e-9 with 1,
-  all below tolerance x crest = 2.5e-7 v0; against the full chain in tests/test_window.py.
+  first lobes the precursor decays like Ai(s) ~ exp(-2/3 s^(3/2)).  The effect of each
+  margin on the rebound velocities stays below tolerance x crest (docs/window.md; against
+  the full chain in tests/test_window.py).
 * **Behind** it, a particle is retired once (i) it is out of contact with the particle
   ahead, (ii) it stands ``behind`` Airy lengths behind the rear (0 by default), and (iii)
   the pair cannot meet again in a way that matters: it separates, or its gap cannot close
   before the run ends at the present speeds, or it closes slower than ``swap_tolerance``
   times the particle's speed.  No margin behind the rear is needed: the particle ahead
   is still pushed back by the pulse, but v(n) increases with n (Eq. 40), so it ends
-  faster than the one retired behind it (measured: behind = -5 ... 4 Airy lengths give
-  identical records at omega t = 2000 and 10^4, and no re-contact).  The last case of
-  (iii) is real: far behind the pulse neighbours leave with velocities that differ by
-  less than Verlet's own error (at omega dt = 0.05, 3e-7 v0 at n = 400), so a strict
-  "separating" rule stalls the window (see SWAP_FLOOR).  Two equal masses that meet
+  faster than the one retired behind it.  The last case of (iii) is real: far behind the
+  pulse neighbours leave with velocities that differ by less than Verlet's own error, so
+  a strict "separating" rule stalls the window (see SWAP_FLOOR).  Two equal masses that meet
   through a linear contact exchange their velocities, so a neglected meeting changes
   each record by the closing speed, below swap_tolerance of it.
 * On retirement the particle's velocity, position and time are recorded exactly (it is
@@ -31,12 +28,17 @@ reduced units k = m = d = 1 (omega = 1; v0 is a parameter, results are in v0 and
   bracket (lo, hi]: lo is the last step at which LAMMPS saw one of its contacts
   compressed (pair energy per atom > 0, sampled every ``detach_resolution`` (1/omega by
   default) by fix store/state), hi = lo + that interval.  Sampling every step would make
-  it exact to one step but costs 4x per step (measured, N = 300).
+  it exact to one step at several times the cost of a step (docs/window.md).
 * The window is re-centred by whole spacings (exact in float64) so that absolute
   positions stay below a few 10^3 d whatever omega t: the round-off of the contact
-  force stays at 1e-13 d instead of growing to 1e-10 d at omega t = 10^6.
+  force stays that of small positions instead of growing with omega t.
 
 The contact model is pair harmonic/cut (no bonds to re-wire when atoms come and go).
+LAMMPS is set up for a window whose atoms come and go at every chunk: atom ids grow to
+omega t, so the id map is a hash (an array map is as long as the largest id and is
+rebuilt at every creation and deletion); neighbour bins are wide (few bins to clear at
+each chunk's rebuild); thermo prints the step only and atoms are not sorted (neither is
+read).  docs/window.md gives the measured cost of each part.
 """
 
 from __future__ import annotations
@@ -52,10 +54,12 @@ from theory import pulse
 from .chain import pair_contact
 
 #: Below this fraction of the crest the edge detector sees the window's own free end,
-#: which reflects the precursor it truncates (measured at omega t = 1000: 1e-6 and 1e-4 keep
-#: the error below the tolerance; 1e-8 gave 1.2e-7 once; 3e-9 lets the window run away
-#: and spoils the rebound velocities by 2e-4).  A factor 10 below 1e-6 is allowed.
+#: which reflects the precursor it truncates (far below it the window runs away:
+#: docs/window.md).  A factor 10 below the default 1e-6 is allowed.
 MIN_TOLERANCE = 1e-7
+#: Width of the window's neighbour bins, in d: a few particles per bin (bench/window.py
+#: prints the set-up cost per chunk).
+NEIGHBOUR_BIN = 8.0
 #: Re-centre the window once its first particle is this far (in d) from the origin.
 RECENTRE_AT = 1000.0
 #: The window may hold at most this many Airy lengths plus WINDOW_SLACK particles;
@@ -64,7 +68,7 @@ WINDOW_AIRY_LENGTHS = 60.0
 WINDOW_SLACK = 200
 #: Verlet scatters the rebound velocities of neighbours by an amount that, relative to
 #: their value, grows with n: Verlet's absolute error is set by the pulse while v(n) falls
-#: as n^(-5/6) (README, "Long times", gives the measured scatter).  Far behind the pulse the
+#: as n^(-5/6) (docs/window.md gives the measured scatter).  Far behind the pulse the
 #: physical velocity difference of neighbours, (5/6) v(n)/n, is far below that scatter, so
 #: pairs approach that fast without any physics in it; the swap tolerance must exceed
 #: SWAP_FLOOR (omega dt)^2,
@@ -94,6 +98,8 @@ class WindowResult:
     wall_s: float
     atom_steps: int
     atoms_max: int
+    lammps_s: float = 0.0  #: wall seconds inside LAMMPS's runs (set-up included); the rest is bookkeeping
+    chunks: int = 0
     rebound_velocities: list = field(default_factory=list)  #: particles 1, 2, ... in order, v0
     retire_times: list = field(default_factory=list)  #: 1/omega
     retire_positions: list = field(default_factory=list)  #: displacement from the site, v0/omega
@@ -247,9 +253,7 @@ def run_window(
     ``horizon``: until when a retired pair must stay apart at its present speeds (default
     omega_t; a shorter one is a margin too small, which the driver's checks catch).
     ``detach_resolution``: time (1/omega) between LAMMPS's samples of each particle's
-    contact, the width of the detachment brackets (measured cost against no sampling:
-    4x every step and +30 % every 10 steps on a 300-chain; +16 % for the default 1/omega
-    (20 steps) and +21 % for 0.5/omega in the window to omega t = 3e4 at omega dt = 0.05).
+    contact, the width of the detachment brackets (its cost: docs/window.md).
     """
     horizon = omega_t if horizon is None else horizon
     if swap_tolerance is None:
@@ -303,6 +307,35 @@ def _chunk_end(done: int, total_steps: int, omega_dt: float, chunk: float, sampl
     return nxt[0] if nxt and nxt[0] < target else target
 
 
+def window_box(lo: float, hi: float, omega_dt: float) -> str:
+    """LAMMPS commands of the window's empty box, lo..hi along the chain, with the contact and
+    the integrator (reduced units, k = m = d = 1)."""
+    return f"""
+units           lj
+dimension       3
+boundary        f f f
+atom_style      atomic
+atom_modify     map hash sort 0 0.0
+region          box block {lo} {hi} -0.5 0.5 -0.5 0.5
+create_box      1 box
+mass            1 1.0
+{pair_contact(1.0, 1.0, binsize=NEIGHBOUR_BIN)}fix             integrate all nve
+timestep        {omega_dt}
+thermo_style    custom step
+"""
+
+
+def contact_sampling(every: int) -> str:
+    """Each particle's last contact, sampled inside LAMMPS every ``every`` steps: the pair energy
+    per atom is positive exactly while one of its contacts is compressed (fix last_contact)."""
+    return f"""
+compute         contact_energy all pe/atom pair
+fix             contact_energy all ave/atom {every} 1 {every} c_contact_energy
+variable        last_contact atom ternary(f_contact_energy>0,time,f_last_contact)
+fix             last_contact all store/state {every} v_last_contact
+"""
+
+
 class _Window:
     """The LAMMPS instance of one window run and its bookkeeping: which particles exist, where
     the origin of the positions is, and what has been recorded of the retired ones."""
@@ -318,18 +351,7 @@ class _Window:
         if not retire:
             hi = max(hi, (n_max or omega_t + 100.0) + 2 * RECENTRE_AT)
         n0 = min(initial, n_max) if n_max else initial
-        self.lmp.commands_string(f"""
-units           lj
-dimension       3
-boundary        f f f
-atom_style      atomic
-atom_modify     map array
-region          box block {-RECENTRE_AT} {hi} -0.5 0.5 -0.5 0.5
-create_box      1 box
-mass            1 1.0
-{pair_contact(1.0, 1.0, neighbor_style="nsq")}fix             integrate all nve
-timestep        {omega_dt}
-""")
+        self.lmp.commands_string(window_box(-RECENTRE_AT, hi, omega_dt))
         self.origin = 0  # true position = LAMMPS position + origin (whole spacings)
         self.create(1, n0)
         self.lmp.command("group impactor id 1")
@@ -344,14 +366,7 @@ timestep        {omega_dt}
             lammps_version=str(self.lmp.version()),
             swap_tolerance=swap_tolerance,
         )
-        # Each particle's last contact, sampled inside LAMMPS every `detach_every` steps: the
-        # pair energy per atom is positive exactly while one of its contacts is compressed.
-        self.lmp.commands_string(f"""
-compute         contact_energy all pe/atom pair
-fix             contact_energy all ave/atom {self.detach_every} 1 {self.detach_every} c_contact_energy
-variable        last_contact atom (f_contact_energy>0)*time+(f_contact_energy<=0)*f_last_contact
-fix             last_contact all store/state {self.detach_every} v_last_contact
-""")
+        self.lmp.commands_string(contact_sampling(self.detach_every))
         self.done, self.last_retired, self.changed, self.natoms = 0, None, True, n0
 
     def create(self, first: int, last: int) -> None:
@@ -366,7 +381,10 @@ fix             last_contact all store/state {self.detach_every} v_last_contact
         n = target - self.done
         self.natoms = self.lmp.get_natoms()
         # Atoms created or deleted since the last chunk need LAMMPS's setup (neighbour lists).
+        t0 = time.perf_counter()
         self.lmp.command(f"run {n} pre {'yes' if self.changed else 'no'} post no")
+        self.res.lammps_s += time.perf_counter() - t0
+        self.res.chunks += 1
         self.changed = False
         self.res.atom_steps += n * self.natoms
         self.done += n
@@ -424,9 +442,13 @@ fix             last_contact all store/state {self.detach_every} v_last_contact
         touched = np.asarray(self.lmp.numpy.extract_fix("last_contact", 1, 1))[: self.natoms][order][:count]
         lo = np.minimum(touched, t)
         res.detach_brackets += list(zip(lo.tolist(), np.minimum(lo + self.detach_every * self.omega_dt, t).tolist()))
-        self.lmp.command(f"group gone id {int(ids[0])}:{int(ids[last])}")
-        self.lmp.command("delete_atoms group gone compress no")
-        self.lmp.command("group gone delete")
+        self.lmp.commands_list(
+            [
+                f"group gone id {int(ids[0])}:{int(ids[last])}",
+                "delete_atoms group gone compress no",
+                "group gone delete",
+            ]
+        )
         self.changed = True
 
     def recentre(self, x) -> None:

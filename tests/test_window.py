@@ -27,6 +27,12 @@ def test_window_rebound_velocities_match_the_exact_chain(window200):
     assert np.abs(np.array(r.rebound_velocities) - exact).max() < 5e-6  # Verlet at omega dt = 0.01
 
 
+def test_the_wall_time_splits_into_lammps_runs_and_bookkeeping(window200):
+    """bench/window.py's profile: the seconds inside LAMMPS's runs and the chunks they were split in."""
+    r = window200
+    assert 0 < r.lammps_s < r.wall_s and r.chunks == len(r.atoms_over_time) > 1
+
+
 def test_every_retired_particle_has_the_right_final_velocity_at_1000():
     """1000 particles retired by omega t = 1000 against the exact 1200-chain; the recorded
     detachment bracket, 10 steps wide, holds the exact detachment time up to Verlet's
@@ -188,6 +194,7 @@ def test_the_benchmark_prints_one_json_object():
         "omega_t",
         "omega_dt",
         "wall_s",
+        "lammps_s",
         "atom_steps",
         "atoms_max",
         "rebound_velocities",
