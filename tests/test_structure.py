@@ -58,3 +58,21 @@ def test_every_rule_is_written_out_by_name_and_keeps_a_log():
         name = block.split(":")[0]
         if name.strip() != "rule all":
             assert "log:" in block, f"{name} has no log"
+
+
+def test_the_readme_layout_table_names_every_part_of_the_tree():
+    """Every top-level file or folder git tracks, every rule file and every module of the
+    packages appears in the README's layout table (a newcomer's map of the tree)."""
+    import subprocess
+
+    table = (ROOT / "README.md").read_text().split("## Layout", 1)[1].split("\n## ", 1)[0]
+    tracked = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    top = {p.split("/")[0] for p in tracked} - {".gitignore", "README.md"}
+    for name in sorted(top):
+        assert f"`{name}" in table, name
+    for smk in (ROOT / "rules").glob("*.smk"):
+        assert smk.name in table, smk.name
+    for package in ("pipeline", "lammps_inputs", "bench"):
+        for py in (ROOT / package).glob("*.py"):
+            if py.stem not in ("__init__", "__main__"):
+                assert py.name in table, f"{package}/{py.name}"
