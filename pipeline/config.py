@@ -15,13 +15,13 @@ import argparse
 import math
 import sys
 from pathlib import Path
+from typing import NamedTuple
 
 import jsonschema
 import yaml
 
 from theory.registry import claims, exact_chain
 
-from .problems import Problem
 from .runs import resolved_scene, resolved_window
 from .scenes import (
     PRECURSOR_AIRY_LENGTHS,
@@ -60,6 +60,13 @@ SAMPLED_ROUNDING = 5e-5
 SAMPLING_SHARE = 0.5
 #: Points a fitted law needs inside its range (thermo rows of K_f and of the forward energy).
 MIN_FIT_ROWS = 20
+
+
+class Problem(NamedTuple):
+    """One bad value of a config: the key it concerns and the sentence naming value and range."""
+
+    key: str
+    text: str
 
 
 class ConfigError(ValueError):
