@@ -49,6 +49,9 @@ MIN_ROUNDOFF_RATIO = 1e7
 #: LAMMPS cost per atom-step on this kind of machine, for the cost estimate (measured by
 #: bench/contact_models.py for the pair model; a cluster's cores are of the same order).
 NS_PER_ATOM_STEP = 13.0
+#: The moving window's cost per atom-step: it keeps only atoms in contact, samples their
+#: contacts and re-builds its atom set at every chunk (bench/window.py; docs/speed.md).
+WINDOW_NS_PER_ATOM_STEP = 24.0
 #: Default ceiling of a config's estimated atom-steps (raise it with the key max_atom_steps).
 MAX_ATOM_STEPS = 1.0e11
 #: The moving window's measured cost: 1.92e7 atom-steps to omega t = 10^4 at omega*dt = 0.05,
@@ -450,10 +453,12 @@ def cost_messages(config: dict) -> list[Problem]:
     if total <= limit:
         return []
     parts = ", ".join(f"{k} {v:.2g}" for k, v in sorted(est.items(), key=lambda kv: -kv[1]))
-    hours = total * NS_PER_ATOM_STEP * 1e-9 / 3600
+    ns = {k: WINDOW_NS_PER_ATOM_STEP if k == "window" else NS_PER_ATOM_STEP for k in est}
+    hours = sum(v * ns[k] for k, v in est.items()) * 1e-9 / 3600
     text = (
         f"max_atom_steps = {limit:.3g}: the config needs about {total:.3g} atom-steps ({parts}), about "
-        f"{hours:.3g} core-hours at {NS_PER_ATOM_STEP:g} ns per atom-step; shrink the chains or runs, or raise "
+        f"{hours:.3g} core-hours at {NS_PER_ATOM_STEP:g} ns per atom-step ({WINDOW_NS_PER_ATOM_STEP:g} in the "
+        f"moving window); shrink the chains or runs, or raise "
         f"max_atom_steps (allowed range [1e6, inf))"
     )
     return [Problem("max_atom_steps", text)]

@@ -147,6 +147,22 @@ def test_a_run_far_beyond_the_machine_is_refused_with_its_cost(config):
     assert "e+13" in msg
 
 
+def test_the_cost_estimate_prices_the_window_at_its_own_rate(config):
+    """Core-hours: the window's atom-steps at its measured rate, the scenes' at the plain chain's."""
+    import re
+
+    from pipeline.config import NS_PER_ATOM_STEP, WINDOW_NS_PER_ATOM_STEP, atom_steps
+
+    config["max_atom_steps"] = 1e6
+    est = atom_steps(config)
+    msg = refused(config, "core-hours", key="max_atom_steps")
+    hours = float(re.search(r"about ([0-9.e+-]+) core-hours", msg).group(1))
+    scenes = sum(v for k, v in est.items() if k != "window")
+    want = (scenes * NS_PER_ATOM_STEP + est["window"] * WINDOW_NS_PER_ATOM_STEP) * 1e-9 / 3600
+    assert est["window"] > 0 and hours == pytest.approx(want, rel=2e-3)  # printed to 3 digits
+    assert hours > sum(est.values()) * NS_PER_ATOM_STEP * 1e-9 / 3600
+
+
 def test_the_exact_solver_cli_is_bounded():
     r = subprocess.run([sys.executable, "-m", "theory", "exact", "--n", "1000000"], capture_output=True, text=True)
     assert r.returncode == 2 and "allowed range [1, 20000]" in r.stderr and len(r.stderr.splitlines()) == 1
