@@ -18,6 +18,7 @@ rebound velocities, the peak velocity and the forward momentum.
 import argparse
 import json
 import math
+import time
 
 import numpy as np
 
@@ -49,8 +50,6 @@ def own_atoms_ns(r, v0: float, steps: int, sampling: bool = True) -> float:
     """ns per atom-step of the window's own final atoms (same state, same LAMMPS settings and
     contact sampling), run for ``steps`` steps in one piece in a fresh instance: the window
     without its bookkeeping, chunk set-ups or changing atom set."""
-    import time
-
     from lammps_inputs.lammps_api import lammps
     from lammps_inputs.window import RECENTRE_AT, contact_sampling, window_box
 

@@ -163,24 +163,23 @@ def _error_key(err: jsonschema.ValidationError) -> list:
     return path
 
 
-def _schema_message(err: jsonschema.ValidationError) -> str:
-    key, value, s = _key(err.absolute_path), err.instance, err.schema
-    v = err.validator
+def _schema_problem(err: jsonschema.ValidationError) -> Problem:
+    key = _key(_error_key(err))
+    return Problem(key, _schema_message(err, key))
+
+
+def _schema_message(err: jsonschema.ValidationError, key: str) -> str:
+    value, s, v = err.instance, err.schema, err.validator
     if v == "required":
-        missing = err.message.split("'")[1]
-        return f"{_key(list(err.absolute_path) + [missing])}: missing key (required)"
+        return f"{key}: missing key (required)"
     if v == "additionalProperties":
-        extra = sorted(set(err.instance) - set(s.get("properties", {})))
-        where = _key(err.absolute_path)
-        if where == "scenes":
+        if key == "scenes":
+            extra = sorted(set(err.instance) - set(s.get("properties", {})))
             return (
                 f"scenes: unknown scene {', '.join(map(repr, extra))}; "
                 f"allowed scenes: {', '.join(sorted(s['properties']))}"
             )
-        return (
-            f"{_key(list(err.absolute_path) + [extra[0]]) if extra else where}: unknown key; "
-            f"allowed keys: {', '.join(sorted(s.get('properties', {})))}"
-        )
+        return f"{key}: unknown key; allowed keys: {', '.join(sorted(s.get('properties', {})))}"
     if v in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
         lo = s.get("minimum", s.get("exclusiveMinimum"))
         hi = s.get("maximum", s.get("exclusiveMaximum"))
@@ -474,10 +473,7 @@ def check_config(config: dict, with_theory: bool = True) -> None:
     if msgs:
         raise ConfigError(msgs)
     validator = _Validator(load_schema())
-    msgs = [
-        Problem(_key(_error_key(e)), _schema_message(e))
-        for e in sorted(validator.iter_errors(config), key=lambda e: list(e.path))
-    ]
+    msgs = [_schema_problem(e) for e in sorted(validator.iter_errors(config), key=lambda e: list(e.path))]
     if not msgs and config["preset"] not in config["presets"]:
         msgs.append(
             Problem(
