@@ -61,7 +61,7 @@ def own_atoms_ns(r, v0: float, steps: int, sampling: bool = True) -> float:
     best = math.inf
     for _ in range(5):  # a fresh instance each time, the same start; the fastest counts (a noisy machine)
         lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
-        lmp.commands_string(window_box(-RECENTRE_AT, 3 * RECENTRE_AT + n, r.omega_dt))
+        lmp.commands_string(window_box(-RECENTRE_AT, 3 * RECENTRE_AT + n, r.omega_dt, v0))
         lmp.create_atoms(n, ids.tolist(), [1] * n, xs.tolist(), vs.tolist())
         if sampling:
             lmp.commands_string(contact_sampling(max(1, round(1.0 / r.omega_dt))))

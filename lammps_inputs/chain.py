@@ -95,17 +95,37 @@ def ghost_cutoff(scene: dict) -> float:
     return max(2.0, 1.3 + stretch / scene["d"]) * scene["d"]
 
 
-def pair_contact(k: float, d: float, binsize: float | None = None) -> str:
+#: The neighbour skin, in d: pairs closer than the cutoff plus this enter the list.
+NEIGHBOUR_SKIN = 0.3
+
+
+def neighbour_rebuild_steps(d: float, v0_dt: float) -> int:
+    """Steps between neighbour-list rebuilds that cannot miss a contact.
+
+    Energy conservation bounds every speed by v0 (the impactor's, Eq. 2), so in N steps two
+    particles close by at most 2 N v0 dt; the list holds every pair within the cutoff plus the
+    skin, so N v0 dt <= skin/2 misses none, and N v0 dt = skin/4 leaves a factor 2 for Verlet's
+    energy error.  Rebuilding on this clock, instead of testing every atom's displacement at
+    every step (LAMMPS's ``every 1 check yes``), gives the same forces to the bit: a particle
+    has at most two contacts, and the sum of two forces does not depend on their order.
+    """
+    return max(1, math.floor(NEIGHBOUR_SKIN * d / (4.0 * v0_dt)))
+
+
+def pair_contact(k: float, d: float, v0_dt: float, binsize: float | None = None) -> str:
     """The one-sided pair contact, k*delta in compression and zero in tension: harmonic/cut
     with K = k/2 and rc = d (its force is 2K (rc - r)); the full chain and the window share it.
+    ``v0_dt``: how far the impactor moves in one step, which sets the rebuild clock
+    (``neighbour_rebuild_steps``).
     ``binsize``: neighbour bins wider than LAMMPS's default (half the cutoff), for the window,
     whose box is wide and nearly empty and whose neighbour lists are rebuilt at every chunk:
     the build clears every bin, so fewer bins build faster (nsq would cost N^2)."""
     bins = f"neigh_modify    binsize {_num(binsize * d)}\n" if binsize else ""
+    every = neighbour_rebuild_steps(d, v0_dt)
     return f"""pair_style      harmonic/cut
 pair_coeff      * * {_num(k / 2)} {_num(d)}
-neighbor        {_num(0.3 * d)} bin
-neigh_modify    every 1 delay 0 check yes
+neighbor        {_num(NEIGHBOUR_SKIN * d)} bin
+neigh_modify    every {every} delay 0 check no
 {bins}"""
 
 
@@ -139,7 +159,8 @@ neigh_modify    every 1 delay 0 check yes
         return f"""# --- Contact model: pair harmonic/cut -------------------------------------
 # E = K (rc - r)^2 for r < rc, so the force is 2K (rc - r).  With K = k/2 and
 # rc = d this is k*delta in compression and zero once the particles separate.
-{pair_contact(k, d)}"""
+# The neighbour list is rebuilt every N steps, N v0 dt = skin/4: no speed exceeds v0.
+{pair_contact(k, d, scene["v0"] * run_lengths(scene)["dt"])}"""
     raise ValueError(f"contact_model = {model!r}; allowed: {', '.join(CONTACT_MODELS)}")
 
 

@@ -26,7 +26,7 @@ reduced units k = m = d = 1 (omega = 1; v0 is a parameter, results are in v0 and
 * On retirement the particle's velocity, position and time are recorded exactly (it is
   ballistic from then on, so this is its whole future), and its detachment time as the
   bracket (lo, hi]: lo is the last step at which LAMMPS saw one of its contacts
-  compressed (pair energy per atom > 0, sampled every ``detach_resolution`` (1/omega by
+  compressed (a nonzero force on it, sampled every ``detach_resolution`` (1/omega by
   default) by fix store/state), hi = lo + that interval.  Sampling every step would make
   it exact to one step at several times the cost of a step (docs/window.md).
 * The window is re-centred by whole spacings (exact in float64) so that absolute
@@ -37,8 +37,10 @@ The contact model is pair harmonic/cut (no bonds to re-wire when atoms come and 
 LAMMPS is set up for a window whose atoms come and go at every chunk: atom ids grow to
 omega t, so the id map is a hash (an array map is as long as the largest id and is
 rebuilt at every creation and deletion); neighbour bins are wide (few bins to clear at
-each chunk's rebuild); thermo prints the step only and atoms are not sorted (neither is
-read).  docs/window.md gives the measured cost of each part.
+each chunk's rebuild) and the lists are rebuilt on a clock set by v0 instead of a
+displacement check at every step (lammps_inputs.chain.neighbour_rebuild_steps); thermo
+prints the step only, LAMMPS times the loop alone and atoms are not sorted (none of it is
+read).  docs/speed.md gives the measured cost of each part.
 """
 
 from __future__ import annotations
@@ -48,6 +50,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+from lammps.constants import LAMMPS_DOUBLE_2D
 
 from theory import pulse
 
@@ -172,15 +175,6 @@ def check_retired_pairs(ids, gap, closing, v, t: float, omega_t: float, swap_tol
         )
 
 
-def _chain_state(lmp, natoms: int, origin: float):
-    """LAMMPS's local order, and ids, true x positions and velocities sorted along the chain."""
-    ids = np.asarray(lmp.numpy.extract_atom("id")[:natoms]).copy()
-    x = np.asarray(lmp.numpy.extract_atom("x")[:natoms, 0]).copy() + origin
-    v = np.asarray(lmp.numpy.extract_atom("v")[:natoms, 0]).copy()
-    order = np.argsort(ids)
-    return order, ids[order], x[order], v[order]
-
-
 def _front_index(v: np.ndarray, level: float) -> int:
     """Index of the last particle moving faster than ``level`` (the precursor's edge)."""
     k = np.flatnonzero(np.abs(v) > level)
@@ -272,7 +266,7 @@ def run_window(
             if progress and t >= next_report:
                 progress(progress_line(t, omega_t, w.natoms, w.res.atom_steps, time.perf_counter() - wall0))
                 next_report *= 10**0.5
-            order, ids, x, v = _chain_state(w.lmp, w.natoms, w.origin)
+            order, ids, x, v = w.chain_state(w.natoms)
             if w.done in sample_steps:
                 w.res.samples.append(sampler(t, ids, (x - (ids - 1)) / v0, v / v0))
             w.grow_ahead(t, ids, v, tolerance, ahead, chunk)
@@ -307,9 +301,10 @@ def _chunk_end(done: int, total_steps: int, omega_dt: float, chunk: float, sampl
     return nxt[0] if nxt and nxt[0] < target else target
 
 
-def window_box(lo: float, hi: float, omega_dt: float) -> str:
+def window_box(lo: float, hi: float, omega_dt: float, v0: float) -> str:
     """LAMMPS commands of the window's empty box, lo..hi along the chain, with the contact and
-    the integrator (reduced units, k = m = d = 1)."""
+    the integrator (reduced units, k = m = d = 1).  LAMMPS times the loop alone (``timer loop``):
+    its timers' calls at every step would cost more than the step of a small window's atoms."""
     return f"""
 units           lj
 dimension       3
@@ -319,19 +314,22 @@ atom_modify     map hash sort 0 0.0
 region          box block {lo} {hi} -0.5 0.5 -0.5 0.5
 create_box      1 box
 mass            1 1.0
-{pair_contact(1.0, 1.0, binsize=NEIGHBOUR_BIN)}fix             integrate all nve
+{pair_contact(1.0, 1.0, v0 * omega_dt, binsize=NEIGHBOUR_BIN)}fix             integrate all nve
 timestep        {omega_dt}
 thermo_style    custom step
+timer           loop
 """
 
 
 def contact_sampling(every: int) -> str:
-    """Each particle's last contact, sampled inside LAMMPS every ``every`` steps: the pair energy
-    per atom is positive exactly while one of its contacts is compressed (fix last_contact)."""
+    """Each particle's last contact, sampled inside LAMMPS every ``every`` steps (fix
+    last_contact): a particle feels a force exactly while one of its contacts is compressed, and
+    a contact force is never zero in compression (2K (rc - r) > 0).  Its two contact forces would
+    cancel only if its two overlaps were equal to the last bit.  Reading the force, which every
+    step computes anyway, spares a per-atom energy tally and its averaging fix; tests compare
+    the brackets with the exact solver's detachment times."""
     return f"""
-compute         contact_energy all pe/atom pair
-fix             contact_energy all ave/atom {every} 1 {every} c_contact_energy
-variable        last_contact atom ternary(f_contact_energy>0,time,f_last_contact)
+variable        last_contact atom ternary(fx!=0.0,time,f_last_contact)
 fix             last_contact all store/state {every} v_last_contact
 """
 
@@ -347,11 +345,12 @@ class _Window:
         self.swap_tolerance = swap_tolerance
         self.detach_every = max(1, int(round(detach_resolution / omega_dt)))
         self.lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
+        self.id_type = self.lmp.extract_atom_datatype("id")  # 32 or 64 bits, as LAMMPS was built
         hi = 3 * RECENTRE_AT + WINDOW_AIRY_LENGTHS * airy_length(omega_t) + WINDOW_SLACK
         if not retire:
             hi = max(hi, (n_max or omega_t + 100.0) + 2 * RECENTRE_AT)
         n0 = min(initial, n_max) if n_max else initial
-        self.lmp.commands_string(window_box(-RECENTRE_AT, hi, omega_dt))
+        self.lmp.commands_string(window_box(-RECENTRE_AT, hi, omega_dt, v0))
         self.origin = 0  # true position = LAMMPS position + origin (whole spacings)
         self.create(1, n0)
         self.lmp.command("group impactor id 1")
@@ -368,6 +367,16 @@ class _Window:
         )
         self.lmp.commands_string(contact_sampling(self.detach_every))
         self.done, self.last_retired, self.changed, self.natoms = 0, None, True, n0
+
+    def chain_state(self, natoms: int):
+        """LAMMPS's local order, and ids, true x positions and velocities sorted along the chain
+        (types and sizes passed, so that each read is one call into LAMMPS)."""
+        read = self.lmp.numpy.extract_atom
+        ids = read("id", self.id_type, natoms, 1)
+        order = np.argsort(ids)
+        x = read("x", LAMMPS_DOUBLE_2D, natoms, 3)[order, 0] + self.origin
+        v = read("v", LAMMPS_DOUBLE_2D, natoms, 3)[order, 0]
+        return order, ids[order], x, v
 
     def create(self, first: int, last: int) -> None:
         """Resting particles first..last on their lattice sites."""
@@ -439,7 +448,7 @@ class _Window:
         res.rebound_velocities += (v[:count] / v0).tolist()
         res.retire_times += [t] * count
         res.retire_positions += ((x[:count] - (ids[:count] - 1)) / v0).tolist()
-        touched = np.asarray(self.lmp.numpy.extract_fix("last_contact", 1, 1))[: self.natoms][order][:count]
+        touched = np.asarray(self.lmp.numpy.extract_fix("last_contact", 1, 1))[order[:count]]
         lo = np.minimum(touched, t)
         res.detach_brackets += list(zip(lo.tolist(), np.minimum(lo + self.detach_every * self.omega_dt, t).tolist()))
         self.lmp.commands_list(
@@ -462,7 +471,7 @@ class _Window:
 
     def finish(self) -> WindowResult:
         """The final window's state into the result; LAMMPS closed."""
-        _, ids, x, v = _chain_state(self.lmp, self.lmp.get_natoms(), self.origin)
+        _, ids, x, v = self.chain_state(self.lmp.get_natoms())
         v = v / self.v0
         self.lmp.close()
         res = self.res

@@ -50,8 +50,9 @@ MIN_ROUNDOFF_RATIO = 1e7
 #: bench/contact_models.py for the pair model; a cluster's cores are of the same order).
 NS_PER_ATOM_STEP = 13.0
 #: The moving window's cost per atom-step: it keeps only atoms in contact, samples their
-#: contacts and re-builds its atom set at every chunk (bench/window.py; docs/speed.md).
-WINDOW_NS_PER_ATOM_STEP = 24.0
+#: contacts and re-builds its atom set at every chunk (bench/window.py; docs/speed.md: its
+#: rate at omega t = 10^5; longer windows run a little faster, shorter ones have few atom-steps).
+WINDOW_NS_PER_ATOM_STEP = 20.0
 #: Default ceiling of a config's estimated atom-steps (raise it with the key max_atom_steps).
 MAX_ATOM_STEPS = 1.0e11
 #: The moving window's measured cost: 1.92e7 atom-steps to omega t = 10^4 at omega*dt = 0.05,

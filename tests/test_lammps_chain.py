@@ -103,3 +103,45 @@ def test_python_module_loads_with_its_mpi_library():
         assert "LEPTON" in lmp.installed_packages and "MOLECULE" in lmp.installed_packages
     finally:
         lmp.close()
+
+
+def test_the_neighbour_clock_misses_no_contact():
+    """N steps at v0 move no particle farther than a quarter of the skin, and N is the largest such."""
+    from lammps_inputs.chain import NEIGHBOUR_SKIN, neighbour_rebuild_steps
+
+    for d, v0_dt in ((1.0, 5e-4), (2.0, 1e-3), (1e-3, 3e-7), (1.0, 0.2)):
+        n = neighbour_rebuild_steps(d, v0_dt)
+        assert n == 1 or n * v0_dt <= NEIGHBOUR_SKIN * d / 4 < (n + 1) * v0_dt
+
+
+def _collision(gap: float) -> np.ndarray:
+    """Final velocities (v0) of a particle that hits a resting chain of five from ``gap`` d away:
+    the pair is outside the neighbour list at the start and must enter it in time."""
+    from lammps_inputs.window import window_box
+
+    v0, omega_dt, n = 0.01, 0.05, 6
+    x = np.zeros(3 * n)
+    x[0::3] = [-gap - 1.0, 0.0, 1.0, 2.0, 3.0, 4.0]
+    v = np.zeros(3 * n)
+    v[0] = v0
+    lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
+    try:
+        lmp.commands_string(window_box(-100.0, 100.0, omega_dt, v0))
+        lmp.create_atoms(n, list(range(1, n + 1)), [1] * n, x.tolist(), v.tolist())
+        lmp.command(f"run {round((gap + 20.0) / v0 / omega_dt)}")
+        return np.array(lmp.numpy.extract_atom("v")[:n, 0]) / v0
+    finally:
+        lmp.close()
+
+
+def test_the_neighbour_clock_gives_the_trajectory_of_a_rebuild_at_every_step(monkeypatch):
+    """A rebuild every N steps instead of every step changes no bit, even for a pair that closes
+    from far outside the list: a particle has at most two contacts, whose sum does not depend on
+    the order of the neighbour list, and no pair can close by the skin between two rebuilds."""
+    import lammps_inputs.chain as chain
+
+    assert chain.neighbour_rebuild_steps(1.0, 0.01 * 0.05) > 100
+    clock = _collision(3.0)
+    assert clock[-1] > 0.5  # the impact went through the chain
+    monkeypatch.setattr(chain, "neighbour_rebuild_steps", lambda d, v0_dt: 1)
+    assert np.array_equal(clock, _collision(3.0))
