@@ -28,7 +28,7 @@ def variant(base: str, model: str, tuning: str) -> str:
         text = re.sub(r'bond_coeff\s+1 (\S+) ".*"', r"bond_coeff      1 0.5 \1", text)
     if tuning == "skin 1.0, check every 10":
         text = re.sub(r"neighbor\s+\S+ bin", "neighbor        1.0 bin", text)
-        text = text.replace("neigh_modify    every 1 delay 0 check yes", "neigh_modify    every 10 delay 0 check yes")
+        text = re.sub(r"neigh_modify\s+every \d+ delay 0 check \w+", "neigh_modify    every 10 delay 0 check yes", text)
     if tuning == "map hash":
         text = text.replace("atom_modify     map array", "atom_modify     map hash")
     # no trajectory in a throughput run

@@ -58,8 +58,8 @@ def own_atoms_ns(r, v0: float, steps: int, sampling: bool = True) -> float:
     n = ids.size
     xs, vs = np.zeros(3 * n), np.zeros(3 * n)
     xs[0::3], vs[0::3] = x, np.asarray(r.final_velocity) * v0
-    best = math.inf
-    for _ in range(5):  # a fresh instance each time, the same start; the fastest counts (a noisy machine)
+    times = []
+    for _ in range(5):  # a fresh instance each time, the same start; the median counts, like the window's one long run
         lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
         lmp.commands_string(window_box(-RECENTRE_AT, 3 * RECENTRE_AT + n, r.omega_dt, v0))
         lmp.create_atoms(n, ids.tolist(), [1] * n, xs.tolist(), vs.tolist())
@@ -68,9 +68,9 @@ def own_atoms_ns(r, v0: float, steps: int, sampling: bool = True) -> float:
         lmp.command("run 0 post no")
         t0 = time.perf_counter()
         lmp.command(f"run {steps} pre no post no")
-        best = min(best, time.perf_counter() - t0)
+        times.append(time.perf_counter() - t0)
         lmp.close()
-    return best / (steps * n) * 1e9
+    return float(np.median(times)) / (steps * n) * 1e9
 
 
 def _largest_horizon() -> float:

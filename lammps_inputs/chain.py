@@ -104,8 +104,8 @@ def neighbour_rebuild_steps(d: float, v0_dt: float) -> int:
 
     Energy conservation bounds every speed by v0 (the impactor's, Eq. 2), so in N steps two
     particles close by at most 2 N v0 dt; the list holds every pair within the cutoff plus the
-    skin, so N v0 dt <= skin/2 misses none, and N v0 dt = skin/4 leaves a factor 2 for Verlet's
-    energy error.  Rebuilding on this clock, instead of testing every atom's displacement at
+    skin, so N v0 dt <= skin/2 misses none; the largest N with N v0 dt <= skin/4 leaves a factor 2
+    for Verlet's energy error.  Rebuilding on this clock, instead of testing every atom's displacement at
     every step (LAMMPS's ``every 1 check yes``), gives the same forces to the bit: a particle
     has at most two contacts, and the sum of two forces does not depend on their order.
     """
@@ -159,7 +159,7 @@ neigh_modify    every 1 delay 0 check yes
         return f"""# --- Contact model: pair harmonic/cut -------------------------------------
 # E = K (rc - r)^2 for r < rc, so the force is 2K (rc - r).  With K = k/2 and
 # rc = d this is k*delta in compression and zero once the particles separate.
-# The neighbour list is rebuilt every N steps, N v0 dt = skin/4: no speed exceeds v0.
+# The neighbour list is rebuilt every N steps, N v0 dt <= skin/4: no speed exceeds v0.
 {pair_contact(k, d, scene["v0"] * run_lengths(scene)["dt"])}"""
     raise ValueError(f"contact_model = {model!r}; allowed: {', '.join(CONTACT_MODELS)}")
 

@@ -22,7 +22,7 @@ import yaml
 
 from theory.registry import claims, exact_chain
 
-from .runs import resolved_scene, resolved_window
+from .runs import resolved_scene, resolved_window, window_atom_steps
 from .scenes import (
     PRECURSOR_AIRY_LENGTHS,
     SPACINGS,
@@ -55,9 +55,6 @@ NS_PER_ATOM_STEP = 13.0
 WINDOW_NS_PER_ATOM_STEP = 20.0
 #: Default ceiling of a config's estimated atom-steps (raise it with the key max_atom_steps).
 MAX_ATOM_STEPS = 1.0e11
-#: The moving window's measured cost: 1.92e7 atom-steps to omega t = 10^4 at omega*dt = 0.05,
-#: growing as (omega t)^(4/3) (bench/window.py).
-WINDOW_ATOM_STEPS_AT_1E4 = 1.92e7
 #: Sampling of frames is checked against the claims' printed rounding (5e-5, the finest).
 SAMPLED_ROUNDING = 5e-5
 #: The share of it the interpolation of sampled frames may take.
@@ -437,11 +434,7 @@ def atom_steps(config: dict) -> dict:
     if "window" in config:
         w = resolved_window(config)
         horizons = [w["omega_t"]] + [n + w["run_beyond"] * n ** (1 / 3) for n in w["flyoff_n"]]
-        est["window"] = sum(
-            WINDOW_ATOM_STEPS_AT_1E4 * (t / 1e4) ** (4 / 3) * 0.05 / (w["omega_dt"] * f)
-            for t in horizons
-            for f in SPACINGS.values()
-        )
+        est["window"] = sum(window_atom_steps(t, w["omega_dt"] * f) for t in horizons for f in SPACINGS.values())
     return est
 
 

@@ -48,6 +48,24 @@ def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
     return {"name": name, "n": int(n), "spacing": spacing, "scene": scene, "config_sha256": config_hash(config)}
 
 
+#: The moving window's measured cost: 1.92e7 atom-steps to omega t = 10^4 at omega*dt = 0.05
+#: (bench/window.py).
+WINDOW_ATOM_STEPS_AT_1E4 = 1.92e7
+
+
+def window_atom_steps(omega_t: float, omega_dt: float) -> float:
+    """Estimated atom-steps of a window run to omega_t: its atoms grow as one Airy length,
+    (omega t)^(1/3) (theory.pulse.airy_length), so its cost grows as (omega t)^(4/3)."""
+    return WINDOW_ATOM_STEPS_AT_1E4 * (omega_t / 1e4) ** (4 / 3) * 0.05 / omega_dt
+
+
+def window_priority(config: dict, case: str, spacing: str) -> float:
+    """The Snakemake priority of a window job: its estimated atom-steps, so that the longest
+    job of a long run starts first and the shorter ones fill the other cores beside it."""
+    args = window_run(config, case, spacing)["args"]
+    return window_atom_steps(args["omega_t"], args["omega_dt"])
+
+
 def window_run(config: dict, case: str, spacing: str) -> dict:
     """Arguments of lammps_inputs.window.run_window for one case and spacing, plus provenance."""
     w = resolved_window(config)

@@ -10,6 +10,8 @@ rule window_run:
         "results/window/{case}/{spacing}/logs/window.txt",
     benchmark:
         "results/window/{case}/{spacing}/benchmark.tsv"
+    # The longest window job first: the others fill the remaining cores beside it.
+    priority: lambda wc: window_priority(config, wc.case, wc.spacing)
     resources:
         runtime=30,
         mem_mb=1000,

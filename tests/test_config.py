@@ -187,3 +187,17 @@ def test_the_long_preset_reaches_omega_t_a_million(config):
     assert "flyoff_n100000" in window_cases(config)
     config["presets"]["long"]["window"]["omega_t"] = 1e7
     refused(config, "presets.long.window.omega_t = 10000000.0", "allowed range [1000, 1000000]")
+
+
+def test_the_longest_window_job_starts_first(config):
+    """Snakemake runs ready jobs by priority: the pulse window at dt, the long pole of a long
+    run, before its 2 dt twin and the fly-off windows, which fill the other cores."""
+    from pipeline.runs import window_cases, window_priority
+
+    config["preset"] = "long"
+    jobs = sorted(
+        ((c, s) for c in window_cases(config) for s in ("dt", "2dt")), key=lambda j: -window_priority(config, *j)
+    )
+    assert jobs[:2] == [("pulse", "dt"), ("pulse", "2dt")]
+    flyoff = [window_priority(config, f"flyoff_n{n}", "dt") for n in (100, 1000, 100000)]
+    assert flyoff == sorted(flyoff) and flyoff[0] > 0

@@ -193,3 +193,18 @@ def test_a_missing_intermediate_result_is_rebuilt(tiny_run):
         assert r.returncode == 0 and "Nothing to be done" not in r.stdout + r.stderr, r.stderr[-2000:]
         assert (tiny_run / rel).exists()
     assert numbers(tiny_run) == before
+
+
+def test_the_scheduler_starts_the_longest_window_job_first(tmp_path):
+    """The dry run of the long preset gives every window job its priority: the pulse at dt first."""
+    import re
+
+    from pipeline.runs import window_cases
+
+    out = snakemake(tmp_path, ROOT / "config.yaml", "-n", "--config", "preset=long")
+    assert out.returncode == 0, out.stderr
+    jobs = re.findall(r"output: results/window/(\S+)/window\.h5\n(?:.*\n)*?\s+priority: (\S+)", out.stdout + out.stderr)
+    ranked = [job for job, _ in sorted(jobs, key=lambda j: -float(j[1]))]
+    config = yaml.safe_load((ROOT / "config.yaml").read_text()) | {"preset": "long"}
+    assert sorted(ranked) == sorted(f"{c}/{s}" for c in window_cases(config) for s in ("dt", "2dt"))
+    assert ranked[:2] == ["pulse/dt", "pulse/2dt"]
