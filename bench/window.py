@@ -7,7 +7,9 @@ runs), atom_steps, atoms_max, rebound_velocities (retired particles 1, 2, ..., i
 peak_velocity and forward_momentum at the end.  Without it: the window's atom count over
 time, its cost and throughput, where the time goes (LAMMPS's runs against the bookkeeping
 between chunks), its ns per atom-step beside a plain chain of its largest size run in the
-same process's session (the lmp binary, the workflow's input), and its cost against the
+same process's session (the lmp binary, the workflow's input) and beside its own final atoms
+run in one piece for one chunk (the median of five fresh instances, with and without the
+contact sampling of the detachment brackets), and its cost against the
 full chain (the smallest chain its precursor cannot cross by T,
 pipeline.scenes.full_chain_length, for all T/dt steps).  --full also runs that full chain
 in the same process (same driver, every particle present from the start, none retired)
