@@ -77,7 +77,8 @@ test-slurm: $(STAMP)
 	GCV_SLURM=1 $(BIN)/python -m pytest tests/slurm -v -p no:cacheprovider
 
 # The HTML report in a real browser: installs Debian's chromium when it is missing, renders
-# a tiny run's report.html headless and checks its verdict table and images.
+# a tiny run's report.html headless in a laptop-sized window and checks that it opens at its
+# title, its verdict table and its images.
 test-browser: $(STAMP)
 	command -v chromium >/dev/null || (apt-get update -qq && apt-get install -y -qq chromium)
 	GCV_BROWSER=1 $(BIN)/python -m pytest tests/browser -v -p no:cacheprovider

@@ -647,6 +647,23 @@ def _image(png: Path) -> list[str]:
     ]
 
 
+#: Snakemake's report centres its main panel vertically (a flex box with items-center and
+#: overflow-auto), so a first page taller than the window overflows at the top as well as the
+#: bottom, and what lies above the scroll origin - the title, the Findings and the verdict
+#: table - cannot be scrolled to.  Top-aligned where the content overflows ("safe center"), or
+#: top-aligned outright where a browser does not know "safe"; the text column is widened for
+#: the verdict table.  make test-browser checks that the title is on screen.
+FRONT_PAGE_STYLE = [
+    ".. raw:: html",
+    "",
+    "   <style>",
+    "   div.items-center.overflow-auto:has(div.document) { align-items: flex-start; align-items: safe center; }",
+    "   div.prose:has(> div.document) { max-width: 56rem; }",
+    "   </style>",
+    "",
+]
+
+
 def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Path, limit_figures=()) -> str:
     """The HTML report's first page (Snakemake's workflow description): the Findings, the verdict
     table, then every claim with its note and its figures, scene by scene."""
@@ -660,6 +677,7 @@ def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Pa
         "",
         _rst(INTRO),
         "",
+        *FRONT_PAGE_STYLE,
         "Findings",
         "--------",
         "",

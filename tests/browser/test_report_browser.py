@@ -18,12 +18,19 @@ from tests.conftest import snakemake, tiny_config
 
 pytestmark = pytest.mark.skipif(not os.environ.get("GCV_BROWSER"), reason="make test-browser runs these")
 
-#: Appended to a copy of the report: after the app has rendered, count the images that failed.
+#: Appended to a copy of the report: after the app has rendered, count the images that failed,
+#: and say where the first page's title and its verdict table stand in the window that opened.
 IMAGE_CHECK = """<script>window.addEventListener("load", () => setTimeout(() => {
   const imgs = [...document.images];
   const bad = imgs.filter(i => !(i.complete && i.naturalWidth > 0)).length;
   const d = document.createElement("div"); d.id = "image-check";
   d.textContent = `images ${imgs.length} broken ${bad}`; document.body.appendChild(d);
+  const top = (el) => (el ? el.getBoundingClientRect().top : NaN);
+  const title = [...document.querySelectorAll("h1")].find(h => h.textContent.includes("Granular-chain"));
+  const caption = [...document.querySelectorAll("caption")].find(c => c.textContent.includes("One verdict per claim"));
+  const p = document.createElement("div"); p.id = "page-check";
+  p.textContent = `title ${top(title)} table ${top(caption)}`;
+  document.body.appendChild(p);
 }, 3000));</script>"""
 
 
@@ -83,6 +90,7 @@ def rendered(tmp_path_factory):
             "--headless",
             "--no-sandbox",
             "--disable-gpu",
+            "--window-size=1280,800",  # a laptop's window: the first page is far taller
             "--virtual-time-budget=20000",
             "--dump-dom",
             page.as_uri(),
@@ -126,3 +134,13 @@ def test_every_figure_on_the_page_loads(rendered):
     }
     for fig in figures:
         assert hashlib.sha256(fig.read_bytes()).hexdigest() in shown, f"{fig.name} is not on the page whole"
+
+
+def test_the_report_opens_at_its_title_and_the_verdict_table_follows(rendered):
+    """The reader lands on the first page's top: nothing of it lies above the scroll origin
+    (Snakemake centres its panel, which hid the top of a tall page; analysis.report.FRONT_PAGE_STYLE)."""
+    _, dom = rendered
+    check = dom.split('id="page-check">')[1].split("<")[0].split()
+    title, table = float(check[1]), float(check[3])
+    assert 0 <= title < 200, check
+    assert title < table, check  # below the title and the Findings, reached by scrolling down
