@@ -16,7 +16,7 @@ os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.
 from analysis.figures import FIGURES, WINDOW_FIGURES, law_claims, limit_figure
 from analysis.report import caption_name
 from pipeline.config import check_config, check_config_files
-from pipeline.runs import run_scene, tradeoff_run, window_cases, window_priority, window_run
+from pipeline.runs import run_scene, tradeoff_run, window_cases, window_job_atom_steps, window_run
 from pipeline.scenes import SPACINGS, chain_lengths
 from lammps_inputs.chain import DUMP_FILES
 

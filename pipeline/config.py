@@ -22,7 +22,7 @@ import yaml
 
 from theory.registry import claims, exact_chain
 
-from .runs import resolved_scene, resolved_window, window_atom_steps
+from .runs import resolved_scene, window_cases, window_job_atom_steps
 from .scenes import (
     PRECURSOR_AIRY_LENGTHS,
     SPACINGS,
@@ -432,9 +432,7 @@ def atom_steps(config: dict) -> dict:
         tr = config["tradeoff"]
         est["tradeoff"] = sum(c["n"] * c["omega_t_end"] / odt for c in tr["cases"].values() for odt in tr["omega_dts"])
     if "window" in config:
-        w = resolved_window(config)
-        horizons = [w["omega_t"]] + [n + w["run_beyond"] * n ** (1 / 3) for n in w["flyoff_n"]]
-        est["window"] = sum(window_atom_steps(t, w["omega_dt"] * f) for t in horizons for f in SPACINGS.values())
+        est["window"] = sum(window_job_atom_steps(config, c, s) for c in window_cases(config) for s in SPACINGS)
     return est
 
 

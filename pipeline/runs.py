@@ -59,9 +59,10 @@ def window_atom_steps(omega_t: float, omega_dt: float) -> float:
     return WINDOW_ATOM_STEPS_AT_1E4 * (omega_t / 1e4) ** (4 / 3) * 0.05 / omega_dt
 
 
-def window_priority(config: dict, case: str, spacing: str) -> float:
-    """The Snakemake priority of a window job: its estimated atom-steps, so that the longest
-    job of a long run starts first and the shorter ones fill the other cores beside it."""
+def window_job_atom_steps(config: dict, case: str, spacing: str) -> float:
+    """Estimated atom-steps of one window job: the cost guard's figure, and the job's Snakemake
+    priority, so that the longest job of a long run starts first and the others fill the
+    remaining cores beside it."""
     args = window_run(config, case, spacing)["args"]
     return window_atom_steps(args["omega_t"], args["omega_dt"])
 

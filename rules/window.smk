@@ -11,7 +11,7 @@ rule window_run:
     benchmark:
         "results/window/{case}/{spacing}/benchmark.tsv"
     # The longest window job first: the others fill the remaining cores beside it.
-    priority: lambda wc: window_priority(config, wc.case, wc.spacing)
+    priority: lambda wc: window_job_atom_steps(config, wc.case, wc.spacing)
     resources:
         runtime=30,
         mem_mb=1000,

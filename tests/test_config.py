@@ -192,12 +192,12 @@ def test_the_long_preset_reaches_omega_t_a_million(config):
 def test_the_longest_window_job_starts_first(config):
     """Snakemake runs ready jobs by priority: the pulse window at dt, the long pole of a long
     run, before its 2 dt twin and the fly-off windows, which fill the other cores."""
-    from pipeline.runs import window_cases, window_priority
+    from pipeline.runs import window_cases, window_job_atom_steps
 
     config["preset"] = "long"
     jobs = sorted(
-        ((c, s) for c in window_cases(config) for s in ("dt", "2dt")), key=lambda j: -window_priority(config, *j)
+        ((c, s) for c in window_cases(config) for s in ("dt", "2dt")), key=lambda j: -window_job_atom_steps(config, *j)
     )
     assert jobs[:2] == [("pulse", "dt"), ("pulse", "2dt")]
-    flyoff = [window_priority(config, f"flyoff_n{n}", "dt") for n in (100, 1000, 100000)]
+    flyoff = [window_job_atom_steps(config, f"flyoff_n{n}", "dt") for n in (100, 1000, 100000)]
     assert flyoff == sorted(flyoff) and flyoff[0] > 0
