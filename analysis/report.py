@@ -647,18 +647,22 @@ def _image(png: Path) -> list[str]:
     ]
 
 
-#: Snakemake's report centres its main panel vertically (a flex box with items-center and
-#: overflow-auto), so a first page taller than the window overflows at the top as well as the
-#: bottom, and what lies above the scroll origin - the title, the Findings and the verdict
-#: table - cannot be scrolled to.  Top-aligned where the content overflows ("safe center"), or
-#: top-aligned outright where a browser does not know "safe"; the text column is widened for
-#: the verdict table.  make test-browser checks that the title is on screen.
+#: Snakemake's report centres its main panel (a flex box with items-center, justify-center and
+#: overflow-auto), so a first page taller or wider than the window overflows on both sides, and
+#: what lies before the scroll origin - the title, the Findings and the verdict table, or the
+#: left edge of the text - cannot be scrolled to.  Aligned to the start where the content
+#: overflows ("safe center"), or outright where a browser does not know "safe"; the text column
+#: is widened for the verdict table, within a laptop's window beside the rule graph.
+#: make test-browser checks that the page opens at its title's top left corner.
 FRONT_PAGE_STYLE = [
     ".. raw:: html",
     "",
     "   <style>",
-    "   div.items-center.overflow-auto:has(div.document) { align-items: flex-start; align-items: safe center; }",
-    "   div.prose:has(> div.document) { max-width: 56rem; }",
+    "   div.items-center.overflow-auto:has(div.document) {",
+    "     align-items: flex-start; align-items: safe center;",
+    "     justify-content: flex-start; justify-content: safe center;",
+    "   }",
+    "   div.prose:has(> div.document) { max-width: 44rem; }",
     "   </style>",
     "",
 ]

@@ -28,8 +28,10 @@ IMAGE_CHECK = """<script>window.addEventListener("load", () => setTimeout(() => 
   const top = (el) => (el ? el.getBoundingClientRect().top : NaN);
   const title = [...document.querySelectorAll("h1")].find(h => h.textContent.includes("Granular-chain"));
   const caption = [...document.querySelectorAll("caption")].find(c => c.textContent.includes("One verdict per claim"));
+  const panel = title ? title.closest(".overflow-auto") : null;
+  const left = title && panel ? title.getBoundingClientRect().left - panel.getBoundingClientRect().left : NaN;
   const p = document.createElement("div"); p.id = "page-check";
-  p.textContent = `title ${top(title)} table ${top(caption)}`;
+  p.textContent = `title ${top(title)} table ${top(caption)} left ${left}`;
   document.body.appendChild(p);
 }, 3000));</script>"""
 
@@ -137,10 +139,12 @@ def test_every_figure_on_the_page_loads(rendered):
 
 
 def test_the_report_opens_at_its_title_and_the_verdict_table_follows(rendered):
-    """The reader lands on the first page's top: nothing of it lies above the scroll origin
-    (Snakemake centres its panel, which hid the top of a tall page; analysis.report.FRONT_PAGE_STYLE)."""
+    """The reader lands on the first page's top left corner: nothing of it lies above or left of
+    the scroll origin (Snakemake centres its panel, which hid the top of a tall page and the left
+    edge of a wide one; analysis.report.FRONT_PAGE_STYLE)."""
     _, dom = rendered
     check = dom.split('id="page-check">')[1].split("<")[0].split()
-    title, table = float(check[1]), float(check[3])
+    title, table, left = float(check[1]), float(check[3]), float(check[5])
     assert 0 <= title < 200, check
     assert title < table, check  # below the title and the Findings, reached by scrolling down
+    assert 0 <= left, check  # the text's left edge inside the panel, not cut off
