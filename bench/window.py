@@ -53,7 +53,7 @@ def own_atoms_ns(r, v0: float, steps: int, sampling: bool = True) -> float:
     contact sampling), run for ``steps`` steps in one piece in a fresh instance: the window
     without its bookkeeping, chunk set-ups or changing atom set."""
     from lammps_inputs.lammps_api import lammps
-    from lammps_inputs.window import RECENTRE_AT, contact_sampling, window_box
+    from lammps_inputs.window import RECENTRE_AT, contact_sampling, sampling_steps, window_box
 
     ids = np.asarray(r.final_ids)
     x = (ids - ids[0]) + np.asarray(r.final_displacement) * v0  # shifted by whole spacings
@@ -66,7 +66,7 @@ def own_atoms_ns(r, v0: float, steps: int, sampling: bool = True) -> float:
         lmp.commands_string(window_box(-RECENTRE_AT, 3 * RECENTRE_AT + n, r.omega_dt, v0))
         lmp.create_atoms(n, ids.tolist(), [1] * n, xs.tolist(), vs.tolist())
         if sampling:
-            lmp.commands_string(contact_sampling(max(1, round(1.0 / r.omega_dt))))
+            lmp.commands_string(contact_sampling(sampling_steps(1.0, r.omega_dt)))  # run_window's default
         lmp.command("run 0 post no")
         t0 = time.perf_counter()
         lmp.command(f"run {steps} pre no post no")

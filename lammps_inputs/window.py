@@ -321,6 +321,11 @@ timer           loop
 """
 
 
+def sampling_steps(detach_resolution: float, omega_dt: float) -> int:
+    """Steps between LAMMPS's samples of each particle's contact (the detachment brackets' width)."""
+    return max(1, int(round(detach_resolution / omega_dt)))
+
+
 def contact_sampling(every: int) -> str:
     """Each particle's last contact, sampled inside LAMMPS every ``every`` steps (fix
     last_contact): a particle feels a force exactly while one of its contacts is compressed, and
@@ -343,7 +348,7 @@ class _Window:
 
         self.omega_t, self.omega_dt, self.v0, self.n_max = omega_t, omega_dt, v0, n_max
         self.swap_tolerance = swap_tolerance
-        self.detach_every = max(1, int(round(detach_resolution / omega_dt)))
+        self.detach_every = sampling_steps(detach_resolution, omega_dt)
         self.lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
         self.id_type = self.lmp.extract_atom_datatype("id")  # 32 or 64 bits, as LAMMPS was built
         hi = 3 * RECENTRE_AT + WINDOW_AIRY_LENGTHS * airy_length(omega_t) + WINDOW_SLACK
