@@ -13,12 +13,13 @@ min_version("9.0")
 # Tools of this environment (lmp, python) come first on PATH for every rule.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
-from analysis.figures import FIGURES, WINDOW_FIGURES, law_claims, limit_figure
+from analysis.figures import FIGURES, GLANCE_FIGURE, WINDOW_FIGURES, law_claims, limit_figure
 from analysis.report import caption_name
 from pipeline.config import check_config, check_config_files
 from pipeline.runs import run_scene, tradeoff_run, window_cases, window_job_atom_steps, window_run
 from pipeline.scenes import SPACINGS, chain_lengths
 from lammps_inputs.chain import DUMP_FILES
+from theory.similarity import DEFAULT_ENERGY_CHAIN
 
 # config.yaml, unless --configfile names another (that one alone counts, instead of being
 # merged into the default's scenes); --config key=value overrides either.
@@ -54,6 +55,7 @@ include: "rules/analyse.smk"
 include: "rules/tradeoff.smk"
 include: "rules/window.smk"
 include: "rules/presets.smk"
+include: "rules/similarity.smk"
 include: "rules/report.smk"
 
 
@@ -65,6 +67,7 @@ rule all:
         "results/report_front.rst",
         "results/verdicts.json",
         "results/limits/laws.json",
+        f"results/{GLANCE_FIGURE}",
         expand("results/{scene}/verdicts.json", scene=SCENES),
         expand("results/{fig}", fig=scene_figures(SCENES) + LIMIT_FIGURES),
         ["results/tradeoff.json", "results/tradeoff.png"] if TR_CASES else [],

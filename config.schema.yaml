@@ -86,6 +86,18 @@ properties:
       flyoff_n: {$ref: "#/definitions/window_flyoff_n"}
       run_beyond: {type: number, exclusiveMinimum: 0,
                    description: "each fly-off chain runs to omega t = N + run_beyond * N^(1/3)"}
+  similarity:
+    type: object
+    additionalProperties: false
+    required: [why, exact_chain]
+    description: "the similarity pulse (theory/similarity.py): the pulse's energy from the exact solver"
+    properties:
+      why: {type: string}
+      exact_chain:
+        type: integer
+        minimum: 40
+        maximum: 8000
+        description: "particles of the exact chain whose rebounds give the pulse's energy (cost about N^1.5: 2000 takes 10-20 s)"
   scenes:
     type: object
     description: the scenes to run; each name is one figure or table of the paper

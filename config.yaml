@@ -104,6 +104,16 @@ window:
   flyoff_n: [100, 200, 300, 500, 1000, 2000, 3000, 5000, 10000]
   run_beyond: 6.0
 
+# The similarity pulse (theory/similarity.py), the project's own long-time theory: every law's
+# limit from one number, the pulse's energy, taken from the exact solver (never from LAMMPS).
+similarity:
+  why: >
+    The energy is (1 - sum v_n^2)/2 over the rebound velocities of particles 1..N/2 of the
+    exact N-chain, with the tail beyond them from the law itself.  N = 2000 (10-20 s) leaves a
+    truncation error of about 2e-6, a hundred times below the uncertainty of LAMMPS's energy
+    limit; a longer chain would cost minutes for digits no comparison uses.
+  exact_chain: 2000
+
 # Error against the exact solver for each step: results/tradeoff.json and tradeoff.png.
 tradeoff:
   why: >

@@ -2,12 +2,13 @@
 
 python -m analysis store DIR...              dump + log -> DIR/run.h5, each
 python -m analysis compare SCENE OUT RUN.h5...
-python -m analysis plot SCENE OUTDIR RUN.h5...
-python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json]
+python -m analysis plot SCENE OUTDIR RUN.h5... [--energy E.json]
+python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
 python -m analysis limit-figures LAWS_JSON OUTDIR
+python -m analysis glance VERDICTS_JSON OUT.png   verdicts at a glance, one row per claim
 python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE_JSON...
 python -m analysis window RUN_JSON OUT.h5        one moving-window run (config.window_run)
-python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5...
+python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5... [--why W] [--energy E.json]
 """
 
 from __future__ import annotations
@@ -32,14 +33,19 @@ def parser() -> argparse.ArgumentParser:
     f.add_argument("scene")
     f.add_argument("outdir", type=Path)
     f.add_argument("runs", type=Path, nargs="+", help="run.h5 of every chain length (spacing dt)")
+    f.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the figures that draw it")
     v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
     v.add_argument("out_json", type=Path)
     v.add_argument("out_laws", type=Path)
     v.add_argument("--scene-verdicts", type=Path, nargs="+", required=True)
     v.add_argument("--window", type=Path, help="asymptotics.json of the moving window")
+    v.add_argument("--energy", type=Path, help="the similarity pulse's energy (python -m theory energy --json)")
     lf = sub.add_parser("limit-figures", help="the compensated figure of every law")
     lf.add_argument("laws", type=Path)
     lf.add_argument("outdir", type=Path)
+    gl = sub.add_parser("glance", help="verdicts at a glance: every claim on one row")
+    gl.add_argument("verdicts", type=Path)
+    gl.add_argument("out", type=Path)
     r = sub.add_parser("report", help="report.md, the HTML report's front page and figure captions")
     r.add_argument("verdicts", type=Path)
     r.add_argument("out_md", type=Path)
@@ -71,6 +77,7 @@ def parser() -> argparse.ArgumentParser:
     y.add_argument("outdir", type=Path)
     y.add_argument("runs", type=Path, nargs="+")
     y.add_argument("--why", default="", help="the window section's why, for the report")
+    y.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the profile's convergence")
     return p
 
 
@@ -105,7 +112,7 @@ def cmd_plot(a) -> None:
     """The paper's figures of one scene (rules plot_{scene})."""
     from .plot import scene_figures
 
-    scene_figures(a.scene, a.runs, a.outdir)
+    scene_figures(a.scene, a.runs, a.outdir, json.loads(a.energy.read_text()) if a.energy else None)
 
 
 def cmd_verdicts(a) -> None:
@@ -115,7 +122,8 @@ def cmd_verdicts(a) -> None:
 
     scene_records = [r for f in a.scene_verdicts for r in json.loads(f.read_text())]
     window = json.loads(a.window.read_text()) if a.window else None
-    records, laws = final_records(scene_records, window)
+    energy = json.loads(a.energy.read_text()) if a.energy else None
+    records, laws = final_records(scene_records, window, energy)
     write_json(a.out_laws, laws)
     write_json(a.out_json, records)
 
@@ -125,6 +133,13 @@ def cmd_limit_figures(a) -> None:
     from .plot import limit_figures
 
     limit_figures(json.loads(a.laws.read_text()), a.outdir)
+
+
+def cmd_glance(a) -> None:
+    """Verdicts at a glance, the figure that opens the report (rule glance)."""
+    from .plot import verdicts_at_a_glance
+
+    verdicts_at_a_glance(json.loads(a.verdicts.read_text()), a.out)
 
 
 def cmd_report(a) -> None:
@@ -212,7 +227,8 @@ def cmd_asymptotics(a) -> None:
     from .plot import window_figures
     from .report import write_json
 
-    result = analyse(*read_runs(a.runs))
+    energy = json.loads(a.energy.read_text()) if a.energy else None
+    result = analyse(*read_runs(a.runs), energy)
     result["why"] = a.why
     window_figures(result, a.outdir)
     write_json(a.out_json, result)
@@ -225,6 +241,7 @@ COMMANDS = {
     "plot": cmd_plot,
     "verdicts": cmd_verdicts,
     "limit-figures": cmd_limit_figures,
+    "glance": cmd_glance,
     "report": cmd_report,
     "tradeoff": cmd_tradeoff,
     "tradeoff-verdicts": cmd_tradeoff_verdicts,

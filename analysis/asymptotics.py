@@ -14,10 +14,18 @@ from pathlib import Path
 
 import numpy as np
 
-from theory import pulse
+from theory import pulse, similarity
 
-from .observables import COUNT_ROUNDING_SIGMA, FIRST_PARTICLE, FIRST_TIME, flyoff_velocities, power_fit, pulse_series
-from .store import read_window
+from .observables import (
+    COUNT_ROUNDING_SIGMA,
+    FIRST_PARTICLE,
+    FIRST_TIME,
+    FRONT_FRACTION,
+    flyoff_velocities,
+    power_fit,
+    pulse_series,
+)
+from .store import read_window, sample_profiles
 
 #: name -> (series key, theory exponent) of the free power-law fits and local exponents.
 PULSE_LAWS = {
@@ -132,8 +140,17 @@ def _flyoff_series(runs: dict) -> dict:
     return {"flyoff_count": [x, counts, [COUNT_ROUNDING_SIGMA] * len(ns)], "flyoff_end_velocity": [x, ends, None]}
 
 
-def analyse(pulse_runs: dict, flyoff_runs: dict) -> dict:
-    """pulse_runs: spacing -> window record; flyoff_runs: spacing -> {N: record}.
+def profile_convergence(rec: dict, energy: float) -> list:
+    """[omega t, largest deviation over the pulse / crest, fitted delta] of each pulse sample
+    against the similarity pulse of energy ``energy`` (theory.similarity.profile_deviation)."""
+    rows = [(t, *similarity.profile_deviation(n, v, t, energy, FRONT_FRACTION)) for t, n, v in sample_profiles(rec)]
+    rows = [r for r in rows if r[0] >= FIRST_TIME]
+    return [list(col) for col in zip(*rows)] if rows else [[], [], []]
+
+
+def analyse(pulse_runs: dict, flyoff_runs: dict, energy: dict | None = None) -> dict:
+    """pulse_runs: spacing -> window record; flyoff_runs: spacing -> {N: record}; energy: the
+    similarity pulse's (theory.similarity.pulse_energy), for the profile's convergence to it.
 
     Returns the laws' series at dt and 2 dt (``law_series``, read by analysis.verdicts),
     free fits and local exponents for the figures, and the window's own accounting."""
@@ -159,7 +176,13 @@ def analyse(pulse_runs: dict, flyoff_runs: dict) -> dict:
         if key in s:
             laws.append(free_law(name, s[key][0], s[key][1], e, "N") | {"series": s[key][:2]})
     v = np.asarray(fine["rebound"]["velocity"], float)
+    convergence = {}
+    if energy is not None:
+        convergence = {sp: profile_convergence(pulse_runs[sp], energy["value"]) for sp in ("dt", "2dt")}
+        convergence["energy"] = energy["value"]
+        convergence["omega_dt"] = {sp: pulse_runs[sp]["attrs"]["args"]["omega_dt"] for sp in ("dt", "2dt")}
     return {
+        "profile_convergence": convergence,
         "law_series": series,
         "laws": laws,
         "cost": cost,

@@ -20,7 +20,11 @@ FIGURES = {
 }
 
 #: Figures of the long-time section (the window), relative to results/window/.
-WINDOW_FIGURES = ["window_laws.png", "window_local_exponents.png"]
+WINDOW_FIGURES = ["window_laws.png", "window_local_exponents.png", "similarity_convergence.png"]
+
+
+#: Verdicts at a glance (every claim on one row), relative to results/: it opens the report.
+GLANCE_FIGURE = "verdicts_glance.png"
 
 
 def limit_figure(claim_id: str) -> str:

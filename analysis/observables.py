@@ -438,6 +438,11 @@ def window_sample(t: float, ids, u, v) -> dict:
         return rec
     off = int(ids[0]) - 1
     rec.update(crest=s.crest + off, peak=s.peak, rear=s.rear + off, front=s.front + off, energy_ratio=s.energy_ratio)
+    # The velocity profile over the pulse and a quarter of its length either side: what the
+    # similarity pulse is compared with (theory.similarity.profile_deviation).
+    margin = 0.25 * (s.front - s.rear) + 3.0
+    lo, hi = max(0, int(np.floor(s.rear - 1 - margin))), min(v.size, int(np.ceil(s.front - 1 + margin)) + 1)
+    rec.update(profile_first=int(ids[lo]), profile=np.asarray(v[lo:hi], float))
     return rec
 
 

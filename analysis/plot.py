@@ -10,12 +10,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from theory import pulse  # noqa: E402
+from theory import pulse, similarity  # noqa: E402
 from theory.exact import solve_chain  # noqa: E402
 from theory.profile import initial_pulse  # noqa: E402
 
 from . import observables as obs  # noqa: E402
 from .figures import FIGURES, WINDOW_FIGURES, limit_figure  # noqa: E402
+from .limits import COVERAGE  # noqa: E402
 from .store import read_run  # noqa: E402
 
 
@@ -112,13 +113,29 @@ def fig7_forward_energy(runs: dict, path: Path) -> None:
     _save(fig, path, f"Fig. 7: forward kinetic energy, N = {run['attrs']['scene']['n']}")
 
 
-def fig8_collapse(runs: dict, path: Path) -> None:
-    """Fig. 8: the profiles scaled by a(t) and lambda(t) (Eq. 27) against g."""
+def fig8_collapse(runs: dict, path: Path, energy: dict | None = None) -> None:
+    """Fig. 8: the profiles scaled by a(t) and lambda(t) (Eq. 27) against g and, with the pulse's
+    energy, against the similarity pulse in the same coordinates at the last frame's time, its
+    offset delta fitted to that frame (theory.similarity.profile_deviation): the only number
+    of the curve not derived."""
     run = _one(runs)
     prof = initial_pulse(7)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     y = np.linspace(prof.rear - 1, prof.front + 1, 400)
     ax.plot(y, np.where((y >= prof.rear) & (y <= prof.front), prof.g(y), np.nan), "k", lw=2, label="g(y)")
+    if energy is not None:
+        t_last, v_last = float(run["time"][-1]), run["velocity"][-1]
+        n_all = np.arange(1, v_last.size + 1, dtype=float)
+        _, delta = similarity.profile_deviation(n_all, v_last, t_last, energy["value"], obs.FRONT_FRACTION)
+        x = (y - pulse.shift()) * pulse.width(t_last) + prof.crest[0] + t_last
+        ax.plot(
+            y,
+            similarity.velocity(x, t_last, energy["value"], delta) / pulse.amplitude(t_last),
+            color="C2",
+            lw=2,
+            ls="--",
+            label=rf"similarity pulse, Ai$^2$, $\omega t$={t_last:g}",
+        )
     for k, t in enumerate(run["time"]):
         if t < 5:
             continue
@@ -129,7 +146,7 @@ def fig8_collapse(runs: dict, path: Path) -> None:
     ax.set_xlabel(r"$y = (n - x_{max} - \omega t)/\lambda(t) + x_{max} + \omega t^*$")
     ax.set_ylabel(r"$\dot u / a(t)$")
     ax.legend(fontsize=7)
-    _save(fig, path, "Fig. 8: scaled profiles collapse onto g (Eq. 27)")
+    _save(fig, path, "Fig. 8: scaled profiles against g (Eq. 27) and the similarity pulse")
 
 
 def fig9_front_rear(runs: dict, path: Path) -> None:
@@ -228,11 +245,18 @@ FIGURE_FUNCTIONS = {
 }
 
 
-def scene_figures(scene: str, paths, outdir: Path) -> None:
-    """Every figure of a scene (analysis.figures.FIGURES), from its runs at dt."""
+#: The figures that draw the similarity pulse and take its energy.
+USES_ENERGY = {"fig8_collapse"}
+
+
+def scene_figures(scene: str, paths, outdir: Path, energy: dict | None = None) -> None:
+    """Every figure of a scene (analysis.figures.FIGURES), from its runs at dt; ``energy`` (the
+    similarity pulse's) for the figures that draw that pulse too."""
     runs = _runs(paths)
     for name in FIGURES[scene]:
-        FIGURE_FUNCTIONS[Path(name).stem](runs, Path(outdir) / name)
+        stem = Path(name).stem
+        extra = {"energy": energy} if stem in USES_ENERGY else {}
+        FIGURE_FUNCTIONS[stem](runs, Path(outdir) / name, **extra)
 
 
 def window_figures(result: dict, outdir: Path) -> None:
@@ -309,6 +333,27 @@ def window_figures(result: dict, outdir: Path) -> None:
     ax.set_ylabel("local exponent - theory")
     ax.legend(fontsize=7)
     _save(fig, outdir / WINDOW_FIGURES[1], "Approach of the local exponents to -1/6, 1/3, 1/6, -5/6")
+    similarity_convergence(result.get("profile_convergence") or {}, outdir / WINDOW_FIGURES[2])
+
+
+def similarity_convergence(conv: dict, path: Path) -> None:
+    """How fast the measured profile becomes the similarity pulse: the largest deviation over the
+    pulse (rear to the 1 % front) relative to the crest, delta fitted, against omega t, from the
+    moving window's pulse samples at dt and 2 dt (analysis.asymptotics.profile_convergence)."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    drawn = False
+    for sp, mark in (("dt", "o-"), ("2dt", "s--")):
+        if conv.get(sp) and conv[sp][0]:
+            t, dev = np.asarray(conv[sp][0]), np.asarray(conv[sp][1])
+            ax.loglog(t, dev, mark, ms=3, lw=0.8, label=f"moving window, omega dt = {conv['omega_dt'][sp]:g}")
+            drawn = True
+    if drawn:
+        ax.legend(fontsize=7, title=f"energy {conv['energy']:.6g} (theory.exact)", title_fontsize=7)
+    else:
+        ax.text(0.5, 0.5, "no pulse samples", ha="center", transform=ax.transAxes)
+    ax.set_xlabel("omega t")
+    ax.set_ylabel("max |v - V| over the pulse / crest")
+    _save(fig, path, "The profile converges to the similarity pulse A t^(-1/6) Ai^2")
 
 
 def compensated_figure(law: dict, path: Path) -> None:
@@ -336,12 +381,23 @@ def compensated_figure(law: dict, path: Path) -> None:
     else:
         ax.plot([a["last"][0]], [a["last"][1]], "x", color="C3", ms=8, label="no limit determined: last value")
     ax.axhline(law["printed"], color="k", ls="--", lw=1, label=f"paper {law['printed']:g}")
+    sim = law.get("similarity")
+    if sim:
+        ax.axhline(
+            sim["value"],
+            color="C9",
+            ls="-",
+            lw=1.6,
+            label=f"similarity pulse {sim['value']:.6g}"
+            + (" (LAMMPS agrees)" if sim["agrees"] else " (LAMMPS disagrees)"),
+        )
     if law.get("hsj") is not None:
         ax.axhline(law["hsj"], color="C4", ls=":", lw=1.2, label=f"Hinch and Saint-Jean {law['hsj']:g}")
     # The scale is the data's and the printed values': a theory far off is named, not drawn.
     ys = [v for src in law["local"].values() for v in src["dt"][1]] + [law["printed"]]
     ys += [law["hsj"]] if law.get("hsj") is not None else []
     ys += [a["value"] - a["uncertainty"], a["value"] + a["uncertainty"]] if "value" in a else []
+    ys += [sim["value"]] if sim else []
     lo, hi = min(ys), max(ys)
     pad = 0.15 * (hi - lo) or 0.01 * abs(hi)
     ax.set_ylim(lo - pad, hi + pad)
@@ -378,3 +434,82 @@ def limit_figures(laws: list[dict], outdir: Path) -> None:
     outdir.mkdir(parents=True, exist_ok=True)
     for law in laws:
         compensated_figure(law, outdir / limit_figure(law["claim"]))
+
+
+def _glance_row(r: dict) -> dict:
+    """One claim's relative differences from the printed value: (value - printed)/|printed| for
+    LAMMPS (3 sigma bar), theory and the similarity pulse, and its tolerance; for a list, the
+    element farthest from the printed value in units of its tolerance."""
+    p = np.atleast_1d(np.asarray(r["paper"], float))
+    s = np.atleast_1d(np.asarray(r["simulation"], float))
+    tol = np.broadcast_to(np.atleast_1d(np.asarray(r["tolerance"], float)), p.shape)
+    k = int(np.argmax(np.abs(s - p) / np.where(tol > 0, tol, 1.0)))
+    scale = abs(p[k]) if p[k] != 0 else 1.0
+
+    def rel(x):
+        return (float(np.atleast_1d(np.asarray(x, float))[k]) - p[k]) / scale
+
+    sig = np.broadcast_to(np.atleast_1d(np.asarray(r["uncertainty"], float)), p.shape)[k]
+    row = {
+        "claim": r["claim"],
+        "lammps": rel(r["simulation"]),
+        "lammps_bar": COVERAGE * float(sig) / scale,
+        "theory": rel(r["theory"]),
+        "tolerance": float(tol[k]) / scale,
+        "verdict": r["verdict"],
+    }
+    if "similarity" in r:
+        row["similarity"] = rel(r["similarity"]["value"])
+        row["similarity_bar"] = r["similarity"]["uncertainty"] / scale
+    return row
+
+
+def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
+    """Every claim on one row: its relative difference from the printed value for LAMMPS (3 sigma
+    bars), theory and, for the laws, the similarity pulse; the tolerance shaded, the verdict
+    marked.  Returns the rows' claims, top to bottom, also written into the PNG's metadata."""
+    rows = [_glance_row(r) for r in records]
+    n = len(rows)
+    fig, ax = plt.subplots(figsize=(9, 0.28 * n + 1.6))
+    ypos = np.arange(n)[::-1]
+    for y, row in zip(ypos, rows):
+        ax.fill_betweenx([y - 0.4, y + 0.4], -row["tolerance"], row["tolerance"], color="0.85", lw=0)
+        ax.errorbar(row["lammps"], y, xerr=row["lammps_bar"], fmt="o", color="C0", ms=4, capsize=2)
+        ax.plot(row["theory"], y - 0.15, "D", color="C5", ms=3.5)
+        if "similarity" in row:
+            ax.errorbar(row["similarity"], y + 0.2, xerr=row["similarity_bar"], fmt="*", color="C2", ms=6)
+        ok = row["verdict"] == "pass"
+        ax.text(
+            1.01,
+            y,
+            "pass" if ok else "FAIL",
+            color="C2" if ok else "C3",
+            fontsize=7,
+            va="center",
+            transform=ax.get_yaxis_transform(),
+            fontweight="bold",
+        )
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xscale("symlog", linthresh=1e-4)
+    reach = [
+        abs(row[k]) + row.get(k + "_bar", 0.0) for row in rows for k in ("lammps", "theory", "similarity") if k in row
+    ]
+    reach += [row["tolerance"] for row in rows]
+    ax.set_xlim(-2 * max(reach), 2 * max(reach))
+    ax.set_yticks(ypos, [row["claim"] for row in rows], fontsize=7)
+    ax.set_ylim(-0.7, n - 0.3)
+    ax.set_xlabel("(value - printed) / |printed|   (symmetric log: linear within 1e-4)")
+    handles = [
+        plt.Rectangle((0, 0), 1, 1, color="0.85", label="tolerance (rounding + 3 sigma)"),
+        plt.Line2D([], [], marker="o", color="C0", ls="", label="LAMMPS, 3 sigma"),
+        plt.Line2D([], [], marker="D", color="C5", ls="", label="theory (paper's model)"),
+        plt.Line2D([], [], marker="*", color="C2", ls="", ms=8, label="similarity pulse, 3 sigma"),
+    ]
+    ax.legend(handles=handles, fontsize=7, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=4, frameon=False)
+    fig.suptitle("Verdicts at a glance: every claim against its printed value", fontsize=10)
+    fig.tight_layout()
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    claims = [row["claim"] for row in rows]
+    fig.savefig(path, dpi=110, metadata={"Description": "rows: " + ",".join(claims)})
+    plt.close(fig)
+    return claims

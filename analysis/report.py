@@ -15,7 +15,7 @@ import numpy as np
 
 from theory import registry
 
-from .figures import WINDOW_FIGURES, limit_figure
+from .figures import GLANCE_FIGURE, WINDOW_FIGURES, limit_figure
 from .limits import COVERAGE
 
 # ------------------------------------------------------------------ the decision table
@@ -259,6 +259,23 @@ def note(entry: dict, r: dict) -> str:
     return " ".join(words)
 
 
+def similarity_sentence(sim: dict, asymptotic: dict) -> str:
+    """What the similarity pulse predicts for a law's limit and whether the LAMMPS limit agrees."""
+    pred = f"The similarity pulse gives {sim['value']:.6g}" + (
+        f" +- {sim['uncertainty']:.2g}" if sim["uncertainty"] > 0 else " (independent of the energy)"
+    )
+    if "value" not in asymptotic:
+        return f"{pred}; LAMMPS determines no limit to compare it with, so it is not supported."
+    lim = f"the LAMMPS limit {asymptotic['value']:.6g} +- {asymptotic['uncertainty']:.2g}"
+    if sim["agrees"]:
+        return f"{pred}; {lim} agrees."
+    diff = asymptotic["value"] - sim["value"]
+    return (
+        f"{pred}; {lim} disagrees by {diff:.3g} ({relative(abs(diff) / abs(sim['value']))} relative, beyond the "
+        f"combined 3 sigma {sim['combined_uncertainty']:.2g})."
+    )
+
+
 def threshold_sentence(rows: list[dict]) -> str:
     """Whether the edge's disagreement with theory survives the choice of the crest fraction."""
     differs = [row["differs"] for row in rows]
@@ -324,7 +341,7 @@ def findings(records: list[dict]) -> list[str]:
                     size,
                     f"- `{r['claim']}` ({r['verdict']}; evidence: {evidence(entry, c)}): printed "
                     f"{_short(entry['printed'])}, simulation {_short(r['simulation'], 6)}, theory "
-                    f"{_short(r['theory'], 6)}: {relative(size)}.",
+                    f"{_short(r['theory'], 6)}: {relative(size)}." + _right_law(r),
                 )
             )
         elif "last_digit" in (c["simulation"], c["theory"]):
@@ -338,6 +355,51 @@ def findings(records: list[dict]) -> list[str]:
     if digits:
         lines += ["", "Differences in the last printed digit only (relative size): " + ", ".join(digits) + "."]
     return lines
+
+
+def _right_law(r: dict) -> str:
+    """For a law: the limit the similarity pulse predicts instead, and whether LAMMPS bears it out."""
+    sim = r.get("similarity")
+    if not sim:
+        return ""
+    if sim["agrees"]:
+        return f"  The right law: the similarity pulse predicts {sim['value']:.6g}, and the LAMMPS limit agrees."
+    return f"  The similarity pulse predicts {sim['value']:.6g}, and LAMMPS does not bear it out either."
+
+
+def laws_that_hold(records: list[dict]) -> list[str]:
+    """One row per law: the printed value, the similarity pulse's limit, the LAMMPS limit, agreement."""
+    rows = [r for r in records if "similarity" in r]
+    if not rows:
+        return []
+    e = rows[0]["similarity"]
+    lines = [
+        "## The laws that hold",
+        "",
+        "The similarity pulse V = A t^(-1/6) Ai^2(2^(1/3) (x - t - delta) / t^(1/3)), the paper's own Eq. 19 "
+        "solved at long times (`theory/similarity.py`), predicts every limit of Secs. VI-VII from one number, "
+        f"the pulse's energy {e['energy']:.6g} +- {e['energy_uncertainty']:.2g} m v0^2 (3 sigma; source "
+        f"`{e['energy_source']}`, never LAMMPS).  `agrees`: the LAMMPS limit lies within the combined 3 sigma.",
+        "",
+        "| claim | printed | similarity pulse (3 sigma) | LAMMPS limit (3 sigma) | agrees |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        cells = law_cells(r)
+        lines.append("| " + " | ".join(cells[:-1] + ("**no**" if cells[-1] == "no" else "yes",)) + " |")
+    return lines
+
+
+def law_cells(r: dict) -> tuple[str, str, str, str, str]:
+    """One row of "The laws that hold": claim, printed, similarity pulse, LAMMPS limit, agrees."""
+    s, a = r["similarity"], r["asymptotic"]
+    return (
+        r["claim"],
+        _short(r["paper"]),
+        f"{s['value']:.6g}" + (f" +- {s['uncertainty']:.2g}" if s["uncertainty"] > 0 else ""),
+        f"{a['value']:.6g} +- {a['uncertainty']:.2g}" if "value" in a else "no limit",
+        "yes" if s["agrees"] else "no",
+    )
 
 
 def verdict_table(records: list[dict]) -> list[str]:
@@ -607,8 +669,12 @@ def write_json(path: Path, obj) -> None:
 
 def report_lines(records: list[dict], scene_dirs: dict[str, dict], limit_figures=(), extra=()) -> list[str]:
     """report.md: Findings, the verdict table, notes, limits, thresholds, theory, then sections."""
-    lines = ["# Granular-chain pulse validation: report", "", INTRO, ""] + findings(records) + [""]
+    lines = ["# Granular-chain pulse validation: report", "", INTRO, ""]
+    lines += [f"![verdicts at a glance]({GLANCE_FIGURE})", ""]
+    lines += findings(records) + [""]
     lines += verdict_table(records)
+    law_lines = laws_that_hold(records)
+    lines += ([""] if law_lines else []) + law_lines
     lines += ["", "## Notes", ""] + [f"- `{r['claim']}` ({r['verdict']}): {r['note']}" for r in records]
     lines += limits_section(records, list(limit_figures))
     lines += thresholds_section(records)
@@ -682,10 +748,10 @@ def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Pa
         _rst(INTRO),
         "",
         *FRONT_PAGE_STYLE,
-        "Findings",
-        "--------",
-        "",
     ]
+    if (Path(results) / GLANCE_FIGURE).exists():
+        out += ["Verdicts at a glance", "--------------------", "", *_image(Path(results) / GLANCE_FIGURE), ""]
+    out += ["Findings", "--------", ""]
     for line in findings(records)[4:]:
         if line.startswith("- "):
             out.append("* " + _rst(line[2:]))
@@ -717,6 +783,17 @@ def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Pa
             f"     - {COVERAGE * _maxabs(r['uncertainty']):.2g}",
             f"     - {r['verdict']}",
         ]
+    laws = [r for r in records if "similarity" in r]
+    if laws:
+        intro = laws_that_hold(records)[2]
+        out += ["", "The laws that hold", "------------------", "", _rst(intro), ""]
+        out += [".. list-table:: The similarity pulse against the LAMMPS limits", "   :header-rows: 1", ""]
+        out += [
+            ("   * - " if i == 0 else "     - ") + h
+            for i, h in enumerate(("claim", "printed", "similarity pulse", "LAMMPS limit", "agrees"))
+        ]
+        for r in laws:
+            out += [("   * - " if i == 0 else "     - ") + cell(c) for i, c in enumerate(law_cells(r))]
     out += ["", "Claims and their figures", "------------------------", ""]
     limits = set(limit_figures)
     for scene, info in scene_dirs.items():
@@ -758,9 +835,16 @@ def caption_name(figure: str) -> str:
 
 
 def write_captions(records: list[dict], scene_dirs: dict[str, dict], limit_figures, outdir: Path) -> None:
-    """One caption per figure: a scene's figures show that scene's claims, a law's figure its claim."""
+    """One caption per figure: a scene's figures show that scene's claims, a law's figure its claim,
+    the verdicts at a glance how many claims pass."""
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
+    passed = sum(r["verdict"] == "pass" for r in records)
+    write_text(
+        outdir / caption_name(GLANCE_FIGURE),
+        f"Every claim on one row: {passed} of {len(records)} pass.  Relative difference from the printed value "
+        "for LAMMPS (3 sigma bars), theory (the paper's model) and the similarity pulse; the tolerance shaded.\n",
+    )
     for scene, info in scene_dirs.items():
         for fig in info.get("figures", []):
             write_text(outdir / caption_name(fig), figure_caption([r for r in records if r["scene"] == scene]))

@@ -213,6 +213,9 @@ WINDOW_UNITS = {
     "samples/energy_ratio": "1 (kinetic over potential)",
     "samples/forward_momentum": "m v0",
     "samples/forward_kinetic_energy": "E0 = m v0^2/2",
+    "profile/first": "particle number",
+    "profile/count": "particles",
+    "profile/velocity": "v0",
     "final/id": "particle number",
     "final/displacement": "v0/omega",
     "final/velocity": "v0",
@@ -248,17 +251,33 @@ def write_window(out: Path, result, attrs: dict) -> None:
         "forward_kinetic_energy",
     ):
         data[f"samples/{name}"] = [s[name] for s in samples]
+    # Each sample's velocity profile, one after the other: its first particle and its length.
+    data["profile/first"] = [s["profile_first"] for s in samples]
+    data["profile/count"] = [len(s["profile"]) for s in samples]
+    data["profile/velocity"] = np.concatenate([s["profile"] for s in samples]) if samples else []
     _write_h5(out, {name: (values, WINDOW_UNITS[name]) for name, values in data.items()}, attrs)
 
 
 def read_window(path: Path) -> dict:
-    """A window record: {"rebound": {...}, "samples": {...}, "final": {...}, "atoms": {...}, "attrs"}."""
+    """A window record: {"rebound": {...}, "samples": {...}, "profile": {...}, "final": {...},
+    "atoms": {...}, "attrs"}."""
     rec = {}
     try:
         with _open(path) as f:
-            for group in ("rebound", "samples", "final", "atoms"):
+            for group in ("rebound", "samples", "profile", "final", "atoms"):
                 rec[group] = {name: ds[()] for name, ds in f[group].items()}
             rec["attrs"] = _attrs(f)
     except (KeyError, OSError) as e:
         raise CorruptRecordError(f"{path}: an incomplete record ({e})") from None
     return rec
+
+
+def sample_profiles(rec: dict) -> list[tuple[float, np.ndarray, np.ndarray]]:
+    """(omega t, particle numbers, velocities) of each pulse sample of a window record."""
+    s, p = rec["samples"], rec["profile"]
+    ends = np.cumsum(p["count"]).astype(int)
+    out = []
+    for t, first, count, end in zip(s["time"], p["first"], p["count"], ends):
+        count = int(count)
+        out.append((float(t), first + np.arange(count, dtype=float), p["velocity"][end - count : end]))
+    return out

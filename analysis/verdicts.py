@@ -8,16 +8,22 @@ the scene's full chains otherwise.  The tolerance is the printed rounding plus 3
 of the limit; a coefficient whose limit cannot be estimated is not supported (fail).
 
 Every record's ``note`` comes from one decision table (analysis.report.note).
+
+A law's record also carries ``similarity``: the limit the similarity pulse predicts
+(theory.similarity, the project's own theory) from the pulse's energy out of the exact
+solver, and whether the LAMMPS limit agrees with it within the combined 3 sigma.  The
+paper's verdict stays about the printed value.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from theory import registry
+from theory import registry, similarity
 
 from . import limits
-from .report import classify, law_variable, note, threshold_sentence
+from .observables import FRONT_FRACTION
+from .report import classify, law_variable, note, similarity_sentence, threshold_sentence
 
 
 def _local(series, quantity: str, power: float):
@@ -47,7 +53,41 @@ def law_series(entry: dict, scene_record: dict, window: dict | None) -> dict:
     return out
 
 
-def law_record(scene_record: dict, window: dict | None) -> tuple[dict, dict]:
+def similarity_record(entry: dict, asymptotic: dict, energy: dict) -> dict:
+    """The similarity pulse's limit of one law (theory.similarity, step 5) at the pulse's energy
+    ``energy`` ({value, sigma, ...} of theory.similarity.pulse_energy), against the LAMMPS limit:
+    ``agrees`` when they lie within 3 sigma of each other, both sigmas combined."""
+    value, sigma = similarity.law(entry["similarity"], energy["value"], energy["sigma"], FRONT_FRACTION)
+    rec = {
+        "value": value,
+        "uncertainty": limits.COVERAGE * sigma,
+        "sigma": sigma,
+        "energy": energy["value"],
+        "energy_uncertainty": limits.COVERAGE * energy["sigma"],
+        "energy_source": energy["source"],
+        "law": entry["similarity"],
+    }
+    if "value" in asymptotic:
+        combined = float(np.hypot(sigma, asymptotic["sigma"]))
+        rec["agrees"] = bool(abs(asymptotic["value"] - value) <= limits.COVERAGE * combined)
+        rec["combined_uncertainty"] = limits.COVERAGE * combined
+    else:
+        rec["agrees"] = False
+    rec["note"] = similarity_sentence(rec, asymptotic)
+    return rec
+
+
+def lammps_energy(records: list[dict]) -> dict:
+    """The pulse's energy as LAMMPS measures it: the limit of pulse.energy_share_limit (the
+    forward kinetic energy over E0, which equipartition makes the pulse's energy in m v0^2)."""
+    r = next(r for r in records if r["claim"] == "pulse.energy_share_limit")
+    a = r["asymptotic"]
+    if "value" not in a:
+        raise ValueError(f"LAMMPS determines no limit of the pulse's energy: {a['not_extrapolable']}")
+    return {"value": a["value"], "sigma": a["sigma"], "source": "lammps"}
+
+
+def law_record(scene_record: dict, window: dict | None, energy: dict | None = None) -> tuple[dict, dict]:
     """The law's verdict record and its figure data (local series, limit, crossings)."""
     entry = registry.claim(scene_record["claim"])
     local = law_series(entry, scene_record, window)
@@ -107,6 +147,8 @@ def law_record(scene_record: dict, window: dict | None) -> tuple[dict, dict]:
     if "hsj" in entry:
         r["hsj_matches_at"] = limits.crossing(x, c, entry["hsj"])
         r["hsj_inside"] = bool(abs(value - entry["hsj"]) <= r["tolerance"]) if "value" in asym else False
+    if energy is not None:
+        r["similarity"] = similarity_record(entry, r["asymptotic"], energy)
     figure = {
         "claim": entry["id"],
         "series": entry["limit"]["series"],
@@ -120,12 +162,16 @@ def law_record(scene_record: dict, window: dict | None) -> tuple[dict, dict]:
         "theory": r["theory"],
         "printed_value_matches_at": r["printed_value_matches_at"],
         "hsj_matches_at": r.get("hsj_matches_at"),
+        "similarity": r.get("similarity"),
     }
     return r, figure
 
 
-def final_records(scene_records: list[dict], window: dict | None = None) -> tuple[list[dict], list[dict]]:
-    """verdicts.json (one record per claim) and the laws' figure data."""
+def final_records(
+    scene_records: list[dict], window: dict | None = None, energy: dict | None = None
+) -> tuple[list[dict], list[dict]]:
+    """verdicts.json (one record per claim) and the laws' figure data; ``energy`` (the similarity
+    pulse's, theory.similarity.pulse_energy) adds each law's ``similarity``."""
     seen, records, figures = set(), [], []
     for sr in scene_records:
         if sr["claim"] in seen:
@@ -133,7 +179,7 @@ def final_records(scene_records: list[dict], window: dict | None = None) -> tupl
         seen.add(sr["claim"])
         entry = registry.claim(sr["claim"])
         if "limit" in entry:
-            r, fig = law_record(sr, window)
+            r, fig = law_record(sr, window, energy)
             figures.append(fig)
         else:
             r = {k: v for k, v in sr.items() if k != "series"}
@@ -141,5 +187,7 @@ def final_records(scene_records: list[dict], window: dict | None = None) -> tupl
         r["note"] = note(entry, r)
         if "thresholds" in r:
             r["note"] += " " + threshold_sentence(r["thresholds"])
+        if "similarity" in r:
+            r["note"] += " " + r["similarity"]["note"]
         records.append(r)
     return records, figures

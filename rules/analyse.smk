@@ -136,7 +136,8 @@ rule plot_short_chains:
 
 rule plot_pulse:
     input:
-        lambda wc: scene_runs("pulse", ["dt"]),
+        runs=lambda wc: scene_runs("pulse", ["dt"]),
+        energy="results/similarity/energy.json",
     output:
         [report(f"results/pulse/{fig}", category="pulse", caption=caption(f"pulse/{fig}")) for fig in FIGURES["pulse"]],
     log:
@@ -148,7 +149,7 @@ rule plot_pulse:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot pulse results/pulse {input} > {log} 2>&1"
+        "python -m analysis plot pulse results/pulse {input.runs} --energy {input.energy:q} > {log} 2>&1"
 
 
 rule plot_flyoff:

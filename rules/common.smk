@@ -69,6 +69,8 @@ def scene_figures(scenes):
 
 
 LAW_CLAIMS = law_claims(SCENES)
+# The exact chain whose rebounds give the similarity pulse's energy (config similarity.exact_chain).
+SIMILARITY_CHAIN = config.get("similarity", {}).get("exact_chain", DEFAULT_ENERGY_CHAIN)
 LIMIT_FIGURES = [f"limits/{limit_figure(c)}" for c in LAW_CLAIMS]
 
 

@@ -6,11 +6,13 @@ rule verdicts:
     input:
         scenes=expand("results/{scene}/verdicts.json", scene=SCENES),
         window=["results/window/asymptotics.json"] if WINDOW_CASES else [],
+        energy=["results/similarity/energy.json"] if LAW_CLAIMS else [],
     output:
         json="results/verdicts.json",
         laws="results/limits/laws.json",
     params:
         window=lambda wc, input: f"--window {input.window[0]}" if WINDOW_CASES else "",
+        energy=lambda wc, input: f"--energy {input.energy[0]}" if LAW_CLAIMS else "",
     log:
         "results/logs/verdicts.txt",
     benchmark:
@@ -21,7 +23,7 @@ rule verdicts:
         cpus_per_task=1,
     shell:
         "python -m analysis verdicts {output.json} {output.laws} --scene-verdicts {input.scenes}"
-        " {params.window} > {log} 2>&1"
+        " {params.window} {params.energy} > {log} 2>&1"
 
 
 rule limit_figures:
@@ -42,18 +44,36 @@ rule limit_figures:
         "python -m analysis limit-figures {input} results/limits > {log} 2>&1"
 
 
+rule glance:
+    input:
+        "results/verdicts.json",
+    output:
+        report(f"results/{GLANCE_FIGURE}", category="Verdicts at a glance", caption=caption(GLANCE_FIGURE)),
+    log:
+        "results/logs/glance.txt",
+    benchmark:
+        "results/bench/glance.tsv"
+    resources:
+        runtime=2,
+        mem_mb=500,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis glance {input:q} {output:q} > {log:q} 2>&1"
+
+
 rule report:
     input:
         verdicts="results/verdicts.json",
         scenes=[f"results/{s}/n{chain_lengths(config['scenes'][s])[0]}/dt/scene.json" for s in SCENES],
         figures=expand("results/{fig}", fig=scene_figures(SCENES)),
         limits=expand("results/{fig}", fig=LIMIT_FIGURES),
+        glance=f"results/{GLANCE_FIGURE}",
         tradeoff=["results/tradeoff.json"] if TR_CASES else [],
         window=["results/window/asymptotics.json"] if WINDOW_CASES else [],
     output:
         md="results/report.md",
         rst="results/report_front.rst",
-        captions=[f"results/captions/{caption_name(f)}" for f in scene_figures(SCENES) + LIMIT_FIGURES],
+        captions=[f"results/captions/{caption_name(f)}" for f in scene_figures(SCENES) + LIMIT_FIGURES + [GLANCE_FIGURE]],
     params:
         figures=scene_figures(SCENES),
         limits=LIMIT_FIGURES,

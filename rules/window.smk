@@ -22,7 +22,8 @@ rule window_run:
 
 rule asymptotics:
     input:
-        expand("results/window/{case}/{spacing}/window.h5", case=WINDOW_CASES, spacing=SPACINGS),
+        runs=expand("results/window/{case}/{spacing}/window.h5", case=WINDOW_CASES, spacing=SPACINGS),
+        energy="results/similarity/energy.json",
     output:
         json="results/window/asymptotics.json",
         figures=[report(f"results/window/{f}", category="window") for f in WINDOW_FIGURES],
@@ -37,4 +38,5 @@ rule asymptotics:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis asymptotics {output.json} results/window {input} --why {params.why:q} > {log} 2>&1"
+        "python -m analysis asymptotics {output.json} results/window {input.runs} --why {params.why:q}"
+        " --energy {input.energy:q} > {log} 2>&1"

@@ -80,6 +80,7 @@ def tiny_config() -> dict:
     cfg["tradeoff"].update(omega_dts=[0.01, 0.02, 0.04])
     cfg["tradeoff"]["cases"] = {"ten_particle": cfg["tradeoff"]["cases"]["ten_particle"]}
     cfg["window"].update(omega_t=1000.0, flyoff_n=[100, 200, 300], samples_per_decade=6)
+    cfg["similarity"]["exact_chain"] = 300  # the energy to 2e-5, in a second
     return cfg
 
 

@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 import h5py
+import numpy as np
 import pytest
 import yaml
 
@@ -208,3 +209,85 @@ def test_the_scheduler_starts_the_longest_window_job_first(tmp_path):
     config = yaml.safe_load((ROOT / "config.yaml").read_text()) | {"preset": "long"}
     assert sorted(ranked) == sorted(f"{c}/{s}" for c in window_cases(config) for s in ("dt", "2dt"))
     assert ranked[:2] == ["pulse/dt", "pulse/2dt"]
+
+
+def _laws(work) -> list[dict]:
+    from theory import registry
+
+    records = json.loads((work / "results/verdicts.json").read_text())
+    return [r for r in records if "limit" in registry.claim(r["claim"])]
+
+
+def test_every_law_carries_the_similarity_pulse_judged_by_lammps(tiny_run):
+    """Each law's similarity value is theory.similarity's at the exact solver's energy; ``agrees``
+    is the LAMMPS limit within the combined 3 sigma, and the note says so in words.  Where the
+    printed coefficient fails on a determined limit, the similarity pulse holds (so this fails if
+    its value were the paper's)."""
+    from analysis.observables import FRONT_FRACTION
+    from theory import registry, similarity
+
+    energy = json.loads((tiny_run / "results/similarity/energy.json").read_text())
+    laws = _laws(tiny_run)
+    assert len(laws) == 18
+    for r in laws:
+        sim, a = r["similarity"], r["asymptotic"]
+        assert {"value", "uncertainty", "energy", "energy_source", "agrees", "note"} <= set(sim)
+        assert sim["energy_source"] == "theory.exact" and sim["energy"] == energy["value"]
+        law = registry.claim(r["claim"])["similarity"]
+        assert sim["value"] == similarity.law(law, energy["value"], energy["sigma"], FRONT_FRACTION)[0]
+        if "value" in a:
+            assert sim["agrees"] == (abs(a["value"] - sim["value"]) <= 3 * np.hypot(a["sigma"], sim["sigma"]))
+            assert sim["note"].endswith(" agrees.") == sim["agrees"]
+        else:
+            assert not sim["agrees"] and "no limit" in sim["note"]
+        assert sim["note"] in r["note"]
+    held = {r["claim"] for r in laws if r["verdict"] == "fail" and r["similarity"]["agrees"]}
+    assert {
+        "pulse.width_coefficient",
+        "pulse.front_coefficient",
+        "pulse.wavelength_coefficient",
+        "pulse.energy_share_limit",
+    } <= held
+
+
+def test_the_energy_from_the_exact_solver_agrees_with_lammps(tiny_run):
+    from analysis.verdicts import lammps_energy
+
+    exact = json.loads((tiny_run / "results/similarity/energy.json").read_text())
+    md = lammps_energy(json.loads((tiny_run / "results/verdicts.json").read_text()))
+    assert md["source"] == "lammps" and exact["source"] == "theory.exact"
+    assert abs(md["value"] - exact["value"]) <= 3 * np.hypot(md["sigma"], exact["sigma"])
+
+
+def test_the_report_names_the_laws_that_hold_and_opens_with_the_verdicts_at_a_glance(tiny_run):
+    from PIL import Image
+
+    from analysis.figures import GLANCE_FIGURE
+
+    records = json.loads((tiny_run / "results/verdicts.json").read_text())
+    png = tiny_run / "results" / GLANCE_FIGURE
+    rows = Image.open(png).text["Description"].removeprefix("rows: ").split(",")
+    assert rows == [r["claim"] for r in records]
+    md = (tiny_run / "results/report.md").read_text()
+    assert md.index(f"({GLANCE_FIGURE})") < md.index("## Findings") < md.index("## Verdicts")
+    assert md.index("| claim | scene") < md.index("## The laws that hold")
+    table = md.split("## The laws that hold")[1].split("\n## ")[0]
+    assert sum(line.startswith("| ") and not line.startswith("| claim") for line in table.splitlines()) == 18
+    assert "The right law: the similarity pulse predicts" in md.split("## The laws that hold")[0]
+    rst = (tiny_run / "results/report_front.rst").read_text()
+    assert rst.index("Verdicts at a glance") < rst.index("Findings") < rst.index("One verdict per claim")
+    assert rst.index("One verdict per claim") < rst.index("The laws that hold")
+
+
+def test_the_window_keeps_each_samples_profile_and_it_converges(tiny_run):
+    from analysis.store import read_window, sample_profiles
+
+    rec = read_window(tiny_run / "results/window/pulse/dt/window.h5")
+    profiles = sample_profiles(rec)
+    assert len(profiles) == len(rec["samples"]["time"]) > 10
+    for t, n, v in profiles:
+        assert n.size == v.size and n[0] < np.interp(t, rec["samples"]["time"], rec["samples"]["rear"])
+    conv = json.loads((tiny_run / "results/window/asymptotics.json").read_text())["profile_convergence"]
+    t, dev = conv["dt"][0], conv["dt"][1]
+    assert t[0] == 10.0 and t[-1] == 1000.0 and dev[-1] < dev[0] / 3
+    assert (tiny_run / "results/window/similarity_convergence.png").stat().st_size > 10_000

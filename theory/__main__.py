@@ -2,6 +2,7 @@
 
     python -m theory claims [--json]     every registry claim: printed, computed, agrees
     python -m theory exact --n N [--json] the exact N-particle chain (units v0, 1/omega)
+    python -m theory energy --n N [--json] the pulse's energy from the exact N-chain (theory.similarity)
 
 Bad arguments give a one-line message and exit code 2.
 """
@@ -47,6 +48,9 @@ def main(argv=None) -> int:
     e = sub.add_parser("exact", help="exact solution of an N-particle chain")
     e.add_argument("--n", type=_positive_int, required=True)
     e.add_argument("--json", action="store_true")
+    g = sub.add_parser("energy", help="the pulse's energy eps from the exact N-chain's rebounds (similarity, step 6)")
+    g.add_argument("--n", type=_positive_int, required=True)
+    g.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
 
     if a.cmd == "claims":
@@ -74,6 +78,17 @@ def main(argv=None) -> int:
                     f"{'agrees  ' if r['agrees'] else 'DIFFERS '} {r['id']:34s} printed {r['printed']} "
                     f"computed {comp.tolist()}"
                 )
+    elif a.cmd == "energy":
+        from .similarity import pulse_energy
+
+        try:
+            out = pulse_energy(a.n)
+        except ValueError as err:
+            p.error(f"--n = {a.n}: {err}")
+        if a.json:
+            print(json.dumps(out))
+        else:
+            print(f"eps = {out['value']!r} +- {out['sigma']:.2g} (one sigma): {out['method']}")
     else:
         from .exact import solve_chain
 
