@@ -33,27 +33,27 @@ CONFIG ?= config.yaml
 WORKDIR ?= .
 
 unlock-stale: $(STAMP)
-	@$(BIN)/python tools/stale_lock.py $(WORKDIR) && $(BIN)/snakemake --unlock --cores 1 -d $(WORKDIR) \
-	  --configfile $(CONFIG) -q all || true
+	@$(BIN)/python tools/stale_lock.py "$(WORKDIR)" && $(BIN)/snakemake --unlock --cores 1 -d "$(WORKDIR)" \
+	  --configfile "$(CONFIG)" -q all || true
 
 run: $(STAMP) unlock-stale
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) --configfile $(CONFIG)
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
 # (about 3 min on 2 cores), in long/results/ so that the default results stay.
 run-long: $(STAMP)
-	$(SNAKEMAKE) $(SNAKEFLAGS) --directory $(WORKDIR)/long --configfile $(abspath $(CONFIG)) --config preset=long
+	$(SNAKEMAKE) $(SNAKEFLAGS) --directory "$(WORKDIR)/long" --configfile "$$(realpath "$(CONFIG)")" --config preset=long
 
 # Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run), and
 # the verdicts at every preset (results/tradeoff_verdicts.json), then the report with them.
 # Every target takes CONFIG= (a config file) and WORKDIR= (where results/ goes).
 tradeoff: $(STAMP)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) tradeoff tradeoff_verdicts --configfile $(CONFIG)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d $(WORKDIR) --forcerun report --configfile $(CONFIG)
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" tradeoff tradeoff_verdicts --configfile "$(CONFIG)"
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --forcerun report --configfile "$(CONFIG)"
 
 # The HTML report of the last run (figures and provenance), after make run.
 report: $(STAMP)
-	$(BIN)/snakemake --cores 1 -d $(WORKDIR) --report $(abspath $(WORKDIR))/results/report.html --configfile $(CONFIG)
+	$(BIN)/snakemake --cores 1 -d "$(WORKDIR)" --report "$$(realpath "$(WORKDIR)")/results/report.html" --configfile "$(CONFIG)"
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
@@ -68,7 +68,7 @@ lint: $(STAMP)
 	$(BIN)/ruff format --check .
 
 clean:
-	rm -rf $(WORKDIR)/results $(WORKDIR)/long $(WORKDIR)/.snakemake
+	rm -rf "$(WORKDIR)/results" "$(WORKDIR)/long" "$(WORKDIR)/.snakemake"
 
 # The workflow through SLURM: installs Debian's SLURM, runs a one-node cluster on
 # localhost, compares with a local run, and stops every daemon it started.

@@ -3,9 +3,11 @@
 # defines the default target.  See README.md.
 import json
 import os
+import shlex
 import sys
 from pathlib import Path
 
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -15,7 +17,7 @@ os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.
 
 from analysis.figures import FIGURES, GLANCE_FIGURE, WINDOW_FIGURES, law_claims, limit_figure
 from analysis.report import caption_name
-from pipeline.config import check_config, check_config_files
+from pipeline.config import ConfigError, check_config, check_config_files
 from pipeline.runs import run_scene, tradeoff_run, window_cases, window_job_atom_steps, window_run
 from pipeline.scenes import SPACINGS, chain_lengths
 from lammps_inputs.chain import DUMP_FILES
@@ -28,10 +30,16 @@ if not workflow.overwrite_configfiles:
     configfile: os.path.join(workflow.basedir, "config.yaml")  # also with --directory elsewhere
 
 
-check_config_files(workflow.configfiles)  # a key given twice: both lines named
-# The schema, then messages that name key, value and allowed range; the checks that solve
-# exact chains run in the main process only, not again in every job.
-check_config(config, with_theory=workflow.is_main_process)
+# A refused config is printed as its message alone (key, value and allowed range), without a
+# Python traceback, and nothing runs.
+try:
+    check_config_files(workflow.configfiles)  # a key given twice: both lines named
+    # The schema, then messages that name key, value and allowed range; the checks that solve
+    # exact chains run in the main process only, not again in every job.
+    check_config(config, with_theory=workflow.is_main_process)
+except ConfigError as e:
+    print(e, file=sys.stderr)
+    sys.exit(1)
 
 SCENES = sorted(config["scenes"])
 

@@ -12,6 +12,7 @@ properties:
   max_atom_steps:
     type: number
     minimum: 1000000
+    maximum: 1.0e+16
     description: "ceiling of the config's estimated cost in atom-steps (every run at dt and 2 dt); default 1e11, about 22 core-minutes at 13 ns per atom-step"
   lammps:
     type: object
@@ -26,10 +27,14 @@ properties:
         description: "trajectory dumps: binary float64 (default, exact and fast) or 17-digit text"
   preset:
     type: string
+    pattern: "^[a-z][a-z0-9_]*$"
     description: the entry of presets that gives every scene its omega_dt
   presets:
     type: object
     minProperties: 1
+    # A preset's name becomes a directory (results/presets/NAME) and a word of shell commands:
+    # an identifier, never a path or shell syntax.
+    propertyNames: {pattern: "^[a-z][a-z0-9_]*$", maxLength: 40}
     additionalProperties:
       type: object
       additionalProperties: false
@@ -84,7 +89,7 @@ properties:
       omega_t: {$ref: "#/definitions/window_omega_t"}
       samples_per_decade: {type: integer, minimum: 4, maximum: 40, description: "pulse samples per decade of omega t"}
       flyoff_n: {$ref: "#/definitions/window_flyoff_n"}
-      run_beyond: {type: number, exclusiveMinimum: 0,
+      run_beyond: {type: number, exclusiveMinimum: 0, maximum: 1000,
                    description: "each fly-off chain runs to omega t = N + run_beyond * N^(1/3)"}
   similarity:
     type: object
@@ -111,13 +116,13 @@ properties:
 
 x-common: &common
   why: {type: string, description: why this chain, run and output are enough}
-  k: {type: number, exclusiveMinimum: 0, description: contact stiffness (lj units)}
-  m: {type: number, exclusiveMinimum: 0, description: particle mass (lj units)}
-  d: {type: number, exclusiveMinimum: 0, description: particle spacing (lj units)}
-  v0: {type: number, exclusiveMinimum: 0, description: impact speed (lj units)}
+  k: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: contact stiffness (lj units)}
+  m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: particle mass (lj units)}
+  d: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: particle spacing (lj units)}
+  v0: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: impact speed (lj units)}
   contact_model: {enum: [bond, pair], description: one-sided bond (lepton) or pair harmonic/cut}
   omega_dt: {type: number, exclusiveMinimum: 0, description: "time step in units of 1/omega (default: the preset's)"}
-  thermo_interval: {type: number, exclusiveMinimum: 0, description: time between thermo rows, 1/omega}
+  thermo_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7, description: time between thermo rows, 1/omega}
 
 definitions:
   window_omega_t: {type: number, minimum: 1000, maximum: 1000000,
@@ -137,8 +142,8 @@ definitions:
     required: [n, omega_t_end, particles]
     properties:
       n: {type: integer, minimum: 1, maximum: 2000, description: "chain length (the exact solver's reach)"}
-      omega_t_end: {type: number, exclusiveMinimum: 0}
-      particles: {type: integer, minimum: 1, description: "particles 1..particles are compared"}
+      omega_t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
+      particles: {type: integer, minimum: 1, maximum: 2000, description: "particles 1..particles are compared"}
   ten_particle:
     type: object
     additionalProperties: false
@@ -146,8 +151,8 @@ definitions:
     properties:
       <<: *common
       n: {type: integer, minimum: 1, const: 10, description: "the claims n10.* are about a 10-particle chain"}
-      omega_t_end: {type: number, exclusiveMinimum: 0, description: run length in units of 1/omega}
-      frame_interval: {type: number, exclusiveMinimum: 0, description: time between dumped frames, 1/omega}
+      omega_t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7, description: run length in units of 1/omega}
+      frame_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7, description: time between dumped frames, 1/omega}
   short_chains:
     type: object
     additionalProperties: false
@@ -155,8 +160,8 @@ definitions:
     properties:
       <<: *common
       n: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 200}}
-      omega_t_end: {type: number, exclusiveMinimum: 0}
-      frame_interval: {type: number, exclusiveMinimum: 0}
+      omega_t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7}
+      frame_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7}
   pulse:
     type: object
     additionalProperties: false
@@ -164,13 +169,13 @@ definitions:
                fit_range, rebound_fit_range]
     properties:
       <<: *common
-      n: {type: integer, minimum: 1}
-      omega_t_end: {type: number, exclusiveMinimum: 0}
-      frame_times: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0},
+      n: {type: integer, minimum: 1, maximum: 1000000}
+      omega_t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7}
+      frame_times: {type: array, minItems: 1, maxItems: 1000, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7},
                     description: the instants (1/omega) at which the pulse profile is dumped}
-      fit_range: {type: array, minItems: 2, maxItems: 2, items: {type: number},
+      fit_range: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0e+7},
                   description: "omega t range of the power-law fits of a, lambda, front, rear, K_f"}
-      rebound_fit_range: {type: array, minItems: 2, maxItems: 2, items: {type: integer},
+      rebound_fit_range: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 1, maximum: 1000000},
                           description: "particle range n of the fit of v(n)"}
   flyoff:
     type: object
@@ -178,6 +183,6 @@ definitions:
     required: [why, n, k, m, d, v0, contact_model, run_beyond]
     properties:
       <<: *common
-      n: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
-      run_beyond: {type: number, exclusiveMinimum: 0,
+      n: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 1000000}}
+      run_beyond: {type: number, exclusiveMinimum: 0, maximum: 1000,
                    description: "each N-chain runs to omega t = N + run_beyond * N^(1/3)"}

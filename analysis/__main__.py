@@ -82,22 +82,32 @@ def parser() -> argparse.ArgumentParser:
 
 
 def cmd_store(a) -> None:
-    """Each run directory's dump and log into its run.h5 (rules store_{scene})."""
-    from .store import store_run
+    """Each run directory's dump and log into its run.h5 (rules store_{scene}).  A dump or log
+    that is cut or damaged is removed with its partner, so that the next run simulates the chain
+    again instead of finding its inputs up to date."""
+    from .binary_dump import BinaryDumpError
+    from .store import IncompleteRunError, RejectedRunError, store_run
 
     for d in a.rundirs:
         meta = json.loads((d / "scene.json").read_text())
         dump = next(p for p in (d / "chain.bin", d / "chain.dump") if p.exists())
-        store_run(
-            dump,
-            d / "lammps.log",
-            d / "chain.in",
-            meta["name"],
-            meta["scene"],
-            meta["config_sha256"],
-            d / "run.h5",
-            spacing=meta["spacing"],
-        )
+        try:
+            store_run(
+                dump,
+                d / "lammps.log",
+                d / "chain.in",
+                meta["name"],
+                meta["scene"],
+                meta["config_sha256"],
+                d / "run.h5",
+                spacing=meta["spacing"],
+            )
+        except (IncompleteRunError, BinaryDumpError) as e:
+            for f in (dump, d / "lammps.log"):
+                f.unlink(missing_ok=True)
+            raise RejectedRunError(
+                f"{e}; removed {dump} and its log, so that the next run simulates it again"
+            ) from None
 
 
 def cmd_compare(a) -> None:
@@ -257,16 +267,18 @@ def main(argv=None) -> int:
 
 
 def run(argv=None) -> int:
-    """main, with a record that cannot be read removed (so the next run rebuilds it) and named."""
-    from .store import CorruptRecordError
+    """main, with a record that cannot be read, or a dump that is refused, removed (so the next run
+    rebuilds it) and named."""
+    from .store import CorruptRecordError, RejectedRunError
 
     try:
         return main(argv)
     except CorruptRecordError as e:
-        path = Path(str(e).split(":")[0])
-        if path.exists():
-            path.unlink()
+        e.path.unlink(missing_ok=True)
         print(f"python -m analysis: {e}; removed it, so that the next run rebuilds it", file=sys.stderr)
+        return 1
+    except RejectedRunError as e:
+        print(f"python -m analysis: {e}", file=sys.stderr)
         return 1
 
 

@@ -46,8 +46,16 @@ class IncompleteRunError(RuntimeError):
     """A dump or log holds fewer frames or steps than the input asked for (a cut or killed run)."""
 
 
+class RejectedRunError(RuntimeError):
+    """A run's dump and log were refused and removed, so that the next run simulates it again."""
+
+
 class CorruptRecordError(RuntimeError):
-    """An HDF5 record cannot be read (a cut or damaged file)."""
+    """An HDF5 record cannot be read or fails its checksums (a cut or damaged file): ``path``."""
+
+    def __init__(self, path, why: str):
+        self.path = Path(path)
+        super().__init__(f"{path}: {why}")
 
 
 def energy_drift_limit(omega_dt: float) -> float:
@@ -64,18 +72,48 @@ def sha256(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+def array_digest(values: np.ndarray) -> str:
+    """sha256 of an array's float64 bytes in C order, with its shape: what a stored array must match."""
+    a = np.ascontiguousarray(values, dtype=np.float64)
+    return hashlib.sha256(repr(a.shape).encode() + a.tobytes()).hexdigest()
+
+
+def _attrs_digest(attrs: dict) -> str:
+    """sha256 of a record's attributes as stored (strings and numbers), in key order."""
+    items = sorted((k, v if isinstance(v, str) else repr(v)) for k, v in attrs.items() if k != "attrs_sha256")
+    return hashlib.sha256(json.dumps(items).encode()).hexdigest()
+
+
 def _write_h5(out: Path, datasets: dict, attrs: dict) -> None:
     """Write float64 datasets {name: (values, units)} and attributes atomically: a failed
-    write never replaces an existing file."""
+    write never replaces an existing file.  Every dataset carries the sha256 of its values and
+    the file that of its attributes, verified on every read (_verified): a flipped bit anywhere
+    in a stored number is caught, not used."""
     out = Path(out)
     tmp = out.with_name(out.name + ".tmp")
     with h5py.File(tmp, "w") as f:
         for name, (values, units) in datasets.items():
-            ds = f.create_dataset(name, data=np.asarray(values, dtype=np.float64))
+            a = np.asarray(values, dtype=np.float64)
+            ds = f.create_dataset(name, data=a)
             ds.attrs["units"] = units
-        for key, val in attrs.items():
-            f.attrs[key] = json.dumps(val) if isinstance(val, (dict, list)) else val
+            ds.attrs["sha256"] = array_digest(a)
+        stored = {key: json.dumps(val) if isinstance(val, (dict, list)) else val for key, val in attrs.items()}
+        for key, val in stored.items():
+            f.attrs[key] = val
+        f.attrs["attrs_sha256"] = _attrs_digest({k: _attr_value(f.attrs[k]) for k in stored})
     os.replace(tmp, out)
+
+
+def _attr_value(val):
+    return val.item() if hasattr(val, "item") else val
+
+
+def _verified(ds, path: Path) -> np.ndarray:
+    """A dataset's values, after checking them against the sha256 stored with them."""
+    values = ds[()]
+    if array_digest(values) != ds.attrs.get("sha256"):
+        raise CorruptRecordError(path, f"dataset {ds.name} does not match its checksum (a damaged record)")
+    return values
 
 
 def write_run_record(out: Path, data: dict, attrs: dict) -> None:
@@ -90,29 +128,37 @@ def _open(path: Path):
     try:
         return h5py.File(path, "r")
     except OSError as e:
-        raise CorruptRecordError(f"{path}: not a readable HDF5 record ({e})") from None
+        raise CorruptRecordError(path, f"not a readable HDF5 record ({e})") from None
 
 
 def read_run(path: Path) -> dict:
     """Datasets as float64 arrays, attributes decoded (JSON ones into dicts)."""
     try:
         with _open(path) as f:
-            run = {name: f[name][()] for name in ("time", "displacement", "velocity")}
+            run = {name: _verified(f[name], path) for name in ("time", "displacement", "velocity")}
             run["units"] = {name: f[name].attrs["units"] for name in UNITS}
-            run["thermo"] = {name: ds[()] for name, ds in f["thermo"].items()} if "thermo" in f else {}
-            run["attrs"] = _attrs(f)
-    except (KeyError, OSError) as e:
-        raise CorruptRecordError(f"{path}: an incomplete record ({e})") from None
+            run["thermo"] = {name: _verified(ds, path) for name, ds in f["thermo"].items()} if "thermo" in f else {}
+            run["attrs"] = _attrs(f, path)
+    except CorruptRecordError:
+        raise
+    except Exception as e:  # a damaged file fails in h5py in many ways: each means the same
+        raise CorruptRecordError(path, f"an incomplete record ({type(e).__name__}: {e})") from None
     return run
 
 
-def _attrs(f) -> dict:
-    """A record's attributes, JSON ones decoded into dicts and lists."""
+def _attrs(f, path: Path) -> dict:
+    """A record's attributes, checked against their sha256, JSON ones decoded into dicts and lists."""
+    raw = {key: _attr_value(val) for key, val in f.attrs.items() if key != "attrs_sha256"}
+    if _attrs_digest(raw) != f.attrs.get("attrs_sha256"):
+        raise CorruptRecordError(path, "its attributes do not match their checksum (a damaged record)")
     attrs = {}
-    for key, val in f.attrs.items():
+    for key, val in raw.items():
         if isinstance(val, str) and val[:1] in "{[":
-            val = json.loads(val)
-        attrs[key] = val.item() if hasattr(val, "item") else val
+            try:
+                val = json.loads(val)
+            except json.JSONDecodeError as e:
+                raise CorruptRecordError(path, f"attribute {key} is not valid JSON ({e})") from None
+        attrs[key] = val
     return attrs
 
 
@@ -265,10 +311,12 @@ def read_window(path: Path) -> dict:
     try:
         with _open(path) as f:
             for group in ("rebound", "samples", "profile", "final", "atoms"):
-                rec[group] = {name: ds[()] for name, ds in f[group].items()}
-            rec["attrs"] = _attrs(f)
-    except (KeyError, OSError) as e:
-        raise CorruptRecordError(f"{path}: an incomplete record ({e})") from None
+                rec[group] = {name: _verified(ds, path) for name, ds in f[group].items()}
+            rec["attrs"] = _attrs(f, path)
+    except CorruptRecordError:
+        raise
+    except Exception as e:  # as in read_run
+        raise CorruptRecordError(path, f"an incomplete record ({type(e).__name__}: {e})") from None
     return rec
 
 

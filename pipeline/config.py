@@ -61,6 +61,12 @@ SAMPLED_ROUNDING = 5e-5
 SAMPLING_SHARE = 0.5
 #: Points a fitted law needs inside its range (thermo rows of K_f and of the forward energy).
 MIN_FIT_ROWS = 20
+#: The most values a config may expand to (YAML aliases can nest exponentially): a config of
+#: this workflow has a few hundred, and the check's own walk stops here.
+MAX_CONFIG_VALUES = 100_000
+#: The largest record one run may write (frames x particles x 2 float64 arrays): the dump,
+#: MDAnalysis and the HDF5 store each hold it in memory once.
+MAX_RECORD_BYTES = 2.0e9
 
 
 class Problem(NamedTuple):
@@ -193,13 +199,44 @@ def _schema_message(err: jsonschema.ValidationError, key: str) -> str:
         return f"{key} = {value!r} has {len(value)} entries; allowed: at least {s['minItems']}"
     if v == "type":
         return f"{key} = {value!r} has the wrong type; expected {s['type']}"
+    if v in ("pattern", "maxLength"):
+        what = "the name" if "propertyNames" in err.schema_path else "the value"
+        return (
+            f"{key}: {what} {value!r} is not an identifier; allowed: names matching {s.get('pattern', '')!r}"
+            + (f" of at most {s['maxLength']} characters" if "maxLength" in s else "")
+            + " (it becomes a directory and a word of shell commands)"
+        )
     return f"{key} = {value!r}: {err.message}"
 
 
-def _physics_messages(name: str, sc: dict, with_theory: bool = True) -> list[Problem]:
-    coarse = SPACINGS["2dt"]  # the error estimate reruns every scene at twice its step
+def _order_messages(key: str, sc: dict) -> list[Problem]:
+    """Ranges given backwards, and a frame interval longer than the run: plain arithmetic."""
     msgs = []
+    for name in ("fit_range", "rebound_fit_range"):
+        if name in sc and not sc[name][0] < sc[name][1]:
+            msgs.append(
+                Problem(
+                    f"{key}.{name}",
+                    f"{key}.{name} = {sc[name]!r}: the range runs backwards or is empty; allowed [lo, hi] with lo < hi",
+                )
+            )
+    if "frame_interval" in sc and sc["frame_interval"] > sc["omega_t_end"]:
+        msgs.append(
+            Problem(
+                f"{key}.frame_interval",
+                f"{key}.frame_interval = {sc['frame_interval']!r} is longer than the run (omega_t_end = "
+                f"{sc['omega_t_end']!r}); allowed range [omega_dt, omega_t_end]",
+            )
+        )
+    return msgs
+
+
+def _physics_messages(name: str, sc: dict) -> list[Problem]:
+    coarse = SPACINGS["2dt"]  # the error estimate reruns every scene at twice its step
     key = f"scenes.{name}"
+    msgs = _order_messages(key, sc)
+    if msgs:
+        return msgs
     odt = sc["omega_dt"]
     if odt >= VERLET_LIMIT:
         msgs.append(
@@ -253,8 +290,6 @@ def _physics_messages(name: str, sc: dict, with_theory: bool = True) -> list[Pro
                     f"range (0, {(hi - lo) / (MIN_FIT_ROWS - 1):.4g}]",
                 )
             )
-    if not msgs and with_theory:
-        msgs += requirement_messages(name, key, sc)
     return msgs
 
 
@@ -436,6 +471,38 @@ def atom_steps(config: dict) -> dict:
     return est
 
 
+def record_bytes(kind: str, scene: dict, n: int) -> float:
+    """Bytes of one run's record: frames x particles x 2 float64 arrays (positions, velocities)."""
+    if "frame_times" in scene:
+        frames = len(scene["frame_times"]) + 1
+    elif "frame_interval" in scene:
+        frames = run_length(kind, scene, n) / max(scene["frame_interval"], scene["omega_dt"]) + 1
+    else:
+        frames = 2
+    return frames * n * 16.0
+
+
+def memory_messages(config: dict) -> list[Problem]:
+    """Refuse a run whose record would exceed MAX_RECORD_BYTES, before anything allocates it."""
+    msgs = []
+    for name in config["scenes"]:
+        sc = resolved_scene(config, name)
+        worst = max(chain_lengths(sc), key=lambda n: record_bytes(name, sc, n))
+        size = record_bytes(name, sc, worst)
+        if size > MAX_RECORD_BYTES:
+            what = "frame_interval" if "frame_interval" in sc else "n"
+            msgs.append(
+                Problem(
+                    f"scenes.{name}.{what}",
+                    f"scenes.{name}.{what} = {sc[what]!r}: the {worst}-particle run would store {size:.3g} bytes of "
+                    f"frames (omega_t_end = {sc.get('omega_t_end', run_length(name, sc, worst))!r}); allowed: at "
+                    f"most {MAX_RECORD_BYTES:.3g} bytes a run, so fewer frames (a longer frame_interval) or a "
+                    f"shorter run",
+                )
+            )
+    return msgs
+
+
 def cost_messages(config: dict) -> list[Problem]:
     """Refuse a config whose estimated cost exceeds max_atom_steps, stating atom-steps and hours."""
     limit = config.get("max_atom_steps", MAX_ATOM_STEPS)
@@ -455,13 +522,38 @@ def cost_messages(config: dict) -> list[Problem]:
     return [Problem("max_atom_steps", text)]
 
 
+def _size_problem(config) -> list[Problem]:
+    """A config that expands to more than MAX_CONFIG_VALUES values (an alias bomb): found by a
+    walk that stops at that count, so that no later check walks it whole."""
+    stack, count = [config], 0
+    while stack:
+        value = stack.pop()
+        count += 1
+        if count > MAX_CONFIG_VALUES:
+            return [
+                Problem(
+                    "(top level)",
+                    f"(top level): the config expands to more than {MAX_CONFIG_VALUES} values (YAML aliases "
+                    f"nested into each other?); allowed: at most {MAX_CONFIG_VALUES}",
+                )
+            ]
+        if isinstance(value, dict):
+            stack.extend(value.keys())
+            stack.extend(value.values())
+        elif isinstance(value, list):
+            stack.extend(value)
+    return []
+
+
 def check_config(config: dict, with_theory: bool = True) -> None:
     """Raise ConfigError listing every bad value; return None when the config is valid.
 
-    ``with_theory=False`` leaves out the checks that solve exact chains and build g(x) (a
+    The order keeps the check bounded: the config's size, non-finite numbers, the schema (every
+    range), the checks of plain arithmetic and the cost and memory guards, and only then the
+    checks that solve exact chains and build g(x).  ``with_theory=False`` leaves those out (a
     scene's needs, the tradeoff's cases): the Snakefile runs them once, in the main process,
     not again in every job that parses it."""
-    msgs = _non_finite(config)
+    msgs = _size_problem(config) or _non_finite(config)
     if msgs:
         raise ConfigError(msgs)
     validator = _Validator(load_schema())
@@ -474,11 +566,14 @@ def check_config(config: dict, with_theory: bool = True) -> None:
         )
     if not msgs:
         for name in config["scenes"]:
-            msgs += _physics_messages(name, resolved_scene(config, name), with_theory)
-        if "tradeoff" in config and with_theory:
-            msgs += _tradeoff_messages(config)
+            msgs += _physics_messages(name, resolved_scene(config, name))
     if not msgs:
-        msgs += cost_messages(config)
+        msgs += cost_messages(config) + memory_messages(config)
+    if not msgs and with_theory:
+        for name in config["scenes"]:
+            msgs += requirement_messages(name, f"scenes.{name}", resolved_scene(config, name))
+        if "tradeoff" in config:
+            msgs += _tradeoff_messages(config)
     if msgs:
         raise ConfigError(msgs)
 

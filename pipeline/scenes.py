@@ -54,6 +54,9 @@ def full_chain_length(t: float) -> int:
 def sampling_error(n: int, frame_interval: float, t_end: float) -> float:
     """Largest error of the frame-interpolated observables (t*, particle 2's detachment, eta_n(t*))
     when the exact n-chain is sampled every ``frame_interval``, as a run's frames would be."""
+    # The observables all happen before the last detachment: sampling beyond it adds nothing
+    # (and a long run's frames would not fit in memory).
+    t_end = min(t_end, solve_chain(n).last_detachment + 1.0)
     times = np.arange(0.0, t_end + 1e-9, frame_interval)
     sol = solve_chain(n, times=times)
     run = {"time": times, "displacement": sol.displacements, "velocity": sol.velocities}

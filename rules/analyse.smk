@@ -20,7 +20,7 @@ rule store_ten_particle:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis store {params.dirs} > {log} 2>&1"
+        "python -m analysis store {params.dirs:q} > {log:q} 2>&1"
 
 
 rule store_short_chains:
@@ -39,7 +39,7 @@ rule store_short_chains:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis store {params.dirs} > {log} 2>&1"
+        "python -m analysis store {params.dirs:q} > {log:q} 2>&1"
 
 
 rule store_pulse:
@@ -58,7 +58,7 @@ rule store_pulse:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis store {params.dirs} > {log} 2>&1"
+        "python -m analysis store {params.dirs:q} > {log:q} 2>&1"
 
 
 rule store_flyoff:
@@ -77,7 +77,7 @@ rule store_flyoff:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis store {params.dirs} > {log} 2>&1"
+        "python -m analysis store {params.dirs:q} > {log:q} 2>&1"
 
 
 rule compare:
@@ -94,7 +94,7 @@ rule compare:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis compare {wildcards.scene} {output} {input} > {log} 2>&1"
+        "python -m analysis compare {wildcards.scene:q} {output:q} {input:q} > {log:q} 2>&1"
 
 
 # One plot rule per scene: each draws its paper figures with theory overlaid.
@@ -114,7 +114,7 @@ rule plot_ten_particle:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot ten_particle results/ten_particle {input} > {log} 2>&1"
+        "python -m analysis plot ten_particle results/ten_particle {input:q} > {log:q} 2>&1"
 
 
 rule plot_short_chains:
@@ -131,7 +131,7 @@ rule plot_short_chains:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot short_chains results/short_chains {input} > {log} 2>&1"
+        "python -m analysis plot short_chains results/short_chains {input:q} > {log:q} 2>&1"
 
 
 rule plot_pulse:
@@ -149,7 +149,7 @@ rule plot_pulse:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot pulse results/pulse {input.runs} --energy {input.energy:q} > {log} 2>&1"
+        "python -m analysis plot pulse results/pulse {input.runs:q} --energy {input.energy:q} > {log:q} 2>&1"
 
 
 rule plot_flyoff:
@@ -166,4 +166,4 @@ rule plot_flyoff:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot flyoff results/flyoff {input} > {log} 2>&1"
+        "python -m analysis plot flyoff results/flyoff {input:q} > {log:q} 2>&1"

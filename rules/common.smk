@@ -7,21 +7,29 @@ TR_RUN = "results/tradeoff/{case}/dt{odt}"
 
 def lammps_launcher(wildcards, resources):
     """On a cluster the profile sets resources.mpi (srun): LAMMPS starts through it; locally
-    the config's lammps.command (lmp, or mpirun -np 2 lmp from the MPICH wheel)."""
+    the config's lammps.command (lmp, or mpirun -np 2 lmp from the MPICH wheel).  Its words, each
+    quoted into the shell command: a command and its arguments, never shell syntax."""
     mpi = getattr(resources, "mpi", "")
     if mpi:
-        return f"{mpi} -n {resources.tasks} lmp"
-    return config["lammps"]["command"]
+        return [*shlex.split(mpi), "-n", str(resources.tasks), "lmp"]
+    return shlex.split(config["lammps"]["command"])
+
+
+def inside_workdir(path):
+    """``path`` when it resolves inside the work directory; a clear error otherwise."""
+    if not Path(path).resolve().is_relative_to(Path.cwd().resolve()):
+        raise WorkflowError(f"{path} resolves outside the work directory {Path.cwd()}: refused")
+    return path
 
 
 # The two steps of every LAMMPS run (scenes and tradeoff alike): write its input from the
 # run's JSON, then run it.  On failure LAMMPS's own message (in lammps.log, an output
 # Snakemake deletes) goes to the rule's log and to the error Snakemake prints.
-LAMMPS_INPUT_SHELL = "python -m lammps_inputs {params.meta:q} $(dirname {output.inp}) > {log} 2>&1"
+LAMMPS_INPUT_SHELL = 'python -m lammps_inputs {params.meta:q} "$(dirname {output.inp:q})" > {log:q} 2>&1'
 SIMULATE_SHELL = (
-    "cd $(dirname {input.inp})"
-    " && {{ {params.lmp} -in chain.in -log lammps.log -screen none > $OLDPWD/{log} 2>&1"
-    " || {{ tail -n 20 lammps.log 2>/dev/null | tee -a $OLDPWD/{log} >&2; exit 1; }}; }}"
+    'cd "$(dirname {input.inp:q})"'
+    ' && {{ {params.lmp:q} -in chain.in -log lammps.log -screen none > "$OLDPWD"/{log:q} 2>&1'
+    ' || {{ tail -n 20 lammps.log 2>/dev/null | tee -a "$OLDPWD"/{log:q} >&2; exit 1; }}; }}'
 )
 
 DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]

@@ -5,7 +5,9 @@ PRESET_RUNS = sorted(p for p, v in config["presets"].items() if "window" not in 
 
 
 def preset_workdir(preset):
-    return f"results/presets/{preset}"
+    """The preset's own work directory; its name is an identifier (the schema), checked here again
+    so that no name can place a run outside the work directory."""
+    return inside_workdir(f"results/presets/{preset}")
 
 
 rule preset_verdicts:
@@ -14,6 +16,7 @@ rule preset_verdicts:
     params:
         config=lambda wc: json.dumps({**config, "preset": wc.preset}, sort_keys=True),
         snakefile=workflow.main_snakefile,
+        workdir=lambda wc: preset_workdir(wc.preset),
     log:
         "results/presets/logs/{preset}.txt",
     benchmark:
@@ -24,11 +27,11 @@ rule preset_verdicts:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "mkdir -p results/presets/{wildcards.preset}"
-        " && printf '%s' {params.config:q} > results/presets/{wildcards.preset}/config.json"
-        " && snakemake -s {params.snakefile} -d results/presets/{wildcards.preset} --cores {threads}"
-        " --rerun-incomplete results/verdicts.json --configfile results/presets/{wildcards.preset}/config.json"
-        " > {log} 2>&1"
+        "mkdir -p {params.workdir:q}"
+        " && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
+        " && snakemake -s {params.snakefile:q} -d {params.workdir:q} --cores {threads:q}"
+        " --rerun-incomplete results/verdicts.json --configfile {params.workdir:q}/config.json"
+        " > {log:q} 2>&1"
 
 
 rule tradeoff_verdicts:
@@ -38,8 +41,9 @@ rule tradeoff_verdicts:
         json="results/tradeoff_verdicts.json",
         png=report("results/tradeoff_pareto.png", category="tradeoff"),
     params:
-        runs=" ".join(f"{p}={preset_workdir(p)}" for p in PRESET_RUNS),
+        runs=[f"{p}={preset_workdir(p)}" for p in PRESET_RUNS],
         presets=json.dumps(config["presets"]),
+        default=config["preset"],
     log:
         "results/logs/tradeoff_verdicts.txt",
     benchmark:
@@ -49,5 +53,5 @@ rule tradeoff_verdicts:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis tradeoff-verdicts {output.json} {output.png} --runs {params.runs}"
-        " --presets {params.presets:q} --default {config[preset]} > {log} 2>&1"
+        "python -m analysis tradeoff-verdicts {output.json:q} {output.png:q} --runs {params.runs:q}"
+        " --presets {params.presets:q} --default {params.default:q} > {log:q} 2>&1"

@@ -11,8 +11,8 @@ rule verdicts:
         json="results/verdicts.json",
         laws="results/limits/laws.json",
     params:
-        window=lambda wc, input: f"--window {input.window[0]}" if WINDOW_CASES else "",
-        energy=lambda wc, input: f"--energy {input.energy[0]}" if LAW_CLAIMS else "",
+        window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
+        energy=lambda wc, input: ["--energy", input.energy[0]] if LAW_CLAIMS else [],
     log:
         "results/logs/verdicts.txt",
     benchmark:
@@ -22,8 +22,8 @@ rule verdicts:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis verdicts {output.json} {output.laws} --scene-verdicts {input.scenes}"
-        " {params.window} {params.energy} > {log} 2>&1"
+        "python -m analysis verdicts {output.json:q} {output.laws:q} --scene-verdicts {input.scenes:q}"
+        " {params.window:q} {params.energy:q} > {log:q} 2>&1"
 
 
 rule limit_figures:
@@ -41,7 +41,7 @@ rule limit_figures:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis limit-figures {input} results/limits > {log} 2>&1"
+        "python -m analysis limit-figures {input:q} results/limits > {log:q} 2>&1"
 
 
 rule glance:
@@ -77,12 +77,12 @@ rule report:
     params:
         figures=scene_figures(SCENES),
         limits=LIMIT_FIGURES,
-        tradeoff=lambda wc, input: f"--tradeoff {input.tradeoff[0]} --presets {json.dumps(config['presets'])!r}"
-        if TR_CASES else "",
-        window=lambda wc, input: f"--window {input.window[0]}" if WINDOW_CASES else "",
+        tradeoff=lambda wc, input: ["--tradeoff", input.tradeoff[0], "--presets", json.dumps(config["presets"])]
+        if TR_CASES else [],
+        window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
         # The verdicts at every preset once make tradeoff has made them: a parameter, not an
         # input, so that make run never starts the preset runs.
-        presets="--presets-table results/tradeoff_verdicts.json" if os.path.exists("results/tradeoff_verdicts.json") else "",
+        presets=["--presets-table", "results/tradeoff_verdicts.json"] if os.path.exists("results/tradeoff_verdicts.json") else [],
     log:
         "results/logs/report.txt",
     benchmark:
@@ -92,6 +92,6 @@ rule report:
         mem_mb=500,
         cpus_per_task=1,
     shell:
-        "python -m analysis report {input.verdicts} {output.md} {output.rst} --captions results/captions"
-        " --scenes {input.scenes} --figures {params.figures} --limit-figures {params.limits}"
-        " {params.tradeoff} {params.window} {params.presets} > {log} 2>&1"
+        "python -m analysis report {input.verdicts:q} {output.md:q} {output.rst:q} --captions results/captions"
+        " --scenes {input.scenes:q} --figures {params.figures:q} --limit-figures {params.limits:q}"
+        " {params.tradeoff:q} {params.window:q} {params.presets:q} > {log:q} 2>&1"

@@ -58,7 +58,7 @@ rule tradeoff_store_ten_particle:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis store {params.dirs} > {log} 2>&1"
+        "python -m analysis store {params.dirs:q} > {log:q} 2>&1"
 
 
 rule tradeoff_store_rebound:
@@ -77,7 +77,7 @@ rule tradeoff_store_rebound:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis store {params.dirs} > {log} 2>&1"
+        "python -m analysis store {params.dirs:q} > {log:q} 2>&1"
 
 
 rule tradeoff:
@@ -87,7 +87,7 @@ rule tradeoff:
         json="results/tradeoff.json",
         png=report("results/tradeoff.png", category="tradeoff"),
     params:
-        cases=" ".join(f"{c}={config['tradeoff']['cases'][c]['particles']}" for c in TR_CASES),
+        cases=[f"{c}={config['tradeoff']['cases'][c]['particles']}" for c in TR_CASES],
     log:
         "results/logs/tradeoff.txt",
     benchmark:
@@ -97,5 +97,5 @@ rule tradeoff:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis tradeoff {output.json} {output.png} --cases {params.cases}"
-        " --runs {input} > {log} 2>&1"
+        "python -m analysis tradeoff {output.json:q} {output.png:q} --cases {params.cases:q}"
+        " --runs {input:q} > {log:q} 2>&1"

@@ -17,7 +17,7 @@ rule window_run:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis window {params.run:q} {output} > {log} 2>&1"
+        "python -m analysis window {params.run:q} {output:q} > {log:q} 2>&1"
 
 
 rule asymptotics:
@@ -38,5 +38,5 @@ rule asymptotics:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis asymptotics {output.json} results/window {input.runs} --why {params.why:q}"
-        " --energy {input.energy:q} > {log} 2>&1"
+        "python -m analysis asymptotics {output.json:q} results/window {input.runs:q} --why {params.why:q}"
+        " --energy {input.energy:q} > {log:q} 2>&1"

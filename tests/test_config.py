@@ -45,7 +45,7 @@ def test_n_below_one(config):
 @pytest.mark.parametrize("value", [0.0, -1.0])
 def test_non_positive_k_m_dt(config, key, value):
     scene(config)[key] = value
-    refused(config, f"scenes.ten_particle.{key} = {value}", "allowed range (0, inf)")
+    refused(config, f"scenes.ten_particle.{key} = {value}", "allowed range (0, ")
 
 
 @pytest.mark.parametrize("odt", [1.0, 1.5])

@@ -5,6 +5,7 @@ detection corrupts a file the way it happens and expects the named error or a re
 """
 
 import json
+import shlex
 import shutil
 import subprocess
 import sys
@@ -270,7 +271,7 @@ def test_a_wrong_python_is_refused_before_a_venv_is_made(tmp_path):
         shutil.copy(ROOT / f, tmp_path / f)
     fake = tmp_path / "python3.10"
     fake.write_text(
-        f'#!/bin/sh\nexec {sys.executable} -c "import sys; sys.version_info = (3, 10, 0); '
+        f'#!/bin/sh\nexec {shlex.quote(sys.executable)} -c "import sys; sys.version_info = (3, 10, 0); '
         f'sys.argv = sys.argv[1:]; exec(sys.argv[0])" "$2"\n'
     )
     fake.chmod(0o755)
