@@ -7,7 +7,6 @@ import shlex
 import sys
 from pathlib import Path
 
-from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -18,7 +17,7 @@ os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.
 from analysis.figures import FIGURES, GLANCE_FIGURE, WINDOW_FIGURES, law_claims, limit_figure
 from analysis.report import caption_name
 from pipeline.config import ConfigError, check_config, check_config_files
-from pipeline.runs import run_scene, tradeoff_run, window_cases, window_job_atom_steps, window_run
+from pipeline.runs import inside_workdir, run_scene, tradeoff_run, window_cases, window_job_atom_steps, window_run
 from pipeline.scenes import SPACINGS, chain_lengths
 from lammps_inputs.chain import DUMP_FILES
 from theory.similarity import DEFAULT_ENERGY_CHAIN

@@ -7,6 +7,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -100,3 +101,12 @@ def tradeoff_run(config: dict, case: str, omega_dt: float) -> dict:
         "scene": scene,
         "config_sha256": config_hash(config),
     }
+
+
+def inside_workdir(path: str, workdir: Path | None = None) -> str:
+    """``path`` when it resolves inside the work directory (the current one by default); a
+    ValueError naming both otherwise: no name from a config may place a result elsewhere."""
+    root = Path(workdir or Path.cwd()).resolve()
+    if not (root / path).resolve().is_relative_to(root):
+        raise ValueError(f"{path} resolves outside the work directory {root}: refused")
+    return path

@@ -15,12 +15,6 @@ def lammps_launcher(wildcards, resources):
     return shlex.split(config["lammps"]["command"])
 
 
-def inside_workdir(path):
-    """``path`` when it resolves inside the work directory; a clear error otherwise."""
-    if not Path(path).resolve().is_relative_to(Path.cwd().resolve()):
-        raise WorkflowError(f"{path} resolves outside the work directory {Path.cwd()}: refused")
-    return path
-
 
 # The two steps of every LAMMPS run (scenes and tradeoff alike): write its input from the
 # run's JSON, then run it.  On failure LAMMPS's own message (in lammps.log, an output

@@ -84,6 +84,38 @@ def tiny_config() -> dict:
     return cfg
 
 
+#: A project path with a space, a quote and parentheses: every make target and rule must work there.
+AWKWARD = "it's a (test) dir"
+
+
+def awkward_copy(tmp: Path) -> Path:
+    """The project's files (tracked and new, not ignored) copied under an awkward path, its .venv
+    a link to this one's: what a user gets from `git clone ... "it's a (test) dir"`."""
+    files = subprocess.run(
+        ["git", "ls-files", "--cached", "--others", "--exclude-standard", "-z"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split("\0")
+    dest = tmp / AWKWARD / "project"
+    for rel in filter(None, files):
+        if (ROOT / rel).is_file():
+            (dest / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / rel, dest / rel)
+    (dest / ".venv").symlink_to(ROOT / ".venv")
+    return dest
+
+
+def make(project: Path, target: str, *assignments: str):
+    """``make TARGET`` in ``project`` with its .venv taken as set up (a linked one is never rebuilt)."""
+    return subprocess.run(
+        ["make", "-C", str(project), "-o", ".venv/.installed", target, *assignments],
+        capture_output=True,
+        text=True,
+    )
+
+
 def snakemake(workdir, configfile, *extra, cores: int = 2):
     """The workflow's Snakefile run in ``workdir`` on ``configfile`` (targets go in ``extra``, before it)."""
     return subprocess.run(

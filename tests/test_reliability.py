@@ -288,3 +288,142 @@ def test_a_wrong_python_is_refused_before_a_venv_is_made(tmp_path):
 def test_a_dry_run_prints_no_schema_warning():
     r = subprocess.run([str(BIN / "snakemake"), "-n", "--cores", "1"], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0 and "No validator found" not in r.stdout + r.stderr
+
+
+# ---------------------------------------------------------------- 16. names, paths and a bounded check
+
+HOSTILE_NAMES = ["'$(touch pwned) #", "../../../../x", "Bob's", "my fast", "Fast", "a" * 41]
+
+
+@pytest.mark.parametrize("name", HOSTILE_NAMES)
+def test_a_preset_name_must_be_an_identifier(config, name):
+    config["presets"][name] = {"omega_dt": 0.01}
+    refused(config, "presets: the name", repr(name), "'^[a-z][a-z0-9_]*$'", key="presets")
+
+
+def test_the_selected_preset_must_be_an_identifier(config):
+    config["preset"] = "../x"
+    refused(config, "preset: the value '../x' is not an identifier", key="preset")
+
+
+@pytest.mark.workflow
+def test_a_hostile_preset_name_executes_nothing_and_is_refused_without_a_traceback(tmp_path):
+    """The probe's preset that once ran `touch` inside the report rule of a plain make run."""
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg["presets"]["'$(touch pwned) #"] = {"omega_dt": 0.01}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    r = snakemake(tmp_path, tmp_path / "c.yaml", "-n")
+    out = r.stdout + r.stderr
+    assert r.returncode != 0 and "is not an identifier" in out
+    assert "Traceback" not in out and 'File "' not in out
+    assert not (tmp_path / "pwned").exists() and not (ROOT / "pwned").exists()
+
+
+def _shell_templates() -> dict[str, str]:
+    """Every shell command of the rules: rule name (or the constant's name) -> its template text."""
+    import re
+
+    out = {}
+    for smk in sorted((ROOT / "rules").glob("*.smk")):
+        text = smk.read_text()
+        for m in re.finditer(r"^(\w+_SHELL) = (\(.*?\n\)|'.*?'$|\".*?\"$)", text, re.M | re.S):
+            out[m.group(1)] = "".join(a or b for a, b in re.findall(r"'([^']*)'|\"([^\"]*)\"", m.group(2)))
+        for m in re.finditer(r"^rule (\w+):\n(.*?)(?=^rule |\Z)", text, re.M | re.S):
+            shell = re.search(r"^    shell:\n((?:        .*\n?)+)", m.group(2), re.M)
+            assert shell, f"rule {m.group(1)} ({smk.name}) has no shell command"
+            body = shell.group(1).strip()
+            if re.fullmatch(r"\w+_SHELL", body):
+                out[f"rule {m.group(1)}"] = body
+                continue
+            out[f"rule {m.group(1)}"] = "".join(a or b for a, b in re.findall(r"'([^']*)'|\"([^\"]*)\"", body))
+    return out
+
+
+def test_every_shell_command_quotes_what_it_interpolates():
+    """No wildcard, param, input, output or log reaches a shell unquoted: each {...} carries :q."""
+    import re
+
+    templates = _shell_templates()
+    rules = {k: v for k, v in templates.items() if k.startswith("rule ")}
+    assert len(rules) >= 20
+    for name, text in templates.items():
+        if re.fullmatch(r"\w+_SHELL", text):
+            assert text in templates, f"{name} uses {text}, which is not a checked shell template"
+            continue
+        fields = re.findall(r"\{([^{}]+)\}", text.replace("{{", "").replace("}}", ""))
+        assert fields, name
+        bare = [f for f in fields if not f.endswith(":q")]
+        assert not bare, f"{name} interpolates {bare} into its shell command unquoted"
+
+
+def test_the_quoting_test_can_fail(tmp_path, monkeypatch):
+    """The static check above flags an unquoted field (a rule file written the old way)."""
+    import re
+
+    text = 'rule x:\n    shell:\n        "python -m analysis compare {wildcards.scene} {output:q}"\n'
+    body = re.search(r"^    shell:\n((?:        .*\n?)+)", text, re.M).group(1)
+    fields = re.findall(r"\{([^{}]+)\}", "".join(re.findall(r'"([^"]*)"', body)))
+    assert [f for f in fields if not f.endswith(":q")] == ["wildcards.scene"]
+
+
+def _bomb(levels: int = 9, width: int = 9) -> str:
+    lines = ['x-a0: &a0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
+    lines += [f"x-a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * width) + "]" for i in range(1, levels + 1)]
+    return "\n".join(lines) + "\n"
+
+
+def test_a_yaml_alias_bomb_is_refused_at_once(tmp_path):
+    """Nine levels of nine aliases expand to 9^10 values: the walk that checks the size stops at
+    MAX_CONFIG_VALUES, so no later check walks the expansion."""
+    from pipeline.config import MAX_CONFIG_VALUES
+
+    (tmp_path / "bomb.yaml").write_text((ROOT / "config.yaml").read_text() + _bomb())
+    r = subprocess.run(
+        [str(BIN / "python"), "-m", "pipeline.config", str(tmp_path / "bomb.yaml")],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert r.returncode == 2 and f"more than {MAX_CONFIG_VALUES} values" in r.stderr
+    # The default config's anchors stay legal.
+    check_config(load_config(ROOT / "config.yaml"), with_theory=False)
+
+
+@pytest.mark.parametrize(
+    "where,value,fragment",
+    [
+        (("pulse", "omega_t_end"), 1e40, "scenes.pulse.omega_t_end = 1e+40 is out of range"),
+        (("short_chains", "frame_interval"), 1e40, "scenes.short_chains.frame_interval = 1e+40 is out of range"),
+        (("pulse", "k"), 1e300, "scenes.pulse.k = 1e+300 is out of range"),
+        (("pulse", "n"), 10**40, f"scenes.pulse.n = {10**40} is out of range"),
+        (("pulse", "n"), 10**9, "scenes.pulse.n = 1000000000 is out of range; allowed range [1, 1000000]"),
+        (("pulse", "fit_range"), [800, 50], "scenes.pulse.fit_range = [800, 50]: the range runs backwards"),
+        (("ten_particle", "frame_interval"), 20, "scenes.ten_particle.frame_interval = 20 is longer than the run"),
+    ],
+)
+def test_huge_reversed_and_overlong_values_are_refused_under_their_key(config, where, value, fragment):
+    scene, key = where
+    config["scenes"][scene][key] = value
+    refused(config, fragment, key=f"scenes.{scene}.{key}")
+
+
+def test_a_run_whose_frames_cannot_fit_in_memory_is_refused_before_any_solve(config, monkeypatch):
+    """omega_t_end = 1e6 on ten_particle: 2e7 frames.  Refused by arithmetic, with the size; the
+    exact solver is never called (it would have sampled every frame)."""
+    import pipeline.scenes
+
+    def no_solve(*a, **k):
+        raise AssertionError("the exact solver ran before the memory guard")
+
+    monkeypatch.setattr(pipeline.scenes, "solve_chain", no_solve)
+    config["scenes"]["ten_particle"]["omega_t_end"] = 1e6
+    refused(config, "scenes.ten_particle.frame_interval = 0.05", "3.2e+09 bytes", "omega_t_end = 1000000.0")
+
+
+def test_a_path_outside_the_work_directory_is_refused(tmp_path):
+    from pipeline.runs import inside_workdir
+
+    assert inside_workdir("results/presets/fast", tmp_path) == "results/presets/fast"
+    for bad in ("results/presets/../../../x", "/etc/x", "../x"):
+        with pytest.raises(ValueError, match="outside the work directory"):
+            inside_workdir(bad, tmp_path)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import snakemake, tiny_config
+from tests.conftest import AWKWARD, awkward_copy, make, snakemake, tiny_config
 
 ROOT = Path(__file__).resolve().parent.parent
 FIELDS = {
@@ -30,10 +30,16 @@ pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
 @pytest.fixture(scope="module")
 def tiny_run(tmp_path_factory):
-    work = tmp_path_factory.mktemp("wf")
+    """The tiny workflow run by `make run` from a copy of the project under a path with a space,
+    a quote and parentheses, into a work directory named the same way: every test here reads it."""
+    project = awkward_copy(tmp_path_factory.mktemp("clone"))
+    work = tmp_path_factory.mktemp("wf") / AWKWARD
+    work.mkdir()
     (work / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
-    r = snakemake(work, work / "tiny.yaml")
+    r = make(project, "run", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    r = make(project, "report", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
+    assert r.returncode == 0 and (work / "results/report.html").stat().st_size > 100_000, r.stderr[-3000:]
     return work
 
 
@@ -291,3 +297,52 @@ def test_the_window_keeps_each_samples_profile_and_it_converges(tiny_run):
     t, dev = conv["dt"][0], conv["dt"][1]
     assert t[0] == 10.0 and t[-1] == 1000.0 and dev[-1] < dev[0] / 3
     assert (tiny_run / "results/window/similarity_convergence.png").stat().st_size > 10_000
+
+
+def _flip(path: Path, dataset: str, index: tuple, byte: int, bit: int) -> float:
+    """Flip one bit of one stored float64 in place (``byte`` 0 is the lowest of its little-endian
+    bytes; byte 6, bit 4 is the exponent's lowest bit: the value doubles or halves).  Returns it."""
+    with h5py.File(path, "r") as f:
+        ds = f[dataset]
+        offset = ds.id.get_offset() + 8 * int(np.ravel_multi_index(index, ds.shape))
+        before = float(ds[index])
+    data = bytearray(path.read_bytes())
+    data[offset + byte] ^= 1 << bit
+    path.write_bytes(bytes(data))
+    with h5py.File(path, "r") as f:
+        assert float(f[dataset][index]) != before  # the flip reached the number, not the metadata
+    return before
+
+
+def test_a_flipped_bit_or_a_cut_dump_is_named_removed_and_rebuilt(tiny_run):
+    """The probe's damages, all at once: one exponent bit of a velocity at the crest in a pulse
+    run.h5, one mantissa bit of a rebound velocity in window.h5 (the seventh digit), and a dump
+    cut by 1000 bytes.  The run that reads them fails naming each and removes it (the dump with
+    its log, so that LAMMPS runs again); the next run rebuilds all, with the same verdicts."""
+    assert snakemake(tiny_run, tiny_run / "tiny.yaml").returncode == 0
+    before = numbers(tiny_run)
+    run_h5 = tiny_run / "results/pulse/n140/dt/run.h5"
+    with h5py.File(run_h5) as f:
+        k = int(np.argmin(np.abs(f["time"][()] - 70.0)))
+        crest = int(np.argmax(f["velocity"][k]))
+    _flip(run_h5, "velocity", (k, crest), byte=6, bit=4)
+    window_h5 = tiny_run / "results/window/pulse/dt/window.h5"
+    _flip(window_h5, "rebound/velocity", (500,), byte=0, bit=3)
+    dump = tiny_run / "results/ten_particle/n10/dt/chain.bin"
+    dump.write_bytes(dump.read_bytes()[:-1000])
+    # A removed record can race with a job about to read it (Snakemake then stops the whole run:
+    # "missing files"), so the damages may take more than one run to be named; none may pass.
+    out, runs = "", 0
+    while runs < 4:
+        r = snakemake(tiny_run, tiny_run / "tiny.yaml", "--keep-going", "--show-failed-logs")
+        out, runs = out + r.stdout + r.stderr, runs + 1
+        if r.returncode == 0:
+            break
+    assert r.returncode == 0 and runs >= 2, out[-3000:]
+    for damaged, why in (
+        (run_h5, "dataset /velocity does not match its checksum"),
+        (window_h5, "dataset /rebound/velocity does not match its checksum"),
+        (dump, "so that the next run simulates it again"),
+    ):
+        assert f"{damaged.relative_to(tiny_run)}: " in out and why in out, (damaged, out[-3000:])
+    assert numbers(tiny_run) == before
