@@ -14,8 +14,7 @@ min_version("9.0")
 # Tools of this environment (lmp, python) come first on PATH for every rule.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
-from analysis.figures import FIGURES, GLANCE_FIGURE, WINDOW_FIGURES, law_claims, limit_figure
-from analysis.report import caption_name
+from analysis.figures import FIGURES, GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_claims, limit_figure
 from pipeline.config import ConfigError, check_config, check_config_files
 from pipeline.runs import inside_workdir, run_scene, tradeoff_run, window_cases, window_job_atom_steps, window_run
 from pipeline.scenes import SPACINGS, chain_lengths

@@ -7,8 +7,14 @@ python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--wind
 python -m analysis limit-figures LAWS_JSON OUTDIR
 python -m analysis glance VERDICTS_JSON OUT.png   verdicts at a glance, one row per claim
 python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE_JSON...
-python -m analysis window RUN_JSON OUT.h5        one moving-window run (config.window_run)
+python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RUN.h5...
+python -m analysis tradeoff-verdicts OUT_JSON OUT_PNG --runs PRESET=WORKDIR... --presets JSON --default P
+python -m analysis window RUN_JSON OUT.h5        one moving-window run (pipeline.runs.window_run)
 python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5... [--why W] [--energy E.json]
+
+``window`` runs the simulator (lammps_inputs.window) but lives here: it hands the simulator
+analysis's pulse reading (observables.window_sample) and writes analysis's HDF5 record, and the
+simulation side imports nothing of analysis.
 """
 
 from __future__ import annotations
@@ -113,7 +119,7 @@ def cmd_store(a) -> None:
 def cmd_compare(a) -> None:
     """A scene's verdict records at the paper's range (rule compare)."""
     from .compare import compare_scene
-    from .report import write_json
+    from .files import write_json
 
     write_json(a.out, compare_scene(a.scene, a.runs))
 
@@ -127,7 +133,7 @@ def cmd_plot(a) -> None:
 
 def cmd_verdicts(a) -> None:
     """verdicts.json, one record per claim, and the laws' figure data (rule verdicts)."""
-    from .report import write_json
+    from .files import write_json
     from .verdicts import final_records
 
     scene_records = [r for f in a.scene_verdicts for r in json.loads(f.read_text())]
@@ -190,8 +196,8 @@ def cmd_tradeoff(a) -> None:
 
 def cmd_tradeoff_verdicts(a) -> None:
     """The verdict table at every preset and its Pareto figure (rule tradeoff_verdicts)."""
+    from .files import write_json
     from .presets import plot_pareto, tradeoff_verdicts
-    from .report import write_json
 
     runs = {r.split("=")[0]: Path(r.split("=", 1)[1]) for r in a.runs}
     result = tradeoff_verdicts(runs, a.presets, a.default)
@@ -234,8 +240,8 @@ def cmd_window(a) -> None:
 def cmd_asymptotics(a) -> None:
     """The laws' series, free fits and window figures from the window runs (rule asymptotics)."""
     from .asymptotics import analyse, read_runs
+    from .files import write_json
     from .plot import window_figures
-    from .report import write_json
 
     energy = json.loads(a.energy.read_text()) if a.energy else None
     result = analyse(*read_runs(a.runs), energy)

@@ -1,5 +1,6 @@
-"""The figures of each scene and of the long-time laws: their file names, one home for the
-plots, the report's captions and the workflow's targets."""
+"""The figures of each scene and of the long-time laws: their file names, the one list that the
+plots (analysis.plot), the report and its captions (analysis.report) and the workflow's targets
+read.  The captions themselves are written by analysis.report."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ from theory.registry import claims
 #: Figures of each scene kind, relative to results/{scene}/.
 FIGURES = {
     "ten_particle": ["fig2_displacements.png", "fig3_velocities.png"],
-    "short_chains": ["fig4_tenth_particle.png", "fig6_profile.png"],
+    "short_chains": ["fig4_tenth_particle.png", "fig5_coefficients.png", "fig6_profile.png"],
     "pulse": [
         "fig7_forward_energy.png",
         "fig8_collapse.png",
@@ -35,3 +36,8 @@ def limit_figure(claim_id: str) -> str:
 def law_claims(scenes) -> list[str]:
     """The law claims measured by the given scenes (registry entries with ``limit``)."""
     return [c["id"] for c in claims() if "limit" in c and c.get("scene") in set(scenes) and "observable" in c]
+
+
+def caption_name(figure: str) -> str:
+    """The caption file of a figure path relative to results/ (one file per figure)."""
+    return figure.replace("/", "__").rsplit(".", 1)[0] + ".rst"

@@ -80,6 +80,34 @@ def fig4_tenth_particle(runs: dict, path: Path) -> None:
     _save(fig, path, "Fig. 4: the 10th particle (lines theory, points LAMMPS)")
 
 
+def fig5_coefficients(runs: dict, path: Path) -> None:
+    """Fig. 5: the coefficients b_ij of the 10-particle chain (Eq. 11), one line per mode j against
+    particle i, from theory.modes; beside them the 7-particle chain's b_ij as Table III prints
+    them and as theory computes them (claim n7.b_coefficients)."""
+    from theory import registry
+    from theory.modes import impact_coefficients
+
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
+    b10 = impact_coefficients(10)
+    i10 = np.arange(1, 11)
+    for j in range(b10.shape[1]):
+        ax.plot(i10, b10[:, j], "o-", ms=3, lw=1, label=f"$b_{{i{j + 1}}}$")
+    ax.set_xlabel("particle i")
+    ax.set_ylabel(r"$b_{ij}$ (10 particles)")
+    ax.legend(fontsize=6, ncol=3)
+    entry = registry.claim("n7.b_coefficients")
+    printed = np.asarray(entry["printed"], float).reshape(7, 6)
+    b7 = impact_coefficients(7)
+    i7 = np.arange(1, 8)
+    for j in range(6):
+        bx.plot(i7, b7[:, j], "-", lw=1, color=f"C{j}", label=f"theory $b_{{i{j + 1}}}$")
+        bx.plot(i7, printed[:, j], "x", ms=5, color=f"C{j}")
+    bx.set_xlabel("particle i  (x: Table III as printed)")
+    bx.set_ylabel(r"$b_{ij}$ (7 particles)")
+    bx.legend(fontsize=6, ncol=2)
+    _save(fig, path, "Fig. 5: the coefficients b_ij (10 particles); Table III (7 particles)")
+
+
 def fig6_profile(runs: dict, path: Path) -> None:
     """Fig. 6: the continuous profile of Eq. 16 against the 7-chain."""
     p = initial_pulse(7)
@@ -234,6 +262,7 @@ FIGURE_FUNCTIONS = {
         fig2_displacements,
         fig3_velocities,
         fig4_tenth_particle,
+        fig5_coefficients,
         fig6_profile,
         fig7_forward_energy,
         fig8_collapse,

@@ -1,4 +1,6 @@
-"""The report's words: one decision table for every note, Findings, the verdict table, sections.
+"""The report: Findings, the verdict table, the laws that hold, sections, the HTML front page and
+the figures' captions (report.md, report_front.rst, captions/).  The notes' sentences come
+from the decision table (analysis.decisions).
 
 "Theory" is the paper's own model recomputed by ``theory/`` (exact solver, modes, profile
 g(x), the laws of Secs. VI-VII); "simulation" is LAMMPS (full chains and the moving window).
@@ -7,313 +9,15 @@ g(x), the laws of Secs. VI-VII); "simulation" is LAMMPS (full chains and the mov
 from __future__ import annotations
 
 import base64
-import json
-import os
 from pathlib import Path
-
-import numpy as np
 
 from theory import registry
 
-from .figures import GLANCE_FIGURE, WINDOW_FIGURES, limit_figure
+from .decisions import evidence, fmt_number, max_abs, relative
+from .figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, limit_figure
+from .files import write_text
 from .limits import COVERAGE
-
-# ------------------------------------------------------------------ the decision table
-
-#: (simulation against the printed value, theory against it, simulation against theory) -> sentence.
-#: Simulation: "agree" (the verdict passes), "last_digit" (fails by at most one unit of the last
-#: printed digit beyond its uncertainty), "contradict", or "no_limit" (a law whose limit the
-#: data do not determine).  Theory: "agree" (rounds to the printed value), "last_digit",
-#: "contradict".  Simulation against theory: "agree" within 3 sigma, or "differ".
-SENTENCES = {
-    ("agree", "agree", "agree"): "Agreement: the simulation ({s}) and theory ({t}) both support the printed {p}.",
-    (
-        "agree",
-        "agree",
-        "differ",
-    ): "The printed {p} is supported: the simulation ({s}) and theory ({t}) are both within its tolerance, "
-    "though they differ from each other by {rst} relative.",
-    (
-        "agree",
-        "last_digit",
-        "agree",
-    ): "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
-    "printed digit only ({rt} relative).",
-    (
-        "agree",
-        "last_digit",
-        "differ",
-    ): "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
-    "printed digit only ({rt} relative), and differs from the simulation by {rst} relative.",
-    (
-        "agree",
-        "contradict",
-        "agree",
-    ): "The printed {p} is supported by the simulation ({s}) within its uncertainty; theory gives {t}, "
-    "{rt} relative away.",
-    (
-        "agree",
-        "contradict",
-        "differ",
-    ): "The printed {p} is supported by the simulation ({s}) but not by theory, which gives {t} ({rt} relative away).",
-    (
-        "last_digit",
-        "agree",
-        "agree",
-    ): "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
-    "rounds to the printed value.",
-    (
-        "last_digit",
-        "agree",
-        "differ",
-    ): "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
-    "rounds to the printed value and differs from the simulation by {rst} relative.",
-    (
-        "last_digit",
-        "last_digit",
-        "agree",
-    ): "Last printed digit: the simulation ({s}) and theory ({t}) agree and differ from the printed {p} "
-    "in its last digit only ({rs} relative), a rounding or truncation.",
-    (
-        "last_digit",
-        "last_digit",
-        "differ",
-    ): "Last printed digit: the simulation ({s}, {rs} relative) and theory ({t}, {rt} relative) both differ "
-    "from the printed {p} in its last digit only, and from each other by {rst} relative.",
-    (
-        "last_digit",
-        "contradict",
-        "agree",
-    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
-    "theory gives {t}, contradicting it by {rt} relative.",
-    (
-        "last_digit",
-        "contradict",
-        "differ",
-    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
-    "theory gives {t}, contradicting it by {rt} relative, and differs from the simulation by {rst}.",
-    (
-        "contradict",
-        "agree",
-        "agree",
-    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
-    "rounds to the printed value.",
-    (
-        "contradict",
-        "agree",
-        "differ",
-    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}, while theory "
-    "({t}) reproduces the printed value; the paper's model is off by {rst}.",
-    (
-        "contradict",
-        "last_digit",
-        "agree",
-    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
-    "differs from the printed value in its last digit only.",
-    (
-        "contradict",
-        "last_digit",
-        "differ",
-    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory gives {t}, "
-    "the printed value to its last digit ({rt} relative), so the paper's model is off by {rst}.",
-    (
-        "contradict",
-        "contradict",
-        "agree",
-    ): "Contradiction by both: the simulation ({s}) and theory ({t}) agree with each other and differ from "
-    "the printed {p} by {rs} relative.",
-    (
-        "contradict",
-        "contradict",
-        "differ",
-    ): "Contradiction by both: the simulation gives {s} ({rs} relative from the printed {p}) and theory "
-    "gives {t} ({rt} relative); they also differ from each other by {rst}.",
-    (
-        "no_limit",
-        "agree",
-        None,
-    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
-    "from the printed {p}; theory ({t}) rounds to the printed value.",
-    (
-        "no_limit",
-        "last_digit",
-        None,
-    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
-    "from the printed {p}; theory gives {t}, the printed value to its last digit.",
-    (
-        "no_limit",
-        "contradict",
-        None,
-    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
-    "from the printed {p}; theory gives {t}, {rt} relative from it.",
-}
-
-#: Which side of the comparison a contradiction rests on, for the Findings.
-SHORT_CHAIN_SCENES = ("ten_particle", "short_chains")
-
-
-def _rel(a, b) -> float:
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    d = np.abs(a - b)
-    return float(np.max(np.where(b != 0, d / np.where(b != 0, np.abs(b), 1.0), d)))
-
-
-def _category(diff, rnd, extra=0.0) -> str:
-    """ "agree" within the printed rounding (half a unit of the last digit), "last_digit" when
-    the value rounded to the printed digits is at most one unit off (rounding or truncation:
-    |diff| <= 1.5 units), "contradict" beyond; ``extra`` widens both by the estimate's 3 sigma."""
-    diff = np.abs(np.asarray(diff, float))
-    if np.all(diff <= rnd * (1 + 1e-9) + extra):
-        return "agree"
-    if np.all(diff <= 3 * rnd * (1 + 1e-9) + extra):
-        return "last_digit"
-    return "contradict"
-
-
-def classify(entry: dict, r: dict) -> dict:
-    """The decision table's inputs for one record, with the relative sizes."""
-    p = np.asarray(entry["printed"], float)
-    rnd = np.asarray(registry.rounding(entry), float)
-    s, t = np.asarray(r["simulation"], float), np.asarray(r["theory"], float)
-    sigma = float(np.max(r["uncertainty"]))
-    theory = _category(t - p, rnd)
-    if "not_extrapolable" in r.get("asymptotic", {}):
-        sim = "no_limit"
-    elif r["verdict"] == "pass":
-        sim = "agree"
-    else:
-        sim = "last_digit" if _category(s - p, rnd, COVERAGE * sigma) != "contradict" else "contradict"
-    st = "agree" if np.all(np.abs(s - t) <= COVERAGE * sigma + 1e-12) else "differ"
-    return {
-        "simulation": sim,
-        "theory": theory,
-        "simulation_theory": st,
-        "rel_simulation": _rel(s, p),
-        "rel_theory": _rel(t, p),
-        "rel_simulation_theory": _rel(s, t),
-    }
-
-
-#: The variable a law's series runs along, for the words and the figures.
-LAW_VARIABLE = {"rebound": "n", "flyoff_count": "N", "flyoff_end_velocity": "N"}
-
-
-def law_variable(series: str) -> str:
-    return LAW_VARIABLE.get(series, "omega t")
-
-
-def relative(r: float) -> str:
-    """A relative size in words: a percentage from 0.1 % on, else one significant figure."""
-    if r >= 1.0:
-        return f"{100 * r:.0f} %"
-    return f"{100 * r:.2g} %" if r >= 1e-3 else f"{r:.1g}"
-
-
-def sentence(classes: dict, printed, simulation, theory, why: str = "") -> str:
-    """The decision table: exactly one sentence for each combination of the classes."""
-    key = (
-        classes["simulation"],
-        classes["theory"],
-        None if classes["simulation"] == "no_limit" else classes["simulation_theory"],
-    )
-    return SENTENCES[key].format(
-        p=_short(printed, 6),
-        s=_short(simulation, 6),
-        t=_short(theory, 6),
-        why=why,
-        rs=relative(classes["rel_simulation"]),
-        rt=relative(classes["rel_theory"]),
-        rst=relative(classes["rel_simulation_theory"]),
-    )
-
-
-def _where(x, var) -> str:
-    return f"{var} ≈ {x:.3g}"
-
-
-def note(entry: dict, r: dict) -> str:
-    """The record's note: the decision table's sentence, then for a law where its numbers stand."""
-    asym = r.get("asymptotic", {})
-    words = [sentence(r["classes"], entry["printed"], r["simulation"], r["theory"], asym.get("not_extrapolable", ""))]
-    if "at_paper_range" in r:
-        a = r["at_paper_range"]
-        var = law_variable(entry["limit"]["series"])
-        words.append(
-            f"Over the paper's range ({a['range']}) the fit gives {a['value']:.5g} +- {a['uncertainty']:.2g} "
-            f"({a['verdict']} there); the limit is "
-            + (f"{asym['value']:.5g} +- {asym['uncertainty']:.2g} (3 sigma)." if "value" in asym else "not determined.")
-        )
-        m = r.get("printed_value_matches_at")
-        words.append(
-            f"The local value equals the printed {entry['printed']:g} at {_where(m, var)}."
-            if m
-            else f"The local value never equals the printed {entry['printed']:g} in the range measured."
-        )
-        if entry.get("hsj") is not None:
-            h = r.get("hsj_matches_at")
-            words.append(
-                f"Hinch and Saint-Jean's {entry['hsj']:g} is the local value at {_where(h, var)}."
-                if h
-                else f"Hinch and Saint-Jean's {entry['hsj']:g} is never the local value in the range measured."
-            )
-    return " ".join(words)
-
-
-def similarity_sentence(sim: dict, asymptotic: dict) -> str:
-    """What the similarity pulse predicts for a law's limit and whether the LAMMPS limit agrees."""
-    pred = f"The similarity pulse gives {sim['value']:.6g}" + (
-        f" +- {sim['uncertainty']:.2g}" if sim["uncertainty"] > 0 else " (independent of the energy)"
-    )
-    if "value" not in asymptotic:
-        return f"{pred}; LAMMPS determines no limit to compare it with, so it is not supported."
-    lim = f"the LAMMPS limit {asymptotic['value']:.6g} +- {asymptotic['uncertainty']:.2g}"
-    if sim["agrees"]:
-        return f"{pred}; {lim} agrees."
-    diff = asymptotic["value"] - sim["value"]
-    return (
-        f"{pred}; {lim} disagrees by {diff:.3g} ({relative(abs(diff) / abs(sim['value']))} relative, beyond the "
-        f"combined 3 sigma {sim['combined_uncertainty']:.2g})."
-    )
-
-
-def threshold_sentence(rows: list[dict]) -> str:
-    """Whether the edge's disagreement with theory survives the choice of the crest fraction."""
-    differs = [row["differs"] for row in rows]
-    vals = "; ".join(
-        f"at {row['fraction']:g} of the crest {row['simulation']:.4g} against theory's {row['theory']:.4g}"
-        for row in rows
-    )
-    verdict = (
-        "the difference from theory survives every threshold"
-        if all(differs)
-        else "the simulation agrees with theory at every threshold"
-        if not any(differs)
-        else "the difference from theory depends on the threshold"
-    )
-    return f"Read at other thresholds (paper's range, full chain): {vals}: {verdict}."
-
-
-def evidence(entry: dict, classes: dict) -> str:
-    """What contradicts the printed value: LAMMPS, the exact solver (or the recomputed model), or both."""
-    sim = classes["simulation"] in ("contradict", "no_limit")
-    th = classes["theory"] == "contradict"
-    model = "exact solver" if entry.get("scene") in SHORT_CHAIN_SCENES else "recomputed model"
-    return "both" if sim and th else "LAMMPS" if sim else model
-
-
-# ------------------------------------------------------------------ the report
-
-
-def _short(x, digits=5):
-    a = np.asarray(x, dtype=float)
-    if a.ndim == 0:
-        return f"{float(a):.{digits}g}"
-    return "[" + ", ".join(f"{y:.{digits - 1}g}" for y in a) + "]"
-
-
-def _maxabs(x):
-    return float(np.max(np.abs(np.asarray(x, dtype=float))))
-
+from .tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order
 
 INTRO = (
     "A verdict is `pass` when the LAMMPS simulation supports the paper's printed value within the "
@@ -340,8 +44,8 @@ def findings(records: list[dict]) -> list[str]:
                 (
                     size,
                     f"- `{r['claim']}` ({r['verdict']}; evidence: {evidence(entry, c)}): printed "
-                    f"{_short(entry['printed'])}, simulation {_short(r['simulation'], 6)}, theory "
-                    f"{_short(r['theory'], 6)}: {relative(size)}." + _right_law(r),
+                    f"{fmt_number(entry['printed'])}, simulation {fmt_number(r['simulation'], 6)}, theory "
+                    f"{fmt_number(r['theory'], 6)}: {relative(size)}." + _right_law(r),
                 )
             )
         elif "last_digit" in (c["simulation"], c["theory"]):
@@ -395,7 +99,7 @@ def law_cells(r: dict) -> tuple[str, str, str, str, str]:
     s, a = r["similarity"], r["asymptotic"]
     return (
         r["claim"],
-        _short(r["paper"]),
+        fmt_number(r["paper"]),
         f"{s['value']:.6g}" + (f" +- {s['uncertainty']:.2g}" if s["uncertainty"] > 0 else ""),
         f"{a['value']:.6g} +- {a['uncertainty']:.2g}" if "value" in a else "no limit",
         "yes" if s["agrees"] else "no",
@@ -416,8 +120,8 @@ def verdict_table(records: list[dict]) -> list[str]:
         a = r.get("at_paper_range")
         at = f"{a['value']:.5g} ({a['verdict']})" if a else ""
         lines.append(
-            f"| {r['claim']} | {r['scene']} | {_short(r['paper'])} | {_short(r['theory'], 7)} | "
-            f"{_short(r['simulation'], 7)} | {COVERAGE * _maxabs(r['uncertainty']):.2g} | {at} | "
+            f"| {r['claim']} | {r['scene']} | {fmt_number(r['paper'])} | {fmt_number(r['theory'], 7)} | "
+            f"{fmt_number(r['simulation'], 7)} | {COVERAGE * max_abs(r['uncertainty']):.2g} | {at} | "
             f"**{r['verdict']}** |"
         )
     return lines
@@ -438,7 +142,7 @@ def theory_table() -> list[str]:
     for entry in registry.claims():
         value = registry.compute(entry)
         lines.append(
-            f"| {entry['id']} | {entry['where']} | {_short(entry['printed'])} | {_short(value, 7)} | "
+            f"| {entry['id']} | {entry['where']} | {fmt_number(entry['printed'])} | {fmt_number(value, 7)} | "
             f"{entry.get('hsj', '')} | {'yes' if registry.agrees(entry, value) else '**differs**'} |"
         )
     return lines
@@ -502,7 +206,6 @@ def thresholds_section(records: list[dict]) -> list[str]:
 
 def tradeoff_section(records: list[dict], presets: dict) -> list[str]:
     """Speed against accuracy: the order p, Richardson's gain, each preset's error and cost."""
-    from .tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order  # tradeoff imports report
 
     lines = ["", "## Speed against accuracy", "", "![tradeoff](tradeoff.png)", ""]
     cases = sorted({r["scene"] for r in records})
@@ -623,9 +326,11 @@ def presets_section(result: dict) -> list[str]:
         cells = []
         for n in names:
             r = by[n][c]
-            rich = "" if r["richardson"] is None or (o is not None and not o["smooth"]) else _short(r["richardson"], 6)
+            rich = (
+                "" if r["richardson"] is None or (o is not None and not o["smooth"]) else fmt_number(r["richardson"], 6)
+            )
             mark = " **≠**" if r["verdict"] != by[ref][c]["verdict"] else ""
-            cells.append(f"{_short(r['simulation'], 6)}, {rich}, {r['verdict']}{mark}")
+            cells.append(f"{fmt_number(r['simulation'], 6)}, {rich}, {r['verdict']}{mark}")
         lines.append(f"| {c} | {order} | " + " | ".join(cells) + " |")
     cost = {n: result["presets"][n]["cost"] for n in names}
     lines += [
@@ -653,18 +358,6 @@ def presets_section(result: dict) -> list[str]:
 
 def window_figures_lines() -> list[str]:
     return [f"![{Path(f).stem}](window/{f})" for f in WINDOW_FIGURES]
-
-
-def write_text(path: Path, text: str) -> None:
-    """Write atomically: a failed write never leaves half a file."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
-
-
-def write_json(path: Path, obj) -> None:
-    write_text(path, json.dumps(obj, indent=2) + "\n")
 
 
 def report_lines(records: list[dict], scene_dirs: dict[str, dict], limit_figures=(), extra=()) -> list[str]:
@@ -777,10 +470,10 @@ def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Pa
         out += [
             f"   * - {cell(r['claim'])}",
             f"     - {cell(r['scene'])}",
-            f"     - {cell(_short(r['paper']))}",
-            f"     - {cell(_short(r['theory'], 7))}",
-            f"     - {cell(_short(r['simulation'], 7))}",
-            f"     - {COVERAGE * _maxabs(r['uncertainty']):.2g}",
+            f"     - {cell(fmt_number(r['paper']))}",
+            f"     - {cell(fmt_number(r['theory'], 7))}",
+            f"     - {cell(fmt_number(r['simulation'], 7))}",
+            f"     - {COVERAGE * max_abs(r['uncertainty']):.2g}",
             f"     - {r['verdict']}",
         ]
     laws = [r for r in records if "similarity" in r]
@@ -827,11 +520,6 @@ def figure_caption(records: list[dict]) -> str:
     lines = ["Claims shown:", ""]
     lines += [f"* ``{r['claim']}``: **{r['verdict']}**. {r['note']}" for r in records] or ["* none"]
     return "\n".join(lines) + "\n"
-
-
-def caption_name(figure: str) -> str:
-    """The caption file of a figure path relative to results/ (one file per figure)."""
-    return figure.replace("/", "__").rsplit(".", 1)[0] + ".rst"
 
 
 def write_captions(records: list[dict], scene_dirs: dict[str, dict], limit_figures, outdir: Path) -> None:

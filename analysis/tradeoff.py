@@ -15,7 +15,7 @@ import numpy as np
 
 from theory.exact import solve_chain
 
-from .report import write_json
+from .files import write_json
 from .store import read_run
 
 #: Fit the order p of error ~ dt^p over steps small enough to be asymptotic.

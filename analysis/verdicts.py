@@ -7,7 +7,7 @@ along the longest series the workflow has: the moving window when the config run
 the scene's full chains otherwise.  The tolerance is the printed rounding plus 3 sigma
 of the limit; a coefficient whose limit cannot be estimated is not supported (fail).
 
-Every record's ``note`` comes from one decision table (analysis.report.note).
+Every record's ``note`` comes from one decision table (analysis.decisions.note).
 
 A law's record also carries ``similarity``: the limit the similarity pulse predicts
 (theory.similarity, the project's own theory) from the pulse's energy out of the exact
@@ -22,8 +22,8 @@ import numpy as np
 from theory import registry, similarity
 
 from . import limits
+from .decisions import classify, law_variable, note, similarity_sentence, threshold_sentence
 from .observables import FRONT_FRACTION
-from .report import classify, law_variable, note, similarity_sentence, threshold_sentence
 
 
 def _local(series, quantity: str, power: float):

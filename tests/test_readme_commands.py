@@ -109,3 +109,65 @@ def test_make_run_recovers_after_a_kill(work):
         return {x["claim"]: {k: v for k, v in x.items() if k != "cost"} for x in json.loads(path.read_text())}
 
     assert numbers(killed / "results/verdicts.json") == numbers(main)
+
+
+def _findings_rows() -> list[dict]:
+    """The README's findings table: claim, printed, theory, LAMMPS value and 3 sigma, similarity."""
+    text = (ROOT / "README.md").read_text().split("## What it finds")[1].split("\n## ")[0]
+    rows = []
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if line.startswith("| `") and len(cells) == 5:
+            lammps, sigma3 = cells[3].split("+-")
+            rows.append(
+                {
+                    "claim": cells[0].strip("`"),
+                    "printed": cells[1],
+                    "theory": cells[2],
+                    "lammps": lammps,
+                    "sigma3": sigma3,
+                    "similarity": cells[4],
+                }
+            )
+    return rows
+
+
+def _number(text: str) -> tuple[float, float]:
+    """A printed number and half a unit of its last digit ("1/3" is exact)."""
+    text = text.strip()
+    if "/" in text:
+        a, b = text.split("/")
+        return float(a) / float(b), 1e-15
+    decimals = len(text.split(".")[1]) if "." in text else 0
+    return float(text), 0.5 * 10.0**-decimals * (1 + 1e-9)
+
+
+def test_the_readme_findings_are_the_workflows(work):
+    """Each row of "What it finds": the theory column is theory's value and the similarity column
+    the similarity pulse's at the default energy (recomputed here, to the digits shown); the
+    LAMMPS column agrees with the tiny run's record within both 3 sigma.  Fails when a number of
+    the README goes stale."""
+    import json
+
+    from analysis.observables import FRONT_FRACTION
+    from theory import registry, similarity
+
+    rows = _findings_rows()
+    assert len(rows) >= 10
+    records = {r["claim"]: r for r in json.loads((work / "main/results/verdicts.json").read_text())}
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    energy = similarity.pulse_energy(config["similarity"]["exact_chain"])
+    for row in rows:
+        entry = registry.claim(row["claim"])
+        assert row["printed"].strip() == "1/3" or _number(row["printed"])[0] == entry["printed"], row
+        value, half = _number(row["theory"])
+        assert abs(registry.compute(entry) - value) <= half, row
+        if row["similarity"].strip():
+            value, half = _number(row["similarity"])
+            sim = similarity.law(entry["similarity"], energy["value"], energy["sigma"], FRONT_FRACTION)[0]
+            assert abs(sim - value) <= half, (row, sim)
+        rec = records[row["claim"]]
+        limit = rec.get("asymptotic", {"value": rec["simulation"], "uncertainty": 3 * rec["uncertainty"]})
+        if "value" in limit:  # the tiny run's horizon may not determine a law's limit
+            readme, sigma3 = _number(row["lammps"])[0], _number(row["sigma3"])[0]
+            assert abs(readme - limit["value"]) <= sigma3 + limit["uncertainty"] + 1e-12, (row, limit["value"])

@@ -60,12 +60,14 @@ def test_every_rule_is_written_out_by_name_and_keeps_a_log():
             assert "log:" in block, f"{name} has no log"
 
 
-def test_the_readme_layout_table_names_every_part_of_the_tree():
+def test_the_layout_table_names_every_part_of_the_tree():
     """Every top-level file or folder git tracks, every rule file and every module of the
-    packages appears in the README's layout table (a newcomer's map of the tree)."""
+    packages appears in the layout table of docs/layout.md (a newcomer's map of the tree),
+    which the README links."""
     import subprocess
 
-    table = (ROOT / "README.md").read_text().split("## Layout", 1)[1].split("\n## ", 1)[0]
+    assert "(docs/layout.md)" in (ROOT / "README.md").read_text()
+    table = (ROOT / "docs/layout.md").read_text().split("## Layout", 1)[1].split("\n## ", 1)[0]
     tracked = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
     top = {p.split("/")[0] for p in tracked} - {".gitignore", "README.md"}
     for name in sorted(top):
@@ -76,3 +78,80 @@ def test_the_readme_layout_table_names_every_part_of_the_tree():
         for py in (ROOT / package).glob("*.py"):
             if py.stem not in ("__init__", "__main__"):
                 assert py.name in table, f"{package}/{py.name}"
+
+
+PACKAGES = ("theory", "lammps_inputs", "analysis", "pipeline")
+
+
+def import_graph() -> dict[str, set[str]]:
+    """Every project module -> the project modules it imports (at the top or inside a function)."""
+    graph = {}
+    for package in PACKAGES:
+        for path in (ROOT / package).glob("*.py"):
+            mod = f"{package}.{path.stem}" if path.stem != "__init__" else package
+            deps = set()
+            for node in ast.walk(ast.parse(path.read_text())):
+                if isinstance(node, ast.ImportFrom):
+                    base = node.module or ""
+                    if node.level:  # relative: from .x import y, or from . import x
+                        base = f"{package}.{base}" if base else package
+                    names = [base] if node.module else [f"{base}.{a.name}" for a in node.names]
+                    deps |= {n for n in names if n.split(".")[0] in PACKAGES}
+                elif isinstance(node, ast.Import):
+                    deps |= {a.name for a in node.names if a.name.split(".")[0] in PACKAGES}
+            graph[mod] = {d for d in deps if d != mod}
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """Every import cycle, as the modules along it (depth-first search)."""
+    found, state = [], {}
+
+    def visit(mod, path):
+        state[mod] = "open"
+        for dep in sorted(graph.get(mod, ())):
+            if state.get(dep) == "open":
+                found.append(path[path.index(dep) :] + [dep] if dep in path else [mod, dep])
+            elif dep not in state:
+                visit(dep, path + [dep])
+        state[mod] = "done"
+
+    for mod in sorted(graph):
+        if mod not in state:
+            visit(mod, [mod])
+    return found
+
+
+def test_no_module_imports_one_that_imports_it_back():
+    graph = import_graph()
+    assert {"analysis.report", "analysis.decisions", "analysis.files", "analysis.tradeoff"} <= set(graph)
+    assert cycles(graph) == []
+    # The check finds a cycle where there is one.
+    assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == [["a", "b", "c", "a"]]
+
+
+def test_the_snakefile_does_not_load_the_report():
+    text = (ROOT / "Snakefile").read_text() + "".join(p.read_text() for p in (ROOT / "rules").glob("*.smk"))
+    assert "analysis.report" not in text.replace("python -m analysis report", "")
+
+
+def test_the_analysis_command_line_docstring_lists_every_sub_command():
+    import analysis.__main__ as cli
+
+    for name in cli.COMMANDS:
+        assert f"python -m analysis {name} " in cli.__doc__, name
+
+
+def test_the_figure_table_names_every_figure_a_make_target_draws():
+    """docs/layout.md's figure table lists each scene's figures, the window's, the glance figure,
+    the laws' compensated figures and every .png a rule writes (tradeoff, Pareto)."""
+    from analysis.figures import FIGURES, GLANCE_FIGURE, WINDOW_FIGURES
+
+    table = (ROOT / "docs/layout.md").read_text().split("## Figures", 1)[1].split("\n## ", 1)[0]
+    names = {f"{scene}/{f}" for scene, figs in FIGURES.items() for f in figs}
+    names |= {f"window/{f}" for f in WINDOW_FIGURES} | {GLANCE_FIGURE, "limits/<claim>.png"}
+    for smk in (ROOT / "rules").glob("*.smk"):
+        names |= set(re.findall(r'"results/(\w+\.png)"', smk.read_text()))
+    assert {"tradeoff.png", "tradeoff_pareto.png"} <= names
+    for name in sorted(names):
+        assert f"`{name}`" in table, name

@@ -5,7 +5,7 @@ import itertools
 import numpy as np
 import pytest
 
-from analysis import report, verdicts
+from analysis import decisions, verdicts
 from theory import registry
 
 
@@ -59,9 +59,9 @@ def test_a_truncation_in_the_last_digit():
     """0.730262 against the printed 0.7302 is a last-digit difference, not a contradiction."""
     entry = registry.claim("pulse.width_coefficient")
     rec = {"simulation": 0.730262, "theory": 0.730262, "uncertainty": 1e-7, "verdict": "fail"}
-    c = report.classify(entry, rec)
+    c = decisions.classify(entry, rec)
     assert c["theory"] == "last_digit" and c["simulation"] == "last_digit"
-    text = report.sentence(c, entry["printed"], 0.730262, 0.730262)
+    text = decisions.sentence(c, entry["printed"], 0.730262, 0.730262)
     assert "last digit" in text and "8e-05" in text and "ontradict" not in text
 
 
@@ -82,7 +82,7 @@ def test_every_case_has_one_sentence_that_agrees_with_its_verdict(sim, th, st):
         "rel_theory": 0.02,
         "rel_simulation_theory": 0.03,
     }
-    text = report.sentence(c, 1.0, 1.01, 1.02, why="a reason")
+    text = decisions.sentence(c, 1.0, 1.01, 1.02, why="a reason")
     assert text.count(".") >= 1 and text
     first = text.split(":")[0] + text.split(";")[0]
     if sim == "agree":  # pass: the sentence says the printed value is supported
@@ -94,7 +94,7 @@ def test_every_case_has_one_sentence_that_agrees_with_its_verdict(sim, th, st):
 
 def test_the_table_covers_exactly_the_cases():
     keys = {(s, t, None if s == "no_limit" else st) for s, t, st in itertools.product(*CLASSES.values())}
-    assert set(report.SENTENCES) == keys
+    assert set(decisions.SENTENCES) == keys
 
 
 def test_one_record_per_claim_and_every_measured_claim_has_one():

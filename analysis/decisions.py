@@ -1,0 +1,307 @@
+"""The decision table: the one sentence of every verdict record's note, its classes, and the
+number formats the notes and the report share.  analysis.verdicts writes the notes with it;
+analysis.report prints them.
+
+"Theory" is the paper's own model recomputed by ``theory/``; "simulation" is LAMMPS.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from theory import registry
+
+from .limits import COVERAGE
+
+#: (simulation against the printed value, theory against it, simulation against theory) -> sentence.
+#: Simulation: "agree" (the verdict passes), "last_digit" (fails by at most one unit of the last
+#: printed digit beyond its uncertainty), "contradict", or "no_limit" (a law whose limit the
+#: data do not determine).  Theory: "agree" (rounds to the printed value), "last_digit",
+#: "contradict".  Simulation against theory: "agree" within 3 sigma, or "differ".
+SENTENCES = {
+    ("agree", "agree", "agree"): "Agreement: the simulation ({s}) and theory ({t}) both support the printed {p}.",
+    (
+        "agree",
+        "agree",
+        "differ",
+    ): "The printed {p} is supported: the simulation ({s}) and theory ({t}) are both within its tolerance, "
+    "though they differ from each other by {rst} relative.",
+    (
+        "agree",
+        "last_digit",
+        "agree",
+    ): "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
+    "printed digit only ({rt} relative).",
+    (
+        "agree",
+        "last_digit",
+        "differ",
+    ): "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
+    "printed digit only ({rt} relative), and differs from the simulation by {rst} relative.",
+    (
+        "agree",
+        "contradict",
+        "agree",
+    ): "The printed {p} is supported by the simulation ({s}) within its uncertainty; theory gives {t}, "
+    "{rt} relative away.",
+    (
+        "agree",
+        "contradict",
+        "differ",
+    ): "The printed {p} is supported by the simulation ({s}) but not by theory, which gives {t} ({rt} relative away).",
+    (
+        "last_digit",
+        "agree",
+        "agree",
+    ): "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    "rounds to the printed value.",
+    (
+        "last_digit",
+        "agree",
+        "differ",
+    ): "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    "rounds to the printed value and differs from the simulation by {rst} relative.",
+    (
+        "last_digit",
+        "last_digit",
+        "agree",
+    ): "Last printed digit: the simulation ({s}) and theory ({t}) agree and differ from the printed {p} "
+    "in its last digit only ({rs} relative), a rounding or truncation.",
+    (
+        "last_digit",
+        "last_digit",
+        "differ",
+    ): "Last printed digit: the simulation ({s}, {rs} relative) and theory ({t}, {rt} relative) both differ "
+    "from the printed {p} in its last digit only, and from each other by {rst} relative.",
+    (
+        "last_digit",
+        "contradict",
+        "agree",
+    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
+    "theory gives {t}, contradicting it by {rt} relative.",
+    (
+        "last_digit",
+        "contradict",
+        "differ",
+    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
+    "theory gives {t}, contradicting it by {rt} relative, and differs from the simulation by {rst}.",
+    (
+        "contradict",
+        "agree",
+        "agree",
+    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    "rounds to the printed value.",
+    (
+        "contradict",
+        "agree",
+        "differ",
+    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}, while theory "
+    "({t}) reproduces the printed value; the paper's model is off by {rst}.",
+    (
+        "contradict",
+        "last_digit",
+        "agree",
+    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    "differs from the printed value in its last digit only.",
+    (
+        "contradict",
+        "last_digit",
+        "differ",
+    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory gives {t}, "
+    "the printed value to its last digit ({rt} relative), so the paper's model is off by {rst}.",
+    (
+        "contradict",
+        "contradict",
+        "agree",
+    ): "Contradiction by both: the simulation ({s}) and theory ({t}) agree with each other and differ from "
+    "the printed {p} by {rs} relative.",
+    (
+        "contradict",
+        "contradict",
+        "differ",
+    ): "Contradiction by both: the simulation gives {s} ({rs} relative from the printed {p}) and theory "
+    "gives {t} ({rt} relative); they also differ from each other by {rst}.",
+    (
+        "no_limit",
+        "agree",
+        None,
+    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+    "from the printed {p}; theory ({t}) rounds to the printed value.",
+    (
+        "no_limit",
+        "last_digit",
+        None,
+    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+    "from the printed {p}; theory gives {t}, the printed value to its last digit.",
+    (
+        "no_limit",
+        "contradict",
+        None,
+    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+    "from the printed {p}; theory gives {t}, {rt} relative from it.",
+}
+
+#: Which side of the comparison a contradiction rests on, for the Findings.
+SHORT_CHAIN_SCENES = ("ten_particle", "short_chains")
+
+
+def _rel(a, b) -> float:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    d = np.abs(a - b)
+    return float(np.max(np.where(b != 0, d / np.where(b != 0, np.abs(b), 1.0), d)))
+
+
+def _category(diff, rnd, extra=0.0) -> str:
+    """ "agree" within the printed rounding (half a unit of the last digit), "last_digit" when
+    the value rounded to the printed digits is at most one unit off (rounding or truncation:
+    |diff| <= 1.5 units), "contradict" beyond; ``extra`` widens both by the estimate's 3 sigma."""
+    diff = np.abs(np.asarray(diff, float))
+    if np.all(diff <= rnd * (1 + 1e-9) + extra):
+        return "agree"
+    if np.all(diff <= 3 * rnd * (1 + 1e-9) + extra):
+        return "last_digit"
+    return "contradict"
+
+
+def classify(entry: dict, r: dict) -> dict:
+    """The decision table's inputs for one record, with the relative sizes."""
+    p = np.asarray(entry["printed"], float)
+    rnd = np.asarray(registry.rounding(entry), float)
+    s, t = np.asarray(r["simulation"], float), np.asarray(r["theory"], float)
+    sigma = float(np.max(r["uncertainty"]))
+    theory = _category(t - p, rnd)
+    if "not_extrapolable" in r.get("asymptotic", {}):
+        sim = "no_limit"
+    elif r["verdict"] == "pass":
+        sim = "agree"
+    else:
+        sim = "last_digit" if _category(s - p, rnd, COVERAGE * sigma) != "contradict" else "contradict"
+    st = "agree" if np.all(np.abs(s - t) <= COVERAGE * sigma + 1e-12) else "differ"
+    return {
+        "simulation": sim,
+        "theory": theory,
+        "simulation_theory": st,
+        "rel_simulation": _rel(s, p),
+        "rel_theory": _rel(t, p),
+        "rel_simulation_theory": _rel(s, t),
+    }
+
+
+#: The variable a law's series runs along, for the words and the figures.
+LAW_VARIABLE = {"rebound": "n", "flyoff_count": "N", "flyoff_end_velocity": "N"}
+
+
+def law_variable(series: str) -> str:
+    return LAW_VARIABLE.get(series, "omega t")
+
+
+def relative(r: float) -> str:
+    """A relative size in words: a percentage from 0.1 % on, else one significant figure."""
+    if r >= 1.0:
+        return f"{100 * r:.0f} %"
+    return f"{100 * r:.2g} %" if r >= 1e-3 else f"{r:.1g}"
+
+
+def sentence(classes: dict, printed, simulation, theory, why: str = "") -> str:
+    """The decision table: exactly one sentence for each combination of the classes."""
+    key = (
+        classes["simulation"],
+        classes["theory"],
+        None if classes["simulation"] == "no_limit" else classes["simulation_theory"],
+    )
+    return SENTENCES[key].format(
+        p=fmt_number(printed, 6),
+        s=fmt_number(simulation, 6),
+        t=fmt_number(theory, 6),
+        why=why,
+        rs=relative(classes["rel_simulation"]),
+        rt=relative(classes["rel_theory"]),
+        rst=relative(classes["rel_simulation_theory"]),
+    )
+
+
+def _where(x, var) -> str:
+    return f"{var} ≈ {x:.3g}"
+
+
+def note(entry: dict, r: dict) -> str:
+    """The record's note: the decision table's sentence, then for a law where its numbers stand."""
+    asym = r.get("asymptotic", {})
+    words = [sentence(r["classes"], entry["printed"], r["simulation"], r["theory"], asym.get("not_extrapolable", ""))]
+    if "at_paper_range" in r:
+        a = r["at_paper_range"]
+        var = law_variable(entry["limit"]["series"])
+        words.append(
+            f"Over the paper's range ({a['range']}) the fit gives {a['value']:.5g} +- {a['uncertainty']:.2g} "
+            f"({a['verdict']} there); the limit is "
+            + (f"{asym['value']:.5g} +- {asym['uncertainty']:.2g} (3 sigma)." if "value" in asym else "not determined.")
+        )
+        m = r.get("printed_value_matches_at")
+        words.append(
+            f"The local value equals the printed {entry['printed']:g} at {_where(m, var)}."
+            if m
+            else f"The local value never equals the printed {entry['printed']:g} in the range measured."
+        )
+        if entry.get("hsj") is not None:
+            h = r.get("hsj_matches_at")
+            words.append(
+                f"Hinch and Saint-Jean's {entry['hsj']:g} is the local value at {_where(h, var)}."
+                if h
+                else f"Hinch and Saint-Jean's {entry['hsj']:g} is never the local value in the range measured."
+            )
+    return " ".join(words)
+
+
+def similarity_sentence(sim: dict, asymptotic: dict) -> str:
+    """What the similarity pulse predicts for a law's limit and whether the LAMMPS limit agrees."""
+    pred = f"The similarity pulse gives {sim['value']:.6g}" + (
+        f" +- {sim['uncertainty']:.2g}" if sim["uncertainty"] > 0 else " (independent of the energy)"
+    )
+    if "value" not in asymptotic:
+        return f"{pred}; LAMMPS determines no limit to compare it with, so it is not supported."
+    lim = f"the LAMMPS limit {asymptotic['value']:.6g} +- {asymptotic['uncertainty']:.2g}"
+    if sim["agrees"]:
+        return f"{pred}; {lim} agrees."
+    diff = asymptotic["value"] - sim["value"]
+    return (
+        f"{pred}; {lim} disagrees by {diff:.3g} ({relative(abs(diff) / abs(sim['value']))} relative, beyond the "
+        f"combined 3 sigma {sim['combined_uncertainty']:.2g})."
+    )
+
+
+def threshold_sentence(rows: list[dict]) -> str:
+    """Whether the edge's disagreement with theory survives the choice of the crest fraction."""
+    differs = [row["differs"] for row in rows]
+    vals = "; ".join(
+        f"at {row['fraction']:g} of the crest {row['simulation']:.4g} against theory's {row['theory']:.4g}"
+        for row in rows
+    )
+    verdict = (
+        "the difference from theory survives every threshold"
+        if all(differs)
+        else "the simulation agrees with theory at every threshold"
+        if not any(differs)
+        else "the difference from theory depends on the threshold"
+    )
+    return f"Read at other thresholds (paper's range, full chain): {vals}: {verdict}."
+
+
+def evidence(entry: dict, classes: dict) -> str:
+    """What contradicts the printed value: LAMMPS, the exact solver (or the recomputed model), or both."""
+    sim = classes["simulation"] in ("contradict", "no_limit")
+    th = classes["theory"] == "contradict"
+    model = "exact solver" if entry.get("scene") in SHORT_CHAIN_SCENES else "recomputed model"
+    return "both" if sim and th else "LAMMPS" if sim else model
+
+
+def fmt_number(x, digits=5):
+    """A number (or a list) to ``digits`` significant figures: the one format of notes and tables."""
+    a = np.asarray(x, dtype=float)
+    if a.ndim == 0:
+        return f"{float(a):.{digits}g}"
+    return "[" + ", ".join(f"{y:.{digits - 1}g}" for y in a) + "]"
+
+
+def max_abs(x):
+    """The largest magnitude of a number or a list (a list-valued claim's uncertainty)."""
+    return float(np.max(np.abs(np.asarray(x, dtype=float))))
