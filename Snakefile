@@ -11,7 +11,9 @@ from snakemake.utils import min_version
 
 min_version("9.0")
 
-# Tools of this environment (lmp, python) come first on PATH for every rule.
+# Tools of this environment (lmp, python) come first on PATH for every rule.  It stays at parse
+# time: `make run` starts .venv/bin/snakemake without activating the venv, and every job (also on
+# a SLURM node, where the job re-parses this file) must find the venv's python and lmp.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
 from analysis.figures import FIGURES, GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_claims, limit_figure

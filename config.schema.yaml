@@ -63,8 +63,8 @@ properties:
       omega_dts:
         type: array
         minItems: 3
-        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1,
-                description: "omega*dt of each run of the sweep; Verlet is stable below 1"}
+        items: {type: number, exclusiveMinimum: 0,
+                description: "omega*dt of each run of the sweep; Verlet is stable below 1 (pipeline/config.py)"}
       cases:
         type: object
         minProperties: 1
@@ -128,7 +128,7 @@ definitions:
   window_omega_t: {type: number, minimum: 1000, maximum: 1000000,
                    description: "horizon of the pulse run; the fits need two decades beyond omega t = 10,
                      and beyond 10^6 Verlet's scatter of the rebound velocities reaches the swap floor"}
-  window_omega_dt: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5,
+  window_omega_dt: {type: number, exclusiveMinimum: 0,
                     description: "time step, 1/omega; the error estimate reruns at twice it"}
   window_flyoff_n:
     type: array

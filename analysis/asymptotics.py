@@ -25,6 +25,7 @@ from .observables import (
     power_fit,
     pulse_series,
 )
+from .steps import COARSE, FINE
 from .store import read_window, sample_profiles
 
 #: name -> (series key, theory exponent) of the free power-law fits and local exponents.
@@ -48,8 +49,11 @@ def _decades(x, decade: float):
             yield float(10 ** (s + decade / 2)), sel
 
 
-def local_exponents(x, y, decade: float = 1.0) -> list[tuple[float, float, float]]:
-    """(geometric centre, exponent, one-sigma) of free fits over ``decade`` sliding along x."""
+def sliding_fit_exponents(x, y, decade: float = 1.0) -> list[tuple[float, float, float]]:
+    """(geometric centre, exponent, one-sigma) of free fits over ``decade`` sliding along x: the
+    figure's local exponents, smoothed over a decade.  The verdicts' local exponents are
+    analysis.limits.local_exponents, neighbour to neighbour, so that the extrapolation sees
+    independent points."""
     x, y = np.asarray(x, float), np.log10(np.abs(np.asarray(y, float)))
     out = []
     for centre, sel in _decades(x, decade):
@@ -88,7 +92,7 @@ def free_law(name: str, x, y, exponent: float, what: str) -> dict:
     theory's exponent, and the local exponents (figure data; the verdicts are analysis.limits')."""
     c_free, p_free = power_fit(x, y)
     coef = _last_decade(x, y, exponent)
-    loc = local_exponents(x, y)
+    loc = sliding_fit_exponents(x, y)
     return {
         "law": name,
         "variable": what,
@@ -154,16 +158,16 @@ def analyse(pulse_runs: dict, flyoff_runs: dict, energy: dict | None = None) -> 
 
     Returns the laws' series at dt and 2 dt (``law_series``, read by analysis.verdicts),
     free fits and local exponents for the figures, and the window's own accounting."""
-    fine, coarse = pulse_runs["dt"], pulse_runs["2dt"]
+    fine, coarse = pulse_runs[FINE], pulse_runs[COARSE]
     series = {
-        sp: _pulse_law_series(pulse_runs[sp]) | {"rebound": _rebound_series(pulse_runs[sp])} for sp in ("dt", "2dt")
+        sp: _pulse_law_series(pulse_runs[sp]) | {"rebound": _rebound_series(pulse_runs[sp])} for sp in (FINE, COARSE)
     }
     cost = _cost(fine, coarse)
     flyoff = {}
     if flyoff_runs.get("dt"):
-        for sp in ("dt", "2dt"):
+        for sp in (FINE, COARSE):
             series[sp] |= _flyoff_series(flyoff_runs[sp])
-        flyoff = {"cost": _cost(*flyoff_runs["dt"].values(), *flyoff_runs["2dt"].values())}
+        flyoff = {"cost": _cost(*flyoff_runs[FINE].values(), *flyoff_runs[COARSE].values())}
     laws = []
     s = series["dt"]
     for name, (key, e) in PULSE_LAWS.items():
@@ -178,9 +182,9 @@ def analyse(pulse_runs: dict, flyoff_runs: dict, energy: dict | None = None) -> 
     v = np.asarray(fine["rebound"]["velocity"], float)
     convergence = {}
     if energy is not None:
-        convergence = {sp: profile_convergence(pulse_runs[sp], energy["value"]) for sp in ("dt", "2dt")}
+        convergence = {sp: profile_convergence(pulse_runs[sp], energy["value"]) for sp in (FINE, COARSE)}
         convergence["energy"] = energy["value"]
-        convergence["omega_dt"] = {sp: pulse_runs[sp]["attrs"]["args"]["omega_dt"] for sp in ("dt", "2dt")}
+        convergence["omega_dt"] = {sp: pulse_runs[sp]["attrs"]["args"]["omega_dt"] for sp in (FINE, COARSE)}
     return {
         "profile_convergence": convergence,
         "law_series": series,
@@ -204,7 +208,7 @@ def analyse(pulse_runs: dict, flyoff_runs: dict, energy: dict | None = None) -> 
 
 
 def read_runs(paths: list[Path]) -> tuple[dict, dict]:
-    pulse_runs, flyoff_runs = {}, {"dt": {}, "2dt": {}}
+    pulse_runs, flyoff_runs = {}, {FINE: {}, COARSE: {}}
     for p in paths:
         rec = read_window(p)
         a = rec["attrs"]

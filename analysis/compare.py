@@ -20,10 +20,8 @@ from theory import pulse, registry
 
 from .limits import COVERAGE
 from .observables import EDGE_FRACTIONS, OBSERVABLES, Measured, edge_coefficients, law_series, value_of
+from .steps import COARSE, FINE, richardson, richardson_error
 from .store import read_run
-
-#: Order of velocity Verlet's global error.
-VERLET_ORDER = 2
 
 
 def _num(x):
@@ -33,11 +31,6 @@ def _num(x):
 def _out(x):
     a = np.asarray(x, dtype=float)
     return a.tolist() if a.ndim else float(a)
-
-
-def richardson_error(sim, sim_coarse) -> np.ndarray:
-    """Estimated error of the run at dt from the run at 2 dt, for a dt^p method."""
-    return np.abs(_num(sim_coarse) - _num(sim)) / (2**VERLET_ORDER - 1)
 
 
 def every_other_frame(run: dict) -> dict:
@@ -97,7 +90,7 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
         "cost": cost,
     }
     if fit is None:
-        record["simulation_extrapolated"] = _out(s + (s - sc) / (2**VERLET_ORDER - 1))
+        record["simulation_extrapolated"] = _out(richardson(s, sc))
     else:
         record["fit_range"] = fit.fit_range
     if "hsj" in entry:
@@ -111,7 +104,7 @@ def compare_scene(scene: str, run_paths: list[Path], cost: dict | None = None) -
 
     ``run_paths``: the run.h5 of every chain length, at both spacings (dt and 2dt).
     """
-    runs = {"dt": {}, "2dt": {}}
+    runs = {FINE: {}, COARSE: {}}
     cost = cost or {"wall_s": 0.0, "atom_steps": 0}
     config = None
     for path in run_paths:
@@ -120,17 +113,17 @@ def compare_scene(scene: str, run_paths: list[Path], cost: dict | None = None) -
         runs[meta["spacing"]][int(meta["scene"]["n"])] = rec
         cost["wall_s"] += meta["cost"]["wall_s"]
         cost["atom_steps"] += meta["cost"]["atom_steps"]
-        if meta["spacing"] == "dt":
+        if meta["spacing"] == FINE:
             config = meta["scene"]
     entries = [e for e in registry.claims() if e.get("scene") == scene and "observable" in e]
     measured = []
     for e in entries:
         measure = OBSERVABLES[e["observable"]]
         args = e.get("obs_args", {})
-        measured.append((measure(runs["dt"], config, **args), measure(runs["2dt"], config, **args)))
+        measured.append((measure(runs[FINE], config, **args), measure(runs[COARSE], config, **args)))
     plain = [richardson_error(value_of(a), value_of(b)).max() for a, b in measured if not isinstance(a, Measured)]
     bound = float(max(plain)) if plain else None
-    sparse = {n: every_other_frame(rec) for n, rec in runs["dt"].items()}
+    sparse = {n: every_other_frame(rec) for n, rec in runs[FINE].items()}
     records = []
     for e, (a, b) in zip(entries, measured):
         samp = 0.0
@@ -155,7 +148,7 @@ def edge_thresholds(entry: dict, runs: dict, config: dict) -> list[dict]:
     """The edge coefficient of Eq. 34 read at each crest fraction, in the simulation (dt, with
     the 2 dt run's Richardson error) and in theory (the same definition applied to g)."""
     side = "front" if entry["observable"] == "front_coefficient" else "rear"
-    fine, coarse = (edge_coefficients(runs[sp], config, side) for sp in ("dt", "2dt"))
+    fine, coarse = (edge_coefficients(runs[sp], config, side) for sp in (FINE, COARSE))
     out = []
     for f, a, b in zip(EDGE_FRACTIONS, fine, coarse):
         sigma = float(np.hypot(a.sigma, richardson_error(a.value, b.value)))

@@ -22,6 +22,8 @@ import warnings
 import numpy as np
 from scipy.optimize import OptimizeWarning, curve_fit
 
+from .steps import richardson_error
+
 #: Tail starts, in decades below the end of the range.
 TAIL_DECADES = (3.0, 2.5, 2.0, 1.5, 1.0)
 #: Points a fit of c_inf + b x^-gamma needs (three parameters and three degrees of freedom).
@@ -240,9 +242,9 @@ def limit_with_dt(fine: dict, coarse: dict | None) -> dict:
     if "value" not in fine:
         return out
     if coarse is not None and "value" in coarse:
-        dt_err = abs(coarse["value"] - fine["value"]) / 3.0
+        dt_err = float(richardson_error(fine["value"], coarse["value"]))
     elif coarse is not None and "last" in coarse:
-        dt_err = abs(coarse["last"][1] - fine.get("last", [0, fine["value"]])[1]) / 3.0
+        dt_err = float(richardson_error(fine.get("last", [0, fine["value"]])[1], coarse["last"][1]))
     else:
         dt_err = 0.0
     out["sigma_dt"] = float(dt_err)

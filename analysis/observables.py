@@ -129,7 +129,7 @@ def final_velocities(runs, scene) -> list[float]:
     return settled_velocities(_only(runs)).tolist()
 
 
-def rebound_velocity(runs, scene) -> float:
+def first_rebound_velocity(runs, scene) -> float:
     """eta_1 after detachment (Eq. 9): particle 1's final velocity."""
     return final_velocities(runs, scene)[0]
 
@@ -542,7 +542,7 @@ OBSERVABLES = {
         t_star_difference,
         last_velocity_at_t_star,
         final_velocities,
-        rebound_velocity,
+        first_rebound_velocity,
         detachment_time,
         ballistic_intercept,
         cluster_drift_velocity,

@@ -17,6 +17,7 @@ from theory.profile import initial_pulse  # noqa: E402
 from . import observables as obs  # noqa: E402
 from .figures import FIGURES, WINDOW_FIGURES, limit_figure  # noqa: E402
 from .limits import COVERAGE  # noqa: E402
+from .steps import COARSE, FINE  # noqa: E402
 from .store import read_run  # noqa: E402
 
 
@@ -371,7 +372,7 @@ def similarity_convergence(conv: dict, path: Path) -> None:
     moving window's pulse samples at dt and 2 dt (analysis.asymptotics.profile_convergence)."""
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     drawn = False
-    for sp, mark in (("dt", "o-"), ("2dt", "s--")):
+    for sp, mark in ((FINE, "o-"), (COARSE, "s--")):
         if conv.get(sp) and conv[sp][0]:
             t, dev = np.asarray(conv[sp][0]), np.asarray(conv[sp][1])
             ax.loglog(t, dev, mark, ms=3, lw=0.8, label=f"moving window, omega dt = {conv['omega_dt'][sp]:g}")

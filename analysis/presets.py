@@ -18,6 +18,8 @@ import numpy as np
 
 from theory import registry
 
+from .steps import richardson
+
 #: The preset every other one is compared with.
 REFERENCE = "precise"
 #: A claim's dt error follows Verlet's dt^2 when its fitted order is within this of 2.
@@ -42,16 +44,19 @@ def preset_records(records: list[dict]) -> list[dict]:
     the paper's range (the limit comes from the window at its own step)."""
     out = []
     for r in records:
-        fine = r["at_paper_range"]["value"] if "at_paper_range" in r else r["simulation"]
-        coarse = r.get("simulation_2dt")
-        rich = None if coarse is None else _scalar((4 * np.asarray(fine, float) - np.asarray(coarse, float)) / 3)
+        at = r.get("at_paper_range")
+        fine = at["value"] if at else r["simulation"]
+        coarse = at.get("value_2dt") if at else r.get("simulation_2dt")
+        rich = None if coarse is None else _scalar(richardson(fine, coarse))
         out.append(
             {
                 "claim": r["claim"],
                 "scene": r["scene"],
                 "simulation": r["simulation"],
                 "at_paper_range": r.get("at_paper_range", {}).get("value"),
-                "simulation_2dt": coarse,
+                # The pair Richardson combines: the paper-range fit for a law, else the value.
+                "fine": fine,
+                "coarse": coarse,
                 "richardson": rich,
                 "uncertainty": r["uncertainty"],
                 "tolerance": r["tolerance"],
@@ -121,12 +126,10 @@ def tradeoff_verdicts(runs: dict[str, Path], presets: dict, default: str) -> dic
     claims = list(by[names[0]])
     out["orders"] = {}
     for c in claims:
-        fine = [
-            by[n][c]["at_paper_range"] if by[n][c]["at_paper_range"] is not None else by[n][c]["simulation"]
-            for n in names
-        ]
         out["orders"][c] = dt_order(
-            [out["presets"][n]["omega_dt"] for n in names], fine, [by[n][c]["simulation_2dt"] for n in names]
+            [out["presets"][n]["omega_dt"] for n in names],
+            [by[n][c]["fine"] for n in names],
+            [by[n][c]["coarse"] for n in names],
         )
     ref = REFERENCE if REFERENCE in by else names[0]
     out["reference"] = ref

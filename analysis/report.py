@@ -360,7 +360,7 @@ def window_figures_lines() -> list[str]:
     return [f"![{Path(f).stem}](window/{f})" for f in WINDOW_FIGURES]
 
 
-def report_lines(records: list[dict], scene_dirs: dict[str, dict], limit_figures=(), extra=()) -> list[str]:
+def report_lines(records: list[dict], scene_info: dict[str, dict], limit_figures=(), extra=()) -> list[str]:
     """report.md: Findings, the verdict table, notes, limits, thresholds, theory, then sections."""
     lines = ["# Granular-chain pulse validation: report", "", INTRO, ""]
     lines += [f"![verdicts at a glance]({GLANCE_FIGURE})", ""]
@@ -373,7 +373,7 @@ def report_lines(records: list[dict], scene_dirs: dict[str, dict], limit_figures
     lines += thresholds_section(records)
     lines += list(extra)
     lines += theory_table()
-    for scene, info in scene_dirs.items():
+    for scene, info in scene_info.items():
         lines += ["", f"## Scene `{scene}`", "", info.get("why", "").strip(), ""]
         cost = next((r["cost"] for r in records if r["scene"] == scene), None)
         if cost:
@@ -427,7 +427,7 @@ FRONT_PAGE_STYLE = [
 ]
 
 
-def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Path, limit_figures=()) -> str:
+def front_page_rst(records: list[dict], scene_info: dict[str, dict], results: Path, limit_figures=()) -> str:
     """The HTML report's first page (Snakemake's workflow description): the Findings, the verdict
     table, then every claim with its note and its figures, scene by scene."""
 
@@ -489,7 +489,7 @@ def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Pa
             out += [("   * - " if i == 0 else "     - ") + cell(c) for i, c in enumerate(law_cells(r))]
     out += ["", "Claims and their figures", "------------------------", ""]
     limits = set(limit_figures)
-    for scene, info in scene_dirs.items():
+    for scene, info in scene_info.items():
         title = f"Scene {scene}"
         out += [title, "~" * len(title), "", _rst(info.get("why", "").strip()), ""]
         for r in (r for r in records if r["scene"] == scene):
@@ -504,15 +504,15 @@ def front_page_rst(records: list[dict], scene_dirs: dict[str, dict], results: Pa
 
 def build_report(
     records: list[dict],
-    scene_dirs: dict[str, dict],
+    scene_info: dict[str, dict],
     out_md: Path,
     out_rst: Path | None = None,
     limit_figures=(),
     extra=(),
 ) -> None:
-    write_text(out_md, "\n".join(report_lines(records, scene_dirs, limit_figures, extra)) + "\n")
+    write_text(out_md, "\n".join(report_lines(records, scene_info, limit_figures, extra)) + "\n")
     if out_rst is not None:
-        write_text(out_rst, front_page_rst(records, scene_dirs, Path(out_md).parent, limit_figures))
+        write_text(out_rst, front_page_rst(records, scene_info, Path(out_md).parent, limit_figures))
 
 
 def figure_caption(records: list[dict]) -> str:
@@ -522,7 +522,7 @@ def figure_caption(records: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_captions(records: list[dict], scene_dirs: dict[str, dict], limit_figures, outdir: Path) -> None:
+def write_captions(records: list[dict], scene_info: dict[str, dict], limit_figures, outdir: Path) -> None:
     """One caption per figure: a scene's figures show that scene's claims, a law's figure its claim,
     the verdicts at a glance how many claims pass."""
     outdir = Path(outdir)
@@ -533,7 +533,7 @@ def write_captions(records: list[dict], scene_dirs: dict[str, dict], limit_figur
         f"Every claim on one row: {passed} of {len(records)} pass.  Relative difference from the printed value "
         "for LAMMPS (3 sigma bars), theory (the paper's model) and the similarity pulse; the tolerance shaded.\n",
     )
-    for scene, info in scene_dirs.items():
+    for scene, info in scene_info.items():
         for fig in info.get("figures", []):
             write_text(outdir / caption_name(fig), figure_caption([r for r in records if r["scene"] == scene]))
     for fig in limit_figures:

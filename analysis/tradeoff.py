@@ -16,6 +16,7 @@ import numpy as np
 from theory.exact import solve_chain
 
 from .files import write_json
+from .steps import richardson
 from .store import read_run
 
 #: Fit the order p of error ~ dt^p over steps small enough to be asymptotic.
@@ -62,7 +63,7 @@ def tradeoff_records(case: str, runs: list[dict], particles: int) -> list[dict]:
         half = by_dt.get(round(odt / 2, 12))
         if half is None:
             continue
-        rich = (4 * half[0] - vals) / 3
+        rich = richardson(half[0], vals)
         out.append(
             _record(
                 case,

@@ -24,6 +24,7 @@ from theory import registry, similarity
 from . import limits
 from .decisions import classify, law_variable, note, similarity_sentence, threshold_sentence
 from .observables import FRONT_FRACTION
+from .steps import COARSE, FINE, richardson_error
 
 
 def _local(series, quantity: str, power: float):
@@ -40,7 +41,7 @@ def law_series(entry: dict, scene_record: dict, window: dict | None) -> dict:
     out = {}
     sources = {"full": scene_record.get("series", {})}
     if window and lim["series"] in window.get("law_series", {}).get("dt", {}):
-        sources["window"] = {sp: window["law_series"][sp][lim["series"]] for sp in ("dt", "2dt")}
+        sources["window"] = {sp: window["law_series"][sp][lim["series"]] for sp in (FINE, COARSE)}
     for name, per_spacing in sources.items():
         if per_spacing:
             out[name] = {
@@ -92,12 +93,16 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
     entry = registry.claim(scene_record["claim"])
     local = law_series(entry, scene_record, window)
     source = "window" if "window" in local else "full"
-    fine, coarse = (local[source][sp] for sp in ("dt", "2dt"))
-    asym = limits.limit_with_dt(limits.extrapolate(*fine), limits.extrapolate(*coarse))
+    fine, coarse = (local[source][sp] for sp in (FINE, COARSE))
+    coarse_limit = limits.extrapolate(*coarse)
+    asym = limits.limit_with_dt(limits.extrapolate(*fine), coarse_limit)
     printed, rnd = float(entry["printed"]), float(registry.rounding(entry))
     r = {k: v for k, v in scene_record.items() if k != "series"}
+    # simulation_2dt is the record's simulation at 2 dt: for a law, the limit (or last local value).
+    r["simulation_2dt"] = float(coarse_limit["value"] if "value" in coarse_limit else coarse_limit["last"][1])
     r["at_paper_range"] = {
         "value": scene_record["simulation"],
+        "value_2dt": scene_record.get("simulation_2dt"),
         "uncertainty": 3 * scene_record["uncertainty"],
         "range": scene_record.get("fit_range", ""),
         "verdict": scene_record["verdict"],
@@ -121,7 +126,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
         x_last, value = asym["last"]
         k = int(np.argmax(fine[0]))
         own = 0.0 if fine[2] is None else float(fine[2][k])
-        sigma = float(np.hypot(abs(coarse[1][int(np.argmax(coarse[0]))] - value) / 3.0, own))
+        sigma = float(np.hypot(richardson_error(value, coarse[1][int(np.argmax(coarse[0]))]), own))
         trend = asym.get("trend_per_decade")
         r["asymptotic"] = {
             "not_extrapolable": asym["not_extrapolable"],

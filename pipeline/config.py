@@ -20,6 +20,7 @@ from typing import NamedTuple
 import jsonschema
 import yaml
 
+from analysis.steps import COARSE
 from theory.registry import claims, exact_chain
 
 from .runs import resolved_scene, window_cases, window_job_atom_steps
@@ -28,11 +29,11 @@ from .scenes import (
     SPACINGS,
     chain_lengths,
     flyoff_min_length,
+    frame_interpolation_error,
     front_position,
     full_chain_length,
     rear_position,
     run_length,
-    sampling_error,
 )
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -231,31 +232,49 @@ def _order_messages(key: str, sc: dict) -> list[Problem]:
     return msgs
 
 
+def step_problem(key: str, odt: float, rerun: bool = True) -> Problem | None:
+    """The one check of a step omega*dt, under the key the user wrote: below velocity Verlet's
+    stability limit on this chain (omega*dt < 1, the highest chain frequency is 2 omega) and,
+    for a run that is repeated at twice its step for the error estimate, below half of it."""
+    limit = VERLET_LIMIT / SPACINGS[COARSE] if rerun else VERLET_LIMIT
+    if odt >= VERLET_LIMIT:
+        return Problem(
+            key,
+            f"{key} = {odt!r} is at or beyond velocity Verlet's stability limit for this chain "
+            f"(omega*dt < {VERLET_LIMIT}, the highest chain frequency is 2 omega); allowed range (0, {limit})",
+        )
+    if odt >= limit:
+        return Problem(
+            key,
+            f"{key} = {odt!r}: the error-estimate rerun at {SPACINGS[COARSE]}*omega_dt = "
+            f"{odt * SPACINGS[COARSE]!r} would be unstable (omega*dt < {VERLET_LIMIT}); allowed range (0, {limit})",
+        )
+    return None
+
+
+def step_messages(config: dict) -> list[Problem]:
+    """Every step of a config, each checked once where it is written: the presets' (selected or
+    not) and their window overrides, a scene's own, the window's, and the tradeoff sweep's
+    (single runs, with no rerun at twice the step)."""
+    steps = [(f"presets.{name}.omega_dt", p["omega_dt"], True) for name, p in config["presets"].items()]
+    steps += [
+        (f"presets.{name}.window.omega_dt", p["window"]["omega_dt"], True)
+        for name, p in config["presets"].items()
+        if "omega_dt" in p.get("window", {})
+    ]
+    steps += [(f"scenes.{n}.omega_dt", s["omega_dt"], True) for n, s in config["scenes"].items() if "omega_dt" in s]
+    if "window" in config:
+        steps.append(("window.omega_dt", config["window"]["omega_dt"], True))
+    if "tradeoff" in config:
+        steps += [(f"tradeoff.omega_dts.{i}", odt, False) for i, odt in enumerate(config["tradeoff"]["omega_dts"])]
+    return [p for p in (step_problem(*s) for s in steps) if p is not None]
+
+
 def _physics_messages(name: str, sc: dict) -> list[Problem]:
-    coarse = SPACINGS["2dt"]  # the error estimate reruns every scene at twice its step
     key = f"scenes.{name}"
     msgs = _order_messages(key, sc)
     if msgs:
         return msgs
-    odt = sc["omega_dt"]
-    if odt >= VERLET_LIMIT:
-        msgs.append(
-            Problem(
-                f"{key}.omega_dt",
-                f"{key}.omega_dt = {odt!r} is at or beyond velocity Verlet's stability limit "
-                f"for this chain (omega*dt < {VERLET_LIMIT}, the highest chain frequency is 2 omega); "
-                f"allowed range (0, {VERLET_LIMIT / coarse})",
-            )
-        )
-    elif odt * coarse >= VERLET_LIMIT:
-        msgs.append(
-            Problem(
-                f"{key}.omega_dt",
-                f"{key}.omega_dt = {odt!r}: the error-estimate rerun at {coarse}*omega_dt = "
-                f"{odt * coarse!r} would be unstable (omega*dt < {VERLET_LIMIT}); "
-                f"allowed range (0, {VERLET_LIMIT / coarse})",
-            )
-        )
     omega = math.sqrt(sc["k"] / sc["m"])
     compression = sc["v0"] / omega
     if compression > MAX_COMPRESSION_RATIO * sc["d"]:
@@ -312,7 +331,9 @@ def requirement_messages(kind: str, key: str, scene: dict) -> list[Problem]:
             )
     if kind in ("ten_particle", "short_chains"):
         h = max(scene["frame_interval"], scene["omega_dt"])  # frames come at most once a step
-        worst = max((sampling_error(n, h, scene["omega_t_end"]), n) for n in sorted({6, 7, 10} & set(lengths)))
+        worst = max(
+            (frame_interpolation_error(n, h, scene["omega_t_end"]), n) for n in sorted({6, 7, 10} & set(lengths))
+        )
         if worst[0] > SAMPLING_SHARE * SAMPLED_ROUNDING:
             msgs.append(
                 Problem(
@@ -396,7 +417,7 @@ def _largest_interval(lengths, scene) -> float:
     h = 0.4
     while (
         h > 1e-3
-        and max(sampling_error(n, h, scene["omega_t_end"]) for n in sorted({6, 7, 10} & set(lengths)))
+        and max(frame_interpolation_error(n, h, scene["omega_t_end"]) for n in sorted({6, 7, 10} & set(lengths)))
         > SAMPLING_SHARE * SAMPLED_ROUNDING
     ):
         h /= 2
@@ -564,6 +585,8 @@ def check_config(config: dict, with_theory: bool = True) -> None:
                 "preset", f"preset = {config['preset']!r}; allowed values: {', '.join(map(repr, config['presets']))}"
             )
         )
+    if not msgs:
+        msgs += step_messages(config)
     if not msgs:
         for name in config["scenes"]:
             msgs += _physics_messages(name, resolved_scene(config, name))

@@ -13,12 +13,11 @@ import math
 import numpy as np
 
 from analysis.observables import FIRST_TIME, contact_opening_time, last_velocity_at_t_star
+from analysis.steps import SPACINGS  # noqa: F401 (the runs of every scene: dt and 2 dt; re-exported)
 from theory import pulse
 from theory.exact import solve_chain
 from theory.profile import initial_pulse
 
-#: The runs of every scene: at its own step, and at twice it for the error estimate.
-SPACINGS = {"dt": 1, "2dt": 2}
 #: Airy length of the front, (t/8)^(1/3) for the dispersion q - q^3/24; the precursor
 #: beyond the front falls below 1e-5 of the crest within 6 Airy lengths (Ai(6)/Ai(0)).
 PRECURSOR_AIRY_LENGTHS = 6.0
@@ -51,7 +50,7 @@ def full_chain_length(t: float) -> int:
     return math.ceil(front_position(t) + PRECURSOR_AIRY_LENGTHS * pulse.airy_length(t))
 
 
-def sampling_error(n: int, frame_interval: float, t_end: float) -> float:
+def frame_interpolation_error(n: int, frame_interval: float, t_end: float) -> float:
     """Largest error of the frame-interpolated observables (t*, particle 2's detachment, eta_n(t*))
     when the exact n-chain is sampled every ``frame_interval``, as a run's frames would be."""
     # The observables all happen before the last detachment: sampling beyond it adds nothing

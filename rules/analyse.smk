@@ -10,7 +10,7 @@ rule store_ten_particle:
     output:
         store_outputs("ten_particle"),
     params:
-        dirs=lambda wc: scene_dirs("ten_particle", wc.spacing),
+        dirs=lambda wc: run_dirs("ten_particle", wc.spacing),
     log:
         "results/ten_particle/logs/store_{spacing}.txt",
     benchmark:
@@ -29,7 +29,7 @@ rule store_short_chains:
     output:
         store_outputs("short_chains"),
     params:
-        dirs=lambda wc: scene_dirs("short_chains", wc.spacing),
+        dirs=lambda wc: run_dirs("short_chains", wc.spacing),
     log:
         "results/short_chains/logs/store_{spacing}.txt",
     benchmark:
@@ -48,7 +48,7 @@ rule store_pulse:
     output:
         store_outputs("pulse"),
     params:
-        dirs=lambda wc: scene_dirs("pulse", wc.spacing),
+        dirs=lambda wc: run_dirs("pulse", wc.spacing),
     log:
         "results/pulse/logs/store_{spacing}.txt",
     benchmark:
@@ -67,7 +67,7 @@ rule store_flyoff:
     output:
         store_outputs("flyoff"),
     params:
-        dirs=lambda wc: scene_dirs("flyoff", wc.spacing),
+        dirs=lambda wc: run_dirs("flyoff", wc.spacing),
     log:
         "results/flyoff/logs/store_{spacing}.txt",
     benchmark:

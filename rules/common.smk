@@ -29,13 +29,13 @@ SIMULATE_SHELL = (
 DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]
 
 
-def scene_dirs(scene, spacing):
+def run_dirs(scene, spacing):
     """Run directories of a scene's chains at one spacing."""
     return [f"results/{scene}/n{n}/{spacing}" for n in chain_lengths(config["scenes"][scene])]
 
 
 def store_inputs(scene, spacing):
-    return [f"{d}/{f}" for d in scene_dirs(scene, spacing) for f in ("scene.json", "chain.in", DUMP, "lammps.log")]
+    return [f"{d}/{f}" for d in run_dirs(scene, spacing) for f in ("scene.json", "chain.in", DUMP, "lammps.log")]
 
 
 def store_outputs(scene):

@@ -1,5 +1,7 @@
 # The verdict table at every preset (make tradeoff): the whole workflow once per preset, each in
 # its own directory (nothing of the default run is touched or trusted), then one table.
+# The nested snakemake stays: a preset is the whole workflow under another config, and one DAG
+# has one config; a `module` with its own config would still share this work directory's paths.
 
 PRESET_RUNS = sorted(p for p, v in config["presets"].items() if "window" not in v)
 

@@ -2,13 +2,13 @@
 
 import numpy as np
 
-from analysis.asymptotics import approach, local_exponents
+from analysis.asymptotics import approach, sliding_fit_exponents
 from analysis.observables import pulse_series
 
 
 def test_local_exponent_of_an_exact_power_law():
     x = np.logspace(1, 5, 33)
-    loc = local_exponents(x, 2.5 * x ** (-5 / 6))
+    loc = sliding_fit_exponents(x, 2.5 * x ** (-5 / 6))
     assert len(loc) >= 10
     assert max(abs(p + 5 / 6) for _, p, _ in loc) < 1e-12
 
@@ -16,7 +16,7 @@ def test_local_exponent_of_an_exact_power_law():
 def test_approach_recovers_the_correction_exponent():
     """y = x^(1/3) (1 + 0.5 x^-0.5): the local exponent is 1/3 - 0.25 x^-0.5 / (1 + ...)."""
     x = np.logspace(1, 6, 41)
-    ap = approach(local_exponents(x, x ** (1 / 3) * (1 + 0.5 * x**-0.5)), 1 / 3)
+    ap = approach(sliding_fit_exponents(x, x ** (1 / 3) * (1 + 0.5 * x**-0.5)), 1 / 3)
     assert ap["first"][1] < 0 and abs(ap["last"][1]) < abs(ap["first"][1]) / 10
     assert abs(ap["rate"] - 0.5) < 0.05
 
@@ -24,7 +24,7 @@ def test_approach_recovers_the_correction_exponent():
 def test_no_rate_for_noise_around_the_exponent():
     x = np.logspace(1, 6, 41)
     rng = np.random.default_rng(1)
-    ap = approach(local_exponents(x, x ** (1 / 6) * (1 + 1e-4 * rng.standard_normal(x.size))), 1 / 6)
+    ap = approach(sliding_fit_exponents(x, x ** (1 / 6) * (1 + 1e-4 * rng.standard_normal(x.size))), 1 / 6)
     assert "rate" not in ap
 
 

@@ -145,9 +145,27 @@ def test_unknown_preset(config):
     refused(config, "preset = 'turbo'", allowed, key="preset")
 
 
-def test_preset_step_is_checked_like_a_scene_step(config):
+def test_preset_step_is_refused_once_under_the_key_the_user_wrote(config):
     config["presets"]["standard"]["omega_dt"] = 0.7
-    refused(config, "scenes.short_chains.omega_dt = 0.7", "allowed range (0, 0.5)")
+    text = refused(config, "presets.standard.omega_dt = 0.7", "allowed range (0, 0.5)", key="presets.standard.omega_dt")
+    assert text.count("omega_dt = 0.7") == 1 and "scenes." not in text
+
+
+@pytest.mark.parametrize(
+    "where,key",
+    [
+        (("presets", "fast", "omega_dt"), "presets.fast.omega_dt"),
+        (("presets", "long", "window", "omega_dt"), "presets.long.window.omega_dt"),
+        (("window", "omega_dt"), "window.omega_dt"),
+    ],
+)
+def test_every_step_has_one_limit_checked_at_once(config, where, key):
+    """A preset that is not selected, its window override and the window: the same check."""
+    node = config
+    for k in where[:-1]:
+        node = node.setdefault(k, {})
+    node[where[-1]] = 0.6
+    refused(config, f"{key} = 0.6", "2*omega_dt", "allowed range (0, 0.5)", key=key)
 
 
 def test_tradeoff_must_measure_every_preset(config):
@@ -157,7 +175,7 @@ def test_tradeoff_must_measure_every_preset(config):
 
 def test_tradeoff_step_beyond_the_limit(config):
     config["tradeoff"]["omega_dts"].append(1.2)
-    refused(config, "tradeoff.omega_dts.10 = 1.2 is out of range", "allowed range (0, 1)")
+    refused(config, "tradeoff.omega_dts.10 = 1.2 is at or beyond velocity Verlet's", "allowed range (0, 1.0)")
 
 
 @pytest.mark.parametrize(

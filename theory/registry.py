@@ -28,7 +28,7 @@ def t_star(n: int) -> float:
     return exact_chain(n).t_star
 
 
-def rebound_velocity(n: int) -> float:
+def first_rebound_velocity(n: int) -> float:
     """eta_1(t*), particle 1's velocity after it detaches (Eq. 9), units v0."""
     return float(exact_chain(n).final_velocities[0])
 
@@ -183,7 +183,7 @@ THEORY = {
     f.__name__: f
     for f in (
         t_star,
-        rebound_velocity,
+        first_rebound_velocity,
         final_velocities,
         energy_share_last,
         eigenvalues,
