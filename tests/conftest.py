@@ -116,6 +116,22 @@ def make(project: Path, target: str, *assignments: str):
     )
 
 
+@pytest.fixture(scope="session")
+def tiny_workflow(tmp_path_factory) -> Path:
+    """The tiny workflow, made once for the whole session by `make run` and `make report` from a
+    copy of the project under a path with a space, a quote and parentheses, into a work directory
+    named the same way.  The end-to-end tests read it, the README's commands run on it."""
+    project = awkward_copy(tmp_path_factory.mktemp("clone"))
+    work = tmp_path_factory.mktemp("wf") / AWKWARD
+    work.mkdir()
+    (work / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
+    for target in ("run", "report"):
+        r = make(project, target, f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
+        assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert (work / "results/report.html").stat().st_size > 100_000
+    return work
+
+
 def snakemake(workdir, configfile, *extra, cores: int = 2):
     """The workflow's Snakefile run in ``workdir`` on ``configfile`` (targets go in ``extra``, before it)."""
     return subprocess.run(

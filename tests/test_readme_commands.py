@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from tests.conftest import ROOT, tiny_config
+from tests.conftest import ROOT
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -34,9 +34,12 @@ def readme_commands() -> list[str]:
 
 
 @pytest.fixture(scope="module")
-def work(tmp_path_factory):
+def work(tmp_path_factory, tiny_workflow):
+    """main/ is the session's tiny workflow (its make run and make report are done there once);
+    the README's commands run on it again, as a user's would on their results."""
     w = tmp_path_factory.mktemp("readme")
-    (w / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
+    (w / "tiny.yaml").write_text((tiny_workflow / "tiny.yaml").read_text())
+    (w / "main").symlink_to(tiny_workflow)
     return w
 
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import AWKWARD, awkward_copy, make, snakemake, tiny_config
+from tests.conftest import snakemake
 
 ROOT = Path(__file__).resolve().parent.parent
 FIELDS = {
@@ -29,18 +29,9 @@ pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
 
 @pytest.fixture(scope="module")
-def tiny_run(tmp_path_factory):
-    """The tiny workflow run by `make run` from a copy of the project under a path with a space,
-    a quote and parentheses, into a work directory named the same way: every test here reads it."""
-    project = awkward_copy(tmp_path_factory.mktemp("clone"))
-    work = tmp_path_factory.mktemp("wf") / AWKWARD
-    work.mkdir()
-    (work / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
-    r = make(project, "run", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    r = make(project, "report", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
-    assert r.returncode == 0 and (work / "results/report.html").stat().st_size > 100_000, r.stderr[-3000:]
-    return work
+def tiny_run(tiny_workflow):
+    """The session's tiny workflow (tests.conftest.tiny_workflow: `make run` from an awkward path)."""
+    return tiny_workflow
 
 
 def test_every_simulated_claim_has_a_verdict(tiny_run):
