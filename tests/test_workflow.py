@@ -107,19 +107,6 @@ def test_rerun_does_nothing_and_keeps_results(tiny_run):
     assert (tiny_run / "results/verdicts.json").read_text() == before
 
 
-def test_a_failing_run_keeps_earlier_results(tiny_run, tmp_path):
-    """A LAMMPS failure fails its rule; the verdicts already computed stay as they were."""
-    before = (tiny_run / "results/verdicts.json").read_text()
-    cfg = yaml.safe_load((tiny_run / "tiny.yaml").read_text())
-    cfg["lammps"]["command"] = "false"
-    cfg["scenes"]["ten_particle"]["omega_t_end"] = 12.6  # params change: reruns everything
-    (tmp_path / "broken.yaml").write_text(yaml.safe_dump(cfg))
-    r = snakemake(tiny_run, tmp_path / "broken.yaml")
-    assert r.returncode != 0
-    assert "simulate" in r.stdout + r.stderr
-    assert (tiny_run / "results/verdicts.json").read_text() == before
-
-
 def test_tradeoff_table_and_report_section(tiny_run):
     records = json.loads((tiny_run / "results/tradeoff.json").read_text())
     assert {(r["method"], r["omega_dt"]) for r in records} == {
@@ -337,3 +324,17 @@ def test_a_flipped_bit_or_a_cut_dump_is_named_removed_and_rebuilt(tiny_run):
     ):
         assert f"{damaged.relative_to(tiny_run)}: " in out and why in out, (damaged, out[-3000:])
     assert numbers(tiny_run) == before
+
+
+# Last: its changed config leaves the ten-particle runs to be redone, which no later test should pay for.
+def test_a_failing_run_keeps_earlier_results(tiny_run, tmp_path):
+    """A LAMMPS failure fails its rule; the verdicts already computed stay as they were."""
+    before = (tiny_run / "results/verdicts.json").read_text()
+    cfg = yaml.safe_load((tiny_run / "tiny.yaml").read_text())
+    cfg["lammps"]["command"] = "false"
+    cfg["scenes"]["ten_particle"]["omega_t_end"] = 12.6  # params change: reruns everything
+    (tmp_path / "broken.yaml").write_text(yaml.safe_dump(cfg))
+    r = snakemake(tiny_run, tmp_path / "broken.yaml")
+    assert r.returncode != 0
+    assert "simulate" in r.stdout + r.stderr
+    assert (tiny_run / "results/verdicts.json").read_text() == before
