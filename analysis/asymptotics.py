@@ -164,12 +164,12 @@ def analyse(pulse_runs: dict, flyoff_runs: dict, energy: dict | None = None) -> 
     }
     cost = _cost(fine, coarse)
     flyoff = {}
-    if flyoff_runs.get("dt"):
+    if flyoff_runs.get(FINE):
         for sp in (FINE, COARSE):
             series[sp] |= _flyoff_series(flyoff_runs[sp])
         flyoff = {"cost": _cost(*flyoff_runs[FINE].values(), *flyoff_runs[COARSE].values())}
     laws = []
-    s = series["dt"]
+    s = series[FINE]
     for name, (key, e) in PULSE_LAWS.items():
         laws.append(free_law(name, s[key][0], s[key][1], e, "omega t"))
     laws.append(free_law("rebound velocity v(n)", s["rebound"][0], s["rebound"][1], pulse.REBOUND_EXPONENT, "n"))

@@ -394,7 +394,7 @@ def compensated_figure(law: dict, path: Path) -> None:
     styles = {"full": ("o", "C0", "full chains (LAMMPS)"), "window": (".", "C1", "moving window (LAMMPS)")}
     for source, per_spacing in law["local"].items():
         mark, color, label = styles[source]
-        x, c, s = per_spacing["dt"]
+        x, c, s = per_spacing[FINE]
         if s is not None and any(v > 0 for v in s):
             ax.errorbar(x, c, yerr=np.asarray(s) * 3, fmt=mark, color=color, ms=4, label=label + ", 3 sigma")
         else:
@@ -424,7 +424,7 @@ def compensated_figure(law: dict, path: Path) -> None:
     if law.get("hsj") is not None:
         ax.axhline(law["hsj"], color="C4", ls=":", lw=1.2, label=f"Hinch and Saint-Jean {law['hsj']:g}")
     # The scale is the data's and the printed values': a theory far off is named, not drawn.
-    ys = [v for src in law["local"].values() for v in src["dt"][1]] + [law["printed"]]
+    ys = [v for src in law["local"].values() for v in src[FINE][1]] + [law["printed"]]
     ys += [law["hsj"]] if law.get("hsj") is not None else []
     ys += [a["value"] - a["uncertainty"], a["value"] + a["uncertainty"]] if "value" in a else []
     ys += [sim["value"]] if sim else []

@@ -71,19 +71,25 @@ def _right_law(r: dict) -> str:
     return f"  The similarity pulse predicts {sim['value']:.6g}, and LAMMPS does not bear it out either."
 
 
+def laws_intro(sim: dict) -> str:
+    """The sentence that opens "The laws that hold", from one law's ``similarity`` (its energy)."""
+    return (
+        "The similarity pulse V = A t^(-1/6) Ai^2(2^(1/3) (x - t - delta) / t^(1/3)), the paper's own Eq. 19 "
+        "solved at long times (`theory/similarity.py`), predicts every limit of Secs. VI-VII from one number, "
+        f"the pulse's energy {sim['energy']:.6g} +- {sim['energy_uncertainty']:.2g} m v0^2 (3 sigma; source "
+        f"`{sim['energy_source']}`, never LAMMPS).  `agrees`: the LAMMPS limit lies within the combined 3 sigma."
+    )
+
+
 def laws_that_hold(records: list[dict]) -> list[str]:
     """One row per law: the printed value, the similarity pulse's limit, the LAMMPS limit, agreement."""
     rows = [r for r in records if "similarity" in r]
     if not rows:
         return []
-    e = rows[0]["similarity"]
     lines = [
         "## The laws that hold",
         "",
-        "The similarity pulse V = A t^(-1/6) Ai^2(2^(1/3) (x - t - delta) / t^(1/3)), the paper's own Eq. 19 "
-        "solved at long times (`theory/similarity.py`), predicts every limit of Secs. VI-VII from one number, "
-        f"the pulse's energy {e['energy']:.6g} +- {e['energy_uncertainty']:.2g} m v0^2 (3 sigma; source "
-        f"`{e['energy_source']}`, never LAMMPS).  `agrees`: the LAMMPS limit lies within the combined 3 sigma.",
+        laws_intro(rows[0]["similarity"]),
         "",
         "| claim | printed | similarity pulse (3 sigma) | LAMMPS limit (3 sigma) | agrees |",
         "|---|---|---|---|---|",
@@ -478,8 +484,7 @@ def front_page_rst(records: list[dict], scene_info: dict[str, dict], results: Pa
         ]
     laws = [r for r in records if "similarity" in r]
     if laws:
-        intro = laws_that_hold(records)[2]
-        out += ["", "The laws that hold", "------------------", "", _rst(intro), ""]
+        out += ["", "The laws that hold", "------------------", "", _rst(laws_intro(laws[0]["similarity"])), ""]
         out += [".. list-table:: The similarity pulse against the LAMMPS limits", "   :header-rows: 1", ""]
         out += [
             ("   * - " if i == 0 else "     - ") + h

@@ -40,7 +40,7 @@ def law_series(entry: dict, scene_record: dict, window: dict | None) -> dict:
     power = registry.EXPONENTS[lim["power"]]
     out = {}
     sources = {"full": scene_record.get("series", {})}
-    if window and lim["series"] in window.get("law_series", {}).get("dt", {}):
+    if window and lim["series"] in window.get("law_series", {}).get(FINE, {}):
         sources["window"] = {sp: window["law_series"][sp][lim["series"]] for sp in (FINE, COARSE)}
     for name, per_spacing in sources.items():
         if per_spacing:

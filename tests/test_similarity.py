@@ -122,3 +122,19 @@ def test_the_exact_profile_converges_to_the_similarity_pulse(energy):
 
     wrong = sim.profile_deviation(n, sol.velocities[2], times[2], pulse_energy_fraction())[0]
     assert wrong > 2 * dev[2]
+
+
+def test_the_crest_and_front_laws_are_the_profiles_own(energy):
+    """The crest coefficient is the numerical maximum of V(x, t) t^(1/6), and V at the front edge
+    is FRONT_FRACTION of that maximum: independent of the Airy constants the laws use."""
+    from scipy.optimize import minimize_scalar
+
+    from analysis.observables import FRONT_FRACTION
+
+    eps, t, delta = energy["value"], 700.0, 0.5
+    best = minimize_scalar(lambda x: -sim.velocity(x, t, eps, delta), bounds=(t - 10.0, t + 10.0), method="bounded")
+    peak = -best.fun
+    assert sim.crest_coefficient(eps) == pytest.approx(peak * t ** (1 / 6), rel=1e-9)
+    front = t + delta + sim.front_coefficient(eps, FRONT_FRACTION) * t ** (1 / 3)
+    assert sim.velocity(front, t, eps, delta) == pytest.approx(FRONT_FRACTION * peak, rel=1e-8)
+    assert sim.flyoff_end_velocity_coefficient(eps) == pytest.approx(2 * peak * t ** (1 / 6), rel=1e-9)
