@@ -16,10 +16,11 @@ min_version("9.0")
 # a SLURM node, where the job re-parses this file) must find the venv's python and lmp.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
-from analysis.figures import FIGURES, GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_claims, limit_figure
+from analysis.figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_claims, limit_figure
+from analysis.steps import FINE
 from pipeline.config import ConfigError, check_config, check_config_files
 from pipeline.runs import inside_workdir, run_scene, tradeoff_run, window_cases, window_job_atom_steps, window_run
-from pipeline.scenes import SPACINGS, chain_lengths
+from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths
 from lammps_inputs.chain import DUMP_FILES
 from theory.similarity import DEFAULT_ENERGY_CHAIN
 

@@ -2,7 +2,7 @@
 
 python -m analysis store DIR...              dump + log -> DIR/run.h5, each
 python -m analysis compare SCENE OUT RUN.h5...
-python -m analysis plot SCENE OUTDIR RUN.h5... [--energy E.json]
+python -m analysis plot FIG.png... --runs RUN.h5... [--energy E.json]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
 python -m analysis limit-figures LAWS_JSON OUTDIR
 python -m analysis glance VERDICTS_JSON OUT.png   verdicts at a glance, one row per claim
@@ -35,10 +35,9 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("scene")
     c.add_argument("out", type=Path)
     c.add_argument("runs", type=Path, nargs="+", help="run.h5 of every chain length and spacing")
-    f = sub.add_parser("plot", help="the figures of one scene")
-    f.add_argument("scene")
-    f.add_argument("outdir", type=Path)
-    f.add_argument("runs", type=Path, nargs="+", help="run.h5 of every chain length (spacing dt)")
+    f = sub.add_parser("plot", help="figures of one scene, each drawn by the function named after its file")
+    f.add_argument("figures", type=Path, nargs="+", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
+    f.add_argument("--runs", type=Path, nargs="+", required=True, help="run.h5 of every chain length (spacing dt)")
     f.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the figures that draw it")
     v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
     v.add_argument("out_json", type=Path)
@@ -126,9 +125,9 @@ def cmd_compare(a) -> None:
 
 def cmd_plot(a) -> None:
     """The paper's figures of one scene (rules plot_{scene})."""
-    from .plot import scene_figures
+    from .plot import draw_figures
 
-    scene_figures(a.scene, a.runs, a.outdir, json.loads(a.energy.read_text()) if a.energy else None)
+    draw_figures(a.figures, a.runs, json.loads(a.energy.read_text()) if a.energy else None)
 
 
 def cmd_verdicts(a) -> None:

@@ -1,24 +1,11 @@
-"""The figures of each scene and of the long-time laws: their file names, the one list that the
-plots (analysis.plot), the report and its captions (analysis.report) and the workflow's targets
-read.  The captions themselves are written by analysis.report."""
+"""The file names of the figures that are not a scene's: the long-time section's, each law's
+compensated figure and the verdicts at a glance, and the caption file of any figure.  A scene's
+figures are its row of the scene table (pipeline.scenes.SCENE_KINDS), handed to the plot job by
+name; the captions themselves are written by analysis.report."""
 
 from __future__ import annotations
 
 from theory.registry import claims
-
-#: Figures of each scene kind, relative to results/{scene}/.
-FIGURES = {
-    "ten_particle": ["fig2_displacements.png", "fig3_velocities.png"],
-    "short_chains": ["fig4_tenth_particle.png", "fig5_coefficients.png", "fig6_profile.png"],
-    "pulse": [
-        "fig7_forward_energy.png",
-        "fig8_collapse.png",
-        "fig9_front_rear.png",
-        "fig10_momentum.png",
-        "fig11_rebound.png",
-    ],
-    "flyoff": ["fig12_flyoff.png"],
-}
 
 #: Figures of the long-time section (the window), relative to results/window/.
 WINDOW_FIGURES = ["window_laws.png", "window_local_exponents.png", "similarity_convergence.png"]

@@ -15,7 +15,7 @@ from theory.exact import solve_chain  # noqa: E402
 from theory.profile import initial_pulse  # noqa: E402
 
 from . import observables as obs  # noqa: E402
-from .figures import FIGURES, WINDOW_FIGURES, limit_figure  # noqa: E402
+from .figures import WINDOW_FIGURES, limit_figure  # noqa: E402
 from .limits import COVERAGE  # noqa: E402
 from .steps import COARSE, FINE  # noqa: E402
 from .store import read_run  # noqa: E402
@@ -256,7 +256,7 @@ def fig12_flyoff(runs: dict, path: Path) -> None:
     _save(fig, path, "Fig. 12: fly-off velocities (points LAMMPS, line Eq. 41)")
 
 
-#: One function per figure, named after it (the file names of analysis.figures.FIGURES).
+#: One function per figure, named after its file (a scene kind's figures, pipeline.scenes.SCENE_KINDS).
 FIGURE_FUNCTIONS = {
     f.__name__: f
     for f in (
@@ -279,14 +279,14 @@ FIGURE_FUNCTIONS = {
 USES_ENERGY = {"fig8_collapse"}
 
 
-def scene_figures(scene: str, paths, outdir: Path, energy: dict | None = None) -> None:
-    """Every figure of a scene (analysis.figures.FIGURES), from its runs at dt; ``energy`` (the
-    similarity pulse's) for the figures that draw that pulse too."""
+def draw_figures(figures, paths, energy: dict | None = None) -> None:
+    """Figures of a scene (its row of pipeline.scenes.SCENE_KINDS), each file drawn by the
+    function named after it, from the scene's runs at dt; ``energy`` (the similarity pulse's)
+    for the figures that draw that pulse too."""
     runs = _runs(paths)
-    for name in FIGURES[scene]:
-        stem = Path(name).stem
-        extra = {"energy": energy} if stem in USES_ENERGY else {}
-        FIGURE_FUNCTIONS[stem](runs, Path(outdir) / name, **extra)
+    for path in map(Path, figures):
+        extra = {"energy": energy} if path.stem in USES_ENERGY else {}
+        FIGURE_FUNCTIONS[path.stem](runs, path, **extra)
 
 
 def window_figures(result: dict, outdir: Path) -> None:

@@ -21,20 +21,10 @@ import jsonschema
 import yaml
 
 from analysis.steps import COARSE
-from theory.registry import claims, exact_chain
+from theory.registry import exact_chain
 
 from .runs import resolved_scene, window_cases, window_job_atom_steps
-from .scenes import (
-    PRECURSOR_AIRY_LENGTHS,
-    SPACINGS,
-    chain_lengths,
-    flyoff_min_length,
-    frame_interpolation_error,
-    front_position,
-    full_chain_length,
-    rear_position,
-    run_length,
-)
+from .scenes import SCENE_KINDS, SPACINGS, chain_lengths, front_position, rear_position, run_length
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config.schema.yaml"
@@ -56,10 +46,6 @@ NS_PER_ATOM_STEP = 13.0
 WINDOW_NS_PER_ATOM_STEP = 20.0
 #: Default ceiling of a config's estimated atom-steps (raise it with the key max_atom_steps).
 MAX_ATOM_STEPS = 1.0e11
-#: Sampling of frames is checked against the claims' printed rounding (5e-5, the finest).
-SAMPLED_ROUNDING = 5e-5
-#: The share of it the interpolation of sampled frames may take.
-SAMPLING_SHARE = 0.5
 #: Points a fitted law needs inside its range (thermo rows of K_f and of the forward energy).
 MIN_FIT_ROWS = 20
 #: The most values a config may expand to (YAML aliases can nest exponentially): a config of
@@ -313,115 +299,9 @@ def _physics_messages(name: str, sc: dict) -> list[Problem]:
 
 
 def requirement_messages(kind: str, key: str, scene: dict) -> list[Problem]:
-    """Why a scene's chain or run is too small for its claims (empty when it is enough)."""
-    msgs = []
-    ids = ", ".join(c["id"] for c in claims() if c.get("scene") == kind)
-    lengths = chain_lengths(scene)
-    if kind in ("ten_particle", "short_chains"):
-        need = max(exact_chain(n).last_detachment for n in lengths) + 1.0
-        if scene["omega_t_end"] < need:
-            msgs.append(
-                Problem(
-                    f"{key}.omega_t_end",
-                    f"{key}.omega_t_end = {scene['omega_t_end']!r} is too short for the claims "
-                    f"{ids}: the last contact of the {max(lengths)}-particle chain opens at omega*t = "
-                    f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
-                    f"allowed range [{need:.4f}, inf)",
-                )
-            )
-    if kind in ("ten_particle", "short_chains"):
-        h = max(scene["frame_interval"], scene["omega_dt"])  # frames come at most once a step
-        worst = max(
-            (frame_interpolation_error(n, h, scene["omega_t_end"]), n) for n in sorted({6, 7, 10} & set(lengths))
-        )
-        if worst[0] > SAMPLING_SHARE * SAMPLED_ROUNDING:
-            msgs.append(
-                Problem(
-                    f"{key}.frame_interval",
-                    f"{key}.frame_interval = {h!r}: interpolating frames that far apart misses t* and the "
-                    f"other frame-read values of the {worst[1]}-particle chain by {worst[0]:.2g} (the exact "
-                    f"solution sampled the same way), above {SAMPLING_SHARE:g} of the printed rounding "
-                    f"{SAMPLED_ROUNDING:g}; allowed range [omega_dt, {_largest_interval(lengths, scene):.3g}]",
-                )
-            )
-    if kind == "short_chains":
-        missing = {6, 7} - set(lengths)
-        if missing:
-            msgs.append(
-                Problem(
-                    f"{key}.n", f"{key}.n = {scene['n']!r} lacks {sorted(missing)}: the claims n6.* and n7.* need them"
-                )
-            )
-    if kind == "pulse":
-        t_end = scene["omega_t_end"]
-        need = full_chain_length(t_end)
-        if scene["n"] < need:
-            msgs.append(
-                Problem(
-                    f"{key}.n",
-                    f"{key}.n = {scene['n']!r} is too short for a run to omega*t = {t_end!r}: the front "
-                    f"reaches {front_position(t_end):.1f} and its precursor needs "
-                    f"{PRECURSOR_AIRY_LENGTHS:g} Airy lengths (t/8)^(1/3) more before the far end; "
-                    f"allowed range [{need}, inf)",
-                )
-            )
-        lo, hi = scene["fit_range"]
-        if not 0 < lo < hi <= t_end:
-            msgs.append(
-                Problem(
-                    f"{key}.fit_range",
-                    f"{key}.fit_range = {scene['fit_range']!r}: allowed 0 < lo < hi <= omega_t_end = {t_end!r}",
-                )
-            )
-        times = scene.get("frame_times", [])
-        if sum(lo <= t <= hi for t in times) < 3:
-            msgs.append(
-                Problem(
-                    f"{key}.frame_times",
-                    f"{key}.frame_times = {times!r}: a power-law fit needs at least 3 frames inside "
-                    f"fit_range {scene['fit_range']!r}",
-                )
-            )
-        nlo, nhi = scene["rebound_fit_range"]
-        # Particle n has left the pulse once the rear has passed it: n < rear(t_end).
-        rear = rear_position(t_end)
-        if not 1 <= nlo < nhi < rear:
-            msgs.append(
-                Problem(
-                    f"{key}.rebound_fit_range",
-                    f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
-                    f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
-                    f"allowed 1 <= lo < hi < {rear:.1f}",
-                )
-            )
-    if kind == "flyoff" and min(lengths) < flyoff_min_length():
-        msgs.append(
-            Problem(
-                f"{key}.n",
-                f"{key}.n = {scene['n']!r}: the {min(lengths)}-particle chain is too short for the claims {ids}: "
-                f"the pulse must have formed (omega t >= 10) with its rear past the 7 particles that shape g by "
-                f"omega t = N; allowed range [{flyoff_min_length()}, inf)",
-            )
-        )
-    if kind == "flyoff" and len(lengths) < 3:
-        msgs.append(
-            Problem(
-                f"{key}.n", f"{key}.n = {scene['n']!r}: fitting N^(1/3) and N^(-1/6) needs at least 3 chain lengths"
-            )
-        )
-    return msgs
-
-
-def _largest_interval(lengths, scene) -> float:
-    """The largest frame interval, on a grid of halvings from 0.4, that the sampling check accepts."""
-    h = 0.4
-    while (
-        h > 1e-3
-        and max(frame_interpolation_error(n, h, scene["omega_t_end"]) for n in sorted({6, 7, 10} & set(lengths)))
-        > SAMPLING_SHARE * SAMPLED_ROUNDING
-    ):
-        h /= 2
-    return h
+    """Why a scene's chain or run is too small for its claims (empty when it is enough): the
+    requirements of its row of pipeline.scenes.SCENE_KINDS."""
+    return [Problem(*p) for check in SCENE_KINDS[kind].requirements for p in check(key, scene)]
 
 
 def _tradeoff_messages(config: dict) -> list[Problem]:

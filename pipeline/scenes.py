@@ -1,14 +1,21 @@
-"""Scene kinds: what each scene runs, and the quantities from theory its checks need.
+"""Scene kinds: the table SCENE_KINDS, one row per kind, and the quantities from theory its
+checks need.
 
-A scene is one figure or table of the paper.  Its config gives one chain length ``n`` or
-a list of them; every length runs at omega*dt and 2*omega*dt (SPACINGS).  The lengths a
-claim needs (the pulse front, the fly-off's shortest chain, the error of sampled frames)
-are computed here from theory; pipeline/config.py turns them into refusals.
+A scene is one figure or table of the paper; its name in the config is its kind.  Its config
+gives one chain length ``n`` or a list of them; every length runs at omega*dt and 2*omega*dt
+(SPACINGS).  A row holds what the workflow knows of a kind: how long each chain runs, the
+figures it draws, whether they draw the similarity pulse, and what its claims require of its
+chains and runs (computed from theory: the pulse front, the fly-off's shortest chain, the error
+of sampled frames).  The claims it feeds are the registry's entries naming it.  The rules,
+the config checks (pipeline/config.py turns a requirement into a refusal) and the report read
+this table; adding a kind is one row, its observables and its figure functions.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -17,6 +24,12 @@ from analysis.steps import SPACINGS  # noqa: F401 (the runs of every scene: dt a
 from theory import pulse
 from theory.exact import solve_chain
 from theory.profile import initial_pulse
+from theory.registry import claims, exact_chain
+
+#: Sampling of frames is checked against the claims' printed rounding (5e-5, the finest).
+SAMPLED_ROUNDING = 5e-5
+#: The share of it the interpolation of sampled frames may take.
+SAMPLING_SHARE = 0.5
 
 #: Airy length of the front, (t/8)^(1/3) for the dispersion q - q^3/24; the precursor
 #: beyond the front falls below 1e-5 of the crest within 6 Airy lengths (Ai(6)/Ai(0)).
@@ -29,10 +42,19 @@ def chain_lengths(scene: dict) -> list[int]:
 
 
 def run_length(kind: str, scene: dict, n: int) -> float:
-    """omega*t_end of the run of an n-chain: flyoff runs scale with n, the others are fixed."""
-    if kind == "flyoff":
-        return n + scene["run_beyond"] * n ** (1.0 / 3.0)
+    """omega*t_end of the run of an n-chain of a scene of this kind (its row's ``run_length``)."""
+    return SCENE_KINDS[kind].run_length(scene, n)
+
+
+def fixed_length(scene: dict, n: int) -> float:
+    """A run of omega_t_end, whatever the chain."""
     return scene["omega_t_end"]
+
+
+def past_the_free_end(scene: dict, n: int) -> float:
+    """A fly-off run: until the pulse has reached the free end, N, and run_beyond N^(1/3) more
+    (the pulse is about 3.5 N^(1/3) wide), so that the flying particles have separated."""
+    return n + scene["run_beyond"] * n ** (1.0 / 3.0)
 
 
 def front_position(t: float) -> float:
@@ -75,3 +97,177 @@ def flyoff_min_length() -> int:
     while rear_position(n) < initial_pulse(7).n:
         n += 1
     return n
+
+
+# The requirements of the scene kinds: each takes the scene's key (scenes.NAME) and its resolved
+# config and yields (key, sentence) for every value too small for the kind's claims; the
+# sentence names the key, the value and the allowed range.
+
+
+def _claim_ids(key: str) -> str:
+    kind = key.rsplit(".", 1)[-1]
+    return ", ".join(c["id"] for c in claims() if c.get("scene") == kind)
+
+
+def runs_past_the_last_detachment(key: str, scene: dict) -> Iterator[tuple[str, str]]:
+    """The final velocities need every contact open (theory.exact) and one more 1/omega."""
+    lengths = chain_lengths(scene)
+    need = max(exact_chain(n).last_detachment for n in lengths) + 1.0
+    if scene["omega_t_end"] < need:
+        yield (
+            f"{key}.omega_t_end",
+            f"{key}.omega_t_end = {scene['omega_t_end']!r} is too short for the claims "
+            f"{_claim_ids(key)}: the last contact of the {max(lengths)}-particle chain opens at omega*t = "
+            f"{need - 1.0:.4f} (theory.exact), and the final velocities need one more 1/omega; "
+            f"allowed range [{need:.4f}, inf)",
+        )
+
+
+def _sampled_lengths(scene: dict) -> list[int]:
+    return sorted({6, 7, 10} & set(chain_lengths(scene)))
+
+
+def largest_frame_interval(scene: dict) -> float:
+    """The largest frame interval, on a grid of halvings from 0.4, that the sampling check accepts."""
+    h = 0.4
+    while (
+        h > 1e-3
+        and max(frame_interpolation_error(n, h, scene["omega_t_end"]) for n in _sampled_lengths(scene))
+        > SAMPLING_SHARE * SAMPLED_ROUNDING
+    ):
+        h /= 2
+    return h
+
+
+def frames_resolve_the_detachments(key: str, scene: dict) -> Iterator[tuple[str, str]]:
+    """Frames close enough that interpolating them misses t* and the other frame-read values by
+    less than SAMPLING_SHARE of the printed rounding (the exact solution sampled the same way)."""
+    h = max(scene["frame_interval"], scene["omega_dt"])  # frames come at most once a step
+    worst = max((frame_interpolation_error(n, h, scene["omega_t_end"]), n) for n in _sampled_lengths(scene))
+    if worst[0] > SAMPLING_SHARE * SAMPLED_ROUNDING:
+        yield (
+            f"{key}.frame_interval",
+            f"{key}.frame_interval = {h!r}: interpolating frames that far apart misses t* and the "
+            f"other frame-read values of the {worst[1]}-particle chain by {worst[0]:.2g} (the exact "
+            f"solution sampled the same way), above {SAMPLING_SHARE:g} of the printed rounding "
+            f"{SAMPLED_ROUNDING:g}; allowed range [omega_dt, {largest_frame_interval(scene):.3g}]",
+        )
+
+
+def has_the_six_and_seven_chains(key: str, scene: dict) -> Iterator[tuple[str, str]]:
+    """Sec. IV's claims n6.* and n7.* are about those two chains."""
+    missing = {6, 7} - set(chain_lengths(scene))
+    if missing:
+        yield f"{key}.n", f"{key}.n = {scene['n']!r} lacks {sorted(missing)}: the claims n6.* and n7.* need them"
+
+
+def the_far_end_stays_at_rest(key: str, scene: dict) -> Iterator[tuple[str, str]]:
+    """The front and its precursor must not reach the far end by the end of the run."""
+    t_end = scene["omega_t_end"]
+    need = full_chain_length(t_end)
+    if scene["n"] < need:
+        yield (
+            f"{key}.n",
+            f"{key}.n = {scene['n']!r} is too short for a run to omega*t = {t_end!r}: the front "
+            f"reaches {front_position(t_end):.1f} and its precursor needs "
+            f"{PRECURSOR_AIRY_LENGTHS:g} Airy lengths (t/8)^(1/3) more before the far end; "
+            f"allowed range [{need}, inf)",
+        )
+
+
+def the_fits_have_their_points(key: str, scene: dict) -> Iterator[tuple[str, str]]:
+    """The power-law fits' range inside the run, with 3 frames in it; the rebound fit's particles
+    left behind by the pulse (n < rear(t_end))."""
+    t_end = scene["omega_t_end"]
+    lo, hi = scene["fit_range"]
+    if not 0 < lo < hi <= t_end:
+        yield (
+            f"{key}.fit_range",
+            f"{key}.fit_range = {scene['fit_range']!r}: allowed 0 < lo < hi <= omega_t_end = {t_end!r}",
+        )
+    times = scene.get("frame_times", [])
+    if sum(lo <= t <= hi for t in times) < 3:
+        yield (
+            f"{key}.frame_times",
+            f"{key}.frame_times = {times!r}: a power-law fit needs at least 3 frames inside "
+            f"fit_range {scene['fit_range']!r}",
+        )
+    nlo, nhi = scene["rebound_fit_range"]
+    rear = rear_position(t_end)
+    if not 1 <= nlo < nhi < rear:
+        yield (
+            f"{key}.rebound_fit_range",
+            f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
+            f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
+            f"allowed 1 <= lo < hi < {rear:.1f}",
+        )
+
+
+def the_pulse_forms_before_the_end(key: str, scene: dict) -> Iterator[tuple[str, str]]:
+    """Sec. VII's laws need the pulse formed, its rear past the 7 particles that shape g, by omega t = N."""
+    shortest = min(chain_lengths(scene))
+    if shortest < flyoff_min_length():
+        yield (
+            f"{key}.n",
+            f"{key}.n = {scene['n']!r}: the {shortest}-particle chain is too short for the claims "
+            f"{_claim_ids(key)}: the pulse must have formed (omega t >= 10) with its rear past the 7 particles "
+            f"that shape g by omega t = N; allowed range [{flyoff_min_length()}, inf)",
+        )
+
+
+def three_lengths_for_the_fit(key: str, scene: dict) -> Iterator[tuple[str, str]]:
+    """Fitting N^(1/3) and N^(-1/6) needs three chain lengths."""
+    if len(chain_lengths(scene)) < 3:
+        yield f"{key}.n", f"{key}.n = {scene['n']!r}: fitting N^(1/3) and N^(-1/6) needs at least 3 chain lengths"
+
+
+@dataclass(frozen=True)
+class SceneKind:
+    """One row of SCENE_KINDS: what the workflow knows of a kind of scene."""
+
+    #: omega*t_end of the run of an n-chain: (scene, n) -> float.
+    run_length: Callable[[dict, int], float]
+    #: The figures it draws, relative to results/{scene}/; each is a function of analysis.plot
+    #: named after its file.
+    figures: tuple[str, ...]
+    #: What its claims require of its chains and runs (the functions above).
+    requirements: tuple[Callable[[str, dict], Iterator[tuple[str, str]]], ...]
+    #: Its figures draw the similarity pulse, so its plot job takes the pulse's energy.
+    draws_similarity: bool = False
+
+
+#: The scene kinds, one row each.  The claims each feeds are the registry's (``scene_claims``).
+SCENE_KINDS = {
+    "ten_particle": SceneKind(
+        run_length=fixed_length,
+        figures=("fig2_displacements.png", "fig3_velocities.png"),
+        requirements=(runs_past_the_last_detachment, frames_resolve_the_detachments),
+    ),
+    "short_chains": SceneKind(
+        run_length=fixed_length,
+        figures=("fig4_tenth_particle.png", "fig5_coefficients.png", "fig6_profile.png"),
+        requirements=(runs_past_the_last_detachment, frames_resolve_the_detachments, has_the_six_and_seven_chains),
+    ),
+    "pulse": SceneKind(
+        run_length=fixed_length,
+        figures=(
+            "fig7_forward_energy.png",
+            "fig8_collapse.png",
+            "fig9_front_rear.png",
+            "fig10_momentum.png",
+            "fig11_rebound.png",
+        ),
+        requirements=(the_far_end_stays_at_rest, the_fits_have_their_points),
+        draws_similarity=True,
+    ),
+    "flyoff": SceneKind(
+        run_length=past_the_free_end,
+        figures=("fig12_flyoff.png",),
+        requirements=(the_pulse_forms_before_the_end, three_lengths_for_the_fit),
+    ),
+}
+
+
+def scene_claims(kind: str) -> list[str]:
+    """The registry's claims that a scene of this kind feeds."""
+    return [c["id"] for c in claims() if c.get("scene") == kind]

@@ -97,14 +97,14 @@ rule compare:
         "python -m analysis compare {wildcards.scene:q} {output:q} {input:q} > {log:q} 2>&1"
 
 
-# One plot rule per scene: each draws its paper figures with theory overlaid.
+# One plot rule per scene: each draws its row's figures (pipeline.scenes.SCENE_KINDS) with theory overlaid.
 
 
 rule plot_ten_particle:
     input:
-        lambda wc: scene_runs("ten_particle", ["dt"]),
+        lambda wc: scene_runs("ten_particle", [FINE]),
     output:
-        [report(f"results/ten_particle/{fig}", category="ten_particle", caption=caption(f"ten_particle/{fig}")) for fig in FIGURES["ten_particle"]],
+        scene_figure_outputs("ten_particle"),
     log:
         "results/ten_particle/logs/plot.txt",
     benchmark:
@@ -114,14 +114,14 @@ rule plot_ten_particle:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot ten_particle results/ten_particle {input:q} > {log:q} 2>&1"
+        "python -m analysis plot {output:q} --runs {input:q} > {log:q} 2>&1"
 
 
 rule plot_short_chains:
     input:
-        lambda wc: scene_runs("short_chains", ["dt"]),
+        lambda wc: scene_runs("short_chains", [FINE]),
     output:
-        [report(f"results/short_chains/{fig}", category="short_chains", caption=caption(f"short_chains/{fig}")) for fig in FIGURES["short_chains"]],
+        scene_figure_outputs("short_chains"),
     log:
         "results/short_chains/logs/plot.txt",
     benchmark:
@@ -131,15 +131,15 @@ rule plot_short_chains:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot short_chains results/short_chains {input:q} > {log:q} 2>&1"
+        "python -m analysis plot {output:q} --runs {input:q} > {log:q} 2>&1"
 
 
 rule plot_pulse:
     input:
-        runs=lambda wc: scene_runs("pulse", ["dt"]),
+        runs=lambda wc: scene_runs("pulse", [FINE]),
         energy="results/similarity/energy.json",
     output:
-        [report(f"results/pulse/{fig}", category="pulse", caption=caption(f"pulse/{fig}")) for fig in FIGURES["pulse"]],
+        scene_figure_outputs("pulse"),
     log:
         "results/pulse/logs/plot.txt",
     benchmark:
@@ -149,14 +149,14 @@ rule plot_pulse:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot pulse results/pulse {input.runs:q} --energy {input.energy:q} > {log:q} 2>&1"
+        "python -m analysis plot {output:q} --runs {input.runs:q} --energy {input.energy:q} > {log:q} 2>&1"
 
 
 rule plot_flyoff:
     input:
-        lambda wc: scene_runs("flyoff", ["dt"]),
+        lambda wc: scene_runs("flyoff", [FINE]),
     output:
-        [report(f"results/flyoff/{fig}", category="flyoff", caption=caption(f"flyoff/{fig}")) for fig in FIGURES["flyoff"]],
+        scene_figure_outputs("flyoff"),
     log:
         "results/flyoff/logs/plot.txt",
     benchmark:
@@ -166,4 +166,4 @@ rule plot_flyoff:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot flyoff results/flyoff {input:q} > {log:q} 2>&1"
+        "python -m analysis plot {output:q} --runs {input:q} > {log:q} 2>&1"

@@ -67,7 +67,14 @@ WINDOW_CASES = window_cases(config)
 
 
 def scene_figures(scenes):
-    return [f"{s}/{f}" for s in scenes for f in FIGURES[s]]
+    """Every figure of the given scenes, relative to results/ (their rows of SCENE_KINDS)."""
+    return [f"{s}/{f}" for s in scenes for f in SCENE_KINDS[s].figures]
+
+
+def scene_figure_outputs(scene):
+    """A scene's figures as the outputs of its plot rule, each in the report with its caption (a
+    scene the config leaves out: its paths still, which no rule asks for)."""
+    return [report(f"results/{f}", category=scene, caption=caption(f)) for f in scene_figures([scene])]
 
 
 LAW_CLAIMS = law_claims(SCENES)

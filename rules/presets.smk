@@ -1,5 +1,7 @@
-# The verdict table at every preset (make tradeoff): the whole workflow once per preset, each in
-# its own directory (nothing of the default run is touched or trusted), then one table.
+# The verdict table at every preset (make tradeoff): the whole workflow once per preset that the
+# run does not select, each in its own directory (nothing of the default run is touched), then one
+# table.  The selected preset's verdicts are this run's own results/verdicts.json: the same config,
+# so running it again would only repeat every job.
 # The nested snakemake stays: a preset is the whole workflow under another config, and one DAG
 # has one config; a `module` with its own config would still share this work directory's paths.
 
@@ -7,9 +9,10 @@ PRESET_RUNS = sorted(p for p, v in config["presets"].items() if "window" not in 
 
 
 def preset_workdir(preset):
-    """The preset's own work directory; its name is an identifier (the schema), checked here again
-    so that no name can place a run outside the work directory."""
-    return inside_workdir(f"results/presets/{preset}")
+    """The work directory holding a preset's results/: this one for the selected preset, else the
+    preset's own; its name is an identifier (the schema), checked here again so that no name can
+    place a run outside the work directory."""
+    return "." if preset == config["preset"] else inside_workdir(f"results/presets/{preset}")
 
 
 rule preset_verdicts:
@@ -23,11 +26,13 @@ rule preset_verdicts:
         "results/presets/logs/{preset}.txt",
     benchmark:
         "results/presets/bench/{preset}.tsv"
-    threads: 1
+    # Two cores for each nested run, whose jobs are single-threaded and mostly independent
+    # (Snakemake gives a job no more threads than --cores).
+    threads: 2
     resources:
         runtime=60,
         mem_mb=2000,
-        cpus_per_task=1,
+        cpus_per_task=2,
     shell:
         "mkdir -p {params.workdir:q}"
         " && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
@@ -38,7 +43,7 @@ rule preset_verdicts:
 
 rule tradeoff_verdicts:
     input:
-        [f"{preset_workdir(p)}/results/verdicts.json" for p in PRESET_RUNS],
+        [os.path.normpath(f"{preset_workdir(p)}/results/verdicts.json") for p in PRESET_RUNS],
     output:
         json="results/tradeoff_verdicts.json",
         png=report("results/tradeoff_pareto.png", category="tradeoff"),

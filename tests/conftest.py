@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import os
 import shutil
 import subprocess
 import sys
@@ -10,6 +11,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from filelock import FileLock
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
@@ -116,20 +118,45 @@ def make(project: Path, target: str, *assignments: str):
     )
 
 
+def _shared_tmp(tmp_path_factory) -> Path:
+    """A directory every pytest-xdist worker of this session sees (the session's own without xdist)."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+
+
 @pytest.fixture(scope="session")
 def tiny_workflow(tmp_path_factory) -> Path:
-    """The tiny workflow, made once for the whole session by `make run` and `make report` from a
-    copy of the project under a path with a space, a quote and parentheses, into a work directory
-    named the same way.  The end-to-end tests read it, the README's commands run on it."""
-    project = awkward_copy(tmp_path_factory.mktemp("clone"))
-    work = tmp_path_factory.mktemp("wf") / AWKWARD
-    work.mkdir()
-    (work / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
-    for target in ("run", "report"):
-        r = make(project, target, f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
-        assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    """The tiny workflow, made once for the whole session (by whichever worker asks first, the
+    others wait for it) by `make run` and `make report` from a copy of the project under a path
+    with a space, a quote and parentheses, into a work directory named the same way.  Read-only:
+    a test that runs Snakemake on it or changes it takes ``tiny_copy``."""
+    shared = _shared_tmp(tmp_path_factory)
+    work = shared / "wf" / AWKWARD
+    with FileLock(shared / "tiny_workflow.lock"):
+        if not (work / "built").exists():
+            shutil.rmtree(shared / "wf", ignore_errors=True)
+            project = awkward_copy(shared / "clone")
+            work.mkdir(parents=True)
+            (work / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
+            for target in ("run", "report"):
+                r = make(project, target, f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
+                assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+            (work / "built").touch()
     assert (work / "results/report.html").stat().st_size > 100_000
     return work
+
+
+def copy_of_workflow(src: Path, dest: Path) -> Path:
+    """A work directory copied with its Snakemake records and file times: up to date as the
+    original was, and Snakemake treats it as the same results."""
+    shutil.copytree(src, dest, symlinks=True, ignore=shutil.ignore_patterns("built", "locks"))
+    return dest
+
+
+@pytest.fixture
+def tiny_copy(tiny_workflow, tmp_path) -> Path:
+    """A private copy of the session's tiny workflow, for a test that reruns or damages it."""
+    return copy_of_workflow(tiny_workflow, tmp_path / AWKWARD)
 
 
 def snakemake(workdir, configfile, *extra, cores: int = 2):

@@ -6,6 +6,7 @@ is the guard for every future README change."""
 import os
 import re
 import shlex
+import shutil
 import signal
 import subprocess
 import time
@@ -14,7 +15,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, copy_of_workflow
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -35,11 +36,11 @@ def readme_commands() -> list[str]:
 
 @pytest.fixture(scope="module")
 def work(tmp_path_factory, tiny_workflow):
-    """main/ is the session's tiny workflow (its make run and make report are done there once);
-    the README's commands run on it again, as a user's would on their results."""
+    """main/ is a copy of the session's tiny workflow (its make run and make report are done once
+    for the session); the README's commands run on it again, as a user's would on their results."""
     w = tmp_path_factory.mktemp("readme")
     (w / "tiny.yaml").write_text((tiny_workflow / "tiny.yaml").read_text())
-    (w / "main").symlink_to(tiny_workflow)
+    copy_of_workflow(tiny_workflow, w / "main")
     return w
 
 
@@ -87,19 +88,22 @@ def test_every_readme_command_runs(work):
     assert not (work / "scratch/results").exists()
 
 
-def test_make_run_recovers_after_a_kill(work):
-    """SIGKILL the whole make run mid-run; the next make run, without flags, gives the same verdicts."""
-    main = work / "main/results/verdicts.json"
-    if not main.exists():
-        pytest.skip("needs test_every_readme_command_runs' run")
-    killed = work / "killed"
-    args = ["make", "run", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={killed}"]
+def test_make_run_recovers_after_a_kill(tiny_workflow, tmp_path):
+    """SIGKILL the whole make run mid-run, while LAMMPS runs and records are written; the next make
+    run, without flags, gives the same verdicts.  It starts from the tiny workflow with the pulse
+    and fly-off scenes and everything after them gone, so that only those are run again."""
+    main = tiny_workflow / "results/verdicts.json"
+    killed = copy_of_workflow(tiny_workflow, tmp_path / "killed")
+    for gone in ("results/pulse", "results/flyoff"):
+        shutil.rmtree(killed / gone)
+    (killed / "results/verdicts.json").unlink()
+    args = ["make", "run", f"CONFIG={killed / 'tiny.yaml'}", f"WORKDIR={killed}"]
     proc = subprocess.Popen(
         args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
     )
     deadline = time.time() + 120
-    while time.time() < deadline and len(list(killed.glob("results/*/n*/dt/run.h5"))) < 2:
-        time.sleep(0.2)
+    while time.time() < deadline and len(list(killed.glob("results/flyoff/n*/dt/run.h5"))) < 1:
+        time.sleep(0.1)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     assert not (killed / "results/verdicts.json").exists(), "the run finished before the kill"
@@ -145,7 +149,7 @@ def _number(text: str) -> tuple[float, float]:
     return float(text), 0.5 * 10.0**-decimals * (1 + 1e-9)
 
 
-def test_the_readme_findings_are_the_workflows(work):
+def test_the_readme_findings_are_the_workflows(tiny_workflow):
     """Each row of "What it finds": the theory column is theory's value and the similarity column
     the similarity pulse's at the default energy (recomputed here, to the digits shown); the
     LAMMPS column agrees with the tiny run's record within both 3 sigma.  Fails when a number of
@@ -157,7 +161,7 @@ def test_the_readme_findings_are_the_workflows(work):
 
     rows = _findings_rows()
     assert len(rows) >= 10
-    records = {r["claim"]: r for r in json.loads((work / "main/results/verdicts.json").read_text())}
+    records = {r["claim"]: r for r in json.loads((tiny_workflow / "results/verdicts.json").read_text())}
     config = yaml.safe_load((ROOT / "config.yaml").read_text())
     energy = similarity.pulse_energy(config["similarity"]["exact_chain"])
     for row in rows:

@@ -44,7 +44,7 @@ def test_every_observable_and_theory_function_of_the_registry_exists():
 
 def test_every_rule_is_written_out_by_name_and_keeps_a_log():
     """grep -n '^rule ' rules/*.smk finds every rule (none is generated in a loop); each keeps a log."""
-    from analysis.figures import FIGURES
+    from pipeline.scenes import SCENE_KINDS
 
     text = (ROOT / "Snakefile").read_text() + "".join(p.read_text() for p in (ROOT / "rules").glob("*.smk"))
     rules = re.findall(r"^(?:rule|use rule) .*?(?=^(?:rule|use rule|\S)|\Z)", text, re.S | re.M)
@@ -52,7 +52,7 @@ def test_every_rule_is_written_out_by_name_and_keeps_a_log():
     assert named and len(named) == len(set(named))
     assert not re.search(r"^\s+rule:", text, re.M), "a rule generated in a loop"
     assert not re.search(r"^use rule", text, re.M), "a rule derived from another: grep cannot find its body"
-    for scene in FIGURES:
+    for scene in SCENE_KINDS:
         assert {f"store_{scene}", f"plot_{scene}"} <= set(named)
     for block in rules:
         name = block.split(":")[0]
@@ -145,13 +145,30 @@ def test_the_analysis_command_line_docstring_lists_every_sub_command():
 def test_the_figure_table_names_every_figure_a_make_target_draws():
     """docs/layout.md's figure table lists each scene's figures, the window's, the glance figure,
     the laws' compensated figures and every .png a rule writes (tradeoff, Pareto)."""
-    from analysis.figures import FIGURES, GLANCE_FIGURE, WINDOW_FIGURES
+    from analysis.figures import GLANCE_FIGURE, WINDOW_FIGURES
+    from pipeline.scenes import SCENE_KINDS
 
     table = (ROOT / "docs/layout.md").read_text().split("## Figures", 1)[1].split("\n## ", 1)[0]
-    names = {f"{scene}/{f}" for scene, figs in FIGURES.items() for f in figs}
+    names = {f"{scene}/{f}" for scene, kind in SCENE_KINDS.items() for f in kind.figures}
     names |= {f"window/{f}" for f in WINDOW_FIGURES} | {GLANCE_FIGURE, "limits/<claim>.png"}
     for smk in (ROOT / "rules").glob("*.smk"):
         names |= set(re.findall(r'"results/(\w+\.png)"', smk.read_text()))
     assert {"tradeoff.png", "tradeoff_pareto.png"} <= names
     for name in sorted(names):
         assert f"`{name}`" in table, name
+
+
+def test_the_scene_table_is_the_one_home_of_a_kind():
+    """Each scene kind the config may name is one row of pipeline.scenes.SCENE_KINDS, and the row
+    is complete: every figure it names has its drawing function, it feeds claims of the registry,
+    and every claim's scene is a row."""
+    from analysis.plot import FIGURE_FUNCTIONS
+    from pipeline.config import load_schema
+    from pipeline.scenes import SCENE_KINDS, scene_claims
+    from theory.registry import claims
+
+    assert set(load_schema()["properties"]["scenes"]["properties"]) == set(SCENE_KINDS)
+    for name, kind in SCENE_KINDS.items():
+        assert kind.figures and all(Path(f).stem in FIGURE_FUNCTIONS for f in kind.figures), name
+        assert kind.requirements and scene_claims(name), name
+    assert {c["scene"] for c in claims() if "scene" in c} <= set(SCENE_KINDS)

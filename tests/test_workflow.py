@@ -28,9 +28,10 @@ FIELDS = {
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture
 def tiny_run(tiny_workflow):
-    """The session's tiny workflow (tests.conftest.tiny_workflow: `make run` from an awkward path)."""
+    """The session's tiny workflow (tests.conftest.tiny_workflow: `make run` from an awkward path),
+    read only; the tests that rerun or damage it take their own copy (tests.conftest.tiny_copy)."""
     return tiny_workflow
 
 
@@ -90,21 +91,22 @@ def test_report_opens_with_findings_then_the_verdict_table_and_links_figures(tin
     assert first_table.startswith(" claim | scene | paper")
     assert md.index("## Findings") < md.index("## Verdicts") < md.index("| claim | scene")
     assert "- `n10.t_star` (fail; evidence: both)" in md.split("## Verdicts")[0]
-    from analysis.figures import FIGURES, law_claims, limit_figure
+    from analysis.figures import law_claims, limit_figure
+    from pipeline.scenes import SCENE_KINDS
 
-    for scene, figs in FIGURES.items():
-        for fig in figs:
+    for scene, kind in SCENE_KINDS.items():
+        for fig in kind.figures:
             assert f"({scene}/{fig})" in md and (tiny_run / "results" / scene / fig).stat().st_size > 10_000
-    for claim in law_claims(FIGURES):
+    for claim in law_claims(SCENE_KINDS):
         assert f"(limits/{limit_figure(claim)})" in md
         assert (tiny_run / "results/limits" / limit_figure(claim)).stat().st_size > 10_000
 
 
-def test_rerun_does_nothing_and_keeps_results(tiny_run):
-    before = (tiny_run / "results/verdicts.json").read_text()
-    r = snakemake(tiny_run, tiny_run / "tiny.yaml")
+def test_rerun_does_nothing_and_keeps_results(tiny_copy):
+    before = (tiny_copy / "results/verdicts.json").read_text()
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
     assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr
-    assert (tiny_run / "results/verdicts.json").read_text() == before
+    assert (tiny_copy / "results/verdicts.json").read_text() == before
 
 
 def test_tradeoff_table_and_report_section(tiny_run):
@@ -141,23 +143,22 @@ def test_the_long_time_section(tiny_run):
         assert json.loads(f.attrs["cost"])["atom_steps"] > 0
 
 
-def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_run):
+def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_copy):
     """A run.h5 cut in half: the run that reads it fails naming the file and removes it; the next
     run rebuilds it and every verdict, equal to before; nothing is reported as done while stale."""
-    # Up to date first: an earlier test's config may have left upstream jobs to rerun, which
-    # would rebuild the record before anything reads it.
-    assert snakemake(tiny_run, tiny_run / "tiny.yaml").returncode == 0
-    before = numbers(tiny_run)
-    h5 = tiny_run / "results/pulse/n140/dt/run.h5"
+    # The copy is up to date (test_rerun_does_nothing_and_keeps_results): were it not, the record
+    # would be rebuilt before anything read it, and the first run below would not fail.
+    before = numbers(tiny_copy)
+    h5 = tiny_copy / "results/pulse/n140/dt/run.h5"
     data = h5.read_bytes()
     h5.write_bytes(data[: len(data) // 2])
-    r = snakemake(tiny_run, tiny_run / "tiny.yaml")
-    assert r.returncode != 0 and str(h5.relative_to(tiny_run)) in r.stdout + r.stderr
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
+    assert r.returncode != 0 and str(h5.relative_to(tiny_copy)) in r.stdout + r.stderr
     assert not h5.exists()
-    r = snakemake(tiny_run, tiny_run / "tiny.yaml")
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert "Nothing to be done" not in r.stdout + r.stderr
-    assert numbers(tiny_run) == before
+    assert numbers(tiny_copy) == before
 
 
 def numbers(work) -> dict:
@@ -168,16 +169,18 @@ def numbers(work) -> dict:
     }
 
 
-def test_a_missing_intermediate_result_is_rebuilt(tiny_run):
+def test_a_missing_intermediate_result_is_rebuilt(tiny_copy):
     """A scene's verdicts.json or the window's series gone while the report is newer: Snakemake
     alone would call the report up to date; every result the report stands on is a target."""
-    before = numbers(tiny_run)
-    for rel in ("results/flyoff/verdicts.json", "results/window/asymptotics.json"):
-        (tiny_run / rel).unlink()
-        r = snakemake(tiny_run, tiny_run / "tiny.yaml")
-        assert r.returncode == 0 and "Nothing to be done" not in r.stdout + r.stderr, r.stderr[-2000:]
-        assert (tiny_run / rel).exists()
-    assert numbers(tiny_run) == before
+    before = numbers(tiny_copy)
+    missing = [tiny_copy / rel for rel in ("results/flyoff/verdicts.json", "results/window/asymptotics.json")]
+    for path in missing:
+        path.unlink()
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
+    assert r.returncode == 0 and "Nothing to be done" not in r.stdout + r.stderr, r.stderr[-2000:]
+    for path in missing:
+        assert path.exists() and f"output: {path.relative_to(tiny_copy)}" in r.stdout + r.stderr, path
+    assert numbers(tiny_copy) == before
 
 
 def test_the_scheduler_starts_the_longest_window_job_first(tmp_path):
@@ -292,27 +295,26 @@ def _flip(path: Path, dataset: str, index: tuple, byte: int, bit: int) -> float:
     return before
 
 
-def test_a_flipped_bit_or_a_cut_dump_is_named_removed_and_rebuilt(tiny_run):
+def test_a_flipped_bit_or_a_cut_dump_is_named_removed_and_rebuilt(tiny_copy):
     """The probe's damages, all at once: one exponent bit of a velocity at the crest in a pulse
     run.h5, one mantissa bit of a rebound velocity in window.h5 (the seventh digit), and a dump
     cut by 1000 bytes.  The run that reads them fails naming each and removes it (the dump with
     its log, so that LAMMPS runs again); the next run rebuilds all, with the same verdicts."""
-    assert snakemake(tiny_run, tiny_run / "tiny.yaml").returncode == 0
-    before = numbers(tiny_run)
-    run_h5 = tiny_run / "results/pulse/n140/dt/run.h5"
+    before = numbers(tiny_copy)
+    run_h5 = tiny_copy / "results/pulse/n140/dt/run.h5"
     with h5py.File(run_h5) as f:
         k = int(np.argmin(np.abs(f["time"][()] - 70.0)))
         crest = int(np.argmax(f["velocity"][k]))
     _flip(run_h5, "velocity", (k, crest), byte=6, bit=4)
-    window_h5 = tiny_run / "results/window/pulse/dt/window.h5"
+    window_h5 = tiny_copy / "results/window/pulse/dt/window.h5"
     _flip(window_h5, "rebound/velocity", (500,), byte=0, bit=3)
-    dump = tiny_run / "results/ten_particle/n10/dt/chain.bin"
+    dump = tiny_copy / "results/ten_particle/n10/dt/chain.bin"
     dump.write_bytes(dump.read_bytes()[:-1000])
     # A removed record can race with a job about to read it (Snakemake then stops the whole run:
     # "missing files"), so the damages may take more than one run to be named; none may pass.
     out, runs = "", 0
     while runs < 4:
-        r = snakemake(tiny_run, tiny_run / "tiny.yaml", "--keep-going", "--show-failed-logs")
+        r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--keep-going", "--show-failed-logs")
         out, runs = out + r.stdout + r.stderr, runs + 1
         if r.returncode == 0:
             break
@@ -322,19 +324,18 @@ def test_a_flipped_bit_or_a_cut_dump_is_named_removed_and_rebuilt(tiny_run):
         (window_h5, "dataset /rebound/velocity does not match its checksum"),
         (dump, "so that the next run simulates it again"),
     ):
-        assert f"{damaged.relative_to(tiny_run)}: " in out and why in out, (damaged, out[-3000:])
-    assert numbers(tiny_run) == before
+        assert f"{damaged.relative_to(tiny_copy)}: " in out and why in out, (damaged, out[-3000:])
+    assert numbers(tiny_copy) == before
 
 
-# Last: its changed config leaves the ten-particle runs to be redone, which no later test should pay for.
-def test_a_failing_run_keeps_earlier_results(tiny_run, tmp_path):
+def test_a_failing_run_keeps_earlier_results(tiny_copy, tmp_path):
     """A LAMMPS failure fails its rule; the verdicts already computed stay as they were."""
-    before = (tiny_run / "results/verdicts.json").read_text()
-    cfg = yaml.safe_load((tiny_run / "tiny.yaml").read_text())
+    before = (tiny_copy / "results/verdicts.json").read_text()
+    cfg = yaml.safe_load((tiny_copy / "tiny.yaml").read_text())
     cfg["lammps"]["command"] = "false"
     cfg["scenes"]["ten_particle"]["omega_t_end"] = 12.6  # params change: reruns everything
     (tmp_path / "broken.yaml").write_text(yaml.safe_dump(cfg))
-    r = snakemake(tiny_run, tmp_path / "broken.yaml")
+    r = snakemake(tiny_copy, tmp_path / "broken.yaml")
     assert r.returncode != 0
     assert "simulate" in r.stdout + r.stderr
-    assert (tiny_run / "results/verdicts.json").read_text() == before
+    assert (tiny_copy / "results/verdicts.json").read_text() == before
