@@ -108,11 +108,8 @@ properties:
     description: the scenes to run; each name is one figure or table of the paper
     additionalProperties: false
     minProperties: 1
-    properties:
-      ten_particle: {$ref: "#/definitions/ten_particle"}
-      short_chains: {$ref: "#/definitions/short_chains"}
-      pulse: {$ref: "#/definitions/pulse"}
-      flyoff: {$ref: "#/definitions/flyoff"}
+    # properties: one per scene kind, {$ref: "#/definitions/<kind>"}, filled in from the scene
+    # table (pipeline.scenes.SCENE_KINDS) by pipeline.config.load_schema.
 
 x-common: &common
   why: {type: string, description: why this chain, run and output are enough}

@@ -1,13 +1,13 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
-python -m analysis store DIR...              dump + log -> DIR/run.h5, each
-python -m analysis compare SCENE OUT RUN.h5...
-python -m analysis plot FIG.png... --runs RUN.h5... [--energy E.json]
+python -m analysis store OUT.h5 DIR...       dumps + logs -> OUT.h5, a group per run
+python -m analysis compare SCENE OUT RECORDS.h5...
+python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
 python -m analysis limit-figures LAWS_JSON OUTDIR
 python -m analysis glance VERDICTS_JSON OUT.png   verdicts at a glance, one row per claim
 python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE_JSON...
-python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RUN.h5...
+python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RECORDS.h5...
 python -m analysis tradeoff-verdicts OUT_JSON OUT_PNG --runs PRESET=WORKDIR... --presets JSON --default P
 python -m analysis window RUN_JSON OUT.h5        one moving-window run (pipeline.runs.window_run)
 python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5... [--why W] [--energy E.json]
@@ -29,15 +29,16 @@ def parser() -> argparse.ArgumentParser:
     """The sub-commands, one per Snakemake rule."""
     p = argparse.ArgumentParser(prog="python -m analysis")
     sub = p.add_subparsers(dest="cmd", required=True)
-    s = sub.add_parser("store", help="read each run directory's dump into its run.h5")
+    s = sub.add_parser("store", help="the run directories' dumps into one records file")
+    s.add_argument("out", type=Path, help="the records file (analysis.store), inside the run directories' parent")
     s.add_argument("rundirs", type=Path, nargs="+")
     c = sub.add_parser("compare", help="verdicts of one scene")
     c.add_argument("scene")
     c.add_argument("out", type=Path)
-    c.add_argument("runs", type=Path, nargs="+", help="run.h5 of every chain length and spacing")
+    c.add_argument("runs", type=Path, nargs="+", help="the scene's records files at both spacings")
     f = sub.add_parser("plot", help="figures of one scene, each drawn by the function named after its file")
     f.add_argument("figures", type=Path, nargs="+", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
-    f.add_argument("--runs", type=Path, nargs="+", required=True, help="run.h5 of every chain length (spacing dt)")
+    f.add_argument("--runs", type=Path, nargs="+", required=True, help="the scene's records file at dt")
     f.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the figures that draw it")
     v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
     v.add_argument("out_json", type=Path)
@@ -87,32 +88,34 @@ def parser() -> argparse.ArgumentParser:
 
 
 def cmd_store(a) -> None:
-    """Each run directory's dump and log into its run.h5 (rules store_{scene}).  A dump or log
-    that is cut or damaged is removed with its partner, so that the next run simulates the chain
-    again instead of finding its inputs up to date."""
+    """The run directories' dumps and logs into one records file, a group per run named after its
+    directory (rules store and tradeoff_store).  A dump or log that is cut or damaged is removed
+    with its partner, so that the next run simulates the chain again instead of finding its inputs
+    up to date; then nothing is written."""
     from .binary_dump import BinaryDumpError
-    from .store import IncompleteRunError, RejectedRunError, store_run
+    from .store import IncompleteRunError, RejectedRunError, run_record, write_run_records
 
+    runs, rejected = {}, []
     for d in a.rundirs:
         meta = json.loads((d / "scene.json").read_text())
         dump = next(p for p in (d / "chain.bin", d / "chain.dump") if p.exists())
         try:
-            store_run(
+            runs["_".join(d.resolve().relative_to(a.out.parent.resolve()).parts)] = run_record(
                 dump,
                 d / "lammps.log",
                 d / "chain.in",
                 meta["name"],
                 meta["scene"],
                 meta["config_sha256"],
-                d / "run.h5",
                 spacing=meta["spacing"],
             )
         except (IncompleteRunError, BinaryDumpError) as e:
             for f in (dump, d / "lammps.log"):
                 f.unlink(missing_ok=True)
-            raise RejectedRunError(
-                f"{e}; removed {dump} and its log, so that the next run simulates it again"
-            ) from None
+            rejected.append(f"{e}; removed {dump} and its log, so that the next run simulates it again")
+    if rejected:
+        raise RejectedRunError("\n".join(rejected))
+    write_run_records(a.out, runs)
 
 
 def cmd_compare(a) -> None:
@@ -124,9 +127,13 @@ def cmd_compare(a) -> None:
 
 
 def cmd_plot(a) -> None:
-    """The paper's figures of one scene (rules plot_{scene})."""
-    from .plot import draw_figures
+    """Figures of one scene, one job per figure (rule plot)."""
+    from .plot import FIGURE_FUNCTIONS, draw_figures
 
+    unknown = [str(f) for f in a.figures if f.stem not in FIGURE_FUNCTIONS]
+    if unknown:
+        known = ", ".join(FIGURE_FUNCTIONS)
+        sys.exit(f"python -m analysis plot: no figure function for {', '.join(unknown)}; known: {known}")
     draw_figures(a.figures, a.runs, json.loads(a.energy.read_text()) if a.energy else None)
 
 

@@ -21,7 +21,7 @@ from theory import pulse, registry
 from .limits import COVERAGE
 from .observables import EDGE_FRACTIONS, OBSERVABLES, Measured, edge_coefficients, law_series, value_of
 from .steps import COARSE, FINE, richardson, richardson_error
-from .store import read_run
+from .store import records_of
 
 
 def _num(x):
@@ -102,13 +102,12 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
 def compare_scene(scene: str, run_paths: list[Path], cost: dict | None = None) -> list[dict]:
     """Verdict records for every registry claim measured by ``scene``.
 
-    ``run_paths``: the run.h5 of every chain length, at both spacings (dt and 2dt).
+    ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length.
     """
     runs = {FINE: {}, COARSE: {}}
     cost = cost or {"wall_s": 0.0, "atom_steps": 0}
     config = None
-    for path in run_paths:
-        rec = read_run(path)
+    for rec in records_of(run_paths):
         meta = rec["attrs"]
         runs[meta["spacing"]][int(meta["scene"]["n"])] = rec
         cost["wall_s"] += meta["cost"]["wall_s"]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import inspect
 from pathlib import Path
 
 import matplotlib
@@ -18,15 +19,12 @@ from . import observables as obs  # noqa: E402
 from .figures import WINDOW_FIGURES, limit_figure  # noqa: E402
 from .limits import COVERAGE  # noqa: E402
 from .steps import COARSE, FINE  # noqa: E402
-from .store import read_run  # noqa: E402
+from .store import records_of  # noqa: E402
 
 
 def _runs(paths) -> dict:
-    out = {}
-    for p in paths:
-        rec = read_run(p)
-        out[int(rec["attrs"]["scene"]["n"])] = rec
-    return out
+    """Chain length n -> run record, from a scene's records files."""
+    return {int(rec["attrs"]["scene"]["n"]): rec for rec in records_of(paths)}
 
 
 def _save(fig, path: Path, title: str):
@@ -275,18 +273,15 @@ FIGURE_FUNCTIONS = {
 }
 
 
-#: The figures that draw the similarity pulse and take its energy.
-USES_ENERGY = {"fig8_collapse"}
-
-
 def draw_figures(figures, paths, energy: dict | None = None) -> None:
     """Figures of a scene (its row of pipeline.scenes.SCENE_KINDS), each file drawn by the
-    function named after it, from the scene's runs at dt; ``energy`` (the similarity pulse's)
-    for the figures that draw that pulse too."""
+    function named after it, from the scene's runs at dt; ``energy`` (the similarity pulse's) for
+    the functions that draw that pulse too (those taking ``energy``)."""
     runs = _runs(paths)
     for path in map(Path, figures):
-        extra = {"energy": energy} if path.stem in USES_ENERGY else {}
-        FIGURE_FUNCTIONS[path.stem](runs, path, **extra)
+        draw = FIGURE_FUNCTIONS[path.stem]
+        extra = {"energy": energy} if "energy" in inspect.signature(draw).parameters else {}
+        draw(runs, path, **extra)
 
 
 def window_figures(result: dict, outdir: Path) -> None:

@@ -1,6 +1,8 @@
-"""The HDF5 record of one run (h5py): float64 time series with units and provenance.
+"""The HDF5 records of the runs (h5py): float64 time series with units and provenance.
 
-Layout of ``run.h5``:
+A scene's runs at one spacing are one file, ``results/{scene}/records_{spacing}.h5``, and a
+tradeoff case's runs at every step one file, ``results/tradeoff/{case}/records.h5``: one group
+per run, named after its run directory (``n840_dt``, ``dt0.01``), each laid out as:
 
 * ``time`` (frames,)            units 1/omega
 * ``displacement`` (frames, N)  units v0/omega, from the lattice site
@@ -10,6 +12,9 @@ Layout of ``run.h5``:
 * attributes: the scene (JSON), its name and config hash, the physical k, m, d, v0 and
   omega in lj units, the LAMMPS version, the sha256 of the generated input, the cost
   (loop and wall seconds, atom-steps, MPI ranks) and the energy drift of the run.
+
+Every dataset carries the sha256 of its values and every group that of its attributes; a
+reader checks both (a damaged record raises CorruptRecordError naming the file).
 """
 
 from __future__ import annotations
@@ -84,23 +89,27 @@ def _attrs_digest(attrs: dict) -> str:
     return hashlib.sha256(json.dumps(items).encode()).hexdigest()
 
 
-def _write_h5(out: Path, datasets: dict, attrs: dict) -> None:
-    """Write float64 datasets {name: (values, units)} and attributes atomically: a failed
-    write never replaces an existing file.  Every dataset carries the sha256 of its values and
-    the file that of its attributes, verified on every read (_verified): a flipped bit anywhere
-    in a stored number is caught, not used."""
+def _write_h5(out: Path, groups: dict) -> None:
+    """Write groups {name: (datasets, attrs)} ("" the file's root), each of float64 datasets
+    {name: (values, units)} and attributes, atomically: a failed write never replaces an existing
+    file.  Every dataset carries the sha256 of its values and every group that of its attributes,
+    verified on every read (_verified, _attrs): a flipped bit anywhere in a stored number is
+    caught, not used."""
     out = Path(out)
     tmp = out.with_name(out.name + ".tmp")
-    with h5py.File(tmp, "w") as f:
-        for name, (values, units) in datasets.items():
-            a = np.asarray(values, dtype=np.float64)
-            ds = f.create_dataset(name, data=a)
-            ds.attrs["units"] = units
-            ds.attrs["sha256"] = array_digest(a)
-        stored = {key: json.dumps(val) if isinstance(val, (dict, list)) else val for key, val in attrs.items()}
-        for key, val in stored.items():
-            f.attrs[key] = val
-        f.attrs["attrs_sha256"] = _attrs_digest({k: _attr_value(f.attrs[k]) for k in stored})
+    # track_order: the runs read back in the order they were written (chain lengths ascending).
+    with h5py.File(tmp, "w", track_order=True) as f:
+        for group_name, (datasets, attrs) in groups.items():
+            g = f.require_group(group_name) if group_name else f
+            for name, (values, units) in datasets.items():
+                a = np.asarray(values, dtype=np.float64)
+                ds = g.create_dataset(name, data=a)
+                ds.attrs["units"] = units
+                ds.attrs["sha256"] = array_digest(a)
+            stored = {key: json.dumps(val) if isinstance(val, (dict, list)) else val for key, val in attrs.items()}
+            for key, val in stored.items():
+                g.attrs[key] = val
+            g.attrs["attrs_sha256"] = _attrs_digest({k: _attr_value(g.attrs[k]) for k in stored})
     os.replace(tmp, out)
 
 
@@ -116,11 +125,16 @@ def _verified(ds, path: Path) -> np.ndarray:
     return values
 
 
-def write_run_record(out: Path, data: dict, attrs: dict) -> None:
-    """Write the record of one LAMMPS run (layout in the module docstring)."""
+def _run_datasets(data: dict) -> dict:
     datasets = {name: (data[name], UNITS[name]) for name in ("time", "displacement", "velocity")}
     datasets.update({f"thermo/{name}": (values, THERMO_UNITS[name]) for name, values in data.get("thermo", {}).items()})
-    _write_h5(out, datasets, attrs)
+    return datasets
+
+
+def write_run_records(out: Path, runs: dict) -> None:
+    """Write the records of LAMMPS runs {group name: (data, attrs)} into one file (layout in the
+    module docstring)."""
+    _write_h5(out, {name: (_run_datasets(data), attrs) for name, (data, attrs) in runs.items()})
 
 
 def _open(path: Path):
@@ -131,23 +145,33 @@ def _open(path: Path):
         raise CorruptRecordError(path, f"not a readable HDF5 record ({e})") from None
 
 
-def read_run(path: Path) -> dict:
-    """Datasets as float64 arrays, attributes decoded (JSON ones into dicts)."""
+def read_runs(path: Path) -> dict:
+    """Every run of a records file, {group name: record}: datasets as float64 arrays, checked
+    against their checksums, and attributes decoded (JSON ones into dicts)."""
     try:
         with _open(path) as f:
-            run = {name: _verified(f[name], path) for name in ("time", "displacement", "velocity")}
-            run["units"] = {name: f[name].attrs["units"] for name in UNITS}
-            run["thermo"] = {name: _verified(ds, path) for name, ds in f["thermo"].items()} if "thermo" in f else {}
-            run["attrs"] = _attrs(f, path)
+            return {name: _read_run_group(f[name], path) for name in f}
     except CorruptRecordError:
         raise
     except Exception as e:  # a damaged file fails in h5py in many ways: each means the same
         raise CorruptRecordError(path, f"an incomplete record ({type(e).__name__}: {e})") from None
+
+
+def _read_run_group(g, path: Path) -> dict:
+    run = {name: _verified(g[name], path) for name in ("time", "displacement", "velocity")}
+    run["units"] = {name: g[name].attrs["units"] for name in UNITS}
+    run["thermo"] = {name: _verified(ds, path) for name, ds in g["thermo"].items()} if "thermo" in g else {}
+    run["attrs"] = _attrs(g, path)
     return run
 
 
+def records_of(paths) -> list[dict]:
+    """The run records of records files, file by file, in each file's group order."""
+    return [rec for p in paths for rec in read_runs(Path(p)).values()]
+
+
 def _attrs(f, path: Path) -> dict:
-    """A record's attributes, checked against their sha256, JSON ones decoded into dicts and lists."""
+    """A group's attributes, checked against their sha256, JSON ones decoded into dicts and lists."""
     raw = {key: _attr_value(val) for key, val in f.attrs.items() if key != "attrs_sha256"}
     if _attrs_digest(raw) != f.attrs.get("attrs_sha256"):
         raise CorruptRecordError(path, "its attributes do not match their checksum (a damaged record)")
@@ -162,18 +186,18 @@ def _attrs(f, path: Path) -> dict:
     return attrs
 
 
-def store_run(
+def run_record(
     dump: Path,
     log: Path,
     lammps_input: Path,
     scene_name: str,
     scene: dict,
     config_sha256: str,
-    out: Path,
     wall_s: float | None = None,
     spacing: str = "dt",
-) -> dict:
-    """Read the dump through MDAnalysis, scale to v0 and 1/omega, check energy, write run.h5."""
+) -> tuple[dict, dict]:
+    """Read the dump through MDAnalysis, scale to v0 and 1/omega, check the run is whole and its
+    energy kept: the run's (data, attrs), for write_run_records."""
     raw = read_dump(dump)
     info = parse_log(log)
     expected = frame_steps(scene)
@@ -240,8 +264,7 @@ def store_run(
         "energy_drift": drift,
         "created": datetime.datetime.now(datetime.UTC).isoformat(),
     }
-    write_run_record(out, data, attrs)
-    return attrs
+    return data, attrs
 
 
 #: Datasets of a window record (lammps_inputs.window.WindowResult) and their units.
@@ -301,7 +324,7 @@ def write_window(out: Path, result, attrs: dict) -> None:
     data["profile/first"] = [s["profile_first"] for s in samples]
     data["profile/count"] = [len(s["profile"]) for s in samples]
     data["profile/velocity"] = np.concatenate([s["profile"] for s in samples]) if samples else []
-    _write_h5(out, {name: (values, WINDOW_UNITS[name]) for name, values in data.items()}, attrs)
+    _write_h5(out, {"": ({name: (values, WINDOW_UNITS[name]) for name, values in data.items()}, attrs)})
 
 
 def read_window(path: Path) -> dict:
@@ -315,7 +338,7 @@ def read_window(path: Path) -> dict:
             rec["attrs"] = _attrs(f, path)
     except CorruptRecordError:
         raise
-    except Exception as e:  # as in read_run
+    except Exception as e:  # as in read_runs
         raise CorruptRecordError(path, f"an incomplete record ({type(e).__name__}: {e})") from None
     return rec
 

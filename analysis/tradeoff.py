@@ -17,7 +17,7 @@ from theory.exact import solve_chain
 
 from .files import write_json
 from .steps import richardson
-from .store import read_run
+from .store import records_of
 
 #: Fit the order p of error ~ dt^p over steps small enough to be asymptotic.
 ORDER_FIT_MAX_DT = 0.1
@@ -46,7 +46,7 @@ def _record(case, odt, method, err, ref_name, wall, steps):
 
 
 def tradeoff_records(case: str, runs: list[dict], particles: int) -> list[dict]:
-    """Verlet and Richardson records of one case; runs are read_run records of one chain."""
+    """Verlet and Richardson records of one case; runs are the records of one chain (analysis.store)."""
     runs = sorted(runs, key=lambda r: r["attrs"]["scene"]["omega_dt"])
     n = int(runs[0]["attrs"]["scene"]["n"])
     ref = reference_values(n, particles)
@@ -127,8 +127,7 @@ def plot_tradeoff(records: list[dict], path: Path) -> None:
 def build_tradeoff(cases: dict[str, int], run_paths: list[Path], out_json: Path, out_png: Path) -> list[dict]:
     """cases: case name -> number of particles compared.  Writes tradeoff.json and .png."""
     runs: dict[str, list] = {c: [] for c in cases}
-    for p in run_paths:
-        rec = read_run(p)
+    for rec in records_of(run_paths):
         runs[rec["attrs"]["scene_name"]].append(rec)
     records = []
     for case, particles in cases.items():

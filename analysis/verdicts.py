@@ -17,6 +17,8 @@ paper's verdict stays about the printed value.
 
 from __future__ import annotations
 
+from typing import Any, TypedDict
+
 import numpy as np
 
 from theory import registry, similarity
@@ -25,6 +27,45 @@ from . import limits
 from .decisions import classify, law_variable, note, similarity_sentence, threshold_sentence
 from .observables import FRONT_FRACTION
 from .steps import COARSE, FINE, richardson_error
+
+
+class VerdictRecord(TypedDict, total=False):
+    """One record of results/verdicts.json, one per claim: the one description of its fields.
+
+    Numbers are in the claim's units (v0, 1/omega, particle numbers; a list for a claim about
+    several particles).  A law's ``simulation`` ... ``verdict`` are about its limit; its value over
+    the paper's own range is ``at_paper_range``."""
+
+    claim: str  #: the registry id (theory/claims.toml)
+    scene: str  #: the scene that measured it (a row of pipeline.scenes.SCENE_KINDS)
+    paper: Any  #: the printed value
+    theory: Any  #: the paper's model recomputed (theory/)
+    simulation: Any  #: LAMMPS at omega*dt; for a law its limit (or its last local value)
+    simulation_2dt: Any  #: the same quantity from the runs at 2 omega*dt
+    uncertainty: Any  #: one sigma: dt (Richardson), fit, frame sampling, and a law's tail start
+    difference: Any  #: simulation - paper
+    tolerance: Any  #: printed rounding + 3 x uncertainty
+    tolerance_reason: str  #: what the tolerance is made of, in words
+    verdict: str  #: "pass" when |difference| <= tolerance (a law without a limit: "fail")
+    units: str  #: the claim's units
+    cost: dict  #: the scene's LAMMPS wall seconds and atom-steps
+    simulation_extrapolated: Any  #: an unfitted value's Richardson extrapolation in dt
+    fit_range: str  #: the range of a fitted value (not a law's: see at_paper_range)
+    hsj: float  #: Hinch and Saint-Jean's (1999) value, where they give one
+    hsj_inside: bool  #: whether it lies within the tolerance of the simulation
+    thresholds: list  #: a pulse edge read at each crest fraction: simulation, theory, differs
+    #: a law over the paper's range: value, value_2dt, uncertainty (3 sigma), range, verdict, tolerance
+    at_paper_range: dict
+    #: a law's limit: value, uncertainty (3 sigma), sigma, method, range, source; or, when the data
+    #: determine none, not_extrapolable (why), last, trend_per_decade
+    asymptotic: dict
+    printed_value_matches_at: Any  #: where the local coefficient equals the printed one (x), or None
+    hsj_matches_at: Any  #: the same for Hinch and Saint-Jean's value
+    #: a law's similarity-pulse prediction (theory.similarity): value, uncertainty (3 sigma), sigma,
+    #: energy, energy_uncertainty, energy_source, law, agrees, combined_uncertainty, note
+    similarity: dict
+    classes: list  #: the decision table's classes of the record (analysis.decisions.classify)
+    note: str  #: the decision table's sentence, then where a law's numbers stand
 
 
 def _local(series, quantity: str, power: float):
@@ -89,7 +130,9 @@ def lammps_energy(records: list[dict]) -> dict:
 
 
 def law_record(scene_record: dict, window: dict | None, energy: dict | None = None) -> tuple[dict, dict]:
-    """The law's verdict record and its figure data (local series, limit, crossings)."""
+    """The law's numbers (the fields of VerdictRecord a law's record carries, before its classes
+    and note) and its figure data (local series, limit, crossings).  Built here once, from the
+    scene's record at the paper's range and the limit; nothing is copied and then changed."""
     entry = registry.claim(scene_record["claim"])
     local = law_series(entry, scene_record, window)
     source = "window" if "window" in local else "full"
@@ -97,21 +140,10 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
     coarse_limit = limits.extrapolate(*coarse)
     asym = limits.limit_with_dt(limits.extrapolate(*fine), coarse_limit)
     printed, rnd = float(entry["printed"]), float(registry.rounding(entry))
-    r = {k: v for k, v in scene_record.items() if k != "series"}
-    # simulation_2dt is the record's simulation at 2 dt: for a law, the limit (or last local value).
-    r["simulation_2dt"] = float(coarse_limit["value"] if "value" in coarse_limit else coarse_limit["last"][1])
-    r["at_paper_range"] = {
-        "value": scene_record["simulation"],
-        "value_2dt": scene_record.get("simulation_2dt"),
-        "uncertainty": 3 * scene_record["uncertainty"],
-        "range": scene_record.get("fit_range", ""),
-        "verdict": scene_record["verdict"],
-        "tolerance": scene_record["tolerance"],
-    }
     what = {"window": "the moving window", "full": "the full chains"}[source]
     if "value" in asym:
         value, sigma = asym["value"], asym["sigma"]
-        r["asymptotic"] = {
+        asymptotic = {
             "value": value,
             "uncertainty": asym["uncertainty"],
             "sigma": sigma,
@@ -122,38 +154,60 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
             "source": source,
         }
         ok = abs(value - printed) <= rnd + limits.COVERAGE * sigma
+        reason = f"printed rounding {rnd:g} plus 3 sigma of the limit (fit, tail start, dt)"
     else:
         x_last, value = asym["last"]
         k = int(np.argmax(fine[0]))
         own = 0.0 if fine[2] is None else float(fine[2][k])
         sigma = float(np.hypot(richardson_error(value, coarse[1][int(np.argmax(coarse[0]))]), own))
-        trend = asym.get("trend_per_decade")
-        r["asymptotic"] = {
+        asymptotic = {
             "not_extrapolable": asym["not_extrapolable"],
             "last": [x_last, value],
-            "trend_per_decade": trend,
+            "trend_per_decade": asym.get("trend_per_decade"),
             "range": asym["range"],
             "source": source,
         }
         ok = False
-    r["simulation"], r["uncertainty"] = float(value), float(sigma)
-    r["difference"] = float(value - printed)
-    r["tolerance"] = float(rnd + limits.COVERAGE * sigma)
-    r["tolerance_reason"] = (
-        f"printed rounding {rnd:g} plus 3 sigma of the limit (fit, tail start, dt)"
-        if "value" in asym
-        else f"printed rounding {rnd:g} plus 3 sigma of the last local value (dt, and its "
-        f"own error); "
-        f"no limit could be estimated, so the printed constant is not supported"
-    )
-    r["verdict"] = "pass" if ok else "fail"
+        reason = (
+            f"printed rounding {rnd:g} plus 3 sigma of the last local value (dt, and its "
+            f"own error); no limit could be estimated, so the printed constant is not supported"
+        )
+    tolerance = float(rnd + limits.COVERAGE * sigma)
     x, c = np.asarray(fine[0]), np.asarray(fine[1])
-    r["printed_value_matches_at"] = limits.crossing(x, c, printed)
+    hsj = {}
     if "hsj" in entry:
-        r["hsj_matches_at"] = limits.crossing(x, c, entry["hsj"])
-        r["hsj_inside"] = bool(abs(value - entry["hsj"]) <= r["tolerance"]) if "value" in asym else False
-    if energy is not None:
-        r["similarity"] = similarity_record(entry, r["asymptotic"], energy)
+        inside = bool(abs(value - entry["hsj"]) <= tolerance) if "value" in asym else False
+        hsj = {"hsj": entry["hsj"], "hsj_inside": inside}
+    r = {
+        "claim": scene_record["claim"],
+        "scene": scene_record["scene"],
+        "paper": scene_record["paper"],
+        "theory": scene_record["theory"],
+        "simulation": float(value),
+        # The same quantity at 2 dt: the limit (or last local value) of the 2 dt series.
+        "simulation_2dt": float(coarse_limit["value"] if "value" in coarse_limit else coarse_limit["last"][1]),
+        "uncertainty": float(sigma),
+        "difference": float(value - printed),
+        "tolerance": tolerance,
+        "tolerance_reason": reason,
+        "verdict": "pass" if ok else "fail",
+        "units": scene_record["units"],
+        "cost": scene_record["cost"],
+        **hsj,
+        **{k: scene_record[k] for k in ("thresholds",) if k in scene_record},
+        "at_paper_range": {
+            "value": scene_record["simulation"],
+            "value_2dt": scene_record.get("simulation_2dt"),
+            "uncertainty": 3 * scene_record["uncertainty"],
+            "range": scene_record.get("fit_range", ""),
+            "verdict": scene_record["verdict"],
+            "tolerance": scene_record["tolerance"],
+        },
+        "asymptotic": asymptotic,
+        "printed_value_matches_at": limits.crossing(x, c, printed),
+        **({"hsj_matches_at": limits.crossing(x, c, entry["hsj"])} if "hsj" in entry else {}),
+        **({"similarity": similarity_record(entry, asymptotic, energy)} if energy is not None else {}),
+    }
     figure = {
         "claim": entry["id"],
         "series": entry["limit"]["series"],
@@ -161,7 +215,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
         "power": registry.EXPONENTS[entry["limit"]["power"]],
         "variable": law_variable(entry["limit"]["series"]),
         "local": local,
-        "asymptotic": r["asymptotic"],
+        "asymptotic": asymptotic,
         "printed": printed,
         "hsj": entry.get("hsj"),
         "theory": r["theory"],
@@ -174,9 +228,11 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
 
 def final_records(
     scene_records: list[dict], window: dict | None = None, energy: dict | None = None
-) -> tuple[list[dict], list[dict]]:
+) -> tuple[list[VerdictRecord], list[dict]]:
     """verdicts.json (one record per claim) and the laws' figure data; ``energy`` (the similarity
-    pulse's, theory.similarity.pulse_energy) adds each law's ``similarity``."""
+    pulse's, theory.similarity.pulse_energy) adds each law's ``similarity``.  Each record is its
+    numbers (a law's from law_record, any other claim's the scene's record at the paper's range),
+    then the classes and the note the decision table gives them."""
     seen, records, figures = set(), [], []
     for sr in scene_records:
         if sr["claim"] in seen:
@@ -184,15 +240,15 @@ def final_records(
         seen.add(sr["claim"])
         entry = registry.claim(sr["claim"])
         if "limit" in entry:
-            r, fig = law_record(sr, window, energy)
+            numbers, fig = law_record(sr, window, energy)
             figures.append(fig)
         else:
-            r = {k: v for k, v in sr.items() if k != "series"}
-        r["classes"] = classify(entry, r)
-        r["note"] = note(entry, r)
-        if "thresholds" in r:
-            r["note"] += " " + threshold_sentence(r["thresholds"])
-        if "similarity" in r:
-            r["note"] += " " + r["similarity"]["note"]
-        records.append(r)
+            numbers = {k: v for k, v in sr.items() if k != "series"}
+        classes = classify(entry, numbers)
+        sentences = [note(entry, {**numbers, "classes": classes})]
+        if "thresholds" in numbers:
+            sentences.append(threshold_sentence(numbers["thresholds"]))
+        if "similarity" in numbers:
+            sentences.append(numbers["similarity"]["note"])
+        records.append(VerdictRecord(**numbers, classes=classes, note=" ".join(sentences)))
     return records, figures

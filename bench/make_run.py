@@ -50,8 +50,8 @@ def workflow(configfile: Path) -> None:
         lammps[scene][0] += info["loop_s"]
         lammps[scene][1] += info["atom_steps"]
         if log.parts[-2] == "dt":
-            with h5py.File(log.parent / "run.h5") as f:
-                frames[scene] += f["velocity"].size
+            with h5py.File(res / scene / "records_dt.h5") as f:
+                frames[scene] += f[f"{log.parts[-3]}_dt/velocity"].size
     print(f"workflow on {configfile.name}: {total:.1f} s wall on 2 cores (including Snakemake start-up)")
     print(
         f"{'scene':14s} {'LAMMPS s':>9s} {'atom-steps':>11s} {'ns/atom-st':>10s} {'store s':>8s} {'atom-frames/s':>14s}"
@@ -61,7 +61,7 @@ def workflow(configfile: Path) -> None:
         loop, steps = lammps[scene]
         loop_total += loop
         dirs = sorted(str(p.parent) for p in res.glob(f"{scene}/n*/dt/lammps.log"))
-        store = _timed([str(BIN / "python"), "-m", "analysis", "store", *dirs])
+        store = _timed([str(BIN / "python"), "-m", "analysis", "store", str(res / scene / "rerun_dt.h5"), *dirs])
         print(
             f"{scene:14s} {loop:9.2f} {steps:11.3g} {loop / steps * 1e9:10.1f} {store:8.2f} "
             f"{frames[scene] / store:14.3g}"

@@ -114,7 +114,13 @@ def check_config_files(paths) -> None:
 
 
 def load_schema() -> dict:
-    return yaml.safe_load(SCHEMA.read_text())
+    """config.schema.yaml, its scenes one property per row of the scene table, each following its
+    row's definition."""
+    schema = yaml.safe_load(SCHEMA.read_text())
+    schema["properties"]["scenes"]["properties"] = {
+        name: {"$ref": f"#/definitions/{kind.schema or name}"} for name, kind in SCENE_KINDS.items()
+    }
+    return schema
 
 
 def _non_finite(value, path=()) -> list[Problem]:

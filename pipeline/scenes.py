@@ -232,8 +232,10 @@ class SceneKind:
     figures: tuple[str, ...]
     #: What its claims require of its chains and runs (the functions above).
     requirements: tuple[Callable[[str, dict], Iterator[tuple[str, str]]], ...]
-    #: Its figures draw the similarity pulse, so its plot job takes the pulse's energy.
-    draws_similarity: bool = False
+    #: The figures that draw the similarity pulse beside the data: their jobs take its energy.
+    similarity_figures: tuple[str, ...] = ()
+    #: The definition in config.schema.yaml its config follows (default: its own name).
+    schema: str | None = None
 
 
 #: The scene kinds, one row each.  The claims each feeds are the registry's (``scene_claims``).
@@ -258,7 +260,7 @@ SCENE_KINDS = {
             "fig11_rebound.png",
         ),
         requirements=(the_far_end_stays_at_rest, the_fits_have_their_points),
-        draws_similarity=True,
+        similarity_figures=("fig8_collapse.png",),
     ),
     "flyoff": SceneKind(
         run_length=past_the_free_end,
@@ -266,6 +268,11 @@ SCENE_KINDS = {
         requirements=(the_pulse_forms_before_the_end, three_lengths_for_the_fit),
     ),
 }
+
+
+def figure_names() -> list[str]:
+    """The file stem of every scene figure of every kind (the plot rule's ``figure`` wildcard)."""
+    return sorted({f.rsplit(".", 1)[0] for kind in SCENE_KINDS.values() for f in kind.figures})
 
 
 def scene_claims(kind: str) -> list[str]:

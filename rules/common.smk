@@ -38,17 +38,14 @@ def store_inputs(scene, spacing):
     return [f"{d}/{f}" for d in run_dirs(scene, spacing) for f in ("scene.json", "chain.in", DUMP, "lammps.log")]
 
 
-def store_outputs(scene):
-    """run.h5 of every chain of a scene at each spacing.  A scene the config leaves out gets a
-    path no rule asks for, so that every rule can be written out by name."""
-    lengths = chain_lengths(config["scenes"][scene]) if scene in config["scenes"] else ["_absent"]
-    return [f"results/{scene}/n{n}/{{spacing}}/run.h5" for n in lengths]
+def records(scene, spacing):
+    """The records file of a scene's runs at one spacing (analysis.store)."""
+    return f"results/{scene}/records_{spacing}.h5"
 
 
 def scene_runs(scene, spacings=SPACINGS):
-    """run.h5 of every chain length of a scene, at the given spacings."""
-    return [f"results/{scene}/n{n}/{sp}/run.h5"
-            for n in chain_lengths(config["scenes"][scene]) for sp in spacings]
+    """The records files of a scene at the given spacings: every chain length of each."""
+    return [records(scene, sp) for sp in spacings]
 
 
 TR_CASES = sorted(config["tradeoff"]["cases"]) if "tradeoff" in config else []
@@ -58,9 +55,9 @@ def tradeoff_dirs(case):
     return [f"results/tradeoff/{case}/dt{odt:g}" for odt in config["tradeoff"]["omega_dts"]]
 
 
-def tradeoff_outputs(case):
-    """run.h5 of a tradeoff case at every step (a path no rule asks for when the case is absent)."""
-    return [f"{d}/run.h5" for d in tradeoff_dirs(case)] if case in TR_CASES else [f"results/tradeoff/{case}/absent"]
+def tradeoff_records(case):
+    """The records file of a tradeoff case: its runs at every step of the sweep."""
+    return f"results/tradeoff/{case}/records.h5"
 
 
 WINDOW_CASES = window_cases(config)
@@ -71,10 +68,10 @@ def scene_figures(scenes):
     return [f"{s}/{f}" for s in scenes for f in SCENE_KINDS[s].figures]
 
 
-def scene_figure_outputs(scene):
-    """A scene's figures as the outputs of its plot rule, each in the report with its caption (a
-    scene the config leaves out: its paths still, which no rule asks for)."""
-    return [report(f"results/{f}", category=scene, caption=caption(f)) for f in scene_figures([scene])]
+def similarity_energy_for(scene, figure):
+    """The similarity pulse's energy, as an input of a figure that draws the pulse (its scene row's
+    similarity_figures); nothing for the others."""
+    return ["results/similarity/energy.json"] if figure in SCENE_KINDS[scene].similarity_figures else []
 
 
 LAW_CLAIMS = law_claims(SCENES)

@@ -42,47 +42,28 @@ rule tradeoff_simulate:
         SIMULATE_SHELL
 
 
-rule tradeoff_store_ten_particle:
+rule tradeoff_store:
     input:
-        lambda wc: [f"{d}/{f}" for d in tradeoff_dirs("ten_particle") for f in ("scene.json", "chain.in", DUMP, "lammps.log")],
+        lambda wc: [f"{d}/{f}" for d in tradeoff_dirs(wc.case) for f in ("scene.json", "chain.in", DUMP, "lammps.log")],
     output:
-        tradeoff_outputs("ten_particle"),
+        "results/tradeoff/{case}/records.h5",
     params:
-        dirs=lambda wc: tradeoff_dirs("ten_particle"),
+        dirs=lambda wc: tradeoff_dirs(wc.case),
     log:
-        "results/tradeoff/logs/store_ten_particle.txt",
+        "results/tradeoff/logs/store_{case}.txt",
     benchmark:
-        "results/tradeoff/bench/store_ten_particle.tsv"
+        "results/tradeoff/bench/store_{case}.tsv"
     resources:
         runtime=10,
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis store {params.dirs:q} > {log:q} 2>&1"
-
-
-rule tradeoff_store_rebound:
-    input:
-        lambda wc: [f"{d}/{f}" for d in tradeoff_dirs("rebound") for f in ("scene.json", "chain.in", DUMP, "lammps.log")],
-    output:
-        tradeoff_outputs("rebound"),
-    params:
-        dirs=lambda wc: tradeoff_dirs("rebound"),
-    log:
-        "results/tradeoff/logs/store_rebound.txt",
-    benchmark:
-        "results/tradeoff/bench/store_rebound.tsv"
-    resources:
-        runtime=10,
-        mem_mb=2000,
-        cpus_per_task=1,
-    shell:
-        "python -m analysis store {params.dirs:q} > {log:q} 2>&1"
+        "python -m analysis store {output:q} {params.dirs:q} > {log:q} 2>&1"
 
 
 rule tradeoff:
     input:
-        [f"{d}/run.h5" for c in TR_CASES for d in tradeoff_dirs(c)],
+        [tradeoff_records(c) for c in TR_CASES],
     output:
         json="results/tradeoff.json",
         png=report("results/tradeoff.png", category="tradeoff"),

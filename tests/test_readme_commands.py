@@ -102,7 +102,7 @@ def test_make_run_recovers_after_a_kill(tiny_workflow, tmp_path):
         args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
     )
     deadline = time.time() + 120
-    while time.time() < deadline and len(list(killed.glob("results/flyoff/n*/dt/run.h5"))) < 1:
+    while time.time() < deadline and not (killed / "results/flyoff/records_dt.h5").exists():
         time.sleep(0.1)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()

@@ -77,7 +77,7 @@ def test_a_single_particle_runs_through_the_workflow(tmp_path):
 
 @pytest.mark.lammps
 def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
-    from analysis.store import IncompleteRunError, store_run
+    from analysis.store import IncompleteRunError, run_record
     from lammps_inputs.chain import frame_steps
 
     run = run_chain(tmp_path, dict(ten_scene, omega_t_end=12.0))
@@ -88,13 +88,12 @@ def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
     dump.write_bytes(data[: -len(data) // frames])  # the last frame, exactly
     meta = json.loads((run / "scene.json").read_text())
     with pytest.raises(IncompleteRunError, match=str(dump)):
-        store_run(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x", tmp_path / "r.h5")
+        run_record(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x")
     dump.write_bytes(data[: len(data) // 2 + 5])  # mid-frame: the message names the file
     from analysis.binary_dump import BinaryDumpError
 
     with pytest.raises(BinaryDumpError, match=str(dump)):
-        store_run(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x", tmp_path / "r.h5")
-    assert not (tmp_path / "r.h5").exists()
+        run_record(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x")
 
 
 # ---------------------------------------------------------------- 6-8. non-finite, integer, duplicate keys
@@ -345,7 +344,9 @@ def test_every_shell_command_quotes_what_it_interpolates():
 
     templates = _shell_templates()
     rules = {k: v for k, v in templates.items() if k.startswith("rule ")}
-    assert len(rules) >= 20
+    text = "".join(p.read_text() for p in (ROOT / "rules").glob("*.smk"))
+    with_shell = re.findall(r"^rule (\w+):(?:(?!^rule ).)*?^    shell:", text, re.S | re.M)
+    assert with_shell and set(rules) == {f"rule {name}" for name in with_shell}
     for name, text in templates.items():
         if re.fullmatch(r"\w+_SHELL", text):
             assert text in templates, f"{name} uses {text}, which is not a checked shell template"

@@ -111,13 +111,15 @@ def test_the_one_float32_stage_feeds_no_claim(tmp_path, ten_scene):
     v0/omega = 0.01 d, far above the claims' tolerances.  So no observable uses them: the
     stored displacement is the dump's float64 ux, bit for bit."""
     from analysis.binary_dump import binary_universe
-    from analysis.store import read_run, store_run
+    from analysis.store import read_runs, run_record, write_run_records
 
     scene = dict(ten_scene, n=840, omega_t_end=20.0, frame_times=[10.0], contact_model="pair")
     scene.pop("frame_interval")
     run = run_chain(tmp_path, scene)
-    store_run(dump_of(run), run / "lammps.log", run / "chain.in", "pulse", scene, "t", run / "run.h5")
-    rec = read_run(run / "run.h5")
+    write_run_records(
+        run / "records.h5", {"run": run_record(dump_of(run), run / "lammps.log", run / "chain.in", "pulse", scene, "t")}
+    )
+    rec = read_runs(run / "records.h5")["run"]
     uni = binary_universe(dump_of(run))
     ts = uni.trajectory[-1]
     lattice = np.arange(840) * scene["d"]

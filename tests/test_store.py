@@ -4,7 +4,7 @@ import h5py
 import numpy as np
 import pytest
 
-from analysis.store import DivergedRunError, read_run, store_run, write_run_record
+from analysis.store import DivergedRunError, read_runs, run_record, write_run_records
 
 from .conftest import dump_of, run_chain
 
@@ -16,8 +16,9 @@ def test_round_trip_is_float64_with_units(tmp_path):
         "displacement": rng.normal(size=(5, 3)) * 1e-3 + 1e3,
         "velocity": rng.normal(size=(5, 3)),
     }
-    write_run_record(tmp_path / "r.h5", data, {"scene": {"n": 3}, "note": "x"})
-    back = read_run(tmp_path / "r.h5")
+    write_run_records(tmp_path / "r.h5", {"n3_dt": (data, {"scene": {"n": 3}, "note": "x"})})
+    (name, back), *others = read_runs(tmp_path / "r.h5").items()
+    assert name == "n3_dt" and not others
     for key in data:
         assert back[key].dtype == np.float64
         assert np.array_equal(back[key], data[key])
@@ -27,18 +28,27 @@ def test_round_trip_is_float64_with_units(tmp_path):
 
 def test_failed_write_keeps_the_existing_record(tmp_path):
     good = {"time": np.zeros(2), "displacement": np.zeros((2, 2)), "velocity": np.ones((2, 2))}
-    write_run_record(tmp_path / "r.h5", good, {})
+    write_run_records(tmp_path / "r.h5", {"a": (good, {})})
     with pytest.raises(KeyError):
-        write_run_record(tmp_path / "r.h5", {"time": np.zeros(2)}, {})
-    assert np.array_equal(read_run(tmp_path / "r.h5")["velocity"], good["velocity"])
+        write_run_records(tmp_path / "r.h5", {"a": (good, {}), "b": ({"time": np.zeros(2)}, {})})
+    assert np.array_equal(read_runs(tmp_path / "r.h5")["a"]["velocity"], good["velocity"])
+
+
+def test_the_runs_read_back_in_the_order_written(tmp_path):
+    """A records file lists its chains as the store wrote them (ascending n), not alphabetically."""
+    run = {"time": np.zeros(1), "displacement": np.zeros((1, 1)), "velocity": np.zeros((1, 1))}
+    names = ["n6_dt", "n7_dt", "n10_dt", "n20_dt"]
+    write_run_records(tmp_path / "r.h5", {name: (run, {}) for name in names})
+    assert list(read_runs(tmp_path / "r.h5")) == names
 
 
 @pytest.mark.lammps
 def test_store_records_provenance_and_scaled_units(tmp_path, ten_scene):
     scene = dict(ten_scene, k=4.0, m=1.0, v0=0.02)  # omega = 2: times scale by 2
     run = run_chain(tmp_path, scene)
-    attrs = store_run(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene, "cfg", run / "run.h5")
-    rec = read_run(run / "run.h5")
+    data, attrs = run_record(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene, "cfg")
+    write_run_records(run / "records.h5", {"n10_dt": (data, attrs)})
+    rec = read_runs(run / "records.h5")["n10_dt"]
     assert rec["attrs"]["lammps_version"].startswith("22 Jul 2025")
     assert len(rec["attrs"]["input_sha256"]) == 64 and rec["attrs"]["config_sha256"] == "cfg"
     assert rec["attrs"]["physical"]["omega"] == 2.0 and rec["attrs"]["physical"]["v0"] == 0.02
@@ -46,8 +56,8 @@ def test_store_records_provenance_and_scaled_units(tmp_path, ten_scene):
     assert attrs["energy_drift"] < 1e-4
     assert abs(rec["time"][-1] - scene["omega_t_end"]) < 1e-12
     assert abs(rec["velocity"][0, 0] - 1.0) < 1e-15  # v0 is the unit
-    with h5py.File(run / "run.h5") as f:
-        assert f["velocity"].dtype == np.float64
+    with h5py.File(run / "records.h5") as f:
+        assert f["n10_dt/velocity"].dtype == np.float64
 
 
 @pytest.mark.lammps
@@ -55,5 +65,4 @@ def test_a_diverging_run_is_refused(tmp_path, ten_scene):
     scene = dict(ten_scene, omega_dt=1.02, frame_interval=1.02, omega_t_end=60.0)  # beyond the limit
     run = run_chain(tmp_path, scene)
     with pytest.raises(DivergedRunError, match="diverged"):
-        store_run(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene, "cfg", run / "run.h5")
-    assert not (run / "run.h5").exists()
+        run_record(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene, "cfg")

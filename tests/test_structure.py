@@ -1,6 +1,7 @@
 """The shape the design promises: data flows one way, every registry name resolves."""
 
 import ast
+import inspect
 import re
 from pathlib import Path
 
@@ -52,8 +53,9 @@ def test_every_rule_is_written_out_by_name_and_keeps_a_log():
     assert named and len(named) == len(set(named))
     assert not re.search(r"^\s+rule:", text, re.M), "a rule generated in a loop"
     assert not re.search(r"^use rule", text, re.M), "a rule derived from another: grep cannot find its body"
-    for scene in SCENE_KINDS:
-        assert {f"store_{scene}", f"plot_{scene}"} <= set(named)
+    assert {"store", "compare", "plot"} <= set(named)
+    for scene in SCENE_KINDS:  # one rule per stage, none per scene
+        assert not [r for r in named if scene in r], scene
     for block in rules:
         name = block.split(":")[0]
         if name.strip() != "rule all":
@@ -167,8 +169,26 @@ def test_the_scene_table_is_the_one_home_of_a_kind():
     from pipeline.scenes import SCENE_KINDS, scene_claims
     from theory.registry import claims
 
-    assert set(load_schema()["properties"]["scenes"]["properties"]) == set(SCENE_KINDS)
+    definitions = load_schema()["definitions"]
     for name, kind in SCENE_KINDS.items():
         assert kind.figures and all(Path(f).stem in FIGURE_FUNCTIONS for f in kind.figures), name
-        assert kind.requirements and scene_claims(name), name
+        assert kind.requirements and scene_claims(name) and (kind.schema or name) in definitions, name
+        for f in kind.figures:  # the figures whose jobs get the similarity pulse's energy take it
+            takes = "energy" in inspect.signature(FIGURE_FUNCTIONS[Path(f).stem]).parameters
+            assert takes == (f in kind.similarity_figures), (name, f)
     assert {c["scene"] for c in claims() if "scene" in c} <= set(SCENE_KINDS)
+
+
+def test_a_figure_without_a_function_is_refused_by_name(tmp_path):
+    """The plot command names a figure file no function of analysis.plot draws, before reading anything."""
+    import subprocess
+    import sys
+
+    r = subprocess.run(
+        [sys.executable, "-m", "analysis", "plot", str(tmp_path / "fig99.png"), "--runs", str(tmp_path / "none.h5")],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
+    assert r.returncode == 1 and "no figure function for" in r.stderr and "fig99.png" in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr

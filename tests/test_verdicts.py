@@ -23,6 +23,7 @@ def _scene_record(claim, x, y, y2, sim_at_range=1.0, sigma=1e-3, verdict="fail",
         "difference": 0.0,
         "tolerance_reason": "",
         "cost": {"wall_s": 1.0, "atom_steps": 1},
+        "units": entry.get("units", ""),
         "fit_range": "N = 200..1000",
         "series": {"dt": [x, y, sy], "2dt": [x, y2, sy]},
     }

@@ -1,6 +1,7 @@
 """End to end: the Snakemake workflow on a tiny config in a temporary directory."""
 
 import json
+import subprocess
 from pathlib import Path
 
 import h5py
@@ -8,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import snakemake
+from tests.conftest import snakemake, tiny_config
 
 ROOT = Path(__file__).resolve().parent.parent
 FIELDS = {
@@ -41,8 +42,10 @@ def test_every_simulated_claim_has_a_verdict(tiny_run):
     records = json.loads((tiny_run / "results/verdicts.json").read_text())
     expected = {c["id"] for c in registry.claims() if "observable" in c}
     assert {r["claim"] for r in records} == expected and len(records) == len(expected)
-    for r in records:
-        assert FIELDS <= set(r) and r["verdict"] in ("pass", "fail")
+    from analysis.verdicts import VerdictRecord
+
+    for r in records:  # every field is one VerdictRecord documents
+        assert FIELDS <= set(r) <= set(VerdictRecord.__annotations__) and r["verdict"] in ("pass", "fail")
         assert r["cost"]["atom_steps"] > 0 and r["cost"]["wall_s"] > 0
     fits = [r for r in records if "fit_range" in r]
     assert fits and all(r["uncertainty"] > 0 for r in fits)
@@ -144,12 +147,12 @@ def test_the_long_time_section(tiny_run):
 
 
 def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_copy):
-    """A run.h5 cut in half: the run that reads it fails naming the file and removes it; the next
+    """A records file cut in half: the run that reads it fails naming the file and removes it; the next
     run rebuilds it and every verdict, equal to before; nothing is reported as done while stale."""
     # The copy is up to date (test_rerun_does_nothing_and_keeps_results): were it not, the record
     # would be rebuilt before anything read it, and the first run below would not fail.
     before = numbers(tiny_copy)
-    h5 = tiny_copy / "results/pulse/n140/dt/run.h5"
+    h5 = tiny_copy / "results/pulse/records_dt.h5"
     data = h5.read_bytes()
     h5.write_bytes(data[: len(data) // 2])
     r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
@@ -297,15 +300,15 @@ def _flip(path: Path, dataset: str, index: tuple, byte: int, bit: int) -> float:
 
 def test_a_flipped_bit_or_a_cut_dump_is_named_removed_and_rebuilt(tiny_copy):
     """The probe's damages, all at once: one exponent bit of a velocity at the crest in a pulse
-    run.h5, one mantissa bit of a rebound velocity in window.h5 (the seventh digit), and a dump
+    records file, one mantissa bit of a rebound velocity in window.h5 (the seventh digit), and a dump
     cut by 1000 bytes.  The run that reads them fails naming each and removes it (the dump with
     its log, so that LAMMPS runs again); the next run rebuilds all, with the same verdicts."""
     before = numbers(tiny_copy)
-    run_h5 = tiny_copy / "results/pulse/n140/dt/run.h5"
+    run_h5 = tiny_copy / "results/pulse/records_dt.h5"
     with h5py.File(run_h5) as f:
-        k = int(np.argmin(np.abs(f["time"][()] - 70.0)))
-        crest = int(np.argmax(f["velocity"][k]))
-    _flip(run_h5, "velocity", (k, crest), byte=6, bit=4)
+        k = int(np.argmin(np.abs(f["n140_dt/time"][()] - 70.0)))
+        crest = int(np.argmax(f["n140_dt/velocity"][k]))
+    _flip(run_h5, "n140_dt/velocity", (k, crest), byte=6, bit=4)
     window_h5 = tiny_copy / "results/window/pulse/dt/window.h5"
     _flip(window_h5, "rebound/velocity", (500,), byte=0, bit=3)
     dump = tiny_copy / "results/ten_particle/n10/dt/chain.bin"
@@ -320,7 +323,7 @@ def test_a_flipped_bit_or_a_cut_dump_is_named_removed_and_rebuilt(tiny_copy):
             break
     assert r.returncode == 0 and runs >= 2, out[-3000:]
     for damaged, why in (
-        (run_h5, "dataset /velocity does not match its checksum"),
+        (run_h5, "dataset /n140_dt/velocity does not match its checksum"),
         (window_h5, "dataset /rebound/velocity does not match its checksum"),
         (dump, "so that the next run simulates it again"),
     ):
@@ -339,3 +342,49 @@ def test_a_failing_run_keeps_earlier_results(tiny_copy, tmp_path):
     assert r.returncode != 0
     assert "simulate" in r.stdout + r.stderr
     assert (tiny_copy / "results/verdicts.json").read_text() == before
+
+
+def test_a_new_scene_kind_is_one_row_of_the_table(tmp_path):
+    """Adding a scene kind touches the scene table and nothing else of the workflow: a copy of the
+    project with one more row (a ten-particle chain under another name, drawing Fig. 2), and a
+    config naming it.  The dry run schedules its inputs, LAMMPS runs, records at both spacings,
+    comparison and figure through the rules every scene shares."""
+    from tests.conftest import awkward_copy
+
+    project = awkward_copy(tmp_path)
+    table = project / "pipeline/scenes.py"
+    table.write_text(
+        table.read_text()
+        + '\nSCENE_KINDS["dummy"] = SceneKind(run_length=fixed_length, figures=("fig2_displacements.png",),'
+        ' requirements=(), schema="ten_particle")\n'
+    )
+    cfg = tiny_config()
+    cfg["scenes"]["dummy"] = dict(cfg["scenes"]["ten_particle"])
+    (tmp_path / "dummy.yaml").write_text(yaml.safe_dump(cfg))
+    r = subprocess.run(
+        [
+            str(project / ".venv/bin/snakemake"),
+            "-n",
+            "--cores",
+            "2",
+            "-s",
+            str(project / "Snakefile"),
+            "-d",
+            str(tmp_path / "work"),
+            "--configfile",
+            str(tmp_path / "dummy.yaml"),
+        ],
+        capture_output=True,
+        text=True,
+    )
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    for path in (
+        "results/dummy/n10/dt/chain.in",
+        "results/dummy/n10/2dt/lammps.log",
+        "results/dummy/records_dt.h5",
+        "results/dummy/records_2dt.h5",
+        "results/dummy/verdicts.json",
+        "results/dummy/fig2_displacements.png",
+    ):
+        assert f"output: {path}" in out or f", {path}" in out, path
