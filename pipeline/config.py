@@ -483,8 +483,37 @@ def check_config(config: dict, with_theory: bool = True) -> None:
             msgs += requirement_messages(name, f"scenes.{name}", resolved_scene(config, name))
         if "tradeoff" in config:
             msgs += _tradeoff_messages(config)
+    if not msgs:
+        msgs += preset_messages(config, with_theory)
     if msgs:
         raise ConfigError(msgs)
+
+
+def preset_messages(config: dict, with_theory: bool = True) -> list[Problem]:
+    """Every preset the run does not select, checked at once as if it were selected (make tradeoff
+    runs each, make run-long the long one): its cost, its records' memory and, with theory, what
+    the claims require of the scenes at its step, each under the preset's key.  A scene that
+    resolves to the same runs as at the selected preset is not checked twice."""
+    msgs = []
+    for preset in config["presets"]:
+        if preset == config["preset"]:
+            continue
+        other = {**config, "preset": preset}
+        found = cost_messages(other) + memory_messages(other)
+        if with_theory:
+            for name in config["scenes"]:
+                scene = resolved_scene(other, name)
+                if scene != resolved_scene(config, name):
+                    found += requirement_messages(name, f"scenes.{name}", scene)
+        msgs += [
+            Problem(
+                f"presets.{preset}",
+                f"presets.{preset} (selected by make tradeoff, make run-long or "
+                f"preset={preset}) would be refused: {p.text}",
+            )
+            for p in found
+        ]
+    return msgs
 
 
 def main(argv=None) -> int:

@@ -21,7 +21,7 @@ def config_hash(config: dict) -> str:
 
 def resolved_scene(config: dict, name: str) -> dict:
     """A scene with the preset's step unless it sets its own omega_dt."""
-    return {**config["presets"][config["preset"]], **config["scenes"][name]}
+    return {"omega_dt": config["presets"][config["preset"]]["omega_dt"], **config["scenes"][name]}
 
 
 def resolved_window(config: dict) -> dict:

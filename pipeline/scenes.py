@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -72,6 +73,7 @@ def full_chain_length(t: float) -> int:
     return math.ceil(front_position(t) + PRECURSOR_AIRY_LENGTHS * pulse.airy_length(t))
 
 
+@lru_cache(maxsize=256)  # the presets' checks ask again for the same sampling
 def frame_interpolation_error(n: int, frame_interval: float, t_end: float) -> float:
     """Largest error of the frame-interpolated observables (t*, particle 2's detachment, eta_n(t*))
     when the exact n-chain is sampled every ``frame_interval``, as a run's frames would be."""

@@ -219,3 +219,20 @@ def test_the_longest_window_job_starts_first(config):
     assert jobs[:2] == [("pulse", "dt"), ("pulse", "2dt")]
     flyoff = [window_job_atom_steps(config, f"flyoff_n{n}", "dt") for n in (100, 1000, 100000)]
     assert flyoff == sorted(flyoff) and flyoff[0] > 0
+
+
+def test_a_preset_that_is_not_selected_is_checked_at_once(config):
+    """A preset the run does not select is refused when the config is read, under its own key, not
+    first when make tradeoff (or make run-long) selects it: here its cost, and the frames its step
+    leaves the short chains."""
+    config["presets"]["precise"]["omega_dt"] = 1e-6
+    config["tradeoff"]["omega_dts"].append(1e-6)
+    text = refused(config, "presets.precise (selected by make tradeoff", "max_atom_steps", key="presets.precise")
+    assert config["preset"] == "standard" and "presets.standard" not in text
+
+
+def test_a_preset_step_too_coarse_for_the_frames_is_refused_under_the_preset(config):
+    config["scenes"]["short_chains"]["frame_interval"] = 0.2
+    config["presets"]["rough"]["omega_dt"] = 0.45
+    config["tradeoff"]["omega_dts"].append(0.45)
+    refused(config, "presets.rough (selected by", "scenes.short_chains.frame_interval = 0.45", key="presets.rough")
