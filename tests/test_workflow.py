@@ -388,3 +388,15 @@ def test_a_new_scene_kind_is_one_row_of_the_table(tmp_path):
         "results/dummy/fig2_displacements.png",
     ):
         assert f"output: {path}" in out or f", {path}" in out, path
+
+
+def test_every_figure_carries_its_caption_in_the_html_report(tiny_run):
+    """Each scene figure's caption (one plot job per figure, report/figure.rst including the file the
+    report rule writes) and each law figure's reaches report.html: one 'Claims shown' per caption."""
+    from pipeline.scenes import SCENE_KINDS
+
+    captions = [p.read_text() for p in (tiny_run / "results/captions").glob("*.rst")]
+    expected = sum("Claims shown" in c for c in captions)
+    scene_figures = sum(len(kind.figures) for kind in SCENE_KINDS.values())
+    assert expected >= scene_figures
+    assert (tiny_run / "results/report.html").read_text().count("Claims shown") == expected
