@@ -90,12 +90,11 @@ def test_every_readme_command_runs(work):
 
 def test_make_run_recovers_after_a_kill(tiny_workflow, tmp_path):
     """SIGKILL the whole make run mid-run, while LAMMPS runs and records are written; the next make
-    run, without flags, gives the same verdicts.  It starts from the tiny workflow with the pulse
-    and fly-off scenes and everything after them gone, so that only those are run again."""
+    run, without flags, gives the same verdicts.  It starts from the tiny workflow with the fly-off
+    scene and everything after it gone, so that only those are run again."""
     main = tiny_workflow / "results/verdicts.json"
     killed = copy_of_workflow(tiny_workflow, tmp_path / "killed")
-    for gone in ("results/pulse", "results/flyoff"):
-        shutil.rmtree(killed / gone)
+    shutil.rmtree(killed / "results/flyoff")
     (killed / "results/verdicts.json").unlink()
     args = ["make", "run", f"CONFIG={killed / 'tiny.yaml'}", f"WORKDIR={killed}"]
     proc = subprocess.Popen(

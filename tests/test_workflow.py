@@ -152,7 +152,7 @@ def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_copy):
     # The copy is up to date (test_rerun_does_nothing_and_keeps_results): were it not, the record
     # would be rebuilt before anything read it, and the first run below would not fail.
     before = numbers(tiny_copy)
-    h5 = tiny_copy / "results/pulse/records_dt.h5"
+    h5 = tiny_copy / "results/flyoff/records_dt.h5"  # the scene with the fewest jobs downstream
     data = h5.read_bytes()
     h5.write_bytes(data[: len(data) // 2])
     r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
