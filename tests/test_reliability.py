@@ -80,7 +80,7 @@ def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
     from analysis.store import IncompleteRunError, run_record
     from lammps_inputs.chain import frame_steps
 
-    run = run_chain(tmp_path, dict(ten_scene, omega_t_end=12.0))
+    run = run_chain(tmp_path / "n10/dt", dict(ten_scene, omega_t_end=12.0))
     dump = dump_of(run)
     data = dump.read_bytes()
     frames = len(frame_steps(json.loads((run / "scene.json").read_text())["scene"]))
@@ -94,6 +94,12 @@ def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
 
     with pytest.raises(BinaryDumpError, match=str(dump)):
         run_record(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x")
+    # The store job (rule store): no records file, the dump and its log removed, the dump named.
+    from analysis.__main__ import run as analysis_cli
+
+    out = tmp_path / "records_dt.h5"
+    assert analysis_cli(["store", str(out), str(run)]) == 1
+    assert not out.exists() and not dump.exists() and not (run / "lammps.log").exists()
 
 
 # ---------------------------------------------------------------- 6-8. non-finite, integer, duplicate keys
