@@ -194,7 +194,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
         "units": scene_record["units"],
         "cost": scene_record["cost"],
         **hsj,
-        **{k: scene_record[k] for k in ("thresholds",) if k in scene_record},
+        **({"thresholds": scene_record["thresholds"]} if "thresholds" in scene_record else {}),
         "at_paper_range": {
             "value": scene_record["simulation"],
             "value_2dt": scene_record.get("simulation_2dt"),

@@ -107,8 +107,8 @@ def flyoff_min_length() -> int:
 
 
 def _claim_ids(key: str) -> str:
-    kind = key.rsplit(".", 1)[-1]
-    return ", ".join(c["id"] for c in claims() if c.get("scene") == kind)
+    """The claims of the scene at ``key`` (scenes.NAME, its name being its kind), for a message."""
+    return ", ".join(scene_claims(key.rsplit(".", 1)[-1]))
 
 
 def runs_past_the_last_detachment(key: str, scene: dict) -> Iterator[tuple[str, str]]:
