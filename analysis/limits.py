@@ -8,9 +8,12 @@ estimated by fitting
     c(x) = c_inf + b (x / x_s)^(-gamma)
 
 to the tail x >= x_s, for several tail starts x_s.  The uncertainty of c_inf combines
-the fit's own error, the spread over the tail starts and the dt error (the same estimate
-from the run at 2 dt, Richardson: |c_inf(2dt) - c_inf(dt)| / 3).  A tail whose drift has
-stopped (no trend beyond its scatter) gives its mean instead.  Where the tail does not
+the fit's own error, the spread over the tail starts, the tail model's form and the dt error
+(the same estimate from the run at 2 dt, Richardson: |c_inf(2dt) - c_inf(dt)| / 3).  The
+model form is the difference between this limit and the one of the lattice's own two
+corrections, c_inf + b1 x^(-1/3) + b2 x^(-2/3) (theory.similarity.LATTICE_CORRECTION_EXPONENTS),
+fitted to the same tails: a single free power is one reading of a tail that carries both.  A
+tail whose drift has stopped (no trend beyond its scatter) gives its mean instead.  Where the tail does not
 determine a limit, the result says why and gives the last local value and its trend;
 the drift itself is never counted as uncertainty.
 """
@@ -21,6 +24,8 @@ import warnings
 
 import numpy as np
 from scipy.optimize import OptimizeWarning, curve_fit
+
+from theory.similarity import LATTICE_CORRECTION_EXPONENTS
 
 from .steps import richardson_error
 
@@ -164,8 +169,19 @@ def _tail_fit(x, c, sigma, xs, absolute: bool):
     return {"c_inf": ci, "sigma": float(err[0]), "gamma": g, "start": float(xs), "points": int(sel.sum())}, ""
 
 
+def lattice_tail_limit(x, c, sigma, xs) -> float:
+    """c_inf of c_inf + b1 (x/xs)^(-1/3) + b2 (x/xs)^(-2/3) fitted to the tail x >= xs (weighted
+    linear least squares, the weights those of the free fit): the limit when the tail carries
+    the lattice's two corrections (theory.similarity.LATTICE_CORRECTION_EXPONENTS)."""
+    sel = x >= xs * (1 - 1e-9)
+    w = np.ones(int(sel.sum())) if sigma is None else 1.0 / np.maximum(sigma[sel], 1e-300)
+    design = np.column_stack([np.ones(w.size)] + [(x[sel] / xs) ** -g for g in LATTICE_CORRECTION_EXPONENTS])
+    p, *_ = np.linalg.lstsq(design * w[:, None], c[sel] * w, rcond=None)
+    return float(p[0])
+
+
 def extrapolate(x, c, sigma=None) -> dict:
-    """The limit of a local series: {value, sigma_fit, sigma_range, method, range, fits} or
+    """The limit of a local series: {value, sigma_fit, sigma_range, sigma_model, method, range, fits} or
     {not_extrapolable: reason, last: [x, c], trend_per_decade: [slope, sigma]}."""
     x, c = np.asarray(x, float), np.asarray(c, float)
     sigma = None if sigma is None else np.asarray(sigma, float)
@@ -197,6 +213,7 @@ def extrapolate(x, c, sigma=None) -> dict:
             "value": float(value),
             "sigma_fit": float(scatter),
             "sigma_range": 0.0,
+            "sigma_model": 0.0,
             "method": (
                 f"converged: no trend over {xt[0]:.3g}..{xt[-1]:.3g} (slope {slope:.2g} +- "
                 f"{s_slope:.2g} per decade); the mean of that tail"
@@ -222,12 +239,17 @@ def extrapolate(x, c, sigma=None) -> dict:
         why = reasons[0] if reasons else "too few points for two tail starts"
         return {"not_extrapolable": why, "last": last, "range": rng, "trend_per_decade": trend, "fits": fits}
     vals = np.array([f["c_inf"] for f in fits])
+    lattice = float(np.mean([lattice_tail_limit(x, c, sigma, f["start"]) for f in fits]))
     starts = ", ".join(f"{f['start']:.3g}" for f in fits)
     gammas = ", ".join(f"{f['gamma']:.2f}" for f in fits)
     return {
         "value": float(vals.mean()),
         "sigma_fit": float(max(f["sigma"] for f in fits)),
         "sigma_range": float((vals.max() - vals.min()) / 2),
+        # The whole difference, not half of it: the value stays the free fit's, and the
+        # lattice's limit is as plausible a reading of the same tail.
+        "sigma_model": float(abs(lattice - vals.mean())),
+        "lattice_value": lattice,
         "method": f"c_inf + b x^-gamma fitted from {len(fits)} tail starts ({starts}; gamma {gammas})",
         "range": f"{min(f['start'] for f in fits):.3g}..{x[-1]:.3g}",
         "fits": fits,
@@ -237,7 +259,7 @@ def extrapolate(x, c, sigma=None) -> dict:
 
 def limit_with_dt(fine: dict, coarse: dict | None) -> dict:
     """Combine the limit at dt with the one at 2 dt: the dt error (Richardson) joins the
-    fit and range errors in quadrature; ``uncertainty`` is 3 sigma."""
+    fit, range and model-form errors in quadrature; ``uncertainty`` is 3 sigma."""
     out = dict(fine)
     if "value" not in fine:
         return out
@@ -248,7 +270,7 @@ def limit_with_dt(fine: dict, coarse: dict | None) -> dict:
     else:
         dt_err = 0.0
     out["sigma_dt"] = float(dt_err)
-    sigma = float(np.sqrt(fine["sigma_fit"] ** 2 + fine["sigma_range"] ** 2 + dt_err**2))
+    sigma = float(np.sqrt(fine["sigma_fit"] ** 2 + fine["sigma_range"] ** 2 + fine["sigma_model"] ** 2 + dt_err**2))
     out["sigma"] = sigma
     out["uncertainty"] = COVERAGE * sigma
     return out

@@ -42,7 +42,7 @@ class VerdictRecord(TypedDict, total=False):
     theory: Any  #: the paper's model recomputed (theory/)
     simulation: Any  #: LAMMPS at omega*dt; for a law its limit (or its last local value)
     simulation_2dt: Any  #: the same quantity from the runs at 2 omega*dt
-    uncertainty: Any  #: one sigma: dt (Richardson), fit, frame sampling, and a law's tail start
+    uncertainty: Any  #: one sigma: dt (Richardson), fit, frame sampling, and a law's tail start and tail model
     difference: Any  #: simulation - paper
     tolerance: Any  #: printed rounding + 3 x uncertainty
     tolerance_reason: str  #: what the tolerance is made of, in words
@@ -148,13 +148,13 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
             "uncertainty": asym["uncertainty"],
             "sigma": sigma,
             "method": f"{asym['method']}, along {what}; one sigma of fit "
-            f"{asym['sigma_fit']:.2g}, tail start {asym['sigma_range']:.2g} and dt "
-            f"{asym['sigma_dt']:.2g}",
+            f"{asym['sigma_fit']:.2g}, tail start {asym['sigma_range']:.2g}, tail model "
+            f"{asym['sigma_model']:.2g} and dt {asym['sigma_dt']:.2g}",
             "range": asym["range"],
             "source": source,
         }
         ok = abs(value - printed) <= rnd + limits.COVERAGE * sigma
-        reason = f"printed rounding {rnd:g} plus 3 sigma of the limit (fit, tail start, dt)"
+        reason = f"printed rounding {rnd:g} plus 3 sigma of the limit (fit, tail start, tail model, dt)"
     else:
         x_last, value = asym["last"]
         k = int(np.argmax(fine[0]))

@@ -20,6 +20,21 @@ def test_synthetic_limits_are_recovered_within_the_stated_interval_in_95_of_100_
     assert hits >= 95
 
 
+@pytest.mark.parametrize("b1, b2", [(0.05, -1.0), (0.02, -0.5)])
+def test_a_tail_with_both_lattice_corrections_is_covered_by_the_model_form(b1, b2):
+    """c = 1 + b1 x^(-1/3) + b2 x^(-2/3), the lattice's two corrections of opposite signs, read by a
+    single free power: its limit misses 1 by several times its fit and tail-start errors, and the
+    model form (the two-power fit of the same tails) brings 1 inside the 3 sigma."""
+    x = np.geomspace(10, 1e6, 41)
+    sigma = np.full(x.size, 1e-6)
+    c = 1 + b1 * x ** (-1 / 3) + b2 * x ** (-2 / 3) + sigma * np.random.default_rng(1).standard_normal(x.size)
+    r = limits.extrapolate(x, c, sigma)
+    assert "value" in r, r
+    assert abs(r["value"] - 1) > limits.COVERAGE * np.hypot(r["sigma_fit"], r["sigma_range"])
+    assert r["lattice_value"] == pytest.approx(1, abs=1e-5)
+    assert abs(r["value"] - 1) <= limits.limit_with_dt(r, None)["uncertainty"]
+
+
 def test_a_growing_coefficient_is_not_extrapolable():
     """count / N^(1/3) growing as N^0.037 (the fly-off count): no limit, and the reason says so."""
     r = limits.extrapolate(X, 1.7 * X**0.037)

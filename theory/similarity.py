@@ -55,6 +55,11 @@ AMPLITUDE_EXPONENT = -1.0 / 6.0
 WIDTH_EXPONENT = 1.0 / 3.0
 MOMENTUM_EXPONENT = AMPLITUDE_EXPONENT + WIDTH_EXPONENT
 REBOUND_EXPONENT = MOMENTUM_EXPONENT - 1.0
+#: How the chain approaches the pulse of step 3: one lattice spacing is t^(-1/3) in xi, so the
+#: discrete chain's corrections to every coefficient come in powers of t^(-1/3).  The first two:
+#: t^(-1/3) (a one-site shift of a front, a rear or an energy sum) and t^(-2/3) (the discrete
+#: gradient, and the next term q^5 t of the lattice's dispersion, with q ~ t^(-1/3)).
+LATTICE_CORRECTION_EXPONENTS = (WIDTH_EXPONENT, 2.0 * WIDTH_EXPONENT)
 
 
 def ai(z):
