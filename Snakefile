@@ -70,8 +70,9 @@ include: "rules/similarity.smk"
 include: "rules/report.smk"
 
 
-# Everything the report stands on is a target of its own: Snakemake does not rebuild a
-# missing intermediate file while the files made from it are up to date.
+# Everything the report stands on is a target of its own, the records files included: Snakemake
+# does not rebuild a missing intermediate file while the files made from it are up to date, so a
+# records file removed with its failed job (a refused dump) would otherwise stay missing.
 rule all:
     input:
         "results/report.md",
@@ -79,8 +80,11 @@ rule all:
         "results/verdicts.json",
         "results/limits/laws.json",
         f"results/{GLANCE_FIGURE}",
+        expand("results/{scene}/records_{spacing}.h5", scene=SCENES, spacing=SPACINGS),
         expand("results/{scene}/verdicts.json", scene=SCENES),
         expand("results/{fig}", fig=scene_figures(SCENES) + LIMIT_FIGURES),
+        expand("results/tradeoff/{case}/records.h5", case=TR_CASES),
         ["results/tradeoff.json", "results/tradeoff.png"] if TR_CASES else [],
+        expand("results/window/{case}/{spacing}/window.h5", case=WINDOW_CASES, spacing=SPACINGS),
         ["results/window/asymptotics.json"] + [f"results/window/{f}" for f in WINDOW_FIGURES] if WINDOW_CASES else [],
     default_target: True

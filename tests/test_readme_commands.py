@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from tests.conftest import ROOT, copy_of_workflow
+from tests.conftest import ROOT, copy_of_workflow, tiny_config
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -34,14 +34,16 @@ def readme_commands() -> list[str]:
     return out
 
 
-@pytest.fixture(scope="module")
-def work(tmp_path_factory, tiny_workflow):
-    """main/ is a copy of the session's tiny workflow (its make run and make report are done once
-    for the session); the README's commands run on it again, as a user's would on their results."""
-    w = tmp_path_factory.mktemp("readme")
-    (w / "tiny.yaml").write_text((tiny_workflow / "tiny.yaml").read_text())
-    copy_of_workflow(tiny_workflow, w / "main")
-    return w
+@pytest.fixture
+def work(request, tmp_path):
+    """The directory a README command runs in.  main/ is a private copy of the session's tiny
+    workflow (its make run and make report done once for the session), made only for a command
+    that reads or reruns it, as a user's would on their results; the others do not wait for it."""
+    (tmp_path / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
+    args, _ = how_to_run(request.node.callspec.params["cmd"], tmp_path)
+    if any(str(tmp_path / "main") in a for a in args):
+        copy_of_workflow(request.getfixturevalue("tiny_workflow"), tmp_path / "main")
+    return tmp_path
 
 
 def how_to_run(cmd: str, work: Path) -> tuple[list[str], str]:
@@ -75,17 +77,29 @@ def how_to_run(cmd: str, work: Path) -> tuple[list[str], str]:
     raise AssertionError(f"README command {cmd!r} has no rule in tests/test_readme_commands.py: add one")
 
 
-def test_every_readme_command_runs(work):
-    cmds = readme_commands()
-    assert "make run" in cmds and "make test" in cmds
-    # make run first: the commands that read its results follow
-    order = sorted(cmds, key=lambda c: (c != "make run", "horizon" in c or c == "make report"))
-    for cmd in order:
-        args, how = how_to_run(cmd, work)
-        r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
-        assert r.returncode == 0, f"{cmd} ({how}: {' '.join(args)}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
-    assert (work / "main/results/report.html").stat().st_size > 100_000
-    assert not (work / "scratch/results").exists()
+COMMANDS = readme_commands()
+
+
+def test_the_readme_shows_the_two_commands():
+    assert "make run" in COMMANDS and "make test" in COMMANDS
+
+
+@pytest.mark.parametrize("cmd", COMMANDS)
+def test_every_readme_command_runs(cmd, work):
+    """Each command on its own copy of the tiny workflow, so that the commands run in parallel; what a
+    command makes is checked where it is new (the copy starts from a finished make run)."""
+    report = work / "main/results/report.html"
+    if cmd == "make report":
+        report.unlink()
+    args, how = how_to_run(cmd, work)
+    r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, f"{cmd} ({how}: {' '.join(args)}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
+    if cmd == "make report":
+        assert report.stat().st_size > 100_000
+    if cmd == "make tradeoff":
+        assert (work / "main/results/tradeoff_verdicts.json").exists()
+    if cmd == "make clean":
+        assert not (work / "scratch/results").exists()
 
 
 def test_make_run_recovers_after_a_kill(tiny_workflow, tmp_path):

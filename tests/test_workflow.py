@@ -161,6 +161,7 @@ def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_copy):
     r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert "Nothing to be done" not in r.stdout + r.stderr
+    assert h5.exists()
     assert numbers(tiny_copy) == before
 
 
@@ -328,6 +329,7 @@ def test_a_flipped_bit_or_a_cut_dump_is_named_removed_and_rebuilt(tiny_copy):
         (dump, "so that the next run simulates it again"),
     ):
         assert f"{damaged.relative_to(tiny_copy)}: " in out and why in out, (damaged, out[-3000:])
+        assert damaged.exists(), f"{damaged} was removed and not made again"
     assert numbers(tiny_copy) == before
 
 
