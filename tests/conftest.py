@@ -124,26 +124,38 @@ def _shared_tmp(tmp_path_factory) -> Path:
     return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
 
 
+def _tiny_project(shared: Path) -> Path:
+    """Where the tiny workflow's copy of the project lives (an awkward path)."""
+    return shared / "clone" / AWKWARD / "project"
+
+
 @pytest.fixture(scope="session")
 def tiny_workflow(tmp_path_factory) -> Path:
     """The tiny workflow, made once for the whole session (by whichever worker asks first, the
-    others wait for it) by `make run` and `make report` from a copy of the project under a path
-    with a space, a quote and parentheses, into a work directory named the same way.  Read-only:
-    a test that runs Snakemake on it or changes it takes ``tiny_copy``."""
+    others wait for it) by `make run` from a copy of the project under a path with a space, a
+    quote and parentheses, into a work directory named the same way.  Read-only: a test that runs
+    Snakemake on it or changes it takes ``tiny_copy``.  `make report` runs in the tests that read
+    report.html, each on its own copy, so that the session's one shared build stays short."""
     shared = _shared_tmp(tmp_path_factory)
     work = shared / "wf" / AWKWARD
     with FileLock(shared / "tiny_workflow.lock"):
         if not (work / "built").exists():
             shutil.rmtree(shared / "wf", ignore_errors=True)
+            shutil.rmtree(shared / "clone", ignore_errors=True)
             project = awkward_copy(shared / "clone")
+            assert project == _tiny_project(shared)
             work.mkdir(parents=True)
             (work / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
-            for target in ("run", "report"):
-                r = make(project, target, f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
-                assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+            r = make(project, "run", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
+            assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
             (work / "built").touch()
-    assert (work / "results/report.html").stat().st_size > 100_000
     return work
+
+
+@pytest.fixture(scope="session")
+def tiny_project(tiny_workflow, tmp_path_factory) -> Path:
+    """The copy of the project (under an awkward path) that made the tiny workflow."""
+    return _tiny_project(_shared_tmp(tmp_path_factory))
 
 
 def copy_of_workflow(src: Path, dest: Path) -> Path:

@@ -89,8 +89,7 @@ def test_every_readme_command_runs(cmd, work):
     """Each command on its own copy of the tiny workflow, so that the commands run in parallel; what a
     command makes is checked where it is new (the copy starts from a finished make run)."""
     report = work / "main/results/report.html"
-    if cmd == "make report":
-        report.unlink()
+    assert not report.exists()  # the shared build makes no report.html: make report must
     args, how = how_to_run(cmd, work)
     r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, f"{cmd} ({how}: {' '.join(args)}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import snakemake, tiny_config
+from tests.conftest import make, snakemake, tiny_config
 
 ROOT = Path(__file__).resolve().parent.parent
 FIELDS = {
@@ -392,13 +392,18 @@ def test_a_new_scene_kind_is_one_row_of_the_table(tmp_path):
         assert f"output: {path}" in out or f", {path}" in out, path
 
 
-def test_every_figure_carries_its_caption_in_the_html_report(tiny_run):
-    """Each scene figure's caption (one plot job per figure, report/figure.rst including the file the
-    report rule writes) and each law figure's reaches report.html: one 'Claims shown' per caption."""
+def test_every_figure_carries_its_caption_in_the_html_report(tiny_copy, tiny_project):
+    """`make report` from the awkward path, into the awkward work directory: each scene figure's
+    caption (one plot job per figure, report/figure.rst including the file the report rule writes)
+    and each law figure's reaches report.html, one 'Claims shown' per caption."""
     from pipeline.scenes import SCENE_KINDS
 
-    captions = [p.read_text() for p in (tiny_run / "results/captions").glob("*.rst")]
+    r = make(tiny_project, "report", f"CONFIG={tiny_copy / 'tiny.yaml'}", f"WORKDIR={tiny_copy}")
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    html = tiny_copy / "results/report.html"
+    assert html.stat().st_size > 100_000
+    captions = [p.read_text() for p in (tiny_copy / "results/captions").glob("*.rst")]
     expected = sum("Claims shown" in c for c in captions)
     scene_figures = sum(len(kind.figures) for kind in SCENE_KINDS.values())
     assert expected >= scene_figures
-    assert (tiny_run / "results/report.html").read_text().count("Claims shown") == expected
+    assert html.read_text().count("Claims shown") == expected
