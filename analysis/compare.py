@@ -99,55 +99,55 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
     return record
 
 
-def compare_scene(scene: str, run_paths: list[Path], cost: dict | None = None) -> list[dict]:
-    """Verdict records for every registry claim measured by ``scene``.
+def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None) -> list[dict]:
+    """Verdict records for every registry claim measured by the scene ``kind`` (its name in the config).
 
     ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length.
     """
     runs = {FINE: {}, COARSE: {}}
     cost = cost or {"wall_s": 0.0, "atom_steps": 0}
-    config = None
+    scene = None  # the scene's config, as its records carry it
     for rec in records_of(run_paths):
         meta = rec["attrs"]
         runs[meta["spacing"]][int(meta["scene"]["n"])] = rec
         cost["wall_s"] += meta["cost"]["wall_s"]
         cost["atom_steps"] += meta["cost"]["atom_steps"]
         if meta["spacing"] == FINE:
-            config = meta["scene"]
-    entries = [e for e in registry.claims() if e.get("scene") == scene and "observable" in e]
+            scene = meta["scene"]
+    entries = [e for e in registry.claims() if e.get("scene") == kind and "observable" in e]
     measured = []
     for e in entries:
         measure = OBSERVABLES[e["observable"]]
         args = e.get("obs_args", {})
-        measured.append((measure(runs[FINE], config, **args), measure(runs[COARSE], config, **args)))
+        measured.append((measure(runs[FINE], scene, **args), measure(runs[COARSE], scene, **args)))
     plain = [richardson_error(value_of(a), value_of(b)).max() for a, b in measured if not isinstance(a, Measured)]
     bound = float(max(plain)) if plain else None
     sparse = {n: every_other_frame(rec) for n, rec in runs[FINE].items()}
     records = []
     for e, (a, b) in zip(entries, measured):
         samp = 0.0
-        if not isinstance(a, Measured) and "frame_interval" in config:
-            samp = sampling_error(value_of(a), OBSERVABLES[e["observable"]](sparse, config, **e.get("obs_args", {})))
+        if not isinstance(a, Measured) and "frame_interval" in scene:
+            samp = sampling_error(value_of(a), OBSERVABLES[e["observable"]](sparse, scene, **e.get("obs_args", {})))
         r = verdict(e, registry.compute(e), a, b, dict(cost), error_bound=bound, sampling=samp)
         if "limit" in e:
             r["series"] = {
                 sp: [
                     np.asarray(v).tolist() if v is not None else None
-                    for v in law_series(e["limit"]["series"], runs[sp], config)
+                    for v in law_series(e["limit"]["series"], runs[sp], scene)
                 ]
                 for sp in runs
             }
         if e["observable"] in ("front_coefficient", "rear_coefficient"):
-            r["thresholds"] = edge_thresholds(e, runs, config)
+            r["thresholds"] = edge_thresholds(e, runs, scene)
         records.append(r)
     return records
 
 
-def edge_thresholds(entry: dict, runs: dict, config: dict) -> list[dict]:
+def edge_thresholds(entry: dict, runs: dict, scene: dict) -> list[dict]:
     """The edge coefficient of Eq. 34 read at each crest fraction, in the simulation (dt, with
     the 2 dt run's Richardson error) and in theory (the same definition applied to g)."""
     side = "front" if entry["observable"] == "front_coefficient" else "rear"
-    fine, coarse = (edge_coefficients(runs[sp], config, side) for sp in (FINE, COARSE))
+    fine, coarse = (edge_coefficients(runs[sp], scene, side) for sp in (FINE, COARSE))
     out = []
     for f, a, b in zip(EDGE_FRACTIONS, fine, coarse):
         sigma = float(np.hypot(a.sigma, richardson_error(a.value, b.value)))

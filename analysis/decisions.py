@@ -141,9 +141,6 @@ SENTENCES = {
     "from the printed {p}; theory gives {t}, {rt} relative from it.",
 }
 
-#: Which side of the comparison a contradiction rests on, for the Findings.
-SHORT_CHAIN_SCENES = ("ten_particle", "short_chains")
-
 
 def _rel(a, b) -> float:
     a, b = np.asarray(a, float), np.asarray(b, float)
@@ -290,7 +287,7 @@ def evidence(entry: dict, classes: dict) -> str:
     """What contradicts the printed value: LAMMPS, the exact solver (or the recomputed model), or both."""
     sim = classes["simulation"] in ("contradict", "no_limit")
     th = classes["theory"] == "contradict"
-    model = "exact solver" if entry.get("scene") in SHORT_CHAIN_SCENES else "recomputed model"
+    model = "exact solver" if registry.is_exact_solution(entry) else "recomputed model"
     return "both" if sim and th else "LAMMPS" if sim else model
 
 

@@ -1,7 +1,7 @@
 """Observables measured on stored runs, one per claim (named in theory/claims.toml).
 
 Each takes ``runs`` (chain length n -> record of analysis.store.read_runs, in units of
-v0 and 1/omega) and the scene's config, and returns a float, a list, or a
+v0 and 1/omega) and ``scene``, the scene's config, and returns a float, a list, or a
 :class:`Measured` when the value comes from a fit and has a fit uncertainty.
 """
 

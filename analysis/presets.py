@@ -24,12 +24,13 @@ from .steps import richardson
 REFERENCE = "precise"
 #: A claim's dt error follows Verlet's dt^2 when its fitted order is within this of 2.
 ORDER_SMOOTH = 0.5
-#: Groups of the Pareto figure: name -> test on a claim id and its scene.
+#: Groups of the Pareto figure: name -> test on a claim's registry entry.  The short chains are the
+#: claims the exact solver answers (their reference); the others, by the family of their id.
 GROUPS = {
-    "short chains": lambda c, s: s in ("ten_particle", "short_chains"),
-    "pulse laws": lambda c, s: s == "pulse" and not c.startswith("rebound."),
-    "rebound": lambda c, s: c.startswith("rebound."),
-    "fly-off": lambda c, s: s == "flyoff",
+    "short chains": registry.is_exact_solution,
+    "pulse laws": lambda e: e["id"].startswith("pulse."),
+    "rebound": lambda e: e["id"].startswith("rebound."),
+    "fly-off": lambda e: e["id"].startswith("flyoff."),
 }
 
 
@@ -145,7 +146,7 @@ def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
     the exact solver (short chains) or the precise preset's Richardson value (everything else)."""
     rows = []
     for group, member in GROUPS.items():
-        claims = [c for c, r in by[ref].items() if member(c, r["scene"])]
+        claims = [c for c in by[ref] if member(registry.claim(c))]
         if not claims:
             continue
         for n in names:
@@ -153,7 +154,7 @@ def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
                 errs = []
                 for c in claims:
                     entry = registry.claim(c)
-                    exact = registry.compute(entry) if group == "short chains" and "limit" not in entry else None
+                    exact = registry.compute(entry) if registry.is_exact_solution(entry) else None
                     reference = exact if exact is not None else by[ref][c]["richardson"]
                     r = by[n][c]
                     value = (

@@ -54,3 +54,16 @@ def test_a_single_event_quantity_is_not_smooth_in_dt():
     fine = [1.0, 1.0, 1.0, 1.0]
     coarse = [1.0 + d for d in (4.7e-6, 1e-8, 3e-4, 1e-9)]  # where an event falls between steps: no power law
     assert not presets.dt_order(h, fine, coarse)["smooth"]
+
+
+def test_the_pareto_groups_split_the_simulated_claims():
+    """Every claim a scene measures falls in exactly one group of the Pareto figure, and the short
+    chains are the claims whose reference is the exact solver (registry.is_exact_solution)."""
+    from theory import registry
+
+    simulated = [e for e in registry.claims() if "scene" in e]
+    for entry in simulated:
+        groups = [g for g, member in presets.GROUPS.items() if member(entry)]
+        assert len(groups) == 1, (entry["id"], groups)
+        assert (groups == ["short chains"]) == registry.is_exact_solution(entry), entry["id"]
+    assert {g for e in simulated for g, member in presets.GROUPS.items() if member(e)} == set(presets.GROUPS)

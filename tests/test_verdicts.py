@@ -136,3 +136,18 @@ def test_one_record_per_claim_and_every_measured_claim_has_one():
             assert {"at_paper_range", "asymptotic", "printed_value_matches_at"} <= set(r)
     with pytest.raises(ValueError, match="two scenes"):
         verdicts.final_records(scene_records + scene_records[:1])
+
+
+def test_a_contradiction_names_the_theory_it_rests_on():
+    """The exact solver answers t*, the paper's model recomputed answers the pulse laws."""
+    from analysis.decisions import evidence
+    from theory import registry
+
+    theory_only = {"simulation": "agree", "theory": "contradict"}
+    assert evidence(registry.claim("n10.t_star"), theory_only) == "exact solver"
+    assert evidence(registry.claim("n10.eigenvalues"), theory_only) == "exact solver"
+    assert evidence(registry.claim("pulse.amplitude_coefficient"), theory_only) == "recomputed model"
+    assert (
+        evidence(registry.claim("pulse.amplitude_coefficient"), {"simulation": "contradict", "theory": "agree"})
+        == "LAMMPS"
+    )

@@ -206,6 +206,32 @@ THEORY = {
     )
 }
 
+#: The functions whose value is the exact solution of the lattice chain (theory.exact's solve, or
+#: theory.modes' exact linear algebra): where one of them contradicts a printed number, the
+#: contradiction rests on the exact solver; every other function recomputes the paper's model.
+EXACT_SOLUTION = frozenset(
+    f.__name__
+    for f in (
+        t_star,
+        first_rebound_velocity,
+        final_velocities,
+        energy_share_last,
+        eigenvalues,
+        b_coefficients,
+        ballistic_intercept,
+        detachment_time,
+        t_star_difference,
+        last_velocity_at_t_star,
+        eq10_drift_velocity,
+        eq10_amplitudes,
+    )
+)
+
+
+def is_exact_solution(entry: dict) -> bool:
+    """Whether the claim's theory value is the chain's exact solution (EXACT_SOLUTION)."""
+    return entry["theory"] in EXACT_SOLUTION
+
 
 @lru_cache(maxsize=1)
 def _load() -> tuple:
