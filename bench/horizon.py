@@ -2,9 +2,10 @@
 
     .venv/bin/python bench/horizon.py results/verdicts.json long/results/verdicts.json [OTHER ...]
 
-Prints, for every law claim, the verdict and the limit (or why there is none) in each
-verdicts.json, and the number of verdicts that differ from the first file's.  The default
-horizon is the shortest whose verdicts all equal those of the longest (README).
+Prints, for every law claim, the verdict, the limit (or why there is none) and whether the
+similarity pulse agrees with it, in each verdicts.json; then the number of verdicts and of
+`agrees` values that differ from the first file's.  The default horizon is the shortest whose
+verdicts all equal those of the longest (README), and its `agrees` values too (issue 19).
 """
 
 import json
@@ -21,6 +22,11 @@ def limit_text(r: dict) -> str:
     return f"{a['value']:.5g} +- {a['uncertainty']:.2g}" if "value" in a else "no limit"
 
 
+def agrees_text(r: dict) -> str:
+    """Whether the similarity pulse agrees with the limit ("-" for a record without it)."""
+    return str(r["similarity"]["agrees"]) if "similarity" in r else "-"
+
+
 def main(paths) -> int:
     if len(paths) < 2:
         print(__doc__.strip().splitlines()[2].strip(), file=sys.stderr)
@@ -28,10 +34,17 @@ def main(paths) -> int:
     runs = [law_rows(p) for p in paths]
     print(f"{'claim':34s} " + " | ".join(f"{Path(p).parent.parent.name or p:>24s}" for p in paths))
     for claim in runs[0]:
-        print(f"{claim:34s} " + " | ".join(f"{r[claim]['verdict']:4s} {limit_text(r[claim]):>19s}" for r in runs))
+        print(
+            f"{claim:34s} "
+            + " | ".join(
+                f"{r[claim]['verdict']:4s} {limit_text(r[claim]):>19s} {agrees_text(r[claim]):>6s}" for r in runs
+            )
+        )
     for p, r in zip(paths[1:], runs[1:]):
         diff = [c for c in runs[0] if r[c]["verdict"] != runs[0][c]["verdict"]]
         print(f"{p}: {len(diff)} verdicts differ from {paths[0]}" + (f": {', '.join(diff)}" if diff else ""))
+        diff = [c for c in runs[0] if agrees_text(r[c]) != agrees_text(runs[0][c])]
+        print(f"{p}: {len(diff)} agrees values differ from {paths[0]}" + (f": {', '.join(diff)}" if diff else ""))
     return 0
 
 
