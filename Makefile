@@ -40,7 +40,7 @@ run: $(STAMP) unlock-stale
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
-# (about 3 min on 2 cores), in long/results/ so that the default results stay.
+# (3-4 min on 2 cores), in long/results/ so that the default results stay.
 run-long: $(STAMP)
 	$(SNAKEMAKE) $(SNAKEFLAGS) --directory "$(WORKDIR)/long" --configfile "$$(realpath "$(CONFIG)")" --config preset=long
 

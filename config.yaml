@@ -13,7 +13,7 @@ presets:
   fast: {omega_dt: 0.05}
   standard: {omega_dt: 0.01}
   precise: {omega_dt: 0.0025}
-  # The moving window to omega t = 10^6 and fly-off chains to N = 10^5 (about 3.5 min
+  # The moving window to omega t = 10^6 and fly-off chains to N = 10^5 (3-4 min
   # on 2 cores); every other scene at the standard step.
   long:
     omega_dt: 0.01

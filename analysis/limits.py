@@ -12,10 +12,10 @@ the fit's own error, the spread over the tail starts, the tail model's form and 
 (the same estimate from the run at 2 dt, Richardson: |c_inf(2dt) - c_inf(dt)| / 3).  The
 model form is the difference between this limit and the one of the lattice's own two
 corrections, c_inf + b1 x^(-1/3) + b2 x^(-2/3) (theory.similarity.LATTICE_CORRECTION_EXPONENTS),
-fitted to the same tails: a single free power is one reading of a tail that carries both.  A
-tail whose drift has stopped (no trend beyond its scatter) gives its mean instead.  Where the tail does not
-determine a limit, the result says why and gives the last local value and its trend;
-the drift itself is never counted as uncertainty.
+fitted to the same tails: a single free power is one reading of a tail that carries both.
+A tail whose drift has stopped (no trend beyond its scatter) gives its mean instead.  Where
+the tail does not determine a limit, the result says why and gives the last local value and
+its trend; the drift itself is never counted as uncertainty.
 """
 
 from __future__ import annotations

@@ -37,8 +37,8 @@ def readme_commands() -> list[str]:
 @pytest.fixture
 def work(request, tmp_path):
     """The directory a README command runs in.  main/ is a private copy of the session's tiny
-    workflow (its make run and make report done once for the session), made only for a command
-    that reads or reruns it, as a user's would on their results; the others do not wait for it."""
+    workflow (its make run done once for the session), made only for a command that reads or
+    reruns it, as a user's would on their results; the others do not wait for it."""
     (tmp_path / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
     args, _ = how_to_run(request.node.callspec.params["cmd"], tmp_path)
     if any(str(tmp_path / "main") in a for a in args):
