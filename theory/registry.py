@@ -179,53 +179,37 @@ def rebound_first_particle_error(n: int, valid: int) -> float:
     return float(np.max(np.abs(1.0 - eta / law)))
 
 
-THEORY = {
-    f.__name__: f
-    for f in (
-        t_star,
-        first_rebound_velocity,
-        final_velocities,
-        energy_share_last,
-        eigenvalues,
-        b_coefficients,
-        ballistic_intercept,
-        detachment_time,
-        t_star_difference,
-        last_velocity_at_t_star,
-        eq10_drift_velocity,
-        eq10_amplitudes,
-        profile_amplitudes,
-        profile_s_coefficients,
-        profile_landmark,
-        pulse_law,
-        pulse_exponent,
-        wave_coefficients,
-        laplacian_taylor,
-        equipartition_ratio,
-        rebound_first_particle_error,
-    )
-}
-
 #: The functions whose value is the exact solution of the lattice chain (theory.exact's solve, or
 #: theory.modes' exact linear algebra): where one of them contradicts a printed number, the
-#: contradiction rests on the exact solver; every other function recomputes the paper's model.
-EXACT_SOLUTION = frozenset(
-    f.__name__
-    for f in (
-        t_star,
-        first_rebound_velocity,
-        final_velocities,
-        energy_share_last,
-        eigenvalues,
-        b_coefficients,
-        ballistic_intercept,
-        detachment_time,
-        t_star_difference,
-        last_velocity_at_t_star,
-        eq10_drift_velocity,
-        eq10_amplitudes,
-    )
+#: contradiction rests on the exact solver.
+_EXACT_FUNCTIONS = (
+    t_star,
+    first_rebound_velocity,
+    final_velocities,
+    energy_share_last,
+    eigenvalues,
+    b_coefficients,
+    ballistic_intercept,
+    detachment_time,
+    t_star_difference,
+    last_velocity_at_t_star,
+    eq10_drift_velocity,
+    eq10_amplitudes,
 )
+#: The functions that recompute the paper's model (its profile, pulse and wave equation).
+_MODEL_FUNCTIONS = (
+    profile_amplitudes,
+    profile_s_coefficients,
+    profile_landmark,
+    pulse_law,
+    pulse_exponent,
+    wave_coefficients,
+    laplacian_taylor,
+    equipartition_ratio,
+    rebound_first_particle_error,
+)
+THEORY = {f.__name__: f for f in _EXACT_FUNCTIONS + _MODEL_FUNCTIONS}
+EXACT_SOLUTION = frozenset(f.__name__ for f in _EXACT_FUNCTIONS)
 
 
 def is_exact_solution(entry: dict) -> bool:
