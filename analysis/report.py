@@ -22,7 +22,8 @@ from .tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order
 INTRO = (
     "A verdict is `pass` when the LAMMPS simulation supports the paper's printed value within the "
     "tolerance: the printed rounding plus 3 sigma of the estimate (fit, dt from runs at dt and 2 dt, sampling, "
-    "and for a law the choice of the fitted tail).  A law's claim (Eqs. 33, 34, 38-41, Fig. 7's share) is about "
+    "and for a law the choice of the fitted tail and its model: one free correction power, or the lattice's "
+    "two, t^(-1/3) and t^(-2/3)).  A law's claim (Eqs. 33, 34, 38-41, Fig. 7's share) is about "
     "its limit: its verdict is on the extrapolated limit of the local coefficient, and a coefficient that "
     "still moves at the end of the range fails.  **Theory** throughout is the paper's own model recomputed "
     "by `theory/` (exact solver, modes, profile g(x), the laws of Secs. VI-VII), not the printed numbers."
