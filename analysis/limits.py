@@ -116,9 +116,14 @@ def _trend(x, c, sigma, absolute: bool):
     return float(s), float(np.sqrt(max(cov[0, 0], 0.0)))
 
 
+def _tail(x, xs):
+    """The points of the tail that starts at ``xs`` (its first point included despite round-off)."""
+    return x >= xs * (1 - 1e-9)
+
+
 def _tail_fit(x, c, sigma, xs, absolute: bool):
     """c_inf, its one-sigma error and gamma of one tail, or the reason it does not fix them."""
-    sel = x >= xs * (1 - 1e-9)
+    sel = _tail(x, xs)
     xt, ct = x[sel], c[sel]
     st = None if sigma is None else sigma[sel]
     drift = abs(ct[-1] - ct[0])
@@ -173,7 +178,7 @@ def lattice_tail_limit(x, c, sigma, xs) -> float:
     """c_inf of c_inf + b1 (x/xs)^(-1/3) + b2 (x/xs)^(-2/3) fitted to the tail x >= xs (weighted
     linear least squares, the weights those of the free fit): the limit when the tail carries
     the lattice's two corrections (theory.similarity.LATTICE_CORRECTION_EXPONENTS)."""
-    sel = x >= xs * (1 - 1e-9)
+    sel = _tail(x, xs)
     w = np.ones(int(sel.sum())) if sigma is None else 1.0 / np.maximum(sigma[sel], 1e-300)
     design = np.column_stack([np.ones(w.size)] + [(x[sel] / xs) ** -g for g in LATTICE_CORRECTION_EXPONENTS])
     p, *_ = np.linalg.lstsq(design * w[:, None], c[sel] * w, rcond=None)
@@ -200,7 +205,7 @@ def extrapolate(x, c, sigma=None) -> dict:
             "range": rng,
         }
     # The last decade (at least MIN_TAIL_POINTS points): a drift that has stopped.
-    k = max(int(np.sum(x >= x[-1] / 10 * (1 - 1e-9))), MIN_TAIL_POINTS)
+    k = max(int(np.sum(_tail(x, x[-1] / 10))), MIN_TAIL_POINTS)
     xt, ct, st = x[-k:], c[-k:], None if sigma is None else sigma[-k:]
     slope, s_slope = _trend(xt, ct, st, absolute)
     trend = [slope, s_slope]
@@ -225,9 +230,9 @@ def extrapolate(x, c, sigma=None) -> dict:
     fits, reasons = [], []
     for d in TAIL_DECADES:
         xs = x[-1] / 10**d
-        if xs < x[0] * (1 - 1e-9) or np.sum(x >= xs * (1 - 1e-9)) < MIN_TAIL_POINTS:
+        if xs < x[0] * (1 - 1e-9) or np.sum(_tail(x, xs)) < MIN_TAIL_POINTS:
             continue
-        xs = float(x[x >= xs * (1 - 1e-9)][0])
+        xs = float(x[_tail(x, xs)][0])
         if any(abs(f["start"] - xs) < 1e-9 * xs for f in fits):
             continue
         fit, why = _tail_fit(x, c, sigma, xs, absolute)
