@@ -18,6 +18,7 @@ import numpy as np
 
 from theory import pulse, registry
 
+from . import chord
 from .limits import COVERAGE
 from .observables import EDGE_FRACTIONS, OBSERVABLES, Measured, edge_coefficients, law_series, value_of
 from .steps import COARSE, FINE, richardson, richardson_error
@@ -99,10 +100,13 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
     return record
 
 
-def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None) -> list[dict]:
+def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None, energy: dict | None = None) -> list[dict]:
     """Verdict records for every registry claim measured by the scene ``kind`` (its name in the config).
 
     ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length.
+    ``energy``: the similarity pulse's (theory.similarity.pulse_energy), for the claims that the
+    chord law judges at finite N here (analysis.chord: ``similarity`` without ``limit``); the
+    fly-off count's record also carries the exact solver's counts (``exact_counts``).
     """
     runs = {FINE: {}, COARSE: {}}
     cost = cost or {"wall_s": 0.0, "atom_steps": 0}
@@ -139,6 +143,10 @@ def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None) ->
             }
         if e["observable"] in ("front_coefficient", "rear_coefficient"):
             r["thresholds"] = edge_thresholds(e, runs, scene)
+        if e.get("similarity") == "chord_counts":
+            r["exact_counts"] = chord.exact_counts(runs[FINE])
+        if energy is not None and "similarity" in e and "limit" not in e:
+            r["similarity"] = chord.AT_COMPARE[e["similarity"]](e, runs[FINE], float(np.max(r["uncertainty"])), energy)
         records.append(r)
     return records
 

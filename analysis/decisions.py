@@ -25,120 +25,119 @@ SENTENCES = {
         "agree",
         "differ",
     ): "The printed {p} is supported: the simulation ({s}) and theory ({t}) are both within its tolerance, "
-    "though they differ from each other by {rst} relative.",
+    "though they differ from each other by {rst}.",
     (
         "agree",
         "last_digit",
         "agree",
     ): "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
-    "printed digit only ({rt} relative).",
+    "printed digit only ({rt}).",
     (
         "agree",
         "last_digit",
         "differ",
     ): "The printed {p} is supported by the simulation ({s}); theory gives {t}, a difference in the last "
-    "printed digit only ({rt} relative), and differs from the simulation by {rst} relative.",
+    "printed digit only ({rt}), and differs from the simulation by {rst}.",
     (
         "agree",
         "contradict",
         "agree",
-    ): "The printed {p} is supported by the simulation ({s}) within its uncertainty; theory gives {t}, "
-    "{rt} relative away.",
+    ): "The printed {p} is supported by the simulation ({s}) within its uncertainty; theory gives {t}, {rt} away.",
     (
         "agree",
         "contradict",
         "differ",
-    ): "The printed {p} is supported by the simulation ({s}) but not by theory, which gives {t} ({rt} relative away).",
+    ): "The printed {p} is supported by the simulation ({s}) but not by theory, which gives {t} ({rt} away).",
     (
         "last_digit",
         "agree",
         "agree",
-    ): "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    ): "Last printed digit: the simulation gives {s}, {rs} from the printed {p}; theory ({t}) "
     "rounds to the printed value.",
     (
         "last_digit",
         "agree",
         "differ",
-    ): "Last printed digit: the simulation gives {s}, {rs} relative from the printed {p}; theory ({t}) "
-    "rounds to the printed value and differs from the simulation by {rst} relative.",
+    ): "Last printed digit: the simulation gives {s}, {rs} from the printed {p}; theory ({t}) "
+    "rounds to the printed value and differs from the simulation by {rst}.",
     (
         "last_digit",
         "last_digit",
         "agree",
     ): "Last printed digit: the simulation ({s}) and theory ({t}) agree and differ from the printed {p} "
-    "in its last digit only ({rs} relative), a rounding or truncation.",
+    "in its last digit only ({rs}), a rounding or truncation.",
     (
         "last_digit",
         "last_digit",
         "differ",
-    ): "Last printed digit: the simulation ({s}, {rs} relative) and theory ({t}, {rt} relative) both differ "
-    "from the printed {p} in its last digit only, and from each other by {rst} relative.",
+    ): "Last printed digit: the simulation ({s}, {rs}) and theory ({t}, {rt}) both differ "
+    "from the printed {p} in its last digit only, and from each other by {rst}.",
     (
         "last_digit",
         "contradict",
         "agree",
-    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
-    "theory gives {t}, contradicting it by {rt} relative.",
+    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs}); "
+    "theory gives {t}, contradicting it by {rt}.",
     (
         "last_digit",
         "contradict",
         "differ",
-    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs} relative); "
-    "theory gives {t}, contradicting it by {rt} relative, and differs from the simulation by {rst}.",
+    ): "The simulation gives {s}, differing from the printed {p} in its last digit only ({rs}); "
+    "theory gives {t}, contradicting it by {rt}, and differs from the simulation by {rst}.",
     (
         "contradict",
         "agree",
         "agree",
-    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    ): "Contradiction by the simulation: it gives {s}, {rs} from the printed {p}; theory ({t}) "
     "rounds to the printed value.",
     (
         "contradict",
         "agree",
         "differ",
-    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}, while theory "
+    ): "Contradiction by the simulation: it gives {s}, {rs} from the printed {p}, while theory "
     "({t}) reproduces the printed value; the paper's model is off by {rst}.",
     (
         "contradict",
         "last_digit",
         "agree",
-    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory ({t}) "
+    ): "Contradiction by the simulation: it gives {s}, {rs} from the printed {p}; theory ({t}) "
     "differs from the printed value in its last digit only.",
     (
         "contradict",
         "last_digit",
         "differ",
-    ): "Contradiction by the simulation: it gives {s}, {rs} relative from the printed {p}; theory gives {t}, "
-    "the printed value to its last digit ({rt} relative), so the paper's model is off by {rst}.",
+    ): "Contradiction by the simulation: it gives {s}, {rs} from the printed {p}; theory gives {t}, "
+    "the printed value to its last digit ({rt}), so the paper's model is off by {rst}.",
     (
         "contradict",
         "contradict",
         "agree",
     ): "Contradiction by both: the simulation ({s}) and theory ({t}) agree with each other and differ from "
-    "the printed {p} by {rs} relative.",
+    "the printed {p} by {rs}.",
     (
         "contradict",
         "contradict",
         "differ",
-    ): "Contradiction by both: the simulation gives {s} ({rs} relative from the printed {p}) and theory "
-    "gives {t} ({rt} relative); they also differ from each other by {rst}.",
+    ): "Contradiction by both: the simulation gives {s} ({rs} from the printed {p}) and theory "
+    "gives {t} ({rt}); they also differ from each other by {rst}.",
     (
         "no_limit",
         "agree",
         None,
-    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} "
     "from the printed {p}; theory ({t}) rounds to the printed value.",
     (
         "no_limit",
         "last_digit",
         None,
-    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
+    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} "
     "from the printed {p}; theory gives {t}, the printed value to its last digit.",
     (
         "no_limit",
         "contradict",
         None,
-    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} relative "
-    "from the printed {p}; theory gives {t}, {rt} relative from it.",
+    ): "Not supported: the data do not determine a limit ({why}); the last local value is {s}, {rs} "
+    "from the printed {p}; theory gives {t}, {rt} from it.",
 }
 
 
@@ -199,6 +198,19 @@ def relative(r: float) -> str:
     return f"{100 * r:.2g} %" if r >= 1e-3 else f"{r:.1g}"
 
 
+def size_words(size: float, base) -> str:
+    """A size of _rel against ``base`` in words: relative, or absolute where the base is 0 (a claim
+    that something vanishes has no relative scale, and _rel is then the absolute difference)."""
+    if np.all(np.asarray(base, float) == 0):
+        return f"{size:.3g} absolute"
+    return relative(size) + " relative"
+
+
+def size_from(a, b) -> str:
+    """How far ``a`` lies from ``b``, in words (size_words)."""
+    return size_words(_rel(a, b), b)
+
+
 def sentence(classes: dict, printed, simulation, theory, why: str = "") -> str:
     """The decision table: exactly one sentence for each combination of the classes."""
     key = (
@@ -211,9 +223,9 @@ def sentence(classes: dict, printed, simulation, theory, why: str = "") -> str:
         s=fmt_number(simulation, 6),
         t=fmt_number(theory, 6),
         why=why,
-        rs=relative(classes["rel_simulation"]),
-        rt=relative(classes["rel_theory"]),
-        rst=relative(classes["rel_simulation_theory"]),
+        rs=size_from(simulation, printed),
+        rt=size_from(theory, printed),
+        rst=size_from(simulation, theory),
     )
 
 

@@ -185,14 +185,72 @@ def lattice_tail_limit(x, c, sigma, xs) -> float:
     return float(p[0])
 
 
-def extrapolate(x, c, sigma=None) -> dict:
-    """The limit of a local series: {value, sigma_fit, sigma_range, sigma_model, method, range, fits} or
-    {not_extrapolable: reason, last: [x, c], trend_per_decade: [slope, sigma]}."""
+def tail_mean(x, c, sigma, absolute: bool) -> dict:
+    """The last decade of a sorted local series (at least MIN_TAIL_POINTS points): its mean (weighted
+    by the points' own errors when ``absolute``), the mean's one sigma, its range and its trend per
+    decade.  What the series measures over its end, whether or not the drift has stopped."""
+    k = max(int(np.sum(_tail(x, x[-1] / 10))), MIN_TAIL_POINTS)
+    xt, ct, st = x[-k:], c[-k:], None if sigma is None else sigma[-k:]
+    slope, s_slope = _trend(xt, ct, st, absolute)
+    if absolute:
+        value, scatter = np.average(ct, weights=st**-2.0), 1.0 / np.sqrt(np.sum(st**-2.0))
+    else:
+        value, scatter = ct.mean(), ct.std(ddof=1) / np.sqrt(ct.size)
+    return {
+        "value": float(value),
+        "sigma": float(scatter),
+        "range": f"{xt[0]:.3g}..{xt[-1]:.3g}",
+        "trend_per_decade": [slope, s_slope],
+    }
+
+
+def _sorted_series(x, c, sigma):
     x, c = np.asarray(x, float), np.asarray(c, float)
     sigma = None if sigma is None else np.asarray(sigma, float)
     order = np.argsort(x)
-    x, c = x[order], c[order]
-    sigma = None if sigma is None else sigma[order]
+    return x[order], c[order], None if sigma is None else sigma[order]
+
+
+def series_tail_mean(x, c, sigma=None) -> dict:
+    """tail_mean of a local series as extrapolate reads it (sorted; weighted by its own errors, or
+    by the scatter of its second differences when it has none)."""
+    x, c, sigma = _sorted_series(x, c, sigma)
+    absolute = sigma is not None
+    if sigma is None and x.size >= MIN_TAIL_POINTS:
+        sigma = noise_weights(x, c)
+    return tail_mean(x, c, sigma, absolute)
+
+
+def _theory_drift(approach: dict, x_end: float, tail: dict) -> str:
+    """Why a tail's mean is no limit when theory's own approach says so, or "" when it may be one.
+    ``approach``: {"at": theory's local value as a function of x, "limit": its limit (inf for none),
+    "form": "logarithmic" or "power", "name": the theory's name}.  A mean is a limit only where the
+    correction theory still puts beyond the range, |at(x_end) - limit|, is below 3 sigma of the mean."""
+    at, limit = float(approach["at"](x_end)), float(approach["limit"])
+    remaining = abs(at - limit)
+    if remaining <= COVERAGE * tail["sigma"]:
+        return ""
+    log = approach["form"] == "logarithmic"
+    if np.isinf(limit):
+        how = "grows without a limit" + (", logarithmically" if log else "")
+        where = f"at {x_end:.3g} it gives {at:.4g}"
+    else:
+        how = f"approaches its limit {limit:.4g}" + (" only logarithmically" if log else "")
+        where = f"at {x_end:.3g} it gives {at:.4g}, {remaining:.2g} from it"
+    return (
+        f"{approach['name']} {how}: {where}, more than 3 sigma ({COVERAGE * tail['sigma']:.2g}) of the "
+        f"tail's mean {tail['value']:.4g} over {tail['range']}"
+        + ("; no power-law tail describes a logarithmic approach" if log else "")
+    )
+
+
+def extrapolate(x, c, sigma=None, approach: dict | None = None) -> dict:
+    """The limit of a local series: {value, sigma_fit, sigma_range, sigma_model, method, range, fits} or
+    {not_extrapolable: reason, last: [x, c], trend_per_decade: [slope, sigma]}.  ``approach`` (see
+    _theory_drift) is theory's own finite-x value of the series: a tail's mean is called converged
+    only where theory's correction beyond the range is below its 3 sigma, and a logarithmic
+    approach is not read with power-law tails (the result keeps the mean as ``tail_mean``)."""
+    x, c, sigma = _sorted_series(x, c, sigma)
     absolute = sigma is not None
     if sigma is None and x.size >= MIN_TAIL_POINTS:
         sigma = noise_weights(x, c)
@@ -205,28 +263,27 @@ def extrapolate(x, c, sigma=None) -> dict:
             "range": rng,
         }
     # The last decade (at least MIN_TAIL_POINTS points): a drift that has stopped.
-    k = max(int(np.sum(_tail(x, x[-1] / 10))), MIN_TAIL_POINTS)
-    xt, ct, st = x[-k:], c[-k:], None if sigma is None else sigma[-k:]
-    slope, s_slope = _trend(xt, ct, st, absolute)
-    trend = [slope, s_slope]
-    if abs(slope) <= 2.0 * s_slope:
-        if absolute:
-            value, scatter = np.average(ct, weights=st**-2.0), 1.0 / np.sqrt(np.sum(st**-2.0))
-        else:
-            value, scatter = ct.mean(), ct.std(ddof=1) / np.sqrt(ct.size)
+    tail = tail_mean(x, c, sigma, absolute)
+    slope, s_slope = trend = tail["trend_per_decade"]
+    drift = _theory_drift(approach, float(x[-1]), tail) if approach else ""
+    if abs(slope) <= 2.0 * s_slope and not drift:
         return {
-            "value": float(value),
-            "sigma_fit": float(scatter),
+            "value": tail["value"],
+            "sigma_fit": tail["sigma"],
             "sigma_range": 0.0,
             "sigma_model": 0.0,
             "method": (
-                f"converged: no trend over {xt[0]:.3g}..{xt[-1]:.3g} (slope {slope:.2g} +- "
-                f"{s_slope:.2g} per decade); the mean of that tail"
+                f"converged: no trend over {tail['range']} (slope {slope:.2g} +- "
+                f"{s_slope:.2g} per decade)"
+                + (f", and {approach['name']}'s correction beyond it is below 3 sigma" if approach else "")
+                + "; the mean of that tail"
             ),
-            "range": f"{xt[0]:.3g}..{xt[-1]:.3g}",
+            "range": tail["range"],
             "fits": [],
             "trend_per_decade": trend,
         }
+    if drift and approach["form"] == "logarithmic":
+        return {"not_extrapolable": drift, "last": last, "range": rng, "trend_per_decade": trend, "tail_mean": tail}
     fits, reasons = [], []
     for d in TAIL_DECADES:
         xs = x[-1] / 10**d

@@ -13,6 +13,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from theory import pulse
+from theory.flyoff import flying_off
 from theory.profile import initial_pulse
 
 #: Where the pulse front is read: the first point ahead of the crest where the velocity
@@ -388,11 +389,10 @@ def rebound_first_particle_error(runs, scene) -> float:
 
 
 def flyoff_velocities(run: dict) -> np.ndarray:
-    """Final velocities of the particles flying off the end (positive, separating)."""
+    """Final velocities of the particles flying off the end (theory.flyoff.flying_off: after the last
+    one that does not move forward), in chain order, once they have separated for good."""
     v = run["velocity"][-1]
-    k = np.flatnonzero(v <= 0)
-    first = int(k[-1]) + 1 if k.size else 0
-    return settled_velocities(run, first)
+    return settled_velocities(run, v.size - flying_off(v).size)
 
 
 def flyoff_count(runs, scene) -> Measured:
@@ -418,6 +418,12 @@ def flyoff_end_velocity(runs, scene) -> Measured:
     c, _ = power_fit(ns, [flyoff_velocities(runs[n])[-1] for n in ns], pulse.FLYOFF_VELOCITY_EXPONENT)
     c.fit_range = f"N = {', '.join(map(str, ns))}"
     return c
+
+
+def flyoff_eq41_deviation(runs, scene) -> float:
+    """The largest deviation of the fly-off velocities v N^(1/6) from Eq. 41 over every chain
+    (Fig. 12; theory.pulse.flyoff_eq41_deviation), in v0."""
+    return max(pulse.flyoff_eq41_deviation(flyoff_velocities(runs[n]), n) for n in sorted(runs))
 
 
 def window_sample(t: float, ids, u, v) -> dict:
@@ -565,5 +571,6 @@ OBSERVABLES = {
         rebound_first_particle_error,
         flyoff_count,
         flyoff_end_velocity,
+        flyoff_eq41_deviation,
     )
 }

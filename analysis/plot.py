@@ -11,7 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from theory import pulse, similarity  # noqa: E402
+from theory import flyoff, pulse, similarity  # noqa: E402
 from theory.exact import solve_chain  # noqa: E402
 from theory.profile import initial_pulse  # noqa: E402
 
@@ -235,23 +235,36 @@ def fig11_rebound(runs: dict, path: Path) -> None:
     _save(fig, path, "Fig. 11: rebound velocities and their ratio to Eq. 40")
 
 
-def fig12_flyoff(runs: dict, path: Path) -> None:
-    """Fig. 12: the fly-off velocities against Eq. 41, in its scaled variables."""
+def fig12_flyoff(runs: dict, path: Path, energy: dict) -> None:
+    """Fig. 12: the fly-off velocities against Eq. 41 and against the chord law (theory.flyoff, the
+    similarity pulse reflected at the free end; one curve per N, since it carries the lattice's
+    finite-N terms), in Eq. 41's scaled variables."""
     prof = initial_pulse(7)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for nn, run in sorted(runs.items()):
+    for k, (nn, run) in enumerate(sorted(runs.items())):
         v = run["velocity"][-1]
-        k = np.arange(1, nn + 1)
-        y = (k - nn) / pulse.width(nn) + pulse.shift()
+        particle = np.arange(1, nn + 1)
+        y = (particle - nn) / pulse.width(nn) + pulse.shift()
         sel = y > prof.rear - 2
-        ax.plot(y[sel], v[sel] / nn**pulse.FLYOFF_VELOCITY_EXPONENT, "o", ms=3, label=f"N = {nn}")
+        color = f"C{k % 10}"
+        ax.plot(y[sel], v[sel] / nn**pulse.FLYOFF_VELOCITY_EXPONENT, "o", ms=3, color=color, label=f"N = {nn}")
+        law = flyoff.flyoff_velocities(nn, energy["value"])
+        depth = np.arange(law.size)
+        ax.plot(
+            (-depth) / pulse.width(nn) + pulse.shift(),
+            law / nn**pulse.FLYOFF_VELOCITY_EXPONENT,
+            "-",
+            lw=0.9,
+            color=color,
+        )
     # Eq. 41 in its own variables, v N^(1/6) against y, is the same curve for every N: drawn at N = 1.
     yl = np.linspace(prof.rear, pulse.shift(), 200)
     ax.plot(yl, pulse.flyoff_velocity_eq41(1.0 + (yl - pulse.shift()) * pulse.width(1.0), 1.0), "k-", label="Eq. 41")
+    ax.plot([], [], "-", color="0.4", lw=0.9, label="chord law (theory.flyoff), each N")
     ax.set_xlabel(r"$(n - N)/\lambda(N) + x_{max} + \omega t^*$")
     ax.set_ylabel(r"$v(n)\,N^{1/6}/v_0$")
     ax.legend(fontsize=7)
-    _save(fig, path, "Fig. 12: fly-off velocities (points LAMMPS, line Eq. 41)")
+    _save(fig, path, "Fig. 12: fly-off velocities (points LAMMPS; black Eq. 41; thin lines the chord law)")
 
 
 #: One function per figure, named after its file (a scene kind's figures, pipeline.scenes.SCENE_KINDS).
@@ -405,24 +418,32 @@ def compensated_figure(law: dict, path: Path) -> None:
         )
     else:
         ax.plot([a["last"][0]], [a["last"][1]], "x", color="C3", ms=8, label="no limit determined: last value")
+        if "tail_mean" in a:  # what the tail measures, when theory says it is not yet the limit
+            m = a["tail_mean"]
+            lo, hi = (float(v) for v in m["range"].split(".."))
+            ax.fill_between(
+                [lo, hi],
+                m["value"] - COVERAGE * m["sigma"],
+                m["value"] + COVERAGE * m["sigma"],
+                color="C7",
+                alpha=0.2,
+                label=f"tail's mean {m['value']:.4g} +- {COVERAGE * m['sigma']:.2g} (3 sigma; not a limit)",
+            )
     ax.axhline(law["printed"], color="k", ls="--", lw=1, label=f"paper {law['printed']:g}")
     sim = law.get("similarity")
-    if sim:
-        ax.axhline(
-            sim["value"],
-            color="C9",
-            ls="-",
-            lw=1.6,
-            label=f"similarity pulse {sim['value']:.6g}"
-            + (" (LAMMPS agrees)" if sim["agrees"] else " (LAMMPS disagrees)"),
-        )
+    verdict = (" (LAMMPS agrees)" if sim["agrees"] else " (LAMMPS disagrees)") if sim else ""
+    chord = bool(sim) and sim["law"].startswith("chord_")
+    curve_ys = _chord_overlay(ax, law, verdict if chord else "")
+    if sim and not chord:
+        ax.axhline(sim["value"], color="C9", ls="-", lw=1.6, label=f"similarity pulse {sim['value']:.6g}{verdict}")
     if law.get("hsj") is not None:
         ax.axhline(law["hsj"], color="C4", ls=":", lw=1.2, label=f"Hinch and Saint-Jean {law['hsj']:g}")
     # The scale is the data's and the printed values': a theory far off is named, not drawn.
     ys = [v for src in law["local"].values() for v in src[FINE][1]] + [law["printed"]]
     ys += [law["hsj"]] if law.get("hsj") is not None else []
     ys += [a["value"] - a["uncertainty"], a["value"] + a["uncertainty"]] if "value" in a else []
-    ys += [sim["value"]] if sim else []
+    ys += [sim["value"]] if sim and not chord else []
+    ys += curve_ys
     lo, hi = min(ys), max(ys)
     pad = 0.15 * (hi - lo) or 0.01 * abs(hi)
     ax.set_ylim(lo - pad, hi + pad)
@@ -451,6 +472,27 @@ def compensated_figure(law: dict, path: Path) -> None:
     ax.set_ylabel(what)
     ax.legend(fontsize=7)
     _save(fig, path, f"{law['claim']}: {what} along the range")
+
+
+def _chord_overlay(ax, law: dict, verdict: str) -> list[float]:
+    """The chord law (theory.flyoff) on a law's compensated figure: its finite-N value as a curve; for
+    the count, the exact solver's counts and the posterior half of the pulse (a fixed shape's
+    count).  Returns the values drawn, for the axis' scale."""
+    ys = []
+    curve = (law.get("finite_n") or {}).get("curve")
+    if curve:
+        ax.plot(*curve, "-", color="C6", lw=1.6, label=f"chord law (theory.flyoff){verdict}")
+        ys += list(curve[1])
+    sim = law.get("similarity") or {}
+    if sim.get("law") == "chord_counts":
+        if sim.get("exact"):
+            n, count = (np.asarray(a, float) for a in zip(*sim["exact"]))
+            ax.plot(n, count / n ** law["power"], "D", mfc="none", color="C3", ms=7, label="theory.exact")
+            ys += list(count / n ** law["power"])
+        half = similarity.posterior_half()
+        ax.axhline(half, color="C8", ls=":", lw=1.2, label=f"posterior half of the pulse {half:.4g}")
+        ys.append(half)
+    return ys
 
 
 def limit_figures(laws: list[dict], outdir: Path) -> None:

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from theory import registry
 
-from .decisions import evidence, fmt_number, max_abs, relative
+from .decisions import evidence, fmt_number, max_abs, relative, size_words
 from .figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, limit_figure
 from .files import write_text
 from .limits import COVERAGE
@@ -25,7 +25,9 @@ INTRO = (
     "and for a law the choice of the fitted tail and its model: one free correction power, or the lattice's "
     "two, t^(-1/3) and t^(-2/3)).  A law's claim (Eqs. 33, 34, 38-41, Fig. 7's share) is about "
     "its limit: its verdict is on the extrapolated limit of the local coefficient, and a coefficient that "
-    "still moves at the end of the range fails.  **Theory** throughout is the paper's own model recomputed "
+    "still moves at the end of the range fails; a tail is called converged only where theory's own correction "
+    "beyond the range is below its 3 sigma (the fly-off count approaches its law only logarithmically).  "
+    "**Theory** throughout is the paper's own model recomputed "
     "by `theory/` (exact solver, modes, profile g(x), the laws of Secs. VI-VII), not the printed numbers."
 )
 
@@ -46,7 +48,7 @@ def findings(records: list[dict]) -> list[str]:
                     size,
                     f"- `{r['claim']}` ({r['verdict']}; evidence: {evidence(entry, c)}): printed "
                     f"{fmt_number(entry['printed'])}, simulation {fmt_number(r['simulation'], 6)}, theory "
-                    f"{fmt_number(r['theory'], 6)}: {relative(size)}." + _right_law(r),
+                    f"{fmt_number(r['theory'], 6)}: {size_words(size, entry['printed'])}." + _right_law(r),
                 )
             )
         elif "last_digit" in (c["simulation"], c["theory"]):
@@ -62,11 +64,22 @@ def findings(records: list[dict]) -> list[str]:
     return lines
 
 
+#: What the chord law (theory.flyoff) predicts, in words, for its comparisons at finite N.
+CHORD_WORDS = {
+    "chord_counts": "counts the particles that fly off at every N",
+    "chord_count_exponent": "gives the count's local exponent over the range measured, still drifting to 1/3",
+    "chord_velocities": "gives every fly-off velocity",
+}
+
+
 def _right_law(r: dict) -> str:
     """For a law: the limit the similarity pulse predicts instead, and whether LAMMPS bears it out."""
     sim = r.get("similarity")
     if not sim:
         return ""
+    if sim["law"] in CHORD_WORDS:
+        what = f"the chord law (the similarity pulse at the free end) {CHORD_WORDS[sim['law']]}"
+        return f"  The right law: {what}, and LAMMPS agrees." if sim["agrees"] else f"  {what}; LAMMPS disagrees."
     if sim["agrees"]:
         return f"  The right law: the similarity pulse predicts {sim['value']:.6g}, and the LAMMPS limit agrees."
     return f"  The similarity pulse predicts {sim['value']:.6g}, and LAMMPS does not bear it out either."
@@ -78,7 +91,18 @@ def laws_intro(sim: dict) -> str:
         "The similarity pulse V = A t^(-1/6) Ai^2(2^(1/3) (x - t - delta) / t^(1/3)), the paper's own Eq. 19 "
         "solved at long times (`theory/similarity.py`), predicts every limit of Secs. VI-VII from one number, "
         f"the pulse's energy {sim['energy']:.6g} +- {sim['energy_uncertainty']:.2g} m v0^2 (3 sigma; source "
-        f"`{sim['energy_source']}`, never LAMMPS).  `agrees`: the LAMMPS limit lies within the combined 3 sigma."
+        f"`{sim['energy_source']}`, never LAMMPS); at the free end the same pulse, reflected, gives every "
+        "fly-off velocity and the count at each N (the chord law, `theory/flyoff.py`).  `agrees`: LAMMPS lies "
+        "within the combined 3 sigma (for the counts: every count within one particle)."
+    )
+
+
+def laws_tally(rows: list[dict]) -> str:
+    """How many of the claims the similarity pulse is compared on it predicts (LAMMPS agrees)."""
+    held = sum(r["similarity"]["agrees"] for r in rows)
+    missed = [r["claim"] for r in rows if not r["similarity"]["agrees"]]
+    return f"The similarity pulse predicts {held} of the {len(rows)} claims it is compared on" + (
+        f"; LAMMPS does not bear it out for {', '.join(f'`{c}`' for c in missed)}." if missed else "."
     )
 
 
@@ -92,7 +116,9 @@ def laws_that_hold(records: list[dict]) -> list[str]:
         "",
         laws_intro(rows[0]["similarity"]),
         "",
-        "| claim | printed | similarity pulse (3 sigma) | LAMMPS limit (3 sigma) | agrees |",
+        laws_tally(rows),
+        "",
+        "| claim | printed | similarity pulse (3 sigma) | LAMMPS (3 sigma) | agrees |",
         "|---|---|---|---|---|",
     ]
     for r in rows:
@@ -102,15 +128,24 @@ def laws_that_hold(records: list[dict]) -> list[str]:
 
 
 def law_cells(r: dict) -> tuple[str, str, str, str, str]:
-    """One row of "The laws that hold": claim, printed, similarity pulse, LAMMPS limit, agrees."""
-    s, a = r["similarity"], r["asymptotic"]
-    return (
-        r["claim"],
-        fmt_number(r["paper"]),
-        f"{s['value']:.6g}" + (f" +- {s['uncertainty']:.2g}" if s["uncertainty"] > 0 else ""),
-        f"{a['value']:.6g} +- {a['uncertainty']:.2g}" if "value" in a else "no limit",
-        "yes" if s["agrees"] else "no",
-    )
+    """One row of "The laws that hold": claim, printed, similarity pulse, LAMMPS, agrees.  A limit
+    where LAMMPS determines one; for the chord law's comparisons at finite N, what they compare."""
+    s, a = r["similarity"], r.get("asymptotic", {})
+    if s["law"] == "chord_counts":
+        n = max(row[0] for rows in s["counts"].values() for row in rows)
+        sim = f"chord law: {s['value']:.4g} at N = {n}, no limit"
+        lammps = f"every count within {s['largest_difference']} of the chord law's"
+    elif s["law"] == "chord_count_exponent":
+        sim = f"chord law: {s['value']:.4g} over {s['range']}"
+        m = s.get("measured")
+        lammps = f"no limit; {m['value']:.4g} +- {COVERAGE * m['sigma']:.2g} over {m['range']}" if m else "no limit"
+    elif s["law"] == "chord_velocities":
+        sim = f"chord law: {s['value']:.3g} from LAMMPS at most"
+        lammps = f"{fmt_number(r['simulation'], 4)} +- {COVERAGE * max_abs(r['uncertainty']):.2g} from Eq. 41"
+    else:
+        sim = f"{s['value']:.6g}" + (f" +- {s['uncertainty']:.2g}" if s["uncertainty"] > 0 else "")
+        lammps = f"{a['value']:.6g} +- {a['uncertainty']:.2g}" if "value" in a else "no limit"
+    return (r["claim"], fmt_number(r["paper"]), sim, lammps, "yes" if s["agrees"] else "no")
 
 
 def verdict_table(records: list[dict]) -> list[str]:
@@ -486,10 +521,11 @@ def front_page_rst(records: list[dict], scene_info: dict[str, dict], results: Pa
     laws = [r for r in records if "similarity" in r]
     if laws:
         out += ["", "The laws that hold", "------------------", "", _rst(laws_intro(laws[0]["similarity"])), ""]
-        out += [".. list-table:: The similarity pulse against the LAMMPS limits", "   :header-rows: 1", ""]
+        out += [_rst(laws_tally(laws)), ""]
+        out += [".. list-table:: The similarity pulse against LAMMPS", "   :header-rows: 1", ""]
         out += [
             ("   * - " if i == 0 else "     - ") + h
-            for i, h in enumerate(("claim", "printed", "similarity pulse", "LAMMPS limit", "agrees"))
+            for i, h in enumerate(("claim", "printed", "similarity pulse", "LAMMPS", "agrees"))
         ]
         for r in laws:
             out += [("   * - " if i == 0 else "     - ") + cell(c) for i, c in enumerate(law_cells(r))]

@@ -23,7 +23,7 @@ import numpy as np
 
 from theory import registry, similarity
 
-from . import limits
+from . import chord, limits
 from .decisions import classify, law_variable, note, similarity_sentence, threshold_sentence
 from .observables import FRONT_FRACTION
 from .steps import COARSE, FINE, richardson_error
@@ -75,30 +75,34 @@ def _local(series, quantity: str, power: float):
     return limits.local_coefficients(x, y, power, sy)
 
 
+def raw_series(entry: dict, scene_record: dict, window: dict | None) -> dict:
+    """The measured series [x, y, one-sigma of y or None] of one law at dt and 2 dt from each source:
+    {"full": {spacing: ...}, "window": {spacing: ...}} (the window only where it measures the law)."""
+    lim = entry["limit"]
+    sources = {"full": scene_record.get("series", {})}
+    if window and lim["series"] in window.get("law_series", {}).get(FINE, {}):
+        sources["window"] = {sp: window["law_series"][sp][lim["series"]] for sp in (FINE, COARSE)}
+    return {name: per_spacing for name, per_spacing in sources.items() if per_spacing}
+
+
 def law_series(entry: dict, scene_record: dict, window: dict | None) -> dict:
     """The local series of one law at dt and 2 dt from each source: {"full": ..., "window": ...}."""
     lim = entry["limit"]
     power = registry.EXPONENTS[lim["power"]]
-    out = {}
-    sources = {"full": scene_record.get("series", {})}
-    if window and lim["series"] in window.get("law_series", {}).get(FINE, {}):
-        sources["window"] = {sp: window["law_series"][sp][lim["series"]] for sp in (FINE, COARSE)}
-    for name, per_spacing in sources.items():
-        if per_spacing:
-            out[name] = {
-                sp: [
-                    np.asarray(a).tolist() if a is not None else None
-                    for a in _local(per_spacing[sp], lim["quantity"], power)
-                ]
-                for sp in per_spacing
-            }
-    return out
+    return {
+        name: {
+            sp: [np.asarray(a).tolist() if a is not None else None for a in _local(series, lim["quantity"], power)]
+            for sp, series in per_spacing.items()
+        }
+        for name, per_spacing in raw_series(entry, scene_record, window).items()
+    }
 
 
-def similarity_record(entry: dict, asymptotic: dict, energy: dict) -> dict:
+def similarity_record(entry: dict, asymptotic: dict, energy: dict, local: dict | None = None) -> dict:
     """The similarity pulse's limit of one law (theory.similarity, step 5) at the pulse's energy
     ``energy`` ({value, sigma, ...} of theory.similarity.pulse_energy), against the LAMMPS limit:
-    ``agrees`` when they lie within 3 sigma of each other, both sigmas combined."""
+    ``agrees`` when they lie within 3 sigma of each other, both sigmas combined.  For a law with a
+    finite-N value (``finite_n``), the note adds the chord law's value at the largest N of ``local``."""
     value, sigma = similarity.law(entry["similarity"], energy["value"], energy["sigma"], FRONT_FRACTION)
     rec = {
         "value": value,
@@ -116,7 +120,30 @@ def similarity_record(entry: dict, asymptotic: dict, energy: dict) -> dict:
     else:
         rec["agrees"] = False
     rec["note"] = similarity_sentence(rec, asymptotic)
+    if "finite_n" in entry and local:
+        x, c = (np.asarray(v, float) for v in _largest_x(local))
+        n = float(x.max())
+        rec["at_largest_n"] = {"n": n, "value": chord.finite_n(entry["finite_n"], n, energy["value"])}
+        rec["note"] += " " + chord.finite_n_words(entry, n, float(c[np.argmax(x)]), energy["value"])
     return rec
+
+
+def _largest_x(local: dict):
+    """(x, c) at dt of the source of ``local`` that reaches farthest."""
+    return max((src[FINE][:2] for src in local.values()), key=lambda xc: max(xc[0]))
+
+
+def law_similarity(entry: dict, asymptotic: dict, energy: dict, scene_record: dict, raw: dict, local: dict) -> dict:
+    """A law's ``similarity``: the similarity pulse's limit, or for the fly-off count and its exponent
+    the chord law at every N measured (analysis.chord)."""
+    kind = entry["similarity"]
+    if kind == "chord_counts":
+        measured = {name: per_spacing[FINE][:2] for name, per_spacing in raw.items()}
+        return chord.counts_similarity(entry, measured, scene_record.get("exact_counts", []), energy)
+    if kind == "chord_count_exponent":
+        source = asymptotic.get("source", "full")
+        return chord.exponent_similarity(entry, asymptotic, raw[source][FINE], energy)
+    return similarity_record(entry, asymptotic, energy, local)
 
 
 def lammps_energy(records: list[dict]) -> dict:
@@ -134,11 +161,13 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
     and note) and its figure data (local series, limit, crossings).  Built here once, from the
     scene's record at the paper's range and the limit; nothing is copied and then changed."""
     entry = registry.claim(scene_record["claim"])
+    raw = raw_series(entry, scene_record, window)
     local = law_series(entry, scene_record, window)
     source = "window" if "window" in local else "full"
     fine, coarse = (local[source][sp] for sp in (FINE, COARSE))
-    coarse_limit = limits.extrapolate(*coarse)
-    asym = limits.limit_with_dt(limits.extrapolate(*fine), coarse_limit)
+    approach = chord.approach(entry)
+    coarse_limit = limits.extrapolate(*coarse, approach=approach)
+    asym = limits.limit_with_dt(limits.extrapolate(*fine, approach=approach), coarse_limit)
     printed, rnd = float(entry["printed"]), float(registry.rounding(entry))
     what = {"window": "the moving window", "full": "the full chains"}[source]
     if "value" in asym:
@@ -166,6 +195,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
             "trend_per_decade": asym.get("trend_per_decade"),
             "range": asym["range"],
             "source": source,
+            **({"tail_mean": asym["tail_mean"]} if "tail_mean" in asym else {}),
         }
         ok = False
         reason = (
@@ -206,7 +236,11 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
         "asymptotic": asymptotic,
         "printed_value_matches_at": limits.crossing(x, c, printed),
         **({"hsj_matches_at": limits.crossing(x, c, entry["hsj"])} if "hsj" in entry else {}),
-        **({"similarity": similarity_record(entry, asymptotic, energy)} if energy is not None else {}),
+        **(
+            {"similarity": law_similarity(entry, asymptotic, energy, scene_record, raw, local)}
+            if energy is not None
+            else {}
+        ),
     }
     figure = {
         "claim": entry["id"],
@@ -222,8 +256,18 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
         "printed_value_matches_at": r["printed_value_matches_at"],
         "hsj_matches_at": r.get("hsj_matches_at"),
         "similarity": r.get("similarity"),
+        **({"finite_n": finite_n_curve(entry, local, energy)} if "finite_n" in entry else {}),
     }
     return r, figure
+
+
+def finite_n_curve(entry: dict, local: dict, energy: dict | None) -> dict | None:
+    """The chord law's finite-N value over the measured range, for the law's figure (analysis.chord)."""
+    name = entry["finite_n"]
+    if chord.needs_energy(name) and energy is None:
+        return None
+    xs = [x for src in local.values() for x in src[FINE][0]]
+    return {"name": name, "curve": chord.curve(name, min(xs), max(xs), energy["value"] if energy else None)}
 
 
 def final_records(

@@ -81,7 +81,8 @@ def tiny_config() -> dict:
     cfg["presets"] = {"fast": {"omega_dt": 0.04}, "standard": {"omega_dt": 0.01}}
     cfg["tradeoff"].update(omega_dts=[0.01, 0.02, 0.04])
     cfg["tradeoff"]["cases"] = {"ten_particle": cfg["tradeoff"]["cases"]["ten_particle"]}
-    cfg["window"].update(omega_t=1000.0, flyoff_n=[100, 200, 300], samples_per_decade=6)
+    # N = 2000 is where the chord law's count (24) and the paper's 1.7413 N^(1/3) (22) part.
+    cfg["window"].update(omega_t=1000.0, flyoff_n=[100, 300, 1000, 2000], samples_per_decade=6)
     cfg["similarity"]["exact_chain"] = 300  # the energy to 2e-5, in a second
     return cfg
 

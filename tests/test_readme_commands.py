@@ -144,7 +144,7 @@ def _findings_rows() -> list[dict]:
                     "printed": cells[1],
                     "theory": cells[2],
                     "lammps": lammps,
-                    "sigma3": sigma3,
+                    "sigma3": sigma3.split()[0],
                     "similarity": cells[4],
                 }
             )
@@ -161,6 +161,22 @@ def _number(text: str) -> tuple[float, float]:
     return float(text), 0.5 * 10.0**-decimals * (1 + 1e-9)
 
 
+def _chord_cell(law: str, text: str, energy: float) -> tuple[float, float, float]:
+    """A similarity cell "X at N = M" of the chord law's comparisons: (X shown, half its last digit,
+    the chord law's value at M recomputed: its count over N^(1/3), its local exponent, or its own
+    deviation from the exact chain)."""
+    from theory import flyoff
+
+    shown, n = (part.strip() for part in text.split(" at N = "))
+    n = int(float(n.replace("10^", "1e")))
+    value = {
+        "chord_counts": lambda: flyoff.flyoff_count(n) / n ** (1 / 3),
+        "chord_count_exponent": lambda: flyoff.count_local_exponent(n),
+        "chord_velocities": lambda: flyoff.lattice_error(n, energy),
+    }[law]()
+    return (*_number(shown), value)
+
+
 def test_the_readme_findings_are_the_workflows(tiny_workflow):
     """Each row of "What it finds": the theory column is theory's value and the similarity column
     the similarity pulse's at the default energy (recomputed here, to the digits shown); the
@@ -168,6 +184,7 @@ def test_the_readme_findings_are_the_workflows(tiny_workflow):
     the README goes stale."""
     import json
 
+    from analysis.decisions import max_abs
     from analysis.observables import FRONT_FRACTION
     from theory import registry, similarity
 
@@ -175,18 +192,26 @@ def test_the_readme_findings_are_the_workflows(tiny_workflow):
     assert len(rows) >= 10
     records = {r["claim"]: r for r in json.loads((tiny_workflow / "results/verdicts.json").read_text())}
     config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    tiny = tiny_config()
     energy = similarity.pulse_energy(config["similarity"]["exact_chain"])
     for row in rows:
         entry = registry.claim(row["claim"])
         assert row["printed"].strip() == "1/3" or _number(row["printed"])[0] == entry["printed"], row
         value, half = _number(row["theory"])
         assert abs(registry.compute(entry) - value) <= half, row
-        if row["similarity"].strip():
+        if entry.get("similarity", "").startswith("chord_"):
+            value, half, sim = _chord_cell(entry["similarity"], row["similarity"], energy["value"])
+            assert abs(sim - value) <= half, (row, sim)
+        elif row["similarity"].strip():
             value, half = _number(row["similarity"])
             sim = similarity.law(entry["similarity"], energy["value"], energy["sigma"], FRONT_FRACTION)[0]
             assert abs(sim - value) <= half, (row, sim)
         rec = records[row["claim"]]
-        limit = rec.get("asymptotic", {"value": rec["simulation"], "uncertainty": 3 * rec["uncertainty"]})
+        limit = rec.get("asymptotic", {"value": rec["simulation"], "uncertainty": 3 * max_abs(rec["uncertainty"])})
+        scene = entry["scene"]
+        same_chains = tiny["scenes"][scene]["n"] == config["scenes"][scene]["n"]
+        if "asymptotic" not in rec and not same_chains:
+            continue  # a value of the paper's chains, which the tiny run does not simulate
         if "value" in limit:  # the tiny run's horizon may not determine a law's limit
             readme, sigma3 = _number(row["lammps"])[0], _number(row["sigma3"])[0]
             assert abs(readme - limit["value"]) <= sigma3 + limit["uncertainty"] + 1e-12, (row, limit["value"])

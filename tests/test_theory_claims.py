@@ -38,6 +38,9 @@ FINDINGS = {
     "flyoff.count_coefficient": (1.7413, 1.741233, 1e-6),
     "flyoff.end_velocity_coefficient": (1.386, 0.048712, 1e-6),
     "flyoff.end_velocity_crest": (1.386, 1.361766, 1e-6),
+    # The exact chains' fly-off against Eq. 41: its end velocity 0.0487 N^(-1/6) misses the last
+    # particle's 1.40 N^(-1/6) (Fig. 12).
+    "flyoff.eq41_velocities": (0.0, 1.351293, 1e-6),
     "n10.eq10_drift_velocity": (0.8878, 0.125809, 1e-6),
     "pulse.crest_coefficient": (0.6808, 0.680883, 1e-6),
 }

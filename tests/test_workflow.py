@@ -213,7 +213,8 @@ def test_every_law_carries_the_similarity_pulse_judged_by_lammps(tiny_run):
     """Each law's similarity value is theory.similarity's at the exact solver's energy; ``agrees``
     is the LAMMPS limit within the combined 3 sigma, and the note says so in words.  Where the
     printed coefficient fails on a determined limit, the similarity pulse holds (so this fails if
-    its value were the paper's)."""
+    its value were the paper's).  The fly-off count and its exponent carry the chord law instead
+    (test_the_counts_are_the_chord_laws)."""
     from analysis.observables import FRONT_FRACTION
     from theory import registry, similarity
 
@@ -224,14 +225,16 @@ def test_every_law_carries_the_similarity_pulse_judged_by_lammps(tiny_run):
         sim, a = r["similarity"], r["asymptotic"]
         assert {"value", "uncertainty", "energy", "energy_source", "agrees", "note"} <= set(sim)
         assert sim["energy_source"] == "theory.exact" and sim["energy"] == energy["value"]
+        assert sim["note"] in r["note"]
         law = registry.claim(r["claim"])["similarity"]
+        if law.startswith("chord_"):
+            continue
         assert sim["value"] == similarity.law(law, energy["value"], energy["sigma"], FRONT_FRACTION)[0]
         if "value" in a:
             assert sim["agrees"] == (abs(a["value"] - sim["value"]) <= 3 * np.hypot(a["sigma"], sim["sigma"]))
-            assert sim["note"].endswith(" agrees.") == sim["agrees"]
+            assert sim["note"].split(" At N = ")[0].endswith(" agrees.") == sim["agrees"]
         else:
             assert not sim["agrees"] and "no limit" in sim["note"]
-        assert sim["note"] in r["note"]
     held = {r["claim"] for r in laws if r["verdict"] == "fail" and r["similarity"]["agrees"]}
     assert {
         "pulse.width_coefficient",
@@ -239,6 +242,60 @@ def test_every_law_carries_the_similarity_pulse_judged_by_lammps(tiny_run):
         "pulse.wavelength_coefficient",
         "pulse.energy_share_limit",
     } <= held
+
+
+def _measured_counts(work) -> dict[int, int]:
+    """N -> the number of particles that fly off, read from the run's own outputs: the fly-off
+    scene's records at dt and the window's series (asymptotics.json)."""
+    from analysis.observables import flyoff_velocities
+    from analysis.store import records_of
+
+    counts = {
+        int(rec["attrs"]["scene"]["n"]): flyoff_velocities(rec).size
+        for rec in records_of([work / "results/flyoff/records_dt.h5"])
+    }
+    window = json.loads((work / "results/window/asymptotics.json").read_text())
+    ns, c, _ = window["law_series"]["dt"]["flyoff_count"]
+    return counts | {int(n): int(k) for n, k in zip(ns, c)}
+
+
+def test_the_counts_are_the_chord_laws(tiny_run):
+    """Every count the run measures (full chains and window) is within one particle of the chord
+    law's (theory.flyoff, recomputed here), and the count record says so; the same check fails for
+    the paper's 1.7413 N^(1/3), so it can fail."""
+    from theory import flyoff
+
+    measured = _measured_counts(tiny_run)
+    assert max(measured) >= 2000
+    assert all(abs(m - flyoff.flyoff_count(n)) <= 1 for n, m in measured.items()), measured
+    assert not all(abs(m - round(1.7413 * n ** (1 / 3))) <= 1 for n, m in measured.items())
+    rec = next(
+        r
+        for r in json.loads((tiny_run / "results/verdicts.json").read_text())
+        if r["claim"] == "flyoff.count_coefficient"
+    )
+    rows = [row for rows in rec["similarity"]["counts"].values() for row in rows]
+    assert {n for n, _, _ in rows} == set(measured)
+    assert all(m == measured[n] and law == flyoff.flyoff_count(n) for n, m, law in rows)
+    assert rec["similarity"]["agrees"] and "within one particle" in rec["note"]
+    assert rec["similarity"]["exact"] == [[n, flyoff.exact_flyoff(n).size] for n in (50, 100, 150)]
+
+
+def test_the_count_exponent_is_not_called_converged_where_the_chord_law_still_drifts(tiny_run):
+    """The count exponent's record claims no convergence where the chord law's local exponent moves
+    by more than the record's 3 sigma over the next decade, or still lies farther than that from
+    1/3; its note says the approach is logarithmic and where the chord law puts it."""
+    from theory import flyoff
+
+    rec = next(r for r in _laws(tiny_run) if r["claim"] == "flyoff.count_exponent")
+    a = rec["asymptotic"]
+    x_end = a["last"][0] if "last" in a else float(a["range"].split("..")[1])
+    band = 3 * rec["uncertainty"]
+    moves = abs(flyoff.count_local_exponent(10 * x_end) - flyoff.count_local_exponent(x_end)) > band
+    away = flyoff.count_local_exponent(x_end) - 1 / 3 > band
+    if moves or away:
+        assert "converged" not in a.get("method", "") and "value" not in a, a
+    assert "only logarithmically" in rec["note"] and "1/ln N" in rec["note"]
 
 
 def test_the_energy_from_the_exact_solver_agrees_with_lammps(tiny_run):
@@ -263,7 +320,11 @@ def test_the_report_names_the_laws_that_hold_and_opens_with_the_verdicts_at_a_gl
     assert md.index(f"({GLANCE_FIGURE})") < md.index("## Findings") < md.index("## Verdicts")
     assert md.index("| claim | scene") < md.index("## The laws that hold")
     table = md.split("## The laws that hold")[1].split("\n## ")[0]
-    assert sum(line.startswith("| ") and not line.startswith("| claim") for line in table.splitlines()) == 18
+    compared = [r for r in records if "similarity" in r]
+    assert len(compared) == 19  # the 18 laws and Fig. 12's velocities
+    assert sum(line.startswith("| ") and not line.startswith("| claim") for line in table.splitlines()) == 19
+    held = sum(r["similarity"]["agrees"] for r in compared)
+    assert f"The similarity pulse predicts {held} of the 19 claims it is compared on" in table
     assert "The right law: the similarity pulse predicts" in md.split("## The laws that hold")[0]
     rst = (tiny_run / "results/report_front.rst").read_text()
     assert rst.index("Verdicts at a glance") < rst.index("Findings") < rst.index("One verdict per claim")

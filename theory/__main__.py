@@ -3,6 +3,9 @@
     python -m theory claims [--json]     every registry claim: printed, computed, agrees
     python -m theory exact --n N [--json] the exact N-particle chain (units v0, 1/omega)
     python -m theory energy --n N [--json] the pulse's energy from the exact N-chain (theory.similarity)
+    python -m theory flyoff --n N [--energy EPS | --energy-chain M] [--json]
+                                          the chord law at the free end (theory.flyoff): every
+                                          fly-off velocity down to the first negative one, the count
 
 Bad arguments give a one-line message and exit code 2.
 """
@@ -40,6 +43,74 @@ def _positive_int(text: str) -> int:
     return n
 
 
+#: The fly-off law's chain lengths: from the shortest checked against the exact solver to where
+#: Ai^2 at the zero-velocity chord is still a normal float64.
+FLYOFF_N = (13, 10**15)
+#: The exact chain the fly-off command takes its energy from unless told: 0.2 s, eps to 1e-4
+#: relative (the workflow's similarity.exact_chain is 2000, 20 s, eps to 1e-5).
+FLYOFF_ENERGY_CHAIN = 100
+
+
+def _flyoff_n(text: str) -> int:
+    lo, hi = FLYOFF_N
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--n = {text!r}: allowed range [{lo}, {hi:.0e}], a whole number") from None
+    if not lo <= n <= hi:
+        raise argparse.ArgumentTypeError(
+            f"--n = {n}: allowed range [{lo}, {hi:.0e}] ({lo} is the shortest chain the law is checked at "
+            f"against the exact solver)"
+        )
+    return n
+
+
+def _energy(text: str) -> float:
+    try:
+        eps = float(text)
+    except ValueError:
+        eps = float("nan")
+    if not 0.0 < eps <= 0.5:  # NaN fails too: the pulse carries at most the impact's energy 1/2
+        raise argparse.ArgumentTypeError(
+            f"--energy = {text!r}: allowed range (0, 0.5], the pulse's energy in m v0^2 (finite)"
+        )
+    return eps
+
+
+def _energy_chain(text: str) -> int:
+    n = _positive_int(text)
+    if n < 20:
+        raise argparse.ArgumentTypeError(
+            f"--energy-chain = {n}: allowed range [20, {MAX_N}] (the energy sums the rebounds of particles 1..N/2)"
+        )
+    return n
+
+
+def _flyoff(a) -> dict:
+    """The chord law at N, with the energy it used."""
+    from . import flyoff
+    from .similarity import pulse_energy
+
+    if a.energy is not None:
+        energy = {"value": a.energy, "sigma": 0.0, "source": "--energy"}
+    else:
+        e = pulse_energy(a.energy_chain)
+        energy = {"value": e["value"], "sigma": e["sigma"], "source": f"theory.exact, {a.energy_chain}-chain"}
+    v = flyoff.flyoff_velocities(a.n, energy["value"])
+    scale = a.n ** (-flyoff.AMPLITUDE_EXPONENT)
+    return {
+        "n": a.n,
+        "energy": energy,
+        "velocities": [
+            {"depth": s, "particle": a.n - s, "v": float(x), "v_n_one_sixth": float(x * scale)} for s, x in enumerate(v)
+        ],
+        "count": int(np.sum(v > 0)),
+        "end_velocity_coefficient": float(v[0] * scale),
+        "continuous_count": flyoff.continuous_count(a.n),
+        "count_local_exponent": flyoff.count_local_exponent(a.n),
+    }
+
+
 def main(argv=None) -> int:
     p = _Parser(prog="python -m theory")
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
@@ -51,6 +122,17 @@ def main(argv=None) -> int:
     g = sub.add_parser("energy", help="the pulse's energy eps from the exact N-chain's rebounds (similarity, step 6)")
     g.add_argument("--n", type=_positive_int, required=True)
     g.add_argument("--json", action="store_true")
+    f = sub.add_parser("flyoff", help="the chord law at the free end of an N-chain (theory.flyoff)")
+    f.add_argument("--n", type=_flyoff_n, required=True)
+    src = f.add_mutually_exclusive_group()
+    src.add_argument("--energy", type=_energy, help="the pulse's energy in m v0^2 (default: from the exact chain)")
+    src.add_argument(
+        "--energy-chain",
+        type=_energy_chain,
+        default=FLYOFF_ENERGY_CHAIN,
+        help=f"the exact chain the energy comes from (default {FLYOFF_ENERGY_CHAIN})",
+    )
+    f.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
 
     if a.cmd == "claims":
@@ -78,6 +160,20 @@ def main(argv=None) -> int:
                     f"{'agrees  ' if r['agrees'] else 'DIFFERS '} {r['id']:34s} printed {r['printed']} "
                     f"computed {comp.tolist()}"
                 )
+    elif a.cmd == "flyoff":
+        out = _flyoff(a)
+        if a.json:
+            print(json.dumps(out))
+        else:
+            e = out["energy"]
+            print(f"N = {a.n}: the chord law at eps = {e['value']!r} ({e['source']})")
+            print("  depth  particle             v    v N^(1/6)")
+            for r in out["velocities"]:
+                print(f"  {r['depth']:5d}  {r['particle']:8d}  {r['v']:12.6g}  {r['v_n_one_sixth']:11.6g}")
+            print(
+                f"count {out['count']} (continuous {out['continuous_count']:.4g}, local exponent "
+                f"{out['count_local_exponent']:.4f}); v(N) N^(1/6) = {out['end_velocity_coefficient']:.6f}"
+            )
     elif a.cmd == "energy":
         from .similarity import pulse_energy
 

@@ -21,6 +21,7 @@ to round-off.  The solver stops when no contact is left and no gap can ever clos
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cache
 
 import numpy as np
 from scipy.optimize import brentq
@@ -293,3 +294,10 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
         complete=complete,
         time=t,
     )
+
+
+@cache
+def exact_chain(n: int) -> ChainSolution:
+    """solve_chain(n), solved once per process: the registry, the similarity pulse's energy and the
+    fly-off law read the same chains."""
+    return solve_chain(n)

@@ -163,6 +163,17 @@ def flyoff_velocity_eq41(n_particle, chain_length, n: int = 7):
     return flyoff_prefactor(n) * chain_length**FLYOFF_VELOCITY_EXPONENT * p.g(y)
 
 
+def flyoff_eq41_deviation(flying, chain_length: int, n: int = 7) -> float:
+    """The largest |v - Eq. 41| N^(1/6) over the fly-off velocities ``flying`` of an N-chain (its
+    last particles, in chain order): how far they lie from Fig. 12's line."""
+    v = np.asarray(flying, float)
+    particles = np.arange(chain_length - v.size + 1, chain_length + 1)
+    if not v.size:
+        return 0.0
+    eq41 = flyoff_velocity_eq41(particles, chain_length, n)
+    return float(np.max(np.abs(v - eq41)) / float(chain_length) ** FLYOFF_VELOCITY_EXPONENT)
+
+
 def flyoff_end_velocity_eq41(n: int = 7) -> float:
     """Eq. 41 evaluated at the last particle n = N: coefficient of N^(-1/6)."""
     return float(flyoff_prefactor(n) * initial_pulse(n).g(shift(n)))

@@ -7,20 +7,15 @@ recomputes its claim from first principles.
 from __future__ import annotations
 
 import tomllib
-from functools import cache, lru_cache
+from functools import lru_cache
 from importlib import resources
 
 import numpy as np
 
-from . import pulse, wave
-from .exact import solve_chain
+from . import flyoff, pulse, wave
+from .exact import exact_chain, solve_chain
 from .modes import eigenfrequencies, impact_coefficients, to_modes
 from .profile import initial_pulse
-
-
-@cache
-def exact_chain(n: int):
-    return solve_chain(n)
 
 
 def t_star(n: int) -> float:
@@ -179,6 +174,12 @@ def rebound_first_particle_error(n: int, valid: int) -> float:
     return float(np.max(np.abs(1.0 - eta / law)))
 
 
+def flyoff_eq41_deviation(ns: list[int]) -> float:
+    """The largest deviation of the exact chains' fly-off velocities v N^(1/6) from Eq. 41 over
+    the chain lengths ``ns`` (Fig. 12; theory.pulse.flyoff_eq41_deviation), units v0."""
+    return max(pulse.flyoff_eq41_deviation(flyoff.exact_flyoff(n), n) for n in ns)
+
+
 #: The functions whose value is the exact solution of the lattice chain (theory.exact's solve, or
 #: theory.modes' exact linear algebra): where one of them contradicts a printed number, the
 #: contradiction rests on the exact solver.
@@ -196,7 +197,8 @@ _EXACT_FUNCTIONS = (
     eq10_drift_velocity,
     eq10_amplitudes,
 )
-#: The functions that recompute the paper's model (its profile, pulse and wave equation).
+#: The functions that recompute the paper's model (its profile, pulse and wave equation), and set its
+#: equations beside the exact chain where its figures do (Figs. 11 and 12).
 _MODEL_FUNCTIONS = (
     profile_amplitudes,
     profile_s_coefficients,
@@ -207,6 +209,7 @@ _MODEL_FUNCTIONS = (
     laplacian_taylor,
     equipartition_ratio,
     rebound_first_particle_error,
+    flyoff_eq41_deviation,
 )
 THEORY = {f.__name__: f for f in _EXACT_FUNCTIONS + _MODEL_FUNCTIONS}
 EXACT_SOLUTION = frozenset(f.__name__ for f in _EXACT_FUNCTIONS)

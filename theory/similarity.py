@@ -21,8 +21,9 @@ m = k = v0 = 1 (omega = 1), positions in particle numbers.  The steps:
    behind, eps = (1 - sum v_n^2)/2, with the tail c_inf^2 sum n^(-5/3) beyond the last
    computed n and c_inf = -K_f/6 of step 5 taken at the same eps (a self-consistent pair).
 
-Corrections to the derivation as it was first written: none of the steps needed one; the
-fly-off count (step 5) is the one law the pulse does not predict (flyoff_count_coefficient).
+Corrections to the derivation as it was first written: none of the steps needed one.  The
+fly-off count and its exponent are not limits of a pulse of fixed shape: the pulse at the free
+end gives them at every finite N instead (theory.flyoff, the chord law).
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ from scipy.integrate import quad
 from scipy.optimize import brentq, minimize_scalar
 from scipy.special import ai_zeros, airy, zeta
 
-from .exact import solve_chain
+from .exact import exact_chain
 from .profile import initial_pulse
 
 #: The exact chain of step 6 when the config does not set one (config.yaml: similarity.exact_chain).
@@ -152,11 +153,11 @@ def flyoff_end_velocity_coefficient(energy: float) -> float:
     return 2.0 * crest_coefficient(energy)
 
 
-def flyoff_count_coefficient(energy: float) -> float:
+def posterior_half() -> float:
     """The posterior half of the pulse, crest to rear, (a_1' - a_1) / 2^(1/3) in units of N^(1/3):
-    what "half the wavelength" of Sec. VII means for Ai^2, whose front has no end.  The pulse
-    predicts a count c N^(1/3) with a constant c; LAMMPS's count/N^(1/3) keeps growing, so no
-    reading of the pulse fits it (a finding, not a law)."""
+    what "half the wavelength" of Sec. VII means for Ai^2, whose front has no end.  A pulse of
+    fixed shape would give a count c N^(1/3) with this c; the chord law (theory.flyoff) is the
+    count instead, and has no constant coefficient."""
     return (AI_PRIME_ZERO - AI_ZERO) / SCALE
 
 
@@ -182,14 +183,12 @@ LAWS = {
     "momentum_coefficient": (momentum_coefficient, 0.5),
     "rebound_coefficient": (rebound_coefficient, 0.5),
     "flyoff_end_velocity_coefficient": (flyoff_end_velocity_coefficient, 0.5),
-    "flyoff_count_coefficient": (flyoff_count_coefficient, 0.0),
     "energy_share": (energy_share, 1.0),
     "equipartition": (equipartition, 0.0),
     "amplitude_exponent": (lambda energy: AMPLITUDE_EXPONENT, 0.0),
     "width_exponent": (lambda energy: WIDTH_EXPONENT, 0.0),
     "momentum_exponent": (lambda energy: MOMENTUM_EXPONENT, 0.0),
     "rebound_exponent": (lambda energy: REBOUND_EXPONENT, 0.0),
-    "flyoff_count_exponent": (lambda energy: WIDTH_EXPONENT, 0.0),
 }
 #: The laws that take the front's threshold (the observable's FRONT_FRACTION).
 _WITH_FRONT = {"front_coefficient", "rear_coefficient", "wavelength_coefficient", "width_coefficient"}
@@ -226,7 +225,7 @@ def pulse_energy(chain: int) -> dict:
     truncation uncertainty is the change of eps when M is halved: the tail model c_inf n^(-5/6)
     is exact only in the limit, and halving M doubles what it has to carry.
     """
-    v = solve_chain(chain).final_velocities
+    v = exact_chain(chain).final_velocities
     m = chain // 2
     if m < 8 or np.any(v[:m] >= 0):
         raise ValueError(f"a {chain}-particle chain leaves too few particles behind to give the pulse's energy")
