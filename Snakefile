@@ -20,7 +20,7 @@ from analysis.figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_cl
 from analysis.steps import FINE
 from pipeline.config import ConfigError, check_config, check_config_files
 from pipeline.runs import inside_workdir, run_scene, tradeoff_run, window_cases, window_job_atom_steps, window_run
-from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths, figure_names, judged_at_compare
+from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths, figure_names
 from lammps_inputs.chain import DUMP_FILES
 from theory.similarity import DEFAULT_ENERGY_CHAIN
 

@@ -1,7 +1,7 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
 python -m analysis store OUT.h5 DIR...       dumps + logs -> OUT.h5, a group per run
-python -m analysis compare SCENE OUT RECORDS.h5... [--energy E.json]
+python -m analysis compare SCENE OUT RECORDS.h5...
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
 python -m analysis limit-figures LAWS_JSON OUTDIR
@@ -36,7 +36,6 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("scene")
     c.add_argument("out", type=Path)
     c.add_argument("runs", type=Path, nargs="+", help="the scene's records files at both spacings")
-    c.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the chord law's comparisons")
     f = sub.add_parser("plot", help="figures of one scene, each drawn by the function named after its file")
     f.add_argument("figures", type=Path, nargs="+", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
     f.add_argument("--runs", type=Path, nargs="+", required=True, help="the scene's records file at dt")
@@ -124,8 +123,7 @@ def cmd_compare(a) -> None:
     from .compare import compare_scene
     from .files import write_json
 
-    energy = json.loads(a.energy.read_text()) if a.energy else None
-    write_json(a.out, compare_scene(a.scene, a.runs, energy=energy))
+    write_json(a.out, compare_scene(a.scene, a.runs))
 
 
 def cmd_plot(a) -> None:

@@ -25,7 +25,7 @@ import numpy as np
 from theory import flyoff, similarity
 
 from . import limits
-from .decisions import fmt_number
+from .decisions import fmt_number, max_abs
 from .observables import COUNT_ROUNDING_SIGMA, flyoff_velocities
 
 #: The longest chain theory.exact is asked for here (its cost grows as about N^1.2: 12 s at 2000).
@@ -185,19 +185,30 @@ def _within(limit: float, band: float) -> float | None:
     return float(np.exp(brentq(f, np.log(lo), np.log(hi), xtol=1e-6)))
 
 
-def velocities_similarity(entry: dict, runs: dict, sigma: float, energy: dict) -> dict:
-    """``chord_velocities``: the largest deviation of the measured fly-off v N^(1/6) (``runs``: N ->
-    run at dt) from the chord law, N by N, against LAMMPS's 3 sigma plus the law's own error at
-    that N (theory.flyoff.lattice_error, from theory.exact; beyond EXACT_REACH, the error at the
+def flyoff_record(runs: dict) -> dict:
+    """What Fig. 12's comparison needs of a scene's runs (``runs``: N -> run at dt), kept in its
+    record by the compare job: every N's fly-off velocities from LAMMPS and, up to EXACT_REACH,
+    from the exact solver (theory.exact), in chain order."""
+    ns = sorted(runs)
+    return {
+        "n": [int(n) for n in ns],
+        "lammps": [flyoff_velocities(runs[n]).tolist() for n in ns],
+        "exact": [flyoff.exact_flyoff(n).tolist() if n <= EXACT_REACH else None for n in ns],
+    }
+
+
+def velocities_similarity(entry: dict, record: dict, energy: dict) -> dict:
+    """``chord_velocities``: the largest deviation of the measured fly-off v N^(1/6) (the record's
+    ``flyoff``, flyoff_record) from the chord law, N by N, against LAMMPS's 3 sigma plus the law's
+    own error at that N (its deviation from the exact chain; beyond EXACT_REACH, the error at the
     longest exact chain measured, an upper bound since it falls with N)."""
-    eps = energy["value"]
-    rows = []
-    lattice_at_reach = None
-    for n in sorted(runs):
-        dev = flyoff.law_deviation(flyoff_velocities(runs[n]), n, eps)
-        if n <= EXACT_REACH:
-            lattice = flyoff.lattice_error(n, eps)
-            lattice_at_reach = lattice
+    eps, fly = energy["value"], record["flyoff"]
+    sigma = max_abs(record["uncertainty"])
+    rows, lattice_at_reach = [], None
+    for n, measured, exact in zip(fly["n"], fly["lammps"], fly["exact"]):
+        dev = flyoff.law_deviation(measured, n, eps)
+        if exact is not None:
+            lattice = lattice_at_reach = flyoff.law_deviation(exact, n, eps)
         else:
             lattice = lattice_at_reach if lattice_at_reach is not None else flyoff.lattice_error(EXACT_REACH, eps)
         rows.append([int(n), dev, lattice, bool(dev <= limits.COVERAGE * sigma + lattice)])
@@ -233,8 +244,3 @@ def finite_n_words(entry: dict, n: float, measured: float | None, energy: float)
         + (f" (LAMMPS's local value {measured:.5g})" if measured is not None else "")
         + "."
     )
-
-
-#: The comparisons made by the compare job, from the scene's runs (the others need the window's
-#: series too and are made with the law's record, analysis.verdicts).
-AT_COMPARE = {"chord_velocities": velocities_similarity}

@@ -100,13 +100,13 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
     return record
 
 
-def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None, energy: dict | None = None) -> list[dict]:
+def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None) -> list[dict]:
     """Verdict records for every registry claim measured by the scene ``kind`` (its name in the config).
 
     ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length.
-    ``energy``: the similarity pulse's (theory.similarity.pulse_energy), for the claims that the
-    chord law judges at finite N here (analysis.chord: ``similarity`` without ``limit``); the
-    fly-off count's record also carries the exact solver's counts (``exact_counts``).
+    The claims the chord law judges at finite N (analysis.chord) carry what it needs: the count's
+    record the exact solver's counts (``exact_counts``), Fig. 12's the fly-off velocities of LAMMPS
+    and of the exact solver at every N (``flyoff``; analysis.chord.flyoff_record).
     """
     runs = {FINE: {}, COARSE: {}}
     cost = cost or {"wall_s": 0.0, "atom_steps": 0}
@@ -145,8 +145,8 @@ def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None, en
             r["thresholds"] = edge_thresholds(e, runs, scene)
         if e.get("similarity") == "chord_counts":
             r["exact_counts"] = chord.exact_counts(runs[FINE])
-        if energy is not None and "similarity" in e and "limit" not in e:
-            r["similarity"] = chord.AT_COMPARE[e["similarity"]](e, runs[FINE], float(np.max(r["uncertainty"])), energy)
+        if e.get("similarity") == "chord_velocities":
+            r["flyoff"] = chord.flyoff_record(runs[FINE])
         records.append(r)
     return records
 

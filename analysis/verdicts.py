@@ -287,7 +287,9 @@ def final_records(
             numbers, fig = law_record(sr, window, energy)
             figures.append(fig)
         else:
-            numbers = {k: v for k, v in sr.items() if k != "series"}
+            numbers = {k: v for k, v in sr.items() if k not in ("series", "flyoff")}
+            if entry.get("similarity") == "chord_velocities" and energy is not None:
+                numbers["similarity"] = chord.velocities_similarity(entry, sr, energy)
         classes = classify(entry, numbers)
         sentences = [note(entry, {**numbers, "classes": classes})]
         if "thresholds" in numbers:

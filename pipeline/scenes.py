@@ -281,10 +281,3 @@ def figure_names() -> list[str]:
 def scene_claims(kind: str) -> list[str]:
     """The registry's claims that a scene of this kind feeds."""
     return [c["id"] for c in claims() if c.get("scene") == kind]
-
-
-def judged_at_compare(kind: str) -> bool:
-    """Whether a claim of this kind has a similarity prediction but no limit: the chord law judges
-    it from the scene's own runs in the compare job (analysis.chord.AT_COMPARE), which then takes
-    the similarity pulse's energy."""
-    return any("similarity" in c and "limit" not in c for c in claims() if c.get("scene") == kind)

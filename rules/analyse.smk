@@ -26,8 +26,7 @@ rule store:
 
 rule compare:
     input:
-        runs=lambda wc: scene_runs(wc.scene),
-        energy=lambda wc: similarity_energy_for_compare(wc.scene),
+        lambda wc: scene_runs(wc.scene),
     output:
         "results/{scene}/verdicts.json",
     log:
@@ -38,10 +37,8 @@ rule compare:
         runtime=5,
         mem_mb=1000,
         cpus_per_task=1,
-    params:
-        energy=lambda wc, input: ["--energy", input.energy] if input.energy else [],
     shell:
-        "python -m analysis compare {wildcards.scene:q} {output:q} {input.runs:q} {params.energy:q} > {log:q} 2>&1"
+        "python -m analysis compare {wildcards.scene:q} {output:q} {input:q} > {log:q} 2>&1"
 
 
 # One plot job per figure: the function of analysis.plot named after the file draws it from the

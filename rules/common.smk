@@ -74,12 +74,6 @@ def similarity_energy_for(scene, figure):
     return ["results/similarity/energy.json"] if figure in SCENE_KINDS[scene].similarity_figures else []
 
 
-def similarity_energy_for_compare(scene):
-    """The similarity pulse's energy, as an input of a scene's compare job when one of its claims is
-    judged there by the chord law (pipeline.scenes.judged_at_compare); nothing for the others."""
-    return ["results/similarity/energy.json"] if judged_at_compare(scene) else []
-
-
 LAW_CLAIMS = law_claims(SCENES)
 # The exact chain whose rebounds give the similarity pulse's energy (config similarity.exact_chain).
 SIMILARITY_CHAIN = config.get("similarity", {}).get("exact_chain", DEFAULT_ENERGY_CHAIN)
