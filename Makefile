@@ -28,31 +28,45 @@ $(STAMP): pyproject.toml requirements.lock
 
 # After a kill: a lock that no running Snakemake holds is cleared, and jobs cut short rerun
 # (--rerun-incomplete); a second make run while one is going waits for nothing and fails on the lock.
-SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --rerun-incomplete --show-failed-logs
+# --keep-going: a failed job stops only what depends on it, so one run names every failure.
+SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --rerun-incomplete --show-failed-logs --keep-going
 CONFIG ?= config.yaml
 WORKDIR ?= .
 
-unlock-stale: $(STAMP)
-	@$(BIN)/python tools/stale_lock.py "$(WORKDIR)" && $(BIN)/snakemake --unlock --cores 1 -d "$(WORKDIR)" \
+UNLOCK_STALE = @$(BIN)/python tools/stale_lock.py "$(WORKDIR)" && $(BIN)/snakemake --unlock --cores 1 -d "$(WORKDIR)" \
 	  --configfile "$(CONFIG)" -q all || true
 
-run: $(STAMP) unlock-stale
+unlock-stale: $(STAMP)
+	$(UNLOCK_STALE)
+
+# Before Snakemake reads anything: the config checked (a YTE template, a key given twice or bytes
+# that are not UTF-8 are refused here), and every stored file of the work directory verified
+# (checksums, provenance, JSON that parses, whole dumps); what fails is named and removed, so that
+# this one run rebuilds all of it.
+VERIFY := $(BIN)/python -m pipeline.verify
+
+run: $(STAMP)
+	$(VERIFY) "$(CONFIG)" "$(WORKDIR)"
+	$(UNLOCK_STALE)
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
 # (3-4 min on 2 cores), in long/results/ so that the default results stay.
 run-long: $(STAMP)
+	$(VERIFY) "$(CONFIG)" "$(WORKDIR)/long" --preset long
 	$(SNAKEMAKE) $(SNAKEFLAGS) --directory "$(WORKDIR)/long" --configfile "$$(realpath "$(CONFIG)")" --config preset=long
 
 # Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run), and
 # the verdicts at every preset (results/tradeoff_verdicts.json), then the report with them.
 # Every target takes CONFIG= (a config file) and WORKDIR= (where results/ goes).
 tradeoff: $(STAMP)
+	$(VERIFY) "$(CONFIG)" "$(WORKDIR)"
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" tradeoff tradeoff_verdicts --configfile "$(CONFIG)"
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --forcerun report --configfile "$(CONFIG)"
 
 # The HTML report of the last run (figures and provenance), after make run.
 report: $(STAMP)
+	$(VERIFY) "$(CONFIG)" "$(WORKDIR)"
 	$(BIN)/snakemake --cores 1 -d "$(WORKDIR)" --report "$$(realpath "$(WORKDIR)")/results/report.html" --configfile "$(CONFIG)"
 
 # On every core (pytest-xdist): the tiny workflow is made once for all workers, and the tests

@@ -18,8 +18,17 @@ os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.
 
 from analysis.figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_claims, limit_figure
 from analysis.steps import FINE
-from pipeline.config import ConfigError, check_config, check_config_files
-from pipeline.runs import inside_workdir, run_scene, tradeoff_run, window_cases, window_job_atom_steps, window_run
+from pipeline.config import ConfigError, check_config, check_config_files, lammps_command, override_problems
+from pipeline.runs import (
+    expected_records,
+    expected_tradeoff,
+    inside_workdir,
+    run_scene,
+    tradeoff_run,
+    window_cases,
+    window_job_atom_steps,
+    window_run,
+)
 from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths, figure_names
 from lammps_inputs.chain import DUMP_FILES
 from theory.similarity import DEFAULT_ENERGY_CHAIN
@@ -34,7 +43,10 @@ if not workflow.overwrite_configfiles:
 # A refused config is printed as its message alone (key, value and allowed range), without a
 # Python traceback, and nothing runs.
 try:
-    check_config_files(workflow.configfiles)  # a key given twice: both lines named
+    check_config_files(workflow.configfiles)  # a key given twice (both lines named), YTE, not UTF-8
+    overrides = override_problems(dict(workflow.config_settings.config))  # --config, before merging
+    if overrides:
+        raise ConfigError(overrides)
     # The schema, then messages that name key, value and allowed range; the checks that solve
     # exact chains run in the main process only, not again in every job.
     check_config(config, with_theory=workflow.is_main_process)

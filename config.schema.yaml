@@ -63,6 +63,7 @@ properties:
       omega_dts:
         type: array
         minItems: 3
+        maxItems: 100
         items: {type: number, exclusiveMinimum: 0,
                 description: "omega*dt of each run of the sweep; Verlet is stable below 1 (pipeline/config.py)"}
       cases:
@@ -130,6 +131,7 @@ definitions:
   window_flyoff_n:
     type: array
     minItems: 3
+    maxItems: 100
     uniqueItems: true
     items: {type: integer, minimum: 100, maximum: 1000000}
     description: "fly-off chain lengths N"
@@ -156,7 +158,7 @@ definitions:
     required: [why, n, k, m, d, v0, contact_model, omega_t_end, frame_interval]
     properties:
       <<: *common
-      n: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 200}}
+      n: {type: array, minItems: 1, maxItems: 200, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 200}}
       omega_t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7}
       frame_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7}
   pulse:
@@ -180,6 +182,6 @@ definitions:
     required: [why, n, k, m, d, v0, contact_model, run_beyond]
     properties:
       <<: *common
-      n: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 1000000}}
+      n: {type: array, minItems: 1, maxItems: 100, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 1000000}}
       run_beyond: {type: number, exclusiveMinimum: 0, maximum: 1000,
                    description: "each N-chain runs to omega t = N + run_beyond * N^(1/3)"}

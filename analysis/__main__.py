@@ -1,8 +1,8 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
 python -m analysis store OUT.h5 DIR...       dumps + logs -> OUT.h5, a group per run
-python -m analysis compare SCENE OUT RECORDS.h5...
-python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json]
+python -m analysis compare SCENE OUT RECORDS.h5... [--expect JSON]
+python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
 python -m analysis limit-figures LAWS_JSON OUTDIR
 python -m analysis glance VERDICTS_JSON OUT.png   verdicts at a glance, one row per claim
@@ -10,7 +10,7 @@ python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes S
 python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RECORDS.h5...
 python -m analysis tradeoff-verdicts OUT_JSON OUT_PNG --runs PRESET=WORKDIR... --presets JSON --default P
 python -m analysis window RUN_JSON OUT.h5        one moving-window run (pipeline.runs.window_run)
-python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5... [--why W] [--energy E.json]
+python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5... [--energy E.json] [--expect JSON]
 
 ``window`` runs the simulator (lammps_inputs.window) but lives here: it hands the simulator
 analysis's pulse reading (observables.window_sample) and writes analysis's HDF5 record, and the
@@ -24,6 +24,9 @@ import json
 import sys
 from pathlib import Path
 
+#: The provenance a job checks its inputs against (analysis.store.check_provenance).
+EXPECT_HELP = "JSON {path: {group: inputs_sha256}}: the runs each input must hold (pipeline.runs)"
+
 
 def parser() -> argparse.ArgumentParser:
     """The sub-commands, one per Snakemake rule."""
@@ -36,10 +39,12 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("scene")
     c.add_argument("out", type=Path)
     c.add_argument("runs", type=Path, nargs="+", help="the scene's records files at both spacings")
+    c.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     f = sub.add_parser("plot", help="figures of one scene, each drawn by the function named after its file")
     f.add_argument("figures", type=Path, nargs="+", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
     f.add_argument("--runs", type=Path, nargs="+", required=True, help="the scene's records file at dt")
     f.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the figures that draw it")
+    f.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
     v.add_argument("out_json", type=Path)
     v.add_argument("out_laws", type=Path)
@@ -64,11 +69,15 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--presets", type=json.loads, default={}, help="the config's presets, as JSON")
     r.add_argument("--window", type=Path, help="asymptotics.json, for the long-time section")
     r.add_argument("--presets-table", type=Path, help="tradeoff_verdicts.json, for the verdicts at every preset")
+    r.add_argument(
+        "--whys", type=json.loads, default={}, help="each scene's why and the window's, as JSON (no run carries them)"
+    )
     t = sub.add_parser("tradeoff", help="tradeoff.json and tradeoff.png")
     t.add_argument("out_json", type=Path)
     t.add_argument("out_png", type=Path)
     t.add_argument("--cases", nargs="+", required=True, help="CASE=PARTICLES")
     t.add_argument("--runs", type=Path, nargs="+", required=True)
+    t.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     pv = sub.add_parser("tradeoff-verdicts", help="the verdict table at every preset and its Pareto figure")
     pv.add_argument("out_json", type=Path)
     pv.add_argument("out_png", type=Path)
@@ -82,8 +91,8 @@ def parser() -> argparse.ArgumentParser:
     y.add_argument("out_json", type=Path)
     y.add_argument("outdir", type=Path)
     y.add_argument("runs", type=Path, nargs="+")
-    y.add_argument("--why", default="", help="the window section's why, for the report")
     y.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the profile's convergence")
+    y.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     return p
 
 
@@ -106,7 +115,7 @@ def cmd_store(a) -> None:
                 d / "chain.in",
                 meta["name"],
                 meta["scene"],
-                meta["config_sha256"],
+                meta["inputs_sha256"],
                 spacing=meta["spacing"],
             )
         except (IncompleteRunError, BinaryDumpError) as e:
@@ -123,7 +132,7 @@ def cmd_compare(a) -> None:
     from .compare import compare_scene
     from .files import write_json
 
-    write_json(a.out, compare_scene(a.scene, a.runs))
+    write_json(a.out, compare_scene(a.scene, a.runs, expect=a.expect))
 
 
 def cmd_plot(a) -> None:
@@ -134,7 +143,7 @@ def cmd_plot(a) -> None:
     if unknown:
         known = ", ".join(FIGURE_FUNCTIONS)
         sys.exit(f"python -m analysis plot: no figure function for {', '.join(unknown)}; known: {known}")
-    draw_figures(a.figures, a.runs, json.loads(a.energy.read_text()) if a.energy else None)
+    draw_figures(a.figures, a.runs, json.loads(a.energy.read_text()) if a.energy else None, a.expect)
 
 
 def cmd_verdicts(a) -> None:
@@ -180,14 +189,14 @@ def cmd_report(a) -> None:
     for sj in a.scenes:
         meta = json.loads(sj.read_text())
         figs = [x for x in a.figures if x.startswith(meta["name"] + "/")]
-        scenes[meta["name"]] = {"why": meta["scene"].get("why", ""), "figures": figs}
+        scenes[meta["name"]] = {"why": a.whys.get(meta["name"], ""), "figures": figs}
     extra = []
     if a.tradeoff:
         extra += tradeoff_section(json.loads(a.tradeoff.read_text()), a.presets)
     if a.presets_table:
         extra += presets_section(json.loads(a.presets_table.read_text()))
     if a.window:
-        extra += window_section(json.loads(a.window.read_text())) + window_figures_lines()
+        extra += window_section(json.loads(a.window.read_text()), a.whys.get("window", "")) + window_figures_lines()
     build_report(records, scenes, a.out_md, a.out_rst, a.limit_figures, extra)
     write_captions(records, scenes, a.limit_figures, a.captions)
 
@@ -197,7 +206,7 @@ def cmd_tradeoff(a) -> None:
     from .tradeoff import build_tradeoff
 
     cases = {c.split("=")[0]: int(c.split("=")[1]) for c in a.cases}
-    build_tradeoff(cases, a.runs, a.out_json, a.out_png)
+    build_tradeoff(cases, a.runs, a.out_json, a.out_png, a.expect)
 
 
 def cmd_tradeoff_verdicts(a) -> None:
@@ -222,7 +231,7 @@ def cmd_window(a) -> None:
     attrs = {
         "case": a.run["case"],
         "spacing": a.run["spacing"],
-        "config_sha256": a.run["config_sha256"],
+        "inputs_sha256": a.run["inputs_sha256"],
         "args": a.run["args"],
         "omega_t": r.omega_t,
         "n_max": a.run["args"].get("n_max", 0),
@@ -250,8 +259,7 @@ def cmd_asymptotics(a) -> None:
     from .plot import window_figures
 
     energy = json.loads(a.energy.read_text()) if a.energy else None
-    result = analyse(*read_runs(a.runs), energy)
-    result["why"] = a.why
+    result = analyse(*read_runs(a.runs, a.expect), energy)
     window_figures(result, a.outdir)
     write_json(a.out_json, result)
 

@@ -207,10 +207,12 @@ def analyse(pulse_runs: dict, flyoff_runs: dict, energy: dict | None = None) -> 
     }
 
 
-def read_runs(paths: list[Path]) -> tuple[dict, dict]:
+def read_runs(paths: list[Path], expect: dict | None = None) -> tuple[dict, dict]:
+    """The window records of ``paths``: (spacing -> pulse record, spacing -> {N: fly-off record});
+    ``expect`` ({path: {"": inputs_sha256}}) checks each file's provenance."""
     pulse_runs, flyoff_runs = {}, {FINE: {}, COARSE: {}}
     for p in paths:
-        rec = read_window(p)
+        rec = read_window(p, None if expect is None else expect[str(p)])
         a = rec["attrs"]
         if a["case"] == "pulse":
             pulse_runs[a["spacing"]] = rec

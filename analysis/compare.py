@@ -100,10 +100,11 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
     return record
 
 
-def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None) -> list[dict]:
+def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None, expect: dict | None = None) -> list[dict]:
     """Verdict records for every registry claim measured by the scene ``kind`` (its name in the config).
 
-    ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length.
+    ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length;
+    ``expect``: their provenance ({path: {group: inputs_sha256}}, analysis.store.check_provenance).
     The claims the chord law judges at finite N (analysis.chord) carry what it needs: the count's
     record the exact solver's counts (``exact_counts``), Fig. 12's the fly-off velocities of LAMMPS
     and of the exact solver at every N (``flyoff``; analysis.chord.flyoff_record).
@@ -111,7 +112,7 @@ def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None) ->
     runs = {FINE: {}, COARSE: {}}
     cost = cost or {"wall_s": 0.0, "atom_steps": 0}
     scene = None  # the scene's config, as its records carry it
-    for rec in records_of(run_paths):
+    for rec in records_of(run_paths, expect):
         meta = rec["attrs"]
         runs[meta["spacing"]][int(meta["scene"]["n"])] = rec
         cost["wall_s"] += meta["cost"]["wall_s"]
@@ -132,7 +133,9 @@ def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None) ->
         samp = 0.0
         if not isinstance(a, Measured) and "frame_interval" in scene:
             samp = sampling_error(value_of(a), OBSERVABLES[e["observable"]](sparse, scene, **e.get("obs_args", {})))
-        r = verdict(e, registry.compute(e), a, b, dict(cost), error_bound=bound, sampling=samp)
+        given = {"chain_lengths": sorted(runs[FINE])}
+        theory = registry.compute(e, **{arg: given[what] for arg, what in e.get("scene_args", {}).items()})
+        r = verdict(e, theory, a, b, dict(cost), error_bound=bound, sampling=samp)
         if "limit" in e:
             r["series"] = {
                 sp: [

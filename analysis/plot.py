@@ -22,9 +22,9 @@ from .steps import COARSE, FINE  # noqa: E402
 from .store import records_of  # noqa: E402
 
 
-def _runs(paths) -> dict:
-    """Chain length n -> run record, from a scene's records files."""
-    return {int(rec["attrs"]["scene"]["n"]): rec for rec in records_of(paths)}
+def _runs(paths, expect: dict | None = None) -> dict:
+    """Chain length n -> run record, from a scene's records files (``expect``: their provenance)."""
+    return {int(rec["attrs"]["scene"]["n"]): rec for rec in records_of(paths, expect)}
 
 
 def _save(fig, path: Path, title: str):
@@ -286,11 +286,11 @@ FIGURE_FUNCTIONS = {
 }
 
 
-def draw_figures(figures, paths, energy: dict | None = None) -> None:
+def draw_figures(figures, paths, energy: dict | None = None, expect: dict | None = None) -> None:
     """Figures of a scene (its row of pipeline.scenes.SCENE_KINDS), each file drawn by the
     function named after it, from the scene's runs at dt; ``energy`` (the similarity pulse's) for
     the functions that draw that pulse too (those taking ``energy``)."""
-    runs = _runs(paths)
+    runs = _runs(paths, expect)
     for path in map(Path, figures):
         draw = FIGURE_FUNCTIONS[path.stem]
         extra = {"energy": energy} if "energy" in inspect.signature(draw).parameters else {}

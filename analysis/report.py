@@ -169,8 +169,9 @@ def verdict_table(records: list[dict]) -> list[str]:
     return lines
 
 
-def theory_table() -> list[str]:
-    """Every registry claim: the printed value against the value theory recomputes."""
+def theory_table(records: list[dict] = ()) -> list[str]:
+    """Every registry claim: the printed value against the value theory recomputes (a measured
+    claim's from its record, where the compare job computed it)."""
     lines = [
         "",
         "## Theory against the paper (every claim of the registry)",
@@ -181,8 +182,9 @@ def theory_table() -> list[str]:
         "| claim | where | printed | theory | HSJ | agrees |",
         "|---|---|---|---|---|---|",
     ]
+    known = {r["claim"]: r["theory"] for r in records}
     for entry in registry.claims():
-        value = registry.compute(entry)
+        value = known[entry["id"]] if entry["id"] in known else registry.compute(entry)
         lines.append(
             f"| {entry['id']} | {entry['where']} | {fmt_number(entry['printed'])} | {fmt_number(value, 7)} | "
             f"{entry.get('hsj', '')} | {'yes' if registry.agrees(entry, value) else '**differs**'} |"
@@ -303,14 +305,15 @@ def _window_accuracy(w: dict | None) -> list[str]:
     ]
 
 
-def window_section(result: dict) -> list[str]:
-    """The report's section on the window: what it simulated, what it leaves out, the free fits."""
+def window_section(result: dict, why: str = "") -> list[str]:
+    """The report's section on the window: ``why`` (the config's), what it simulated, what it leaves
+    out, the free fits."""
     lines = (
         [
             "",
             "## Long times: the moving window (Eqs. 33, 34, 39-41)",
             "",
-            result.get("why", "").strip(),
+            why.strip(),
             "",
             f"Cost: pulse {result['cost']['wall_s']:.3g} s, {result['cost']['atom_steps']:.3g} atom-steps"
             + (
@@ -414,7 +417,7 @@ def report_lines(records: list[dict], scene_info: dict[str, dict], limit_figures
     lines += limits_section(records, list(limit_figures))
     lines += thresholds_section(records)
     lines += list(extra)
-    lines += theory_table()
+    lines += theory_table(records)
     for scene, info in scene_info.items():
         lines += ["", f"## Scene `{scene}`", "", info.get("why", "").strip(), ""]
         cost = next((r["cost"] for r in records if r["scene"] == scene), None)

@@ -23,7 +23,6 @@ import datetime
 import hashlib
 import json
 import math
-import os
 from pathlib import Path
 
 import h5py
@@ -32,6 +31,7 @@ import numpy as np
 from lammps_inputs.chain import frame_steps, run_lengths
 
 from .dump import read_dump
+from .files import atomic
 from .lammps_log import parse_log
 
 UNITS = {"time": "1/omega", "displacement": "v0/omega", "velocity": "v0"}
@@ -61,6 +61,29 @@ class CorruptRecordError(RuntimeError):
     def __init__(self, path, why: str):
         self.path = Path(path)
         super().__init__(f"{path}: {why}")
+
+
+def check_provenance(path, found: dict[str, str], expected: dict[str, str] | None) -> None:
+    """Raise CorruptRecordError unless the file's runs are exactly those the current config gives:
+    ``found`` and ``expected`` map each group (a run; "" a window file's root) to its inputs_sha256
+    (pipeline.runs.inputs_hash).  A file copied from another place, spacing or config is named,
+    and removed like a damaged one, instead of being believed."""
+    if expected is None:
+        return
+    if set(found) != set(expected):
+        raise CorruptRecordError(
+            path,
+            f"holds the runs {sorted(found)} where its place holds {sorted(expected)} "
+            "(a file of another place, spacing or config)",
+        )
+    stale = [g for g in expected if found[g] != expected[g]]
+    if stale:
+        g = stale[0]
+        raise CorruptRecordError(
+            path,
+            f"{'run ' + g if g else 'its run'} was made from other inputs (inputs sha256 {str(found[g])[:12]}...) "
+            f"than the current config gives ({expected[g][:12]}...): a file of another config or place",
+        )
 
 
 def energy_drift_limit(omega_dt: float) -> float:
@@ -95,10 +118,8 @@ def _write_h5(out: Path, groups: dict) -> None:
     file.  Every dataset carries the sha256 of its values and every group that of its attributes,
     verified on every read (_verified, _attrs): a flipped bit anywhere in a stored number is
     caught, not used."""
-    out = Path(out)
-    tmp = out.with_name(out.name + ".tmp")
     # track_order: the runs read back in the order they were written (chain lengths ascending).
-    with h5py.File(tmp, "w", track_order=True) as f:
+    with atomic(out) as tmp, h5py.File(tmp, "w", track_order=True) as f:
         for group_name, (datasets, attrs) in groups.items():
             g = f.require_group(group_name) if group_name else f
             for name, (values, units) in datasets.items():
@@ -110,7 +131,6 @@ def _write_h5(out: Path, groups: dict) -> None:
             for key, val in stored.items():
                 g.attrs[key] = val
             g.attrs["attrs_sha256"] = _attrs_digest({k: _attr_value(g.attrs[k]) for k in stored})
-    os.replace(tmp, out)
 
 
 def _attr_value(val):
@@ -145,16 +165,19 @@ def _open(path: Path):
         raise CorruptRecordError(path, f"not a readable HDF5 record ({e})") from None
 
 
-def read_runs(path: Path) -> dict:
+def read_runs(path: Path, expect: dict[str, str] | None = None) -> dict:
     """Every run of a records file, {group name: record}: datasets as float64 arrays, checked
-    against their checksums, and attributes decoded (JSON ones into dicts)."""
+    against their checksums, and attributes decoded (JSON ones into dicts); with ``expect``
+    ({group: inputs_sha256}), checked to be exactly those runs (check_provenance)."""
     try:
         with _open(path) as f:
-            return {name: _read_run_group(f[name], path) for name in f}
+            runs = {name: _read_run_group(f[name], path) for name in f}
     except CorruptRecordError:
         raise
     except Exception as e:  # a damaged file fails in h5py in many ways: each means the same
         raise CorruptRecordError(path, f"an incomplete record ({type(e).__name__}: {e})") from None
+    check_provenance(path, {g: r["attrs"].get("inputs_sha256") for g, r in runs.items()}, expect)
+    return runs
 
 
 def _read_run_group(g, path: Path) -> dict:
@@ -165,9 +188,10 @@ def _read_run_group(g, path: Path) -> dict:
     return run
 
 
-def records_of(paths) -> list[dict]:
-    """The run records of records files, file by file, in each file's group order."""
-    return [rec for p in paths for rec in read_runs(Path(p)).values()]
+def records_of(paths, expect: dict | None = None) -> list[dict]:
+    """The run records of records files, file by file, in each file's group order; ``expect``
+    ({path: {group: inputs_sha256}}) checks each file's provenance (check_provenance)."""
+    return [rec for p in paths for rec in read_runs(Path(p), None if expect is None else expect[str(p)]).values()]
 
 
 def _attrs(f, path: Path) -> dict:
@@ -192,7 +216,7 @@ def run_record(
     lammps_input: Path,
     scene_name: str,
     scene: dict,
-    config_sha256: str,
+    inputs_sha256: str,
     wall_s: float | None = None,
     spacing: str = "dt",
 ) -> tuple[dict, dict]:
@@ -242,7 +266,7 @@ def run_record(
         "scene_name": scene_name,
         "scene": scene,
         "spacing": spacing,
-        "config_sha256": config_sha256,
+        "inputs_sha256": inputs_sha256,
         "input_sha256": sha256(lammps_input),
         "lammps_version": info["version"] or "unknown",
         "physical": {
@@ -327,9 +351,9 @@ def write_window(out: Path, result, attrs: dict) -> None:
     _write_h5(out, {"": ({name: (values, WINDOW_UNITS[name]) for name, values in data.items()}, attrs)})
 
 
-def read_window(path: Path) -> dict:
+def read_window(path: Path, expect: dict[str, str] | None = None) -> dict:
     """A window record: {"rebound": {...}, "samples": {...}, "profile": {...}, "final": {...},
-    "atoms": {...}, "attrs"}."""
+    "atoms": {...}, "attrs"}; ``expect`` ({"": inputs_sha256}) checks its provenance."""
     rec = {}
     try:
         with _open(path) as f:
@@ -340,6 +364,7 @@ def read_window(path: Path) -> dict:
         raise
     except Exception as e:  # as in read_runs
         raise CorruptRecordError(path, f"an incomplete record ({type(e).__name__}: {e})") from None
+    check_provenance(path, {"": rec["attrs"].get("inputs_sha256")}, expect)
     return rec
 
 

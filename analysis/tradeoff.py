@@ -124,10 +124,13 @@ def plot_tradeoff(records: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
-def build_tradeoff(cases: dict[str, int], run_paths: list[Path], out_json: Path, out_png: Path) -> list[dict]:
-    """cases: case name -> number of particles compared.  Writes tradeoff.json and .png."""
+def build_tradeoff(
+    cases: dict[str, int], run_paths: list[Path], out_json: Path, out_png: Path, expect: dict | None = None
+) -> list[dict]:
+    """cases: case name -> number of particles compared; ``expect``: the records' provenance
+    ({path: {group: inputs_sha256}}).  Writes tradeoff.json and .png."""
     runs: dict[str, list] = {c: [] for c in cases}
-    for rec in records_of(run_paths):
+    for rec in records_of(run_paths, expect):
         runs[rec["attrs"]["scene_name"]].append(rec)
     records = []
     for case, particles in cases.items():

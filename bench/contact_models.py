@@ -54,7 +54,7 @@ def main(n=20000, steps=2000):
     for model in ("bond", "pair", "two-sided"):
         d = work / model
         scene = unit_scene(n, steps * 0.01, "pair" if model == "pair" else "bond")
-        write_input_files({"name": "bench", "scene": scene, "config_sha256": "bench"}, d)
+        write_input_files({"name": "bench", "scene": scene, "inputs_sha256": "bench"}, d)
         base = (d / "chain.in").read_text()
         for tuning in ("as generated", "skin 1.0, check every 10", "map hash"):
             rows.append((model, tuning, run(d, variant(base, model, tuning))))

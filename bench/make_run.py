@@ -96,7 +96,7 @@ def dump_throughput() -> None:
     rates = {}
     for fmt in ("binary", "text"):
         d = work / fmt
-        write_input_files({"name": "bench", "scene": dict(base, dump_format=fmt), "config_sha256": "bench"}, d)
+        write_input_files({"name": "bench", "scene": dict(base, dump_format=fmt), "inputs_sha256": "bench"}, d)
         t0 = time.perf_counter()
         subprocess.run(
             [str(BIN / "lmp"), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"], cwd=d, check=True

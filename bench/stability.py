@@ -31,7 +31,7 @@ def ring(steps: int) -> None:
     d = Path(tempfile.mkdtemp(prefix="ring-"))
     n = 100
     scene = unit_scene(n, steps * 0.01, thermo_interval=steps * 0.01 / 200)
-    write_input_files({"name": "ring", "scene": scene, "config_sha256": "bench"}, d)
+    write_input_files({"name": "ring", "scene": scene, "inputs_sha256": "bench"}, d)
     text = (d / "chain.in").read_text().replace("boundary        s f f", "boundary        p f f")
     text = re.sub(r"\ndump .*|\ndump_modify .*|\nvariable\s+next_frame.*", "", text)
     (d / "chain.in").write_text(text)
@@ -53,7 +53,7 @@ def ring(steps: int) -> None:
 def large(n=100_000, steps=2000) -> None:
     d = Path(tempfile.mkdtemp(prefix="large-"))
     scene = unit_scene(n, steps * 0.01)
-    write_input_files({"name": "large", "scene": scene, "config_sha256": "bench"}, d)
+    write_input_files({"name": "large", "scene": scene, "inputs_sha256": "bench"}, d)
     out = {}
     for label, launcher in (("serial", []), ("mpirun -np 2", [str(BIN / "mpirun"), "-np", "2"])):
         before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss

@@ -41,7 +41,7 @@ def plain_chain_ns(n: int, steps: int, omega_dt: float) -> float:
 
     d = Path(tempfile.mkdtemp(prefix="plain-"))
     scene = unit_scene(n, steps * omega_dt, omega_dt=omega_dt, frame_times=[])
-    write_input_files({"name": "plain", "spacing": "dt", "scene": scene, "config_sha256": "bench"}, d)
+    write_input_files({"name": "plain", "spacing": "dt", "scene": scene, "inputs_sha256": "bench"}, d)
     lmp = str(Path(sys.executable).parent / "lmp")
     subprocess.run([lmp, "-in", "chain.in", "-log", "lammps.log", "-screen", "none"], cwd=d, check=True)
     info = parse_log(d / "lammps.log")

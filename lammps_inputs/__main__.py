@@ -1,7 +1,7 @@
 """``python -m lammps_inputs META OUTDIR``: write scene.json, chain.in and chain.data for one run.
 
 META is the resolved run as JSON text, or the path of a file holding it:
-{"name": ..., "n": ..., "spacing": ..., "scene": {...}, "config_sha256": ...}, as the
+{"name": ..., "n": ..., "spacing": ..., "scene": {...}, "inputs_sha256": ...}, as the
 workflow's ``lammps_input`` rule passes it.  A META that cannot make a sensible input
 (bad JSON, a missing key, a non-positive or non-finite number) is refused with one line
 and exit code 2.
@@ -32,7 +32,7 @@ def check_meta(meta) -> None:
     """Raise ValueError naming the key and value that cannot make an input."""
     if not isinstance(meta, dict) or not isinstance(meta.get("scene"), dict):
         raise ValueError('META must be an object with a "scene" object')
-    for key in ("name", "spacing", "config_sha256"):
+    for key in ("name", "spacing", "inputs_sha256"):
         if key not in meta:
             raise ValueError(f"META.{key}: missing key")
     sc = meta["scene"]

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import shlex
 import sys
 from pathlib import Path
 from typing import NamedTuple
@@ -100,17 +101,65 @@ _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _s
 def load_config(path) -> dict:
     """A config file, refusing duplicate keys (with both lines) and YAML errors, with the file named."""
     try:
-        with open(path) as f:
+        with open(path, encoding="utf-8") as f:
             return yaml.load(f, Loader=_StrictLoader)  # noqa: S506 (a safe loader)
     except yaml.YAMLError as e:
         raise ConfigError([Problem("(top level)", f"not valid YAML: {e}")], title=str(path)) from None
+    except UnicodeDecodeError as e:
+        text = f"not UTF-8 text: byte {e.object[e.start : e.start + 1]!r} at offset {e.start} ({e.reason})"
+        raise ConfigError([Problem("(file)", text)], title=str(path)) from None
+
+
+#: The key that makes Snakemake evaluate a config as a YTE template (Python) before any check.
+YTE_KEY = "__use_yte__"
+
+
+def load_config_file(path) -> dict:
+    """A config file as the workflow takes it, whatever its name: one line naming the file for a
+    missing file, a directory, bytes that are not UTF-8, invalid YAML, a key given twice, a YTE
+    template (its Python would run before any check) or a file that is not a mapping."""
+    path = Path(path)
+    if path.is_dir():
+        raise ConfigError([Problem("(file)", "a directory, not a config file")], title=str(path))
+    if not path.is_file():
+        raise ConfigError([Problem("(file)", "no such file")], title=str(path))
+    cfg = load_config(path)
+    if not isinstance(cfg, dict):
+        raise ConfigError([Problem("(top level)", "not a mapping of keys")], title=str(path))
+    if YTE_KEY in cfg:
+        text = (
+            f"{YTE_KEY}: a YTE template, which Snakemake evaluates as Python before this workflow can check "
+            "it; refused: write the values out (the workflow has no templated keys)"
+        )
+        raise ConfigError([Problem(YTE_KEY, text)], title=str(path))
+    return cfg
 
 
 def check_config_files(paths) -> None:
-    """Refuse a config file with a key given twice (Snakemake's own loader keeps the last)."""
+    """Refuse a config file the workflow cannot take (load_config_file), whatever its name:
+    Snakemake's own loader keeps the last of two keys and evaluates YTE."""
     for path in paths:
-        if str(path).endswith((".yaml", ".yml")):
-            load_config(path)
+        load_config_file(path)
+
+
+def override_problems(overrides: dict, path=()) -> list[Problem]:
+    """--config values that Snakemake would merge away: an empty mapping changes nothing of the
+    config it is merged into, so ``scenes={}`` would run every scene; refused, with its key."""
+    out = []
+    for key, value in (overrides or {}).items():
+        where = (*path, key)
+        if isinstance(value, dict) and not value:
+            out.append(
+                Problem(
+                    _key(where),
+                    f"--config {_key(where)}={{}}: an empty mapping is merged into the config and changes "
+                    "nothing; allowed: a mapping with at least one entry (to run fewer scenes, give a config "
+                    "file with --configfile)",
+                )
+            )
+        elif isinstance(value, dict):
+            out += override_problems(value, where)
+    return out
 
 
 def load_schema() -> dict:
@@ -190,9 +239,15 @@ def _schema_message(err: jsonschema.ValidationError, key: str) -> str:
         return f"{key} = {value!r}; allowed value: {s['const']!r} ({s.get('description', '')})"
     if v == "minItems":
         return f"{key} = {value!r} has {len(value)} entries; allowed: at least {s['minItems']}"
+    if v == "maxItems":
+        return f"{key} has {len(value)} entries; allowed: at most {s['maxItems']}"
     if v == "type":
         return f"{key} = {value!r} has the wrong type; expected {s['type']}"
-    if v in ("pattern", "maxLength"):
+    if v == "maxLength":
+        what = "the name" if "propertyNames" in err.schema_path else "the value"
+        shown = repr(value) if len(value) <= 60 else repr(value[:40]) + "..."
+        return f"{key}: {what} {shown} is {len(value)} characters long; allowed: at most {s['maxLength']}"
+    if v == "pattern":
         what = "the name" if "propertyNames" in err.schema_path else "the value"
         return (
             f"{key}: {what} {value!r} is not an identifier; allowed: names matching {s.get('pattern', '')!r}"
@@ -222,6 +277,24 @@ def _order_messages(key: str, sc: dict) -> list[Problem]:
             )
         )
     return msgs
+
+
+def lammps_command(config: dict) -> list[str]:
+    """lammps.command split into its words once, as every rule takes it (shell words, no shell syntax)."""
+    return shlex.split(config["lammps"]["command"])
+
+
+def command_problems(config: dict) -> list[Problem]:
+    """lammps.command must split into words (a quote left open is refused here, not while the DAG
+    is built) and name a program."""
+    command = config["lammps"]["command"]
+    try:
+        words = lammps_command(config)
+    except ValueError as e:
+        return [Problem("lammps.command", f"lammps.command = {command!r} does not split into words ({e})")]
+    if not words:
+        return [Problem("lammps.command", f"lammps.command = {command!r} is blank; allowed: a program, e.g. 'lmp'")]
+    return []
 
 
 def step_problem(key: str, odt: float, rerun: bool = True) -> Problem | None:
@@ -262,8 +335,9 @@ def step_messages(config: dict) -> list[Problem]:
     return [p for p in (step_problem(*s) for s in steps) if p is not None]
 
 
-def _physics_messages(name: str, sc: dict) -> list[Problem]:
-    key = f"scenes.{name}"
+def _physics_messages(key: str, sc: dict) -> list[Problem]:
+    """The physics of one set of runs at ``key`` (a scene, or the tradeoff's cases): ranges given
+    backwards, the compression against the spacing, round-off of absolute positions, thermo rows."""
     msgs = _order_messages(key, sc)
     if msgs:
         return msgs
@@ -432,10 +506,18 @@ def cost_messages(config: dict) -> list[Problem]:
 def _size_problem(config) -> list[Problem]:
     """A config that expands to more than MAX_CONFIG_VALUES values (an alias bomb): found by a
     walk that stops at that count, so that no later check walks it whole."""
-    stack, count = [config], 0
+    stack, count = [((), config)], 0
     while stack:
-        value = stack.pop()
+        path, value = stack.pop()
         count += 1
+        if isinstance(value, list) and len(value) > MAX_CONFIG_VALUES // 10:
+            return [
+                Problem(
+                    _key(path),
+                    f"{_key(path)} has {len(value)} entries; allowed: at most {MAX_CONFIG_VALUES // 10} in any list "
+                    "(the config's own bounds are smaller: see config.schema.yaml)",
+                )
+            ]
         if count > MAX_CONFIG_VALUES:
             return [
                 Problem(
@@ -445,10 +527,10 @@ def _size_problem(config) -> list[Problem]:
                 )
             ]
         if isinstance(value, dict):
-            stack.extend(value.keys())
-            stack.extend(value.values())
+            stack.extend(((*path, "(key)"), k) for k in value.keys())
+            stack.extend(((*path, k), v) for k, v in value.items())
         elif isinstance(value, list):
-            stack.extend(value)
+            stack.extend(((*path, i), v) for i, v in enumerate(value))
     return []
 
 
@@ -475,7 +557,12 @@ def check_config(config: dict, with_theory: bool = True) -> None:
         msgs += step_messages(config)
     if not msgs:
         for name in config["scenes"]:
-            msgs += _physics_messages(name, resolved_scene(config, name))
+            msgs += _physics_messages(f"scenes.{name}", resolved_scene(config, name))
+        if "tradeoff" in config:
+            tr = config["tradeoff"]
+            lengths = [c["n"] for c in tr["cases"].values()]
+            msgs += _physics_messages("tradeoff", {**{k: tr[k] for k in ("k", "m", "d", "v0")}, "n": lengths})
+        msgs += command_problems(config)
     if not msgs:
         msgs += cost_messages(config) + memory_messages(config)
     if not msgs and with_theory:
@@ -525,11 +612,7 @@ def main(argv=None) -> int:
     p.add_argument("config", type=Path, help="the YAML config file, e.g. config.yaml")
     a = p.parse_args(argv)
     try:
-        if not a.config.is_file():
-            raise ConfigError([Problem("(file)", "no such file")], title=str(a.config))
-        cfg = load_config(a.config)
-        if not isinstance(cfg, dict):
-            raise ConfigError([Problem("(top level)", "not a mapping of keys")], title=str(a.config))
+        cfg = load_config_file(a.config)
         check_config(cfg)
     except ConfigError as e:
         print(f"python -m pipeline.config: {e}", file=sys.stderr)

@@ -11,12 +11,27 @@ from pathlib import Path
 
 import numpy as np
 
-from .scenes import SPACINGS, run_length
+from .scenes import SPACINGS, chain_lengths, run_length
 
 
-def config_hash(config: dict) -> str:
-    """sha256 of the config in canonical JSON, for provenance."""
-    return hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()
+def inputs_hash(run: dict) -> str:
+    """sha256 of a run's inputs in canonical JSON (everything but the hash itself): its identity.
+    A job's parameters are its run and nothing else of the config, so an edit reruns exactly the
+    jobs whose inputs it changes, and a stored file is checked against the run it claims."""
+    return hashlib.sha256(
+        json.dumps({k: v for k, v in run.items() if k != "inputs_sha256"}, sort_keys=True).encode()
+    ).hexdigest()
+
+
+def with_identity(run: dict) -> dict:
+    """The run with its identity, ``inputs_sha256`` (inputs_hash)."""
+    return {**run, "inputs_sha256": inputs_hash(run)}
+
+
+def physics_of(section: dict) -> dict:
+    """A config section without its words: a ``why`` and the ``x-`` keys (YAML anchors) change no
+    run, so no run carries them."""
+    return {k: v for k, v in section.items() if k != "why" and not str(k).startswith("x-")}
 
 
 def resolved_scene(config: dict, name: str) -> dict:
@@ -38,7 +53,7 @@ def window_cases(config: dict) -> list[str]:
 
 def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
     """The resolved scene of one run: chain length n, omega_dt scaled for ``spacing``."""
-    scene = resolved_scene(config, name)
+    scene = physics_of(resolved_scene(config, name))
     scene["n"] = int(n)
     scene["omega_t_end"] = run_length(name, scene, int(n))
     scene.pop("run_beyond", None)
@@ -46,7 +61,7 @@ def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
     scene["dump_format"] = config["lammps"].get("dump", "binary")
     if "frame_interval" in scene:
         scene["frame_interval"] = max(scene["frame_interval"], scene["omega_dt"])
-    return {"name": name, "n": int(n), "spacing": spacing, "scene": scene, "config_sha256": config_hash(config)}
+    return with_identity({"name": name, "n": int(n), "spacing": spacing, "scene": scene})
 
 
 #: The moving window's measured cost: 1.92e7 atom-steps to omega t = 10^4 at omega*dt = 0.05
@@ -80,7 +95,7 @@ def window_run(config: dict, case: str, spacing: str) -> dict:
     else:
         n = int(case.removeprefix("flyoff_n"))
         args.update(omega_t=n + w["run_beyond"] * n ** (1.0 / 3.0), n_max=n)
-    return {"case": case, "spacing": spacing, "args": args, "config_sha256": config_hash(config)}
+    return with_identity({"case": case, "spacing": spacing, "args": args})
 
 
 def tradeoff_run(config: dict, case: str, omega_dt: float) -> dict:
@@ -94,13 +109,19 @@ def tradeoff_run(config: dict, case: str, omega_dt: float) -> dict:
         omega_dt=float(omega_dt),
         dump_format=config["lammps"].get("dump", "binary"),
     )
-    return {
-        "name": case,
-        "n": c["n"],
-        "spacing": f"dt{omega_dt:g}",
-        "scene": scene,
-        "config_sha256": config_hash(config),
-    }
+    return with_identity({"name": case, "n": c["n"], "spacing": f"dt{omega_dt:g}", "scene": scene})
+
+
+def expected_records(config: dict, scene: str, spacing: str) -> dict[str, str]:
+    """{group: inputs_sha256} of a scene's records file at one spacing (analysis.store): one group per
+    chain, named after its run directory n{N}_{spacing}, made from the run the config gives."""
+    lengths = chain_lengths(config["scenes"][scene])
+    return {f"n{n}_{spacing}": run_scene(config, scene, n, spacing)["inputs_sha256"] for n in lengths}
+
+
+def expected_tradeoff(config: dict, case: str) -> dict[str, str]:
+    """{group: inputs_sha256} of a tradeoff case's records file: one group per step, dt{omega_dt}."""
+    return {f"dt{odt:g}": tradeoff_run(config, case, odt)["inputs_sha256"] for odt in config["tradeoff"]["omega_dts"]}
 
 
 def inside_workdir(path: str, workdir: Path | None = None) -> str:

@@ -37,8 +37,10 @@ rule compare:
         runtime=5,
         mem_mb=1000,
         cpus_per_task=1,
+    params:
+        expect=lambda wc: json.dumps(expected_scene(wc.scene)),
     shell:
-        "python -m analysis compare {wildcards.scene:q} {output:q} {input:q} > {log:q} 2>&1"
+        "python -m analysis compare {wildcards.scene:q} {output:q} {input:q} --expect {params.expect:q} > {log:q} 2>&1"
 
 
 # One plot job per figure: the function of analysis.plot named after the file draws it from the
@@ -59,6 +61,7 @@ rule plot:
     params:
         caption=lambda wc: f"results/captions/{caption_name(f'{wc.scene}/{wc.figure}.png')}",
         energy=lambda wc, input: ["--energy", input.energy] if input.energy else [],
+        expect=lambda wc: json.dumps(expected_scene(wc.scene, [FINE])),
     log:
         "results/{scene}/logs/plot_{figure}.txt",
     benchmark:
@@ -68,4 +71,5 @@ rule plot:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot {output:q} --runs {input.runs:q} {params.energy:q} > {log:q} 2>&1"
+        "python -m analysis plot {output:q} --runs {input.runs:q} {params.energy:q} --expect {params.expect:q}"
+        " > {log:q} 2>&1"

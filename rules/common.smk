@@ -12,7 +12,7 @@ def lammps_launcher(wildcards, resources):
     mpi = getattr(resources, "mpi", "")
     if mpi:
         return [*shlex.split(mpi), "-n", str(resources.tasks), "lmp"]
-    return shlex.split(config["lammps"]["command"])
+    return lammps_command(config)
 
 
 
@@ -46,6 +46,22 @@ def records(scene, spacing):
 def scene_runs(scene, spacings=SPACINGS):
     """The records files of a scene at the given spacings: every chain length of each."""
     return [records(scene, sp) for sp in spacings]
+
+
+def expected_scene(scene, spacings=SPACINGS):
+    """The provenance of a scene's records files, {path: {group: inputs_sha256}}: what a job that
+    reads them checks (analysis.store.check_provenance).  Only the scene's own runs enter it, so a
+    job reruns when they change and for nothing else."""
+    return {records(scene, sp): expected_records(config, scene, sp) for sp in spacings}
+
+
+def expected_windows():
+    """The provenance of every window record, {path: {"": inputs_sha256}}."""
+    return {
+        f"results/window/{case}/{sp}/window.h5": {"": window_run(config, case, sp)["inputs_sha256"]}
+        for case in WINDOW_CASES
+        for sp in SPACINGS
+    }
 
 
 TR_CASES = sorted(config["tradeoff"]["cases"]) if "tradeoff" in config else []

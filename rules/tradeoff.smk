@@ -69,6 +69,7 @@ rule tradeoff:
         png=report("results/tradeoff.png", category="tradeoff"),
     params:
         cases=[f"{c}={config['tradeoff']['cases'][c]['particles']}" for c in TR_CASES],
+        expect=lambda wc: json.dumps({tradeoff_records(c): expected_tradeoff(config, c) for c in TR_CASES}),
     log:
         "results/logs/tradeoff.txt",
     benchmark:
@@ -79,4 +80,4 @@ rule tradeoff:
         cpus_per_task=1,
     shell:
         "python -m analysis tradeoff {output.json:q} {output.png:q} --cases {params.cases:q}"
-        " --runs {input:q} > {log:q} 2>&1"
+        " --runs {input:q} --expect {params.expect:q} > {log:q} 2>&1"

@@ -28,7 +28,7 @@ rule asymptotics:
         json="results/window/asymptotics.json",
         figures=[report(f"results/window/{f}", category="window") for f in WINDOW_FIGURES],
     params:
-        why=config["window"]["why"] if WINDOW_CASES else "",
+        expect=lambda wc: json.dumps(expected_windows()),
     log:
         "results/window/logs/asymptotics.txt",
     benchmark:
@@ -38,5 +38,5 @@ rule asymptotics:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis asymptotics {output.json:q} results/window {input.runs:q} --why {params.why:q}"
-        " --energy {input.energy:q} > {log:q} 2>&1"
+        "python -m analysis asymptotics {output.json:q} results/window {input.runs:q}"
+        " --energy {input.energy:q} --expect {params.expect:q} > {log:q} 2>&1"

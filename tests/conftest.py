@@ -37,7 +37,7 @@ def run_chain(tmp: Path, scene: dict, name: str = "ten_particle", launcher=()) -
     from lammps_inputs.chain import write_input_files
 
     tmp.mkdir(parents=True, exist_ok=True)
-    write_input_files({"name": name, "spacing": "dt", "scene": scene, "config_sha256": "test"}, tmp)
+    write_input_files({"name": name, "spacing": "dt", "scene": scene, "inputs_sha256": "test"}, tmp)
     subprocess.run(
         [*launcher, lmp(), "-in", "chain.in", "-log", "lammps.log", "-screen", "none"],
         cwd=tmp,
@@ -81,8 +81,8 @@ def tiny_config() -> dict:
     cfg["presets"] = {"fast": {"omega_dt": 0.04}, "standard": {"omega_dt": 0.01}}
     cfg["tradeoff"].update(omega_dts=[0.01, 0.02, 0.04])
     cfg["tradeoff"]["cases"] = {"ten_particle": cfg["tradeoff"]["cases"]["ten_particle"]}
-    # N = 2000 is where the chord law's count (24) and the paper's 1.7413 N^(1/3) (22) part.
-    cfg["window"].update(omega_t=1000.0, flyoff_n=[100, 300, 1000, 2000], samples_per_decade=6)
+    # N = 1000 is where the chord law's count (19) and the paper's 1.7413 N^(1/3) (17) part by two.
+    cfg["window"].update(omega_t=1000.0, flyoff_n=[100, 300, 1000], samples_per_decade=6)
     cfg["similarity"]["exact_chain"] = 300  # the energy to 2e-5, in a second
     return cfg
 

@@ -236,3 +236,47 @@ def test_a_preset_step_too_coarse_for_the_frames_is_refused_under_the_preset(con
     config["presets"]["rough"]["omega_dt"] = 0.45
     config["tradeoff"]["omega_dts"].append(0.45)
     refused(config, "presets.rough (selected by", "scenes.short_chains.frame_interval = 0.45", key="presets.rough")
+
+
+# ---------------------------------------------------------------- every section checked alike (issue 27)
+
+
+@pytest.mark.parametrize("k, fragment", [(1e-4, "the largest compression must stay below"), (1e-300, "tradeoff")])
+def test_the_tradeoff_gets_the_scenes_physics_checks(config, k, fragment):
+    """A tradeoff stiffness whose compression reaches the spacing (1e-4: v0/omega = 1 d), or one so
+    small that LAMMPS's box would overflow, is refused under tradeoff.v0 before any run."""
+    config["tradeoff"]["k"] = k
+    refused(config, "tradeoff", fragment, key="tradeoff.v0")
+
+
+@pytest.mark.parametrize("command, fragment", [('lmp "x', "does not split into words"), ("  ", "is blank")])
+def test_the_lammps_command_is_split_once_in_the_check(config, command, fragment):
+    config["lammps"]["command"] = command
+    refused(config, "lammps.command", fragment, key="lammps.command")
+
+
+def test_a_long_list_is_named_for_its_length_not_as_an_alias_bomb(config):
+    config["scenes"]["flyoff"]["n"] = list(range(200, 100_200))
+    text = refused(config, "scenes.flyoff.n has 100000 entries", key="scenes.flyoff.n")
+    assert "aliases" not in text
+
+
+def test_every_list_has_a_bound_and_the_check_is_linear(config):
+    """A 10,000-entry window.flyoff_n is refused by its bound; each case's identity hashes its own
+    run, not the whole config, so the work per case does not grow with the number of cases."""
+    from pipeline.runs import window_run
+
+    one = window_run(config, "flyoff_n1000", "dt")
+    config["window"]["flyoff_n"] = list(range(100, 10_100))
+    refused(config, "window.flyoff_n has 10000 entries; allowed: at most 100", key="window.flyoff_n")
+    assert window_run(config, "flyoff_n1000", "dt") == one
+    schema = yaml.safe_load((ROOT / "config.schema.yaml").read_text())
+
+    def arrays(node):
+        if isinstance(node, dict):
+            if node.get("type") == "array":
+                yield node
+            for v in node.values():
+                yield from arrays(v)
+
+    assert all("maxItems" in a for a in arrays(schema))

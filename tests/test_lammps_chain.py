@@ -15,7 +15,7 @@ pytestmark = pytest.mark.lammps
 
 def test_input_is_commented_and_full_precision(ten_scene):
     text = chain_input("ten_particle", ten_scene, "abc123")
-    assert "config sha256 abc123" in text.splitlines()[0]
+    assert "inputs sha256 abc123" in text.splitlines()[0]
     for block in ("Lattice", "Contact model", "Impact", "Integrator", "Outputs"):
         assert f"# --- {block}" in text
     assert "format float %.16e" in text

@@ -188,7 +188,7 @@ def test_lammps_inputs_cli_refuses_bad_meta(tmp_path):
             {
                 "name": "ten_particle",
                 "spacing": "dt",
-                "config_sha256": "x",
+                "inputs_sha256": "x",
                 "scene": {
                     "n": 10,
                     "k": 1.0,
@@ -297,13 +297,21 @@ def test_a_dry_run_prints_no_schema_warning():
 
 # ---------------------------------------------------------------- 16. names, paths and a bounded check
 
-HOSTILE_NAMES = ["'$(touch pwned) #", "../../../../x", "Bob's", "my fast", "Fast", "a" * 41]
+HOSTILE_NAMES = ["'$(touch pwned) #", "../../../../x", "Bob's", "my fast", "Fast"]
 
 
 @pytest.mark.parametrize("name", HOSTILE_NAMES)
 def test_a_preset_name_must_be_an_identifier(config, name):
     config["presets"][name] = {"omega_dt": 0.01}
     refused(config, "presets: the name", repr(name), "'^[a-z][a-z0-9_]*$'", key="presets")
+
+
+@pytest.mark.parametrize("length", [41, 300])
+def test_a_long_preset_name_is_refused_for_its_length(config, length):
+    """A name too long is refused as too long, not as a non-identifier."""
+    config["presets"]["a" * length] = {"omega_dt": 0.01}
+    text = refused(config, "presets: the name", f"is {length} characters long; allowed: at most 40", key="presets")
+    assert "not an identifier" not in text
 
 
 def test_the_selected_preset_must_be_an_identifier(config):

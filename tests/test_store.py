@@ -50,7 +50,7 @@ def test_store_records_provenance_and_scaled_units(tmp_path, ten_scene):
     write_run_records(run / "records.h5", {"n10_dt": (data, attrs)})
     rec = read_runs(run / "records.h5")["n10_dt"]
     assert rec["attrs"]["lammps_version"].startswith("22 Jul 2025")
-    assert len(rec["attrs"]["input_sha256"]) == 64 and rec["attrs"]["config_sha256"] == "cfg"
+    assert len(rec["attrs"]["input_sha256"]) == 64 and rec["attrs"]["inputs_sha256"] == "cfg"
     assert rec["attrs"]["physical"]["omega"] == 2.0 and rec["attrs"]["physical"]["v0"] == 0.02
     assert rec["attrs"]["cost"]["atom_steps"] == 10 * round(scene["omega_t_end"] / scene["omega_dt"])
     assert attrs["energy_drift"] < 1e-4

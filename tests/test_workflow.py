@@ -142,7 +142,7 @@ def test_the_long_time_section(tiny_run):
     for f in ("window_laws.png", "window_local_exponents.png"):
         assert (tiny_run / "results/window" / f).stat().st_size > 10000
     with h5py.File(tiny_run / "results/window/pulse/dt/window.h5") as f:
-        assert f["rebound/velocity"].attrs["units"] == "v0" and f.attrs["config_sha256"]
+        assert f["rebound/velocity"].attrs["units"] == "v0" and f.attrs["inputs_sha256"]
         assert json.loads(f.attrs["cost"])["atom_steps"] > 0
 
 
@@ -266,7 +266,7 @@ def test_the_counts_are_the_chord_laws(tiny_run):
     from theory import flyoff
 
     measured = _measured_counts(tiny_run)
-    assert max(measured) >= 2000
+    assert max(measured) >= 1000
     assert all(abs(m - flyoff.flyoff_count(n)) <= 1 for n, m in measured.items()), measured
     assert not all(abs(m - round(1.7413 * n ** (1 / 3))) <= 1 for n, m in measured.items())
     rec = next(

@@ -247,9 +247,13 @@ def rounding(entry: dict):
     return 0.5 * 10.0 ** (exp - (entry["significant"] - 1))
 
 
-def compute(entry: dict):
-    """The theory value of one claim (a float or a list of floats)."""
-    return THEORY[entry["theory"]](**entry.get("args", {}))
+def compute(entry: dict, **scene_args):
+    """The theory value of one claim (a float or a list of floats): at the paper's ``args``, or with
+    the arguments its ``scene_args`` names set by the scene that measures it."""
+    unknown = set(scene_args) - set(entry.get("scene_args", {}))
+    if unknown:
+        raise KeyError(f"claim {entry['id']}: no scene argument {sorted(unknown)}")
+    return THEORY[entry["theory"]](**{**entry.get("args", {}), **scene_args})
 
 
 def agrees(entry: dict, value) -> bool:

@@ -1,0 +1,153 @@
+"""Before Snakemake builds its DAG (``make run``): the config checked as the workflow does, then
+every stored file of the work directory verified, and each one that fails removed and named, so
+that one Snakemake run rebuilds all of it.
+
+Snakemake rebuilds a missing file but believes one that is present and up to date.  A stored file
+is believed here only when it is what its place says it is:
+
+- a records file or window record: readable, every dataset and attribute matching its sha256, and
+  holding exactly the runs the current config gives for its place (their inputs' sha256,
+  pipeline.runs.inputs_hash): a file copied from another place, spacing or config fails;
+- a JSON output (verdicts, scene verdicts, the window's series, the energy, the laws, the tradeoff):
+  it parses;
+- a dump and its log that the store job will read (its records file is missing or older): whole,
+  every frame and step its input asks for (the store job's own check).
+
+``python -m pipeline.verify CONFIG WORKDIR [--preset P]``: exit 0 after naming what it removed,
+2 on a config the workflow refuses (nothing is removed then).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from .config import ConfigError, check_config, load_config_file
+from .runs import expected_records, expected_tradeoff, run_scene, window_cases, window_run
+from .scenes import SPACINGS, chain_lengths
+
+#: The JSON outputs under results/ that later jobs and the report read.
+JSON_OUTPUTS = (
+    "verdicts.json",
+    "limits/laws.json",
+    "window/asymptotics.json",
+    "similarity/energy.json",
+    "tradeoff.json",
+    "tradeoff_verdicts.json",
+)
+
+
+def stored_records(config: dict) -> list[tuple[str, str, dict]]:
+    """(path relative to the work directory, "records" or "window", {group: inputs_sha256}) of every
+    HDF5 file the config's runs store."""
+    out = [
+        (f"results/{scene}/records_{sp}.h5", "records", expected_records(config, scene, sp))
+        for scene in sorted(config["scenes"])
+        for sp in SPACINGS
+    ]
+    out += [
+        (f"results/tradeoff/{case}/records.h5", "records", expected_tradeoff(config, case))
+        for case in sorted(config.get("tradeoff", {}).get("cases", {}))
+    ]
+    out += [
+        (f"results/window/{case}/{sp}/window.h5", "window", {"": window_run(config, case, sp)["inputs_sha256"]})
+        for case in window_cases(config)
+        for sp in SPACINGS
+    ]
+    return out
+
+
+def _records_problem(path: Path, kind: str, expect: dict) -> str:
+    from analysis.store import CorruptRecordError, read_runs, read_window
+
+    try:
+        read_window(path, expect) if kind == "window" else read_runs(path, expect)
+    except CorruptRecordError as e:
+        return str(e).removeprefix(f"{path}: ")
+    return ""
+
+
+def _json_problem(path: Path) -> str:
+    try:
+        json.loads(path.read_text())
+    except (ValueError, UnicodeDecodeError) as e:
+        return f"not valid JSON ({e}): a file cut short or damaged"
+    return ""
+
+
+def _dump_problem(run_dir: Path, config: dict, scene: str, n: int, spacing: str) -> str:
+    """The store job's own check of a run's dump and log (analysis.store.run_record)."""
+    from analysis.binary_dump import BinaryDumpError
+    from analysis.store import IncompleteRunError, run_record
+
+    meta = run_scene(config, scene, n, spacing)
+    dump = next((p for p in (run_dir / "chain.bin", run_dir / "chain.dump") if p.exists()), None)
+    if dump is None or not (run_dir / "lammps.log").exists() or not (run_dir / "chain.in").exists():
+        return ""
+    try:
+        run_record(dump, run_dir / "lammps.log", run_dir / "chain.in", scene, meta["scene"], meta["inputs_sha256"])
+    except (IncompleteRunError, BinaryDumpError, ValueError, OSError) as e:
+        return str(e).replace(f"{dump}: ", "")
+    return ""
+
+
+def verify(config: dict, workdir: Path) -> list[str]:
+    """Remove every stored file of ``workdir`` that fails its check; one line per file removed."""
+    workdir = Path(workdir)
+    removed = []
+
+    def drop(paths: list[Path], why: str) -> None:
+        for p in paths:
+            p.unlink(missing_ok=True)
+        names = " and ".join(str(p.relative_to(workdir)) for p in paths)
+        removed.append(f"{names}: {why}; removed, so that this run rebuilds it")
+
+    for rel, kind, expect in stored_records(config):
+        path = workdir / rel
+        if path.exists() and (why := _records_problem(path, kind, expect)):
+            drop([path], why)
+    jsons = [workdir / "results" / rel for rel in JSON_OUTPUTS]
+    jsons += [workdir / f"results/{scene}/verdicts.json" for scene in sorted(config["scenes"])]
+    for path in jsons:
+        if path.exists() and (why := _json_problem(path)):
+            drop([path], why)
+    for scene in sorted(config["scenes"]):
+        for sp in SPACINGS:
+            records = workdir / f"results/{scene}/records_{sp}.h5"
+            for n in chain_lengths(config["scenes"][scene]):
+                run_dir = workdir / f"results/{scene}/n{n}/{sp}"
+                dumps = [p for p in (run_dir / "chain.bin", run_dir / "chain.dump") if p.exists()]
+                newer = records.exists() and all(records.stat().st_mtime >= p.stat().st_mtime for p in dumps)
+                if dumps and not newer and (why := _dump_problem(run_dir, config, scene, n, sp)):
+                    drop([*dumps, run_dir / "lammps.log"], why)
+    return removed
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m pipeline.verify", description=__doc__.split("\n\n")[0])
+    p.add_argument("config", type=Path, help="the config file the run will use")
+    p.add_argument("workdir", type=Path, help="the work directory (where results/ is)")
+    p.add_argument("--preset", help="the preset the run selects (as --config preset=P)")
+    a = p.parse_args(argv)
+    try:
+        config = load_config_file(a.config)
+        if a.preset is not None:
+            config = {**config, "preset": a.preset}
+        check_config(config)
+    except ConfigError as e:
+        print(f"python -m pipeline.verify: {e}", file=sys.stderr)
+        return 2
+    from tools.stale_lock import running_here
+
+    if a.workdir.is_dir() and running_here(a.workdir.resolve()):
+        print(f"python -m pipeline.verify: a Snakemake is running in {a.workdir}: its files are left alone")
+    elif a.workdir.is_dir():
+        for line in verify(config, a.workdir):
+            print(f"python -m pipeline.verify: {line}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,180 @@
+"""Provenance that is checked: every stored file carries the identity of the run that made it (the
+sha256 of that run's inputs alone), a job's parameters hold only its run, and one `make run`
+verifies every stored file before Snakemake builds its DAG, so that it rebuilds what fails."""
+
+import copy
+import json
+import shutil
+
+import h5py
+import numpy as np
+import pytest
+import yaml
+
+from tests.conftest import ROOT, make, snakemake, tiny_config
+
+pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
+
+
+def _runs_of(config: dict) -> dict:
+    """Every run of a config with its identity: scene runs, window runs and tradeoff runs."""
+    from pipeline.runs import run_scene, tradeoff_run, window_cases, window_run
+    from pipeline.scenes import SPACINGS, chain_lengths
+
+    out = {}
+    for scene in config["scenes"]:
+        for n in chain_lengths(config["scenes"][scene]):
+            for sp in SPACINGS:
+                out[f"{scene}/n{n}/{sp}"] = run_scene(config, scene, n, sp)["inputs_sha256"]
+    for case in window_cases(config):
+        for sp in SPACINGS:
+            out[f"window/{case}/{sp}"] = window_run(config, case, sp)["inputs_sha256"]
+    for case in config["tradeoff"]["cases"]:
+        for odt in config["tradeoff"]["omega_dts"]:
+            out[f"tradeoff/{case}/{odt}"] = tradeoff_run(config, case, odt)["inputs_sha256"]
+    return out
+
+
+def test_a_runs_identity_is_its_inputs_alone():
+    """A why or an x- key changes no run; a scene's physics changes that scene's runs and no other."""
+    base = tiny_config()
+    before = _runs_of(base)
+    words = copy.deepcopy(base)
+    words["scenes"]["pulse"]["why"] = "another reason"
+    words["window"]["why"] = "another reason"
+    words["x-note"] = {"anything": 1}
+    assert _runs_of(words) == before
+    physics = copy.deepcopy(base)
+    physics["scenes"]["pulse"]["k"] = 4.0
+    after = _runs_of(physics)
+    changed = {key for key in before if before[key] != after[key]}
+    assert changed and all(key.startswith("pulse/") for key in changed)
+
+
+def test_a_cosmetic_edit_plans_no_job_and_a_why_only_the_report(tiny_copy):
+    cfg = yaml.safe_load((tiny_copy / "tiny.yaml").read_text())
+    cfg["x-comment"] = {"note": "a key for anchors and notes"}
+    (tiny_copy / "x.yaml").write_text(yaml.safe_dump(cfg))
+    r = snakemake(tiny_copy, tiny_copy / "x.yaml", "-n")
+    assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr, r.stdout[-2000:]
+    cfg["scenes"]["flyoff"]["why"] = "a new reason"
+    (tiny_copy / "why.yaml").write_text(yaml.safe_dump(cfg))
+    r = snakemake(tiny_copy, tiny_copy / "why.yaml", "-n", "--quiet", "rules")
+    assert r.returncode == 0, r.stderr[-2000:]
+    planned = [line.split()[0] for line in r.stdout.splitlines() if line.strip() and line.split()[-1].isdigit()]
+    assert {p for p in planned if p not in ("job", "total", "all")} == {"report"}, r.stdout
+
+
+def _rewrite_with_identity(path, identity: str) -> None:
+    """The records file rewritten as a run of another config would have made it: valid checksums,
+    its runs' inputs_sha256 another's."""
+    from analysis.store import read_runs, write_run_records
+
+    runs = read_runs(path)
+    rewritten = {}
+    for name, rec in runs.items():
+        data = {k: rec[k] for k in ("time", "displacement", "velocity")}
+        if rec["thermo"]:
+            data["thermo"] = rec["thermo"]
+        rewritten[name] = (data, {**rec["attrs"], "inputs_sha256": identity})
+    write_run_records(path, rewritten)
+
+
+def numbers(work) -> dict:
+    return {
+        r["claim"]: {k: v for k, v in r.items() if k != "cost"}
+        for r in json.loads((work / "results/verdicts.json").read_text())
+    }
+
+
+def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project):
+    """A window record in the wrong place, a records file of one spacing over the other, a records
+    file of another config, a flipped bit, verdicts.json cut short and a dump cut short (its records
+    file gone): one make run names each, removes it and rebuilds all, with the clean run's verdicts."""
+    before = numbers(tiny_copy)
+    res = tiny_copy / "results"
+    shutil.copy2(res / "window/flyoff_n100/dt/window.h5", res / "window/flyoff_n300/dt/window.h5")
+    shutil.copy2(res / "flyoff/records_dt.h5", res / "flyoff/records_2dt.h5")
+    _rewrite_with_identity(res / "ten_particle/records_dt.h5", "0" * 64)
+    with h5py.File(res / "short_chains/records_dt.h5", "r+") as f:
+        ds = f["n7_dt/velocity"]
+        ds[1, 1] = np.nextafter(ds[1, 1], 1.0)  # one digit in the 16th place, its sha256 unchanged
+    verdicts = res / "verdicts.json"
+    verdicts.write_text(verdicts.read_text()[:500])
+    dump = res / "pulse/n140/2dt/chain.bin"
+    dump.write_bytes(dump.read_bytes()[:-1000])
+    (res / "pulse/records_2dt.h5").unlink()
+    r = make(tiny_project, "run", f"CONFIG={tiny_copy / 'tiny.yaml'}", f"WORKDIR={tiny_copy}")
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    for damaged, why in (
+        ("window/flyoff_n300/dt/window.h5", "made from other inputs"),
+        ("flyoff/records_2dt.h5", "holds the runs"),
+        ("ten_particle/records_dt.h5", "made from other inputs"),
+        ("short_chains/records_dt.h5", "does not match its checksum"),
+        ("verdicts.json", "not valid JSON"),
+        ("pulse/n140/2dt/chain.bin", "cut inside frame"),
+    ):
+        assert f"results/{damaged}" in out and why in out, (damaged, out[-4000:])
+        assert (res / damaged).exists(), f"{damaged} was removed and not made again"
+    assert numbers(tiny_copy) == before
+
+
+def test_a_job_refuses_a_record_of_another_place_without_the_preflight(tiny_copy):
+    """Snakemake run directly (no make run): the job that reads a window record copied from another
+    case names it and removes it; the next run rebuilds it."""
+    res = tiny_copy / "results"
+    target = res / "window/flyoff_n300/2dt/window.h5"
+    shutil.copy2(res / "window/flyoff_n1000/2dt/window.h5", target)
+    (res / "window/asymptotics.json").unlink()
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "results/window/asymptotics.json")
+    assert r.returncode != 0 and "flyoff_n300/2dt/window.h5" in r.stdout + r.stderr and not target.exists()
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "results/window/asymptotics.json")
+    assert r.returncode == 0 and target.exists(), r.stderr[-2000:]
+
+
+@pytest.mark.parametrize(
+    "name, text, fragment",
+    [
+        ("yte.yaml", '__use_yte__: true\npreset: ?__import__("os").system("touch {hit}") and "standard"\n', "YTE"),
+        ("dup.conf", "preset: standard\npreset: fast\n", "appears twice"),
+        ("dup.YAML", "preset: standard\npreset: fast\n", "appears twice"),
+        ("latin.yaml", b"preset: caf\xe9\n", "not UTF-8"),
+    ],
+)
+def test_make_run_refuses_a_config_before_snakemake_reads_it(tmp_path, name, text, fragment):
+    hit = tmp_path / "hit"
+    path = tmp_path / name
+    if isinstance(text, bytes):
+        path.write_bytes(text)
+    else:
+        path.write_text(text.format(hit=hit))
+    r = make(ROOT, "run", f"CONFIG={path}", f"WORKDIR={tmp_path}")
+    err = r.stdout + r.stderr
+    assert r.returncode != 0 and fragment in err and str(path) in err and "Traceback" not in err, err[-2000:]
+    assert not hit.exists() and not (tmp_path / ".snakemake").exists()
+
+
+@pytest.mark.parametrize("what", ["missing", "directory"])
+def test_a_missing_or_directory_config_is_one_line(tmp_path, what):
+    path = tmp_path / "cfg.yaml"
+    if what == "directory":
+        path.mkdir()
+    r = make(ROOT, "run", f"CONFIG={path}", f"WORKDIR={tmp_path}")
+    err = r.stderr
+    assert r.returncode != 0 and str(path) in err and "Traceback" not in err
+    assert ("no such file" if what == "missing" else "a directory") in err
+
+
+def test_an_empty_mapping_override_is_refused(tmp_path):
+    import subprocess
+
+    from tests.conftest import BIN
+
+    (tmp_path / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
+    args = [str(BIN / "snakemake"), "-n", "--cores", "1", "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path)]
+    r = subprocess.run(
+        [*args, "--configfile", str(tmp_path / "tiny.yaml"), "--config", "scenes={}"], capture_output=True, text=True
+    )
+    err = r.stdout + r.stderr
+    assert r.returncode != 0 and "--config scenes={}" in err and "Traceback" not in err, err[-2000:]
