@@ -79,6 +79,10 @@ def check_provenance(path, found: dict[str, str], expected: dict[str, str] | Non
     stale = [g for g in expected if found[g] != expected[g]]
     if stale:
         g = stale[0]
+        if found[g] is None:
+            raise CorruptRecordError(
+                path, f"{'run ' + g if g else 'its run'} carries no inputs sha256 (a file of an older workflow)"
+            )
         raise CorruptRecordError(
             path,
             f"{'run ' + g if g else 'its run'} was made from other inputs (inputs sha256 {str(found[g])[:12]}...) "

@@ -64,7 +64,7 @@ class VerdictRecord(TypedDict, total=False):
     #: a law's similarity-pulse prediction (theory.similarity): value, uncertainty (3 sigma), sigma,
     #: energy, energy_uncertainty, energy_source, law, agrees, combined_uncertainty, note
     similarity: dict
-    classes: list  #: the decision table's classes of the record (analysis.decisions.classify)
+    classes: dict  #: the decision table's classes of the record (analysis.decisions.classify)
     note: str  #: the decision table's sentence, then where a law's numbers stand
 
 
@@ -228,7 +228,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
         "at_paper_range": {
             "value": scene_record["simulation"],
             "value_2dt": scene_record.get("simulation_2dt"),
-            "uncertainty": 3 * scene_record["uncertainty"],
+            "uncertainty": limits.COVERAGE * scene_record["uncertainty"],
             "range": scene_record.get("fit_range", ""),
             "verdict": scene_record["verdict"],
             "tolerance": scene_record["tolerance"],

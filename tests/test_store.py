@@ -66,3 +66,34 @@ def test_a_diverging_run_is_refused(tmp_path, ten_scene):
     run = run_chain(tmp_path, scene)
     with pytest.raises(DivergedRunError, match="diverged"):
         run_record(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", scene, "cfg")
+
+
+def test_a_failed_write_names_its_file_and_leaves_no_temporary(tmp_path):
+    """A write that fails (here: its directory cannot hold the file) names the file and the OS's
+    reason, and no .tmp outlives it: for the JSON outputs and for the HDF5 records alike."""
+    from analysis.files import write_json
+
+    blocked = tmp_path / "blocked"
+    blocked.mkdir()
+    (blocked / "out.json").mkdir()  # a directory in the file's place: the final rename fails
+    with pytest.raises(OSError, match=r"could not write .*out\.json"):
+        write_json(blocked / "out.json", {"a": 1})
+    data = {"time": np.zeros(2), "displacement": np.zeros((2, 2)), "velocity": np.ones((2, 2))}
+    (blocked / "r.h5").mkdir()
+    with pytest.raises(OSError, match=r"could not write .*r\.h5"):
+        write_run_records(blocked / "r.h5", {"n2_dt": (data, {"scene": {"n": 2}})})
+    assert not list(blocked.glob("*.tmp"))
+
+
+def test_a_record_of_other_runs_is_refused_naming_what_it_holds(tmp_path):
+    """check_provenance: a records file whose groups or inputs differ from what its place expects."""
+    from analysis.store import CorruptRecordError
+
+    data = {"time": np.zeros(2), "displacement": np.zeros((2, 2)), "velocity": np.ones((2, 2))}
+    path = tmp_path / "records_2dt.h5"
+    write_run_records(path, {"n2_dt": (data, {"scene": {"n": 2}, "inputs_sha256": "a" * 64})})
+    assert read_runs(path, {"n2_dt": "a" * 64})
+    with pytest.raises(CorruptRecordError, match="holds the runs"):
+        read_runs(path, {"n2_2dt": "a" * 64})
+    with pytest.raises(CorruptRecordError, match="made from other inputs"):
+        read_runs(path, {"n2_dt": "b" * 64})
