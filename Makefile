@@ -64,9 +64,11 @@ tradeoff: $(STAMP)
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" tradeoff tradeoff_verdicts --configfile "$(CONFIG)"
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --forcerun report --configfile "$(CONFIG)"
 
-# The HTML report of the last run (figures and provenance), after make run.
+# The HTML report of the results (figures and provenance), brought up to date first: a result that
+# the check removed, or one a later edit made stale, is rebuilt before the report reads it.
 report: $(STAMP)
 	$(VERIFY) "$(CONFIG)" "$(WORKDIR)"
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
 	$(BIN)/snakemake --cores 1 -d "$(WORKDIR)" --report "$$(realpath "$(WORKDIR)")/results/report.html" --configfile "$(CONFIG)"
 
 # On every core (pytest-xdist): the tiny workflow is made once for all workers, and the tests
