@@ -20,8 +20,10 @@ from analysis.figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_cl
 from analysis.steps import FINE
 from pipeline.config import ConfigError, check_config, check_config_files, lammps_command, override_problems
 from pipeline.runs import (
-    expected_records,
+    expected_scene,
     expected_tradeoff,
+    expected_windows,
+    records_path,
     inside_workdir,
     run_scene,
     tradeoff_run,

@@ -256,10 +256,13 @@ def cmd_asymptotics(a) -> None:
     """The laws' series, free fits and window figures from the window runs (rule asymptotics)."""
     from .asymptotics import analyse, read_runs
     from .files import write_json
+    from .identity import KEY, inputs_hash
     from .plot import window_figures
 
     energy = json.loads(a.energy.read_text()) if a.energy else None
     result = analyse(*read_runs(a.runs, a.expect), energy)
+    if a.expect is not None:
+        result[KEY] = inputs_hash(a.expect)
     window_figures(result, a.outdir)
     write_json(a.out_json, result)
 

@@ -19,6 +19,7 @@ import numpy as np
 from theory import pulse, registry
 
 from . import chord
+from .identity import KEY, inputs_hash
 from .limits import COVERAGE
 from .observables import EDGE_FRACTIONS, OBSERVABLES, Measured, edge_coefficients, law_series, value_of
 from .steps import COARSE, FINE, richardson, richardson_error
@@ -150,6 +151,8 @@ def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None, ex
             r["exact_counts"] = chord.exact_counts(runs[FINE])
         if e.get("similarity") == "chord_velocities":
             r["flyoff"] = chord.flyoff_record(runs[FINE])
+        if expect is not None:
+            r[KEY] = inputs_hash(expect)
         records.append(r)
     return records
 

@@ -65,6 +65,8 @@ class VerdictRecord(TypedDict, total=False):
     #: energy, energy_uncertainty, energy_source, law, agrees, combined_uncertainty, note
     similarity: dict
     classes: dict  #: the decision table's classes of the record (analysis.decisions.classify)
+    #: the identity of the scene's runs it was measured on (analysis.identity; pipeline.verify checks it)
+    inputs_sha256: str
     note: str  #: the decision table's sentence, then where a law's numbers stand
 
 
@@ -223,6 +225,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
         "verdict": "pass" if ok else "fail",
         "units": scene_record["units"],
         "cost": scene_record["cost"],
+        **({"inputs_sha256": scene_record["inputs_sha256"]} if "inputs_sha256" in scene_record else {}),
         **hsj,
         **({"thresholds": scene_record["thresholds"]} if "thresholds" in scene_record else {}),
         "at_paper_range": {

@@ -4,27 +4,21 @@ the JSON a rule hands to its job (lammps_inputs writes the input, the window run
 
 from __future__ import annotations
 
-import hashlib
-import json
 import math
 from pathlib import Path
 
 import numpy as np
 
+from analysis.identity import inputs_hash
+
 from .scenes import SPACINGS, chain_lengths, run_length
 
 
-def inputs_hash(run: dict) -> str:
-    """sha256 of a run's inputs in canonical JSON (everything but the hash itself): its identity.
-    A job's parameters are its run and nothing else of the config, so an edit reruns exactly the
-    jobs whose inputs it changes, and a stored file is checked against the run it claims."""
-    return hashlib.sha256(
-        json.dumps({k: v for k, v in run.items() if k != "inputs_sha256"}, sort_keys=True).encode()
-    ).hexdigest()
-
-
 def with_identity(run: dict) -> dict:
-    """The run with its identity, ``inputs_sha256`` (inputs_hash)."""
+    """The run with its identity, ``inputs_sha256``: the sha256 of its inputs alone
+    (analysis.identity.inputs_hash).  A job's parameters are its run and nothing else of the
+    config, so an edit reruns exactly the jobs whose inputs it changes, and a stored file is
+    checked against the run it claims."""
     return {**run, "inputs_sha256": inputs_hash(run)}
 
 
@@ -122,6 +116,32 @@ def expected_records(config: dict, scene: str, spacing: str) -> dict[str, str]:
 def expected_tradeoff(config: dict, case: str) -> dict[str, str]:
     """{group: inputs_sha256} of a tradeoff case's records file: one group per step, dt{omega_dt}."""
     return {f"dt{odt:g}": tradeoff_run(config, case, odt)["inputs_sha256"] for odt in config["tradeoff"]["omega_dts"]}
+
+
+def records_path(scene: str, spacing: str) -> str:
+    """The records file of a scene's runs at one spacing, relative to the work directory."""
+    return f"results/{scene}/records_{spacing}.h5"
+
+
+def expected_scene(config: dict, scene: str, spacings=SPACINGS) -> dict[str, dict[str, str]]:
+    """The provenance of a scene's records files, {path: {group: inputs_sha256}}: what a job that
+    reads them checks (analysis.store.check_provenance); its inputs_hash is the identity of what the
+    job writes from them.  Only the scene's own runs enter it."""
+    return {records_path(scene, sp): expected_records(config, scene, sp) for sp in spacings}
+
+
+def window_path(case: str, spacing: str) -> str:
+    """The record of one moving-window run, relative to the work directory."""
+    return f"results/window/{case}/{spacing}/window.h5"
+
+
+def expected_windows(config: dict) -> dict[str, dict[str, str]]:
+    """The provenance of every window record, {path: {"": inputs_sha256}}."""
+    return {
+        window_path(case, sp): {"": window_run(config, case, sp)["inputs_sha256"]}
+        for case in window_cases(config)
+        for sp in SPACINGS
+    }
 
 
 def inside_workdir(path: str, workdir: Path | None = None) -> str:

@@ -9,7 +9,8 @@ is believed here only when it is what its place says it is:
   holding exactly the runs the current config gives for its place (their inputs' sha256,
   pipeline.runs.inputs_hash): a file copied from another place, spacing or config fails;
 - a JSON output (verdicts, scene verdicts, the window's series, the energy, the laws, the tradeoff):
-  it parses;
+  it parses, and the verdicts and the window's series carry the identity of the runs the config
+  gives (analysis.identity: each record its scene's), the energy the config's exact chain;
 - a dump and its log that the store job will read (its records file is missing or older): whole,
   every frame and step its input asks for (the store job's own check).
 
@@ -24,8 +25,19 @@ import json
 import sys
 from pathlib import Path
 
+from analysis.identity import KEY, inputs_hash
+from theory.similarity import DEFAULT_ENERGY_CHAIN as ENERGY_CHAIN
+
 from .config import ConfigError, check_config, load_config_file
-from .runs import expected_records, expected_tradeoff, run_scene, window_cases, window_run
+from .runs import (
+    expected_records,
+    expected_scene,
+    expected_tradeoff,
+    expected_windows,
+    run_scene,
+    window_cases,
+    window_run,
+)
 from .scenes import SPACINGS, chain_lengths
 
 #: The JSON outputs under results/ that later jobs and the report read.
@@ -69,12 +81,43 @@ def _records_problem(path: Path, kind: str, expect: dict) -> str:
     return ""
 
 
-def _json_problem(path: Path) -> str:
+def _json_problem(path: Path, identity=None) -> str:
+    """Why a JSON output is not to be believed: it does not parse, or it was made from other runs
+    than the config gives (``identity``: a function of the parsed file giving its problem)."""
     try:
-        json.loads(path.read_text())
+        content = json.loads(path.read_text())
     except (ValueError, UnicodeDecodeError) as e:
         return f"not valid JSON ({e}): a file cut short or damaged"
-    return ""
+    return identity(content) if identity else ""
+
+
+def _identity_check(expected: str | dict):
+    """A check of a JSON output's identity: a records list whose every record carries ``expected``
+    (a scene's; for verdicts.json, {scene: identity}), or a mapping that carries it itself."""
+
+    def want(record: dict) -> str:
+        return expected if isinstance(expected, str) else expected.get(record.get("scene"), "")
+
+    def check(content) -> str:
+        items = content if isinstance(content, list) else [content]
+        for item in items:
+            if not isinstance(item, dict) or item.get(KEY) != want(item):
+                got = item.get(KEY) if isinstance(item, dict) else None
+                return (
+                    f"made from other runs (inputs sha256 {str(got)[:12]}...) than the current config gives "
+                    f"({want(item)[:12] if isinstance(item, dict) else '?'}...): a file of another config or place"
+                )
+        return ""
+
+    return check
+
+
+def _energy_check(chain: int):
+    def check(content) -> str:
+        got = content.get("chain") if isinstance(content, dict) else None
+        return "" if got == chain else f"the energy of the exact {got}-chain, where the config asks for {chain}"
+
+    return check
 
 
 def _dump_problem(run_dir: Path, config: dict, scene: str, n: int, spacing: str) -> str:
@@ -108,10 +151,16 @@ def verify(config: dict, workdir: Path) -> list[str]:
         path = workdir / rel
         if path.exists() and (why := _records_problem(path, kind, expect)):
             drop([path], why)
-    jsons = [workdir / "results" / rel for rel in JSON_OUTPUTS]
-    jsons += [workdir / f"results/{scene}/verdicts.json" for scene in sorted(config["scenes"])]
-    for path in jsons:
-        if path.exists() and (why := _json_problem(path)):
+    scenes = {scene: inputs_hash(expected_scene(config, scene)) for scene in sorted(config["scenes"])}
+    checks = {rel: None for rel in JSON_OUTPUTS}
+    checks["verdicts.json"] = _identity_check(scenes)
+    checks["similarity/energy.json"] = _energy_check(config.get("similarity", {}).get("exact_chain", ENERGY_CHAIN))
+    if window_cases(config):
+        checks["window/asymptotics.json"] = _identity_check(inputs_hash(expected_windows(config)))
+    checks.update({f"{scene}/verdicts.json": _identity_check(identity) for scene, identity in scenes.items()})
+    for rel, identity in checks.items():
+        path = workdir / "results" / rel
+        if path.exists() and (why := _json_problem(path, identity)):
             drop([path], why)
     for scene in sorted(config["scenes"]):
         for sp in SPACINGS:

@@ -38,7 +38,7 @@ rule compare:
         mem_mb=1000,
         cpus_per_task=1,
     params:
-        expect=lambda wc: json.dumps(expected_scene(wc.scene)),
+        expect=lambda wc: json.dumps(expected_scene(config, wc.scene)),
     shell:
         "python -m analysis compare {wildcards.scene:q} {output:q} {input:q} --expect {params.expect:q} > {log:q} 2>&1"
 
@@ -61,7 +61,7 @@ rule plot:
     params:
         caption=lambda wc: f"results/captions/{caption_name(f'{wc.scene}/{wc.figure}.png')}",
         energy=lambda wc, input: ["--energy", input.energy] if input.energy else [],
-        expect=lambda wc: json.dumps(expected_scene(wc.scene, [FINE])),
+        expect=lambda wc: json.dumps(expected_scene(config, wc.scene, [FINE])),
     log:
         "results/{scene}/logs/plot_{figure}.txt",
     benchmark:

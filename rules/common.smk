@@ -18,12 +18,17 @@ def lammps_launcher(wildcards, resources):
 
 # The two steps of every LAMMPS run (scenes and tradeoff alike): write its input from the
 # run's JSON, then run it.  On failure LAMMPS's own message (in lammps.log, an output
-# Snakemake deletes) goes to the rule's log and to the error Snakemake prints.
+# Snakemake deletes) goes to the rule's log and to the error Snakemake prints, with the free space
+# where the run writes (a full disk cuts the log itself).  A run LAMMPS calls finished is checked
+# before the job ends (analysis.run_check: every frame and the log's end), so a cut dump fails
+# its own job.
 LAMMPS_INPUT_SHELL = 'python -m lammps_inputs {params.meta:q} "$(dirname {output.inp:q})" > {log:q} 2>&1'
 SIMULATE_SHELL = (
     'cd "$(dirname {input.inp:q})"'
     ' && {{ {params.lmp:q} -in chain.in -log lammps.log -screen none > "$OLDPWD"/{log:q} 2>&1'
-    ' || {{ tail -n 20 lammps.log 2>/dev/null | tee -a "$OLDPWD"/{log:q} >&2; exit 1; }}; }}'
+    ' || {{ {{ tail -n 20 lammps.log 2>/dev/null; df -h . | tail -n 1; }} | tee -a "$OLDPWD"/{log:q} >&2; exit 1; }}; }}'
+    ' && {{ python -m analysis.run_check . >> "$OLDPWD"/{log:q} 2>&1'
+    ' || {{ tail -n 1 "$OLDPWD"/{log:q} >&2; exit 1; }}; }}'
 )
 
 DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]
@@ -40,28 +45,13 @@ def store_inputs(scene, spacing):
 
 def records(scene, spacing):
     """The records file of a scene's runs at one spacing (analysis.store)."""
-    return f"results/{scene}/records_{spacing}.h5"
+    return records_path(scene, spacing)
 
 
 def scene_runs(scene, spacings=SPACINGS):
     """The records files of a scene at the given spacings: every chain length of each."""
     return [records(scene, sp) for sp in spacings]
 
-
-def expected_scene(scene, spacings=SPACINGS):
-    """The provenance of a scene's records files, {path: {group: inputs_sha256}}: what a job that
-    reads them checks (analysis.store.check_provenance).  Only the scene's own runs enter it, so a
-    job reruns when they change and for nothing else."""
-    return {records(scene, sp): expected_records(config, scene, sp) for sp in spacings}
-
-
-def expected_windows():
-    """The provenance of every window record, {path: {"": inputs_sha256}}."""
-    return {
-        f"results/window/{case}/{sp}/window.h5": {"": window_run(config, case, sp)["inputs_sha256"]}
-        for case in WINDOW_CASES
-        for sp in SPACINGS
-    }
 
 
 TR_CASES = sorted(config["tradeoff"]["cases"]) if "tradeoff" in config else []

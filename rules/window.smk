@@ -28,7 +28,7 @@ rule asymptotics:
         json="results/window/asymptotics.json",
         figures=[report(f"results/window/{f}", category="window") for f in WINDOW_FIGURES],
     params:
-        expect=lambda wc: json.dumps(expected_windows()),
+        expect=lambda wc: json.dumps(expected_windows(config)),
     log:
         "results/window/logs/asymptotics.txt",
     benchmark:

@@ -89,8 +89,9 @@ def numbers(work) -> dict:
 
 def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project):
     """A window record in the wrong place, a records file of one spacing over the other, a records
-    file of another config, a flipped bit, verdicts.json cut short and a dump cut short (its records
-    file gone): one make run names each, removes it and rebuilds all, with the clean run's verdicts."""
+    file of another config, a flipped bit, verdicts.json cut short, a scene's verdicts of another
+    config and a dump cut short (its records file gone): one make run names each, removes it and
+    rebuilds all, with the clean run's verdicts."""
     before = numbers(tiny_copy)
     res = tiny_copy / "results"
     shutil.copy2(res / "window/flyoff_n100/dt/window.h5", res / "window/flyoff_n300/dt/window.h5")
@@ -101,6 +102,8 @@ def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project
         ds[1, 1] = np.nextafter(ds[1, 1], 1.0)  # one digit in the 16th place, its sha256 unchanged
     verdicts = res / "verdicts.json"
     verdicts.write_text(verdicts.read_text()[:500])
+    pulse = res / "pulse/verdicts.json"  # valid JSON, as another config's compare job would write it
+    pulse.write_text(json.dumps([{**r, "inputs_sha256": "0" * 64} for r in json.loads(pulse.read_text())]))
     dump = res / "pulse/n140/2dt/chain.bin"
     dump.write_bytes(dump.read_bytes()[:-1000])
     (res / "pulse/records_2dt.h5").unlink()
@@ -113,6 +116,7 @@ def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project
         ("ten_particle/records_dt.h5", "made from other inputs"),
         ("short_chains/records_dt.h5", "does not match its checksum"),
         ("verdicts.json", "not valid JSON"),
+        ("pulse/verdicts.json", "made from other runs"),
         ("pulse/n140/2dt/chain.bin", "cut inside frame"),
     ):
         assert f"results/{damaged}" in out and why in out, (damaged, out[-4000:])
@@ -183,3 +187,25 @@ def test_an_empty_mapping_override_is_refused(tmp_path):
     )
     err = r.stdout + r.stderr
     assert r.returncode != 0 and "--config scenes={}" in err and "Traceback" not in err, err[-2000:]
+
+
+def test_a_lammps_that_exits_0_with_a_cut_dump_fails_its_own_job(tmp_path):
+    """A LAMMPS (here a wrapper around the real one) that cuts its dump and exits 0: the simulate
+    job checks its run before it ends (analysis.run_check), fails naming the dump, and Snakemake
+    removes it, so that nothing later reads it."""
+    from tests.conftest import lmp
+
+    fake = tmp_path / "cutting_lmp"
+    fake.write_text(
+        "#!/bin/sh\n"
+        f'"{lmp()}" "$@" || exit 1\n'
+        'f=chain.bin; head -c $(( $(wc -c < "$f") - 1000 )) "$f" > "$f.cut" && mv "$f.cut" "$f"\n'
+    )
+    fake.chmod(0o755)
+    cfg = tiny_config()
+    cfg["lammps"]["command"] = str(fake)
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    r = snakemake(tmp_path, tmp_path / "c.yaml", "results/ten_particle/n10/dt/chain.bin")
+    out = r.stdout + r.stderr
+    assert r.returncode != 0 and "cut inside frame" in out and "analysis.run_check" in out, out[-3000:]
+    assert not (tmp_path / "results/ten_particle/n10/dt/chain.bin").exists()
