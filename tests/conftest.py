@@ -192,6 +192,18 @@ def snakemake(workdir, configfile, *extra, cores: int = 2):
     )
 
 
+def with_fake_lammps(tmp_path: Path, script: str, target: str = "results/ten_particle/n10/dt/chain.bin"):
+    """The tiny config's ``target`` made through Snakemake with ``script`` (a shell script) as
+    lammps.command: how a test puts a LAMMPS that fails, or lies, in the workflow's place."""
+    fake = tmp_path / "fake_lmp"
+    fake.write_text(script)
+    fake.chmod(0o755)
+    cfg = tiny_config()
+    cfg["lammps"]["command"] = str(fake)
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    return snakemake(tmp_path, tmp_path / "c.yaml", target)
+
+
 def refused(config, *fragments, key: str | None = None) -> str:
     """check_config refuses ``config`` with a message holding every fragment (key, value, range);
     every problem carries its key, which its sentence names, and ``key`` is among them."""

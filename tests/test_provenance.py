@@ -129,17 +129,29 @@ def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project
     assert numbers(tiny_copy) == before and (res / "report.html").stat().st_size > 100_000
 
 
-def test_a_job_refuses_a_record_of_another_place_without_the_preflight(tiny_copy):
+def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_preflight(tiny_copy):
     """Snakemake run directly (no make run): the job that reads a window record copied from another
-    case names it and removes it; the next run rebuilds it."""
+    case, or one whose seventh digit of a rebound velocity was flipped, names it and removes it;
+    the next run rebuilds it, with the same series."""
+    from tests.test_workflow import _flip
+
     res = tiny_copy / "results"
+    before = json.loads((res / "window/asymptotics.json").read_text())["law_series"]
     target = res / "window/flyoff_n300/2dt/window.h5"
     shutil.copy2(res / "window/flyoff_n1000/2dt/window.h5", target)
+    flipped = res / "window/pulse/dt/window.h5"
+    _flip(flipped, "rebound/velocity", (50,), byte=0, bit=3)
     (res / "window/asymptotics.json").unlink()
-    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "results/window/asymptotics.json")
-    assert r.returncode != 0 and "flyoff_n300/2dt/window.h5" in r.stdout + r.stderr and not target.exists()
-    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "results/window/asymptotics.json")
-    assert r.returncode == 0 and target.exists(), r.stderr[-2000:]
+    out = ""
+    for _ in range(3):  # each refusal stops the job that met it: one damaged file per run at most
+        r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--show-failed-logs", "results/window/asymptotics.json")
+        out += r.stdout + r.stderr
+        if r.returncode == 0:
+            break
+    assert r.returncode == 0 and target.exists() and flipped.exists(), out[-3000:]
+    assert "flyoff_n300/2dt/window.h5: " in out and "made from other inputs" in out
+    assert "pulse/dt/window.h5: " in out and "dataset /rebound/velocity does not match its checksum" in out
+    assert json.loads((res / "window/asymptotics.json").read_text())["law_series"] == before
 
 
 @pytest.mark.parametrize(
@@ -193,19 +205,14 @@ def test_a_lammps_that_exits_0_with_a_cut_dump_fails_its_own_job(tmp_path):
     """A LAMMPS (here a wrapper around the real one) that cuts its dump and exits 0: the simulate
     job checks its run before it ends (analysis.run_check), fails naming the dump, and Snakemake
     removes it, so that nothing later reads it."""
-    from tests.conftest import lmp
+    from tests.conftest import lmp, with_fake_lammps
 
-    fake = tmp_path / "cutting_lmp"
-    fake.write_text(
+    r = with_fake_lammps(
+        tmp_path,
         "#!/bin/sh\n"
         f'"{lmp()}" "$@" || exit 1\n'
-        'f=chain.bin; head -c $(( $(wc -c < "$f") - 1000 )) "$f" > "$f.cut" && mv "$f.cut" "$f"\n'
+        'f=chain.bin; head -c $(( $(wc -c < "$f") - 1000 )) "$f" > "$f.cut" && mv "$f.cut" "$f"\n',
     )
-    fake.chmod(0o755)
-    cfg = tiny_config()
-    cfg["lammps"]["command"] = str(fake)
-    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
-    r = snakemake(tmp_path, tmp_path / "c.yaml", "results/ten_particle/n10/dt/chain.bin")
     out = r.stdout + r.stderr
     assert r.returncode != 0 and "cut inside frame" in out and "analysis.run_check" in out, out[-3000:]
     assert not (tmp_path / "results/ten_particle/n10/dt/chain.bin").exists()

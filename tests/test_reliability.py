@@ -15,7 +15,7 @@ import pytest
 import yaml
 
 from pipeline.config import ConfigError, check_config, load_config
-from tests.conftest import BIN, ROOT, dump_of, refused, run_chain, snakemake, tiny_config
+from tests.conftest import BIN, ROOT, dump_of, refused, run_chain, snakemake, tiny_config, with_fake_lammps
 
 # ---------------------------------------------------------------- 1. sampling is part of the uncertainty
 
@@ -253,17 +253,12 @@ def test_config_override_merges_into_the_default_config(tmp_path):
 
 @pytest.mark.workflow
 def test_lammps_message_reaches_the_rule_log_and_the_error(tmp_path):
-    fake = tmp_path / "fake_lmp"
-    fake.write_text(
+    r = with_fake_lammps(
+        tmp_path,
         "#!/bin/sh\n# like LAMMPS: the error goes to the -log file, nothing to the screen\n"
         'while [ $# -gt 0 ]; do [ "$1" = -log ] && log=$2; shift; done\n'
-        "echo 'ERROR: Lost atoms: original 10 current 9 (fake)' > \"$log\"; exit 1\n"
+        "echo 'ERROR: Lost atoms: original 10 current 9 (fake)' > \"$log\"; exit 1\n",
     )
-    fake.chmod(0o755)
-    cfg = tiny_config()
-    cfg["lammps"]["command"] = str(fake)
-    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
-    r = snakemake(tmp_path, tmp_path / "c.yaml", "results/ten_particle/n10/dt/chain.bin")
     assert r.returncode != 0 and "ERROR: Lost atoms" in r.stdout + r.stderr
     assert "ERROR: Lost atoms" in (tmp_path / "results/ten_particle/n10/dt/logs/simulate.txt").read_text()
 

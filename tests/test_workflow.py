@@ -360,40 +360,6 @@ def _flip(path: Path, dataset: str, index: tuple, byte: int, bit: int) -> float:
     return before
 
 
-def test_a_flipped_bit_or_a_cut_dump_is_named_removed_and_rebuilt(tiny_copy):
-    """The probe's damages, all at once: one exponent bit of a velocity at the crest in a pulse
-    records file, one mantissa bit of a rebound velocity in window.h5 (the seventh digit), and a dump
-    cut by 1000 bytes.  The run that reads them fails naming each and removes it (the dump with
-    its log, so that LAMMPS runs again); the next run rebuilds all, with the same verdicts."""
-    before = numbers(tiny_copy)
-    run_h5 = tiny_copy / "results/pulse/records_dt.h5"
-    with h5py.File(run_h5) as f:
-        k = int(np.argmin(np.abs(f["n140_dt/time"][()] - 70.0)))
-        crest = int(np.argmax(f["n140_dt/velocity"][k]))
-    _flip(run_h5, "n140_dt/velocity", (k, crest), byte=6, bit=4)
-    window_h5 = tiny_copy / "results/window/pulse/dt/window.h5"
-    _flip(window_h5, "rebound/velocity", (500,), byte=0, bit=3)
-    dump = tiny_copy / "results/ten_particle/n10/dt/chain.bin"
-    dump.write_bytes(dump.read_bytes()[:-1000])
-    # A removed record can race with a job about to read it (Snakemake then stops the whole run:
-    # "missing files"), so the damages may take more than one run to be named; none may pass.
-    out, runs = "", 0
-    while runs < 4:
-        r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--keep-going", "--show-failed-logs")
-        out, runs = out + r.stdout + r.stderr, runs + 1
-        if r.returncode == 0:
-            break
-    assert r.returncode == 0 and runs >= 2, out[-3000:]
-    for damaged, why in (
-        (run_h5, "dataset /n140_dt/velocity does not match its checksum"),
-        (window_h5, "dataset /rebound/velocity does not match its checksum"),
-        (dump, "so that the next run simulates it again"),
-    ):
-        assert f"{damaged.relative_to(tiny_copy)}: " in out and why in out, (damaged, out[-3000:])
-        assert damaged.exists(), f"{damaged} was removed and not made again"
-    assert numbers(tiny_copy) == before
-
-
 def test_a_failing_run_keeps_earlier_results(tiny_copy, tmp_path):
     """A LAMMPS failure fails its rule; the verdicts already computed stay as they were."""
     before = (tiny_copy / "results/verdicts.json").read_text()
