@@ -122,11 +122,6 @@ def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project
         assert f"results/{damaged}" in out and why in out, (damaged, out[-4000:])
         assert (res / damaged).exists(), f"{damaged} was removed and not made again"
     assert numbers(tiny_copy) == before
-    # make report on a cut verdicts.json: the result is rebuilt before the report reads it.
-    verdicts.write_text(verdicts.read_text()[:500])
-    r = make(tiny_project, "report", f"CONFIG={tiny_copy / 'tiny.yaml'}", f"WORKDIR={tiny_copy}")
-    assert r.returncode == 0 and "results/verdicts.json: not valid JSON" in r.stderr, r.stderr[-3000:]
-    assert numbers(tiny_copy) == before and (res / "report.html").stat().st_size > 100_000
 
 
 def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_preflight(tiny_copy):

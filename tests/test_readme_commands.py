@@ -3,6 +3,7 @@ needed, as a dry run where one shows enough (the long preset, the SLURM profiles
 targets that CI runs for real).  A README command no rule here knows fails the test: this
 is the guard for every future README change."""
 
+import json
 import os
 import re
 import shlex
@@ -90,11 +91,17 @@ def test_every_readme_command_runs(cmd, work):
     command makes is checked where it is new (the copy starts from a finished make run)."""
     report = work / "main/results/report.html"
     assert not report.exists()  # the shared build makes no report.html: make report must
+    verdicts = work / "main/results/verdicts.json"
+    if cmd == "make report":  # and on a verdicts.json cut short it rebuilds it first, not a stale report
+        clean = verdicts.read_text()
+        verdicts.write_text(clean[:500])
     args, how = how_to_run(cmd, work)
     r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, f"{cmd} ({how}: {' '.join(args)}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
     if cmd == "make report":
-        assert report.stat().st_size > 100_000
+        assert report.stat().st_size > 100_000 and "results/verdicts.json: not valid JSON" in r.stderr
+        strip = lambda text: [{k: v for k, v in x.items() if k != "cost"} for x in json.loads(text)]  # noqa: E731
+        assert strip(verdicts.read_text()) == strip(clean)
     if cmd == "make tradeoff":
         assert (work / "main/results/tradeoff_verdicts.json").exists()
     if cmd == "make clean":
