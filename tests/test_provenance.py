@@ -92,21 +92,23 @@ def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project
     file of another config, a flipped bit, verdicts.json cut short, a scene's verdicts of another
     config and a dump cut short (its records file gone): one make run names each, removes it and
     rebuilds all, with the clean run's verdicts."""
+    # The damages sit in the cheapest scenes to rebuild (the ten-particle chain, the fly-off chains,
+    # one window run): each kind once, in a file of its own.
     before = numbers(tiny_copy)
     res = tiny_copy / "results"
     shutil.copy2(res / "window/flyoff_n100/dt/window.h5", res / "window/flyoff_n300/dt/window.h5")
     shutil.copy2(res / "flyoff/records_dt.h5", res / "flyoff/records_2dt.h5")
     _rewrite_with_identity(res / "ten_particle/records_dt.h5", "0" * 64)
-    with h5py.File(res / "short_chains/records_dt.h5", "r+") as f:
-        ds = f["n7_dt/velocity"]
-        ds[1, 1] = np.nextafter(ds[1, 1], 1.0)  # one digit in the 16th place, its sha256 unchanged
+    with h5py.File(res / "flyoff/records_dt.h5", "r+") as f:
+        ds = f["n50_dt/velocity"]
+        ds[-1, -1] = np.nextafter(ds[-1, -1], 2.0)  # one digit in the 16th place, its sha256 unchanged
     verdicts = res / "verdicts.json"
     verdicts.write_text(verdicts.read_text()[:500])
-    pulse = res / "pulse/verdicts.json"  # valid JSON, as another config's compare job would write it
-    pulse.write_text(json.dumps([{**r, "inputs_sha256": "0" * 64} for r in json.loads(pulse.read_text())]))
-    dump = res / "pulse/n140/2dt/chain.bin"
+    scene = res / "ten_particle/verdicts.json"  # valid JSON, as another config's compare job would write it
+    scene.write_text(json.dumps([{**r, "inputs_sha256": "0" * 64} for r in json.loads(scene.read_text())]))
+    dump = res / "ten_particle/n10/2dt/chain.bin"
     dump.write_bytes(dump.read_bytes()[:-1000])
-    (res / "pulse/records_2dt.h5").unlink()
+    (res / "ten_particle/records_2dt.h5").unlink()
     r = make(tiny_project, "run", f"CONFIG={tiny_copy / 'tiny.yaml'}", f"WORKDIR={tiny_copy}")
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
@@ -114,10 +116,10 @@ def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project
         ("window/flyoff_n300/dt/window.h5", "made from other inputs"),
         ("flyoff/records_2dt.h5", "holds the runs"),
         ("ten_particle/records_dt.h5", "made from other inputs"),
-        ("short_chains/records_dt.h5", "does not match its checksum"),
+        ("flyoff/records_dt.h5", "does not match its checksum"),
         ("verdicts.json", "not valid JSON"),
-        ("pulse/verdicts.json", "made from other runs"),
-        ("pulse/n140/2dt/chain.bin", "cut inside frame"),
+        ("ten_particle/verdicts.json", "made from other runs"),
+        ("ten_particle/n10/2dt/chain.bin", "cut inside frame"),
     ):
         assert f"results/{damaged}" in out and why in out, (damaged, out[-4000:])
         assert (res / damaged).exists(), f"{damaged} was removed and not made again"
