@@ -21,6 +21,7 @@ from __future__ import annotations
 import inspect
 
 import numpy as np
+from scipy.optimize import brentq
 
 from theory import flyoff, similarity
 
@@ -180,8 +181,6 @@ def _within(limit: float, band: float) -> float | None:
         return None
     if f(np.log(lo)) <= 0:
         return lo
-    from scipy.optimize import brentq
-
     return float(np.exp(brentq(f, np.log(lo), np.log(hi), xtol=1e-6)))
 
 

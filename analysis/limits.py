@@ -204,21 +204,22 @@ def tail_mean(x, c, sigma, absolute: bool) -> dict:
     }
 
 
-def _sorted_series(x, c, sigma):
+def _prepared(x, c, sigma):
+    """A local series as extrapolate reads it: sorted by x, with its own errors (absolute) or, when
+    it has none, the scatter of its second differences as weights."""
     x, c = np.asarray(x, float), np.asarray(c, float)
     sigma = None if sigma is None else np.asarray(sigma, float)
     order = np.argsort(x)
-    return x[order], c[order], None if sigma is None else sigma[order]
-
-
-def series_tail_mean(x, c, sigma=None) -> dict:
-    """tail_mean of a local series as extrapolate reads it (sorted; weighted by its own errors, or
-    by the scatter of its second differences when it has none)."""
-    x, c, sigma = _sorted_series(x, c, sigma)
+    x, c, sigma = x[order], c[order], None if sigma is None else sigma[order]
     absolute = sigma is not None
     if sigma is None and x.size >= MIN_TAIL_POINTS:
         sigma = noise_weights(x, c)
-    return tail_mean(x, c, sigma, absolute)
+    return x, c, sigma, absolute
+
+
+def series_tail_mean(x, c, sigma=None) -> dict:
+    """tail_mean of a local series as extrapolate reads it (_prepared)."""
+    return tail_mean(*_prepared(x, c, sigma))
 
 
 def _theory_drift(approach: dict, x_end: float, tail: dict) -> str:
@@ -250,10 +251,7 @@ def extrapolate(x, c, sigma=None, approach: dict | None = None) -> dict:
     _theory_drift) is theory's own finite-x value of the series: a tail's mean is called converged
     only where theory's correction beyond the range is below its 3 sigma, and a logarithmic
     approach is not read with power-law tails (the result keeps the mean as ``tail_mean``)."""
-    x, c, sigma = _sorted_series(x, c, sigma)
-    absolute = sigma is not None
-    if sigma is None and x.size >= MIN_TAIL_POINTS:
-        sigma = noise_weights(x, c)
+    x, c, sigma, absolute = _prepared(x, c, sigma)
     last = [float(x[-1]), float(c[-1])]
     rng = f"{x[0]:.3g}..{x[-1]:.3g}"
     if x.size < MIN_TAIL_POINTS:
