@@ -20,6 +20,7 @@ from analysis.figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_cl
 from analysis.steps import FINE
 from pipeline.config import ConfigError, check_config, check_config_files, lammps_command, override_problems
 from pipeline.runs import (
+    energy_chain,
     expected_scene,
     expected_tradeoff,
     expected_windows,
@@ -32,8 +33,6 @@ from pipeline.runs import (
     window_run,
 )
 from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths, figure_names
-from lammps_inputs.chain import DUMP_FILES
-from theory.similarity import DEFAULT_ENERGY_CHAIN
 
 # config.yaml, unless --configfile names another (that one alone counts, instead of being
 # merged into the default's scenes); --config key=value overrides either.
@@ -68,10 +67,7 @@ report: str(_FRONT) if _FRONT.exists() else "report/workflow.rst"
 wildcard_constraints:
     scene="|".join(SCENES),
     spacing="|".join(SPACINGS),
-    n=r"\d+",
-    odt=r"[0-9.e-]+",
     case="|".join(sorted(config.get("tradeoff", {}).get("cases", {}))),
-    figure="|".join(figure_names()),
 
 
 include: "rules/common.smk"

@@ -47,8 +47,14 @@ properties:
           description: "overrides of the window section (the long preset's horizon)"
           properties:
             omega_t: {$ref: "#/definitions/window_omega_t"}
-            flyoff_n: {$ref: "#/definitions/window_flyoff_n"}
+            flyoff_n: {$ref: "#/definitions/window_ends_n"}
             omega_dt: {$ref: "#/definitions/window_omega_dt"}
+        similarity:
+          type: object
+          additionalProperties: false
+          description: "overrides of the similarity section (the exact chain of the precise and long presets)"
+          properties:
+            exact_chain: {$ref: "#/definitions/exact_chain"}
   tradeoff:
     type: object
     additionalProperties: false
@@ -89,7 +95,7 @@ properties:
       behind: {type: number, minimum: 0, maximum: 20, description: "extra Airy lengths behind the rear before retiring"}
       omega_t: {$ref: "#/definitions/window_omega_t"}
       samples_per_decade: {type: integer, minimum: 4, maximum: 40, description: "pulse samples per decade of omega t"}
-      flyoff_n: {$ref: "#/definitions/window_flyoff_n"}
+      flyoff_n: {$ref: "#/definitions/window_ends_n"}
       run_beyond: {type: number, exclusiveMinimum: 0, maximum: 1000,
                    description: "each fly-off chain runs to omega t = N + run_beyond * N^(1/3)"}
   similarity:
@@ -99,11 +105,7 @@ properties:
     description: "the similarity pulse (theory/similarity.py): the pulse's energy from the exact solver"
     properties:
       why: {type: string}
-      exact_chain:
-        type: integer
-        minimum: 40
-        maximum: 8000
-        description: "particles of the exact chain whose rebounds give the pulse's energy (cost about N^1.5: 2000 takes 10-20 s)"
+      exact_chain: {$ref: "#/definitions/exact_chain"}
   scenes:
     type: object
     description: the scenes to run; each name is one figure or table of the paper
@@ -123,12 +125,14 @@ x-common: &common
   thermo_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7, description: time between thermo rows, 1/omega}
 
 definitions:
+  exact_chain: {type: integer, minimum: 40, maximum: 8000,
+                description: "particles of the exact chain whose rebounds give the pulse's energy (cost about N^1.2: 300 takes 2 s, 2000 about 15 s)"}
   window_omega_t: {type: number, minimum: 1000, maximum: 1000000,
                    description: "horizon of the pulse run; the fits need two decades beyond omega t = 10,
                      and beyond 10^6 Verlet's scatter of the rebound velocities reaches the swap floor"}
   window_omega_dt: {type: number, exclusiveMinimum: 0,
                     description: "time step, 1/omega; the error estimate reruns at twice it"}
-  window_flyoff_n:
+  window_ends_n:
     type: array
     minItems: 3
     maxItems: 100

@@ -6,10 +6,10 @@ python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--exp
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
 python -m analysis limit-figures LAWS_JSON OUTDIR
 python -m analysis glance VERDICTS_JSON OUT.png   verdicts at a glance, one row per claim
-python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE_JSON...
+python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE...
 python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RECORDS.h5...
 python -m analysis tradeoff-verdicts OUT_JSON OUT_PNG --runs PRESET=WORKDIR... --presets JSON --default P
-python -m analysis window RUN_JSON OUT.h5        one moving-window run (pipeline.runs.window_run)
+python -m analysis window RUNS_JSON OUT.h5...    moving-window runs (pipeline.runs.window_run), one file each
 python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5... [--energy E.json] [--expect JSON]
 
 ``window`` runs the simulator (lammps_inputs.window) but lives here: it hands the simulator
@@ -40,9 +40,9 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("out", type=Path)
     c.add_argument("runs", type=Path, nargs="+", help="the scene's records files at both spacings")
     c.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
-    f = sub.add_parser("plot", help="figures of one scene, each drawn by the function named after its file")
+    f = sub.add_parser("plot", help="scene figures, each drawn by the function named after its file")
     f.add_argument("figures", type=Path, nargs="+", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
-    f.add_argument("--runs", type=Path, nargs="+", required=True, help="the scene's records file at dt")
+    f.add_argument("--runs", type=Path, nargs="+", required=True, help="the scenes' records files at dt")
     f.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the figures that draw it")
     f.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
@@ -62,7 +62,7 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("out_md", type=Path)
     r.add_argument("out_rst", type=Path)
     r.add_argument("--captions", type=Path, required=True, help="directory of the figures' captions")
-    r.add_argument("--scenes", type=Path, nargs="+", required=True, help="scene.json of each scene")
+    r.add_argument("--scenes", nargs="+", required=True, help="the config's scenes, by name")
     r.add_argument("--figures", nargs="*", default=[], help="figure paths relative to the report")
     r.add_argument("--limit-figures", nargs="*", default=[], help="compensated figures relative to the report")
     r.add_argument("--tradeoff", type=Path, help="tradeoff.json, for the speed-against-accuracy section")
@@ -84,9 +84,9 @@ def parser() -> argparse.ArgumentParser:
     pv.add_argument("--runs", nargs="+", required=True, help="PRESET=WORKDIR")
     pv.add_argument("--presets", type=json.loads, required=True, help="the config's presets, as JSON")
     pv.add_argument("--default", required=True, help="the config's preset")
-    w = sub.add_parser("window", help="one moving-window run into an HDF5 record")
-    w.add_argument("run", type=json.loads, help="JSON of pipeline.runs.window_run")
-    w.add_argument("out", type=Path)
+    w = sub.add_parser("window", help="moving-window runs, each into its HDF5 record")
+    w.add_argument("runs", type=json.loads, help="JSON list of pipeline.runs.window_run, one per output file")
+    w.add_argument("out", type=Path, nargs="+")
     y = sub.add_parser("asymptotics", help="long-time fits, verdicts and figures from window runs")
     y.add_argument("out_json", type=Path)
     y.add_argument("outdir", type=Path)
@@ -98,9 +98,10 @@ def parser() -> argparse.ArgumentParser:
 
 def cmd_store(a) -> None:
     """The run directories' dumps and logs into one records file, a group per run named after its
-    directory (rules store and tradeoff_store).  A dump or log that is cut or damaged is removed
-    with its partner, so that the next run simulates the chain again instead of finding its inputs
-    up to date; then nothing is written."""
+    directory (the store step of rules simulate and tradeoff_simulate).  A dump or log that is cut
+    or damaged fails the job, naming it, and nothing is written: the next run repeats the job.
+    The cost's wall time is the LAMMPS process's, as lammps_inputs.simulate measured it
+    (wall_s.txt), else LAMMPS's own loop time."""
     from .binary_dump import BinaryDumpError
     from .store import IncompleteRunError, RejectedRunError, run_record, write_run_records
 
@@ -116,6 +117,7 @@ def cmd_store(a) -> None:
                 meta["name"],
                 meta["scene"],
                 meta["inputs_sha256"],
+                wall_s=float((d / "wall_s.txt").read_text()) if (d / "wall_s.txt").exists() else None,
                 spacing=meta["spacing"],
             )
         except (IncompleteRunError, BinaryDumpError) as e:
@@ -136,7 +138,7 @@ def cmd_compare(a) -> None:
 
 
 def cmd_plot(a) -> None:
-    """Figures of one scene, one job per figure (rule plot)."""
+    """The scenes' figures, every one in one job (rule plot)."""
     from .plot import FIGURE_FUNCTIONS, draw_figures
 
     unknown = [str(f) for f in a.figures if f.stem not in FIGURE_FUNCTIONS]
@@ -186,10 +188,9 @@ def cmd_report(a) -> None:
 
     records = json.loads(a.verdicts.read_text())
     scenes = {}
-    for sj in a.scenes:
-        meta = json.loads(sj.read_text())
-        figs = [x for x in a.figures if x.startswith(meta["name"] + "/")]
-        scenes[meta["name"]] = {"why": a.whys.get(meta["name"], ""), "figures": figs}
+    for name in a.scenes:
+        figs = [x for x in a.figures if x.startswith(name + "/")]
+        scenes[name] = {"why": a.whys.get(name, ""), "figures": figs}
     extra = []
     if a.tradeoff:
         extra += tradeoff_section(json.loads(a.tradeoff.read_text()), a.presets)
@@ -221,35 +222,39 @@ def cmd_tradeoff_verdicts(a) -> None:
 
 
 def cmd_window(a) -> None:
-    """One moving-window run into its HDF5 record (rule window_run)."""
+    """Moving-window runs, each into its HDF5 record (rules window_horizon and window_ends): the
+    i-th run of RUNS into the i-th file."""
     from lammps_inputs.window import run_window
 
     from .observables import window_sample
     from .store import write_window
 
-    r = run_window(**a.run["args"], sampler=window_sample, progress=lambda line: print(line, flush=True))
-    attrs = {
-        "case": a.run["case"],
-        "spacing": a.run["spacing"],
-        "inputs_sha256": a.run["inputs_sha256"],
-        "args": a.run["args"],
-        "omega_t": r.omega_t,
-        "n_max": a.run["args"].get("n_max", 0),
-        "lammps_version": r.lammps_version,
-        "atoms_max": r.atoms_max,
-        "recontacts_neglected": r.recontacts_neglected,
-        "max_swap_ratio": r.max_swap_ratio,
-        "approaching_retired": r.approaching_retired,
-        "swap_tolerance": r.swap_tolerance,
-        "physical": {"k": 1.0, "m": 1.0, "d": 1.0, "v0": a.run["args"]["v0"], "omega": 1.0, "units": "lj"},
-        "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1, "lammps_s": r.lammps_s},
-    }
-    write_window(a.out, r, attrs)
-    print(
-        f"{a.run['case']} {a.run['spacing']}: {r.wall_s:.1f} s ({r.lammps_s:.1f} s in LAMMPS's runs, the rest "
-        f"bookkeeping over {r.chunks} chunks), {r.atom_steps:.3g} atom-steps, at most {r.atoms_max} atoms, "
-        f"{len(r.rebound_velocities)} retired"
-    )
+    if len(a.runs) != len(a.out):
+        sys.exit(f"python -m analysis window: {len(a.runs)} runs for {len(a.out)} output files")
+    for run, out in zip(a.runs, a.out):
+        r = run_window(**run["args"], sampler=window_sample, progress=lambda line: print(line, flush=True))
+        attrs = {
+            "case": run["case"],
+            "spacing": run["spacing"],
+            "inputs_sha256": run["inputs_sha256"],
+            "args": run["args"],
+            "omega_t": r.omega_t,
+            "n_max": run["args"].get("n_max", 0),
+            "lammps_version": r.lammps_version,
+            "atoms_max": r.atoms_max,
+            "recontacts_neglected": r.recontacts_neglected,
+            "max_swap_ratio": r.max_swap_ratio,
+            "approaching_retired": r.approaching_retired,
+            "swap_tolerance": r.swap_tolerance,
+            "physical": {"k": 1.0, "m": 1.0, "d": 1.0, "v0": run["args"]["v0"], "omega": 1.0, "units": "lj"},
+            "cost": {"wall_s": r.wall_s, "atom_steps": r.atom_steps, "procs": 1, "lammps_s": r.lammps_s},
+        }
+        write_window(out, r, attrs)
+        print(
+            f"{run['case']} {run['spacing']}: {r.wall_s:.1f} s ({r.lammps_s:.1f} s in LAMMPS's runs, the rest "
+            f"bookkeeping over {r.chunks} chunks), {r.atom_steps:.3g} atom-steps, at most {r.atoms_max} atoms, "
+            f"{len(r.rebound_velocities)} retired"
+        )
 
 
 def cmd_asymptotics(a) -> None:

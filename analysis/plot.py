@@ -22,11 +22,6 @@ from .steps import COARSE, FINE  # noqa: E402
 from .store import records_of  # noqa: E402
 
 
-def _runs(paths, expect: dict | None = None) -> dict:
-    """Chain length n -> run record, from a scene's records files (``expect``: their provenance)."""
-    return {int(rec["attrs"]["scene"]["n"]): rec for rec in records_of(paths, expect)}
-
-
 def _save(fig, path: Path, title: str):
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
@@ -287,14 +282,19 @@ FIGURE_FUNCTIONS = {
 
 
 def draw_figures(figures, paths, energy: dict | None = None, expect: dict | None = None) -> None:
-    """Figures of a scene (its row of pipeline.scenes.SCENE_KINDS), each file drawn by the
-    function named after it, from the scene's runs at dt; ``energy`` (the similarity pulse's) for
-    the functions that draw that pulse too (those taking ``energy``)."""
-    runs = _runs(paths, expect)
+    """Figures of the scenes (their rows of pipeline.scenes.SCENE_KINDS), each file
+    (results/SCENE/NAME.png) drawn by the function named after it from its scene's runs at dt;
+    ``energy`` (the similarity pulse's) for the functions that draw that pulse too (those taking
+    ``energy``)."""
+    by_scene: dict[str, dict] = {}
+    for rec in records_of(paths, expect):
+        by_scene.setdefault(rec["attrs"]["scene_name"], {})[int(rec["attrs"]["scene"]["n"])] = rec
     for path in map(Path, figures):
+        if path.parent.name not in by_scene:
+            raise ValueError(f"{path}: no records of scene {path.parent.name!r} among {', '.join(map(str, paths))}")
         draw = FIGURE_FUNCTIONS[path.stem]
         extra = {"energy": energy} if "energy" in inspect.signature(draw).parameters else {}
-        draw(runs, path, **extra)
+        draw(by_scene[path.parent.name], path, **extra)
 
 
 def window_figures(result: dict, outdir: Path) -> None:

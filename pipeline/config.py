@@ -448,7 +448,7 @@ def atom_steps(config: dict) -> dict:
         tr = config["tradeoff"]
         est["tradeoff"] = sum(c["n"] * c["omega_t_end"] / odt for c in tr["cases"].values() for odt in tr["omega_dts"])
     if "window" in config:
-        est["window"] = sum(window_job_atom_steps(config, c, s) for c in window_cases(config) for s in SPACINGS)
+        est["window"] = sum(window_job_atom_steps(config, window_cases(config), s) for s in SPACINGS)
     return est
 
 

@@ -38,6 +38,15 @@ def resolved_window(config: dict) -> dict:
     return {**config["window"], **config["presets"][config["preset"]].get("window", {})}
 
 
+def energy_chain(config: dict) -> int:
+    """The exact chain whose rebounds give the similarity pulse's energy: the similarity section's,
+    with the preset's override (the precise and long presets keep the longer chain)."""
+    from theory.similarity import DEFAULT_ENERGY_CHAIN
+
+    section = {**config.get("similarity", {}), **config["presets"][config["preset"]].get("similarity", {})}
+    return int(section.get("exact_chain", DEFAULT_ENERGY_CHAIN))
+
+
 def window_cases(config: dict) -> list[str]:
     """The window runs: the pulse, and one fly-off run per chain length."""
     if "window" not in config:
@@ -69,12 +78,14 @@ def window_atom_steps(omega_t: float, omega_dt: float) -> float:
     return WINDOW_ATOM_STEPS_AT_1E4 * (omega_t / 1e4) ** (4 / 3) * 0.05 / omega_dt
 
 
-def window_job_atom_steps(config: dict, case: str, spacing: str) -> float:
-    """Estimated atom-steps of one window job: the cost guard's figure, and the job's Snakemake
-    priority, so that the longest job of a long run starts first and the others fill the
-    remaining cores beside it."""
-    args = window_run(config, case, spacing)["args"]
-    return window_atom_steps(args["omega_t"], args["omega_dt"])
+def window_job_atom_steps(config: dict, cases: list[str], spacing: str) -> float:
+    """Estimated atom-steps of one window job (its cases at one spacing): the cost guard's figure,
+    and the job's Snakemake priority, so that the longest job of a long run starts first and the
+    others fill the remaining cores beside it."""
+    return sum(
+        window_atom_steps(args["omega_t"], args["omega_dt"])
+        for args in (window_run(config, case, spacing)["args"] for case in cases)
+    )
 
 
 def window_run(config: dict, case: str, spacing: str) -> dict:

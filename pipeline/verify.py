@@ -10,9 +10,10 @@ is believed here only when it is what its place says it is:
   pipeline.runs.inputs_hash): a file copied from another place, spacing or config fails;
 - a JSON output (verdicts, scene verdicts, the window's series, the energy, the laws, the tradeoff):
   it parses, and the verdicts and the window's series carry the identity of the runs the config
-  gives (analysis.identity: each record its scene's), the energy the config's exact chain;
-- a dump and its log that the store job will read (its records file is missing or older): whole,
-  every frame and step its input asks for (the store job's own check).
+  gives (analysis.identity: each record its scene's), the energy the config's exact chain.
+
+The dumps are no file of Snakemake's: the simulate job that writes them stores them in its
+records file and checks each one whole as it does.
 
 ``python -m pipeline.verify CONFIG WORKDIR [--preset P]``: exit 0 after naming what it removed,
 2 on a config the workflow refuses (nothing is removed then).
@@ -26,19 +27,18 @@ import sys
 from pathlib import Path
 
 from analysis.identity import KEY, inputs_hash
-from theory.similarity import DEFAULT_ENERGY_CHAIN as ENERGY_CHAIN
 
 from .config import ConfigError, check_config, load_config_file
 from .runs import (
+    energy_chain,
     expected_records,
     expected_scene,
     expected_tradeoff,
     expected_windows,
-    run_scene,
     window_cases,
     window_run,
 )
-from .scenes import SPACINGS, chain_lengths
+from .scenes import SPACINGS
 
 #: The JSON outputs under results/ that later jobs and the report read.
 JSON_OUTPUTS = (
@@ -120,22 +120,6 @@ def _energy_check(chain: int):
     return check
 
 
-def _dump_problem(run_dir: Path, config: dict, scene: str, n: int, spacing: str) -> str:
-    """The store job's own check of a run's dump and log (analysis.store.run_record)."""
-    from analysis.binary_dump import BinaryDumpError
-    from analysis.store import IncompleteRunError, run_record
-
-    meta = run_scene(config, scene, n, spacing)
-    dump = next((p for p in (run_dir / "chain.bin", run_dir / "chain.dump") if p.exists()), None)
-    if dump is None or not (run_dir / "lammps.log").exists() or not (run_dir / "chain.in").exists():
-        return ""
-    try:
-        run_record(dump, run_dir / "lammps.log", run_dir / "chain.in", scene, meta["scene"], meta["inputs_sha256"])
-    except (IncompleteRunError, BinaryDumpError, ValueError, OSError) as e:
-        return str(e).replace(f"{dump}: ", "")
-    return ""
-
-
 def verify(config: dict, workdir: Path) -> list[str]:
     """Remove every stored file of ``workdir`` that fails its check; one line per file removed."""
     workdir = Path(workdir)
@@ -154,7 +138,7 @@ def verify(config: dict, workdir: Path) -> list[str]:
     scenes = {scene: inputs_hash(expected_scene(config, scene)) for scene in sorted(config["scenes"])}
     checks = {rel: None for rel in JSON_OUTPUTS}
     checks["verdicts.json"] = _identity_check(scenes)
-    checks["similarity/energy.json"] = _energy_check(config.get("similarity", {}).get("exact_chain", ENERGY_CHAIN))
+    checks["similarity/energy.json"] = _energy_check(energy_chain(config))
     if window_cases(config):
         checks["window/asymptotics.json"] = _identity_check(inputs_hash(expected_windows(config)))
     checks.update({f"{scene}/verdicts.json": _identity_check(identity) for scene, identity in scenes.items()})
@@ -162,15 +146,6 @@ def verify(config: dict, workdir: Path) -> list[str]:
         path = workdir / "results" / rel
         if path.exists() and (why := _json_problem(path, identity)):
             drop([path], why)
-    for scene in sorted(config["scenes"]):
-        for sp in SPACINGS:
-            records = workdir / f"results/{scene}/records_{sp}.h5"
-            for n in chain_lengths(config["scenes"][scene]):
-                run_dir = workdir / f"results/{scene}/n{n}/{sp}"
-                dumps = [p for p in (run_dir / "chain.bin", run_dir / "chain.dump") if p.exists()]
-                newer = records.exists() and all(records.stat().st_mtime >= p.stat().st_mtime for p in dumps)
-                if dumps and not newer and (why := _dump_problem(run_dir, config, scene, n, sp)):
-                    drop([*dumps, run_dir / "lammps.log"], why)
     return removed
 
 

@@ -1,27 +1,4 @@
-# From dumps to HDF5 records, verdicts and figures.
-
-
-# One store job per scene and spacing: MDAnalysis and h5py load once for all its chains, into
-# one records file.
-
-
-rule store:
-    input:
-        lambda wc: store_inputs(wc.scene, wc.spacing),
-    output:
-        "results/{scene}/records_{spacing}.h5",
-    params:
-        dirs=lambda wc: run_dirs(wc.scene, wc.spacing),
-    log:
-        "results/{scene}/logs/store_{spacing}.txt",
-    benchmark:
-        "results/{scene}/bench/store_{spacing}.tsv"
-    resources:
-        runtime=10,
-        mem_mb=2000,
-        cpus_per_task=1,
-    shell:
-        "python -m analysis store {output:q} {params.dirs:q} > {log:q} 2>&1"
+# From HDF5 records to verdicts and figures.
 
 
 rule compare:
@@ -43,31 +20,27 @@ rule compare:
         "python -m analysis compare {wildcards.scene:q} {output:q} {input:q} --expect {params.expect:q} > {log:q} 2>&1"
 
 
-# One plot job per figure: the function of analysis.plot named after the file draws it from the
-# scene's runs at dt, with theory overlaid (and the similarity pulse, for the figures whose scene
-# row names them).  Its caption in the HTML report is the file the report rule writes.
+# One plot job draws every scene figure: each by the function of analysis.plot named after its
+# file, from its scene's runs at dt with theory overlaid (and the similarity pulse, for the figures
+# a scene row names).  matplotlib loads once.  The figures' captions in the HTML report are the
+# files the report rule writes.
 
 
 rule plot:
     input:
-        runs=lambda wc: scene_runs(wc.scene, [FINE]),
-        energy=lambda wc: similarity_energy_for(wc.scene, f"{wc.figure}.png"),
+        runs=[records(s, FINE) for s in SCENES],
+        energy=similarity_energy_for(SCENES),
     output:
-        report(
-            "results/{scene}/{figure}.png",
-            category="{scene}",
-            caption=os.path.join(workflow.basedir, "report/figure.rst"),
-        ),
+        [report(f"results/{fig}", category=fig.split("/")[0], caption=caption(fig)) for fig in scene_figures(SCENES)],
     params:
-        caption=lambda wc: f"results/captions/{caption_name(f'{wc.scene}/{wc.figure}.png')}",
         energy=lambda wc, input: ["--energy", input.energy] if input.energy else [],
-        expect=lambda wc: json.dumps(expected_scene(config, wc.scene, [FINE])),
+        expect=json.dumps({p: e for s in SCENES for p, e in expected_scene(config, s, [FINE]).items()}),
     log:
-        "results/{scene}/logs/plot_{figure}.txt",
+        "results/logs/plot.txt",
     benchmark:
-        "results/{scene}/bench/plot_{figure}.tsv"
+        "results/bench/plot.tsv"
     resources:
-        runtime=5,
+        runtime=10,
         mem_mb=1000,
         cpus_per_task=1,
     shell:

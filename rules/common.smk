@@ -1,9 +1,6 @@
 # What the topic rule files share: paths, the runs of a scene, the cases of the tradeoff and
 # the window, the figures and their captions.  Included first by the Snakefile.
 
-RUN = "results/{scene}/n{n}/{spacing}"
-TR_RUN = "results/tradeoff/{case}/dt{odt}"
-
 
 def lammps_launcher(wildcards, resources):
     """On a cluster the profile sets resources.mpi (srun): LAMMPS starts through it; locally
@@ -15,23 +12,17 @@ def lammps_launcher(wildcards, resources):
     return lammps_command(config)
 
 
-
-# The two steps of every LAMMPS run (scenes and tradeoff alike): write its input from the
-# run's JSON, then run it.  On failure LAMMPS's own message (in lammps.log, an output
-# Snakemake deletes) goes to the rule's log and to the error Snakemake prints, with the free space
-# where the run writes (a full disk cuts the log itself).  A run LAMMPS calls finished is checked
-# before the job ends (analysis.run_check: every frame and the log's end), so a cut dump fails
-# its own job.
-LAMMPS_INPUT_SHELL = 'python -m lammps_inputs {params.meta:q} "$(dirname {output.inp:q})" > {log:q} 2>&1'
+# Every LAMMPS job (scenes and tradeoff alike): write each run's input and run it
+# (lammps_inputs.simulate), then store the dumps in one records file (analysis store), which reads
+# every dump in full and refuses a cut one.  On failure the log's last lines go to the error
+# Snakemake prints (LAMMPS's own message and the free space where the run writes).  The records
+# file is the job's one output: Snakemake removes it with a failed job, and the next run repeats
+# the job whole; the run directories are its by-products, rewritten by every run.
 SIMULATE_SHELL = (
-    'cd "$(dirname {input.inp:q})"'
-    ' && {{ {params.lmp:q} -in chain.in -log lammps.log -screen none > "$OLDPWD"/{log:q} 2>&1'
-    ' || {{ {{ tail -n 20 lammps.log 2>/dev/null; df -h . | tail -n 1; }} | tee -a "$OLDPWD"/{log:q} >&2; exit 1; }}; }}'
-    ' && {{ python -m analysis.run_check . >> "$OLDPWD"/{log:q} 2>&1'
-    ' || {{ tail -n 1 "$OLDPWD"/{log:q} >&2; exit 1; }}; }}'
+    "{{ python -m lammps_inputs.simulate {params.runs:q} -- {params.lmp:q}"
+    " && python -m analysis store {output:q} {params.dirs:q}; }} > {log:q} 2>&1"
+    " || {{ tail -n 25 {log:q} >&2; exit 1; }}"
 )
-
-DUMP = DUMP_FILES[config["lammps"].get("dump", "binary")]
 
 
 def run_dirs(scene, spacing):
@@ -39,8 +30,10 @@ def run_dirs(scene, spacing):
     return [f"results/{scene}/n{n}/{spacing}" for n in chain_lengths(config["scenes"][scene])]
 
 
-def store_inputs(scene, spacing):
-    return [f"{d}/{f}" for d in run_dirs(scene, spacing) for f in ("scene.json", "chain.in", DUMP, "lammps.log")]
+def scene_run_list(scene, spacing):
+    """The runs of one simulate job: each chain of the scene at one spacing, with its directory."""
+    n_list = chain_lengths(config["scenes"][scene])
+    return [{"dir": d, "meta": run_scene(config, scene, n, spacing)} for n, d in zip(n_list, run_dirs(scene, spacing))]
 
 
 def records(scene, spacing):
@@ -61,12 +54,19 @@ def tradeoff_dirs(case):
     return [f"results/tradeoff/{case}/dt{odt:g}" for odt in config["tradeoff"]["omega_dts"]]
 
 
+def tradeoff_run_list(case):
+    """The runs of one tradeoff_simulate job: the case at every step of the sweep."""
+    odts = config["tradeoff"]["omega_dts"]
+    return [{"dir": d, "meta": tradeoff_run(config, case, float(odt))} for odt, d in zip(odts, tradeoff_dirs(case))]
+
+
 def tradeoff_records(case):
     """The records file of a tradeoff case: its runs at every step of the sweep."""
     return f"results/tradeoff/{case}/records.h5"
 
 
 WINDOW_CASES = window_cases(config)
+FLYOFF_CASES = [c for c in WINDOW_CASES if c != "pulse"]
 
 
 def scene_figures(scenes):
@@ -74,15 +74,17 @@ def scene_figures(scenes):
     return [f"{s}/{f}" for s in scenes for f in SCENE_KINDS[s].figures]
 
 
-def similarity_energy_for(scene, figure):
-    """The similarity pulse's energy, as an input of a figure that draws the pulse (its scene row's
-    similarity_figures); nothing for the others."""
-    return ["results/similarity/energy.json"] if figure in SCENE_KINDS[scene].similarity_figures else []
+def similarity_energy_for(scenes):
+    """The similarity pulse's energy, as an input of the plot job when one of the scenes' figures
+    draws the pulse (its scene row's similarity_figures); nothing otherwise."""
+    draws = any(set(SCENE_KINDS[s].figures) & set(SCENE_KINDS[s].similarity_figures) for s in scenes)
+    return ["results/similarity/energy.json"] if draws else []
 
 
 LAW_CLAIMS = law_claims(SCENES)
-# The exact chain whose rebounds give the similarity pulse's energy (config similarity.exact_chain).
-SIMILARITY_CHAIN = config.get("similarity", {}).get("exact_chain", DEFAULT_ENERGY_CHAIN)
+# The exact chain whose rebounds give the similarity pulse's energy (config similarity.exact_chain,
+# or the preset's).
+SIMILARITY_CHAIN = energy_chain(config)
 LIMIT_FIGURES = [f"limits/{limit_figure(c)}" for c in LAW_CLAIMS]
 
 

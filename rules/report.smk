@@ -64,7 +64,6 @@ rule glance:
 rule report:
     input:
         verdicts="results/verdicts.json",
-        scenes=[f"results/{s}/n{chain_lengths(config['scenes'][s])[0]}/dt/scene.json" for s in SCENES],
         figures=expand("results/{fig}", fig=scene_figures(SCENES)),
         limits=expand("results/{fig}", fig=LIMIT_FIGURES),
         glance=f"results/{GLANCE_FIGURE}",
@@ -75,6 +74,7 @@ rule report:
         rst="results/report_front.rst",
         captions=[f"results/captions/{caption_name(f)}" for f in scene_figures(SCENES) + LIMIT_FIGURES + [GLANCE_FIGURE]],
     params:
+        scenes=SCENES,
         figures=scene_figures(SCENES),
         limits=LIMIT_FIGURES,
         tradeoff=lambda wc, input: ["--tradeoff", input.tradeoff[0], "--presets", json.dumps(config["presets"])]
@@ -96,5 +96,5 @@ rule report:
         cpus_per_task=1,
     shell:
         "python -m analysis report {input.verdicts:q} {output.md:q} {output.rst:q} --captions results/captions"
-        " --scenes {input.scenes:q} --figures {params.figures:q} --limit-figures {params.limits:q}"
+        " --scenes {params.scenes:q} --figures {params.figures:q} --limit-figures {params.limits:q}"
         " {params.tradeoff:q} {params.window:q} {params.presets:q} --whys {params.whys:q} > {log:q} 2>&1"

@@ -1,43 +1,22 @@
-# Inputs and LAMMPS runs: one directory per scene, chain length and step spacing.
-
-
-rule lammps_input:
-    output:
-        meta=f"{RUN}/scene.json",
-        inp=f"{RUN}/chain.in",
-        data=f"{RUN}/chain.data",
-    params:
-        meta=lambda wc: json.dumps(run_scene(config, wc.scene, int(wc.n), wc.spacing), sort_keys=True),
-    log:
-        f"{RUN}/logs/lammps_input.txt",
-    group:
-        "lammps"
-    resources:
-        runtime=2,
-        mem_mb=300,
-        cpus_per_task=1,
-    shell:
-        LAMMPS_INPUT_SHELL
+# The LAMMPS runs: one job per scene and spacing writes every chain's input, runs LAMMPS on each
+# (lammps_inputs.simulate) and stores the dumps in the scene's records file (analysis store).
+# A fault costs that scene's runs at that spacing, and nothing else.
 
 
 rule simulate:
-    input:
-        inp=f"{RUN}/chain.in",
-        data=f"{RUN}/chain.data",
     output:
-        dump=f"{RUN}/{DUMP}",
-        log=f"{RUN}/lammps.log",
-    log:
-        f"{RUN}/logs/simulate.txt",
-    benchmark:
-        f"{RUN}/benchmark.tsv"
+        "results/{scene}/records_{spacing}.h5",
     params:
+        runs=lambda wc: json.dumps(scene_run_list(wc.scene, wc.spacing), sort_keys=True),
+        dirs=lambda wc: run_dirs(wc.scene, wc.spacing),
         lmp=lammps_launcher,
-    group:
-        "lammps"
+    log:
+        "results/{scene}/logs/simulate_{spacing}.txt",
+    benchmark:
+        "results/{scene}/bench/simulate_{spacing}.tsv"
     resources:
         runtime=30,
-        mem_mb=1000,
+        mem_mb=2000,
         cpus_per_task=1,
     shell:
         SIMULATE_SHELL

@@ -1,23 +1,43 @@
-# Long times with the moving window (lammps_inputs/window.py): one job per case and spacing,
+# Long times with the moving window (lammps_inputs/window.py): one job for the pulse and one for
+# every fly-off chain, at each spacing,
 # then the fits, verdicts and figures of the long-time laws.
 
-rule window_run:
+rule window_horizon:
     output:
-        "results/window/{case,pulse|flyoff_n[0-9]+}/{spacing}/window.h5",
+        "results/window/pulse/{spacing}/window.h5",
     params:
-        run=lambda wc: json.dumps(window_run(config, wc.case, wc.spacing), sort_keys=True),
+        runs=lambda wc: json.dumps([window_run(config, "pulse", wc.spacing)], sort_keys=True),
     log:
-        "results/window/{case}/{spacing}/logs/window.txt",
+        "results/window/pulse/{spacing}/logs/window.txt",
     benchmark:
-        "results/window/{case}/{spacing}/benchmark.tsv"
+        "results/window/pulse/{spacing}/benchmark.tsv"
     # The longest window job first: the others fill the remaining cores beside it.
-    priority: lambda wc: window_job_atom_steps(config, wc.case, wc.spacing)
+    priority: lambda wc: window_job_atom_steps(config, ["pulse"], wc.spacing)
     resources:
         runtime=30,
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis window {params.run:q} {output:q} > {log:q} 2>&1"
+        "python -m analysis window {params.runs:q} {output:q} > {log:q} 2>&1"
+
+
+# Every fly-off chain at one spacing in one job: LAMMPS's library and the analysis load once.
+rule window_ends:
+    output:
+        expand("results/window/{case}/{{spacing}}/window.h5", case=FLYOFF_CASES),
+    params:
+        runs=lambda wc: json.dumps([window_run(config, c, wc.spacing) for c in FLYOFF_CASES], sort_keys=True),
+    log:
+        "results/window/logs/flyoff_{spacing}.txt",
+    benchmark:
+        "results/window/bench/flyoff_{spacing}.tsv"
+    priority: lambda wc: window_job_atom_steps(config, FLYOFF_CASES, wc.spacing)
+    resources:
+        runtime=30,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis window {params.runs:q} {output:q} > {log:q} 2>&1"
 
 
 rule asymptotics:

@@ -192,7 +192,7 @@ def snakemake(workdir, configfile, *extra, cores: int = 2):
     )
 
 
-def with_fake_lammps(tmp_path: Path, script: str, target: str = "results/ten_particle/n10/dt/chain.bin"):
+def with_fake_lammps(tmp_path: Path, script: str, target: str = "results/ten_particle/records_dt.h5"):
     """The tiny config's ``target`` made through Snakemake with ``script`` (a shell script) as
     lammps.command: how a test puts a LAMMPS that fails, or lies, in the workflow's place."""
     fake = tmp_path / "fake_lmp"

@@ -209,16 +209,20 @@ def test_the_long_preset_reaches_omega_t_a_million(config):
 
 def test_the_longest_window_job_starts_first(config):
     """Snakemake runs ready jobs by priority: the pulse window at dt, the long pole of a long
-    run, before its 2 dt twin and the fly-off windows, which fill the other cores."""
+    run, before its 2 dt twin and the fly-off jobs (every chain at one spacing), which fill the
+    other cores; a job's estimate grows with its chains."""
     from pipeline.runs import window_cases, window_job_atom_steps
 
     config["preset"] = "long"
-    jobs = sorted(
-        ((c, s) for c in window_cases(config) for s in ("dt", "2dt")), key=lambda j: -window_job_atom_steps(config, *j)
+    flyoff = [c for c in window_cases(config) if c != "pulse"]
+    jobs = [(cases, s) for cases in (["pulse"], flyoff) for s in ("dt", "2dt")]
+    ranked = sorted(jobs, key=lambda j: -window_job_atom_steps(config, *j))
+    assert ranked[:2] == [(["pulse"], "dt"), (["pulse"], "2dt")]
+    each = [window_job_atom_steps(config, [f"flyoff_n{n}"], "dt") for n in (100, 1000, 100000)]
+    assert each == sorted(each) and each[0] > 0
+    assert window_job_atom_steps(config, flyoff, "dt") == pytest.approx(
+        sum(window_job_atom_steps(config, [c], "dt") for c in flyoff)
     )
-    assert jobs[:2] == [("pulse", "dt"), ("pulse", "2dt")]
-    flyoff = [window_job_atom_steps(config, f"flyoff_n{n}", "dt") for n in (100, 1000, 100000)]
-    assert flyoff == sorted(flyoff) and flyoff[0] > 0
 
 
 def test_a_preset_that_is_not_selected_is_checked_at_once(config):

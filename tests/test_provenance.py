@@ -90,7 +90,7 @@ def numbers(work) -> dict:
 def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project):
     """A window record in the wrong place, a records file of one spacing over the other, a records
     file of another config, a flipped bit, verdicts.json cut short, a scene's verdicts of another
-    config and a dump cut short (its records file gone): one make run names each, removes it and
+    config (each named and removed), and a dump cut short with its records file gone: one make run
     rebuilds all, with the clean run's verdicts."""
     # The damages sit in the cheapest scenes to rebuild (the ten-particle chain, the fly-off chains,
     # one window run): each kind once, in a file of its own.
@@ -119,10 +119,11 @@ def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project
         ("flyoff/records_dt.h5", "does not match its checksum"),
         ("verdicts.json", "not valid JSON"),
         ("ten_particle/verdicts.json", "made from other runs"),
-        ("ten_particle/n10/2dt/chain.bin", "cut inside frame"),
     ):
         assert f"results/{damaged}" in out and why in out, (damaged, out[-4000:])
         assert (res / damaged).exists(), f"{damaged} was removed and not made again"
+    # A records file removed beside its cut dump: the simulate job runs the chains again.
+    assert (res / "ten_particle/records_2dt.h5").exists() and dump.stat().st_size > 1000
     assert numbers(tiny_copy) == before
 
 
@@ -200,8 +201,8 @@ def test_an_empty_mapping_override_is_refused(tmp_path):
 
 def test_a_lammps_that_exits_0_with_a_cut_dump_fails_its_own_job(tmp_path):
     """A LAMMPS (here a wrapper around the real one) that cuts its dump and exits 0: the simulate
-    job checks its run before it ends (analysis.run_check), fails naming the dump, and Snakemake
-    removes it, so that nothing later reads it."""
+    job's store step reads every dump in full, fails naming the dump and removes it, and no
+    records file is left for a later job to read."""
     from tests.conftest import lmp, with_fake_lammps
 
     r = with_fake_lammps(
@@ -211,5 +212,8 @@ def test_a_lammps_that_exits_0_with_a_cut_dump_fails_its_own_job(tmp_path):
         'f=chain.bin; head -c $(( $(wc -c < "$f") - 1000 )) "$f" > "$f.cut" && mv "$f.cut" "$f"\n',
     )
     out = r.stdout + r.stderr
-    assert r.returncode != 0 and "cut inside frame" in out and "analysis.run_check" in out, out[-3000:]
+    assert r.returncode != 0 and "cut inside frame" in out and "results/ten_particle/n10/dt/chain.bin" in out, out[
+        -3000:
+    ]
     assert not (tmp_path / "results/ten_particle/n10/dt/chain.bin").exists()
+    assert not (tmp_path / "results/ten_particle/records_dt.h5").exists()

@@ -260,7 +260,7 @@ def test_lammps_message_reaches_the_rule_log_and_the_error(tmp_path):
         "echo 'ERROR: Lost atoms: original 10 current 9 (fake)' > \"$log\"; exit 1\n",
     )
     assert r.returncode != 0 and "ERROR: Lost atoms" in r.stdout + r.stderr
-    assert "ERROR: Lost atoms" in (tmp_path / "results/ten_particle/n10/dt/logs/simulate.txt").read_text()
+    assert "ERROR: Lost atoms" in (tmp_path / "results/ten_particle/logs/simulate_dt.txt").read_text()
 
 
 # ---------------------------------------------------------------- 14-15. interpreter and warnings

@@ -53,7 +53,7 @@ def test_every_rule_is_written_out_by_name_and_keeps_a_log():
     assert named and len(named) == len(set(named))
     assert not re.search(r"^\s+rule:", text, re.M), "a rule generated in a loop"
     assert not re.search(r"^use rule", text, re.M), "a rule derived from another: grep cannot find its body"
-    assert {"store", "compare", "plot"} <= set(named)
+    assert {"simulate", "compare", "plot"} <= set(named)
     for scene in SCENE_KINDS:  # one rule per stage, none per scene
         assert not [r for r in named if scene in r], scene
     for block in rules:

@@ -188,18 +188,27 @@ def test_a_missing_intermediate_result_is_rebuilt(tiny_copy):
 
 
 def test_the_scheduler_starts_the_longest_window_job_first(tmp_path):
-    """The dry run of the long preset gives every window job its priority: the pulse at dt first."""
+    """The dry run of the long preset gives every window job its priority: the pulse at dt first,
+    then its 2 dt twin; the fly-off chains, one job per spacing, fill the other core."""
     import re
 
     from pipeline.runs import window_cases
 
     out = snakemake(tmp_path, ROOT / "config.yaml", "-n", "--config", "preset=long")
     assert out.returncode == 0, out.stderr
-    jobs = re.findall(r"output: results/window/(\S+)/window\.h5\n(?:.*\n)*?\s+priority: (\S+)", out.stdout + out.stderr)
-    ranked = [job for job, _ in sorted(jobs, key=lambda j: -float(j[1]))]
+    blocks = re.findall(
+        r"rule (window_\w+):\n\s+output: (\S+(?:, \S+)*)\n(?:.*\n)*?\s+priority: (\S+)", out.stdout + out.stderr
+    )
+    ranked = sorted(blocks, key=lambda b: -float(b[2]))
+    outputs = sorted(p for _, paths, _ in blocks for p in paths.split(", "))
     config = yaml.safe_load((ROOT / "config.yaml").read_text()) | {"preset": "long"}
-    assert sorted(ranked) == sorted(f"{c}/{s}" for c in window_cases(config) for s in ("dt", "2dt"))
-    assert ranked[:2] == ["pulse/dt", "pulse/2dt"]
+    cases = window_cases(config)
+    assert outputs == sorted(f"results/window/{c}/{s}/window.h5" for c in cases for s in ("dt", "2dt"))
+    assert [(rule, paths) for rule, paths, _ in ranked[:2]] == [
+        ("window_horizon", "results/window/pulse/dt/window.h5"),
+        ("window_horizon", "results/window/pulse/2dt/window.h5"),
+    ]
+    assert len(blocks) == 4, "one pulse job and one fly-off job per spacing"
 
 
 def _laws(work) -> list[dict]:
@@ -409,8 +418,6 @@ def test_a_new_scene_kind_is_one_row_of_the_table(tmp_path):
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
     for path in (
-        "results/dummy/n10/dt/chain.in",
-        "results/dummy/n10/2dt/lammps.log",
         "results/dummy/records_dt.h5",
         "results/dummy/records_2dt.h5",
         "results/dummy/verdicts.json",

@@ -1,5 +1,4 @@
-# Like profiles/slurm, but every LAMMPS run is an MPI job with 2 tasks (no grouping,
-# since a group would add up the tasks of its members).  The MPICH wheel does not speak
+# Like profiles/slurm, but every LAMMPS run is an MPI run with 2 tasks.  The MPICH wheel does not speak
 # Slurm's PMI, so `srun -n 2 lmp` would start two serial copies: inside the allocation
 # its own launcher, mpirun (hydra), starts the ranks on the job's node.  On a site whose
 # MPI is Slurm-aware (PMI2/PMIx), set mpi: "srun --mpi=pmi2" instead.
@@ -22,5 +21,3 @@ set-resources:
   tradeoff_simulate:
     mpi: mpirun
     tasks: 2
-groups:
-  - lammps_input=none

@@ -7,6 +7,7 @@ by hand and stops every daemon it started, by PID, whatever the outcome.
 
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -103,11 +104,13 @@ def test_slurm_run_gives_the_local_verdicts(cluster, tmp_path):
         f"({(t_slurm - t_local) / max(batch, 1):.1f} s overhead per batch job)"
     )
     assert verdicts(tmp_path / "slurm") == verdicts(tmp_path / "local")
-    # The LAMMPS runs went through srun inside batch jobs, grouped.
+    # The LAMMPS runs went through batch jobs: one per job of the local run's plan (rule all,
+    # which has no command, runs in Snakemake itself); a scene's chains at one spacing share one.
     log = (tmp_path / "slurm/results/ten_particle/n10/dt/lammps.log").read_text()
     assert "Loop time" in log
-    out = remote.stdout + remote.stderr
-    assert "group job" in out.lower() or "group" in out.lower()
+    planned = re.findall(r"^(?:local)?rule (\w+):$", local.stdout + local.stderr, re.M)
+    assert planned.count("simulate") == 4, planned
+    assert batch == len(planned) - planned.count("all"), (batch, planned)
 
 
 def test_mpi_profile_runs_lammps_through_srun(cluster, tmp_path):
@@ -143,10 +146,11 @@ def test_cancelled_job_fails_and_rerun_completes_only_what_is_missing(cluster, t
     out, _ = proc.communicate(timeout=300)
     assert proc.returncode != 0
     assert "error" in out.lower()
-    # No dump of a cancelled LAMMPS run survives as if it were complete.
-    for dump in work.glob("results/*/n*/*/chain.bin"):
-        log = dump.parent / "lammps.log"
-        assert log.exists() and "Loop time" in log.read_text(), dump
+    # No records file of a cancelled job survives: every one left reads back whole and verified.
+    from analysis.store import read_runs
+
+    for records in work.glob("results/*/records_*.h5"):
+        assert read_runs(records), records
     done = snakemake(work, reduced_config(command="sleep 25 && lmp"), "--dry-run")
     assert done.returncode == 0
     rerun = snakemake(work, reduced_config())  # the same config but a fast command: params changed
@@ -159,4 +163,4 @@ def test_a_failing_rule_surfaces_its_log_path(cluster, tmp_path):
     r = snakemake(work, reduced_config(command="false"))
     assert r.returncode != 0
     out = r.stdout + r.stderr
-    assert "logs/simulate.txt" in out
+    assert "logs/simulate_" in out
