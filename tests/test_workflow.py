@@ -441,3 +441,25 @@ def test_every_figure_carries_its_caption_in_the_html_report(tiny_copy, tiny_pro
     scene_figures = sum(len(kind.figures) for kind in SCENE_KINDS.values())
     assert expected >= scene_figures
     assert html.read_text().count("Claims shown") == expected
+
+
+def test_bench_jobs_reads_a_runs_jobs_and_their_seconds(tiny_run):
+    """bench/jobs.py on the tiny run: every job the run's log names, one simulate job per scene and
+    spacing (the chains of a scene share it), one plot job, and the critical path ends at the
+    default target, through the files each job reads."""
+    import sys
+
+    from pipeline.scenes import SPACINGS
+
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "bench/jobs.py"), str(tiny_run), "--json"], capture_output=True, text=True
+    )
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    scenes = tiny_config()["scenes"]
+    assert s["rules"]["simulate"]["jobs"] == len(scenes) * len(SPACINGS)
+    assert s["rules"]["plot"]["jobs"] == 1
+    assert s["jobs"] == sum(r["jobs"] for r in s["rules"].values())
+    assert 0 < s["physics"]["LAMMPS"] and 0 < s["physics_fraction"] < 1
+    assert s["critical_path"][-1].startswith("all")
+    assert 0 < s["critical_path_seconds"] <= s["job_seconds"]
