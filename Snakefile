@@ -21,12 +21,14 @@ from analysis.steps import FINE
 from pipeline.config import ConfigError, check_config, check_config_files, lammps_command, override_problems
 from pipeline.runs import (
     energy_chain,
+    exact_chains,
     expected_scene,
     expected_tradeoff,
     expected_windows,
     records_path,
     inside_workdir,
     run_scene,
+    scene_exact_chains,
     tradeoff_run,
     window_cases,
     window_job_atom_steps,

@@ -1,7 +1,7 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
 python -m analysis store OUT.h5 DIR...       dumps + logs -> OUT.h5, a group per run
-python -m analysis compare SCENE OUT RECORDS.h5... [--expect JSON]
+python -m analysis compare SCENE OUT RECORDS.h5... [--expect JSON] [--exact CHAINS.json]
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
 python -m analysis limit-figures LAWS_JSON OUTDIR
@@ -40,6 +40,7 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("out", type=Path)
     c.add_argument("runs", type=Path, nargs="+", help="the scene's records files at both spacings")
     c.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
+    c.add_argument("--exact", type=Path, help="the exact chains' final velocities (python -m theory chains)")
     f = sub.add_parser("plot", help="scene figures, each drawn by the function named after its file")
     f.add_argument("figures", type=Path, nargs="+", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
     f.add_argument("--runs", type=Path, nargs="+", required=True, help="the scenes' records files at dt")
@@ -69,9 +70,6 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--presets", type=json.loads, default={}, help="the config's presets, as JSON")
     r.add_argument("--window", type=Path, help="asymptotics.json, for the long-time section")
     r.add_argument("--presets-table", type=Path, help="tradeoff_verdicts.json, for the verdicts at every preset")
-    r.add_argument(
-        "--whys", type=json.loads, default={}, help="each scene's why and the window's, as JSON (no run carries them)"
-    )
     t = sub.add_parser("tradeoff", help="tradeoff.json and tradeoff.png")
     t.add_argument("out_json", type=Path)
     t.add_argument("out_png", type=Path)
@@ -99,9 +97,7 @@ def parser() -> argparse.ArgumentParser:
 def cmd_store(a) -> None:
     """The run directories' dumps and logs into one records file, a group per run named after its
     directory (the store step of rules simulate and tradeoff_simulate).  A dump or log that is cut
-    or damaged fails the job, naming it, and nothing is written: the next run repeats the job.
-    The cost's wall time is the LAMMPS process's, as lammps_inputs.simulate measured it
-    (wall_s.txt), else LAMMPS's own loop time."""
+    or damaged fails the job, naming it, and nothing is written: the next run repeats the job."""
     from .binary_dump import BinaryDumpError
     from .store import IncompleteRunError, RejectedRunError, run_record, write_run_records
 
@@ -117,7 +113,6 @@ def cmd_store(a) -> None:
                 meta["name"],
                 meta["scene"],
                 meta["inputs_sha256"],
-                wall_s=float((d / "wall_s.txt").read_text()) if (d / "wall_s.txt").exists() else None,
                 spacing=meta["spacing"],
             )
         except (IncompleteRunError, BinaryDumpError) as e:
@@ -131,10 +126,19 @@ def cmd_store(a) -> None:
 
 def cmd_compare(a) -> None:
     """A scene's verdict records at the paper's range (rule compare)."""
+    from .chord import read_exact_chains
     from .compare import compare_scene
     from .files import write_json
 
-    write_json(a.out, compare_scene(a.scene, a.runs, expect=a.expect))
+    try:
+        exact = read_exact_chains(a.exact) if a.exact else None
+        records = compare_scene(a.scene, a.runs, expect=a.expect, exact=exact)
+    except ValueError as e:
+        if not a.exact:
+            raise
+        a.exact.unlink(missing_ok=True)
+        sys.exit(f"python -m analysis compare: {e} ({a.exact}); removed it, so that the next run makes it again")
+    write_json(a.out, records)
 
 
 def cmd_plot(a) -> None:
@@ -190,14 +194,14 @@ def cmd_report(a) -> None:
     scenes = {}
     for name in a.scenes:
         figs = [x for x in a.figures if x.startswith(name + "/")]
-        scenes[name] = {"why": a.whys.get(name, ""), "figures": figs}
+        scenes[name] = {"figures": figs}
     extra = []
     if a.tradeoff:
         extra += tradeoff_section(json.loads(a.tradeoff.read_text()), a.presets)
     if a.presets_table:
         extra += presets_section(json.loads(a.presets_table.read_text()))
     if a.window:
-        extra += window_section(json.loads(a.window.read_text()), a.whys.get("window", "")) + window_figures_lines()
+        extra += window_section(json.loads(a.window.read_text())) + window_figures_lines()
     build_report(records, scenes, a.out_md, a.out_rst, a.limit_figures, extra)
     write_captions(records, scenes, a.limit_figures, a.captions)
 

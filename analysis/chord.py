@@ -19,6 +19,8 @@ curves on the laws' compensated figures and named in their notes.
 from __future__ import annotations
 
 import inspect
+import json
+from pathlib import Path
 
 import numpy as np
 from scipy.optimize import brentq
@@ -39,6 +41,23 @@ def needs_energy(name: str) -> bool:
     """Whether the ``finite_n`` function of theory.flyoff takes the pulse's energy (the velocities
     do; the count does not, step 6)."""
     return "energy" in inspect.signature(getattr(flyoff, name)).parameters
+
+
+def exact_chain_lengths(entries: list[dict], ns) -> list[int]:
+    """The chains, of lengths ``ns``, whose exact solutions a scene's comparison reads: those up to
+    EXACT_REACH, where one of its claims (``entries``) sets the chord law beside the exact chain."""
+    if not any(e.get("similarity") in ("chord_counts", "chord_velocities") for e in entries):
+        return []
+    return sorted(int(n) for n in ns if n <= EXACT_REACH)
+
+
+def read_exact_chains(path) -> dict:
+    """{N: final velocities} of a file ``python -m theory chains`` wrote (ValueError naming it)."""
+    try:
+        data = json.loads(Path(path).read_text())
+        return {int(c["n"]): np.asarray(c["final_velocities"], dtype=float) for c in data["chains"]}
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise ValueError(f"{path}: not the exact chains python -m theory chains writes ({e})") from None
 
 
 def finite_n(name: str, n: float, energy: float | None) -> float:
@@ -69,9 +88,10 @@ def approach(entry: dict) -> dict | None:
     }
 
 
-def exact_counts(ns) -> list[list[int]]:
-    """[N, count] of the exact solver's fly-off for every N it reaches (EXACT_REACH)."""
-    return [[int(n), int(flyoff.exact_flyoff(n).size)] for n in sorted(ns) if n <= EXACT_REACH]
+def exact_counts(ns, exact: dict | None = None) -> list[list[int]]:
+    """[N, count] of the exact solver's fly-off for every N it reaches (EXACT_REACH); ``exact``:
+    the chains' final velocities where the job was handed them (theory.flyoff.exact_flyoff)."""
+    return [[int(n), int(flyoff.exact_flyoff(n, exact).size)] for n in sorted(ns) if n <= EXACT_REACH]
 
 
 def _energy_fields(energy: dict) -> dict:
@@ -184,15 +204,16 @@ def _within(limit: float, band: float) -> float | None:
     return float(np.exp(brentq(f, np.log(lo), np.log(hi), xtol=1e-6)))
 
 
-def flyoff_record(runs: dict) -> dict:
+def flyoff_record(runs: dict, exact: dict | None = None) -> dict:
     """What Fig. 12's comparison needs of a scene's runs (``runs``: N -> run at dt), kept in its
     record by the compare job: every N's fly-off velocities from LAMMPS and, up to EXACT_REACH,
-    from the exact solver (theory.exact), in chain order."""
+    from the exact solver (theory.exact; ``exact``, where the job was handed the chains), in chain
+    order."""
     ns = sorted(runs)
     return {
         "n": [int(n) for n in ns],
         "lammps": [flyoff_velocities(runs[n]).tolist() for n in ns],
-        "exact": [flyoff.exact_flyoff(n).tolist() if n <= EXACT_REACH else None for n in ns],
+        "exact": [flyoff.exact_flyoff(n, exact).tolist() if n <= EXACT_REACH else None for n in ns],
     }
 
 

@@ -101,14 +101,22 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
     return record
 
 
-def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None, expect: dict | None = None) -> list[dict]:
+def compare_scene(
+    kind: str,
+    run_paths: list[Path],
+    cost: dict | None = None,
+    expect: dict | None = None,
+    exact: dict | None = None,
+) -> list[dict]:
     """Verdict records for every registry claim measured by the scene ``kind`` (its name in the config).
 
     ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length;
     ``expect``: their provenance ({path: {group: inputs_sha256}}, analysis.store.check_provenance).
     The claims the chord law judges at finite N (analysis.chord) carry what it needs: the count's
     record the exact solver's counts (``exact_counts``), Fig. 12's the fly-off velocities of LAMMPS
-    and of the exact solver at every N (``flyoff``; analysis.chord.flyoff_record).
+    and of the exact solver at every N (``flyoff``; analysis.chord.flyoff_record).  ``exact``: the
+    exact chains' final velocities, {N: v} (the exact_chains job's; analysis.chord.exact_chain_lengths
+    says which), else the chains are solved here.
     """
     runs = {FINE: {}, COARSE: {}}
     cost = cost or {"wall_s": 0.0, "atom_steps": 0}
@@ -121,6 +129,10 @@ def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None, ex
         if meta["spacing"] == FINE:
             scene = meta["scene"]
     entries = [e for e in registry.claims() if e.get("scene") == kind and "observable" in e]
+    if exact is not None:
+        missing = sorted(set(chord.exact_chain_lengths(entries, runs[FINE])) - set(exact))
+        if missing:
+            raise ValueError(f"the exact chains handed to scene {kind} lack N = {missing}")
     measured = []
     for e in entries:
         measure = OBSERVABLES[e["observable"]]
@@ -134,7 +146,7 @@ def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None, ex
         samp = 0.0
         if not isinstance(a, Measured) and "frame_interval" in scene:
             samp = sampling_error(value_of(a), OBSERVABLES[e["observable"]](sparse, scene, **e.get("obs_args", {})))
-        given = {"chain_lengths": sorted(runs[FINE])}
+        given = {"chain_lengths": sorted(runs[FINE]), "exact_chains": exact}
         theory = registry.compute(e, **{arg: given[what] for arg, what in e.get("scene_args", {}).items()})
         r = verdict(e, theory, a, b, dict(cost), error_bound=bound, sampling=samp)
         if "limit" in e:
@@ -148,9 +160,9 @@ def compare_scene(kind: str, run_paths: list[Path], cost: dict | None = None, ex
         if e["observable"] in ("front_coefficient", "rear_coefficient"):
             r["thresholds"] = edge_thresholds(e, runs, scene)
         if e.get("similarity") == "chord_counts":
-            r["exact_counts"] = chord.exact_counts(runs[FINE])
+            r["exact_counts"] = chord.exact_counts(runs[FINE], exact)
         if e.get("similarity") == "chord_velocities":
-            r["flyoff"] = chord.flyoff_record(runs[FINE])
+            r["flyoff"] = chord.flyoff_record(runs[FINE], exact)
         if expect is not None:
             r[KEY] = inputs_hash(expect)
         records.append(r)

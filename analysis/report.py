@@ -305,15 +305,15 @@ def _window_accuracy(w: dict | None) -> list[str]:
     ]
 
 
-def window_section(result: dict, why: str = "") -> list[str]:
-    """The report's section on the window: ``why`` (the config's), what it simulated, what it leaves
-    out, the free fits."""
+def window_section(result: dict) -> list[str]:
+    """The report's section on the window: where its why is, what it simulated, what it leaves out,
+    the free fits."""
     lines = (
         [
             "",
             "## Long times: the moving window (Eqs. 33, 34, 39-41)",
             "",
-            why.strip(),
+            why_words("window"),
             "",
             f"Cost: pulse {result['cost']['wall_s']:.3g} s, {result['cost']['atom_steps']:.3g} atom-steps"
             + (
@@ -419,7 +419,7 @@ def report_lines(records: list[dict], scene_info: dict[str, dict], limit_figures
     lines += list(extra)
     lines += theory_table(records)
     for scene, info in scene_info.items():
-        lines += ["", f"## Scene `{scene}`", "", info.get("why", "").strip(), ""]
+        lines += ["", f"## Scene `{scene}`", "", why_words(f"scenes.{scene}"), ""]
         cost = next((r["cost"] for r in records if r["scene"] == scene), None)
         if cost:
             lines += [
@@ -434,6 +434,24 @@ def report_lines(records: list[dict], scene_info: dict[str, dict], limit_figures
 
 def _rst(text: str) -> str:
     return text.replace("`", "``").replace("**", "").replace("*", "\\*")
+
+
+def why_words(key: str) -> str:
+    """Where report.md points for a section's reasons: its ``why`` in the config.  No job carries
+    a why (pipeline.runs.physics_of), so editing one plans no job; the HTML report shows it."""
+    return f"Why it runs as it does: `{key}.why` of the config (the HTML report, `make report`, shows it)."
+
+
+def why_rst(key: str) -> str:
+    """A section's ``why`` in the HTML report's front page: a Jinja expression that
+    ``snakemake --report`` fills in from the config it reads then (it renders the page with
+    ``snakemake.config``), escaped as _rst escapes text, so the page shows the why of the config
+    in use without any job having read it."""
+    path = "".join(f'["{part}"]' for part in key.split("."))
+    return (
+        "{{ snakemake.config" + path + '.get("why", "") | replace("`", "``") | replace("**", "")'
+        ' | replace("*", "\\*") }}'
+    )
 
 
 def _image(png: Path) -> list[str]:
@@ -536,7 +554,7 @@ def front_page_rst(records: list[dict], scene_info: dict[str, dict], results: Pa
     limits = set(limit_figures)
     for scene, info in scene_info.items():
         title = f"Scene {scene}"
-        out += [title, "~" * len(title), "", _rst(info.get("why", "").strip()), ""]
+        out += [title, "~" * len(title), "", why_rst(f"scenes.{scene}"), ""]
         for r in (r for r in records if r["scene"] == scene):
             out += [f"* {r['claim']}: {r['verdict'].upper()}. {_rst(r['note'])}", ""]
             fig = f"limits/{limit_figure(r['claim'])}"

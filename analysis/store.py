@@ -284,8 +284,7 @@ def run_record(
         },
         "cost": {
             "loop_s": info["loop_s"],
-            # The LAMMPS process's wall time (start-up included), else its loop time: the
-            # physics' cost, not the Snakemake job's.
+            # LAMMPS's own loop time (lammps.log), not the Snakemake job's: the cost of the physics.
             "wall_s": wall_s if wall_s is not None else info["loop_s"],
             "atom_steps": info["atom_steps"],
             "procs": info["procs"],

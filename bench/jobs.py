@@ -10,7 +10,7 @@ fraction of the job-seconds spent in physics:
 
 - LAMMPS: the loop time of every lammps.log under results/ (LAMMPS's own "Loop time");
 - the moving window: the seconds inside LAMMPS's runs of every window record (its cost.lammps_s);
-- the exact solver: the similarity_energy job.
+- the exact solver: the similarity_energy and exact_chains jobs.
 
 Figures, not a test: compare the rows of one run, or two runs made back to back.
 """
@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 #: The rules whose whole job is the exact solver.
-EXACT_RULES = ("similarity_energy",)
+EXACT_RULES = ("similarity_energy", "exact_chains")
 
 
 def parse_jobs(log: Path) -> list[dict]:

@@ -1,16 +1,21 @@
-"""``python -m lammps_inputs.simulate RUNS -- LAUNCHER...``: every LAMMPS run of one job.
+"""``python -m lammps_inputs.simulate RUNS --main PREFIX -- LAUNCHER...``: every LAMMPS run of
+one job, in one LAMMPS process.
 
 RUNS is JSON text (or the path of a file holding it): a list of {"dir": ..., "meta": ...}, each
 meta the resolved run the workflow gives (pipeline.runs.run_scene or tradeoff_run), as
-``python -m lammps_inputs`` takes it.  For each run, in order: its directory is emptied of the
-files a run writes, its input written (chain.in, chain.data, scene.json), and LAMMPS started
-through LAUNCHER (``lmp``, or ``mpirun -np 2 lmp``) with ``-in chain.in -log lammps.log``.
+``python -m lammps_inputs`` takes it.  Every META is checked first.  Then each run's directory is
+emptied of the files a run writes and its input written (chain.in, chain.data, scene.json), and
+one LAMMPS process, started through LAUNCHER (``lmp``, or ``mpirun -np 2 lmp``), runs them all
+from PREFIX.in (``main_input``): for each run it changes into the run's directory (``shell cd``),
+opens the run's own lammps.log, reads chain.in, and clears the system.  PREFIX.log is the
+process's own log.
 
-One job runs all the chains of a scene at one spacing (rule ``simulate``), or all the steps of a
-tradeoff case (``tradeoff_simulate``): one process start instead of two per run.  A run that
-LAMMPS fails stops the job with LAMMPS's own last lines and the free space where it writes (a
-full disk cuts the log itself); the store step that follows in the same job reads every dump in
-full and refuses a cut one.  Every META is checked before the first run starts.
+One process instead of one per run: a LAMMPS process costs more to start (MPI and the styles'
+set-up) than most of the short chains cost to run.  LAMMPS writes its version line once, at
+start, into PREFIX.log; it is copied to the head of every run's log, which the records carry.
+A run that fails stops the job with its log's last lines, the process's, and the free space
+where it writes (a full disk cuts the log itself); the store step that follows in the same job
+reads every dump in full and refuses a cut one.
 """
 
 from __future__ import annotations
@@ -19,7 +24,6 @@ import json
 import shutil
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 from .__main__ import check_meta
@@ -27,7 +31,10 @@ from .chain import write_input_files
 
 #: What a run leaves in its directory: removed before it runs again, so that no file of an
 #: earlier run can be taken for this one's.
-RUN_FILES = ("scene.json", "chain.in", "chain.data", "chain.bin", "chain.dump", "lammps.log", "wall_s.txt")
+RUN_FILES = ("scene.json", "chain.in", "chain.data", "chain.bin", "chain.dump", "lammps.log")
+
+#: How LAMMPS's log says that a run reached its end (one line per run command).
+RUN_END = "Loop time"
 
 
 def parse_runs(text: str) -> list[dict]:
@@ -38,6 +45,8 @@ def parse_runs(text: str) -> list[dict]:
     for i, run in enumerate(runs):
         if not isinstance(run, dict) or not isinstance(run.get("dir"), str) or "meta" not in run:
             raise ValueError(f"RUNS[{i}]: needs 'dir' (a path) and 'meta'")
+        if '"""' in str(Path(run["dir"]).resolve()):
+            raise ValueError(f"RUNS[{i}].dir = {run['dir']!r}: a path with three double quotes cannot reach LAMMPS")
         try:
             check_meta(run["meta"])
         except ValueError as e:
@@ -45,61 +54,79 @@ def parse_runs(text: str) -> list[dict]:
     return runs
 
 
-def run_lammps(launcher: list[str], run_dir: Path) -> float:
-    """One LAMMPS run in ``run_dir``: its wall seconds, or RuntimeError with LAMMPS's last lines."""
-    t0 = time.perf_counter()
+def main_input(run_dirs: list[Path], home: Path) -> str:
+    """The LAMMPS input that runs every run of ``run_dirs`` in turn, each in its directory with its
+    own log, and comes back to ``home``.  Paths are triple-quoted: LAMMPS then reads a space, a
+    quote, '#' or '$' in them as part of the path."""
+    lines = ["# Every run of one job, in one LAMMPS process (lammps_inputs.simulate)."]
+    for d in run_dirs:
+        lines += [f'shell cd """{d.resolve()}"""', "log lammps.log", "include chain.in", "clear"]
+    lines.append(f'shell cd """{home.resolve()}"""')
+    return "\n".join(lines) + "\n"
+
+
+def _tail(path: Path, lines: int = 20) -> list[str]:
+    return path.read_text(errors="replace").splitlines()[-lines:] if path.exists() else []
+
+
+def simulate(runs: list[dict], launcher: list[str], prefix: Path) -> None:
+    """Write every run's input, then run them all in one LAMMPS process (RuntimeError naming the
+    first run that did not finish, with LAMMPS's last lines)."""
+    dirs = [Path(run["dir"]) for run in runs]
+    for d, run in zip(dirs, runs):
+        d.mkdir(parents=True, exist_ok=True)
+        for name in RUN_FILES:
+            (d / name).unlink(missing_ok=True)
+        write_input_files(run["meta"], d)
+    prefix.parent.mkdir(parents=True, exist_ok=True)
+    main_in, main_log = prefix.with_name(prefix.name + ".in"), prefix.with_name(prefix.name + ".log")
+    main_log.unlink(missing_ok=True)
+    main_in.write_text(main_input(dirs, Path.cwd()))
     done = subprocess.run(
-        [*launcher, "-in", "chain.in", "-log", "lammps.log", "-screen", "none"],
-        cwd=run_dir,
+        [*launcher, "-in", str(main_in), "-log", str(main_log), "-screen", "none"],
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
         errors="replace",
     )
-    wall = time.perf_counter() - t0
-    if done.returncode != 0:
-        log = run_dir / "lammps.log"
-        tail = log.read_text(errors="replace").splitlines()[-20:] if log.exists() else []
-        free = shutil.disk_usage(run_dir).free
+    logs = [d / "lammps.log" for d in dirs]
+    unfinished = [log for log in logs if RUN_END not in (log.read_text(errors="replace") if log.exists() else "")]
+    if done.returncode != 0 or unfinished:
+        failed = unfinished[0] if unfinished else logs[-1]
+        free = shutil.disk_usage(failed.parent).free
         raise RuntimeError(
             "\n".join(
                 [
-                    f"{run_dir}: LAMMPS ({' '.join(launcher)}) exited {done.returncode}",
+                    f"{failed.parent}: LAMMPS ({' '.join(launcher)}) exited {done.returncode}"
+                    + ("" if unfinished else " after every run"),
                     *done.stdout.splitlines()[-10:],
-                    *tail,
-                    f"free space in {run_dir}: {free / 2**20:.0f} MiB",
+                    *_tail(failed),
+                    *(_tail(main_log, 5) if main_log.exists() else []),
+                    f"free space in {failed.parent}: {free / 2**20:.0f} MiB",
                 ]
             )
         )
-    return wall
-
-
-def simulate(runs: list[dict], launcher: list[str]) -> None:
-    """Write and run every run of ``runs`` in turn; each one's wall time goes to wall_s.txt."""
-    for run in runs:
-        d = Path(run["dir"])
-        d.mkdir(parents=True, exist_ok=True)
-        for name in RUN_FILES:
-            (d / name).unlink(missing_ok=True)
-        write_input_files(run["meta"], d)
-        wall = run_lammps(launcher, d)
-        (d / "wall_s.txt").write_text(f"{wall:.6f}\n")
-        print(f"{d}: {wall:.2f} s")
+    header = next((line for line in _tail(main_log, 10**6) if line.startswith("LAMMPS (")), None)
+    for log in logs:
+        text = log.read_text(errors="replace")
+        if header and not text.startswith("LAMMPS ("):
+            log.write_text(header + "\n" + text)
+    print(f"{len(runs)} runs in one LAMMPS process: {main_log}")
 
 
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
-    if "--" not in argv or argv.index("--") != 1 or len(argv) < 3:
-        print("usage: python -m lammps_inputs.simulate RUNS -- LAUNCHER...", file=sys.stderr)
+    if len(argv) < 5 or argv[1] != "--main" or argv[3] != "--":
+        print("usage: python -m lammps_inputs.simulate RUNS --main PREFIX -- LAUNCHER...", file=sys.stderr)
         return 2
-    text, launcher = argv[0], argv[2:]
+    text, prefix, launcher = argv[0], Path(argv[2]), argv[4:]
     try:
         runs = parse_runs(text if text.lstrip().startswith("[") else Path(text).read_text())
     except (OSError, ValueError) as e:  # json.JSONDecodeError is a ValueError
         print(f"python -m lammps_inputs.simulate: {e}", file=sys.stderr)
         return 2
     try:
-        simulate(runs, launcher)
+        simulate(runs, launcher, prefix)
     except (RuntimeError, OSError) as e:
         print(f"python -m lammps_inputs.simulate: {e}", file=sys.stderr)
         return 1

@@ -47,6 +47,22 @@ def energy_chain(config: dict) -> int:
     return int(section.get("exact_chain", DEFAULT_ENERGY_CHAIN))
 
 
+def scene_exact_chains(config: dict, scene: str) -> list[int]:
+    """The exact chains a scene's comparison reads: its chain lengths up to
+    analysis.chord.EXACT_REACH where one of its claims sets the chord law beside the exact chain
+    (analysis.chord.exact_chain_lengths); none for the other scenes."""
+    from analysis.chord import exact_chain_lengths
+    from theory.registry import claims
+
+    entries = [c for c in claims() if c.get("scene") == scene]
+    return exact_chain_lengths(entries, chain_lengths(config["scenes"][scene]))
+
+
+def exact_chains(config: dict) -> list[int]:
+    """Every exact chain the comparisons read (rule exact_chains, python -m theory chains)."""
+    return sorted({n for scene in config["scenes"] for n in scene_exact_chains(config, scene)})
+
+
 def window_cases(config: dict) -> list[str]:
     """The window runs: the pulse, and one fly-off run per chain length."""
     if "window" not in config:

@@ -31,6 +31,7 @@ from analysis.identity import KEY, inputs_hash
 from .config import ConfigError, check_config, load_config_file
 from .runs import (
     energy_chain,
+    exact_chains,
     expected_records,
     expected_scene,
     expected_tradeoff,
@@ -46,6 +47,7 @@ JSON_OUTPUTS = (
     "limits/laws.json",
     "window/asymptotics.json",
     "similarity/energy.json",
+    "similarity/exact_chains.json",
     "tradeoff.json",
     "tradeoff_verdicts.json",
 )
@@ -120,6 +122,17 @@ def _energy_check(chain: int):
     return check
 
 
+def _chains_check(ns: list[int]):
+    def check(content) -> str:
+        try:
+            got = sorted(int(c["n"]) for c in content["chains"] if len(c["final_velocities"]) == int(c["n"]))
+        except (TypeError, KeyError, ValueError):
+            return "not the exact chains python -m theory chains writes"
+        return "" if got == ns else f"the exact chains N = {got}, where the config asks for {ns}"
+
+    return check
+
+
 def verify(config: dict, workdir: Path) -> list[str]:
     """Remove every stored file of ``workdir`` that fails its check; one line per file removed."""
     workdir = Path(workdir)
@@ -139,6 +152,7 @@ def verify(config: dict, workdir: Path) -> list[str]:
     checks = {rel: None for rel in JSON_OUTPUTS}
     checks["verdicts.json"] = _identity_check(scenes)
     checks["similarity/energy.json"] = _energy_check(energy_chain(config))
+    checks["similarity/exact_chains.json"] = _chains_check(exact_chains(config))
     if window_cases(config):
         checks["window/asymptotics.json"] = _identity_check(inputs_hash(expected_windows(config)))
     checks.update({f"{scene}/verdicts.json": _identity_check(identity) for scene, identity in scenes.items()})

@@ -3,7 +3,8 @@
 
 rule compare:
     input:
-        lambda wc: scene_runs(wc.scene),
+        runs=lambda wc: scene_runs(wc.scene),
+        exact=lambda wc: exact_chains_for(wc.scene),
     output:
         "results/{scene}/verdicts.json",
     log:
@@ -16,8 +17,10 @@ rule compare:
         cpus_per_task=1,
     params:
         expect=lambda wc: json.dumps(expected_scene(config, wc.scene)),
+        exact=lambda wc, input: ["--exact", input.exact] if input.exact else [],
     shell:
-        "python -m analysis compare {wildcards.scene:q} {output:q} {input:q} --expect {params.expect:q} > {log:q} 2>&1"
+        "python -m analysis compare {wildcards.scene:q} {output:q} {input.runs:q} --expect {params.expect:q}"
+        " {params.exact:q} > {log:q} 2>&1"
 
 
 # One plot job draws every scene figure: each by the function of analysis.plot named after its

@@ -12,14 +12,15 @@ def lammps_launcher(wildcards, resources):
     return lammps_command(config)
 
 
-# Every LAMMPS job (scenes and tradeoff alike): write each run's input and run it
-# (lammps_inputs.simulate), then store the dumps in one records file (analysis store), which reads
-# every dump in full and refuses a cut one.  On failure the log's last lines go to the error
-# Snakemake prints (LAMMPS's own message and the free space where the run writes).  The records
-# file is the job's one output: Snakemake removes it with a failed job, and the next run repeats
-# the job whole; the run directories are its by-products, rewritten by every run.
+# Every LAMMPS job (scenes and tradeoff alike): write each run's input and run them all in one
+# LAMMPS process (lammps_inputs.simulate; its own input and log at params.main), then store the
+# dumps in one records file (analysis store), which reads every dump in full and refuses a cut
+# one.  On failure the log's last lines go to the error Snakemake prints (LAMMPS's own message and
+# the free space where the run writes).  The records file is the job's one output: Snakemake
+# removes it with a failed job, and the next run repeats the job whole; the run directories are
+# its by-products, rewritten by every run.
 SIMULATE_SHELL = (
-    "{{ python -m lammps_inputs.simulate {params.runs:q} -- {params.lmp:q}"
+    "{{ python -m lammps_inputs.simulate {params.runs:q} --main {params.main:q} -- {params.lmp:q}"
     " && python -m analysis store {output:q} {params.dirs:q}; }} > {log:q} 2>&1"
     " || {{ tail -n 25 {log:q} >&2; exit 1; }}"
 )
@@ -85,6 +86,12 @@ LAW_CLAIMS = law_claims(SCENES)
 # The exact chain whose rebounds give the similarity pulse's energy (config similarity.exact_chain,
 # or the preset's).
 SIMILARITY_CHAIN = energy_chain(config)
+EXACT_CHAINS = exact_chains(config)
+
+
+def exact_chains_for(scene):
+    """The exact chains' file, as an input of a scene's compare job that reads it; nothing else."""
+    return ["results/similarity/exact_chains.json"] if scene_exact_chains(config, scene) else []
 LIMIT_FIGURES = [f"limits/{limit_figure(c)}" for c in LAW_CLAIMS]
 
 

@@ -83,9 +83,6 @@ rule report:
         # The verdicts at every preset once make tradeoff has made them: a parameter, not an
         # input, so that make run never starts the preset runs.
         presets=["--presets-table", "results/tradeoff_verdicts.json"] if os.path.exists("results/tradeoff_verdicts.json") else [],
-        # The words of the config reach the report alone: no run carries them, so editing one reruns
-        # the report and nothing else.
-        whys=json.dumps({**{s: config["scenes"][s].get("why", "") for s in SCENES}, "window": config.get("window", {}).get("why", "")}),
     log:
         "results/logs/report.txt",
     benchmark:
@@ -97,4 +94,4 @@ rule report:
     shell:
         "python -m analysis report {input.verdicts:q} {output.md:q} {output.rst:q} --captions results/captions"
         " --scenes {params.scenes:q} --figures {params.figures:q} --limit-figures {params.limits:q}"
-        " {params.tradeoff:q} {params.window:q} {params.presets:q} --whys {params.whys:q} > {log:q} 2>&1"
+        " {params.tradeoff:q} {params.window:q} {params.presets:q} > {log:q} 2>&1"

@@ -1,5 +1,6 @@
 # The similarity pulse (theory/similarity.py): the pulse's energy from the exact solver, the one
-# number every law's predicted limit needs.  Computed from theory alone, never from LAMMPS.
+# number every law's predicted limit needs; and the exact chains the comparisons read.  Computed
+# from theory alone, never from LAMMPS.
 
 
 rule similarity_energy:
@@ -17,3 +18,25 @@ rule similarity_energy:
         cpus_per_task=1,
     shell:
         "python -m theory energy --n {params.chain:q} --json > {output:q} 2> {log:q}"
+
+
+# The exact chains the fly-off comparison sets the chord law beside (its chain lengths up to
+# analysis.chord.EXACT_REACH): solved once, beside LAMMPS, instead of inside the compare job.
+rule exact_chains:
+    output:
+        "results/similarity/exact_chains.json",
+    params:
+        n=EXACT_CHAINS,
+    log:
+        "results/similarity/logs/exact_chains.txt",
+    benchmark:
+        "results/similarity/bench/exact_chains.tsv"
+    # Among the first jobs to start (after a long run's window to the horizon, whose priority is
+    # its estimated atom-steps): the comparison and everything after it wait for it.
+    priority: 1e9
+    resources:
+        runtime=10,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m theory chains --n {params.n:q} > {output:q} 2> {log:q}"

@@ -1,5 +1,5 @@
-# The LAMMPS runs: one job per scene and spacing writes every chain's input, runs LAMMPS on each
-# (lammps_inputs.simulate) and stores the dumps in the scene's records file (analysis store).
+# The LAMMPS runs: one job per scene and spacing writes every chain's input, runs them all in one
+# LAMMPS process (lammps_inputs.simulate) and stores the dumps in the scene's records file (analysis store).
 # A fault costs that scene's runs at that spacing, and nothing else.
 
 
@@ -9,6 +9,7 @@ rule simulate:
     params:
         runs=lambda wc: json.dumps(scene_run_list(wc.scene, wc.spacing), sort_keys=True),
         dirs=lambda wc: run_dirs(wc.scene, wc.spacing),
+        main=lambda wc: f"results/{wc.scene}/logs/lammps_{wc.spacing}",
         lmp=lammps_launcher,
     log:
         "results/{scene}/logs/simulate_{spacing}.txt",

@@ -7,6 +7,7 @@ rule tradeoff_simulate:
     params:
         runs=lambda wc: json.dumps(tradeoff_run_list(wc.case), sort_keys=True),
         dirs=lambda wc: tradeoff_dirs(wc.case),
+        main=lambda wc: f"results/tradeoff/logs/lammps_{wc.case}",
         lmp=lammps_launcher,
     log:
         "results/tradeoff/logs/simulate_{case}.txt",

@@ -1,5 +1,7 @@
 """LAMMPS chain: the generated input, both contact models, and agreement with theory."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -8,7 +10,7 @@ from lammps_inputs.chain import chain_input
 from lammps_inputs.lammps_api import lammps
 from theory.exact import solve_chain
 
-from .conftest import dump_of, run_chain
+from .conftest import dump_of, lmp, run_chain
 
 pytestmark = pytest.mark.lammps
 
@@ -145,3 +147,71 @@ def test_the_neighbour_clock_gives_the_trajectory_of_a_rebuild_at_every_step(mon
     assert clock[-1] > 0.5  # the impact went through the chain
     monkeypatch.setattr(chain, "neighbour_rebuild_steps", lambda d, v0_dt: 1)
     assert np.array_equal(clock, _collision(3.0))
+
+
+def test_one_lammps_process_runs_every_chain_of_a_job_as_a_process_each_would(tmp_path, ten_scene):
+    """lammps_inputs.simulate: two chains in one LAMMPS process, under a path with a space, a quote,
+    '#' and '$' (the input triple-quotes it), give each run its own log (with the version line
+    LAMMPS writes once) and the dump a process of its own gives, bit for bit."""
+    import json
+    import os
+
+    from lammps_inputs.simulate import main as simulate_main
+    from pipeline.runs import with_identity
+
+    home = tmp_path / "a b'c #$x"
+    home.mkdir()
+    runs = []
+    for n in (6, 10):
+        scene = dict(ten_scene, n=n, omega_t_end=8.0)
+        meta = with_identity({"name": "ten_particle", "n": n, "spacing": "dt", "scene": scene})
+        runs.append({"dir": str(home / f"n{n}"), "meta": meta})
+    cwd = os.getcwd()
+    os.chdir(home)
+    try:
+        assert simulate_main([json.dumps(runs), "--main", str(home / "logs/lammps"), "--", lmp()]) == 0
+    finally:
+        os.chdir(cwd)
+    for run in runs:
+        d = Path(run["dir"])
+        log = (d / "lammps.log").read_text()
+        assert log.startswith("LAMMPS (") and "Loop time" in log and f"{run['meta']['n']} atoms" in log
+        alone = run_chain(tmp_path / f"alone{run['meta']['n']}", run["meta"]["scene"])
+        assert (d / "chain.bin").read_bytes() == (alone / "chain.bin").read_bytes()
+    assert 'shell cd """' in (home / "logs/lammps.in").read_text()
+
+
+def test_a_failed_run_of_a_job_is_named_with_lammps_own_words(tmp_path, ten_scene, monkeypatch):
+    """The second of two runs fails (its data file removed after it is written, as a full disk
+    would): the job names that run and shows LAMMPS's error line."""
+    import json
+
+    from lammps_inputs import simulate
+    from pipeline.runs import with_identity
+
+    runs = [
+        {
+            "dir": str(tmp_path / f"n{n}"),
+            "meta": with_identity({"name": "t", "n": n, "spacing": "dt", "scene": dict(ten_scene, n=n)}),
+        }
+        for n in (6, 7)
+    ]
+    real = simulate.write_input_files
+
+    def write_then_lose(meta, d):
+        real(meta, d)
+        if meta["n"] == 7:
+            (Path(d) / "chain.data").unlink()
+
+    monkeypatch.setattr(simulate, "write_input_files", write_then_lose)
+    with pytest.raises(RuntimeError) as e:
+        simulate.simulate(simulate.parse_runs(json.dumps(runs)), [lmp()], tmp_path / "main")
+    text = str(e.value)
+    assert text.startswith(f"{tmp_path / 'n7'}: LAMMPS") and "ERROR" in text and "chain.data" in text, text
+    assert "Loop time" in (tmp_path / "n6/lammps.log").read_text()
+    with pytest.raises(ValueError, match=r"RUNS\[0\] .*scene.k"):
+        simulate.parse_runs(
+            json.dumps(
+                [{"dir": "x", "meta": {**runs[0]["meta"], "scene": {**runs[0]["meta"]["scene"], "k": float("nan")}}}]
+            )
+        )

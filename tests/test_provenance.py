@@ -51,18 +51,16 @@ def test_a_runs_identity_is_its_inputs_alone():
     assert changed and all(key.startswith("pulse/") for key in changed)
 
 
-def test_a_cosmetic_edit_plans_no_job_and_a_why_only_the_report(tiny_copy):
+def test_a_cosmetic_edit_plans_no_job(tiny_copy):
+    """An x- key or a scene's why plans no job: no job reads a why (report.md points to the config
+    for it, and the HTML report fills it in when make report builds it)."""
     cfg = yaml.safe_load((tiny_copy / "tiny.yaml").read_text())
     cfg["x-comment"] = {"note": "a key for anchors and notes"}
+    cfg["scenes"]["flyoff"]["why"] = "a new reason"
+    cfg["window"]["why"] = "another new reason"
     (tiny_copy / "x.yaml").write_text(yaml.safe_dump(cfg))
     r = snakemake(tiny_copy, tiny_copy / "x.yaml", "-n")
     assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr, r.stdout[-2000:]
-    cfg["scenes"]["flyoff"]["why"] = "a new reason"
-    (tiny_copy / "why.yaml").write_text(yaml.safe_dump(cfg))
-    r = snakemake(tiny_copy, tiny_copy / "why.yaml", "-n", "--quiet", "rules")
-    assert r.returncode == 0, r.stderr[-2000:]
-    planned = [line.split()[0] for line in r.stdout.splitlines() if line.strip() and line.split()[-1].isdigit()]
-    assert {p for p in planned if p not in ("job", "total", "all")} == {"report"}, r.stdout
 
 
 def _rewrite_with_identity(path, identity: str) -> None:
@@ -128,28 +126,39 @@ def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project
 
 
 def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_preflight(tiny_copy):
-    """Snakemake run directly (no make run): the job that reads a window record copied from another
-    case, or one whose seventh digit of a rebound velocity was flipped, names it and removes it;
-    the next run rebuilds it, with the same series."""
-    from tests.test_workflow import _flip
+    """Snakemake run directly (no make run, so no preflight): the job that reads a records file cut
+    in half, a window record copied from another case, or one whose seventh digit of a rebound
+    velocity was flipped, names it and removes it; the next runs rebuild each, with the same
+    series and verdicts.  Nothing is reported as done while stale."""
+    from tests.test_workflow import _flip, numbers
 
+    # The copy is up to date (test_rerun_does_nothing_and_keeps_results): were it not, a record
+    # would be rebuilt before anything read it, and the first run below would not fail.
     res = tiny_copy / "results"
     before = json.loads((res / "window/asymptotics.json").read_text())["law_series"]
+    verdicts = numbers(tiny_copy)
+    cut = res / "flyoff/records_dt.h5"  # the scene with the fewest jobs downstream
+    data = cut.read_bytes()
+    cut.write_bytes(data[: len(data) // 2])
     target = res / "window/flyoff_n300/2dt/window.h5"
     shutil.copy2(res / "window/flyoff_n1000/2dt/window.h5", target)
     flipped = res / "window/pulse/dt/window.h5"
     _flip(flipped, "rebound/velocity", (50,), byte=0, bit=3)
     (res / "window/asymptotics.json").unlink()
-    out = ""
-    for _ in range(3):  # each refusal stops the job that met it: one damaged file per run at most
-        r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--show-failed-logs", "results/window/asymptotics.json")
+    first = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--show-failed-logs", "--keep-going")
+    out = first.stdout + first.stderr
+    assert first.returncode != 0 and "results/flyoff/records_dt.h5" in out and not cut.exists(), out[-3000:]
+    r = first
+    for _ in range(3):  # a job stops at the first refused file it reads: one window record per run
+        r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--show-failed-logs", "--keep-going")
         out += r.stdout + r.stderr
         if r.returncode == 0:
             break
-    assert r.returncode == 0 and target.exists() and flipped.exists(), out[-3000:]
+    assert r.returncode == 0 and target.exists() and flipped.exists() and cut.exists(), out[-3000:]
     assert "flyoff_n300/2dt/window.h5: " in out and "made from other inputs" in out
     assert "pulse/dt/window.h5: " in out and "dataset /rebound/velocity does not match its checksum" in out
     assert json.loads((res / "window/asymptotics.json").read_text())["law_series"] == before
+    assert numbers(tiny_copy) == verdicts
 
 
 @pytest.mark.parametrize(
@@ -209,7 +218,8 @@ def test_a_lammps_that_exits_0_with_a_cut_dump_fails_its_own_job(tmp_path):
         tmp_path,
         "#!/bin/sh\n"
         f'"{lmp()}" "$@" || exit 1\n'
-        'f=chain.bin; head -c $(( $(wc -c < "$f") - 1000 )) "$f" > "$f.cut" && mv "$f.cut" "$f"\n',
+        'f=results/ten_particle/n10/dt/chain.bin; head -c $(( $(wc -c < "$f") - 1000 )) "$f" > "$f.cut"'
+        ' && mv "$f.cut" "$f"\n',
     )
     out = r.stdout + r.stderr
     assert r.returncode != 0 and "cut inside frame" in out and "results/ten_particle/n10/dt/chain.bin" in out, out[
@@ -217,3 +227,21 @@ def test_a_lammps_that_exits_0_with_a_cut_dump_fails_its_own_job(tmp_path):
     ]
     assert not (tmp_path / "results/ten_particle/n10/dt/chain.bin").exists()
     assert not (tmp_path / "results/ten_particle/records_dt.h5").exists()
+
+
+def test_the_preflight_removes_exact_chains_of_other_lengths(tmp_path, config):
+    """results/similarity/exact_chains.json holds the chains the config's comparisons read, or it is
+    named and removed before Snakemake runs (a file of another config's chain lengths)."""
+    from pipeline.runs import exact_chains
+    from pipeline.verify import verify
+
+    path = tmp_path / "results/similarity/exact_chains.json"
+    path.parent.mkdir(parents=True)
+    ns = exact_chains(config)
+    assert ns and all(n <= 2000 for n in ns)
+    good = {"source": "theory.exact", "chains": [{"n": n, "final_velocities": [0.0] * n} for n in ns]}
+    path.write_text(json.dumps(good))
+    assert verify(config, tmp_path) == [] and path.exists()
+    path.write_text(json.dumps({**good, "chains": good["chains"][:-1]}))
+    (line,) = verify(config, tmp_path)
+    assert "similarity/exact_chains.json" in line and f"asks for {ns}" in line and not path.exists()

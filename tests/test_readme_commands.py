@@ -95,13 +95,22 @@ def test_every_readme_command_runs(cmd, work):
     if cmd == "make report":  # and on a verdicts.json cut short it rebuilds it first, not a stale report
         clean = verdicts.read_text()
         verdicts.write_text(clean[:500])
+        # A why edited after the run reaches the HTML report, which no job made stale.
+        cfg = yaml.safe_load((work / "tiny.yaml").read_text())
+        cfg["scenes"]["pulse"]["why"] = "An edited reason, with `code` and a t* to escape."
+        (work / "tiny.yaml").write_text(yaml.safe_dump(cfg))
     args, how = how_to_run(cmd, work)
     r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, f"{cmd} ({how}: {' '.join(args)}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
     if cmd == "make report":
         assert report.stat().st_size > 100_000 and "results/verdicts.json: not valid JSON" in r.stderr
+        assert "An edited reason, with" in report.read_text(errors="replace")
         strip = lambda text: [{k: v for k, v in x.items() if k != "cost"} for x in json.loads(text)]  # noqa: E731
         assert strip(verdicts.read_text()) == strip(clean)
+    if cmd.endswith("-m theory claims --json"):  # every claim recomputed, as JSON
+        rows = json.loads(r.stdout)
+        assert len(rows) >= 30 and {"id", "printed", "computed", "agrees"} <= set(rows[0])
+        assert {row["id"]: row["agrees"] for row in rows}["n10.t_star"] is False
     if cmd == "make tradeoff":
         assert (work / "main/results/tradeoff_verdicts.json").exists()
     if cmd == "make clean":

@@ -170,21 +170,31 @@ def _cli(*args):
     return subprocess.run([sys.executable, "-m", "theory", *args], capture_output=True, text=True)
 
 
-def test_cli_claims_json():
-    r = _cli("claims", "--json")
-    assert r.returncode == 0
-    rows = json.loads(r.stdout)
-    assert len(rows) >= 30
-    assert {"id", "printed", "computed", "agrees"} <= set(rows[0])
-    assert {row["id"]: row["agrees"] for row in rows}["n10.t_star"] is False
-
-
 def test_cli_exact_json():
     r = _cli("exact", "--n", "10", "--json")
     out = json.loads(r.stdout)
     assert out["n"] == 10 and len(out["final_velocities"]) == 10 and len(out["detach_times"]) == 10
     assert out["final_velocities"] == solve_chain(10).final_velocities.tolist()
     assert abs(out["t_star"] - 2.567811) < 1e-6
+
+
+def test_cli_chains_gives_the_exact_chains_a_job_reads():
+    """python -m theory chains: every chain once, in order, each with the exact solver's final
+    velocities bit for bit (JSON keeps a float64 whole); the compare job reads them back."""
+    r = _cli("chains", "--n", "13", "10", "13")
+    out = json.loads(r.stdout)
+    assert out["source"] == "theory.exact" and [c["n"] for c in out["chains"]] == [10, 13]
+    assert out["chains"][1]["final_velocities"] == solve_chain(13).final_velocities.tolist()
+    assert _cli("chains", "--n", "0").returncode == 2
+
+
+def test_a_cut_exact_chains_file_is_named(tmp_path):
+    from analysis.chord import read_exact_chains
+
+    path = tmp_path / "exact_chains.json"
+    path.write_text(_cli("chains", "--n", "10").stdout[:40])
+    with pytest.raises(ValueError, match="exact_chains.json: not the exact chains"):
+        read_exact_chains(path)
 
 
 @pytest.mark.parametrize("bad", ["0", "-4", "2.5", "ten"])

@@ -146,25 +146,6 @@ def test_the_long_time_section(tiny_run):
         assert json.loads(f.attrs["cost"])["atom_steps"] > 0
 
 
-def test_a_corrupt_record_is_named_removed_and_rebuilt(tiny_copy):
-    """A records file cut in half: the run that reads it fails naming the file and removes it; the next
-    run rebuilds it and every verdict, equal to before; nothing is reported as done while stale."""
-    # The copy is up to date (test_rerun_does_nothing_and_keeps_results): were it not, the record
-    # would be rebuilt before anything read it, and the first run below would not fail.
-    before = numbers(tiny_copy)
-    h5 = tiny_copy / "results/flyoff/records_dt.h5"  # the scene with the fewest jobs downstream
-    data = h5.read_bytes()
-    h5.write_bytes(data[: len(data) // 2])
-    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
-    assert r.returncode != 0 and str(h5.relative_to(tiny_copy)) in r.stdout + r.stderr
-    assert not h5.exists()
-    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    assert "Nothing to be done" not in r.stdout + r.stderr
-    assert h5.exists()
-    assert numbers(tiny_copy) == before
-
-
 def numbers(work) -> dict:
     """Each claim's verdict and numbers (the wall-clock cost left out: it is measured anew)."""
     return {

@@ -119,6 +119,10 @@ def main(argv=None) -> int:
     e = sub.add_parser("exact", help="exact solution of an N-particle chain")
     e.add_argument("--n", type=_positive_int, required=True)
     e.add_argument("--json", action="store_true")
+    ch = sub.add_parser(
+        "chains", help="final velocities of exact N-chains (theory.exact), as JSON, for the jobs that compare with them"
+    )
+    ch.add_argument("--n", type=_positive_int, nargs="+", required=True)
     g = sub.add_parser("energy", help="the pulse's energy eps from the exact N-chain's rebounds (similarity, step 6)")
     g.add_argument("--n", type=_positive_int, required=True)
     g.add_argument("--json", action="store_true")
@@ -174,6 +178,11 @@ def main(argv=None) -> int:
                 f"count {out['count']} (continuous {out['continuous_count']:.4g}, local exponent "
                 f"{out['count_local_exponent']:.4f}); v(N) N^(1/6) = {out['end_velocity_coefficient']:.6f}"
             )
+    elif a.cmd == "chains":
+        from .exact import exact_chain
+
+        chains = [{"n": n, "final_velocities": exact_chain(n).final_velocities.tolist()} for n in sorted(set(a.n))]
+        print(json.dumps({"source": "theory.exact", "chains": chains}))
     elif a.cmd == "energy":
         from .similarity import pulse_energy
 

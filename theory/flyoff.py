@@ -162,9 +162,12 @@ def flying_off(final_velocities) -> np.ndarray:
     return v[int(k[-1]) + 1 if k.size else 0 :]
 
 
-def exact_flyoff(n: int) -> np.ndarray:
-    """The exact solver's fly-off velocities of the n-chain, in chain order (theory.exact)."""
-    return flying_off(exact_chain(n).final_velocities)
+def exact_flyoff(n: int, exact: dict | None = None) -> np.ndarray:
+    """The exact solver's fly-off velocities of the n-chain, in chain order (theory.exact): from
+    ``exact`` ({N: final velocities}, as ``python -m theory chains`` writes them) where given,
+    else solved here."""
+    v = exact[n] if exact is not None else exact_chain(n).final_velocities
+    return flying_off(np.asarray(v, dtype=float))
 
 
 def law_deviation(flying, n: int, energy: float, offset: float = CONTACT_OFFSET) -> float:

@@ -174,10 +174,12 @@ def rebound_first_particle_error(n: int, valid: int) -> float:
     return float(np.max(np.abs(1.0 - eta / law)))
 
 
-def flyoff_eq41_deviation(ns: list[int]) -> float:
+def flyoff_eq41_deviation(ns: list[int], exact: dict | None = None) -> float:
     """The largest deviation of the exact chains' fly-off velocities v N^(1/6) from Eq. 41 over
-    the chain lengths ``ns`` (Fig. 12; theory.pulse.flyoff_eq41_deviation), units v0."""
-    return max(pulse.flyoff_eq41_deviation(flyoff.exact_flyoff(n), n) for n in ns)
+    the chain lengths ``ns`` (Fig. 12; theory.pulse.flyoff_eq41_deviation), units v0.  ``exact``:
+    the chains' final velocities, {N: v}, where a job was handed them (theory chains); else
+    each chain is solved here."""
+    return max(pulse.flyoff_eq41_deviation(flyoff.exact_flyoff(n, exact), n) for n in ns)
 
 
 #: The functions whose value is the exact solution of the lattice chain (theory.exact's solve, or
