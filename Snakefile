@@ -34,7 +34,7 @@ from pipeline.runs import (
     window_job_atom_steps,
     window_run,
 )
-from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths, figure_names
+from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths, kind_of
 
 # config.yaml, unless --configfile names another (that one alone counts, instead of being
 # merged into the default's scenes); --config key=value overrides either.

@@ -108,14 +108,19 @@ properties:
       exact_chain: {$ref: "#/definitions/exact_chain"}
   scenes:
     type: object
-    description: the scenes to run; each name is one figure or table of the paper
+    description: "the scenes to run, by name; a scene's kind (one figure or table of the paper) is its kind key, else its name"
+    # A scene name becomes a directory (results/NAME) and a word of shell commands.
+    propertyNames: {pattern: "^[a-z][a-z0-9_]*$", maxLength: 40}
     additionalProperties: false
     minProperties: 1
-    # properties: one per scene kind, {$ref: "#/definitions/<kind>"}, filled in from the scene
-    # table (pipeline.scenes.SCENE_KINDS) by pipeline.config.load_schema.
+    # properties: one per scene of the config, {$ref: "#/definitions/<its kind's definition>"},
+    # filled in by pipeline.config.load_schema from the scene table (pipeline.scenes.SCENE_KINDS):
+    # which definition a scene follows depends on its kind key or its name, which JSON Schema
+    # cannot read from a property's name.
 
 x-common: &common
   why: {type: string, description: why this chain, run and output are enough}
+  kind: {type: string, description: "the scene kind (a row of pipeline.scenes.SCENE_KINDS); default: the scene's name"}
   k: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: contact stiffness (lj units)}
   m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: particle mass (lj units)}
   d: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: particle spacing (lj units)}

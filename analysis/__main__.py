@@ -1,7 +1,7 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
 python -m analysis store OUT.h5 DIR...       dumps + logs -> OUT.h5, a group per run
-python -m analysis compare SCENE OUT RECORDS.h5... [--expect JSON] [--exact CHAINS.json]
+python -m analysis compare SCENE OUT RECORDS.h5... [--kind K] [--expect JSON] [--exact CHAINS.json]
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
 python -m analysis limit-figures LAWS_JSON OUTDIR
@@ -41,6 +41,7 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("runs", type=Path, nargs="+", help="the scene's records files at both spacings")
     c.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     c.add_argument("--exact", type=Path, help="the exact chains' final velocities (python -m theory chains)")
+    c.add_argument("--kind", help="the scene's kind (default: its name)")
     f = sub.add_parser("plot", help="scene figures, each drawn by the function named after its file")
     f.add_argument("figures", type=Path, nargs="+", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
     f.add_argument("--runs", type=Path, nargs="+", required=True, help="the scenes' records files at dt")
@@ -70,6 +71,7 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--presets", type=json.loads, default={}, help="the config's presets, as JSON")
     r.add_argument("--window", type=Path, help="asymptotics.json, for the long-time section")
     r.add_argument("--presets-table", type=Path, help="tradeoff_verdicts.json, for the verdicts at every preset")
+    r.add_argument("--variants", type=Path, nargs="+", default=[], help="the verdicts.json of each variant scene")
     t = sub.add_parser("tradeoff", help="tradeoff.json and tradeoff.png")
     t.add_argument("out_json", type=Path)
     t.add_argument("out_png", type=Path)
@@ -132,7 +134,7 @@ def cmd_compare(a) -> None:
 
     try:
         exact = read_exact_chains(a.exact) if a.exact else None
-        records = compare_scene(a.scene, a.runs, expect=a.expect, exact=exact)
+        records = compare_scene(a.kind or a.scene, a.runs, expect=a.expect, exact=exact, scene_name=a.scene)
     except ValueError as e:
         if not a.exact:
             raise
@@ -185,6 +187,7 @@ def cmd_report(a) -> None:
         build_report,
         presets_section,
         tradeoff_section,
+        variants_section,
         window_figures_lines,
         window_section,
         write_captions,
@@ -202,6 +205,8 @@ def cmd_report(a) -> None:
         extra += presets_section(json.loads(a.presets_table.read_text()))
     if a.window:
         extra += window_section(json.loads(a.window.read_text())) + window_figures_lines()
+    if a.variants:
+        extra += variants_section(records, [r for f in a.variants for r in json.loads(f.read_text())])
     build_report(records, scenes, a.out_md, a.out_rst, a.limit_figures, extra)
     write_captions(records, scenes, a.limit_figures, a.captions)
 

@@ -107,8 +107,10 @@ def compare_scene(
     cost: dict | None = None,
     expect: dict | None = None,
     exact: dict | None = None,
+    scene_name: str | None = None,
 ) -> list[dict]:
-    """Verdict records for every registry claim measured by the scene ``kind`` (its name in the config).
+    """Verdict records for every registry claim measured by a scene of this ``kind``, each naming
+    the scene (``scene_name``, default the kind: the config's scene of that name).
 
     ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length;
     ``expect``: their provenance ({path: {group: inputs_sha256}}, analysis.store.check_provenance).
@@ -165,6 +167,7 @@ def compare_scene(
             r["flyoff"] = chord.flyoff_record(runs[FINE], exact)
         if expect is not None:
             r[KEY] = inputs_hash(expect)
+        r["scene"] = scene_name or kind
         records.append(r)
     return records
 

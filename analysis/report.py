@@ -305,6 +305,33 @@ def _window_accuracy(w: dict | None) -> list[str]:
     ]
 
 
+def variants_section(records: list[dict], variants: list[dict]) -> list[str]:
+    """The scenes of a kind beside its own (scenes: {pulse_soft: {kind: pulse, ...}}): each variant's
+    verdict of every claim it measures, next to the record verdicts.json holds (the scene named
+    after the kind, else the first of that kind).  verdicts.json keeps one record per claim; a
+    variant's records are its own results/{scene}/verdicts.json."""
+    if not variants:
+        return []
+    own = {r["claim"]: r for r in records}
+    lines = [
+        "",
+        "## Variants: other scenes of a kind",
+        "",
+        "Each row is a claim a variant scene measures, beside the record of `results/verdicts.json`; "
+        "simulation values in the paper's scaled units (v0, 1/omega).",
+        "",
+        "| claim | scene | simulation | verdict | verdicts.json's scene | simulation | verdict |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in variants:
+        o = own.get(r["claim"], {})
+        lines.append(
+            f"| `{r['claim']}` | `{r['scene']}` | {fmt_number(r['simulation'])} | {r['verdict']} | "
+            f"`{o.get('scene', '')}` | {fmt_number(o['simulation']) if o else ''} | {o.get('verdict', '')} |"
+        )
+    return lines
+
+
 def window_section(result: dict) -> list[str]:
     """The report's section on the window: where its why is, what it simulated, what it leaves out,
     the free fits."""

@@ -25,7 +25,7 @@ from analysis.steps import COARSE
 from theory.registry import exact_chain
 
 from .runs import resolved_scene, window_cases, window_job_atom_steps
-from .scenes import SCENE_KINDS, SPACINGS, chain_lengths, front_position, rear_position, run_length
+from .scenes import SCENE_KINDS, SPACINGS, chain_lengths, front_position, kind_of, rear_position, run_length
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config.schema.yaml"
@@ -162,14 +162,39 @@ def override_problems(overrides: dict, path=()) -> list[Problem]:
     return out
 
 
-def load_schema() -> dict:
-    """config.schema.yaml, its scenes one property per row of the scene table, each following its
-    row's definition."""
+def load_schema(scenes: dict | None = None) -> dict:
+    """config.schema.yaml, with one property per scene of ``scenes`` (a config's), each following
+    its kind's definition (pipeline.scenes.kind_of; its row's ``schema``); without ``scenes``, one
+    per row of the scene table, named after it."""
     schema = yaml.safe_load(SCHEMA.read_text())
+    if scenes is None:
+        scenes = {name: {} for name in SCENE_KINDS}
+    kinds = {name: kind_of(name, sc if isinstance(sc, dict) else {}) for name, sc in scenes.items()}
     schema["properties"]["scenes"]["properties"] = {
-        name: {"$ref": f"#/definitions/{kind.schema or name}"} for name, kind in SCENE_KINDS.items()
+        name: {"$ref": f"#/definitions/{SCENE_KINDS[kind].schema or kind}"}
+        for name, kind in kinds.items()
+        if isinstance(kind, str) and kind in SCENE_KINDS
     }
     return schema
+
+
+def kind_problems(scenes) -> list[Problem]:
+    """A scene whose kind (its kind key, else its name) is no row of the scene table."""
+    if not isinstance(scenes, dict):
+        return []
+    out = []
+    for name, sc in scenes.items():
+        kind = kind_of(name, sc if isinstance(sc, dict) else {})
+        if not isinstance(kind, str) or kind not in SCENE_KINDS:
+            where = f"scenes.{name}.kind" if isinstance(sc, dict) and "kind" in sc else f"scenes.{name}"
+            out.append(
+                Problem(
+                    where,
+                    f"{where}: the kind {kind!r} is no scene kind; allowed: {', '.join(map(repr, SCENE_KINDS))} "
+                    f"(a scene's kind is its kind key, else its name)",
+                )
+            )
+    return out
 
 
 def _non_finite(value, path=()) -> list[Problem]:
@@ -219,12 +244,6 @@ def _schema_message(err: jsonschema.ValidationError, key: str) -> str:
     if v == "required":
         return f"{key}: missing key (required)"
     if v == "additionalProperties":
-        if key == "scenes":
-            extra = sorted(set(err.instance) - set(s.get("properties", {})))
-            return (
-                f"scenes: unknown scene {', '.join(map(repr, extra))}; "
-                f"allowed scenes: {', '.join(sorted(s['properties']))}"
-            )
         return f"{key}: unknown key; allowed keys: {', '.join(sorted(s.get('properties', {})))}"
     if v in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
         lo = s.get("minimum", s.get("exclusiveMinimum"))
@@ -442,7 +461,9 @@ def atom_steps(config: dict) -> dict:
     for name in config["scenes"]:
         sc = resolved_scene(config, name)
         est[f"scenes.{name}"] = sum(
-            n * run_length(name, sc, n) / (sc["omega_dt"] * f) for n in chain_lengths(sc) for f in SPACINGS.values()
+            n * run_length(kind_of(name, sc), sc, n) / (sc["omega_dt"] * f)
+            for n in chain_lengths(sc)
+            for f in SPACINGS.values()
         )
     if "tradeoff" in config:
         tr = config["tradeoff"]
@@ -468,8 +489,9 @@ def memory_messages(config: dict) -> list[Problem]:
     msgs = []
     for name in config["scenes"]:
         sc = resolved_scene(config, name)
-        worst = max(chain_lengths(sc), key=lambda n: record_bytes(name, sc, n))
-        size = record_bytes(name, sc, worst)
+        kind = kind_of(name, sc)
+        worst = max(chain_lengths(sc), key=lambda n: record_bytes(kind, sc, n))
+        size = record_bytes(kind, sc, worst)
         if size > MAX_RECORD_BYTES:
             what = "frame_interval" if "frame_interval" in sc else "n"
             msgs.append(
@@ -545,7 +567,10 @@ def check_config(config: dict, with_theory: bool = True) -> None:
     msgs = _size_problem(config) or _non_finite(config)
     if msgs:
         raise ConfigError(msgs)
-    validator = _Validator(load_schema())
+    msgs = kind_problems(config.get("scenes"))
+    if msgs:
+        raise ConfigError(msgs)
+    validator = _Validator(load_schema(config.get("scenes")))
     msgs = [_schema_problem(e) for e in sorted(validator.iter_errors(config), key=lambda e: list(e.path))]
     if not msgs and config["preset"] not in config["presets"]:
         msgs.append(
@@ -567,7 +592,8 @@ def check_config(config: dict, with_theory: bool = True) -> None:
         msgs += cost_messages(config) + memory_messages(config)
     if not msgs and with_theory:
         for name in config["scenes"]:
-            msgs += requirement_messages(name, f"scenes.{name}", resolved_scene(config, name))
+            sc = resolved_scene(config, name)
+            msgs += requirement_messages(kind_of(name, sc), f"scenes.{name}", sc)
         if "tradeoff" in config:
             msgs += _tradeoff_messages(config)
     if not msgs:
@@ -591,7 +617,7 @@ def preset_messages(config: dict, with_theory: bool = True) -> list[Problem]:
             for name in config["scenes"]:
                 scene = resolved_scene(other, name)
                 if scene != resolved_scene(config, name):
-                    found += requirement_messages(name, f"scenes.{name}", scene)
+                    found += requirement_messages(kind_of(name, scene), f"scenes.{name}", scene)
         msgs += [
             Problem(
                 f"presets.{preset}",

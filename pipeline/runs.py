@@ -11,7 +11,7 @@ import numpy as np
 
 from analysis.identity import inputs_hash
 
-from .scenes import SPACINGS, chain_lengths, run_length
+from .scenes import SPACINGS, chain_lengths, kind_of, run_length
 
 
 def with_identity(run: dict) -> dict:
@@ -54,7 +54,8 @@ def scene_exact_chains(config: dict, scene: str) -> list[int]:
     from analysis.chord import exact_chain_lengths
     from theory.registry import claims
 
-    entries = [c for c in claims() if c.get("scene") == scene]
+    kind = kind_of(scene, config["scenes"][scene])
+    entries = [c for c in claims() if c.get("scene") == kind]
     return exact_chain_lengths(entries, chain_lengths(config["scenes"][scene]))
 
 
@@ -74,7 +75,7 @@ def run_scene(config: dict, name: str, n: int, spacing: str) -> dict:
     """The resolved scene of one run: chain length n, omega_dt scaled for ``spacing``."""
     scene = physics_of(resolved_scene(config, name))
     scene["n"] = int(n)
-    scene["omega_t_end"] = run_length(name, scene, int(n))
+    scene["omega_t_end"] = run_length(kind_of(name, scene), scene, int(n))
     scene.pop("run_beyond", None)
     scene["omega_dt"] = scene["omega_dt"] * SPACINGS[spacing]
     scene["dump_format"] = config["lammps"].get("dump", "binary")

@@ -1,7 +1,8 @@
 """Scene kinds: the table SCENE_KINDS, one row per kind, and the quantities from theory its
 checks need.
 
-A scene is one figure or table of the paper; its name in the config is its kind.  Its config
+A scene is one figure or table of the paper; its kind is its ``kind`` key in the config, else its
+name (``kind_of``), so that several scenes of one kind can run side by side.  Its config
 gives one chain length ``n`` or a list of them; every length runs at omega*dt and 2*omega*dt
 (SPACINGS).  A row holds what the workflow knows of a kind: how long each chain runs, the
 figures it draws, whether they draw the similarity pulse, and what its claims require of its
@@ -35,6 +36,12 @@ SAMPLING_SHARE = 0.5
 #: Airy length of the front, (t/8)^(1/3) for the dispersion q - q^3/24; the precursor
 #: beyond the front falls below 1e-5 of the crest within 6 Airy lengths (Ai(6)/Ai(0)).
 PRECURSOR_AIRY_LENGTHS = 6.0
+
+
+def kind_of(name: str, scene: dict) -> str:
+    """A scene's kind: its ``kind`` key, else its name, so that a config without kinds keeps its
+    meaning and two scenes of one kind (pulse and pulse_soft, kind: pulse) run side by side."""
+    return scene.get("kind", name)
 
 
 def chain_lengths(scene: dict) -> list[int]:

@@ -18,9 +18,10 @@ rule compare:
     params:
         expect=lambda wc: json.dumps(expected_scene(config, wc.scene)),
         exact=lambda wc, input: ["--exact", input.exact] if input.exact else [],
+        kind=lambda wc: scene_kind(wc.scene),
     shell:
-        "python -m analysis compare {wildcards.scene:q} {output:q} {input.runs:q} --expect {params.expect:q}"
-        " {params.exact:q} > {log:q} 2>&1"
+        "python -m analysis compare {wildcards.scene:q} {output:q} {input.runs:q} --kind {params.kind:q}"
+        " --expect {params.expect:q} {params.exact:q} > {log:q} 2>&1"
 
 
 # One plot job draws every scene figure: each by the function of analysis.plot named after its

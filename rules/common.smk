@@ -70,19 +70,33 @@ WINDOW_CASES = window_cases(config)
 FLYOFF_CASES = [c for c in WINDOW_CASES if c != "pulse"]
 
 
+def scene_kind(scene):
+    """A scene's kind (pipeline.scenes.kind_of: its kind key, else its name)."""
+    return kind_of(scene, config["scenes"][scene])
+
+
+# The scene of each kind whose records verdicts.json holds (one record per claim): the one
+# named after the kind, else the first of that kind; the others are variants, whose verdicts the
+# report sets beside it (results/{scene}/verdicts.json each).
+PRIMARY_SCENES = sorted(
+    {k: min((s for s in SCENES if scene_kind(s) == k), key=lambda s: (s != k, s)) for k in map(scene_kind, SCENES)}.values()
+)
+VARIANT_SCENES = [s for s in SCENES if s not in PRIMARY_SCENES]
+
+
 def scene_figures(scenes):
-    """Every figure of the given scenes, relative to results/ (their rows of SCENE_KINDS)."""
-    return [f"{s}/{f}" for s in scenes for f in SCENE_KINDS[s].figures]
+    """Every figure of the given scenes, relative to results/ (their kinds' rows of SCENE_KINDS)."""
+    return [f"{s}/{f}" for s in scenes for f in SCENE_KINDS[scene_kind(s)].figures]
 
 
 def similarity_energy_for(scenes):
     """The similarity pulse's energy, as an input of the plot job when one of the scenes' figures
     draws the pulse (its scene row's similarity_figures); nothing otherwise."""
-    draws = any(set(SCENE_KINDS[s].figures) & set(SCENE_KINDS[s].similarity_figures) for s in scenes)
+    draws = any(set(SCENE_KINDS[scene_kind(s)].figures) & set(SCENE_KINDS[scene_kind(s)].similarity_figures) for s in scenes)
     return ["results/similarity/energy.json"] if draws else []
 
 
-LAW_CLAIMS = law_claims(SCENES)
+LAW_CLAIMS = law_claims(map(scene_kind, PRIMARY_SCENES))
 # The exact chain whose rebounds give the similarity pulse's energy (config similarity.exact_chain,
 # or the preset's).
 SIMILARITY_CHAIN = energy_chain(config)

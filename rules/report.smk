@@ -4,7 +4,7 @@
 
 rule verdicts:
     input:
-        scenes=expand("results/{scene}/verdicts.json", scene=SCENES),
+        scenes=expand("results/{scene}/verdicts.json", scene=PRIMARY_SCENES),
         window=["results/window/asymptotics.json"] if WINDOW_CASES else [],
         energy=["results/similarity/energy.json"] if LAW_CLAIMS else [],
     output:
@@ -64,6 +64,7 @@ rule glance:
 rule report:
     input:
         verdicts="results/verdicts.json",
+        variants=expand("results/{scene}/verdicts.json", scene=VARIANT_SCENES),
         figures=expand("results/{fig}", fig=scene_figures(SCENES)),
         limits=expand("results/{fig}", fig=LIMIT_FIGURES),
         glance=f"results/{GLANCE_FIGURE}",
@@ -80,6 +81,7 @@ rule report:
         tradeoff=lambda wc, input: ["--tradeoff", input.tradeoff[0], "--presets", json.dumps(config["presets"])]
         if TR_CASES else [],
         window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
+        variants=lambda wc, input: ["--variants", *input.variants] if VARIANT_SCENES else [],
         # The verdicts at every preset once make tradeoff has made them: a parameter, not an
         # input, so that make run never starts the preset runs.
         presets=["--presets-table", "results/tradeoff_verdicts.json"] if os.path.exists("results/tradeoff_verdicts.json") else [],
@@ -94,4 +96,4 @@ rule report:
     shell:
         "python -m analysis report {input.verdicts:q} {output.md:q} {output.rst:q} --captions results/captions"
         " --scenes {params.scenes:q} --figures {params.figures:q} --limit-figures {params.limits:q}"
-        " {params.tradeoff:q} {params.window:q} {params.presets:q} > {log:q} 2>&1"
+        " {params.tradeoff:q} {params.window:q} {params.variants:q} {params.presets:q} > {log:q} 2>&1"

@@ -32,8 +32,12 @@ def test_unknown_key(config):
 
 
 def test_unknown_scene(config):
+    """A scene whose name is no kind, and that names none: refused, listing the kinds of the scene
+    table (whatever they are)."""
+    from pipeline.scenes import SCENE_KINDS
+
     config["scenes"]["fig99"] = dict(scene(config))
-    refused(config, "unknown scene 'fig99'", "allowed scenes: flyoff, pulse, short_chains, ten_particle")
+    refused(config, "scenes.fig99: the kind 'fig99' is no scene kind", ", ".join(map(repr, SCENE_KINDS)))
 
 
 def test_n_below_one(config):
@@ -284,3 +288,19 @@ def test_every_list_has_a_bound_and_the_check_is_linear(config):
                 yield from arrays(v)
 
     assert all("maxItems" in a for a in arrays(schema))
+
+
+def test_a_scene_of_an_unknown_kind_is_refused_by_name():
+    from pipeline.config import ConfigError, check_config
+    from tests.conftest import tiny_config
+
+    cfg = tiny_config()
+    cfg["scenes"]["pulse_soft"] = {**cfg["scenes"]["pulse"], "kind": "plus"}
+    with pytest.raises(
+        ConfigError, match=r"scenes.pulse_soft.kind: the kind 'plus' is no scene kind; allowed: 'ten_particle'"
+    ):
+        check_config(cfg, with_theory=False)
+    cfg["scenes"]["pulse_soft"]["kind"] = "pulse"
+    cfg["scenes"]["Pulse Soft"] = cfg["scenes"].pop("pulse_soft")
+    with pytest.raises(ConfigError, match="scenes: the name 'Pulse Soft' is not an identifier"):
+        check_config(cfg, with_theory=False)

@@ -444,3 +444,44 @@ def test_bench_jobs_reads_a_runs_jobs_and_their_seconds(tiny_run):
     assert 0 < s["physics"]["LAMMPS"] and 0 < s["physics_fraction"] < 1
     assert s["critical_path"][-1].startswith("all")
     assert 0 < s["critical_path_seconds"] <= s["job_seconds"]
+
+
+def _scaled_close(a, b, rel: float) -> bool:
+    a, b = np.atleast_1d(np.asarray(a, float)), np.atleast_1d(np.asarray(b, float))
+    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= rel * np.maximum(np.abs(a), np.abs(b)) + 1e-300))
+
+
+def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_path):
+    """The chain's units scale out: the pulse kind at k = 1 and at k = 4 (scenes pulse and
+    pulse_stiff, kind: pulse), at the same omega*dt, give every claim the same verdict and the same
+    simulation values in v0 and 1/omega to round-off (1e-9 relative), each scene in its own
+    verdicts.json.  With k = 4 the step and the compressions halve, so every number LAMMPS adds
+    differs; only the physics is the same."""
+    cfg = tiny_config()
+    pulse = cfg["scenes"]["pulse"]
+    cfg["scenes"] = {"pulse": pulse, "pulse_stiff": {**pulse, "kind": "pulse", "k": 4.0}}
+    (tmp_path / "k.yaml").write_text(yaml.safe_dump(cfg))
+    targets = ["results/pulse/verdicts.json", "results/pulse_stiff/verdicts.json"]
+    r = snakemake(tmp_path, tmp_path / "k.yaml", *targets)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    soft, stiff = (json.loads((tmp_path / t).read_text()) for t in targets)
+    assert [x["claim"] for x in soft] == [x["claim"] for x in stiff] and len(soft) >= 8
+    assert {x["scene"] for x in soft} == {"pulse"} and {x["scene"] for x in stiff} == {"pulse_stiff"}
+    with h5py.File(tmp_path / "results/pulse_stiff/records_dt.h5") as f:
+        assert json.loads(f["n140_dt"].attrs["physical"])["omega"] == 2.0
+    for a, b in zip(soft, stiff):
+        assert a["verdict"] == b["verdict"], a["claim"]
+        for key in ("simulation", "simulation_2dt"):
+            assert _scaled_close(a[key], b[key], 1e-9), (a["claim"], key, a[key], b[key])
+    # verdicts.json holds the pulse scene's records (one per claim); the report sets the variant's
+    # beside them.
+    from analysis.report import variants_section
+
+    lines = variants_section(soft, stiff)
+    assert lines[1] == "## Variants: other scenes of a kind" and len(lines) == 7 + len(stiff)
+    assert f"| `{stiff[0]['claim']}` | `pulse_stiff` |" in lines[7] and "| `pulse` |" in lines[7]
+    dry = snakemake(tmp_path, tmp_path / "k.yaml", "-n", "--forceall", "results/report.md")
+    out = dry.stdout + dry.stderr
+    verdicts_job = out.split("rule verdicts:")[1].split("jobid")[0]
+    assert "results/pulse/verdicts.json" in verdicts_job and "pulse_stiff" not in verdicts_job
+    assert "results/pulse_stiff/verdicts.json" in out.split("rule report:")[1].split("jobid")[0]
