@@ -21,8 +21,9 @@ def limit_figure(claim_id: str) -> str:
 
 
 def law_claims(scenes) -> list[str]:
-    """The law claims measured by the given scenes (registry entries with ``limit``)."""
-    return [c["id"] for c in claims() if "limit" in c and c.get("scene") in set(scenes) and "observable" in c]
+    """The law claims measured by scenes of the given kinds (registry entries with ``limit``)."""
+    kinds = set(scenes)
+    return [c["id"] for c in claims() if "limit" in c and c.get("scene") in kinds and "observable" in c]
 
 
 def caption_name(figure: str) -> str:

@@ -15,6 +15,12 @@ from scipy.interpolate import CubicSpline
 from theory import pulse
 from theory.flyoff import flying_off
 from theory.profile import initial_pulse
+from theory.registry import registrar
+
+#: Every claim's observable by name (a claim's ``observable`` key), each registered where it is
+#: defined with ``@observable``: (runs, scene, **obs_args) -> value or Measured.
+OBSERVABLES: dict = {}
+observable = registrar(OBSERVABLES)
 
 #: Where the pulse front is read: the first point ahead of the crest where the velocity
 #: falls to this fraction of the crest (the MD front never reaches zero; theory.pulse
@@ -92,16 +98,19 @@ def _only(runs: dict, n: int | None = None) -> dict:
     return runs[n]
 
 
+@observable
 def t_star(runs, scene, n: int | None = None) -> float:
     """t*, when particle 1 leaves the chain (Sec. III)."""
     return contact_opening_time(_only(runs, n), 0)
 
 
+@observable
 def t_star_difference(runs, scene, n_long: int, n_short: int) -> float:
     """t*(n_long) - t*(n_short) (Sec. IV)."""
     return t_star(runs, scene, n_long) - t_star(runs, scene, n_short)
 
 
+@observable
 def last_velocity_at_t_star(runs, scene, n: int) -> float:
     """eta_n(t*), the last particle's velocity when particle 1 detaches, by a cubic spline."""
     run = _only(runs, n)
@@ -109,6 +118,7 @@ def last_velocity_at_t_star(runs, scene, n: int) -> float:
     return float(CubicSpline(run["time"], run["velocity"][:, -1])(ts))
 
 
+@observable
 def detachment_time(runs, scene, particle: int) -> float:
     """When particle i loses its last contact: the later opening of its two contacts (Eq. 10)."""
     run = _only(runs)
@@ -117,6 +127,7 @@ def detachment_time(runs, scene, particle: int) -> float:
     return max(times)
 
 
+@observable
 def ballistic_intercept(runs, scene, particle: int) -> float:
     """c in zeta_i(t) = c + v_i t after particle i's detachment (Eqs. 9 and 10)."""
     run = _only(runs)
@@ -125,21 +136,25 @@ def ballistic_intercept(runs, scene, particle: int) -> float:
     return float(run["displacement"][-1, i] - v[i] * run["time"][-1])
 
 
+@observable
 def final_velocities(runs, scene) -> list[float]:
     """Velocities at the last frame, after checking that every contact has opened."""
     return settled_velocities(_only(runs)).tolist()
 
 
+@observable
 def first_rebound_velocity(runs, scene) -> float:
     """eta_1 after detachment (Eq. 9): particle 1's final velocity."""
     return final_velocities(runs, scene)[0]
 
 
+@observable
 def cluster_drift_velocity(runs, scene) -> float:
     """Centre-of-mass velocity of particles 2..N after particle 1 has left (Eq. 10's middle branch)."""
     return float(np.mean(final_velocities(runs, scene)[1:]))
 
 
+@observable
 def energy_share_last3(runs, scene) -> float:
     """Share of the impact energy v0^2/2 held by the last three particles at the end."""
     v = np.asarray(final_velocities(runs, scene))
@@ -258,11 +273,13 @@ def _amplitude_series(runs, scene):
     return [s.time for s in shapes], [s.peak / g_max for s in shapes]
 
 
+@observable
 def amplitude_coefficient(runs, scene) -> Measured:
     """c of a(t) = c (omega t)^(-1/6) (Eq. 33), the exponent fixed."""
     return power_fit(*_amplitude_series(runs, scene), pulse.AMPLITUDE_EXPONENT)[0]
 
 
+@observable
 def crest_velocity(runs, scene) -> Measured:
     """The crest velocity a(t) g(x_max), fitted as c (omega t)^(-1/6) (Eqs. 21, 33; Fig. 8's peaks)."""
     shapes, rng = _shapes(runs, scene)
@@ -270,6 +287,7 @@ def crest_velocity(runs, scene) -> Measured:
     return c
 
 
+@observable
 def amplitude_exponent(runs, scene) -> Measured:
     """The exponent of a free power-law fit of a(t) (Eq. 33: -1/6)."""
     return power_fit(*_amplitude_series(runs, scene))[1]
@@ -282,11 +300,13 @@ def _width_series(runs, scene):
     return [s.time for s in shapes], [(s.front - s.rear) / (p.front - p.rear) for s in shapes]
 
 
+@observable
 def width_coefficient(runs, scene) -> Measured:
     """c of lambda(t) = c (omega t)^(1/3) (Eq. 33), the exponent fixed."""
     return power_fit(*_width_series(runs, scene), pulse.WIDTH_EXPONENT)[0]
 
 
+@observable
 def width_exponent(runs, scene) -> Measured:
     """The exponent of a free power-law fit of lambda(t) (Eq. 33: 1/3)."""
     return power_fit(*_width_series(runs, scene))[1]
@@ -298,22 +318,26 @@ def _offset_coefficient(runs, scene, edge: str) -> Measured:
     return mean_of([(getattr(s, edge) - x_max - s.time) / s.time ** (1 / 3) for s in shapes], rng)
 
 
+@observable
 def front_coefficient(runs, scene) -> Measured:
     """c in n_front = x_max + omega t + c (omega t)^(1/3) (Sec. VI, Fig. 9)."""
     return _offset_coefficient(runs, scene, "front")
 
 
+@observable
 def rear_coefficient(runs, scene) -> Measured:
     """c in n_rear = x_max + omega t + c (omega t)^(1/3), c < 0 (Sec. VI, Fig. 9)."""
     return _offset_coefficient(runs, scene, "rear")
 
 
+@observable
 def wavelength_coefficient(runs, scene) -> Measured:
     """c in wavelength = c (omega t)^(1/3) (Eq. 34)."""
     shapes, rng = _shapes(runs, scene)
     return mean_of([(s.front - s.rear) / s.time ** (1 / 3) for s in shapes], rng)
 
 
+@observable
 def equipartition(runs, scene) -> Measured:
     """Kinetic over potential energy of the particles between rear and front (Eq. 38)."""
     shapes, rng = _shapes(runs, scene)
@@ -328,6 +352,7 @@ def _thermo_window(runs, scene, name):
     return th["time"][sel], th[name][sel], f"omega t = {lo:g}..{hi:g} ({int(sel.sum())} thermo rows)"
 
 
+@observable
 def forward_energy(runs, scene) -> Measured:
     """Kinetic energy of the forward-moving particles over E0 = m v0^2/2 (Fig. 7), late-time mean."""
     t, e, rng = _thermo_window(runs, scene, "forward_kinetic_energy")
@@ -341,11 +366,13 @@ def _momentum_fit(runs, scene, exponent) -> tuple[Measured, Measured]:
     return c, e
 
 
+@observable
 def momentum_coefficient(runs, scene) -> Measured:
     """c of the forward momentum K_f = c (omega t)^(1/6), units m v0 (Eq. 39, Fig. 10)."""
     return _momentum_fit(runs, scene, pulse.MOMENTUM_EXPONENT)[0]
 
 
+@observable
 def momentum_exponent(runs, scene) -> Measured:
     """The exponent of a free power-law fit of K_f (Eq. 39: 1/6)."""
     return _momentum_fit(runs, scene, None)[1]
@@ -368,16 +395,19 @@ def _rebound_fit(runs, scene, exponent) -> tuple[Measured, Measured]:
     return c, e
 
 
+@observable
 def rebound_coefficient(runs, scene) -> Measured:
     """c of v(n) = c n^(-5/6) over rebound_fit_range (Eq. 40, Fig. 11)."""
     return _rebound_fit(runs, scene, pulse.REBOUND_EXPONENT)[0]
 
 
+@observable
 def rebound_exponent(runs, scene) -> Measured:
     """The exponent of a free power-law fit of v(n) (Eq. 40: -5/6)."""
     return _rebound_fit(runs, scene, None)[1]
 
 
+@observable
 def rebound_first_particle_error(runs, scene) -> float:
     """Largest |1 - eta(n)/v(n)| with v(n) of Eq. 40 (theory's coefficient), n <= the fit range."""
     hi = scene["rebound_fit_range"][1]
@@ -395,6 +425,7 @@ def flyoff_velocities(run: dict) -> np.ndarray:
     return settled_velocities(run, v.size - flying_off(v).size)
 
 
+@observable
 def flyoff_count(runs, scene) -> Measured:
     """Number of particles flying off, fitted as c N^(1/3) (Sec. VII)."""
     ns = sorted(runs)
@@ -404,6 +435,7 @@ def flyoff_count(runs, scene) -> Measured:
     return c
 
 
+@observable
 def flyoff_count_exponent(runs, scene) -> Measured:
     """The exponent of the fly-off count's free power-law fit over N (Sec. VII: 1/3)."""
     ns = sorted(runs)
@@ -412,6 +444,7 @@ def flyoff_count_exponent(runs, scene) -> Measured:
     return p
 
 
+@observable
 def flyoff_end_velocity(runs, scene) -> Measured:
     """The last particle's velocity v(N), fitted as c N^(-1/6) (Sec. VII, Fig. 12)."""
     ns = sorted(runs)
@@ -420,6 +453,7 @@ def flyoff_end_velocity(runs, scene) -> Measured:
     return c
 
 
+@observable
 def flyoff_eq41_deviation(runs, scene) -> float:
     """The largest deviation of the fly-off velocities v N^(1/6) from Eq. 41 over every chain
     (Fig. 12; theory.pulse.flyoff_eq41_deviation), in v0."""
@@ -539,38 +573,3 @@ def edge_coefficients(runs, scene, side: str, fractions=EDGE_FRACTIONS) -> list[
             vals.append((pulse_edge(t, v, i, f * peak, side) - x_max - t) / t ** (1 / 3))
         out.append(mean_of(vals, f"omega t = {lo:g}..{hi:g} ({len(frames)} frames)"))
     return out
-
-
-OBSERVABLES = {
-    f.__name__: f
-    for f in (
-        t_star,
-        t_star_difference,
-        last_velocity_at_t_star,
-        final_velocities,
-        first_rebound_velocity,
-        detachment_time,
-        ballistic_intercept,
-        cluster_drift_velocity,
-        crest_velocity,
-        flyoff_count_exponent,
-        energy_share_last3,
-        amplitude_coefficient,
-        amplitude_exponent,
-        width_coefficient,
-        width_exponent,
-        front_coefficient,
-        rear_coefficient,
-        wavelength_coefficient,
-        equipartition,
-        forward_energy,
-        momentum_coefficient,
-        momentum_exponent,
-        rebound_coefficient,
-        rebound_exponent,
-        rebound_first_particle_error,
-        flyoff_count,
-        flyoff_end_velocity,
-        flyoff_eq41_deviation,
-    )
-}

@@ -14,12 +14,18 @@ import numpy as np  # noqa: E402
 from theory import flyoff, pulse, similarity  # noqa: E402
 from theory.exact import solve_chain  # noqa: E402
 from theory.profile import initial_pulse  # noqa: E402
+from theory.registry import registrar  # noqa: E402
 
 from . import observables as obs  # noqa: E402
 from .figures import WINDOW_FIGURES, limit_figure  # noqa: E402
 from .limits import COVERAGE  # noqa: E402
 from .steps import COARSE, FINE  # noqa: E402
 from .store import records_of  # noqa: E402
+
+#: Every scene figure's function by name (a file results/SCENE/NAME.png is drawn by NAME), each
+#: registered where it is defined with ``@scene_figure``: (runs, path[, energy]) -> None.
+FIGURE_FUNCTIONS: dict = {}
+scene_figure = registrar(FIGURE_FUNCTIONS)
 
 
 def _save(fig, path: Path, title: str):
@@ -47,16 +53,19 @@ def _short_chain_figure(run: dict, path: Path, which: str, number: int, label: s
     _save(fig, path, f"Fig. {number}: {n}-particle chain (lines theory.exact, points LAMMPS)")
 
 
+@scene_figure
 def fig2_displacements(runs: dict, path: Path) -> None:
     """Fig. 2: the displacement of every particle of the 10-chain (Eqs. 8-10)."""
     _short_chain_figure(runs[10], path, "displacement", 2, r"$u_i\,\omega/v_0$")
 
 
+@scene_figure
 def fig3_velocities(runs: dict, path: Path) -> None:
     """Fig. 3: the velocity of every particle of the 10-chain; the final ones of Sec. III."""
     _short_chain_figure(runs[10], path, "velocity", 3, r"$\dot u_i/v_0$")
 
 
+@scene_figure
 def fig4_tenth_particle(runs: dict, path: Path) -> None:
     """Fig. 4: the 10th particle for N = 10..20 (Sec. IV)."""
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
@@ -74,6 +83,7 @@ def fig4_tenth_particle(runs: dict, path: Path) -> None:
     _save(fig, path, "Fig. 4: the 10th particle (lines theory, points LAMMPS)")
 
 
+@scene_figure
 def fig5_coefficients(runs: dict, path: Path) -> None:
     """Fig. 5: the coefficients b_ij of the 10-particle chain (Eq. 11), one line per mode j against
     particle i, from theory.modes; beside them the 7-particle chain's b_ij as Table III prints
@@ -102,6 +112,7 @@ def fig5_coefficients(runs: dict, path: Path) -> None:
     _save(fig, path, "Fig. 5: the coefficients b_ij (10 particles); Table III (7 particles)")
 
 
+@scene_figure
 def fig6_profile(runs: dict, path: Path) -> None:
     """Fig. 6: the continuous profile of Eq. 16 against the 7-chain."""
     p = initial_pulse(7)
@@ -122,6 +133,7 @@ def _one(runs: dict) -> dict:
     return next(iter(runs.values()))
 
 
+@scene_figure
 def fig7_forward_energy(runs: dict, path: Path) -> None:
     """Fig. 7: kinetic energy of the forward-moving particles against int g^2 (Eq. 25)."""
     run = _one(runs)
@@ -135,6 +147,7 @@ def fig7_forward_energy(runs: dict, path: Path) -> None:
     _save(fig, path, f"Fig. 7: forward kinetic energy, N = {run['attrs']['scene']['n']}")
 
 
+@scene_figure
 def fig8_collapse(runs: dict, path: Path, energy: dict | None = None) -> None:
     """Fig. 8: the profiles scaled by a(t) and lambda(t) (Eq. 27) against g and, with the pulse's
     energy, against the similarity pulse in the same coordinates at the last frame's time, its
@@ -171,6 +184,7 @@ def fig8_collapse(runs: dict, path: Path, energy: dict | None = None) -> None:
     _save(fig, path, "Fig. 8: scaled profiles against g (Eq. 27) and the similarity pulse")
 
 
+@scene_figure
 def fig9_front_rear(runs: dict, path: Path) -> None:
     """Fig. 9: the front and rear of the pulse against Eq. 34."""
     run = _one(runs)
@@ -197,6 +211,7 @@ def fig9_front_rear(runs: dict, path: Path) -> None:
     _save(fig, path, "Fig. 9: front and rear of the pulse (Eq. 34)")
 
 
+@scene_figure
 def fig10_momentum(runs: dict, path: Path) -> None:
     """Fig. 10: the forward momentum against Eq. 39."""
     th = _one(runs)["thermo"]
@@ -210,6 +225,7 @@ def fig10_momentum(runs: dict, path: Path) -> None:
     _save(fig, path, "Fig. 10: forward momentum")
 
 
+@scene_figure
 def fig11_rebound(runs: dict, path: Path) -> None:
     """Fig. 11: the rebound velocities and their ratio to Eq. 40."""
     run = _one(runs)
@@ -230,6 +246,7 @@ def fig11_rebound(runs: dict, path: Path) -> None:
     _save(fig, path, "Fig. 11: rebound velocities and their ratio to Eq. 40")
 
 
+@scene_figure
 def fig12_flyoff(runs: dict, path: Path, energy: dict) -> None:
     """Fig. 12: the fly-off velocities against Eq. 41 and against the chord law (theory.flyoff, the
     similarity pulse reflected at the free end; one curve per N, since it carries the lattice's
@@ -263,22 +280,6 @@ def fig12_flyoff(runs: dict, path: Path, energy: dict) -> None:
 
 
 #: One function per figure, named after its file (a scene kind's figures, pipeline.scenes.SCENE_KINDS).
-FIGURE_FUNCTIONS = {
-    f.__name__: f
-    for f in (
-        fig2_displacements,
-        fig3_velocities,
-        fig4_tenth_particle,
-        fig5_coefficients,
-        fig6_profile,
-        fig7_forward_energy,
-        fig8_collapse,
-        fig9_front_rear,
-        fig10_momentum,
-        fig11_rebound,
-        fig12_flyoff,
-    )
-}
 
 
 def draw_figures(figures, paths, energy: dict | None = None, expect: dict | None = None) -> None:

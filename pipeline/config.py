@@ -25,7 +25,16 @@ from analysis.steps import COARSE
 from theory.registry import exact_chain
 
 from .runs import resolved_scene, window_cases, window_job_atom_steps
-from .scenes import SCENE_KINDS, SPACINGS, chain_lengths, front_position, kind_of, rear_position, run_length
+from .scenes import (
+    SCENE_KINDS,
+    SPACINGS,
+    chain_lengths,
+    front_position,
+    incomplete_kind,
+    kind_of,
+    rear_position,
+    run_length,
+)
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config.schema.yaml"
@@ -179,12 +188,20 @@ def load_schema(scenes: dict | None = None) -> dict:
 
 
 def kind_problems(scenes) -> list[Problem]:
-    """A scene whose kind (its kind key, else its name) is no row of the scene table."""
+    """A scene whose kind (its kind key, else its name) is no row of the scene table, or a kind
+    that lacks a piece to be run (pipeline.scenes.incomplete_kind: a claim, an observable, a theory
+    function, a figure function), named."""
     if not isinstance(scenes, dict):
         return []
     out = []
     for name, sc in scenes.items():
         kind = kind_of(name, sc if isinstance(sc, dict) else {})
+        if isinstance(kind, str) and kind in SCENE_KINDS:
+            out += [
+                Problem(f"scenes.{name}", f"scenes.{name}: the scene kind {kind!r} is incomplete: {m}")
+                for m in incomplete_kind(kind)
+            ]
+            continue
         if not isinstance(kind, str) or kind not in SCENE_KINDS:
             where = f"scenes.{name}.kind" if isinstance(sc, dict) and "kind" in sc else f"scenes.{name}"
             out.append(

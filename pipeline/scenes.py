@@ -9,24 +9,31 @@ figures it draws, whether they draw the similarity pulse, and what its claims re
 chains and runs (computed from theory: the pulse front, the fly-off's shortest chain, the error
 of sampled frames).  The claims it feeds are the registry's entries naming it.  The rules,
 the config checks (pipeline/config.py turns a requirement into a refusal) and the report read
-this table; adding a kind is one row, its observables and its figure functions.
+this table.  Adding a kind is four pieces: its row here, its claims in theory/claims.toml, an
+``@observable`` function (analysis/observables.py) and a ``@scene_figure`` function
+(analysis/plot.py) per claim and figure, and a ``@model`` theory function (theory/registry.py)
+if it has new theory; the config check refuses a kind that lacks one, naming it
+(``incomplete_kind``).
 """
 
 from __future__ import annotations
 
+import ast
+import importlib.util
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
-from analysis.observables import FIRST_TIME, contact_opening_time, last_velocity_at_t_star
+from analysis.observables import FIRST_TIME, OBSERVABLES, contact_opening_time, last_velocity_at_t_star
 from analysis.steps import SPACINGS  # noqa: F401 (the runs of every scene: dt and 2 dt; re-exported)
 from theory import pulse
 from theory.exact import solve_chain
 from theory.profile import initial_pulse
-from theory.registry import claims, exact_chain
+from theory.registry import THEORY, claims, exact_chain
 
 #: Sampling of frames is checked against the claims' printed rounding (5e-5, the finest).
 SAMPLED_ROUNDING = 5e-5
@@ -288,3 +295,41 @@ def figure_names() -> list[str]:
 def scene_claims(kind: str) -> list[str]:
     """The registry's claims that a scene of this kind feeds."""
     return [c["id"] for c in claims() if c.get("scene") == kind]
+
+
+def figure_functions() -> set[str]:
+    """The scene figures analysis.plot draws: its functions decorated ``@scene_figure``, read from
+    its source, so that the config check knows them without loading matplotlib."""
+    source = Path(importlib.util.find_spec("analysis.plot").origin).read_text()
+    return {
+        node.name
+        for node in ast.parse(source).body
+        if isinstance(node, ast.FunctionDef)
+        and any(isinstance(d, ast.Name) and d.id == "scene_figure" for d in node.decorator_list)
+    }
+
+
+def incomplete_kind(kind: str) -> list[str]:
+    """What a scene kind lacks to be run, each as a sentence naming the piece and where it goes: a
+    claim in theory/claims.toml that names the kind; for each, an ``@observable`` function of
+    analysis/observables.py and a theory function of theory/registry.py under the names it gives;
+    for each figure of the row, a ``@scene_figure`` function of analysis/plot.py named after the
+    file; its similarity figures among its figures."""
+    row = SCENE_KINDS[kind]
+    fed = [c for c in claims() if c.get("scene") == kind]
+    out = [] if fed else [f"no claim of theory/claims.toml names scene = {kind!r}"]
+    for c in fed:
+        if "observable" not in c:
+            out.append(f"claim {c['id']} names no observable: nothing measures it")
+        elif c["observable"] not in OBSERVABLES:
+            out.append(f"claim {c['id']}: no @observable function {c['observable']!r} in analysis/observables.py")
+        if c.get("theory") not in THEORY:
+            out.append(f"claim {c['id']}: no theory function {c.get('theory')!r} in theory/registry.py")
+    drawn = figure_functions()
+    for fig in row.figures:
+        if fig.rsplit(".", 1)[0] not in drawn:
+            out.append(f"figure {fig}: no @scene_figure function {fig.rsplit('.', 1)[0]!r} in analysis/plot.py")
+    out += [
+        f"similarity figure {f}: not among the row's figures" for f in row.similarity_figures if f not in row.figures
+    ]
+    return out

@@ -96,7 +96,7 @@ def similarity_energy_for(scenes):
     return ["results/similarity/energy.json"] if draws else []
 
 
-LAW_CLAIMS = law_claims(map(scene_kind, PRIMARY_SCENES))
+LAW_CLAIMS = law_claims([scene_kind(s) for s in PRIMARY_SCENES])
 # The exact chain whose rebounds give the similarity pulse's energy (config similarity.exact_chain,
 # or the preset's).
 SIMILARITY_CHAIN = energy_chain(config)

@@ -363,48 +363,100 @@ def test_a_failing_run_keeps_earlier_results(tiny_copy, tmp_path):
     assert (tiny_copy / "results/verdicts.json").read_text() == before
 
 
-def test_a_new_scene_kind_is_one_row_of_the_table(tmp_path):
-    """Adding a scene kind touches the scene table and nothing else of the workflow: a copy of the
-    project with one more row (a ten-particle chain under another name, drawing Fig. 2), and a
-    config naming it.  The dry run schedules its inputs, LAMMPS runs, records at both spacings,
-    comparison and figure through the rules every scene shares."""
+#: A new scene kind, as a contributor adds it: its row, its claim, its observable and its figure
+#: function (its theory is an existing function, theory.registry.first_rebound_velocity).
+NEW_KIND = {
+    "pipeline/scenes.py": '\nSCENE_KINDS["dummy"] = SceneKind(run_length=fixed_length, figures=("dummy_rebound.png",),'
+    ' requirements=(runs_past_the_last_detachment,), schema="ten_particle")\n',
+    "theory/claims.toml": '\n[[claim]]\nid = "dummy.v1_rebound"\nwhere = "Sec. III, Eq. 9 (a new kind\'s test)"\n'
+    'statement = "particle 1 rebounds with -0.1323 v0"\nprinted = -0.1323\ndecimals = 4\nunits = "v0"\n'
+    'theory = "first_rebound_velocity"\nargs = { n = 10 }\nobservable = "dummy_rebound"\nscene = "dummy"\n',
+    "analysis/observables.py": "\n\n@observable\ndef dummy_rebound(runs, scene) -> float:\n"
+    '    """Particle 1\'s final velocity, read again."""\n    return float(settled_velocities(runs[10])[0])\n',
+    "analysis/plot.py": "\n\n@scene_figure\ndef dummy_rebound(runs, path: Path) -> None:\n"
+    '    """Particle 1\'s velocity against time."""\n    fig, ax = plt.subplots()\n'
+    '    ax.plot(runs[10]["time"], runs[10]["velocity"][:, 0])\n    _save(fig, path, "dummy")\n',
+}
+
+
+def _with_new_kind(tmp_path, leave_out=()):
+    """A copy of the project with the new kind's pieces but ``leave_out``, and a config of it alone."""
     from tests.conftest import awkward_copy
 
     project = awkward_copy(tmp_path)
-    table = project / "pipeline/scenes.py"
-    table.write_text(
-        table.read_text()
-        + '\nSCENE_KINDS["dummy"] = SceneKind(run_length=fixed_length, figures=("fig2_displacements.png",),'
-        ' requirements=(), schema="ten_particle")\n'
-    )
+    for rel, text in NEW_KIND.items():
+        if "theory/registry.py" in leave_out:  # a claim whose theory is a new function, not written
+            text = text.replace('theory = "first_rebound_velocity"', 'theory = "dummy_rebound_theory"')
+        if rel not in leave_out:
+            (project / rel).write_text((project / rel).read_text() + text)
     cfg = tiny_config()
-    cfg["scenes"]["dummy"] = dict(cfg["scenes"]["ten_particle"])
+    cfg["scenes"] = {"dummy": dict(cfg["scenes"]["ten_particle"])}
+    for key in ("tradeoff", "window"):
+        cfg.pop(key)
     (tmp_path / "dummy.yaml").write_text(yaml.safe_dump(cfg))
-    r = subprocess.run(
+    return project
+
+
+def _run_copy(project, tmp_path, *extra):
+    """Snakemake of the copy; its jobs import the copy's packages (the shared .venv's editable
+    install points at this tree, so PYTHONPATH puts the copy first)."""
+    import os
+
+    return subprocess.run(
         [
             str(project / ".venv/bin/snakemake"),
-            "-n",
             "--cores",
             "2",
             "-s",
             str(project / "Snakefile"),
             "-d",
             str(tmp_path / "work"),
+            *extra,
             "--configfile",
             str(tmp_path / "dummy.yaml"),
         ],
         capture_output=True,
         text=True,
+        env={**os.environ, "PYTHONPATH": str(project)},
     )
+
+
+def test_a_new_scene_kind_is_four_files_and_runs_to_its_verdict(tmp_path):
+    """Adding a scene kind touches its row, its claim, its observable and its figure function (four
+    files; its theory is an existing function), and nothing else: in a copy of the project, a
+    config of that kind alone runs through every rule to its verdict, its figure and the report."""
+    project = _with_new_kind(tmp_path)
+    changed = [rel for rel in NEW_KIND if (project / rel).read_text() != (ROOT / rel).read_text()]
+    assert len(changed) == 4
+    r = _run_copy(project, tmp_path)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    work = tmp_path / "work/results"
+    (record,) = [x for x in json.loads((work / "verdicts.json").read_text()) if x["claim"] == "dummy.v1_rebound"]
+    assert record["scene"] == "dummy" and record["verdict"] in ("pass", "fail")
+    assert abs(record["simulation"] - record["theory"]) < 1e-3
+    assert (work / "dummy/dummy_rebound.png").stat().st_size > 1000
+    assert "dummy.v1_rebound" in (work / "report.md").read_text()
+
+
+@pytest.mark.parametrize(
+    "leave_out, named",
+    [
+        ("theory/claims.toml", "no claim of theory/claims.toml names scene = 'dummy'"),
+        ("analysis/observables.py", "claim dummy.v1_rebound: no @observable function 'dummy_rebound'"),
+        ("analysis/plot.py", "figure dummy_rebound.png: no @scene_figure function 'dummy_rebound'"),
+        ("theory/registry.py", "claim dummy.v1_rebound: no theory function 'dummy_rebound_theory'"),
+    ],
+)
+def test_an_incomplete_scene_kind_is_refused_by_the_dry_run(tmp_path, leave_out, named):
+    """Each piece of the new kind left out in turn: snakemake -n refuses the config before any job,
+    naming the scene, the kind and the missing piece."""
+    project = _with_new_kind(tmp_path, leave_out=(leave_out,))
+    r = _run_copy(project, tmp_path, "-n")
     out = r.stdout + r.stderr
-    assert r.returncode == 0, out[-3000:]
-    for path in (
-        "results/dummy/records_dt.h5",
-        "results/dummy/records_2dt.h5",
-        "results/dummy/verdicts.json",
-        "results/dummy/fig2_displacements.png",
-    ):
-        assert f"output: {path}" in out or f", {path}" in out, path
+    assert r.returncode != 0 and "scenes.dummy: the scene kind 'dummy' is incomplete" in out and named in out, out[
+        -2000:
+    ]
+    assert "Traceback" not in out
 
 
 def test_every_figure_carries_its_caption_in_the_html_report(tiny_copy, tiny_project):

@@ -17,38 +17,76 @@ from .exact import exact_chain, solve_chain
 from .modes import eigenfrequencies, impact_coefficients, to_modes
 from .profile import initial_pulse
 
+#: Every claim's theory function by name (a claim's ``theory`` key), each registered where it is
+#: defined: ``@exact_solution`` for the functions whose value is the exact solution of the lattice
+#: chain (theory.exact's solve, or theory.modes' exact linear algebra: where one of them
+#: contradicts a printed number, the contradiction rests on the exact solver), ``@model`` for those
+#: that recompute the paper's model (its profile, pulse and wave equation, set beside the exact
+#: chain where its figures do, Figs. 11 and 12).
+THEORY: dict = {}
+EXACT_SOLUTION: set = set()
 
+
+def registrar(table: dict):
+    """A decorator that files a function in ``table`` under its name, where it is defined: the one
+    way the project's registries (theory functions, observables, figures) are filled."""
+
+    def register(f):
+        if f.__name__ in table:
+            raise ValueError(f"{f.__name__} registered twice")
+        table[f.__name__] = f
+        return f
+
+    return register
+
+
+model = registrar(THEORY)
+
+
+def exact_solution(f):
+    """Register a theory function whose value is the chain's exact solution (EXACT_SOLUTION)."""
+    EXACT_SOLUTION.add(f.__name__)
+    return model(f)
+
+
+@exact_solution
 def t_star(n: int) -> float:
     """t*: contact 1-2 opens (Sec. III, zeta_1(t*) = zeta_2(t*)), units 1/omega."""
     return exact_chain(n).t_star
 
 
+@exact_solution
 def first_rebound_velocity(n: int) -> float:
     """eta_1(t*), particle 1's velocity after it detaches (Eq. 9), units v0."""
     return float(exact_chain(n).final_velocities[0])
 
 
+@exact_solution
 def final_velocities(n: int) -> list[float]:
     """Final velocity of every particle once all contacts are lost (Sec. III), units v0."""
     return exact_chain(n).final_velocities.tolist()
 
 
+@exact_solution
 def energy_share_last(n: int, last: int) -> float:
     """Share of the impact energy v0^2/2 carried by the last ``last`` particles (Sec. III)."""
     v = exact_chain(n).final_velocities
     return float(np.sum(v[-last:] ** 2))  # impact energy is 1/2 in units m = v0 = 1
 
 
+@exact_solution
 def eigenvalues(n: int) -> list[float]:
     """lambda_1..lambda_{n-1} of the free n-chain (Tables I and II)."""
     return eigenfrequencies(n)[1:].tolist()
 
 
+@exact_solution
 def b_coefficients(n: int) -> list[float]:
     """b_ij of Eq. 11 (Table III), row by row."""
     return impact_coefficients(n).ravel().tolist()
 
 
+@exact_solution
 def ballistic_intercept(n: int, particle: int) -> float:
     """c in zeta_i(t) = c - |v_i| t after particle i's last detachment (Eqs. 9 and 10)."""
     sol = exact_chain(n)
@@ -56,16 +94,19 @@ def ballistic_intercept(n: int, particle: int) -> float:
     return float(sol.final_displacements[i] - sol.final_velocities[i] * sol.t_end)
 
 
+@exact_solution
 def detachment_time(n: int, particle: int) -> float:
     """When particle i loses its last contact (Eq. 10 for i = 2), units 1/omega."""
     return float(exact_chain(n).detach_times[particle - 1])
 
 
+@exact_solution
 def t_star_difference(n_long: int, n_short: int) -> float:
     """t*(n_long) - t*(n_short) (Sec. IV)."""
     return t_star(n_long) - t_star(n_short)
 
 
+@exact_solution
 def last_velocity_at_t_star(n: int) -> float:
     """eta_n(t*): the last particle's velocity when particle 1 detaches (Sec. IV)."""
     sol = solve_chain(n, times=[t_star(n)])
@@ -92,11 +133,13 @@ def second_particle_branch(n: int) -> tuple[float, np.ndarray, np.ndarray]:
     return float(v.mean()), amp, lam[1:]
 
 
+@exact_solution
 def eq10_drift_velocity(n: int) -> float:
     """The drift velocity of Eq. 10's middle branch: the (n-1)-cluster's centre of mass, units v0."""
     return second_particle_branch(n)[0]
 
 
+@exact_solution
 def eq10_amplitudes(n: int, printed_terms: int) -> list[float]:
     """Amplitudes of Eq. 10's middle branch, in the order of the cluster's frequencies.
 
@@ -107,17 +150,20 @@ def eq10_amplitudes(n: int, printed_terms: int) -> list[float]:
     return np.concatenate([amp, np.zeros(max(0, printed_terms - amp.size))]).tolist()
 
 
+@model
 def profile_amplitudes(n: int) -> list[float]:
     """A_j of Eqs. 15a-f."""
     return initial_pulse(n).amplitudes.tolist()
 
 
+@model
 def profile_s_coefficients(n: int) -> list[float]:
     """Coefficients of s(x) in Eq. 20: A_j lambda_j cos(lambda_j t*)."""
     p = initial_pulse(n)
     return (p.amplitudes * p.frequencies * np.cos(p.frequencies * p.t_star)).tolist()
 
 
+@model
 def profile_landmark(which: str) -> float:
     """x_f, x_b, x_max or g(x_max) of g(x) (Sec. VI, after Eq. 20)."""
     p = initial_pulse(7)
@@ -126,6 +172,7 @@ def profile_landmark(which: str) -> float:
     ]()
 
 
+@model
 def pulse_law(law: str) -> float:
     """A coefficient of Secs. VI-VII, computed by theory.pulse."""
     return float(getattr(pulse, law)())
@@ -143,26 +190,31 @@ EXPONENTS = {
 }
 
 
+@model
 def pulse_exponent(which: str) -> float:
     """The exponents of Eqs. 33, 39-41 and Sec. VII, derived from Eq. 32's a' ~ -a^7."""
     return EXPONENTS[which]
 
 
+@model
 def wave_coefficients(n: int) -> list[float]:
     """P_1..P_{n-1} of Eq. 18."""
     return wave.wave_coefficients(n).tolist()
 
 
+@model
 def laplacian_taylor(terms: int) -> list[float]:
     """The HSJ Taylor coefficients behind Eq. 19."""
     return wave.laplacian_taylor(terms).tolist()
 
 
+@model
 def equipartition_ratio(t: float) -> float:
     """KE/PE of the pulse V(x, t) on the lattice (Eq. 38)."""
     return pulse.equipartition_ratio(t)
 
 
+@model
 def rebound_first_particle_error(n: int, valid: int) -> float:
     """Largest 1 - eta(i)/v(i) over the first ``valid`` particles of an exact n-chain (Fig. 11).
 
@@ -174,47 +226,13 @@ def rebound_first_particle_error(n: int, valid: int) -> float:
     return float(np.max(np.abs(1.0 - eta / law)))
 
 
+@model
 def flyoff_eq41_deviation(ns: list[int], exact: dict | None = None) -> float:
     """The largest deviation of the exact chains' fly-off velocities v N^(1/6) from Eq. 41 over
     the chain lengths ``ns`` (Fig. 12; theory.pulse.flyoff_eq41_deviation), units v0.  ``exact``:
     the chains' final velocities, {N: v}, where a job was handed them (theory chains); else
     each chain is solved here."""
     return max(pulse.flyoff_eq41_deviation(flyoff.exact_flyoff(n, exact), n) for n in ns)
-
-
-#: The functions whose value is the exact solution of the lattice chain (theory.exact's solve, or
-#: theory.modes' exact linear algebra): where one of them contradicts a printed number, the
-#: contradiction rests on the exact solver.
-_EXACT_FUNCTIONS = (
-    t_star,
-    first_rebound_velocity,
-    final_velocities,
-    energy_share_last,
-    eigenvalues,
-    b_coefficients,
-    ballistic_intercept,
-    detachment_time,
-    t_star_difference,
-    last_velocity_at_t_star,
-    eq10_drift_velocity,
-    eq10_amplitudes,
-)
-#: The functions that recompute the paper's model (its profile, pulse and wave equation), and set its
-#: equations beside the exact chain where its figures do (Figs. 11 and 12).
-_MODEL_FUNCTIONS = (
-    profile_amplitudes,
-    profile_s_coefficients,
-    profile_landmark,
-    pulse_law,
-    pulse_exponent,
-    wave_coefficients,
-    laplacian_taylor,
-    equipartition_ratio,
-    rebound_first_particle_error,
-    flyoff_eq41_deviation,
-)
-THEORY = {f.__name__: f for f in _EXACT_FUNCTIONS + _MODEL_FUNCTIONS}
-EXACT_SOLUTION = frozenset(f.__name__ for f in _EXACT_FUNCTIONS)
 
 
 def is_exact_solution(entry: dict) -> bool:
