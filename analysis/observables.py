@@ -176,8 +176,9 @@ def _fit_log(lx, ly, exponent):
     return float(lc), float(np.sqrt(cov[1, 1])), float(p), float(np.sqrt(cov[0, 0]))
 
 
-def power_fit(x, y, exponent: float | None = None) -> tuple[Measured, Measured]:
-    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma fit errors.
+def power_fit(x, y, exponent: float | None = None, fit_range: str | None = None) -> tuple[Measured, Measured]:
+    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma fit errors; both
+    carry ``fit_range`` (default: x's range and the points).
 
     The error is the fit's own: a law that still drifts over the range is a measurement of
     the drift (analysis.limits), never an error bar here.
@@ -185,7 +186,7 @@ def power_fit(x, y, exponent: float | None = None) -> tuple[Measured, Measured]:
     x, y = np.asarray(x, float), np.asarray(y, float)
     lx, ly = np.log(x), np.log(np.abs(y))
     sign = float(np.sign(y[0]))
-    rng = f"{x.min():g}..{x.max():g} ({x.size} points)"
+    rng = fit_range or f"{x.min():g}..{x.max():g} ({x.size} points)"
     lc, s_lc, p, s_p = _fit_log(lx, ly, exponent)
     c = float(np.exp(lc))
     return Measured(sign * c, c * s_lc, rng), Measured(p, s_p, rng)
@@ -361,9 +362,7 @@ def forward_energy(runs, scene) -> Measured:
 
 def _momentum_fit(runs, scene, exponent) -> tuple[Measured, Measured]:
     t, p, rng = _thermo_window(runs, scene, "forward_momentum")
-    c, e = power_fit(t, p, exponent)
-    c.fit_range = e.fit_range = rng
-    return c, e
+    return power_fit(t, p, exponent, rng)
 
 
 @observable
@@ -390,9 +389,7 @@ def rebound_velocities(run: dict, upto: int) -> np.ndarray:
 def _rebound_fit(runs, scene, exponent) -> tuple[Measured, Measured]:
     lo, hi = scene["rebound_fit_range"]
     v = rebound_velocities(_only(runs), hi)
-    c, e = power_fit(np.arange(lo, hi + 1), v[lo - 1 : hi], exponent)
-    c.fit_range = e.fit_range = f"n = {lo}..{hi}"
-    return c, e
+    return power_fit(np.arange(lo, hi + 1), v[lo - 1 : hi], exponent, f"n = {lo}..{hi}")
 
 
 @observable

@@ -477,7 +477,7 @@ def why_rst(key: str) -> str:
     path = "".join(f'["{part}"]' for part in key.split("."))
     return (
         "{{ snakemake.config" + path + '.get("why", "") | replace("`", "``") | replace("**", "")'
-        ' | replace("*", "\\*") }}'
+        ' | replace("*", "\\\\*") }}'
     )
 
 

@@ -17,7 +17,6 @@ from theory.exact import solve_chain
 
 from .files import write_json
 from .steps import richardson
-from .store import records_of
 
 #: Fit the order p of error ~ dt^p over steps small enough to be asymptotic.
 ORDER_FIT_MAX_DT = 0.1
@@ -130,6 +129,8 @@ def build_tradeoff(
     """cases: case name -> number of particles compared; ``expect``: the records' provenance
     ({path: {group: inputs_sha256}}).  Writes tradeoff.json and .png."""
     runs: dict[str, list] = {c: [] for c in cases}
+    from .store import records_of  # h5py only here: the report reads this module's functions, not records
+
     for rec in records_of(run_paths, expect):
         runs[rec["attrs"]["scene_name"]].append(rec)
     records = []

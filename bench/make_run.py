@@ -79,20 +79,10 @@ def dump_throughput() -> None:
 
     print(f"MDAnalysis import: {time.perf_counter() - t0:.2f} s (paid once per store job)")
     from analysis.dump import read_dump
-    from lammps_inputs.chain import write_input_files
+    from lammps_inputs.chain import unit_scene, write_input_files
 
     work = Path(tempfile.mkdtemp(prefix="dumpread-"))
-    base = {
-        "n": 1000,
-        "k": 1.0,
-        "m": 1.0,
-        "d": 1.0,
-        "v0": 0.01,
-        "omega_dt": 0.01,
-        "omega_t_end": 100.0,
-        "frame_interval": 0.1,
-        "contact_model": "pair",
-    }
+    base = unit_scene(1000, 100.0, frame_interval=0.1)
     rates = {}
     for fmt in ("binary", "text"):
         d = work / fmt

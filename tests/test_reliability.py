@@ -182,27 +182,10 @@ def _cli(*args):
 
 
 def test_lammps_inputs_cli_refuses_bad_meta(tmp_path):
-    meta = json.loads(
-        next((ROOT / "tests").glob("conftest.py")).read_text()
-        and json.dumps(
-            {
-                "name": "ten_particle",
-                "spacing": "dt",
-                "inputs_sha256": "x",
-                "scene": {
-                    "n": 10,
-                    "k": 1.0,
-                    "m": 1.0,
-                    "d": 1.0,
-                    "v0": 0.01,
-                    "omega_dt": 0.01,
-                    "omega_t_end": 13.0,
-                    "contact_model": "pair",
-                    "frame_interval": 0.05,
-                },
-            }
-        )
-    )
+    from lammps_inputs.chain import unit_scene
+
+    scene = unit_scene(10, 13.0, frame_interval=0.05)
+    meta = {"name": "ten_particle", "spacing": "dt", "inputs_sha256": "x", "scene": scene}
     for bad, frag in (
         ("{bad", "Expecting property name"),
         (json.dumps({"scene": {}}), "META.name: missing key"),

@@ -5,6 +5,8 @@ import inspect
 import re
 from pathlib import Path
 
+import pytest
+
 from analysis.observables import OBSERVABLES
 from theory import registry
 
@@ -192,3 +194,51 @@ def test_a_figure_without_a_function_is_refused_by_name(tmp_path):
     )
     assert r.returncode == 1 and "no figure function for" in r.stderr and "fig99.png" in r.stderr, r.stderr
     assert "Traceback" not in r.stderr
+
+
+#: The libraries a job loads only when it needs them.
+HEAVY = ("scipy", "matplotlib", "MDAnalysis", "h5py", "lammps")
+#: What parsing the Snakefile may load of them (each job's parse on a cluster node too): scipy, for
+#: the scene table's theory (pipeline.scenes: the pulse's front, the exact chains' run lengths).
+PARSE_IMPORTS = {"scipy"}
+#: What each job's module may load, by the job's command module.
+JOB_IMPORTS = {
+    "lammps_inputs.simulate": set(),
+    "lammps_inputs": set(),
+    "analysis.report": {"scipy"},
+    "analysis.verdicts": {"scipy"},
+    "pipeline.verify": {"scipy"},
+}
+
+
+def _loaded(code: str) -> set[str]:
+    import subprocess
+    import sys
+
+    probe = code + f"\nimport sys; print(' '.join(m for m in {HEAVY!r} if m in sys.modules))"
+    r = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return set(r.stdout.split())
+
+
+def test_parsing_the_snakefile_loads_only_its_list_of_libraries():
+    """The Snakefile's imports and what its parse computes (the config check as a job runs it,
+    without the theory checks; the exact chains' list) load no library beyond PARSE_IMPORTS:
+    no matplotlib, MDAnalysis, h5py or LAMMPS."""
+    text = (ROOT / "Snakefile").read_text()
+    imports = "\n".join(
+        block
+        for block in re.findall(r"^(?:from \S+ import \([^)]*\)|from \S+ import [^\n(]+|import [^\n]+)$", text, re.M)
+    )
+    code = (
+        imports
+        + "\nfrom pipeline.config import load_config_file\nconfig = load_config_file('config.yaml')\n"
+        + "check_config(config, with_theory=False)\nexact_chains(config)\n"
+    )
+    assert "from pipeline.config import" in imports and "from pipeline.runs import (" in imports
+    assert _loaded(code) <= PARSE_IMPORTS
+
+
+@pytest.mark.parametrize("module", sorted(JOB_IMPORTS))
+def test_a_job_loads_only_the_libraries_it_needs(module):
+    assert _loaded(f"import {module}") <= JOB_IMPORTS[module]
