@@ -13,7 +13,7 @@ python -m analysis window RUNS_JSON OUT.h5...    moving-window runs (pipeline.ru
 python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5... [--energy E.json] [--expect JSON]
 
 ``window`` runs the simulator (lammps_inputs.window) but lives here: it hands the simulator
-analysis's pulse reading (observables.window_sample) and writes analysis's HDF5 record, and the
+analysis's pulse reading (analysis.window_sampler) and writes analysis's HDF5 record, and the
 simulation side imports nothing of analysis.
 """
 
@@ -235,8 +235,8 @@ def cmd_window(a) -> None:
     i-th run of RUNS into the i-th file."""
     from lammps_inputs.window import run_window
 
-    from .observables import window_sample
     from .store import write_window
+    from .window_sampler import window_sample
 
     if len(a.runs) != len(a.out):
         sys.exit(f"python -m analysis window: {len(a.runs)} runs for {len(a.out)} output files")

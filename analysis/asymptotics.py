@@ -16,15 +16,9 @@ import numpy as np
 
 from theory import pulse, similarity
 
-from .observables import (
-    COUNT_ROUNDING_SIGMA,
-    FIRST_PARTICLE,
-    FIRST_TIME,
-    FRONT_FRACTION,
-    flyoff_velocities,
-    power_fit,
-    pulse_series,
-)
+from .measured import COUNT_ROUNDING_SIGMA, FIRST_PARTICLE, FIRST_TIME
+from .pulse_reading import FRONT_FRACTION, flyoff_velocities, power_fit
+from .series import pulse_series
 from .steps import COARSE, FINE
 from .store import read_window, sample_profiles
 

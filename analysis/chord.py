@@ -29,7 +29,8 @@ from theory import flyoff, similarity
 
 from . import limits
 from .decisions import fmt_number, max_abs
-from .observables import COUNT_ROUNDING_SIGMA, flyoff_velocities
+from .measured import COUNT_ROUNDING_SIGMA
+from .pulse_reading import flyoff_velocities
 
 #: The longest chain theory.exact is asked for here (its cost grows as about N^1.2: 12 s at 2000).
 EXACT_REACH = 2000

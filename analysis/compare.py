@@ -21,7 +21,9 @@ from theory import pulse, registry
 from . import chord
 from .identity import KEY, inputs_hash
 from .limits import COVERAGE
-from .observables import EDGE_FRACTIONS, OBSERVABLES, Measured, edge_coefficients, law_series, value_of
+from .observables import OBSERVABLES, Measured, value_of
+from .pulse_reading import EDGE_FRACTIONS, edge_coefficients
+from .series import law_series
 from .steps import COARSE, FINE, richardson, richardson_error
 from .store import records_of
 

@@ -16,7 +16,7 @@ from theory.exact import solve_chain  # noqa: E402
 from theory.profile import initial_pulse  # noqa: E402
 from theory.registry import registrar  # noqa: E402
 
-from . import observables as obs  # noqa: E402
+from . import pulse_reading as reading  # noqa: E402
 from .figures import WINDOW_FIGURES, limit_figure  # noqa: E402
 from .limits import COVERAGE  # noqa: E402
 from .steps import COARSE, FINE  # noqa: E402
@@ -161,7 +161,7 @@ def fig8_collapse(runs: dict, path: Path, energy: dict | None = None) -> None:
     if energy is not None:
         t_last, v_last = float(run["time"][-1]), run["velocity"][-1]
         n_all = np.arange(1, v_last.size + 1, dtype=float)
-        _, delta = similarity.profile_deviation(n_all, v_last, t_last, energy["value"], obs.FRONT_FRACTION)
+        _, delta = similarity.profile_deviation(n_all, v_last, t_last, energy["value"], reading.FRONT_FRACTION)
         x = (y - pulse.shift()) * pulse.width(t_last) + prof.crest[0] + t_last
         ax.plot(
             y,
@@ -190,7 +190,7 @@ def fig9_front_rear(runs: dict, path: Path) -> None:
     run = _one(runs)
     prof = initial_pulse(7)
     shapes = [
-        obs.pulse_shape(t, run["displacement"][k], run["velocity"][k]) for k, t in enumerate(run["time"]) if t >= 5
+        reading.pulse_shape(t, run["displacement"][k], run["velocity"][k]) for k, t in enumerate(run["time"]) if t >= 5
     ]
     tt = np.array([s.time for s in shapes])
     tl = np.linspace(tt.min(), tt.max(), 200)
@@ -201,7 +201,7 @@ def fig9_front_rear(runs: dict, path: Path) -> None:
         tt,
         [s.front - prof.crest[0] - s.time for s in shapes],
         "C0o",
-        label=f"front (v = {obs.FRONT_FRACTION:g} crest), LAMMPS",
+        label=f"front (v = {reading.FRONT_FRACTION:g} crest), LAMMPS",
     )
     ax.plot(tt, [s.rear - prof.crest[0] - s.time for s in shapes], "C1o", label="rear (v = 0), LAMMPS")
     ax.set_xscale("log")
@@ -230,7 +230,7 @@ def fig11_rebound(runs: dict, path: Path) -> None:
     """Fig. 11: the rebound velocities and their ratio to Eq. 40."""
     run = _one(runs)
     hi = run["attrs"]["scene"]["rebound_fit_range"][1]
-    eta = obs.rebound_velocities(run, hi)
+    eta = reading.rebound_velocities(run, hi)
     n = np.arange(1, hi + 1)
     law = pulse.rebound_velocity(n)
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))

@@ -25,7 +25,7 @@ from theory import registry, similarity
 
 from . import chord, limits
 from .decisions import classify, law_variable, note, similarity_sentence, threshold_sentence
-from .observables import FRONT_FRACTION
+from .pulse_reading import FRONT_FRACTION
 from .steps import COARSE, FINE, richardson_error
 
 

@@ -10,7 +10,7 @@ chains and runs (computed from theory: the pulse front, the fly-off's shortest c
 of sampled frames).  The claims it feeds are the registry's entries naming it.  The rules,
 the config checks (pipeline/config.py turns a requirement into a refusal) and the report read
 this table.  Adding a kind is four pieces: its row here, its claims in theory/claims.toml, an
-``@observable`` function (analysis/observables.py) and a ``@scene_figure`` function
+``@observable`` function (analysis/short_chain.py or analysis/pulse_reading.py) and a ``@scene_figure`` function
 (analysis/plot.py) per claim and figure, and a ``@model`` theory function (theory/registry.py)
 if it has new theory; the config check refuses a kind that lacks one, naming it
 (``incomplete_kind``).
@@ -28,7 +28,9 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.observables import FIRST_TIME, OBSERVABLES, contact_opening_time, last_velocity_at_t_star
+from analysis.measured import FIRST_TIME
+from analysis.observables import OBSERVABLES
+from analysis.short_chain import contact_opening_time, last_velocity_at_t_star
 from analysis.steps import SPACINGS  # noqa: F401 (the runs of every scene: dt and 2 dt; re-exported)
 from theory import pulse
 from theory.exact import solve_chain
@@ -311,10 +313,11 @@ def figure_functions() -> set[str]:
 
 def incomplete_kind(kind: str) -> list[str]:
     """What a scene kind lacks to be run, each as a sentence naming the piece and where it goes: a
-    claim in theory/claims.toml that names the kind; for each, an ``@observable`` function of
-    analysis/observables.py and a theory function of theory/registry.py under the names it gives;
-    for each figure of the row, a ``@scene_figure`` function of analysis/plot.py named after the
-    file; its similarity figures among its figures."""
+    claim in theory/claims.toml that names the kind; for each, an ``@observable`` function
+    (analysis.observables.OBSERVABLES: analysis/short_chain.py, analysis/pulse_reading.py) and a
+    theory function of theory/registry.py under the names it gives; for each figure of the row,
+    a ``@scene_figure`` function of analysis/plot.py named after the file; its similarity figures
+    among its figures."""
     row = SCENE_KINDS[kind]
     fed = [c for c in claims() if c.get("scene") == kind]
     out = [] if fed else [f"no claim of theory/claims.toml names scene = {kind!r}"]
@@ -322,7 +325,7 @@ def incomplete_kind(kind: str) -> list[str]:
         if "observable" not in c:
             out.append(f"claim {c['id']} names no observable: nothing measures it")
         elif c["observable"] not in OBSERVABLES:
-            out.append(f"claim {c['id']}: no @observable function {c['observable']!r} in analysis/observables.py")
+            out.append(f"claim {c['id']}: no @observable function {c['observable']!r} (analysis.observables)")
         if c.get("theory") not in THEORY:
             out.append(f"claim {c['id']}: no theory function {c.get('theory')!r} in theory/registry.py")
     drawn = figure_functions()

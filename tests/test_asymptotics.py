@@ -3,7 +3,7 @@
 import numpy as np
 
 from analysis.asymptotics import approach, sliding_fit_exponents
-from analysis.observables import pulse_series
+from analysis.series import pulse_series
 
 
 def test_local_exponent_of_an_exact_power_law():

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from analysis import observables as obs
+from analysis import observables, pulse_reading, short_chain
 from theory.exact import solve_chain
 
 
@@ -22,23 +22,23 @@ def test_t_star_of_the_exact_two_particle_chain():
     runs = {2: record(t, sol.displacements, sol.velocities)}
     # Hermite interpolation across the frame that holds the opening (its third derivative
     # jumps there): 1.2e-6 at frames every 0.05, 30 times below the dt^2 error of the run.
-    assert abs(obs.t_star(runs, {}) - np.pi / np.sqrt(2)) < 2e-6
+    assert abs(short_chain.t_star(runs, {}) - np.pi / np.sqrt(2)) < 2e-6
 
 
 def test_final_velocities_refuse_a_run_that_is_not_over():
     t = np.arange(0, 2.0, 0.05)  # the contact opens at 2.22
     sol = solve_chain(2, times=t)
-    with pytest.raises(obs.ObservableError, match="run too short"):
-        obs.final_velocities({2: record(t, sol.displacements, sol.velocities)}, {})
+    with pytest.raises(observables.ObservableError, match="run too short"):
+        short_chain.final_velocities({2: record(t, sol.displacements, sol.velocities)}, {})
 
 
 @pytest.mark.parametrize("exponent", [None, -1 / 6])
 def test_power_fit_recovers_a_known_law(exponent):
     x = np.array([10.0, 30, 100, 300, 1000])
-    c, p = obs.power_fit(x, 1.25 * x ** (-1 / 6), exponent)
+    c, p = pulse_reading.power_fit(x, 1.25 * x ** (-1 / 6), exponent)
     assert abs(c.value - 1.25) < 1e-12 and abs(p.value + 1 / 6) < 1e-12
     assert c.sigma < 1e-10 and "5 points" in c.fit_range
-    c_neg, _ = obs.power_fit(x, -0.16 * x ** (-5 / 6), None)
+    c_neg, _ = pulse_reading.power_fit(x, -0.16 * x ** (-5 / 6), None)
     assert abs(c_neg.value + 0.16) < 1e-12
 
 
@@ -53,11 +53,11 @@ def triangle_frame(n=200, crest=120, half=20, rear_at=108, peak=0.5):
 
 def test_pulse_shape_of_a_triangle():
     k, u, v = triangle_frame()
-    s = obs.pulse_shape(100.0, u, v)
+    s = pulse_reading.pulse_shape(100.0, u, v)
     assert abs(s.crest - 120) < 1e-12 and abs(s.peak - 0.5) < 1e-12
     v_rear = 0.5 * (1 - 12 / 20)
     assert abs(s.rear - (107 + 0.01 / (0.01 + v_rear))) < 1e-12
-    assert abs(s.front - (120 + (1 - obs.FRONT_FRACTION) * 20)) < 1e-9
+    assert abs(s.front - (120 + (1 - pulse_reading.FRONT_FRACTION) * 20)) < 1e-9
     assert abs(s.energy_ratio - 1.0) < 0.02
 
 
@@ -74,17 +74,17 @@ def test_pulse_observables_follow_a_scaled_triangle():
         v[k < crest - 0.9 * half] = -1e-3
         first = int(np.ceil(crest - 0.9 * half))  # first particle inside the pulse
         rear = (first - 1) + 1e-3 / (1e-3 + v[first - 1])
-        wl_expected.append((crest + (1 - obs.FRONT_FRACTION) * half - rear) / t ** (1 / 3))
+        wl_expected.append((crest + (1 - pulse_reading.FRONT_FRACTION) * half - rear) / t ** (1 / 3))
         us.append(np.concatenate([[0.0], -np.cumsum(v[:-1])]))
         vs.append(v)
     runs = {n: record(times, us, vs)}
     scene = {"fit_range": [50, 400]}
-    a = obs.amplitude_coefficient(runs, scene)
-    g_max = obs.theory_profile().crest[1]
+    a = pulse_reading.amplitude_coefficient(runs, scene)
+    g_max = pulse_reading.theory_profile().crest[1]
     assert abs(a.value - 0.7 / g_max) < 1e-3 * a.value
-    assert abs(obs.amplitude_exponent(runs, scene).value + 1 / 6) < 1e-3
-    assert abs(obs.width_exponent(runs, scene).value - 1 / 3) < 2e-2
-    wl = obs.wavelength_coefficient(runs, scene)
+    assert abs(pulse_reading.amplitude_exponent(runs, scene).value + 1 / 6) < 1e-3
+    assert abs(pulse_reading.width_exponent(runs, scene).value - 1 / 3) < 2e-2
+    wl = pulse_reading.wavelength_coefficient(runs, scene)
     assert abs(wl.value - np.mean(wl_expected)) < 1e-9
 
 
@@ -93,9 +93,9 @@ def test_momentum_and_energy_from_thermo():
     thermo = {"time": t, "forward_momentum": 0.95 * t ** (1 / 6), "forward_kinetic_energy": 0.48 + 0 * t}
     runs = {900: record([0.0], [[0.0]], [[0.0]], thermo)}
     scene = {"fit_range": [50, 800]}
-    assert abs(obs.momentum_coefficient(runs, scene).value - 0.95) < 1e-12
-    assert abs(obs.momentum_exponent(runs, scene).value - 1 / 6) < 1e-12
-    assert abs(obs.forward_energy(runs, scene).value - 0.48) < 1e-15
+    assert abs(pulse_reading.momentum_coefficient(runs, scene).value - 0.95) < 1e-12
+    assert abs(pulse_reading.momentum_exponent(runs, scene).value - 1 / 6) < 1e-12
+    assert abs(pulse_reading.forward_energy(runs, scene).value - 0.48) < 1e-15
 
 
 def test_rebound_fit_of_known_final_velocities():
@@ -106,9 +106,9 @@ def test_rebound_fit_of_known_final_velocities():
     u = -np.arange(n)[::-1] * 0.01  # every contact open: u_i < u_{i+1}
     runs = {n: record([10.0], [u], [v])}
     scene = {"rebound_fit_range": [5, 60]}
-    c = obs.rebound_coefficient(runs, scene)
+    c = pulse_reading.rebound_coefficient(runs, scene)
     assert abs(c.value + 0.158) < 1e-12 and c.fit_range == "n = 5..60"
-    assert abs(obs.rebound_exponent(runs, scene).value + 5 / 6) < 1e-12
+    assert abs(pulse_reading.rebound_exponent(runs, scene).value + 5 / 6) < 1e-12
 
 
 def test_flyoff_count_and_end_velocity():
@@ -119,6 +119,6 @@ def test_flyoff_count_and_end_velocity():
         v[-m:] = np.linspace(0.05, 1.4 * n ** (-1 / 6), m)
         u = np.cumsum(np.full(n, 1e-3))  # every contact open
         runs[n] = record([1.0], [u], [v])
-    c = obs.flyoff_count(runs, {})
+    c = pulse_reading.flyoff_count(runs, {})
     assert abs(c.value - 1.8) < 0.05
-    assert abs(obs.flyoff_end_velocity(runs, {}).value - 1.4) < 1e-12
+    assert abs(pulse_reading.flyoff_end_velocity(runs, {}).value - 1.4) < 1e-12

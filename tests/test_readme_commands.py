@@ -201,7 +201,7 @@ def test_the_readme_findings_are_the_workflows(tiny_workflow):
     import json
 
     from analysis.decisions import max_abs
-    from analysis.observables import FRONT_FRACTION
+    from analysis.pulse_reading import FRONT_FRACTION
     from theory import registry, similarity
 
     rows = _findings_rows()

@@ -33,7 +33,7 @@ def test_too_few_thermo_rows_in_the_fit_range_are_refused(config):
 def test_the_sampling_error_enters_the_uncertainty():
     """Every other frame dropped: the difference joins the record's uncertainty."""
     from analysis.compare import every_other_frame, sampling_error, verdict
-    from analysis.observables import t_star
+    from analysis.short_chain import t_star
     from theory import registry
     from theory.exact import solve_chain
 

@@ -4,7 +4,7 @@ its guards, its refusals and Verlet's long-time dispersion."""
 import numpy as np
 import pytest
 
-from analysis.observables import window_sample
+from analysis.window_sampler import window_sample
 from lammps_inputs import window
 from lammps_inputs.window import RetiredContactError, WindowStalledError, run_window
 from theory.exact import solve_chain

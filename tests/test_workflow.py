@@ -205,7 +205,7 @@ def test_every_law_carries_the_similarity_pulse_judged_by_lammps(tiny_run):
     printed coefficient fails on a determined limit, the similarity pulse holds (so this fails if
     its value were the paper's).  The fly-off count and its exponent carry the chord law instead
     (test_the_counts_are_the_chord_laws)."""
-    from analysis.observables import FRONT_FRACTION
+    from analysis.pulse_reading import FRONT_FRACTION
     from theory import registry, similarity
 
     energy = json.loads((tiny_run / "results/similarity/energy.json").read_text())
@@ -237,7 +237,7 @@ def test_every_law_carries_the_similarity_pulse_judged_by_lammps(tiny_run):
 def _measured_counts(work) -> dict[int, int]:
     """N -> the number of particles that fly off, read from the run's own outputs: the fly-off
     scene's records at dt and the window's series (asymptotics.json)."""
-    from analysis.observables import flyoff_velocities
+    from analysis.pulse_reading import flyoff_velocities
     from analysis.store import records_of
 
     counts = {
@@ -371,7 +371,7 @@ NEW_KIND = {
     "theory/claims.toml": '\n[[claim]]\nid = "dummy.v1_rebound"\nwhere = "Sec. III, Eq. 9 (a new kind\'s test)"\n'
     'statement = "particle 1 rebounds with -0.1323 v0"\nprinted = -0.1323\ndecimals = 4\nunits = "v0"\n'
     'theory = "first_rebound_velocity"\nargs = { n = 10 }\nobservable = "dummy_rebound"\nscene = "dummy"\n',
-    "analysis/observables.py": "\n\n@observable\ndef dummy_rebound(runs, scene) -> float:\n"
+    "analysis/short_chain.py": "\n\n@observable\ndef dummy_rebound(runs, scene) -> float:\n"
     '    """Particle 1\'s final velocity, read again."""\n    return float(settled_velocities(runs[10])[0])\n',
     "analysis/plot.py": "\n\n@scene_figure\ndef dummy_rebound(runs, path: Path) -> None:\n"
     '    """Particle 1\'s velocity against time."""\n    fig, ax = plt.subplots()\n'
@@ -442,7 +442,7 @@ def test_a_new_scene_kind_is_four_files_and_runs_to_its_verdict(tmp_path):
     "leave_out, named",
     [
         ("theory/claims.toml", "no claim of theory/claims.toml names scene = 'dummy'"),
-        ("analysis/observables.py", "claim dummy.v1_rebound: no @observable function 'dummy_rebound'"),
+        ("analysis/short_chain.py", "claim dummy.v1_rebound: no @observable function 'dummy_rebound'"),
         ("analysis/plot.py", "figure dummy_rebound.png: no @scene_figure function 'dummy_rebound'"),
         ("theory/registry.py", "claim dummy.v1_rebound: no theory function 'dummy_rebound_theory'"),
     ],

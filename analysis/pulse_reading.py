@@ -1,0 +1,343 @@
+"""Reading the travelling pulse (Secs. VI-VII): its shape in each frame, the fitted laws of its
+amplitude, width, edges, momentum and rebound, and the fly-off at the chain's end; each claim's
+observable registered with ``@observable``."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from theory import pulse
+from theory.flyoff import flying_off
+from theory.profile import initial_pulse
+
+from .measured import (
+    Measured,
+    ObservableError,
+    observable,
+    single_run,
+)
+from .short_chain import settled_velocities
+
+#: Where the pulse front is read: the first point ahead of the crest where the velocity
+#: falls to this fraction of the crest (the MD front never reaches zero; theory.pulse
+#: applies the same fraction to g when it is compared).
+FRONT_FRACTION = 0.01
+
+
+def _fit_log(lx, ly, exponent):
+    if exponent is not None:
+        r = ly - exponent * lx
+        sig = r.std(ddof=1) / np.sqrt(r.size) if r.size > 1 else 0.0
+        return float(r.mean()), float(sig), float(exponent), 0.0
+    if lx.size < 3:
+        p, lc = np.polyfit(lx, ly, 1)
+        return float(lc), 0.0, float(p), 0.0
+    (p, lc), cov = np.polyfit(lx, ly, 1, cov=True)
+    return float(lc), float(np.sqrt(cov[1, 1])), float(p), float(np.sqrt(cov[0, 0]))
+
+
+def power_fit(x, y, exponent: float | None = None, fit_range: str | None = None) -> tuple[Measured, Measured]:
+    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma fit errors; both
+    carry ``fit_range`` (default: x's range and the points).
+
+    The error is the fit's own: a law that still drifts over the range is a measurement of
+    the drift (analysis.limits), never an error bar here.
+    """
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    lx, ly = np.log(x), np.log(np.abs(y))
+    sign = float(np.sign(y[0]))
+    rng = fit_range or f"{x.min():g}..{x.max():g} ({x.size} points)"
+    lc, s_lc, p, s_p = _fit_log(lx, ly, exponent)
+    c = float(np.exp(lc))
+    return Measured(sign * c, c * s_lc, rng), Measured(p, s_p, rng)
+
+
+def mean_of(values, rng: str) -> Measured:
+    """Mean with its standard error."""
+    a = np.asarray(values, float)
+    sig = a.std(ddof=1) / np.sqrt(a.size) if a.size > 1 else 0.0
+    return Measured(float(a.mean()), float(sig), rng)
+
+
+@dataclass
+class PulseShape:
+    """Crest, rear and front of one frame's velocity profile (positions in particle numbers)."""
+
+    time: float
+    crest: float
+    peak: float
+    rear: float
+    front: float
+    energy_ratio: float
+
+
+def pulse_edge(time: float, v: np.ndarray, i: int, level: float, side: str) -> float:
+    """Where the velocity falls to ``level`` ahead of (``side`` "front") or behind ("rear") the
+    crest particle i, linearly interpolated, in particle numbers (1-based)."""
+    if side == "rear":
+        behind = np.flatnonzero(v[:i] <= level)
+        if behind.size == 0:
+            raise ObservableError(f"no particle behind the crest at omega*t = {time:g} is below {level:.3g}")
+        j = behind[-1]  # v[j] <= level < v[j+1]
+        return float(j + 1 + (level - v[j]) / (v[j + 1] - v[j]))
+    ahead = np.flatnonzero(v[i:] <= level)
+    if ahead.size == 0:
+        raise ObservableError(f"the front at omega*t = {time:g} has reached the chain's end")
+    k = i + ahead[0]  # v[k-1] > level >= v[k]
+    return float(k + (v[k - 1] - level) / (v[k - 1] - v[k]))
+
+
+def pulse_shape(time: float, u: np.ndarray, v: np.ndarray) -> PulseShape:
+    """Read the pulse of one frame: the crest by a parabola through the top three particles,
+    the rear where v crosses zero behind it, the front where v falls to FRONT_FRACTION of it."""
+    i = int(np.argmax(v))
+    if i == 0 or i == v.size - 1:
+        raise ObservableError(f"the crest at omega*t = {time:g} is at the chain's end")
+    a, b, c = v[i - 1], v[i], v[i + 1]
+    shift = 0.5 * (a - c) / (a - 2 * b + c)
+    crest = i + 1 + shift
+    peak = b - 0.25 * (a - c) * shift
+    rear = pulse_edge(time, v, i, 0.0, "rear")
+    front = pulse_edge(time, v, i, FRONT_FRACTION * peak, "front")
+    lo, hi = int(np.floor(rear)), int(np.ceil(front))
+    ke = 0.5 * np.sum(v[lo:hi] ** 2)
+    pe = 0.5 * np.sum(np.clip(u[lo - 1 : hi] - u[lo : hi + 1], 0, None) ** 2)
+    return PulseShape(time, crest, peak, rear, front, float(ke / pe))
+
+
+def pulse_shapes(run: dict, scene: dict) -> list[PulseShape]:
+    lo, hi = scene["fit_range"]
+    return [
+        pulse_shape(t, run["displacement"][k], run["velocity"][k])
+        for k, t in enumerate(run["time"])
+        if lo - 1e-9 <= t <= hi + 1e-9
+    ]
+
+
+def _shapes(runs, scene):
+    run = single_run(runs)
+    shapes = pulse_shapes(run, scene)
+    if len(shapes) < 3:
+        raise ObservableError(f"only {len(shapes)} frames inside fit_range {scene['fit_range']}")
+    return shapes, f"omega t = {scene['fit_range'][0]:g}..{scene['fit_range'][1]:g} ({len(shapes)} frames)"
+
+
+def theory_profile():
+    """The initial pulse g(x) of Sec. V (7-particle eigenvalues, Table II), as theory computes it."""
+    return initial_pulse(7)
+
+
+def _amplitude_series(runs, scene):
+    """(omega t, a(t) = crest / g(x_max)) over the fit range (Eq. 21)."""
+    shapes, _ = _shapes(runs, scene)
+    g_max = theory_profile().crest[1]
+    return [s.time for s in shapes], [s.peak / g_max for s in shapes]
+
+
+@observable
+def amplitude_coefficient(runs, scene) -> Measured:
+    """c of a(t) = c (omega t)^(-1/6) (Eq. 33), the exponent fixed."""
+    return power_fit(*_amplitude_series(runs, scene), pulse.AMPLITUDE_EXPONENT)[0]
+
+
+@observable
+def crest_velocity(runs, scene) -> Measured:
+    """The crest velocity a(t) g(x_max), fitted as c (omega t)^(-1/6) (Eqs. 21, 33; Fig. 8's peaks)."""
+    shapes, rng = _shapes(runs, scene)
+    c, _ = power_fit([s.time for s in shapes], [s.peak for s in shapes], pulse.AMPLITUDE_EXPONENT)
+    return c
+
+
+@observable
+def amplitude_exponent(runs, scene) -> Measured:
+    """The exponent of a free power-law fit of a(t) (Eq. 33: -1/6)."""
+    return power_fit(*_amplitude_series(runs, scene))[1]
+
+
+def _width_series(runs, scene):
+    """(omega t, lambda(t) = wavelength / (x_f - x_b) of g) over the fit range (Eq. 34)."""
+    shapes, _ = _shapes(runs, scene)
+    p = theory_profile()
+    return [s.time for s in shapes], [(s.front - s.rear) / (p.front - p.rear) for s in shapes]
+
+
+@observable
+def width_coefficient(runs, scene) -> Measured:
+    """c of lambda(t) = c (omega t)^(1/3) (Eq. 33), the exponent fixed."""
+    return power_fit(*_width_series(runs, scene), pulse.WIDTH_EXPONENT)[0]
+
+
+@observable
+def width_exponent(runs, scene) -> Measured:
+    """The exponent of a free power-law fit of lambda(t) (Eq. 33: 1/3)."""
+    return power_fit(*_width_series(runs, scene))[1]
+
+
+def _offset_coefficient(runs, scene, edge: str) -> Measured:
+    shapes, rng = _shapes(runs, scene)
+    x_max = theory_profile().crest[0]
+    return mean_of([(getattr(s, edge) - x_max - s.time) / s.time ** (1 / 3) for s in shapes], rng)
+
+
+@observable
+def front_coefficient(runs, scene) -> Measured:
+    """c in n_front = x_max + omega t + c (omega t)^(1/3) (Sec. VI, Fig. 9)."""
+    return _offset_coefficient(runs, scene, "front")
+
+
+@observable
+def rear_coefficient(runs, scene) -> Measured:
+    """c in n_rear = x_max + omega t + c (omega t)^(1/3), c < 0 (Sec. VI, Fig. 9)."""
+    return _offset_coefficient(runs, scene, "rear")
+
+
+@observable
+def wavelength_coefficient(runs, scene) -> Measured:
+    """c in wavelength = c (omega t)^(1/3) (Eq. 34)."""
+    shapes, rng = _shapes(runs, scene)
+    return mean_of([(s.front - s.rear) / s.time ** (1 / 3) for s in shapes], rng)
+
+
+@observable
+def equipartition(runs, scene) -> Measured:
+    """Kinetic over potential energy of the particles between rear and front (Eq. 38)."""
+    shapes, rng = _shapes(runs, scene)
+    return mean_of([s.energy_ratio for s in shapes], rng)
+
+
+def _thermo_window(runs, scene, name):
+    run = single_run(runs)
+    th = run["thermo"]
+    lo, hi = scene["fit_range"]
+    sel = (th["time"] >= lo) & (th["time"] <= hi)
+    return th["time"][sel], th[name][sel], f"omega t = {lo:g}..{hi:g} ({int(sel.sum())} thermo rows)"
+
+
+@observable
+def forward_energy(runs, scene) -> Measured:
+    """Kinetic energy of the forward-moving particles over E0 = m v0^2/2 (Fig. 7), late-time mean."""
+    t, e, rng = _thermo_window(runs, scene, "forward_kinetic_energy")
+    return mean_of(e, rng)
+
+
+def _momentum_fit(runs, scene, exponent) -> tuple[Measured, Measured]:
+    t, p, rng = _thermo_window(runs, scene, "forward_momentum")
+    return power_fit(t, p, exponent, rng)
+
+
+@observable
+def momentum_coefficient(runs, scene) -> Measured:
+    """c of the forward momentum K_f = c (omega t)^(1/6), units m v0 (Eq. 39, Fig. 10)."""
+    return _momentum_fit(runs, scene, pulse.MOMENTUM_EXPONENT)[0]
+
+
+@observable
+def momentum_exponent(runs, scene) -> Measured:
+    """The exponent of a free power-law fit of K_f (Eq. 39: 1/6)."""
+    return _momentum_fit(runs, scene, None)[1]
+
+
+def rebound_velocities(run: dict, upto: int) -> np.ndarray:
+    """Final velocities of the particles 1..upto left behind by the pulse."""
+    v = run["velocity"][-1, :upto]
+    u = run["displacement"][-1, : upto + 1]
+    if np.any(u[:-1] - u[1:] >= 0):
+        raise ObservableError(f"a contact among particles 1..{upto} is still closed at the end")
+    return v
+
+
+def _rebound_fit(runs, scene, exponent) -> tuple[Measured, Measured]:
+    lo, hi = scene["rebound_fit_range"]
+    v = rebound_velocities(single_run(runs), hi)
+    return power_fit(np.arange(lo, hi + 1), v[lo - 1 : hi], exponent, f"n = {lo}..{hi}")
+
+
+@observable
+def rebound_coefficient(runs, scene) -> Measured:
+    """c of v(n) = c n^(-5/6) over rebound_fit_range (Eq. 40, Fig. 11)."""
+    return _rebound_fit(runs, scene, pulse.REBOUND_EXPONENT)[0]
+
+
+@observable
+def rebound_exponent(runs, scene) -> Measured:
+    """The exponent of a free power-law fit of v(n) (Eq. 40: -5/6)."""
+    return _rebound_fit(runs, scene, None)[1]
+
+
+@observable
+def rebound_first_particle_error(runs, scene) -> float:
+    """Largest |1 - eta(n)/v(n)| with v(n) of Eq. 40 (theory's coefficient), n <= the fit range."""
+    hi = scene["rebound_fit_range"][1]
+    eta = rebound_velocities(single_run(runs), hi)
+    return float(np.max(np.abs(1 - eta / pulse.rebound_velocity(np.arange(1, hi + 1)))))
+
+
+# ----------------------------------------------------------------- fly-off (Sec. VII, Fig. 12)
+
+
+def flyoff_velocities(run: dict) -> np.ndarray:
+    """Final velocities of the particles flying off the end (theory.flyoff.flying_off: after the last
+    one that does not move forward), in chain order, once they have separated for good."""
+    v = run["velocity"][-1]
+    return settled_velocities(run, v.size - flying_off(v).size)
+
+
+@observable
+def flyoff_count(runs, scene) -> Measured:
+    """Number of particles flying off, fitted as c N^(1/3) (Sec. VII)."""
+    ns = sorted(runs)
+    counts = [flyoff_velocities(runs[n]).size for n in ns]
+    c, _ = power_fit(ns, counts, pulse.FLYOFF_EXPONENT)
+    c.fit_range = f"N = {', '.join(map(str, ns))}"
+    return c
+
+
+@observable
+def flyoff_count_exponent(runs, scene) -> Measured:
+    """The exponent of the fly-off count's free power-law fit over N (Sec. VII: 1/3)."""
+    ns = sorted(runs)
+    _, p = power_fit(ns, [flyoff_velocities(runs[n]).size for n in ns])
+    p.fit_range = f"N = {', '.join(map(str, ns))}"
+    return p
+
+
+@observable
+def flyoff_end_velocity(runs, scene) -> Measured:
+    """The last particle's velocity v(N), fitted as c N^(-1/6) (Sec. VII, Fig. 12)."""
+    ns = sorted(runs)
+    c, _ = power_fit(ns, [flyoff_velocities(runs[n])[-1] for n in ns], pulse.FLYOFF_VELOCITY_EXPONENT)
+    c.fit_range = f"N = {', '.join(map(str, ns))}"
+    return c
+
+
+@observable
+def flyoff_eq41_deviation(runs, scene) -> float:
+    """The largest deviation of the fly-off velocities v N^(1/6) from Eq. 41 over every chain
+    (Fig. 12; theory.pulse.flyoff_eq41_deviation), in v0."""
+    return max(pulse.flyoff_eq41_deviation(flyoff_velocities(runs[n]), n) for n in sorted(runs))
+
+
+#: Crest fractions at which the edges are read for the threshold study of Eq. 34.
+EDGE_FRACTIONS = (0.1, 0.01, 0.001)
+
+
+def edge_coefficients(runs, scene, side: str, fractions=EDGE_FRACTIONS) -> list[Measured]:
+    """c of n_edge = x_max + omega t + c (omega t)^(1/3) with the edge read where the velocity
+    falls to each fraction of the crest (Sec. VI; theory.pulse.edge_coefficient applies the
+    same definition to g)."""
+    run = single_run(runs)
+    lo, hi = scene["fit_range"]
+    x_max = theory_profile().crest[0]
+    frames = [(k, t) for k, t in enumerate(run["time"]) if lo - 1e-9 <= t <= hi + 1e-9]
+    out = []
+    for f in fractions:
+        vals = []
+        for k, t in frames:
+            v = run["velocity"][k]
+            i = int(np.argmax(v))
+            peak = pulse_shape(t, run["displacement"][k], v).peak
+            vals.append((pulse_edge(t, v, i, f * peak, side) - x_max - t) / t ** (1 / 3))
+        out.append(mean_of(vals, f"omega t = {lo:g}..{hi:g} ({len(frames)} frames)"))
+    return out

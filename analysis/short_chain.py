@@ -1,0 +1,116 @@
+"""Observables of the short chains (Secs. III-IV): detachment times, final velocities and the
+ballistic motion after them, read from the frames by Hermite interpolation."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+
+from .measured import (
+    ObservableError,
+    observable,
+    single_run,
+)
+
+
+def hermite_root(t0, t1, f0, d0, f1, d1) -> float:
+    """Root in [t0, t1] of the cubic Hermite interpolant of f and its slope f'."""
+    h = t1 - t0
+    c = [2 * f0 + h * d0 - 2 * f1 + h * d1, -3 * f0 - 2 * h * d0 + 3 * f1 - h * d1, h * d0, f0]
+    roots = [r.real for r in np.roots(c) if abs(r.imag) < 1e-12 and -1e-12 <= r.real <= 1 + 1e-12]
+    if not roots:
+        raise ObservableError(f"no root of the interpolant in [{t0}, {t1}]")
+    return t0 + h * min(roots)
+
+
+def contact_opening_time(run: dict, contact: int = 0) -> float:
+    """First time the compression u_i - u_{i+1} of contact i falls through zero (t > 0)."""
+    t, u, v = run["time"], run["displacement"], run["velocity"]
+    s = u[:, contact] - u[:, contact + 1]
+    ds = v[:, contact] - v[:, contact + 1]
+    k = np.flatnonzero((s[1:] < 0) & (s[:-1] >= 0))
+    if k.size == 0:
+        raise ObservableError(f"contact {contact + 1}-{contact + 2} never opens in this run")
+    k = k[0]
+    return hermite_root(t[k], t[k + 1], s[k], ds[k], s[k + 1], ds[k + 1])
+
+
+def settled_velocities(run: dict, first: int = 0) -> np.ndarray:
+    """Last-frame velocities of particles first.., after checking they move apart for ever."""
+    u, v = run["displacement"][-1, first:], run["velocity"][-1, first:]
+    closed = np.flatnonzero(u[:-1] - u[1:] >= 0) if u.size > 1 else []
+    if len(closed):
+        raise ObservableError(
+            f"run too short: contact {first + closed[0] + 1}-{first + closed[0] + 2} is "
+            f"still closed at omega*t = {run['time'][-1]:.4g}"
+        )
+    approaching = np.flatnonzero(v[:-1] > v[1:])
+    if len(approaching):
+        raise ObservableError(
+            f"run too short: particles {first + approaching[0] + 1} and "
+            f"{first + approaching[0] + 2} still approach each other"
+        )
+    return v
+
+
+@observable
+def t_star(runs, scene, n: int | None = None) -> float:
+    """t*, when particle 1 leaves the chain (Sec. III)."""
+    return contact_opening_time(single_run(runs, n), 0)
+
+
+@observable
+def t_star_difference(runs, scene, n_long: int, n_short: int) -> float:
+    """t*(n_long) - t*(n_short) (Sec. IV)."""
+    return t_star(runs, scene, n_long) - t_star(runs, scene, n_short)
+
+
+@observable
+def last_velocity_at_t_star(runs, scene, n: int) -> float:
+    """eta_n(t*), the last particle's velocity when particle 1 detaches, by a cubic spline."""
+    run = single_run(runs, n)
+    ts = contact_opening_time(run, 0)
+    return float(CubicSpline(run["time"], run["velocity"][:, -1])(ts))
+
+
+@observable
+def detachment_time(runs, scene, particle: int) -> float:
+    """When particle i loses its last contact: the later opening of its two contacts (Eq. 10)."""
+    run = single_run(runs)
+    i = particle - 1
+    times = [contact_opening_time(run, c) for c in (i - 1, i) if 0 <= c < run["velocity"].shape[1] - 1]
+    return max(times)
+
+
+@observable
+def ballistic_intercept(runs, scene, particle: int) -> float:
+    """c in zeta_i(t) = c + v_i t after particle i's detachment (Eqs. 9 and 10)."""
+    run = single_run(runs)
+    v = settled_velocities(run)
+    i = particle - 1
+    return float(run["displacement"][-1, i] - v[i] * run["time"][-1])
+
+
+@observable
+def final_velocities(runs, scene) -> list[float]:
+    """Velocities at the last frame, after checking that every contact has opened."""
+    return settled_velocities(single_run(runs)).tolist()
+
+
+@observable
+def first_rebound_velocity(runs, scene) -> float:
+    """eta_1 after detachment (Eq. 9): particle 1's final velocity."""
+    return final_velocities(runs, scene)[0]
+
+
+@observable
+def cluster_drift_velocity(runs, scene) -> float:
+    """Centre-of-mass velocity of particles 2..N after particle 1 has left (Eq. 10's middle branch)."""
+    return float(np.mean(final_velocities(runs, scene)[1:]))
+
+
+@observable
+def energy_share_last3(runs, scene) -> float:
+    """Share of the impact energy v0^2/2 held by the last three particles at the end."""
+    v = np.asarray(final_velocities(runs, scene))
+    return float(np.sum(v[-3:] ** 2))
