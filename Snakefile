@@ -34,7 +34,7 @@ from pipeline.runs import (
     window_job_atom_steps,
     window_run,
 )
-from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths, kind_of
+from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths, complete_scenes, kind_of
 
 # config.yaml, unless --configfile names another (that one alone counts, instead of being
 # merged into the default's scenes); --config key=value overrides either.
@@ -50,6 +50,8 @@ try:
     overrides = override_problems(dict(workflow.config_settings.config))  # --config, before merging
     if overrides:
         raise ConfigError(overrides)
+    # A scene gives only what differs from its kind's defaults (its scene in the shipped config.yaml).
+    config.update(complete_scenes(config))
     # The schema, then messages that name key, value and allowed range; the checks that solve
     # exact chains run in the main process only, not again in every job.
     check_config(config, with_theory=workflow.is_main_process)

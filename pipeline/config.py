@@ -29,6 +29,7 @@ from .scenes import (
     SCENE_KINDS,
     SPACINGS,
     chain_lengths,
+    complete_scenes,
     front_position,
     incomplete_kind,
     kind_of,
@@ -655,7 +656,7 @@ def main(argv=None) -> int:
     p.add_argument("config", type=Path, help="the YAML config file, e.g. config.yaml")
     a = p.parse_args(argv)
     try:
-        cfg = load_config_file(a.config)
+        cfg = complete_scenes(load_config_file(a.config))
         check_config(cfg)
     except ConfigError as e:
         print(f"python -m pipeline.config: {e}", file=sys.stderr)

@@ -53,6 +53,38 @@ def kind_of(name: str, scene: dict) -> str:
     return scene.get("kind", name)
 
 
+#: The shipped config, whose scene named after a kind gives that kind's defaults.
+SHIPPED_CONFIG = Path(__file__).resolve().parent.parent / "config.yaml"
+
+
+@lru_cache(maxsize=1)
+def _shipped_scenes() -> dict:
+    import yaml
+
+    return yaml.safe_load(SHIPPED_CONFIG.read_text()).get("scenes", {})
+
+
+def kind_defaults(kind: str) -> dict:
+    """A kind's defaults: its scene in the shipped config.yaml (the scene named after it), without
+    its why.  A config's scene of that kind gives only what differs."""
+    scene = _shipped_scenes().get(kind, {})
+    return {k: v for k, v in scene.items() if k not in ("why", "kind")}
+
+
+def complete_scenes(config: dict) -> dict:
+    """The config with every scene completed from its kind's defaults (kind_defaults): what the
+    workflow runs; a key the scene gives wins.  A scene of an unknown kind is left as it is, for
+    the config check to name."""
+    scenes = config.get("scenes")
+    if not isinstance(scenes, dict):
+        return config
+    done = {}
+    for name, sc in scenes.items():
+        kind = kind_of(name, sc) if isinstance(sc, dict) else None
+        done[name] = {**kind_defaults(kind), **sc} if isinstance(kind, str) and kind in SCENE_KINDS else sc
+    return {**config, "scenes": done}
+
+
 def chain_lengths(scene: dict) -> list[int]:
     n = scene["n"]
     return sorted(n) if isinstance(n, list) else [n]

@@ -39,7 +39,7 @@ from .runs import (
     window_cases,
     window_run,
 )
-from .scenes import SPACINGS
+from .scenes import SPACINGS, complete_scenes
 
 #: The JSON outputs under results/ that later jobs and the report read.
 JSON_OUTPUTS = (
@@ -170,7 +170,7 @@ def main(argv=None) -> int:
     p.add_argument("--preset", help="the preset the run selects (as --config preset=P)")
     a = p.parse_args(argv)
     try:
-        config = load_config_file(a.config)
+        config = complete_scenes(load_config_file(a.config))
         if a.preset is not None:
             config = {**config, "preset": a.preset}
         check_config(config)

@@ -304,3 +304,24 @@ def test_a_scene_of_an_unknown_kind_is_refused_by_name():
     cfg["scenes"]["Pulse Soft"] = cfg["scenes"].pop("pulse_soft")
     with pytest.raises(ConfigError, match="scenes: the name 'Pulse Soft' is not an identifier"):
         check_config(cfg, with_theory=False)
+
+
+def test_a_scene_gives_only_what_differs_from_its_kind(tmp_path):
+    """A scene of a kind is completed from the kind's defaults (its scene in the shipped
+    config.yaml): pulse_stiff, giving only its kind, k and why, runs the shipped pulse at k = 4;
+    its resolved run differs from the pulse's in k alone, and the config check takes the file."""
+    from pipeline.config import main as config_main
+    from pipeline.runs import run_scene
+    from pipeline.scenes import complete_scenes
+
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg["scenes"]["pulse_stiff"] = {"kind": "pulse", "k": 4.0, "why": "the pulse at four times the stiffness"}
+    done = complete_scenes(cfg)
+    assert complete_scenes(yaml.safe_load((ROOT / "config.yaml").read_text()))["scenes"] == yaml.safe_load(
+        (ROOT / "config.yaml").read_text()
+    )["scenes"]
+    n = done["scenes"]["pulse"]["n"]
+    soft, stiff = (run_scene(done, s, n, "dt")["scene"] for s in ("pulse", "pulse_stiff"))
+    assert {k for k in soft.keys() | stiff.keys() if soft.get(k) != stiff.get(k)} == {"k", "kind"}
+    (tmp_path / "stiff.yaml").write_text(yaml.safe_dump(cfg))
+    assert config_main([str(tmp_path / "stiff.yaml")]) == 0
