@@ -405,7 +405,8 @@ def compensated_figure(law: dict, path: Path) -> None:
         mark, color, label = styles[source]
         x, c, s = per_spacing[FINE]
         if s is not None and any(v > 0 for v in s):
-            ax.errorbar(x, c, yerr=np.asarray(s) * 3, fmt=mark, color=color, ms=4, label=label + ", 3 sigma")
+            bars = np.asarray(s) * COVERAGE
+            ax.errorbar(x, c, yerr=bars, fmt=mark, color=color, ms=4, label=label + f", {COVERAGE:g} sigma")
         else:
             ax.plot(x, c, mark, color=color, ms=4, label=label)
     a = law["asymptotic"]

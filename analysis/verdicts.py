@@ -148,16 +148,6 @@ def law_similarity(entry: dict, asymptotic: dict, energy: dict, scene_record: di
     return similarity_record(entry, asymptotic, energy, local)
 
 
-def lammps_energy(records: list[dict]) -> dict:
-    """The pulse's energy as LAMMPS measures it: the limit of pulse.energy_share_limit (the
-    forward kinetic energy over E0, which equipartition makes the pulse's energy in m v0^2)."""
-    r = next(r for r in records if r["claim"] == "pulse.energy_share_limit")
-    a = r["asymptotic"]
-    if "value" not in a:
-        raise ValueError(f"LAMMPS determines no limit of the pulse's energy: {a['not_extrapolable']}")
-    return {"value": a["value"], "sigma": a["sigma"], "source": "lammps"}
-
-
 def law_record(scene_record: dict, window: dict | None, energy: dict | None = None) -> tuple[dict, dict]:
     """The law's numbers (the fields of VerdictRecord a law's record carries, before its classes
     and note) and its figure data (local series, limit, crossings).  Built here once, from the

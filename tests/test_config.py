@@ -317,9 +317,10 @@ def test_a_scene_gives_only_what_differs_from_its_kind(tmp_path):
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
     cfg["scenes"]["pulse_stiff"] = {"kind": "pulse", "k": 4.0, "why": "the pulse at four times the stiffness"}
     done = complete_scenes(cfg)
-    assert complete_scenes(yaml.safe_load((ROOT / "config.yaml").read_text()))["scenes"] == yaml.safe_load(
-        (ROOT / "config.yaml").read_text()
-    )["scenes"]
+    assert (
+        complete_scenes(yaml.safe_load((ROOT / "config.yaml").read_text()))["scenes"]
+        == yaml.safe_load((ROOT / "config.yaml").read_text())["scenes"]
+    )
     n = done["scenes"]["pulse"]["n"]
     soft, stiff = (run_scene(done, s, n, "dt")["scene"] for s in ("pulse", "pulse_stiff"))
     assert {k for k in soft.keys() | stiff.keys() if soft.get(k) != stiff.get(k)} == {"k", "kind"}

@@ -289,12 +289,17 @@ def test_the_count_exponent_is_not_called_converged_where_the_chord_law_still_dr
 
 
 def test_the_energy_from_the_exact_solver_agrees_with_lammps(tiny_run):
-    from analysis.verdicts import lammps_energy
+    """The pulse's energy as LAMMPS measures it, the limit of pulse.energy_share_limit (the forward
+    kinetic energy over E0, which equipartition makes the pulse's energy in m v0^2), agrees with
+    the exact solver's within the combined 3 sigma."""
+    from analysis.limits import COVERAGE
 
     exact = json.loads((tiny_run / "results/similarity/energy.json").read_text())
-    md = lammps_energy(json.loads((tiny_run / "results/verdicts.json").read_text()))
-    assert md["source"] == "lammps" and exact["source"] == "theory.exact"
-    assert abs(md["value"] - exact["value"]) <= 3 * np.hypot(md["sigma"], exact["sigma"])
+    records = json.loads((tiny_run / "results/verdicts.json").read_text())
+    md = next(r for r in records if r["claim"] == "pulse.energy_share_limit")["asymptotic"]
+    assert "value" in md, md
+    assert exact["source"] == "theory.exact"
+    assert abs(md["value"] - exact["value"]) <= COVERAGE * np.hypot(md["sigma"], exact["sigma"])
 
 
 def test_the_report_names_the_laws_that_hold_and_opens_with_the_verdicts_at_a_glance(tiny_run):
