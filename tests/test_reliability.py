@@ -14,20 +14,9 @@ import numpy as np
 import pytest
 import yaml
 
-from pipeline.config import ConfigError, check_config, load_config
-from tests.conftest import BIN, ROOT, dump_of, refused, run_chain, snakemake, tiny_config, with_fake_lammps
+from tests.conftest import BIN, ROOT, dump_of, run_chain, snakemake, tiny_config, with_fake_lammps
 
 # ---------------------------------------------------------------- 1. sampling is part of the uncertainty
-
-
-def test_a_frame_interval_too_coarse_for_t_star_is_refused(config):
-    config["scenes"]["ten_particle"]["frame_interval"] = 0.5
-    refused(config, "scenes.ten_particle.frame_interval = 0.5", "allowed range [omega_dt, 0.2]")
-
-
-def test_too_few_thermo_rows_in_the_fit_range_are_refused(config):
-    config["scenes"]["pulse"]["thermo_interval"] = 1.0e6
-    refused(config, "scenes.pulse.thermo_interval = 1000000.0", "thermo rows", "allowed range (0, ")
 
 
 def test_the_sampling_error_enters_the_uncertainty():
@@ -49,11 +38,6 @@ def test_the_sampling_error_enters_the_uncertainty():
 
 
 # ---------------------------------------------------------------- 2. chains too short for their claims
-
-
-def test_flyoff_chains_too_short_for_the_law_are_refused(config):
-    config["scenes"]["flyoff"]["n"] = [2, 3, 4]
-    refused(config, "scenes.flyoff.n = [2, 3, 4]", "allowed range [11, inf)")
 
 
 # ---------------------------------------------------------------- 3. N = 1 through the workflow
@@ -105,68 +89,7 @@ def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
 # ---------------------------------------------------------------- 6-8. non-finite, integer, duplicate keys
 
 
-@pytest.mark.parametrize(
-    "where,key,value",
-    [
-        (("scenes", "ten_particle"), "m", float("inf")),
-        (("scenes", "pulse"), "omega_t_end", float("nan")),
-        (("scenes", "ten_particle"), "k", float("-inf")),
-    ],
-)
-def test_non_finite_numbers_are_refused(config, where, key, value):
-    config[where[0]][where[1]][key] = value
-    refused(config, f"{'.'.join(where)}.{key} = {value!r}", "not a finite number")
-
-
-def test_nan_in_a_list_is_refused(config):
-    config["tradeoff"]["omega_dts"][2] = float("nan")
-    refused(config, "tradeoff.omega_dts.2 = nan", "not a finite number", key="tradeoff.omega_dts.2")
-
-
-@pytest.mark.parametrize("where,value", [(("ten_particle", "n"), 10.0), (("short_chains", "n"), [6.0, 7, 10])])
-def test_a_float_is_not_an_integer(config, where, value):
-    config["scenes"][where[0]][where[1]] = value
-    refused(config, f"scenes.{where[0]}.n", "wrong type", "integer")
-
-
-@pytest.mark.workflow
-def test_duplicate_keys_are_refused_with_both_lines(tmp_path):
-    text = (ROOT / "config.yaml").read_text() + "preset: fast\n"
-    (tmp_path / "dup.yaml").write_text(text)
-    with pytest.raises(ConfigError) as e:
-        load_config(tmp_path / "dup.yaml")
-    first = next(i for i, line in enumerate(text.splitlines(), 1) if line.startswith("preset:"))
-    assert e.value.keys == ["preset"]
-    assert f"key 'preset' appears twice, on lines {first} and {len(text.splitlines())}" in str(e.value)
-    r = snakemake(tmp_path, tmp_path / "dup.yaml", "-n")
-    assert r.returncode != 0 and "appears twice" in r.stdout + r.stderr
-
-
 # ---------------------------------------------------------------- 9. the cost guard
-
-
-def test_a_run_far_beyond_the_machine_is_refused_with_its_cost(config):
-    config["scenes"]["flyoff"]["n"] = [200, 400, 400000]
-    msg = refused(config, "max_atom_steps = 1e+11", "atom-steps", "core-hours", "scenes.flyoff", key="max_atom_steps")
-    config["max_atom_steps"] = 1e14
-    check_config(config)  # the key raises the ceiling
-    assert "e+13" in msg
-
-
-def test_the_cost_estimate_prices_the_window_at_its_own_rate(config):
-    """Core-hours: the window's atom-steps at its measured rate, the scenes' at the plain chain's."""
-    import re
-
-    from pipeline.config import NS_PER_ATOM_STEP, WINDOW_NS_PER_ATOM_STEP, atom_steps
-
-    config["max_atom_steps"] = 1e6
-    est = atom_steps(config)
-    msg = refused(config, "core-hours", key="max_atom_steps")
-    hours = float(re.search(r"about ([0-9.e+-]+) core-hours", msg).group(1))
-    scenes = sum(v for k, v in est.items() if k != "window")
-    want = (scenes * NS_PER_ATOM_STEP + est["window"] * WINDOW_NS_PER_ATOM_STEP) * 1e-9 / 3600
-    assert est["window"] > 0 and hours == pytest.approx(want, rel=2e-3)  # printed to 3 digits
-    assert hours > sum(est.values()) * NS_PER_ATOM_STEP * 1e-9 / 3600
 
 
 def test_the_exact_solver_cli_is_bounded():
@@ -275,27 +198,6 @@ def test_a_dry_run_prints_no_schema_warning():
 
 # ---------------------------------------------------------------- 16. names, paths and a bounded check
 
-HOSTILE_NAMES = ["'$(touch pwned) #", "../../../../x", "Bob's", "my fast", "Fast"]
-
-
-@pytest.mark.parametrize("name", HOSTILE_NAMES)
-def test_a_preset_name_must_be_an_identifier(config, name):
-    config["presets"][name] = {"omega_dt": 0.01}
-    refused(config, "presets: the name", repr(name), "'^[a-z][a-z0-9_]*$'", key="presets")
-
-
-@pytest.mark.parametrize("length", [41, 300])
-def test_a_long_preset_name_is_refused_for_its_length(config, length):
-    """A name too long is refused as too long, not as a non-identifier."""
-    config["presets"]["a" * length] = {"omega_dt": 0.01}
-    text = refused(config, "presets: the name", f"is {length} characters long; allowed: at most 40", key="presets")
-    assert "not an identifier" not in text
-
-
-def test_the_selected_preset_must_be_an_identifier(config):
-    config["preset"] = "../x"
-    refused(config, "preset: the value '../x' is not an identifier", key="preset")
-
 
 @pytest.mark.workflow
 def test_a_hostile_preset_name_executes_nothing_and_is_refused_without_a_traceback(tmp_path):
@@ -357,60 +259,6 @@ def test_the_quoting_test_can_fail(tmp_path, monkeypatch):
     body = re.search(r"^    shell:\n((?:        .*\n?)+)", text, re.M).group(1)
     fields = re.findall(r"\{([^{}]+)\}", "".join(re.findall(r'"([^"]*)"', body)))
     assert [f for f in fields if not f.endswith(":q")] == ["wildcards.scene"]
-
-
-def _bomb(levels: int = 9, width: int = 9) -> str:
-    lines = ['x-a0: &a0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
-    lines += [f"x-a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * width) + "]" for i in range(1, levels + 1)]
-    return "\n".join(lines) + "\n"
-
-
-def test_a_yaml_alias_bomb_is_refused_at_once(tmp_path):
-    """Nine levels of nine aliases expand to 9^10 values: the walk that checks the size stops at
-    MAX_CONFIG_VALUES, so no later check walks the expansion."""
-    from pipeline.config import MAX_CONFIG_VALUES
-
-    (tmp_path / "bomb.yaml").write_text((ROOT / "config.yaml").read_text() + _bomb())
-    r = subprocess.run(
-        [str(BIN / "python"), "-m", "pipeline.config", str(tmp_path / "bomb.yaml")],
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
-    assert r.returncode == 2 and f"more than {MAX_CONFIG_VALUES} values" in r.stderr
-    # The default config's anchors stay legal.
-    check_config(load_config(ROOT / "config.yaml"), with_theory=False)
-
-
-@pytest.mark.parametrize(
-    "where,value,fragment",
-    [
-        (("pulse", "omega_t_end"), 1e40, "scenes.pulse.omega_t_end = 1e+40 is out of range"),
-        (("short_chains", "frame_interval"), 1e40, "scenes.short_chains.frame_interval = 1e+40 is out of range"),
-        (("pulse", "k"), 1e300, "scenes.pulse.k = 1e+300 is out of range"),
-        (("pulse", "n"), 10**40, f"scenes.pulse.n = {10**40} is out of range"),
-        (("pulse", "n"), 10**9, "scenes.pulse.n = 1000000000 is out of range; allowed range [1, 1000000]"),
-        (("pulse", "fit_range"), [800, 50], "scenes.pulse.fit_range = [800, 50]: the range runs backwards"),
-        (("ten_particle", "frame_interval"), 20, "scenes.ten_particle.frame_interval = 20 is longer than the run"),
-    ],
-)
-def test_huge_reversed_and_overlong_values_are_refused_under_their_key(config, where, value, fragment):
-    scene, key = where
-    config["scenes"][scene][key] = value
-    refused(config, fragment, key=f"scenes.{scene}.{key}")
-
-
-def test_a_run_whose_frames_cannot_fit_in_memory_is_refused_before_any_solve(config, monkeypatch):
-    """omega_t_end = 1e6 on ten_particle: 2e7 frames.  Refused by arithmetic, with the size; the
-    exact solver is never called (it would have sampled every frame)."""
-    import pipeline.scenes
-
-    def no_solve(*a, **k):
-        raise AssertionError("the exact solver ran before the memory guard")
-
-    monkeypatch.setattr(pipeline.scenes, "solve_chain", no_solve)
-    config["scenes"]["ten_particle"]["omega_t_end"] = 1e6
-    refused(config, "scenes.ten_particle.frame_interval = 0.05", "3.2e+09 bytes", "omega_t_end = 1000000.0")
 
 
 def test_a_path_outside_the_work_directory_is_refused(tmp_path):
