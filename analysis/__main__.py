@@ -101,7 +101,8 @@ def cmd_store(a) -> None:
     directory (the store step of rules simulate and tradeoff_simulate).  A dump or log that is cut
     or damaged fails the job, naming it, and nothing is written: the next run repeats the job."""
     from .binary_dump import BinaryDumpError
-    from .store import IncompleteRunError, RejectedRunError, run_record, write_run_records
+    from .conversion import IncompleteRunError, run_record
+    from .store import RejectedRunError, write_run_records
 
     runs, rejected = {}, []
     for d in a.rundirs:

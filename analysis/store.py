@@ -11,7 +11,8 @@ per run, named after its run directory (``n840_dt``, ``dt0.01``), each laid out 
   total_energy (E0): scalars LAMMPS reduced every thermo row
 * attributes: the scene (JSON), its name and config hash, the physical k, m, d, v0 and
   omega in lj units, the LAMMPS version, the sha256 of the generated input, the cost
-  (loop and wall seconds, atom-steps, MPI ranks) and the energy drift of the run.
+  (LAMMPS's loop seconds, also as ``wall_s``, the name every cost shares; atom-steps; MPI
+  ranks) and the energy drift of the run (analysis.conversion makes the record).
 
 Every dataset carries the sha256 of its values and every group that of its attributes; a
 reader checks both (a damaged record raises CorruptRecordError naming the file).
@@ -19,20 +20,14 @@ reader checks both (a damaged record raises CorruptRecordError naming the file).
 
 from __future__ import annotations
 
-import datetime
 import hashlib
 import json
-import math
 from pathlib import Path
 
 import h5py
 import numpy as np
 
-from lammps_inputs.chain import frame_steps, run_lengths
-
-from .dump import read_dump
 from .files import atomic
-from .lammps_log import parse_log
 
 UNITS = {"time": "1/omega", "displacement": "v0/omega", "velocity": "v0"}
 THERMO_UNITS = {
@@ -41,14 +36,6 @@ THERMO_UNITS = {
     "forward_kinetic_energy": "E0 = m v0^2/2",
     "total_energy": "E0 = m v0^2/2",
 }
-
-
-class DivergedRunError(RuntimeError):
-    """The run's energy drifted beyond what a stable Verlet run can show."""
-
-
-class IncompleteRunError(RuntimeError):
-    """A dump or log holds fewer frames or steps than the input asked for (a cut or killed run)."""
 
 
 class RejectedRunError(RuntimeError):
@@ -88,20 +75,6 @@ def check_provenance(path, found: dict[str, str], expected: dict[str, str] | Non
             f"{'run ' + g if g else 'its run'} was made from other inputs (inputs sha256 {str(found[g])[:12]}...) "
             f"than the current config gives ({expected[g][:12]}...): a file of another config or place",
         )
-
-
-def energy_drift_limit(omega_dt: float) -> float:
-    """Largest relative energy excursion of a stable run.
-
-    Velocity Verlet's energy error oscillates with relative amplitude about
-    (omega_max dt)^2 / 8 = (omega dt)^2 / 2 on this chain (omega_max = 2 omega); twice
-    that, plus 1e-3 for the contact kinks, separates a stable run from a diverging one.
-    """
-    return omega_dt**2 + 1e-3
-
-
-def sha256(path: Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def array_digest(values: np.ndarray) -> str:
@@ -212,87 +185,6 @@ def _attrs(f, path: Path) -> dict:
                 raise CorruptRecordError(path, f"attribute {key} is not valid JSON ({e})") from None
         attrs[key] = val
     return attrs
-
-
-def run_record(
-    dump: Path,
-    log: Path,
-    lammps_input: Path,
-    scene_name: str,
-    scene: dict,
-    inputs_sha256: str,
-    wall_s: float | None = None,
-    spacing: str = "dt",
-) -> tuple[dict, dict]:
-    """Read the dump through MDAnalysis, scale to v0 and 1/omega, check the run is whole and its
-    energy kept: the run's (data, attrs), for write_run_records."""
-    raw = read_dump(dump)
-    info = parse_log(log)
-    expected = frame_steps(scene)
-    got = [int(x) for x in raw["step"]]
-    if got != expected:
-        raise IncompleteRunError(
-            f"{dump}: holds {len(got)} frames (steps {got[:1]}..{got[-1:]}) where {lammps_input} asks for "
-            f"{len(expected)} (steps {expected[0]}..{expected[-1]}): a cut or stale dump; delete it and rerun"
-        )
-    if info["steps"] != run_lengths(scene)["steps"]:
-        raise IncompleteRunError(
-            f"{log}: {info['steps']} steps run where {lammps_input} asks for "
-            f"{run_lengths(scene)['steps']}: the run did not finish; delete it and rerun"
-        )
-    omega = math.sqrt(scene["k"] / scene["m"])
-    dt = scene["omega_dt"] / omega
-    data = {
-        "time": raw["step"] * dt * omega,
-        "displacement": raw["ux"] * omega / scene["v0"],
-        "velocity": raw["vx"] / scene["v0"],
-    }
-    th = info["thermo"]
-    e0 = 0.5 * scene["m"] * scene["v0"] ** 2
-    if "c_p_fwd" in th:
-        data["thermo"] = {
-            "time": th["Step"] * dt * omega,
-            "forward_momentum": th["c_p_fwd"] / (scene["m"] * scene["v0"]),
-            "forward_kinetic_energy": th["c_ke_fwd"] / e0,
-        }
-    # Total energy from the directly summed kinetic energy (thermo's ke is 0 for one atom).
-    etot = th["PotEng"] + th["c_ke_all"] if "c_ke_all" in th else th.get("TotEng")
-    if "thermo" in data and etot is not None:
-        data["thermo"]["total_energy"] = etot / e0
-    drift = float(np.max(np.abs(etot / etot[0] - 1.0))) if etot is not None and etot.size else float("nan")
-    limit = energy_drift_limit(scene["omega_dt"])
-    if not np.isfinite(drift) or drift > limit or not np.all(np.isfinite(data["velocity"])):
-        raise DivergedRunError(
-            f"scene {scene_name}: relative energy drift {drift:.3g} exceeds {limit:.3g} at "
-            f"omega*dt = {scene['omega_dt']}: the run diverged; no result is written"
-        )
-    attrs = {
-        "scene_name": scene_name,
-        "scene": scene,
-        "spacing": spacing,
-        "inputs_sha256": inputs_sha256,
-        "input_sha256": sha256(lammps_input),
-        "lammps_version": info["version"] or "unknown",
-        "physical": {
-            "k": scene["k"],
-            "m": scene["m"],
-            "d": scene["d"],
-            "v0": scene["v0"],
-            "omega": omega,
-            "dt": dt,
-            "units": "lj",
-        },
-        "cost": {
-            "loop_s": info["loop_s"],
-            # LAMMPS's own loop time (lammps.log), not the Snakemake job's: the cost of the physics.
-            "wall_s": wall_s if wall_s is not None else info["loop_s"],
-            "atom_steps": info["atom_steps"],
-            "procs": info["procs"],
-        },
-        "energy_drift": drift,
-        "created": datetime.datetime.now(datetime.UTC).isoformat(),
-    }
-    return data, attrs
 
 
 #: Datasets of a window record (lammps_inputs.window.WindowResult) and their units.

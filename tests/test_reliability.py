@@ -61,7 +61,7 @@ def test_a_single_particle_runs_through_the_workflow(tmp_path):
 
 @pytest.mark.lammps
 def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
-    from analysis.store import IncompleteRunError, run_record
+    from analysis.conversion import IncompleteRunError, run_record
     from lammps_inputs.chain import frame_steps
 
     run = run_chain(tmp_path / "n10/dt", dict(ten_scene, omega_t_end=12.0))

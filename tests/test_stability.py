@@ -111,7 +111,8 @@ def test_the_one_float32_stage_feeds_no_claim(tmp_path, ten_scene):
     v0/omega = 0.01 d, far above the claims' tolerances.  So no observable uses them: the
     stored displacement is the dump's float64 ux, bit for bit."""
     from analysis.binary_dump import binary_universe
-    from analysis.store import read_runs, run_record, write_run_records
+    from analysis.conversion import run_record
+    from analysis.store import read_runs, write_run_records
 
     scene = dict(ten_scene, n=840, omega_t_end=20.0, frame_times=[10.0], contact_model="pair")
     scene.pop("frame_interval")

@@ -4,7 +4,8 @@ import h5py
 import numpy as np
 import pytest
 
-from analysis.store import DivergedRunError, read_runs, run_record, write_run_records
+from analysis.conversion import DivergedRunError, run_record
+from analysis.store import read_runs, write_run_records
 
 from .conftest import dump_of, run_chain
 
