@@ -89,10 +89,11 @@ properties:
       v0: {type: number, exclusiveMinimum: 0, maximum: 0.1,
            description: "impact speed in units of omega d (k = m = d = 1); compressions stay below 0.1 d"}
       omega_dt: {$ref: "#/definitions/window_omega_dt"}
-      tolerance: {type: number, minimum: 1.0e-07, exclusiveMaximum: 0.01,
-                  description: "precursor amplitude, relative to the crest, that may be left out ahead"}
-      ahead: {type: number, minimum: 0, maximum: 20, description: "extra Airy lengths kept beyond the precursor's edge"}
-      behind: {type: number, minimum: 0, maximum: 20, description: "extra Airy lengths behind the rear before retiring"}
+      # The ranges of tolerance, ahead and behind are the window's own (lammps_inputs.window:
+      # MIN_TOLERANCE, MAX_TOLERANCE, MAX_MARGIN), filled in by pipeline.config.load_schema.
+      tolerance: {type: number, description: "precursor amplitude, relative to the crest, that may be left out ahead"}
+      ahead: {type: number, description: "extra Airy lengths kept beyond the precursor's edge"}
+      behind: {type: number, description: "extra Airy lengths behind the rear before retiring"}
       omega_t: {$ref: "#/definitions/window_omega_t"}
       samples_per_decade: {type: integer, minimum: 4, maximum: 40, description: "pulse samples per decade of omega t"}
       flyoff_n: {$ref: "#/definitions/window_ends_n"}

@@ -50,7 +50,6 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from lammps.constants import LAMMPS_DOUBLE_2D
 
 from theory import pulse
 
@@ -60,6 +59,10 @@ from .chain import pair_contact
 #: which reflects the precursor it truncates (far below it the window runs away:
 #: docs/window.md).  A factor 10 below the default 1e-6 is allowed.
 MIN_TOLERANCE = 1e-7
+#: The precursor left out ahead must stay below this share of the crest (right-open).
+MAX_TOLERANCE = 1e-2
+#: The extra Airy lengths kept ahead of the precursor's edge and behind the rear: at most this.
+MAX_MARGIN = 20
 #: Width of the window's neighbour bins, in d: a few particles per bin (bench/window.py
 #: prints the set-up cost per chunk).
 NEIGHBOUR_BIN = 8.0
@@ -183,10 +186,10 @@ def _front_index(v: np.ndarray, level: float) -> int:
 
 def check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahead, n_max) -> None:
     """Refuse, before anything runs, margins that cannot meet the tolerance."""
-    if not MIN_TOLERANCE <= tolerance < 1e-2:
+    if not MIN_TOLERANCE <= tolerance < MAX_TOLERANCE:
         raise ValueError(
             f"tolerance = {tolerance!r}: the window cannot meet it; allowed range "
-            f"[{MIN_TOLERANCE:g}, 0.01) (below {MIN_TOLERANCE:g} of the crest its free "
+            f"[{MIN_TOLERANCE:g}, {MAX_TOLERANCE:g}) (below {MIN_TOLERANCE:g} of the crest its free "
             f"end's reflection of the truncated precursor dominates)"
         )
     if not 0 < omega_dt < 1:
@@ -200,14 +203,14 @@ def check_window_args(omega_t, omega_dt, tolerance, swap_tolerance, behind, ahea
             f"{SWAP_FLOOR:g} (omega dt)^2 Verlet's own scatter of the rebound velocities at "
             f"omega_dt = {omega_dt:g} stalls the window)"
         )
-    if not 0.0 <= behind <= 20.0:
+    if not 0.0 <= behind <= MAX_MARGIN:
         raise ValueError(
-            f"behind = {behind!r} Airy lengths: allowed range [0, 20] (an extra distance "
+            f"behind = {behind!r} Airy lengths: allowed range [0, {MAX_MARGIN:g}] (an extra distance "
             f"behind the pulse's rear before a particle may retire)"
         )
-    if not 0.0 <= ahead <= 20.0:
+    if not 0.0 <= ahead <= MAX_MARGIN:
         raise ValueError(
-            f"ahead = {ahead!r} Airy lengths: allowed range [0, 20] (an extra distance "
+            f"ahead = {ahead!r} Airy lengths: allowed range [0, {MAX_MARGIN:g}] (an extra distance "
             f"beyond the precursor's edge and what it crosses in a chunk)"
         )
     if not omega_t > 0:
@@ -376,6 +379,8 @@ class _Window:
     def chain_state(self, natoms: int):
         """LAMMPS's local order, and ids, true x positions and velocities sorted along the chain
         (types and sizes passed, so that each read is one call into LAMMPS)."""
+        from lammps.constants import LAMMPS_DOUBLE_2D  # here, so that the window's limits load without LAMMPS
+
         read = self.lmp.numpy.extract_atom
         ids = read("id", self.id_type, natoms, 1)
         order = np.argsort(ids)

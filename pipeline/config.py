@@ -22,6 +22,7 @@ import jsonschema
 import yaml
 
 from analysis.steps import COARSE
+from lammps_inputs.window import MAX_MARGIN, MAX_TOLERANCE, MIN_TOLERANCE
 from theory.registry import exact_chain
 
 from .runs import resolved_scene, window_cases, window_job_atom_steps
@@ -180,6 +181,10 @@ def load_schema(scenes: dict | None = None) -> dict:
     if scenes is None:
         scenes = {name: {} for name in SCENE_KINDS}
     kinds = {name: kind_of(name, sc if isinstance(sc, dict) else {}) for name, sc in scenes.items()}
+    window = schema["properties"]["window"]["properties"]
+    window["tolerance"].update(minimum=MIN_TOLERANCE, exclusiveMaximum=MAX_TOLERANCE)
+    for margin in ("ahead", "behind"):
+        window[margin].update(minimum=0, maximum=MAX_MARGIN)
     schema["properties"]["scenes"]["properties"] = {
         name: {"$ref": f"#/definitions/{SCENE_KINDS[kind].schema or kind}"}
         for name, kind in kinds.items()
