@@ -52,13 +52,29 @@ def exact_chain_lengths(entries: list[dict], ns) -> list[int]:
     return sorted(int(n) for n in ns if n <= EXACT_REACH)
 
 
+def exact_chains_of(content) -> dict:
+    """{N: final velocities} of what ``python -m theory chains`` writes, parsed (ValueError when it
+    is not that: a chain without its N velocities, a missing key)."""
+    try:
+        chains = {int(c["n"]): np.asarray(c["final_velocities"], dtype=float) for c in content["chains"]}
+    except (KeyError, TypeError, ValueError) as e:
+        raise ValueError(f"not the exact chains python -m theory chains writes ({e})") from None
+    short = [n for n, v in chains.items() if v.shape != (n,)]
+    if short:
+        raise ValueError(f"not the exact chains python -m theory chains writes (N = {short} lack velocities)")
+    return chains
+
+
 def read_exact_chains(path) -> dict:
     """{N: final velocities} of a file ``python -m theory chains`` wrote (ValueError naming it)."""
     try:
-        data = json.loads(Path(path).read_text())
-        return {int(c["n"]): np.asarray(c["final_velocities"], dtype=float) for c in data["chains"]}
-    except (OSError, ValueError, KeyError, TypeError) as e:
+        content = json.loads(Path(path).read_text())
+    except (OSError, ValueError) as e:  # json.JSONDecodeError is a ValueError
         raise ValueError(f"{path}: not the exact chains python -m theory chains writes ({e})") from None
+    try:
+        return exact_chains_of(content)
+    except ValueError as e:
+        raise ValueError(f"{path}: {e}") from None
 
 
 def finite_n(name: str, n: float, energy: float | None) -> float:

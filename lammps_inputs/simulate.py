@@ -101,12 +101,13 @@ def simulate(runs: list[dict], launcher: list[str], prefix: Path) -> None:
                     + ("" if unfinished else " after every run"),
                     *done.stdout.splitlines()[-10:],
                     *_tail(failed),
-                    *(_tail(main_log, 5) if main_log.exists() else []),
+                    *_tail(main_log, 5),
                     f"free space in {failed.parent}: {free / 2**20:.0f} MiB",
                 ]
             )
         )
-    header = next((line for line in _tail(main_log, 10**6) if line.startswith("LAMMPS (")), None)
+    with main_log.open(errors="replace") as f:  # LAMMPS's first line: its version
+        header = next((line.rstrip("\n") for line in f if line.startswith("LAMMPS (")), None)
     for log in logs:
         text = log.read_text(errors="replace")
         if header and not text.startswith("LAMMPS ("):

@@ -124,10 +124,12 @@ def _energy_check(chain: int):
 
 def _chains_check(ns: list[int]):
     def check(content) -> str:
+        from analysis.chord import exact_chains_of
+
         try:
-            got = sorted(int(c["n"]) for c in content["chains"] if len(c["final_velocities"]) == int(c["n"]))
-        except (TypeError, KeyError, ValueError):
-            return "not the exact chains python -m theory chains writes"
+            got = sorted(exact_chains_of(content))
+        except ValueError as e:
+            return str(e)
         return "" if got == ns else f"the exact chains N = {got}, where the config asks for {ns}"
 
     return check
