@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from theory import exact
 from theory.exact import solve_chain
 from theory.modes import eigenfrequencies, eigenvectors, impact_coefficients, propagate, stiffness_matrix
 
@@ -107,3 +108,42 @@ def test_second_detachment_from_the_event_list():
     sol = solve_chain(10)
     t2 = [t for t, c, kind in sol.events if c == 1 and kind == "open"][0]
     assert abs(t2 - 3.98584) < 1e-5 and abs(t2 - 3.8912) > 0.09
+
+
+def whole_chain(monkeypatch):
+    """The solver made to carry every particle from the start, as before the precursor cut."""
+    monkeypatch.setattr(exact, "reach_time", lambda reach, n: np.inf if reach >= n else 0.0)
+
+
+def test_the_precursor_cut_changes_nothing_but_round_off(monkeypatch):
+    """The solver carries the chain only up to its precursor's reach (theory.exact.reach_time): the
+    same final velocities, detachments, events and trajectories as the whole chain, to round-off."""
+    n, times = 400, np.linspace(0.0, 500.0, 11)
+    cut = solve_chain(n, times=times)
+    assert exact.reach_time(200, n) < 200  # the cut is in use at the start of this chain
+    whole_chain(monkeypatch)
+    whole = solve_chain(n, times=times)
+    assert len(cut.events) == len(whole.events)
+    assert [e[1:] for e in cut.events] == [e[1:] for e in whole.events]
+    np.testing.assert_allclose([e[0] for e in cut.events], [e[0] for e in whole.events], rtol=1e-13)
+    np.testing.assert_allclose(cut.final_velocities, whole.final_velocities, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(cut.detach_times, whole.detach_times, rtol=1e-13)
+    np.testing.assert_allclose(cut.velocities, whole.velocities, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(cut.displacements, whole.displacements, rtol=0, atol=1e-11)
+
+
+@pytest.mark.parametrize("t", [5.0, 20.0, 60.0])
+def test_the_precursor_bound_holds_ahead_of_the_front(monkeypatch, t):
+    """Kapteyn's bound (theory.exact.precursor_bound) is above every velocity and displacement
+    of the whole chain ahead of the front that stands above the transforms' round-off."""
+    whole_chain(monkeypatch)
+    n = 200
+    sol = solve_chain(n, times=[t], max_time=t + 1.0)
+    checked = 0
+    for j in range(int(t) + 2, n):
+        bound = np.exp(exact.precursor_bound(j, t, n))
+        for x in (sol.velocities[0, j - 1 :], sol.displacements[0, j - 1 :]):
+            big = np.abs(x) > 1e-13
+            assert np.all(np.abs(x[big]) <= bound), (j, np.abs(x[big]).max(), bound)
+            checked += big.sum()
+    assert checked > 10

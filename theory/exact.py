@@ -12,6 +12,12 @@ Two kinds of event change the clusters:
 * a contact opens: its compression falls through zero (the paper's detachment, Eq. 9);
 * a gap closes: two clusters meet again.
 
+The chain ahead of the pulse is at rest except for the linear chain's precursor, which falls
+off faster than exponentially beyond the sound front: the solver carries only the particles up to
+a reach (:func:`reach_time`) where the precursor is bounded below 1e-30 v0, far under the
+round-off of the transforms, and extends it as time goes on.  So a step costs the pulse's
+particles, not the whole resting chain's.
+
 Events are bracketed on a time grid of step ``h`` (a cubic Hermite test on the exact
 values and slopes at both ends of each step flags any pair that might cross within it),
 then each flagged pair is sampled exactly and its crossing refined with Brent's method
@@ -32,6 +38,43 @@ from .modes import evolve_modes, from_modes, mode_shape_at, to_modes
 #: frequency 2, so one grid step advances its phase by 0.1 rad.
 DEFAULT_STEP = 0.05
 _SUBSAMPLES = 16
+#: The precursor ahead of the reach is held below this, in units of v0 (and v0/omega).
+PRECURSOR_TOLERANCE = 1e-30
+
+
+def precursor_bound(j: int, t: float, n: int) -> float:
+    """Natural log of a bound on |v| and |u| of particles j+1... at times up to t (scaled units).
+
+    A disturbance from particle 1 reaches particle j of a linear chain through the Bessel
+    functions J_nu(2t) of order nu >= 2(j-1) - 1 (the free-end chain's Green's function, Eqs. 5-7
+    in the infinite-chain limit); Kapteyn's inequality bounds them for 2t < nu:
+    |J_nu(nu z)| <= [z e^sqrt(1-z^2) / (1 + sqrt(1-z^2))]^nu.  The factor 8 n (t + 1) covers the
+    sum of the impact's and every detachment's share (each from a particle behind j, so of a
+    higher order) and the displacement as the velocity's integral.  +inf where 2t >= nu.
+    """
+    nu = 2.0 * (j - 1) - 1.0
+    if 2.0 * t >= nu:
+        return np.inf
+    z = 2.0 * t / nu
+    r = np.sqrt(1.0 - z * z)
+    return float(nu * (np.log(z) + r - np.log1p(r)) + np.log(8.0 * n * (t + 1.0)))
+
+
+def reach_time(reach: int, n: int) -> float:
+    """The latest time until which a solver may carry only the first ``reach`` particles.
+
+    Until then the precursor stays below PRECURSOR_TOLERANCE from the second-to-last carried
+    particle on, so the free end that the cut makes, and the resting particles beyond it,
+    differ from the whole chain by less than that.
+    """
+    if reach >= n:
+        return np.inf
+    limit = np.log(PRECURSOR_TOLERANCE)
+    lo, hi = 0.0, float(reach)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if precursor_bound(reach - 2, mid, n) < limit else (lo, mid)
+    return lo
 
 
 @dataclass
@@ -86,13 +129,14 @@ class _State:
     instants, costs one inverse transform or one dot product.
     """
 
-    def __init__(self, u, v, bonded):
+    def __init__(self, u, v, bonded, reach=None):
         self.u, self.v, self.bonded = u, v, bonded
+        self.reach = u.size if reach is None else reach
         self.refresh()
 
     def refresh(self):
-        """Recompute clusters after a topology change."""
-        self.clusters = _clusters(self.bonded)
+        """Recompute clusters after a topology change (or a longer reach)."""
+        self.clusters = _clusters(self.bonded[: self.reach - 1])
         self.single = np.ones(self.u.size, bool)
         self.owner = np.full(self.u.size, -1)
         for k, (a, b) in enumerate(self.clusters):
@@ -168,13 +212,14 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
     """(tau, contact) of the first contact to open or close within the step h from st to (u1, v1),
     or (None, None).  A cubic Hermite screen skips the pairs that cannot cross zero; the rest are
     sampled and refined by Brent to round-off."""
-    bonded = st.bonded
-    sign = np.where(bonded, 1.0, -1.0)
-    f0 = sign * (st.u[:-1] - st.u[1:])
-    d0 = sign * (st.v[:-1] - st.v[1:])
+    m = min(st.reach + 1, st.u.size)  # the pairs beyond are at rest and touching
+    u0, v0, u1, v1 = st.u[:m], st.v[:m], u1[:m], v1[:m]
+    sign = np.where(st.bonded[: m - 1], 1.0, -1.0)
+    f0 = sign * (u0[:-1] - u0[1:])
+    d0 = sign * (v0[:-1] - v0[1:])
     f1 = sign * (u1[:-1] - u1[1:])
     d1 = sign * (v1[:-1] - v1[1:])
-    eps = 1e-12 * (1.0 + np.abs(st.u).max() + np.abs(u1).max())
+    eps = 1e-12 * (1.0 + np.abs(u0).max() + np.abs(u1).max())
     motion = h * (np.abs(d0) + np.abs(d1))
     # The cubic Hermite interpolant never dips more than (4/27)(h|d0| + h|d1|) below
     # min(f0, f1); pairs that stay clear of zero by that much need no closer look.
@@ -227,7 +272,11 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
     u = np.zeros(n)
     v = np.zeros(n)
     v[0] = 1.0
-    st = _State(u, v, np.ones(n - 1, bool))
+    reach, t_reach = min(n, 64), 0.0
+    while t_reach < h:
+        reach = min(n, 2 * reach)
+        t_reach = reach_time(reach, n)
+    st = _State(u, v, np.ones(n - 1, bool), reach)
     detach = np.zeros(n)
     events: list = []
     t = 0.0
@@ -245,6 +294,15 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
             complete = not st.clusters and not np.any(st.v[:-1] > st.v[1:])
             break
         bonded = st.bonded
+        if st.reach < n and (t + h > t_reach or not st.clusters):
+            # The precursor would pass the reach within this step: carry more of the chain.
+            while st.reach < n and (t + h > t_reach or not st.clusters):
+                st.reach = min(n, st.reach + max(32, st.reach // 8))
+                t_reach = reach_time(st.reach, n)
+                if not st.clusters:
+                    st.reach = n
+            st.refresh()
+            continue
         if not st.clusters:
             nxt = _next_closing(st)
             if nxt is None:
