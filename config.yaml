@@ -24,12 +24,12 @@ presets:
       omega_t: 1000000.0
       flyoff_n: [100, 200, 300, 500, 1000, 2000, 3000, 5000, 10000, 20000, 30000, 50000, 100000]
 
-x-material: &material
-  k: 1.0
-  m: 1.0
-  d: 1.0
-  v0: 0.01
-
+# The scenes, one per figure or table of the paper.  Each scene's chains, contact model, run
+# length, step and sampling are its kind's defaults (the kind's row in pipeline/scenes.py,
+# SCENE_KINDS, in the scaled units k = m = d = 1, v0 = 0.01): a scene here gives only its why and
+# what differs.  `python -m pipeline.config config.yaml --scenes` prints every scene as it runs.
+# A scene may name its kind and run beside the kind's own, e.g.
+#   pulse_stiff: {kind: pulse, k: 4.0, why: the pulse at four times the stiffness}
 scenes:
   ten_particle:
     why: >
@@ -40,23 +40,12 @@ scenes:
       any preset: its claims are printed to 4 decimals, and at 0.01 the dt^2 bound (4e-5)
       cannot resolve the last-digit finding of Eq. 9's intercept (make tradeoff measured
       it); the finer step costs 1e5 atom-steps.
-    <<: *material
-    n: 10
-    omega_dt: 0.0025
-    contact_model: bond
-    omega_t_end: 13.0
-    frame_interval: 0.05
 
   short_chains:
     why: >
       Sec. IV and Figs. 4 and 6: t* and the last particle's speed need the 6- and
       7-particle chains, Fig. 4 the chains of 10 to 20.  Each runs until its last
-      contact has opened (omega t = 21.5 for N = 20) plus one 1/omega.
-    <<: *material
-    n: [6, 7, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]
-    contact_model: pair
-    omega_t_end: 23.0
-    frame_interval: 0.05
+      contact has opened (omega t = 21.5 for N = 20) plus one 1/omega, to omega t = 23.
 
   pulse:
     why: >
@@ -66,24 +55,12 @@ scenes:
       is that rounded up to ten.  The paper used N = 1000.  Profiles
       are dumped only at the 10 instants the fits and Fig. 8 need; forward momentum and
       energy are reduced inside LAMMPS every 1/omega.
-    <<: *material
-    n: 840
-    contact_model: pair
-    omega_t_end: 800.0
-    frame_times: [10, 20, 50, 100, 150, 200, 300, 500, 650, 800]
-    thermo_interval: 1.0
-    fit_range: [50, 800]
-    rebound_fit_range: [20, 600]
 
   flyoff:
     why: >
       Fig. 12 and Eq. 41: the chains of the paper, N = 200 ... 1000.  Each runs to
       omega t = N + 6 N^(1/3), when the pulse (3.5 N^(1/3) wide) has reached the free end
       and the flying particles have separated; only the first and last frames are dumped.
-    <<: *material
-    n: [200, 400, 600, 800, 1000]
-    contact_model: pair
-    run_beyond: 6.0
 
 # Long times (Eqs. 33, 34, 39-41) with the moving window of lammps_inputs/window.py: only the
 # particles the pulse touches are simulated.  The default horizon keeps `make run` short;
@@ -125,7 +102,10 @@ tradeoff:
     1..150 of a 300-particle chain have exact answers (theory.exact).  The 300-chain runs
     to omega t = 230, when the pulse's rear (at 215) has left particle 150 behind and the
     front (at 236) has not reached the far end.  Steps come in pairs dt, dt/2 for Richardson.
-  <<: *material
+  k: 1.0
+  m: 1.0
+  d: 1.0
+  v0: 0.01
   contact_model: pair
   omega_dts: [0.00125, 0.0025, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.35, 0.5]
   cases:

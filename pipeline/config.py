@@ -590,6 +590,7 @@ def check_config(config: dict, with_theory: bool = True) -> None:
     msgs = _size_problem(config) or _non_finite(config)
     if msgs:
         raise ConfigError(msgs)
+    config = complete_scenes(config)  # what the workflow runs: each scene with its kind's defaults
     msgs = kind_problems(config.get("scenes"))
     if msgs:
         raise ConfigError(msgs)
@@ -659,6 +660,11 @@ def main(argv=None) -> int:
         description="Check a workflow config: schema, ranges, the claims' needs, cost.",
     )
     p.add_argument("config", type=Path, help="the YAML config file, e.g. config.yaml")
+    p.add_argument(
+        "--scenes",
+        action="store_true",
+        help="print every scene as it runs (its kind's defaults and what it gives), without its why",
+    )
     a = p.parse_args(argv)
     try:
         cfg = complete_scenes(load_config_file(a.config))
@@ -666,6 +672,11 @@ def main(argv=None) -> int:
     except ConfigError as e:
         print(f"python -m pipeline.config: {e}", file=sys.stderr)
         return 2
+    if a.scenes:
+        import yaml
+
+        scenes = {name: {k: v for k, v in sc.items() if k != "why"} for name, sc in cfg["scenes"].items()}
+        print(yaml.safe_dump({"scenes": scenes}, sort_keys=False, default_flow_style=None, width=100), end="")
     print(f"{a.config}: valid; about {sum(atom_steps(cfg).values()):.3g} atom-steps")
     return 0
 

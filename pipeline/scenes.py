@@ -22,7 +22,7 @@ import ast
 import importlib.util
 import math
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
@@ -53,27 +53,20 @@ def kind_of(name: str, scene: dict) -> str:
     return scene.get("kind", name)
 
 
-#: The shipped config, whose scene named after a kind gives that kind's defaults.
-SHIPPED_CONFIG = Path(__file__).resolve().parent.parent / "config.yaml"
-
-
-@lru_cache(maxsize=1)
-def _shipped_scenes() -> dict:
-    import yaml
-
-    return yaml.safe_load(SHIPPED_CONFIG.read_text()).get("scenes", {})
+#: The scaled units every kind defaults to (LAMMPS lj units): k = m = d = 1, so omega = 1, and
+#: v0/omega = 0.01 d, which keeps every compression below 1 % of the spacing.
+SCALED_UNITS = {"k": 1.0, "m": 1.0, "d": 1.0, "v0": 0.01}
 
 
 def kind_defaults(kind: str) -> dict:
-    """A kind's defaults: its scene in the shipped config.yaml (the scene named after it), without
-    its why.  A config's scene of that kind gives only what differs."""
-    scene = _shipped_scenes().get(kind, {})
-    return {k: v for k, v in scene.items() if k not in ("why", "kind")}
+    """A kind's defaults: its row's units and ``defaults`` (SCENE_KINDS).  A config's scene of
+    that kind gives only what differs, and its why."""
+    return {**SCALED_UNITS, **SCENE_KINDS[kind].defaults}
 
 
 def complete_scenes(config: dict) -> dict:
-    """The config with every scene completed from its kind's defaults (kind_defaults): what the
-    workflow runs; a key the scene gives wins.  A scene of an unknown kind is left as it is, for
+    """The config with every scene completed from its kind's defaults (kind_defaults, from the
+    kind's row): what the workflow runs; a key the scene gives wins.  A scene of an unknown kind is left as it is, for
     the config check to name."""
     scenes = config.get("scenes")
     if not isinstance(scenes, dict):
@@ -286,6 +279,9 @@ class SceneKind:
     similarity_figures: tuple[str, ...] = ()
     #: The definition in config.schema.yaml its config follows (default: its own name).
     schema: str | None = None
+    #: Its scenes' keys unless a scene gives them (besides SCALED_UNITS): chains, contact model,
+    #: run length, step and sampling.  The reasons are the shipped config.yaml scene's ``why``.
+    defaults: dict = field(default_factory=dict)
 
 
 #: The scene kinds, one row each.  The claims each feeds are the registry's (``scene_claims``).
@@ -294,11 +290,18 @@ SCENE_KINDS = {
         run_length=fixed_length,
         figures=("fig2_displacements.png", "fig3_velocities.png"),
         requirements=(runs_past_the_last_detachment, frames_resolve_the_detachments),
+        defaults={"n": 10, "omega_dt": 0.0025, "contact_model": "bond", "omega_t_end": 13.0, "frame_interval": 0.05},
     ),
     "short_chains": SceneKind(
         run_length=fixed_length,
         figures=("fig4_tenth_particle.png", "fig5_coefficients.png", "fig6_profile.png"),
         requirements=(runs_past_the_last_detachment, frames_resolve_the_detachments, has_the_six_and_seven_chains),
+        defaults={
+            "n": [6, 7, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20],
+            "contact_model": "pair",
+            "omega_t_end": 23.0,
+            "frame_interval": 0.05,
+        },
     ),
     "pulse": SceneKind(
         run_length=fixed_length,
@@ -311,12 +314,22 @@ SCENE_KINDS = {
         ),
         requirements=(the_far_end_stays_at_rest, the_fits_have_their_points),
         similarity_figures=("fig8_collapse.png",),
+        defaults={
+            "n": 840,
+            "contact_model": "pair",
+            "omega_t_end": 800.0,
+            "frame_times": [10, 20, 50, 100, 150, 200, 300, 500, 650, 800],
+            "thermo_interval": 1.0,
+            "fit_range": [50, 800],
+            "rebound_fit_range": [20, 600],
+        },
     ),
     "flyoff": SceneKind(
         run_length=past_the_free_end,
         figures=("fig12_flyoff.png",),
         requirements=(the_pulse_forms_before_the_end, three_lengths_for_the_fit),
         similarity_figures=("fig12_flyoff.png",),
+        defaults={"n": [200, 400, 600, 800, 1000], "contact_model": "pair", "run_beyond": 6.0},
     ),
 }
 

@@ -17,9 +17,16 @@ ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
 
 
+def shipped_config() -> dict:
+    """config.yaml as the workflow runs it: every scene completed from its kind's row."""
+    from pipeline.scenes import complete_scenes
+
+    return complete_scenes(yaml.safe_load((ROOT / "config.yaml").read_text()))
+
+
 @pytest.fixture(scope="session")
 def default_config() -> dict:
-    return yaml.safe_load((ROOT / "config.yaml").read_text())
+    return shipped_config()
 
 
 @pytest.fixture
@@ -66,7 +73,7 @@ def dump_of(run: Path) -> Path:
 
 def tiny_config() -> dict:
     """Every scene of config.yaml, reduced: short runs and chains, still long enough for their claims."""
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg = shipped_config()
     cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.05, omega_t_end=12.5, contact_model="pair")
     cfg["scenes"]["short_chains"].update(n=[6, 7, 10], omega_t_end=12.5)
     cfg["scenes"]["pulse"].update(

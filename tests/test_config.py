@@ -22,8 +22,11 @@ def test_default_config_is_valid(config):
 
 
 def test_missing_key(config):
-    del scene(config)["k"]
-    refused(config, "scenes.ten_particle.k", "missing key", key="scenes.ten_particle.k")
+    """A key no default fills: a scene's why (its kind's row gives every other key)."""
+    del scene(config)["why"]
+    refused(config, "scenes.ten_particle.why", "missing key", key="scenes.ten_particle.why")
+    del config["window"]["v0"]
+    refused(config, "window.v0", "missing key", key="window.v0")
 
 
 def test_unknown_key(config):
@@ -306,26 +309,32 @@ def test_a_scene_of_an_unknown_kind_is_refused_by_name():
         check_config(cfg, with_theory=False)
 
 
-def test_a_scene_gives_only_what_differs_from_its_kind(tmp_path):
-    """A scene of a kind is completed from the kind's defaults (its scene in the shipped
-    config.yaml): pulse_stiff, giving only its kind, k and why, runs the shipped pulse at k = 4;
-    its resolved run differs from the pulse's in k alone, and the config check takes the file."""
+def test_a_scene_gives_only_what_differs_from_its_kind(tmp_path, capsys):
+    """A scene of a kind is completed from the kind's defaults (its row in SCENE_KINDS):
+    pulse_stiff, giving only its kind, k and why, runs the pulse at k = 4; its resolved run
+    differs from the pulse's in k alone, the config check takes the file, and
+    ``python -m pipeline.config FILE --scenes`` prints both as they run.  The shipped config's
+    scenes give only their why: every value they run with is their row's."""
     from pipeline.config import main as config_main
     from pipeline.runs import run_scene
-    from pipeline.scenes import complete_scenes
+    from pipeline.scenes import SCALED_UNITS, SCENE_KINDS, complete_scenes
 
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
-    cfg["scenes"]["pulse_stiff"] = {"kind": "pulse", "k": 4.0, "why": "the pulse at four times the stiffness"}
+    shipped = yaml.safe_load((ROOT / "config.yaml").read_text())
+    assert all(set(sc) == {"why"} for sc in shipped["scenes"].values())
+    for name, sc in complete_scenes(shipped)["scenes"].items():
+        assert sc == {**SCALED_UNITS, **SCENE_KINDS[name].defaults, "why": shipped["scenes"][name]["why"]}
+    cfg = shipped | {"scenes": shipped["scenes"] | {"pulse_stiff": {"kind": "pulse", "k": 4.0, "why": "stiffer"}}}
     done = complete_scenes(cfg)
-    assert (
-        complete_scenes(yaml.safe_load((ROOT / "config.yaml").read_text()))["scenes"]
-        == yaml.safe_load((ROOT / "config.yaml").read_text())["scenes"]
-    )
     n = done["scenes"]["pulse"]["n"]
     soft, stiff = (run_scene(done, s, n, "dt")["scene"] for s in ("pulse", "pulse_stiff"))
     assert {k for k in soft.keys() | stiff.keys() if soft.get(k) != stiff.get(k)} == {"k", "kind"}
     (tmp_path / "stiff.yaml").write_text(yaml.safe_dump(cfg))
     assert config_main([str(tmp_path / "stiff.yaml")]) == 0
+    capsys.readouterr()
+    assert config_main([str(tmp_path / "stiff.yaml"), "--scenes"]) == 0
+    printed = yaml.safe_load(capsys.readouterr().out.rsplit("\n", 2)[0])["scenes"]
+    assert printed["pulse_stiff"] == {k: v for k, v in done["scenes"]["pulse_stiff"].items() if k != "why"}
+    assert printed["pulse_stiff"]["k"] == 4.0 and printed["pulse"]["k"] == 1.0
 
 
 # ---------------------------------------------------------------- refusals found by the reliability probes

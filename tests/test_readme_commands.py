@@ -111,6 +111,9 @@ def test_every_readme_command_runs(cmd, work):
         rows = json.loads(r.stdout)
         assert len(rows) >= 30 and {"id", "printed", "computed", "agrees"} <= set(rows[0])
         assert {row["id"]: row["agrees"] for row in rows}["n10.t_star"] is False
+    if cmd.endswith("--scenes"):  # every scene completed from its kind's row
+        scenes = yaml.safe_load(r.stdout.rsplit("\n", 2)[0])["scenes"]
+        assert scenes["pulse"] == {k: v for k, v in tiny_config()["scenes"]["pulse"].items() if k != "why"}
     if cmd == "make tradeoff":
         assert (work / "main/results/tradeoff_verdicts.json").exists()
     if cmd == "make clean":

@@ -232,7 +232,7 @@ def test_parsing_the_snakefile_loads_only_its_list_of_libraries():
     )
     code = (
         imports
-        + "\nfrom pipeline.config import load_config_file\nconfig = load_config_file('config.yaml')\n"
+        + "\nfrom pipeline.config import load_config_file\nconfig = complete_scenes(load_config_file('config.yaml'))\n"
         + "check_config(config, with_theory=False)\nexact_chains(config)\n"
     )
     assert "from pipeline.config import" in imports and "from pipeline.runs import (" in imports

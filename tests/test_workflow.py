@@ -372,7 +372,8 @@ def test_a_failing_run_keeps_earlier_results(tiny_copy, tmp_path):
 #: function (its theory is an existing function, theory.registry.first_rebound_velocity).
 NEW_KIND = {
     "pipeline/scenes.py": '\nSCENE_KINDS["dummy"] = SceneKind(run_length=fixed_length, figures=("dummy_rebound.png",),'
-    ' requirements=(runs_past_the_last_detachment,), schema="ten_particle")\n',
+    ' requirements=(runs_past_the_last_detachment,), schema="ten_particle",'
+    ' defaults={"n": 10, "contact_model": "pair", "omega_t_end": 12.5, "frame_interval": 0.05, "omega_dt": 0.01})\n',
     "theory/claims.toml": '\n[[claim]]\nid = "dummy.v1_rebound"\nwhere = "Sec. III, Eq. 9 (a new kind\'s test)"\n'
     'statement = "particle 1 rebounds with -0.1323 v0"\nprinted = -0.1323\ndecimals = 4\nunits = "v0"\n'
     'theory = "first_rebound_velocity"\nargs = { n = 10 }\nobservable = "dummy_rebound"\nscene = "dummy"\n',
@@ -395,7 +396,7 @@ def _with_new_kind(tmp_path, leave_out=()):
         if rel not in leave_out:
             (project / rel).write_text((project / rel).read_text() + text)
     cfg = tiny_config()
-    cfg["scenes"] = {"dummy": dict(cfg["scenes"]["ten_particle"])}
+    cfg["scenes"] = {"dummy": {"why": "a new kind: its row gives every value it runs with"}}
     for key in ("tradeoff", "window"):
         cfg.pop(key)
     (tmp_path / "dummy.yaml").write_text(yaml.safe_dump(cfg))
