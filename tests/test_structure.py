@@ -1,6 +1,7 @@
 """The shape the design promises: data flows one way, every registry name resolves."""
 
 import ast
+import importlib
 import inspect
 import re
 from pathlib import Path
@@ -160,6 +161,18 @@ def test_the_figure_table_names_every_figure_a_make_target_draws():
     assert {"tradeoff.png", "tradeoff_pareto.png"} <= names
     for name in sorted(names):
         assert f"`{name}`" in table, name
+    # Both ways, against the registries: every row is a figure some target draws, a scene
+    # figure's row names its @scene_figure function, and every function a row names exists.
+    from analysis.plot import FIGURE_FUNCTIONS
+
+    rows = re.findall(r"^\| `([^`]+)` \| `(\w+)` \| `([\w.]+)` \|", table, re.M)
+    assert {figure for figure, _, _ in rows} == names
+    for figure, _, function in rows:
+        module, _, attr = function.rpartition(".")
+        assert callable(getattr(importlib.import_module(module), attr, None)), (figure, function)
+        kind, _, file = figure.partition("/")
+        if kind in SCENE_KINDS:
+            assert function == f"analysis.plot.{Path(file).stem}" and Path(file).stem in FIGURE_FUNCTIONS, figure
 
 
 def test_the_scene_table_is_the_one_home_of_a_kind():
