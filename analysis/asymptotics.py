@@ -104,6 +104,7 @@ def free_law(name: str, x, y, exponent: float, what: str) -> dict:
 def _cost(*recs) -> dict:
     return {
         "wall_s": float(sum(r["attrs"]["cost"]["wall_s"] for r in recs)),
+        "lammps_s": float(sum(r["attrs"]["cost"]["lammps_s"] for r in recs)),
         "atom_steps": int(sum(r["attrs"]["cost"]["atom_steps"] for r in recs)),
     }
 

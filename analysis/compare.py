@@ -123,12 +123,12 @@ def compare_scene(
     says which), else the chains are solved here.
     """
     runs = {FINE: {}, COARSE: {}}
-    cost = cost or {"wall_s": 0.0, "atom_steps": 0}
+    cost = cost or {"loop_s": 0.0, "atom_steps": 0}
     scene = None  # the scene's config, as its records carry it
     for rec in records_of(run_paths, expect):
         meta = rec["attrs"]
         runs[meta["spacing"]][int(meta["scene"]["n"])] = rec
-        cost["wall_s"] += meta["cost"]["wall_s"]
+        cost["loop_s"] += meta["cost"]["loop_s"]
         cost["atom_steps"] += meta["cost"]["atom_steps"]
         if meta["spacing"] == FINE:
             scene = meta["scene"]

@@ -109,11 +109,9 @@ def run_record(
             "units": "lj",
         },
         "cost": {
+            # LAMMPS's loop time: one LAMMPS process runs all of a job's chains, so no chain has
+            # a wall time of its own, and the loop is the physics' cost, not the Snakemake job's.
             "loop_s": info["loop_s"],
-            # LAMMPS's loop time under the name every cost shares (the window's is its run's wall
-            # time): one LAMMPS process runs all of a job's chains, so no chain has a wall time of
-            # its own, and the loop is the physics' cost, not the Snakemake job's.
-            "wall_s": info["loop_s"],
             "atom_steps": info["atom_steps"],
             "procs": info["procs"],
         },

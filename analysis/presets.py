@@ -68,21 +68,22 @@ def preset_records(records: list[dict]) -> list[dict]:
 
 
 def run_cost(workdir: Path) -> dict:
-    """LAMMPS wall seconds and atom-steps of one preset's runs: every scene and the window."""
-    wall, steps = 0.0, 0
+    """Seconds in LAMMPS and atom-steps of one preset's runs: every scene's loop times, and the
+    window's seconds inside its LAMMPS runs (each chunk's set-up included)."""
+    lammps, steps = 0.0, 0
     seen = set()
     for r in json.loads((workdir / "results/verdicts.json").read_text()):
         if r["scene"] not in seen:
             seen.add(r["scene"])
-            wall += r["cost"]["wall_s"]
+            lammps += r["cost"]["loop_s"]
             steps += r["cost"]["atom_steps"]
     window = workdir / "results/window/asymptotics.json"
     if window.exists():
         w = json.loads(window.read_text())
         for c in [w["cost"]] + ([w["flyoff"]["cost"]] if w.get("flyoff") else []):
-            wall += c["wall_s"]
+            lammps += c["lammps_s"]
             steps += c["atom_steps"]
-    return {"wall_s": wall, "atom_steps": int(steps)}
+    return {"lammps_s": lammps, "atom_steps": int(steps)}
 
 
 def dt_order(steps: list[float], fine: list, coarse: list) -> dict | None:

@@ -342,9 +342,9 @@ def window_section(result: dict) -> list[str]:
             "",
             why_words("window"),
             "",
-            f"Cost: pulse {result['cost']['wall_s']:.3g} s, {result['cost']['atom_steps']:.3g} atom-steps"
+            f"Cost: pulse {result['cost']['wall_s']:.3g} s wall, {result['cost']['atom_steps']:.3g} atom-steps"
             + (
-                f"; fly-off {result['flyoff']['cost']['wall_s']:.3g} s, "
+                f"; fly-off {result['flyoff']['cost']['wall_s']:.3g} s wall, "
                 f"{result['flyoff']['cost']['atom_steps']:.3g} atom-steps"
                 if result["flyoff"]
                 else ""
@@ -413,7 +413,7 @@ def presets_section(result: dict) -> list[str]:
     for n in names:
         d = result["differs"][n]
         lines.append(
-            f"| {n} | {result['presets'][n]['omega_dt']:g} | {cost[n]['wall_s']:.3g} | "
+            f"| {n} | {result['presets'][n]['omega_dt']:g} | {cost[n]['lammps_s']:.3g} | "
             f"{cost[n]['atom_steps']:.3g} | {len(d)}{': ' + ', '.join(d) if d else ''} |"
         )
     m = result["measured_default"]
@@ -450,7 +450,7 @@ def report_lines(records: list[dict], scene_info: dict[str, dict], limit_figures
         cost = next((r["cost"] for r in records if r["scene"] == scene), None)
         if cost:
             lines += [
-                f"Cost: {cost['wall_s']:.3g} s wall in LAMMPS, {cost['atom_steps']:.3g} atom-steps "
+                f"Cost: {cost['loop_s']:.3g} s in LAMMPS's loops, {cost['atom_steps']:.3g} atom-steps "
                 f"(runs at omega*dt and 2*omega*dt).",
                 "",
             ]

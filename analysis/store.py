@@ -11,7 +11,7 @@ per run, named after its run directory (``n840_dt``, ``dt0.01``), each laid out 
   total_energy (E0): scalars LAMMPS reduced every thermo row
 * attributes: the scene (JSON), its name and config hash, the physical k, m, d, v0 and
   omega in lj units, the LAMMPS version, the sha256 of the generated input, the cost
-  (LAMMPS's loop seconds, also as ``wall_s``, the name every cost shares; atom-steps; MPI
+  (LAMMPS's loop seconds ``loop_s``; atom-steps; MPI
   ranks) and the energy drift of the run (analysis.conversion makes the record).
 
 Every dataset carries the sha256 of its values and every group that of its attributes; a

@@ -3,7 +3,7 @@
 Each case is a chain whose exact answer theory.exact gives: the 10-particle chain's
 final velocities, and the rebound velocities of the first particles of a long chain.
 For every omega*dt of the sweep the error (max and RMS over the case's numbers) and the
-cost (wall seconds, atom-steps) are recorded; Richardson extrapolation combines each dt
+cost (LAMMPS's loop seconds, atom-steps) are recorded; Richardson extrapolation combines each dt
 with dt/2 when both were run, (4 x(dt/2) - x(dt))/3, at the cost of both runs.
 """
 
@@ -31,7 +31,7 @@ def reference_values(n: int, particles: int) -> np.ndarray:
     return solve_chain(n).final_velocities[:particles]
 
 
-def _record(case, odt, method, err, ref_name, wall, steps):
+def _record(case, odt, method, err, ref_name, loop_s, steps):
     return {
         "scene": case,
         "omega_dt": odt,
@@ -39,7 +39,7 @@ def _record(case, odt, method, err, ref_name, wall, steps):
         "error_max": float(np.max(np.abs(err))),
         "error_rms": float(np.sqrt(np.mean(err**2))),
         "reference": ref_name,
-        "wall_s": float(wall),
+        "loop_s": float(loop_s),
         "atom_steps": int(steps),
     }
 
@@ -57,7 +57,7 @@ def tradeoff_records(case: str, runs: list[dict], particles: int) -> list[dict]:
         vals = case_values(r, particles)
         cost = r["attrs"]["cost"]
         by_dt[round(odt, 12)] = (vals, cost)
-        out.append(_record(case, odt, "verlet", vals - ref, ref_name, cost["wall_s"], cost["atom_steps"]))
+        out.append(_record(case, odt, "verlet", vals - ref, ref_name, cost["loop_s"], cost["atom_steps"]))
     for odt, (vals, cost) in by_dt.items():
         half = by_dt.get(round(odt / 2, 12))
         if half is None:
@@ -70,7 +70,7 @@ def tradeoff_records(case: str, runs: list[dict], particles: int) -> list[dict]:
                 "richardson",
                 rich - ref,
                 ref_name,
-                cost["wall_s"] + half[1]["wall_s"],
+                cost["loop_s"] + half[1]["loop_s"],
                 cost["atom_steps"] + half[1]["atom_steps"],
             )
         )

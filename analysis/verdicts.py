@@ -48,7 +48,7 @@ class VerdictRecord(TypedDict, total=False):
     tolerance_reason: str  #: what the tolerance is made of, in words
     verdict: str  #: "pass" when |difference| <= tolerance (a law without a limit: "fail")
     units: str  #: the claim's units
-    cost: dict  #: the scene's LAMMPS wall seconds and atom-steps
+    cost: dict  #: the scene's LAMMPS loop seconds (loop_s) and atom-steps
     simulation_extrapolated: Any  #: an unfitted value's Richardson extrapolation in dt
     fit_range: str  #: the range of a fitted value (not a law's: see at_paper_range)
     hsj: float  #: Hinch and Saint-Jean's (1999) value, where they give one

@@ -21,7 +21,7 @@ def _rec(claim, scene, value, value_2dt, verdict, steps):
         "uncertainty": 1e-6,
         "tolerance": 1e-4,
         "verdict": verdict,
-        "cost": {"wall_s": 1.0, "atom_steps": steps},
+        "cost": {"loop_s": 1.0, "atom_steps": steps},
     }
 
 

@@ -13,7 +13,7 @@ def fake_run(odt, error_scale=1.0):
     steps = int(round(13 / odt))
     return {
         "velocity": v[None, :],
-        "attrs": {"scene": {"omega_dt": odt, "n": 10}, "cost": {"wall_s": 0.1, "atom_steps": 10 * steps}},
+        "attrs": {"scene": {"omega_dt": odt, "n": 10}, "cost": {"loop_s": 0.1, "atom_steps": 10 * steps}},
     }
 
 
@@ -36,7 +36,7 @@ def test_records_order_and_richardson():
         "error_max",
         "error_rms",
         "reference",
-        "wall_s",
+        "loop_s",
         "atom_steps",
     }
 

@@ -46,7 +46,7 @@ def test_every_simulated_claim_has_a_verdict(tiny_run):
 
     for r in records:  # every field is one VerdictRecord documents
         assert FIELDS <= set(r) <= set(VerdictRecord.__annotations__) and r["verdict"] in ("pass", "fail")
-        assert r["cost"]["atom_steps"] > 0 and r["cost"]["wall_s"] > 0
+        assert r["cost"]["atom_steps"] > 0 and r["cost"]["loop_s"] > 0
     fits = [r for r in records if "fit_range" in r]
     assert fits and all(r["uncertainty"] > 0 for r in fits)
     laws = [r for r in records if "limit" in registry.claim(r["claim"])]
@@ -74,7 +74,7 @@ def test_verdicts_of_the_ten_particle_scene(tiny_run):
         assert FIELDS <= set(r)
         assert r["scene"] == "ten_particle"
         steps = [run_lengths(dict(cfg, omega_dt=cfg["omega_dt"] * f))["steps"] for f in SPACINGS.values()]
-        assert r["cost"]["atom_steps"] == 10 * sum(steps) and r["cost"]["wall_s"] > 0  # both runs, every step
+        assert r["cost"]["atom_steps"] == 10 * sum(steps) and r["cost"]["loop_s"] > 0  # both runs, every step
     # The printed t* = 2.5681 is contradicted by theory and simulation alike (a finding).
     t = by_id["n10.t_star"]
     assert t["verdict"] == "fail" and abs(t["theory"] - 2.567811) < 1e-6
