@@ -19,21 +19,23 @@ from .files import write_text
 from .limits import COVERAGE
 from .tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order
 
-INTRO = (
-    "A verdict is `pass` when the LAMMPS simulation supports the paper's printed value within the "
-    "tolerance: the printed rounding plus 3 sigma of the estimate (fit, dt from runs at dt and 2 dt, sampling, "
-    "and for a law the choice of the fitted tail and its model: one free correction power, or the lattice's "
-    "two, t^(-1/3) and t^(-2/3)).  A law's claim (Eqs. 33, 34, 38-41, Fig. 7's share) is about "
-    "its limit: its verdict is on the extrapolated limit of the local coefficient, and a coefficient that "
-    "still moves at the end of the range fails; a tail is called converged only where theory's own correction "
-    "beyond the range is below its 3 sigma (the fly-off count approaches its law only logarithmically).  "
-    "**Theory** throughout is the paper's own model recomputed "
-    "by `theory/` (exact solver, modes, profile g(x), the laws of Secs. VI-VII), not the printed numbers."
-)
+#: The README, whose "What a verdict means" opens the report too: one text for both.
+README = Path(__file__).resolve().parent.parent / "README.md"
+VERDICT_MEANING = "## What a verdict means"
 
 
-def findings(records: list[dict]) -> list[str]:
-    """Every contradicted claim, one line each, largest relative difference first."""
+def intro() -> str:
+    """The report's introduction: the first paragraph of the README's "What a verdict means"."""
+    text = README.read_text(encoding="utf-8")
+    if f"\n{VERDICT_MEANING}\n" not in text:
+        raise ValueError(f"{README}: no section {VERDICT_MEANING!r}, whose first paragraph opens the report")
+    paragraphs = text.split(f"\n{VERDICT_MEANING}\n", 1)[1].strip().split("\n\n")
+    return " ".join(next(p for p in paragraphs if not p.startswith("<!--")).split())
+
+
+def contradicted(records: list[dict]) -> tuple[list[str], list[str]]:
+    """The Findings' model: one sentence per contradicted claim, largest relative difference first,
+    and the claims that differ in the last printed digit only (report.md and the HTML page render it)."""
     rows, digits = [], []
     for r in records:
         c = r["classes"]
@@ -46,7 +48,7 @@ def findings(records: list[dict]) -> list[str]:
             rows.append(
                 (
                     size,
-                    f"- `{r['claim']}` ({r['verdict']}; evidence: {evidence(entry, c)}): printed "
+                    f"`{r['claim']}` ({r['verdict']}; evidence: {evidence(entry, c)}): printed "
                     f"{fmt_number(entry['printed'])}, simulation {fmt_number(r['simulation'], 6)}, theory "
                     f"{fmt_number(r['theory'], 6)}: {size_words(size, entry['printed'])}." + _right_law(r),
                 )
@@ -57,11 +59,21 @@ def findings(records: list[dict]) -> list[str]:
                 c["rel_theory"] if c["theory"] == "last_digit" else 0.0,
             )
             digits.append(f"`{r['claim']}` ({relative(size)})")
-    lines = ["## Findings", "", "Contradicted claims, largest relative difference first:", ""]
-    lines += [line for _, line in sorted(rows, key=lambda x: -x[0])] or ["- none"]
-    if digits:
-        lines += ["", "Differences in the last printed digit only (relative size): " + ", ".join(digits) + "."]
-    return lines
+    return [line for _, line in sorted(rows, key=lambda x: -x[0])], digits
+
+
+FINDINGS_LEAD = "Contradicted claims, largest relative difference first:"
+
+
+def last_digit_words(digits: list[str]) -> str:
+    return "Differences in the last printed digit only (relative size): " + ", ".join(digits) + "."
+
+
+def findings(records: list[dict]) -> list[str]:
+    """report.md's Findings (the model: ``contradicted``)."""
+    items, digits = contradicted(records)
+    lines = ["## Findings", "", FINDINGS_LEAD, ""] + [f"- {x}" for x in items or ["none"]]
+    return lines + (["", last_digit_words(digits)] if digits else [])
 
 
 #: What the chord law (theory.flyoff) predicts, in words, for its comparisons at finite N.
@@ -148,24 +160,36 @@ def law_cells(r: dict) -> tuple[str, str, str, str, str]:
     return (r["claim"], fmt_number(r["paper"]), sim, lammps, "yes" if s["agrees"] else "no")
 
 
+#: The verdict table's columns: one model (``verdict_cells``) for report.md and the HTML page.
+VERDICT_COLUMNS = ("claim", "scene", "paper", "theory", "simulation", "3 sigma", "at paper's range", "verdict")
+VERDICT_TABLE_NOTE = (
+    "For a law, `simulation` is the limit (or the last local value where no limit is determined) "
+    "and `at paper's range` the fit over the paper's own range."
+)
+
+
+def verdict_cells(r: dict) -> tuple[str, ...]:
+    """One record's row of the verdict table, in VERDICT_COLUMNS' order."""
+    a = r.get("at_paper_range")
+    return (
+        r["claim"],
+        r["scene"],
+        fmt_number(r["paper"]),
+        fmt_number(r["theory"], 7),
+        fmt_number(r["simulation"], 7),
+        f"{COVERAGE * max_abs(r['uncertainty']):.2g}",
+        f"{a['value']:.5g} ({a['verdict']})" if a else "",
+        r["verdict"],
+    )
+
+
 def verdict_table(records: list[dict]) -> list[str]:
-    lines = [
-        "## Verdicts",
-        "",
-        "For a law, `simulation` is the limit (or the last local value where no limit is determined) "
-        "and `at paper's range` the fit over the paper's own range.",
-        "",
-        "| claim | scene | paper | theory | simulation | 3 sigma | at paper's range | verdict |",
-        "|---|---|---|---|---|---|---|---|",
-    ]
+    """report.md's verdict table (the model: ``verdict_cells``)."""
+    lines = ["## Verdicts", "", VERDICT_TABLE_NOTE, "", "| " + " | ".join(VERDICT_COLUMNS) + " |"]
+    lines.append("|" + "---|" * len(VERDICT_COLUMNS))
     for r in records:
-        a = r.get("at_paper_range")
-        at = f"{a['value']:.5g} ({a['verdict']})" if a else ""
-        lines.append(
-            f"| {r['claim']} | {r['scene']} | {fmt_number(r['paper'])} | {fmt_number(r['theory'], 7)} | "
-            f"{fmt_number(r['simulation'], 7)} | {COVERAGE * max_abs(r['uncertainty']):.2g} | {at} | "
-            f"**{r['verdict']}** |"
-        )
+        *cells, verdict = verdict_cells(r)
+        lines.append("| " + " | ".join([*cells, f"**{verdict}**"]) + " |")
     return lines
 
 
@@ -434,7 +458,7 @@ def window_figures_lines() -> list[str]:
 
 def report_lines(records: list[dict], scene_info: dict[str, dict], limit_figures=(), extra=()) -> list[str]:
     """report.md: Findings, the verdict table, notes, limits, thresholds, theory, then sections."""
-    lines = ["# Granular-chain pulse validation: report", "", INTRO, ""]
+    lines = ["# Granular-chain pulse validation: report", "", intro(), ""]
     lines += [f"![verdicts at a glance]({GLANCE_FIGURE})", ""]
     lines += findings(records) + [""]
     lines += verdict_table(records)
@@ -528,44 +552,21 @@ def front_page_rst(records: list[dict], scene_info: dict[str, dict], results: Pa
         "Granular-chain pulse validation",
         "===============================",
         "",
-        _rst(INTRO),
+        _rst(intro()),
         "",
         *FRONT_PAGE_STYLE,
     ]
     if (Path(results) / GLANCE_FIGURE).exists():
         out += ["Verdicts at a glance", "--------------------", "", *_image(Path(results) / GLANCE_FIGURE), ""]
-    out += ["Findings", "--------", ""]
-    for line in findings(records)[4:]:
-        if line.startswith("- "):
-            out.append("* " + _rst(line[2:]))
-        elif line:
-            out += ["", _rst(line), ""]
-    out += [
-        "",
-        "Verdicts",
-        "--------",
-        "",
-        ".. list-table:: One verdict per claim",
-        "   :header-rows: 1",
-        "",
-        "   * - claim",
-        "     - scene",
-        "     - paper",
-        "     - theory",
-        "     - simulation",
-        "     - 3 sigma",
-        "     - verdict",
-    ]
-    for r in records:
-        out += [
-            f"   * - {cell(r['claim'])}",
-            f"     - {cell(r['scene'])}",
-            f"     - {cell(fmt_number(r['paper']))}",
-            f"     - {cell(fmt_number(r['theory'], 7))}",
-            f"     - {cell(fmt_number(r['simulation'], 7))}",
-            f"     - {COVERAGE * max_abs(r['uncertainty']):.2g}",
-            f"     - {r['verdict']}",
-        ]
+    items, digits = contradicted(records)
+    out += ["Findings", "--------", "", _rst(FINDINGS_LEAD), ""]
+    out += ["* " + _rst(x) for x in items or ["none"]]
+    if digits:
+        out += ["", _rst(last_digit_words(digits)), ""]
+    out += ["", "Verdicts", "--------", "", _rst(VERDICT_TABLE_NOTE), ""]
+    out += [".. list-table:: One verdict per claim", "   :header-rows: 1", ""]
+    for row in (VERDICT_COLUMNS, *map(verdict_cells, records)):
+        out += [("   * - " if i == 0 else "     - ") + cell(c) for i, c in enumerate(row)]
     laws = [r for r in records if "similarity" in r]
     if laws:
         out += ["", "The laws that hold", "------------------", "", _rst(laws_intro(laws[0]["similarity"])), ""]

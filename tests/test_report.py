@@ -67,3 +67,45 @@ def test_the_glance_figure_lists_its_claims_top_to_bottom(tmp_path):
         raise AssertionError(f"a verdict record field the glance figure needs: {e}") from None
     assert rows == ["n10.t_star", "pulse.crest_coefficient"]
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_report_md_and_the_html_page_render_one_model(tmp_path):
+    """The verdict table and the Findings are one model each (verdict_cells, contradicted), which
+    report.md and the HTML front page both render: the same rows, cell for cell, and the same
+    findings; both open with the README's "What a verdict means", its first paragraph."""
+    import re
+
+    records = [
+        {
+            "claim": claim,
+            "scene": "ten_particle",
+            "paper": registry.claim(claim)["printed"],
+            "theory": 1.0,
+            "simulation": sim,
+            "uncertainty": 1e-4,
+            "verdict": "fail" if bad else "pass",
+            "note": "a note",
+            "cost": {"loop_s": 1.0, "atom_steps": 10},
+            "classes": {
+                "simulation": "contradict" if bad else "agree",
+                "theory": "agree",
+                "rel_simulation": 0.5 if bad else 0.0,
+                "rel_theory": 0.0,
+            },
+        }
+        for claim, sim, bad in (("n10.t_star", 2.9, True), ("n10.v1_rebound", -0.13, False))
+    ]
+    md = "\n".join(report.report_lines(records, {}))
+    rst = report.front_page_rst(records, {}, tmp_path)
+    table = md.split("\n## Verdicts\n", 1)[1].split("\n## ", 1)[0]
+    md_rows = [[c.strip().strip("*") for c in line.strip("|").split("|")] for line in table.splitlines()]
+    md_rows = [r for r in md_rows if r[0] in {"claim", *(x["claim"] for x in records)}]
+    rst_table = rst.split(".. list-table:: One verdict per claim", 1)[1].split("\n\n", 2)[1]
+    rst_rows = [[c[7:] for c in row.split("\n")] for row in re.split(r"\n(?=   \* - )", rst_table.rstrip())]
+    assert md_rows == rst_rows == [list(report.VERDICT_COLUMNS), *map(list, map(report.verdict_cells, records))]
+    items, _ = report.contradicted(records)
+    assert len(items) == 1 and "`n10.t_star`" in items[0]
+    assert f"- {items[0]}" in md and "* " + report._rst(items[0]) in rst
+    readme = (report.README).read_text().split("## What a verdict means", 1)[1]
+    assert " ".join(readme.split())[:300].find(report.intro()[:200]) >= 0
+    assert report.intro() in md and report._rst(report.intro()) in rst
