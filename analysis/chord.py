@@ -23,7 +23,6 @@ import json
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import brentq
 
 from theory import flyoff, similarity
 
@@ -212,6 +211,8 @@ def exponent_similarity(entry: dict, asymptotic: dict, raw: list, energy: dict) 
 def _within(limit: float, band: float) -> float | None:
     """The N beyond which the chord law's local exponent lies within ``band`` of ``limit`` (it falls
     monotonically), or None above N = 10^300."""
+    from scipy.optimize import brentq  # lazy: the Snakefile's parse imports this module, not it
+
     lo, hi = 1e2, 1e300
     f = lambda ln: flyoff.count_local_exponent(np.exp(ln)) - limit - band  # noqa: E731
     if band <= 0 or f(np.log(hi)) > 0:

@@ -23,7 +23,6 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
-from scipy.optimize import OptimizeWarning, curve_fit
 
 from theory.similarity import LATTICE_CORRECTION_EXPONENTS
 
@@ -123,6 +122,8 @@ def _tail(x, xs):
 
 def _tail_fit(x, c, sigma, xs, absolute: bool):
     """c_inf, its one-sigma error and gamma of one tail, or the reason it does not fix them."""
+    from scipy.optimize import OptimizeWarning, curve_fit  # lazy: the parse and the report read COVERAGE only
+
     sel = _tail(x, xs)
     xt, ct = x[sel], c[sel]
     st = None if sigma is None else sigma[sel]

@@ -4,7 +4,6 @@ ballistic motion after them, read from the frames by Hermite interpolation."""
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from .measured import (
     ObservableError,
@@ -68,6 +67,8 @@ def t_star_difference(runs, scene, n_long: int, n_short: int) -> float:
 @observable
 def last_velocity_at_t_star(runs, scene, n: int) -> float:
     """eta_n(t*), the last particle's velocity when particle 1 detaches, by a cubic spline."""
+    from scipy.interpolate import CubicSpline  # lazy: the window's sampler imports this module, not it
+
     run = single_run(runs, n)
     ts = contact_opening_time(run, 0)
     return float(CubicSpline(run["time"], run["velocity"][:, -1])(ts))

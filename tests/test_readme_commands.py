@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from tests.conftest import ROOT, copy_of_workflow, tiny_config
+from tests.conftest import ROOT, copy_of_workflow, shipped_config, tiny_config
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -204,13 +204,14 @@ def test_the_readme_findings_are_the_workflows(tiny_workflow):
     import json
 
     from analysis.decisions import max_abs
+    from analysis.limits import COVERAGE
     from analysis.pulse_reading import FRONT_FRACTION
     from theory import registry, similarity
 
     rows = _findings_rows()
     assert len(rows) >= 10
     records = {r["claim"]: r for r in json.loads((tiny_workflow / "results/verdicts.json").read_text())}
-    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config = shipped_config()
     tiny = tiny_config()
     energy = similarity.pulse_energy(config["similarity"]["exact_chain"])
     for row in rows:
@@ -226,7 +227,8 @@ def test_the_readme_findings_are_the_workflows(tiny_workflow):
             sim = similarity.law(entry["similarity"], energy["value"], energy["sigma"], FRONT_FRACTION)[0]
             assert abs(sim - value) <= half, (row, sim)
         rec = records[row["claim"]]
-        limit = rec.get("asymptotic", {"value": rec["simulation"], "uncertainty": 3 * max_abs(rec["uncertainty"])})
+        plain = {"value": rec["simulation"], "uncertainty": COVERAGE * max_abs(rec["uncertainty"])}
+        limit = rec.get("asymptotic", plain)
         scene = entry["scene"]
         same_chains = tiny["scenes"][scene]["n"] == config["scenes"][scene]["n"]
         if "asymptotic" not in rec and not same_chains:

@@ -30,7 +30,6 @@ from dataclasses import dataclass, field
 from functools import cache
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .modes import evolve_modes, from_modes, mode_shape_at, to_modes
 
@@ -231,6 +230,8 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
         flagged = near[(f1[near] < -eps) | (fmin < -eps) | ((fmin < 1e-3 * m) & (m > eps))]
     else:
         flagged = near
+    from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
+
     best_tau, best_i = None, None
     for i in flagged:
         taus = np.linspace(0.0, h, _SUBSAMPLES + 1)

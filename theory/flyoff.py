@@ -36,7 +36,6 @@ and 2000 (tests/test_flyoff.py).
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .exact import exact_chain
 from .similarity import (
@@ -68,6 +67,8 @@ def chord_foot(length: float) -> float:
     """z_1 in (a_1, a_1') with Ai^2(z_1) = Ai^2(z_1 + L): the rear end of the chord of length L
     at equal height (step 3).  Ai^2 rises on (a_1, a_1') and Ai^2(z + L) falls once z + L passes
     the crest, so the root is unique; a chord too long for float64 ends at the rear, a_1."""
+    from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
+
     if length <= 0.0:
         return AI_PRIME_ZERO
     f = lambda z: ai(z) ** 2 - ai(z + length) ** 2  # noqa: E731
@@ -111,6 +112,8 @@ def zero_velocity_level(n: float) -> float:
 
 def zero_velocity_chord(n: float) -> tuple[float, float]:
     """(z_1, z_2): the chord of Ai^2 at the zero-velocity level, rear side and front side (step 6)."""
+    from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
+
     level = np.sqrt(zero_velocity_level(n))
     z1 = brentq(lambda z: ai(z) - level, AI_ZERO, AI_PRIME_ZERO, xtol=1e-15)
     z2 = brentq(lambda z: ai(z) - level, AI_PRIME_ZERO, 60.0, xtol=1e-15)

@@ -11,8 +11,6 @@ from dataclasses import dataclass
 from functools import cache
 
 import numpy as np
-from scipy.integrate import quad
-from scipy.optimize import brentq, minimize_scalar
 
 from .exact import solve_chain
 from .modes import eigenfrequencies, impact_coefficients
@@ -63,10 +61,14 @@ class InitialPulse:
     @property
     def crest(self) -> tuple[float, float]:
         """(x_max, g(x_max)): the crest of g between the first particles and the front."""
+        from scipy.optimize import minimize_scalar  # lazy: a job that solves for no root skips its import
+
         res = minimize_scalar(lambda x: -self.g(x), bounds=(1.0, self.n), method="bounded", options={"xatol": 1e-12})
         return float(res.x), float(self.g(res.x))
 
     def _zero(self, lo, hi):
+        from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
+
         return float(brentq(lambda x: self.g(x), lo, hi, xtol=1e-14))
 
     @property
@@ -87,6 +89,8 @@ class InitialPulse:
 
     def integral(self, power: int = 1) -> float:
         """int_{x_b}^{x_f} g^power dx (Eqs. 23 and 39)."""
+        from scipy.integrate import quad  # lazy: a job that integrates nothing skips its import
+
         val, _ = quad(lambda x: self.g(x) ** power, self.rear, self.front, epsabs=1e-13, epsrel=1e-13)
         return float(val)
 

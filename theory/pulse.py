@@ -16,7 +16,6 @@ Units: omega = v0 = 1; positions in particle indices.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .profile import initial_pulse
 from .wave import verlet_cubic_ratio
@@ -90,6 +89,8 @@ def profile_edge(fraction: float, side: str, n: int = 7) -> float:
     """Where g(x) falls to ``fraction`` of its crest ahead of (side "front") or behind ("rear")
     the crest (Sec. VI); fraction 0 gives x_f and x_b of the paper.  The MD pulse has a
     precursor ahead and a rebounding tail behind, so its edges are read at a fraction."""
+    from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
+
     p = initial_pulse(n)
     if fraction == 0.0:
         return p.front if side == "front" else p.rear

@@ -31,8 +31,6 @@ from __future__ import annotations
 from functools import cache
 
 import numpy as np
-from scipy.integrate import quad
-from scipy.optimize import brentq, minimize_scalar
 from scipy.special import ai_zeros, airy, zeta
 
 from .exact import exact_chain
@@ -76,6 +74,8 @@ def shape(z):
 @cache
 def ai_power_integral(power: int) -> float:
     """int_{a_1}^inf Ai^power dz; for power 2 it equals Ai'(a_1)^2 (step 5)."""
+    from scipy.integrate import quad  # lazy: a job that integrates nothing skips its import
+
     val, _ = quad(lambda z: ai(z) ** power, AI_ZERO, np.inf, epsabs=1e-15, epsrel=1e-13, limit=200)
     return float(val)
 
@@ -95,6 +95,8 @@ def velocity(x, t, energy: float, delta: float = 0.0):
 def edge(fraction: float, side: str) -> float:
     """xi where Ai^2 falls to ``fraction`` of its crest ahead of (side "front") or behind ("rear")
     the crest; the rear at fraction 0 is a_1 / 2^(1/3), the front never reaches 0 (step 3)."""
+    from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
+
     if side == "rear" and fraction == 0.0:
         return AI_ZERO / SCALE
     if not 0.0 < fraction < 1.0:
@@ -265,6 +267,8 @@ def profile_deviation(n, v, t: float, energy: float, front_fraction: float = 0.0
     def squares(delta):
         sel = inside(delta)
         return float(np.sum((v[sel] - velocity(n[sel], t, energy, delta)) ** 2))
+
+    from scipy.optimize import minimize_scalar  # lazy: a job that solves for no root skips its import
 
     delta = float(minimize_scalar(squares, bounds=(guess - 3.0, guess + 3.0), method="bounded").x)
     sel = inside(delta)
