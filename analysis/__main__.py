@@ -307,13 +307,14 @@ def main(argv=None) -> int:
 def run(argv=None) -> int:
     """main, with a record that cannot be read, or a dump that is refused, removed (so the next run
     rebuilds it) and named."""
-    from .store import CorruptRecordError, RejectedRunError
+    from .store import CorruptRecordError, CorruptRecordsError, RejectedRunError
 
     try:
         return main(argv)
-    except CorruptRecordError as e:
-        e.path.unlink(missing_ok=True)
-        print(f"python -m analysis: {e}; removed it, so that the next run rebuilds it", file=sys.stderr)
+    except (CorruptRecordError, CorruptRecordsError) as e:
+        for err in e.errors if isinstance(e, CorruptRecordsError) else [e]:
+            err.path.unlink(missing_ok=True)
+            print(f"python -m analysis: {err}; removed it, so that the next run rebuilds it", file=sys.stderr)
         return 1
     except RejectedRunError as e:
         print(f"python -m analysis: {e}", file=sys.stderr)

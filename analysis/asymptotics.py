@@ -20,7 +20,7 @@ from .measured import COUNT_ROUNDING_SIGMA, FIRST_PARTICLE, FIRST_TIME
 from .pulse_reading import FRONT_FRACTION, flyoff_velocities, power_fit
 from .series import pulse_series
 from .steps import COARSE, FINE
-from .store import read_window, sample_profiles
+from .store import read_each, read_window, sample_profiles
 
 #: name -> (series key, theory exponent) of the free power-law fits and local exponents.
 PULSE_LAWS = {
@@ -206,8 +206,7 @@ def read_runs(paths: list[Path], expect: dict | None = None) -> tuple[dict, dict
     """The window records of ``paths``: (spacing -> pulse record, spacing -> {N: fly-off record});
     ``expect`` ({path: {"": inputs_sha256}}) checks each file's provenance."""
     pulse_runs, flyoff_runs = {}, {FINE: {}, COARSE: {}}
-    for p in paths:
-        rec = read_window(p, None if expect is None else expect[str(p)])
+    for rec in read_each(paths, lambda p: read_window(p, None if expect is None else expect[str(p)])):
         a = rec["attrs"]
         if a["case"] == "pulse":
             pulse_runs[a["spacing"]] = rec

@@ -50,6 +50,29 @@ class CorruptRecordError(RuntimeError):
         super().__init__(f"{path}: {why}")
 
 
+class CorruptRecordsError(RuntimeError):
+    """Several records of one job refused (each a CorruptRecordError): all of them are named and
+    removed at once, so that one run rebuilds every one."""
+
+    def __init__(self, errors: list[CorruptRecordError]):
+        self.errors = errors
+        super().__init__("\n".join(map(str, errors)))
+
+
+def read_each(paths, read) -> list:
+    """``read(path)`` of every path, in order; the ones refused are collected, not the first alone
+    (CorruptRecordsError of them all)."""
+    out, errors = [], []
+    for p in paths:
+        try:
+            out.append(read(Path(p)))
+        except CorruptRecordError as e:
+            errors.append(e)
+    if errors:
+        raise CorruptRecordsError(errors)
+    return out
+
+
 def check_provenance(path, found: dict[str, str], expected: dict[str, str] | None) -> None:
     """Raise CorruptRecordError unless the file's runs are exactly those the current config gives:
     ``found`` and ``expected`` map each group (a run; "" a window file's root) to its inputs_sha256
@@ -168,7 +191,8 @@ def _read_run_group(g, path: Path) -> dict:
 def records_of(paths, expect: dict | None = None) -> list[dict]:
     """The run records of records files, file by file, in each file's group order; ``expect``
     ({path: {group: inputs_sha256}}) checks each file's provenance (check_provenance)."""
-    return [rec for p in paths for rec in read_runs(Path(p), None if expect is None else expect[str(p)]).values()]
+    files = read_each(paths, lambda p: read_runs(p, None if expect is None else expect[str(p)]))
+    return [rec for runs in files for rec in runs.values()]
 
 
 def _attrs(f, path: Path) -> dict:

@@ -6,11 +6,14 @@ Reads the newest Snakemake log of WORKDIR (.snakemake/log/; a run made without -
 is) for every job it ran (rule, inputs, outputs, benchmark file), and each job's benchmark file
 for its seconds.  Prints, per rule, the job count and the job-seconds; the critical path (the
 longest chain of jobs by their seconds, through the files one makes and another reads); and the
-fraction of the job-seconds spent in physics:
+fraction of the job-seconds spent in physics, counted two ways:
 
-- LAMMPS: the loop time of every lammps.log under results/ (LAMMPS's own "Loop time");
-- the moving window: the seconds inside LAMMPS's runs of every window record (its cost.lammps_s);
-- the exact solver: the similarity_energy and exact_chains jobs.
+- engine time (the share the workflow's target is judged by): the wall time of every LAMMPS
+  process (its start-up, set-up, runs and dumps; lammps_inputs.simulate writes it beside the
+  process's log), the moving window's runs (each record's cost.wall_s: LAMMPS and the window's
+  own bookkeeping of atoms), the exact solver's jobs (similarity_energy, exact_chains);
+- loops only: LAMMPS's "Loop time" of every run's lammps.log, the seconds inside the window's
+  LAMMPS runs (cost.lammps_s), the exact solver's jobs.
 
 Figures, not a test: compare the rows of one run, or two runs made back to back.
 """
@@ -79,21 +82,26 @@ def critical_path(jobs: list[dict]) -> tuple[float, list[str]]:
     return t, [f"{jobs[i]['rule']} ({jobs[i]['seconds']:.1f} s)" for i in path]
 
 
-def physics_seconds(workdir: Path, jobs: list[dict]) -> dict[str, float]:
-    """Seconds of physics: LAMMPS's loops, the window's LAMMPS runs, the exact solver's jobs."""
+def physics_seconds(workdir: Path, jobs: list[dict]) -> dict[str, dict[str, float]]:
+    """Seconds of physics, {"engine": {...}, "loops": {...}} (the module's docstring)."""
+    import h5py
+
     from analysis.lammps_log import parse_log
 
-    lammps = sum(parse_log(log)["loop_s"] for log in (workdir / "results").rglob("lammps.log"))
-    window = 0.0
-    for rec in (workdir / "results").rglob("window.h5"):
-        import h5py
-
+    results = workdir / "results"
+    loops = sum(parse_log(log)["loop_s"] for log in results.rglob("lammps.log"))
+    processes = sum(json.loads(p.read_text())["lammps_wall_s"] for p in results.rglob("logs/lammps_*.json"))
+    window_wall = window_lammps = 0.0
+    for rec in results.rglob("window.h5"):
         with h5py.File(rec, "r") as f:
-            cost = f.attrs.get("cost")
-            if cost is not None:
-                window += float(json.loads(cost).get("lammps_s", 0.0))
+            cost = json.loads(f.attrs.get("cost", "{}"))
+        window_wall += float(cost.get("wall_s", 0.0))
+        window_lammps += float(cost.get("lammps_s", 0.0))
     exact = sum(j["seconds"] for j in jobs if j["rule"] in EXACT_RULES)
-    return {"LAMMPS": lammps, "window": window, "exact solver": exact}
+    return {
+        "engine": {"LAMMPS processes": processes, "window runs": window_wall, "exact solver": exact},
+        "loops": {"LAMMPS loops": loops, "window's LAMMPS runs": window_lammps, "exact solver": exact},
+    }
 
 
 def summary(workdir: Path, log: Path) -> dict:
@@ -113,7 +121,7 @@ def summary(workdir: Path, log: Path) -> dict:
         "job_seconds": total,
         "rules": {r: {"jobs": n, "seconds": s} for r, (n, s) in sorted(per_rule.items(), key=lambda x: -x[1][1])},
         "physics": physics,
-        "physics_fraction": sum(physics.values()) / total if total else float("nan"),
+        "physics_fraction": {k: sum(v.values()) / total if total else float("nan") for k, v in physics.items()},
         "critical_path_seconds": crit,
         "critical_path": path,
     }
@@ -142,8 +150,9 @@ def main(argv=None) -> int:
     print(f"{'rule':22s} {'jobs':>5s} {'job-s':>8s} {'share':>6s}")
     for rule, r in s["rules"].items():
         print(f"{rule:22s} {r['jobs']:5d} {r['seconds']:8.1f} {r['seconds'] / s['job_seconds']:6.1%}")
-    phys = ", ".join(f"{k} {v:.1f} s" for k, v in s["physics"].items())
-    print(f"physics: {phys}; {s['physics_fraction']:.1%} of the job-seconds")
+    for way, parts in s["physics"].items():
+        phys = ", ".join(f"{k} {v:.1f} s" for k, v in parts.items())
+        print(f"physics ({way}): {phys}; {s['physics_fraction'][way]:.1%} of the job-seconds")
     print(f"critical path: {s['critical_path_seconds']:.1f} s: {' -> '.join(s['critical_path'])}")
     return 0
 

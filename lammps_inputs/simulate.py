@@ -8,7 +8,7 @@ emptied of the files a run writes and its input written (chain.in, chain.data, s
 one LAMMPS process, started through LAUNCHER (``lmp``, or ``mpirun -np 2 lmp``), runs them all
 from PREFIX.in (``main_input``): for each run it changes into the run's directory (``shell cd``),
 opens the run's own lammps.log, reads chain.in, and clears the system.  PREFIX.log is the
-process's own log.
+process's own log, PREFIX.json its wall time.
 
 One process instead of one per run: a LAMMPS process costs more to start (MPI and the styles'
 set-up) than most of the short chains cost to run.  LAMMPS writes its version line once, at
@@ -24,6 +24,7 @@ import json
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 from .__main__ import check_meta
@@ -82,12 +83,18 @@ def simulate(runs: list[dict], launcher: list[str], prefix: Path) -> None:
     main_in, main_log = prefix.with_name(prefix.name + ".in"), prefix.with_name(prefix.name + ".log")
     main_log.unlink(missing_ok=True)
     main_in.write_text(main_input(dirs, Path.cwd()))
+    started = time.perf_counter()
     done = subprocess.run(
         [*launcher, "-in", str(main_in), "-log", str(main_log), "-screen", "none"],
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
         errors="replace",
+    )
+    # The LAMMPS process's wall time (start-up, set-up, runs and dumps) beside its log, for
+    # bench/jobs.py: the records carry each run's loop time, which leaves the rest out.
+    prefix.with_name(prefix.name + ".json").write_text(
+        json.dumps({"lammps_wall_s": time.perf_counter() - started, "runs": len(runs), "launcher": launcher})
     )
     logs = [d / "lammps.log" for d in dirs]
     unfinished = [log for log in logs if RUN_END not in (log.read_text(errors="replace") if log.exists() else "")]

@@ -129,7 +129,9 @@ def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_pref
     """Snakemake run directly (no make run, so no preflight): the job that reads a records file cut
     in half, a window record copied from another case, or one whose seventh digit of a rebound
     velocity was flipped, names it and removes it; the next runs rebuild each, with the same
-    series and verdicts.  Nothing is reported as done while stale."""
+    series and verdicts.  Nothing is reported as done while stale: a scene's verdicts.json and the
+    window's series gone while the report is newer are made again too (Snakemake alone would call
+    the report up to date; every result the report stands on is a target)."""
     from tests.test_workflow import _flip, numbers
 
     # The copy is up to date (test_rerun_does_nothing_and_keeps_results): were it not, a record
@@ -145,18 +147,18 @@ def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_pref
     flipped = res / "window/pulse/dt/window.h5"
     _flip(flipped, "rebound/velocity", (50,), byte=0, bit=3)
     (res / "window/asymptotics.json").unlink()
+    missing = res / "short_chains/verdicts.json"  # no damage upstream of it: missing alone
+    missing.unlink()
     first = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--show-failed-logs", "--keep-going")
     out = first.stdout + first.stderr
-    assert first.returncode != 0 and "results/flyoff/records_dt.h5" in out and not cut.exists(), out[-3000:]
-    r = first
-    for _ in range(3):  # a job stops at the first refused file it reads: one window record per run
-        r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--show-failed-logs", "--keep-going")
-        out += r.stdout + r.stderr
-        if r.returncode == 0:
-            break
-    assert r.returncode == 0 and target.exists() and flipped.exists() and cut.exists(), out[-3000:]
+    # A job names and removes every refused file it reads, not the first alone (store.read_each).
+    assert first.returncode != 0 and "results/flyoff/records_dt.h5" in out, out[-3000:]
     assert "flyoff_n300/2dt/window.h5: " in out and "made from other inputs" in out
     assert "pulse/dt/window.h5: " in out and "dataset /rebound/velocity does not match its checksum" in out
+    assert not cut.exists() and not target.exists() and not flipped.exists()
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--show-failed-logs", "--keep-going")
+    assert r.returncode == 0 and target.exists() and flipped.exists() and cut.exists(), (r.stdout + r.stderr)[-3000:]
+    assert missing.exists() and "output: results/short_chains/verdicts.json" in out + r.stdout + r.stderr
     assert json.loads((res / "window/asymptotics.json").read_text())["law_series"] == before
     assert numbers(tiny_copy) == verdicts
 

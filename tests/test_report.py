@@ -69,7 +69,7 @@ def test_the_glance_figure_lists_its_claims_top_to_bottom(tmp_path):
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
 
 
-def test_report_md_and_the_html_page_render_one_model(tmp_path):
+def test_report_md_and_the_html_page_render_one_model(tmp_path, monkeypatch):
     """The verdict table and the Findings are one model each (verdict_cells, contradicted), which
     report.md and the HTML front page both render: the same rows, cell for cell, and the same
     findings; both open with the README's "What a verdict means", its first paragraph."""
@@ -95,6 +95,7 @@ def test_report_md_and_the_html_page_render_one_model(tmp_path):
         }
         for claim, sim, bad in (("n10.t_star", 2.9, True), ("n10.v1_rebound", -0.13, False))
     ]
+    monkeypatch.setattr(report, "theory_table", lambda records: [])  # every claim's theory: not this test's
     md = "\n".join(report.report_lines(records, {}))
     rst = report.front_page_rst(records, {}, tmp_path)
     table = md.split("\n## Verdicts\n", 1)[1].split("\n## ", 1)[0]

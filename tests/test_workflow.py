@@ -154,20 +154,6 @@ def numbers(work) -> dict:
     }
 
 
-def test_a_missing_intermediate_result_is_rebuilt(tiny_copy):
-    """A scene's verdicts.json or the window's series gone while the report is newer: Snakemake
-    alone would call the report up to date; every result the report stands on is a target."""
-    before = numbers(tiny_copy)
-    missing = [tiny_copy / rel for rel in ("results/flyoff/verdicts.json", "results/window/asymptotics.json")]
-    for path in missing:
-        path.unlink()
-    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
-    assert r.returncode == 0 and "Nothing to be done" not in r.stdout + r.stderr, r.stderr[-2000:]
-    for path in missing:
-        assert path.exists() and f"output: {path.relative_to(tiny_copy)}" in r.stdout + r.stderr, path
-    assert numbers(tiny_copy) == before
-
-
 def test_the_scheduler_starts_the_longest_window_job_first(tmp_path):
     """The dry run of the long preset gives every window job its priority: the pulse at dt first,
     then its 2 dt twin; the fly-off chains, one job per spacing, fill the other core."""
@@ -499,7 +485,10 @@ def test_bench_jobs_reads_a_runs_jobs_and_their_seconds(tiny_run):
     assert s["rules"]["simulate"]["jobs"] == len(scenes) * len(SPACINGS)
     assert s["rules"]["plot"]["jobs"] == 1
     assert s["jobs"] == sum(r["jobs"] for r in s["rules"].values())
-    assert 0 < s["physics"]["LAMMPS"] and 0 < s["physics_fraction"] < 1
+    engine, loops = s["physics"]["engine"], s["physics"]["loops"]
+    assert 0 < loops["LAMMPS loops"] < engine["LAMMPS processes"]  # a process is more than its loops
+    assert 0 < loops["window's LAMMPS runs"] < engine["window runs"]
+    assert 0 < s["physics_fraction"]["loops"] < s["physics_fraction"]["engine"] < 1
     assert s["critical_path"][-1].startswith("all")
     assert 0 < s["critical_path_seconds"] <= s["job_seconds"]
 
