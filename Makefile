@@ -51,7 +51,7 @@ run: $(STAMP)
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
-# (3-4 min on 2 cores), in long/results/ so that the default results stay.
+# (about 3 min on 2 cores), in long/results/ so that the default results stay.
 run-long: $(STAMP)
 	$(VERIFY) "$(CONFIG)" "$(WORKDIR)/long" --preset long
 	$(SNAKEMAKE) $(SNAKEFLAGS) --directory "$(WORKDIR)/long" --configfile "$$(realpath "$(CONFIG)")" --config preset=long

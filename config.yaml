@@ -15,7 +15,7 @@ presets:
   # precise and long: the similarity pulse's energy from the exact 2000-chain (truncation 2e-6,
   # where the default's 300-chain leaves 2e-5 and gives the same verdicts: docs/speed.md).
   precise: {omega_dt: 0.0025, similarity: {exact_chain: 2000}}
-  # The moving window to omega t = 10^6 and fly-off chains to N = 10^5 (3-4 min
+  # The moving window to omega t = 10^6 and fly-off chains to N = 10^5 (about 3 min
   # on 2 cores); every other scene at the standard step.
   long:
     omega_dt: 0.01
@@ -89,10 +89,10 @@ window:
 similarity:
   why: >
     The energy is (1 - sum v_n^2)/2 over the rebound velocities of particles 1..N/2 of the
-    exact N-chain, with the tail beyond them from the law itself.  N = 300 (2 s) leaves a
+    exact N-chain, with the tail beyond them from the law itself.  N = 300 leaves a
     truncation error of about 2e-5, ten times below the uncertainty of LAMMPS's energy limit,
     and gives every verdict and every agrees value of N = 2000 (measured: docs/speed.md); the
-    precise and long presets take N = 2000 (15 s, 2e-6).
+    precise and long presets take N = 2000 (2e-6).
   exact_chain: 300
 
 # Error against the exact solver for each step: results/tradeoff.json and tradeoff.png.
