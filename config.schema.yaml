@@ -75,10 +75,9 @@ properties:
       cases:
         type: object
         minProperties: 1
-        additionalProperties: false
-        properties:
-          ten_particle: {$ref: "#/definitions/tradeoff_case"}
-          rebound: {$ref: "#/definitions/tradeoff_case"}
+        # Any name: a case's checks follow from its numbers (pipeline/config.py), not its name.
+        propertyNames: {pattern: "^[a-z][a-z0-9_]*$", maxLength: 40}
+        additionalProperties: {$ref: "#/definitions/tradeoff_case"}
   window:
     type: object
     additionalProperties: false

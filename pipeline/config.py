@@ -438,6 +438,10 @@ def _tradeoff_messages(config: dict) -> list[Problem]:
                     f"the report gives each preset's measured error",
                 )
             )
+    # A case compares the final velocities of particles 1..particles with the exact n-chain's: the
+    # whole chain's must all have detached by the run's end; a part of a longer chain must have
+    # been left behind by the pulse before its front reaches the far end.  The checks follow from
+    # that, whatever the case's name.
     for case, c in tr["cases"].items():
         key = f"tradeoff.cases.{case}"
         if c["particles"] > c["n"]:
@@ -447,7 +451,7 @@ def _tradeoff_messages(config: dict) -> list[Problem]:
                     f"{key}.particles = {c['particles']} exceeds n = {c['n']}; allowed range [1, {c['n']}]",
                 )
             )
-        elif case == "ten_particle" and c["omega_t_end"] < exact_chain(c["n"]).last_detachment + 1:
+        elif c["particles"] == c["n"] and c["omega_t_end"] < exact_chain(c["n"]).last_detachment + 1:
             need = exact_chain(c["n"]).last_detachment + 1
             msgs.append(
                 Problem(
@@ -456,7 +460,7 @@ def _tradeoff_messages(config: dict) -> list[Problem]:
                     f"allowed range [{need:.4f}, inf)",
                 )
             )
-        elif case == "rebound":
+        elif c["particles"] < c["n"]:
             t = c["omega_t_end"]
             if rear_position(t) <= c["particles"]:
                 msgs.append(

@@ -489,3 +489,17 @@ def test_a_run_whose_frames_cannot_fit_in_memory_is_refused_before_any_solve(con
     monkeypatch.setattr(pipeline.scenes, "solve_chain", no_solve)
     config["scenes"]["ten_particle"]["omega_t_end"] = 1e6
     refused(config, "scenes.ten_particle.frame_interval = 0.05", "3.2e+09 bytes", "omega_t_end = 1000000.0")
+
+
+def test_a_tradeoff_case_is_checked_by_what_it_measures_not_by_its_name(config):
+    """A case compares particles 1..particles with the exact n-chain: the whole chain's velocities
+    need every contact open by the run's end, a part of a longer chain the pulse's rear past it and
+    its front short of the far end; a case of any name gets the check its numbers call for."""
+    cases = config["tradeoff"]["cases"]
+    cases["my_short"] = dict(cases.pop("ten_particle"), omega_t_end=10.0)
+    refused(config, "tradeoff.cases.my_short.omega_t_end = 10.0 ends before the final velocities")
+    cases["my_short"]["omega_t_end"] = 13.0
+    cases["my_long"] = dict(cases.pop("rebound"), particles=250)
+    refused(config, "tradeoff.cases.my_long.particles = 250", "have not all rebounded")
+    cases["my_long"].update(particles=150, n=230)
+    refused(config, "tradeoff.cases.my_long.n = 230: the front reaches")

@@ -107,6 +107,6 @@ def test_report_md_and_the_html_page_render_one_model(tmp_path, monkeypatch):
     items, _ = report.contradicted(records)
     assert len(items) == 1 and "`n10.t_star`" in items[0]
     assert f"- {items[0]}" in md and "* " + report._rst(items[0]) in rst
-    readme = (report.README).read_text().split("## What a verdict means", 1)[1]
-    assert " ".join(readme.split())[:300].find(report.intro()[:200]) >= 0
+    section = report.README.read_text().split("## What a verdict means", 1)[1].split("\n## ", 1)[0]
+    assert report.intro().startswith("`pass`:") and report.intro() in " ".join(section.split())
     assert report.intro() in md and report._rst(report.intro()) in rst
