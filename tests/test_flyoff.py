@@ -46,23 +46,23 @@ def law_holds(rows) -> bool:
 
 
 def test_the_chord_law_gives_every_flyoff_velocity_and_the_count_of_the_exact_chain(energy):
+    """The check passes, and step 4's half is what makes it pass: with the depth counted at the
+    particle the same check fails (the counts are one too many), so the check can fail.  (One test,
+    so that one process solves the exact chains.)"""
     rows = chord_against_exact(energy)
     assert law_holds(rows), rows
     # The deviation falls about as N^(-2/3), the lattice's next order (step 4).
     (n0, d0, _, _), (n1, d1, _, _) = rows[1], rows[-1]
     assert -0.85 < np.log(d1 / d0) / np.log(n1 / n0) < -0.5
+    without_offset = chord_against_exact(energy, offset=0.0)
+    assert not law_holds(without_offset)
+    assert [c - e for _, _, c, e in without_offset if c != e]
 
 
-def test_without_the_contact_offset_the_law_fails(energy):
-    """Step 4's half is what makes the check pass: with the depth counted at the particle the
-    same check fails (the counts are one too many), so the check above can fail."""
-    rows = chord_against_exact(energy, offset=0.0)
-    assert not law_holds(rows)
-    assert [c - e for _, _, c, e in rows if c != e]
-
-
+@pytest.mark.parametrize("energy", [0.3, 0.48])
 def test_the_end_velocity_tends_to_twice_the_crest(energy):
-    """v(N) N^(1/6) at depth 0 approaches 2 x the crest A Ai(a_1')^2 (step 3), monotonically."""
+    """v(N) N^(1/6) at depth 0 approaches 2 x the crest A Ai(a_1')^2 (step 3), monotonically, at
+    any energy of the pulse."""
     limit = sim.flyoff_end_velocity_coefficient(energy)
     gaps = [limit - flyoff.end_velocity_coefficient(n, energy) for n in (1e2, 1e4, 1e6, 1e9)]
     assert all(g > 0 for g in gaps) and all(b < a for a, b in zip(gaps, gaps[1:]))
