@@ -163,6 +163,17 @@ class _State:
             modes.append((q, p))
         return (u, v, modes) if with_modes else (u, v)
 
+    def at(self, taus: np.ndarray):
+        """The states at the instants taus (1-D) from now, in one transform per cluster:
+        displacements and velocities, each of shape (taus.size, n)."""
+        taus = np.asarray(taus, dtype=float)
+        u = self.u + self.v * (taus[:, None] * self.single)
+        v = np.repeat(self.v[None, :], taus.size, axis=0)
+        for (a, b), (q0, p0) in zip(self.clusters, self.modes):
+            q, p = evolve_modes(q0, p0, taus)
+            u[:, a:b], v[:, a:b] = from_modes(q), from_modes(p)
+        return u, v
+
     def _particle_at(self, i, taus):
         """u_i at times taus (1-D), exactly."""
         k = self.owner[i]
@@ -284,11 +295,13 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
     limit = 50.0 * n + 100.0  # a chain always comes apart long before this
     complete = True
 
-    def record_until(t_new, tau_of):
+    def record_until(t_new):
+        """The requested instants up to t_new, from the present state (all of them at once)."""
         nonlocal next_out
-        while next_out < times.size and times[next_out] <= t_new:
-            out_u[next_out], out_v[next_out] = tau_of(times[next_out] - t)
-            next_out += 1
+        last = int(np.searchsorted(times, t_new, side="right"))
+        if last > next_out:
+            out_u[next_out:last], out_v[next_out:last] = st.at(times[next_out:last] - t)
+            next_out = last
 
     while t < limit:
         if max_time is not None and t >= max_time:
@@ -309,7 +322,7 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
             if nxt is None:
                 break
             tau, i = nxt
-            record_until(t + tau, lambda tt: st.advanced(tt))
+            record_until(t + tau)
             st.u, st.v = st.advanced(tau)
             t += tau
             bonded[i] = True
@@ -321,12 +334,12 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
         best_tau, best_i = _first_event_in_step(st, u1, v1, h)
 
         if best_tau is None:
-            record_until(t + h, lambda tt: st.advanced(tt))
+            record_until(t + h)
             st.set(u1, v1, modes1)
             t += h
             continue
 
-        record_until(t + best_tau, lambda tt: st.advanced(tt))
+        record_until(t + best_tau)
         st.u, st.v = st.advanced(best_tau)
         t += best_tau
         opened = bool(bonded[best_i])
@@ -339,7 +352,7 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
         raise RuntimeError(f"chain of {n} still interacting at t = {t:.6g} (limit {limit:.6g})")
 
     # Requested times after the last event: ballistic.
-    record_until(np.inf, lambda tt: st.advanced(tt))
+    record_until(np.inf)
     return ChainSolution(
         n=n,
         final_velocities=st.v.copy(),
