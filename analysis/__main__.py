@@ -177,7 +177,7 @@ def cmd_limit_figures(a) -> None:
 
 def cmd_glance(a) -> None:
     """Verdicts at a glance, the figure that opens the report (rule glance)."""
-    from .plot import verdicts_at_a_glance
+    from .glance import verdicts_at_a_glance
 
     verdicts_at_a_glance(json.loads(a.verdicts.read_text()), a.out)
 

@@ -24,8 +24,6 @@ import warnings
 
 import numpy as np
 
-from theory.similarity import LATTICE_CORRECTION_EXPONENTS
-
 from .steps import richardson_error
 
 #: Tail starts, in decades below the end of the range.
@@ -179,6 +177,8 @@ def lattice_tail_limit(x, c, sigma, xs) -> float:
     """c_inf of c_inf + b1 (x/xs)^(-1/3) + b2 (x/xs)^(-2/3) fitted to the tail x >= xs (weighted
     linear least squares, the weights those of the free fit): the limit when the tail carries
     the lattice's two corrections (theory.similarity.LATTICE_CORRECTION_EXPONENTS)."""
+    from theory.similarity import LATTICE_CORRECTION_EXPONENTS  # lazy: COVERAGE's readers need no theory
+
     sel = _tail(x, xs)
     w = np.ones(int(sel.sum())) if sigma is None else 1.0 / np.maximum(sigma[sel], 1e-300)
     design = np.column_stack([np.ones(w.size)] + [(x[sel] / xs) ** -g for g in LATTICE_CORRECTION_EXPONENTS])

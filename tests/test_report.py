@@ -3,7 +3,7 @@ the registries of figures and observables, and the glance figure from synthetic 
 
 import jinja2
 
-from analysis import plot, report
+from analysis import glance, plot, report
 from analysis.observables import OBSERVABLES
 from pipeline.scenes import SCENE_KINDS, figure_functions
 from theory import registry
@@ -62,7 +62,7 @@ def test_the_glance_figure_lists_its_claims_top_to_bottom(tmp_path):
         for claim, d in (("n10.t_star", 0.001), ("pulse.crest_coefficient", 0.03))
     ]
     try:
-        rows = plot.verdicts_at_a_glance(records, tmp_path / "g.png")
+        rows = glance.verdicts_at_a_glance(records, tmp_path / "g.png")
     except KeyError as e:  # the glance row reads fields a real record carries: name it
         raise AssertionError(f"a verdict record field the glance figure needs: {e}") from None
     assert rows == ["n10.t_star", "pulse.crest_coefficient"]

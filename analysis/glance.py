@@ -1,0 +1,96 @@
+"""The verdicts at a glance (results/verdicts_glance.png, rule glance): every claim on one row.
+
+Its own module, so that its job loads matplotlib and numpy alone, not the theory the scene
+figures draw.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .limits import COVERAGE  # noqa: E402
+
+
+def _glance_row(r: dict) -> dict:
+    """One claim's relative differences from the printed value: (value - printed)/|printed| for
+    LAMMPS (3 sigma bar), theory and the similarity pulse, and its tolerance; for a list, the
+    element farthest from the printed value in units of its tolerance."""
+    p = np.atleast_1d(np.asarray(r["paper"], float))
+    s = np.atleast_1d(np.asarray(r["simulation"], float))
+    tol = np.broadcast_to(np.atleast_1d(np.asarray(r["tolerance"], float)), p.shape)
+    k = int(np.argmax(np.abs(s - p) / np.where(tol > 0, tol, 1.0)))
+    scale = abs(p[k]) if p[k] != 0 else 1.0
+
+    def rel(x):
+        return (float(np.atleast_1d(np.asarray(x, float))[k]) - p[k]) / scale
+
+    sig = np.broadcast_to(np.atleast_1d(np.asarray(r["uncertainty"], float)), p.shape)[k]
+    row = {
+        "claim": r["claim"],
+        "lammps": rel(r["simulation"]),
+        "lammps_bar": COVERAGE * float(sig) / scale,
+        "theory": rel(r["theory"]),
+        "tolerance": float(tol[k]) / scale,
+        "verdict": r["verdict"],
+    }
+    if "similarity" in r:
+        row["similarity"] = rel(r["similarity"]["value"])
+        row["similarity_bar"] = r["similarity"]["uncertainty"] / scale
+    return row
+
+
+def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
+    """Every claim on one row: its relative difference from the printed value for LAMMPS (3 sigma
+    bars), theory and, for the laws, the similarity pulse; the tolerance shaded, the verdict
+    marked.  Returns the rows' claims, top to bottom, also written into the PNG's metadata."""
+    rows = [_glance_row(r) for r in records]
+    n = len(rows)
+    fig, ax = plt.subplots(figsize=(9, 0.28 * n + 1.6))
+    ypos = np.arange(n)[::-1]
+    for y, row in zip(ypos, rows):
+        ax.fill_betweenx([y - 0.4, y + 0.4], -row["tolerance"], row["tolerance"], color="0.85", lw=0)
+        ax.errorbar(row["lammps"], y, xerr=row["lammps_bar"], fmt="o", color="C0", ms=4, capsize=2)
+        ax.plot(row["theory"], y - 0.15, "D", color="C5", ms=3.5)
+        if "similarity" in row:
+            ax.errorbar(row["similarity"], y + 0.2, xerr=row["similarity_bar"], fmt="*", color="C2", ms=6)
+        ok = row["verdict"] == "pass"
+        ax.text(
+            1.01,
+            y,
+            "pass" if ok else "FAIL",
+            color="C2" if ok else "C3",
+            fontsize=7,
+            va="center",
+            transform=ax.get_yaxis_transform(),
+            fontweight="bold",
+        )
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xscale("symlog", linthresh=1e-4)
+    reach = [
+        abs(row[k]) + row.get(k + "_bar", 0.0) for row in rows for k in ("lammps", "theory", "similarity") if k in row
+    ]
+    reach += [row["tolerance"] for row in rows]
+    ax.set_xlim(-2 * max(reach), 2 * max(reach))
+    ax.set_yticks(ypos, [row["claim"] for row in rows], fontsize=7)
+    ax.set_ylim(-0.7, n - 0.3)
+    ax.set_xlabel("(value - printed) / |printed|   (symmetric log: linear within 1e-4)")
+    handles = [
+        plt.Rectangle((0, 0), 1, 1, color="0.85", label="tolerance (rounding + 3 sigma)"),
+        plt.Line2D([], [], marker="o", color="C0", ls="", label="LAMMPS, 3 sigma"),
+        plt.Line2D([], [], marker="D", color="C5", ls="", label="theory (paper's model)"),
+        plt.Line2D([], [], marker="*", color="C2", ls="", ms=8, label="similarity pulse, 3 sigma"),
+    ]
+    ax.legend(handles=handles, fontsize=7, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=4, frameon=False)
+    fig.suptitle("Verdicts at a glance: every claim against its printed value", fontsize=10)
+    fig.tight_layout()
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    claims = [row["claim"] for row in rows]
+    fig.savefig(path, dpi=110, metadata={"Description": "rows: " + ",".join(claims)})
+    plt.close(fig)
+    return claims
