@@ -50,7 +50,7 @@ try:
     overrides = override_problems(dict(workflow.config_settings.config))  # --config, before merging
     if overrides:
         raise ConfigError(overrides)
-    # A scene gives only what differs from its kind's defaults (its scene in the shipped config.yaml).
+    # A scene gives only what differs from its kind's defaults (its row in pipeline.scenes.SCENE_KINDS).
     config.update(complete_scenes(config))
     # The schema, then messages that name key, value and allowed range; the checks that solve
     # exact chains run in the main process only, not again in every job.
