@@ -19,6 +19,7 @@ if it has new theory; the config check refuses a kind that lacks one, naming it
 from __future__ import annotations
 
 import ast
+import copy
 import importlib.util
 import math
 from collections.abc import Callable, Iterator
@@ -60,14 +61,14 @@ SCALED_UNITS = {"k": 1.0, "m": 1.0, "d": 1.0, "v0": 0.01}
 
 def kind_defaults(kind: str) -> dict:
     """A kind's defaults: its row's units and ``defaults`` (SCENE_KINDS).  A config's scene of
-    that kind gives only what differs, and its why."""
-    return {**SCALED_UNITS, **SCENE_KINDS[kind].defaults}
+    that kind gives only what differs, and its why.  A copy: no scene's edit reaches the row."""
+    return copy.deepcopy({**SCALED_UNITS, **SCENE_KINDS[kind].defaults})
 
 
 def complete_scenes(config: dict) -> dict:
     """The config with every scene completed from its kind's defaults (kind_defaults, from the
-    kind's row): what the workflow runs; a key the scene gives wins.  A scene of an unknown kind is left as it is, for
-    the config check to name."""
+    kind's row): what the workflow runs; a key the scene gives wins.  A scene of an unknown kind
+    is left as it is, for the config check to name."""
     scenes = config.get("scenes")
     if not isinstance(scenes, dict):
         return config
