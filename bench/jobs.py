@@ -13,7 +13,9 @@ fraction of the job-seconds spent in physics, counted two ways:
   process's log), the moving window's runs (each record's cost.wall_s: LAMMPS and the window's
   own bookkeeping of atoms), the exact solver's jobs (similarity_energy, exact_chains);
 - loops only: LAMMPS's "Loop time" of every run's lammps.log, the seconds inside the window's
-  LAMMPS runs (cost.lammps_s), the exact solver's jobs.
+  LAMMPS runs (cost.lammps_s), the exact solver's jobs;
+- physics jobs: the whole job-seconds of the rules that run LAMMPS, the window or the exact solver
+  (PHYSICS_RULES), their input writing, start-ups and storing included: an upper bound.
 
 Figures, not a test: compare the rows of one run, or two runs made back to back.
 """
@@ -32,6 +34,8 @@ sys.path.insert(0, str(ROOT))
 
 #: The rules whose whole job is the exact solver.
 EXACT_RULES = ("similarity_energy", "exact_chains")
+#: The rules whose jobs run LAMMPS, the moving window or the exact solver (and store what they made).
+PHYSICS_RULES = ("simulate", "tradeoff_simulate", "window_horizon", "window_ends", *EXACT_RULES)
 
 
 def parse_jobs(log: Path) -> list[dict]:
@@ -98,9 +102,11 @@ def physics_seconds(workdir: Path, jobs: list[dict]) -> dict[str, dict[str, floa
         window_wall += float(cost.get("wall_s", 0.0))
         window_lammps += float(cost.get("lammps_s", 0.0))
     exact = sum(j["seconds"] for j in jobs if j["rule"] in EXACT_RULES)
+    jobs_s = {r: sum(j["seconds"] for j in jobs if j["rule"] == r) for r in PHYSICS_RULES}
     return {
         "engine": {"LAMMPS processes": processes, "window runs": window_wall, "exact solver": exact},
         "loops": {"LAMMPS loops": loops, "window's LAMMPS runs": window_lammps, "exact solver": exact},
+        "physics jobs": {r: s for r, s in jobs_s.items() if s},
     }
 
 

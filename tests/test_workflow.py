@@ -488,7 +488,8 @@ def test_bench_jobs_reads_a_runs_jobs_and_their_seconds(tiny_run):
     engine, loops = s["physics"]["engine"], s["physics"]["loops"]
     assert 0 < loops["LAMMPS loops"] < engine["LAMMPS processes"]  # a process is more than its loops
     assert 0 < loops["window's LAMMPS runs"] < engine["window runs"]
-    assert 0 < s["physics_fraction"]["loops"] < s["physics_fraction"]["engine"] < 1
+    fraction = s["physics_fraction"]
+    assert 0 < fraction["loops"] < fraction["engine"] < fraction["physics jobs"] < 1
     assert s["critical_path"][-1].startswith("all")
     assert 0 < s["critical_path_seconds"] <= s["job_seconds"]
 
