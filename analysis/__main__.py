@@ -312,7 +312,7 @@ def run(argv=None) -> int:
     try:
         return main(argv)
     except (CorruptRecordError, CorruptRecordsError) as e:
-        for err in e.errors if isinstance(e, CorruptRecordsError) else [e]:
+        for err in e.errors:
             err.path.unlink(missing_ok=True)
             print(f"python -m analysis: {err}; removed it, so that the next run rebuilds it", file=sys.stderr)
         return 1

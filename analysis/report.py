@@ -9,6 +9,7 @@ g(x), the laws of Secs. VI-VII); "simulation" is LAMMPS (full chains and the mov
 from __future__ import annotations
 
 import base64
+from functools import cache
 from pathlib import Path
 
 from theory import registry
@@ -24,6 +25,7 @@ README = Path(__file__).resolve().parent.parent / "README.md"
 VERDICT_MEANING = "## What a verdict means"
 
 
+@cache
 def intro() -> str:
     """The report's introduction: the first paragraph of the README's "What a verdict means"."""
     text = README.read_text(encoding="utf-8")

@@ -49,6 +49,11 @@ class CorruptRecordError(RuntimeError):
         self.path = Path(path)
         super().__init__(f"{path}: {why}")
 
+    @property
+    def errors(self) -> list[CorruptRecordError]:
+        """The refused records: this one (CorruptRecordsError holds several)."""
+        return [self]
+
 
 class CorruptRecordsError(RuntimeError):
     """Several records of one job refused (each a CorruptRecordError): all of them are named and
