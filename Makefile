@@ -74,11 +74,11 @@ report: $(STAMP)
 # On every core (pytest-xdist): the tiny workflow is made once for all workers, and the tests
 # that rerun or damage it each take a copy, so no test waits for another's.
 test: $(STAMP)
-	$(BIN)/python -m pytest -n $(CORES) --dist worksteal
+	$(BIN)/python -m pytest -n $(CORES) --dist loadgroup
 
 # Theory, config, limits, verdicts and words: no LAMMPS, no Snakemake run (a few seconds).
 test-fast: $(STAMP)
-	$(BIN)/python -m pytest -q -n $(CORES) -m "not lammps and not workflow"
+	$(BIN)/python -m pytest -q -n $(CORES) --dist loadgroup -m "not lammps and not workflow"
 
 # ruff: lint and format (pyproject.toml [tool.ruff]).
 lint: $(STAMP)

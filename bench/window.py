@@ -24,9 +24,6 @@ import time
 
 import numpy as np
 
-from lammps_inputs.window import airy_length, run_window
-from pipeline.scenes import full_chain_length
-
 
 def plain_chain_ns(n: int, steps: int, omega_dt: float) -> float:
     """ns per atom-step of a plain pair-model chain of n particles over ``steps`` steps, run by
@@ -95,6 +92,10 @@ def main():
         ap.error(f"--omega-dt = {a.omega_dt}: allowed range (0, 0.5) (velocity Verlet's limit, for the 2 dt rerun)")
     if not lo < a.omega_t <= hi:
         ap.error(f"--omega-t = {a.omega_t}: allowed range (0, {hi:g}] (the config's largest window.omega_t)")
+    # After the checks: a refused horizon costs no LAMMPS import.
+    from lammps_inputs.window import airy_length, run_window
+    from pipeline.scenes import full_chain_length
+
     r = run_window(a.omega_t, a.omega_dt)
     if a.json:
         print(

@@ -12,9 +12,11 @@ cases and the cost guard.
 from __future__ import annotations
 
 import argparse
+import copy
 import math
 import shlex
 import sys
+from functools import cache
 from pathlib import Path
 from typing import NamedTuple
 
@@ -173,11 +175,18 @@ def override_problems(overrides: dict, path=()) -> list[Problem]:
     return out
 
 
+@cache
+def _schema_file() -> dict:
+    """config.schema.yaml as written, read once per process (every config check and every parse of
+    the Snakefile starts from it); load_schema hands out copies."""
+    return yaml.safe_load(SCHEMA.read_text())
+
+
 def load_schema(scenes: dict | None = None) -> dict:
     """config.schema.yaml, with one property per scene of ``scenes`` (a config's), each following
     its kind's definition (pipeline.scenes.kind_of; its row's ``schema``); without ``scenes``, one
     per row of the scene table, named after it."""
-    schema = yaml.safe_load(SCHEMA.read_text())
+    schema = copy.deepcopy(_schema_file())
     if scenes is None:
         scenes = {name: {} for name in SCENE_KINDS}
     kinds = {name: kind_of(name, sc if isinstance(sc, dict) else {}) for name, sc in scenes.items()}

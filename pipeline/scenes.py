@@ -348,13 +348,19 @@ def scene_claims(kind: str) -> list[str]:
 def figure_functions() -> set[str]:
     """The scene figures analysis.plot draws: its functions decorated ``@scene_figure``, read from
     its source, so that the config check knows them without loading matplotlib."""
-    source = Path(importlib.util.find_spec("analysis.plot").origin).read_text()
-    return {
+    return set(_decorated_functions(Path(importlib.util.find_spec("analysis.plot").origin).read_text(), "scene_figure"))
+
+
+@lru_cache(maxsize=8)
+def _decorated_functions(source: str, decorator: str) -> frozenset[str]:
+    """The top-level functions of a module's ``source`` decorated ``@decorator`` (parsed once per
+    text: the check asks for every kind)."""
+    return frozenset(
         node.name
         for node in ast.parse(source).body
         if isinstance(node, ast.FunctionDef)
-        and any(isinstance(d, ast.Name) and d.id == "scene_figure" for d in node.decorator_list)
-    }
+        and any(isinstance(d, ast.Name) and d.id == decorator for d in node.decorator_list)
+    )
 
 
 def incomplete_kind(kind: str) -> list[str]:

@@ -16,6 +16,11 @@ from filelock import FileLock
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
 
+#: The tests that solve the long exact chains in their own process (theory.exact.exact_chain
+#: keeps each chain once per process): one xdist group, so that `make test` and `make test-fast`
+#: (--dist loadgroup) give them to one worker, which solves each chain once.
+exact_chains = pytest.mark.xdist_group("exact_chains")
+
 
 def shipped_config() -> dict:
     """config.yaml as the workflow runs it: every scene completed from its kind's row."""

@@ -9,11 +9,12 @@ import numpy as np
 import pytest
 
 from analysis import chord, limits
+from tests.conftest import exact_chains
 from theory import flyoff
 from theory import similarity as sim
 
-#: The chains of the check against the exact solver (the 2000-chain takes about 12 s).
-CHECKED = (13, 100, 500, 2000)
+#: The chains of the check against the exact solver (the 2000-chain is the longest solve of the tests).
+CHECKED = (13, 100, 600, 2000)
 
 
 @pytest.fixture(scope="module")
@@ -45,6 +46,7 @@ def law_holds(rows) -> bool:
     return all(b < a for a, b in zip(dev, dev[1:])) and dev[-1] < 0.005 and all(c == e for _, _, c, e in rows)
 
 
+@exact_chains
 def test_the_chord_law_gives_every_flyoff_velocity_and_the_count_of_the_exact_chain(energy):
     """The check passes, and step 4's half is what makes it pass: with the depth counted at the
     particle the same check fails (the counts are one too many), so the check can fail.  (One test,

@@ -7,8 +7,11 @@ from numpy.polynomial import chebyshev
 from scipy.integrate import quad
 from scipy.special import airy
 
+from tests.conftest import exact_chains
 from theory import similarity as sim
-from theory.exact import solve_chain
+from theory.exact import exact_chain, solve_chain
+
+pytestmark = exact_chains
 
 #: The energy of these tests: the exact 600-chain's (a second; within 1e-5 of the 2000-chain's).
 ENERGY_CHAIN = 600
@@ -87,10 +90,11 @@ def test_the_tail_of_the_energy_sum_is_self_consistent():
 
 
 def test_the_particles_summed_are_those_of_any_longer_chain():
-    """Particles 1..N/2 leave before the far end's reflection can reach them."""
-    short, long = solve_chain(300).final_velocities, solve_chain(420).final_velocities
-    assert np.max(np.abs(short[:150] - long[:150])) < 1e-12
-    assert np.max(np.abs(short[:295] - long[:295])) > 1e-9  # the far end does reach the last ones
+    """Particles 1..N/2 leave before the far end's reflection can reach them (the chains of
+    Fig. 12's claim, which this process solves anyway)."""
+    short, long = exact_chain(400).final_velocities, exact_chain(600).final_velocities
+    assert np.max(np.abs(short[:200] - long[:200])) < 1e-12
+    assert np.max(np.abs(short[:395] - long[:395])) > 1e-9  # the far end does reach the last ones
 
 
 def test_the_energy_from_the_exact_solver_converges(energy):

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from tests.conftest import exact_chains
 from theory import pulse, registry, wave
 from theory.exact import solve_chain
 from theory.profile import initial_pulse
@@ -60,6 +61,7 @@ def computed():
     return {c["id"]: (c, registry.compute(c)) for c in registry.claims()}
 
 
+@exact_chains
 def test_registry_has_at_least_30_computed_claims(computed):
     assert len(computed) >= 30
     for cid, (entry, value) in computed.items():
@@ -68,6 +70,7 @@ def test_registry_has_at_least_30_computed_claims(computed):
         assert entry["theory"] in registry.THEORY
 
 
+@exact_chains
 def test_every_claim_agrees_or_is_a_pinned_finding(computed):
     for cid, (entry, value) in computed.items():
         if cid in FINDINGS:

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from analysis import decisions, verdicts
+from tests.conftest import exact_chains
 from theory import registry
 
 
@@ -98,6 +99,7 @@ def test_the_table_covers_exactly_the_cases():
     assert set(decisions.SENTENCES) == keys
 
 
+@exact_chains
 def test_one_record_per_claim_and_every_measured_claim_has_one():
     scene_records = []
     for entry in registry.claims():

@@ -14,7 +14,9 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy.fft import dct, idct
+# scipy.fftpack's transforms call the same pocketfft kernels as scipy.fft's, bit for bit, without
+# scipy.fft's backend dispatch: the exact solver transforms a cluster a few times per step.
+from scipy.fftpack import dct, idct
 
 
 def stiffness_matrix(n: int) -> np.ndarray:
@@ -42,10 +44,14 @@ def eigenfrequencies(n: int) -> np.ndarray:
     return _frequencies(n).copy()
 
 
+@lru_cache(maxsize=4096)
 def mode_shape_at(n: int, i: int) -> np.ndarray:
-    """phi_j(i) for all j: the (0-based) particle i's row of eigenvectors(n)."""
+    """phi_j(i) for all j: the (0-based) particle i's row of eigenvectors(n) (read-only: the
+    exact solver asks for the same rows at every step of a cluster)."""
     j = np.arange(n)
-    return np.cos(j * np.pi * (i + 0.5) / n) * np.where(j == 0, np.sqrt(1.0 / n), np.sqrt(2.0 / n))
+    row = np.cos(j * np.pi * (i + 0.5) / n) * np.where(j == 0, np.sqrt(1.0 / n), np.sqrt(2.0 / n))
+    row.flags.writeable = False
+    return row
 
 
 def _rotation(lam: np.ndarray, tau) -> tuple:

@@ -8,7 +8,7 @@ theory.modes and t* from theory.exact.  Units: omega = v0 = 1, x in particle ind
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, cached_property
 
 import numpy as np
 
@@ -33,7 +33,8 @@ def fitted_amplitudes(n: int = 7) -> np.ndarray:
 
 @dataclass(frozen=True)
 class InitialPulse:
-    """g(x) = du/dt at t* (Eq. 20) and its landmarks."""
+    """g(x) = du/dt at t* (Eq. 20) and its landmarks (each solved for once: the config check and
+    the pulse laws read them many times)."""
 
     n: int
     amplitudes: np.ndarray  # A_j
@@ -58,7 +59,7 @@ class InitialPulse:
         """Eq. 20: the velocity profile at t*."""
         return self.u_dot(x, self.t_star)
 
-    @property
+    @cached_property
     def crest(self) -> tuple[float, float]:
         """(x_max, g(x_max)): the crest of g between the first particles and the front."""
         from scipy.optimize import minimize_scalar  # lazy: a job that solves for no root skips its import
@@ -71,7 +72,7 @@ class InitialPulse:
 
         return float(brentq(lambda x: self.g(x), lo, hi, xtol=1e-14))
 
-    @property
+    @cached_property
     def rear(self) -> float:
         """x_b < x_max with g(x_b) = 0."""
         xm = self.crest[0]
@@ -79,7 +80,7 @@ class InitialPulse:
         k = np.flatnonzero(self.g(grid) < 0)[0]
         return self._zero(grid[k], grid[k - 1])
 
-    @property
+    @cached_property
     def front(self) -> float:
         """x_f > x_max with g(x_f) = 0."""
         xm = self.crest[0]

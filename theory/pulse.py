@@ -15,6 +15,8 @@ Units: omega = v0 = 1; positions in particle indices.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from .profile import initial_pulse
@@ -85,10 +87,12 @@ def crest_velocity_coefficient(n: int = 7) -> float:
     return amplitude_coefficient(n) * initial_pulse(n).crest[1]
 
 
+@lru_cache(maxsize=256)
 def profile_edge(fraction: float, side: str, n: int = 7) -> float:
     """Where g(x) falls to ``fraction`` of its crest ahead of (side "front") or behind ("rear")
     the crest (Sec. VI); fraction 0 gives x_f and x_b of the paper.  The MD pulse has a
-    precursor ahead and a rebounding tail behind, so its edges are read at a fraction."""
+    precursor ahead and a rebounding tail behind, so its edges are read at a fraction (a root,
+    solved once per process for each edge)."""
     from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
 
     p = initial_pulse(n)
