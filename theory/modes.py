@@ -14,6 +14,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
+
 # scipy.fftpack's transforms call the same pocketfft kernels as scipy.fft's, bit for bit, without
 # scipy.fft's backend dispatch: the exact solver transforms a cluster a few times per step.
 from scipy.fftpack import dct, idct
