@@ -4,8 +4,7 @@ python -m analysis store OUT.h5 DIR...       dumps + logs -> OUT.h5, a group per
 python -m analysis compare SCENE OUT RECORDS.h5... [--kind K] [--expect JSON] [--exact CHAINS.json]
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
-python -m analysis limit-figures LAWS_JSON OUTDIR
-python -m analysis glance VERDICTS_JSON OUT.png   verdicts at a glance, one row per claim
+python -m analysis verdict-figures LAWS_JSON OUTDIR VERDICTS_JSON GLANCE.png
 python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE...
 python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RECORDS.h5...
 python -m analysis tradeoff-verdicts OUT_JSON OUT_PNG --runs PRESET=WORKDIR... --presets JSON --default P
@@ -53,12 +52,11 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("--scene-verdicts", type=Path, nargs="+", required=True)
     v.add_argument("--window", type=Path, help="asymptotics.json of the moving window")
     v.add_argument("--energy", type=Path, help="the similarity pulse's energy (python -m theory energy --json)")
-    lf = sub.add_parser("limit-figures", help="the compensated figure of every law")
-    lf.add_argument("laws", type=Path)
-    lf.add_argument("outdir", type=Path)
-    gl = sub.add_parser("glance", help="verdicts at a glance: every claim on one row")
-    gl.add_argument("verdicts", type=Path)
-    gl.add_argument("out", type=Path)
+    vf = sub.add_parser("verdict-figures", help="the compensated figure of every law and the verdicts at a glance")
+    vf.add_argument("laws", type=Path)
+    vf.add_argument("outdir", type=Path, help="where the compensated figures go")
+    vf.add_argument("verdicts", type=Path)
+    vf.add_argument("glance", type=Path, help="the verdicts at a glance, one row per claim")
     r = sub.add_parser("report", help="report.md, the HTML report's front page and figure captions")
     r.add_argument("verdicts", type=Path)
     r.add_argument("out_md", type=Path)
@@ -168,18 +166,14 @@ def cmd_verdicts(a) -> None:
     write_json(a.out_json, records)
 
 
-def cmd_limit_figures(a) -> None:
-    """The compensated figure of every law (rule limit_figures)."""
+def cmd_verdict_figures(a) -> None:
+    """The compensated figure of every law and the verdicts at a glance, the figure that opens the
+    report (rule verdict_figures: one job, matplotlib loaded once)."""
+    from .glance import verdicts_at_a_glance
     from .plot import limit_figures
 
     limit_figures(json.loads(a.laws.read_text()), a.outdir)
-
-
-def cmd_glance(a) -> None:
-    """Verdicts at a glance, the figure that opens the report (rule glance)."""
-    from .glance import verdicts_at_a_glance
-
-    verdicts_at_a_glance(json.loads(a.verdicts.read_text()), a.out)
+    verdicts_at_a_glance(json.loads(a.verdicts.read_text()), a.glance)
 
 
 def cmd_report(a) -> None:
@@ -288,8 +282,7 @@ COMMANDS = {
     "compare": cmd_compare,
     "plot": cmd_plot,
     "verdicts": cmd_verdicts,
-    "limit-figures": cmd_limit_figures,
-    "glance": cmd_glance,
+    "verdict-figures": cmd_verdict_figures,
     "report": cmd_report,
     "tradeoff": cmd_tradeoff,
     "tradeoff-verdicts": cmd_tradeoff_verdicts,
@@ -301,6 +294,9 @@ COMMANDS = {
 def main(argv=None) -> int:
     a = parser().parse_args(argv)
     COMMANDS[a.cmd](a)
+    exact = sys.modules.get("theory.exact")  # loaded only by the jobs that draw or compare theory
+    if exact is not None and exact.SPENT["chains"]:
+        print(exact.spent_report(), file=sys.stderr)  # the job's log: its physics (bench/jobs.py)
     return 0
 
 

@@ -1,20 +1,15 @@
-"""The verdicts at a glance (results/verdicts_glance.png, rule glance): every claim on one row.
-
-Its own module, so that its job loads matplotlib and numpy alone, not the theory the scene
-figures draw.
+"""The verdicts at a glance (results/verdicts_glance.png, rule verdict_figures): every claim on
+one row, drawn from the verdict records alone.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from .limits import COVERAGE  # noqa: E402
+from .canvas import DPI, plt
+from .limits import COVERAGE
 
 
 def _glance_row(r: dict) -> dict:
@@ -91,6 +86,6 @@ def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
     fig.tight_layout()
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     claims = [row["claim"] for row in rows]
-    fig.savefig(path, dpi=110, metadata={"Description": "rows: " + ",".join(claims)})
+    fig.savefig(path, dpi=DPI, metadata={"Description": "rows: " + ",".join(claims)})
     plt.close(fig)
     return claims

@@ -5,22 +5,19 @@ from __future__ import annotations
 import inspect
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from theory import flyoff, pulse, similarity
+from theory.exact import solve_chain
+from theory.profile import initial_pulse
+from theory.registry import registrar
 
-from theory import flyoff, pulse, similarity  # noqa: E402
-from theory.exact import solve_chain  # noqa: E402
-from theory.profile import initial_pulse  # noqa: E402
-from theory.registry import registrar  # noqa: E402
-
-from . import pulse_reading as reading  # noqa: E402
-from .figures import WINDOW_FIGURES, limit_figure  # noqa: E402
-from .limits import COVERAGE  # noqa: E402
-from .steps import COARSE, FINE  # noqa: E402
-from .store import records_of  # noqa: E402
+from . import pulse_reading as reading
+from .canvas import DPI, plt
+from .figures import WINDOW_FIGURES, limit_figure
+from .limits import COVERAGE
+from .steps import COARSE, FINE
+from .store import records_of
 
 #: Every scene figure's function by name (a file results/SCENE/NAME.png is drawn by NAME), each
 #: registered where it is defined with ``@scene_figure``: (runs, path[, energy]) -> None.
@@ -31,7 +28,7 @@ scene_figure = registrar(FIGURE_FUNCTIONS)
 def _save(fig, path: Path, title: str):
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
 
 

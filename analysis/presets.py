@@ -185,10 +185,7 @@ def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
 
 def plot_pareto(result: dict, path: Path) -> None:
     """Error against cost, one panel per group, plain Verlet and Richardson (labels: presets)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from .canvas import DPI, plt  # lazy: the tables need no matplotlib
 
     groups = [g for g in GROUPS if any(r["group"] == g for r in result["errors"])]
     fig, axes = plt.subplots(1, max(1, len(groups)), figsize=(4 * max(1, len(groups)), 3.8), squeeze=False)
@@ -209,5 +206,5 @@ def plot_pareto(result: dict, path: Path) -> None:
     axes[0][0].set_ylabel("largest relative error of the group")
     fig.suptitle("Verdicts' numbers against cost, per preset (make tradeoff)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)

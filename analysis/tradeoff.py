@@ -99,10 +99,7 @@ def cost_at_accuracy(records: list[dict], case: str, method: str, target: float)
 
 
 def plot_tradeoff(records: list[dict], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from .canvas import DPI, plt  # lazy: the tables need no matplotlib
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for (case, method), marker in zip(sorted({(r["scene"], r["method"]) for r in records}), "osd^vx"):
@@ -119,7 +116,7 @@ def plot_tradeoff(records: list[dict], path: Path) -> None:
     ax.set_title("Speed against accuracy (labels: omega*dt)", fontsize=10)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
 
 

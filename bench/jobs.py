@@ -11,9 +11,11 @@ fraction of the job-seconds spent in physics, counted two ways:
 - engine time (the share the workflow's target is judged by): the wall time of every LAMMPS
   process (its start-up, set-up, runs and dumps; lammps_inputs.simulate writes it beside the
   process's log), the moving window's runs (each record's cost.wall_s: LAMMPS and the window's
-  own bookkeeping of atoms), the exact solver's jobs (similarity_energy, exact_chains);
+  own bookkeeping of atoms), the exact solver's jobs (similarity_energy, exact_chains), and the
+  exact solver inside the other jobs (the theory curves of figures, comparisons), as each job's
+  log reports it (theory.exact.spent_report);
 - loops only: LAMMPS's "Loop time" of every run's lammps.log, the seconds inside the window's
-  LAMMPS runs (cost.lammps_s), the exact solver's jobs;
+  LAMMPS runs (cost.lammps_s), the exact solver's jobs and its time inside the others;
 - physics jobs: the whole job-seconds of the rules that run LAMMPS, the window or the exact solver
   (PHYSICS_RULES), their input writing, start-ups and storing included: an upper bound.
 
@@ -39,12 +41,12 @@ PHYSICS_RULES = ("simulate", "tradeoff_simulate", "window_horizon", "window_ends
 
 
 def parse_jobs(log: Path) -> list[dict]:
-    """Every job of a Snakemake log: {"rule", "jobid", "input", "output", "benchmark"}."""
+    """Every job of a Snakemake log: {"rule", "jobid", "input", "output", "log", "benchmark"}."""
     jobs, job = [], None
     for line in log.read_text(errors="replace").splitlines():
         m = re.match(r"^(?:local)?rule (\S+):$", line)
         if m:
-            job = {"rule": m.group(1), "input": [], "output": [], "benchmark": None, "jobid": None}
+            job = {"rule": m.group(1), "input": [], "output": [], "log": [], "benchmark": None, "jobid": None}
             jobs.append(job)
             continue
         if job is None or not line.startswith("    "):
@@ -52,7 +54,7 @@ def parse_jobs(log: Path) -> list[dict]:
                 job = None if not line.startswith("[") else job
             continue
         key, _, val = line.strip().partition(": ")
-        if key in ("input", "output"):
+        if key in ("input", "output", "log"):
             job[key] = [v.strip() for v in val.split(",") if v.strip()]
         elif key == "benchmark":
             job["benchmark"] = val.strip()
@@ -91,6 +93,7 @@ def physics_seconds(workdir: Path, jobs: list[dict]) -> dict[str, dict[str, floa
     import h5py
 
     from analysis.lammps_log import parse_log
+    from theory.exact import spent_in_log
 
     results = workdir / "results"
     loops = sum(parse_log(log)["loop_s"] for log in results.rglob("lammps.log"))
@@ -102,10 +105,27 @@ def physics_seconds(workdir: Path, jobs: list[dict]) -> dict[str, dict[str, floa
         window_wall += float(cost.get("wall_s", 0.0))
         window_lammps += float(cost.get("lammps_s", 0.0))
     exact = sum(j["seconds"] for j in jobs if j["rule"] in EXACT_RULES)
+    inside = sum(
+        spent_in_log((workdir / log).read_text(errors="replace"))
+        for j in jobs
+        if j["rule"] not in EXACT_RULES
+        for log in j["log"]
+        if (workdir / log).is_file()
+    )
     jobs_s = {r: sum(j["seconds"] for j in jobs if j["rule"] == r) for r in PHYSICS_RULES}
     return {
-        "engine": {"LAMMPS processes": processes, "window runs": window_wall, "exact solver": exact},
-        "loops": {"LAMMPS loops": loops, "window's LAMMPS runs": window_lammps, "exact solver": exact},
+        "engine": {
+            "LAMMPS processes": processes,
+            "window runs": window_wall,
+            "exact solver": exact,
+            "exact solver in other jobs": inside,
+        },
+        "loops": {
+            "LAMMPS loops": loops,
+            "window's LAMMPS runs": window_lammps,
+            "exact solver": exact,
+            "exact solver in other jobs": inside,
+        },
         "physics jobs": {r: s for r, s in jobs_s.items() if s},
     }
 

@@ -26,39 +26,27 @@ rule verdicts:
         " {params.window:q} {params.energy:q} > {log:q} 2>&1"
 
 
-rule limit_figures:
+# The verdicts' figures in one job (matplotlib loads once): each law's compensated figure and
+# the verdicts at a glance, which opens the report.
+rule verdict_figures:
     input:
-        "results/limits/laws.json",
+        laws="results/limits/laws.json",
+        verdicts="results/verdicts.json",
     output:
-        [report(f"results/{f}", category="Limits of the laws", subcategory=c, caption=caption(f))
-         for c, f in zip(LAW_CLAIMS, LIMIT_FIGURES)],
+        limits=[report(f"results/{f}", category="Limits of the laws", subcategory=c, caption=caption(f))
+                for c, f in zip(LAW_CLAIMS, LIMIT_FIGURES)],
+        glance=report(f"results/{GLANCE_FIGURE}", category="Verdicts at a glance", caption=caption(GLANCE_FIGURE)),
     log:
-        "results/logs/limit_figures.txt",
+        "results/logs/verdict_figures.txt",
     benchmark:
-        "results/bench/limit_figures.tsv"
+        "results/bench/verdict_figures.tsv"
     resources:
         runtime=5,
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis limit-figures {input:q} results/limits > {log:q} 2>&1"
-
-
-rule glance:
-    input:
-        "results/verdicts.json",
-    output:
-        report(f"results/{GLANCE_FIGURE}", category="Verdicts at a glance", caption=caption(GLANCE_FIGURE)),
-    log:
-        "results/logs/glance.txt",
-    benchmark:
-        "results/bench/glance.tsv"
-    resources:
-        runtime=2,
-        mem_mb=500,
-        cpus_per_task=1,
-    shell:
-        "python -m analysis glance {input:q} {output:q} > {log:q} 2>&1"
+        "python -m analysis verdict-figures {input.laws:q} results/limits {input.verdicts:q} {output.glance:q}"
+        " > {log:q} 2>&1"
 
 
 rule report:

@@ -223,7 +223,6 @@ JOB_IMPORTS = {
     "lammps_inputs.window": {"scipy"},
     "analysis.window_sampler": {"scipy"},
     "analysis.report": {"scipy"},
-    "analysis.glance": {"matplotlib"},
     "analysis.verdicts": {"scipy"},
     "pipeline.verify": {"scipy"},
 }

@@ -26,6 +26,8 @@ to round-off.  The solver stops when no contact is left and no gap can ever clos
 
 from __future__ import annotations
 
+import re
+import time
 from dataclasses import dataclass, field
 from functools import cache
 
@@ -265,6 +267,12 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
     return best_tau, best_i
 
 
+#: What this process has spent in solve_chain: {"chains": solves, "seconds": wall seconds}.  A
+#: workflow job reports it in its log, which is how bench/jobs.py counts the exact solver's time
+#: inside jobs that do more than solve chains (figures' theory curves, comparisons).
+SPENT = {"chains": 0, "seconds": 0.0}
+
+
 def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | None = None) -> ChainSolution:
     """Exact motion of an n-particle chain after particle 1 hits it at speed 1 (Eqs. 1-2).
 
@@ -273,6 +281,28 @@ def solve_chain(n: int, times=(), h: float = DEFAULT_STEP, max_time: float | Non
     running until no contact is left.
     Returns final velocities, every contact event and each particle's detachment time.
     """
+    import scipy.optimize  # noqa: F401 (the event search's Brent; loaded here so that SPENT holds no import)
+
+    start = time.perf_counter()
+    try:
+        return _solve_chain(n, times, h, max_time)
+    finally:
+        SPENT["chains"] += 1
+        SPENT["seconds"] += time.perf_counter() - start
+
+
+def spent_report() -> str:
+    """SPENT as the line a job's log carries (spent_in_log reads it back)."""
+    return f"theory.exact: {SPENT['chains']} chains solved in {SPENT['seconds']:.6f} s"
+
+
+def spent_in_log(text: str) -> float:
+    """The seconds in solve_chain that a job's log reports (spent_report's lines; 0 without one)."""
+    return sum(float(s) for s in re.findall(r"^theory\.exact: \d+ chains solved in ([0-9.]+) s$", text, re.M))
+
+
+def _solve_chain(n, times, h: float, max_time: float | None) -> ChainSolution:
+    """solve_chain's work."""
     if int(n) != n or n < 1:
         raise ValueError(f"n must be a positive integer, got {n!r}")
     n = int(n)
