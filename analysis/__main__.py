@@ -1,7 +1,7 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
 python -m analysis store OUT.h5 DIR...       dumps + logs -> OUT.h5, a group per run
-python -m analysis compare SCENE OUT RECORDS.h5... [--kind K] [--expect JSON] [--exact CHAINS.json]
+python -m analysis compare SCENES_JSON [--expect JSON] [--exact CHAINS.json]   every scene's verdicts
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
 python -m analysis verdict-figures LAWS_JSON OUTDIR VERDICTS_JSON GLANCE.png
@@ -34,13 +34,15 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("store", help="the run directories' dumps into one records file")
     s.add_argument("out", type=Path, help="the records file (analysis.store), inside the run directories' parent")
     s.add_argument("rundirs", type=Path, nargs="+")
-    c = sub.add_parser("compare", help="verdicts of one scene")
-    c.add_argument("scene")
-    c.add_argument("out", type=Path)
-    c.add_argument("runs", type=Path, nargs="+", help="the scene's records files at both spacings")
+    c = sub.add_parser("compare", help="the verdicts of every scene, one file each")
+    c.add_argument(
+        "scenes",
+        type=json.loads,
+        help='JSON [{"scene": NAME, "kind": KIND, "out": VERDICTS_JSON, "runs": [RECORDS.h5 at both spacings], '
+        '"exact": whether it reads the exact chains}, ...]',
+    )
     c.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     c.add_argument("--exact", type=Path, help="the exact chains' final velocities (python -m theory chains)")
-    c.add_argument("--kind", help="the scene's kind (default: its name)")
     f = sub.add_parser("plot", help="scene figures, each drawn by the function named after its file")
     f.add_argument("figures", type=Path, nargs="+", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
     f.add_argument("--runs", type=Path, nargs="+", required=True, help="the scenes' records files at dt")
@@ -126,20 +128,35 @@ def cmd_store(a) -> None:
 
 
 def cmd_compare(a) -> None:
-    """A scene's verdict records at the paper's range (rule compare)."""
+    """Every scene's verdict records at the paper's range, one file per scene (rule compare: one
+    job, its imports paid once).  The damaged records of all the scenes are refused together."""
     from .chord import read_exact_chains
     from .compare import compare_scene
     from .files import write_json
+    from .store import CorruptRecordError, CorruptRecordsError
 
-    try:
-        exact = read_exact_chains(a.exact) if a.exact else None
-        records = compare_scene(a.kind or a.scene, a.runs, expect=a.expect, exact=exact, scene_name=a.scene)
-    except ValueError as e:
-        if not a.exact:
-            raise
-        a.exact.unlink(missing_ok=True)
-        sys.exit(f"python -m analysis compare: {e} ({a.exact}); removed it, so that the next run makes it again")
-    write_json(a.out, records)
+    results, damaged = [], []
+    exact = None
+    for s in a.scenes:
+        try:
+            if s["exact"] and exact is None:
+                exact = read_exact_chains(a.exact)
+            runs = [Path(p) for p in s["runs"]]
+            chains = exact if s["exact"] else None
+            results.append(
+                (Path(s["out"]), compare_scene(s["kind"], runs, expect=a.expect, exact=chains, scene_name=s["scene"]))
+            )
+        except (CorruptRecordError, CorruptRecordsError) as e:
+            damaged += e.errors
+        except ValueError as e:
+            if not s["exact"]:
+                raise
+            a.exact.unlink(missing_ok=True)
+            sys.exit(f"python -m analysis compare: {e} ({a.exact}); removed it, so that the next run makes it again")
+    if damaged:
+        raise CorruptRecordsError(damaged)
+    for out, records in results:
+        write_json(out, records)
 
 
 def cmd_plot(a) -> None:

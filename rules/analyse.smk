@@ -1,27 +1,35 @@
 # From HDF5 records to verdicts and figures.
 
 
+# One compare job for every scene (each a file results/{scene}/verdicts.json): a comparison costs
+# a fraction of a second, its imports half a second.  A damaged record of any scene is named and
+# removed with the others, and the next run rebuilds it.
 rule compare:
     input:
-        runs=lambda wc: scene_runs(wc.scene),
-        exact=lambda wc: exact_chains_for(wc.scene),
+        runs=[path for s in SCENES for path in scene_runs(s)],
+        exact=sorted({path for s in SCENES for path in exact_chains_for(s)}),
     output:
-        "results/{scene}/verdicts.json",
+        [f"results/{s}/verdicts.json" for s in SCENES],
     log:
-        "results/{scene}/logs/compare.txt",
+        "results/logs/compare.txt",
     benchmark:
-        "results/{scene}/bench/compare.tsv"
+        "results/bench/compare.tsv"
     resources:
         runtime=5,
         mem_mb=1000,
         cpus_per_task=1,
     params:
-        expect=lambda wc: json.dumps(expected_scene(config, wc.scene)),
-        exact=lambda wc, input: ["--exact", input.exact] if input.exact else [],
-        kind=lambda wc: scene_kind(wc.scene),
+        scenes=json.dumps(
+            [
+                {"scene": s, "kind": scene_kind(s), "out": f"results/{s}/verdicts.json", "runs": scene_runs(s),
+                 "exact": bool(exact_chains_for(s))}
+                for s in SCENES
+            ]
+        ),
+        expect=json.dumps({p: e for s in SCENES for p, e in expected_scene(config, s).items()}),
+        exact=lambda wc, input: ["--exact", *input.exact] if input.exact else [],
     shell:
-        "python -m analysis compare {wildcards.scene:q} {output:q} {input.runs:q} --kind {params.kind:q}"
-        " --expect {params.expect:q} {params.exact:q} > {log:q} 2>&1"
+        "python -m analysis compare {params.scenes:q} --expect {params.expect:q} {params.exact:q} > {log:q} 2>&1"
 
 
 # One plot job draws every scene figure: each by the function of analysis.plot named after its
