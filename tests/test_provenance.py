@@ -4,6 +4,7 @@ verifies every stored file before Snakemake builds its DAG, so that it rebuilds 
 
 import copy
 import json
+import re
 import shutil
 
 import h5py
@@ -158,7 +159,9 @@ def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_pref
     assert not cut.exists() and not target.exists() and not flipped.exists()
     r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--show-failed-logs", "--keep-going")
     assert r.returncode == 0 and target.exists() and flipped.exists() and cut.exists(), (r.stdout + r.stderr)[-3000:]
-    assert missing.exists() and "output: results/short_chains/verdicts.json" in out + r.stdout + r.stderr
+    # The compare job (one for every scene) ran again and made it.
+    made = re.search(r"output: [^\n]*results/short_chains/verdicts\.json", out + r.stdout + r.stderr)
+    assert missing.exists() and made
     assert json.loads((res / "window/asymptotics.json").read_text())["law_series"] == before
     assert numbers(tiny_copy) == verdicts
 

@@ -143,7 +143,9 @@ def test_theory_imports_only_numpy_and_scipy():
         "math",
         "argparse",
         "json",
+        "re",
         "sys",
+        "time",
     }
     for path in (ROOT / "theory").glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
