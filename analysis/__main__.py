@@ -143,9 +143,10 @@ def cmd_compare(a) -> None:
                 exact = read_exact_chains(a.exact)
             runs = [Path(p) for p in s["runs"]]
             chains = exact if s["exact"] else None
-            results.append(
-                (Path(s["out"]), compare_scene(s["kind"], runs, expect=a.expect, exact=chains, scene_name=s["scene"]))
-            )
+            # Each scene's own runs: their provenance is the identity its verdicts.json carries.
+            expect = None if a.expect is None else {p: a.expect[p] for p in s["runs"]}
+            records = compare_scene(s["kind"], runs, expect=expect, exact=chains, scene_name=s["scene"])
+            results.append((Path(s["out"]), records))
         except (CorruptRecordError, CorruptRecordsError) as e:
             damaged += e.errors
         except ValueError as e:

@@ -114,6 +114,8 @@ def test_every_readme_command_runs(cmd, work):
     if cmd.endswith("--scenes"):  # every scene completed from its kind's row
         scenes = yaml.safe_load(r.stdout.rsplit("\n", 2)[0])["scenes"]
         assert scenes["pulse"] == {k: v for k, v in tiny_config()["scenes"]["pulse"].items() if k != "why"}
+    if cmd == "make run":  # on a finished run: the preflight keeps every result, no job runs
+        assert "Nothing to be done" in r.stdout + r.stderr and "removed" not in r.stderr, r.stderr[-3000:]
     if cmd == "make tradeoff":
         assert (work / "main/results/tradeoff_verdicts.json").exists()
     if cmd == "make clean":
