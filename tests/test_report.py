@@ -3,7 +3,7 @@ the registries of figures and observables, and the glance figure from synthetic 
 
 import jinja2
 
-from analysis import glance, plot, report
+from analysis import report
 from analysis.observables import OBSERVABLES
 from pipeline.scenes import SCENE_KINDS, figure_functions
 from theory import registry
@@ -37,6 +37,8 @@ def test_every_registered_function_is_one_a_claim_or_a_kind_can_name():
     every kind has its function (and the config check's source reading finds the same set), every
     claim's observable and theory function is registered, and the exact solutions are theory
     functions."""
+    from analysis import plot  # here, not at collection: only the worker that runs it loads matplotlib
+
     assert figure_functions() == set(plot.FIGURE_FUNCTIONS)
     for kind in SCENE_KINDS.values():
         assert {f.rsplit(".", 1)[0] for f in kind.figures} <= set(plot.FIGURE_FUNCTIONS)
@@ -47,6 +49,8 @@ def test_every_registered_function_is_one_a_claim_or_a_kind_can_name():
 
 
 def test_the_glance_figure_lists_its_claims_top_to_bottom(tmp_path):
+    from analysis import glance  # here, not at collection: only the worker that runs it loads matplotlib
+
     records = [
         {
             "claim": claim,

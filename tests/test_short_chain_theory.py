@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
 
 from theory import exact
 from theory.exact import solve_chain
@@ -20,6 +19,8 @@ def one_sided_rhs(t, y, n):
 
 
 def dop853(n, t_end):
+    from scipy.integrate import solve_ivp  # here, not at collection: every worker collects
+
     y0 = np.zeros(2 * n)
     y0[n] = 1.0
     opening = lambda t, y, n: y[0] - y[1]

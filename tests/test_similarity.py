@@ -4,7 +4,6 @@ energy from the exact solver, and its profile against the exact solution of a lo
 import numpy as np
 import pytest
 from numpy.polynomial import chebyshev
-from scipy.integrate import quad
 from scipy.special import airy
 
 from tests.conftest import exact_chains
@@ -54,6 +53,8 @@ def test_the_pulse_solves_the_right_going_equation(energy):
 
 def test_energy_normalisation_and_airy_integrals(energy):
     """int V^2 dx = eps (step 4) and int V dx = K_f (step 5), integrated over x; int Ai^2 = Ai'(a_1)^2."""
+    from scipy.integrate import quad  # here, not at collection: every worker collects
+
     eps, t = energy["value"], 800.0
     rear = t + 1.0 + sim.edge(0.0, "rear") * t ** (1 / 3)
     e2, _ = quad(lambda x: sim.velocity(x, t, eps, 1.0) ** 2, rear, t + 60 * t ** (1 / 3), limit=400, epsabs=1e-13)

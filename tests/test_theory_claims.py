@@ -8,7 +8,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
 
 from tests.conftest import exact_chains
 from theory import pulse, registry, wave
@@ -212,6 +211,8 @@ def test_cli_refuses_bad_n(bad):
 @pytest.mark.parametrize("k,m,v0", [(3.7, 0.2, 5.0), (1e4, 2.5, 1e-3)])
 def test_the_equations_of_motion_in_physical_units_scale_with_omega(k, m, v0):
     """Sec. III: omega does not change the final speeds; times scale as 1/omega."""
+    from scipy.integrate import solve_ivp  # here, not at collection: every worker collects
+
     n = 10
     omega = np.sqrt(k / m)
 
