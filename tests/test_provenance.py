@@ -166,6 +166,40 @@ def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_pref
     assert numbers(tiny_copy) == verdicts
 
 
+def test_the_compare_job_refuses_the_damaged_records_of_every_scene_at_once(tiny_copy):
+    """The one compare job reads every scene's records: two scenes' records cut in half are both
+    named and removed in one run, and no scene's verdicts.json is written from the rest."""
+    import subprocess
+    import sys
+
+    res = tiny_copy / "results"
+    scenes = [
+        {
+            "scene": s,
+            "kind": s,
+            "out": f"results/{s}/verdicts_again.json",
+            "runs": [f"results/{s}/records_dt.h5", f"results/{s}/records_2dt.h5"],
+            "exact": False,
+        }
+        for s in ("ten_particle", "pulse", "short_chains")
+    ]
+    cut = [res / "ten_particle/records_dt.h5", res / "short_chains/records_2dt.h5"]
+    for path in cut:
+        data = path.read_bytes()
+        path.write_bytes(data[: len(data) // 2])
+    r = subprocess.run(
+        [sys.executable, "-m", "analysis", "compare", json.dumps(scenes)],
+        cwd=tiny_copy,
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr[-3000:]
+    for path in cut:
+        assert f"{path.relative_to(tiny_copy)}: " in r.stderr and not path.exists(), r.stderr
+    assert r.stderr.count("removed it, so that the next run rebuilds it") == 2
+    assert not any((tiny_copy / s["out"]).exists() for s in scenes)
+
+
 @pytest.mark.parametrize(
     "name, text, fragment",
     [
