@@ -230,3 +230,11 @@ def refused(config, *fragments, key: str | None = None) -> str:
     if key is not None:
         assert key in e.value.keys, (key, e.value.keys)
     return str(e.value)
+
+
+def pytest_collection_modifyitems(config, items):
+    """The longest tests first: those that run Snakemake, then those that run LAMMPS, then the
+    rest, each in file order.  pytest-xdist hands tests out in this order, so the short ones fill
+    the end of the run and neither worker is left waiting for the other's last long test."""
+    rank = {"workflow": 0, "lammps": 1}
+    items.sort(key=lambda item: min((rank[m.name] for m in item.iter_markers() if m.name in rank), default=2))
