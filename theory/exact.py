@@ -188,6 +188,11 @@ class _State:
     def pair_margin(self, i, taus):
         """f_i = +s_i for an active contact, -s_i for a gap: an event is f_i falling below 0."""
         sign = 1.0 if self.bonded[i] else -1.0
+        k = self.owner[i]
+        if k >= 0 and self.owner[i + 1] == k:  # one cluster: its modes evolved once for both
+            a, b = self.clusters[k]
+            q, _ = evolve_modes(*self.modes[k], taus)
+            return sign * (q @ mode_shape_at(b - a, i - a) - q @ mode_shape_at(b - a, i + 1 - a))
         return sign * (self._particle_at(i, taus) - self._particle_at(i + 1, taus))
 
 
