@@ -72,11 +72,13 @@ report: $(STAMP)
 	$(BIN)/snakemake --cores 1 -d "$(WORKDIR)" --report "$$(realpath "$(WORKDIR)")/results/report.html" --configfile "$(CONFIG)"
 
 # On every core (pytest-xdist): the tiny workflow is made once for all workers, and the tests
-# that rerun or damage it each take a copy, so no test waits for another's.
+# that rerun or damage it each take a copy, so no test waits for another's.  --dist loadgroup:
+# the tests that solve the long exact chains in their process share one worker, which solves
+# each chain once (tests/conftest.py, exact_chains).
 test: $(STAMP)
 	$(BIN)/python -m pytest -n $(CORES) --dist loadgroup
 
-# Theory, config, limits, verdicts and words: no LAMMPS, no Snakemake run (a few seconds).
+# Theory, config, limits, verdicts and words: no LAMMPS, no Snakemake run (about 20 s on 2 cores).
 test-fast: $(STAMP)
 	$(BIN)/python -m pytest -q -n $(CORES) --dist loadgroup -m "not lammps and not workflow"
 
