@@ -176,24 +176,24 @@ class _State:
             u[:, a:b], v[:, a:b] = from_modes(q), from_modes(p)
         return u, v
 
-    def _particle_at(self, i, taus):
-        """u_i at times taus (1-D), exactly."""
+    def _particle_at(self, i, taus, q=None):
+        """u_i at times taus (1-D), exactly; ``q``: its cluster's modal coordinates at taus, when
+        the caller has them."""
         k = self.owner[i]
         if k < 0:
             return self.u[i] + self.v[i] * taus
         a, b = self.clusters[k]
-        q, _ = evolve_modes(*self.modes[k], taus)
+        if q is None:
+            q, _ = evolve_modes(*self.modes[k], taus)
         return q @ mode_shape_at(b - a, i - a)
 
     def pair_margin(self, i, taus):
         """f_i = +s_i for an active contact, -s_i for a gap: an event is f_i falling below 0."""
         sign = 1.0 if self.bonded[i] else -1.0
         k = self.owner[i]
-        if k >= 0 and self.owner[i + 1] == k:  # one cluster: its modes evolved once for both
-            a, b = self.clusters[k]
-            q, _ = evolve_modes(*self.modes[k], taus)
-            return sign * (q @ mode_shape_at(b - a, i - a) - q @ mode_shape_at(b - a, i + 1 - a))
-        return sign * (self._particle_at(i, taus) - self._particle_at(i + 1, taus))
+        # A pair inside one cluster: the cluster's modes evolved once for both particles.
+        q = evolve_modes(*self.modes[k], taus)[0] if k >= 0 and self.owner[i + 1] == k else None
+        return sign * (self._particle_at(i, taus, q) - self._particle_at(i + 1, taus, q))
 
 
 def _hermite_min(f0, d0, f1, d1, h):
