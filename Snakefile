@@ -18,7 +18,14 @@ os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.
 
 from analysis.figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_claims, limit_figure
 from analysis.steps import FINE
-from pipeline.config import ConfigError, check_config, check_config_files, lammps_command, override_problems
+from pipeline.config import (
+    THEORY_PASSES,
+    ConfigError,
+    check_config,
+    check_config_files,
+    lammps_command,
+    override_problems,
+)
 from pipeline.runs import (
     energy_chain,
     exact_chains,
@@ -53,8 +60,9 @@ try:
     # A scene gives only what differs from its kind's defaults (its row in pipeline.scenes.SCENE_KINDS).
     config.update(complete_scenes(config))
     # The schema, then messages that name key, value and allowed range; the checks that solve
-    # exact chains run in the main process only, not again in every job.
-    check_config(config, with_theory=workflow.is_main_process)
+    # exact chains run in the main process only, not again in every job, and not again for a
+    # config that passed them in this work directory with the same code (make run's preflight).
+    check_config(config, with_theory=workflow.is_main_process, passes=THEORY_PASSES)
 except ConfigError as e:
     print(e, file=sys.stderr)
     sys.exit(1)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import copy
+import json
 import math
 import shlex
 import sys
@@ -592,14 +593,40 @@ def _size_problem(config) -> list[Problem]:
     return []
 
 
-def check_config(config: dict, with_theory: bool = True) -> None:
+#: Where a work directory keeps the keys of the configs whose theory checks passed (check_config).
+THEORY_PASSES = Path(".snakemake/gcv/theory_checks")
+#: What the theory checks read besides the config: the project's code, its claims and schema, and
+#: the pinned packages (requirements.lock); a change to any of them checks every config again.
+_THEORY_CHECK_SOURCES = ("theory/*.py", "theory/claims.toml", "pipeline/*.py", "analysis/*.py", "lammps_inputs/*.py")
+_THEORY_CHECK_SOURCES += ("config.schema.yaml", "requirements.lock")
+
+
+def theory_check_key(config: dict) -> str:
+    """sha256 of a completed config and of every file its theory checks depend on, with Python's
+    version: the same key, the same outcome of the checks that solve exact chains and build g(x)."""
+    import hashlib
+
+    digest = hashlib.sha256(json.dumps(config, sort_keys=True, default=repr).encode())
+    digest.update(sys.version.encode())
+    for pattern in _THEORY_CHECK_SOURCES:
+        for path in sorted(ROOT.glob(pattern)):
+            digest.update(str(path.relative_to(ROOT)).encode() + b"\0" + path.read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
+def check_config(config: dict, with_theory: bool = True, passes: Path | None = None) -> None:
     """Raise ConfigError listing every bad value; return None when the config is valid.
 
     The order keeps the check bounded: the config's size, non-finite numbers, the schema (every
     range), the checks of plain arithmetic and the cost and memory guards, and only then the
     checks that solve exact chains and build g(x).  ``with_theory=False`` leaves those out (a
     scene's needs, the tradeoff's cases): the Snakefile runs them once, in the main process,
-    not again in every job that parses it."""
+    not again in every job that parses it.
+
+    ``passes``: a directory (a work directory's THEORY_PASSES) that remembers, by theory_check_key,
+    each config whose theory checks passed: one that passed with the same code is not solved again
+    (make run's preflight and Snakemake's main process then check it once).  A refused config
+    leaves no key, so it is checked, and refused, every time."""
     msgs = _size_problem(config) or _non_finite(config)
     if msgs:
         raise ConfigError(msgs)
@@ -627,6 +654,10 @@ def check_config(config: dict, with_theory: bool = True) -> None:
         msgs += command_problems(config)
     if not msgs:
         msgs += cost_messages(config) + memory_messages(config)
+    passed = None
+    if not msgs and with_theory and passes is not None:
+        passed = Path(passes) / theory_check_key(config)
+        with_theory = not passed.is_file()
     if not msgs and with_theory:
         for name in config["scenes"]:
             sc = resolved_scene(config, name)
@@ -637,6 +668,9 @@ def check_config(config: dict, with_theory: bool = True) -> None:
         msgs += preset_messages(config, with_theory)
     if msgs:
         raise ConfigError(msgs)
+    if passed is not None and with_theory:
+        passed.parent.mkdir(parents=True, exist_ok=True)
+        passed.touch()
 
 
 def preset_messages(config: dict, with_theory: bool = True) -> list[Problem]:

@@ -28,7 +28,7 @@ from pathlib import Path
 
 from analysis.identity import KEY, inputs_hash
 
-from .config import ConfigError, check_config, load_config_file
+from .config import THEORY_PASSES, ConfigError, check_config, load_config_file
 from .runs import (
     energy_chain,
     exact_chains,
@@ -175,7 +175,7 @@ def main(argv=None) -> int:
         config = complete_scenes(load_config_file(a.config))
         if a.preset is not None:
             config = {**config, "preset": a.preset}
-        check_config(config)
+        check_config(config, passes=a.workdir / THEORY_PASSES)  # then Snakemake's own check solves nothing
     except ConfigError as e:
         print(f"python -m pipeline.verify: {e}", file=sys.stderr)
         return 2

@@ -503,3 +503,52 @@ def test_a_tradeoff_case_is_checked_by_what_it_measures_not_by_its_name(config):
     refused(config, "tradeoff.cases.my_long.particles = 250", "have not all rebounded")
     cases["my_long"].update(particles=150, n=230)
     refused(config, "tradeoff.cases.my_long.n = 230: the front reaches")
+
+
+def test_a_config_that_passed_its_theory_checks_is_not_solved_again(tmp_path, config, monkeypatch):
+    """A work directory remembers, by key, each config whose theory checks passed: the same config
+    is then not solved again (make run's preflight, then Snakemake's main process), while another
+    config is, and one the theory refuses is refused every time and leaves no key."""
+    import pipeline.config as pc
+
+    passes = tmp_path / pc.THEORY_PASSES
+    check_config(config, passes=passes)
+    assert [p.name for p in passes.iterdir()] == [pc.theory_check_key(pc.complete_scenes(config))]
+
+    def solved(*args):
+        raise AssertionError("the theory checks ran again")
+
+    monkeypatch.setattr(pc, "requirement_messages", solved)
+    check_config(config, passes=passes)  # remembered: nothing solved
+    with pytest.raises(AssertionError, match="ran again"):
+        check_config(config)  # without a work directory's memory, solved
+    monkeypatch.undo()
+    scene(config)["omega_t_end"] = 8.0  # too short for the 10-chain's final velocities (theory.exact)
+    for _ in range(2):
+        with pytest.raises(ConfigError, match="too short"):
+            check_config(config, passes=passes)
+    assert len(list(passes.iterdir())) == 1
+
+
+def test_the_theory_check_key_follows_the_config_and_the_code(tmp_path, config, monkeypatch):
+    """The key of a passed theory check changes with any value of the config and with any file
+    the checks read (an edit of theory/exact.py here), and with nothing else."""
+    import shutil
+
+    import pipeline.config as pc
+
+    key = pc.theory_check_key(config)
+    for pattern in pc._THEORY_CHECK_SOURCES:
+        for path in pc.ROOT.glob(pattern):
+            (tmp_path / path.relative_to(pc.ROOT)).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(path, tmp_path / path.relative_to(pc.ROOT))
+    monkeypatch.setattr(pc, "ROOT", tmp_path)
+    assert pc.theory_check_key(config) == key
+    (tmp_path / "README.md").write_text("not read by the checks")
+    assert pc.theory_check_key(config) == key
+    with open(tmp_path / "theory/exact.py", "a") as f:
+        f.write("\n# an edit\n")
+    edited = pc.theory_check_key(config)
+    assert edited != key
+    scene(config)["omega_t_end"] += 1e-9
+    assert pc.theory_check_key(config) not in (key, edited)

@@ -61,14 +61,14 @@ def test_energy_normalisation_and_airy_integrals(energy):
     assert e2 == pytest.approx(eps, rel=1e-9)
     k, _ = quad(lambda x: sim.velocity(x, t, eps, 1.0), rear, t + 60 * t ** (1 / 3), limit=400, epsabs=1e-13)
     assert k == pytest.approx(sim.momentum_coefficient(eps) * t ** (1 / 6), rel=1e-9)
-    assert sim.ai_power_integral(2) == pytest.approx(sim.AI_PRIME_AT_REAR**2, rel=1e-12)
+    assert sim.ai_power_integral(2) == pytest.approx(sim.airy_landmarks().prime_at_rear ** 2, rel=1e-12)
     # The rebound law is the momentum balance: -dK_f/dt.
     dk = (sim.momentum_coefficient(eps) * (t + 1) ** (1 / 6) - sim.momentum_coefficient(eps) * (t - 1) ** (1 / 6)) / 2
     assert -dk == pytest.approx(sim.rebound_coefficient(eps) * t ** (-5 / 6), rel=1e-6)
 
 
 def test_the_edges_are_where_the_profile_falls_to_the_fraction():
-    crest = sim.AI_AT_CREST**2
+    crest = sim.airy_landmarks().at_crest ** 2
     for f in (0.1, 0.01, 0.001):
         for side in ("front", "rear"):
             assert sim.shape(sim.SCALE * sim.edge(f, side)) == pytest.approx(f * crest, rel=1e-10)

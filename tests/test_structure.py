@@ -212,19 +212,19 @@ def test_a_figure_without_a_function_is_refused_by_name(tmp_path):
 #: The libraries a job loads only when it needs them.
 HEAVY = ("scipy", "scipy.optimize", "scipy.interpolate", "scipy.integrate")
 HEAVY += ("matplotlib", "MDAnalysis", "h5py", "lammps")
-#: What parsing the Snakefile may load of them (each job's parse on a cluster node too): scipy's
-#: transforms and special functions, for the scene table's theory (pipeline.scenes: the pulse's
-#: front, the exact chains' run lengths); scipy.optimize and the others only where a root is solved.
-PARSE_IMPORTS = {"scipy"}
+#: What parsing the Snakefile may load of them (each job's parse on a cluster node too): none.
+#: theory loads scipy's transforms and special functions at their first use, scipy.optimize
+#: where a root is solved; the main process's theory checks load them (pipeline.config).
+PARSE_IMPORTS = set()
 #: What each job's module may load, by the job's command module.
 JOB_IMPORTS = {
     "lammps_inputs.simulate": set(),
     "lammps_inputs": set(),
-    "lammps_inputs.window": {"scipy"},
-    "analysis.window_sampler": {"scipy"},
-    "analysis.report": {"scipy"},
-    "analysis.verdicts": {"scipy"},
-    "pipeline.verify": {"scipy"},
+    "lammps_inputs.window": set(),
+    "analysis.window_sampler": set(),
+    "analysis.report": set(),
+    "analysis.verdicts": set(),
+    "pipeline.verify": set(),
 }
 
 

@@ -145,6 +145,7 @@ def test_theory_imports_only_numpy_and_scipy():
         "re",
         "sys",
         "time",
+        "typing",
     }
     for path in (ROOT / "theory").glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):

@@ -39,13 +39,12 @@ import numpy as np
 
 from .exact import exact_chain
 from .similarity import (
-    AI_PRIME_ZERO,
-    AI_ZERO,
     AMPLITUDE_EXPONENT,
     REBOUND_EXPONENT,
     SCALE,
     WIDTH_EXPONENT,
     ai,
+    airy_landmarks,
     amplitude,
     rebound_coefficient,
     shape,
@@ -69,12 +68,13 @@ def chord_foot(length: float) -> float:
     the crest, so the root is unique; a chord too long for float64 ends at the rear, a_1."""
     from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
 
+    a = airy_landmarks()
     if length <= 0.0:
-        return AI_PRIME_ZERO
+        return a.prime_zero
     f = lambda z: ai(z) ** 2 - ai(z + length) ** 2  # noqa: E731
-    if f(AI_ZERO) >= 0.0:
-        return AI_ZERO
-    return float(brentq(f, AI_ZERO, AI_PRIME_ZERO, xtol=1e-15, rtol=4 * np.finfo(float).eps))
+    if f(a.zero) >= 0.0:
+        return a.zero
+    return float(brentq(f, a.zero, a.prime_zero, xtol=1e-15, rtol=4 * np.finfo(float).eps))
 
 
 def flyoff_velocity(depth: float, n: float, energy: float, offset: float = CONTACT_OFFSET) -> float:
@@ -114,9 +114,9 @@ def zero_velocity_chord(n: float) -> tuple[float, float]:
     """(z_1, z_2): the chord of Ai^2 at the zero-velocity level, rear side and front side (step 6)."""
     from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
 
-    level = np.sqrt(zero_velocity_level(n))
-    z1 = brentq(lambda z: ai(z) - level, AI_ZERO, AI_PRIME_ZERO, xtol=1e-15)
-    z2 = brentq(lambda z: ai(z) - level, AI_PRIME_ZERO, 60.0, xtol=1e-15)
+    level, a = np.sqrt(zero_velocity_level(n)), airy_landmarks()
+    z1 = brentq(lambda z: ai(z) - level, a.zero, a.prime_zero, xtol=1e-15)
+    z2 = brentq(lambda z: ai(z) - level, a.prime_zero, 60.0, xtol=1e-15)
     return float(z1), float(z2)
 
 

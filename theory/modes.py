@@ -11,13 +11,20 @@ which is why a cluster can be propagated exactly in O(n log n) with scipy's DCT.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache, lru_cache
 
 import numpy as np
 
-# scipy.fftpack's transforms call the same pocketfft kernels as scipy.fft's, bit for bit, without
-# scipy.fft's backend dispatch: the exact solver transforms a cluster a few times per step.
-from scipy.fftpack import dct, idct
+
+@cache
+def _fftpack():
+    """scipy.fftpack, loaded by the first transform: importing theory (the Snakefile's parse, a job
+    that reads the registry) loads no scipy.  Its transforms call the same pocketfft kernels as
+    scipy.fft's, bit for bit, without scipy.fft's backend dispatch: the exact solver transforms a
+    cluster a few times per step."""
+    import scipy.fftpack
+
+    return scipy.fftpack
 
 
 def stiffness_matrix(n: int) -> np.ndarray:
@@ -101,12 +108,12 @@ def impact_coefficients(n: int) -> np.ndarray:
 
 def to_modes(x: np.ndarray) -> np.ndarray:
     """Modal coordinates of a displacement or velocity field along the last axis."""
-    return dct(x, type=2, norm="ortho", axis=-1)
+    return _fftpack().dct(x, type=2, norm="ortho", axis=-1)
 
 
 def from_modes(q: np.ndarray) -> np.ndarray:
     """Inverse of to_modes."""
-    return idct(q, type=2, norm="ortho", axis=-1)
+    return _fftpack().idct(q, type=2, norm="ortho", axis=-1)
 
 
 def propagate(u: np.ndarray, v: np.ndarray, tau) -> tuple[np.ndarray, np.ndarray]:

@@ -29,9 +29,9 @@ end gives them at every finite N instead (theory.flyoff, the chord law).
 from __future__ import annotations
 
 from functools import cache
+from typing import NamedTuple
 
 import numpy as np
-from scipy.special import ai_zeros, airy, zeta
 
 from .exact import exact_chain
 from .profile import initial_pulse
@@ -40,14 +40,35 @@ from .profile import initial_pulse
 DEFAULT_ENERGY_CHAIN = 2000
 #: 2^(1/3): z = 2^(1/3) xi (step 3).
 SCALE = 2.0 ** (1.0 / 3.0)
-_ZEROS = ai_zeros(1)
-#: a_1, the first zero of Ai: the pulse's rear in z (step 3).
-AI_ZERO = float(_ZEROS[0][0])
-#: a_1', the first zero of Ai': the crest in z.
-AI_PRIME_ZERO = float(_ZEROS[1][0])
-#: Ai(a_1'), the crest of Ai; Ai'(a_1), the slope at the rear.
-AI_AT_CREST = float(_ZEROS[2][0])
-AI_PRIME_AT_REAR = float(_ZEROS[3][0])
+
+
+@cache
+def _special():
+    """scipy.special, loaded on first use: importing theory (the Snakefile's parse, a job that
+    reads the registry) loads no scipy."""
+    import scipy.special
+
+    return scipy.special
+
+
+class AiryLandmarks(NamedTuple):
+    """The landmarks of Ai that place the pulse in z (step 3)."""
+
+    #: a_1, the first zero of Ai: the pulse's rear.
+    zero: float
+    #: a_1', the first zero of Ai': the crest.
+    prime_zero: float
+    #: Ai(a_1'), the crest of Ai.
+    at_crest: float
+    #: Ai'(a_1), the slope at the rear.
+    prime_at_rear: float
+
+
+@cache
+def airy_landmarks() -> AiryLandmarks:
+    """a_1, a_1', Ai(a_1') and Ai'(a_1), from scipy.special.ai_zeros (step 3)."""
+    return AiryLandmarks(*(float(column[0]) for column in _special().ai_zeros(1)))
+
 
 #: The exponents of step 2: V ~ t^(-1/6), widths ~ t^(1/3), K_f = int V ~ t^(1/6), v(n) = -dK_f/dn.
 AMPLITUDE_EXPONENT = -1.0 / 6.0
@@ -62,13 +83,13 @@ LATTICE_CORRECTION_EXPONENTS = (WIDTH_EXPONENT, 2.0 * WIDTH_EXPONENT)
 
 
 def ai(z):
-    return airy(z)[0]
+    return _special().airy(z)[0]
 
 
 def shape(z):
     """Ai^2(z) ahead of the rear z = a_1 and 0 behind (step 3): the pulse's profile in z."""
-    z = np.asarray(z, float)
-    return np.where(z > AI_ZERO, ai(np.maximum(z, AI_ZERO)) ** 2, 0.0)
+    z, rear = np.asarray(z, float), airy_landmarks().zero
+    return np.where(z > rear, ai(np.maximum(z, rear)) ** 2, 0.0)
 
 
 @cache
@@ -76,7 +97,7 @@ def ai_power_integral(power: int) -> float:
     """int_{a_1}^inf Ai^power dz; for power 2 it equals Ai'(a_1)^2 (step 5)."""
     from scipy.integrate import quad  # lazy: a job that integrates nothing skips its import
 
-    val, _ = quad(lambda z: ai(z) ** power, AI_ZERO, np.inf, epsabs=1e-15, epsrel=1e-13, limit=200)
+    val, _ = quad(lambda z: ai(z) ** power, airy_landmarks().zero, np.inf, epsabs=1e-15, epsrel=1e-13, limit=200)
     return float(val)
 
 
@@ -97,12 +118,13 @@ def edge(fraction: float, side: str) -> float:
     the crest; the rear at fraction 0 is a_1 / 2^(1/3), the front never reaches 0 (step 3)."""
     from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
 
+    a = airy_landmarks()
     if side == "rear" and fraction == 0.0:
-        return AI_ZERO / SCALE
+        return a.zero / SCALE
     if not 0.0 < fraction < 1.0:
         raise ValueError(f"an edge of Ai^2 is read at a fraction in (0, 1), got {fraction!r} for the {side}")
-    level = np.sqrt(fraction) * AI_AT_CREST
-    lo, hi = (AI_PRIME_ZERO, 20.0) if side == "front" else (AI_ZERO, AI_PRIME_ZERO)
+    level = np.sqrt(fraction) * a.at_crest
+    lo, hi = (a.prime_zero, 20.0) if side == "front" else (a.zero, a.prime_zero)
     return float(brentq(lambda z: ai(z) - level, lo, hi, xtol=1e-14)) / SCALE
 
 
@@ -111,7 +133,7 @@ def edge(fraction: float, side: str) -> float:
 
 def crest_coefficient(energy: float) -> float:
     """The crest velocity c (omega t)^(-1/6): c = A Ai(a_1')^2."""
-    return amplitude(energy) * AI_AT_CREST**2
+    return amplitude(energy) * airy_landmarks().at_crest ** 2
 
 
 def amplitude_coefficient(energy: float) -> float:
@@ -142,7 +164,7 @@ def width_coefficient(energy: float, front_fraction: float) -> float:
 
 def momentum_coefficient(energy: float) -> float:
     """K_f = int V dx = (A / 2^(1/3)) int Ai^2 dz (omega t)^(1/6), int Ai^2 = Ai'(a_1)^2."""
-    return amplitude(energy) * AI_PRIME_AT_REAR**2 / SCALE
+    return amplitude(energy) * airy_landmarks().prime_at_rear ** 2 / SCALE
 
 
 def rebound_coefficient(energy: float) -> float:
@@ -160,7 +182,8 @@ def posterior_half() -> float:
     what "half the wavelength" of Sec. VII means for Ai^2, whose front has no end.  A pulse of
     fixed shape would give a count c N^(1/3) with this c; the chord law (theory.flyoff) is the
     count instead, and has no constant coefficient."""
-    return (AI_PRIME_ZERO - AI_ZERO) / SCALE
+    a = airy_landmarks()
+    return (a.prime_zero - a.zero) / SCALE
 
 
 def energy_share(energy: float) -> float:
@@ -215,7 +238,7 @@ def energy_from_rebounds(rebound_velocities) -> float:
     """eps = (1 - sum v_n^2 - c_inf^2 zeta(5/3, M+1)) / 2 over the M velocities given, with
     c_inf^2 = kappa eps solved with it: eps = (1 - sum v_n^2) / (2 + kappa zeta(5/3, M+1)) (step 6)."""
     v = np.asarray(rebound_velocities, float)
-    return float((1.0 - np.sum(v**2)) / (2.0 + _tail_factor() * zeta(5.0 / 3.0, v.size + 1)))
+    return float((1.0 - np.sum(v**2)) / (2.0 + _tail_factor() * _special().zeta(5.0 / 3.0, v.size + 1)))
 
 
 @cache
@@ -258,7 +281,7 @@ def profile_deviation(n, v, t: float, energy: float, front_fraction: float = 0.0
     n, v = np.asarray(n, float), np.asarray(v, float)
     scale = float(t) ** WIDTH_EXPONENT
     rear, front = edge(0.0, "rear") * scale, edge(front_fraction, "front") * scale
-    guess = n[int(np.argmax(v))] - t - AI_PRIME_ZERO / SCALE * scale
+    guess = n[int(np.argmax(v))] - t - airy_landmarks().prime_zero / SCALE * scale
 
     def inside(delta):
         y = n - t - delta
