@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .canvas import DPI, plt
+from .canvas import plt, save
 from .limits import COVERAGE
 
 
@@ -48,12 +48,28 @@ def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
     n = len(rows)
     fig, ax = plt.subplots(figsize=(9, 0.28 * n + 1.6))
     ypos = np.arange(n)[::-1]
+
+    # One artist per kind of mark, every row at once: the same picture as a row at a time, drawn
+    # in a fraction of its time.
+    def column(key, which=rows):
+        return np.array([row[key] for row in which], float)
+
+    tol = column("tolerance")
+    ax.barh(ypos, 2.0 * tol, left=-tol, height=0.8, color="0.85", lw=0)
+    ax.errorbar(column("lammps"), ypos, xerr=column("lammps_bar"), fmt="o", color="C0", ms=4, capsize=2)
+    ax.plot(column("theory"), ypos - 0.15, "D", color="C5", ms=3.5, ls="")
+    with_sim = [i for i, row in enumerate(rows) if "similarity" in row]
+    if with_sim:
+        sim_rows = [rows[i] for i in with_sim]
+        ax.errorbar(
+            column("similarity", sim_rows),
+            ypos[with_sim] + 0.2,
+            xerr=column("similarity_bar", sim_rows),
+            fmt="*",
+            color="C2",
+            ms=6,
+        )
     for y, row in zip(ypos, rows):
-        ax.fill_betweenx([y - 0.4, y + 0.4], -row["tolerance"], row["tolerance"], color="0.85", lw=0)
-        ax.errorbar(row["lammps"], y, xerr=row["lammps_bar"], fmt="o", color="C0", ms=4, capsize=2)
-        ax.plot(row["theory"], y - 0.15, "D", color="C5", ms=3.5)
-        if "similarity" in row:
-            ax.errorbar(row["similarity"], y + 0.2, xerr=row["similarity_bar"], fmt="*", color="C2", ms=6)
         ok = row["verdict"] == "pass"
         ax.text(
             1.01,
@@ -82,10 +98,14 @@ def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
         plt.Line2D([], [], marker="*", color="C2", ls="", ms=8, label="similarity pulse, 3 sigma"),
     ]
     ax.legend(handles=handles, fontsize=7, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=4, frameon=False)
-    fig.suptitle("Verdicts at a glance: every claim against its printed value", fontsize=10)
-    fig.tight_layout()
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
     claims = [row["claim"] for row in rows]
-    fig.savefig(path, dpi=DPI, metadata={"Description": "rows: " + ",".join(claims)})
-    plt.close(fig)
+    # Laid out around the claims' names (a user's scenes name them), pass or FAIL on the right and
+    # the legend above the axes.
+    save(
+        fig,
+        path,
+        "Verdicts at a glance: every claim against its printed value",
+        metadata={"Description": "rows: " + ",".join(claims)},
+        measured=True,
+    )
     return claims

@@ -13,7 +13,7 @@ from theory.profile import initial_pulse
 from theory.registry import registrar
 
 from . import pulse_reading as reading
-from .canvas import DPI, plt
+from .canvas import plt, save
 from .figures import WINDOW_FIGURES, limit_figure
 from .limits import COVERAGE
 from .steps import COARSE, FINE
@@ -23,13 +23,6 @@ from .store import records_of
 #: registered where it is defined with ``@scene_figure``: (runs, path[, energy]) -> None.
 FIGURE_FUNCTIONS: dict = {}
 scene_figure = registrar(FIGURE_FUNCTIONS)
-
-
-def _save(fig, path: Path, title: str):
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
 
 
 def _short_chain_figure(run: dict, path: Path, which: str, number: int, label: str, max_points: int = 60) -> None:
@@ -47,7 +40,7 @@ def _short_chain_figure(run: dict, path: Path, which: str, number: int, label: s
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(label)
     ax.legend(title="particle", fontsize=8)
-    _save(fig, path, f"Fig. {number}: {n}-particle chain (lines theory.exact, points LAMMPS)")
+    save(fig, path, f"Fig. {number}: {n}-particle chain (lines theory.exact, points LAMMPS)")
 
 
 @scene_figure
@@ -77,7 +70,7 @@ def fig4_tenth_particle(runs: dict, path: Path) -> None:
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$u_{10}\,\omega/v_0$")
     ax.legend(fontsize=6, ncol=2)
-    _save(fig, path, "Fig. 4: the 10th particle (lines theory, points LAMMPS)")
+    save(fig, path, "Fig. 4: the 10th particle (lines theory, points LAMMPS)")
 
 
 @scene_figure
@@ -106,7 +99,7 @@ def fig5_coefficients(runs: dict, path: Path) -> None:
     bx.set_xlabel("particle i  (x: Table III as printed)")
     bx.set_ylabel(r"$b_{ij}$ (7 particles)")
     bx.legend(fontsize=6, ncol=2)
-    _save(fig, path, "Fig. 5: the coefficients b_ij (10 particles); Table III (7 particles)")
+    save(fig, path, "Fig. 5: the coefficients b_ij (10 particles); Table III (7 particles)")
 
 
 @scene_figure
@@ -123,7 +116,7 @@ def fig6_profile(runs: dict, path: Path) -> None:
     ax.set_xlabel("x (particle)")
     ax.set_ylabel(r"$\dot u/v_0$")
     ax.legend(fontsize=8)
-    _save(fig, path, "Fig. 6: continuous profile (lines) against the 7-chain (LAMMPS)")
+    save(fig, path, "Fig. 6: continuous profile (lines) against the 7-chain (LAMMPS)")
 
 
 def _one(runs: dict) -> dict:
@@ -141,7 +134,7 @@ def fig7_forward_energy(runs: dict, path: Path) -> None:
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$E_{forward}/E_0$")
     ax.legend()
-    _save(fig, path, f"Fig. 7: forward kinetic energy, N = {run['attrs']['scene']['n']}")
+    save(fig, path, f"Fig. 7: forward kinetic energy, N = {run['attrs']['scene']['n']}")
 
 
 @scene_figure
@@ -178,7 +171,7 @@ def fig8_collapse(runs: dict, path: Path, energy: dict | None = None) -> None:
     ax.set_xlabel(r"$y = (n - x_{max} - \omega t)/\lambda(t) + x_{max} + \omega t^*$")
     ax.set_ylabel(r"$\dot u / a(t)$")
     ax.legend(fontsize=7)
-    _save(fig, path, "Fig. 8: scaled profiles against g (Eq. 27) and the similarity pulse")
+    save(fig, path, "Fig. 8: scaled profiles against g (Eq. 27) and the similarity pulse")
 
 
 @scene_figure
@@ -205,7 +198,7 @@ def fig9_front_rear(runs: dict, path: Path) -> None:
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$n - x_{max} - \omega t$")
     ax.legend(fontsize=7)
-    _save(fig, path, "Fig. 9: front and rear of the pulse (Eq. 34)")
+    save(fig, path, "Fig. 9: front and rear of the pulse (Eq. 34)")
 
 
 @scene_figure
@@ -219,7 +212,7 @@ def fig10_momentum(runs: dict, path: Path) -> None:
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$K_f/(m v_0)$")
     ax.legend()
-    _save(fig, path, "Fig. 10: forward momentum")
+    save(fig, path, "Fig. 10: forward momentum")
 
 
 @scene_figure
@@ -240,7 +233,7 @@ def fig11_rebound(runs: dict, path: Path) -> None:
     axes[1].axhline(1, color="k", lw=0.5)
     axes[1].set_xlabel("n")
     axes[1].set_ylabel(r"$\eta(n)/v(n)$")
-    _save(fig, path, "Fig. 11: rebound velocities and their ratio to Eq. 40")
+    save(fig, path, "Fig. 11: rebound velocities and their ratio to Eq. 40")
 
 
 @scene_figure
@@ -273,7 +266,7 @@ def fig12_flyoff(runs: dict, path: Path, energy: dict) -> None:
     ax.set_xlabel(r"$(n - N)/\lambda(N) + x_{max} + \omega t^*$")
     ax.set_ylabel(r"$v(n)\,N^{1/6}/v_0$")
     ax.legend(fontsize=7)
-    _save(fig, path, "Fig. 12: fly-off velocities (points LAMMPS; black Eq. 41; thin lines the chord law)")
+    save(fig, path, "Fig. 12: fly-off velocities (points LAMMPS; black Eq. 41; thin lines the chord law)")
 
 
 #: One function per figure, named after its file (a scene kind's figures, pipeline.scenes.SCENE_KINDS).
@@ -349,7 +342,7 @@ def window_figures(result: dict, outdir: Path) -> None:
     axes[1, 1].set_xlabel("chain length N")
     for ax in axes.ravel():
         ax.legend(fontsize=7)
-    _save(fig, outdir / WINDOW_FIGURES[0], "Long-time laws from the moving window (Eqs. 33, 39, 40, 41)")
+    save(fig, outdir / WINDOW_FIGURES[0], "Long-time laws from the moving window (Eqs. 33, 39, 40, 41)")
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for law in result["laws"]:
         loc = law.get("local_exponents")
@@ -368,7 +361,7 @@ def window_figures(result: dict, outdir: Path) -> None:
     ax.set_xlabel("omega t (pulse) or n (rebound), centre of a one-decade fit")
     ax.set_ylabel("local exponent - theory")
     ax.legend(fontsize=7)
-    _save(fig, outdir / WINDOW_FIGURES[1], "Approach of the local exponents to -1/6, 1/3, 1/6, -5/6")
+    save(fig, outdir / WINDOW_FIGURES[1], "Approach of the local exponents to -1/6, 1/3, 1/6, -5/6")
     similarity_convergence(result.get("profile_convergence") or {}, outdir / WINDOW_FIGURES[2])
 
 
@@ -389,7 +382,7 @@ def similarity_convergence(conv: dict, path: Path) -> None:
         ax.text(0.5, 0.5, "no pulse samples", ha="center", transform=ax.transAxes)
     ax.set_xlabel("omega t")
     ax.set_ylabel("max |v - V| over the pulse / crest")
-    _save(fig, path, "The profile converges to the similarity pulse A t^(-1/6) Ai^2")
+    save(fig, path, "The profile converges to the similarity pulse A t^(-1/6) Ai^2")
 
 
 def compensated_figure(law: dict, path: Path) -> None:
@@ -470,7 +463,7 @@ def compensated_figure(law: dict, path: Path) -> None:
     what = "local exponent" if law["quantity"] == "exponent" else f"y / {law['variable']}^({law['power']:.4g})"
     ax.set_ylabel(what)
     ax.legend(fontsize=7)
-    _save(fig, path, f"{law['claim']}: {what} along the range")
+    save(fig, path, f"{law['claim']}: {what} along the range")
 
 
 def _chord_overlay(ax, law: dict, verdict: str) -> list[float]:

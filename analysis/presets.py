@@ -185,7 +185,7 @@ def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
 
 def plot_pareto(result: dict, path: Path) -> None:
     """Error against cost, one panel per group, plain Verlet and Richardson (labels: presets)."""
-    from .canvas import DPI, plt  # lazy: the tables need no matplotlib
+    from .canvas import plt, save  # lazy: the tables need no matplotlib
 
     groups = [g for g in GROUPS if any(r["group"] == g for r in result["errors"])]
     fig, axes = plt.subplots(1, max(1, len(groups)), figsize=(4 * max(1, len(groups)), 3.8), squeeze=False)
@@ -204,7 +204,4 @@ def plot_pareto(result: dict, path: Path) -> None:
         ax.set_xlabel("atom-steps (dt and 2 dt runs)")
         ax.legend(fontsize=7)
     axes[0][0].set_ylabel("largest relative error of the group")
-    fig.suptitle("Verdicts' numbers against cost, per preset (make tradeoff)", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
+    save(fig, path, "Verdicts' numbers against cost, per preset (make tradeoff)", top=0.7)  # and each panel's title

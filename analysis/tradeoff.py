@@ -99,7 +99,7 @@ def cost_at_accuracy(records: list[dict], case: str, method: str, target: float)
 
 
 def plot_tradeoff(records: list[dict], path: Path) -> None:
-    from .canvas import DPI, plt  # lazy: the tables need no matplotlib
+    from .canvas import plt, save  # lazy: the tables need no matplotlib
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for (case, method), marker in zip(sorted({(r["scene"], r["method"]) for r in records}), "osd^vx"):
@@ -115,9 +115,7 @@ def plot_tradeoff(records: list[dict], path: Path) -> None:
     ax.set_ylabel("max error against theory.exact (v0)")
     ax.set_title("Speed against accuracy (labels: omega*dt)", fontsize=10)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
+    save(fig, path, top=0.35)
 
 
 def build_tradeoff(

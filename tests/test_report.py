@@ -2,6 +2,7 @@
 the registries of figures and observables, and the glance figure from synthetic records."""
 
 import jinja2
+import pytest
 
 from analysis import report
 from analysis.observables import OBSERVABLES
@@ -114,3 +115,28 @@ def test_report_md_and_the_html_page_render_one_model(tmp_path, monkeypatch):
     section = report.README.read_text().split("## What a verdict means", 1)[1].split("\n## ", 1)[0]
     assert report.intro().startswith("`pass`:") and report.intro() in " ".join(section.split())
     assert report.intro() in md and report._rst(report.intro()) in rst
+
+
+def test_a_figure_is_laid_out_by_fixed_margins_unless_a_label_overflows_them(tmp_path):
+    """canvas.save lays a figure out by MARGINS without measuring it; a label the margins cannot
+    hold (a long tick label here) is caught from the draw that saved the figure, and the figure
+    is laid out around its texts instead, so nothing is cut at an edge."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from analysis.canvas import MARGINS, _overflows, plt, save
+
+    def fits(fig):  # drawn again on a canvas of its own: save closed it
+        FigureCanvasAgg(fig).draw()
+        return not _overflows(fig)
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot([1.0, 2.0], [1e-3, 2e-3])
+    ax.set_xlabel("omega t")
+    ax.set_ylabel("y / omega t^(-0.1667)")
+    save(fig, tmp_path / "short.png", "a title")
+    assert fig.subplotpars.left == pytest.approx(MARGINS["left"] / 6.4) and fits(fig)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.set_yticks([1.0, 2.0], ["a tick label far too long for any fixed margin", "b"])
+    save(fig, tmp_path / "long.png", "a title")
+    assert fig.subplotpars.left > 2 * MARGINS["left"] / 6.4 and fits(fig)
+    assert (tmp_path / "long.png").stat().st_size > 1000

@@ -367,7 +367,7 @@ NEW_KIND = {
     '    """Particle 1\'s final velocity, read again."""\n    return float(settled_velocities(runs[10])[0])\n',
     "analysis/plot.py": "\n\n@scene_figure\ndef dummy_rebound(runs, path: Path) -> None:\n"
     '    """Particle 1\'s velocity against time."""\n    fig, ax = plt.subplots()\n'
-    '    ax.plot(runs[10]["time"], runs[10]["velocity"][:, 0])\n    _save(fig, path, "dummy")\n',
+    '    ax.plot(runs[10]["time"], runs[10]["velocity"][:, 0])\n    save(fig, path, "dummy")\n',
 }
 
 
