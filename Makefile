@@ -4,6 +4,10 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= $(shell nproc)
+# Python keeps the project's compiled modules (__pycache__/, which git ignores) also where the
+# environment asks it not to (PYTHONDONTWRITEBYTECODE, set on some machines and images): else
+# every job of a run, and every Snakemake, compiles the modules it imports again.
+export PYTHONDONTWRITEBYTECODE :=
 
 .PHONY: run run-long test test-fast lint venv clean report tradeoff test-slurm test-browser unlock-stale
 

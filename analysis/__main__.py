@@ -4,12 +4,12 @@ python -m analysis store OUT.h5 DIR...       dumps + logs -> OUT.h5, a group per
 python -m analysis compare SCENES_JSON [--expect JSON] [--exact CHAINS.json]   every scene's verdicts
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
-python -m analysis verdict-figures LAWS_JSON OUTDIR VERDICTS_JSON GLANCE.png
+python -m analysis verdict-figures LAWS_JSON OUTDIR VERDICTS_JSON GLANCE.png [--window ASYMPTOTICS_JSON]
 python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE...
 python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RECORDS.h5...
 python -m analysis tradeoff-verdicts OUT_JSON OUT_PNG --runs PRESET=WORKDIR... --presets JSON --default P
 python -m analysis window RUNS_JSON OUT.h5...    moving-window runs (pipeline.runs.window_run), one file each
-python -m analysis asymptotics OUT_JSON OUTDIR WINDOW.h5... [--energy E.json] [--expect JSON]
+python -m analysis asymptotics OUT_JSON WINDOW.h5... [--energy E.json] [--expect JSON]
 
 ``window`` runs the simulator (lammps_inputs.window) but lives here: it hands the simulator
 analysis's pulse reading (analysis.window_sampler) and writes analysis's HDF5 record, and the
@@ -59,6 +59,7 @@ def parser() -> argparse.ArgumentParser:
     vf.add_argument("outdir", type=Path, help="where the compensated figures go")
     vf.add_argument("verdicts", type=Path)
     vf.add_argument("glance", type=Path, help="the verdicts at a glance, one row per claim")
+    vf.add_argument("--window", type=Path, help="asymptotics.json of the moving window: its figures, beside it")
     r = sub.add_parser("report", help="report.md, the HTML report's front page and figure captions")
     r.add_argument("verdicts", type=Path)
     r.add_argument("out_md", type=Path)
@@ -87,9 +88,8 @@ def parser() -> argparse.ArgumentParser:
     w = sub.add_parser("window", help="moving-window runs, each into its HDF5 record")
     w.add_argument("runs", type=json.loads, help="JSON list of pipeline.runs.window_run, one per output file")
     w.add_argument("out", type=Path, nargs="+")
-    y = sub.add_parser("asymptotics", help="long-time fits, verdicts and figures from window runs")
+    y = sub.add_parser("asymptotics", help="long-time series and fits from window runs")
     y.add_argument("out_json", type=Path)
-    y.add_argument("outdir", type=Path)
     y.add_argument("runs", type=Path, nargs="+")
     y.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the profile's convergence")
     y.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
@@ -185,13 +185,16 @@ def cmd_verdicts(a) -> None:
 
 
 def cmd_verdict_figures(a) -> None:
-    """The compensated figure of every law and the verdicts at a glance, the figure that opens the
-    report (rule verdict_figures: one job, matplotlib loaded once)."""
+    """The compensated figure of every law, the verdicts at a glance, the figure that opens the
+    report, and the window's figures from its series (rule verdict_figures: one job, matplotlib
+    loaded once)."""
     from .glance import verdicts_at_a_glance
-    from .plot import limit_figures
+    from .plot import limit_figures, window_figures
 
     limit_figures(json.loads(a.laws.read_text()), a.outdir)
     verdicts_at_a_glance(json.loads(a.verdicts.read_text()), a.glance)
+    if a.window is not None:
+        window_figures(json.loads(a.window.read_text()), a.window.parent)
 
 
 def cmd_report(a) -> None:
@@ -280,17 +283,16 @@ def cmd_window(a) -> None:
 
 
 def cmd_asymptotics(a) -> None:
-    """The laws' series, free fits and window figures from the window runs (rule asymptotics)."""
+    """The laws' series and free fits from the window runs (rule asymptotics; its figures are
+    drawn from them by the verdict_figures job)."""
     from .asymptotics import analyse, read_runs
     from .files import write_json
     from .identity import KEY, inputs_hash
-    from .plot import window_figures
 
     energy = json.loads(a.energy.read_text()) if a.energy else None
     result = analyse(*read_runs(a.runs, a.expect), energy)
     if a.expect is not None:
         result[KEY] = inputs_hash(a.expect)
-    window_figures(result, a.outdir)
     write_json(a.out_json, result)
 
 

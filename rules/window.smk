@@ -1,6 +1,6 @@
 # Long times with the moving window (lammps_inputs/window.py): one job for the pulse and one for
 # every fly-off chain, at each spacing,
-# then the fits, verdicts and figures of the long-time laws.
+# then the series and fits of the long-time laws (their figures: rule verdict_figures).
 
 rule window_horizon:
     output:
@@ -46,7 +46,6 @@ rule asymptotics:
         energy="results/similarity/energy.json",
     output:
         json="results/window/asymptotics.json",
-        figures=[report(f"results/window/{f}", category="window") for f in WINDOW_FIGURES],
     params:
         expect=lambda wc: json.dumps(expected_windows(config)),
     log:
@@ -58,5 +57,5 @@ rule asymptotics:
         mem_mb=2000,
         cpus_per_task=1,
     shell:
-        "python -m analysis asymptotics {output.json:q} results/window {input.runs:q}"
+        "python -m analysis asymptotics {output.json:q} {input.runs:q}"
         " --energy {input.energy:q} --expect {params.expect:q} > {log:q} 2>&1"
