@@ -1,6 +1,6 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
-python -m analysis store OUT.h5 DIR...       dumps + logs -> OUT.h5, a group per run
+python -m analysis store OUT.h5... --runs DIR...   dumps + logs -> the OUT.h5 above each DIR, a group per run
 python -m analysis compare SCENES_JSON [--expect JSON] [--exact CHAINS.json]   every scene's verdicts
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
@@ -31,9 +31,9 @@ def parser() -> argparse.ArgumentParser:
     """The sub-commands, one per Snakemake rule."""
     p = argparse.ArgumentParser(prog="python -m analysis")
     sub = p.add_subparsers(dest="cmd", required=True)
-    s = sub.add_parser("store", help="the run directories' dumps into one records file")
-    s.add_argument("out", type=Path, help="the records file (analysis.store), inside the run directories' parent")
-    s.add_argument("rundirs", type=Path, nargs="+")
+    s = sub.add_parser("store", help="the run directories' dumps into records files")
+    s.add_argument("out", type=Path, nargs="+", help="records files (analysis.store), each run's in a parent of it")
+    s.add_argument("--runs", type=Path, nargs="+", required=True, dest="rundirs", help="the run directories")
     c = sub.add_parser("compare", help="the verdicts of every scene, one file each")
     c.add_argument(
         "scenes",
@@ -96,20 +96,30 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def _records_file_of(rundir: Path, outs: list[Path]) -> Path:
+    """The one records file whose directory holds ``rundir``."""
+    found = [o for o in outs if rundir.resolve().is_relative_to(o.parent.resolve())]
+    if len(found) != 1:
+        raise SystemExit(f"python -m analysis store: run directory {rundir} lies under {len(found)} of {outs}")
+    return found[0]
+
+
 def cmd_store(a) -> None:
-    """The run directories' dumps and logs into one records file, a group per run named after its
-    directory (the store step of rules simulate and tradeoff_simulate).  A dump or log that is cut
-    or damaged fails the job, naming it, and nothing is written: the next run repeats the job."""
+    """The run directories' dumps and logs into records files, each run into the one whose
+    directory holds it, a group per run named after its directory below that one (the store step
+    of rules simulate and tradeoff_simulate).  A dump or log that is cut or damaged fails the job,
+    naming it, and no file is written: the next run repeats the job."""
     from .binary_dump import BinaryDumpError
     from .conversion import IncompleteRunError, run_record
     from .store import RejectedRunError, write_run_records
 
-    runs, rejected = {}, []
+    files, rejected = {out: {} for out in a.out}, []
     for d in a.rundirs:
+        out = _records_file_of(d, a.out)
         meta = json.loads((d / "scene.json").read_text())
         dump = next(p for p in (d / "chain.bin", d / "chain.dump") if p.exists())
         try:
-            runs["_".join(d.resolve().relative_to(a.out.parent.resolve()).parts)] = run_record(
+            files[out]["_".join(d.resolve().relative_to(out.parent.resolve()).parts)] = run_record(
                 dump,
                 d / "lammps.log",
                 d / "chain.in",
@@ -124,7 +134,8 @@ def cmd_store(a) -> None:
             rejected.append(f"{e}; removed {dump} and its log, so that the next run simulates it again")
     if rejected:
         raise RejectedRunError("\n".join(rejected))
-    write_run_records(a.out, runs)
+    for out, runs in files.items():
+        write_run_records(out, runs)
 
 
 def cmd_compare(a) -> None:

@@ -61,7 +61,9 @@ def workflow(configfile: Path) -> None:
         loop, steps = lammps[scene]
         loop_total += loop
         dirs = sorted(str(p.parent) for p in res.glob(f"{scene}/n*/dt/lammps.log"))
-        store = _timed([str(BIN / "python"), "-m", "analysis", "store", str(res / scene / "rerun_dt.h5"), *dirs])
+        store = _timed(
+            [str(BIN / "python"), "-m", "analysis", "store", str(res / scene / "rerun_dt.h5"), "--runs", *dirs]
+        )
         print(
             f"{scene:14s} {loop:9.2f} {steps:11.3g} {loop / steps * 1e9:10.1f} {store:8.2f} "
             f"{frames[scene] / store:14.3g}"

@@ -14,14 +14,14 @@ def lammps_launcher(wildcards, resources):
 
 # Every LAMMPS job (scenes and tradeoff alike): write each run's input and run them all in one
 # LAMMPS process (lammps_inputs.simulate; its own input and log at params.main), then store the
-# dumps in one records file (analysis store), which reads every dump in full and refuses a cut
+# dumps in its records files (analysis store), which reads every dump in full and refuses a cut
 # one.  On failure the log's last lines go to the error Snakemake prints (LAMMPS's own message and
-# the free space where the run writes).  The records file is the job's one output: Snakemake
-# removes it with a failed job, and the next run repeats the job whole; the run directories are
+# the free space where the run writes).  The records files are the job's only outputs: Snakemake
+# removes them with a failed job, and the next run repeats the job whole; the run directories are
 # its by-products, rewritten by every run.
 SIMULATE_SHELL = (
     "{{ python -m lammps_inputs.simulate {params.runs:q} --main {params.main:q} -- {params.lmp:q}"
-    " && python -m analysis store {output:q} {params.dirs:q}; }} > {log:q} 2>&1"
+    " && python -m analysis store {output:q} --runs {params.dirs:q}; }} > {log:q} 2>&1"
     " || {{ tail -n 25 {log:q} >&2; exit 1; }}"
 )
 
@@ -56,7 +56,7 @@ def tradeoff_dirs(case):
 
 
 def tradeoff_run_list(case):
-    """The runs of one tradeoff_simulate job: the case at every step of the sweep."""
+    """The runs of a tradeoff case: the case at every step of the sweep."""
     odts = config["tradeoff"]["omega_dts"]
     return [{"dir": d, "meta": tradeoff_run(config, case, float(odt))} for odt, d in zip(odts, tradeoff_dirs(case))]
 

@@ -1,24 +1,27 @@
-# Speed against accuracy: every tradeoff case at every step of the sweep, one job per case
-# (make tradeoff).
+# Speed against accuracy: every tradeoff case at every step of the sweep in one job, one LAMMPS
+# process, a records file per case (make tradeoff).  The cases are one measurement, which the
+# tradeoff job reads whole: a fault costs the tradeoff's runs, and nothing else.
 
-rule tradeoff_simulate:
-    output:
-        "results/tradeoff/{case}/records.h5",
-    params:
-        runs=lambda wc: json.dumps(tradeoff_run_list(wc.case), sort_keys=True),
-        dirs=lambda wc: tradeoff_dirs(wc.case),
-        main=lambda wc: f"results/tradeoff/logs/lammps_{wc.case}",
-        lmp=lammps_launcher,
-    log:
-        "results/tradeoff/logs/simulate_{case}.txt",
-    benchmark:
-        "results/tradeoff/bench/simulate_{case}.tsv"
-    resources:
-        runtime=30,
-        mem_mb=2000,
-        cpus_per_task=1,
-    shell:
-        SIMULATE_SHELL
+if TR_CASES:
+
+    rule tradeoff_simulate:
+        output:
+            [tradeoff_records(c) for c in TR_CASES],
+        params:
+            runs=json.dumps([run for c in TR_CASES for run in tradeoff_run_list(c)], sort_keys=True),
+            dirs=[d for c in TR_CASES for d in tradeoff_dirs(c)],
+            main="results/tradeoff/logs/lammps_tradeoff",
+            lmp=lammps_launcher,
+        log:
+            "results/tradeoff/logs/simulate.txt",
+        benchmark:
+            "results/tradeoff/bench/simulate.tsv"
+        resources:
+            runtime=30,
+            mem_mb=2000,
+            cpus_per_task=1,
+        shell:
+            SIMULATE_SHELL
 
 
 rule tradeoff:

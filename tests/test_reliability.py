@@ -82,7 +82,7 @@ def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
     from analysis.__main__ import run as analysis_cli
 
     out = tmp_path / "records_dt.h5"
-    assert analysis_cli(["store", str(out), str(run)]) == 1
+    assert analysis_cli(["store", str(out), "--runs", str(run)]) == 1
     assert not out.exists() and not dump.exists() and not (run / "lammps.log").exists()
 
 

@@ -98,3 +98,26 @@ def test_a_record_of_other_runs_is_refused_naming_what_it_holds(tmp_path):
         read_runs(path, {"n2_2dt": "a" * 64})
     with pytest.raises(CorruptRecordError, match="made from other inputs"):
         read_runs(path, {"n2_dt": "b" * 64})
+
+
+@pytest.mark.lammps
+def test_one_store_step_writes_each_run_into_the_records_file_above_it(tmp_path, ten_scene):
+    """The store step of a job that runs two cases (rule tradeoff_simulate): each run directory
+    goes into the one records file whose directory holds it, named after its directory below it;
+    a run directory under none of them is refused before anything is written."""
+    import shutil
+
+    from analysis.__main__ import run as analysis_cli
+
+    first = run_chain(tmp_path / "a/dt0.01", ten_scene)
+    second = tmp_path / "b/dt0.01"
+    shutil.copytree(first, second)
+    outs = [tmp_path / "a/records.h5", tmp_path / "b/records.h5"]
+    stray = run_chain(tmp_path / "c/dt0.01", ten_scene)
+    with pytest.raises(SystemExit, match="lies under 0 of"):
+        analysis_cli(["store", *map(str, outs), "--runs", str(first), str(stray)])
+    assert not any(out.exists() for out in outs)
+    assert analysis_cli(["store", *map(str, outs), "--runs", str(second), str(first)]) == 0
+    a, b = (read_runs(out) for out in outs)
+    assert list(a) == list(b) == ["dt0.01"]
+    assert np.array_equal(a["dt0.01"]["velocity"], b["dt0.01"]["velocity"])
