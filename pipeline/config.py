@@ -602,12 +602,15 @@ _THEORY_CHECK_SOURCES += ("config.schema.yaml", "requirements.lock")
 
 
 def theory_check_key(config: dict) -> str:
-    """sha256 of a completed config and of every file its theory checks depend on, with Python's
-    version: the same key, the same outcome of the checks that solve exact chains and build g(x)."""
+    """sha256 of a completed config and of every file its theory checks depend on, with the
+    versions of Python, numpy and scipy as installed: the same key, the same outcome of the checks
+    that solve exact chains and build g(x)."""
     import hashlib
 
+    from importlib.metadata import version
+
     digest = hashlib.sha256(json.dumps(config, sort_keys=True, default=repr).encode())
-    digest.update(sys.version.encode())
+    digest.update(f"{sys.version} numpy {version('numpy')} scipy {version('scipy')}".encode())
     for pattern in _THEORY_CHECK_SOURCES:
         for path in sorted(ROOT.glob(pattern)):
             digest.update(str(path.relative_to(ROOT)).encode() + b"\0" + path.read_bytes() + b"\0")
