@@ -606,7 +606,6 @@ def theory_check_key(config: dict) -> str:
     versions of Python, numpy and scipy as installed: the same key, the same outcome of the checks
     that solve exact chains and build g(x)."""
     import hashlib
-
     from importlib.metadata import version
 
     digest = hashlib.sha256(json.dumps(config, sort_keys=True, default=repr).encode())
