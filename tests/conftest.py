@@ -233,8 +233,19 @@ def refused(config, *fragments, key: str | None = None) -> str:
 
 
 def pytest_collection_modifyitems(config, items):
-    """The longest tests first: those that run Snakemake, then those that run LAMMPS, then the
-    rest, each in file order.  pytest-xdist hands tests out in this order, so the short ones fill
-    the end of the run and neither worker is left waiting for the other's last long test."""
-    rank = {"workflow": 0, "lammps": 1}
-    items.sort(key=lambda item: min((rank[m.name] for m in item.iter_markers() if m.name in rank), default=2))
+    """The longest tests first: one that reads the tiny workflow (its worker builds it), those
+    that run LAMMPS or Snakemake without it (the other worker's work while the build runs), the
+    others that read it, then the rest, each in file order.  pytest-xdist hands tests out in this
+    order, so the short ones fill the end of the run and neither worker is left waiting for the
+    other's last long test, or for the build."""
+
+    def rank(item):
+        names = {m.name for m in item.iter_markers()}
+        if {"tiny_workflow", "work"} & set(item.fixturenames):  # work: a README command's copy of it
+            return 2
+        return 1 if names & {"workflow", "lammps"} else 3
+
+    items.sort(key=rank)
+    first = next((i for i, item in enumerate(items) if rank(item) == 2), None)
+    if first is not None:
+        items.insert(0, items.pop(first))
