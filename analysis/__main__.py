@@ -134,6 +134,8 @@ def cmd_store(a) -> None:
             rejected.append(f"{e}; removed {dump} and its log, so that the next run simulates it again")
     if rejected:
         raise RejectedRunError("\n".join(rejected))
+    if empty := [str(out) for out, runs in files.items() if not runs]:
+        raise SystemExit(f"python -m analysis store: no run directory lies under {', '.join(empty)}")
     for out, runs in files.items():
         write_run_records(out, runs)
 

@@ -2,10 +2,10 @@
 at the resolution it is saved at, and laid out by fixed margins (``save``).
 
 Fixed margins, in inches, leave room for the tick labels, the axis labels and the title without
-measuring them: ``tight_layout`` measures every text by drawing the figure once before the file is
-drawn, which costs a figure about a third of its time.  The figures' labels are short (numbers, a
-variable, a unit) and the margins fit them; a figure whose labels a config names (the glance's
-claims, of scenes a user names) is laid out around its texts as drawn.
+measuring them: ``tight_layout`` measures every text by drawing the figure once more before the
+file is drawn.  The figures' labels are short (numbers, a variable, a unit) and the margins fit
+them; what overflows them all the same, and a figure whose labels a config names (the glance's
+claims, of scenes a user names), is laid out around its texts as drawn.
 """
 
 from __future__ import annotations

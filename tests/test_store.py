@@ -104,7 +104,8 @@ def test_a_record_of_other_runs_is_refused_naming_what_it_holds(tmp_path):
 def test_one_store_step_writes_each_run_into_the_records_file_above_it(tmp_path, ten_scene):
     """The store step of a job that runs two cases (rule tradeoff_simulate): each run directory
     goes into the one records file whose directory holds it, named after its directory below it;
-    a run directory under none of them is refused before anything is written."""
+    a run directory under none of them, or a records file no run goes into, is refused before
+    anything is written."""
     import shutil
 
     from analysis.__main__ import run as analysis_cli
@@ -116,6 +117,8 @@ def test_one_store_step_writes_each_run_into_the_records_file_above_it(tmp_path,
     stray = run_chain(tmp_path / "c/dt0.01", ten_scene)
     with pytest.raises(SystemExit, match="lies under 0 of"):
         analysis_cli(["store", *map(str, outs), "--runs", str(first), str(stray)])
+    with pytest.raises(SystemExit, match="no run directory lies under .*b/records.h5"):
+        analysis_cli(["store", *map(str, outs), "--runs", str(first)])
     assert not any(out.exists() for out in outs)
     assert analysis_cli(["store", *map(str, outs), "--runs", str(second), str(first)]) == 0
     a, b = (read_runs(out) for out in outs)
