@@ -106,10 +106,17 @@ def test_report_opens_with_findings_then_the_verdict_table_and_links_figures(tin
 
 
 def test_rerun_does_nothing_and_keeps_results(tiny_copy):
+    """Nothing reruns; and the theory checks' key that make run's preflight left is the one
+    Snakemake's main process computes, so that it solved nothing again: one key, the config's."""
+    from pipeline.config import THEORY_PASSES, load_config_file, theory_check_key
+    from pipeline.scenes import complete_scenes
+
     before = (tiny_copy / "results/verdicts.json").read_text()
     r = snakemake(tiny_copy, tiny_copy / "tiny.yaml")
     assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr
     assert (tiny_copy / "results/verdicts.json").read_text() == before
+    key = theory_check_key(complete_scenes(load_config_file(tiny_copy / "tiny.yaml")))
+    assert [p.name for p in (tiny_copy / THEORY_PASSES).iterdir()] == [key]
 
 
 def test_tradeoff_table_and_report_section(tiny_run):
