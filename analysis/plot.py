@@ -290,8 +290,7 @@ def draw_figures(figures, paths, energy: dict | None = None, expect: dict | None
 
 def window_figures(result: dict, outdir: Path) -> None:
     """The long-time laws (Eqs. 33, 39, 40, 41) on log axes and their local exponents."""
-    outdir = Path(outdir)
-    outdir.mkdir(parents=True, exist_ok=True)
+    outdir = Path(outdir)  # canvas.save makes it
     laws = {law["law"]: law for law in result["laws"]}
     s = {k: np.asarray(v) for k, v in result["series"].items()}
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
@@ -489,7 +488,6 @@ def _chord_overlay(ax, law: dict, verdict: str) -> list[float]:
 
 def limit_figures(laws: list[dict], outdir: Path) -> None:
     """Every law's compensated figure, named after its claim (analysis.figures.limit_figure)."""
-    outdir = Path(outdir)
-    outdir.mkdir(parents=True, exist_ok=True)
+    outdir = Path(outdir)  # canvas.save makes it
     for law in laws:
         compensated_figure(law, outdir / limit_figure(law["claim"]))
