@@ -117,6 +117,10 @@ def test_rerun_does_nothing_and_keeps_results(tiny_copy):
     assert (tiny_copy / "results/verdicts.json").read_text() == before
     key = theory_check_key(complete_scenes(load_config_file(tiny_copy / "tiny.yaml")))
     assert [p.name for p in (tiny_copy / THEORY_PASSES).iterdir()] == [key]
+    # Snakemake's main process keeps the same key itself, where no preflight left one.
+    (tiny_copy / THEORY_PASSES / key).unlink()
+    assert snakemake(tiny_copy, tiny_copy / "tiny.yaml", "-n").returncode == 0
+    assert [p.name for p in (tiny_copy / THEORY_PASSES).iterdir()] == [key]
 
 
 def test_tradeoff_table_and_report_section(tiny_run):
