@@ -4,9 +4,10 @@
 
 Reads the newest Snakemake log of WORKDIR (.snakemake/log/; a run made without -q, as make run
 is) for every job it ran (rule, inputs, outputs, benchmark file), and each job's benchmark file
-for its seconds.  Prints, per rule, the job count and the job-seconds; the critical path (the
-longest chain of jobs by their seconds, through the files one makes and another reads); and the
-fraction of the job-seconds spent in physics, counted two ways:
+for its seconds.  Prints, per rule, the job count and the job-seconds (a job's wall seconds times
+the cores it holds, its threads: what a cluster bills); the critical path (the longest chain of
+jobs by their wall seconds, through the files one makes and another reads); and the fraction of
+the job-seconds spent in physics, counted three ways:
 
 - engine time (the share the workflow's target is judged by): the wall time of every LAMMPS
   process (its start-up, set-up, runs and dumps; lammps_inputs.simulate writes it beside the
@@ -41,12 +42,13 @@ PHYSICS_RULES = ("simulate", "tradeoff_simulate", "window_horizon", "window_ends
 
 
 def parse_jobs(log: Path) -> list[dict]:
-    """Every job of a Snakemake log: {"rule", "jobid", "input", "output", "log", "benchmark"}."""
+    """Every job of a Snakemake log: {"rule", "jobid", "input", "output", "log", "benchmark", "threads"}."""
     jobs, job = [], None
     for line in log.read_text(errors="replace").splitlines():
         m = re.match(r"^(?:local)?rule (\S+):$", line)
         if m:
             job = {"rule": m.group(1), "input": [], "output": [], "log": [], "benchmark": None, "jobid": None}
+            job["threads"] = 1
             jobs.append(job)
             continue
         if job is None or not line.startswith("    "):
@@ -60,6 +62,8 @@ def parse_jobs(log: Path) -> list[dict]:
             job["benchmark"] = val.strip()
         elif key == "jobid":
             job["jobid"] = int(val)
+        elif key == "threads":
+            job["threads"] = int(val)
     return jobs
 
 
@@ -104,7 +108,7 @@ def physics_seconds(workdir: Path, jobs: list[dict]) -> dict[str, dict[str, floa
             cost = json.loads(f.attrs.get("cost", "{}"))
         window_wall += float(cost.get("wall_s", 0.0))
         window_lammps += float(cost.get("lammps_s", 0.0))
-    exact = sum(j["seconds"] for j in jobs if j["rule"] in EXACT_RULES)
+    exact = sum(j["seconds"] * j["threads"] for j in jobs if j["rule"] in EXACT_RULES)
     inside = sum(
         spent_in_log((workdir / log).read_text(errors="replace"))
         for j in jobs
@@ -112,7 +116,7 @@ def physics_seconds(workdir: Path, jobs: list[dict]) -> dict[str, dict[str, floa
         for log in j["log"]
         if (workdir / log).is_file()
     )
-    jobs_s = {r: sum(j["seconds"] for j in jobs if j["rule"] == r) for r in PHYSICS_RULES}
+    jobs_s = {r: sum(j["seconds"] * j["threads"] for j in jobs if j["rule"] == r) for r in PHYSICS_RULES}
     return {
         "engine": {
             "LAMMPS processes": processes,
@@ -137,7 +141,7 @@ def summary(workdir: Path, log: Path) -> dict:
     per_rule = defaultdict(lambda: [0, 0.0])
     for j in jobs:
         per_rule[j["rule"]][0] += 1
-        per_rule[j["rule"]][1] += j["seconds"]
+        per_rule[j["rule"]][1] += j["seconds"] * j["threads"]
     total = sum(s for _, s in per_rule.values())
     physics = physics_seconds(workdir, jobs)
     crit, path = critical_path(jobs)

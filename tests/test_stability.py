@@ -95,8 +95,17 @@ def test_the_ghost_cutoff_covers_the_longest_bond_of_a_fragmenting_chain(tmp_pat
     bond model runs, matches serial, and no bond ever grew longer than the cutoff."""
     from lammps_inputs.chain import ghost_cutoff
 
+    # At a step five times the standard (omega dt = 0.05, far inside the stability limit 2): the test
+    # is about how far the fragments drift apart, not the step's error, and LAMMPS's lepton bond
+    # style costs a fixed time per step whatever the chain's length (docs/speed.md).
     scene = _clean(
-        dict(_mpi_scene(ten_scene, "bond"), n=20, omega_t_end=200.0, frame_times=list(np.arange(10.0, 200.0, 10.0)))
+        dict(
+            _mpi_scene(ten_scene, "bond"),
+            n=20,
+            omega_t_end=200.0,
+            omega_dt=0.05,
+            frame_times=list(np.arange(10.0, 200.0, 10.0)),
+        )
     )
     serial = read_dump(dump_of(run_chain(tmp_path / "serial", scene)))
     mpi = read_dump(dump_of(run_chain(tmp_path / "mpi", scene, launcher=(str(BIN / "mpirun"), "-np", "2"))))
