@@ -27,8 +27,8 @@ from pathlib import Path
 EXPECT_HELP = "JSON {path: {group: inputs_sha256}}: the runs each input must hold (pipeline.runs)"
 
 
-#: The rules that end the graph pass their threads (analysis.forked).
-JOBS_HELP = "the processes to draw or fit on (analysis.forked; 1: this one alone)"
+#: verdict_figures passes its threads (analysis.forked).
+JOBS_HELP = "the processes to draw on (analysis.forked; 1: this one alone)"
 
 
 def _workers(text: str) -> int:
@@ -69,7 +69,6 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("--scene-verdicts", type=Path, nargs="+", required=True)
     v.add_argument("--window", type=Path, help="asymptotics.json of the moving window")
     v.add_argument("--energy", type=Path, help="the similarity pulse's energy (python -m theory energy --json)")
-    v.add_argument("--jobs", type=_workers, default=1, help=JOBS_HELP)
     vf = sub.add_parser("verdict-figures", help="the compensated figure of every law and the verdicts at a glance")
     vf.add_argument("laws", type=Path)
     vf.add_argument("outdir", type=Path, help="where the compensated figures go")
@@ -209,7 +208,7 @@ def cmd_verdicts(a) -> None:
     scene_records = [r for f in a.scene_verdicts for r in json.loads(f.read_text())]
     window = json.loads(a.window.read_text()) if a.window else None
     energy = json.loads(a.energy.read_text()) if a.energy else None
-    records, laws = final_records(scene_records, window, energy, workers=a.jobs)
+    records, laws = final_records(scene_records, window, energy)
     write_json(a.out_laws, laws)
     write_json(a.out_json, records)
 

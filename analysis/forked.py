@@ -1,8 +1,8 @@
 """The independent pieces of one job on the cores Snakemake gave it (``threads``): each piece in a
 fork of the job's process, which has loaded its libraries and read its inputs once.
 
-The verdicts and their figures end the workflow's graph, one job after the other, while no other
-job is left to run beside them: on two cores, forks halve their time.  A fork's result comes back
+The verdicts' figures end the workflow's graph, with no other job left to run beside them: on two
+cores, forks halve their time.  A fork's result comes back
 pickled, in the order of the pieces, whatever the order they finish in; a piece that raises raises
 in the job, and a fork that dies (a signal, the OOM killer) fails the job (BrokenProcessPool), so
 no piece is ever left out silently.  One worker (``--cores 1``) runs every piece here, in order.

@@ -264,29 +264,20 @@ def finite_n_curve(entry: dict, local: dict, energy: dict | None) -> dict | None
 
 
 def final_records(
-    scene_records: list[dict], window: dict | None = None, energy: dict | None = None, workers: int = 1
+    scene_records: list[dict], window: dict | None = None, energy: dict | None = None
 ) -> tuple[list[VerdictRecord], list[dict]]:
     """verdicts.json (one record per claim) and the laws' figure data; ``energy`` (the similarity
     pulse's, theory.similarity.pulse_energy) adds each law's ``similarity``.  Each record is its
     numbers (a law's from law_record, any other claim's the scene's record at the paper's range),
-    then the classes and the note the decision table gives them.  The laws' limits are fitted on
-    ``workers`` processes (analysis.forked)."""
-    from .forked import each
-
+    then the classes and the note the decision table gives them."""
     seen, records, figures = set(), [], []
     for sr in scene_records:
         if sr["claim"] in seen:
             raise ValueError(f"claim {sr['claim']} measured by two scenes")
         seen.add(sr["claim"])
-    laws = [sr for sr in scene_records if "limit" in registry.claim(sr["claim"])]
-    if laws:  # the tail fits' library, loaded once before the forks rather than in each
-        import scipy.optimize  # noqa: F401
-    fitted = each(lambda i: law_record(laws[i], window, energy), len(laws), workers)
-    fitted = {sr["claim"]: law for sr, law in zip(laws, fitted)}
-    for sr in scene_records:
         entry = registry.claim(sr["claim"])
         if "limit" in entry:
-            numbers, fig = fitted[sr["claim"]]
+            numbers, fig = law_record(sr, window, energy)
             figures.append(fig)
         else:
             numbers = {k: v for k, v in sr.items() if k not in ("series", "flyoff")}

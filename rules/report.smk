@@ -17,20 +17,19 @@ rule verdicts:
         "results/logs/verdicts.txt",
     benchmark:
         "results/bench/verdicts.tsv"
-    threads: 2  # the laws' tail fits on forks (analysis.forked)
     resources:
         runtime=5,
         mem_mb=1000,
-        cpus_per_task=2,
+        cpus_per_task=1,
     shell:
         "python -m analysis verdicts {output.json:q} {output.laws:q} --scene-verdicts {input.scenes:q}"
-        " {params.window:q} {params.energy:q} --jobs {threads:q} > {log:q} 2>&1"
+        " {params.window:q} {params.energy:q} > {log:q} 2>&1"
 
 
 # The verdicts' figures in one job (matplotlib loads once): each law's compensated figure, the
 # verdicts at a glance, which opens the report, and the window's figures from its series.
-# This job and the verdicts end the graph one after the other, with nothing beside them: each
-# takes two cores.
+# It ends the graph with nothing beside it, so it draws on two cores (analysis.forked): its
+# wall time is the make run's.
 rule verdict_figures:
     input:
         laws="results/limits/laws.json",
@@ -47,7 +46,7 @@ rule verdict_figures:
         "results/logs/verdict_figures.txt",
     benchmark:
         "results/bench/verdict_figures.tsv"
-    threads: 2  # the figures drawn on forks (analysis.forked), as the verdicts
+    threads: 2
     resources:
         runtime=5,
         mem_mb=1000,

@@ -1,6 +1,7 @@
 """analysis.forked: a job's pieces on forks give what one process gives, in order, and a failure in
 a fork fails the job rather than leaving a piece out."""
 
+import json
 import os
 import subprocess
 import sys
@@ -55,19 +56,24 @@ def test_the_exact_solver_time_of_the_forks_is_the_jobs():
 
 
 @pytest.mark.workflow
-def test_the_verdicts_on_one_process_are_those_of_the_workflows_two(tiny_workflow, tmp_path):
-    """The tiny workflow fitted its laws on two forks (threads 2, --cores 2); one process gives
-    verdicts.json and laws.json byte for byte."""
+def test_figures_drawn_on_forks_are_those_of_one_process(tiny_workflow, tmp_path):
+    """The tiny workflow drew its verdicts' figures on two forks (threads 2, --cores 2); one process
+    draws the same files, byte for byte (two laws and the glance: the fork path, cheaply)."""
+    from analysis.figures import GLANCE_FIGURE, limit_figure
+
     res = tiny_workflow / "results"
     (log,) = (tiny_workflow / ".snakemake/log").glob("*.snakemake.log")
-    job = log.read_text().split("localrule verdicts:\n")[1].split("\n[")[0]
+    job = log.read_text().split("localrule verdict_figures:\n")[1].split("\n[")[0]
     assert "threads: 2" in job, job
-    inputs = job.split("input: ")[1].split("\n")[0].split(", ")  # the rule's order: the records' order
-    scenes = [str(tiny_workflow / p) for p in inputs if p.endswith("/verdicts.json")]
-    out, laws = tmp_path / "verdicts.json", tmp_path / "laws.json"
-    args = [sys.executable, "-m", "analysis", "verdicts", str(out), str(laws), "--scene-verdicts", *scenes]
-    args += ["--window", str(res / "window/asymptotics.json"), "--energy", str(res / "similarity/energy.json")]
-    r = subprocess.run([*args, "--jobs", "1"], cwd=ROOT, capture_output=True, text=True)
+    laws = json.loads((res / "limits/laws.json").read_text())[:2]
+    (tmp_path / "laws.json").write_text(json.dumps(laws))
+    glance = tmp_path / "glance.png"
+    args = [sys.executable, "-m", "analysis", "verdict-figures", str(tmp_path / "laws.json"), str(tmp_path)]
+    r = subprocess.run(
+        [*args, str(res / "verdicts.json"), str(glance), "--jobs", "1"], cwd=ROOT, capture_output=True, text=True
+    )
     assert r.returncode == 0, r.stderr[-2000:]
-    assert out.read_bytes() == (res / "verdicts.json").read_bytes()
-    assert laws.read_bytes() == (res / "limits/laws.json").read_bytes()
+    assert glance.read_bytes() == (res / GLANCE_FIGURE).read_bytes()
+    for law in laws:
+        name = limit_figure(law["claim"])
+        assert (tmp_path / name).read_bytes() == (res / "limits" / name).read_bytes(), name
