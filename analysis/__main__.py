@@ -27,21 +27,6 @@ from pathlib import Path
 EXPECT_HELP = "JSON {path: {group: inputs_sha256}}: the runs each input must hold (pipeline.runs)"
 
 
-#: verdict_figures passes its threads (analysis.forked).
-JOBS_HELP = "the processes to draw on (analysis.forked; 1: this one alone)"
-
-
-def _workers(text: str) -> int:
-    """--jobs: a whole number of processes, 1 or more."""
-    try:
-        n = int(text)
-    except ValueError:
-        n = 0
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number of processes >= 1")
-    return n
-
-
 def parser() -> argparse.ArgumentParser:
     """The sub-commands, one per Snakemake rule."""
     p = argparse.ArgumentParser(prog="python -m analysis")
@@ -75,7 +60,6 @@ def parser() -> argparse.ArgumentParser:
     vf.add_argument("verdicts", type=Path)
     vf.add_argument("glance", type=Path, help="the verdicts at a glance, one row per claim")
     vf.add_argument("--window", type=Path, help="asymptotics.json of the moving window: its figures, beside it")
-    vf.add_argument("--jobs", type=_workers, default=1, help=JOBS_HELP)
     r = sub.add_parser("report", help="report.md, the HTML report's front page and figure captions")
     r.add_argument("verdicts", type=Path)
     r.add_argument("out_md", type=Path)
@@ -217,20 +201,13 @@ def cmd_verdict_figures(a) -> None:
     """The compensated figure of every law, the verdicts at a glance, the figure that opens the
     report, and the window's figures from its series (rule verdict_figures: one job, matplotlib
     loaded once)."""
-    from .figures import limit_figure
-    from .forked import each
     from .glance import verdicts_at_a_glance
-    from .plot import compensated_figure, window_figures
+    from .plot import limit_figures, window_figures
 
-    laws = json.loads(a.laws.read_text())
-    pieces = [lambda law=law: compensated_figure(law, a.outdir / limit_figure(law["claim"])) for law in laws]
-    # After the first law's figure (drawn in this process, it loads what every figure uses), the
-    # slowest, so that no fork is left drawing one alone at the end: the window's four-panel
-    # figures, then the glance.
-    pieces[1:1] = [lambda: verdicts_at_a_glance(json.loads(a.verdicts.read_text()), a.glance)]
-    if a.window:
-        pieces[1:1] = [lambda: window_figures(json.loads(a.window.read_text()), a.window.parent)]
-    each(lambda i: pieces[i](), len(pieces), a.jobs)
+    limit_figures(json.loads(a.laws.read_text()), a.outdir)
+    verdicts_at_a_glance(json.loads(a.verdicts.read_text()), a.glance)
+    if a.window is not None:
+        window_figures(json.loads(a.window.read_text()), a.window.parent)
 
 
 def cmd_report(a) -> None:

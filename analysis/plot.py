@@ -14,7 +14,7 @@ from theory.registry import registrar
 
 from . import pulse_reading as reading
 from .canvas import plt, save
-from .figures import WINDOW_FIGURES
+from .figures import WINDOW_FIGURES, limit_figure
 from .limits import COVERAGE
 from .steps import COARSE, FINE
 from .store import records_of
@@ -484,3 +484,10 @@ def _chord_overlay(ax, law: dict, verdict: str) -> list[float]:
         ax.axhline(half, color="C8", ls=":", lw=1.2, label=f"posterior half of the pulse {half:.4g}")
         ys.append(half)
     return ys
+
+
+def limit_figures(laws: list[dict], outdir: Path) -> None:
+    """Every law's compensated figure, named after its claim (analysis.figures.limit_figure)."""
+    outdir = Path(outdir)  # canvas.save makes it
+    for law in laws:
+        compensated_figure(law, outdir / limit_figure(law["claim"]))

@@ -28,8 +28,6 @@ rule verdicts:
 
 # The verdicts' figures in one job (matplotlib loads once): each law's compensated figure, the
 # verdicts at a glance, which opens the report, and the window's figures from its series.
-# It ends the graph with nothing beside it, so it draws on two cores (analysis.forked): its
-# wall time is the make run's.
 rule verdict_figures:
     input:
         laws="results/limits/laws.json",
@@ -46,14 +44,13 @@ rule verdict_figures:
         "results/logs/verdict_figures.txt",
     benchmark:
         "results/bench/verdict_figures.tsv"
-    threads: 2
     resources:
         runtime=5,
         mem_mb=1000,
-        cpus_per_task=2,
+        cpus_per_task=1,
     shell:
         "python -m analysis verdict-figures {input.laws:q} results/limits {input.verdicts:q} {output.glance:q}"
-        " {params.window:q} --jobs {threads:q} > {log:q} 2>&1"
+        " {params.window:q} > {log:q} 2>&1"
 
 
 rule report:

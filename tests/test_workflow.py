@@ -544,3 +544,28 @@ def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_p
     verdicts_job = out.split("rule verdicts:")[1].split("jobid")[0]
     assert "results/pulse/verdicts.json" in verdicts_job and "pulse_stiff" not in verdicts_job
     assert "results/pulse_stiff/verdicts.json" in out.split("rule report:")[1].split("jobid")[0]
+
+
+def test_bench_jobs_counts_a_job_of_two_threads_twice(tmp_path):
+    """A job's seconds times the cores it holds (its log's threads): a two-core job of 3 s is 6
+    job-seconds; the critical path is wall seconds."""
+    import sys
+
+    log = tmp_path / ".snakemake/log/x.snakemake.log"
+    log.parent.mkdir(parents=True)
+    (tmp_path / "b").mkdir()
+    entries = []
+    for rule, jobid, threads, seconds in (("verdict_figures", 1, 2, 3.0), ("report", 2, 1, 1.0)):
+        (tmp_path / f"b/{rule}.tsv").write_text(f"s\th:m:s\n{seconds}\t0:00:0{int(seconds)}\n")
+        lines = [f"localrule {rule}:", f"    output: {rule}.out", f"    jobid: {jobid}", f"    benchmark: b/{rule}.tsv"]
+        lines += [f"    threads: {threads}"] if threads > 1 else []
+        entries.append("\n".join(lines))
+    entries[1] = entries[1].replace("    output:", "    input: verdict_figures.out\n    output:")
+    log.write_text("\n[Mon Dec 21 23:35:53 2026]\n".join(entries) + "\n")
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "bench/jobs.py"), str(tmp_path), "--json"], capture_output=True, text=True
+    )
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["rules"]["verdict_figures"]["seconds"] == 6.0 and s["job_seconds"] == 7.0
+    assert s["critical_path_seconds"] == 4.0
