@@ -15,7 +15,19 @@ def preset_workdir(preset):
     return "." if preset == config["preset"] else inside_workdir(f"results/presets/{preset}")
 
 
+def shared_theory(preset):
+    """This run's theory results that a preset would solve again from the same chains (theory
+    alone, no step in them): the exact chains always, the similarity pulse's energy unless the
+    preset asks for another chain (precise).  The preset's run starts from a copy of each; its
+    preflight-free jobs read them as they read their own (each names the chains it holds)."""
+    other = {**config, "preset": preset}
+    shared = ["results/similarity/exact_chains.json"] if EXACT_CHAINS else []
+    return shared + (["results/similarity/energy.json"] if energy_chain(other) == SIMILARITY_CHAIN else [])
+
+
 rule preset_verdicts:
+    input:
+        shared=lambda wc: shared_theory(wc.preset),
     output:
         "results/presets/{preset}/results/verdicts.json",
     params:
@@ -33,8 +45,12 @@ rule preset_verdicts:
         runtime=60,
         mem_mb=2000,
         cpus_per_task=2,
+    # A shared file is copied only where the preset's differs (cmp), with its time: an equal one
+    # is left as it is, so that nothing downstream of it in the preset's run looks stale.
     shell:
-        "mkdir -p {params.workdir:q}"
+        "mkdir -p {params.workdir:q}/results/similarity"
+        " && for f in {input.shared:q}; do cmp -s \"$f\" {params.workdir:q}/\"$f\""
+        " || cp -p \"$f\" {params.workdir:q}/\"$f\" || exit 1; done"
         " && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
         " && snakemake -s {params.snakefile:q} -d {params.workdir:q} --cores {threads:q}"
         " --rerun-incomplete results/verdicts.json --configfile {params.workdir:q}/config.json"

@@ -99,6 +99,10 @@ def test_every_readme_command_runs(cmd, work):
         cfg = yaml.safe_load((work / "tiny.yaml").read_text())
         cfg["scenes"]["pulse"]["why"] = "An edited reason, with `code` and a t* to escape."
         (work / "tiny.yaml").write_text(yaml.safe_dump(cfg))
+    nested = work / "main/results/presets/fast/results/similarity"
+    if cmd == "make tradeoff":  # a stale energy where the preset's run looks: the shared one replaces it
+        nested.mkdir(parents=True)
+        (nested / "energy.json").write_text('{"chain": 7, "value": 0.5}')
     args, how = how_to_run(cmd, work)
     r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, f"{cmd} ({how}: {' '.join(args)}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
@@ -118,6 +122,12 @@ def test_every_readme_command_runs(cmd, work):
         assert "Nothing to be done" in r.stdout + r.stderr and "removed" not in r.stderr, r.stderr[-3000:]
     if cmd == "make tradeoff":
         assert (work / "main/results/tradeoff_verdicts.json").exists()
+        # The preset's run read this run's theory results (rules/presets.smk, shared_theory) and
+        # solved no exact chain itself.
+        ran = (work / "main/results/presets/logs/fast.txt").read_text().split("Job stats:")[1].split("total")[0]
+        assert "simulate" in ran and "exact_chains" not in ran and "similarity_energy" not in ran, ran
+        for name in ("energy.json", "exact_chains.json"):
+            assert (nested / name).read_bytes() == (work / "main/results/similarity" / name).read_bytes(), name
     if cmd == "make clean":
         assert not (work / "scratch/results").exists()
 
