@@ -209,35 +209,24 @@ def _chord_cell(law: str, text: str, energy: float) -> tuple[float, float, float
 
 
 def test_the_readme_findings_are_the_workflows(tiny_workflow):
-    """Each row of "What it finds": the theory column is theory's value and the similarity column
-    the similarity pulse's at the default energy (recomputed here, to the digits shown); the
-    LAMMPS column agrees with the tiny run's record within both 3 sigma.  Fails when a number of
+    """Each row of "What it finds": the printed column is the registry's, and the LAMMPS column
+    agrees with the tiny run's record within both 3 sigma (the theory and similarity columns:
+    tests/test_theory_claims.py, where the exact chains are solved once).  Fails when a number of
     the README goes stale."""
     import json
 
     from analysis.decisions import max_abs
     from analysis.limits import COVERAGE
-    from analysis.pulse_reading import FRONT_FRACTION
-    from theory import registry, similarity
+    from theory import registry
 
     rows = _findings_rows()
     assert len(rows) >= 10
     records = {r["claim"]: r for r in json.loads((tiny_workflow / "results/verdicts.json").read_text())}
     config = shipped_config()
     tiny = tiny_config()
-    energy = similarity.pulse_energy(config["similarity"]["exact_chain"])
     for row in rows:
         entry = registry.claim(row["claim"])
         assert row["printed"].strip() == "1/3" or _number(row["printed"])[0] == entry["printed"], row
-        value, half = _number(row["theory"])
-        assert abs(registry.compute(entry) - value) <= half, row
-        if entry.get("similarity", "").startswith("chord_"):
-            value, half, sim = _chord_cell(entry["similarity"], row["similarity"], energy["value"])
-            assert abs(sim - value) <= half, (row, sim)
-        elif row["similarity"].strip():
-            value, half = _number(row["similarity"])
-            sim = similarity.law(entry["similarity"], energy["value"], energy["sigma"], FRONT_FRACTION)[0]
-            assert abs(sim - value) <= half, (row, sim)
         rec = records[row["claim"]]
         plain = {"value": rec["simulation"], "uncertainty": COVERAGE * max_abs(rec["uncertainty"])}
         limit = rec.get("asymptotic", plain)

@@ -85,6 +85,33 @@ def test_every_claim_agrees_or_is_a_pinned_finding(computed):
             assert registry.agrees(entry, value), (cid, value, entry["printed"])
 
 
+@exact_chains
+def test_the_readme_findings_theory_and_similarity_columns_are_theorys(computed):
+    """Each row of the README's "What it finds": the theory column is theory's value and the
+    similarity column the similarity pulse's at the default energy, recomputed here to the digits
+    shown (after the registry's claims, whose exact chains this process has solved).  Fails when a
+    number of the README goes stale (the LAMMPS column: tests/test_readme_commands.py)."""
+    from analysis.pulse_reading import FRONT_FRACTION
+    from tests.conftest import shipped_config
+    from tests.test_readme_commands import _chord_cell, _findings_rows, _number
+    from theory import similarity
+
+    rows = _findings_rows()
+    assert len(rows) >= 10
+    energy = similarity.pulse_energy(shipped_config()["similarity"]["exact_chain"])
+    for row in rows:
+        entry = registry.claim(row["claim"])
+        value, half = _number(row["theory"])
+        assert abs(computed[row["claim"]][1] - value) <= half, row
+        if entry.get("similarity", "").startswith("chord_"):
+            value, half, sim = _chord_cell(entry["similarity"], row["similarity"], energy["value"])
+            assert abs(sim - value) <= half, (row, sim)
+        elif row["similarity"].strip():
+            value, half = _number(row["similarity"])
+            sim = similarity.law(entry["similarity"], energy["value"], energy["sigma"], FRONT_FRACTION)[0]
+            assert abs(sim - value) <= half, (row, sim)
+
+
 def test_findings_are_explained_by_the_printed_t_star():
     """Several 4th-digit findings disappear when g is built with the printed t* = 2.5681."""
     from dataclasses import replace
