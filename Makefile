@@ -37,7 +37,7 @@ SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --rerun-incomplete --show-failed-
 CONFIG ?= config.yaml
 WORKDIR ?= .
 
-UNLOCK_STALE = @$(BIN)/python tools/stale_lock.py "$(WORKDIR)" && $(BIN)/snakemake --unlock --cores 1 -d "$(WORKDIR)" \
+UNLOCK_STALE = @$(BIN)/python -m pipeline.locks "$(WORKDIR)" && $(BIN)/snakemake --unlock --cores 1 -d "$(WORKDIR)" \
 	  --configfile "$(CONFIG)" -q all || true
 
 unlock-stale: $(STAMP)

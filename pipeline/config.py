@@ -112,11 +112,33 @@ def _strict_mapping(loader, node, deep=False):
 _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _strict_mapping)
 
 
+def _unique_pairs(title: str):
+    """json's object_pairs_hook refusing a key given twice in one object (json keeps the last)."""
+
+    def build(pairs: list) -> dict:
+        out = {}
+        for key, value in pairs:
+            if key in out:
+                text = f"key {key!r} appears twice in one object; keep one"
+                raise ConfigError([Problem(str(key), text)], title=title)
+            out[key] = value
+        return out
+
+    return build
+
+
 def load_config(path) -> dict:
-    """A config file, refusing duplicate keys (with both lines) and YAML errors, with the file named."""
+    """A config file read as Snakemake reads it, JSON first and YAML else (so that JSON's 1e-06 is
+    a number, where YAML 1.1 reads a string), refusing duplicate keys (with both lines, in YAML)
+    and YAML errors, with the file named."""
     try:
         with open(path, encoding="utf-8") as f:
-            return yaml.load(f, Loader=_StrictLoader)  # noqa: S506 (a safe loader)
+            text = f.read()
+        try:
+            return json.loads(text, object_pairs_hook=_unique_pairs(str(path)))
+        except json.JSONDecodeError:
+            pass
+        return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 (a safe loader)
     except yaml.YAMLError as e:
         raise ConfigError([Problem("(top level)", f"not valid YAML: {e}")], title=str(path)) from None
     except UnicodeDecodeError as e:

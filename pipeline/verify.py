@@ -179,7 +179,7 @@ def main(argv=None) -> int:
     except ConfigError as e:
         print(f"python -m pipeline.verify: {e}", file=sys.stderr)
         return 2
-    from tools.stale_lock import running_here
+    from .locks import running_here
 
     if a.workdir.is_dir() and running_here(a.workdir.resolve()):
         print(f"python -m pipeline.verify: a Snakemake is running in {a.workdir}: its files are left alone")

@@ -4,6 +4,8 @@
 # so running it again would only repeat every job.
 # The nested snakemake stays: a preset is the whole workflow under another config, and one DAG
 # has one config; a `module` with its own config would still share this work directory's paths.
+# Each preset's run starts as make run does, with the preflight (pipeline.verify): a damaged or
+# stale file of its directory is named in its log, removed and rebuilt by the same run.
 
 PRESET_RUNS = sorted(p for p, v in config["presets"].items() if "window" not in v)
 
@@ -52,9 +54,10 @@ rule preset_verdicts:
         " && for f in {input.shared:q}; do cmp -s \"$f\" {params.workdir:q}/\"$f\""
         " || cp -p \"$f\" {params.workdir:q}/\"$f\" || exit 1; done"
         " && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
+        " && python -m pipeline.verify {params.workdir:q}/config.json {params.workdir:q} > {log:q} 2>&1"
         " && snakemake -s {params.snakefile:q} -d {params.workdir:q} --cores {threads:q}"
         " --rerun-incomplete results/verdicts.json --configfile {params.workdir:q}/config.json"
-        " > {log:q} 2>&1"
+        " >> {log:q} 2>&1"
 
 
 rule tradeoff_verdicts:

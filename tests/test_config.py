@@ -400,6 +400,26 @@ def test_duplicate_keys_are_refused_with_both_lines(tmp_path):
     assert r.returncode != 0 and "appears twice" in r.stdout + r.stderr
 
 
+def test_a_json_config_is_read_as_snakemake_reads_it(tmp_path, default_config):
+    """JSON first, then YAML, as Snakemake's --configfile: the config json.dumps writes (make
+    tradeoff's preset runs) keeps window.tolerance = 1e-06 a number, which YAML 1.1 would read
+    as a string and the check would refuse; a key twice in one JSON object is refused by name."""
+    import json
+
+    from pipeline.config import load_config_file
+
+    cfg = {**default_config, "window": {**default_config["window"], "tolerance": 1e-06}}
+    (tmp_path / "config.json").write_text(json.dumps(cfg))
+    assert "1e-06" in (tmp_path / "config.json").read_text()
+    loaded = load_config_file(tmp_path / "config.json")
+    assert loaded["window"]["tolerance"] == 1e-06 and loaded == cfg
+    check_config(loaded)
+    (tmp_path / "dup.json").write_text('{"preset": "fast", "preset": "standard"}')
+    with pytest.raises(ConfigError) as e:
+        load_config(tmp_path / "dup.json")
+    assert e.value.keys == ["preset"] and "appears twice" in str(e.value)
+
+
 def test_a_run_far_beyond_the_machine_is_refused_with_its_cost(config):
     config["scenes"]["flyoff"]["n"] = [200, 400, 400000]
     msg = refused(config, "max_atom_steps = 1e+11", "atom-steps", "core-hours", "scenes.flyoff", key="max_atom_steps")

@@ -100,9 +100,12 @@ def test_every_readme_command_runs(cmd, work):
         cfg["scenes"]["pulse"]["why"] = "An edited reason, with `code` and a t* to escape."
         (work / "tiny.yaml").write_text(yaml.safe_dump(cfg))
     nested = work / "main/results/presets/fast/results/similarity"
+    garbage = work / "main/results/presets/fast/results/flyoff/records_dt.h5"
     if cmd == "make tradeoff":  # a stale energy where the preset's run looks: the shared one replaces it
         nested.mkdir(parents=True)
         (nested / "energy.json").write_text('{"chain": 7, "value": 0.5}')
+        garbage.parent.mkdir(parents=True)  # and a records file the preset's preflight must refuse
+        garbage.write_bytes(b"not HDF5")
     args, how = how_to_run(cmd, work)
     r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, f"{cmd} ({how}: {' '.join(args)}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
@@ -124,7 +127,10 @@ def test_every_readme_command_runs(cmd, work):
         assert (work / "main/results/tradeoff_verdicts.json").exists()
         # The preset's run read this run's theory results (rules/presets.smk, shared_theory) and
         # solved no exact chain itself.
-        ran = (work / "main/results/presets/logs/fast.txt").read_text().split("Job stats:")[1].split("total")[0]
+        log = (work / "main/results/presets/logs/fast.txt").read_text()
+        assert "results/flyoff/records_dt.h5: " in log and "removed, so that this run rebuilds it" in log, log[:3000]
+        assert garbage.stat().st_size > 1000  # made again by the same run
+        ran = log.split("Job stats:")[1].split("total")[0]
         assert "simulate" in ran and "exact_chains" not in ran and "similarity_energy" not in ran, ran
         for name in ("energy.json", "exact_chains.json"):
             assert (nested / name).read_bytes() == (work / "main/results/similarity" / name).read_bytes(), name

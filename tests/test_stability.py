@@ -96,8 +96,8 @@ def test_the_ghost_cutoff_covers_the_longest_bond_of_a_fragmenting_chain(tmp_pat
     from lammps_inputs.chain import ghost_cutoff
 
     # At a step five times the standard (omega dt = 0.05, far inside the stability limit 2): the test
-    # is about how far the fragments drift apart, not the step's error, and LAMMPS's lepton bond
-    # style costs a fixed time per step whatever the chain's length (docs/speed.md).
+    # is about how far the fragments drift apart, not the step's error, and on a short chain
+    # LAMMPS's lepton bond style costs a fixed time per step (docs/speed.md).
     scene = _clean(
         dict(
             _mpi_scene(ten_scene, "bond"),

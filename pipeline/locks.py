@@ -1,4 +1,5 @@
-"""Exit 0 when a workflow directory holds a Snakemake lock that no running Snakemake holds.
+"""Exit 0 when a workflow directory holds a Snakemake lock that no running Snakemake holds
+(``python -m pipeline.locks WORKDIR``).
 
 ``make run`` then clears it (``snakemake --unlock``): after a kill the lock stays behind and
 every later run would refuse to start.  A lock of a Snakemake still running in the same
