@@ -20,8 +20,8 @@ def preset_workdir(preset):
 def shared_theory(preset):
     """This run's theory results that a preset would solve again from the same chains (theory
     alone, no step in them): the exact chains always, the similarity pulse's energy unless the
-    preset asks for another chain (precise).  The preset's run starts from a copy of each; its
-    preflight-free jobs read them as they read their own (each names the chains it holds)."""
+    preset asks for another chain (precise).  The preset's run starts from a copy of each, which
+    its preflight checks as it checks a file of its own (each names the chains it holds)."""
     other = {**config, "preset": preset}
     shared = ["results/similarity/exact_chains.json"] if EXACT_CHAINS else []
     return shared + (["results/similarity/energy.json"] if energy_chain(other) == SIMILARITY_CHAIN else [])
