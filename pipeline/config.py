@@ -133,12 +133,11 @@ def load_config(path) -> dict:
     and YAML errors, with the file named."""
     try:
         with open(path, encoding="utf-8") as f:
-            text = f.read()
-        try:
-            return json.loads(text, object_pairs_hook=_unique_pairs(str(path)))
-        except json.JSONDecodeError:
-            pass
-        return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 (a safe loader)
+            try:
+                return json.load(f, object_pairs_hook=_unique_pairs(str(path)))
+            except json.JSONDecodeError:
+                f.seek(0)  # YAML reads the file itself, so that its errors name it
+            return yaml.load(f, Loader=_StrictLoader)  # noqa: S506 (a safe loader)
     except yaml.YAMLError as e:
         raise ConfigError([Problem("(top level)", f"not valid YAML: {e}")], title=str(path)) from None
     except UnicodeDecodeError as e:

@@ -396,6 +396,7 @@ def test_duplicate_keys_are_refused_with_both_lines(tmp_path):
     first = next(i for i, line in enumerate(text.splitlines(), 1) if line.startswith("preset:"))
     assert e.value.keys == ["preset"]
     assert f"key 'preset' appears twice, on lines {first} and {len(text.splitlines())}" in str(e.value)
+    assert str(e.value).startswith(f"{tmp_path / 'dup.yaml'}:")  # the file is named
     r = snakemake(tmp_path, tmp_path / "dup.yaml", "-n")
     assert r.returncode != 0 and "appears twice" in r.stdout + r.stderr
 
@@ -418,6 +419,7 @@ def test_a_json_config_is_read_as_snakemake_reads_it(tmp_path, default_config):
     with pytest.raises(ConfigError) as e:
         load_config(tmp_path / "dup.json")
     assert e.value.keys == ["preset"] and "appears twice" in str(e.value)
+    assert str(e.value).startswith(f"{tmp_path / 'dup.json'}:")
 
 
 def test_a_run_far_beyond_the_machine_is_refused_with_its_cost(config):
