@@ -50,6 +50,20 @@ def test_propagate_is_the_matrix_exponential():
     assert np.abs(np.concatenate([uu, vv]) - ref).max() < 1e-13
 
 
+@pytest.mark.parametrize("n", [2, 7, 190, 1000])
+def test_the_stacked_step_is_evolve_modes_bit_for_bit(n):
+    """evolve_phase_space, the solver's step on [q; p], and evolve_modes give the same bits, and one
+    transform of the stack gives those of two transforms (the solver's round-off is unchanged)."""
+    from theory.modes import evolve_modes, evolve_phase_space, from_modes
+
+    rng = np.random.default_rng(n)
+    q, p = rng.normal(size=n), rng.normal(size=n)
+    for tau in (exact.DEFAULT_STEP, 0.0123456789, 3.7):
+        stacked = evolve_phase_space(np.stack([q, p]), tau)
+        assert all(np.array_equal(a, b) for a, b in zip(stacked, evolve_modes(q, p, tau)))
+        assert all(np.array_equal(a, from_modes(b)) for a, b in zip(from_modes(stacked), stacked))
+
+
 def test_impact_coefficients_reproduce_table_iii_structure():
     b = impact_coefficients(7)
     # Mirror symmetry b_{8-i,j} = (-1)^j b_ij, and b_4j = 0 for odd j (Table III).
@@ -148,3 +162,52 @@ def test_the_precursor_bound_holds_ahead_of_the_front(monkeypatch, t):
             assert np.all(np.abs(x[big]) <= bound), (j, np.abs(x[big]).max(), bound)
             checked += big.sum()
     assert checked > 10
+
+
+def _solved_with(monkeypatch, before_each_step, n=300, times=(1.0, 40.0, 290.0, 400.0)):
+    """solve_chain(n) with ``before_each_step(state, h)`` called before each step's event search."""
+    search = exact._first_event_in_step
+
+    def step(st, u1, v1, h):
+        before_each_step(st, h)
+        return search(st, u1, v1, h)
+
+    with monkeypatch.context() as m:
+        m.setattr(exact, "_first_event_in_step", step)
+        return solve_chain(n, times=times)
+
+
+def _same_bits(a, b) -> bool:
+    fields = ("final_velocities", "detach_times", "displacements", "velocities", "final_displacements")
+    return all(np.array_equal(getattr(a, f), getattr(b, f)) for f in fields) and a.events == b.events
+
+
+def test_the_event_search_skips_only_what_cannot_change_its_result(monkeypatch):
+    """The search starts after the free pairs behind the clusters, and takes each step's start from
+    the last step's end: bit for bit the solution of a search that looks at every pair and
+    recomputes every margin, and the skip is in use at most steps."""
+    skipped = []
+    plain = _solved_with(monkeypatch, lambda st, h: skipped.append(st.free_pairs > 0 and st.free_closing > 2 * h))
+    assert np.mean(skipped) > 0.9
+    every_pair = _solved_with(monkeypatch, lambda st, h: setattr(st, "free_closing", 0.0))
+    recomputed = _solved_with(monkeypatch, lambda st, h: setattr(st, "screen", None))
+    assert _same_bits(plain, every_pair) and _same_bits(plain, recomputed)
+
+
+@pytest.mark.parametrize("gap, found", [(0.02, True), (0.08, False), (1.0, False)])
+def test_a_free_pair_behind_the_clusters_closing_within_the_step_is_found(gap, found):
+    """Particle 1 overtakes particle 2 behind a cluster (3-8): the closing at gap / v is the step's
+    event when it falls within the step, and none is reported when it falls later."""
+    h = exact.DEFAULT_STEP
+    u, v = np.zeros(8), np.zeros(8)
+    u[1:] = gap  # a gap of ``gap`` between particles 1 and 2, the rest touching
+    v[0], v[2] = 1.0, 0.3  # particle 3 pushes into the cluster: no contact opens within the step
+    bonded = np.array([False, False, True, True, True, True, True])
+    st = exact._State(u, v, bonded.copy())
+    assert st.clusters == [(2, 8)] and st.free_pairs == 1 and st.free_closing == pytest.approx(gap)
+    u1, v1 = st.advanced(h)
+    tau, i = exact._first_event_in_step(st, u1, v1, h)
+    if found:
+        assert i == 0 and tau == pytest.approx(gap, rel=1e-12)
+    else:
+        assert i != 0

@@ -33,7 +33,7 @@ from functools import cache
 
 import numpy as np
 
-from .modes import evolve_modes, from_modes, mode_shape_at, to_modes
+from .modes import evolve_modes, evolve_phase_space, from_modes, mode_shape_at, to_modes
 
 #: The sampling grid of the event search, in units of 1/omega.  The fastest mode has
 #: frequency 2, so one grid step advances its phase by 0.1 rad.
@@ -110,24 +110,16 @@ class ChainSolution:
 
 def _clusters(bonded: np.ndarray) -> list[tuple[int, int]]:
     """Maximal runs [a, b) of particles joined by active contacts, with b - a >= 2."""
-    out, a = [], None
-    for i, on in enumerate(bonded):
-        if on and a is None:
-            a = i
-        elif not on and a is not None:
-            out.append((a, i + 1))
-            a = None
-    if a is not None:
-        out.append((a, len(bonded) + 1))
-    return out
+    edges = np.flatnonzero(np.diff(np.concatenate(([False], np.asarray(bonded, bool), [False])).astype(np.int8)))
+    return [(int(a), int(b) + 1) for a, b in zip(edges[::2], edges[1::2])]
 
 
 class _State:
     """Positions, velocities and contact topology, with exact propagation.
 
-    Each multi-particle cluster keeps its modal coordinates at the current time, so
-    that the state at any later instant of the step, or one particle's path at many
-    instants, costs one inverse transform or one dot product.
+    Each multi-particle cluster keeps its modal coordinates and momenta at the current time,
+    stacked [q; p] (one transform moves both), so that the state at any later instant of the
+    step, or one particle's path at many instants, costs one inverse transform or one dot product.
     """
 
     def __init__(self, u, v, bonded, reach=None):
@@ -144,6 +136,18 @@ class _State:
             self.single[a:b] = False
             self.owner[a:b] = k
         self.set(self.u, self.v)
+        self.free_pairs, self.free_closing = self._free_pairs()
+        self.screen = None
+
+    def _free_pairs(self) -> tuple[int, float]:
+        """(f, tau): the pairs 0..f-1, behind every cluster, join free particles, whose gaps change
+        linearly until the next topology change; the first of them closes tau from now (inf if
+        none does).  The event search looks at them only in a step that tau may fall in."""
+        if not self.clusters:
+            return 0, 0.0
+        f = max(0, self.clusters[0][0] - 1)
+        closing = _next_closing_of(self.u[: f + 1], self.v[: f + 1])
+        return f, np.inf if closing is None else closing[0]
 
     def set(self, u, v, modes=None):
         """Move to a new state with the same topology.
@@ -152,17 +156,17 @@ class _State:
         that round-off does not random-walk the energy and momentum of a cluster.
         """
         self.u, self.v = u, v
-        self.modes = modes if modes is not None else [(to_modes(u[a:b]), to_modes(v[a:b])) for a, b in self.clusters]
+        self.modes = modes if modes is not None else [to_modes(np.stack([u[a:b], v[a:b]])) for a, b in self.clusters]
 
     def advanced(self, tau: float, with_modes: bool = False):
         """State after tau (and, on request, the clusters' modal coordinates then)."""
         u = self.u + self.v * tau * self.single
         v = self.v.copy()
         modes = []
-        for (a, b), (q0, p0) in zip(self.clusters, self.modes):
-            q, p = evolve_modes(q0, p0, tau)
-            u[a:b], v[a:b] = from_modes(q), from_modes(p)
-            modes.append((q, p))
+        for (a, b), qp0 in zip(self.clusters, self.modes):
+            qp = evolve_phase_space(qp0, tau)
+            u[a:b], v[a:b] = from_modes(qp)
+            modes.append(qp)
         return (u, v, modes) if with_modes else (u, v)
 
     def at(self, taus: np.ndarray):
@@ -171,8 +175,8 @@ class _State:
         taus = np.asarray(taus, dtype=float)
         u = self.u + self.v * (taus[:, None] * self.single)
         v = np.repeat(self.v[None, :], taus.size, axis=0)
-        for (a, b), (q0, p0) in zip(self.clusters, self.modes):
-            q, p = evolve_modes(q0, p0, taus)
+        for (a, b), qp0 in zip(self.clusters, self.modes):
+            q, p = evolve_modes(qp0[0], qp0[1], taus)
             u[:, a:b], v[:, a:b] = from_modes(q), from_modes(p)
         return u, v
 
@@ -215,8 +219,13 @@ def _hermite_min(f0, d0, f1, d1, h):
 
 def _next_closing(st: _State):
     """(tau, contact) of the first gap to close when every particle moves freely, or None."""
-    dv = st.v[:-1] - st.v[1:]
-    gap = st.u[1:] - st.u[:-1]
+    return _next_closing_of(st.u, st.v)
+
+
+def _next_closing_of(u, v):
+    """(tau, contact) of the first gap to close among particles u, v moving freely, or None."""
+    dv = v[:-1] - v[1:]
+    gap = u[1:] - u[:-1]
     closing = dv > 0
     if not closing.any():
         return None
@@ -230,13 +239,24 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
     or (None, None).  A cubic Hermite screen skips the pairs that cannot cross zero; the rest are
     sampled and refined by Brent to round-off."""
     m = min(st.reach + 1, st.u.size)  # the pairs beyond are at rest and touching
-    u0, v0, u1, v1 = st.u[:m], st.v[:m], u1[:m], v1[:m]
-    sign = np.where(st.bonded[: m - 1], 1.0, -1.0)
-    f0 = sign * (u0[:-1] - u0[1:])
-    d0 = sign * (v0[:-1] - v0[1:])
-    f1 = sign * (u1[:-1] - u1[1:])
-    d1 = sign * (v1[:-1] - v1[1:])
-    eps = 1e-12 * (1.0 + np.abs(u0).max() + np.abs(u1).max())
+    # The free pairs behind the clusters cannot cross within the step unless their first closing
+    # falls in it (a step of margin for the round-off band): the search starts after them.
+    lo = st.free_pairs if st.free_closing > 2.0 * h else 0
+    end = u1[lo:m]
+    sign = np.where(st.bonded[lo : m - 1], 1.0, -1.0)
+    f1 = sign * (end[:-1] - end[1:])
+    end = v1[lo:m]
+    d1 = sign * (end[:-1] - end[1:])
+    top1 = np.abs(u1[:m]).max()
+    if st.screen is not None and st.screen[0] is st.u and st.screen[1:3] == (lo, m):
+        top0, f0, d0 = st.screen[3:]  # the last step's end, where this one starts
+    else:
+        u0, v0 = st.u[lo:m], st.v[lo:m]
+        f0 = sign * (u0[:-1] - u0[1:])
+        d0 = sign * (v0[:-1] - v0[1:])
+        top0 = np.abs(st.u[:m]).max()
+    st.screen = (u1, lo, m, top1, f1, d1)  # kept for the next step, which starts at u1
+    eps = 1e-12 * (1.0 + top0 + top1)
     motion = h * (np.abs(d0) + np.abs(d1))
     # The cubic Hermite interpolant never dips more than (4/27)(h|d0| + h|d1|) below
     # min(f0, f1); pairs that stay clear of zero by that much need no closer look.
@@ -248,9 +268,10 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
         flagged = near[(f1[near] < -eps) | (fmin < -eps) | ((fmin < 1e-3 * m) & (m > eps))]
     else:
         flagged = near
-    from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
-
+    flagged = flagged + lo
     best_tau, best_i = None, None
+    if flagged.size:
+        from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
     for i in flagged:
         taus = np.linspace(0.0, h, _SUBSAMPLES + 1)
         f = st.pair_margin(i, taus)
@@ -371,6 +392,7 @@ def _solve_chain(n, times, h: float, max_time: float | None) -> ChainSolution:
         if best_tau is None:
             record_until(t + h)
             st.set(u1, v1, modes1)
+            st.free_closing -= h
             t += h
             continue
 

@@ -85,6 +85,20 @@ def evolve_modes(q0: np.ndarray, p0: np.ndarray, tau) -> tuple[np.ndarray, np.nd
     return q0 * c + p0 * sinc, -q0 * ls + p0 * c
 
 
+@lru_cache(maxsize=256)
+def _phase_rotation(n: int, tau: float) -> tuple:
+    c, sinc, ls = _step_rotation(n, tau)
+    return c, np.stack([sinc, -ls])
+
+
+def evolve_phase_space(qp: np.ndarray, tau: float) -> np.ndarray:
+    """evolve_modes for one time tau on the stacked coordinates and momenta [q; p] (shape (2, n)),
+    in three array operations, bit for bit equal to it: a solver's step costs the calls, not the
+    arithmetic, of a cluster of a few hundred modes."""
+    c, s = _phase_rotation(qp.shape[-1], float(tau))
+    return qp * c + qp[::-1] * s
+
+
 def eigenvectors(n: int) -> np.ndarray:
     """Orthonormal mode shapes, column j is phi_j(i) for i = 1..n (closed form)."""
     i = np.arange(1, n + 1)[:, None]
