@@ -37,8 +37,11 @@ SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --rerun-incomplete --show-failed-
 CONFIG ?= config.yaml
 WORKDIR ?= .
 
-UNLOCK_STALE = @$(BIN)/python -m pipeline.locks "$(WORKDIR)" && $(BIN)/snakemake --unlock --cores 1 -d "$(WORKDIR)" \
-	  --configfile "$(CONFIG)" -q all || true
+# Every target that runs Snakemake starts with it: a run killed by any of them leaves the lock that
+# the next one, whichever it is, would otherwise refuse to start on.  $(call unlock_stale,DIR,ARGS).
+unlock_stale = @$(BIN)/python -m pipeline.locks "$(1)" && $(BIN)/snakemake --unlock --cores 1 -d "$(1)" \
+	  --configfile "$$(realpath "$(CONFIG)")" $(2) -q all || true
+UNLOCK_STALE = $(call unlock_stale,$(WORKDIR))
 
 unlock-stale: $(STAMP)
 	$(UNLOCK_STALE)
@@ -58,6 +61,7 @@ run: $(STAMP)
 # (about 3 min on 2 cores), in long/results/ so that the default results stay.
 run-long: $(STAMP)
 	$(VERIFY) "$(CONFIG)" "$(WORKDIR)/long" --preset long
+	$(call unlock_stale,$(WORKDIR)/long,--config preset=long)
 	$(SNAKEMAKE) $(SNAKEFLAGS) --directory "$(WORKDIR)/long" --configfile "$$(realpath "$(CONFIG)")" --config preset=long
 
 # Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run), and
@@ -65,6 +69,7 @@ run-long: $(STAMP)
 # Every target takes CONFIG= (a config file) and WORKDIR= (where results/ goes).
 tradeoff: $(STAMP)
 	$(VERIFY) "$(CONFIG)" "$(WORKDIR)"
+	$(UNLOCK_STALE)
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" tradeoff tradeoff_verdicts --configfile "$(CONFIG)"
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --forcerun report --configfile "$(CONFIG)"
 
@@ -72,6 +77,7 @@ tradeoff: $(STAMP)
 # the check removed, or one a later edit made stale, is rebuilt before the report reads it.
 report: $(STAMP)
 	$(VERIFY) "$(CONFIG)" "$(WORKDIR)"
+	$(UNLOCK_STALE)
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
 	$(BIN)/snakemake --cores 1 -d "$(WORKDIR)" --report "$$(realpath "$(WORKDIR)")/results/report.html" --configfile "$(CONFIG)"
 

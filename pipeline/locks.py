@@ -1,8 +1,9 @@
 """Exit 0 when a workflow directory holds a Snakemake lock that no running Snakemake holds
 (``python -m pipeline.locks WORKDIR``).
 
-``make run`` then clears it (``snakemake --unlock``): after a kill the lock stays behind and
-every later run would refuse to start.  A lock of a Snakemake still running in the same
+Every make target that runs Snakemake (run, report, tradeoff, run-long) then clears it
+(``snakemake --unlock``): after a kill the lock stays behind and every later run would refuse to
+start.  A lock of a Snakemake still running in the same
 directory is kept (exit 1), so two runs never write the same results.
 """
 

@@ -86,44 +86,48 @@ def numbers(work) -> dict:
     }
 
 
-def test_one_make_run_recovers_from_every_damage_at_once(tiny_copy, tiny_project):
-    """A window record in the wrong place, a records file of one spacing over the other, a records
-    file of another config, a flipped bit, verdicts.json cut short, a scene's verdicts of another
-    config (each named and removed), and a dump cut short with its records file gone: one make run
-    rebuilds all, with the clean run's verdicts."""
-    # The damages sit in the cheapest scenes to rebuild (the ten-particle chain, the fly-off chains,
-    # one window run): each kind once, in a file of its own.
-    before = numbers(tiny_copy)
-    res = tiny_copy / "results"
+#: The damages that one run recovers from at once, each in a file of its own and each named by the
+#: preflight: (the file under results/, the words that say why).  A window record in the wrong place,
+#: a records file of one spacing over the other, a records file of another config, a flipped bit, a
+#: scene's verdicts of another config.  Beside them, a dump cut short with its records file gone.
+#: They sit in the cheapest scenes to rebuild (the ten-particle chain, the fly-off chains, one window
+#: run).  The README's make report runs on them, after a killed make run
+#: (tests/test_readme_commands.py, test_every_readme_command_runs).
+EVERY_DAMAGE = (
+    ("window/flyoff_n300/dt/window.h5", "made from other inputs"),
+    ("flyoff/records_2dt.h5", "holds the runs"),
+    ("ten_particle/records_dt.h5", "made from other inputs"),
+    ("flyoff/records_dt.h5", "does not match its checksum"),
+    ("ten_particle/verdicts.json", "made from other runs"),
+)
+
+
+def damage_everything(work) -> None:
+    """Every damage of EVERY_DAMAGE in ``work``, and ten_particle's dump at 2 dt cut short with its
+    records file removed."""
+    res = work / "results"
     shutil.copy2(res / "window/flyoff_n100/dt/window.h5", res / "window/flyoff_n300/dt/window.h5")
     shutil.copy2(res / "flyoff/records_dt.h5", res / "flyoff/records_2dt.h5")
     _rewrite_with_identity(res / "ten_particle/records_dt.h5", "0" * 64)
     with h5py.File(res / "flyoff/records_dt.h5", "r+") as f:
         ds = f["n50_dt/velocity"]
         ds[-1, -1] = np.nextafter(ds[-1, -1], 2.0)  # one digit in the 16th place, its sha256 unchanged
-    verdicts = res / "verdicts.json"
-    verdicts.write_text(verdicts.read_text()[:500])
     scene = res / "ten_particle/verdicts.json"  # valid JSON, as another config's compare job would write it
     scene.write_text(json.dumps([{**r, "inputs_sha256": "0" * 64} for r in json.loads(scene.read_text())]))
     dump = res / "ten_particle/n10/2dt/chain.bin"
     dump.write_bytes(dump.read_bytes()[:-1000])
     (res / "ten_particle/records_2dt.h5").unlink()
-    r = make(tiny_project, "run", f"CONFIG={tiny_copy / 'tiny.yaml'}", f"WORKDIR={tiny_copy}")
-    out = r.stdout + r.stderr
-    assert r.returncode == 0, out[-3000:]
-    for damaged, why in (
-        ("window/flyoff_n300/dt/window.h5", "made from other inputs"),
-        ("flyoff/records_2dt.h5", "holds the runs"),
-        ("ten_particle/records_dt.h5", "made from other inputs"),
-        ("flyoff/records_dt.h5", "does not match its checksum"),
-        ("verdicts.json", "not valid JSON"),
-        ("ten_particle/verdicts.json", "made from other runs"),
-    ):
+
+
+def check_every_damage_rebuilt(work, out: str) -> None:
+    """Each damage of damage_everything named in ``out`` (the runs' output) and made again."""
+    res = work / "results"
+    for damaged, why in EVERY_DAMAGE:
         assert f"results/{damaged}" in out and why in out, (damaged, out[-4000:])
         assert (res / damaged).exists(), f"{damaged} was removed and not made again"
     # A records file removed beside its cut dump: the simulate job runs the chains again.
-    assert (res / "ten_particle/records_2dt.h5").exists() and dump.stat().st_size > 1000
-    assert numbers(tiny_copy) == before
+    assert (res / "ten_particle/records_2dt.h5").exists()
+    assert (res / "ten_particle/n10/2dt/chain.bin").stat().st_size > 1000
 
 
 def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_preflight(tiny_copy):

@@ -7,7 +7,6 @@ import json
 import os
 import re
 import shlex
-import shutil
 import signal
 import subprocess
 import time
@@ -92,13 +91,8 @@ def test_every_readme_command_runs(cmd, work):
     report = work / "main/results/report.html"
     assert not report.exists()  # the shared build makes no report.html: make report must
     verdicts = work / "main/results/verdicts.json"
-    if cmd == "make report":  # and on a verdicts.json cut short it rebuilds it first, not a stale report
-        clean = verdicts.read_text()
-        verdicts.write_text(clean[:500])
-        # A why edited after the run reaches the HTML report, which no job made stale.
-        cfg = yaml.safe_load((work / "tiny.yaml").read_text())
-        cfg["scenes"]["pulse"]["why"] = "An edited reason, with `code` and a t* to escape."
-        (work / "tiny.yaml").write_text(yaml.safe_dump(cfg))
+    if cmd == "make report":  # after a killed make run, on damaged results: see make_report_after_a_kill
+        clean, killed_output = make_report_after_a_kill(work)
     nested = work / "main/results/presets/fast/results/similarity"
     garbage = work / "main/results/presets/fast/results/flyoff/records_dt.h5"
     if cmd == "make tradeoff":  # a stale energy where the preset's run looks: the shared one replaces it
@@ -106,14 +100,21 @@ def test_every_readme_command_runs(cmd, work):
         (nested / "energy.json").write_text('{"chain": 7, "value": 0.5}')
         garbage.parent.mkdir(parents=True)  # and a records file the preset's preflight must refuse
         garbage.write_bytes(b"not HDF5")
+        # and the lock a killed run leaves on this run's outputs, which make tradeoff clears
+        locks = work / "main/.snakemake/locks"
+        locks.mkdir(parents=True, exist_ok=True)
+        (locks / "0.output.lock").write_text("results/tradeoff_verdicts.json\nresults/report.md\n")
     args, how = how_to_run(cmd, work)
     r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, f"{cmd} ({how}: {' '.join(args)}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
     if cmd == "make report":
+        from tests.test_provenance import check_every_damage_rebuilt
+
         assert report.stat().st_size > 100_000 and "results/verdicts.json: not valid JSON" in r.stderr
         assert "An edited reason, with" in report.read_text(errors="replace")
         strip = lambda text: [{k: v for k, v in x.items() if k != "cost"} for x in json.loads(text)]  # noqa: E731
         assert strip(verdicts.read_text()) == strip(clean)
+        check_every_damage_rebuilt(work / "main", killed_output + r.stdout + r.stderr)
     if cmd.endswith("-m theory claims --json"):  # every claim recomputed, as JSON
         rows = json.loads(r.stdout)
         assert len(rows) >= 30 and {"id", "printed", "computed", "agrees"} <= set(rows[0])
@@ -138,33 +139,43 @@ def test_every_readme_command_runs(cmd, work):
         assert not (work / "scratch/results").exists()
 
 
-def test_make_run_recovers_after_a_kill(tiny_workflow, tmp_path):
-    """SIGKILL the whole make run mid-run, while LAMMPS runs and records are written; the next make
-    run, without flags, gives the same verdicts.  It starts from the tiny workflow with the fly-off
-    scene and everything after it gone, so that only those are run again."""
-    main = tiny_workflow / "results/verdicts.json"
-    killed = copy_of_workflow(tiny_workflow, tmp_path / "killed")
-    shutil.rmtree(killed / "results/flyoff")
-    (killed / "results/verdicts.json").unlink()
-    args = ["make", "run", f"CONFIG={killed / 'tiny.yaml'}", f"WORKDIR={killed}"]
-    proc = subprocess.Popen(
-        args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
-    )
-    deadline = time.time() + 120
-    while time.time() < deadline and not (killed / "results/flyoff/records_dt.h5").exists():
-        time.sleep(0.1)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-    assert not (killed / "results/verdicts.json").exists(), "the run finished before the kill"
-    r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=900)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+def make_report_after_a_kill(work: Path) -> tuple[str, str]:
+    """The state the README's make report is tested on, as a user may leave a work directory: every
+    damage of tests/test_provenance.py (EVERY_DAMAGE), then a make run SIGKILLed mid-run (while
+    LAMMPS runs and records are written; its preflight has named each damage), then verdicts.json
+    cut short and a scene's why edited.  make report then clears the kill's lock, names the cut
+    verdicts.json, rebuilds every damage and what the kill cut short, and reports the clean run's
+    verdicts with the edited why (which reaches the HTML report, though no job made it stale).
+    Returns the clean verdicts.json and the killed run's output."""
+    from tests.test_provenance import damage_everything
 
-    def numbers(path):
-        import json
-
-        return {x["claim"]: {k: v for k, v in x.items() if k != "cost"} for x in json.loads(path.read_text())}
-
-    assert numbers(killed / "results/verdicts.json") == numbers(main)
+    main = work / "main"
+    verdicts = main / "results/verdicts.json"
+    clean, written = verdicts.read_text(), verdicts.stat().st_mtime_ns
+    damage_everything(main)
+    cfg = work / "tiny.yaml"
+    output = work / "killed.txt"
+    with output.open("w") as log:
+        proc = subprocess.Popen(
+            ["make", "run", f"CONFIG={cfg}", f"WORKDIR={main}"],
+            cwd=ROOT,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
+        rebuilt = main / "results/ten_particle/records_2dt.h5"  # removed by damage_everything
+        deadline = time.time() + 120
+        while time.time() < deadline and not rebuilt.exists() and proc.poll() is None:
+            time.sleep(0.1)
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert verdicts.stat().st_mtime_ns == written, "the run finished before the kill"
+    assert (main / ".snakemake/locks").is_dir() and any((main / ".snakemake/locks").iterdir()), "no lock was left"
+    verdicts.write_text(clean[:500])
+    edited = yaml.safe_load(cfg.read_text())
+    edited["scenes"]["pulse"]["why"] = "An edited reason, with `code` and a t* to escape."
+    cfg.write_text(yaml.safe_dump(edited))
+    return clean, output.read_text()
 
 
 def _findings_rows() -> list[dict]:
