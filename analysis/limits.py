@@ -118,6 +118,19 @@ def _tail(x, xs):
     return x >= xs * (1 - 1e-9)
 
 
+def tail_model(r, ci, b, g):
+    """The tail's model c_inf + b r^-gamma, r = x / x_start."""
+    return ci + b * r**-g
+
+
+def tail_model_jacobian(r, ci, b, g):
+    """d tail_model / d (c_inf, b, gamma), exact.  The fit's covariance is built from it: a
+    difference quotient carries its own error into the one-sigma (up to 3e-3 relative, in the
+    equipartition's), and costs three more evaluations per iteration."""
+    power = r**-g
+    return np.column_stack([np.ones_like(r), power, -b * power * np.log(r)])
+
+
 def _tail_fit(x, c, sigma, xs, absolute: bool):
     """c_inf, its one-sigma error and gamma of one tail, or the reason it does not fix them."""
     from scipy.optimize import OptimizeWarning, curve_fit  # lazy: the parse and the report read COVERAGE only
@@ -126,7 +139,8 @@ def _tail_fit(x, c, sigma, xs, absolute: bool):
     xt, ct = x[sel], c[sel]
     st = None if sigma is None else sigma[sel]
     drift = abs(ct[-1] - ct[0])
-    model = lambda x, ci, b, g: ci + b * (x / xs) ** -g  # noqa: E731
+    model = lambda x, ci, b, g: tail_model(x / xs, ci, b, g)  # noqa: E731
+    jacobian = lambda x, ci, b, g: tail_model_jacobian(x / xs, ci, b, g)  # noqa: E731
     best = None
     for g0 in (0.2, 0.5, 1.0, 2.0):
         b0 = (ct[0] - ct[-1]) / max(1.0 - (xt[-1] / xs) ** -g0, 1e-3)
@@ -142,6 +156,7 @@ def _tail_fit(x, c, sigma, xs, absolute: bool):
                     absolute_sigma=absolute,
                     bounds=([-np.inf, -np.inf, GAMMA_MIN / 2], [np.inf, np.inf, 2 * GAMMA_MAX]),
                     maxfev=20000,
+                    jac=jacobian,
                 )
         except (RuntimeError, ValueError):
             continue

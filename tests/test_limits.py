@@ -83,3 +83,18 @@ def test_local_exponents_of_a_power_law_and_binning():
     assert np.allclose(p, -5 / 6, atol=1e-6) and s is not None
     x, c, s = limits.local_coefficients(n, -0.16 * n ** (-5 / 6), -5 / 6)
     assert np.allclose(c, -0.16) and x.size < 40
+
+
+def test_the_tail_models_jacobian_is_its_derivative():
+    """The fit's Jacobian (analysis.limits.tail_model_jacobian) against central differences of the
+    model, column by column, at a decaying and a growing correction."""
+    r = np.geomspace(1, 300, 12)
+    for p in ([1.2, 0.3, 0.5], [0.9, -0.05, 1.7]):
+        jac = limits.tail_model_jacobian(r, *p)
+        for k in range(3):
+            h = 1e-6 * max(1.0, abs(p[k]))
+            up, down = list(p), list(p)
+            up[k] += h
+            down[k] -= h
+            numeric = (limits.tail_model(r, *up) - limits.tail_model(r, *down)) / (2 * h)
+            np.testing.assert_allclose(jac[:, k], numeric, rtol=1e-7, atol=1e-9)
