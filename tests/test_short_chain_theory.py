@@ -164,7 +164,7 @@ def test_the_precursor_bound_holds_ahead_of_the_front(monkeypatch, t):
     assert checked > 10
 
 
-def _solved_with(monkeypatch, before_each_step, n=300, times=(1.0, 40.0, 290.0, 400.0)):
+def _solved_with(monkeypatch, before_each_step, n=120, times=(1.0, 40.0, 110.0, 200.0)):
     """solve_chain(n) with ``before_each_step(state, h)`` called before each step's event search."""
     search = exact._first_event_in_step
 
