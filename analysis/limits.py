@@ -131,8 +131,38 @@ def tail_model_jacobian(r, ci, b, g):
     return np.column_stack([np.ones_like(r), power, -b * power * np.log(r)])
 
 
+#: The correction exponents the tail fit may reach (its bounds), and the grid on which its start is
+#: found: half the smallest exponent a limit accepts to twice the largest.
+GAMMA_GRID = np.geomspace(GAMMA_MIN / 2, 2 * GAMMA_MAX, 81)
+
+
+#: The fit runs to the least chi^2, not to where its default tolerances (1e-8) stop it: in a tail
+#: that fixes gamma loosely, those stop along a flat valley at points whose c_inf and one-sigma
+#: depend on the start by a tenth of that sigma.
+FIT_TOLERANCES = {"ftol": 1e-13, "xtol": 1e-13, "gtol": 1e-13}
+
+
+def profile_start(r, c, w) -> list[float]:
+    """(c_inf, b, gamma) where the weighted chi^2 of tail_model is least over GAMMA_GRID, with
+    c_inf and b, in which the model is linear, solved for each gamma (variable projection): the
+    start from which the fit reaches the least chi^2 of the whole range of gamma, not of one
+    basin."""
+    power = r[None, :] ** -GAMMA_GRID[:, None]
+    w2 = w * w
+    s0, sy = w2.sum(), (w2 * c).sum()
+    s1, s11, s1y = (w2 * power).sum(1), (w2 * power * power).sum(1), (w2 * power * c).sum(1)
+    det = s0 * s11 - s1 * s1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        b = (s0 * s1y - s1 * sy) / det
+        ci = (sy - b * s1) / s0
+        chi = (w2 * (c[None, :] - ci[:, None] - b[:, None] * power) ** 2).sum(1)
+    k = int(np.argmin(np.where((det > 1e-12 * s0 * s11) & np.isfinite(chi), chi, np.inf)))
+    return [float(ci[k]), float(b[k]), float(GAMMA_GRID[k])]
+
+
 def _tail_fit(x, c, sigma, xs, absolute: bool):
-    """c_inf, its one-sigma error and gamma of one tail, or the reason it does not fix them."""
+    """c_inf, its one-sigma error and gamma of one tail, or the reason it does not fix them: one
+    fit of tail_model from profile_start, run to the least chi^2 (FIT_TOLERANCES)."""
     from scipy.optimize import OptimizeWarning, curve_fit  # lazy: the parse and the report read COVERAGE only
 
     sel = _tail(x, xs)
@@ -141,32 +171,23 @@ def _tail_fit(x, c, sigma, xs, absolute: bool):
     drift = abs(ct[-1] - ct[0])
     model = lambda x, ci, b, g: tail_model(x / xs, ci, b, g)  # noqa: E731
     jacobian = lambda x, ci, b, g: tail_model_jacobian(x / xs, ci, b, g)  # noqa: E731
-    best = None
-    for g0 in (0.2, 0.5, 1.0, 2.0):
-        b0 = (ct[0] - ct[-1]) / max(1.0 - (xt[-1] / xs) ** -g0, 1e-3)
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", OptimizeWarning)
-                p, cov = curve_fit(
-                    model,
-                    xt,
-                    ct,
-                    p0=[ct[-1] - b0 * (xt[-1] / xs) ** -g0, b0, g0],
-                    sigma=st,
-                    absolute_sigma=absolute,
-                    bounds=([-np.inf, -np.inf, GAMMA_MIN / 2], [np.inf, np.inf, 2 * GAMMA_MAX]),
-                    maxfev=20000,
-                    jac=jacobian,
-                )
-        except (RuntimeError, ValueError):
-            continue
-        r = ct - model(xt, *p)
-        chi = float(np.sum((r if st is None else r / st) ** 2))
-        if best is None or chi < best[0]:
-            best = (chi, p, cov)
-    if best is None:
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", OptimizeWarning)
+            p, cov = curve_fit(
+                model,
+                xt,
+                ct,
+                p0=profile_start(xt / xs, ct, np.ones(ct.size) if st is None else 1.0 / st),
+                sigma=st,
+                absolute_sigma=absolute,
+                bounds=([-np.inf, -np.inf, GAMMA_GRID[0]], [np.inf, np.inf, GAMMA_GRID[-1]]),
+                maxfev=20000,
+                jac=jacobian,
+                **FIT_TOLERANCES,
+            )
+    except (RuntimeError, ValueError):
         return None, "the fit of c_inf + b x^-gamma did not converge"
-    _, p, cov = best
     err = np.sqrt(np.abs(np.diag(cov)))
     ci, b, g = (float(v) for v in p)
     if not np.all(np.isfinite(err)):

@@ -98,3 +98,18 @@ def test_the_tail_models_jacobian_is_its_derivative():
             down[k] -= h
             numeric = (limits.tail_model(r, *up) - limits.tail_model(r, *down)) / (2 * h)
             np.testing.assert_allclose(jac[:, k], numeric, rtol=1e-7, atol=1e-9)
+
+
+def test_the_fit_starts_at_the_least_chi2_over_every_gamma():
+    """profile_start on a noise-free tail whose gamma is a grid point: that gamma, and the c_inf and
+    b it implies, whatever the weights; the fit from there returns them."""
+    r = np.geomspace(1, 1000, 20)
+    for k in (3, 40, 60, 77):
+        g = limits.GAMMA_GRID[k]
+        c = limits.tail_model(r, 1.25, -0.4, g)
+        for w in (np.ones(r.size), 1 + r / 100):
+            ci, b, gamma = limits.profile_start(r, c, w)
+            assert gamma == g and ci == pytest.approx(1.25, abs=1e-9) and b == pytest.approx(-0.4, rel=1e-8)
+        fit, why = limits._tail_fit(r, c, None, 1.0, False)
+        if limits.GAMMA_MIN < g < limits.GAMMA_MAX:
+            assert fit["c_inf"] == pytest.approx(1.25, abs=1e-10) and fit["gamma"] == pytest.approx(g, rel=1e-8), why
