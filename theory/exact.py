@@ -234,6 +234,10 @@ def _next_closing_of(u, v):
     return float(tau_c[i]), i
 
 
+_NONE = np.zeros(0, int)  # no pair near zero
+_NONE.flags.writeable = False
+
+
 def _first_event_in_step(st: _State, u1, v1, h: float):
     """(tau, contact) of the first contact to open or close within the step h from st to (u1, v1),
     or (None, None).  A cubic Hermite screen skips the pairs that cannot cross zero; the rest are
@@ -242,26 +246,28 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
     # The free pairs behind the clusters cannot cross within the step unless their first closing
     # falls in it (a step of margin for the round-off band): the search starts after them.
     lo = st.free_pairs if st.free_closing > 2.0 * h else 0
-    end = u1[lo:m]
-    sign = np.where(st.bonded[lo : m - 1], 1.0, -1.0)
-    f1 = sign * (end[:-1] - end[1:])
-    end = v1[lo:m]
-    d1 = sign * (end[:-1] - end[1:])
-    top1 = np.abs(u1[:m]).max()
     if st.screen is not None and st.screen[0] is st.u and st.screen[1:3] == (lo, m):
-        top0, f0, d0 = st.screen[3:]  # the last step's end, where this one starts
+        sign, top0, f0, d0, a0 = st.screen[3:]  # the last step's end, where this one starts
     else:
+        sign = np.where(st.bonded[lo : m - 1], 1.0, -1.0)
         u0, v0 = st.u[lo:m], st.v[lo:m]
         f0 = sign * (u0[:-1] - u0[1:])
         d0 = sign * (v0[:-1] - v0[1:])
-        top0 = np.abs(st.u[:m]).max()
-    st.screen = (u1, lo, m, top1, f1, d1)  # kept for the next step, which starts at u1
+        a0, top0 = np.abs(d0), np.abs(st.u[:m]).max()
+    end = u1[lo:m]
+    f1 = sign * (end[:-1] - end[1:])
+    end = v1[lo:m]
+    d1 = sign * (end[:-1] - end[1:])
+    a1, top1 = np.abs(d1), np.abs(u1[:m]).max()
+    st.screen = (u1, lo, m, sign, top1, f1, d1, a1)  # kept for the next step, which starts at u1
     eps = 1e-12 * (1.0 + top0 + top1)
-    motion = h * (np.abs(d0) + np.abs(d1))
+    motion = h * (a0 + a1)
     # The cubic Hermite interpolant never dips more than (4/27)(h|d0| + h|d1|) below
-    # min(f0, f1); pairs that stay clear of zero by that much need no closer look.
+    # min(f0, f1); pairs that stay clear of zero by that much need no closer look (at most steps,
+    # every pair).
     lower = np.minimum(f0, f1) - (4.0 / 27.0) * motion
-    near = np.flatnonzero(~((lower >= 1e-3 * motion) | ((lower >= -eps) & (motion <= eps))))
+    clear = lower >= 1e-3 * motion
+    near = _NONE if clear.all() else np.flatnonzero(~(clear | ((lower >= -eps) & (motion <= eps))))
     if near.size:
         fmin = _hermite_min(f0[near], d0[near], f1[near], d1[near], h)
         m = motion[near]
@@ -354,6 +360,8 @@ def _solve_chain(n, times, h: float, max_time: float | None) -> ChainSolution:
     def record_until(t_new):
         """The requested instants up to t_new, from the present state (all of them at once)."""
         nonlocal next_out
+        if next_out == times.size:
+            return
         last = int(np.searchsorted(times, t_new, side="right"))
         if last > next_out:
             out_u[next_out:last], out_v[next_out:last] = st.at(times[next_out:last] - t)
