@@ -21,7 +21,9 @@ particles, not the whole resting chain's.
 Events are bracketed on a time grid of step ``h`` (a cubic Hermite test on the exact
 values and slopes at both ends of each step flags any pair that might cross within it),
 then each flagged pair is sampled exactly and its crossing refined with Brent's method
-to round-off.  The solver stops when no contact is left and no gap can ever close.
+to round-off.  The pairs behind every cluster join particles in free flight, whose gaps move
+linearly: they are looked at only in a step that their first closing may fall in.  The solver
+stops when no contact is left and no gap can ever close.
 """
 
 from __future__ import annotations
