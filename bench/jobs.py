@@ -20,6 +20,8 @@ the job-seconds spent in physics, counted three ways:
 - physics jobs: the whole job-seconds of the rules that run LAMMPS, the window or the exact solver
   (PHYSICS_RULES), their input writing, start-ups and storing included: an upper bound.
 
+The physics counted is that of the log's run: the LAMMPS logs and window records written while
+it ran (a rerun in a work directory that holds an earlier run's counts only what it ran again).
 Figures, not a test: compare the rows of one run, or two runs made back to back.
 """
 
@@ -27,9 +29,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import re
 import sys
 from collections import defaultdict
+from datetime import datetime
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -92,18 +96,35 @@ def critical_path(jobs: list[dict]) -> tuple[float, list[str]]:
     return t, [f"{jobs[i]['rule']} ({jobs[i]['seconds']:.1f} s)" for i in path]
 
 
-def physics_seconds(workdir: Path, jobs: list[dict]) -> dict[str, dict[str, float]]:
-    """Seconds of physics, {"engine": {...}, "loops": {...}} (the module's docstring)."""
+def run_span(log: Path) -> tuple[float, float]:
+    """(start, end) of the run a Snakemake log records, in seconds since the epoch: the time its
+    name gives (Snakemake names a log by the local time its run starts) to the log's last write.
+    Unbounded for a log named otherwise."""
+    try:
+        start = datetime.strptime(log.name.removesuffix(".snakemake.log"), "%Y-%m-%dT%H%M%S.%f").timestamp()
+    except ValueError:
+        return -math.inf, math.inf
+    return start, log.stat().st_mtime
+
+
+def physics_seconds(workdir: Path, jobs: list[dict], span=(-math.inf, math.inf)) -> dict[str, dict[str, float]]:
+    """Seconds of physics, {"engine": {...}, "loops": {...}} (the module's docstring), of the
+    LAMMPS logs and window records written within ``span`` (run_span): those of the log's run,
+    not those an earlier run left in the work directory."""
     import h5py
 
     from analysis.lammps_log import parse_log
     from theory.exact import spent_in_log
 
     results = workdir / "results"
-    loops = sum(parse_log(log)["loop_s"] for log in results.rglob("lammps.log"))
-    processes = sum(json.loads(p.read_text())["lammps_wall_s"] for p in results.rglob("logs/lammps_*.json"))
+
+    def made(pattern: str) -> list[Path]:
+        return [p for p in results.rglob(pattern) if span[0] - 1.0 <= p.stat().st_mtime <= span[1] + 1.0]
+
+    loops = sum(parse_log(log)["loop_s"] for log in made("lammps.log"))
+    processes = sum(json.loads(p.read_text())["lammps_wall_s"] for p in made("logs/lammps_*.json"))
     window_wall = window_lammps = 0.0
-    for rec in results.rglob("window.h5"):
+    for rec in made("window.h5"):
         with h5py.File(rec, "r") as f:
             cost = json.loads(f.attrs.get("cost", "{}"))
         window_wall += float(cost.get("wall_s", 0.0))
@@ -143,7 +164,7 @@ def summary(workdir: Path, log: Path) -> dict:
         per_rule[j["rule"]][0] += 1
         per_rule[j["rule"]][1] += j["seconds"] * j["threads"]
     total = sum(s for _, s in per_rule.values())
-    physics = physics_seconds(workdir, jobs)
+    physics = physics_seconds(workdir, jobs, run_span(log))
     crit, path = critical_path(jobs)
     return {
         "log": str(log),

@@ -546,6 +546,23 @@ def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_p
     assert "results/pulse_stiff/verdicts.json" in out.split("rule report:")[1].split("jobid")[0]
 
 
+def test_bench_jobs_counts_the_physics_of_its_logs_run_alone(tiny_copy):
+    """A rerun of the report alone in a work directory full of LAMMPS runs: bench/jobs.py reads its
+    log and counts no LAMMPS and no window time (the earlier run's logs and records are not its)."""
+    import sys
+
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--forcerun", "report")
+    assert r.returncode == 0, (r.stdout + r.stderr)[-2000:]
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "bench/jobs.py"), str(tiny_copy), "--json"], capture_output=True, text=True
+    )
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert set(s["rules"]) == {"report", "all"}
+    engine, loops = s["physics"]["engine"], s["physics"]["loops"]
+    assert engine["LAMMPS processes"] == engine["window runs"] == loops["LAMMPS loops"] == 0.0
+
+
 def test_bench_jobs_counts_a_job_of_two_threads_twice(tmp_path):
     """A job's seconds times the cores it holds (its log's threads): a two-core job of 3 s is 6
     job-seconds; the critical path is wall seconds."""
