@@ -58,7 +58,7 @@ run: $(STAMP)
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
-# (about 3 min on 2 cores), in long/results/ so that the default results stay.
+# (a few minutes on 2 cores: docs/speed.md), in long/results/ so that the default results stay.
 run-long: $(STAMP)
 	$(VERIFY) "$(CONFIG)" "$(WORKDIR)/long" --preset long
 	$(call unlock_stale,$(WORKDIR)/long,--config preset=long)
