@@ -125,8 +125,8 @@ def tail_model(r, ci, b, g):
 
 def tail_model_jacobian(r, ci, b, g):
     """d tail_model / d (c_inf, b, gamma), exact.  The fit's covariance is built from it: a
-    difference quotient carries its own error into the one-sigma (up to 3e-3 relative, in the
-    equipartition's), and costs three more evaluations per iteration."""
+    difference quotient loses digits in the gamma column where b is small beside c_inf (its error
+    reaches the one-sigma), and costs three more evaluations per iteration."""
     power = r**-g
     return np.column_stack([np.ones_like(r), power, -b * power * np.log(r)])
 
@@ -137,8 +137,8 @@ GAMMA_GRID = np.geomspace(GAMMA_MIN / 2, 2 * GAMMA_MAX, 81)
 
 
 #: The fit runs to the least chi^2, not to where its default tolerances (1e-8) stop it: in a tail
-#: that fixes gamma loosely, those stop along a flat valley at points whose c_inf and one-sigma
-#: depend on the start by a tenth of that sigma.
+#: that fixes gamma loosely, those stop along a flat valley at a point that depends on the start
+#: (docs/speed.md, session 15).
 FIT_TOLERANCES = {"ftol": 1e-13, "xtol": 1e-13, "gtol": 1e-13}
 
 

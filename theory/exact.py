@@ -148,7 +148,7 @@ class _State:
         if not self.clusters:
             return 0, 0.0
         f = max(0, self.clusters[0][0] - 1)
-        closing = _next_closing_of(self.u[: f + 1], self.v[: f + 1])
+        closing = _next_closing(self.u[: f + 1], self.v[: f + 1])
         return f, np.inf if closing is None else closing[0]
 
     def set(self, u, v, modes=None):
@@ -159,6 +159,11 @@ class _State:
         """
         self.u, self.v = u, v
         self.modes = modes if modes is not None else [to_modes(np.stack([u[a:b], v[a:b]])) for a, b in self.clusters]
+
+    def step(self, u, v, modes, h: float):
+        """Move on by a step h without an event (set), the free pairs' first closing h nearer."""
+        self.set(u, v, modes)
+        self.free_closing -= h
 
     def advanced(self, tau: float, with_modes: bool = False):
         """State after tau (and, on request, the clusters' modal coordinates then)."""
@@ -219,12 +224,7 @@ def _hermite_min(f0, d0, f1, d1, h):
     return best
 
 
-def _next_closing(st: _State):
-    """(tau, contact) of the first gap to close when every particle moves freely, or None."""
-    return _next_closing_of(st.u, st.v)
-
-
-def _next_closing_of(u, v):
+def _next_closing(u, v):
     """(tau, contact) of the first gap to close among particles u, v moving freely, or None."""
     dv = v[:-1] - v[1:]
     gap = u[1:] - u[:-1]
@@ -384,7 +384,7 @@ def _solve_chain(n, times, h: float, max_time: float | None) -> ChainSolution:
             st.refresh()
             continue
         if not st.clusters:
-            nxt = _next_closing(st)
+            nxt = _next_closing(st.u, st.v)
             if nxt is None:
                 break
             tau, i = nxt
@@ -401,8 +401,7 @@ def _solve_chain(n, times, h: float, max_time: float | None) -> ChainSolution:
 
         if best_tau is None:
             record_until(t + h)
-            st.set(u1, v1, modes1)
-            st.free_closing -= h
+            st.step(u1, v1, modes1, h)
             t += h
             continue
 
