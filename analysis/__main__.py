@@ -2,9 +2,9 @@
 
 python -m analysis store OUT.h5... --runs DIR...   dumps + logs -> the OUT.h5 above each DIR, a group per run
 python -m analysis compare SCENES_JSON [--expect JSON] [--exact CHAINS.json]   every scene's verdicts
-python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON]
+python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON] [--window A.json]
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--window A.json] [--energy E.json]
-python -m analysis verdict-figures LAWS_JSON OUTDIR VERDICTS_JSON GLANCE.png [--window ASYMPTOTICS_JSON]
+python -m analysis verdict-figures LAWS_JSON OUTDIR VERDICTS_JSON GLANCE.png
 python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE...
 python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RECORDS.h5...
 python -m analysis tradeoff-verdicts OUT_JSON OUT_PNG --runs PRESET=WORKDIR... --presets JSON --default P
@@ -43,11 +43,12 @@ def parser() -> argparse.ArgumentParser:
     )
     c.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     c.add_argument("--exact", type=Path, help="the exact chains' final velocities (python -m theory chains)")
-    f = sub.add_parser("plot", help="scene figures, each drawn by the function named after its file")
-    f.add_argument("figures", type=Path, nargs="+", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
-    f.add_argument("--runs", type=Path, nargs="+", required=True, help="the scenes' records files at dt")
+    f = sub.add_parser("plot", help="scene figures, each drawn by the function named after its file, and the window's")
+    f.add_argument("figures", type=Path, nargs="*", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
+    f.add_argument("--runs", type=Path, nargs="*", default=[], help="the scenes' records files at dt")
     f.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the figures that draw it")
     f.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
+    f.add_argument("--window", type=Path, help="asymptotics.json of the moving window: its figures, beside it")
     v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
     v.add_argument("out_json", type=Path)
     v.add_argument("out_laws", type=Path)
@@ -59,7 +60,6 @@ def parser() -> argparse.ArgumentParser:
     vf.add_argument("outdir", type=Path, help="where the compensated figures go")
     vf.add_argument("verdicts", type=Path)
     vf.add_argument("glance", type=Path, help="the verdicts at a glance, one row per claim")
-    vf.add_argument("--window", type=Path, help="asymptotics.json of the moving window: its figures, beside it")
     r = sub.add_parser("report", help="report.md, the HTML report's front page and figure captions")
     r.add_argument("verdicts", type=Path)
     r.add_argument("out_md", type=Path)
@@ -174,14 +174,21 @@ def cmd_compare(a) -> None:
 
 
 def cmd_plot(a) -> None:
-    """The scenes' figures, every one in one job (rule plot)."""
-    from .plot import FIGURE_FUNCTIONS, draw_figures
+    """The scenes' figures, every one in one job, and the window's figures from its series (rule
+    plot: matplotlib loaded once, and the window's figures drawn before the verdicts are made, so
+    that the verdicts' figures, which end the run, draw less)."""
+    from .plot import FIGURE_FUNCTIONS, draw_figures, window_figures
 
     unknown = [str(f) for f in a.figures if f.stem not in FIGURE_FUNCTIONS]
     if unknown:
         known = ", ".join(FIGURE_FUNCTIONS)
         sys.exit(f"python -m analysis plot: no figure function for {', '.join(unknown)}; known: {known}")
-    draw_figures(a.figures, a.runs, json.loads(a.energy.read_text()) if a.energy else None, a.expect)
+    if a.figures and not a.runs:
+        sys.exit("python -m analysis plot: scene figures need their records (--runs RECORDS.h5...)")
+    if a.figures:
+        draw_figures(a.figures, a.runs, json.loads(a.energy.read_text()) if a.energy else None, a.expect)
+    if a.window is not None:
+        window_figures(json.loads(a.window.read_text()), a.window.parent)
 
 
 def cmd_verdicts(a) -> None:
@@ -198,16 +205,13 @@ def cmd_verdicts(a) -> None:
 
 
 def cmd_verdict_figures(a) -> None:
-    """The compensated figure of every law, the verdicts at a glance, the figure that opens the
-    report, and the window's figures from its series (rule verdict_figures: one job, matplotlib
-    loaded once)."""
+    """The compensated figure of every law and the verdicts at a glance, the figure that opens the
+    report (rule verdict_figures: one job, matplotlib loaded once)."""
     from .glance import verdicts_at_a_glance
-    from .plot import limit_figures, window_figures
+    from .plot import limit_figures
 
     limit_figures(json.loads(a.laws.read_text()), a.outdir)
     verdicts_at_a_glance(json.loads(a.verdicts.read_text()), a.glance)
-    if a.window is not None:
-        window_figures(json.loads(a.window.read_text()), a.window.parent)
 
 
 def cmd_report(a) -> None:

@@ -4,8 +4,9 @@ at the resolution it is saved at, and laid out by fixed margins (``save``).
 Fixed margins, in inches, leave room for the tick labels, the axis labels and the title without
 measuring them: ``tight_layout`` measures every text by drawing the figure once more before the
 file is drawn.  The figures' labels are short (numbers, a variable, a unit) and the margins fit
-them; what overflows them all the same, and a figure whose labels a config names (the glance's
-claims, of scenes a user names), is laid out around its texts as drawn.
+them; what overflows them all the same (read from the texts the draw that saved the figure put on
+it), and a figure whose labels a config names (the glance's claims, of scenes a user names), is
+laid out around its texts as drawn.
 """
 
 from __future__ import annotations
@@ -54,17 +55,49 @@ def save(fig, path: Path, title: str | None = None, metadata: dict | None = None
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     if not measured:
         fig.subplots_adjust(**_adjusted(fig, {**MARGINS, **margins}))
-        fig.savefig(path, dpi=DPI, metadata=metadata)
-        measured = _overflows(fig)  # a label the margins do not hold: measured after all
+        drawn = _saved_with_its_texts(fig, path, metadata)
+        # A label the margins do not hold: measured after all.
+        measured = _overflows(fig) if drawn is None else _reaches_beyond(fig, drawn)
     if measured:
         fig.tight_layout()
         fig.savefig(path, dpi=DPI, metadata=metadata)
     plt.close(fig)
 
 
+def _saved_with_its_texts(fig, path: Path, metadata: dict | None) -> list | None:
+    """Save ``fig`` and return the texts its draw put on the canvas (each Text artist once, with
+    its extent then): what can reach beyond the edges, read from the draw itself.  Measuring the
+    figure afterwards (``_overflows``) would run every axis' tick locator and formatter again.
+    None when the draw used a renderer other than the canvas' own, whose texts were not seen."""
+    renderer = fig.canvas.get_renderer()
+    seen: dict[int, object] = {}
+    draw_text = renderer.draw_text
+
+    def recording(gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if mtext is not None:
+            seen.setdefault(id(mtext), mtext)
+        return draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+
+    renderer.draw_text = recording
+    try:
+        fig.savefig(path, dpi=DPI, metadata=metadata)
+    finally:
+        del renderer.draw_text
+    if fig.canvas.get_renderer() is not renderer or not seen:
+        return None
+    return [t.get_window_extent(renderer) for t in seen.values()]
+
+
+def _reaches_beyond(fig, extents) -> bool:
+    """Whether any of ``extents`` (display boxes of what was drawn) reaches beyond ``fig``'s edges."""
+    width, height = fig.bbox.width, fig.bbox.height
+    tol = 0.5  # half a pixel
+    return any(b.x0 < -tol or b.y0 < -tol or b.x1 > width + tol or b.y1 > height + tol for b in extents)
+
+
 def _overflows(fig) -> bool:
-    """Whether anything drawn on ``fig`` (a text, a legend) reaches beyond its edges, read from the
-    draw that saved it."""
+    """Whether anything drawn on ``fig`` (a text, a legend) reaches beyond its edges, measured on
+    the figure as it stands (every artist's extent)."""
     drawn = fig.get_tightbbox(fig.canvas.get_renderer())
     inches = fig.bbox_inches
     tol = 0.5 / DPI  # half a pixel

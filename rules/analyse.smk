@@ -34,18 +34,23 @@ rule compare:
 
 # One plot job draws every scene figure: each by the function of analysis.plot named after its
 # file, from its scene's runs at dt with theory overlaid (and the similarity pulse, for the figures
-# a scene row names).  matplotlib loads once.  The figures' captions in the HTML report are the
-# files the report rule writes.
+# a scene row names); and the window's figures from its series, which are ready before the
+# verdicts: the verdicts' figures, which end the run with nothing beside them, draw less.
+# matplotlib loads once.  The figures' captions in the HTML report are the files the report rule
+# writes.
 
 
 rule plot:
     input:
         runs=[records(s, FINE) for s in SCENES],
         energy=similarity_energy_for(SCENES),
+        window=["results/window/asymptotics.json"] if WINDOW_CASES else [],
     output:
-        [report(f"results/{fig}", category=fig.split("/")[0], caption=caption(fig)) for fig in scene_figures(SCENES)],
+        scenes=[report(f"results/{fig}", category=fig.split("/")[0], caption=caption(fig)) for fig in scene_figures(SCENES)],
+        window=[report(f"results/window/{f}", category="window") for f in WINDOW_FIGURES] if WINDOW_CASES else [],
     params:
         energy=lambda wc, input: ["--energy", input.energy] if input.energy else [],
+        window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
         expect=json.dumps({p: e for s in SCENES for p, e in expected_scene(config, s, [FINE]).items()}),
     log:
         "results/logs/plot.txt",
@@ -56,5 +61,5 @@ rule plot:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis plot {output:q} --runs {input.runs:q} {params.energy:q} --expect {params.expect:q}"
-        " > {log:q} 2>&1"
+        "python -m analysis plot {output.scenes:q} --runs {input.runs:q} {params.energy:q} --expect {params.expect:q}"
+        " {params.window:q} > {log:q} 2>&1"

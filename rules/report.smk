@@ -26,20 +26,16 @@ rule verdicts:
         " {params.window:q} {params.energy:q} > {log:q} 2>&1"
 
 
-# The verdicts' figures in one job (matplotlib loads once): each law's compensated figure, the
-# verdicts at a glance, which opens the report, and the window's figures from its series.
+# The verdicts' figures in one job (matplotlib loads once): each law's compensated figure and the
+# verdicts at a glance, which opens the report (the window's figures: rule plot).
 rule verdict_figures:
     input:
         laws="results/limits/laws.json",
         verdicts="results/verdicts.json",
-        window=["results/window/asymptotics.json"] if WINDOW_CASES else [],
     output:
         limits=[report(f"results/{f}", category="Limits of the laws", subcategory=c, caption=caption(f))
                 for c, f in zip(LAW_CLAIMS, LIMIT_FIGURES)],
         glance=report(f"results/{GLANCE_FIGURE}", category="Verdicts at a glance", caption=caption(GLANCE_FIGURE)),
-        window=[report(f"results/window/{f}", category="window") for f in WINDOW_FIGURES] if WINDOW_CASES else [],
-    params:
-        window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
     log:
         "results/logs/verdict_figures.txt",
     benchmark:
@@ -50,7 +46,7 @@ rule verdict_figures:
         cpus_per_task=1,
     shell:
         "python -m analysis verdict-figures {input.laws:q} results/limits {input.verdicts:q} {output.glance:q}"
-        " {params.window:q} > {log:q} 2>&1"
+        " > {log:q} 2>&1"
 
 
 rule report:

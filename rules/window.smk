@@ -1,6 +1,6 @@
 # Long times with the moving window (lammps_inputs/window.py): one job for the pulse and one for
 # every fly-off chain, at each spacing,
-# then the series and fits of the long-time laws (their figures: rule verdict_figures).
+# then the series and fits of the long-time laws (their figures: rule plot).
 
 rule window_horizon:
     output:

@@ -140,3 +140,44 @@ def test_a_figure_is_laid_out_by_fixed_margins_unless_a_label_overflows_them(tmp
     save(fig, tmp_path / "long.png", "a title")
     assert fig.subplotpars.left > 2 * MARGINS["left"] / 6.4 and fits(fig)
     assert (tmp_path / "long.png").stat().st_size > 1000
+
+
+@pytest.mark.parametrize(
+    "case, overflows",
+    [
+        ("fits", False),
+        ("long y tick label", True),
+        ("long title", True),
+        ("long x label", True),
+        ("legend outside", True),
+        ("annotation outside", True),
+    ],
+)
+def test_the_texts_of_the_saving_draw_tell_an_overflow_as_measuring_the_figure_does(tmp_path, case, overflows):
+    """canvas.save reads an overflow from the texts the draw that saved the figure put on it; the
+    figure measured afterwards (every artist's extent) gives the same answer, at each edge."""
+    from analysis.canvas import MARGINS, _adjusted, _overflows, _reaches_beyond, _saved_with_its_texts, plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.loglog([10.0, 1e4], [1e-3, 2e-3], "o", label="points")
+    ax.set_xlabel("omega t")
+    ax.set_ylabel("y")
+    ax.legend(fontsize=7)
+    fig.suptitle("a title", fontsize=10)
+    if case == "long y tick label":
+        ax.set_yscale("linear")
+        ax.set_yticks([1e-3, 2e-3], ["a tick label far too long for any fixed margin", "b"])
+    elif case == "long title":
+        fig.suptitle("a title " * 30, fontsize=10)
+    elif case == "long x label":
+        ax.set_xlabel("omega t " * 25)
+    elif case == "legend outside":
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.05, 1.0))
+    elif case == "annotation outside":
+        ax.annotate("a note", (1e4, 2e-3), xytext=(60, 0), textcoords="offset points")
+    fig.subplots_adjust(**_adjusted(fig, MARGINS))
+    drawn = _saved_with_its_texts(fig, tmp_path / "f.png", None)
+    assert drawn is not None and len(drawn) >= 5  # tick labels, axis labels, title, legend
+    assert _reaches_beyond(fig, drawn) is overflows
+    assert _overflows(fig) is overflows
+    plt.close(fig)
