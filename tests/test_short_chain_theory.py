@@ -211,3 +211,19 @@ def test_a_free_pair_behind_the_clusters_closing_within_the_step_is_found(gap, f
         assert i == 0 and tau == pytest.approx(gap, rel=1e-12)
     else:
         assert i != 0
+
+
+def test_a_pairs_margin_as_a_function_of_time_is_the_states_compression():
+    """_State.pair_margin(i), the function the event search samples and refines its roots on,
+    gives +s_i (a contact) or -s_i (a gap) of the state propagated to the same instants: for a
+    pair inside a cluster, at a cluster's edge, between two clusters and between free particles."""
+    rng = np.random.default_rng(7)
+    n = 12
+    bonded = np.array([True, True, True, False, False, True, True, False, True, True, False], bool)
+    st = exact._State(rng.normal(size=n), rng.normal(size=n), bonded)
+    assert len(st.clusters) == 3
+    taus = np.linspace(0.0, 0.37, 9)
+    u, _ = st.at(taus)
+    for i in range(n - 1):  # 2: inside; 3: edge; 7: between clusters; 4: free particles
+        sign = 1.0 if bonded[i] else -1.0
+        np.testing.assert_allclose(st.pair_margin(i)(taus), sign * (u[:, i] - u[:, i + 1]), rtol=0, atol=1e-13)

@@ -35,7 +35,7 @@ from functools import cache
 
 import numpy as np
 
-from .modes import evolve_modes, evolve_phase_space, from_modes, mode_shape_at, to_modes
+from .modes import evolve_modes, evolve_phase_space, frequencies_and_inverses, from_modes, mode_shape_at, to_modes
 
 #: The sampling grid of the event search, in units of 1/omega.  The fastest mode has
 #: frequency 2, so one grid step advances its phase by 0.1 rad.
@@ -187,24 +187,40 @@ class _State:
             u[:, a:b], v[:, a:b] = from_modes(q), from_modes(p)
         return u, v
 
-    def _particle_at(self, i, taus, q=None):
-        """u_i at times taus (1-D), exactly; ``q``: its cluster's modal coordinates at taus, when
-        the caller has them."""
-        k = self.owner[i]
-        if k < 0:
-            return self.u[i] + self.v[i] * taus
-        a, b = self.clusters[k]
-        if q is None:
-            q, _ = evolve_modes(*self.modes[k], taus)
-        return q @ mode_shape_at(b - a, i - a)
-
-    def pair_margin(self, i, taus):
-        """f_i = +s_i for an active contact, -s_i for a gap: an event is f_i falling below 0."""
+    def pair_margin(self, i):
+        """f_i(taus) for taus (1-D) from now, exactly: +s_i for an active contact, -s_i for a gap
+        (an event is f_i falling below 0).  As a function of the instants alone, its coefficients
+        taken once, f_i(t) = sum_j [A_j cos(lambda_j t) + B_j sin(lambda_j t)/lambda_j] + c + d t:
+        each mode's share of the pair's two particles is summed before any instant is asked for.
+        The event search samples a flagged pair and refines its crossing by Brent's method, a
+        dozen instants more, through the same function, so the samples and the root agree in sign."""
         sign = 1.0 if self.bonded[i] else -1.0
-        k = self.owner[i]
-        # A pair inside one cluster: the cluster's modes evolved once for both particles.
-        q = evolve_modes(*self.modes[k], taus)[0] if k >= 0 and self.owner[i + 1] == k else None
-        return sign * (self._particle_at(i, taus, q) - self._particle_at(i + 1, taus, q))
+        free = [0.0, 0.0]  # c + d t of the particles in free flight
+        terms = {}  # cluster -> (A, B) of its particles in the pair
+        for j, s in ((i, sign), (i + 1, -sign)):
+            k = self.owner[j]
+            if k < 0:
+                free[0] += s * self.u[j]
+                free[1] += s * self.v[j]
+                continue
+            a, b = self.clusters[k]
+            w = s * mode_shape_at(b - a, j - a)
+            q0, p0 = self.modes[k]
+            prev = terms.get(k)
+            terms[k] = (q0 * w, p0 * w) if prev is None else (prev[0] + q0 * w, prev[1] + p0 * w)
+        parts = [(frequencies_and_inverses(self.clusters[k][1] - self.clusters[k][0]), ab) for k, ab in terms.items()]
+        c, d = free
+
+        def f(taus):
+            out = c + d * taus
+            for (lam, inv), (a_j, b_j) in parts:
+                x = np.multiply.outer(taus, lam)
+                sinc = np.sin(x) * inv
+                sinc[:, 0] = taus  # the rigid mode: sin(lambda t)/lambda -> t
+                out = out + np.cos(x) @ a_j + sinc @ b_j
+            return out
+
+        return f
 
 
 def _hermite_min(f0, d0, f1, d1, h):
@@ -282,7 +298,8 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
         from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
     for i in flagged:
         taus = np.linspace(0.0, h, _SUBSAMPLES + 1)
-        f = st.pair_margin(i, taus)
+        path = st.pair_margin(i)
+        f = path(taus)
         below = np.flatnonzero(f[1:] < -eps)
         if below.size == 0:
             continue
@@ -290,7 +307,7 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
         if best_tau is not None and taus[k - 1] >= best_tau:
             continue
         left = np.flatnonzero(f[:k] >= 0.0)
-        fun = lambda x, i=i: st.pair_margin(i, np.array([x]))[0]
+        fun = lambda x, path=path: path(np.array([x]))[0]
         if left.size:
             lo = taus[left[-1]]
             root = brentq(fun, lo, taus[k], xtol=1e-15, rtol=4 * np.finfo(float).eps)

@@ -47,6 +47,17 @@ def _frequencies(n: int) -> np.ndarray:
     return lam
 
 
+@lru_cache(maxsize=64)
+def frequencies_and_inverses(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """lambda_j and 1/lambda_j, j = 0..n-1, read-only; 1/lambda_0 is 0 (the rigid mode, whose
+    sin(lambda t)/lambda is t, is the caller's to set)."""
+    lam = _frequencies(n)
+    inv = np.zeros(n)
+    inv[1:] = 1.0 / lam[1:]
+    inv.flags.writeable = False
+    return lam, inv
+
+
 def eigenfrequencies(n: int) -> np.ndarray:
     """lambda_j = 2 sin(j pi / 2n), j = 0..n-1, in units of omega (Tables I and II list j >= 1)."""
     return _frequencies(n).copy()
