@@ -15,7 +15,7 @@ presets:
   # precise and long: the similarity pulse's energy from the exact 2000-chain (truncation 2e-6,
   # where the default's 300-chain leaves 2e-5 and gives the same verdicts: docs/speed.md).
   precise: {omega_dt: 0.0025, similarity: {exact_chain: 2000}}
-  # The moving window to omega t = 10^6 and fly-off chains to N = 10^5 (3-4 min
+  # The moving window to omega t = 10^6 and fly-off chains to N = 10^5 (3-5 min
   # on 2 cores); every other scene at the standard step.
   long:
     omega_dt: 0.01

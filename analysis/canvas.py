@@ -68,7 +68,9 @@ def _saved_with_its_texts(fig, path: Path, metadata: dict | None) -> list | None
     """Save ``fig`` and return the texts its draw put on the canvas (each Text artist once, with
     its extent then): what can reach beyond the edges, read from the draw itself.  Measuring the
     figure afterwards (``_overflows``) would run every axis' tick locator and formatter again.
-    None when the draw used a renderer other than the canvas' own, whose texts were not seen."""
+    Texts reach the renderer through ``draw_text`` unless drawn by TeX or through path effects,
+    which no figure of the workflow sets on a text.  None when no text was seen (every text drawn
+    so, or the draw used a renderer other than the canvas' own)."""
     renderer = fig.canvas.get_renderer()
     seen: dict[int, object] = {}
     draw_text = renderer.draw_text

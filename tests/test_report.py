@@ -181,3 +181,22 @@ def test_the_texts_of_the_saving_draw_tell_an_overflow_as_measuring_the_figure_d
     assert _reaches_beyond(fig, drawn) is overflows
     assert _overflows(fig) is overflows
     plt.close(fig)
+
+
+def test_texts_drawn_past_the_renderers_draw_text_are_measured_instead(tmp_path):
+    """With path effects on every artist (rcParams), texts are drawn as paths, not through the
+    renderer's draw_text: the draw shows no text, and canvas.save measures the figure instead."""
+    import matplotlib.patheffects as pe
+
+    from analysis.canvas import MARGINS, _adjusted, _saved_with_its_texts, plt, save
+
+    with plt.rc_context({"path.effects": [pe.Normal()]}):
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        ax.set_yticks([1.0, 2.0], ["a tick label far too long for any fixed margin", "b"])
+        fig.subplots_adjust(**_adjusted(fig, MARGINS))
+        assert _saved_with_its_texts(fig, tmp_path / "f.png", None) is None
+        plt.close(fig)
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        ax.set_yticks([1.0, 2.0], ["a tick label far too long for any fixed margin", "b"])
+        save(fig, tmp_path / "g.png", "a title")
+        assert fig.subplotpars.left > 2 * MARGINS["left"] / 6.4  # measured, and laid out around it
