@@ -94,21 +94,14 @@ def _reaches_beyond(fig, extents) -> bool:
     """Whether any of ``extents`` (display boxes of what was drawn) reaches beyond ``fig``'s edges."""
     width, height = fig.bbox.width, fig.bbox.height
     tol = 0.5  # half a pixel
-    return any(b.x0 < -tol or b.y0 < -tol or b.x1 > width + tol or b.y1 > height + tol for b in extents)
+    return any(bool(b.x0 < -tol or b.y0 < -tol or b.x1 > width + tol or b.y1 > height + tol) for b in extents)
 
 
 def _overflows(fig) -> bool:
     """Whether anything drawn on ``fig`` (a text, a legend) reaches beyond its edges, measured on
-    the figure as it stands (every artist's extent)."""
+    the figure as it stands (every artist's extent, in inches, taken to display pixels)."""
     drawn = fig.get_tightbbox(fig.canvas.get_renderer())
-    inches = fig.bbox_inches
-    tol = 0.5 / DPI  # half a pixel
-    return bool(
-        drawn.x0 < inches.x0 - tol
-        or drawn.y0 < inches.y0 - tol
-        or drawn.x1 > inches.x1 + tol
-        or drawn.y1 > inches.y1 + tol
-    )
+    return _reaches_beyond(fig, [drawn.transformed(fig.dpi_scale_trans)])
 
 
 __all__ = ["DPI", "MARGINS", "plt", "save"]

@@ -35,7 +35,7 @@ from functools import cache
 
 import numpy as np
 
-from .modes import evolve_modes, evolve_phase_space, frequencies_and_inverses, from_modes, mode_shape_at, to_modes
+from .modes import cos_sinc, evolve_modes, evolve_phase_space, from_modes, mode_shape_at, to_modes
 
 #: The sampling grid of the event search, in units of 1/omega.  The fastest mode has
 #: frequency 2, so one grid step advances its phase by 0.1 rad.
@@ -208,16 +208,14 @@ class _State:
             q0, p0 = self.modes[k]
             prev = terms.get(k)
             terms[k] = (q0 * w, p0 * w) if prev is None else (prev[0] + q0 * w, prev[1] + p0 * w)
-        parts = [(frequencies_and_inverses(self.clusters[k][1] - self.clusters[k][0]), ab) for k, ab in terms.items()]
+        parts = [(self.clusters[k][1] - self.clusters[k][0], ab) for k, ab in terms.items()]
         c, d = free
 
         def f(taus):
             out = c + d * taus
-            for (lam, inv), (a_j, b_j) in parts:
-                x = np.multiply.outer(taus, lam)
-                sinc = np.sin(x) * inv
-                sinc[:, 0] = taus  # the rigid mode: sin(lambda t)/lambda -> t
-                out = out + np.cos(x) @ a_j + sinc @ b_j
+            for size, (a_j, b_j) in parts:
+                cos, sinc = cos_sinc(size, taus)
+                out = out + cos @ a_j + sinc @ b_j
             return out
 
         return f

@@ -47,17 +47,6 @@ def _frequencies(n: int) -> np.ndarray:
     return lam
 
 
-@lru_cache(maxsize=64)
-def frequencies_and_inverses(n: int) -> tuple[np.ndarray, np.ndarray]:
-    """lambda_j and 1/lambda_j, j = 0..n-1, read-only; 1/lambda_0 is 0 (the rigid mode, whose
-    sin(lambda t)/lambda is t, is the caller's to set)."""
-    lam = _frequencies(n)
-    inv = np.zeros(n)
-    inv[1:] = 1.0 / lam[1:]
-    inv.flags.writeable = False
-    return lam, inv
-
-
 def eigenfrequencies(n: int) -> np.ndarray:
     """lambda_j = 2 sin(j pi / 2n), j = 0..n-1, in units of omega (Tables I and II list j >= 1)."""
     return _frequencies(n).copy()
@@ -79,6 +68,25 @@ def _rotation(lam: np.ndarray, tau) -> tuple:
     safe = np.where(lam > 0, lam, 1.0)
     sinc = np.where(lam > 0, s / safe, t)  # sin(lam t)/lam -> t for the rigid mode
     return c, sinc, lam * s
+
+
+@lru_cache(maxsize=64)
+def _inverse_frequencies(n: int) -> np.ndarray:
+    inv = np.zeros(n)
+    inv[1:] = 1.0 / _frequencies(n)[1:]  # 0 for the rigid mode, whose sinc is set to t
+    inv.flags.writeable = False
+    return inv
+
+
+def cos_sinc(n: int, taus: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """cos(lambda_j t) and sin(lambda_j t)/lambda_j (t for the rigid mode) of an n-chain's modes at
+    the instants taus (1-D): two arrays of shape (taus.size, n), what _rotation gives but by a
+    product with 1/lambda_j, which the exact solver's event search evaluates a dozen times per
+    root.  _rotation keeps its quotient: the steps' rotations, and so every solution's bits."""
+    x = np.multiply.outer(taus, _frequencies(n))
+    sinc = np.sin(x) * _inverse_frequencies(n)
+    sinc[:, 0] = taus
+    return np.cos(x), sinc
 
 
 @lru_cache(maxsize=256)
