@@ -3,13 +3,14 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+SLURM_STAMP := $(VENV)/.installed-slurm
 CORES  ?= $(shell nproc)
 # Python keeps the project's compiled modules (__pycache__/, which git ignores) also where the
 # environment asks it not to (PYTHONDONTWRITEBYTECODE, set on some machines and images): else
 # every job of a run, and every Snakemake, compiles the modules it imports again.
 export PYTHONDONTWRITEBYTECODE :=
 
-.PHONY: run run-long test test-fast lint venv clean report tradeoff test-slurm test-browser unlock-stale
+.PHONY: run run-long test test-fast lint venv venv-slurm clean report tradeoff test-slurm test-browser unlock-stale
 
 venv: $(STAMP)
 
@@ -29,6 +30,14 @@ $(STAMP): pyproject.toml requirements.lock
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e ".[test]"
 	touch $(STAMP)
+
+# The SLURM executor plugin on top (pyproject.toml's slurm extra): for a cluster (docs/cluster.md)
+# and make test-slurm.  Redone after the set-up above is, since that one may change the pins.
+venv-slurm: $(SLURM_STAMP)
+
+$(SLURM_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e ".[test,slurm]"
+	touch $(SLURM_STAMP)
 
 # After a kill: a lock that no running Snakemake holds is cleared, and jobs cut short rerun
 # (--rerun-incomplete); a second make run while one is going waits for nothing and fails on the lock.
@@ -102,7 +111,7 @@ clean:
 
 # The workflow through SLURM: installs Debian's SLURM, runs a one-node cluster on
 # localhost, compares with a local run, and stops every daemon it started.
-test-slurm: $(STAMP)
+test-slurm: $(SLURM_STAMP)
 	bash tests/slurm/cluster.sh install
 	GCV_SLURM=1 $(BIN)/python -m pytest tests/slurm -v -p no:cacheprovider
 

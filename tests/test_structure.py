@@ -259,3 +259,30 @@ def test_parsing_the_snakefile_loads_only_its_list_of_libraries():
 @pytest.mark.parametrize("module", sorted(JOB_IMPORTS))
 def test_a_job_loads_only_the_libraries_it_needs(module):
     assert _loaded(f"import {module}") <= JOB_IMPORTS[module]
+
+
+def test_only_a_cluster_venv_holds_the_slurm_executor():
+    """Snakemake imports every installed executor plugin at each start, and the SLURM one imports
+    pandas: the set-up of make run and make test installs no executor plugin (pyproject's
+    dependencies and test extra); the slurm extra pins it, and make venv-slurm and make
+    test-slurm install it (docs/cluster.md)."""
+    import subprocess
+    import tomllib
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    default = project["dependencies"] + project["optional-dependencies"]["test"]
+    assert not [d for d in default if d.startswith("snakemake-executor-plugin")], default
+    assert project["optional-dependencies"]["slurm"] == ["snakemake-executor-plugin-slurm==2.8.0"]
+    dry = lambda target: (
+        subprocess.run(  # noqa: E731
+            ["make", "-n", "-W", "pyproject.toml", target],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+    )
+    installs = lambda target: re.findall(r'pip install .* -e "\.\[([a-z,]+)\]"', dry(target))  # noqa: E731
+    assert installs("venv") == ["test"]
+    assert installs("venv-slurm") == installs("test-slurm") == ["test", "test,slurm"]
+    assert installs("run") == installs("test") == ["test"]

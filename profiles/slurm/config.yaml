@@ -1,5 +1,5 @@
-# Snakemake 9 profile for a SLURM cluster (snakemake-executor-plugin-slurm):
-#   .venv/bin/snakemake --profile profiles/slurm [--configfile my.yaml]
+# Snakemake 9 profile for a SLURM cluster (snakemake-executor-plugin-slurm, which make venv-slurm installs):
+#   make venv-slurm && .venv/bin/snakemake --profile profiles/slurm [--configfile my.yaml]
 # For a real site, change slurm_partition, set slurm_account (and drop slurm-no-account),
 # use slurm-status-command: sacct where accounting is on, and set cores to the cores of
 # one node.  LAMMPS runs serially here, every chain of a scene at one spacing in one batch job; for MPI runs use
