@@ -200,8 +200,10 @@ def override_problems(overrides: dict, path=()) -> list[Problem]:
 @cache
 def _schema_file() -> dict:
     """config.schema.yaml as written, read once per process (every config check and every parse of
-    the Snakefile starts from it); load_schema hands out copies."""
-    return yaml.safe_load(SCHEMA.read_text())
+    the Snakefile starts from it); load_schema hands out copies.  libyaml's loader where PyYAML has
+    it: the project's own file needs no line numbers of duplicates, and the pure-Python parser took a
+    tenth of a second of each Snakemake start."""
+    return yaml.load(SCHEMA.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506 (safe)
 
 
 def load_schema(scenes: dict | None = None) -> dict:

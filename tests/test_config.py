@@ -21,6 +21,14 @@ def test_default_config_is_valid(config):
     check_config(config)
 
 
+def test_the_schema_reads_the_same_through_libyaml():
+    """pipeline.config reads config.schema.yaml with libyaml's loader: the same schema as PyYAML's
+    own parser reads."""
+    from pipeline.config import SCHEMA, _schema_file
+
+    assert yaml.CSafeLoader is not yaml.SafeLoader and _schema_file() == yaml.safe_load(SCHEMA.read_text())
+
+
 def test_missing_key(config):
     """A key no default fills: a scene's why (its kind's row gives every other key)."""
     del scene(config)["why"]
