@@ -130,6 +130,19 @@ def whole_chain(monkeypatch):
     monkeypatch.setattr(exact, "reach_time", lambda reach, n: np.inf if reach >= n else 0.0)
 
 
+def test_the_search_step_sets_the_cost_not_the_events():
+    """The event search's grid step (0.15/omega) finds the events that a grid three times finer
+    finds, in the same order, at the same times and with the same final velocities to round-off:
+    its screen's margin (8 h^3 of a pair's motion) covers the cubic Hermite interpolant's error
+    alike at every step, and is the former 1e-3 at 0.05."""
+    assert exact.screen_margin(0.05) == pytest.approx(1e-3) and exact.DEFAULT_STEP > 0.1
+    for n in (7, 10, 13, 50, 137):
+        fine, default = solve_chain(n, h=0.05), solve_chain(n)
+        assert [e[1:] for e in fine.events] == [e[1:] for e in default.events], n
+        assert np.allclose([e[0] for e in fine.events], [e[0] for e in default.events], rtol=0, atol=1e-11), n
+        assert np.abs(fine.final_velocities - default.final_velocities).max() < 1e-13, n
+
+
 def test_the_precursor_cut_changes_nothing_but_round_off(monkeypatch):
     """The solver carries the chain only up to its precursor's reach (theory.exact.reach_time): the
     same final velocities, detachments, events and trajectories as the whole chain, to round-off."""
@@ -194,11 +207,13 @@ def test_the_event_search_skips_only_what_cannot_change_its_result(monkeypatch):
     assert _same_bits(plain, every_pair) and _same_bits(plain, recomputed)
 
 
-@pytest.mark.parametrize("gap, found", [(0.02, True), (0.08, False), (1.0, False)])
+@pytest.mark.parametrize("gap, found", [(0.4, True), (1.6, False), (20.0, False)])
 def test_a_free_pair_behind_the_clusters_closing_within_the_step_is_found(gap, found):
     """Particle 1 overtakes particle 2 behind a cluster (3-8): the closing at gap / v is the step's
-    event when it falls within the step, and none is reported when it falls later."""
+    event when it falls within the step, and none is reported when it falls later (``gap`` in
+    steps)."""
     h = exact.DEFAULT_STEP
+    gap *= h
     u, v = np.zeros(8), np.zeros(8)
     u[1:] = gap  # a gap of ``gap`` between particles 1 and 2, the rest touching
     v[0], v[2] = 1.0, 0.3  # particle 3 pushes into the cluster: no contact opens within the step

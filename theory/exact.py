@@ -37,10 +37,25 @@ import numpy as np
 
 from .modes import cos_sinc, evolve_modes, evolve_phase_space, from_modes, mode_shape_at, to_modes
 
-#: The sampling grid of the event search, in units of 1/omega.  The fastest mode has
-#: frequency 2, so one grid step advances its phase by 0.1 rad.
-DEFAULT_STEP = 0.05
-_SUBSAMPLES = 16
+#: The sampling grid of the event search, in units of 1/omega.  The fastest mode has frequency 2,
+#: so one grid step advances its phase by 0.3 rad.
+DEFAULT_STEP = 0.15
+#: A flagged pair is sampled at instants this far apart, in units of 1/omega.
+SUBSAMPLE_SPACING = 0.003125
+
+
+def screen_margin(h: float) -> float:
+    """The margin, as a fraction of a pair's motion h (|f'(0)| + |f'(h)|) over a step h, by which
+    the cubic Hermite interpolant of its margin f must stay above zero for the pair to go unsampled:
+    8 h^3, which is 1e-3 at h = 0.05.  The interpolant's error is at most h^4/384 max|f^(4)|, so
+    the margin covers it wherever max|f^(4)| <= 3072 (|f'(0)| + |f'(h)|): the same condition at
+    every step, so that the step sets the cost, not which events are found.  (One mode of frequency
+    lambda <= 2 has max|f^(4)| = lambda^3 max|f'| <= 8 max|f'|.  For a pair grazing zero, whose
+    slopes are f'' h / 2, the margin is 768 h / lambda^2 times the error: 38 at h = 0.05, 115 at
+    0.15.)"""
+    return 8.0 * h**3
+
+
 #: The precursor ahead of the reach is held below this, in units of v0 (and v0/omega).
 PRECURSOR_TOLERANCE = 1e-30
 
@@ -281,21 +296,23 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
     # The cubic Hermite interpolant never dips more than (4/27)(h|d0| + h|d1|) below
     # min(f0, f1); pairs that stay clear of zero by that much need no closer look (at most steps,
     # every pair).
+    margin = screen_margin(h)
     lower = np.minimum(f0, f1) - (4.0 / 27.0) * motion
-    clear = lower >= 1e-3 * motion
+    clear = lower >= margin * motion
     near = _NONE if clear.all() else np.flatnonzero(~(clear | ((lower >= -eps) & (motion <= eps))))
     if near.size:
         fmin = _hermite_min(f0[near], d0[near], f1[near], d1[near], h)
         m = motion[near]
-        flagged = near[(f1[near] < -eps) | (fmin < -eps) | ((fmin < 1e-3 * m) & (m > eps))]
+        flagged = near[(f1[near] < -eps) | (fmin < -eps) | ((fmin < margin * m) & (m > eps))]
     else:
         flagged = near
     flagged = flagged + lo
     best_tau, best_i = None, None
     if flagged.size:
         from scipy.optimize import brentq  # lazy: a job that solves for no root skips its import
+
+        taus = np.linspace(0.0, h, max(16, int(np.ceil(h / SUBSAMPLE_SPACING - 1e-9))) + 1)
     for i in flagged:
-        taus = np.linspace(0.0, h, _SUBSAMPLES + 1)
         path = st.pair_margin(i)
         f = path(taus)
         below = np.flatnonzero(f[1:] < -eps)
