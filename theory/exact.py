@@ -294,8 +294,8 @@ def _first_event_in_step(st: _State, u1, v1, h: float):
     eps = 1e-12 * (1.0 + top0 + top1)
     motion = h * (a0 + a1)
     # The cubic Hermite interpolant never dips more than (4/27)(h|d0| + h|d1|) below
-    # min(f0, f1); pairs that stay clear of zero by that much need no closer look (at most steps,
-    # every pair).
+    # min(f0, f1); pairs that stay clear of zero by that much, and by screen_margin(h) of their
+    # motion beyond it (the interpolant's own error), need no closer look (at most steps, every pair).
     margin = screen_margin(h)
     lower = np.minimum(f0, f1) - (4.0 / 27.0) * motion
     clear = lower >= margin * motion
