@@ -133,10 +133,11 @@ def check_every_damage_rebuilt(work, out: str) -> None:
 def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_preflight(tiny_copy):
     """Snakemake run directly (no make run, so no preflight): the job that reads a records file cut
     in half, a window record copied from another case, or one whose seventh digit of a rebound
-    velocity was flipped, names it and removes it; the next runs rebuild each, with the same
-    series and verdicts.  Nothing is reported as done while stale: a scene's verdicts.json and the
-    window's series gone while the report is newer are made again too (Snakemake alone would call
-    the report up to date; every result the report stands on is a target)."""
+    velocity was flipped, names it and removes it; the next run rebuilds each and the verdicts on
+    them, with the same series and verdicts.  Nothing is reported as done while stale: a scene's
+    verdicts.json and the window's series gone while the report is newer are planned by the first
+    run (Snakemake alone would call the report up to date; every result the report stands on is a
+    target of `all`) and made again."""
     from tests.test_workflow import _flip, numbers
 
     # The copy is up to date (test_rerun_does_nothing_and_keeps_results): were it not, a record
@@ -161,10 +162,19 @@ def test_a_job_refuses_a_damaged_record_or_one_of_another_place_without_the_pref
     assert "flyoff_n300/2dt/window.h5: " in out and "made from other inputs" in out
     assert "pulse/dt/window.h5: " in out and "dataset /rebound/velocity does not match its checksum" in out
     assert not cut.exists() and not target.exists() and not flipped.exists()
-    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "--show-failed-logs", "--keep-going")
+    # The rebuild, of what was removed and of the verdicts on it: the figures and the report after
+    # damage are rebuilt by the README's make report (test_every_readme_command_runs).
+    removed = [cut, target, flipped, res / "window/asymptotics.json", missing, res / "verdicts.json"]
+    r = snakemake(
+        tiny_copy,
+        tiny_copy / "tiny.yaml",
+        "--show-failed-logs",
+        "--keep-going",
+        *(str(p.relative_to(tiny_copy)) for p in removed),
+    )
     assert r.returncode == 0 and target.exists() and flipped.exists() and cut.exists(), (r.stdout + r.stderr)[-3000:]
-    # The compare job (one for every scene) ran again and made it.
-    made = re.search(r"output: [^\n]*results/short_chains/verdicts\.json", out + r.stdout + r.stderr)
+    # The first run planned the compare job (one for every scene), which the second ran again.
+    made = re.search(r"output: [^\n]*results/short_chains/verdicts\.json", out)
     assert missing.exists() and made
     assert json.loads((res / "window/asymptotics.json").read_text())["law_series"] == before
     assert numbers(tiny_copy) == verdicts
