@@ -17,19 +17,32 @@ def preset_workdir(preset):
     return "." if preset == config["preset"] else inside_workdir(f"results/presets/{preset}")
 
 
-def shared_theory(preset):
-    """This run's theory results that a preset would solve again from the same chains (theory
-    alone, no step in them): the exact chains always, the similarity pulse's energy unless the
-    preset asks for another chain (precise).  The preset's run starts from a copy of each, which
-    its preflight checks as it checks a file of its own (each names the chains it holds)."""
+def shared_results(preset):
+    """This run's results that a preset's run would make again from the same inputs: the exact
+    chains always; the similarity pulse's energy unless the preset asks for another chain
+    (precise); each records file and window record whose runs are the same under the preset (a
+    scene with a step of its own, and the window, whose step no preset of make tradeoff changes);
+    and the window's series when every window record and the energy are shared.  The preset's run
+    starts from a copy of each, which its preflight checks as it checks a file of its own (each
+    holds the identities of its runs or its chains)."""
     other = {**config, "preset": preset}
     shared = ["results/similarity/exact_chains.json"] if EXACT_CHAINS else []
-    return shared + (["results/similarity/energy.json"] if energy_chain(other) == SIMILARITY_CHAIN else [])
+    energy = energy_chain(other) == SIMILARITY_CHAIN
+    shared += ["results/similarity/energy.json"] if energy else []
+    for scene in SCENES:
+        mine = expected_scene(config, scene)
+        shared += [path for path, runs in expected_scene(other, scene).items() if mine[path] == runs]
+    windows = expected_windows(config)
+    same = [path for path, run in expected_windows(other).items() if windows.get(path) == run]
+    shared += same
+    if WINDOW_CASES and energy and len(same) == len(windows):
+        shared.append("results/window/asymptotics.json")
+    return shared
 
 
 rule preset_verdicts:
     input:
-        shared=lambda wc: shared_theory(wc.preset),
+        shared=lambda wc: shared_results(wc.preset),
     output:
         "results/presets/{preset}/results/verdicts.json",
     params:
@@ -50,10 +63,9 @@ rule preset_verdicts:
     # A shared file is copied only where the preset's differs (cmp), with its time: an equal one
     # is left as it is, so that nothing downstream of it in the preset's run looks stale.
     shell:
-        "mkdir -p {params.workdir:q}/results/similarity"
-        " && for f in {input.shared:q}; do cmp -s \"$f\" {params.workdir:q}/\"$f\""
-        " || cp -p \"$f\" {params.workdir:q}/\"$f\" || exit 1; done"
-        " && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
+        "for f in {input.shared:q}; do mkdir -p {params.workdir:q}/\"$(dirname \"$f\")\""
+        " && {{ cmp -s \"$f\" {params.workdir:q}/\"$f\" || cp -p \"$f\" {params.workdir:q}/\"$f\"; }} || exit 1; done"
+        " && mkdir -p {params.workdir:q} && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
         " && python -m pipeline.verify {params.workdir:q}/config.json {params.workdir:q} > {log:q} 2>&1"
         " && snakemake -s {params.snakefile:q} -d {params.workdir:q} --cores {threads:q}"
         " --rerun-incomplete results/verdicts.json --configfile {params.workdir:q}/config.json"

@@ -94,7 +94,8 @@ def test_every_readme_command_runs(cmd, work):
     if cmd == "make report":  # after a killed make run, on damaged results: see make_report_after_a_kill
         clean, killed_output = make_report_after_a_kill(work)
     nested = work / "main/results/presets/fast/results/similarity"
-    garbage = work / "main/results/presets/fast/results/flyoff/records_dt.h5"
+    # short_chains runs at the preset's step (the other scenes of the tiny config set their own).
+    garbage = work / "main/results/presets/fast/results/short_chains/records_dt.h5"
     if cmd == "make tradeoff":  # a stale energy where the preset's run looks: the shared one replaces it
         nested.mkdir(parents=True)
         (nested / "energy.json").write_text('{"chain": 7, "value": 0.5}')
@@ -126,15 +127,20 @@ def test_every_readme_command_runs(cmd, work):
         assert "Nothing to be done" in r.stdout + r.stderr and "removed" not in r.stderr, r.stderr[-3000:]
     if cmd == "make tradeoff":
         assert (work / "main/results/tradeoff_verdicts.json").exists()
-        # The preset's run read this run's theory results (rules/presets.smk, shared_theory) and
-        # solved no exact chain itself.
+        # The preset's run read this run's theory results and every record whose runs the preset
+        # leaves as they are (rules/presets.smk, shared_results): it solved no exact chain, ran
+        # no window and simulated only the scene at the preset's step.
         log = (work / "main/results/presets/logs/fast.txt").read_text()
-        assert "results/flyoff/records_dt.h5: " in log and "removed, so that this run rebuilds it" in log, log[:3000]
+        assert "results/short_chains/records_dt.h5: " in log and "removed, so that this run rebuilds it" in log, log
         assert garbage.stat().st_size > 1000  # made again by the same run
         ran = log.split("Job stats:")[1].split("total")[0]
         assert "simulate" in ran and "exact_chains" not in ran and "similarity_energy" not in ran, ran
+        assert "window" not in ran and "asymptotics" not in ran, ran
+        assert re.findall(r"wildcards: scene=(\w+)", log) == ["short_chains"] * 2, log
         for name in ("energy.json", "exact_chains.json"):
             assert (nested / name).read_bytes() == (work / "main/results/similarity" / name).read_bytes(), name
+        for rel in ("ten_particle/records_2dt.h5", "window/pulse/dt/window.h5", "window/asymptotics.json"):
+            assert (nested.parent / rel).read_bytes() == (work / "main/results" / rel).read_bytes(), rel
     if cmd == "make clean":
         assert not (work / "scratch/results").exists()
 
