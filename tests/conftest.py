@@ -20,6 +20,9 @@ BIN = Path(sys.executable).parent
 #: keeps each chain once per process): one xdist group, so that `make test` and `make test-fast`
 #: (--dist loadgroup) give them to one worker, which solves each chain once.
 exact_chains = pytest.mark.xdist_group("exact_chains")
+#: The tests that read the long preset's dry run (the long_dry_run fixture): one xdist group, so
+#: that one worker runs it, once.
+long_dry_run_group = pytest.mark.xdist_group("long_dry_run")
 
 
 def shipped_config() -> dict:
@@ -37,6 +40,18 @@ def default_config() -> dict:
 @pytest.fixture
 def config(default_config) -> dict:
     return copy.deepcopy(default_config)
+
+
+@pytest.fixture(scope="session")
+def long_dry_run() -> subprocess.CompletedProcess:
+    """``snakemake -n --cores 1 --config preset=long`` in the project, on its config.yaml (the
+    Snakefile's default): the long preset's plan, as a user's first look at it prints it."""
+    return subprocess.run(
+        [str(BIN / "snakemake"), "-n", "--cores", "1", "--config", "preset=long"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
 
 
 def lmp() -> str:

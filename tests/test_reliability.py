@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import BIN, ROOT, dump_of, run_chain, snakemake, tiny_config, with_fake_lammps
+from tests.conftest import ROOT, dump_of, long_dry_run_group, run_chain, snakemake, tiny_config, with_fake_lammps
 
 # ---------------------------------------------------------------- 1. sampling is part of the uncertainty
 
@@ -143,13 +143,9 @@ def test_bench_window_refuses_horizons_the_config_refuses(value):
 
 
 @pytest.mark.workflow
-def test_config_override_merges_into_the_default_config(tmp_path):
-    r = subprocess.run(
-        [str(BIN / "snakemake"), "-n", "--cores", "1", "--config", "preset=long"],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-    )
+@long_dry_run_group
+def test_config_override_merges_into_the_default_config(long_dry_run):
+    r = long_dry_run
     assert r.returncode == 0, r.stderr[-2000:]
     assert "flyoff_n100000" in r.stdout + r.stderr  # the long preset's horizon, on config.yaml's scenes
 
@@ -191,8 +187,9 @@ def test_a_wrong_python_is_refused_before_a_venv_is_made(tmp_path):
 
 
 @pytest.mark.workflow
-def test_a_dry_run_prints_no_schema_warning():
-    r = subprocess.run([str(BIN / "snakemake"), "-n", "--cores", "1"], capture_output=True, text=True, cwd=ROOT)
+@long_dry_run_group
+def test_a_dry_run_prints_no_schema_warning(long_dry_run):
+    r = long_dry_run
     assert r.returncode == 0 and "No validator found" not in r.stdout + r.stderr
 
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import make, snakemake, tiny_config
+from tests.conftest import long_dry_run_group, make, snakemake, tiny_config
 
 ROOT = Path(__file__).resolve().parent.parent
 FIELDS = {
@@ -165,14 +165,15 @@ def numbers(work) -> dict:
     }
 
 
-def test_the_scheduler_starts_the_longest_window_job_first(tmp_path):
+@long_dry_run_group
+def test_the_scheduler_starts_the_longest_window_job_first(long_dry_run):
     """The dry run of the long preset gives every window job its priority: the pulse at dt first,
     then its 2 dt twin; the fly-off chains, one job per spacing, fill the other core."""
     import re
 
     from pipeline.runs import window_cases
 
-    out = snakemake(tmp_path, ROOT / "config.yaml", "-n", "--config", "preset=long")
+    out = long_dry_run
     assert out.returncode == 0, out.stderr
     blocks = re.findall(
         r"rule (window_\w+):\n\s+output: (\S+(?:, \S+)*)\n(?:.*\n)*?\s+priority: (\S+)", out.stdout + out.stderr
