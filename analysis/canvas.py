@@ -30,6 +30,19 @@ import matplotlib.pyplot as plt  # noqa: E402
 MARGINS = {"left": 1.0, "right": 0.3, "bottom": 0.65, "top": 0.5, "wspace": 1.0, "hspace": 0.85}
 
 
+#: The label of a figure that ``subplots`` keeps for the next figure of its size and grid.
+KEPT = "kept "
+
+
+def subplots(nrows: int = 1, ncols: int = 1, **kwargs):
+    """``plt.subplots`` on a figure kept for its size and grid and cleared for each use, which
+    ``save`` leaves open: the canvas' renderer, and with it matplotlib's cache of text extents
+    (the tick labels, axis labels and legend words that a job's figures share), carries over to the
+    next figure of its size.  The file is the same, byte for byte, as a new figure's."""
+    key = f"{KEPT}{nrows}x{ncols} {kwargs.get('figsize')} {kwargs.get('squeeze', True)}"
+    return plt.subplots(nrows, ncols, num=key, clear=True, **kwargs)
+
+
 def _adjusted(fig, margins: dict) -> dict:
     """subplots_adjust's fractions for ``margins`` in inches, on the figure's grid of panels."""
     width, height = fig.get_size_inches()
@@ -49,7 +62,7 @@ def _adjusted(fig, margins: dict) -> dict:
 def save(fig, path: Path, title: str | None = None, metadata: dict | None = None, measured: bool = False, **margins):
     """Title ``fig``, lay it out by MARGINS (inches; ``margins`` overrides some) or, ``measured``,
     around its texts as drawn (for labels of any length, such as names a config gives), write its
-    PNG and close it."""
+    PNG and close it (a figure of ``subplots`` is kept for the next one of its size)."""
     if title is not None:
         fig.suptitle(title, fontsize=10)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
@@ -61,7 +74,8 @@ def save(fig, path: Path, title: str | None = None, metadata: dict | None = None
     if measured:
         fig.tight_layout()
         fig.savefig(path, dpi=DPI, metadata=metadata)
-    plt.close(fig)
+    if not str(fig.get_label()).startswith(KEPT):
+        plt.close(fig)
 
 
 def _saved_with_its_texts(fig, path: Path, metadata: dict | None) -> list | None:
@@ -104,4 +118,4 @@ def _overflows(fig) -> bool:
     return _reaches_beyond(fig, [drawn.transformed(fig.dpi_scale_trans)])
 
 
-__all__ = ["DPI", "MARGINS", "plt", "save"]
+__all__ = ["DPI", "MARGINS", "plt", "save", "subplots"]

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .canvas import plt, save
+from .canvas import plt, save, subplots
 from .limits import COVERAGE
 
 
@@ -46,7 +46,7 @@ def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
     marked.  Returns the rows' claims, top to bottom, also written into the PNG's metadata."""
     rows = [_glance_row(r) for r in records]
     n = len(rows)
-    fig, ax = plt.subplots(figsize=(9, 0.28 * n + 1.6))
+    fig, ax = subplots(figsize=(9, 0.28 * n + 1.6))
     ypos = np.arange(n)[::-1]
 
     # One artist per kind of mark, every row at once: the same picture as a row at a time, drawn

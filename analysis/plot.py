@@ -13,7 +13,7 @@ from theory.profile import initial_pulse
 from theory.registry import registrar
 
 from . import pulse_reading as reading
-from .canvas import plt, save
+from .canvas import plt, save, subplots
 from .figures import WINDOW_FIGURES, limit_figure
 from .limits import COVERAGE
 from .steps import COARSE, FINE
@@ -33,7 +33,7 @@ def _short_chain_figure(run: dict, path: Path, which: str, number: int, label: s
     th = getattr(solve_chain(n, times=fine), {"displacement": "displacements", "velocity": "velocities"}[which])
     every = max(1, t.size // max_points)
     colors = plt.cm.viridis(np.linspace(0, 0.95, n))
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     for i in range(n):
         ax.plot(fine, th[:, i], color=colors[i], lw=1.2, label=f"{i + 1}" if i in (0, n - 1) else None)
         ax.plot(t[::every], sim[::every, i], "o", ms=2.5, color=colors[i])
@@ -58,7 +58,7 @@ def fig3_velocities(runs: dict, path: Path) -> None:
 @scene_figure
 def fig4_tenth_particle(runs: dict, path: Path) -> None:
     """Fig. 4: the 10th particle for N = 10..20 (Sec. IV)."""
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     lengths = [n for n in sorted(runs) if n >= 10]
     colors = plt.cm.plasma(np.linspace(0, 0.9, len(lengths)))
     for c, n in zip(colors, lengths):
@@ -81,7 +81,7 @@ def fig5_coefficients(runs: dict, path: Path) -> None:
     from theory import registry
     from theory.modes import impact_coefficients
 
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
+    fig, (ax, bx) = subplots(1, 2, figsize=(10, 4.2))
     b10 = impact_coefficients(10)
     i10 = np.arange(1, 11)
     for j in range(b10.shape[1]):
@@ -108,7 +108,7 @@ def fig6_profile(runs: dict, path: Path) -> None:
     p = initial_pulse(7)
     run = runs[7]
     x = np.linspace(0.5, 7.5, 300)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     for t0, c in zip((0.8, 2.0, p.t_star), ("C0", "C1", "C2")):
         ax.plot(x, p.u_dot(x, t0), color=c, label=rf"Eq. 16, $\omega t$={t0:.4g}")
         k = int(np.argmin(np.abs(run["time"] - t0)))
@@ -128,7 +128,7 @@ def fig7_forward_energy(runs: dict, path: Path) -> None:
     """Fig. 7: kinetic energy of the forward-moving particles against int g^2 (Eq. 25)."""
     run = _one(runs)
     th = run["thermo"]
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     ax.plot(th["time"], th["forward_kinetic_energy"], label="LAMMPS")
     ax.axhline(pulse.pulse_energy_fraction(), color="k", ls="--", label=r"theory $\int g^2$")
     ax.set_xlabel(r"$\omega t$")
@@ -145,7 +145,7 @@ def fig8_collapse(runs: dict, path: Path, energy: dict | None = None) -> None:
     of the curve not derived."""
     run = _one(runs)
     prof = initial_pulse(7)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     y = np.linspace(prof.rear - 1, prof.front + 1, 400)
     ax.plot(y, np.where((y >= prof.rear) & (y <= prof.front), prof.g(y), np.nan), "k", lw=2, label="g(y)")
     if energy is not None:
@@ -184,7 +184,7 @@ def fig9_front_rear(runs: dict, path: Path) -> None:
     ]
     tt = np.array([s.time for s in shapes])
     tl = np.linspace(tt.min(), tt.max(), 200)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     ax.plot(tl, pulse.front_coefficient() * tl ** (1 / 3), "C0-", label="front, theory")
     ax.plot(tl, pulse.rear_coefficient() * tl ** (1 / 3), "C1-", label="rear, theory")
     ax.plot(
@@ -205,7 +205,7 @@ def fig9_front_rear(runs: dict, path: Path) -> None:
 def fig10_momentum(runs: dict, path: Path) -> None:
     """Fig. 10: the forward momentum against Eq. 39."""
     th = _one(runs)["thermo"]
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     ax.plot(th["time"], th["forward_momentum"], label="LAMMPS")
     t1 = th["time"][th["time"] > 1]
     ax.plot(t1, pulse.momentum_coefficient() * t1**pulse.MOMENTUM_EXPONENT, "k--", label="theory, Eq. 39")
@@ -223,7 +223,7 @@ def fig11_rebound(runs: dict, path: Path) -> None:
     eta = reading.rebound_velocities(run, hi)
     n = np.arange(1, hi + 1)
     law = pulse.rebound_velocity(n)
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    fig, axes = subplots(1, 2, figsize=(9, 3.8))
     axes[0].loglog(n, -eta, "o", ms=2, label="LAMMPS")
     axes[0].loglog(n, -law, "k--", label="Eq. 40")
     axes[0].set_xlabel("n")
@@ -242,7 +242,7 @@ def fig12_flyoff(runs: dict, path: Path, energy: dict) -> None:
     similarity pulse reflected at the free end; one curve per N, since it carries the lattice's
     finite-N terms), in Eq. 41's scaled variables."""
     prof = initial_pulse(7)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     for k, (nn, run) in enumerate(sorted(runs.items())):
         v = run["velocity"][-1]
         particle = np.arange(1, nn + 1)
@@ -293,7 +293,7 @@ def window_figures(result: dict, outdir: Path) -> None:
     outdir = Path(outdir)  # canvas.save makes it
     laws = {law["law"]: law for law in result["laws"]}
     s = {k: np.asarray(v) for k, v in result["series"].items()}
-    fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
+    fig, axes = subplots(2, 2, figsize=(10, 7.5))
     for ax, key, name in (
         (axes[0, 0], "amplitude", "amplitude a(t)"),
         (axes[0, 0], "width", "width lambda(t)"),
@@ -342,7 +342,7 @@ def window_figures(result: dict, outdir: Path) -> None:
     for ax in axes.ravel():
         ax.legend(fontsize=7)
     save(fig, outdir / WINDOW_FIGURES[0], "Long-time laws from the moving window (Eqs. 33, 39, 40, 41)")
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = subplots(figsize=(7, 4.5))
     for law in result["laws"]:
         loc = law.get("local_exponents")
         if loc:
@@ -368,7 +368,7 @@ def similarity_convergence(conv: dict, path: Path) -> None:
     """How fast the measured profile becomes the similarity pulse: the largest deviation over the
     pulse (rear to the 1 % front) relative to the crest, delta fitted, against omega t, from the
     moving window's pulse samples at dt and 2 dt (analysis.asymptotics.profile_convergence)."""
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     drawn = False
     for sp, mark in ((FINE, "o-"), (COARSE, "s--")):
         if conv.get(sp) and conv[sp][0]:
@@ -388,7 +388,7 @@ def compensated_figure(law: dict, path: Path) -> None:
     """One law's local coefficient y/x^p against log x: full chains and window as points, the
     paper's and Hinch and Saint-Jean's constants as lines, the band of the limit, and where the
     printed value is crossed (analysis.verdicts)."""
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = subplots(figsize=(6.4, 4.2))
     styles = {"full": ("o", "C0", "full chains (LAMMPS)"), "window": (".", "C1", "moving window (LAMMPS)")}
     for source, per_spacing in law["local"].items():
         mark, color, label = styles[source]

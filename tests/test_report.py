@@ -142,6 +142,36 @@ def test_a_figure_is_laid_out_by_fixed_margins_unless_a_label_overflows_them(tmp
     assert (tmp_path / "long.png").stat().st_size > 1000
 
 
+def test_a_kept_figure_draws_the_same_file_as_a_new_one(tmp_path):
+    """canvas.subplots keeps one figure per size and grid, cleared for each use: a figure drawn
+    after others of its size (one of them laid out around a long label) is the same file, byte for
+    byte, as the same figure drawn on a new one, and a job holds one figure per size."""
+    from analysis.canvas import plt, save, subplots
+
+    def draw(path, long_label=False):
+        fig, ax = subplots(figsize=(6.4, 4.2))
+        ax.loglog([10.0, 1e4], [1e-3, 2e-3], "o", label="points")
+        if long_label:
+            ax.set_yscale("linear")
+            ax.set_yticks([1e-3, 2e-3], ["a tick label far too long for any fixed margin", "b"])
+            ax.annotate("a note", (1e4, 2e-3), xytext=(3, 3), textcoords="offset points")
+        ax.set_xlabel("omega t")
+        ax.legend(fontsize=7)
+        save(fig, path, "a title")
+
+    plt.close("all")
+    draw(tmp_path / "first.png")
+    draw(tmp_path / "long.png", long_label=True)
+    draw(tmp_path / "again.png")
+    assert len(plt.get_fignums()) == 1
+    plt.close("all")
+    draw(tmp_path / "new.png")
+    plt.close("all")
+    new = (tmp_path / "new.png").read_bytes()
+    assert (tmp_path / "again.png").read_bytes() == new and (tmp_path / "first.png").read_bytes() == new
+    assert (tmp_path / "long.png").read_bytes() != new
+
+
 @pytest.mark.parametrize(
     "case, overflows",
     [
