@@ -190,6 +190,28 @@ def test_the_scheduler_starts_the_longest_window_job_first(long_dry_run):
     assert len(blocks) == 4, "one pulse job and one fly-off job per spacing"
 
 
+def test_a_presets_run_starts_from_what_its_runs_leave_the_same(tmp_path, default_config):
+    """make tradeoff's preset runs (rules/presets.smk, shared_results) on config.yaml: each starts
+    from this run's exact chains, the ten_particle scene's records (its own step) and every window
+    record (no preset of make tradeoff changes the window); the energy and the window's series only
+    where the preset keeps the energy's chain (fast, not precise's 2000-chain); never a scene's
+    records at the preset's step."""
+    import re
+
+    from pipeline.runs import expected_windows
+
+    targets = [f"results/presets/{p}/results/verdicts.json" for p in ("fast", "precise")]
+    r = snakemake(tmp_path, ROOT / "config.yaml", "-n", *targets)
+    assert r.returncode == 0, r.stderr[-2000:]
+    jobs = re.findall(r"rule preset_verdicts:\n\s+input: ([^\n]*)\n\s+output: (\S+)", r.stdout + r.stderr)
+    shared = {out.split("/")[2]: set(inputs.split(", ")) for inputs, out in jobs}
+    common = {"results/similarity/exact_chains.json", "results/ten_particle/records_dt.h5"}
+    common |= {"results/ten_particle/records_2dt.h5", *expected_windows(default_config)}
+    assert shared["precise"] == common, shared["precise"] ^ common
+    theory = {"results/similarity/energy.json", "results/window/asymptotics.json"}
+    assert shared["fast"] == common | theory, shared["fast"] ^ (common | theory)
+
+
 def _laws(work) -> list[dict]:
     from theory import registry
 
