@@ -30,17 +30,18 @@ import matplotlib.pyplot as plt  # noqa: E402
 MARGINS = {"left": 1.0, "right": 0.3, "bottom": 0.65, "top": 0.5, "wspace": 1.0, "hspace": 0.85}
 
 
-#: The label of a figure that ``subplots`` keeps for the next figure of its size and grid.
+#: The label of a figure that ``subplots`` keeps for the next figure of the same options.
 KEPT = "kept "
 
 
 def subplots(nrows: int = 1, ncols: int = 1, **kwargs):
-    """``plt.subplots`` on a figure kept for its size and grid and cleared for each use, which
+    """``plt.subplots`` on a figure kept for its options (its size) and cleared for each use, which
     ``save`` leaves open: the canvas' renderer, and with it matplotlib's cache of text extents
     (the tick labels, axis labels and legend words that a job's figures share), carries over to the
-    next figure of its size.  The file is the same, byte for byte, as a new figure's."""
-    key = f"{KEPT}{nrows}x{ncols} {kwargs.get('figsize')} {kwargs.get('squeeze', True)}"
-    return plt.subplots(nrows, ncols, num=key, clear=True, **kwargs)
+    next figure of its size.  The file is the same, byte for byte, as a new figure's.  Keyed on
+    every option, since matplotlib applies a figure's own (figsize) only when it makes it; the
+    grid is made anew on the cleared figure."""
+    return plt.subplots(nrows, ncols, num=f"{KEPT}{sorted(kwargs.items())!r}", clear=True, **kwargs)
 
 
 def _adjusted(fig, margins: dict) -> dict:

@@ -63,9 +63,10 @@ rule preset_verdicts:
     # A shared file is copied only where the preset's differs (cmp), with its time: an equal one
     # is left as it is, so that nothing downstream of it in the preset's run looks stale.
     shell:
-        "for f in {input.shared:q}; do mkdir -p {params.workdir:q}/\"$(dirname \"$f\")\""
+        "mkdir -p {params.workdir:q}"
+        " && for f in {input.shared:q}; do mkdir -p {params.workdir:q}/\"$(dirname \"$f\")\""
         " && {{ cmp -s \"$f\" {params.workdir:q}/\"$f\" || cp -p \"$f\" {params.workdir:q}/\"$f\"; }} || exit 1; done"
-        " && mkdir -p {params.workdir:q} && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
+        " && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
         " && python -m pipeline.verify {params.workdir:q}/config.json {params.workdir:q} > {log:q} 2>&1"
         " && snakemake -s {params.snakefile:q} -d {params.workdir:q} --cores {threads:q}"
         " --rerun-incomplete results/verdicts.json --configfile {params.workdir:q}/config.json"

@@ -143,7 +143,7 @@ def test_a_figure_is_laid_out_by_fixed_margins_unless_a_label_overflows_them(tmp
 
 
 def test_a_kept_figure_draws_the_same_file_as_a_new_one(tmp_path):
-    """canvas.subplots keeps one figure per size and grid, cleared for each use: a figure drawn
+    """canvas.subplots keeps one figure per set of options (its size), cleared for each use: a figure drawn
     after others of its size (one of them laid out around a long label) is the same file, byte for
     byte, as the same figure drawn on a new one, and a job holds one figure per size."""
     from analysis.canvas import plt, save, subplots
