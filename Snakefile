@@ -26,6 +26,7 @@ from pipeline.config import (
     lammps_command,
     override_problems,
 )
+from pipeline.hooks import stop_reevaluation_timers
 from pipeline.runs import (
     energy_chain,
     exact_chains,
@@ -110,3 +111,13 @@ rule all:
         expand("results/window/{case}/{spacing}/window.h5", case=WINDOW_CASES, spacing=SPACINGS),
         ["results/window/asymptotics.json"] + [f"results/window/{f}" for f in WINDOW_FIGURES] if WINDOW_CASES else [],
     default_target: True
+
+
+# A run ends when its last job does, not a second later: Snakemake's scheduler leaves a timer
+# behind that the interpreter would wait for (pipeline.hooks).
+onsuccess:
+    stop_reevaluation_timers()
+
+
+onerror:
+    stop_reevaluation_timers()

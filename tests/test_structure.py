@@ -286,3 +286,32 @@ def test_only_a_cluster_venv_holds_the_slurm_executor():
     assert installs("venv") == ["test"]
     assert installs("venv-slurm") == installs("test-slurm") == ["test", "test,slurm"]
     assert installs("run") == installs("test") == ["test"]
+
+
+def test_a_run_ends_without_waiting_for_the_schedulers_timer():
+    """Snakemake's scheduler leaves a non-daemon timer behind that the interpreter waits for: the
+    Snakefile's onsuccess and onerror cancel it (pipeline.hooks), the scheduler's own timer as
+    Snakemake makes it, before it fires, and no other thread."""
+    import threading
+    from types import SimpleNamespace
+
+    from snakemake.scheduling.job_scheduler import JobScheduler
+
+    from pipeline.hooks import stop_reevaluation_timers
+
+    text = (ROOT / "Snakefile").read_text()
+    for hook in ("onsuccess", "onerror"):
+        assert re.search(rf"^{hook}:\n    stop_reevaluation_timers\(\)$", text, re.M), hook
+    scheduler = SimpleNamespace(_open_jobs=threading.Semaphore(0))
+    JobScheduler._schedule_reevalutation(scheduler, 60)  # the scheduler's timer, as Snakemake starts it
+    other = threading.Timer(60, lambda: None)
+    other.start()
+    try:
+        (timer,) = [t for t in threading.enumerate() if isinstance(t, threading.Timer) and t is not other]
+        assert stop_reevaluation_timers() == 1
+        timer.join(timeout=10)
+        assert not timer.is_alive() and other.is_alive()
+        assert not scheduler._open_jobs.acquire(blocking=False)  # cancelled, not fired
+        assert stop_reevaluation_timers() == 0
+    finally:
+        other.cancel()
