@@ -339,19 +339,23 @@ def main(argv=None) -> int:
 
 def run(argv=None) -> int:
     """main, with a record that cannot be read, or a dump that is refused, removed (so the next run
-    rebuilds it) and named."""
-    from .store import CorruptRecordError, CorruptRecordsError, RejectedRunError
-
+    rebuilds it) and named.  Those errors are analysis.store's, matched only where a command loaded
+    the store: a job that reads no record (the verdicts, their figures, the report) loads no h5py."""
     try:
         return main(argv)
-    except (CorruptRecordError, CorruptRecordsError) as e:
-        for err in e.errors:
-            err.path.unlink(missing_ok=True)
-            print(f"python -m analysis: {err}; removed it, so that the next run rebuilds it", file=sys.stderr)
-        return 1
-    except RejectedRunError as e:
-        print(f"python -m analysis: {e}", file=sys.stderr)
-        return 1
+    except Exception as e:
+        store = sys.modules.get("analysis.store")
+        if store is None:
+            raise
+        if isinstance(e, (store.CorruptRecordError, store.CorruptRecordsError)):
+            for err in e.errors:
+                err.path.unlink(missing_ok=True)
+                print(f"python -m analysis: {err}; removed it, so that the next run rebuilds it", file=sys.stderr)
+            return 1
+        if isinstance(e, store.RejectedRunError):
+            print(f"python -m analysis: {e}", file=sys.stderr)
+            return 1
+        raise
 
 
 if __name__ == "__main__":

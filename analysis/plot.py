@@ -17,7 +17,6 @@ from .canvas import plt, save, subplots
 from .figures import WINDOW_FIGURES, limit_figure
 from .limits import COVERAGE
 from .steps import COARSE, FINE
-from .store import records_of
 
 #: Every scene figure's function by name (a file results/SCENE/NAME.png is drawn by NAME), each
 #: registered where it is defined with ``@scene_figure``: (runs, path[, energy]) -> None.
@@ -277,6 +276,8 @@ def draw_figures(figures, paths, energy: dict | None = None, expect: dict | None
     (results/SCENE/NAME.png) drawn by the function named after it from its scene's runs at dt;
     ``energy`` (the similarity pulse's) for the functions that draw that pulse too (those taking
     ``energy``)."""
+    from .store import records_of  # lazy: the law figures' job (limit_figures) reads no record
+
     by_scene: dict[str, dict] = {}
     for rec in records_of(paths, expect):
         by_scene.setdefault(rec["attrs"]["scene_name"], {})[int(rec["attrs"]["scene"]["n"])] = rec

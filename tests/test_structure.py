@@ -222,6 +222,8 @@ JOB_IMPORTS = {
     "lammps_inputs": set(),
     "lammps_inputs.window": set(),
     "analysis.window_sampler": set(),
+    "analysis.plot": {"matplotlib"},
+    "analysis.glance": {"matplotlib"},
     "analysis.report": set(),
     "analysis.verdicts": set(),
     "pipeline.verify": set(),
@@ -259,6 +261,19 @@ def test_parsing_the_snakefile_loads_only_its_list_of_libraries():
 @pytest.mark.parametrize("module", sorted(JOB_IMPORTS))
 def test_a_job_loads_only_the_libraries_it_needs(module):
     assert _loaded(f"import {module}") <= JOB_IMPORTS[module]
+
+
+def test_an_analysis_command_loads_a_library_only_where_it_needs_it():
+    """``python -m analysis CMD`` loads no library before CMD's own code asks for one: its
+    handling of the store's errors (analysis.__main__.run) loads no h5py, so that the verdicts,
+    their figures and the report, which read no record, do without it."""
+    code = (
+        "import contextlib, io\nfrom analysis.__main__ import COMMANDS, run\n"
+        "for cmd in COMMANDS:\n"
+        "    with contextlib.redirect_stdout(io.StringIO()):\n"
+        "        try:\n            run([cmd, '--help'])\n        except SystemExit:\n            pass\n"
+    )
+    assert _loaded(code) == set()
 
 
 def test_only_a_cluster_venv_holds_the_slurm_executor():
