@@ -223,7 +223,6 @@ JOB_IMPORTS = {
     "lammps_inputs.window": set(),
     "analysis.window_sampler": set(),
     "analysis.plot": {"matplotlib"},
-    "analysis.glance": {"matplotlib"},
     "analysis.report": set(),
     "analysis.verdicts": set(),
     "pipeline.verify": set(),
