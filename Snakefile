@@ -16,8 +16,44 @@ min_version("9.0")
 # a SLURM node, where the job re-parses this file) must find the venv's python and lmp.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
 
-from analysis.figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, law_claims, limit_figure
-from analysis.steps import FINE
+# Every path a rule writes comes from analysis.paths (one home of each name).
+from analysis.paths import (
+    ASYMPTOTICS_JSON,
+    CAPTIONS_DIR,
+    ENERGY_JSON,
+    EXACT_CHAINS_JSON,
+    GLANCE_FIGURE,
+    LAWS_JSON,
+    LIMITS_DIR,
+    PARETO_FIGURE,
+    PRESETS_DIR,
+    REPORT_FRONT,
+    REPORT_MD,
+    RESULTS,
+    SIMILARITY_DIR,
+    THEORY_VERDICTS_JSON,
+    TRADEOFF_DIR,
+    TRADEOFF_FIGURE,
+    TRADEOFF_JSON,
+    TRADEOFF_VERDICTS_JSON,
+    VERDICTS_JSON,
+    WINDOW_DIR,
+    WINDOW_FIGURES,
+    bench_path,
+    caption_path,
+    lammps_main,
+    limit_figure,
+    log_path,
+    preset_dir,
+    records_path,
+    run_dir,
+    scene_dir,
+    scene_verdicts_path,
+    tradeoff_dir,
+    tradeoff_records_path,
+    window_path,
+)
+from analysis.records.steps import FINE
 from pipeline.config import (
     THEORY_PASSES,
     ConfigError,
@@ -29,14 +65,6 @@ from pipeline.config import (
 )
 from pipeline.hooks import stop_reevaluation_timers
 from pipeline.runs import (
-    ASYMPTOTICS_JSON,
-    ENERGY_JSON,
-    EXACT_CHAINS_JSON,
-    LAWS_JSON,
-    TRADEOFF_JSON,
-    THEORY_VERDICTS_JSON,
-    TRADEOFF_VERDICTS_JSON,
-    VERDICTS_JSON,
     energy_chain,
     exact_chains,
     expected_scene,
@@ -45,21 +73,27 @@ from pipeline.runs import (
     preset_runs,
     preset_targets,
     preset_workdir as preset_workdir_of,
-    records_path,
     result_identities,
     inside_workdir,
-    scene_verdicts_path,
-    tradeoff_records_path,
     run_scene,
     scene_exact_chains,
     tradeoff_run,
     window_cases,
     window_job_atom_steps,
-    window_path,
     window_run,
 )
 from pipeline.verify import results_problem
-from pipeline.scenes import SCENE_KINDS, SPACINGS, chain_lengths, complete_scenes, kind_of
+from pipeline.scenes import (
+    SCENE_KINDS,
+    SPACINGS,
+    chain_lengths,
+    complete_scenes,
+    kind_of,
+    primary_scenes,
+    variant_differences,
+)
+from pipeline.scenes import scene_figures as pipeline_scene_figures
+from theory.registry import law_claims
 
 # config.yaml, unless --configfile names another (that one alone counts, instead of being
 # merged into the default's scenes); --config key=value overrides either.
@@ -97,7 +131,7 @@ SCENES = sorted(config["scenes"])
 
 # The HTML report's first page: the Findings and verdict table the report rule writes, once
 # there is one (snakemake --report reads it only then); the static description before.
-_FRONT = Path("results/report_front.rst").resolve()
+_FRONT = Path(REPORT_FRONT).resolve()
 
 
 report: str(_FRONT) if _FRONT.exists() else "report/workflow.rst"
@@ -123,18 +157,18 @@ include: "rules/report.smk"
 # records file removed with its failed job (a refused dump) would otherwise stay missing.
 rule all:
     input:
-        "results/report.md",
-        "results/report_front.rst",
+        REPORT_MD,
+        REPORT_FRONT,
         VERDICTS_JSON,
         LAWS_JSON,
-        f"results/{GLANCE_FIGURE}",
+        f"{RESULTS}/{GLANCE_FIGURE}",
         [records_path(s, sp) for s in SCENES for sp in SPACINGS],
         [scene_verdicts_path(s) for s in SCENES],
-        expand("results/{fig}", fig=scene_figures(SCENES) + LIMIT_FIGURES),
+        [f"{RESULTS}/{fig}" for fig in scene_figures(SCENES) + LIMIT_FIGURES],
         [tradeoff_records_path(c) for c in TR_CASES],
-        [TRADEOFF_JSON, "results/tradeoff.png"] if TR_CASES else [],
+        [TRADEOFF_JSON, TRADEOFF_FIGURE] if TR_CASES else [],
         [window_path(c, sp) for c in WINDOW_CASES for sp in SPACINGS],
-        [ASYMPTOTICS_JSON] + [f"results/window/{f}" for f in WINDOW_FIGURES] if WINDOW_CASES else [],
+        [ASYMPTOTICS_JSON] + [f"{WINDOW_DIR}/{f}" for f in WINDOW_FIGURES] if WINDOW_CASES else [],
     default_target: True
 
 

@@ -194,18 +194,3 @@ definitions:
       n: {type: array, minItems: 1, maxItems: 100, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 1000000}}
       run_beyond: {type: number, exclusiveMinimum: 0, maximum: 1000,
                    description: "each N-chain runs to omega t = N + run_beyond * N^(1/3)"}
-  hertz:
-    type: object
-    additionalProperties: false
-    required: [why, n, k, m, d, v0, contact_model, contact_exponent, omega_t_end, frame_interval, fit_range]
-    properties:
-      <<: *common
-      contact_model: {const: pair, description: "pair lepton: k delta^alpha in compression, nothing in tension"}
-      contact_exponent: {type: number, minimum: 1.1, maximum: 4.0,
-                         description: "alpha of the contact force k delta^alpha (3/2 Hertz, 2 conical asperities);
-                           theory.hertz's range for the solitary wave: below 1.1 it is wider than 20 particles"}
-      n: {type: integer, minimum: 2, maximum: 100000}
-      omega_t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, description: run length in units of 1/omega}
-      frame_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, description: "time between dumped frames, 1/omega"}
-      fit_range: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0e+6},
-                  description: "omega t range in which the wave's crest passages are read (after it has formed)"}

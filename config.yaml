@@ -41,6 +41,15 @@ scenes:
       cannot resolve the last-digit finding of Eq. 9's intercept (make tradeoff measured
       it); the finer step costs 1e5 atom-steps.
 
+  ten_stiff:
+    kind: ten_particle
+    k: 4.0
+    why: >
+      Sec. III says that omega cannot change the final speeds and that times go as 1/omega: the
+      10-particle chain at four times the stiffness (omega = 2), whose velocities in v0 and times in
+      1/omega the claims n10.omega_free_velocities and n10.omega_scaled_time set against
+      ten_particle's.
+
   short_chains:
     why: >
       Sec. IV and Figs. 4 and 6: t* and the last particle's speed need the 6- and

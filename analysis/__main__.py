@@ -5,7 +5,7 @@ python -m analysis compare SCENES_JSON [--expect JSON] [--exact CHAINS.json]   e
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON] [--window A.json]
 python -m analysis theory-verdicts OUT_JSON   the records of the claims no scene measures
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--theory-verdicts T.json]
-    [--window A.json] [--energy E.json]
+    [--window A.json] [--energy E.json] [--variant-verdicts V.json... --variants JSON]
 python -m analysis verdict-figures LAWS_JSON OUTDIR VERDICTS_JSON GLANCE.png
 python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE...
 python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RECORDS.h5...
@@ -14,7 +14,7 @@ python -m analysis window RUNS_JSON OUT.h5...    moving-window runs (pipeline.ru
 python -m analysis asymptotics OUT_JSON WINDOW.h5... [--energy E.json] [--expect JSON]
 
 ``window`` runs the simulator (lammps_inputs.window) but lives here: it hands the simulator
-analysis's pulse reading (analysis.window_sampler) and writes analysis's HDF5 record, and the
+analysis's pulse reading (analysis.observables.window_sampler) and writes analysis's HDF5 record, and the
 simulation side imports nothing of analysis.
 """
 
@@ -25,12 +25,13 @@ import json
 import sys
 from pathlib import Path
 
-from .files import StoredFileError, read_json, remove_stored
-from .identity import read_identified
+from analysis.paths import RESULTS
+from analysis.records.files import StoredFileError, read_json, remove_stored
+from analysis.records.identity import read_identified
 
-#: The identity a job checks each JSON result it reads against (analysis.identity.read_identified).
+#: The identity a job checks each JSON result it reads against (analysis.records.identity.read_identified).
 IDENTITIES_HELP = "JSON {path: inputs_sha256, or {scene: inputs_sha256}}: what each JSON input carries (pipeline.runs)"
-#: The provenance a job checks its inputs against (analysis.store.check_provenance).
+#: The provenance a job checks its inputs against (analysis.records.store.check_provenance).
 EXPECT_HELP = "JSON {path: {group: inputs_sha256}}: the runs each input must hold (pipeline.runs)"
 
 
@@ -39,7 +40,9 @@ def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m analysis")
     sub = p.add_subparsers(dest="cmd", required=True)
     s = sub.add_parser("store", help="the run directories' dumps into records files")
-    s.add_argument("out", type=Path, nargs="+", help="records files (analysis.store), each run's in a parent of it")
+    s.add_argument(
+        "out", type=Path, nargs="+", help="records files (analysis.records.store), each run's in a parent of it"
+    )
     s.add_argument("--runs", type=Path, nargs="+", required=True, dest="rundirs", help="the run directories")
     c = sub.add_parser("compare", help="the verdicts of every scene, one file each")
     c.add_argument(
@@ -51,11 +54,14 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     c.add_argument("--exact", type=Path, help="the exact chains' final velocities (python -m theory chains)")
     f = sub.add_parser("plot", help="scene figures, each drawn by the function named after its file, and the window's")
-    f.add_argument("figures", type=Path, nargs="*", help="the figure files to draw (analysis.plot.FIGURE_FUNCTIONS)")
+    f.add_argument(
+        "figures", type=Path, nargs="*", help="the figure files to draw (analysis.figures.plot.FIGURE_FUNCTIONS)"
+    )
     f.add_argument("--runs", type=Path, nargs="*", default=[], help="the scenes' records files at dt")
     f.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the figures that draw it")
     f.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     f.add_argument("--window", type=Path, help="asymptotics.json of the moving window: its figures, beside it")
+    f.add_argument("--kinds", type=json.loads, default={}, help="JSON {scene: kind}, for the joint figures")
     tv = sub.add_parser("theory-verdicts", help="the records of the claims no scene measures (theory alone)")
     tv.add_argument("out_json", type=Path)
     v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
@@ -63,6 +69,13 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("out_laws", type=Path)
     v.add_argument("--scene-verdicts", type=Path, nargs="+", required=True)
     v.add_argument("--theory-verdicts", type=Path, help="the theory-verdicts job's records")
+    v.add_argument("--variant-verdicts", type=Path, nargs="*", default=[], help="the variant scenes' verdicts.json")
+    v.add_argument(
+        "--variants",
+        type=json.loads,
+        default={},
+        help="JSON {scene: {kind, primary, differs}} of the variant scenes (pipeline.scenes.variant_differences)",
+    )
     v.add_argument("--window", type=Path, help="asymptotics.json of the moving window")
     v.add_argument("--energy", type=Path, help="the similarity pulse's energy (python -m theory energy --json)")
     v.add_argument("--identities", type=json.loads, default={}, help=IDENTITIES_HELP)
@@ -121,9 +134,9 @@ def cmd_store(a) -> None:
     directory holds it, a group per run named after its directory below that one (the store step
     of rules simulate and tradeoff_simulate).  A dump or log that is cut or damaged fails the job,
     naming it, and no file is written: the next run repeats the job."""
-    from .binary_dump import BinaryDumpError
-    from .conversion import IncompleteRunError, run_record
-    from .store import RejectedRunError, write_run_records
+    from analysis.reading.binary_dump import BinaryDumpError
+    from analysis.reading.conversion import IncompleteRunError, run_record
+    from analysis.records.store import RejectedRunError, write_run_records
 
     files, rejected = {out: {} for out in a.out}, []
     for d in a.rundirs:
@@ -157,10 +170,10 @@ def cmd_store(a) -> None:
 def cmd_compare(a) -> None:
     """Every scene's verdict records at the paper's range, one file per scene (rule compare: one
     job, its imports paid once).  The damaged records of all the scenes are refused together."""
-    from .chord import read_exact_chains
-    from .compare import compare_scene
-    from .files import write_json
-    from .store import CorruptRecordError, CorruptRecordsError
+    from analysis.judging.chord import read_exact_chains
+    from analysis.judging.compare import compare_scene
+    from analysis.records.files import write_json
+    from analysis.records.store import CorruptRecordError, CorruptRecordsError
 
     results, damaged = [], []
     exact = None
@@ -191,7 +204,7 @@ def cmd_plot(a) -> None:
     """The scenes' figures, every one in one job, and the window's figures from its series (rule
     plot: matplotlib loaded once, and the window's figures drawn before the verdicts are made, so
     that the verdicts' figures, which end the run, draw less)."""
-    from .plot import FIGURE_FUNCTIONS, draw_figures, window_figures
+    from analysis.figures.plot import FIGURE_FUNCTIONS, draw_figures, window_figures
 
     unknown = [str(f) for f in a.figures if f.stem not in FIGURE_FUNCTIONS]
     if unknown:
@@ -200,30 +213,38 @@ def cmd_plot(a) -> None:
     if a.figures and not a.runs:
         sys.exit("python -m analysis plot: scene figures need their records (--runs RECORDS.h5...)")
     if a.figures:
-        draw_figures(a.figures, a.runs, read_json(a.energy) if a.energy else None, a.expect)
+        draw_figures(a.figures, a.runs, read_json(a.energy) if a.energy else None, a.expect, a.kinds)
     if a.window is not None:
         window_figures(read_json(a.window), a.window.parent)
 
 
 def cmd_verdicts(a) -> None:
     """verdicts.json, one record per claim, and the laws' figure data (rule verdicts)."""
-    from .files import write_json
-    from .verdicts import final_records
+    from analysis.judging.verdicts import final_records
+    from analysis.records.files import write_json
 
     ids = a.identities
     scene_records = [r for f in a.scene_verdicts for r in read_identified(f, ids.get(str(f)))]
     window = read_identified(a.window, ids.get(str(a.window))) if a.window else None
     energy = read_json(a.energy) if a.energy else None
     theory = read_json(a.theory_verdicts) if a.theory_verdicts else []
-    records, laws = final_records(scene_records, window, energy, theory)
+    variants = {}
+    for f in a.variant_verdicts:
+        recs = {r["claim"]: r for r in read_identified(f, ids.get(str(f)))}
+        scenes = {r["scene"] for r in recs.values()}
+        if len(scenes) != 1 or not scenes <= set(a.variants):
+            raise SystemExit(f"{f}: the records of scenes {sorted(scenes)}, not of one variant of {sorted(a.variants)}")
+        (scene,) = scenes
+        variants[scene] = (a.variants[scene], recs)
+    records, laws = final_records(scene_records, window, energy, theory, variants)
     write_json(a.out_laws, laws)
     write_json(a.out_json, records)
 
 
 def cmd_theory_verdicts(a) -> None:
     """The records of the claims no scene measures (rule theory_verdicts: beside the runs)."""
-    from .files import write_json
-    from .verdicts import theory_records
+    from analysis.judging.verdicts import theory_records
+    from analysis.records.files import write_json
 
     write_json(a.out_json, theory_records())
 
@@ -231,8 +252,8 @@ def cmd_theory_verdicts(a) -> None:
 def cmd_verdict_figures(a) -> None:
     """The compensated figure of every law and the verdicts at a glance, the figure that opens the
     report (rule verdict_figures: one job, matplotlib loaded once)."""
-    from .glance import verdicts_at_a_glance
-    from .plot import limit_figures
+    from analysis.figures.glance import verdicts_at_a_glance
+    from analysis.figures.plot import limit_figures
 
     limit_figures(read_json(a.laws), a.outdir)
     verdicts_at_a_glance(read_json(a.verdicts), a.glance)
@@ -240,7 +261,7 @@ def cmd_verdict_figures(a) -> None:
 
 def cmd_report(a) -> None:
     """report.md, the HTML report's front page and the figures' captions (rule report)."""
-    from .report import (
+    from analysis.reporting.report import (
         build_report,
         presets_section,
         tradeoff_section,
@@ -271,7 +292,7 @@ def cmd_report(a) -> None:
 
 def cmd_tradeoff(a) -> None:
     """tradeoff.json and tradeoff.png from the sweep (rule tradeoff)."""
-    from .tradeoff import build_tradeoff
+    from analysis.cost.tradeoff import build_tradeoff
 
     cases = {c.split("=")[0]: int(c.split("=")[1]) for c in a.cases}
     build_tradeoff(cases, a.runs, a.out_json, a.out_png, a.expect)
@@ -279,8 +300,8 @@ def cmd_tradeoff(a) -> None:
 
 def cmd_tradeoff_verdicts(a) -> None:
     """The verdict table at every preset and its Pareto figure (rule tradeoff_verdicts)."""
-    from .files import write_json
-    from .presets import plot_pareto, tradeoff_verdicts
+    from analysis.cost.presets import plot_pareto, tradeoff_verdicts
+    from analysis.records.files import write_json
 
     runs = {r.split("=")[0]: Path(r.split("=", 1)[1]) for r in a.runs}
     result = tradeoff_verdicts(runs, a.presets, a.default)
@@ -291,10 +312,9 @@ def cmd_tradeoff_verdicts(a) -> None:
 def cmd_window(a) -> None:
     """Moving-window runs, each into its HDF5 record (rules window_horizon and window_ends): the
     i-th run of RUNS into the i-th file."""
+    from analysis.observables.window_sampler import window_sample
+    from analysis.records.store import write_window
     from lammps_inputs.window import run_window
-
-    from .store import write_window
-    from .window_sampler import window_sample
 
     if len(a.runs) != len(a.out):
         sys.exit(f"python -m analysis window: {len(a.runs)} runs for {len(a.out)} output files")
@@ -327,12 +347,12 @@ def cmd_window(a) -> None:
 def cmd_asymptotics(a) -> None:
     """The laws' series and free fits from the window runs (rule asymptotics; its figures are
     drawn from them by the verdict_figures job)."""
-    from .asymptotics import analyse, read_runs
-    from .files import write_json
-    from .identity import KEY, inputs_hash
+    from analysis.fitting.asymptotics import analyse, read_window_runs
+    from analysis.records.files import write_json
+    from analysis.records.identity import KEY, inputs_hash
 
     energy = read_json(a.energy) if a.energy else None
-    result = analyse(*read_runs(a.runs, a.expect), energy)
+    result = analyse(*read_window_runs(a.runs, a.expect), energy)
     if a.expect is not None:
         result[KEY] = inputs_hash(a.expect)
     write_json(a.out_json, result)
@@ -365,19 +385,19 @@ def main(argv=None) -> int:
 
 def run(argv=None) -> int:
     """main, with a record that cannot be read, or a dump that is refused, removed (so the next run
-    rebuilds it) and named.  Those errors are analysis.store's, matched only where a command loaded
+    rebuilds it) and named.  Those errors are analysis.records.store's, matched only where a command loaded
     the store: a job that reads no record (the verdicts, their figures, the report) loads no h5py."""
     try:
         return main(argv)
     except StoredFileError as e:  # a directory, a pipe or a link where a stored file belongs
-        if e.path.absolute().is_relative_to(Path("results").absolute()):
+        if e.path.absolute().is_relative_to(Path(RESULTS).absolute()):
             remove_stored(e.path)
             print(f"python -m analysis: {e}; removed it, so that the next run rebuilds it", file=sys.stderr)
         else:
             print(f"python -m analysis: {e}", file=sys.stderr)
         return 1
     except Exception as e:
-        store = sys.modules.get("analysis.store")
+        store = sys.modules.get("analysis.records.store")
         if store is None:
             raise
         if isinstance(e, (store.CorruptRecordError, store.CorruptRecordsError)):

@@ -19,7 +19,7 @@ def law_rows(path: Path) -> dict:
 
 def limit_text(r: dict) -> str:
     a = r["asymptotic"]
-    return f"{a['value']:.5g} +- {a['uncertainty']:.2g}" if "value" in a else "no limit"
+    return f"{a['value']:.5g} +- {a['three_sigma']:.2g}" if "value" in a else "no limit"
 
 
 def agrees_text(r: dict) -> str:

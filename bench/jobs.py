@@ -113,7 +113,7 @@ def physics_seconds(workdir: Path, jobs: list[dict], span=(-math.inf, math.inf))
     not those an earlier run left in the work directory."""
     import h5py
 
-    from analysis.lammps_log import parse_log
+    from analysis.reading.lammps_log import parse_log
     from theory.exact import spent_in_log
 
     results = workdir / "results"

@@ -7,7 +7,7 @@ the dump-to-HDF5 throughput.
    per scene, LAMMPS's loop seconds and ns per atom-step (its lammps.log), the store
    stage's seconds and atom-frames/s (rerun here on the scene's runs), and LAMMPS's share.
 2. Writes one dump of 10^6 atom-frames (N = 1000, 1001 frames) both binary and as
-   17-digit text, and reads each through MDAnalysis (analysis.dump.read_dump), in the
+   17-digit text, and reads each through MDAnalysis (analysis.reading.dump.read_dump), in the
    same run, so that the ratio is meaningful on a noisy machine.
 Figures, not a test.
 """
@@ -36,7 +36,7 @@ def _timed(cmd: list[str]) -> float:
 def workflow(configfile: Path) -> None:
     """The workflow's wall time, then per scene LAMMPS's loop time and atom-steps (from each
     lammps.log) and the store stage timed here, by rerunning it on the scene's runs at dt."""
-    from analysis.lammps_log import parse_log
+    from analysis.reading.lammps_log import parse_log
 
     work = Path(tempfile.mkdtemp(prefix="make-run-"))
     snakemake = [str(BIN / "snakemake"), "--cores", "2", "-q", "-s", str(ROOT / "Snakefile"), "-d", str(work)]
@@ -80,7 +80,7 @@ def dump_throughput() -> None:
     import MDAnalysis  # noqa: F401  (once per store job, whatever its size)
 
     print(f"MDAnalysis import: {time.perf_counter() - t0:.2f} s (paid once per store job)")
-    from analysis.dump import read_dump
+    from analysis.reading.dump import read_dump
     from lammps_inputs.chain import unit_scene, write_input_files
 
     work = Path(tempfile.mkdtemp(prefix="dumpread-"))

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.lammps_log import parse_log
+from analysis.reading.lammps_log import parse_log
 from lammps_inputs.chain import unit_scene, write_input_files
 
 BIN = Path(sys.executable).parent

@@ -33,7 +33,7 @@ def plain_chain_ns(n: int, steps: int, omega_dt: float) -> float:
     import tempfile
     from pathlib import Path
 
-    from analysis.lammps_log import parse_log
+    from analysis.reading.lammps_log import parse_log
     from lammps_inputs.chain import unit_scene, write_input_files
 
     d = Path(tempfile.mkdtemp(prefix="plain-"))

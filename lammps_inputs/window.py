@@ -242,7 +242,7 @@ def run_window(
     ``tolerance``: the precursor amplitude, relative to the crest, that may be left out.
     ``samples``: times at which ``sampler(t, ids, u, v)`` measures the pulse (ids the particle
     numbers, u the displacements in v0/omega, v the velocities in v0; the caller's function,
-    analysis.window_sampler.window_sample in the workflow, returns a dict).  ``chunk``: the
+    analysis.observables.window_sampler.window_sample in the workflow, returns a dict).  ``chunk``: the
     shortest time between two bookkeeping passes; it grows as one Airy length.
     ``retire=False`` keeps every particle (the same run without the window behind).
     ``progress``: called with a line of text every half decade of omega t (``progress_line``).

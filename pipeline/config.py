@@ -24,8 +24,8 @@ from typing import NamedTuple
 import jsonschema
 import yaml
 
-from analysis.files import not_a_regular_file
-from analysis.steps import COARSE
+from analysis.records.files import not_a_regular_file
+from analysis.records.steps import COARSE
 from lammps_inputs.chain import contact_exponent
 from lammps_inputs.window import MAX_MARGIN, MAX_TOLERANCE, MIN_TOLERANCE
 from theory import hertz

@@ -9,14 +9,15 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.identity import inputs_hash
+from analysis.paths import ASYMPTOTICS_JSON, VERDICTS_JSON, preset_dir, records_path, scene_verdicts_path, window_path
+from analysis.records.identity import inputs_hash
 
 from .scenes import SPACINGS, chain_lengths, kind_of, run_length
 
 
 def with_identity(run: dict) -> dict:
     """The run with its identity, ``inputs_sha256``: the sha256 of its inputs alone
-    (analysis.identity.inputs_hash).  A job's parameters are its run and nothing else of the
+    (analysis.records.identity.inputs_hash).  A job's parameters are its run and nothing else of the
     config, so an edit reruns exactly the jobs whose inputs it changes, and a stored file is
     checked against the run it claims."""
     return {**run, "inputs_sha256": inputs_hash(run)}
@@ -49,9 +50,9 @@ def energy_chain(config: dict) -> int:
 
 def scene_exact_chains(config: dict, scene: str) -> list[int]:
     """The exact chains a scene's comparison reads: its chain lengths up to
-    analysis.chord.EXACT_REACH where one of its claims sets the chord law beside the exact chain
-    (analysis.chord.exact_chain_lengths); none for the other scenes."""
-    from analysis.chord import exact_chain_lengths
+    analysis.judging.chord.EXACT_REACH where one of its claims sets the chord law beside the exact chain
+    (analysis.judging.chord.exact_chain_lengths); none for the other scenes."""
+    from analysis.judging.chord import exact_chain_lengths
     from theory.registry import claims
 
     kind = kind_of(scene, config["scenes"][scene])
@@ -135,7 +136,7 @@ def tradeoff_run(config: dict, case: str, omega_dt: float) -> dict:
 
 
 def expected_records(config: dict, scene: str, spacing: str) -> dict[str, str]:
-    """{group: inputs_sha256} of a scene's records file at one spacing (analysis.store): one group per
+    """{group: inputs_sha256} of a scene's records file at one spacing (analysis.records.store): one group per
     chain, named after its run directory n{N}_{spacing}, made from the run the config gives."""
     lengths = chain_lengths(config["scenes"][scene])
     return {f"n{n}_{spacing}": run_scene(config, scene, n, spacing)["inputs_sha256"] for n in lengths}
@@ -146,50 +147,11 @@ def expected_tradeoff(config: dict, case: str) -> dict[str, str]:
     return {f"dt{odt:g}": tradeoff_run(config, case, odt)["inputs_sha256"] for odt in config["tradeoff"]["omega_dts"]}
 
 
-# The paths of the stored results that more than one place names (the rules, the preflight of
-# pipeline.verify, a preset's shared results), relative to the work directory: one home each.
-#: One record per claim, whichever scenes measured it.
-VERDICTS_JSON = "results/verdicts.json"
-#: The records of the claims no scene measures, judged by theory alone (rule theory_verdicts).
-THEORY_VERDICTS_JSON = "results/theory_verdicts.json"
-#: The local series of the laws' compensated figures.
-LAWS_JSON = "results/limits/laws.json"
-#: The window's long-time series and fits (rule asymptotics).
-ASYMPTOTICS_JSON = "results/window/asymptotics.json"
-#: The similarity pulse's energy from the exact solver (rule similarity_energy).
-ENERGY_JSON = "results/similarity/energy.json"
-#: The exact chains the fly-off comparison reads (rule exact_chains).
-EXACT_CHAINS_JSON = "results/similarity/exact_chains.json"
-#: The step sweep (rule tradeoff) and the verdicts at every preset (rule tradeoff_verdicts).
-TRADEOFF_JSON = "results/tradeoff.json"
-TRADEOFF_VERDICTS_JSON = "results/tradeoff_verdicts.json"
-
-
-def scene_verdicts_path(scene: str) -> str:
-    """A scene's own verdicts (rule compare), relative to the work directory."""
-    return f"results/{scene}/verdicts.json"
-
-
-def records_path(scene: str, spacing: str) -> str:
-    """The records file of a scene's runs at one spacing, relative to the work directory."""
-    return f"results/{scene}/records_{spacing}.h5"
-
-
-def tradeoff_records_path(case: str) -> str:
-    """The records file of a tradeoff case: its runs at every step of the sweep."""
-    return f"results/tradeoff/{case}/records.h5"
-
-
 def expected_scene(config: dict, scene: str, spacings=SPACINGS) -> dict[str, dict[str, str]]:
     """The provenance of a scene's records files, {path: {group: inputs_sha256}}: what a job that
-    reads them checks (analysis.store.check_provenance); its inputs_hash is the identity of what the
+    reads them checks (analysis.records.store.check_provenance); its inputs_hash is the identity of what the
     job writes from them.  Only the scene's own runs enter it."""
     return {records_path(scene, sp): expected_records(config, scene, sp) for sp in spacings}
-
-
-def window_path(case: str, spacing: str) -> str:
-    """The record of one moving-window run, relative to the work directory."""
-    return f"results/window/{case}/{spacing}/window.h5"
 
 
 def expected_windows(config: dict) -> dict[str, dict[str, str]]:
@@ -211,15 +173,15 @@ def inside_workdir(path: str, workdir: Path | None = None) -> str:
 
 
 def result_identities(config: dict) -> dict[str, str | dict[str, str]]:
-    """The identity each JSON result carries, by path (analysis.identity.identity_problem): a
+    """The identity each JSON result carries, by path (analysis.records.identity.identity_problem): a
     scene's verdicts its scene's (the inputs_hash of expected_scene), verdicts.json {scene: that},
     the window's series the inputs_hash of every window record.  What pipeline.verify checks and
     every job that reads one of them checks again (their --identities)."""
     scenes = {scene: inputs_hash(expected_scene(config, scene)) for scene in sorted(config["scenes"])}
-    out = {f"results/{scene}/verdicts.json": identity for scene, identity in scenes.items()}
-    out["results/verdicts.json"] = scenes
+    out = {scene_verdicts_path(scene): identity for scene, identity in scenes.items()}
+    out[VERDICTS_JSON] = scenes
     if window_cases(config):
-        out["results/window/asymptotics.json"] = inputs_hash(expected_windows(config))
+        out[ASYMPTOTICS_JSON] = inputs_hash(expected_windows(config))
     return out
 
 
@@ -232,7 +194,7 @@ def preset_runs(config: dict) -> list[str]:
 def preset_workdir(config: dict, preset: str) -> str:
     """The work directory holding a preset's results/, relative to this one: this one for the
     selected preset, else the preset's own under results/presets/."""
-    return "." if preset == config["preset"] else f"results/presets/{preset}"
+    return "." if preset == config["preset"] else preset_dir(preset)
 
 
 def preset_targets(config: dict, preset: str) -> list[str]:

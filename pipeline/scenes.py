@@ -9,12 +9,12 @@ figures it draws, whether they draw the similarity pulse, and what its claims re
 chains and runs (computed from theory: the pulse front, the fly-off's shortest chain, the error
 of sampled frames).  The claims it feeds are the registry's entries naming it.  The rules,
 the config checks (pipeline/config.py turns a requirement into a refusal) and the report read
-this table.  Adding a kind is its row here (with its schema), its claims in theory/claims.toml,
-an ``@observable`` function (analysis/short_chain.py or analysis/pulse_reading.py) and a
-``@scene_figure`` function (analysis/plot.py) per claim and figure, a ``@model`` theory function
-(theory/registry.py) if it has new theory, its scene in config.yaml and its figures in
-docs/layout.md (docs/layout.md, "Scenes"); the config check refuses a kind that lacks a piece,
-naming it (``incomplete_kind``, and pipeline.config.schema_problems for its schema).
+this table.  Adding a kind is four files: its row here (with its schema), its claims in
+theory/claims.toml, an ``@observable`` function per claim and a ``@scene_figure`` function per
+figure side by side (analysis/observables/short_chain.py or analysis/observables/pulse_reading.py), and its scene in
+config.yaml; a ``@model`` theory function (theory/registry.py) if it has new theory (docs/layout.md,
+"Scenes").  The config check refuses a kind that lacks a piece, naming it (``incomplete_kind``,
+and pipeline.config.schema_problems for its schema).
 """
 
 from __future__ import annotations
@@ -30,14 +30,14 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.measured import FIRST_TIME
-from analysis.observables import OBSERVABLES
-from analysis.pulse_reading import WAVE_HALF_WINDOW, WAVE_WIDTH_FRACTION, wave_units
-from analysis.short_chain import contact_opening_time, last_velocity_at_t_star
-from analysis.steps import SPACINGS  # noqa: F401 (the runs of every scene: dt and 2 dt; re-exported)
+from analysis.observables import KIND_MODULES, OBSERVABLES
+from analysis.observables.measured import FIRST_TIME
+from analysis.observables.pulse_reading import WAVE_HALF_WINDOW, WAVE_WIDTH_FRACTION, wave_units
+from analysis.observables.short_chain import contact_opening_time, last_velocity_at_t_star
+from analysis.records.steps import SPACINGS  # noqa: F401 (the runs of every scene: dt and 2 dt; re-exported)
 from lammps_inputs.chain import contact_exponent
 from theory import hertz, pulse
-from theory.exact import solve_chain
+from theory.exact import latest_detachment, solve_chain
 from theory.profile import initial_pulse
 from theory.registry import THEORY, claims, exact_chain
 
@@ -130,7 +130,7 @@ def frame_interpolation_error(n: int, frame_interval: float, t_end: float) -> fl
     when the exact n-chain is sampled every ``frame_interval``, as a run's frames would be."""
     # The observables all happen before the last detachment: sampling beyond it adds nothing
     # (and a long run's frames would not fit in memory).
-    t_end = min(t_end, solve_chain(n).last_detachment + 1.0)
+    t_end = min(t_end, exact_chain(n).last_detachment + 1.0)
     times = np.arange(0.0, t_end + 1e-9, frame_interval)
     sol = solve_chain(n, times=times)
     run = {"time": times, "displacement": sol.displacements, "velocity": sol.velocities}
@@ -163,9 +163,10 @@ def _claim_ids(key: str) -> str:
 
 
 def runs_past_the_last_detachment(key: str, scene: dict) -> Iterator[tuple[str, str]]:
-    """The final velocities need every contact open (theory.exact) and one more 1/omega."""
+    """The final velocities need every contact open (theory.exact) and one more 1/omega: the
+    longest chain's, whose contacts open last (theory.exact.latest_detachment)."""
     lengths = chain_lengths(scene)
-    need = max(exact_chain(n).last_detachment for n in lengths) + 1.0
+    need = latest_detachment(lengths) + 1.0
     if scene["omega_t_end"] < need:
         yield (
             f"{key}.omega_t_end",
@@ -241,6 +242,23 @@ def the_far_end_stays_at_rest(key: str, scene: dict) -> Iterator[tuple[str, str]
             f"reaches {front_position(t_end):.1f} and its precursor needs "
             f"{PRECURSOR_AIRY_LENGTHS:g} Airy lengths (t/8)^(1/3) more before the far end; "
             f"allowed range [{need}, inf)",
+        )
+
+
+def the_run_covers_the_claims_windows(key: str, scene: dict) -> Iterator[tuple[str, str]]:
+    """A claim that averages over windows of omega t (``obs_args`` early and late: pulse.energy_shed)
+    needs the run to reach the last of them."""
+    ends = {
+        c["id"]: max(w[1] for w in (c["obs_args"].get("early"), c["obs_args"].get("late")) if w)
+        for c in claims()
+        if c.get("scene") == kind_of(key.rsplit(".", 1)[-1], scene) and {"early", "late"} & set(c.get("obs_args", {}))
+    }
+    if ends and scene["omega_t_end"] < max(ends.values()):
+        claim = max(ends, key=ends.get)
+        yield (
+            f"{key}.omega_t_end",
+            f"{key}.omega_t_end = {scene['omega_t_end']!r} ends before the last window of the claim {claim} "
+            f"(omega t up to {ends[claim]:g}); allowed range [{ends[claim]:g}, inf)",
         )
 
 
@@ -340,13 +358,17 @@ class SceneKind:
 
     #: omega*t_end of the run of an n-chain: (scene, n) -> float.
     run_length: Callable[[dict, int], float]
-    #: The figures it draws, relative to results/{scene}/; each is a function of analysis.plot
+    #: The figures it draws, relative to results/{scene}/; each is a function of analysis.figures.plot
     #: named after its file.
     figures: tuple[str, ...]
     #: What its claims require of its chains and runs (the functions above).
     requirements: tuple[Callable[[str, dict], Iterator[tuple[str, str]]], ...]
     #: The figures that draw the similarity pulse beside the data: their jobs take its energy.
     similarity_figures: tuple[str, ...] = ()
+    #: The figures that set the kind's scenes beside every other scene of the config (the Hertz
+    #: chain's K/U at each contact power, the linear pulse's at alpha = 1): drawn once, in the kind's
+    #: primary scene (``primary_scenes``), from the runs of every scene; their functions take ``scenes``.
+    joint_figures: tuple[str, ...] = ()
     #: What its scenes' config may say: the name of a definition in config.schema.yaml (default:
     #: its own name), or, written in the row, the JSON schema of each key of its own beyond those
     #: every scene takes (config.schema.yaml's ``x-common``); each of these keys is required (the
@@ -391,8 +413,8 @@ SCENE_KINDS = {
             "fig10_momentum.png",
             "fig11_rebound.png",
         ),
-        requirements=(the_far_end_stays_at_rest, the_fits_have_their_points),
-        similarity_figures=("fig8_collapse.png",),
+        requirements=(the_far_end_stays_at_rest, the_fits_have_their_points, the_run_covers_the_claims_windows),
+        similarity_figures=("fig7_forward_energy.png", "fig8_collapse.png"),
         defaults={
             "n": 840,
             "contact_model": "pair",
@@ -413,7 +435,43 @@ SCENE_KINDS = {
     "hertz": SceneKind(
         run_length=fixed_length,
         figures=("hertz_energy_ratio.png", "hertz_profile.png", "hertz_crest_width.png"),
+        joint_figures=("hertz_energy_ratio.png", "hertz_crest_width.png"),
         requirements=(the_wave_stays_inside_the_chain, the_wave_has_its_particles),
+        # Written in the row, so that the kind and its exponent live here (config.schema.yaml holds
+        # what every scene takes); the exponent's range is theory.hertz's, where the wave exists.
+        schema={
+            "contact_model": {
+                "const": "pair",
+                "description": "pair lepton: k delta^alpha in compression, nothing in tension",
+            },
+            "contact_exponent": {
+                "type": "number",
+                "minimum": hertz.ALPHA_RANGE[0],
+                "maximum": hertz.ALPHA_RANGE[1],
+                "description": "alpha of the contact force k delta^alpha (3/2 Hertz, 2 conical asperities); "
+                "theory.hertz's range for the solitary wave: below 1.1 it is wider than 20 particles",
+            },
+            "n": {"type": "integer", "minimum": 2, "maximum": 100000},
+            "omega_t_end": {
+                "type": "number",
+                "exclusiveMinimum": 0,
+                "maximum": 1.0e6,
+                "description": "run length, 1/omega",
+            },
+            "frame_interval": {
+                "type": "number",
+                "exclusiveMinimum": 0,
+                "maximum": 1.0e6,
+                "description": "time between dumped frames, 1/omega",
+            },
+            "fit_range": {
+                "type": "array",
+                "minItems": 2,
+                "maxItems": 2,
+                "items": {"type": "number", "minimum": 0, "maximum": 1.0e6},
+                "description": "omega t range in which the wave's crest passages are read (after it has formed)",
+            },
+        },
         defaults={
             "n": 130,
             "contact_model": "pair",
@@ -432,37 +490,68 @@ def scene_claims(kind: str) -> list[str]:
     return [c["id"] for c in claims() if c.get("scene") == kind]
 
 
+def _figure_sources() -> list[Path]:
+    """The modules a scene figure may live in: analysis.figures.plot, and beside the observables."""
+    return [Path(importlib.util.find_spec("analysis.figures.plot").origin), *(Path(m.__file__) for m in KIND_MODULES)]
+
+
 def figure_functions() -> set[str]:
-    """The scene figures analysis.plot draws: its functions decorated ``@scene_figure``, read from
-    its source, so that the config check knows them without loading matplotlib."""
-    return set(_decorated_functions(Path(importlib.util.find_spec("analysis.plot").origin).read_text(), "scene_figure"))
+    """The scene figures the workflow draws: the functions decorated ``@scene_figure`` in
+    analysis.figures.plot and beside the observables (analysis.observables.KIND_MODULES), read from their
+    source, so that the config check knows them without loading matplotlib."""
+    return set(figure_descriptions())
+
+
+def figure_descriptions() -> dict[str, str]:
+    """{function: the first sentence of its docstring} of every scene figure: what of the paper
+    it redraws (its one description; docs/layout.md points here)."""
+    out = {}
+    for path in _figure_sources():
+        out.update(_decorated_functions(path.read_text(), "scene_figure"))
+    return out
 
 
 @lru_cache(maxsize=8)
-def _decorated_functions(source: str, decorator: str) -> frozenset[str]:
-    """The top-level functions of a module's ``source`` decorated ``@decorator`` (parsed once per
-    text: the check asks for every kind)."""
-    return frozenset(
-        node.name
+def _decorated_functions(source: str, decorator: str) -> dict[str, str]:
+    """{name: first docstring line} of the top-level functions of a module's ``source`` decorated
+    ``@decorator`` (parsed once per text: the check asks for every kind)."""
+    return {
+        node.name: (ast.get_docstring(node) or "").split("\n\n")[0].replace("\n", " ")
         for node in ast.parse(source).body
         if isinstance(node, ast.FunctionDef)
         and any(isinstance(d, ast.Name) and d.id == decorator for d in node.decorator_list)
-    )
+    }
+
+
+def figure_table() -> str:
+    """Every scene figure as a markdown table: its file under results/ (for a scene named after
+    its kind), its function and what it redraws (``python -m pipeline.scenes``)."""
+    words = figure_descriptions()
+    rows = ["| figure (under `results/`) | function | what it redraws |", "|---|---|---|"]
+    for name, row in SCENE_KINDS.items():
+        for fig in row.figures:
+            stem = fig.rsplit(".", 1)[0]
+            rows.append(f"| `{name}/{fig}` | `{stem}` | {words.get(stem, '(no function)')} |")
+    return "\n".join(rows)
 
 
 def incomplete_kind(kind: str) -> list[str]:
     """What a scene kind lacks to be run, each as a sentence naming the piece and where it goes: a
     claim in theory/claims.toml that names the kind; for each, an ``@observable`` function
-    (analysis.observables.OBSERVABLES: analysis/short_chain.py, analysis/pulse_reading.py) and a
+    (analysis.observables.OBSERVABLES: analysis/observables/short_chain.py, analysis/observables/pulse_reading.py) and a
     theory function of theory/registry.py under the names it gives; for each figure of the row,
-    a ``@scene_figure`` function of analysis/plot.py named after the file; its similarity figures
-    among its figures."""
+    a ``@scene_figure`` function named after the file (analysis/figures/plot.py, or beside the observables:
+    figure_functions); its similarity figures among its figures."""
     row = SCENE_KINDS[kind]
     fed = [c for c in claims() if c.get("scene") == kind]
     out = [] if fed else [f"no claim of theory/claims.toml names scene = {kind!r}"]
     known = {c["id"] for c in fed}
     for c in fed:
-        if "derived" in c:  # measured through the claims it combines (analysis.verdicts.derived_record)
+        # measured through a claim of its own and a variant's (analysis.judging.verdicts.across_record)
+        if "across" in c:
+            if c["across"]["of"] not in known:
+                out.append(f"claim {c['id']} compares {c['across']['of']!r}, which scene {kind!r} does not measure")
+        elif "derived" in c:  # measured through the claims it combines (analysis.judging.verdicts.derived_record)
             missing = [d for d in c["derived"]["of"] if d not in known]
             if missing:
                 out.append(f"claim {c['id']} combines {missing}, which scene {kind!r} does not measure")
@@ -475,8 +564,60 @@ def incomplete_kind(kind: str) -> list[str]:
     drawn = figure_functions()
     for fig in row.figures:
         if fig.rsplit(".", 1)[0] not in drawn:
-            out.append(f"figure {fig}: no @scene_figure function {fig.rsplit('.', 1)[0]!r} in analysis/plot.py")
+            out.append(
+                f"figure {fig}: no @scene_figure function {fig.rsplit('.', 1)[0]!r} in analysis/figures/plot.py "
+                "or beside the observables (analysis/observables/short_chain.py, analysis/observables/pulse_reading.py)"
+            )
     out += [
         f"similarity figure {f}: not among the row's figures" for f in row.similarity_figures if f not in row.figures
     ]
+    out += [f"joint figure {f}: not among the row's figures" for f in row.joint_figures if f not in row.figures]
     return out
+
+
+def primary_scenes(kinds: dict[str, str]) -> list[str]:
+    """The scene of each kind whose records verdicts.json holds (one record per claim), from
+    {scene: kind}: the one named after its kind, else the first of that kind; the others are
+    variants, whose verdicts the report sets beside it."""
+    first = {k: min((s for s in kinds if kinds[s] == k), key=lambda s: (s != k, s)) for k in kinds.values()}
+    return sorted(first.values())
+
+
+#: Keys of a completed scene that say what it is, not how it runs: never a variant's difference.
+DESCRIPTIVE_KEYS = ("why", "kind")
+
+
+def variant_differences(scenes: dict) -> dict[str, dict]:
+    """{variant: {"kind", "primary", "differs"}} of the completed ``scenes``: each variant's kind, the
+    primary scene of that kind and the keys in which the variant's runs differ from it (a claim
+    ``across`` a key reads the variant that differs in that key alone)."""
+    kinds = {s: kind_of(s, sc) for s, sc in scenes.items()}
+    primary = {kinds[p]: p for p in primary_scenes(kinds)}
+    out = {}
+    for s, sc in scenes.items():
+        base = primary[kinds[s]]
+        if s == base:
+            continue
+        keys = (set(sc) | set(scenes[base])) - set(DESCRIPTIVE_KEYS)
+        out[s] = {
+            "kind": kinds[s],
+            "primary": base,
+            "differs": sorted(k for k in keys if sc.get(k) != scenes[base].get(k)),
+        }
+    return out
+
+
+def scene_figures(kinds: dict[str, str]) -> list[str]:
+    """Every figure the scenes {scene: kind} draw, relative to results/: each kind's row, its joint
+    figures in its primary scene only (they show every scene already)."""
+    primary = set(primary_scenes(kinds))
+    return [
+        f"{s}/{f}"
+        for s, k in kinds.items()
+        for f in SCENE_KINDS[k].figures
+        if s in primary or f not in SCENE_KINDS[k].joint_figures
+    ]
+
+
+if __name__ == "__main__":
+    print(figure_table())

@@ -10,7 +10,7 @@ is believed here only when it is what its place says it is:
   pipeline.runs.inputs_hash): a file copied from another place, spacing or config fails;
 - a JSON output (verdicts, scene verdicts, the window's series, the energy, the laws, the tradeoff):
   it parses, and the verdicts and the window's series carry the identity of the runs the config
-  gives (analysis.identity: each record its scene's), the energy the config's exact chain.
+  gives (analysis.records.identity: each record its scene's), the energy the config's exact chain.
 
 The dumps are no file of Snakemake's: the simulate job that writes them stores them in its
 records file and checks each one whole as it does.
@@ -28,31 +28,36 @@ import os
 import sys
 from pathlib import Path
 
-from analysis.files import StoredFileError, remove_stored, stored_path_problem
-from analysis.identity import identity_problem
-
-from .config import THEORY_PASSES, ConfigError, check_config, load_config_file
-from .runs import (
+from analysis.paths import (
     ASYMPTOTICS_JSON,
     ENERGY_JSON,
     EXACT_CHAINS_JSON,
     LAWS_JSON,
+    PRESETS_DIR,
+    RESULTS,
     THEORY_VERDICTS_JSON,
     TRADEOFF_JSON,
     TRADEOFF_VERDICTS_JSON,
     VERDICTS_JSON,
+    log_path,
+    records_path,
+    scene_verdicts_path,
+    tradeoff_records_path,
+    window_path,
+)
+from analysis.records.files import StoredFileError, remove_stored, stored_path_problem
+from analysis.records.identity import identity_problem
+
+from .config import THEORY_PASSES, ConfigError, check_config, load_config_file
+from .runs import (
     energy_chain,
     exact_chains,
     expected_records,
     expected_tradeoff,
     preset_runs,
     preset_workdir,
-    records_path,
     result_identities,
-    scene_verdicts_path,
-    tradeoff_records_path,
     window_cases,
-    window_path,
     window_run,
 )
 from .scenes import SPACINGS, complete_scenes
@@ -91,7 +96,7 @@ def stored_records(config: dict) -> list[tuple[str, str, dict]]:
 
 
 def _records_problem(path: Path, kind: str, expect: dict) -> str:
-    from analysis.store import CorruptRecordError, read_runs, read_window
+    from analysis.records.store import CorruptRecordError, read_runs, read_window
 
     try:
         read_window(path, expect) if kind == "window" else read_runs(path, expect)
@@ -111,7 +116,7 @@ def _json_problem(path: Path, identity=None) -> str:
 
 
 def _identity_check(expected: str | dict):
-    """A check of a JSON output's identity (analysis.identity.identity_problem)."""
+    """A check of a JSON output's identity (analysis.records.identity.identity_problem)."""
     return lambda content: identity_problem(content, expected)
 
 
@@ -132,7 +137,7 @@ def _scene_verdicts_check(expected: str, kind: str | None = None):
     """A scene's verdicts.json: its identity (``_identity_check``), the claims the registry gives
     its kind (an edited theory/claims.toml rebuilds it), and no law's record (one that carries its
     series) holding a ``verdict``: a law's scene record judges the paper's range and names it
-    ``paper_range_verdict`` (analysis.verdicts.paper_range_judgement), so that it cannot be read as
+    ``paper_range_verdict`` (analysis.judging.verdicts.paper_range_judgement), so that it cannot be read as
     the claim's verdict, which is on its limit; a file written before that is rebuilt."""
     from theory.registry import claims
 
@@ -166,7 +171,7 @@ def _energy_check(chain: int):
 
 def _chains_check(ns: list[int]):
     def check(content) -> str:
-        from analysis.chord import exact_chains_of
+        from analysis.judging.chord import exact_chains_of
 
         try:
             got = sorted(exact_chains_of(content))
@@ -182,7 +187,7 @@ def results_problem(workdir: Path) -> str:
     directory, a file or a pipe where the directory belongs), "" when it can or is not there yet:
     the workflow never writes through it, and it is not removed for the user (it may hold what
     someone keeps)."""
-    offender, why = stored_path_problem(workdir, "results", directory=True)
+    offender, why = stored_path_problem(workdir, RESULTS, directory=True)
     return (
         f"{offender}: {why}; refused: the results stay inside the work directory (remove or move it)"
         if offender
@@ -199,15 +204,15 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
     StoredFileError naming it."""
     workdir = Path(workdir)
     if why := results_problem(workdir):
-        raise StoredFileError(workdir / "results", why.split(": ", 1)[1])
+        raise StoredFileError(workdir / RESULTS, why.split(": ", 1)[1])
     removed = []
 
-    def drop(paths: list[Path], why: str) -> None:
+    def drop(paths: list[Path], why: str, then: str = "so that this run rebuilds it") -> None:
         for p in paths:
             if remove:
                 remove_stored(p)
         names = " and ".join(os.path.relpath(p, workdir) for p in paths)
-        removed.append(f"{names}: {why}" + ("; removed, so that this run rebuilds it" if remove else ""))
+        removed.append(f"{names}: {why}" + (f"; removed, {then}" if remove else ""))
 
     def regular(rel: str) -> Path | None:
         """The stored file at ``rel`` when it is a regular file of the work directory, to be
@@ -241,7 +246,7 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
         if path is not None and (why := _json_problem(path, identity)):
             drop([path], why)
     for path, why in orphan_figures(config, workdir):
-        drop([path], why)
+        drop([path], why, then="since no run makes it again")
     return removed
 
 
@@ -249,24 +254,41 @@ def orphan_figures(config: dict, workdir: Path) -> list[tuple[Path, str]]:
     """(path, why) of each figure in a scene's directory or results/limits/ that no rule of the
     config makes any more (a scene whose kind changed keeps its old kind's figures otherwise, and
     the HTML report and a reader would take them for current ones)."""
-    from analysis.figures import law_claims, limit_figure
+    from analysis.paths import CAPTIONS_DIR, GLANCE_FIGURE, LIMITS_DIR, caption_name, limit_figure, scene_dir
+    from theory.registry import law_claims
 
-    from .scenes import SCENE_KINDS, kind_of
+    from .scenes import kind_of, scene_figures
 
     out = []
     kinds = {scene: kind_of(scene, sc) for scene, sc in config["scenes"].items()}
-    wanted = {f"results/{scene}": set(SCENE_KINDS[kind].figures) for scene, kind in kinds.items()}
-    wanted["results/limits"] = {limit_figure(c) for c in law_claims(set(kinds.values()))}
+    wanted = {scene_dir(scene): set() for scene in kinds}
+    for fig in scene_figures(kinds):  # a variant draws no joint figure: its kind's primary scene does
+        scene, name = fig.split("/", 1)
+        wanted[scene_dir(scene)].add(name)
+    wanted[LIMITS_DIR] = {limit_figure(c) for c in law_claims(set(kinds.values()))}
     for rel, names in wanted.items():
-        folder = Path(workdir) / rel
-        if folder.is_symlink() or not folder.is_dir():
-            continue  # a link out of the work directory is verify's to name; a missing one holds nothing
-        for png in sorted(folder.glob("*.png")):
+        for png in _files(workdir, rel, "*.png"):
             if png.name not in names:
-                scene = rel.removeprefix("results/")
+                scene = rel.removeprefix(f"{RESULTS}/")
                 where = f"the scene {scene} (kind {kinds[scene]})" if scene in kinds else rel
                 out.append((png, f"a figure that no rule of this config makes for {where} any more"))
+    # Each figure's caption (the report job writes one per figure it shows): one of a figure no
+    # rule makes any more would caption nothing current.
+    limit_figures = [f"{LIMITS_DIR.removeprefix(RESULTS + '/')}/{name}" for name in wanted[LIMITS_DIR]]
+    captions = {caption_name(f) for f in [*scene_figures(kinds), *limit_figures, GLANCE_FIGURE]}
+    for rst in _files(workdir, CAPTIONS_DIR, "*.rst"):
+        if rst.name not in captions:
+            out.append((rst, "the caption of a figure that no rule of this config makes any more"))
     return out
+
+
+def _files(workdir: Path, rel: str, pattern: str) -> list[Path]:
+    """The files ``pattern`` of the folder ``rel`` of the work directory, sorted; none where the folder
+    is missing or a link (a link out of the work directory is verify's to name)."""
+    folder = Path(workdir) / rel
+    if folder.is_symlink() or not folder.is_dir():
+        return []
+    return sorted(folder.glob(pattern))
 
 
 def verify_presets(config: dict, workdir: Path) -> list[str]:
@@ -295,7 +317,7 @@ def verify_presets(config: dict, workdir: Path) -> list[str]:
             more = f" (and {len(failing) - 1} more)" if len(failing) > 1 else ""
             out.append(
                 f"{rel}: {failing[0]}{more}; its {VERDICTS_JSON} removed, so that this run runs the preset "
-                f"again (its log, results/presets/logs/{preset}.txt, names each file it removes)"
+                f"again (its log, {log_path(preset, PRESETS_DIR)}, names each file it removes)"
             )
     return out
 

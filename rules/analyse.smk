@@ -11,9 +11,9 @@ rule compare:
     output:
         [scene_verdicts_path(s) for s in SCENES],
     log:
-        "results/logs/compare.txt",
+        log_path("compare"),
     benchmark:
-        "results/bench/compare.tsv"
+        bench_path("compare")
     resources:
         runtime=5,
         mem_mb=1000,
@@ -32,9 +32,9 @@ rule compare:
         "python -m analysis compare {params.scenes:q} --expect {params.expect:q} {params.exact:q} > {log:q} 2>&1"
 
 
-# One plot job draws every scene figure: each by the function of analysis.plot named after its
+# One plot job draws every scene figure: each by the function of analysis.figures.plot named after its
 # file, from its scene's runs at dt with theory overlaid (and the similarity pulse, for the figures
-# a scene row names); and the window's figures from its series, which are ready before the
+# a scene row names; every scene's runs, for its joint figures); and the window's figures from its series, which are ready before the
 # verdicts: the verdicts' figures, which end the run with nothing beside them, draw less.
 # matplotlib loads once.  The figures' captions in the HTML report are the files the report rule
 # writes.
@@ -46,20 +46,22 @@ rule plot:
         energy=similarity_energy_for(SCENES),
         window=[ASYMPTOTICS_JSON] if WINDOW_CASES else [],
     output:
-        scenes=[report(f"results/{fig}", category=fig.split("/")[0], caption=caption(fig)) for fig in scene_figures(SCENES)],
-        window=[report(f"results/window/{f}", category="window") for f in WINDOW_FIGURES] if WINDOW_CASES else [],
+        scenes=[report(f"{RESULTS}/{fig}", category=fig.split("/")[0], caption=caption(fig)) for fig in scene_figures(SCENES)],
+        window=[report(f"{WINDOW_DIR}/{f}", category="window") for f in WINDOW_FIGURES] if WINDOW_CASES else [],
     params:
         energy=lambda wc, input: ["--energy", input.energy] if input.energy else [],
         window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
         expect=json.dumps({p: e for s in SCENES for p, e in expected_scene(config, s, [FINE]).items()}),
+        # The kind of each scene, for a joint figure (a kind's scenes beside every other scene's).
+        kinds=json.dumps({s: scene_kind(s) for s in SCENES}),
     log:
-        "results/logs/plot.txt",
+        log_path("plot"),
     benchmark:
-        "results/bench/plot.tsv"
+        bench_path("plot")
     resources:
         runtime=10,
         mem_mb=1000,
         cpus_per_task=1,
     shell:
         "python -m analysis plot {output.scenes:q} --runs {input.runs:q} {params.energy:q} --expect {params.expect:q}"
-        " {params.window:q} > {log:q} 2>&1"
+        " {params.window:q} --kinds {params.kinds:q} > {log:q} 2>&1"

@@ -28,7 +28,7 @@ SIMULATE_SHELL = (
 
 def run_dirs(scene, spacing):
     """Run directories of a scene's chains at one spacing."""
-    return [f"results/{scene}/n{n}/{spacing}" for n in chain_lengths(config["scenes"][scene])]
+    return [run_dir(scene, n, spacing) for n in chain_lengths(config["scenes"][scene])]
 
 
 def scene_run_list(scene, spacing):
@@ -47,7 +47,7 @@ TR_CASES = sorted(config["tradeoff"]["cases"]) if "tradeoff" in config else []
 
 
 def tradeoff_dirs(case):
-    return [f"results/tradeoff/{case}/dt{odt:g}" for odt in config["tradeoff"]["omega_dts"]]
+    return [tradeoff_dir(case, odt) for odt in config["tradeoff"]["omega_dts"]]
 
 
 def tradeoff_run_list(case):
@@ -68,17 +68,17 @@ def scene_kind(scene):
 # The scene of each kind whose records verdicts.json holds (one record per claim): the one
 # named after the kind, else the first of that kind; the others are variants, whose verdicts the
 # report sets beside it (results/{scene}/verdicts.json each).
-PRIMARY_SCENES = sorted(
-    {k: min((s for s in SCENES if scene_kind(s) == k), key=lambda s: (s != k, s)) for k in map(scene_kind, SCENES)}.values()
-)
+PRIMARY_SCENES = primary_scenes({s: scene_kind(s) for s in SCENES})
 VARIANT_SCENES = [s for s in SCENES if s not in PRIMARY_SCENES]
+VARIANT_DIFFERENCES = variant_differences({s: config["scenes"][s] for s in SCENES})
 # The identity of each JSON result (pipeline.runs.result_identities): every job that reads one checks it.
 RESULT_IDENTITIES = result_identities(config)
 
 
 def scene_figures(scenes):
-    """Every figure of the given scenes, relative to results/ (their kinds' rows of SCENE_KINDS)."""
-    return [f"{s}/{f}" for s in scenes for f in SCENE_KINDS[scene_kind(s)].figures]
+    """Every figure of the given scenes, relative to results/ (pipeline.scenes.scene_figures: their
+    kinds' rows of SCENE_KINDS, a joint figure in its kind's primary scene only)."""
+    return pipeline_scene_figures({s: scene_kind(s) for s in scenes})
 
 
 def similarity_energy_for(scenes):
@@ -103,4 +103,4 @@ LIMIT_FIGURES = [f"limits/{limit_figure(c)}" for c in LAW_CLAIMS]
 
 def caption(fig):
     """A figure's caption in the HTML report (written by the report rule): its claims and verdicts."""
-    return os.path.abspath(f"results/captions/{caption_name(fig)}")
+    return os.path.abspath(caption_path(fig))

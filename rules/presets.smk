@@ -44,7 +44,7 @@ rule preset_verdicts:
     input:
         shared=lambda wc: shared_results(wc.preset),
     output:
-        f"results/presets/{{preset}}/{VERDICTS_JSON}",
+        f"{preset_dir('{preset}')}/{VERDICTS_JSON}",
     params:
         target=VERDICTS_JSON,
         config=lambda wc: json.dumps({**config, "preset": wc.preset}, sort_keys=True),
@@ -52,9 +52,9 @@ rule preset_verdicts:
         workdir=lambda wc: preset_workdir(wc.preset),
         targets=lambda wc: preset_targets(config, wc.preset),
     log:
-        "results/presets/logs/{preset}.txt",
+        log_path("{preset}", PRESETS_DIR),
     benchmark:
-        "results/presets/bench/{preset}.tsv"
+        bench_path("{preset}", PRESETS_DIR)
     # Two cores for each nested run, whose jobs are single-threaded and mostly independent
     # (Snakemake gives a job no more threads than --cores).
     threads: 2
@@ -80,15 +80,15 @@ rule tradeoff_verdicts:
         [os.path.normpath(f"{preset_workdir(p)}/{VERDICTS_JSON}") for p in PRESET_RUNS],
     output:
         json=TRADEOFF_VERDICTS_JSON,
-        png=report("results/tradeoff_pareto.png", category="tradeoff"),
+        png=report(PARETO_FIGURE, category="tradeoff"),
     params:
         runs=[f"{p}={preset_workdir(p)}" for p in PRESET_RUNS],
         presets=json.dumps(config["presets"]),
         default=config["preset"],
     log:
-        "results/logs/tradeoff_verdicts.txt",
+        log_path("tradeoff_verdicts"),
     benchmark:
-        "results/bench/tradeoff_verdicts.tsv"
+        bench_path("tradeoff_verdicts")
     resources:
         runtime=5,
         mem_mb=1000,
@@ -106,6 +106,6 @@ rule tradeoff_presets:
         table=rules.tradeoff_verdicts.output,
         presets=[os.path.normpath(f"{preset_workdir(p)}/{VERDICTS_JSON}") for p in PRESET_RUNS],
     log:
-        "results/logs/tradeoff_presets.txt",
+        log_path("tradeoff_presets"),
     shell:
         "printf '%s\\n' {input.presets:q} > {log:q}"

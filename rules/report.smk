@@ -2,15 +2,15 @@
 # Findings and the verdict table first, then a section per scene.
 
 
-# The claims no scene measures, judged by theory alone (analysis.verdicts.theory_records): beside
+# The claims no scene measures, judged by theory alone (analysis.judging.verdicts.theory_records): beside
 # the runs, from the registry (make run's preflight rebuilds it when the registry's claims change).
 rule theory_verdicts:
     output:
         THEORY_VERDICTS_JSON,
     log:
-        "results/logs/theory_verdicts.txt",
+        log_path("theory_verdicts"),
     benchmark:
-        "results/bench/theory_verdicts.tsv"
+        bench_path("theory_verdicts")
     resources:
         runtime=5,
         mem_mb=1000,
@@ -22,6 +22,7 @@ rule theory_verdicts:
 rule verdicts:
     input:
         scenes=[scene_verdicts_path(s) for s in PRIMARY_SCENES],
+        variants=[scene_verdicts_path(s) for s in VARIANT_SCENES],
         theory=THEORY_VERDICTS_JSON,
         window=[ASYMPTOTICS_JSON] if WINDOW_CASES else [],
         energy=[ENERGY_JSON] if LAW_CLAIMS else [],
@@ -32,18 +33,24 @@ rule verdicts:
         window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
         energy=lambda wc, input: ["--energy", input.energy[0]] if LAW_CLAIMS else [],
         # Each scene's verdicts and the window's series checked to carry their runs' identity.
-        identities=lambda wc, input: json.dumps({p: RESULT_IDENTITIES[p] for p in [*input.scenes, *input.window]}),
+        identities=lambda wc, input: json.dumps(
+            {p: RESULT_IDENTITIES[p] for p in [*input.scenes, *input.variants, *input.window]}
+        ),
+        # What each variant scene changes (claims across a key read it: analysis.judging.verdicts.across_records).
+        variants=lambda wc, input: ["--variant-verdicts", *input.variants, "--variants", json.dumps(VARIANT_DIFFERENCES)]
+        if VARIANT_SCENES else [],
     log:
-        "results/logs/verdicts.txt",
+        log_path("verdicts"),
     benchmark:
-        "results/bench/verdicts.tsv"
+        bench_path("verdicts")
     resources:
         runtime=5,
         mem_mb=1000,
         cpus_per_task=1,
     shell:
         "python -m analysis verdicts {output.json:q} {output.laws:q} --scene-verdicts {input.scenes:q}"
-        " --theory-verdicts {input.theory:q} {params.window:q} {params.energy:q} --identities {params.identities:q}"
+        " --theory-verdicts {input.theory:q} {params.window:q} {params.energy:q} {params.variants:q}"
+        " --identities {params.identities:q}"
         " > {log:q} 2>&1"
 
 
@@ -54,19 +61,21 @@ rule verdict_figures:
         laws=LAWS_JSON,
         verdicts=VERDICTS_JSON,
     output:
-        limits=[report(f"results/{f}", category="Limits of the laws", subcategory=c, caption=caption(f))
+        limits=[report(f"{RESULTS}/{f}", category="Limits of the laws", subcategory=c, caption=caption(f))
                 for c, f in zip(LAW_CLAIMS, LIMIT_FIGURES)],
-        glance=report(f"results/{GLANCE_FIGURE}", category="Verdicts at a glance", caption=caption(GLANCE_FIGURE)),
+        glance=report(f"{RESULTS}/{GLANCE_FIGURE}", category="Verdicts at a glance", caption=caption(GLANCE_FIGURE)),
+    params:
+        outdir=LIMITS_DIR,
     log:
-        "results/logs/verdict_figures.txt",
+        log_path("verdict_figures"),
     benchmark:
-        "results/bench/verdict_figures.tsv"
+        bench_path("verdict_figures")
     resources:
         runtime=5,
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis verdict-figures {input.laws:q} results/limits {input.verdicts:q} {output.glance:q}"
+        "python -m analysis verdict-figures {input.laws:q} {params.outdir:q} {input.verdicts:q} {output.glance:q}"
         " > {log:q} 2>&1"
 
 
@@ -74,16 +83,17 @@ rule report:
     input:
         verdicts=VERDICTS_JSON,
         variants=[scene_verdicts_path(s) for s in VARIANT_SCENES],
-        figures=expand("results/{fig}", fig=scene_figures(SCENES)),
-        limits=expand("results/{fig}", fig=LIMIT_FIGURES),
-        glance=f"results/{GLANCE_FIGURE}",
+        figures=[f"{RESULTS}/{fig}" for fig in scene_figures(SCENES)],
+        limits=[f"{RESULTS}/{fig}" for fig in LIMIT_FIGURES],
+        glance=f"{RESULTS}/{GLANCE_FIGURE}",
         tradeoff=[TRADEOFF_JSON] if TR_CASES else [],
         window=[ASYMPTOTICS_JSON] if WINDOW_CASES else [],
     output:
-        md="results/report.md",
-        rst="results/report_front.rst",
-        captions=[f"results/captions/{caption_name(f)}" for f in scene_figures(SCENES) + LIMIT_FIGURES + [GLANCE_FIGURE]],
+        md=REPORT_MD,
+        rst=REPORT_FRONT,
+        captions=[caption_path(f) for f in scene_figures(SCENES) + LIMIT_FIGURES + [GLANCE_FIGURE]],
     params:
+        captions=CAPTIONS_DIR,
         scenes=SCENES,
         figures=scene_figures(SCENES),
         limits=LIMIT_FIGURES,
@@ -96,15 +106,15 @@ rule report:
         presets=["--presets-table", TRADEOFF_VERDICTS_JSON] if os.path.exists(TRADEOFF_VERDICTS_JSON) else [],
         identities=json.dumps(RESULT_IDENTITIES),
     log:
-        "results/logs/report.txt",
+        log_path("report"),
     benchmark:
-        "results/bench/report.tsv"
+        bench_path("report")
     resources:
         runtime=2,
         mem_mb=500,
         cpus_per_task=1,
     shell:
-        "python -m analysis report {input.verdicts:q} {output.md:q} {output.rst:q} --captions results/captions"
+        "python -m analysis report {input.verdicts:q} {output.md:q} {output.rst:q} --captions {params.captions:q}"
         " --scenes {params.scenes:q} --figures {params.figures:q} --limit-figures {params.limits:q}"
         " {params.tradeoff:q} {params.window:q} {params.variants:q} {params.presets:q}"
         " --identities {params.identities:q} > {log:q} 2>&1"

@@ -9,9 +9,9 @@ rule similarity_energy:
     params:
         chain=SIMILARITY_CHAIN,
     log:
-        "results/similarity/logs/energy.txt",
+        log_path("energy", SIMILARITY_DIR),
     benchmark:
-        "results/similarity/bench/energy.tsv"
+        bench_path("energy", SIMILARITY_DIR)
     resources:
         runtime=10,
         mem_mb=1000,
@@ -21,16 +21,16 @@ rule similarity_energy:
 
 
 # The exact chains the fly-off comparison sets the chord law beside (its chain lengths up to
-# analysis.chord.EXACT_REACH): solved once, beside LAMMPS, instead of inside the compare job.
+# analysis.judging.chord.EXACT_REACH): solved once, beside LAMMPS, instead of inside the compare job.
 rule exact_chains:
     output:
         EXACT_CHAINS_JSON,
     params:
         n=EXACT_CHAINS,
     log:
-        "results/similarity/logs/exact_chains.txt",
+        log_path("exact_chains", SIMILARITY_DIR),
     benchmark:
-        "results/similarity/bench/exact_chains.tsv"
+        bench_path("exact_chains", SIMILARITY_DIR)
     # Among the first jobs to start (after a long run's window to the horizon, whose priority is
     # its estimated atom-steps): the comparison and everything after it wait for it.
     priority: 1e9

@@ -9,12 +9,12 @@ rule simulate:
     params:
         runs=lambda wc: json.dumps(scene_run_list(wc.scene, wc.spacing), sort_keys=True),
         dirs=lambda wc: run_dirs(wc.scene, wc.spacing),
-        main=lambda wc: f"results/{wc.scene}/logs/lammps_{wc.spacing}",
+        main=lambda wc: lammps_main(scene_dir(wc.scene), wc.spacing),
         lmp=lammps_launcher,
     log:
-        "results/{scene}/logs/simulate_{spacing}.txt",
+        log_path("simulate_{spacing}", scene_dir("{scene}")),
     benchmark:
-        "results/{scene}/bench/simulate_{spacing}.tsv"
+        bench_path("simulate_{spacing}", scene_dir("{scene}"))
     resources:
         runtime=30,
         mem_mb=2000,

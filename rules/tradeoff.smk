@@ -10,12 +10,12 @@ if TR_CASES:
         params:
             runs=json.dumps([run for c in TR_CASES for run in tradeoff_run_list(c)], sort_keys=True),
             dirs=[d for c in TR_CASES for d in tradeoff_dirs(c)],
-            main="results/tradeoff/logs/lammps_tradeoff",
+            main=lammps_main(TRADEOFF_DIR, "tradeoff"),
             lmp=lammps_launcher,
         log:
-            "results/tradeoff/logs/simulate.txt",
+            log_path("simulate", TRADEOFF_DIR),
         benchmark:
-            "results/tradeoff/bench/simulate.tsv"
+            bench_path("simulate", TRADEOFF_DIR)
         resources:
             runtime=30,
             mem_mb=2000,
@@ -29,14 +29,14 @@ rule tradeoff:
         [tradeoff_records_path(c) for c in TR_CASES],
     output:
         json=TRADEOFF_JSON,
-        png=report("results/tradeoff.png", category="tradeoff"),
+        png=report(TRADEOFF_FIGURE, category="tradeoff"),
     params:
         cases=[f"{c}={config['tradeoff']['cases'][c]['particles']}" for c in TR_CASES],
         expect=lambda wc: json.dumps({tradeoff_records_path(c): expected_tradeoff(config, c) for c in TR_CASES}),
     log:
-        "results/logs/tradeoff.txt",
+        log_path("tradeoff"),
     benchmark:
-        "results/bench/tradeoff.tsv"
+        bench_path("tradeoff")
     resources:
         runtime=10,
         mem_mb=2000,

@@ -8,9 +8,9 @@ rule window_horizon:
     params:
         runs=lambda wc: json.dumps([window_run(config, "pulse", wc.spacing)], sort_keys=True),
     log:
-        "results/window/pulse/{spacing}/logs/window.txt",
+        log_path("window", f"{WINDOW_DIR}/pulse/{{spacing}}"),
     benchmark:
-        "results/window/pulse/{spacing}/benchmark.tsv"
+        bench_path("window", f"{WINDOW_DIR}/pulse/{{spacing}}")
     # The longest window job first: the others fill the remaining cores beside it.
     priority: lambda wc: window_job_atom_steps(config, ["pulse"], wc.spacing)
     resources:
@@ -28,9 +28,9 @@ rule window_ends:
     params:
         runs=lambda wc: json.dumps([window_run(config, c, wc.spacing) for c in FLYOFF_CASES], sort_keys=True),
     log:
-        "results/window/logs/flyoff_{spacing}.txt",
+        log_path("flyoff_{spacing}", WINDOW_DIR),
     benchmark:
-        "results/window/bench/flyoff_{spacing}.tsv"
+        bench_path("flyoff_{spacing}", WINDOW_DIR)
     priority: lambda wc: window_job_atom_steps(config, FLYOFF_CASES, wc.spacing)
     resources:
         runtime=30,
@@ -49,9 +49,9 @@ rule asymptotics:
     params:
         expect=lambda wc: json.dumps(expected_windows(config)),
     log:
-        "results/window/logs/asymptotics.txt",
+        log_path("asymptotics", WINDOW_DIR),
     benchmark:
-        "results/window/bench/asymptotics.tsv"
+        bench_path("asymptotics", WINDOW_DIR)
     resources:
         runtime=5,
         mem_mb=2000,

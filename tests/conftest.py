@@ -94,11 +94,12 @@ def dump_of(run: Path) -> Path:
 def tiny_config() -> dict:
     """Every scene of config.yaml, reduced: short runs and chains, still long enough for their claims."""
     cfg = shipped_config()
-    cfg["scenes"]["ten_particle"].update(omega_dt=0.01, frame_interval=0.05, omega_t_end=12.5, contact_model="pair")
+    for ten in ("ten_particle", "ten_stiff"):
+        cfg["scenes"][ten].update(omega_dt=0.01, frame_interval=0.05, omega_t_end=12.5, contact_model="pair")
     cfg["scenes"]["short_chains"].update(n=[6, 7, 10, 11, 12, 13, 14], omega_t_end=16.5)
     cfg["scenes"]["pulse"].update(
-        n=140,
-        omega_t_end=100.0,
+        n=230,
+        omega_t_end=200.0,  # pulse.energy_shed's last window
         frame_times=[10, 20, 40, 70, 100],
         fit_range=[20, 100],
         rebound_fit_range=[10, 60],
@@ -200,6 +201,51 @@ def copy_of_workflow(src: Path, dest: Path) -> Path:
 def tiny_copy(tiny_workflow, tmp_path) -> Path:
     """A private copy of the session's tiny workflow, for a test that reruns or damages it."""
     return copy_of_workflow(tiny_workflow, tmp_path / AWKWARD)
+
+
+def incomplete_outputs(work: Path) -> set[str]:
+    """The outputs Snakemake has marked as being made in ``work`` (.snakemake/incomplete: a job
+    started and not finished), as paths relative to it."""
+    from base64 import urlsafe_b64decode
+
+    root = work / ".snakemake/incomplete"
+    out = set()
+    for marker in root.rglob("*") if root.is_dir() else ():
+        if marker.is_file() and marker.name != "migration_underway":
+            parts = marker.relative_to(root).parts  # a long key is split, "@" before all but the last
+            out.add(urlsafe_b64decode("".join(p.removeprefix("@") for p in parts)).decode())
+    return out
+
+
+def make_run_killed_when(
+    work: Path, configfile: Path, ready, log: Path, timeout: float = 300.0, meanwhile=None
+) -> bool:
+    """``make run`` on ``work``, its whole process group (make, Snakemake, the jobs) SIGKILLed as
+    soon as ``ready()`` holds, after ``meanwhile()`` where given; its output goes to ``log``.
+    Returns False when the run ended first."""
+    import signal
+    import time
+
+    with log.open("w") as out:
+        proc = subprocess.Popen(
+            ["make", "run", f"CONFIG={configfile}", f"WORKDIR={work}"],
+            cwd=ROOT,
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
+        try:
+            deadline = time.time() + timeout
+            while time.time() < deadline and proc.poll() is None and not ready():
+                time.sleep(0.05)
+            if meanwhile is not None and proc.poll() is None:
+                meanwhile()
+        finally:  # a failing ``meanwhile`` leaves no run behind
+            ended = proc.poll() is not None
+            if not ended:
+                os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    return not ended
 
 
 def snakemake(workdir, configfile, *extra, cores: int = 2):

@@ -1,9 +1,9 @@
-"""The long-time fits (analysis.asymptotics) on synthetic laws with known answers."""
+"""The long-time fits (analysis.fitting.asymptotics) on synthetic laws with known answers."""
 
 import numpy as np
 
-from analysis.asymptotics import approach, sliding_fit_exponents
-from analysis.series import pulse_series
+from analysis.fitting.asymptotics import exponent_approach, sliding_fit_exponents
+from analysis.fitting.series import pulse_series
 
 
 def test_local_exponent_of_an_exact_power_law():
@@ -16,7 +16,7 @@ def test_local_exponent_of_an_exact_power_law():
 def test_approach_recovers_the_correction_exponent():
     """y = x^(1/3) (1 + 0.5 x^-0.5): the local exponent is 1/3 - 0.25 x^-0.5 / (1 + ...)."""
     x = np.logspace(1, 6, 41)
-    ap = approach(sliding_fit_exponents(x, x ** (1 / 3) * (1 + 0.5 * x**-0.5)), 1 / 3)
+    ap = exponent_approach(sliding_fit_exponents(x, x ** (1 / 3) * (1 + 0.5 * x**-0.5)), 1 / 3)
     assert ap["first"][1] < 0 and abs(ap["last"][1]) < abs(ap["first"][1]) / 10
     assert abs(ap["rate"] - 0.5) < 0.05
 
@@ -24,7 +24,7 @@ def test_approach_recovers_the_correction_exponent():
 def test_no_rate_for_noise_around_the_exponent():
     x = np.logspace(1, 6, 41)
     rng = np.random.default_rng(1)
-    ap = approach(sliding_fit_exponents(x, x ** (1 / 6) * (1 + 1e-4 * rng.standard_normal(x.size))), 1 / 6)
+    ap = exponent_approach(sliding_fit_exponents(x, x ** (1 / 6) * (1 + 1e-4 * rng.standard_normal(x.size))), 1 / 6)
     assert "rate" not in ap
 
 

@@ -121,11 +121,12 @@ def test_the_readme_counts_the_statements_as_the_table_does(rows):
     """The README's "What it finds" gives the audit's counts: statements, judged, not yet, not checkable."""
     readme = " ".join((AUDIT.parent.parent / "README.md").read_text(encoding="utf-8").split())
     m = re.search(
-        r"The paper makes (\d+) statements, .*?: (\d+) are judged by the registry's claims, (\d+) could be "
-        r"and are not yet, and (\d+) cannot be",
+        r"The paper makes (\d+) statements, .*?: (\d+) are judged by the registry's claims,? "
+        r"(?:(\d+) could be and (?:are|is) not yet, )?and (\d+) cannot be",
         readme,
     )
     assert m, "the README gives no count of the paper's statements"
     kinds = [kind(judged_by) for _, _, judged_by in rows]
     judged = kinds.count("judged") + kinds.count("in part")
-    assert tuple(map(int, m.groups())) == (len(rows), judged, kinds.count("no claim"), kinds.count("not checkable"))
+    counts = tuple(int(g or 0) for g in m.groups())  # none "not yet" where the README names none
+    assert counts == (len(rows), judged, kinds.count("no claim"), kinds.count("not checkable"))

@@ -155,6 +155,12 @@ def test_pulse_fit_range_needs_frames(config):
     refused(config, "a power-law fit needs at least 3 frames inside fit_range")
 
 
+def test_a_pulse_run_that_ends_before_a_claims_window_is_refused(config):
+    """pulse.energy_shed averages the forward energy over omega t = 180..200: a run to 150 cannot."""
+    config["scenes"]["pulse"].update(omega_t_end=150.0, fit_range=[50, 150], frame_times=[10, 50, 100, 150])
+    refused(config, "scenes.pulse.omega_t_end = 150.0 ends before", "pulse.energy_shed", "allowed range [200, inf)")
+
+
 def test_rebound_range_must_lie_behind_the_pulse(config):
     config["scenes"]["pulse"]["rebound_fit_range"] = [20, 790]
     refused(config, "rebound_fit_range = [20, 790]", "whose rear is at 775.8")

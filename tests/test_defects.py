@@ -1,4 +1,5 @@
-"""Smaller defects of issue 46: a LAMMPS that writes no dump, a scene that names its own kind."""
+"""Smaller defects of issue 46: a LAMMPS that writes no dump, a scene that names its own kind, a
+second make run, orphan figures, and the check of a scene of many short chains."""
 
 import copy
 
@@ -6,6 +7,7 @@ import pytest
 
 from pipeline.runs import result_identities, run_scene
 from pipeline.scenes import SPACINGS, chain_lengths, complete_scenes
+from tests.conftest import exact_chains
 
 
 @pytest.mark.workflow
@@ -98,5 +100,48 @@ def test_figures_no_rule_makes_any_more_are_named_and_removed(tmp_path, config):
     lines = verify(config, tmp_path)
     assert len(lines) == 2, lines
     assert f"results/ten_particle/{old}: a figure that no rule" in lines[0] and "kind ten_particle" in lines[0]
+    assert lines[0].endswith("removed, since no run makes it again"), lines[0]  # not "rebuilds it"
     assert "results/limits/no_such_law.png" in lines[1]
     assert (folder / kept).exists() and not (folder / old).exists()
+
+
+def test_the_check_of_many_short_chains_solves_only_the_longest(config, monkeypatch):
+    """short_chains at N = 1..200 (the schema's largest): the run-length check solves the longest
+    chain, not all 200 (it cost 40 s), and still refuses a run that ends before its last contact
+    opens, with the longest chain's time as the bound (bench/config_check.py: the seconds)."""
+    import theory.exact
+    from pipeline import config as pconfig
+    from pipeline import scenes
+
+    solved = []
+    exact = theory.exact.exact_chain  # the process's cache: a chain another test solved is free
+
+    def counted(n):
+        solved.append(n)
+        return exact(n)
+
+    for module in (theory.exact, scenes, pconfig):
+        monkeypatch.setattr(module, "exact_chain", counted)
+    lengths = list(range(1, 201))
+    need = exact(200).last_detachment + 1.0
+    config["scenes"]["short_chains"].update(n=lengths, omega_t_end=need + 0.5)
+    pconfig.check_config(config)
+    sampled = set(scenes._sampled_lengths(config["scenes"]["short_chains"]))
+    cases = {c["n"] for c in config["tradeoff"]["cases"].values()}
+    ten = set(chain_lengths(config["scenes"]["ten_particle"]))
+    assert 200 in solved and set(solved) <= {200, *sampled, *cases, *ten}, sorted(set(solved))
+    config["scenes"]["short_chains"]["omega_t_end"] = need - 0.5
+    with pytest.raises(pconfig.ConfigError, match=f"allowed range \\[{need:.4f}, inf\\)"):
+        pconfig.check_config(config)
+
+
+@exact_chains
+def test_the_last_detachment_grows_with_the_chain():
+    """What latest_detachment stands on: each particle more opens the last contact later, by about
+    1/omega (here over the default short_chains' range; bench/config_check.py --monotone: 1..200)."""
+    from theory.exact import exact_chain, latest_detachment
+
+    last = [exact_chain(n).last_detachment for n in range(2, 21)]  # N = 1 has no contact
+    steps = [b - a for a, b in zip(last, last[1:])]
+    assert min(steps) > 0.9 and max(steps) < 1.3, steps
+    assert latest_detachment([3, 20, 7]) == max(last)

@@ -8,7 +8,8 @@ import sys
 import numpy as np
 import pytest
 
-from analysis import chord, limits
+from analysis.fitting import limits
+from analysis.judging import chord
 from tests.conftest import exact_chains
 from theory import flyoff
 from theory import similarity as sim

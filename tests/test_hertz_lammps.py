@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from analysis.dump import read_dump
+from analysis.reading.dump import read_dump
 from lammps_inputs.__main__ import check_meta
 from lammps_inputs.chain import chain_input, unit_scene
 from tests.conftest import dump_of, refused, run_chain
-from tests.test_hertz_theory import chain_rhs
+from theory.hertz import power_chain_rhs
 
 
 def _scene(alpha: float, omega_dt: float) -> dict:
@@ -34,7 +34,7 @@ def test_the_input_names_the_power_law():
 def test_lammps_follows_an_independent_integration_within_its_dt2_error(tmp_path, alpha):
     """The impact on a 30-chain of contacts delta^alpha, LAMMPS (velocity Verlet) at two steps against
     scipy's DOP853 at rtol 1e-12: the error falls as dt^2 and stays within three Richardson bounds,
-    the workflow's tolerance (analysis.compare)."""
+    the workflow's tolerance (analysis.judging.compare)."""
     n, v0 = 30, 0.01
     frames = {}
     for odt in (0.05, 0.1):
@@ -43,13 +43,15 @@ def test_lammps_follows_an_independent_integration_within_its_dt2_error(tmp_path
     times = np.arange(0.0, 40.0 + 1e-9, 2.0)
     y0 = np.zeros(2 * n)
     y0[n] = v0
-    ref = solve_ivp(chain_rhs(alpha, n), (0, 40.0), y0, t_eval=times, method="DOP853", rtol=1e-12, atol=1e-16)
+    ref = solve_ivp(power_chain_rhs(alpha, n), (0, 40.0), y0, t_eval=times, method="DOP853", rtol=1e-12, atol=1e-16)
     exact = ref.y[n:].T
     err = {odt: np.abs(v - exact).max() for odt, v in frames.items()}
     assert 2.5 < err[0.1] / err[0.05] < 6.5, err
     assert err[0.05] <= 3 * np.abs(frames[0.1] - frames[0.05]).max() / 3
     # and the comparison can tell the law: the chain of the neighbouring exponent is far off
-    other = solve_ivp(chain_rhs(alpha + 0.1, n), (0, 40.0), y0, t_eval=times, method="DOP853", rtol=1e-10, atol=1e-16)
+    other = solve_ivp(
+        power_chain_rhs(alpha + 0.1, n), (0, 40.0), y0, t_eval=times, method="DOP853", rtol=1e-10, atol=1e-16
+    )
     assert np.abs(frames[0.05] - other.y[n:].T).max() > 100 * err[0.05]
 
 

@@ -14,20 +14,6 @@ from scipy.integrate import solve_ivp
 from theory import hertz
 
 
-def chain_rhs(alpha: float, n: int):
-    """u'' of an n-chain with one-sided contacts delta^alpha (k = m = 1), for solve_ivp."""
-
-    def rhs(_t, y):
-        u, v = y[:n], y[n:]
-        f = np.clip(u[:-1] - u[1:], 0.0, None) ** alpha
-        acc = np.zeros(n)
-        acc[:-1] -= f
-        acc[1:] += f
-        return np.r_[v, acc]
-
-    return rhs
-
-
 def launched_chain(alpha: float, v_max: float, n: int, crest: float):
     """Displacements and velocities of an n-chain carrying the computed wave with its crest at
     ``crest``: v_n = V(n - crest), r_n = R(n + 1/2 - crest), u = 0 ahead of the wave."""
@@ -47,7 +33,7 @@ def test_the_discrete_wave_propagates_unchanged_under_an_independent_integration
     n, crest = 60, 15.0
     wave, u, v = launched_chain(alpha, 0.3, n, crest)
     t_end = 25.0 / wave.c
-    sol = solve_ivp(chain_rhs(alpha, n), (0.0, t_end), np.r_[u, v], method="DOP853", rtol=1e-12, atol=1e-15)
+    sol = solve_ivp(hertz.power_chain_rhs(alpha, n), (0.0, t_end), np.r_[u, v], method="DOP853", rtol=1e-12, atol=1e-15)
     moved = wave.velocity_at(np.arange(n) - crest - wave.c * t_end)
     assert np.max(np.abs(sol.y[n:, -1] - moved)) < 1e-9 * wave.v_max
 
@@ -58,7 +44,7 @@ def test_a_wrong_speed_does_not_propagate_unchanged():
     wave, u, v = launched_chain(alpha, 1.0, n, crest)
     c_wrong = hertz.compacton_speed_coefficient(alpha)
     t_end = 25.0 / wave.c
-    sol = solve_ivp(chain_rhs(alpha, n), (0.0, t_end), np.r_[u, v], method="DOP853", rtol=1e-10, atol=1e-13)
+    sol = solve_ivp(hertz.power_chain_rhs(alpha, n), (0.0, t_end), np.r_[u, v], method="DOP853", rtol=1e-10, atol=1e-13)
     moved = wave.velocity_at(np.arange(n) - crest - c_wrong * t_end)
     assert np.max(np.abs(sol.y[n:, -1] - moved)) > 1e-2
 
@@ -71,7 +57,7 @@ def test_the_virial_identity_holds_along_a_trajectory(alpha):
     y0 = np.zeros(2 * n)
     y0[n] = 1.0  # particle 1 hits the chain at v0 = 1
     t = np.linspace(0.0, 20.0, 2001)
-    sol = solve_ivp(chain_rhs(alpha, n), (0.0, 20.0), y0, t_eval=t, method="DOP853", rtol=1e-12, atol=1e-14)
+    sol = solve_ivp(hertz.power_chain_rhs(alpha, n), (0.0, 20.0), y0, t_eval=t, method="DOP853", rtol=1e-12, atol=1e-14)
     u, v = sol.y[:n], sol.y[n:]
     g = np.sum(u * v, axis=0)
     h = t[1] - t[0]
@@ -164,3 +150,24 @@ def test_the_solitary_command():
     bad = subprocess.run([sys.executable, "-m", "theory", "solitary", "--alpha", "nan"], capture_output=True, text=True)
     assert bad.returncode == 2
     assert bad.stderr.count("\n") == 1 and "--alpha = 'nan': allowed range [1.1, 4]" in bad.stderr
+
+
+@pytest.mark.parametrize("alpha", [1.5, 2.0])
+def test_the_impact_is_the_same_in_v0_at_any_v0_and_conserves_its_energy(alpha):
+    """theory.hertz.impact at v0 = 1 stands for every v0 (the power law's scaling): the chain
+    integrated again at v0 = 0.01 gives the same crest over v0 at the same particle, to the
+    integrator's tolerance; and the wave's energy and the left-behind particles' make up the impact's."""
+    im = hertz.impact(alpha)
+    n, v0, p = hertz.IMPACT_CHAIN, 0.01, hertz.IMPACT_READ[0]
+    y0 = np.zeros(2 * n)
+    y0[n] = v0
+    t_end = 40.0 * v0 ** (-(alpha - 1) / (alpha + 1))  # the scaled time of 40 at v0 = 1: past particle 21
+    sol = solve_ivp(
+        hertz.power_chain_rhs(alpha, n), (0, t_end), y0, method="DOP853", rtol=1e-10, atol=1e-16, dense_output=True
+    )
+    t = np.linspace(0, t_end, 40001)
+    v = sol.sol(t)[n + p - 1]
+    assert abs(v.max() / v0 - im.crests[0]) < 1e-5 * im.crests[0]
+    behind = 0.5 * np.sum(im.behind**2) / 0.5
+    assert 0.98 < im.wave_energy < 1.0 and im.wave_energy + behind <= 1.0 + 1e-9
+    assert np.all(im.behind < 0) and np.all(np.diff(im.behind) > 0)  # each slower than the next: apart

@@ -1,4 +1,4 @@
-"""The Hertz chain's reading and judging without LAMMPS: the observables of analysis.pulse_reading
+"""The Hertz chain's reading and judging without LAMMPS: the observables of analysis.observables.pulse_reading
 on a chain that carries theory.hertz's exact wave recover its energy partition, speed and constant
 crest and width; a bound (a claim with a relation) is judged by its 3 sigma."""
 
@@ -7,9 +7,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from analysis import pulse_reading as reading
-from analysis.compare import verdict
-from analysis.decisions import classify, note
+from analysis.judging.compare import scene_record
+from analysis.judging.decisions import classify, detail, note
+from analysis.observables import pulse_reading as reading
 from pipeline.scenes import kind_defaults
 from theory import hertz, registry
 
@@ -44,6 +44,11 @@ def test_the_observables_recover_the_exact_wave(alpha):
     assert np.mean(crests.width) == pytest.approx(hertz.width(alpha, reading.WAVE_WIDTH_FRACTION), rel=1e-3)
     p, q = reading.wave_spreading_exponents(runs, scene).value
     assert abs(p) < 1e-5 and abs(q) < 1e-4
+    fractions = registry.claim("hertz.solitary_wave")["beside"][1]["args"]["fractions"]
+    widths = reading.solitary_widths(runs, scene, fractions)
+    # the crossings on cubics through four frames 0.25 apart: within 5e-5 of a particle (a crossing
+    # on a straight line between two frames misses by 2e-3 at 0.9 of the crest)
+    assert np.max(np.abs(np.subtract(widths.value, registry.solitary_widths(alpha, fractions)))) < 5e-5
 
 
 def test_a_spreading_wave_is_seen_to_spread():
@@ -60,9 +65,10 @@ def test_a_spreading_wave_is_seen_to_spread():
 def _judged(claim: str, value, sigma: float) -> dict:
     entry = registry.claim(claim)
     theory = registry.compute(entry)
-    r = verdict(entry, theory, np.asarray(value), np.asarray(value), {}, error_bound=sigma)
+    r = scene_record(entry, theory, np.asarray(value), np.asarray(value), {}, error_bound=sigma)
     r["classes"] = classify(entry, r)
     r["note"] = note(entry, r)
+    r["detail"] = detail(entry, r)
     return r
 
 
@@ -74,9 +80,115 @@ def test_a_bound_is_judged_by_its_three_sigma():
     below = _judged("hertz.energy_partition", 0.9, 0.001)
     # theory, at the paper's alpha = 3/2, stands on the other side
     assert below["verdict"] == "pass" and "gives x < 1 and theory (1.25) does not" in below["note"]
+    # the detail sets the simulation against theory's (alpha+1)/2: LAMMPS's 1.2496 +- 3 x 0.00054
+    # agrees with 1.25, 1.245 +- 3 x 0.001 does not
+    assert "agree within that (apart by 0.0004)" in _judged("hertz.energy_partition", 1.2496, 0.00054)["detail"]
+    assert "differs from theory (1.25) by 0.005, beyond" in _judged("hertz.energy_partition", 1.245, 0.001)["detail"]
     close = _judged("hertz.energy_partition", 0.999, 0.001)
     assert close["verdict"] == "fail" and "undecided" in close["note"]
     both = _judged("hertz.lower_diffusion", [0.0, 0.0], 1e-4)
     assert both["verdict"] == "pass"
     linear = _judged("hertz.lower_diffusion", [-1 / 6, 1 / 3], 1e-3)
     assert linear["verdict"] == "fail"
+
+
+# ------------------------------------------------------------------ the joint figures (issue 45)
+
+
+def _linear_pulse_run(n: int = 120) -> dict:
+    """A record of the linear pulse scene from the exact solver (units v0 and 1/omega, k = m = v0
+    = 1): the frames law_series reads, from FIRST_TIME on."""
+    from theory.exact import solve_chain
+
+    times = np.array([10.0, 20.0, 40.0, 60.0])
+    sol = solve_chain(n, times=times)
+    scene = {**kind_defaults("pulse"), "n": n, "fit_range": [10.0, 60.0]}
+    return {"time": times, "velocity": sol.velocities, "displacement": sol.displacements, "attrs": {"scene": scene}}
+
+
+def test_the_energy_ratio_figure_sets_every_power_beside_its_virial_ratio(tmp_path, monkeypatch):
+    """The joint K/U figure draws, from the runs of every scene, alpha = 1 (the linear pulse, frame by
+    frame), 3/2 and 2 (the exact solitary wave: its running mean ends on (alpha+1)/2), each with
+    its (alpha+1)/2 line, and skips a scene of another kind."""
+    from analysis.figures import plot
+
+    drawn = {}
+    monkeypatch.setattr(plot, "save", lambda fig, path, title=None: drawn.update(fig=fig))
+    scenes = {"pulse": ("pulse", {120: _linear_pulse_run()}), "ten": ("ten_particle", {10: _linear_pulse_run(10)})}
+    for name, alpha in (("hertz", 1.5), ("hertz_quadratic", 2.0)):
+        scene = {**kind_defaults("hertz"), "contact_exponent": alpha, "omega_t_end": 300.0 * (alpha - 0.5)}
+        scene["fit_range"] = [60.0, scene["omega_t_end"]]
+        run, _ = exact_wave_run(alpha, scene)
+        scenes[name] = ("hertz", {scene["n"]: {**run, "attrs": {"scene": scene}}})
+    plot.hertz_energy_ratio(scenes["hertz"][1], tmp_path / "x.png", scenes=scenes)
+    ax = drawn["fig"].axes[0]
+    lines = {line.get_label(): line for line in ax.get_lines()}
+    for alpha, name in ((1.0, "pulse"), (1.5, "hertz"), (2.0, "hertz_quadratic")):
+        ratio = hertz.virial_ratio(alpha)
+        assert set(lines[f"$(\\alpha+1)/2$ = {ratio:g}"].get_ydata()) == {ratio}
+        drawn_name = [label for label in lines if f"({name})" in label]
+        assert len(drawn_name) == 1, (name, sorted(lines))
+        y = lines[drawn_name[0]].get_ydata()
+        # the wave's running mean over whole passages; the pulse, still spreading, near 1 by 1e-2
+        assert abs(y[-1] - ratio) < (1e-2 if alpha == 1.0 else 1e-3), (alpha, y[-1])
+    assert not any("(ten)" in label for label in lines)
+
+
+def test_a_joint_figure_is_drawn_once_in_its_kinds_primary_scene(tmp_path):
+    """pipeline.scenes.scene_figures: a variant (hertz_quadratic) draws its own profile and no joint
+    figure; the primary scene draws all; the preflight removes a joint figure left in a variant's
+    directory (pipeline.verify.orphan_figures)."""
+    from pipeline.scenes import SCENE_KINDS, scene_figures
+    from pipeline.verify import orphan_figures
+
+    kinds = {"pulse": "pulse", "hertz": "hertz", "hertz_quadratic": "hertz"}
+    figures = scene_figures(kinds)
+    joint = SCENE_KINDS["hertz"].joint_figures
+    assert joint and {f"hertz/{f}" for f in SCENE_KINDS["hertz"].figures} <= set(figures)
+    assert [f for f in figures if f.startswith("hertz_quadratic/")] == [
+        f"hertz_quadratic/{f}" for f in SCENE_KINDS["hertz"].figures if f not in joint
+    ]
+    stale = tmp_path / "results/hertz_quadratic" / joint[0]
+    stale.parent.mkdir(parents=True)
+    stale.write_bytes(b"png")
+    (tmp_path / "results/hertz_quadratic/hertz_profile.png").write_bytes(b"png")
+    config = {"scenes": {"pulse": {}, "hertz": {}, "hertz_quadratic": {"kind": "hertz"}}}
+    assert [p for p, _ in orphan_figures(config, tmp_path)] == [stale]
+    # and its caption, where the report job wrote one: a scene the config no longer runs leaves both
+    from analysis.paths import caption_path
+
+    for fig in (f"hertz_quadratic/{joint[0]}", "hertz_quadratic/hertz_profile.png"):
+        (tmp_path / caption_path(fig)).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / caption_path(fig)).write_text("caption")
+    assert [p for p, _ in orphan_figures(config, tmp_path)] == [
+        stale,
+        tmp_path / caption_path(f"hertz_quadratic/{joint[0]}"),
+    ]
+    del config["scenes"]["hertz_quadratic"]
+    orphans = [p for p, _ in orphan_figures(config, tmp_path)]
+    assert tmp_path / caption_path("hertz_quadratic/hertz_profile.png") in orphans
+
+
+@pytest.mark.parametrize("stretch, inside", [(1.0, True), (1.003, False)])
+def test_the_profile_is_judged_against_the_discrete_wave_within_its_three_sigma(stretch, inside):
+    """analysis.judging.compare.beside_record on the exact wave (the same at dt and 2 dt): its speed and its
+    profile's widths lie within 3 sigma of the discrete wave's and outside the compacton's; a wave
+    0.3 % wider than the discrete one (its profile stretched) is outside."""
+    from analysis.judging.compare import beside_record, every_other_frame
+    from analysis.records.steps import COARSE, FINE
+
+    scene = {**kind_defaults("hertz"), "omega_t_end": 300.0}
+    run, wave = exact_wave_run(1.5, scene)
+    if stretch != 1.0:
+        t = run["time"][:, None]
+        x = (np.arange(scene["n"])[None, :] - 12.0 - wave.c * t) / stretch
+        run = {**run, "velocity": wave.velocity_at(x.ravel()).reshape(x.shape) / scene["v0"]}
+    runs = {FINE: {scene["n"]: run}, COARSE: {scene["n"]: run}}
+    sparse = {scene["n"]: every_other_frame(run)}
+    entry = registry.claim("hertz.solitary_wave")
+    speed, profile = (
+        beside_record(entry, spec, runs, sparse, scene, {"contact_exponent": 1.5}) for spec in entry["beside"][:2]
+    )
+    assert profile["theory_inside"] is inside and not profile["continuum_inside"]
+    assert speed["theory_inside"] and not speed["continuum_inside"]
+    assert len(profile["simulation"]) == len(profile["theory"]) == 4

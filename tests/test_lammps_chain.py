@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from analysis.dump import DumpPrecisionError, check_full_precision, read_dump
+from analysis.reading.dump import DumpPrecisionError, check_full_precision, read_dump
 from lammps_inputs.chain import chain_input
 from lammps_inputs.lammps_api import lammps
 from theory.exact import solve_chain
@@ -56,7 +56,7 @@ def test_lammps_matches_theory_within_the_verlet_dt2_error(tmp_path, ten_scene):
     # Global error C dt^2: halving dt divides the error by about 4.
     for a, b in ((0.02, 0.01), (0.04, 0.02)):
         assert 2.5 < err[a] / err[b] < 6.5, err
-    # The workflow's tolerance: 3 x the Richardson bound max|v(2dt) - v(dt)|/3 (analysis.compare).
+    # The workflow's tolerance: 3 x the Richardson bound max|v(2dt) - v(dt)|/3 (analysis.judging.compare).
     bound = np.abs(vel[0.02] - vel[0.01]).max() / 3
     assert err[0.01] <= 3 * bound
     assert err[0.01] < 1e-4
@@ -72,7 +72,7 @@ def test_binary_and_text_dumps_read_the_same_float64_numbers(tmp_path, ten_scene
 
 
 def test_binary_reader_is_an_mdanalysis_trajectory(tmp_path, ten_scene):
-    from analysis.binary_dump import binary_universe
+    from analysis.reading.binary_dump import binary_universe
 
     uni = binary_universe(dump_of(run_chain(tmp_path, ten_scene)))
     from lammps_inputs.chain import frame_steps

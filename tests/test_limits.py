@@ -1,9 +1,9 @@
-"""analysis.limits: the limit of a law from its local coefficients, on series with known answers."""
+"""analysis.fitting.limits: the limit of a law from its local coefficients, on series with known answers."""
 
 import numpy as np
 import pytest
 
-from analysis import limits
+from analysis.fitting import limits
 
 X = np.geomspace(10, 1e4, 25)
 
@@ -16,7 +16,7 @@ def test_synthetic_limits_are_recovered_within_the_stated_interval_in_95_of_100_
         c = 1.2 + 0.3 * X**-0.5 + 2e-4 * rng.standard_normal(X.size)
         r = limits.limit_with_dt(limits.extrapolate(X, c), None)
         assert "value" in r, r
-        hits += abs(r["value"] - 1.2) <= r["uncertainty"]
+        hits += abs(r["value"] - 1.2) <= r["three_sigma"]
     assert hits >= 95
 
 
@@ -32,7 +32,7 @@ def test_a_tail_with_both_lattice_corrections_is_covered_by_the_model_form(b1, b
     assert "value" in r, r
     assert abs(r["value"] - 1) > limits.COVERAGE * np.hypot(r["sigma_fit"], r["sigma_range"])
     assert r["lattice_value"] == pytest.approx(1, abs=1e-5)
-    assert abs(r["value"] - 1) <= limits.limit_with_dt(r, None)["uncertainty"]
+    assert abs(r["value"] - 1) <= limits.limit_with_dt(r, None)["three_sigma"]
 
 
 def test_a_growing_coefficient_is_not_extrapolable():
@@ -62,7 +62,7 @@ def test_dt_error_enters_the_uncertainty():
     fine = limits.extrapolate(X, 1.2 + 0.3 * X**-0.5)
     coarse = limits.extrapolate(X, 1.203 + 0.3 * X**-0.5)
     r = limits.limit_with_dt(fine, coarse)
-    assert r["sigma_dt"] == pytest.approx(0.001, rel=1e-3) and r["uncertainty"] >= 3 * 0.001
+    assert r["sigma_dt"] == pytest.approx(0.001, rel=1e-3) and r["three_sigma"] >= 3 * 0.001
 
 
 def test_too_few_points_are_not_extrapolable():
@@ -86,7 +86,7 @@ def test_local_exponents_of_a_power_law_and_binning():
 
 
 def test_the_tail_models_jacobian_is_its_derivative():
-    """The fit's Jacobian (analysis.limits.tail_model_jacobian) against central differences of the
+    """The fit's Jacobian (analysis.fitting.limits.tail_model_jacobian) against central differences of the
     model, column by column, at a decaying and a growing correction."""
     r = np.geomspace(1, 300, 12)
     for p in ([1.2, 0.3, 0.5], [0.9, -0.05, 1.7]):

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from analysis import observables, pulse_reading, short_chain
+from analysis import observables
+from analysis.observables import pulse_reading, short_chain
 from theory.exact import solve_chain
 
 

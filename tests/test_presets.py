@@ -1,10 +1,10 @@
-"""The verdict table at every preset (analysis.presets) on synthetic runs with known answers."""
+"""The verdict table at every preset (analysis.cost.presets) on synthetic runs with known answers."""
 
 import json
 
 import pytest
 
-from analysis import presets
+from analysis.cost import presets
 
 
 def _write(dir_, records):
@@ -64,8 +64,11 @@ def test_the_pareto_groups_split_the_simulated_claims():
     simulated = [e for e in registry.claims() if "scene" in e]
     for entry in simulated:
         groups = [g for g, member in presets.GROUPS.items() if member(entry)]
-        assert len(groups) == 1, (entry["id"], groups)
+        assert len(groups) <= 1, (entry["id"], groups)
+        # a claim of no named group is in its kind's own (the Hertz chain's: hertz)
+        assert presets.group_of(entry) == (groups[0] if groups else entry["scene"]), entry["id"]
         short = entry["scene"] in ("ten_particle", "short_chains")
         assert (groups == ["short chains"]) == short, entry["id"]
         assert not short or registry.is_exact_solution(entry), entry["id"]  # the exact solver is its reference
     assert {g for e in simulated for g, member in presets.GROUPS.items() if member(e)} == set(presets.GROUPS)
+    assert presets.group_of(registry.claim("hertz.energy_partition")) == "hertz"

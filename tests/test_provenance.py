@@ -54,8 +54,11 @@ def test_a_runs_identity_is_its_inputs_alone():
 
 def test_a_cosmetic_edit_plans_no_job(tiny_copy):
     """An x- key or a scene's why plans no job: no job reads a why (report.md points to the config
-    for it, and the HTML report fills it in when make report builds it)."""
+    for it, and the HTML report fills it in when make report builds it).  Nor does a default
+    written out, a value (k: 1.0) or a scene's own kind (kind: ten_particle in ten_particle)."""
     cfg = yaml.safe_load((tiny_copy / "tiny.yaml").read_text())
+    cfg["scenes"]["ten_particle"]["kind"] = "ten_particle"
+    cfg["scenes"]["short_chains"]["k"] = 1.0
     cfg["x-comment"] = {"note": "a key for anchors and notes"}
     cfg["scenes"]["flyoff"]["why"] = "a new reason"
     cfg["window"]["why"] = "another new reason"
@@ -67,7 +70,7 @@ def test_a_cosmetic_edit_plans_no_job(tiny_copy):
 def _rewrite_with_identity(path, identity: str) -> None:
     """The records file rewritten as a run of another config would have made it: valid checksums,
     its runs' inputs_sha256 another's."""
-    from analysis.store import read_runs, write_run_records
+    from analysis.records.store import read_runs, write_run_records
 
     runs = read_runs(path)
     rewritten = {}

@@ -4,18 +4,16 @@ targets that CI runs for real).  A README command no rule here knows fails the t
 is the guard for every future README change."""
 
 import json
-import os
 import re
 import shlex
-import signal
 import subprocess
-import time
+from collections import Counter
 from pathlib import Path
 
 import pytest
 import yaml
 
-from tests.conftest import ROOT, copy_of_workflow, shipped_config, tiny_config
+from tests.conftest import ROOT, copy_of_workflow, make_run_killed_when, shipped_config, tiny_config
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -169,20 +167,8 @@ def make_report_after_a_kill(work: Path) -> tuple[str, str]:
     damage_everything(main)
     cfg = work / "tiny.yaml"
     output = work / "killed.txt"
-    with output.open("w") as log:
-        proc = subprocess.Popen(
-            ["make", "run", f"CONFIG={cfg}", f"WORKDIR={main}"],
-            cwd=ROOT,
-            stdout=log,
-            stderr=subprocess.STDOUT,
-            start_new_session=True,
-        )
-        rebuilt = main / "results/ten_particle/records_2dt.h5"  # removed by damage_everything
-        deadline = time.time() + 120
-        while time.time() < deadline and not rebuilt.exists() and proc.poll() is None:
-            time.sleep(0.1)
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
+    rebuilt = main / "results/ten_particle/records_2dt.h5"  # removed by damage_everything
+    make_run_killed_when(main, cfg, rebuilt.exists, output, timeout=120)
     assert verdicts.stat().st_mtime_ns == written, "the run finished before the kill"
     assert (main / ".snakemake/locks").is_dir() and any((main / ".snakemake/locks").iterdir()), "no lock was left"
     verdicts.write_text(clean[:500])
@@ -207,19 +193,27 @@ def _findings_rows() -> list[dict]:
                     "theory": cells[2],
                     "lammps": lammps,
                     "sigma3": sigma3.split()[0],
+                    "lammps_words": cells[3],
                     "similarity": cells[4],
                 }
             )
     return rows
 
 
-def _number(text: str) -> tuple[float, float]:
-    """A printed number and half a unit of its last digit ("1/3" is exact)."""
+def _number(text: str) -> tuple:
+    """A printed number and half a unit of its last digit ("1/3" is exact); a list "a, b" (a list
+    claim's) gives the arrays of both."""
+    if "," in text:
+        import numpy as np
+
+        pairs = [_number(part) for part in text.split(",")]
+        return np.array([v for v, _ in pairs]), np.array([h for _, h in pairs])
     text = text.strip()
     if "/" in text:
         a, b = text.split("/")
         return float(a) / float(b), 1e-15
-    decimals = len(text.split(".")[1]) if "." in text else 0
+    mantissa, _, exponent = text.lower().partition("e")  # "7e-5": its last digit is the 7's
+    decimals = (len(mantissa.split(".")[1]) if "." in mantissa else 0) - int(exponent or 0)
     return float(text), 0.5 * 10.0**-decimals * (1 + 1e-9)
 
 
@@ -246,8 +240,10 @@ def test_the_readme_findings_are_the_workflows(tiny_workflow):
     the README goes stale."""
     import json
 
-    from analysis.decisions import max_abs
-    from analysis.limits import COVERAGE
+    import numpy as np
+
+    from analysis.fitting.limits import COVERAGE
+    from analysis.judging.decisions import max_abs
     from theory import registry
 
     rows = _findings_rows()
@@ -257,9 +253,11 @@ def test_the_readme_findings_are_the_workflows(tiny_workflow):
     tiny = tiny_config()
     for row in rows:
         entry = registry.claim(row["claim"])
-        assert row["printed"].strip() == "1/3" or _number(row["printed"])[0] == entry["printed"], row
+        assert row["printed"].strip() == "1/3" or all(np.atleast_1d(_number(row["printed"])[0] == entry["printed"])), (
+            row
+        )
         rec = records[row["claim"]]
-        plain = {"value": rec["simulation"], "uncertainty": COVERAGE * max_abs(rec["uncertainty"])}
+        plain = {"value": rec["simulation"], "three_sigma": COVERAGE * max_abs(rec["uncertainty"])}
         limit = rec.get("asymptotic", plain)
         scene = entry["scene"]
         same_chains = tiny["scenes"][scene]["n"] == config["scenes"][scene]["n"]
@@ -267,18 +265,33 @@ def test_the_readme_findings_are_the_workflows(tiny_workflow):
             continue  # a value of the paper's chains, which the tiny run does not simulate
         if "value" in limit:  # the tiny run's horizon may not determine a law's limit
             readme, sigma3 = _number(row["lammps"])[0], _number(row["sigma3"])[0]
-            assert abs(readme - limit["value"]) <= sigma3 + limit["uncertainty"] + 1e-12, (row, limit["value"])
+            assert np.all(np.abs(readme - np.asarray(limit["value"])) <= sigma3 + limit["three_sigma"] + 1e-12), (
+                row,
+                limit["value"],
+            )
 
 
 def readme_counts() -> dict:
     """The counts of the README's "What it finds": claims failing and passing on the default config,
     of how many, and the registry's claims whose recomputed value differs from the printed one."""
     text = " ".join((ROOT / "README.md").read_text().split("## What it finds")[1].split("\n## ")[0].split())
-    run = re.search(r"On the default config (\d+) of the (\d+) claims fail and (\d+) pass", text)
+    run = re.search(
+        r"On the default config (\d+) of the (\d+) claims fail and (\d+) pass "
+        r"\((\d+) judged by LAMMPS, (\d+) by theory alone\)",
+        text,
+    )
     theory = re.search(r"differs from (\d+) of the registry's (\d+) printed values", text)
     assert run and theory, "the README's findings give no counts"
-    fail, total, passed = map(int, run.groups())
-    return {"fail": fail, "total": total, "pass": passed, "differs": int(theory[1]), "registry": int(theory[2])}
+    fail, total, passed, lammps, alone = map(int, run.groups())
+    return {
+        "fail": fail,
+        "total": total,
+        "pass": passed,
+        "lammps": lammps,
+        "theory": alone,
+        "differs": int(theory[1]),
+        "registry": int(theory[2]),
+    }
 
 
 #: How far inside or outside its tolerance (|difference| / tolerance) a verdict of the tiny run may lie
@@ -296,6 +309,9 @@ def test_the_readme_counts_are_the_runs(tiny_workflow):
     counts = readme_counts()
     records = json.loads((tiny_workflow / "results/verdicts.json").read_text())
     assert counts["total"] == len(records) and counts["fail"] + counts["pass"] == counts["total"]
+    # The tiny config has every scene of config.yaml, so who judges each claim is the same (exactly).
+    judged = Counter(r.get("judged_by", "lammps") for r in records)
+    assert (counts["lammps"], counts["theory"]) == (judged["lammps"], judged["theory"]), judged
     # A record judged by theory alone is the same at every config: its verdict cannot move.
     margin = {
         r["claim"]: float(np.max(np.abs(r["difference"]) / np.asarray(r["tolerance"], float)))
@@ -313,8 +329,8 @@ def test_findings_md_quotes_the_runs_t_star(tiny_workflow):
     """docs/findings.md's LAMMPS t* of the 7-chain at the standard step: the run's, to its digits
     (the tiny config runs the short chains as the default does), and the 10-chain's within the
     run's 3 sigma."""
-    from analysis.decisions import max_abs
-    from analysis.limits import COVERAGE
+    from analysis.fitting.limits import COVERAGE
+    from analysis.judging.decisions import max_abs
 
     text = " ".join((ROOT / "docs/findings.md").read_text().split())
     records = {r["claim"]: r for r in json.loads((tiny_workflow / "results/verdicts.json").read_text())}
@@ -326,3 +342,370 @@ def test_findings_md_quotes_the_runs_t_star(tiny_workflow):
     n10 = re.search(r"\((\d\.\d+) for N = 10,", text)
     rec = records["n10.t_star"]
     assert n10 and abs(float(n10[1]) - rec["simulation"]) <= COVERAGE * max_abs(rec["uncertainty"]) + 0.5e-5
+
+
+@pytest.fixture(scope="module")
+def default_run() -> dict:
+    """The default config's run, where this project holds one: results/verdicts.json by claim, if
+    every record carries the identity config.yaml gives its scene (pipeline.runs.result_identities,
+    computed from the config alone) and the window's series that of config.yaml's window.  Made by
+    `make run`, never by the suite: it takes about a minute, and the numbers the docs quote from it
+    cannot be had from the tiny run.  Skipped, saying why, where there is no such run (a fresh
+    clone); the main writer's clone, which keeps a current `make run`, runs it."""
+    from analysis.records.identity import identity_problem
+    from pipeline.runs import result_identities
+
+    path = ROOT / "results/verdicts.json"
+    if not path.exists():
+        pytest.skip("no results/verdicts.json: `make run` makes the default config's run")
+    identities = result_identities(shipped_config())
+    records = json.loads(path.read_text())
+    window = ROOT / "results/window/asymptotics.json"
+    why = identity_problem(records, identities["results/verdicts.json"])
+    if not why and window.exists():
+        why = identity_problem(json.loads(window.read_text()), identities["results/window/asymptotics.json"])
+    if why:
+        pytest.skip(f"results/ holds another config's run ({why}): `make run` on config.yaml")
+    return {r["claim"]: r for r in records}
+
+
+def _quoted(doc: str, pattern: str) -> tuple[str, ...]:
+    """The numbers ``pattern`` (a regex with groups) captures in ``doc`` (whitespace made single
+    spaces, as a reader sees it); fails naming the pattern when the doc no longer says it."""
+    text = " ".join((ROOT / doc).read_text(encoding="utf-8").split())
+    m = re.search(pattern, text)
+    assert m, f"{doc} no longer says {pattern!r}: change the quote and this check together"
+    return m.groups()
+
+
+def _shows(text: str, value: float, what: str) -> None:
+    """``text`` is ``value`` to the digits it shows (a relative size "+3.2 %" as a percentage; a
+    value after "≈" to its two significant digits)."""
+    text = text.replace("−", "-").replace(" ", "")
+    if text.endswith("%"):
+        text, value = text[:-1], 100.0 * value
+    if text.startswith("≈"):
+        text = text[1:]
+        assert float(text) == float(f"{value:.2g}"), (what, text, value)
+        return
+    import numpy as np
+
+    shown, half = _number(text)
+    value = np.asarray(value, float)
+    assert np.all(np.abs(shown - value) <= half), f"{what}: the doc shows {text}, the default run gives {value}"
+
+
+def _sigma3(r: dict) -> float:
+    from analysis.fitting.limits import COVERAGE
+    from analysis.judging.decisions import max_abs
+
+    return COVERAGE * max_abs(r["uncertainty"])
+
+
+def test_the_readme_quotes_the_default_run_exactly(default_run):
+    """Every number the README quotes from a run, against the default config's run: the counts
+    of "What it finds" exactly, each LAMMPS cell of its table (value and 3 sigma) to the digits it
+    shows, the laws LAMMPS agrees with the similarity pulse on, and Eq. 41's miss.  The tiny run
+    checks what it can on every `make test` (the tests above); this one, where the run is."""
+    records = list(default_run.values())
+    counts = readme_counts()
+    judged = Counter(r.get("judged_by", "lammps") for r in records)
+    run = {
+        "fail": sum(r["verdict"] == "fail" for r in records),
+        "pass": sum(r["verdict"] == "pass" for r in records),
+        "total": len(records),
+        "lammps": judged["lammps"],
+        "theory": judged["theory"],
+    }
+    assert {k: counts[k] for k in run} == run, ({k: counts[k] for k in run}, run)
+    for row in _findings_rows():
+        r = default_run[row["claim"]]
+        a = r.get("asymptotic", {})
+        value, sigma3 = (a["value"], a["three_sigma"]) if "value" in a else (r["simulation"], _sigma3(r))
+        _shows(row["lammps"], value, f"{row['claim']}'s LAMMPS value")
+        _shows(row["sigma3"], sigma3, f"{row['claim']}'s 3 sigma")
+        at = re.search(r" at N = ([\d^]+)", row["lammps_words"])
+        if at:  # where a law without a limit was last measured
+            n = str(10 ** int(at[1][3:])) if at[1].startswith("10^") else at[1]
+            _shows(n, a["last"][0], f"{row['claim']}'s last N")
+    laws, velocities = _quoted("README.md", r"LAMMPS agrees with it for all (\d+) laws and (Fig\. 12's velocities)")
+    compared = [r for r in records if "similarity" in r]
+    assert all(r["similarity"]["agrees"] for r in compared)
+    # The laws: every comparison but Fig. 12's velocities and Fig. 8's collapse (not a law).
+    assert int(laws) == sum(r["similarity"]["law"] not in ("chord_velocities", "profile_collapse") for r in compared)
+    (miss,) = _quoted("README.md", r"Eq\. 41 as printed misses the fly-off by ([\d.]+) v0 N\^\(-1/6\)")
+    _shows(miss, default_run["flyoff.eq41_velocities"]["simulation"], "Eq. 41's miss")
+    hertz = default_run["hertz.energy_partition"]  # "5/4 for Hertz, which LAMMPS measures"
+    assert abs(hertz["simulation"] - 1.25) <= _sigma3(hertz) and hertz["verdict"] == "fail"
+
+
+#: docs/findings.md's quotes of the default run: (what the doc says, its numbers captured, and for
+#: each the run's value it quotes, from the records by claim).
+FINDINGS_QUOTES = [
+    (r"\((\d\.\d+) for N = 10,", lambda r: [r["n10.t_star"]["simulation"]]),
+    (r"(\d\.\d+) for N = 7 at the standard", lambda r: [r["n7.t_star"]["simulation"]]),
+    (r"Particle 2 leaves at (\d\.\d+) \(not", lambda r: [r["n10.t_second_detachment"]["simulation"]]),
+    (r"and then moves as (\d\.\d+) − 0\.0754 t", lambda r: [r["n10.zeta2_intercept"]["simulation"]]),
+    (
+        r"drifts at \(1 \+ (0\.\d+)\)/9 = (0\.\d+) v0",
+        lambda r: [-r["n10.v1_rebound"]["simulation"], r["n10.eq10_drift_velocity"]["simulation"]],
+    ),
+    (
+        r"a ~ t\^(−0\.\d+) over omega t = (\d+) \.\.\. (\d+)",
+        lambda r: [
+            r["pulse.amplitude_exponent"]["at_paper_range"]["value"],
+            *map(float, r["pulse.amplitude_exponent"]["at_paper_range"]["range"].split()[0].split("..")),
+        ],
+    ),
+    *(
+        (
+            rf"{words} (−?\d\.\d+) ± (\d\.\d+)(?: E0)? \((?:printed )?(−?\d\.\d+), ([+−][\d.]+ %)\)",
+            lambda r, c=claim: _limit_quote(r[c]),
+        )
+        for words, claim in (
+            (r"other limits\*\*: a", "pulse.amplitude_coefficient"),
+            ("lambda", "pulse.width_coefficient"),
+            ("forward energy", "pulse.energy_share_limit"),
+        )
+    ),
+    (r"the crest a g_max (\d\.\d+) \(", lambda r: [r["pulse.crest_coefficient"]["asymptotic"]["value"]]),
+    (
+        r"K_f (\d\.\d+) ± (\d\.\d+) \(",
+        lambda r: _limit_quote(r["pulse.momentum_coefficient"])[:2],
+    ),
+    (
+        r"v\(n\) (−0\.\d+) ± (0\.\d+) \(−0\.1596; .* is the local value at n (≈ \d+),",
+        lambda r: [*_limit_quote(r["rebound.coefficient"])[:2], r["rebound.coefficient"]["hsj_matches_at"]],
+    ),
+    (
+        r"front at 1 % of the crest tends to (\d\.\d+) t\^\(1/3\), its rear to (−\d\.\d+) t",
+        lambda r: [
+            r["pulse.front_coefficient"]["asymptotic"]["value"],
+            r["pulse.rear_coefficient"]["asymptotic"]["value"],
+        ],
+    ),
+    (
+        r"rises through 1\.386 at N (≈ \d+) and 1\.397 \(HSJ\) at N (≈ \d+) and tends to (\d\.\d+) ± (\d\.\d+):",
+        lambda r: [
+            r["flyoff.end_velocity_coefficient"]["printed_value_matches_at"],
+            r["flyoff.end_velocity_coefficient"]["hsj_matches_at"],
+            *_limit_quote(r["flyoff.end_velocity_coefficient"])[:2],
+        ],
+    ),
+    (
+        r"over N\^\(1/3\), is (\d\.\d+) at N = 100 and (\d\.\d+) at 10\^4",
+        lambda r: [_window_local(r["flyoff.count_coefficient"], n) for n in (100, 1e4)],
+    ),
+    (r"it holds near N (≈ \d+),", lambda r: [r["flyoff.count_coefficient"]["printed_value_matches_at"]]),
+    (
+        r"misses the fly-off velocities of Fig\. 12 by (\d\.\d+) v0",
+        lambda r: [r["flyoff.eq41_velocities"]["simulation"]],
+    ),
+    (
+        r"lattice's own (0\.\d+) at N = (\d+)",
+        lambda r: [
+            r["flyoff.eq41_velocities"]["similarity"]["per_n"][0][2],
+            r["flyoff.eq41_velocities"]["similarity"]["per_n"][0][0],
+        ],
+    ),
+    (
+        r"its local exponent, (0\.\d+) ± (0\.\d+) at N = (\d+) \(the tail's mean (0\.\d+) ± (0\.\d+) over "
+        r"N = (\d+) \.\.\. (\d+)\), is the chord law's (0\.\d+)",
+        lambda r: _tail_quote(r["flyoff.count_exponent"]),
+    ),
+    (
+        r"error against Eq\. 40 is ([\d.]+ %) \(simulation",
+        lambda r: [r["rebound.first_particle_error"]["simulation"]],
+    ),
+    (r"LAMMPS's limits give (\d\.\d+)", lambda r: [r["pulse.a2_lambda"]["simulation"]]),
+]
+
+
+def _limit_quote(r: dict) -> list[float]:
+    """A law's limit, its 3 sigma, the printed value and the limit's relative difference from it."""
+    a = r["asymptotic"]
+    return [a["value"], a["three_sigma"], r["paper"], (a["value"] - r["paper"]) / abs(r["paper"])]
+
+
+def _window_local(r: dict, n: float) -> float:
+    """The fly-off count over N^(1/3) the moving window measured at chain length n (its local value)."""
+    law = next(x for x in json.loads((ROOT / "results/limits/laws.json").read_text()) if x["claim"] == r["claim"])
+    ns, values = law["local"]["window"]["dt"][:2]
+    return values[ns.index(n)]
+
+
+def _tail_quote(r: dict) -> list[float]:
+    """The count exponent's last local value (the verdict's), its 3 sigma and N; the tail's mean, its 3
+    sigma and range; the chord law's value over it."""
+    m, last = r["similarity"]["measured"], r["asymptotic"]["last"][0]
+    lo, hi = (float(x) for x in m["range"].split(".."))
+    assert hi == float(f"{last:.3g}"), (m["range"], last)  # the tail ends at the last N measured
+    return [
+        r["simulation"],
+        _sigma3(r),
+        last,
+        m["value"],
+        _sigma3({"uncertainty": m["sigma"]}),
+        lo,
+        last,
+        r["similarity"]["value"],
+    ]
+
+
+def test_findings_md_quotes_the_default_run_exactly(default_run):
+    """Every LAMMPS number of docs/findings.md (FINDINGS_QUOTES) against the default config's run,
+    to the digits it shows; its theory numbers: tests/test_theory_claims.py, tests/test_statements.py."""
+    for pattern, values in FINDINGS_QUOTES:
+        got = values(default_run)
+        shown = _quoted("docs/findings.md", pattern)
+        assert len(shown) == len(got), pattern
+        for text, value in zip(shown, got):
+            _shows(text, value, pattern)
+    for claim in (
+        "n6.t_star",
+        "n6.v_last_at_t_star",
+        "n10.v1_rebound",
+        "n10.final_velocities",
+        "n10.energy_share_last3",
+    ):
+        assert default_run[claim]["verdict"] == "pass", f"docs/findings.md calls {claim} confirmed"
+
+
+#: docs/similarity.md's table: each row's law and the claim whose limit its default-run column gives.
+SIMILARITY_ROWS = {
+    "crest a g_max": "pulse.crest_coefficient",
+    "a(t)": "pulse.amplitude_coefficient",
+    "lambda(t)": "pulse.width_coefficient",
+    "front (1 % of the crest)": "pulse.front_coefficient",
+    "rear": "pulse.rear_coefficient",
+    "wavelength": "pulse.wavelength_coefficient",
+    "K_f": "pulse.momentum_coefficient",
+    "v(n)": "rebound.coefficient",
+    "v(N)": "flyoff.end_velocity_coefficient",
+    "forward energy / E0": "pulse.energy_share_limit",
+    "equipartition KE/PE": "pulse.equipartition",
+}
+
+
+def test_similarity_md_quotes_the_default_run_exactly(default_run):
+    """docs/similarity.md's numbers of the default run: its table's column "LAMMPS limit, default"
+    (each limit and its 3 sigma, to the digits shown), LAMMPS's energy limit and the default
+    exact chain's energy with its 3 sigma (results/similarity/energy.json)."""
+    from analysis.fitting.limits import COVERAGE
+
+    text = (ROOT / "docs/similarity.md").read_text(encoding="utf-8")
+    rows = {}
+    for line in text.split("| law | printed | similarity pulse | LAMMPS limit, default")[1].splitlines()[2:]:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        rows[cells[0]] = cells[3]
+    assert set(SIMILARITY_ROWS) <= set(rows), sorted(rows)
+    for law, claim in SIMILARITY_ROWS.items():
+        value, sigma3 = (part.split(":")[0].strip() for part in rows[law].split("+-"))
+        a = default_run[claim]["asymptotic"]
+        _shows(value, a["value"], f"docs/similarity.md, {law}")
+        _shows(sigma3, a["three_sigma"], f"docs/similarity.md, {law}'s 3 sigma")
+    limit, sigma3 = _quoted("docs/similarity.md", r"LAMMPS's own energy limit is (\d\.\d+) \+- (\d\.\d+)")
+    _shows(limit, default_run["pulse.energy_share_limit"]["asymptotic"]["value"], "the energy limit")
+    _shows(sigma3, default_run["pulse.energy_share_limit"]["asymptotic"]["three_sigma"], "its 3 sigma")
+    energy = json.loads((ROOT / "results/similarity/energy.json").read_text())
+    eps, sigma3 = _quoted("docs/similarity.md", r"eps = (\d\.\d+) \+-\s?(\S+) \(3 sigma\)")
+    _shows(eps, energy["value"], "the default energy")
+    _shows(sigma3, COVERAGE * energy["sigma"], "its 3 sigma")
+
+
+def _scene_run(scene: str) -> dict:
+    """The default run's results/<scene>/verdicts.json by claim, identity-checked as default_run's
+    records are (a variant's records are not in results/verdicts.json)."""
+    from analysis.records.identity import identity_problem
+    from pipeline.runs import result_identities
+
+    path = f"results/{scene}/verdicts.json"
+    records = json.loads((ROOT / path).read_text())
+    why = identity_problem(records, result_identities(shipped_config())[path])
+    assert not why, f"{path}: {why}"
+    return {r["claim"]: r for r in records}
+
+
+def _beside(record: dict, observable_quantity: str) -> dict:
+    return next(b for b in record["beside"] if b["quantity"].startswith(observable_quantity))
+
+
+def test_hertz_md_quotes_the_default_run_exactly(default_run):
+    """docs/hertz.md's numbers of the default run, at alpha = 3/2 (scene hertz) and 2 (hertz_quadratic):
+    its table's LAMMPS columns (K/U, the exponents, the speed coefficient, the widths, each with its
+    3 sigma, to the digits shown, and each verdict) and the impact's paragraph."""
+    runs = {"hertz": default_run, "hertz_quadratic": _scene_run("hertz_quadratic")}
+    doc = "docs/hertz.md"
+    for scene, (k, s, verdict) in zip(
+        runs,
+        _pairs(
+            _quoted(
+                doc,
+                r"\| `hertz.energy_partition` \|[^|]*\|[^|]*\| ([\d.]+) ± ([\d.]+): \*\*(\w+)\*\* \| "
+                r"([\d.]+) ± ([\d.]+) \(theory [\d.]+\): \*\*(\w+)\*\* \|",
+            ),
+            3,
+        ),
+    ):
+        r = runs[scene]["hertz.energy_partition"]
+        _shows(k, r["simulation"], f"{scene}'s K/U")
+        _shows(s, _sigma3(r), f"{scene}'s K/U 3 sigma")
+        assert verdict == r["verdict"], scene
+    shown = _quoted(
+        doc,
+        r"\| `hertz.lower_diffusion` \|[^|]*\|[^|]*\| (\S+), (\S+), ± (\S+): (\w+) \| (\S+), (\S+), ± (\S+): (\w+) \|",
+    )
+    for scene, (p, q, s, verdict) in zip(runs, _pairs(shown, 4)):
+        r = runs[scene]["hertz.lower_diffusion"]
+        _shows(f"{p},{q}", r["simulation"], f"{scene}'s exponents")
+        _shows(s, _sigma3(r), f"{scene}'s exponents' 3 sigma")
+        assert verdict == r["verdict"], scene
+    shown = _quoted(
+        doc, r"\| its speed coefficient \(`beside`\) \|[^|]*\|[^|]*\| ([\d.]+) ± ([\d.]+) \| ([\d.]+) ± ([\d.]+) \|"
+    )
+    for scene, (c, s) in zip(runs, _pairs(shown, 2)):
+        b = _beside(runs[scene]["hertz.solitary_wave"], "speed coefficient")
+        _shows(c, b["simulation"], f"{scene}'s speed coefficient")
+        _shows(s, 3 * b["uncertainty"], f"{scene}'s speed coefficient's 3 sigma")
+    shown = _quoted(
+        doc, r"\| its profile: [^|]*\|[^|]*\|[^|]*\| ([\d., ]+), ± (\S+) to (\S+) \| ([\d., ]+) ± (\S+) to (\S+) \("
+    )
+    for scene, (w, lo, hi) in zip(runs, _pairs(shown, 3)):
+        b = _beside(runs[scene]["hertz.solitary_wave"], "profile")
+        _shows(w, b["simulation"], f"{scene}'s widths")
+        _shows(lo, 3 * min(b["uncertainty"]), f"{scene}'s widths' smallest 3 sigma")
+        _shows(hi, 3 * max(b["uncertainty"]), f"{scene}'s widths' largest 3 sigma")
+    impact = {
+        r"its crest is ([\d.]+) v0 \(([\d.]+) v0 at α = 2\)": "the crest velocity",
+        r"it carries ([\d.]+ %) of the impact energy \(([\d.]+ %) at α = 2\)": "the share of the impact energy",
+    }
+    for pattern, quantity in impact.items():
+        for scene, (x,) in zip(runs, _pairs(_quoted(doc, pattern), 1)):
+            b = _beside(runs[scene]["hertz.solitary_wave"], f"impact: {quantity}")
+            _shows(x, b["simulation"], f"{scene}'s {quantity}")
+    shown = _quoted(doc, r"every v0: ([\d.]+) and ([\d.]+) v0, ([\d.]+ %) and ([\d.]+ %)\)")
+    for text, (scene, quantity) in zip(
+        shown, [(s, q) for q in ("the crest velocity", "the share of the impact energy") for s in runs]
+    ):
+        _shows(
+            text, _beside(runs[scene]["hertz.solitary_wave"], f"impact: {quantity}")["theory"], f"scipy's {quantity}"
+        )
+    for scene in runs:  # "every one lies within LAMMPS's 3 sigma"
+        assert all(
+            b["theory_inside"] for b in runs[scene]["hertz.solitary_wave"]["beside"] if "impact" in b["quantity"]
+        )
+    shown = _quoted(
+        doc,
+        r"rebounds at (\S+) v0 and particles 2, 3, 4 at (\S+), (\S+), (\S+) v0 \(α = 2: (\S+), (\S+), (\S+), (\S+)\)",
+    )
+    behind = {"hertz": shown[:4], "hertz_quadratic": shown[4:]}
+    for scene, values in behind.items():
+        b = _beside(runs[scene]["hertz.solitary_wave"], "impact: the final velocities")
+        _shows(",".join(values), b["simulation"], f"{scene}'s particles left behind")
+
+
+def _pairs(shown: tuple, size: int) -> list[tuple]:
+    """``shown`` split into consecutive groups of ``size`` (one per scene)."""
+    return [shown[i : i + size] for i in range(0, len(shown), size)]

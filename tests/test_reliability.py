@@ -21,8 +21,8 @@ from tests.conftest import ROOT, dump_of, long_dry_run_group, run_chain, snakema
 
 def test_the_sampling_error_enters_the_uncertainty():
     """Every other frame dropped: the difference joins the record's uncertainty."""
-    from analysis.compare import every_other_frame, sampling_error, verdict
-    from analysis.short_chain import t_star
+    from analysis.judging.compare import every_other_frame, sampling_error, scene_record
+    from analysis.observables.short_chain import t_star
     from theory import registry
     from theory.exact import solve_chain
 
@@ -33,7 +33,7 @@ def test_the_sampling_error_enters_the_uncertainty():
     samp = float(sampling_error(full, sparse))
     assert samp > abs(full - sol.t_star)  # a bound for the error of the frames as read
     entry = registry.claim("n10.t_star")
-    r = verdict(entry, sol.t_star, full, full, {}, error_bound=0.0, sampling=samp)
+    r = scene_record(entry, sol.t_star, full, full, {}, error_bound=0.0, sampling=samp)
     assert r["uncertainty"] == pytest.approx(samp) and "sampling" in r["tolerance_reason"]
 
 
@@ -61,7 +61,7 @@ def test_a_single_particle_runs_through_the_workflow(tmp_path):
 
 @pytest.mark.lammps
 def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
-    from analysis.conversion import IncompleteRunError, run_record
+    from analysis.reading.conversion import IncompleteRunError, run_record
     from lammps_inputs.chain import frame_steps
 
     run = run_chain(tmp_path / "n10/dt", dict(ten_scene, omega_t_end=12.0))
@@ -74,7 +74,7 @@ def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
     with pytest.raises(IncompleteRunError, match=str(dump)):
         run_record(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x")
     dump.write_bytes(data[: len(data) // 2 + 5])  # mid-frame: the message names the file
-    from analysis.binary_dump import BinaryDumpError
+    from analysis.reading.binary_dump import BinaryDumpError
 
     with pytest.raises(BinaryDumpError, match=str(dump)):
         run_record(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x")
@@ -265,3 +265,65 @@ def test_a_path_outside_the_work_directory_is_refused(tmp_path):
     for bad in ("results/presets/../../../x", "/etc/x", "../x"):
         with pytest.raises(ValueError, match="outside the work directory"):
             inside_workdir(bad, tmp_path)
+
+
+# ---------------------------------------------------------------- four kills in a row, then one make run
+
+#: The jobs killed mid-run, one make run each, in this order: (the job's log, an output it marks as
+#: being made).  Each is a different rule, so each kill leaves a different job cut short.
+KILLED_JOBS = (
+    ("results/ten_particle/logs/simulate_2dt.txt", "results/ten_particle/records_2dt.h5"),
+    ("results/logs/compare.txt", "results/ten_particle/verdicts.json"),
+    ("results/logs/verdicts.txt", "results/verdicts.json"),
+    ("results/logs/report.txt", "results/report.md"),
+)
+
+
+@pytest.mark.workflow
+@pytest.mark.lammps
+def test_four_kills_in_a_row_then_one_make_run_give_the_uninterrupted_verdicts(tiny_workflow, tiny_copy):
+    """A copy of the tiny workflow with one records file gone (so that a LAMMPS job, the scenes'
+    comparison, the verdicts and the report all run again; the records at 2 dt, which no figure
+    reads, so that the figures stay): four make runs, each SIGKILLed with
+    its whole process group while a different job runs (its command started: its log rewritten,
+    its output marked incomplete), then one make run.  It says nothing of --unlock, leaves no
+    lock and no incomplete job, and gives the verdicts of the session's uninterrupted run.  During
+    the second, a second make run in the same directory names the running Snakemake.  No
+    fixture serves: the kills and the reruns are what is tested (on the cheapest scene to rerun)."""
+    import time
+
+    from tests.conftest import incomplete_outputs, make, make_run_killed_when
+
+    cfg = tiny_copy / "tiny.yaml"
+    (tiny_copy / "results/ten_particle/records_2dt.h5").unlink()
+
+    def second_make_run():
+        """While the comparison runs, a second make run names the running Snakemake's pid and
+        touches nothing (Snakemake's own advice, --unlock, would break the running one)."""
+        from pipeline.locks import running_pid
+
+        pid = running_pid(tiny_copy.resolve())
+        r = make(ROOT, "run", f"CONFIG={cfg}", f"WORKDIR={tiny_copy}")
+        err = r.stdout + r.stderr
+        assert pid is not None and r.returncode != 0 and f"Snakemake pid {pid} is running there" in err, err[-2000:]
+        assert "--unlock" not in err
+
+    outputs = []
+    for i, (log, output) in enumerate(KILLED_JOBS):
+        started = time.time()
+
+        def running(log=tiny_copy / log, output=output, started=started):
+            return output in incomplete_outputs(tiny_copy) and log.exists() and log.stat().st_mtime >= started
+
+        text = tiny_copy / f"killed_{i}.txt"
+        meanwhile = second_make_run if i == 1 else None
+        assert make_run_killed_when(tiny_copy, cfg, running, text, meanwhile=meanwhile), f"{output}'s job ended first"
+        outputs.append(text.read_text())
+        assert output in incomplete_outputs(tiny_copy), f"{output}'s job finished before the kill"
+    r = make(ROOT, "run", f"CONFIG={cfg}", f"WORKDIR={tiny_copy}")
+    out = r.stdout + r.stderr
+    assert r.returncode == 0 and "--unlock" not in out, "\n".join(outputs)[-3000:] + out[-3000:]
+    locks = tiny_copy / ".snakemake/locks"
+    assert not incomplete_outputs(tiny_copy) and not (locks.is_dir() and any(locks.iterdir()))
+    strip = lambda path: [{k: v for k, v in x.items() if k != "cost"} for x in json.loads(path.read_text())]  # noqa: E731
+    assert strip(tiny_copy / "results/verdicts.json") == strip(tiny_workflow / "results/verdicts.json")

@@ -1,4 +1,4 @@
-"""analysis.report and analysis.plot on their own: the why in the HTML report, the variants table,
+"""analysis.reporting.report and analysis.figures.plot on their own: the why in the HTML report, the variants table,
 the registries of figures and observables, and the glance figure from synthetic records."""
 
 from pathlib import Path
@@ -7,8 +7,8 @@ import jinja2
 import numpy as np
 import pytest
 
-from analysis import report
 from analysis.observables import OBSERVABLES
+from analysis.reporting import report
 from pipeline.scenes import SCENE_KINDS, figure_functions
 from theory import registry
 
@@ -32,7 +32,7 @@ def test_the_variants_table_compares_like_with_like():
     """A law's variant row sets the variant's fit over the paper's range beside the kind's fit over
     the same range (at_paper_range), never beside the kind's limit; any other claim's row the two
     claims' verdicts.  Both rows carry the claim's statement."""
-    from analysis.verdicts import paper_range_judgement
+    from analysis.judging.verdicts import paper_range_judgement
 
     law = "pulse.amplitude_exponent"
     own = [
@@ -65,7 +65,7 @@ def test_every_registered_function_is_one_a_claim_or_a_kind_can_name():
     every kind has its function (and the config check's source reading finds the same set), every
     claim's observable and theory function is registered, and the exact solutions are theory
     functions."""
-    from analysis import plot  # here, not at collection: only the worker that runs it loads matplotlib
+    from analysis.figures import plot  # here, not at collection: only the worker that runs it loads matplotlib
 
     assert figure_functions() == set(plot.FIGURE_FUNCTIONS)
     for kind in SCENE_KINDS.values():
@@ -77,7 +77,7 @@ def test_every_registered_function_is_one_a_claim_or_a_kind_can_name():
 
 
 def test_the_glance_figure_lists_its_claims_top_to_bottom(tmp_path):
-    from analysis import glance  # here, not at collection: only the worker that runs it loads matplotlib
+    from analysis.figures import glance  # here, not at collection: only the worker that runs it loads matplotlib
 
     records = [
         {
@@ -155,7 +155,7 @@ def test_a_figure_is_laid_out_by_fixed_margins_unless_a_label_overflows_them(tmp
     is laid out around its texts instead, so nothing is cut at an edge."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    from analysis.canvas import MARGINS, _overflows, plt, save
+    from analysis.figures.canvas import MARGINS, _overflows, plt, save
 
     def fits(fig):  # drawn again on a canvas of its own: save closed it
         FigureCanvasAgg(fig).draw()
@@ -178,7 +178,7 @@ def test_a_kept_figure_draws_the_same_file_as_a_new_one(tmp_path):
     """canvas.subplots keeps one figure per set of options (its size), cleared for each use: a figure drawn
     after others of its size (one of them laid out around a long label) is the same file, byte for
     byte, as the same figure drawn on a new one, and a job holds one figure per size."""
-    from analysis.canvas import plt, save, subplots
+    from analysis.figures.canvas import plt, save, subplots
 
     def draw(path, long_label=False):
         fig, ax = subplots(figsize=(6.4, 4.2))
@@ -218,7 +218,7 @@ def test_a_kept_figure_draws_the_same_file_as_a_new_one(tmp_path):
 def test_the_texts_of_the_saving_draw_tell_an_overflow_as_measuring_the_figure_does(tmp_path, case, overflows):
     """canvas.save reads an overflow from the texts the draw that saved the figure put on it; the
     figure measured afterwards (every artist's extent) gives the same answer, at each edge."""
-    from analysis.canvas import MARGINS, _adjusted, _overflows, _reaches_beyond, _saved_with_its_texts, plt
+    from analysis.figures.canvas import MARGINS, _adjusted, _overflows, _reaches_beyond, _saved_with_its_texts, plt
 
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.loglog([10.0, 1e4], [1e-3, 2e-3], "o", label="points")
@@ -250,7 +250,7 @@ def test_texts_drawn_past_the_renderers_draw_text_are_measured_instead(tmp_path)
     renderer's draw_text: the draw shows no text, and canvas.save measures the figure instead."""
     import matplotlib.patheffects as pe
 
-    from analysis.canvas import MARGINS, _adjusted, _saved_with_its_texts, plt, save
+    from analysis.figures.canvas import MARGINS, _adjusted, _saved_with_its_texts, plt, save
 
     with plt.rc_context({"path.effects": [pe.Normal()]}):
         fig, ax = plt.subplots(figsize=(6.4, 4.2))
@@ -349,7 +349,7 @@ def test_the_report_links_a_glossary_that_defines_every_term_it_leaves_undefined
     monkeypatch.setattr(report, "theory_rows", lambda records: [])
     md = "\n".join(report.report_lines([], {}))
     link = re.search(r"\[docs/glossary.md\]\(([^)]+)\)", md)
-    assert link and (Path(report.__file__).parent.parent / "results" / link[1]).resolve() == report.GLOSSARY
+    assert link and (Path(report.__file__).parents[2] / "results" / link[1]).resolve() == report.GLOSSARY
     assert md.index("## What a verdict means") < md.index(link[0]) < md.index("## Findings")
     assert "docs/glossary.md" in report.front_page_rst([], {}, tmp_path)
 
@@ -357,7 +357,7 @@ def test_the_report_links_a_glossary_that_defines_every_term_it_leaves_undefined
 def test_a_variants_figures_name_the_scene_and_what_sets_it_apart():
     """Two scenes drawing the same figure: each title's second line names its scene and the settings
     that differ; a figure only one scene draws gets none."""
-    from analysis.plot import scene_note
+    from analysis.figures.plot import scene_note
 
     def runs(k):
         return {140: {"attrs": {"scene": {"k": k, "n": 140, "omega_dt": 0.02}}}}
@@ -372,7 +372,7 @@ def test_a_variants_figures_name_the_scene_and_what_sets_it_apart():
 def test_the_glance_figure_says_where_a_claim_printed_as_zero_goes(tmp_path):
     """A claim printed as 0 has no relative scale: its row is the absolute difference, and its
     tick label and the axis label say so."""
-    from analysis import glance
+    from analysis.figures import glance
 
     row = glance._glance_row(
         {
@@ -400,8 +400,8 @@ def test_the_glance_figure_says_where_a_claim_printed_as_zero_goes(tmp_path):
 
 
 def test_the_legend_check_sees_a_legend_over_a_point_a_line_and_a_band():
-    """analysis.canvas.legend_overlaps finds a legend drawn over data, and none beside the axes."""
-    from analysis import canvas
+    """analysis.figures.canvas.legend_overlaps finds a legend drawn over data, and none beside the axes."""
+    from analysis.figures import canvas
 
     fig, ax = canvas.plt.subplots()
     ax.plot([0.5], [0.5], "o", label="point")
@@ -425,7 +425,7 @@ def test_bench_horizon_names_a_missing_long_run_and_how_to_make_it(tmp_path):
     here = tmp_path / "verdicts.json"
     here.write_text("[]")
     missing = tmp_path / "long/results/verdicts.json"
-    bench = Path(report.__file__).resolve().parent.parent / "bench/horizon.py"
+    bench = Path(report.__file__).resolve().parents[2] / "bench/horizon.py"
     r = subprocess.run([sys.executable, str(bench), str(here), str(missing)], capture_output=True, text=True)
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert r.stderr.strip() == f"bench/horizon.py: no file {missing}; `make run-long` makes it"
@@ -434,7 +434,7 @@ def test_bench_horizon_names_a_missing_long_run_and_how_to_make_it(tmp_path):
 def test_a_record_judged_by_theory_alone_has_its_row_in_the_table_and_the_glance_figure(tmp_path):
     """A theory-only record (judged_by = "theory", no simulation) gets empty LAMMPS cells in the
     verdict table and a glance row of theory alone."""
-    from analysis import glance
+    from analysis.figures import glance
 
     r = {
         "claim": "n10.eigenvalues",
@@ -458,3 +458,46 @@ def test_a_record_judged_by_theory_alone_has_its_row_in_the_table_and_the_glance
         "verdict": "fail",
     }
     assert glance.verdicts_at_a_glance([r, measured], tmp_path / "g.png") == ["n10.eigenvalues", "n10.t_star"]
+
+
+def test_an_axis_range_is_chosen_from_what_the_figure_is_about(tmp_path, monkeypatch):
+    """Fig. 7 on a synthetic run whose share starts at E0 = 1 and settles at 0.4803: the y range
+    holds the run's last decade, int g^2 and the similarity pulse's share, not the impact's 1, and
+    the legend counts the values left off the scale (plot.focus_y)."""
+    from analysis.figures import canvas, plot
+    from theory import pulse
+
+    t = np.linspace(0.0, 800.0, 801)
+    share = 0.4803 + 0.5197 * np.exp(-t / 3.0)
+    runs = {840: {"thermo": {"time": t, "forward_kinetic_energy": share}, "attrs": {"scene": {"n": 840}}}}
+    seen = {}
+    original = canvas._layout_and_save
+
+    def keep(fig, path, metadata, measured, margins):
+        original(fig, path, metadata, measured, margins)
+        ax = fig.axes[0]
+        seen.update(ylim=ax.get_ylim(), labels=[h.get_label() for h in ax.get_legend().legend_handles])
+        seen["covers"] = canvas.legend_overlaps(fig)
+
+    monkeypatch.setattr(canvas, "_layout_and_save", keep)
+    plot.fig7_forward_energy(runs, tmp_path / "fig7.png", {"value": 0.48002})
+    lo, hi = seen["ylim"]
+    assert lo < pulse.pulse_energy_fraction() < 0.48002 < 0.4803 < hi < 0.49, seen["ylim"]
+    off = int(np.sum((share < lo) | (share > hi)))
+    assert off > 0 and any(label.startswith(f"{off} earlier values") for label in seen["labels"]), seen["labels"]
+    assert seen["covers"] == []
+
+
+def test_the_tick_label_check_sees_labels_that_run_into_each_other():
+    """analysis.figures.canvas.tick_label_overlaps finds matplotlib's minor labels 2, 3, 4, 6 x 10^n on a log
+    axis with one power of ten in view, and none once sparse_minor_labels keeps 2 and 5."""
+    from analysis.figures import canvas
+
+    fig, ax = canvas.plt.subplots(figsize=(6.4, 4.2))
+    ax.plot([120.0, 8500.0], [0.0, 1.0], "o")
+    ax.set_xscale("log")
+    ax.set_xlim(116.0, 8600.0)
+    assert any("x tick labels" in w for w in canvas.tick_label_overlaps(fig)), canvas.tick_label_overlaps(fig)
+    canvas.sparse_minor_labels(ax.xaxis)
+    assert canvas.tick_label_overlaps(fig) == []
+    canvas.plt.close(fig)

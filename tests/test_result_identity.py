@@ -4,12 +4,13 @@ copied from another scene, and make tradeoff checks each preset's stored files o
 
 import json
 import shutil
+import subprocess
 
 import pytest
 
-from analysis.identity import inputs_hash
+from analysis.records.identity import inputs_hash
 from pipeline.runs import expected_scene
-from tests.conftest import snakemake, tiny_config
+from tests.conftest import ROOT, snakemake, tiny_config
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -85,7 +86,8 @@ def test_make_tradeoffs_preflight_checks_every_presets_stored_files(tiny_copy, c
 @pytest.mark.parametrize("target, planned", [("tradeoff_presets", True), ("tradeoff_verdicts", False)])
 def test_a_missing_preset_verdicts_file_is_rebuilt_with_the_table(tiny_copy, target, planned):
     """tradeoff_verdicts.json up to date, then the fast preset's verdicts.json removed: make
-    tradeoff's target (tradeoff_presets) plans the preset's run and the table again.  The table's
+    tradeoff's target (tradeoff_presets, which make tradeoff names) plans the preset's run and the
+    table again.  The table's
     own rule as a target (make tradeoff's before) plans nothing: Snakemake rebuilds no missing
     intermediate file while what was made from it is up to date."""
     _, preset = _preset_config()
@@ -102,3 +104,11 @@ def test_a_missing_preset_verdicts_file_is_rebuilt_with_the_table(tiny_copy, tar
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
     assert ("rule preset_verdicts" in out and "rule tradeoff_verdicts" in out) == planned, out[-3000:]
+    if planned:  # and make tradeoff asks for this target
+        make = subprocess.run(
+            ["make", "-n", "-o", ".venv/.installed", "tradeoff", f"WORKDIR={tiny_copy}"],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+        )
+        assert any(" tradeoff tradeoff_presets " in line for line in make.stdout.splitlines()), make.stdout

@@ -13,8 +13,8 @@ import h5py
 import pytest
 import yaml
 
-from analysis.files import StoredFileError, read_json
-from analysis.store import CorruptRecordError, read_runs, read_window, write_run_records
+from analysis.records.files import StoredFileError, read_json
+from analysis.records.store import CorruptRecordError, read_runs, read_window, write_run_records
 from pipeline.verify import main as verify_main
 from pipeline.verify import verify
 from tests.conftest import BIN, ROOT, tiny_config
@@ -55,7 +55,7 @@ def _open_for_writing(fifo):
 
 
 def _record(path, value: float = 1.0) -> None:
-    """A valid one-run records file (analysis.store's layout)."""
+    """A valid one-run records file (analysis.records.store's layout)."""
     data = {"time": [0.0, 1.0], "displacement": [[0.0], [value]], "velocity": [[1.0], [value]]}
     write_run_records(path, {"n1_dt": (data, {"inputs_sha256": "x"})})
 

@@ -256,3 +256,22 @@ def test_a_pairs_margin_as_a_function_of_time_is_the_states_compression():
     for i in range(n - 1):  # 2: inside; 3: edge; 7: between clusters; 4: free particles
         sign = 1.0 if bonded[i] else -1.0
         np.testing.assert_allclose(st.pair_margin(i)(taus), sign * (u[:, i] - u[:, i + 1]), rtol=0, atol=1e-13)
+
+
+def test_the_system_matrix_has_a_double_zero_root_in_one_jordan_block_and_the_modes_frequencies():
+    """Eqs. 6-7 from H itself (theory.registry.system_matrix), not from theory.modes: one eigenvector
+    of the zero root (the rigid drift), two generalised (the drift t/N of Eq. 8a), and the other
+    roots +- i lambda_j of Tables I and II."""
+    from theory import registry
+
+    for n in (7, 10):
+        h = registry.system_matrix(n)
+        assert 2 * n - np.linalg.matrix_rank(h) == 1 and 2 * n - np.linalg.matrix_rank(h @ h) == 2
+        roots = np.linalg.eigvals(h)
+        positive = np.sort(roots.imag[roots.imag > 1e-6])
+        assert np.allclose(positive, eigenfrequencies(n)[1:], atol=1e-12)
+        assert registry.jacobian_roots(n) == [2.0, n - 1.0]
+    # a chain held at one end has no rigid motion: no zero root to count
+    h = registry.system_matrix(7)
+    h[7, 0] -= 1.0
+    assert np.min(np.abs(np.linalg.eigvals(h))) > 1e-3

@@ -134,7 +134,7 @@ def test_the_crest_and_front_laws_are_the_profiles_own(energy):
     is FRONT_FRACTION of that maximum: independent of the Airy constants the laws use."""
     from scipy.optimize import minimize_scalar
 
-    from analysis.pulse_reading import FRONT_FRACTION
+    from analysis.observables.pulse_reading import FRONT_FRACTION
 
     eps, t, delta = energy["value"], 700.0, 0.5
     best = minimize_scalar(lambda x: -sim.velocity(x, t, eps, delta), bounds=(t - 10.0, t + 10.0), method="bounded")

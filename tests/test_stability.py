@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from analysis.dump import read_dump
+from analysis.reading.dump import read_dump
 from pipeline.config import ConfigError, check_config
 from theory.exact import solve_chain
 
@@ -119,9 +119,9 @@ def test_the_one_float32_stage_feeds_no_claim(tmp_path, ten_scene):
     """MDAnalysis keeps positions as float32: near 840 d that is 6e-5 d, i.e. 6e-3 v0/omega at
     v0/omega = 0.01 d, far above the claims' tolerances.  So no observable uses them: the
     stored displacement is the dump's float64 ux, bit for bit."""
-    from analysis.binary_dump import binary_universe
-    from analysis.conversion import run_record
-    from analysis.store import read_runs, write_run_records
+    from analysis.reading.binary_dump import binary_universe
+    from analysis.reading.conversion import run_record
+    from analysis.records.store import read_runs, write_run_records
 
     scene = dict(ten_scene, n=840, omega_t_end=20.0, frame_times=[10.0], contact_model="pair")
     scene.pop("frame_interval")

@@ -1,12 +1,12 @@
 """The paper's qualitative statements as relations (theory.statements, theory.registry.holds), and
-the verdict records of the claims no scene measures (analysis.verdicts.theory_record)."""
+the verdict records of the claims no scene measures (analysis.judging.verdicts.theory_record)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from analysis.verdicts import theory_record, theory_records
+from analysis.judging.verdicts import theory_record, theory_records
 from theory import registry, statements
 from theory.exact import exact_chain
 
@@ -147,3 +147,84 @@ def test_findings_md_quotes_theorys_numbers_for_the_statements():
         digits = len(shown.split(".")[1]) if "." in shown else 0
         assert abs(value - float(shown)) <= max(0.5 * 10**-digits, 5e-5 * abs(value)), (claim, value, shown)
         assert (verdict == "yes") == registry.holds(entry, value), claim
+
+
+@pytest.mark.parametrize(
+    "side",
+    [
+        lambda printed: statements.eq30_left_side(7, 100.0, printed),
+        lambda printed: statements.particle_profile_rate(7, 100.0, printed),
+    ],
+    ids=["eq30", "dg_n/dt"],
+)
+def test_the_algebra_checks_find_the_corrected_form_and_refuse_the_printed(side, monkeypatch):
+    """The numerical differences that judge Eq. 30 and dg_n/dt: the form the substitution gives
+    agrees with them to far below the claims' bound at the steps used and at half of them (so the
+    differences are converged), and the printed form does not."""
+    for scale in (1.0, 0.5):
+        monkeypatch.setattr(statements, "TIME_STEP", 0.05 * scale)
+        monkeypatch.setattr(statements, "SPACE_STEP", 0.05 * scale)
+        corrected, computed = side(False)
+        assert statements._relative(corrected - computed, computed) < 1e-7
+        printed, computed = side(True)
+        assert statements._relative(printed - computed, computed) > 0.1
+
+
+def test_eq28_is_eq19_in_the_moving_frame_and_a_wrong_frame_is_not():
+    """Eq. 28's check is zero for the frame moving at omega and not for one at another speed."""
+    assert statements.eq28_frame_change(7, 100.0) < 1e-7
+    assert statements.eq28_frame_change(7, 100.0, frame_speed=1.01) > 1e-3
+
+
+def test_the_particles_ahead_of_the_front_and_the_last_before_t_star():
+    """Only the particles past the front count, and the last particle's speed up to t* is its
+    precursor's (far below the 4 printed decimals)."""
+    assert statements.largest_speed_ahead([0.5, 0.3, 1e-4, -2e-4], 2.5) == pytest.approx(2e-4)
+    with pytest.raises(ValueError, match="ahead of the front"):
+        statements.largest_speed_ahead([0.5, 0.3], 2.5)
+    assert 0 < statements.last_particle_before_t_star(10) < 1e-6
+
+
+def test_the_settling_time_is_the_last_window_that_still_swings():
+    """A made-up forward energy that rings until t = 30 and is flat after: the last window of 10 that
+    still swings by 1e-3 starts before 30, and a flat series settles at 0."""
+    t = np.arange(0.0, 101.0)
+    e = 0.48 + np.where(t < 30, 0.01 * np.cos(t), 0.0)
+    x = statements.settling_time(t, e, 10.0, 1e-3)
+    assert 19 <= x < 30
+    assert statements.settling_time(t, np.full_like(t, 0.48), 10.0, 1e-3) == 0.0
+    assert statements.energy_shed(t, 0.5 - 1e-4 * t, [10, 20], [80, 100]) == pytest.approx(-1e-4 * 75)
+
+
+def test_the_exact_forward_energy_is_the_impact_energy_at_first():
+    """At t = 0 only the striker moves, at v0: the forward energy is E0."""
+    times, e = statements.exact_forward_energy(220, 200.0)
+    assert times[0] == 0.0 and e[0] == pytest.approx(1.0)
+    assert times.size == 201
+
+
+def test_the_ratio_trend_reads_doublings_not_neighbours():
+    """An error that falls by decades with a ripple from one particle to the next falls all along
+    at the doublings; one that grows somewhere between two doublings does not."""
+    n = np.arange(1, 301)
+    ripple = 0.2 * n ** (-2 / 3) * (1 + 1e-2 * (-1) ** n)
+    assert statements.largest_rise(ripple) < 0
+    assert np.max(np.diff(ripple)) > 0
+    assert statements.largest_rise(np.r_[ripple[:100], ripple[100:] + 0.05]) > 0
+
+
+def test_eq8s_form_is_the_exact_chain_until_t_star_and_not_after():
+    """Eq. 8a, t/10 plus sines, is the exact 10-chain's motion up to t* (to round-off), starts at
+    rest with particle 1 at v0, and misses the chain once particle 1 has left (a deviation the
+    claim's bound would see)."""
+    from theory.exact import exact_chain, solve_chain
+
+    n = 10
+    assert np.all(statements.eq8_displacements(n, [0.0]) == 0.0)
+    h = 1e-6  # the velocity at t = 0 by a central difference of Eq. 8a: particle 1 alone moves
+    v0 = (statements.eq8_displacements(n, [h]) - statements.eq8_displacements(n, [-h]))[0] / (2 * h)
+    assert abs(v0[0] - 1.0) < 1e-8 and np.max(np.abs(v0[1:])) < 1e-8
+    assert statements.eq8_form(n) < 1e-12
+    t_star = exact_chain(n).t_star
+    late = np.linspace(t_star + 1.0, t_star + 2.0, 5)
+    assert statements.eq8_deviation(solve_chain(n, times=late).displacements, late, n) > 1e-3

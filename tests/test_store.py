@@ -4,8 +4,8 @@ import h5py
 import numpy as np
 import pytest
 
-from analysis.conversion import DivergedRunError, run_record
-from analysis.store import read_runs, write_run_records
+from analysis.reading.conversion import DivergedRunError, run_record
+from analysis.records.store import read_runs, write_run_records
 
 from .conftest import dump_of, run_chain
 
@@ -72,7 +72,7 @@ def test_a_diverging_run_is_refused(tmp_path, ten_scene):
 def test_a_failed_write_names_its_file_and_leaves_no_temporary(tmp_path):
     """A write that fails (here: its directory cannot hold the file) names the file and the OS's
     reason, and no .tmp outlives it: for the JSON outputs and for the HDF5 records alike."""
-    from analysis.files import write_json
+    from analysis.records.files import write_json
 
     blocked = tmp_path / "blocked"
     blocked.mkdir()
@@ -88,7 +88,7 @@ def test_a_failed_write_names_its_file_and_leaves_no_temporary(tmp_path):
 
 def test_a_record_of_other_runs_is_refused_naming_what_it_holds(tmp_path):
     """check_provenance: a records file whose groups or inputs differ from what its place expects."""
-    from analysis.store import CorruptRecordError
+    from analysis.records.store import CorruptRecordError
 
     data = {"time": np.zeros(2), "displacement": np.zeros((2, 2)), "velocity": np.ones((2, 2))}
     path = tmp_path / "records_2dt.h5"

@@ -92,14 +92,16 @@ def import_graph() -> dict[str, set[str]]:
     """Every project module -> the project modules it imports (at the top or inside a function)."""
     graph = {}
     for package in PACKAGES:
-        for path in (ROOT / package).glob("*.py"):
-            mod = f"{package}.{path.stem}" if path.stem != "__init__" else package
+        for path in (ROOT / package).rglob("*.py"):  # analysis/'s stage sub-packages too
+            parts = path.relative_to(ROOT).with_suffix("").parts
+            mod = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
             deps = set()
             for node in ast.walk(ast.parse(path.read_text())):
                 if isinstance(node, ast.ImportFrom):
                     base = node.module or ""
                     if node.level:  # relative: from .x import y, or from . import x
-                        base = f"{package}.{base}" if base else package
+                        here = mod if path.stem == "__init__" else mod.rpartition(".")[0]
+                        base = f"{here}.{base}" if base else here
                     names = [base] if node.module else [f"{base}.{a.name}" for a in node.names]
                     deps |= {n for n in names if n.split(".")[0] in PACKAGES}
                 elif isinstance(node, ast.Import):
@@ -129,7 +131,12 @@ def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
 
 def test_no_module_imports_one_that_imports_it_back():
     graph = import_graph()
-    assert {"analysis.report", "analysis.decisions", "analysis.files", "analysis.tradeoff"} <= set(graph)
+    assert {
+        "analysis.reporting.report",
+        "analysis.judging.decisions",
+        "analysis.records.files",
+        "analysis.cost.tradeoff",
+    } <= set(graph)
     assert cycles(graph) == []
     # The check finds a cycle where there is one.
     assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == [["a", "b", "c", "a"]]
@@ -137,7 +144,7 @@ def test_no_module_imports_one_that_imports_it_back():
 
 def test_the_snakefile_does_not_load_the_report():
     text = (ROOT / "Snakefile").read_text() + "".join(p.read_text() for p in (ROOT / "rules").glob("*.smk"))
-    assert "analysis.report" not in text.replace("python -m analysis report", "")
+    assert "analysis.reporting.report" not in text.replace("python -m analysis report", "")
 
 
 def test_the_analysis_command_line_docstring_lists_every_sub_command():
@@ -148,38 +155,55 @@ def test_the_analysis_command_line_docstring_lists_every_sub_command():
 
 
 def test_the_figure_table_names_every_figure_a_make_target_draws():
-    """docs/layout.md's figure table lists each scene's figures, the window's, the glance figure,
-    the laws' compensated figures and every .png a rule writes (tradeoff, Pareto)."""
-    from analysis.figures import GLANCE_FIGURE, WINDOW_FIGURES
+    """docs/layout.md's figure table lists every figure that is no scene's: the window's, the
+    glance figure, the laws' compensated figures and every .png analysis.paths names (tradeoff,
+    Pareto), each with the function that draws it; a scene's figures are its row's, described by
+    their functions (test_every_scene_figure_says_what_of_the_paper_it_redraws), not copied here."""
+    import analysis.paths
+    from analysis.paths import GLANCE_FIGURE, WINDOW_FIGURES
     from pipeline.scenes import SCENE_KINDS
 
     table = (ROOT / "docs/layout.md").read_text().split("## Figures", 1)[1].split("\n## ", 1)[0]
-    names = {f"{scene}/{f}" for scene, kind in SCENE_KINDS.items() for f in kind.figures}
-    names |= {f"window/{f}" for f in WINDOW_FIGURES} | {GLANCE_FIGURE, "limits/<claim>.png"}
-    for smk in (ROOT / "rules").glob("*.smk"):
-        names |= set(re.findall(r'"results/(\w+\.png)"', smk.read_text()))
+    names = {f"window/{f}" for f in WINDOW_FIGURES} | {GLANCE_FIGURE, "limits/<claim>.png"}
+    # Every figure a rule writes is named in analysis.paths (the rules spell no path themselves).
+    names |= {v.removeprefix("results/") for v in vars(analysis.paths).values() if str(v).endswith(".png")}
     assert {"tradeoff.png", "tradeoff_pareto.png"} <= names
-    for name in sorted(names):
-        assert f"`{name}`" in table, name
-    # Both ways, against the registries: every row is a figure some target draws, a scene
-    # figure's row names its @scene_figure function, and every function a row names exists.
-    from analysis.plot import FIGURE_FUNCTIONS
-
+    # Both ways: every row is a figure some target draws, and every function a row names exists.
     rows = re.findall(r"^\| `([^`]+)` \| `(\w+)` \| `([\w.]+)` \|", table, re.M)
     assert {figure for figure, _, _ in rows} == names
     for figure, _, function in rows:
         module, _, attr = function.rpartition(".")
         assert callable(getattr(importlib.import_module(module), attr, None)), (figure, function)
-        kind, _, file = figure.partition("/")
-        if kind in SCENE_KINDS:
-            assert function == f"analysis.plot.{Path(file).stem}" and Path(file).stem in FIGURE_FUNCTIONS, figure
+        assert figure.partition("/")[0] not in SCENE_KINDS, figure  # a scene's: its function says it
+
+
+def test_every_scene_figure_says_what_of_the_paper_it_redraws():
+    """python -m pipeline.scenes lists each figure of each row with its function's first sentence,
+    which cites the paper (a figure, an equation, a section or the Introduction): the one
+    description of a scene figure, read from the source as the config check reads it."""
+    import subprocess
+    import sys
+
+    from analysis.figures.plot import FIGURE_FUNCTIONS
+    from pipeline.scenes import SCENE_KINDS, figure_descriptions
+
+    words = figure_descriptions()
+    assert set(words) == set(FIGURE_FUNCTIONS)
+    out = subprocess.run(
+        [sys.executable, "-m", "pipeline.scenes"], capture_output=True, text=True, check=True, cwd=ROOT
+    ).stdout
+    for name, kind in SCENE_KINDS.items():
+        for f in kind.figures:
+            stem = Path(f).stem
+            assert re.search(r"Figs?\. \d|Eqs?\. \d|Sec\. [IV]|Introduction", words[stem]), (f, words[stem])
+            assert f"| `{name}/{f}` | `{stem}` | {words[stem]} |" in out, f
 
 
 def test_the_scene_table_is_the_one_home_of_a_kind():
     """Each scene kind the config may name is one row of pipeline.scenes.SCENE_KINDS, and the row
     is complete: every figure it names has its drawing function, it feeds claims of the registry,
     and every claim's scene is a row."""
-    from analysis.plot import FIGURE_FUNCTIONS
+    from analysis.figures.plot import FIGURE_FUNCTIONS
     from pipeline.config import load_schema, schema_name, schema_problems
     from pipeline.scenes import SCENE_KINDS, scene_claims
     from theory.registry import claims
@@ -190,13 +214,14 @@ def test_the_scene_table_is_the_one_home_of_a_kind():
         assert kind.requirements and scene_claims(name) and schema_name(name) in definitions, name
         assert schema_problems(name) == [], name
         for f in kind.figures:  # the figures whose jobs get the similarity pulse's energy take it
-            takes = "energy" in inspect.signature(FIGURE_FUNCTIONS[Path(f).stem]).parameters
-            assert takes == (f in kind.similarity_figures), (name, f)
+            takes = inspect.signature(FIGURE_FUNCTIONS[Path(f).stem]).parameters
+            assert ("energy" in takes) == (f in kind.similarity_figures), (name, f)
+            assert ("scenes" in takes) == (f in kind.joint_figures), (name, f)  # and every scene's runs
     assert {c["scene"] for c in claims() if "scene" in c} <= set(SCENE_KINDS)
 
 
 def test_a_figure_without_a_function_is_refused_by_name(tmp_path):
-    """The plot command names a figure file no function of analysis.plot draws, before reading anything."""
+    """The plot command names a figure file no function of analysis.figures.plot draws, before reading anything."""
     import subprocess
     import sys
 
@@ -222,10 +247,10 @@ JOB_IMPORTS = {
     "lammps_inputs.simulate": set(),
     "lammps_inputs": set(),
     "lammps_inputs.window": set(),
-    "analysis.window_sampler": set(),
-    "analysis.plot": {"matplotlib"},
-    "analysis.report": set(),
-    "analysis.verdicts": set(),
+    "analysis.observables.window_sampler": set(),
+    "analysis.figures.plot": {"matplotlib"},
+    "analysis.reporting.report": set(),
+    "analysis.judging.verdicts": set(),
     "pipeline.verify": set(),
 }
 
@@ -373,21 +398,87 @@ def test_the_docs_keep_their_limits():
     assert doc_problems("docs/speed.md", "### 2026-12-18: faster")[0].startswith("docs/speed.md:1: a dated")
 
 
-def test_each_stored_path_has_one_home_in_the_workflow():
-    """The stored results that several places name (the rules, make run's preflight, a preset's
-    shared results) are spelt once, in pipeline.runs: no rule file, the Snakefile or another module
-    of pipeline/ writes one of their paths out."""
-    from pipeline import runs
+def _code_strings(path: Path) -> list[tuple[int, str]]:
+    """(line, text) of every string literal of a module's code, its docstrings left out."""
+    tree = ast.parse(path.read_text())
+    docs = {
+        id(node.body[0].value)
+        for node in ast.walk(tree)
+        if isinstance(node, (ast.Module, ast.FunctionDef, ast.ClassDef, ast.AsyncFunctionDef))
+        and node.body
+        and isinstance(node.body[0], ast.Expr)
+        and isinstance(node.body[0].value, ast.Constant)
+    }
+    return [
+        (node.lineno, node.value)
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in docs
+    ]
 
-    homes = {name: value for name, value in vars(runs).items() if name.endswith("_JSON")}
+
+def test_each_stored_path_has_one_home_in_the_workflow():
+    """Every path the workflow writes is spelt once, in analysis.paths: no rule file, the Snakefile,
+    a module of pipeline/ or another module of analysis/ writes out a path under results/ (a
+    string that names results/ or one of the files analysis.paths names)."""
+    import analysis.paths
+
+    homes = {name: value for name, value in vars(analysis.paths).items() if name.endswith("_JSON")}
     assert {"VERDICTS_JSON", "ENERGY_JSON", "ASYMPTOTICS_JSON"} <= set(homes)
-    spelt = [*homes.values(), "records_{spacing}.h5", "records_{sp}.h5", "/records.h5", "/window.h5", "/verdicts.json"]
-    places = [ROOT / "Snakefile", *(ROOT / "rules").glob("*.smk"), *(ROOT / "pipeline").glob("*.py")]
+    spelt = ["results/", "records_{", "/records.h5", "/window.h5", "/verdicts.json", *homes.values()]
     found = []
-    for path in places:
-        if path.name == "runs.py":
-            continue
+    for path in [ROOT / "Snakefile", *(ROOT / "rules").glob("*.smk")]:
         for number, line in enumerate(path.read_text().splitlines(), 1):
             code = line.split("#")[0]
+            if code.strip().startswith('"""'):
+                continue  # a helper's docstring: words, not a path
             found += [f"{path.name}:{number}: {s}" for s in spelt if re.search(rf"[\"'][^\"']*{re.escape(s)}", code)]
+    for path in [*(ROOT / "pipeline").glob("*.py"), *(ROOT / "analysis").glob("*.py")]:
+        if path.name == "paths.py":
+            continue
+        # A sentence that names a file (a report's words, a --help) is no path; a command line is.
+        literal = [(n, t) for n, t in _code_strings(path) if " " not in t or t.startswith("python -m")]
+        found += [f"{path.name}:{n}: {s}" for n, text in literal for s in spelt if s in text]
     assert found == []
+
+
+#: The stages of analysis/, in the order the data flows (docs/layout.md, "The data flow, by
+#: stage"); the cost comes before the report, which reads the tradeoff tables.
+STAGES = ("reading", "records", "observables", "fitting", "judging", "figures", "cost", "reporting")
+
+
+def test_analysis_is_in_stage_sub_packages_without_a_cycle_or_an_import_of_a_later_stage():
+    """Every module of analysis/ but its command line and its paths sits in the sub-package of its
+    stage, whose __init__ docstring says what enters it and what leaves it; no module imports a
+    module of a later stage (at the top or inside a function), and the imports have no cycle."""
+    analysis = ROOT / "analysis"
+    assert {p.name for p in analysis.glob("*.py")} == {"__init__.py", "__main__.py", "paths.py"}
+    assert {p.name for p in analysis.iterdir() if p.is_dir() and p.name != "__pycache__"} == set(STAGES)
+    for stage in STAGES:
+        words = ast.get_docstring(ast.parse((analysis / stage / "__init__.py").read_text())) or ""
+        assert "Enters:" in words and "Leaves:" in words, stage
+    graph = import_graph()
+    # A scene figure beside its kind's observables is the figures stage's code: it imports that
+    # stage inside its body, and only the plot job, which draws it, runs it.
+    drawn = {
+        (f"analysis.{path.parent.name}.{path.stem}", a.module)
+        for path in analysis.glob("*/*.py")
+        for node in ast.parse(path.read_text()).body
+        if isinstance(node, ast.FunctionDef)
+        and any(getattr(d, "id", "") == "scene_figure" for d in node.decorator_list)
+        for a in ast.walk(node)
+        if isinstance(a, ast.ImportFrom) and (a.module or "").startswith("analysis.figures")
+    }
+
+    def stage_of(mod: str) -> int | None:
+        parts = mod.split(".")
+        return STAGES.index(parts[1]) if parts[0] == "analysis" and len(parts) > 1 and parts[1] in STAGES else None
+
+    later = [
+        f"{mod} imports {dep}"
+        for mod, deps in graph.items()
+        if stage_of(mod) is not None
+        for dep in deps
+        if stage_of(dep) is not None and stage_of(dep) > stage_of(mod) and (mod, dep) not in drawn
+    ]
+    assert later == []
+    assert cycles({m: d for m, d in graph.items() if m.startswith("analysis")}) == []

@@ -48,8 +48,18 @@ FINDINGS = {
     "wave.higher_terms": (0.0, 0.245239, 1e-6),
     "profile.eq22_lattice_sum": (0.0, 0.003992, 1e-6),
     "wave.eq27_residual": (0.0, 0.765129, 1e-6),
+    # Eq. 16 in Eq. 19: its short modes obey the lattice's dispersion, not Eq. 19's (mode 6 of 7 by 25 %).
+    "wave.eq16_solves_eq19": (0.0, 0.062125, 1e-5),
+    # g^(4)/g changes sign across the core of g: Eq. 32 separates into a(t) and g(y) nowhere.
+    "wave.eq32_compatibility": (0.0, 1.905671, 1e-5),
     "wave.eq32_second_term": (1.0, 2.482992, 1e-6),
     "pulse.fig8_collapse": (0.0, 0.068497, 1e-6),
+    # The algebra of Eq. 30 (its last term carries g, where the substitution gives g') and of
+    # Sec. VII's dg_n/dt (its bracket drops the frame's -omega t).
+    "wave.eq30_from_eq29": (0.0, 1.446773, 1e-5),
+    "wave.dg_dt_chain_rule": (0.0, 0.347567, 1e-5),
+    # Particle 100 leaves 7.94/omega after n/omega: the rear's lag behind the crest.
+    "rebound.ejection_time": (0.0, 7.940622, 1e-6),
     # Sec. VII's Hertz chain: U > K as printed, but the virial identity gives K/U = (alpha+1)/2 = 5/4.
     "hertz.energy_partition": (1.0, 1.25, 1e-12),
 }
@@ -100,7 +110,7 @@ def test_the_readme_findings_theory_and_similarity_columns_are_theorys(computed)
     similarity column the similarity pulse's at the default energy, recomputed here to the digits
     shown (after the registry's claims, whose exact chains this process has solved).  Fails when a
     number of the README goes stale (the LAMMPS column: tests/test_readme_commands.py)."""
-    from analysis.pulse_reading import FRONT_FRACTION
+    from analysis.observables.pulse_reading import FRONT_FRACTION
     from tests.conftest import shipped_config
     from tests.test_readme_commands import _chord_cell, _findings_rows, _number
     from theory import similarity
@@ -110,8 +120,8 @@ def test_the_readme_findings_theory_and_similarity_columns_are_theorys(computed)
     energy = similarity.pulse_energy(shipped_config()["similarity"]["exact_chain"])
     for row in rows:
         entry = registry.claim(row["claim"])
-        value, half = _number(row["theory"])
-        assert abs(computed[row["claim"]][1] - value) <= half, row
+        value, half = _number(row["theory"])  # a list claim's row gives every element
+        assert np.all(np.abs(np.subtract(computed[row["claim"]][1], value)) <= half), row
         if entry.get("similarity", "").startswith("chord_"):
             value, half, sim = _chord_cell(entry["similarity"], row["similarity"], energy["value"])
             assert abs(sim - value) <= half, (row, sim)
@@ -147,6 +157,13 @@ def test_findings_md_quotes_the_drift_velocity_and_t_star_as_theory_gives_them()
     assert abs(registry.compute(registry.claim("n10.eq10_drift_velocity")) - drift) <= 0.5e-5
     t10 = re.search(r"\((\d\.\d+) for N = 10,", text)
     assert t10 and abs(float(t10[1]) - registry.compute(registry.claim("n10.t_star"))) <= 0.5e-5
+    # The chord law's count beyond the default run's chains, and the lattice pulse's KE/PE at 500.
+    from theory import flyoff
+
+    count = re.search(r"the chord law's (\d\.\d+) at 10\^5", text)
+    assert count and abs(float(count[1]) - flyoff.flyoff_count(10**5) / 1e5 ** (1 / 3)) <= 0.5e-2
+    ratio = re.search(r"KE/PE = (\d\.\d+) at omega t = (\d+)", text)
+    assert ratio and abs(float(ratio[1]) - pulse.equipartition_ratio(float(ratio[2]))) <= 0.5e-4
 
 
 def test_findings_are_explained_by_the_printed_t_star():
@@ -258,7 +275,7 @@ def test_cli_chains_gives_the_exact_chains_a_job_reads():
 
 
 def test_a_cut_exact_chains_file_is_named(tmp_path):
-    from analysis.chord import read_exact_chains
+    from analysis.judging.chord import read_exact_chains
 
     path = tmp_path / "exact_chains.json"
     path.write_text(_cli("chains", "--n", "10").stdout[:40])
@@ -275,28 +292,14 @@ def test_cli_refuses_bad_n(bad):
 
 @pytest.mark.parametrize("k,m,v0", [(3.7, 0.2, 5.0), (1e4, 2.5, 1e-3)])
 def test_the_equations_of_motion_in_physical_units_scale_with_omega(k, m, v0):
-    """Sec. III: omega does not change the final speeds; times scale as 1/omega."""
-    from scipy.integrate import solve_ivp  # here, not at collection: every worker collects
+    """Sec. III: omega does not change the final speeds; times scale as 1/omega (Eqs. 1-2 integrated
+    in physical units, theory.statements.chain_in_physical_units, against the scaled exact solver)."""
+    from theory.statements import chain_in_physical_units
 
-    n = 10
-    omega = np.sqrt(k / m)
-
-    def rhs(t, y):
-        u = y[:n]
-        f = k * np.maximum(u[:-1] - u[1:], 0.0)
-        a = np.zeros(n)
-        a[:-1] -= f / m
-        a[1:] += f / m
-        return np.concatenate([y[n:], a])
-
-    y0 = np.zeros(2 * n)
-    y0[n] = v0
-    opening = lambda t, y: y[0] - y[1]
-    opening.direction = -1
-    r = solve_ivp(rhs, (0, 15 / omega), y0, method="DOP853", rtol=1e-12, atol=1e-14 * v0 / omega, events=[opening])
-    sol = solve_chain(n)
-    assert np.abs(r.y[n:, -1] / v0 - sol.final_velocities).max() < 1e-8
-    assert abs(r.t_events[0][0] * omega - sol.t_star) < 1e-8
+    final, t_star = chain_in_physical_units(10, k, m, v0)
+    sol = solve_chain(10)
+    assert np.abs(final - sol.final_velocities).max() < 1e-8
+    assert abs(t_star - sol.t_star) < 1e-8
 
 
 def test_wave_coefficients_approach_the_taylor_series():

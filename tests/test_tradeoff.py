@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from analysis import tradeoff as tr
+from analysis.cost import tradeoff as tr
 from theory.exact import solve_chain
 
 

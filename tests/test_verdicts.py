@@ -5,7 +5,7 @@ import itertools
 import numpy as np
 import pytest
 
-from analysis import decisions, verdicts
+from analysis.judging import decisions, verdicts
 from tests.conftest import exact_chains
 from theory import registry
 
@@ -49,7 +49,7 @@ def test_a_converging_coefficient_passes():
     y = (1.386 + 0.05 * N**-0.5) * N ** (-1 / 6)
     r, _ = verdicts.law_record(_scene_record("flyoff.end_velocity_coefficient", N, y, y), None)
     assert r["verdict"] == "pass", r["asymptotic"]
-    assert abs(r["asymptotic"]["value"] - 1.386) < r["asymptotic"]["uncertainty"]
+    assert abs(r["asymptotic"]["value"] - 1.386) < r["asymptotic"]["three_sigma"]
 
 
 def test_a_coefficient_converging_elsewhere_fails_with_its_crossing():
@@ -121,9 +121,11 @@ def test_one_record_per_claim_and_every_measured_claim_has_one():
                 {
                     "claim": entry["id"],
                     "scene": entry["scene"],
+                    "judged_by": "lammps",
                     "paper": entry["printed"],
                     "theory": v,
                     "simulation": v,
+                    "simulation_2dt": v,
                     "uncertainty": 1e-6,
                     "verdict": "pass",
                     "tolerance": 1e-3,
@@ -132,9 +134,14 @@ def test_one_record_per_claim_and_every_measured_claim_has_one():
                     "cost": {},
                 }
             )
-    records, figures = verdicts.final_records(scene_records, theory=verdicts.theory_records())
+    by_id = {r["claim"]: r for r in scene_records}
+    stiff = {"kind": "ten_particle", "primary": "ten_particle", "differs": ["k"]}
+    variant = {c["across"]["of"]: dict(by_id[c["across"]["of"]], scene="ten_stiff") for c in ACROSS}
+    records, figures = verdicts.final_records(
+        scene_records, theory=verdicts.theory_records(), variants={"ten_stiff": (stiff, variant)}
+    )
     ids = [r["claim"] for r in records]
-    # Every claim once: measured, combined from two measured laws (derived), or theory alone.
+    # Every claim once: measured, combined from two measured laws (derived), across a variant, or theory alone.
     assert len(ids) == len(set(ids)) == len(registry.claims())
     assert {r["claim"] for r in records if r["judged_by"] == "theory"} == {
         c["id"] for c in registry.claims() if registry.judged_by_theory_alone(c)
@@ -153,6 +160,50 @@ def test_one_record_per_claim_and_every_measured_claim_has_one():
         verdicts.final_records(scene_records, theory=verdicts.theory_records()[:1] * 2)
 
 
+#: The claims that a key changes nothing, judged from a variant scene (analysis.judging.verdicts.across_record).
+ACROSS = [c for c in registry.claims() if "across" in c]
+
+
+def _ten(claim: str, scene: str, fine, coarse) -> dict:
+    return {"claim": claim, "scene": scene, "simulation": fine, "simulation_2dt": coarse, "cost": {}}
+
+
+def test_a_claim_across_a_key_is_the_largest_change_to_the_variant_with_the_changes_own_richardson_error():
+    entry = registry.claim("n10.omega_free_velocities")
+    own = _ten(entry["across"]["of"], "ten_particle", [0.1, 0.2, 0.3], [0.1, 0.2, 0.3])
+    close = _ten(own["claim"], "ten_stiff", [0.1, 0.2 + 1e-6, 0.3], [0.1, 0.2 + 4e-6, 0.3])
+    r = verdicts.across_record(entry, own, close, "ten_stiff")
+    assert r["simulation"] == pytest.approx(1e-6) and r["uncertainty"] == pytest.approx(1e-6)
+    assert r["verdict"] == "pass" and r["across"]["variant"] == "ten_stiff" and r["judged_by"] == "lammps"
+    # A change of the third decimal, however well resolved, is a change the words exclude.
+    far = _ten(own["claim"], "ten_stiff", [0.1, 0.2, 0.301], [0.1, 0.2, 0.301])
+    r = verdicts.across_record(entry, own, far, "ten_stiff")
+    assert r["simulation"] == pytest.approx(1e-3) and r["uncertainty"] == 0 and r["verdict"] == "fail"
+
+
+def test_only_a_variant_that_differs_in_the_key_alone_judges_a_claim_across_it():
+    entry = registry.claim("n10.omega_scaled_time")
+    own = {entry["across"]["of"]: _ten(entry["across"]["of"], "ten_particle", 2.5681, 2.5681)}
+    recs = {entry["across"]["of"]: _ten(entry["across"]["of"], "ten_more", 2.6, 2.6)}
+    two = {"kind": "ten_particle", "primary": "ten_particle", "differs": ["k", "omega_dt"]}
+    assert verdicts.across_records(own, {"ten_more": (two, recs)}) == []
+    other = {"kind": "pulse", "primary": "pulse", "differs": ["k"]}
+    assert verdicts.across_records(own, {"ten_more": (other, recs)}) == []
+    (r,) = verdicts.across_records(own, {"ten_more": (dict(two, differs=["k"]), recs)})
+    assert r["claim"] == entry["id"] and r["simulation"] == pytest.approx(0.0319)
+
+
+def test_a_variants_difference_is_its_run_keys_not_its_words():
+    from pipeline.scenes import variant_differences
+
+    ten = {"kind": "ten_particle", "k": 1.0, "omega_dt": 0.01, "why": "the chain"}
+    out = variant_differences(
+        {"ten_particle": ten, "ten_stiff": dict(ten, k=4.0, why="stiffer"), "ten_fine": dict(ten, omega_dt=0.005)}
+    )
+    assert out["ten_stiff"] == {"kind": "ten_particle", "primary": "ten_particle", "differs": ["k"]}
+    assert out["ten_fine"]["differs"] == ["omega_dt"] and "ten_particle" not in out
+
+
 def test_a_claim_about_two_laws_combines_their_limits_and_sigmas():
     """pulse.a2_lambda: a^2 lambda of the two limits, its sigma propagated from theirs."""
     entry = registry.claim("pulse.a2_lambda")
@@ -169,7 +220,7 @@ def test_a_claim_about_two_laws_combines_their_limits_and_sigmas():
 
 def test_a_contradiction_names_the_theory_it_rests_on():
     """The exact solver answers t*, the paper's model recomputed answers the pulse laws."""
-    from analysis.decisions import evidence
+    from analysis.judging.decisions import evidence
     from theory import registry
 
     theory_only = {"simulation": "agree", "theory": "contradict"}
@@ -193,7 +244,7 @@ def assert_one_sentence(text: str) -> None:
 
 def test_a_law_without_a_limit_names_why_in_one_sentence_and_keeps_the_whole_reason_for_the_detail():
     """The note quotes the reason's first clause; the detail gives it whole."""
-    from analysis import decisions
+    from analysis.judging import decisions
 
     entry = registry.claim("flyoff.count_coefficient")
     reason = "the chord law grows without a limit, logarithmically: at 1e+04 it gives 2.061; no power law fits"
@@ -204,7 +255,7 @@ def test_a_law_without_a_limit_names_why_in_one_sentence_and_keeps_the_whole_rea
         "uncertainty": 0.01,
         "verdict": "fail",
         "asymptotic": {"not_extrapolable": reason, "last": [1e4, 2.04]},
-        "at_paper_range": {"value": 1.79, "uncertainty": 0.1, "range": "N = 200..1000", "verdict": "pass"},
+        "at_paper_range": {"value": 1.79, "three_sigma": 0.1, "range": "N = 200..1000", "verdict": "pass"},
         "printed_value_matches_at": 233.0,
     }
     r["classes"] = decisions.classify(entry, r)
@@ -222,7 +273,7 @@ def test_a_law_without_a_limit_names_why_in_one_sentence_and_keeps_the_whole_rea
 def test_the_preflight_rebuilds_a_scene_file_that_names_a_laws_paper_range_verdict_as_the_claims():
     """pipeline.verify refuses a scene's verdicts.json in which a law's record (one with its series)
     holds a ``verdict``: written before the judgement carried its name; the current form passes."""
-    from analysis.identity import KEY
+    from analysis.records.identity import KEY
     from pipeline.verify import _scene_verdicts_check
 
     law = {"claim": "pulse.amplitude_exponent", "series": {}, KEY: "abc", "verdict": "fail"}
@@ -236,7 +287,7 @@ def test_the_preflight_rebuilds_a_scene_file_that_names_a_laws_paper_range_verdi
 def test_the_preflight_rebuilds_a_scene_file_whose_claims_the_registry_no_longer_gives():
     """A scene's verdicts.json written before a claim of its kind was added (or after one went) is
     refused by pipeline.verify, naming the claims that differ: no stale file is reused."""
-    from analysis.identity import KEY
+    from analysis.records.identity import KEY
     from pipeline.verify import _scene_verdicts_check
 
     ids = [e["id"] for e in registry.claims() if e.get("scene") == "ten_particle" and "observable" in e]
@@ -244,3 +295,37 @@ def test_the_preflight_rebuilds_a_scene_file_whose_claims_the_registry_no_longer
     check = _scene_verdicts_check("abc", "ten_particle")
     assert check(full) == ""
     assert ids[-1] in check(full[:-1]) and "theory/claims.toml" in check(full[:-1])
+
+
+def test_fig8s_record_sets_the_similarity_pulses_collapse_beside_gs():
+    """pulse.fig8_collapse's ``similarity``: the largest window deviation inside the claim's window
+    only (a worse profile outside it does not count), judged by the claim's own relation."""
+    from analysis.judging.verdicts import collapse_similarity
+    from theory import registry
+
+    entry = registry.claim("pulse.fig8_collapse")
+    lo, hi = entry["obs_args"]["window"]
+    times = [lo / 2, lo, (lo + hi) / 2, hi, 2 * hi]
+    window = {
+        "profile_convergence": {
+            "dt": [times, [0.5, 0.02, 0.01, 0.005, 0.4], [0] * 5],
+            "2dt": [times, [0.5, 0.021, 0.01, 0.005, 0.4], [0] * 5],
+            "energy": 0.48,
+        }
+    }
+    sim = collapse_similarity(entry, window)
+    assert sim["value"] == 0.02 and sim["frames"] == 3 and sim["agrees"]
+    for spacing in ("dt", "2dt"):
+        window["profile_convergence"][spacing][1][2] = 0.09
+    assert not collapse_similarity(entry, window)["agrees"]
+
+
+def test_an_outside_relation_that_fails_says_whether_its_3_sigma_decides_it():
+    """shape.six_incomplete (|x| > 5e-5): a value beyond the bound whose 3 sigma reaches inside is
+    undecided, not the other side; a value inside the bound by its 3 sigma is the other side."""
+    from analysis.judging.decisions import _beyond
+
+    entry = registry.claim("shape.six_incomplete")
+    assert registry.holds(entry, 1.06e-4) and not registry.holds(entry, 1.06e-4, 1e-4)
+    assert not _beyond(entry, 1.06e-4, 1e-4)
+    assert _beyond(entry, 1e-5, 1e-5) and not _beyond(entry, 4.5e-5, 1e-5)

@@ -4,7 +4,7 @@ its guards, its refusals and Verlet's long-time dispersion."""
 import numpy as np
 import pytest
 
-from analysis.window_sampler import window_sample
+from analysis.observables.window_sampler import window_sample
 from lammps_inputs import window
 from lammps_inputs.window import RetiredContactError, WindowStalledError, run_window
 from theory.exact import solve_chain
@@ -63,7 +63,7 @@ def test_a_finite_chain_flies_off_like_the_full_and_the_exact_chain():
 
 def test_window_matches_the_full_chain_run(tmp_path, ten_scene, window200):
     """Same integrator, same step: only the truncation ahead (1e-6 of the crest) can differ."""
-    from analysis.dump import read_dump
+    from analysis.reading.dump import read_dump
 
     scene = dict(ten_scene, n=300, omega_t_end=200.0, contact_model="pair", frame_times=[100.0])
     scene.pop("frame_interval")
@@ -78,7 +78,7 @@ def test_window_matches_the_full_chain_run(tmp_path, ten_scene, window200):
 def test_tolerance_governs_the_error_and_the_window_size(tmp_path, ten_scene):
     """At omega t = 1000 against the full 1100-chain: the neglected precursor costs less
     than the tolerance asked for, and a looser tolerance gives a smaller window."""
-    from analysis.dump import read_dump
+    from analysis.reading.dump import read_dump
 
     scene = dict(ten_scene, n=1100, omega_t_end=1000.0, contact_model="pair", frame_times=[500.0])
     scene.pop("frame_interval")

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import long_dry_run_group, make, snakemake, tiny_config
+from tests.conftest import long_dry_run_group, make, shipped_config, snakemake, tiny_config
 from theory import registry
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -39,13 +39,39 @@ def tiny_run(tiny_workflow):
     return tiny_workflow
 
 
+def test_no_verdict_file_can_be_read_as_another_verdict_of_a_claim(tiny_run):
+    """Every JSON file of the run whose records carry a ``verdict`` (each scene's verdicts.json,
+    theory_verdicts.json) gives the claim's verdict of results/verdicts.json wherever it is the same
+    scene's (or theory's alone) record; a law's scene record names its judgement of the paper's range
+    (``paper_range_verdict``) and carries none; another scene's record (a variant) names its scene."""
+    from theory import registry
+
+    res = tiny_run / "results"
+    final = {r["claim"]: r for r in json.loads((res / "verdicts.json").read_text())}
+    files = [p for p in sorted(res.rglob("*.json")) if p.name != "verdicts.json" or p.parent != res]
+    checked = 0
+    for path in files:
+        content = json.loads(path.read_text())
+        for r in content if isinstance(content, list) else []:
+            if not isinstance(r, dict) or "claim" not in r:
+                continue
+            where = path.relative_to(res)
+            if "limit" in registry.claim(r["claim"]) and r.get("scene") is not None:
+                assert "verdict" not in r and "paper_range_verdict" in r, (where, r["claim"])
+            elif "verdict" in r:
+                own = final[r["claim"]]
+                assert r.get("scene") != own.get("scene") or r["verdict"] == own["verdict"], (where, r["claim"])
+                checked += 1
+    assert checked >= len(final) // 2, checked
+
+
 def test_every_simulated_claim_has_a_verdict(tiny_run):
     from theory import registry
 
     records = json.loads((tiny_run / "results/verdicts.json").read_text())
     expected = {c["id"] for c in registry.claims()}  # measured, derived from two laws, or theory alone
     assert {r["claim"] for r in records} == expected and len(records) == len(expected)
-    from analysis.verdicts import VerdictRecord
+    from analysis.judging.verdicts import VerdictRecord
 
     for r in records:  # every field is one VerdictRecord documents
         assert set(r) <= set(VerdictRecord.__annotations__) and r["verdict"] in ("pass", "fail")
@@ -95,17 +121,43 @@ def test_verdicts_of_the_ten_particle_scene(tiny_run):
     assert len(by_id["n10.final_velocities"]["simulation"]) == 10
 
 
+def test_omega_scales_out_of_the_ten_particle_chain_and_its_stiff_variant_says_so(tiny_run):
+    """Sec. III's two omega claims, judged from ten_stiff (k = 4, the one key it changes): the final
+    velocities in v0 and omega t* equal ten_particle's to round-off, each record naming its variant."""
+    by_id = {r["claim"]: r for r in json.loads((tiny_run / "results/verdicts.json").read_text())}
+    for cid in ("n10.omega_free_velocities", "n10.omega_scaled_time"):
+        r = by_id[cid]
+        assert r["across"] == {"of": registry.claim(cid)["across"]["of"], "differs": "k", "variant": "ten_stiff"}
+        assert r["verdict"] == "pass" and r["simulation"] < 1e-9, r
+
+
+def test_the_hertz_impact_is_the_chain_solved_by_scipy(tiny_run):
+    """The striker's wave at alpha = 3/2 and 2 (the crest, the energy it carries, the particles left
+    behind): LAMMPS's values within their 3 sigma of theory.hertz.impact's, the same chain solved by
+    scipy, in each Hertz scene's own verdicts."""
+    for scene in ("hertz", "hertz_quadratic"):
+        (r,) = [
+            x
+            for x in json.loads((tiny_run / f"results/{scene}/verdicts.json").read_text())
+            if x["claim"] == "hertz.solitary_wave"
+        ]
+        impact = [b for b in r["beside"] if b["quantity"].startswith("impact")]
+        assert len(impact) == 3 and all(b["theory_inside"] and "continuum" not in b for b in impact), impact
+        assert 0.98 < impact[1]["simulation"] < 1.0
+
+
 def test_report_opens_with_findings_then_the_verdict_table_and_links_figures(tiny_run):
     md = (tiny_run / "results/report.md").read_text()
-    from analysis.report import SAYS, says
+    from analysis.reporting.report import SAYS, says
 
     first_table = md.split("\n|")[1]
     assert first_table.startswith(f" claim | {SAYS} | scene | paper")
     assert md.index("## Findings") < md.index("## Verdicts") < md.index(f"| claim | {SAYS} | scene")
     assert f"- `n10.t_star`, {says('n10.t_star')} (fail; evidence: both)" in md.split("## Verdicts")[0]
     check_every_claim_table_says_what_the_paper_says(md)
-    from analysis.figures import law_claims, limit_figure
+    from analysis.paths import limit_figure
     from pipeline.scenes import SCENE_KINDS
+    from theory.registry import law_claims
 
     for scene, kind in SCENE_KINDS.items():
         for fig in kind.figures:
@@ -118,7 +170,7 @@ def test_report_opens_with_findings_then_the_verdict_table_and_links_figures(tin
 def check_every_claim_table_says_what_the_paper_says(md: str, at_least: int = 4) -> int:
     """Every table of report.md whose rows are claims has the claim's statement and where beside
     its id, as the registry gives them; returns how many such tables there are."""
-    from analysis.report import SAYS
+    from analysis.reporting.report import SAYS
     from theory import registry
 
     tables = 0
@@ -260,7 +312,7 @@ def test_every_law_carries_the_similarity_pulse_judged_by_lammps(tiny_run):
     printed coefficient fails on a determined limit, the similarity pulse holds (so this fails if
     its value were the paper's).  The fly-off count and its exponent carry the chord law instead
     (test_the_counts_are_the_chord_laws)."""
-    from analysis.pulse_reading import FRONT_FRACTION
+    from analysis.observables.pulse_reading import FRONT_FRACTION
     from theory import registry, similarity
 
     energy = json.loads((tiny_run / "results/similarity/energy.json").read_text())
@@ -268,7 +320,7 @@ def test_every_law_carries_the_similarity_pulse_judged_by_lammps(tiny_run):
     assert len(laws) == 18
     for r in laws:
         sim, a = r["similarity"], r["asymptotic"]
-        assert {"value", "uncertainty", "energy", "energy_source", "agrees", "note"} <= set(sim)
+        assert {"value", "three_sigma", "energy", "energy_source", "agrees", "note"} <= set(sim)
         assert sim["energy_source"] == "theory.exact" and sim["energy"] == energy["value"]
         assert sim["note"] in r["detail"]
         law = registry.claim(r["claim"])["similarity"]
@@ -292,8 +344,8 @@ def test_every_law_carries_the_similarity_pulse_judged_by_lammps(tiny_run):
 def _measured_counts(work) -> dict[int, int]:
     """N -> the number of particles that fly off, read from the run's own outputs: the fly-off
     scene's records at dt and the window's series (asymptotics.json)."""
-    from analysis.pulse_reading import flyoff_velocities
-    from analysis.store import records_of
+    from analysis.observables.pulse_reading import flyoff_velocities
+    from analysis.records.store import records_of
 
     counts = {
         int(rec["attrs"]["scene"]["n"]): flyoff_velocities(rec).size
@@ -347,7 +399,7 @@ def test_the_energy_from_the_exact_solver_agrees_with_lammps(tiny_run):
     """The pulse's energy as LAMMPS measures it, the limit of pulse.energy_share_limit (the forward
     kinetic energy over E0, which equipartition makes the pulse's energy in m v0^2), agrees with
     the exact solver's within the combined 3 sigma."""
-    from analysis.limits import COVERAGE
+    from analysis.fitting.limits import COVERAGE
 
     exact = json.loads((tiny_run / "results/similarity/energy.json").read_text())
     records = json.loads((tiny_run / "results/verdicts.json").read_text())
@@ -360,7 +412,7 @@ def test_the_energy_from_the_exact_solver_agrees_with_lammps(tiny_run):
 def test_the_report_names_the_laws_that_hold_and_opens_with_the_verdicts_at_a_glance(tiny_run):
     from PIL import Image
 
-    from analysis.figures import GLANCE_FIGURE
+    from analysis.paths import GLANCE_FIGURE
 
     records = json.loads((tiny_run / "results/verdicts.json").read_text())
     png = tiny_run / "results" / GLANCE_FIGURE
@@ -371,10 +423,10 @@ def test_the_report_names_the_laws_that_hold_and_opens_with_the_verdicts_at_a_gl
     assert md.index("| claim | the paper says (where) | scene") < md.index("## The laws that hold")
     table = md.split("## The laws that hold")[1].split("\n## ")[0]
     compared = [r for r in records if "similarity" in r]
-    assert len(compared) == 19  # the 18 laws and Fig. 12's velocities
-    assert sum(line.startswith("| ") and not line.startswith("| claim") for line in table.splitlines()) == 19
+    assert len(compared) == 20  # the 18 laws, Fig. 12's velocities and Fig. 8's collapse
+    assert sum(line.startswith("| ") and not line.startswith("| claim") for line in table.splitlines()) == 20
     held = sum(r["similarity"]["agrees"] for r in compared)
-    assert f"The similarity pulse predicts {held} of the 19 claims it is compared on" in table
+    assert f"The similarity pulse predicts {held} of the 20 claims it is compared on" in table
     assert "The right law: the similarity pulse predicts" in md.split("## The laws that hold")[0]
     rst = (tiny_run / "results/report_front.rst").read_text()
     assert rst.index("What was found") < rst.index('alt="verdicts_glance"') < rst.index("\nFindings\n")
@@ -383,12 +435,12 @@ def test_the_report_names_the_laws_that_hold_and_opens_with_the_verdicts_at_a_gl
     opening = md.split("## What was found\n")[1].split("\n## ")[0]
     failed = sum(r["verdict"] == "fail" for r in records)
     assert f"{failed} of {len(records)} claims fail" in opening.strip().split("\n\n")[0], opening
-    assert f"predicts {held} of the 19 claims" in opening
+    assert f"predicts {held} of the 20 claims" in opening
     assert rst.index("One verdict per claim") < rst.index("The laws that hold")
 
 
 def test_the_window_keeps_each_samples_profile_and_it_converges(tiny_run):
-    from analysis.store import read_window, sample_profiles
+    from analysis.records.store import read_window, sample_profiles
 
     rec = read_window(tiny_run / "results/window/pulse/dt/window.h5")
     profiles = sample_profiles(rec)
@@ -429,14 +481,25 @@ def test_a_failing_run_keeps_earlier_results(tiny_copy, tmp_path):
     assert (tiny_copy / "results/verdicts.json").read_text() == before
 
 
+#: The new kind's figure, beside its observable: the figures stage loads inside it
+#: (analysis.figures.canvas), so that the compare job, which loads the observables, never loads it.
+DUMMY_FIGURE = (
+    "\n\n@scene_figure\ndef dummy_velocity(runs, path) -> None:\n"
+    '    """Sec. III, Eq. 9: particle 1\'s velocity against time."""\n'
+    "    from analysis.figures.canvas import plt, save\n\n"
+    "    fig, ax = plt.subplots()\n"
+    '    ax.plot(runs[10]["time"], runs[10]["velocity"][:, 0])\n    save(fig, path, "dummy")\n'
+)
+
+
 #: A new scene kind, as a contributor adds it, each file with the text it gains (after the line
-#: named, else at its end): its row with the schema of its own keys, its claim, its observable, its
-#: figure function, its scene in config.yaml and its figure's row in docs/layout.md (its theory is
-#: an existing function, theory.registry.first_rebound_velocity).
+#: named, else at its end): its row with the schema of its own keys, its claim, its observable and
+#: its figure function beside it, and its scene in config.yaml (its theory is an existing function,
+#: theory.registry.first_rebound_velocity; the figure's words are its docstring, no docs row).
 NEW_KIND = {
     "pipeline/scenes.py": (
         None,
-        '\nSCENE_KINDS["dummy"] = SceneKind(run_length=fixed_length, figures=("dummy_rebound.png",),'
+        '\nSCENE_KINDS["dummy"] = SceneKind(run_length=fixed_length, figures=("dummy_velocity.png",),'
         " requirements=(runs_past_the_last_detachment,),"
         ' schema={"n": {"const": 10}, "omega_t_end": {"type": "number", "exclusiveMinimum": 0, "maximum": 100},'
         ' "frame_interval": {"type": "number", "exclusiveMinimum": 0, "maximum": 1}},'
@@ -449,22 +512,13 @@ NEW_KIND = {
         'statement = "particle 1 rebounds with -0.1323 v0"\nprinted = -0.1323\ndecimals = 4\nunits = "v0"\n'
         'theory = "first_rebound_velocity"\nargs = { n = 10 }\nobservable = "dummy_rebound"\nscene = "dummy"\n',
     ),
-    "analysis/short_chain.py": (
+    "analysis/observables/short_chain.py": (
         None,
         "\n\n@observable\ndef dummy_rebound(runs, scene) -> float:\n"
-        '    """Particle 1\'s final velocity, read again."""\n    return float(settled_velocities(runs[10])[0])\n',
-    ),
-    "analysis/plot.py": (
-        None,
-        "\n\n@scene_figure\ndef dummy_rebound(runs, path: Path) -> None:\n"
-        '    """Particle 1\'s velocity against time."""\n    fig, ax = plt.subplots()\n'
-        '    ax.plot(runs[10]["time"], runs[10]["velocity"][:, 0])\n    save(fig, path, "dummy")\n',
+        '    """Particle 1\'s final velocity, read again."""\n    return float(settled_velocities(runs[10])[0])\n'
+        + DUMMY_FIGURE,
     ),
     "config.yaml": ("scenes:\n", "  dummy:\n    why: a new kind, its row gives every value it runs with\n\n"),
-    "docs/layout.md": (
-        "| `flyoff/fig12_flyoff.png` |",
-        "| `dummy/dummy_rebound.png` | `plot` | `analysis.plot.dummy_rebound` | Sec. III, Eq. 9 |\n",
-    ),
 }
 
 
@@ -479,6 +533,8 @@ def _with_new_kind(tmp_path, leave_out=()):
             text = text.replace('theory = "first_rebound_velocity"', 'theory = "dummy_rebound_theory"')
         if "config.schema.yaml" in leave_out:  # a row that writes no schema: its name is no definition
             text = re.sub(r" schema=\{.*?\}\},", "", text)
+        if "figure" in leave_out:  # the observable without the figure beside it
+            text = text.replace(DUMMY_FIGURE, "")
         if rel in leave_out:
             continue
         old = (project / rel).read_text()
@@ -519,17 +575,17 @@ def _run_copy(project, tmp_path, *extra):
     )
 
 
-def test_a_new_scene_kind_is_six_files_and_runs_to_its_verdict(tmp_path):
-    """Adding a scene kind touches six files, counted as make test counts them: its row (with its
-    schema), its claim, its observable, its figure function, its scene in config.yaml and its
-    figure in docs/layout.md (its theory is an existing function), and nothing else.  In a copy of
+def test_a_new_scene_kind_is_four_files_and_runs_to_its_verdict(tmp_path):
+    """Adding a scene kind touches four files, every file of the tree counted: its row (with its
+    schema), its claim, its observable with its figure function beside it, and its scene in
+    config.yaml (its theory is an existing function), and nothing else: no docs row.  In a copy of
     the project, the shipped config and the tests that hold the docs and the scene table to the
     rows pass, and a config of that kind alone runs through every rule to its verdict, its figure
     and the report."""
     project = _with_new_kind(tmp_path)
     files = [Path(d, f) for d, _, names in os.walk(project) for f in names]  # .venv, a link, not entered
     changed = sorted(str(p.relative_to(project)) for p in files if _edited(p, project))
-    assert changed == sorted(NEW_KIND) and len(changed) == 6, changed
+    assert changed == sorted(NEW_KIND) and len(changed) == 4, changed
     checks = subprocess.run(
         [
             str(project / ".venv/bin/python"),
@@ -540,7 +596,7 @@ def test_a_new_scene_kind_is_six_files_and_runs_to_its_verdict(tmp_path):
             "no:cacheprovider",
             "tests/test_structure.py",
             "-k",
-            "figure_table or scene_table or default_config_is_valid",
+            "figure_table or scene_table or default_config_is_valid or stage_sub_packages",
             "tests/test_config.py::test_default_config_is_valid",
         ],
         cwd=project,
@@ -548,14 +604,14 @@ def test_a_new_scene_kind_is_six_files_and_runs_to_its_verdict(tmp_path):
         text=True,
         env={**os.environ, "PYTHONPATH": str(project)},
     )
-    assert checks.returncode == 0 and "3 passed" in checks.stdout, checks.stdout[-3000:] + checks.stderr[-2000:]
+    assert checks.returncode == 0 and "4 passed" in checks.stdout, checks.stdout[-3000:] + checks.stderr[-2000:]
     r = _run_copy(project, tmp_path)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     work = tmp_path / "work/results"
     (record,) = [x for x in json.loads((work / "verdicts.json").read_text()) if x["claim"] == "dummy.v1_rebound"]
     assert record["scene"] == "dummy" and record["verdict"] in ("pass", "fail")
     assert abs(record["simulation"] - record["theory"]) < 1e-3
-    assert (work / "dummy/dummy_rebound.png").stat().st_size > 1000
+    assert (work / "dummy/dummy_velocity.png").stat().st_size > 1000
     assert "dummy.v1_rebound" in (work / "report.md").read_text()
 
 
@@ -572,8 +628,8 @@ def _edited(path: Path, project: Path) -> bool:
     "leave_out, named",
     [
         ("theory/claims.toml", "no claim of theory/claims.toml names scene = 'dummy'"),
-        ("analysis/short_chain.py", "claim dummy.v1_rebound: no @observable function 'dummy_rebound'"),
-        ("analysis/plot.py", "figure dummy_rebound.png: no @scene_figure function 'dummy_rebound'"),
+        ("analysis/observables/short_chain.py", "claim dummy.v1_rebound: no @observable function 'dummy_rebound'"),
+        ("figure", "figure dummy_velocity.png: no @scene_figure function 'dummy_velocity'"),
         ("theory/registry.py", "claim dummy.v1_rebound: no theory function 'dummy_rebound_theory'"),
         ("config.schema.yaml", "no schema: config.schema.yaml has no definition 'dummy'"),
     ],
@@ -633,9 +689,11 @@ def test_bench_jobs_reads_a_runs_jobs_and_their_seconds(tiny_run):
     assert 0 < s["critical_path_seconds"] <= s["job_seconds"]
 
 
-def _scaled_close(a, b, rel: float) -> bool:
+def _scaled_close(a, b, rel: float, scale: float = 0.0) -> bool:
+    """a and b within ``rel`` of the larger of them, or of ``scale`` where that is larger."""
     a, b = np.atleast_1d(np.asarray(a, float)), np.atleast_1d(np.asarray(b, float))
-    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= rel * np.maximum(np.abs(a), np.abs(b)) + 1e-300))
+    size = np.maximum(np.maximum(np.abs(a), np.abs(b)), scale)
+    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= rel * size + 1e-300))
 
 
 def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_path):
@@ -655,19 +713,22 @@ def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_p
     assert [x["claim"] for x in soft] == [x["claim"] for x in stiff] and len(soft) >= 8
     assert {x["scene"] for x in soft} == {"pulse"} and {x["scene"] for x in stiff} == {"pulse_stiff"}
     with h5py.File(tmp_path / "results/pulse_stiff/records_dt.h5") as f:
-        assert json.loads(f["n140_dt"].attrs["physical"])["omega"] == 2.0
+        assert json.loads(f["n230_dt"].attrs["physical"])["omega"] == 2.0
     for a, b in zip(soft, stiff):
         # A law's scene record judges the paper's range and says so: no verdict of the claim in it.
         judged = "paper_range_verdict" if "limit" in registry.claim(a["claim"]) else "verdict"
         assert judged in a and ("verdict" in a) == (judged == "verdict"), a
         assert a[judged] == b[judged], a["claim"]
+        # A difference of two quantities of order one (pulse.energy_shed: two mean energies near
+        # 0.48 E0) keeps their round-off, not its own: relative to the claim's unit, 1 v0 or E0.
+        scale = 1.0 if "relation" in registry.claim(a["claim"]) else 0.0
         for key in ("simulation", "simulation_2dt"):
-            assert _scaled_close(a[key], b[key], 1e-9), (a["claim"], key, a[key], b[key])
+            assert _scaled_close(a[key], b[key], 1e-9, scale), (a["claim"], key, a[key], b[key])
     # verdicts.json holds the pulse scene's records (one per claim, a law's verdict on its limit);
     # the report's Variants table sets the variant's beside them like with like: the same verdict
     # and value in every row, since the stiffness scales out.
-    from analysis.report import VARIANT_COLUMNS, variants_section
-    from analysis.verdicts import final_records
+    from analysis.judging.verdicts import final_records
+    from analysis.reporting.report import VARIANT_COLUMNS, variants_section
 
     final, _ = final_records(soft)
     lines = variants_section(final, stiff)
@@ -686,7 +747,10 @@ def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_p
     dry = snakemake(tmp_path, tmp_path / "k.yaml", "-n", "--forceall", "results/report.md")
     out = dry.stdout + dry.stderr
     verdicts_job = out.split("rule verdicts:")[1].split("jobid")[0]
-    assert "results/pulse/verdicts.json" in verdicts_job and "pulse_stiff" not in verdicts_job
+    # The variant's verdicts reach the verdicts job only for the claims across a key it alone
+    # changes (none here: pulse_stiff changes k, and no pulse claim is across k): its records never.
+    assert "results/pulse/verdicts.json" in verdicts_job and "results/pulse_stiff/verdicts.json" in verdicts_job
+    assert not [c for c in registry.claims() if c.get("scene") == "pulse" and "across" in c]
     assert "results/pulse_stiff/verdicts.json" in out.split("rule report:")[1].split("jobid")[0]
 
 
@@ -733,11 +797,15 @@ def test_bench_jobs_counts_a_job_of_two_threads_twice(tmp_path):
 
 
 def test_no_legend_covers_a_plotted_point_line_or_band(tiny_run, tmp_path, monkeypatch):
-    """Every figure of the run drawn again from its data (the scenes', the laws' limits, the
-    window's, the speed-against-accuracy and the glance figure), each checked as it is saved: no
-    legend box holds a plotted point or the segment of a drawn line, nor overlaps a band or a bar
-    (analysis.canvas.legend_overlaps, from matplotlib's boxes)."""
-    from analysis import canvas, glance, plot, tradeoff
+    """Every figure the report shows (each image report.md links, and the Pareto figure of make
+    tradeoff's section) drawn again from the run's data, each checked as it is saved: no legend box
+    holds a plotted point or the segment of a drawn line, nor overlaps a band or a bar
+    (analysis.figures.canvas.legend_overlaps, from matplotlib's boxes), and no two tick labels of an
+    axis run into each other (tick_label_overlaps)."""
+    from analysis.cost import presets, tradeoff
+    from analysis.figures import canvas, glance, plot
+    from analysis.paths import GLANCE_FIGURE
+    from pipeline.runs import preset_runs
     from pipeline.scenes import SCENE_KINDS, kind_of
 
     found = {}
@@ -745,7 +813,8 @@ def test_no_legend_covers_a_plotted_point_line_or_band(tiny_run, tmp_path, monke
 
     def checking(fig, path, metadata, measured, margins):
         original(fig, path, metadata, measured, margins)
-        found[f"{Path(path).parent.name}/{Path(path).name}"] = canvas.legend_overlaps(fig)
+        rel = Path(path).relative_to(tmp_path).as_posix()
+        found[rel] = canvas.legend_overlaps(fig) + canvas.tick_label_overlaps(fig, drawn=True)
 
     monkeypatch.setattr(canvas, "_layout_and_save", checking)
     res = tiny_run / "results"
@@ -756,6 +825,18 @@ def test_no_legend_covers_a_plotted_point_line_or_band(tiny_run, tmp_path, monke
     plot.limit_figures(json.loads((res / "limits/laws.json").read_text()), tmp_path / "limits")
     plot.window_figures(json.loads((res / "window/asymptotics.json").read_text()), tmp_path / "window")
     tradeoff.plot_tradeoff(json.loads((res / "tradeoff.json").read_text()), tmp_path / "tradeoff.png")
-    glance.verdicts_at_a_glance(json.loads((res / "verdicts.json").read_text()), tmp_path / "glance.png")
-    assert len(found) >= len(figures) + 18 + 3, sorted(found)
+    glance.verdicts_at_a_glance(json.loads((res / "verdicts.json").read_text()), tmp_path / GLANCE_FIGURE)
+    # make tradeoff's Pareto figure (its presets' runs are no part of the tiny run): each group's
+    # error falling as dt^2 (plain Verlet) and dt^4 (Richardson) over the config's presets.
+    config = shipped_config()
+    steps = {name: config["presets"][name]["omega_dt"] for name in preset_runs(config)}
+    errors = [
+        {"group": g, "preset": name, "method": m, "error": c * h ** (2 if m == "verlet" else 4), "atom_steps": 1e6 / h}
+        for g, c in zip(presets.GROUPS, (1e-2, 3e-1, 1.0, 5e-2, 2e-3))
+        for name, h in steps.items()
+        for m in ("verlet", "richardson")
+    ]
+    presets.plot_pareto({"errors": errors}, tmp_path / "tradeoff_pareto.png")
+    shown = set(re.findall(r"!\[[^]]*\]\(([^)]+)\)", (res / "report.md").read_text()))
+    assert shown | {"tradeoff_pareto.png"} <= set(found), sorted(shown - set(found))
     assert not any(found.values()), {k: v for k, v in found.items() if v}

@@ -471,3 +471,15 @@ def exact_chain(n: int) -> ChainSolution:
     """solve_chain(n), solved once per process: the registry, the similarity pulse's energy and the
     fly-off law read the same chains."""
     return solve_chain(n)
+
+
+def latest_detachment(lengths) -> float:
+    """The time after which every chain of ``lengths`` moves ballistically for ever: the longest
+    chain's last detachment, the only chain solved.
+
+    A chain's last contact opens as the pulse leaves its free end, so one more particle opens it
+    later by about the pulse's transit of one spacing, 1/omega: over N = 2..200 (every chain a
+    short_chains scene may hold) each particle more adds 1.008 to 1.21 (bench/config_check.py
+    --monotone prints the smallest step), far above the solver's round-off.  Solving every chain instead
+    cost 40 s of config check for N = 1..200."""
+    return exact_chain(max(lengths)).last_detachment

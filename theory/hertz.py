@@ -317,3 +317,80 @@ def summary(alpha: float) -> dict:
             "source": "Nesterenko 1983, long-wave approximation",
         },
     }
+
+
+# ----------------------------------------------------------------- the striker's impact
+
+#: Particles on either side of the crest whose energy is the travelling wave's: the discrete wave
+#: falls below 1e-3 of its crest within 2.5 particles at alpha = 3/2 and doubly exponentially beyond,
+#: so 8 leave nothing of it outside and keep the impact's slow tail out.
+WAVE_HALF_WINDOW = 8
+#: The impact is read on the particles IMPACT_READ (1-based) that the formed wave passes, in a chain
+#: long enough that its far end stays at rest until the wave has passed the last of them.
+IMPACT_READ = (21, 60)
+IMPACT_CHAIN = 110
+#: The particles left behind whose final velocities are given: the striker and the next three.
+IMPACT_BEHIND = 4
+
+
+def power_chain_rhs(alpha: float, n: int, k: float = 1.0, m: float = 1.0):
+    """(u, v)' of an n-chain with one-sided contacts F = k delta^alpha and masses m (for solve_ivp;
+    k = m = d = 1 are this module's units)."""
+
+    def rhs(_t, y):
+        u, v = y[:n], y[n:]
+        f = k * np.clip(u[:-1] - u[1:], 0.0, None) ** alpha / m
+        acc = np.zeros(n)
+        acc[:-1] -= f
+        acc[1:] += f
+        return np.r_[v, acc]
+
+    return rhs
+
+
+@dataclass(frozen=True)
+class Impact:
+    """A striker of the chain's mass at v0 on the chain at rest (k = m = d = 1, v0 = 1: the power
+    law's scaling u -> s u, t -> s^((1-alpha)/2) t makes every v0 give the same numbers in v0 and
+    E0 = m v0^2/2), integrated by DOP853: each read particle's largest velocity, the energy within
+    WAVE_HALF_WINDOW of the fastest particle when the crest has passed the last read particle, and
+    the velocities of the first IMPACT_BEHIND particles then."""
+
+    crests: np.ndarray
+    wave_energy: float
+    behind: np.ndarray
+
+
+@lru_cache(maxsize=8)
+def impact(alpha: float) -> Impact:
+    """The striker's impact (``Impact``), integrated by scipy's DOP853 at rtol 1e-9, the crest to
+    about 1e-8 (the same model LAMMPS runs, independent of it): no theory of the impact's numbers is
+    used, the chain is solved."""
+    from scipy.integrate import solve_ivp
+
+    alpha, n = check_alpha(alpha), IMPACT_CHAIN
+    y0 = np.zeros(2 * n)
+    y0[n] = 1.0
+    lo, hi = IMPACT_READ
+    # The wave moves at C v_max^((alpha-1)/(alpha+1)) particles per unit time, v_max between v0/2
+    # and v0 = 1: at the slowest its crest is WAVE_HALF_WINDOW past hi by t_end, at the fastest
+    # the far end is still WAVE_HALF_WINDOW beyond it (checked below).
+    t_end = (hi + 2 * WAVE_HALF_WINDOW) / (speed_coefficient(alpha) * 0.5 ** speed_exponent(alpha))
+    sol = solve_ivp(
+        power_chain_rhs(alpha, n), (0.0, t_end), y0, method="DOP853", rtol=1e-9, atol=1e-12, dense_output=True
+    )
+    t = np.linspace(0.0, t_end, int(t_end / 0.01) + 1)
+    v = sol.sol(t)[n:]
+    crests = []
+    for p in range(lo - 1, hi):
+        j = int(np.argmax(v[p]))
+        a, b, c = v[p, j - 1 : j + 2]
+        crests.append(b - 0.125 * (a - c) ** 2 / (a - 2 * b + c))  # the parabola's top
+    u_end, v_end = sol.y[:n, -1], sol.y[n:, -1]
+    i = int(np.argmax(v_end))
+    if not hi + WAVE_HALF_WINDOW <= i < n - 2 * WAVE_HALF_WINDOW:
+        raise RuntimeError(f"the crest is at particle {i + 1} of {n} at t = {t_end:g}, not well past {hi}")
+    lo, hi = i - WAVE_HALF_WINDOW, i + WAVE_HALF_WINDOW  # the particles lo..hi, the contacts between them
+    r = np.clip(u_end[lo:hi] - u_end[lo + 1 : hi + 1], 0.0, None)
+    energy = 0.5 * np.sum(v_end[lo : hi + 1] ** 2) + np.sum(r ** (alpha + 1)) / (alpha + 1)
+    return Impact(np.array(crests), float(energy / 0.5), v_end[:IMPACT_BEHIND].copy())

@@ -1,6 +1,6 @@
 """The registries of the project's functions by name, and the decorators that fill them where each
 function is defined: THEORY (every claim's theory function, theory.registry and theory.statements),
-and the registrar that analysis.measured's observables and analysis.plot's figures use too."""
+and the registrar that analysis.observables.measured's observables and analysis.figures.plot's figures use too."""
 
 from __future__ import annotations
 

@@ -51,6 +51,25 @@ def eigenvalues(n: int) -> list[float]:
     return eigenfrequencies(n)[1:].tolist()
 
 
+def system_matrix(n: int) -> np.ndarray:
+    """H of Eq. 3 for the n-chain with every contact closed, omega = 1: d/dt [u, v] = H [u, v],
+    the upper right block the identity, the lower left minus the chain's Laplacian (free ends)."""
+    lap = np.diag(np.r_[1.0, np.full(n - 2, 2.0), 1.0]) - np.eye(n, k=1) - np.eye(n, k=-1)
+    return np.block([[np.zeros((n, n)), np.eye(n)], [-lap, np.zeros((n, n))]])
+
+
+@exact_solution
+def jacobian_roots(n: int) -> list[float]:
+    """Eqs. 6-7: [the zero roots of H, the pairs of conjugate pure imaginary roots], from H's
+    eigenvalues by numpy (not from theory.modes): a root is zero below 1e-6 (a double zero with one
+    eigenvector, a 2x2 Jordan block, splits to about 1e-8 in float64), pure imaginary where its real
+    part is below 1e-9 of omega."""
+    roots = np.linalg.eigvals(system_matrix(n))
+    zero = np.abs(roots) < 1e-6
+    imaginary = ~zero & (np.abs(roots.real) < 1e-9)
+    return [float(zero.sum()), float(np.sum(imaginary & (roots.imag > 0)))]
+
+
 @exact_solution
 def b_coefficients(n: int) -> list[float]:
     """b_ij of Eq. 11 (Table III), row by row."""
@@ -215,7 +234,14 @@ def flyoff_eq41_deviation(ns: list[int], exact: dict | None = None) -> float:
 
 def judged_by_theory_alone(entry: dict) -> bool:
     """Whether no scene measures the claim: neither an observable nor a pair of measured laws."""
-    return "observable" not in entry and "derived" not in entry
+    return not {"observable", "derived", "across"} & set(entry)
+
+
+def law_claims(kinds) -> list[str]:
+    """The law claims (entries with ``limit``) measured by scenes of the given kinds, in registry
+    order: each has a compensated figure (analysis.paths.limit_figure)."""
+    kinds = set(kinds)
+    return [c["id"] for c in claims() if "limit" in c and c.get("scene") in kinds and "observable" in c]
 
 
 @model
@@ -245,6 +271,39 @@ def compacton_speed_coefficient(alpha: float) -> float:
     """C of Nesterenko's long-wave compacton (theory.hertz.compacton_speed_coefficient), the continuum
     value set beside the discrete wave's."""
     return hertz.compacton_speed_coefficient(alpha)
+
+
+@model
+def solitary_widths(alpha: float, fractions: list[float]) -> list[float]:
+    """The discrete solitary wave's width in particles at each of ``fractions`` of its crest
+    (theory.hertz.width): its profile, one shape per alpha."""
+    return [hertz.width(alpha, f) for f in fractions]
+
+
+@model
+def compacton_widths(alpha: float, fractions: list[float]) -> list[float]:
+    """The same widths of Nesterenko's compacton (theory.hertz.compacton_width), set beside them."""
+    return [hertz.compacton_width(alpha, f) for f in fractions]
+
+
+@model
+def impact_crest(alpha: float) -> float:
+    """The crest velocity in v0 of the wave a striker of the chain's mass launches, the mean over the
+    particles theory.hertz.IMPACT_READ (the chain integrated by DOP853: theory.hertz.impact)."""
+    return float(np.mean(hertz.impact(alpha).crests))
+
+
+@model
+def impact_energy_share(alpha: float) -> float:
+    """The share of the impact energy m v0^2/2 the formed wave carries (theory.hertz.impact)."""
+    return hertz.impact(alpha).wave_energy
+
+
+@model
+def impact_left_behind(alpha: float) -> list[float]:
+    """The final velocities in v0 of the striker and the next particles (theory.hertz.IMPACT_BEHIND)
+    that the wave leaves behind (theory.hertz.impact)."""
+    return hertz.impact(alpha).behind.tolist()
 
 
 def is_exact_solution(entry: dict) -> bool:
@@ -293,8 +352,9 @@ def compute(entry: dict, **scene_args):
 
 #: The relations a claim can state about its one number x against the printed p (``relation.kind``):
 #: "within" |x - p| <= bound (the bound the words are read as, in place of the printed rounding),
-#: "less" x < p, "greater" x > p; a list of kinds, one per element of a list-valued claim.
-RELATIONS = ("within", "less", "greater")
+#: "less" x < p, "greater" x > p, "outside" |x - p| > bound (a change the words say there is); a list
+#: of kinds, one per element of a list-valued claim.
+RELATIONS = ("within", "less", "greater", "outside")
 
 
 def difference(entry: dict, value):
@@ -324,7 +384,7 @@ def opposite(entry: dict) -> dict:
     """The claim that its relation fails: an inequality flipped, a bound |x - p| <= b turned into
     |x - p| > b (holds with a margin when the value lies beyond the bound by more than it)."""
     r = entry["relation"]
-    flip = {"less": "greater", "greater": "less", "within": "outside"}
+    flip = {"less": "greater", "greater": "less", "within": "outside", "outside": "within"}
     kinds = [flip[k] for k in r["kind"]] if isinstance(r["kind"], list) else flip[r["kind"]]
     return {**entry, "relation": {**r, "kind": kinds}}
 
@@ -335,8 +395,15 @@ def relation_words(entry: dict) -> str:
     if isinstance(r["kind"], list):  # one relation per element: x_1, x_2, ...
         sign = {"less": "<", "greater": ">"}
         return ", ".join(f"x_{i + 1} {sign[k]} {q:.4g}" for i, (k, q) in enumerate(zip(r["kind"], p)))
-    within = f"|x| <= {r.get('bound', 0.0):g}" if p == 0 else f"|x - {p:g}| <= {r.get('bound', 0.0):g}"
-    return {"less": f"x < {p:g}", "greater": f"x > {p:g}", "within": within}[r["kind"]]
+    size = "|x|" if p == 0 else f"|x - {p:g}|"
+    bound = f"{r.get('bound', 0.0):g}"
+    words = {
+        "less": f"x < {p:g}",
+        "greater": f"x > {p:g}",
+        "within": f"{size} <= {bound}",
+        "outside": f"{size} > {bound}",
+    }
+    return words[r["kind"]]
 
 
 def agrees(entry: dict, value) -> bool:

@@ -16,7 +16,7 @@ m = k = v0 = 1 (omega = 1), positions in particle numbers.  The steps:
 4. The amplitude comes from the pulse's energy eps (in units m v0^2; Fig. 7's quantity):
    A^2 int_{a_1}^inf Ai^4 dz / 2^(1/3) = eps.
 5. Every law of Secs. VI-VII follows as a function of eps, by the definitions the
-   observables use (analysis.pulse_reading): LAWS below.
+   observables use (analysis.observables.pulse_reading): LAWS below.
 6. eps from theory alone: the exact solver's rebound velocities v_n of the particles left
    behind, eps = (1 - sum v_n^2)/2, with the tail c_inf^2 sum n^(-5/3) beyond the last
    computed n and c_inf = -K_f/6 of step 5 taken at the same eps (a self-consistent pair).

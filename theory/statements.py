@@ -8,6 +8,8 @@ Units: omega = v0 = 1, positions in particle indices.
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 
 from . import flyoff, pulse, wave
@@ -150,7 +152,7 @@ def kinetic_share_of_five(velocities) -> float:
 
 
 def exact_velocities_at_t_star(n: int) -> np.ndarray:
-    """Every particle's velocity at t* in the exact n-chain (analysis.short_chain reads a run's)."""
+    """Every particle's velocity at t* in the exact n-chain (analysis.observables.short_chain reads a run's)."""
     return solve_chain(n, times=[exact_chain(n).t_star]).velocities[0]
 
 
@@ -158,6 +160,59 @@ def exact_velocities_at_t_star(n: int) -> np.ndarray:
 def five_particle_kinetic_share(n: int) -> float:
     """kinetic_share_of_five at t* in the exact n-chain."""
     return kinetic_share_of_five(exact_velocities_at_t_star(n))
+
+
+def largest_speed_ahead(velocities, front: float) -> float:
+    """Sec. IV, Fig. 3: "The particles are at rest ahead of the wave": the largest speed, units v0,
+    of the particles n > front (the front x_f of g, Sec. V, where the pulse reaches at t*)."""
+    v = np.asarray(velocities, float)
+    ahead = v[np.arange(1, v.size + 1) > front]
+    if ahead.size == 0:
+        raise ValueError(f"no particle of the {v.size}-chain lies ahead of the front {front:.4g}")
+    return float(np.max(np.abs(ahead)))
+
+
+@exact_solution
+def rest_ahead_of_the_wave(n: int, profile: int = 7) -> float:
+    """largest_speed_ahead at t* in the exact n-chain, ahead of the front of the profile g built
+    from the ``profile``-chain (Sec. V)."""
+    return largest_speed_ahead(exact_velocities_at_t_star(n), initial_pulse(profile).front)
+
+
+#: Instants per 1/omega at which the last particle's speed is read up to t* (its precursor grows
+#: monotonically there, so the largest is the last; the grid only has to reach t*).
+BEFORE_T_STAR_SAMPLES = 64
+
+
+@exact_solution
+def last_particle_before_t_star(n: int) -> float:
+    """Sec. IV: "the initial impulse wave has no influence upon the last particle before the first
+    particle loses contact": the largest speed of particle n for t <= t* in the exact n-chain, v0."""
+    t_star = exact_chain(n).t_star
+    times = np.linspace(0.0, t_star, int(np.ceil(t_star * BEFORE_T_STAR_SAMPLES)) + 1)
+    return float(np.max(np.abs(solve_chain(n, times=times).velocities[:, -1])))
+
+
+def eq8_displacements(n: int, times) -> np.ndarray:
+    """Eq. 8a: zeta_i(t) = t/n + sum_j b_ij sin(lambda_j t) (units v0/omega, t in 1/omega), the
+    chain's motion while every contact holds: (times, particles)."""
+    t = np.asarray(times, float)[:, None, None]
+    b, lam = impact_coefficients(n), eigenfrequencies(n)[1:]
+    return t[..., 0] / n + np.sum(b[None] * np.sin(lam[None, None, :] * t), axis=-1)
+
+
+def eq8_deviation(displacements, times, n: int) -> float:
+    """The largest |zeta_i(t) - Eq. 8a| over the particles and the given instants, units v0/omega:
+    whether the motion up to t* has Eq. 8a's form (a drift v0/n of the centre of mass and sines)."""
+    return float(np.max(np.abs(np.asarray(displacements, float) - eq8_displacements(n, times))))
+
+
+@exact_solution
+def eq8_form(n: int) -> float:
+    """eq8_deviation of the exact n-chain on a grid up to t*."""
+    t_star = exact_chain(n).t_star
+    times = np.linspace(0.0, t_star, int(np.ceil(t_star * BEFORE_T_STAR_SAMPLES)) + 1)
+    return eq8_deviation(solve_chain(n, times=times).displacements, times, n)
 
 
 def shape_change(reference, others) -> float:
@@ -215,6 +270,24 @@ def fig6_deviation(n: int, times: list[float]) -> float:
     exact = solve_chain(n, times=ts).velocities
     x = np.arange(1, n + 1)
     return float(max(np.max(np.abs(p.u_dot(x, t) - exact[k])) for k, t in enumerate(ts)) / p.crest[1])
+
+
+@model
+def eq16_residual(n: int) -> float:
+    """Sec. V: Eq. 16 "can be taken as the wave-type solution": the largest residual of Eq. 19,
+    u_tt - u_xx - u_xxxx/12, on Eq. 16's u(x, t) over the chain 1 <= x <= n and 0 <= t <= t*, in
+    units of the largest of the terms u_xx and u_xxxx/12.  Each mode j of Eq. 16 leaves
+    (k_j^2 - k_j^4/12 - lambda_j^2) f_j(x) sin(lambda_j t), k_j = j pi/n: zero only where Eq. 19's
+    dispersion is the lattice's (theory.modes, lambda_j = 2 sin(k_j/2))."""
+    p = initial_pulse(n)
+    j = np.arange(1, n)
+    k = j * np.pi / n
+    x = np.linspace(1.0, n, 60 * n + 1)[:, None, None]
+    t = np.linspace(0.0, p.t_star, 401)[None, :, None]
+    f = p.amplitudes * np.sin(phase(n, j, x)) * np.sin(p.frequencies * t)
+    u_xx, u_xxxx = (-(k**2) * f).sum(axis=-1), (k**4 * f).sum(axis=-1)
+    u_tt = (-(p.frequencies**2) * f).sum(axis=-1)
+    return _relative(u_tt - u_xx - u_xxxx / 12, u_xx, u_xxxx / 12)
 
 
 def landmarks(n: int) -> np.ndarray:
@@ -281,6 +354,19 @@ def profile_derivative(p, y, order: int):
     return d + (1.0 / p.n if order == 0 else 0.0)
 
 
+@model
+def eq32_compatibility(n: int, fraction: float) -> float:
+    """Sec. VI after Eq. 32: -72 g a' = a^7 g^(4) is "compatible", a' a function of t alone, only where
+    g^(4)/g is one constant over the pulse: the spread max - min of g^(4)/g over the core, where g
+    exceeds ``fraction`` of its crest, in units of its largest |g^(4)/g| there (0 for a constant)."""
+    p = initial_pulse(n)
+    y = np.linspace(p.rear, p.front, 4001)
+    g = profile_derivative(p, y, 0)
+    core = g > fraction * p.crest[1]
+    ratio = profile_derivative(p, y[core], 4) / g[core]
+    return float((ratio.max() - ratio.min()) / np.max(np.abs(ratio)))
+
+
 def moving_frame_residual(derivative, amplitude: float, t: float, s: float, y) -> float:
     """The residual of Eq. 19 in the frame moving at omega, V_tt - 2 V_tv - V_vvvv/12, for the
     self-similar pulse V = a g(a^2 v + s) with a = amplitude t^(-1/6) (Eq. 33), at its largest over
@@ -321,6 +407,24 @@ def first_particle_margin(errors) -> float:
     the largest at n > 1 (positive when the first particle's is the largest)."""
     e = np.asarray(errors, float)
     return float(e[0] - np.max(e[1:]))
+
+
+def largest_rise(errors) -> float:
+    """Fig. 11: "the ratio eta(n)/v(n) ... approaches 1 with the increasing of n": the largest change
+    of the error |1 - eta/v| (``errors`` at n = 1, 2, ...) from each doubling of n to the next, at
+    n = 1, 2, 4, ... (negative when it falls all along).  Doublings, not neighbours: the trend the
+    sentence states, above the lattice's ripple from one particle to the next."""
+    e = np.asarray(errors, float)
+    at = 2 ** np.arange(int(np.log2(e.size)) + 1) - 1
+    return float(np.max(np.diff(e[at])))
+
+
+@model
+def rebound_ratio_trend(n: int, valid: int) -> float:
+    """largest_rise of |1 - eta(i)/v(i)| over the first ``valid`` particles of the exact n-chain
+    against Eq. 40 (the limit the ratio tends to is rebound.coefficient's)."""
+    eta = exact_chain(n).final_velocities[:valid]
+    return largest_rise(np.abs(1.0 - eta / pulse.rebound_velocity(np.arange(1, valid + 1))))
 
 
 @model
@@ -497,3 +601,236 @@ def pulse_speed(times: list[float], n: int = 7) -> float:
     p = initial_pulse(n)
     t = np.asarray(times, float)
     return crest_speed_fit(t, p.crest[0] + t - p.t_star * pulse.width(t, n))[0]
+
+
+# ---------------------------------------------- Sec. VI-VII: the algebra of Eqs. 28-30 and of dg_n/dt
+
+#: Central-difference stencils of fourth-order accuracy: derivative order -> (offsets, weights, divisor
+#: power of h).  The algebra checks below differentiate closed forms numerically, independently of the
+#: paper's algebra; their own error, h^4 times a sixth or eighth derivative, sits below 1e-8 of the
+#: terms at the steps they use (tests/test_statements.py halves the steps).
+STENCILS = {
+    1: ((-2, -1, 1, 2), np.array([1.0, -8.0, 8.0, -1.0]) / 12.0),
+    2: ((-2, -1, 0, 1, 2), np.array([-1.0, 16.0, -30.0, 16.0, -1.0]) / 12.0),
+    4: ((-3, -2, -1, 0, 1, 2, 3), np.array([-1.0, 12.0, -39.0, 56.0, -39.0, 12.0, -1.0]) / 6.0),
+}
+#: The steps, in 1/omega and in particle spacings, of the differences at omega t ~ 100.
+TIME_STEP, SPACE_STEP = 0.05, 0.05
+
+
+def central_difference(f, x, order: int, h: float):
+    """d^order f/dx^order at x by the stencil of STENCILS (f takes an array of x)."""
+    offsets, weights = STENCILS[order]
+    return sum(w * f(x + o * h) for o, w in zip(offsets, weights)) / h**order
+
+
+def _relative(residual, *terms) -> float:
+    """The largest |residual| in units of the largest of the terms, over the points given."""
+    return float(np.max(np.abs(residual)) / max(np.max(np.abs(t)) for t in terms))
+
+
+def _moving_pulse(n: int):
+    """(w, v) of Eq. 27 in the frame of Eq. 28: w(v, t) = a(t) g(a^2(t) v + x_max + t*), with a(t) of
+    Eq. 33, and the points v of the pulse's support at time t (x_b <= a^2 v + shift <= x_f)."""
+    p = initial_pulse(n)
+    s = pulse.shift(n)
+
+    def w(v, t):
+        a = pulse.amplitude(t, n)
+        return a * p.g(a * a * v + s)
+
+    def support(t, points: int = 401):
+        a2 = float(pulse.amplitude(t, n)) ** 2
+        return np.linspace((p.rear - s) / a2, (p.front - s) / a2, points)
+
+    return w, support
+
+
+@model
+def eq28_frame_change(n: int, t: float, frame_speed: float = 1.0) -> float:
+    """Eq. 28: with v = x - x_max - omega t, "the equation (19) becomes" u_tt - 2 u_tv = u_vvvv/12.
+    One field, Eq. 27's pulse, is differentiated both ways: u(x, t) = w(x - x_max - t, t) in Eq. 19's
+    variables (u_tt - u_xx - u_xxxx/12 at fixed x) and w(v, t) in Eq. 28's (w_tt - 2 w_tv - w_vvvv/12
+    at fixed v).  Returns their largest difference over the pulse at omega t, in units of the largest
+    term: zero, to the differences' error, when Eq. 28 is Eq. 19 in the moving frame.  ``frame_speed``
+    (omega = 1) moves v = x - x_max - frame_speed t: Eq. 28 holds only at 1."""
+    w, support = _moving_pulse(n)
+    v = support(t)
+    x_max = initial_pulse(n).crest[0]
+    x = v + x_max + frame_speed * t
+
+    def u(x_, t_):
+        return w(x_ - x_max - frame_speed * t_, t_)
+
+    u_tt = central_difference(lambda s: u(x, s), t, 2, TIME_STEP)
+    u_xx = central_difference(lambda s: u(s, t), x, 2, SPACE_STEP)
+    u_xxxx = central_difference(lambda s: u(s, t), x, 4, SPACE_STEP)
+    w_tt = central_difference(lambda s: w(v, s), t, 2, TIME_STEP)
+    w_tv = central_difference(lambda s: central_difference(lambda r: w(r, s), v, 1, SPACE_STEP), t, 1, TIME_STEP)
+    w_vvvv = central_difference(lambda s: w(s, t), v, 4, SPACE_STEP)
+    eq19 = u_tt - u_xx - u_xxxx / 12
+    eq28 = w_tt - 2 * w_tv - w_vvvv / 12
+    return _relative(eq19 - eq28, u_tt, u_xx, 2 * w_tv, w_vvvv / 12)
+
+
+def eq30_left_side(n: int, t: float, printed: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """Eq. 30's left-hand side over the pulse at omega t, a'g + 2a^2 v g' a' - 2a^3 g as printed
+    (``printed``) or with the last term's g' that the substitution gives (-2a^3 g'), beside the left
+    side of Eq. 28, u_tt - 2 u_tv, of Eq. 29's u (whose u_t at fixed v is w = a g(a^2 v + shift)),
+    differentiated numerically."""
+    w, support = _moving_pulse(n)
+    p = initial_pulse(n)
+    v = support(t)
+    a = float(pulse.amplitude(t, n))
+    da = float(central_difference(lambda s: pulse.amplitude(s, n), t, 1, TIME_STEP))
+    y = a * a * v + pulse.shift(n)
+    g, g1 = profile_derivative(p, y, 0), profile_derivative(p, y, 1)
+    last = g if printed else g1
+    side = da * g + 2 * a * a * v * g1 * da - 2 * a**3 * last
+    u_tt = central_difference(lambda s: w(v, s), t, 1, TIME_STEP)
+    u_tv = central_difference(lambda s: w(s, t), v, 1, SPACE_STEP)
+    return side, u_tt - 2 * u_tv
+
+
+@model
+def eq30_from_eq29(n: int, t: float) -> float:
+    """Eq. 30: "Taking (29) into (28) leads to" a'g + 2a^2 v g' a' - 2a^3 g = (1/12) int a^9 g'''' dt.
+    The printed left side against u_tt - 2 u_tv of Eq. 29's u (eq30_left_side), their largest
+    difference over the pulse at omega t in units of the largest: zero if the substitution gives it.
+    (The right side, u_vvvv/12 = int a^9 g'''' dt / 12, follows by differentiating under the integral.)"""
+    side, computed = eq30_left_side(n, t, printed=True)
+    return _relative(side - computed, computed)
+
+
+def particle_profile_rate(n: int, t: float, printed: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """dg_n/dt of Sec. VII at the particles x inside the pulse at omega t, where
+    g_n = g(a^2 (x - x_max - t) + shift): as printed, g'[-a^2 + 2 a a' (x - x_max)], or with the chain
+    rule's bracket -a^2 + 2 a a' (x - x_max - t) (``printed`` False), beside the time derivative of
+    g_n at fixed x, differentiated numerically."""
+    p = initial_pulse(n)
+    w, support = _moving_pulse(n)
+    x_max = p.crest[0]
+    x = support(t) + x_max + t
+    s = pulse.shift(n)
+
+    def g_n(t_):
+        return p.g(pulse.amplitude(t_, n) ** 2 * (x - x_max - t_) + s)
+
+    a = float(pulse.amplitude(t, n))
+    da = float(central_difference(lambda r: pulse.amplitude(r, n), t, 1, TIME_STEP))
+    g1 = profile_derivative(p, a * a * (x - x_max - t) + s, 1)
+    lever = x - x_max if printed else x - x_max - t
+    return g1 * (-a * a + 2 * a * da * lever), central_difference(g_n, t, 1, TIME_STEP)
+
+
+@model
+def dg_dt_chain_rule(n: int, t: float) -> float:
+    """Sec. VII, before Eq. 39: dg_n/dt = g_n' d[a^2 (x - x_max - omega t)]/dt = g_n'[-omega a^2 +
+    2 a a' (x - x_max)]: the printed bracket against the numerical derivative of g_n over the pulse's
+    particles at omega t, the largest difference in units of the largest rate (zero if it holds)."""
+    side, computed = particle_profile_rate(n, t, printed=True)
+    return _relative(side - computed, computed)
+
+
+# ------------------------------------------------------------ Sec. VII: when particle n is ejected
+
+
+@exact_solution
+def ejection_lag(particle: int, chain: int) -> float:
+    """Sec. VII: "the time of the particle n is ejected from the chain at t = n/omega": particle
+    ``particle``'s detachment time in the exact ``chain``-chain less n/omega, units 1/omega (the chain
+    long enough that its far end has not yet moved when the particle leaves)."""
+    return float(exact_chain(chain).detach_times[particle - 1] - particle)
+
+
+# ----------------------------------------------------- Fig. 7: the forward energy's transient
+
+
+def forward_kinetic_energy(velocities) -> np.ndarray:
+    """The kinetic energy of the particles moving forward (v > 0), units E0 = m v0^2/2, of each row
+    of velocities (Fig. 7's quantity; LAMMPS reduces the same, lammps_inputs.chain)."""
+    v = np.asarray(velocities, float)
+    return np.sum(np.where(v > 0, v * v, 0.0), axis=-1)
+
+
+def settling_time(times, energy, window: float, swing: float) -> float:
+    """Fig. 7: "initially ... shakable ... rapidly stable": the last start time of a window of
+    ``window`` (1/omega) whose swing (largest less smallest) reaches ``swing``; every later window
+    stays below it.  ``times`` evenly spaced; 0 when no window swings that much."""
+    t, e = np.asarray(times, float), np.asarray(energy, float)
+    unsettled = [a for a in t if a + window <= t[-1] and np.ptp(e[(t >= a) & (t <= a + window)]) >= swing]
+    return float(max(unsettled, default=0.0))
+
+
+def energy_shed(times, energy, early: list[float], late: list[float]) -> float:
+    """Sec. VI: "the initial impulse wave will ... shed some energy": the mean forward energy over the
+    ``late`` window less that over the ``early`` one, units E0 (negative when it sheds)."""
+    t, e = np.asarray(times, float), np.asarray(energy, float)
+
+    def mean(w):
+        return float(np.mean(e[(t >= w[0]) & (t <= w[1])]))
+
+    return mean(late) - mean(early)
+
+
+@cache
+def exact_forward_energy(chain: int, t_end: float) -> tuple[np.ndarray, np.ndarray]:
+    """(times, forward kinetic energy) of the exact ``chain``-chain every 1/omega up to t_end (as
+    often as the pulse scene's thermo rows); the chain is long enough that its far end stays at rest."""
+    times = np.arange(0.0, t_end + 0.5)
+    return times, forward_kinetic_energy(solve_chain(chain, times=times).velocities)
+
+
+@exact_solution
+def fig7_settling_time(chain: int, t_end: float, window: float, swing: float) -> float:
+    """settling_time of the exact chain's forward energy (Fig. 7)."""
+    return settling_time(*exact_forward_energy(chain, t_end), window, swing)
+
+
+@exact_solution
+def forward_energy_shed(chain: int, t_end: float, early: list[float], late: list[float]) -> float:
+    """energy_shed of the exact chain's forward energy (Sec. VI)."""
+    return energy_shed(*exact_forward_energy(chain, t_end), early, late)
+
+
+# ----------------------------------------------- Sec. III: omega scales out of speeds and times
+
+
+def chain_in_physical_units(n: int, k: float, m: float = 1.0, v0: float = 1.0) -> tuple[np.ndarray, float]:
+    """(final velocities in v0, omega t*) of Eqs. 1-2 integrated as printed, in physical units (the
+    contact k delta, masses m, the striker at v0; scipy's DOP853 with an event at the first opening),
+    independently of theory.exact's scaled solver.  Run until omega t = 1.5 n, past the last opening
+    of a chain of n <= 20 (theory.exact: 21.5 for 20)."""
+    from scipy.integrate import solve_ivp  # lazy: only the stiffness claims integrate this way
+
+    from .hertz import power_chain_rhs
+
+    omega = np.sqrt(k / m)
+
+    def opening(t, y):
+        return y[0] - y[1]
+
+    opening.direction = -1
+    y0 = np.zeros(2 * n)
+    y0[n] = v0
+    r = solve_ivp(
+        power_chain_rhs(1.0, n, k, m),
+        (0, 1.5 * n / omega),
+        y0,
+        method="DOP853",
+        rtol=1e-12,
+        atol=1e-14 * v0 / omega,
+        events=[opening],
+    )
+    return r.y[n:, -1] / v0, float(r.t_events[0][0] * omega)
+
+
+@exact_solution
+def stiffness_change(n: int, stiffness: float, quantity: str) -> float:
+    """Sec. III: "the parameter omega cannot influence the final speed of all the particles" and
+    "the material properties will influence the transferring time with proportion to inversion with
+    omega": the largest change, between k = 1 and k = ``stiffness`` (m = 1), of the final velocities
+    in v0 (``quantity`` "final_velocities") or of omega t* ("t_star"), from chain_in_physical_units."""
+    index = {"final_velocities": 0, "t_star": 1}[quantity]
+    soft, stiff = (np.atleast_1d(chain_in_physical_units(n, k)[index]) for k in (1.0, stiffness))
+    return float(np.max(np.abs(stiff - soft)))

@@ -150,7 +150,7 @@ def test_every_figure_on_the_page_loads(rendered):
 def test_the_report_opens_at_its_title_and_the_verdict_table_follows(rendered):
     """The reader lands on the first page's top left corner: nothing of it lies above or left of
     the scroll origin (Snakemake centres its panel, which hid the top of a tall page and the left
-    edge of a wide one; analysis.report.FRONT_PAGE_STYLE)."""
+    edge of a wide one; analysis.reporting.report.FRONT_PAGE_STYLE)."""
     _, dom = rendered
     check = dom.split('id="page-check">')[1].split("<")[0].split()
     title, table, left = float(check[1]), float(check[3]), float(check[5])

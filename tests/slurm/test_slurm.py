@@ -149,7 +149,7 @@ def test_cancelled_job_fails_and_rerun_completes_only_what_is_missing(cluster, t
     assert proc.returncode != 0
     assert "error" in out.lower()
     # No records file of a cancelled job survives: every one left reads back whole and verified.
-    from analysis.store import read_runs
+    from analysis.records.store import read_runs
 
     for records in work.glob("results/*/records_*.h5"):
         assert read_runs(records), records

@@ -2,12 +2,12 @@
 
 A law's claim (Eqs. 33, 34, 38-41, Fig. 7's share: registry entries with ``limit``) is a
 claim about x -> infinity.  Its record keeps the scene's fit over the paper's own range
-as ``at_paper_range`` and takes its verdict from the limit (analysis.limits), measured
+as ``at_paper_range`` and takes its verdict from the limit (analysis.fitting.limits), measured
 along the longest series the workflow has: the moving window when the config runs it,
 the scene's full chains otherwise.  The tolerance is the printed rounding plus 3 sigma
 of the limit; a coefficient whose limit cannot be estimated is not supported (fail).
 
-Every record's ``note`` is one sentence of one decision table (analysis.decisions.note); what
+Every record's ``note`` is one sentence of one decision table (analysis.judging.decisions.note); what
 follows it is the record's ``detail``.
 
 A law's record also carries ``similarity``: the limit the similarity pulse predicts
@@ -22,13 +22,21 @@ from typing import Any, TypedDict
 
 import numpy as np
 
+from analysis.fitting import limits
+from analysis.judging import chord
+from analysis.judging.decisions import (
+    beside_sentence,
+    classify,
+    detail,
+    law_variable,
+    note,
+    similarity_sentence,
+    threshold_sentence,
+)
+from analysis.observables.pulse_reading import FRONT_FRACTION
+from analysis.records.identity import KEY
+from analysis.records.steps import COARSE, FINE, richardson_error
 from theory import registry, similarity, statements
-
-from . import chord, limits
-from .decisions import beside_sentence, classify, detail, law_variable, note, similarity_sentence, threshold_sentence
-from .identity import KEY
-from .pulse_reading import FRONT_FRACTION
-from .steps import COARSE, FINE, richardson_error
 
 
 class VerdictRecord(TypedDict, total=False):
@@ -53,6 +61,7 @@ class VerdictRecord(TypedDict, total=False):
     #: null, and the verdict is theory's value against the printed one)
     judged_by: str
     derived_from: list  #: a claim about two laws: the claims whose limits it combines
+    across: dict  #: a claim that a key changes nothing: the claim it compares, the key and the variant scene
     relation: dict  #: a qualitative statement's relation: kind, bound, reading (theory/claims.toml)
     remark: str  #: what the claim's entry says beside the verdict (a slip of the paper's text, a scene's choice)
     units: str  #: the claim's units
@@ -61,29 +70,30 @@ class VerdictRecord(TypedDict, total=False):
     fit_range: str  #: the range of a fitted value (not a law's: see at_paper_range)
     hsj: float  #: Hinch and Saint-Jean's (1999) value, where they give one
     hsj_inside: bool  #: whether it lies within the tolerance of the simulation
-    #: a second measured quantity of the claim (the solitary wave's speed coefficient): simulation,
-    #: simulation_2dt, uncertainty (one sigma), range, theory, continuum, theory_inside, continuum_inside
-    beside: dict
+    #: further measured quantities of the claim (the solitary wave's speed coefficient and profile,
+    #: the striker's impact), each: quantity, simulation, simulation_2dt, uncertainty (one sigma),
+    #: range, theory, theory_inside, and where there is one continuum, continuum_inside
+    beside: list
     continuum: (
-        float  #: the continuum's value of it (Nesterenko's long-wave wave), where hsj stands for the linear chain
+        float  #: the continuum's value of the first of them (Nesterenko's wave), where hsj stands for the linear chain
     )
     thresholds: list  #: a pulse edge read at each crest fraction: simulation, theory, differs
-    #: a law over the paper's range: value, value_2dt, uncertainty (3 sigma), range, verdict, tolerance
+    #: a law over the paper's range: value, value_2dt, three_sigma, range, verdict, tolerance
     at_paper_range: dict
-    #: a law's limit: value, uncertainty (3 sigma), sigma, method, range, source; or, when the data
+    #: a law's limit: value, three_sigma, sigma (one sigma), method, range, source; or, when the data
     #: determine none, not_extrapolable (why), last, trend_per_decade
     asymptotic: dict
     printed_value_matches_at: Any  #: where the local coefficient equals the printed one (x), or None
     hsj_matches_at: Any  #: the same for Hinch and Saint-Jean's value
-    #: a law's similarity-pulse prediction (theory.similarity): value, uncertainty (3 sigma), sigma,
-    #: energy, energy_uncertainty, energy_source, law, agrees, combined_uncertainty, note
+    #: a law's similarity-pulse prediction (theory.similarity): value, three_sigma, sigma (one sigma),
+    #: energy, energy_three_sigma, energy_source, law, agrees, combined_three_sigma, note
     similarity: dict
-    classes: dict  #: the decision table's classes of the record (analysis.decisions.classify)
-    #: the identity of the scene's runs it was measured on (analysis.identity; pipeline.verify checks it)
+    classes: dict  #: the decision table's classes of the record (analysis.judging.decisions.classify)
+    #: the identity of the scene's runs it was measured on (analysis.records.identity; pipeline.verify checks it)
     inputs_sha256: str
-    note: str  #: one sentence of the decision table (analysis.decisions.note)
+    note: str  #: one sentence of the decision table (analysis.judging.decisions.note)
     #: what follows it: where a law's numbers stand, the edge's thresholds, the similarity pulse
-    #: (analysis.decisions.detail and the sentences after it); empty when there is nothing more
+    #: (analysis.judging.decisions.detail and the sentences after it); empty when there is nothing more
     detail: str
 
 
@@ -104,6 +114,74 @@ def paper_range_judgement(scene_record: dict) -> dict:
     return {**out, "judges": PAPER_RANGE_JUDGES}
 
 
+def _out(x):
+    """A number or a list of numbers as JSON holds it (floats)."""
+    a = np.asarray(x, dtype=float)
+    return a.tolist() if a.ndim else float(a)
+
+
+def verdict_record(
+    entry: dict,
+    simulation,
+    uncertainty,
+    *,
+    theory,
+    scene: str | None,
+    judged_by: str,
+    reason: str,
+    supported: bool = True,
+    **fields,
+) -> dict:
+    """The one builder of a verdict record's judgement (VerdictRecord; README, "What a verdict means").
+
+    The claim's printed value against ``simulation`` (or, for a claim judged by theory alone,
+    ``simulation=None``, against ``theory``) with its one-sigma ``uncertainty``: the tolerance is the
+    printed rounding (or the bound a relation's words are read as) plus COVERAGE x the uncertainty,
+    and the verdict "pass" when the value supports the statement with that margin
+    (theory.registry.holds), never when ``supported`` is False (a law whose limit the data do not
+    determine).  Where the claim gives Hinch and Saint-Jean's value, ``hsj_inside`` says whether it
+    lies within the tolerance of the simulation.  ``reason`` says in words what the uncertainty is
+    made of (``tolerance_reason``); ``fields`` are the rest of the record (its cost, a fit's range, a
+    law's limit), set beside the judgement as they are.  The callers (analysis.judging.compare.scene_record,
+    law_record, theory_record, derived_record, across_record) compute the numbers; the classes and the note
+    follow from them (``worded``)."""
+    value = theory if simulation is None else simulation
+    # An inequality's tolerance is the 3 sigma its value must clear the threshold by; a "within"
+    # relation's bound stands in for the printed rounding (theory.registry.holds).
+    sigma = np.asarray(uncertainty, float)
+    margin = limits.COVERAGE * sigma
+    tolerance = np.asarray(registry.rounding(entry), float) + margin
+    record = {
+        "claim": entry["id"],
+        "scene": scene,
+        "judged_by": judged_by,
+        "paper": _out(entry["printed"]),
+        "theory": _out(theory),
+        "simulation": None if simulation is None else _out(simulation),
+        "uncertainty": _out(sigma),
+        "difference": _out(registry.difference(entry, value)),
+        "tolerance": _out(tolerance),
+        "tolerance_reason": reason,
+        "verdict": "pass" if supported and registry.holds(entry, value, margin) else "fail",
+        "units": entry.get("units", ""),
+        **fields,
+    }
+    if "hsj" in entry and simulation is not None:
+        record["hsj"] = entry["hsj"]
+        record["hsj_inside"] = bool(supported and abs(float(value) - entry["hsj"]) <= float(tolerance))
+    return record
+
+
+def worded(entry: dict, numbers: dict, more: tuple[str, ...] = ()) -> VerdictRecord:
+    """A record's numbers (verdict_record's) with the claim's relation and remark, the decision
+    table's classes, its note and its detail (the law's numbers, then the sentences ``more``)."""
+    numbers = {**numbers, **{k: entry[k] for k in ("relation", "remark") if k in entry}}
+    classes = classify(entry, numbers)
+    judged = {**numbers, "classes": classes}
+    detail_words = " ".join(m for m in (detail(entry, judged), *more) if m)
+    return VerdictRecord(**numbers, classes=classes, note=note(entry, judged), detail=detail_words)
+
+
 def _local(series, quantity: str, power: float):
     x, y, sy = (None if v is None else np.asarray(v, float) for v in series)
     if quantity == "exponent":
@@ -121,8 +199,9 @@ def raw_series(entry: dict, scene_record: dict, window: dict | None) -> dict:
     return {name: per_spacing for name, per_spacing in sources.items() if per_spacing}
 
 
-def law_series(entry: dict, scene_record: dict, window: dict | None) -> dict:
-    """The local series of one law at dt and 2 dt from each source: {"full": ..., "window": ...}."""
+def local_series(entry: dict, scene_record: dict, window: dict | None) -> dict:
+    """The local coefficients (or local exponents) of one law at dt and 2 dt from each source:
+    {"full": ..., "window": ...} (raw_series read by analysis.fitting.limits)."""
     lim = entry["limit"]
     power = registry.EXPONENTS[lim["power"]]
     return {
@@ -142,17 +221,17 @@ def similarity_record(entry: dict, asymptotic: dict, energy: dict, local: dict |
     value, sigma = similarity.law(entry["similarity"], energy["value"], energy["sigma"], FRONT_FRACTION)
     rec = {
         "value": value,
-        "uncertainty": limits.COVERAGE * sigma,
+        "three_sigma": limits.COVERAGE * sigma,
         "sigma": sigma,
         "energy": energy["value"],
-        "energy_uncertainty": limits.COVERAGE * energy["sigma"],
+        "energy_three_sigma": limits.COVERAGE * energy["sigma"],
         "energy_source": energy["source"],
         "law": entry["similarity"],
     }
     if "value" in asymptotic:
         combined = float(np.hypot(sigma, asymptotic["sigma"]))
         rec["agrees"] = bool(abs(asymptotic["value"] - value) <= limits.COVERAGE * combined)
-        rec["combined_uncertainty"] = limits.COVERAGE * combined
+        rec["combined_three_sigma"] = limits.COVERAGE * combined
     else:
         rec["agrees"] = False
     rec["note"] = similarity_sentence(rec, asymptotic)
@@ -164,6 +243,41 @@ def similarity_record(entry: dict, asymptotic: dict, energy: dict, local: dict |
     return rec
 
 
+def collapse_similarity(entry: dict, window: dict) -> dict:
+    """``profile_collapse`` (Fig. 8): how well the moving window's pulse profiles inside the claim's
+    window of omega t collapse onto the similarity pulse (analysis.fitting.asymptotics.profile_convergence:
+    each frame's offset fitted, the largest deviation over the pulse in units of the crest), set
+    beside the record's own number for Eq. 27's g; ``agrees`` when it meets the claim's relation
+    with 3 sigma (the Richardson error of dt against 2 dt)."""
+    lo, hi = entry["obs_args"]["window"]
+    conv = window["profile_convergence"]
+
+    def worst(spacing):
+        t, dev = (np.asarray(c, float) for c in conv[spacing][:2])
+        sel = (t >= lo) & (t <= hi)
+        if not sel.any():
+            raise ValueError(f"{entry['id']}: the window has no pulse profile at omega t = {lo:g}..{hi:g}")
+        return float(dev[sel].max()), int(sel.sum())
+
+    (value, frames), (coarse, _) = worst(FINE), worst(COARSE)
+    sigma = float(richardson_error(value, coarse))
+    agrees = bool(registry.holds(entry, value, limits.COVERAGE * sigma))
+    return {
+        "value": value,
+        "three_sigma": limits.COVERAGE * sigma,
+        "sigma": sigma,
+        "energy": conv["energy"],
+        "law": entry["similarity"],
+        "frames": frames,
+        "agrees": agrees,
+        "note": (
+            f"The similarity pulse (theory.similarity) deviates from the moving window's {frames} profiles at "
+            f"omega t = {lo:g}..{hi:g} by {value:.3g} of the crest at most, each offset fitted as for g, "
+            + ("within the bound the words are read as." if agrees else "beyond the bound the words are read as.")
+        ),
+    }
+
+
 def _largest_x(local: dict):
     """(x, c) at dt of the source of ``local`` that reaches farthest."""
     return max((src[FINE][:2] for src in local.values()), key=lambda xc: max(xc[0]))
@@ -171,7 +285,7 @@ def _largest_x(local: dict):
 
 def law_similarity(entry: dict, asymptotic: dict, energy: dict, scene_record: dict, raw: dict, local: dict) -> dict:
     """A law's ``similarity``: the similarity pulse's limit, or for the fly-off count and its exponent
-    the chord law at every N measured (analysis.chord)."""
+    the chord law at every N measured (analysis.judging.chord)."""
     kind = entry["similarity"]
     if kind == "chord_counts":
         measured = {name: per_spacing[FINE][:2] for name, per_spacing in raw.items()}
@@ -188,7 +302,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
     scene's record at the paper's range and the limit; nothing is copied and then changed."""
     entry = registry.claim(scene_record["claim"])
     raw = raw_series(entry, scene_record, window)
-    local = law_series(entry, scene_record, window)
+    local = local_series(entry, scene_record, window)
     source = "window" if "window" in local else "full"
     fine, coarse = (local[source][sp] for sp in (FINE, COARSE))
     approach = chord.approach(entry)
@@ -200,7 +314,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
         value, sigma = asym["value"], asym["sigma"]
         asymptotic = {
             "value": value,
-            "uncertainty": asym["uncertainty"],
+            "three_sigma": asym["three_sigma"],
             "sigma": sigma,
             "method": f"{asym['method']}, along {what}; one sigma of fit "
             f"{asym['sigma_fit']:.2g}, tail start {asym['sigma_range']:.2g}, tail model "
@@ -208,7 +322,6 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
             "range": asym["range"],
             "source": source,
         }
-        ok = abs(value - printed) <= rnd + limits.COVERAGE * sigma
         reason = f"printed rounding {rnd:g} plus 3 sigma of the limit (fit, tail start, tail model, dt)"
     else:
         x_last, value = asym["last"]
@@ -223,52 +336,38 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
             "source": source,
             **({"tail_mean": asym["tail_mean"]} if "tail_mean" in asym else {}),
         }
-        ok = False
         reason = (
             f"printed rounding {rnd:g} plus 3 sigma of the last local value (dt, and its "
             f"own error); no limit could be estimated, so the printed constant is not supported"
         )
-    tolerance = float(rnd + limits.COVERAGE * sigma)
     x, c = np.asarray(fine[0]), np.asarray(fine[1])
-    hsj = {}
-    if "hsj" in entry:
-        inside = bool(abs(value - entry["hsj"]) <= tolerance) if "value" in asym else False
-        hsj = {"hsj": entry["hsj"], "hsj_inside": inside}
-    r = {
-        "claim": scene_record["claim"],
-        "scene": scene_record["scene"],
-        "paper": scene_record["paper"],
-        "theory": scene_record["theory"],
-        "simulation": float(value),
+    r = verdict_record(
+        entry,
+        float(value),
+        float(sigma),
+        theory=scene_record["theory"],
+        scene=scene_record["scene"],
+        judged_by="lammps",
+        reason=reason,
+        supported="value" in asym,
         # The same quantity at 2 dt: the limit (or last local value) of the 2 dt series.
-        "simulation_2dt": float(coarse_limit["value"] if "value" in coarse_limit else coarse_limit["last"][1]),
-        "uncertainty": float(sigma),
-        "difference": float(value - printed),
-        "tolerance": tolerance,
-        "tolerance_reason": reason,
-        "verdict": "pass" if ok else "fail",
-        "units": scene_record["units"],
-        "cost": scene_record["cost"],
-        **({"inputs_sha256": scene_record["inputs_sha256"]} if "inputs_sha256" in scene_record else {}),
-        **hsj,
-        **({"thresholds": scene_record["thresholds"]} if "thresholds" in scene_record else {}),
-        "at_paper_range": {
+        simulation_2dt=float(coarse_limit["value"] if "value" in coarse_limit else coarse_limit["last"][1]),
+        cost=scene_record["cost"],
+        **{k: scene_record[k] for k in (KEY, "thresholds") if k in scene_record},
+        at_paper_range={
             "value": scene_record["simulation"],
             "value_2dt": scene_record.get("simulation_2dt"),
-            "uncertainty": limits.COVERAGE * scene_record["uncertainty"],
+            "three_sigma": limits.COVERAGE * scene_record["uncertainty"],
             "range": scene_record.get("fit_range", ""),
             "verdict": scene_record["paper_range_verdict"],
             "tolerance": scene_record["paper_range_tolerance"],
         },
-        "asymptotic": asymptotic,
-        "printed_value_matches_at": limits.crossing(x, c, printed),
+        asymptotic=asymptotic,
+        printed_value_matches_at=limits.crossing(x, c, printed),
         **({"hsj_matches_at": limits.crossing(x, c, entry["hsj"])} if "hsj" in entry else {}),
-        **(
-            {"similarity": law_similarity(entry, asymptotic, energy, scene_record, raw, local)}
-            if energy is not None
-            else {}
-        ),
-    }
+    )
+    if energy is not None:
+        r["similarity"] = law_similarity(entry, asymptotic, energy, scene_record, raw, local)
     figure = {
         "claim": entry["id"],
         "series": entry["limit"]["series"],
@@ -289,7 +388,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
 
 
 def finite_n_curve(entry: dict, local: dict, energy: dict | None) -> dict | None:
-    """The chord law's finite-N value over the measured range, for the law's figure (analysis.chord)."""
+    """The chord law's finite-N value over the measured range, for the law's figure (analysis.judging.chord)."""
     name = entry["finite_n"]
     if chord.needs_energy(name) and energy is None:
         return None
@@ -300,25 +399,17 @@ def finite_n_curve(entry: dict, local: dict, energy: dict | None) -> dict | None
 def theory_record(entry: dict) -> VerdictRecord:
     """The record of a claim that no scene measures: theory's value (theory.registry.compute, exact
     to round-off) against the printed one, within the printed rounding or the relation's bound."""
-    value = registry.compute(entry)
-    numbers = {
-        "claim": entry["id"],
-        "scene": None,
-        "judged_by": "theory",
-        "paper": entry["printed"],
-        "theory": np.asarray(value, float).tolist(),
-        "simulation": None,
-        "uncertainty": 0.0,
-        "difference": np.asarray(registry.difference(entry, value), float).tolist(),
-        "tolerance": np.asarray(registry.rounding(entry), float).tolist(),
-        "tolerance_reason": "theory alone (exact to round-off): "
+    numbers = verdict_record(
+        entry,
+        None,
+        0.0,
+        theory=registry.compute(entry),
+        scene=None,
+        judged_by="theory",
+        reason="theory alone (exact to round-off): "
         + ("the printed rounding" if "relation" not in entry else registry.relation_words(entry)),
-        "verdict": "pass" if registry.holds(entry, value) else "fail",
-        "units": entry.get("units", ""),
-    }
-    numbers.update({k: entry[k] for k in ("relation", "remark") if k in entry})
-    classes = classify(entry, numbers)
-    return VerdictRecord(**numbers, classes=classes, note=note(entry, {**numbers, "classes": classes}), detail="")
+    )
+    return worded(entry, numbers)
 
 
 def theory_records() -> list[VerdictRecord]:
@@ -336,30 +427,66 @@ def derived_record(entry: dict, parts: list[dict]) -> VerdictRecord:
     value = combine(*x)
     grad = [(combine(*(x + h)) - combine(*(x - h))) / (2 * h[k]) for k, h in enumerate(np.diag(np.maximum(sig, 1e-9)))]
     sigma = float(np.sqrt(np.sum((np.array(grad) * sig) ** 2)))
-    margin = limits.COVERAGE * sigma
-    numbers = {
-        "claim": entry["id"],
-        "scene": parts[0]["scene"],
-        "judged_by": "lammps",
-        "paper": entry["printed"],
-        "theory": registry.compute(entry),
-        "simulation": float(value),
-        "simulation_2dt": float(combine(*[p["simulation_2dt"] for p in parts])),
-        "uncertainty": sigma,
-        "difference": float(registry.difference(entry, value)),
-        "tolerance": float(registry.rounding(entry)) + margin,
-        "tolerance_reason": f"the bound the words are read as plus {limits.COVERAGE:g} x the uncertainty, propagated "
+    numbers = verdict_record(
+        entry,
+        float(value),
+        sigma,
+        theory=registry.compute(entry),
+        scene=parts[0]["scene"],
+        judged_by="lammps",
+        reason=f"the bound the words are read as plus {limits.COVERAGE:g} x the uncertainty, propagated "
         f"from the limits of {' and '.join(entry['derived']['of'])} (taken independent)",
-        "verdict": "pass" if registry.holds(entry, value, margin) else "fail",
-        "units": entry.get("units", ""),
-        "cost": parts[0]["cost"],
-        "derived_from": list(entry["derived"]["of"]),
-    }
-    if KEY in parts[0]:
-        numbers[KEY] = parts[0][KEY]
-    numbers.update({k: entry[k] for k in ("relation", "remark") if k in entry})
-    classes = classify(entry, numbers)
-    return VerdictRecord(**numbers, classes=classes, note=note(entry, {**numbers, "classes": classes}), detail="")
+        simulation_2dt=float(combine(*[p["simulation_2dt"] for p in parts])),
+        cost=parts[0]["cost"],
+        derived_from=list(entry["derived"]["of"]),
+        **({KEY: parts[0][KEY]} if KEY in parts[0] else {}),
+    )
+    return worded(entry, numbers)
+
+
+def across_record(entry: dict, own: dict, variant: dict, variant_scene: str) -> VerdictRecord:
+    """The record of a claim that a key does not change a measured claim (``across``: Sec. III's
+    omega scaling out): the largest change of the claim ``across.of`` from its kind's own scene to the
+    variant that differs in ``across.differs`` alone.  Both run at the same omega dt, so their dt^2
+    errors are the same in scaled units: the change's own uncertainty is the Richardson error of the
+    change itself, |change(dt) - change(2 dt)|/3, not the two records' in quadrature."""
+    fine, coarse = (
+        np.abs(np.asarray(variant[k], float) - np.asarray(own[k], float)) for k in ("simulation", "simulation_2dt")
+    )
+    value = float(fine.max())
+    sigma = float(np.max(richardson_error(fine, coarse)))
+    numbers = verdict_record(
+        entry,
+        value,
+        sigma,
+        theory=registry.compute(entry),
+        scene=own["scene"],
+        judged_by="lammps",
+        reason=f"the bound the words are read as plus {limits.COVERAGE:g} x the uncertainty, the Richardson "
+        f"error of the change of {entry['across']['of']} from scene {own['scene']} to {variant_scene}",
+        simulation_2dt=float(coarse.max()),
+        cost=own["cost"],
+        across={"of": entry["across"]["of"], "differs": entry["across"]["differs"], "variant": variant_scene},
+        **({KEY: own[KEY]} if KEY in own else {}),
+    )
+    return worded(entry, numbers)
+
+
+def across_records(by_id: dict, variants: dict) -> list[VerdictRecord]:
+    """Every claim ``across`` a key whose variant the config runs: ``variants`` is {scene: (its
+    difference, pipeline.scenes.variant_differences, and its records by claim)}; the first variant by
+    name of the claim's kind that differs in that key alone judges it."""
+    out = []
+    for entry in registry.claims():
+        spec = entry.get("across")
+        if not spec or spec["of"] not in by_id:
+            continue
+        for name in sorted(variants):
+            diff, recs = variants[name]
+            if diff["kind"] == entry["scene"] and diff["differs"] == [spec["differs"]] and spec["of"] in recs:
+                out.append(across_record(entry, by_id[spec["of"]], recs[spec["of"]], name))
+                break
+    return out
 
 
 def final_records(
@@ -367,12 +494,14 @@ def final_records(
     window: dict | None = None,
     energy: dict | None = None,
     theory: list[dict] = (),
+    variants: dict | None = None,
 ) -> tuple[list[VerdictRecord], list[dict]]:
     """verdicts.json (one record per claim) and the laws' figure data; ``energy`` (the similarity
         pulse's, theory.similarity.pulse_energy) adds each law's ``similarity``.  Each record is its
         numbers (a law's from law_record, any other claim's the scene's record at the paper's range),
         then the classes and the note the decision table gives them; ``theory``, the records of the claims
-    no scene measures (theory_records, the theory_verdicts job's), follow them."""
+    no scene measures (theory_records, the theory_verdicts job's), follow them; ``variants`` (across_records)
+    judges the claims that a key changes nothing."""
     seen, records, figures = set(), [], []
     for sr in scene_records:
         if sr["claim"] in seen:
@@ -386,25 +515,21 @@ def final_records(
             numbers = {k: v for k, v in sr.items() if k not in ("series", "flyoff")}
             if entry.get("similarity") == "chord_velocities" and energy is not None:
                 numbers["similarity"] = chord.velocities_similarity(entry, sr, energy)
-        numbers["judged_by"] = "lammps"
-        numbers.update({k: entry[k] for k in ("relation", "remark") if k in entry})
-        classes = classify(entry, numbers)
-        judged = {**numbers, "classes": classes}
-        more = [detail(entry, judged)]
+            if entry.get("similarity") == "profile_collapse" and window is not None:
+                numbers["similarity"] = collapse_similarity(entry, window)
+        more = [numbers["similarity"]["note"]] if "similarity" in numbers else []
         if "thresholds" in numbers:
-            more.append(threshold_sentence(numbers["thresholds"]))
-        if "similarity" in numbers:
-            more.append(numbers["similarity"]["note"])
-        if "beside" in numbers:
-            more.append(beside_sentence(numbers["beside"]))
-        records.append(
-            VerdictRecord(**numbers, classes=classes, note=note(entry, judged), detail=" ".join(m for m in more if m))
-        )
+            more.insert(0, threshold_sentence(numbers["thresholds"]))
+        more += [beside_sentence(b) for b in numbers.get("beside", [])]
+        records.append(worded(entry, numbers, tuple(more)))
     by_id = {r["claim"]: r for r in records}
     for entry in registry.claims():
         if "derived" in entry and all(c in by_id for c in entry["derived"]["of"]):
             seen.add(entry["id"])
             records.append(derived_record(entry, [by_id[c] for c in entry["derived"]["of"]]))
+    for r in across_records(by_id, variants or {}):
+        seen.add(r["claim"])
+        records.append(r)
     for r in theory:
         if r["claim"] in seen or not registry.judged_by_theory_alone(registry.claim(r["claim"])):
             raise ValueError(f"claim {r['claim']} is measured by a scene and judged by theory alone")

@@ -24,7 +24,7 @@ import warnings
 
 import numpy as np
 
-from .steps import richardson_error
+from analysis.records.steps import richardson_error
 
 #: Tail starts, in decades below the end of the range.
 TAIL_DECADES = (3.0, 2.5, 2.0, 1.5, 1.0)
@@ -356,7 +356,7 @@ def extrapolate(x, c, sigma=None, approach: dict | None = None) -> dict:
 
 def limit_with_dt(fine: dict, coarse: dict | None) -> dict:
     """Combine the limit at dt with the one at 2 dt: the dt error (Richardson) joins the
-    fit, range and model-form errors in quadrature; ``uncertainty`` is 3 sigma."""
+    fit, range and model-form errors in quadrature; ``three_sigma`` is 3 sigma (``sigma`` the one sigma)."""
     out = dict(fine)
     if "value" not in fine:
         return out
@@ -369,7 +369,7 @@ def limit_with_dt(fine: dict, coarse: dict | None) -> dict:
     out["sigma_dt"] = float(dt_err)
     sigma = float(np.sqrt(fine["sigma_fit"] ** 2 + fine["sigma_range"] ** 2 + fine["sigma_model"] ** 2 + dt_err**2))
     out["sigma"] = sigma
-    out["uncertainty"] = COVERAGE * sigma
+    out["three_sigma"] = COVERAGE * sigma
     return out
 
 

@@ -8,18 +8,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lammps_inputs.chain import contact_exponent
-from theory import hertz, pulse, statements
-from theory.flyoff import flying_off
-from theory.profile import initial_pulse
-
-from .measured import (
+from analysis.observables.measured import (
     Measured,
     ObservableError,
     observable,
     single_run,
 )
-from .short_chain import settled_velocities
+from analysis.observables.short_chain import settled_velocities
+from lammps_inputs.chain import contact_exponent
+from theory import hertz, pulse, statements
+from theory.flyoff import flying_off
+from theory.profile import initial_pulse
 
 #: Where the pulse front is read: the first point ahead of the crest where the velocity
 #: falls to this fraction of the crest (the MD front never reaches zero; theory.pulse
@@ -44,7 +43,7 @@ def power_fit(x, y, exponent: float | None = None, fit_range: str | None = None)
     carry ``fit_range`` (default: x's range and the points).
 
     The error is the fit's own: a law that still drifts over the range is a measurement of
-    the drift (analysis.limits), never an error bar here.
+    the drift (analysis.fitting.limits), never an error bar here.
     """
     x, y = np.asarray(x, float), np.asarray(y, float)
     lx, ly = np.log(x), np.log(np.abs(y))
@@ -223,6 +222,28 @@ def forward_energy(runs, scene) -> Measured:
     return mean_of(e, rng)
 
 
+def _forward_energy_rows(runs) -> tuple[np.ndarray, np.ndarray]:
+    th = single_run(runs)["thermo"]
+    return th["time"], th["forward_kinetic_energy"]
+
+
+@observable
+def fig7_settling_time(runs, scene, window: float, swing: float) -> Measured:
+    """Fig. 7: when the forward energy's swing over ``window`` falls for good below ``swing``
+    (theory.statements.settling_time of the thermo rows).  A time read on rows dt_row apart lies
+    anywhere within one of them: sd dt_row/sqrt(12), as a count's rounding."""
+    t, e = _forward_energy_rows(runs)
+    spacing = float(np.median(np.diff(t)))
+    value = statements.settling_time(t, e, window, swing)
+    return Measured(value, spacing / np.sqrt(12.0), f"thermo rows {spacing:g}/omega apart")
+
+
+@observable
+def forward_energy_shed(runs, scene, early: list[float], late: list[float]) -> float:
+    """Sec. VI: the mean forward energy over ``late`` less over ``early`` (theory.statements.energy_shed)."""
+    return statements.energy_shed(*_forward_energy_rows(runs), early, late)
+
+
 def _momentum_fit(runs, scene, exponent) -> tuple[Measured, Measured]:
     t, p, rng = _thermo_window(runs, scene, "forward_momentum")
     return power_fit(t, p, exponent, rng)
@@ -284,6 +305,12 @@ def rebound_first_particle_error(runs, scene) -> float:
 def rebound_error_at_first(runs, scene) -> float:
     """Fig. 11: the error at n = 1 less the largest at n > 1 (theory.statements.first_particle_margin)."""
     return statements.first_particle_margin(rebound_errors(runs, scene))
+
+
+@observable
+def rebound_ratio_trend(runs, scene) -> float:
+    """Fig. 11: the largest rise of the error from one n to the next (theory.statements.largest_rise)."""
+    return statements.largest_rise(rebound_errors(runs, scene))
 
 
 # ----------------------------------------------------------------- fly-off (Sec. VII, Fig. 12)
@@ -389,10 +416,9 @@ def pulse_speed(runs, scene) -> Measured:
 
 # ----------------------------------------------------------------- contacts of any power (theory.hertz)
 
-#: Particles on either side of the crest whose energy is the travelling wave's: the discrete wave
-#: falls below 1e-3 of its crest within 2.5 particles at alpha = 3/2 and doubly exponentially beyond
-#: (theory.hertz), so 8 leave nothing of it outside and keep the impact's slow tail out.
-WAVE_HALF_WINDOW = 8
+#: Particles on either side of the crest whose energy is the travelling wave's (theory.hertz's, which
+#: the impact's integration reads alike).
+WAVE_HALF_WINDOW = hertz.WAVE_HALF_WINDOW
 #: Blocks of whole particle passages the time averages are split into for their standard error.
 WAVE_BLOCKS = 8
 #: The crest fraction at which the wave's width is read (theory.hertz.WIDTH_FRACTIONS' first).
@@ -436,6 +462,21 @@ def _crossing(t: np.ndarray, v: np.ndarray, level: float, j: int, step: int) -> 
         raise ObservableError(f"the velocity does not fall to {level:.3g} within the frames")
     a, b = v[k], v[k + step]
     return float(t[k] + (a - level) / (a - b) * (t[k + step] - t[k]))
+
+
+def _cubic_crossing(t: np.ndarray, v: np.ndarray, level: float, j: int, step: int) -> float:
+    """``_crossing`` on the cubic through the four frames around the bracketing pair (its error
+    falls as the frame interval to the fourth power, not the second), the linear one where fewer
+    than four frames hold it."""
+    linear = _crossing(t, v, level, j, step)
+    k = int(np.searchsorted(t, linear)) - 1  # the pair t[k] <= crossing < t[k+1]
+    if k < 1 or k + 2 >= t.size:
+        return linear
+    tt, vv = t[k - 1 : k + 3], v[k - 1 : k + 3] - level
+    roots = np.roots(np.polyfit(tt - t[k], vv, 3))
+    real = roots[np.abs(roots.imag) < 1e-12].real + t[k]
+    inside = real[(real >= t[k]) & (real <= t[k + 1])]
+    return float(inside[np.argmin(np.abs(inside - linear))]) if inside.size else linear
 
 
 def wave_crests(run: dict, scene: dict) -> WaveCrests:
@@ -504,14 +545,53 @@ def wave_energy_partition(runs, scene) -> Measured:
     run = single_run(runs)
     crests = wave_crests(run, scene)
     t, kinetic, potential = wave_energies(run, scene)
-    edges = np.linspace(crests.time[0], crests.time[-1], WAVE_BLOCKS + 1)
-    inside = (t >= edges[0]) & (t < edges[-1])
-    block = np.clip(np.searchsorted(edges, t[inside], side="right") - 1, 0, WAVE_BLOCKS - 1)
-    k_blocks = np.bincount(block, kinetic[inside], WAVE_BLOCKS)
-    u_blocks = np.bincount(block, potential[inside], WAVE_BLOCKS)
+    k_blocks, u_blocks = (_passage_blocks(t, crests, e) for e in (kinetic, potential))
     ratios = k_blocks / u_blocks
     value = k_blocks.sum() / u_blocks.sum()
     return Measured(float(value), float(ratios.std(ddof=1) / np.sqrt(WAVE_BLOCKS)), crests.range)
+
+
+def _passage_blocks(t: np.ndarray, crests: WaveCrests, values: np.ndarray) -> np.ndarray:
+    """The sums of ``values`` (one per frame) over WAVE_BLOCKS blocks of the frames between the
+    crest's passage at the first and at the last particle of ``crests``: whole passages each."""
+    edges = np.linspace(crests.time[0], crests.time[-1], WAVE_BLOCKS + 1)
+    inside = (t >= edges[0]) & (t < edges[-1])
+    block = np.clip(np.searchsorted(edges, t[inside], side="right") - 1, 0, WAVE_BLOCKS - 1)
+    return np.bincount(block, values[inside], WAVE_BLOCKS)
+
+
+@observable
+def impact_crest(runs, scene) -> Measured:
+    """The crest velocity in v0 of the wave the striker launches: the mean crest of ``wave_crests``,
+    its standard error.  Theory: theory.hertz.impact, the same chain integrated by scipy."""
+    crests = wave_crests(single_run(runs), scene)
+    vel, _ = wave_units(scene)
+    return mean_of(crests.crest / vel, crests.range)
+
+
+@observable
+def impact_energy_share(runs, scene) -> Measured:
+    """The share of the impact energy m v0^2/2 the wave carries: K + U within WAVE_HALF_WINDOW of the
+    crest (``wave_energies``) over the frames of the crest's passages, the spread of WAVE_BLOCKS
+    blocks its error.  Theory: theory.hertz.impact."""
+    run = single_run(runs)
+    crests = wave_crests(run, scene)
+    t, kinetic, potential = wave_energies(run, scene)
+    vel, _ = wave_units(scene)
+    frames = _passage_blocks(t, crests, np.ones_like(t))
+    shares = _passage_blocks(t, crests, (kinetic + potential) / (0.5 * vel**2)) / frames
+    return Measured(
+        float(np.sum(shares * frames) / np.sum(frames)), float(shares.std(ddof=1) / np.sqrt(WAVE_BLOCKS)), crests.range
+    )
+
+
+@observable
+def impact_left_behind(runs, scene) -> Measured:
+    """The final velocities in v0 of the striker and the next particles (theory.hertz.IMPACT_BEHIND),
+    every contact among them open (``rebound_velocities``).  Theory: theory.hertz.impact."""
+    run = single_run(runs)
+    v = rebound_velocities(run, hertz.IMPACT_BEHIND)
+    return Measured(v.tolist(), np.zeros(v.size), f"particles 1..{hertz.IMPACT_BEHIND} at the run's end")
 
 
 @observable
@@ -535,3 +615,40 @@ def solitary_speed(runs, scene) -> Measured:
     c = crests.speed.value / crest.value**power
     sigma = c * float(np.hypot(crests.speed.sigma / crests.speed.value, power * crest.sigma / crest.value))
     return Measured(float(c), sigma, crests.range)
+
+
+def passage_widths(run: dict, scene: dict, crests: WaveCrests, fraction: float) -> np.ndarray:
+    """The wave's width at ``fraction`` of its crest as each particle of ``crests`` sees it: the
+    speed times how long its velocity stays above that fraction of its own crest (each crossing on
+    the cubic through four frames, ``_cubic_crossing``), for the particles whose passage at that
+    level the frames hold."""
+    vel, tim = wave_units(scene)
+    t, v = run["time"] * tim, run["velocity"] * vel
+    out = []
+    for n, peak in zip(crests.particle, crests.crest):
+        j = int(np.argmax(v[:, n - 1]))
+        try:
+            after, before = (_cubic_crossing(t, v[:, n - 1], fraction * peak, j, step) for step in (1, -1))
+        except ObservableError:  # its passage at this level is cut by the run's start or end
+            continue
+        out.append(after - before)
+    if len(out) < 3 * WAVE_BLOCKS:
+        raise ObservableError(f"only {len(out)} particles see the wave fall to {fraction:g} of its crest in the frames")
+    return crests.speed.value * np.array(out)
+
+
+@observable
+def solitary_widths(runs, scene, fractions) -> Measured:
+    """The wave's profile, read as its width in particles at each of ``fractions`` of its crest
+    (``passage_widths``): the mean over the particles of ``wave_crests``, one sigma from their
+    spread and the speed's error in quadrature.  Theory: theory.hertz.width, the discrete wave's."""
+    run = single_run(runs)
+    crests = wave_crests(run, scene)
+    value, sigma = [], []
+    for f in fractions:
+        w = passage_widths(run, scene, crests, f)
+        mean = float(np.mean(w))
+        value.append(mean)
+        spread = np.std(w, ddof=1) / np.sqrt(w.size)
+        sigma.append(float(np.hypot(spread, mean * crests.speed.sigma / crests.speed.value)))
+    return Measured(value, np.array(sigma), crests.range)

@@ -90,6 +90,24 @@ def legend_beside(ax, **kwargs):
     return leg
 
 
+def sparse_minor_labels(axis) -> None:
+    """A log axis with a decade or two in view: minor tick labels at 2 and 5 times a power of ten
+    only.  matplotlib labels 2, 3, 4 and 6 where fewer than two powers of ten are in view, and they
+    run into each other (``tick_label_overlaps``)."""
+    import math
+
+    from matplotlib.ticker import FuncFormatter
+
+    def label(value, _pos):
+        if value <= 0:
+            return ""
+        exponent = math.floor(math.log10(value) + 1e-9)
+        mantissa = round(value / 10**exponent)
+        return rf"$\mathdefault{{{mantissa}\times10^{{{exponent}}}}}$" if mantissa in (2, 5) else ""
+
+    axis.set_minor_formatter(FuncFormatter(label))
+
+
 def legend_below(ax, **kwargs):
     """The axes' legend outside them, below their x label: for a panel with another beside it, where
     a legend on the right would cover its neighbour.  The figure is then laid out around what it
@@ -223,6 +241,31 @@ def legend_overlaps(fig) -> list[str]:
     return found
 
 
+def tick_label_overlaps(fig, drawn: bool = False) -> list[str]:
+    """Tick labels that run into each other on an axis of ``fig`` (major and minor labels of one axis,
+    as drawn): one description per pair.  Drawn first, so that every box is the file's, unless
+    ``drawn`` (legend_overlaps has just drawn it)."""
+    if not drawn:
+        fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    found = []
+    for ax in fig.axes:
+        for name, axis in (("x", ax.xaxis), ("y", ax.yaxis)):
+            ticks = [*axis.get_major_ticks(), *axis.get_minor_ticks()]
+            lo, hi = sorted(axis.get_view_interval())
+            labels = [
+                t.label1 for t in ticks if t.label1.get_visible() and t.label1.get_text() and lo <= t.get_loc() <= hi
+            ]
+            boxes = [(lab.get_text(), lab.get_window_extent(renderer)) for lab in labels]
+            for i, (a, box_a) in enumerate(boxes):
+                for b, box_b in boxes[i + 1 :]:
+                    if box_a.overlaps(box_b):
+                        found.append(
+                            f"{ax.get_title() or fig.get_suptitle()}: {name} tick labels {a!r} and {b!r} overlap"
+                        )
+    return found
+
+
 def _covers(xy, box, segments: bool) -> bool:
     """Whether ``box`` holds a vertex of ``xy`` (display pixels) or, with ``segments``, a point of
     the polyline between two of them."""
@@ -236,4 +279,16 @@ def _covers(xy, box, segments: bool) -> bool:
     return bool(np.any((x >= box.x0) & (x <= box.x1) & (y >= box.y0) & (y <= box.y1)))
 
 
-__all__ = ["DPI", "MARGINS", "legend_below", "legend_beside", "legend_overlaps", "plt", "save", "subplots", "titled"]
+__all__ = [
+    "DPI",
+    "MARGINS",
+    "legend_below",
+    "legend_beside",
+    "legend_overlaps",
+    "plt",
+    "save",
+    "sparse_minor_labels",
+    "subplots",
+    "tick_label_overlaps",
+    "titled",
+]

@@ -1,6 +1,7 @@
 """What every observable shares: the registry OBSERVABLES its functions enter with
-``@observable``, the Measured value and its error, the scene's single run, and the instants and
-particles the laws' series start at.  analysis.observables is the complete table."""
+``@observable`` (and FIGURE_FUNCTIONS, which a scene figure enters with ``@scene_figure``), the
+Measured value and its error, the scene's single run, and the instants and particles the laws'
+series start at.  analysis.observables is the complete table."""
 
 from __future__ import annotations
 
@@ -14,6 +15,13 @@ from theory.registrar import registrar
 #: defined with ``@observable``: (runs, scene, **obs_args) -> value or Measured.
 OBSERVABLES: dict = {}
 observable = registrar(OBSERVABLES)
+
+#: Every scene figure's function by name (a file results/SCENE/NAME.png is drawn by NAME), each
+#: registered where it is defined with ``@scene_figure``: in analysis.figures.plot, or beside its kind's
+#: observables (analysis.observables.KIND_MODULES, loading matplotlib from analysis.figures.canvas inside
+#: the function, so that a compare job never loads it): (runs, path[, energy][, scenes]) -> None.
+FIGURE_FUNCTIONS: dict = {}
+scene_figure = registrar(FIGURE_FUNCTIONS)
 
 
 class ObservableError(ValueError):

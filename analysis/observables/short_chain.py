@@ -5,13 +5,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from theory import statements
-
-from .measured import (
+from analysis.observables.measured import (
     ObservableError,
     observable,
+    scene_figure,  # noqa: F401 (a kind's figure may sit beside its observables, analysis.observables.measured)
     single_run,
 )
+from theory import statements
 
 
 def hermite_root(t0, t1, f0, d0, f1, d1) -> float:
@@ -154,6 +154,34 @@ def velocities_at_t_star(run: dict) -> np.ndarray:
 def five_particle_kinetic_share(runs, scene) -> float:
     """Sec. VI: the five fastest particles' share of the kinetic energy at t*."""
     return statements.kinetic_share_of_five(velocities_at_t_star(single_run(runs)))
+
+
+@observable
+def rest_ahead_of_the_wave(runs, scene, profile: int = 7) -> float:
+    """Sec. IV, Fig. 3: the largest speed at t* of the particles ahead of g's front x_f
+    (theory.statements.largest_speed_ahead; x_f of theory.profile's g from the ``profile``-chain)."""
+    from theory.profile import initial_pulse
+
+    return statements.largest_speed_ahead(velocities_at_t_star(single_run(runs)), initial_pulse(profile).front)
+
+
+@observable
+def last_particle_before_t_star(runs, scene) -> float:
+    """Sec. IV: the largest speed of the last particle for t <= t*, read on the frames up to the
+    run's t* and at t* itself (the spline through the frames, as every velocity at t*)."""
+    run = single_run(runs)
+    t_star = contact_opening_time(run, 0)
+    times = [*run["time"][run["time"] < t_star], t_star]
+    return float(np.max(np.abs(velocities_at(run, times)[:, -1])))
+
+
+@observable
+def eq8_form(runs, scene) -> float:
+    """Eqs. 8a-8b: the largest |zeta_i(t) - Eq. 8a| over the particles and the frames up to the run's
+    t* (theory.statements.eq8_deviation), units v0/omega."""
+    run = single_run(runs)
+    up_to = run["time"] <= contact_opening_time(run, 0)
+    return statements.eq8_deviation(run["displacement"][up_to], run["time"][up_to], run["displacement"].shape[1])
 
 
 @observable

@@ -2,7 +2,7 @@
 verdict means, Findings, the verdict table, the laws that hold, sections, the HTML front page and
 the figures' captions (report.md, report_front.rst, captions/).  Every table that lists claims
 shows each claim's statement and where the paper makes it (``says``).  The notes' sentences come
-from the decision table (analysis.decisions), each record's detail after its note.
+from the decision table (analysis.judging.decisions), each record's detail after its note.
 
 "Theory" is the paper's own model recomputed by ``theory/`` (exact solver, modes, profile
 g(x), the laws of Secs. VI-VII); "simulation" is LAMMPS (full chains and the moving window).
@@ -15,17 +15,16 @@ from collections import Counter
 from functools import cache
 from pathlib import Path
 
+from analysis.cost.tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order
+from analysis.fitting.limits import COVERAGE
+from analysis.judging.decisions import evidence, fmt_number, max_abs, relative, size_words
+from analysis.paths import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, limit_figure
+from analysis.records.files import write_text
 from theory import registry
-
-from .decisions import evidence, fmt_number, max_abs, relative, size_words
-from .figures import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, limit_figure
-from .files import write_text
-from .limits import COVERAGE
-from .tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order
 
 #: The terms the report uses without defining them on the spot (t*, the Airy length, the chord
 #: law, atom-steps, ...), each defined once there.
-GLOSSARY = Path(__file__).resolve().parent.parent / "docs" / "glossary.md"
+GLOSSARY = Path(__file__).resolve().parents[2] / "docs" / "glossary.md"
 GLOSSARY_WORDS = "The terms of this report (t*, the Airy length, the chord law, atom-steps, ...) are defined in"
 
 
@@ -37,7 +36,7 @@ def glossary_link(md: bool = True) -> str:
 
 
 #: The README, whose "What a verdict means" opens the report too: one text for both.
-README = Path(__file__).resolve().parent.parent / "README.md"
+README = Path(__file__).resolve().parents[2] / "README.md"
 VERDICT_MEANING = "## What a verdict means"
 
 
@@ -253,6 +252,10 @@ def _right_law(r: dict) -> str:
     sim = r.get("similarity")
     if not sim:
         return ""
+    if sim["law"] == "profile_collapse":
+        return f"  Beside it, the similarity pulse: {sim['value']:.3g} of the crest at most" + (
+            ", within the bound." if sim["agrees"] else ", beyond the bound too."
+        )
     if sim["law"] in CHORD_WORDS:
         what = f"the chord law (the similarity pulse at the free end) {CHORD_WORDS[sim['law']]}"
         return f"  The right law: {what}, and LAMMPS agrees." if sim["agrees"] else f"  {what}; LAMMPS disagrees."
@@ -266,7 +269,7 @@ def laws_intro(sim: dict) -> str:
     return (
         "The similarity pulse V = A t^(-1/6) Ai^2(2^(1/3) (x - t - delta) / t^(1/3)), the paper's own Eq. 19 "
         "solved at long times (`theory/similarity.py`), predicts every limit of Secs. VI-VII from one number, "
-        f"the pulse's energy {sim['energy']:.6g} +- {sim['energy_uncertainty']:.2g} m v0^2 (3 sigma; source "
+        f"the pulse's energy {sim['energy']:.6g} +- {sim['energy_three_sigma']:.2g} m v0^2 (3 sigma; source "
         f"`{sim['energy_source']}`, never LAMMPS); at the free end the same pulse, reflected, gives every "
         "fly-off velocity and the count at each N (the chord law, `theory/flyoff.py`).  `agrees`: LAMMPS lies "
         "within the combined 3 sigma (for the counts: every count within one particle)."
@@ -325,12 +328,15 @@ def law_cells(r: dict) -> tuple[str, ...]:
         lammps = last + (
             f", the tail's mean {m['value']:.4g} +- {COVERAGE * m['sigma']:.2g} over {m['range']}" if m else ""
         )
+    elif s["law"] == "profile_collapse":
+        sim = f"similarity pulse: {s['value']:.3g} of the crest at most ({s['frames']} window profiles)"
+        lammps = f"Eq. 27's g: {fmt_number(r['simulation'], 3)} of the crest at most"
     elif s["law"] == "chord_velocities":
         sim = f"chord law: {s['value']:.3g} from LAMMPS at most"
         lammps = f"{fmt_number(r['simulation'], 4)} +- {COVERAGE * max_abs(r['uncertainty']):.2g} from Eq. 41"
     else:
-        sim = f"{s['value']:.6g}" + (f" +- {s['uncertainty']:.2g}" if s["uncertainty"] > 0 else "")
-        lammps = f"{a['value']:.6g} +- {a['uncertainty']:.2g}" if "value" in a else "no limit"
+        sim = f"{s['value']:.6g}" + (f" +- {s['three_sigma']:.2g}" if s["three_sigma"] > 0 else "")
+        lammps = f"{a['value']:.6g} +- {a['three_sigma']:.2g}" if "value" in a else "no limit"
     return (r["claim"], says(r["claim"]), fmt_number(r["paper"]), sim, lammps, "yes" if s["agrees"] else "no")
 
 
@@ -408,14 +414,14 @@ def limits_section(records: list[dict], figures: list[str]) -> list[str]:
             continue
         a, s = r["asymptotic"], r["at_paper_range"]
         lim = (
-            f"{a['value']:.5g} +- {a['uncertainty']:.2g}"
+            f"{a['value']:.5g} +- {a['three_sigma']:.2g}"
             if "value" in a
             else f"none; last {a['last'][1]:.5g} at {a['last'][0]:.3g}"
         )
         how = a.get("method", a.get("not_extrapolable", ""))
         at = r.get("printed_value_matches_at")
         lines.append(
-            f"| {r['claim']} | {says(r['claim'])} | {s['value']:.5g} +- {s['uncertainty']:.2g} ({s['range']}) | "
+            f"| {r['claim']} | {says(r['claim'])} | {s['value']:.5g} +- {s['three_sigma']:.2g} ({s['range']}) | "
             f"{lim} | {how} | "
             f"{'' if at is None else f'{at:.3g}'} |"
         )
@@ -530,7 +536,7 @@ VARIANTS_LEAD = (
 def variant_cells(variant: dict, own: dict | None) -> tuple[str, ...]:
     """One row of the Variants table: a variant's record (its scene's verdicts.json) beside its
     kind's record in verdicts.json, on the same footing: a law's fit over the paper's range on both
-    sides (analysis.verdicts.paper_range_judgement), else the value and the claim's verdict."""
+    sides (analysis.judging.verdicts.paper_range_judgement), else the value and the claim's verdict."""
     own = own or {}
     if "paper_range_verdict" in variant:
         mine = (variant["simulation"], variant["paper_range_verdict"])

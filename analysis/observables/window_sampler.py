@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .measured import (
+from analysis.observables.measured import (
     ObservableError,
 )
-from .pulse_reading import pulse_shape
+from analysis.observables.pulse_reading import pulse_shape
 
 
 def window_sample(t: float, ids, u, v) -> dict:

@@ -41,9 +41,9 @@ def identity_problem(content, expected: str | dict) -> str:
 
 
 def read_identified(path, expected: str | dict | None):
-    """A stored JSON result, refused (analysis.files.StoredFileError, which the job turns into its
+    """A stored JSON result, refused (analysis.records.files.StoredFileError, which the job turns into its
     removal) unless it carries ``expected`` (identity_problem); ``expected`` None checks nothing."""
-    from .files import StoredFileError, read_json
+    from analysis.records.files import StoredFileError, read_json
 
     content = read_json(path)
     if expected is not None and (why := identity_problem(content, expected)):

@@ -13,10 +13,9 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.records.files import write_json
+from analysis.records.steps import richardson
 from theory.exact import solve_chain
-
-from .files import write_json
-from .steps import richardson
 
 #: Fit the order p of error ~ dt^p over steps small enough to be asymptotic.
 ORDER_FIT_MAX_DT = 0.1
@@ -45,7 +44,7 @@ def _record(case, odt, method, err, ref_name, loop_s, steps):
 
 
 def tradeoff_records(case: str, runs: list[dict], particles: int) -> list[dict]:
-    """Verlet and Richardson records of one case; runs are the records of one chain (analysis.store)."""
+    """Verlet and Richardson records of one case; runs are the records of one chain (analysis.records.store)."""
     runs = sorted(runs, key=lambda r: r["attrs"]["scene"]["omega_dt"])
     n = int(runs[0]["attrs"]["scene"]["n"])
     ref = reference_values(n, particles)
@@ -99,7 +98,7 @@ def cost_at_accuracy(records: list[dict], case: str, method: str, target: float)
 
 
 def plot_tradeoff(records: list[dict], path: Path) -> None:
-    from .canvas import legend_beside, plt, save  # lazy: the tables need no matplotlib
+    from analysis.figures.canvas import legend_beside, plt, save  # lazy: the tables need no matplotlib
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for (case, method), marker in zip(sorted({(r["scene"], r["method"]) for r in records}), "osd^vx"):
@@ -124,7 +123,9 @@ def build_tradeoff(
     """cases: case name -> number of particles compared; ``expect``: the records' provenance
     ({path: {group: inputs_sha256}}).  Writes tradeoff.json and .png."""
     runs: dict[str, list] = {c: [] for c in cases}
-    from .store import records_of  # h5py only here: the report reads this module's functions, not records
+    from analysis.records.store import (
+        records_of,  # h5py only here: the report reads this module's functions, not records
+    )
 
     for rec in records_of(run_paths, expect):
         runs[rec["attrs"]["scene_name"]].append(rec)

@@ -1,8 +1,8 @@
 """Long-time series from moving-window runs (lammps_inputs.window): Eqs. 33, 34, 38-41, Fig. 7.
 
-Inputs are window records (analysis.store.read_window) at omega*dt and 2*omega*dt: one
+Inputs are window records (analysis.records.store.read_window) at omega*dt and 2*omega*dt: one
 for the pulse to omega t = T and one per fly-off chain length N.  The output
-(asymptotics.json) holds each law's series at both steps, which analysis.verdicts turns
+(asymptotics.json) holds each law's series at both steps, which analysis.judging.verdicts turns
 into limits and verdicts, and figure data: a free power-law fit over the whole range, the
 last decade's coefficient and the local exponent (a free fit over one decade sliding
 along the range), which shows whether and how fast a law approaches its exponent.
@@ -14,13 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.fitting.series import window_flyoff_series, window_pulse_series
+from analysis.observables.measured import FIRST_TIME
+from analysis.observables.pulse_reading import FRONT_FRACTION, power_fit
+from analysis.records.steps import COARSE, FINE
+from analysis.records.store import read_each, read_window, sample_profiles
 from theory import pulse, similarity
-
-from .measured import COUNT_ROUNDING_SIGMA, FIRST_PARTICLE, FIRST_TIME
-from .pulse_reading import FRONT_FRACTION, flyoff_velocities, power_fit
-from .series import pulse_series
-from .steps import COARSE, FINE
-from .store import read_each, read_window, sample_profiles
 
 #: name -> (series key, theory exponent) of the free power-law fits and local exponents.
 PULSE_LAWS = {
@@ -46,7 +45,7 @@ def _decades(x, decade: float):
 def sliding_fit_exponents(x, y, decade: float = 1.0) -> list[tuple[float, float, float]]:
     """(geometric centre, exponent, one-sigma) of free fits over ``decade`` sliding along x: the
     figure's local exponents, smoothed over a decade.  The verdicts' local exponents are
-    analysis.limits.local_exponents, neighbour to neighbour, so that the extrapolation sees
+    analysis.fitting.limits.local_exponents, neighbour to neighbour, so that the extrapolation sees
     independent points."""
     x, y = np.asarray(x, float), np.log10(np.abs(np.asarray(y, float)))
     out = []
@@ -61,7 +60,7 @@ def sliding_fit_exponents(x, y, decade: float = 1.0) -> list[tuple[float, float,
     return out
 
 
-def approach(local: list, exponent: float) -> dict:
+def exponent_approach(local: list, exponent: float) -> dict:
     """How the local exponent approaches the theory's: its deviation at the first and last
     windows and the rate gamma of |deviation| ~ x^-gamma over the last two decades (only
     when the deviation keeps one sign there; otherwise it is noise around the exponent)."""
@@ -83,7 +82,7 @@ def _last_decade(x, y, exponent):
 
 def free_law(name: str, x, y, exponent: float, what: str) -> dict:
     """A free power-law fit over the whole range, the last decade's coefficient with the
-    theory's exponent, and the local exponents (figure data; the verdicts are analysis.limits')."""
+    theory's exponent, and the local exponents (figure data; the verdicts are analysis.fitting.limits')."""
     c_free, p_free = power_fit(x, y)
     coef = _last_decade(x, y, exponent)
     loc = sliding_fit_exponents(x, y)
@@ -97,7 +96,7 @@ def free_law(name: str, x, y, exponent: float, what: str) -> dict:
         "coefficient": [coef.value, coef.sigma],
         "coefficient_range": coef.fit_range,
         "local_exponents": loc,
-        "approach": approach(loc, exponent) if loc else {},
+        "approach": exponent_approach(loc, exponent) if loc else {},
     }
 
 
@@ -107,36 +106,6 @@ def _cost(*recs) -> dict:
         "lammps_s": float(sum(r["attrs"]["cost"]["lammps_s"] for r in recs)),
         "atom_steps": int(sum(r["attrs"]["cost"]["atom_steps"] for r in recs)),
     }
-
-
-def _pulse_law_series(rec: dict) -> dict:
-    s = pulse_series(rec["samples"])
-    k = s["time"] >= FIRST_TIME
-    return {key: [s["time"][k].tolist(), s[key][k].tolist(), None] for key in s if key != "time"}
-
-
-def _rebound_series(rec: dict) -> list:
-    v = np.asarray(rec["rebound"]["velocity"], float)
-    n = np.arange(1, v.size + 1)
-    sel = n >= FIRST_PARTICLE
-    return [n[sel].astype(float).tolist(), v[sel].tolist(), None]
-
-
-def _flyoff_series(runs: dict) -> dict:
-    ns = sorted(runs)
-    counts, ends = [], []
-    for N in ns:
-        fin = runs[N]["final"]
-        run = {
-            "velocity": fin["velocity"][None, :],
-            "displacement": fin["displacement"][None, :],
-            "time": np.array([runs[N]["attrs"]["omega_t"]]),
-        }
-        fly = flyoff_velocities(run)
-        counts.append(float(fly.size))
-        ends.append(float(fly[-1]))
-    x = [float(n) for n in ns]
-    return {"flyoff_count": [x, counts, [COUNT_ROUNDING_SIGMA] * len(ns)], "flyoff_end_velocity": [x, ends, None]}
 
 
 def profile_convergence(rec: dict, energy: float) -> list:
@@ -151,17 +120,15 @@ def analyse(pulse_runs: dict, flyoff_runs: dict, energy: dict | None = None) -> 
     """pulse_runs: spacing -> window record; flyoff_runs: spacing -> {N: record}; energy: the
     similarity pulse's (theory.similarity.pulse_energy), for the profile's convergence to it.
 
-    Returns the laws' series at dt and 2 dt (``law_series``, read by analysis.verdicts),
+    Returns the laws' series at dt and 2 dt (``law_series``, read by analysis.judging.verdicts),
     free fits and local exponents for the figures, and the window's own accounting."""
     fine, coarse = pulse_runs[FINE], pulse_runs[COARSE]
-    series = {
-        sp: _pulse_law_series(pulse_runs[sp]) | {"rebound": _rebound_series(pulse_runs[sp])} for sp in (FINE, COARSE)
-    }
+    series = {sp: window_pulse_series(pulse_runs[sp]) for sp in (FINE, COARSE)}
     cost = _cost(fine, coarse)
     flyoff = {}
     if flyoff_runs.get(FINE):
         for sp in (FINE, COARSE):
-            series[sp] |= _flyoff_series(flyoff_runs[sp])
+            series[sp] |= window_flyoff_series(flyoff_runs[sp])
         flyoff = {"cost": _cost(*flyoff_runs[FINE].values(), *flyoff_runs[COARSE].values())}
     laws = []
     s = series[FINE]
@@ -202,7 +169,7 @@ def analyse(pulse_runs: dict, flyoff_runs: dict, energy: dict | None = None) -> 
     }
 
 
-def read_runs(paths: list[Path], expect: dict | None = None) -> tuple[dict, dict]:
+def read_window_runs(paths: list[Path], expect: dict | None = None) -> tuple[dict, dict]:
     """The window records of ``paths``: (spacing -> pulse record, spacing -> {N: fly-off record});
     ``expect`` ({path: {"": inputs_sha256}}) checks each file's provenance."""
     pulse_runs, flyoff_runs = {}, {FINE: {}, COARSE: {}}

@@ -1,7 +1,7 @@
 """From a LAMMPS run to a run record (rules simulate and tradeoff_simulate, their store step):
 the dump read through MDAnalysis, the log parsed, every frame and step the input asks for
 checked, the values scaled to v0 and 1/omega, and the energy drift checked against what a stable
-Verlet run can show.  analysis.store writes the record; this module only converts and checks.
+Verlet run can show.  analysis.records.store writes the record; this module only converts and checks.
 """
 
 from __future__ import annotations
@@ -13,10 +13,9 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.reading.dump import read_dump
+from analysis.reading.lammps_log import parse_log
 from lammps_inputs.chain import frame_steps, run_lengths
-
-from .dump import read_dump
-from .lammps_log import parse_log
 
 
 class DivergedRunError(RuntimeError):

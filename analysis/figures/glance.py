@@ -8,8 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .canvas import plt, save, subplots
-from .limits import COVERAGE
+from analysis.figures.canvas import plt, save, subplots
+from analysis.fitting.limits import COVERAGE
 
 #: How a row whose printed value is 0 is named on the glance figure's axis (its x is absolute).
 ZERO_MARK = " (printed 0)"
@@ -43,7 +43,7 @@ def _glance_row(r: dict) -> dict:
     }
     if "similarity" in r:
         row["similarity"] = rel(r["similarity"]["value"])
-        row["similarity_bar"] = r["similarity"]["uncertainty"] / scale
+        row["similarity_bar"] = r["similarity"]["three_sigma"] / scale
     return row
 
 

@@ -16,27 +16,21 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.fitting.limits import COVERAGE
+from analysis.fitting.series import law_series
+from analysis.judging import chord
+from analysis.judging.verdicts import paper_range_judgement, verdict_record
+from analysis.observables import OBSERVABLES, Measured, value_of
+from analysis.observables.pulse_reading import EDGE_FRACTIONS, edge_coefficients
+from analysis.records.identity import KEY, inputs_hash
+from analysis.records.steps import COARSE, FINE, richardson, richardson_error
+from analysis.records.store import records_of
 from lammps_inputs.chain import contact_exponent
 from theory import pulse, registry
-
-from . import chord
-from .identity import KEY, inputs_hash
-from .limits import COVERAGE
-from .observables import OBSERVABLES, Measured, value_of
-from .pulse_reading import EDGE_FRACTIONS, edge_coefficients
-from .series import law_series
-from .steps import COARSE, FINE, richardson, richardson_error
-from .store import records_of
-from .verdicts import paper_range_judgement
 
 
 def _num(x):
     return np.asarray(x, dtype=float)
-
-
-def _out(x):
-    a = np.asarray(x, dtype=float)
-    return a.tolist() if a.ndim else float(a)
 
 
 def every_other_frame(run: dict) -> dict:
@@ -62,17 +56,19 @@ def tolerance_words(entry: dict) -> str:
     return f"{registry.relation_words(entry)} with a margin of 0"
 
 
-def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float | None = None, sampling=0.0) -> dict:
-    """One verdict record of a scene (the fields of verdicts.json, README).
+def scene_record(
+    entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float | None = None, sampling=0.0, scene=None
+) -> dict:
+    """One verdict record of a scene (the fields of verdicts.json, README), built by
+    analysis.judging.verdicts.verdict_record from the numbers computed here: the value at dt, its one sigma.
 
     ``sim`` and ``sim_coarse`` are values or Measured fits.  ``error_bound``: the scene's
     dt^2 error bound for unfitted numbers; a fitted value uses its own Richardson
-    estimate combined in quadrature with the fit's one-sigma error.
+    estimate combined in quadrature with the fit's one-sigma error.  ``scene``: the scene that
+    measured it (default: the claim's kind, the config's scene of that name).
     """
     fit = sim if isinstance(sim, Measured) else None
-    paper, th = _num(entry["printed"]), _num(theory)
     s, sc = _num(value_of(sim)), _num(value_of(sim_coarse))
-    rnd = np.asarray(registry.rounding(entry), dtype=float)
     own = richardson_error(s, sc)
     if fit is not None or error_bound is None:
         dt_err = float(own.max())
@@ -81,42 +77,30 @@ def verdict(entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float
     sigma = fit.sigma if fit is not None else 0.0
     sampling = float(np.max(sampling))
     uncertainty = np.full(own.shape, float(np.sqrt(dt_err**2 + sigma**2 + sampling**2)))
-    # An inequality's tolerance is the 3 sigma its value must clear the threshold by; a "within"
-    # relation's bound stands in for the printed rounding (theory.registry.holds).
-    tol = rnd + COVERAGE * uncertainty
-    diff = registry.difference(entry, s)
-    ok = registry.holds(entry, s, COVERAGE * uncertainty)
-    record = {
-        "claim": entry["id"],
-        "scene": entry["scene"],
-        "paper": _out(paper),
-        "theory": _out(th),
-        "simulation": _out(s),
-        "simulation_2dt": _out(sc),
-        "uncertainty": _out(uncertainty),
-        "difference": _out(diff),
-        "tolerance": _out(tol),
-        "tolerance_reason": (
-            tolerance_words(entry) + f" plus {COVERAGE:g} x the uncertainty: the dt^2 error "
-            f"(Richardson, |x(2dt) - x(dt)|/3"
-            + (", the scene's largest" if fit is None and error_bound is not None else "")
-            + ")"
-            + (f" with the fit's one-sigma error {sigma:.2g} in quadrature" if fit else "")
-            + (f" and the frame sampling error {sampling:.2g} (every other frame dropped)" if sampling else "")
-        ),
-        "verdict": "pass" if ok else "fail",
-        "judged_by": "lammps",
-        "units": entry.get("units", ""),
-        "cost": cost,
-    }
+    reason = (
+        tolerance_words(entry) + f" plus {COVERAGE:g} x the uncertainty: the dt^2 error "
+        f"(Richardson, |x(2dt) - x(dt)|/3"
+        + (", the scene's largest" if fit is None and error_bound is not None else "")
+        + ")"
+        + (f" with the fit's one-sigma error {sigma:.2g} in quadrature" if fit else "")
+        + (f" and the frame sampling error {sampling:.2g} (every other frame dropped)" if sampling else "")
+    )
     if fit is None:
-        record["simulation_extrapolated"] = _out(richardson(s, sc))
+        more = {"simulation_extrapolated": _num(richardson(s, sc)).tolist()}
     else:
-        record["fit_range"] = fit.fit_range
-    if "hsj" in entry:
-        record["hsj"] = entry["hsj"]
-        record["hsj_inside"] = bool(abs(float(s) - entry["hsj"]) <= float(tol))
-    return record
+        more = {"fit_range": fit.fit_range}
+    return verdict_record(
+        entry,
+        s,
+        uncertainty,
+        theory=theory,
+        scene=scene or entry["scene"],
+        judged_by="lammps",
+        reason=reason,
+        simulation_2dt=_num(sc).tolist(),
+        cost=cost,
+        **more,
+    )
 
 
 def compare_scene(
@@ -131,11 +115,11 @@ def compare_scene(
     the scene (``scene_name``, default the kind: the config's scene of that name).
 
     ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length;
-    ``expect``: their provenance ({path: {group: inputs_sha256}}, analysis.store.check_provenance).
-    The claims the chord law judges at finite N (analysis.chord) carry what it needs: the count's
+    ``expect``: their provenance ({path: {group: inputs_sha256}}, analysis.records.store.check_provenance).
+    The claims the chord law judges at finite N (analysis.judging.chord) carry what it needs: the count's
     record the exact solver's counts (``exact_counts``), Fig. 12's the fly-off velocities of LAMMPS
-    and of the exact solver at every N (``flyoff``; analysis.chord.flyoff_record).  ``exact``: the
-    exact chains' final velocities, {N: v} (the exact_chains job's; analysis.chord.exact_chain_lengths
+    and of the exact solver at every N (``flyoff``; analysis.judging.chord.flyoff_record).  ``exact``: the
+    exact chains' final velocities, {N: v} (the exact_chains job's; analysis.judging.chord.exact_chain_lengths
     says which), else the chains are solved here.
     """
     runs = {FINE: {}, COARSE: {}}
@@ -173,7 +157,7 @@ def compare_scene(
             "frame_times": scene.get("frame_times"),
         }
         theory = registry.compute(e, **{arg: given[what] for arg, what in e.get("scene_args", {}).items()})
-        r = verdict(e, theory, a, b, dict(cost), error_bound=bound, sampling=samp)
+        r = scene_record(e, theory, a, b, dict(cost), error_bound=bound, sampling=samp, scene=scene_name or kind)
         if "limit" in e:
             r["series"] = {
                 sp: [
@@ -185,41 +169,47 @@ def compare_scene(
         if e["observable"] in ("front_coefficient", "rear_coefficient"):
             r["thresholds"] = edge_thresholds(e, runs, scene)
         if "beside" in e:
-            r["beside"] = beside_record(e, runs, scene, given)
-            r["continuum"] = r["beside"]["continuum"]
+            r["beside"] = [beside_record(e, spec, runs, sparse, scene, given) for spec in e["beside"]]
+            r["continuum"] = r["beside"][0]["continuum"]
         if e.get("similarity") == "chord_counts":
             r["exact_counts"] = chord.exact_counts(runs[FINE], exact)
         if e.get("similarity") == "chord_velocities":
             r["flyoff"] = chord.flyoff_record(runs[FINE], exact)
         if expect is not None:
             r[KEY] = inputs_hash(expect)
-        r["scene"] = scene_name or kind
         records.append(paper_range_judgement(r) if "limit" in e else r)
     return records
 
 
-def beside_record(entry: dict, runs: dict, scene: dict, given: dict) -> dict:
-    """The second quantity a claim's ``beside`` names (the solitary wave's speed coefficient): the
-    simulation at dt with its one sigma (fit and Richardson in quadrature), theory's value and the
-    continuum's (Nesterenko's long-wave wave), and whether each lies within the simulation's 3 sigma."""
-    spec = entry["beside"]
-    fine, coarse = (OBSERVABLES[spec["observable"]](runs[sp], scene) for sp in (FINE, COARSE))
-    sigma = float(np.hypot(fine.sigma, richardson_error(fine.value, coarse.value)))
-    args = {arg: given[what] for arg, what in entry.get("scene_args", {}).items()}
-    theory, continuum = (
-        float(registry.THEORY[spec[k]](**{**entry.get("args", {}), **args})) for k in ("theory", "continuum")
+def beside_record(entry: dict, spec: dict, runs: dict, sparse: dict, scene: dict, given: dict) -> dict:
+    """One of the further quantities a claim's ``beside`` names (the solitary wave's speed
+    coefficient, its profile's widths, the striker's impact): the simulation at dt with its one sigma
+    (fit, Richardson and the frame sampling, the change when every other frame is dropped, in
+    quadrature), theory's value and, where the spec names one, the continuum's (Nesterenko's
+    long-wave wave), and whether each lies within the simulation's 3 sigma (every element of a list)."""
+    own = spec.get("args", {})
+    fine, coarse, thin = (OBSERVABLES[spec["observable"]](r, scene, **own) for r in (runs[FINE], runs[COARSE], sparse))
+    value = np.asarray(fine.value, float)
+    sigma = np.sqrt(
+        np.asarray(fine.sigma, float) ** 2
+        + richardson_error(value, coarse.value) ** 2
+        + sampling_error(value, thin.value) ** 2
     )
-    return {
+    args = {arg: given[what] for arg, what in entry.get("scene_args", {}).items()}
+    out = {
         "quantity": spec["quantity"],
-        "simulation": fine.value,
-        "simulation_2dt": coarse.value,
-        "uncertainty": sigma,
+        "simulation": _num(value).tolist(),
+        "simulation_2dt": _num(coarse.value).tolist(),
+        "uncertainty": _num(sigma).tolist(),
         "range": fine.fit_range,
-        "theory": theory,
-        "continuum": continuum,
-        "theory_inside": bool(abs(fine.value - theory) <= COVERAGE * sigma),
-        "continuum_inside": bool(abs(fine.value - continuum) <= COVERAGE * sigma),
     }
+    # theory: the discrete model's value; continuum (where there is one): the long-wave value beside it
+    for k in ("theory", "continuum"):
+        if k in spec:
+            model = np.asarray(registry.THEORY[spec[k]](**{**entry.get("args", {}), **args, **own}), float)
+            out[k] = _num(model).tolist()
+            out[f"{k}_inside"] = bool(np.all(np.abs(value - model) <= COVERAGE * sigma))
+    return out
 
 
 def edge_thresholds(entry: dict, runs: dict, scene: dict) -> list[dict]:

@@ -7,7 +7,7 @@ Three claims compare finite-N numbers instead of a limit (registry ``similarity`
   chains and window; ``agrees`` when every measured count is within one particle of it.
 - ``chord_count_exponent`` (flyoff.count_exponent): the law's counts at the same N read by the
   same estimator as LAMMPS's (the local exponents' mean over the same tail,
-  analysis.limits.series_tail_mean); ``agrees`` within the combined 3 sigma.
+  analysis.fitting.limits.series_tail_mean); ``agrees`` within the combined 3 sigma.
 - ``chord_velocities`` (Fig. 12): the largest deviation of the measured v N^(1/6) from the law;
   ``agrees`` when it is within LAMMPS's 3 sigma plus the law's own lattice error at that N,
   measured against theory.exact.
@@ -22,13 +22,12 @@ import inspect
 
 import numpy as np
 
+from analysis.fitting import limits
+from analysis.judging.decisions import fmt_number, max_abs
+from analysis.observables.measured import COUNT_ROUNDING_SIGMA
+from analysis.observables.pulse_reading import flyoff_velocities
+from analysis.records.files import read_json
 from theory import flyoff, similarity
-
-from . import limits
-from .decisions import fmt_number, max_abs
-from .files import read_json
-from .measured import COUNT_ROUNDING_SIGMA
-from .pulse_reading import flyoff_velocities
 
 #: The longest chain theory.exact is asked for here (its cost grows as about N^1.2: 12 s at 2000).
 EXACT_REACH = 2000
@@ -89,7 +88,7 @@ def curve(name: str, lo: float, hi: float, energy: float | None) -> list[list[fl
 
 
 def approach(entry: dict) -> dict | None:
-    """How theory says a law's local series approaches its limit (analysis.limits.extrapolate's
+    """How theory says a law's local series approaches its limit (analysis.fitting.limits.extrapolate's
     ``approach``), for the entries whose ``finite_n`` function theory.flyoff.APPROACH describes."""
     name = entry.get("finite_n")
     if name not in flyoff.APPROACH:
@@ -112,7 +111,7 @@ def exact_counts(ns, exact: dict | None = None) -> list[list[int]]:
 def _energy_fields(energy: dict) -> dict:
     return {
         "energy": energy["value"],
-        "energy_uncertainty": limits.COVERAGE * energy["sigma"],
+        "energy_three_sigma": limits.COVERAGE * energy["sigma"],
         "energy_source": energy["source"],
     }
 
@@ -138,7 +137,7 @@ def counts_similarity(entry: dict, measured: dict, exact: list, energy: dict) ->
     )
     return {
         "value": float(value),
-        "uncertainty": 0.0,
+        "three_sigma": 0.0,
         "sigma": 0.0,
         **_energy_fields(energy),
         "law": entry["similarity"],
@@ -170,7 +169,7 @@ def exponent_similarity(entry: dict, asymptotic: dict, raw: list, energy: dict) 
     )
     rec = {
         "value": law["value"],
-        "uncertainty": 0.0,
+        "three_sigma": 0.0,
         "sigma": 0.0,
         **_energy_fields(energy),
         "law": entry["similarity"],
@@ -195,7 +194,7 @@ def exponent_similarity(entry: dict, asymptotic: dict, raw: list, energy: dict) 
     agrees = abs(measured["value"] - law["value"]) <= limits.COVERAGE * combined
     rec.update(
         agrees=bool(agrees),
-        combined_uncertainty=limits.COVERAGE * combined,
+        combined_three_sigma=limits.COVERAGE * combined,
         measured=measured,
         note=(
             f"The chord law's counts read the same way give {law['value']:.4g} over {law['range']}; LAMMPS's "
@@ -254,13 +253,13 @@ def velocities_similarity(entry: dict, record: dict, energy: dict) -> dict:
     per_n = "; ".join(f"N = {n}: {fmt_number(d, 3)} (law's own {fmt_number(lat, 2)})" for n, d, lat, _ in rows)
     return {
         "value": float(value),
-        "uncertainty": 0.0,
+        "three_sigma": 0.0,
         "sigma": 0.0,
         **_energy_fields(energy),
         "law": entry["similarity"],
         "per_n": rows,
         "agrees": bool(agrees),
-        "combined_uncertainty": limits.COVERAGE * sigma,
+        "combined_three_sigma": limits.COVERAGE * sigma,
         "note": (
             f"The chord law (theory.flyoff) lies {fmt_number(value, 3)} from the measured v N^(1/6) at most "
             f"({per_n}); "

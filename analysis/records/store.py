@@ -12,7 +12,7 @@ per run, named after its run directory (``n840_dt``, ``dt0.01``), each laid out 
 * attributes: the scene (JSON), its name and config hash, the physical k, m, d, v0 and
   omega in lj units, the LAMMPS version, the sha256 of the generated input, the cost
   (LAMMPS's loop seconds ``loop_s``; atom-steps; MPI
-  ranks) and the energy drift of the run (analysis.conversion makes the record).
+  ranks) and the energy drift of the run (analysis.reading.conversion makes the record).
 
 Every dataset carries the sha256 of its values and every group that of its attributes; a
 reader checks both (a damaged record raises CorruptRecordError naming the file).
@@ -29,7 +29,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from .files import atomic, not_a_regular_file
+from analysis.records.files import atomic, not_a_regular_file
 
 UNITS = {"time": "1/omega", "displacement": "v0/omega", "velocity": "v0"}
 THERMO_UNITS = {

@@ -48,14 +48,14 @@ def check_full_precision(path: Path) -> None:
 def read_dump(path: Path) -> dict:
     """Steps, displacements ux and velocities vx (frames x atoms, sorted by id), float64.
 
-    A ``.bin`` dump is read through analysis.binary_dump's MDAnalysis reader (exact and
+    A ``.bin`` dump is read through analysis.reading.binary_dump's MDAnalysis reader (exact and
     fast); a text dump through MDAnalysis's LAMMPSDUMP reader, after its digits are checked.
     """
     import MDAnalysis as mda
 
     path = Path(path)
     if path.suffix == ".bin":
-        from .binary_dump import binary_universe
+        from analysis.reading.binary_dump import binary_universe
 
         uni = binary_universe(path)
     else:

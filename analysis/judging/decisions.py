@@ -1,6 +1,6 @@
 """The decision table: the one sentence of every verdict record's note, its classes, and the
-number formats the notes and the report share.  analysis.verdicts writes the notes with it;
-analysis.report prints them.
+number formats the notes and the report share.  analysis.judging.verdicts writes the notes with it;
+analysis.reporting.report prints them.
 
 "Theory" is the paper's own model recomputed by ``theory/``; "simulation" is LAMMPS.
 """
@@ -9,9 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from analysis.fitting.limits import COVERAGE
 from theory import registry
-
-from .limits import COVERAGE
 
 #: (simulation against the printed value, theory against it, simulation against theory) -> sentence.
 #: Simulation: "agree" (the verdict passes), "last_digit" (fails by at most one unit of the last
@@ -264,6 +263,15 @@ def _where(x, var) -> str:
     return f"{var} ≈ {x:.3g}"
 
 
+def _beyond(entry: dict, value, margin) -> bool:
+    """Whether ``value`` stands on the other side of the claim's relation by more than ``margin`` (its
+    3 sigma): for an inequality, the opposite inequality with that margin; for "outside", inside the
+    bound by the margin (theory.registry.holds gives a "within" the margin's benefit instead)."""
+    if "outside" in np.atleast_1d(entry["relation"]["kind"]):
+        return bool(np.all(np.abs(registry.difference(entry, value)) + margin <= registry.rounding(entry)))
+    return registry.holds(registry.opposite(entry), value, margin)
+
+
 def relation_sentence(entry: dict, r: dict) -> str:
     """A relation's one sentence (RELATION_SENTENCES)."""
     c = r["classes"]
@@ -271,9 +279,7 @@ def relation_sentence(entry: dict, r: dict) -> str:
     if c["simulation"] == "contradict":
         margin = np.asarray(r["tolerance"], float) - np.asarray(registry.rounding(entry), float)
         beyond = (
-            "beyond its 3 sigma"
-            if registry.holds(registry.opposite(entry), r["simulation"], margin)
-            else "which its 3 sigma leaves undecided"
+            "beyond its 3 sigma" if _beyond(entry, r["simulation"], margin) else "which its 3 sigma leaves undecided"
         )
     return RELATION_SENTENCES[c["simulation"], c["theory"]].format(
         s=fmt_number(r["simulation"], 6) if r.get("simulation") is not None else "",
@@ -313,23 +319,35 @@ def note(entry: dict, r: dict) -> str:
 
 
 def beside_sentence(b: dict) -> str:
-    """The second quantity of a claim (its ``beside``): the simulation against theory and the continuum."""
+    """A further quantity of a claim (one of its ``beside``): the simulation against theory and, where
+    the record has one, the continuum, each with its largest relative distance (a list's elements alike)."""
 
-    def beside(ok: bool, value: float) -> str:
-        rel = relative(abs(b["simulation"] - value) / abs(value))
-        return f"{value:.6g} ({'within' if ok else 'outside'} that, {rel} away)"
+    def beside(ok: bool, value) -> str:
+        rel = relative(float(np.max(np.abs(np.subtract(b["simulation"], value)) / np.abs(value))))
+        return f"{fmt_number(value, 6)} ({'within' if ok else 'outside'} that, {rel} away)"
 
+    continuum = f"; the continuum {beside(b['continuum_inside'], b['continuum'])}" if "continuum" in b else ""
     return (
-        f"Its {b['quantity']}: the simulation gives {b['simulation']:.6g} +- {COVERAGE * b['uncertainty']:.2g} "
-        f"(3 sigma); the discrete theory {beside(b['theory_inside'], b['theory'])}; the continuum "
-        f"{beside(b['continuum_inside'], b['continuum'])}."
+        f"Its {b['quantity']}: the simulation gives {fmt_number(b['simulation'], 6)} +- "
+        f"{fmt_number(COVERAGE * np.asarray(b['uncertainty']), 2)} (3 sigma); the discrete theory "
+        f"{beside(b['theory_inside'], b['theory'])}{continuum}."
     )
 
 
 def detail(entry: dict, r: dict) -> str:
     """What a reader may want after the note's sentence, for a law: why no limit is determined (in
     full), the fit over the paper's range and the limit, and where the local value equals the
-    printed value and Hinch and Saint-Jean's.  Empty for any other claim."""
+    printed value and Hinch and Saint-Jean's; for a relation a scene measures, whether the
+    simulation and theory agree on its number (the note says only whether each holds the
+    relation).  Empty for any other claim."""
+    if "relation" in entry and r.get("simulation") is not None:
+        s, t = r["simulation"], r["theory"]
+        # absolute: a relation's number is often near zero, where a relative size means nothing
+        gap = f"{max_abs(np.subtract(s, t)):.2g}"
+        within = f"{fmt_number(s, 6)} +- {fmt_number(COVERAGE * np.asarray(r['uncertainty']), 2)}, 3 sigma"
+        if r["classes"]["simulation_theory"] == "agree":
+            return f"The simulation ({within}) and theory ({fmt_number(t, 6)}) agree within that (apart by {gap})."
+        return f"The simulation ({within}) differs from theory ({fmt_number(t, 6)}) by {gap}, beyond that."
     if "at_paper_range" not in r:
         return ""
     asym = r.get("asymptotic", {})
@@ -337,9 +355,9 @@ def detail(entry: dict, r: dict) -> str:
     a = r["at_paper_range"]
     var = law_variable(entry["limit"]["series"])
     words.append(
-        f"Over the paper's range ({a['range']}) the fit gives {a['value']:.5g} +- {a['uncertainty']:.2g} "
+        f"Over the paper's range ({a['range']}) the fit gives {a['value']:.5g} +- {a['three_sigma']:.2g} "
         f"({a['verdict']} there); the limit is "
-        + (f"{asym['value']:.5g} +- {asym['uncertainty']:.2g} (3 sigma)." if "value" in asym else "not determined.")
+        + (f"{asym['value']:.5g} +- {asym['three_sigma']:.2g} (3 sigma)." if "value" in asym else "not determined.")
     )
     m = r.get("printed_value_matches_at")
     words.append(
@@ -360,17 +378,17 @@ def detail(entry: dict, r: dict) -> str:
 def similarity_sentence(sim: dict, asymptotic: dict) -> str:
     """What the similarity pulse predicts for a law's limit and whether the LAMMPS limit agrees."""
     pred = f"The similarity pulse gives {sim['value']:.6g}" + (
-        f" +- {sim['uncertainty']:.2g}" if sim["uncertainty"] > 0 else " (independent of the energy)"
+        f" +- {sim['three_sigma']:.2g}" if sim["three_sigma"] > 0 else " (independent of the energy)"
     )
     if "value" not in asymptotic:
         return f"{pred}; LAMMPS determines no limit to compare it with, so it is not supported."
-    lim = f"the LAMMPS limit {asymptotic['value']:.6g} +- {asymptotic['uncertainty']:.2g}"
+    lim = f"the LAMMPS limit {asymptotic['value']:.6g} +- {asymptotic['three_sigma']:.2g}"
     if sim["agrees"]:
         return f"{pred}; {lim} agrees."
     diff = asymptotic["value"] - sim["value"]
     return (
         f"{pred}; {lim} disagrees by {diff:.3g} ({relative(abs(diff) / abs(sim['value']))} relative, beyond the "
-        f"combined 3 sigma {sim['combined_uncertainty']:.2g})."
+        f"combined 3 sigma {sim['combined_three_sigma']:.2g})."
     )
 
 

@@ -7,22 +7,20 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.figures.canvas import legend_below, legend_beside, plt, save, sparse_minor_labels, subplots, titled
+from analysis.fitting.limits import COVERAGE
+from analysis.observables import KIND_MODULES  # noqa: F401 (the figures beside a kind's observables register)
+from analysis.observables import pulse_reading as reading
+from analysis.observables.measured import FIGURE_FUNCTIONS, scene_figure
+from analysis.paths import WINDOW_FIGURES, limit_figure
+from analysis.records.steps import COARSE, FINE
 from lammps_inputs.chain import contact_exponent
 from theory import flyoff, hertz, pulse, similarity
 from theory.exact import solve_chain
 from theory.profile import initial_pulse
-from theory.registrar import registrar
 
-from . import pulse_reading as reading
-from .canvas import legend_below, legend_beside, plt, save, subplots, titled
-from .figures import WINDOW_FIGURES, limit_figure
-from .limits import COVERAGE
-from .steps import COARSE, FINE
-
-#: Every scene figure's function by name (a file results/SCENE/NAME.png is drawn by NAME), each
-#: registered where it is defined with ``@scene_figure``: (runs, path[, energy]) -> None.
-FIGURE_FUNCTIONS: dict = {}
-scene_figure = registrar(FIGURE_FUNCTIONS)
+#: FIGURE_FUNCTIONS (analysis.observables.measured): every scene figure's function by name, these of this module
+#: and those beside a kind's observables.
 
 
 def _short_chain_figure(run: dict, path: Path, which: str, number: int, label: str, max_points: int = 60) -> None:
@@ -124,16 +122,26 @@ def _one(runs: dict) -> dict:
 
 
 @scene_figure
-def fig7_forward_energy(runs: dict, path: Path) -> None:
-    """Fig. 7: kinetic energy of the forward-moving particles against int g^2 (Eq. 25)."""
+def fig7_forward_energy(runs: dict, path: Path, energy: dict | None = None) -> None:
+    """Fig. 7: kinetic energy of the forward-moving particles against int g^2 (Eq. 25) and, with the
+    pulse's energy, the similarity pulse's share.  The y range is the last decade of the run's and
+    the two shares (``focus_y``): the impact's E0 at t = 0 would squeeze int g^2 and the run's
+    share into one line."""
     run = _one(runs)
     th = run["thermo"]
+    t, share = np.asarray(th["time"], float), np.asarray(th["forward_kinetic_energy"], float)
     fig, ax = subplots(figsize=(6.4, 4.2))
-    ax.plot(th["time"], th["forward_kinetic_energy"], label="LAMMPS")
-    ax.axhline(pulse.pulse_energy_fraction(), color="k", ls="--", label=r"theory $\int g^2$")
+    ax.plot(t, share, label="LAMMPS")
+    refs = [pulse.pulse_energy_fraction()]
+    ax.axhline(refs[0], color="k", ls="--", label=rf"theory $\int g^2$ = {refs[0]:.4f}")
+    if energy is not None:
+        refs.append(energy["value"])
+        ax.axhline(energy["value"], color="C9", lw=1.4, label=f"similarity pulse {energy['value']:.4f}")
+    off = focus_y(ax, [last_decades(t, share)], refs, [share])
+    say_off_scale(ax, off, f"earlier values (E0 at t = 0) of {share.size}")
     ax.set_xlabel(r"$\omega t$")
     ax.set_ylabel(r"$E_{forward}/E_0$")
-    legend_beside(ax)
+    legend_beside(ax, fontsize=8)
     save(fig, path, f"Fig. 7: forward kinetic energy, N = {run['attrs']['scene']['n']}")
 
 
@@ -272,12 +280,15 @@ def fig12_flyoff(runs: dict, path: Path, energy: dict) -> None:
 #: One function per figure, named after its file (a scene kind's figures, pipeline.scenes.SCENE_KINDS).
 
 
-def draw_figures(figures, paths, energy: dict | None = None, expect: dict | None = None) -> None:
+def draw_figures(
+    figures, paths, energy: dict | None = None, expect: dict | None = None, kinds: dict | None = None
+) -> None:
     """Figures of the scenes (their rows of pipeline.scenes.SCENE_KINDS), each file
     (results/SCENE/NAME.png) drawn by the function named after it from its scene's runs at dt;
     ``energy`` (the similarity pulse's) for the functions that draw that pulse too (those taking
-    ``energy``)."""
-    from .store import records_of  # lazy: the law figures' job (limit_figures) reads no record
+    ``energy``), and every scene's runs with its kind ({scene: (kind, runs)}, from ``kinds``: {scene:
+    kind}; a scene's name where it has none) for a joint figure (those taking ``scenes``)."""
+    from analysis.records.store import records_of  # lazy: the law figures' job (limit_figures) reads no record
 
     by_scene: dict[str, dict] = {}
     for rec in records_of(paths, expect):
@@ -287,7 +298,10 @@ def draw_figures(figures, paths, energy: dict | None = None, expect: dict | None
         if path.parent.name not in by_scene:
             raise ValueError(f"{path}: no records of scene {path.parent.name!r} among {', '.join(map(str, paths))}")
         draw = FIGURE_FUNCTIONS[path.stem]
-        extra = {"energy": energy} if "energy" in inspect.signature(draw).parameters else {}
+        takes = inspect.signature(draw).parameters
+        extra = {"energy": energy} if "energy" in takes else {}
+        if "scenes" in takes:
+            extra["scenes"] = {s: ((kinds or {}).get(s, s), rs) for s, rs in by_scene.items()}
         with titled(scene_note(path, figures, by_scene)):
             draw(by_scene[path.parent.name], path, **extra)
 
@@ -308,6 +322,10 @@ def scene_note(path: Path, figures: list[Path], by_scene: dict) -> str | None:
     mine = every[path.parent.name]
     differs = [k for k in sorted(mine) if any(every[s].get(k) != mine[k] for s in scenes)]
     return f"scene {path.parent.name}: " + ", ".join(f"{k} = {mine[k]}" for k in differs)
+
+
+#: Where the local exponents' figure turns from linear to logarithmic (|local exponent - theory|).
+LOCAL_EXPONENT_LINEAR = 1e-3
 
 
 def window_figures(result: dict, outdir: Path) -> None:
@@ -378,9 +396,13 @@ def window_figures(result: dict, outdir: Path) -> None:
                 label=f"{law['law']} (theory {law['theory_exponent']:.4g})",
             )
     ax.axhline(0.0, color="k", lw=0.8)
+    # The deviations span 1e-4 (the amplitude) to 0.2 (the front's first decade): on a linear axis
+    # the front's early approach would squeeze every law that has arrived into the zero line.
+    # Symmetric log, linear within LOCAL_EXPONENT_LINEAR of zero, shows each law's approach.
+    ax.set_yscale("symlog", linthresh=LOCAL_EXPONENT_LINEAR, linscale=0.6)
     ax.set_xscale("log")
     ax.set_xlabel("omega t (pulse) or n (rebound), centre of a one-decade fit")
-    ax.set_ylabel("local exponent - theory")
+    ax.set_ylabel(f"local exponent - theory (symmetric log, linear within {LOCAL_EXPONENT_LINEAR:g})")
     legend_beside(ax, fontsize=7)
     save(fig, outdir / WINDOW_FIGURES[1], "Approach of the local exponents to -1/6, 1/3, 1/6, -5/6")
     similarity_convergence(result.get("profile_convergence") or {}, outdir / WINDOW_FIGURES[2])
@@ -389,7 +411,7 @@ def window_figures(result: dict, outdir: Path) -> None:
 def similarity_convergence(conv: dict, path: Path) -> None:
     """How fast the measured profile becomes the similarity pulse: the largest deviation over the
     pulse (rear to the 1 % front) relative to the crest, delta fitted, against omega t, from the
-    moving window's pulse samples at dt and 2 dt (analysis.asymptotics.profile_convergence)."""
+    moving window's pulse samples at dt and 2 dt (analysis.fitting.asymptotics.profile_convergence)."""
     fig, ax = subplots(figsize=(6.4, 4.2))
     drawn = False
     for sp, mark in ((FINE, "o-"), (COARSE, "s--")):
@@ -406,7 +428,7 @@ def similarity_convergence(conv: dict, path: Path) -> None:
     save(fig, path, "The profile converges to the similarity pulse A t^(-1/6) Ai^2")
 
 
-#: What each law's series measures (analysis.series), for the compensated figures' y axis.
+#: What each law's series measures (analysis.fitting.series), for the compensated figures' y axis.
 SERIES_WORDS = {
     "amplitude": "amplitude a(t)",
     "crest": "crest velocity a(t) g(x_max)",
@@ -448,22 +470,49 @@ def law_axis_label(law: dict) -> str:
 FOCUS_DECADES = 1.0
 
 
+def padded_range(values) -> tuple[float, float]:
+    """(lo, hi) that holds every finite one of ``values`` with a margin of 15 % of their spread."""
+    vals = np.asarray([v for v in np.ravel(np.asarray(values, float)) if np.isfinite(v)], float)
+    lo, hi = (float(vals.min()), float(vals.max())) if vals.size else (0.0, 1.0)
+    pad = 0.15 * (hi - lo) or 0.01 * abs(hi) or 0.01
+    return lo - pad, hi + pad
+
+
+def last_decades(x, y, decades: float = FOCUS_DECADES):
+    """The points (x, y) within ``decades`` of the largest x: where a series reaches what it tends to."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    return y[x >= np.nanmax(x) / 10**decades] if x.size else y
+
+
+def focus_y(ax, shown, refs=(), drawn=()) -> int:
+    """Set ``ax``'s y range from what the figure is about, ``shown`` (the part of each series that
+    makes its point) and ``refs`` (the reference values it is compared with), so that early
+    transients and outliers do not squeeze them into one line; returns how many of ``drawn`` (every
+    plotted value) then fall off the scale, which the figure says in its legend (``say_off_scale``)."""
+    lo, hi = padded_range([*np.concatenate([np.ravel(s) for s in shown] or [[]]), *refs])
+    ax.set_ylim(lo, hi)
+    every = np.concatenate([np.ravel(np.asarray(d, float)) for d in drawn] or [[]])
+    return int(np.sum((every < lo) | (every > hi)))
+
+
+def say_off_scale(ax, count: int, what: str = "earlier points") -> None:
+    """A legend entry saying how many plotted values lie off the focused scale (``focus_y``)."""
+    if count:
+        ax.plot([], [], " ", label=f"{count} {what} off scale")
+
+
 def _focus_range(law: dict, refs: list[float]) -> tuple[float, float]:
     """(lo, hi) of a compensated figure's y axis: the reference values and the points of the last
     FOCUS_DECADES of x, padded."""
     xs = np.array([v for src in law["local"].values() for v in src[FINE][0]], float)
     ys = np.array([v for src in law["local"].values() for v in src[FINE][1]], float)
-    tail = xs >= xs.max() / 10**FOCUS_DECADES if xs.size else np.zeros(0, bool)
-    vals = [*ys[tail], *refs]
-    lo, hi = min(vals), max(vals)
-    pad = 0.15 * (hi - lo) or 0.01 * abs(hi) or 0.01
-    return lo - pad, hi + pad
+    return padded_range([*last_decades(xs, ys), *refs])
 
 
 def compensated_figure(law: dict, path: Path) -> None:
     """One law's local coefficient y/x^p (or local exponent) against log x: full chains and window
     as points, the paper's and Hinch and Saint-Jean's constants as lines, the band of the limit, and
-    where the printed value is crossed (analysis.verdicts); the legend beside the axes, the y range
+    where the printed value is crossed (analysis.judging.verdicts); the legend beside the axes, the y range
     from the last decade and the reference values (``_focus_range``)."""
     fig, ax = subplots(figsize=(6.4, 4.2))
     styles = {"full": ("o", "C0", "full chains (LAMMPS)"), "window": (".", "C1", "moving window (LAMMPS)")}
@@ -479,13 +528,13 @@ def compensated_figure(law: dict, path: Path) -> None:
     refs = [law["printed"]]
     if "value" in a:
         ax.axhspan(
-            a["value"] - a["uncertainty"],
-            a["value"] + a["uncertainty"],
+            a["value"] - a["three_sigma"],
+            a["value"] + a["three_sigma"],
             color="C2",
             alpha=0.25,
-            label=f"limit {a['value']:.5g} +- {a['uncertainty']:.2g} (3 sigma)",
+            label=f"limit {a['value']:.5g} +- {a['three_sigma']:.2g} (3 sigma)",
         )
-        refs += [a["value"] - a["uncertainty"], a["value"] + a["uncertainty"]]
+        refs += [a["value"] - a["three_sigma"], a["value"] + a["three_sigma"]]
     else:
         ax.plot([a["last"][0]], [a["last"][1]], "x", color="C3", ms=8, label="no limit determined: last value")
         refs.append(a["last"][1])
@@ -526,8 +575,7 @@ def compensated_figure(law: dict, path: Path) -> None:
         int(np.sum((np.asarray(src[FINE][1], float) < lo) | (np.asarray(src[FINE][1], float) > hi)))
         for src in law["local"].values()
     )
-    if outside:
-        ax.plot([], [], " ", label=f"{outside} earlier points off scale")
+    say_off_scale(ax, outside)
     for key, color, whose in (
         ("printed_value_matches_at", "k", "the paper's"),
         ("hsj_matches_at", "C4", "Hinch and Saint-Jean's"),
@@ -536,6 +584,7 @@ def compensated_figure(law: dict, path: Path) -> None:
         if x0:
             ax.axvline(x0, color=color, lw=0.6, alpha=0.7, label=f"{whose} value is the local one at {x0:.3g}")
     ax.set_xscale("log")
+    sparse_minor_labels(ax.xaxis)
     ax.set_xlabel(law["variable"])
     ax.set_ylabel(law_axis_label(law))
     legend_beside(ax, fontsize=7)
@@ -565,7 +614,7 @@ def _chord_overlay(ax, law: dict, verdict: str) -> list[float]:
 
 
 def limit_figures(laws: list[dict], outdir: Path) -> None:
-    """Every law's compensated figure, named after its claim (analysis.figures.limit_figure)."""
+    """Every law's compensated figure, named after its claim (analysis.paths.limit_figure)."""
     outdir = Path(outdir)  # canvas.save makes it
     for law in laws:
         compensated_figure(law, outdir / limit_figure(law["claim"]))
@@ -580,41 +629,70 @@ def _wave_run(runs: dict) -> tuple[dict, dict, float]:
     return run, scene, contact_exponent(scene)
 
 
+#: The kinds whose travelling wave or pulse a joint figure of the Hertz chain reads, and how: the
+#: solitary wave particle by particle (analysis.observables.pulse_reading.wave_crests, wave_energies), the linear
+#: pulse frame by frame (analysis.fitting.series.law_series, the series pulse.equipartition's limit is of).
+WAVE_KINDS = {"hertz": "wave", "pulse": "pulse"}
+
+
+def _by_power(scenes: dict) -> list[tuple[float, str, str, dict]]:
+    """(alpha, scene, how it is read, runs) of every scene of WAVE_KINDS among ``scenes`` ({scene:
+    (kind, runs)}), by contact power and then name (a kind's variants at one power side by side)."""
+    out = []
+    for name, (kind, runs) in scenes.items():
+        if kind in WAVE_KINDS:
+            out.append((contact_exponent(_one(runs)["attrs"]["scene"]), name, WAVE_KINDS[kind], runs))
+    return sorted(out, key=lambda x: x[:2])
+
+
 @scene_figure
-def hertz_energy_ratio(runs: dict, path: Path) -> None:
-    """K/U of the travelling wave against time (analysis.pulse_reading.wave_energies): each frame's,
-    which the lattice's phase makes oscillate, and its running mean from the wave's first measured
-    passage, against (alpha+1)/2 (the virial identity, theory.hertz); beside them, for alpha = 1,
-    the whole linear chain's K/U from the exact solver (theory.exact), whose pulse is not steady."""
-    run, scene, alpha = _wave_run(runs)
-    t, kinetic, potential = reading.wave_energies(run, scene)
-    crests = reading.wave_crests(run, scene)
+def hertz_energy_ratio(runs: dict, path: Path, scenes: dict) -> None:
+    """Sec. VII after Eq. 38: K/U against time at every contact power the config runs, each beside
+    its (alpha+1)/2 (the virial identity, theory.hertz.virial_ratio; docs/hertz.md): for a power
+    contact (alpha = 3/2, 2) the travelling wave's K/U in each frame
+    (analysis.observables.pulse_reading.wave_energies), which the lattice's phase makes oscillate,
+    and its running mean from the wave's first measured passage; for the linear pulse scene
+    (alpha = 1), the pulse's K/U in each of its frames, which approaches 1 as the pulse spreads (it
+    is not steady; pulse.equipartition judges its limit)."""
+    from analysis.fitting.series import law_series  # the linear pulse's series: only this figure reads it
+
     fig, ax = subplots(figsize=(6.4, 4.2))
-    sel = t > 5.0
-    ax.plot(t[sel], kinetic[sel] / potential[sel], lw=0.6, color="C0", alpha=0.6, label=rf"LAMMPS, $\alpha$={alpha:g}")
-    after = t >= crests.time[0]
-    mean = np.cumsum(kinetic[after]) / np.cumsum(potential[after])
-    ax.plot(t[after], mean, color="C0", lw=2, label=r"its running $\langle K\rangle/\langle U\rangle$")
-    ax.axhline(hertz.virial_ratio(alpha), color="k", ls="--", label=rf"$(\alpha+1)/2$ = {hertz.virial_ratio(alpha):g}")
-    exact = solve_chain(200, times=np.linspace(1.0, min(float(t[-1]), 150.0), 300))
-    du = np.clip(exact.displacements[:, :-1] - exact.displacements[:, 1:], 0.0, None)
-    ax.plot(
-        exact.times,
-        np.sum(exact.velocities**2, axis=1) / np.sum(du**2, axis=1),
-        color="C3",
-        lw=1,
-        label=r"$\alpha$=1, whole chain (theory.exact)",
-    )
-    ax.axhline(1.0, color="C3", ls=":", label=r"$(\alpha+1)/2$ = 1")
-    ax.set_xlabel(r"time ($k = m = d = 1$)")
+    shown, refs, drawn = [], [], []
+    for i, (alpha, name, how, rs) in enumerate(_by_power(scenes)):
+        color = f"C{i}"
+        ratio = hertz.virial_ratio(alpha)
+        if how == "pulse":
+            t, kappa, _ = law_series("equipartition", rs, _one(rs)["attrs"]["scene"])
+            ax.plot(t, kappa, "o-", ms=4, lw=1, color=color, label=rf"$\alpha$={alpha:g} ({name}): each frame")
+            shown.append(kappa)
+            drawn.append(kappa)
+        else:
+            run = _one(rs)
+            scene = run["attrs"]["scene"]
+            t, kinetic, potential = reading.wave_energies(run, scene)
+            after = t >= reading.wave_crests(run, scene).time[0]
+            sel = t > 5.0
+            mean = np.cumsum(kinetic[after]) / np.cumsum(potential[after])
+            ax.plot(t[after], mean, lw=2, color=color, zorder=3, label=rf"$\alpha$={alpha:g} ({name}): running mean")
+            band = kinetic[sel] / potential[sel]
+            ax.plot(t[sel], band, lw=0.4, color=color, alpha=0.35, zorder=1, label="each frame")
+            shown += [mean, kinetic[after] / potential[after]]
+            drawn.append(band)
+        ax.axhline(ratio, color=color, ls="--", lw=1, label=rf"$(\alpha+1)/2$ = {ratio:g}")
+        refs.append(ratio)
+    # The range from the formed waves on: the striker's transient would squeeze the ratios together.
+    if shown:
+        say_off_scale(ax, focus_y(ax, shown, refs, drawn), "values before the wave formed")
+    ax.set_xlabel(r"time ($\sqrt{m/(k d^{\alpha-1})}$: $1/\omega$ at $\alpha$ = 1)")
     ax.set_ylabel("K/U")
     legend_beside(ax, fontsize=7)
-    save(fig, path, f"K/U of the travelling wave, alpha = {alpha:g}: the virial identity's (alpha+1)/2")
+    save(fig, path, "K/U of the travelling wave at each contact power: the virial identity's (alpha+1)/2")
 
 
 @scene_figure
 def hertz_profile(runs: dict, path: Path) -> None:
-    """The wave's velocity profile in every frame of the fit range, against the distance from its
+    """The Introduction's solitary wave: the wave's velocity profile in every frame of the fit
+    range, against the distance from its
     crest X(t) = c (t - t_0) (the crest times' fit), scaled by the mean crest, on the discrete
     solitary wave (theory.hertz.unit_wave) and Nesterenko's compacton (theory.hertz.compacton_velocity)."""
     run, scene, alpha = _wave_run(runs)
@@ -642,19 +720,32 @@ def hertz_profile(runs: dict, path: Path) -> None:
 
 
 @scene_figure
-def hertz_crest_width(runs: dict, path: Path) -> None:
-    """The crest and the width (at half the crest) of the wave as each particle sees it, over their
-    values at the first particle read, against time; beside them the linear chain's laws of Eq. 33,
-    (t/t_0)^(-1/6) and (t/t_0)^(1/3) (theory.pulse)."""
-    run, scene, alpha = _wave_run(runs)
-    crests = reading.wave_crests(run, scene)
-    t = crests.time
+def hertz_crest_width(runs: dict, path: Path, scenes: dict) -> None:
+    """Sec. VII's "lower diffusion": the crest and the width of the wave at every contact power the
+    config runs, over their first values read, against time: for a power contact, as each particle
+    sees the wave (the width at half the crest, analysis.observables.pulse_reading.wave_crests); for
+    the linear pulse scene, frame by frame (a(t) and lambda(t) of Eq. 33,
+    analysis.fitting.series.law_series), beside Eq. 33's (t/t_0)^(-1/6) and (t/t_0)^(1/3)
+    (theory.pulse)."""
+    from analysis.fitting.series import law_series
+
     fig, ax = subplots(figsize=(6.4, 4.2))
-    ax.loglog(t, crests.crest / crests.crest[0], "o", ms=2, color="C0", label=rf"crest, $\alpha$={alpha:g} (LAMMPS)")
-    ax.loglog(t, crests.width / crests.width[0], "s", ms=2, color="C1", label=rf"width, $\alpha$={alpha:g} (LAMMPS)")
-    ax.loglog(t, (t / t[0]) ** pulse.AMPLITUDE_EXPONENT, "C0--", label=r"crest, $\alpha$=1 (Eq. 33)")
-    ax.loglog(t, (t / t[0]) ** pulse.WIDTH_EXPONENT, "C1--", label=r"width, $\alpha$=1 (Eq. 33)")
-    ax.set_xlabel(r"time ($k = m = d = 1$)")
+    for i, (alpha, name, how, rs) in enumerate(_by_power(scenes)):
+        color = f"C{i}"
+        if how == "pulse":
+            scene = _one(rs)["attrs"]["scene"]
+            t, crest, _ = law_series("crest", rs, scene)
+            width = law_series("width", rs, scene)[1]
+            ax.loglog(t, (t / t[0]) ** pulse.AMPLITUDE_EXPONENT, "--", lw=1, color=color, label=r"Eq. 33, crest")
+            ax.loglog(t, (t / t[0]) ** pulse.WIDTH_EXPONENT, ":", lw=1, color=color, label=r"Eq. 33, width")
+        else:
+            run = _one(rs)
+            crests = reading.wave_crests(run, run["attrs"]["scene"])
+            t, crest, width = crests.time, crests.crest, crests.width
+        ax.loglog(t, crest / crest[0], "o", ms=2.5, color=color, label=rf"crest, $\alpha$={alpha:g} ({name})")
+        label = rf"width, $\alpha$={alpha:g} ({name})"
+        ax.loglog(t, width / width[0], "s", ms=2.5, mfc="none", color=color, label=label)
+    ax.set_xlabel(r"time ($\sqrt{m/(k d^{\alpha-1})}$: $1/\omega$ at $\alpha$ = 1)")
     ax.set_ylabel("over the first value read")
-    legend_beside(ax, fontsize=8)
-    save(fig, path, f"Crest and width in time: alpha = {alpha:g} beside the linear chain")
+    legend_beside(ax, fontsize=7)
+    save(fig, path, "Crest and width in time at each contact power: the Hertz chain beside the linear one")

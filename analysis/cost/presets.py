@@ -15,17 +15,18 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.paths import ASYMPTOTICS_JSON, VERDICTS_JSON
+from analysis.records.files import read_json
+from analysis.records.steps import richardson
 from theory import registry
-
-from .files import read_json
-from .steps import richardson
 
 #: The preset every other one is compared with.
 REFERENCE = "precise"
 #: A claim's dt error follows Verlet's dt^2 when its fitted order is within this of 2.
 ORDER_SMOOTH = 0.5
 #: Groups of the Pareto figure: name -> test on a claim's registry entry.  The short chains are the
-#: claims the exact solver answers (their reference); the others, by the family of their id.
+#: claims the exact solver answers (their reference); the others, by the family of their id; a
+#: claim of none is in its scene kind's own group (``group_of``: a new kind needs no entry here).
 GROUPS = {
     # The short chains' claims, whose reference is the exact solver (the pulse's and the fly-off's
     # exact-solver claims stay with their scenes' groups).
@@ -33,8 +34,12 @@ GROUPS = {
     "pulse laws": lambda e: e["id"].startswith("pulse."),
     "rebound": lambda e: e["id"].startswith("rebound."),
     "fly-off": lambda e: e["id"].startswith("flyoff."),
-    "Hertz chain": lambda e: e["id"].startswith("hertz."),
 }
+
+
+def group_of(entry: dict) -> str:
+    """A claim's group in the Pareto figure: the first of GROUPS it belongs to, else its scene's kind."""
+    return next((g for g, member in GROUPS.items() if member(entry)), entry["scene"])
 
 
 def _scalar(x):
@@ -77,12 +82,12 @@ def run_cost(workdir: Path) -> dict:
     window's seconds inside its LAMMPS runs (each chunk's set-up included)."""
     lammps, steps = 0.0, 0
     seen = set()
-    for r in read_json(workdir / "results/verdicts.json"):
+    for r in read_json(workdir / VERDICTS_JSON):
         if r.get("judged_by") != "theory" and r["scene"] not in seen:
             seen.add(r["scene"])
             lammps += r["cost"]["loop_s"]
             steps += r["cost"]["atom_steps"]
-    window = workdir / "results/window/asymptotics.json"
+    window = workdir / ASYMPTOTICS_JSON
     if window.exists():
         w = read_json(window)
         for c in [w["cost"]] + ([w["flyoff"]["cost"]] if w.get("flyoff") else []):
@@ -122,7 +127,7 @@ def tradeoff_verdicts(runs: dict[str, Path], presets: dict, default: str) -> dic
     {"omega_dt", "cost", "records"}}, "orders": {claim: order}, "differs": {name: [claims]}}."""
     out = {"default": default, "presets": {}}
     for name, workdir in runs.items():
-        records = preset_records(read_json(Path(workdir) / "results/verdicts.json"))
+        records = preset_records(read_json(Path(workdir) / VERDICTS_JSON))
         out["presets"][name] = {
             "omega_dt": presets[name]["omega_dt"],
             "cost": run_cost(Path(workdir)),
@@ -151,10 +156,9 @@ def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
     """Each group's largest relative error at each preset, plain Verlet and Richardson, against
     the exact solver (short chains) or the precise preset's Richardson value (everything else)."""
     rows = []
-    for group, member in GROUPS.items():
-        claims = [c for c in by[ref] if member(registry.claim(c))]
-        if not claims:
-            continue
+    groups = dict.fromkeys(group_of(registry.claim(c)) for c in by[ref])
+    for group in sorted(groups, key=lambda g: (g not in GROUPS, list(GROUPS).index(g) if g in GROUPS else g)):
+        claims = [c for c in by[ref] if group_of(registry.claim(c)) == group]
         for n in names:
             for method in ("verlet", "richardson"):
                 errs = []
@@ -190,9 +194,9 @@ def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
 
 def plot_pareto(result: dict, path: Path) -> None:
     """Error against cost, one panel per group, plain Verlet and Richardson (labels: presets)."""
-    from .canvas import legend_below, plt, save  # lazy: the tables need no matplotlib
+    from analysis.figures.canvas import legend_below, plt, save  # lazy: the tables need no matplotlib
 
-    groups = [g for g in GROUPS if any(r["group"] == g for r in result["errors"])]
+    groups = list(dict.fromkeys(r["group"] for r in result["errors"]))  # pareto_points's order
     fig, axes = plt.subplots(1, max(1, len(groups)), figsize=(4 * max(1, len(groups)), 3.8), squeeze=False)
     for ax, g in zip(axes[0], groups):
         for method, mark in (("verlet", "o-"), ("richardson", "s--")):

@@ -1,0 +1,7 @@
+"""Stage 4, series and fits.
+
+Enters: the runs of a scene (stage 2) read by the observables (stage 3), and the window records.
+Leaves: each law's series (x, y, one sigma) along the full chains and the window (series.py),
+the window's long-time series and free fits (asymptotics.py, results/window/asymptotics.json), and
+the local coefficients, their limits and the crossings (limits.py, with COVERAGE = 3).  Imports
+stages 1-3 only."""
