@@ -399,6 +399,7 @@ SCENE_KINDS = {
         ),
         defaults={
             "n": [6, 7, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20],
+            "omega_dt": 0.0025,
             "contact_model": "pair",
             "omega_t_end": 23.0,
             "frame_interval": 0.05,

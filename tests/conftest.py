@@ -105,7 +105,8 @@ def tiny_config() -> dict:
         rebound_fit_range=[10, 60],
         omega_dt=0.02,
     )
-    cfg["scenes"]["flyoff"].update(n=[50, 100, 150], omega_dt=0.02)
+    # At the preset's step (every other scene sets its own): the scene make tradeoff's presets rerun.
+    cfg["scenes"]["flyoff"].update(n=[50, 100, 150])
     # The wave passes 30 particles of the fit range, 8 blocks of passages of 3 or 4 each.
     cfg["scenes"]["hertz"].update(n=60, omega_t_end=120.0, fit_range=[30.0, 120.0])
     cfg["scenes"]["hertz_quadratic"].update(n=60, omega_t_end=240.0, fit_range=[60.0, 240.0])

@@ -277,7 +277,13 @@ def test_a_preset_that_is_not_selected_is_checked_at_once(config):
     assert config["preset"] == "standard" and "presets.standard" not in text
 
 
-def test_a_preset_step_too_coarse_for_the_frames_is_refused_under_the_preset(config):
+def test_a_preset_step_too_coarse_for_the_frames_is_refused_under_the_preset(config, monkeypatch):
+    """A frame-dumping scene that takes the preset's step (short_chains without its own omega_dt):
+    a preset whose step exceeds its frame interval is refused under the preset's key."""
+    from pipeline.scenes import SCENE_KINDS
+
+    monkeypatch.delitem(SCENE_KINDS["short_chains"].defaults, "omega_dt")
+    del config["scenes"]["short_chains"]["omega_dt"]
     config["scenes"]["short_chains"]["frame_interval"] = 0.2
     config["presets"]["rough"]["omega_dt"] = 0.45
     config["tradeoff"]["omega_dts"].append(0.45)

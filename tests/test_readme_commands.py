@@ -100,8 +100,8 @@ def test_every_readme_command_runs(cmd, work):
     if cmd == "make report":  # after a killed make run, on damaged results: see make_report_after_a_kill
         clean, killed_output = make_report_after_a_kill(work)
     nested = work / "main/results/presets/fast/results/similarity"
-    # short_chains runs at the preset's step (the other scenes of the tiny config set their own).
-    garbage = work / "main/results/presets/fast/results/short_chains/records_dt.h5"
+    # flyoff runs at the preset's step (the other scenes of the tiny config set their own).
+    garbage = work / "main/results/presets/fast/results/flyoff/records_dt.h5"
     if cmd == "make tradeoff":  # a stale energy where the preset's run looks: the shared one replaces it
         nested.mkdir(parents=True)
         (nested / "energy.json").write_text('{"chain": 7, "value": 0.5}')
@@ -137,12 +137,12 @@ def test_every_readme_command_runs(cmd, work):
         # leaves as they are (rules/presets.smk, shared_results): it solved no exact chain, ran
         # no window and simulated only the scene at the preset's step.
         log = (work / "main/results/presets/logs/fast.txt").read_text()
-        assert "results/short_chains/records_dt.h5: " in log and "removed, so that this run rebuilds it" in log, log
+        assert "results/flyoff/records_dt.h5: " in log and "removed, so that this run rebuilds it" in log, log
         assert garbage.stat().st_size > 1000  # made again by the same run
         ran = log.split("Job stats:")[1].split("total")[0]
         assert "simulate" in ran and "exact_chains" not in ran and "similarity_energy" not in ran, ran
         assert "window" not in ran and "asymptotics" not in ran, ran
-        assert re.findall(r"wildcards: scene=(\w+)", log) == ["short_chains"] * 2, log
+        assert re.findall(r"wildcards: scene=(\w+)", log) == ["flyoff"] * 2, log
         for name in ("energy.json", "exact_chains.json"):
             assert (nested / name).read_bytes() == (work / "main/results/similarity" / name).read_bytes(), name
         for rel in ("ten_particle/records_2dt.h5", "window/pulse/dt/window.h5", "window/asymptotics.json"):
@@ -326,9 +326,9 @@ def test_the_readme_counts_are_the_runs(tiny_workflow):
 
 
 def test_findings_md_quotes_the_runs_t_star(tiny_workflow):
-    """docs/findings.md's LAMMPS t* of the 7-chain at the standard step: the run's, to its digits
-    (the tiny config runs the short chains as the default does), and the 10-chain's within the
-    run's 3 sigma."""
+    """docs/findings.md's LAMMPS t* of the 7-chain at the short chains' own step: the run's, to its
+    digits (the tiny config runs the short chains as the default does), and the 10-chain's within
+    the run's 3 sigma."""
     from analysis.fitting.limits import COVERAGE
     from analysis.judging.decisions import max_abs
 
@@ -337,7 +337,7 @@ def test_findings_md_quotes_the_runs_t_star(tiny_workflow):
     tiny, shipped = tiny_config(), shipped_config()
     assert tiny["scenes"]["short_chains"].get("omega_dt") == shipped["scenes"]["short_chains"].get("omega_dt")
     assert tiny["presets"][tiny["preset"]] == shipped["presets"][shipped["preset"]]
-    n7 = re.search(r"(\d\.\d+) for N = 7 at the standard", text)
+    n7 = re.search(r"(\d\.\d+) for N = 7, each at its scene's", text)
     assert n7 and abs(float(n7[1]) - records["n7.t_star"]["simulation"]) <= _number(n7[1])[1], n7[1]
     n10 = re.search(r"\((\d\.\d+) for N = 10,", text)
     rec = records["n10.t_star"]
@@ -443,7 +443,7 @@ def test_the_readme_quotes_the_default_run_exactly(default_run):
 #: each the run's value it quotes, from the records by claim).
 FINDINGS_QUOTES = [
     (r"\((\d\.\d+) for N = 10,", lambda r: [r["n10.t_star"]["simulation"]]),
-    (r"(\d\.\d+) for N = 7 at the standard", lambda r: [r["n7.t_star"]["simulation"]]),
+    (r"(\d\.\d+) for N = 7, each at its scene's", lambda r: [r["n7.t_star"]["simulation"]]),
     (r"Particle 2 leaves at (\d\.\d+) \(not", lambda r: [r["n10.t_second_detachment"]["simulation"]]),
     (r"and then moves as (\d\.\d+) − 0\.0754 t", lambda r: [r["n10.zeta2_intercept"]["simulation"]]),
     (
@@ -482,6 +482,13 @@ FINDINGS_QUOTES = [
         lambda r: [
             r["pulse.front_coefficient"]["asymptotic"]["value"],
             r["pulse.rear_coefficient"]["asymptotic"]["value"],
+        ],
+    ),
+    (
+        r"their offsets are (\d\.\d+) and (\d\.\d+) \(3 sigma (\d\.\d+) and (\d\.\d+)\)",
+        lambda r: [
+            *(r[f"pulse.{edge}_offset"]["simulation"] for edge in ("front", "rear")),
+            *(3 * r[f"pulse.{edge}_offset"]["uncertainty"] for edge in ("front", "rear")),
         ],
     ),
     (

@@ -62,7 +62,7 @@ def _sound_preset_verdicts(preset: dict) -> list[dict]:
     return [{"claim": f"{scene}.x", "scene": scene, "inputs_sha256": ids[scene]} for scene in sorted(ids)]
 
 
-@pytest.mark.parametrize("copied", ["results/verdicts.json", "results/short_chains/records_dt.h5"])
+@pytest.mark.parametrize("copied", ["results/verdicts.json", "results/flyoff/records_dt.h5"])
 def test_make_tradeoffs_preflight_checks_every_presets_stored_files(tiny_copy, copied):
     """A file of the main run copied into the fast preset's directory (its verdicts, or a records
     file whose runs differ at the preset's step): the preflight names the preset and removes its

@@ -228,3 +228,18 @@ def test_eq8s_form_is_the_exact_chain_until_t_star_and_not_after():
     t_star = exact_chain(n).t_star
     late = np.linspace(t_star + 1.0, t_star + 2.0, 5)
     assert statements.eq8_deviation(solve_chain(n, times=late).displacements, late, n) > 1e-3
+
+
+def test_the_drift_law_fit_recovers_every_term_and_the_papers_edges_give_x_max_and_unit_speed():
+    t = np.array([50.0, 100.0, 200.0, 400.0, 800.0])
+    coef, sigma = statements.drift_law_fit(t, 1.5 + 0.998 * t - 0.7 * t ** (1 / 3))
+    assert coef == pytest.approx([1.5, 0.998, -0.7], abs=1e-9) and np.all(sigma < 1e-9)
+    # A position off the law by noise gives each term a one-sigma error that covers it.
+    rng = np.random.default_rng(3)
+    noisy = 1.5 + t + 0.6 * t ** (1 / 3) + rng.normal(0.0, 0.01, t.size)
+    coef, sigma = statements.drift_law_fit(t, noisy)
+    assert np.all(sigma > 0) and abs(coef[0] - 1.5) < 5 * sigma[0]
+    x_max = statements.initial_pulse(7).crest[0]
+    for edge in ("front", "rear"):
+        assert statements.edge_law_term(t.tolist(), edge, "offset") == pytest.approx(x_max, abs=1e-9)
+        assert statements.edge_law_term(t.tolist(), edge, "speed") == pytest.approx(1.0, abs=1e-12)

@@ -482,3 +482,18 @@ def test_analysis_is_in_stage_sub_packages_without_a_cycle_or_an_import_of_a_lat
     ]
     assert later == []
     assert cycles({m: d for m, d in graph.items() if m.startswith("analysis")}) == []
+
+
+def test_the_scene_table_counts_each_kinds_claims_from_the_registry():
+    """docs/layout.md's scene table gives each kind's number of claims: the registry's count of the
+    claims whose ``scene`` is that kind, not a number typed once and left to go stale."""
+    from collections import Counter
+
+    from theory import registry
+
+    counts = Counter(c.get("scene") for c in registry.claims())
+    rows = re.findall(r"^\| `(\w+)` [^\n]*\| (\d+) \|$", (ROOT / "docs/layout.md").read_text(), re.M)
+    # The shipped kinds (a new kind's row is not among the four files it takes).
+    assert {kind for kind, _ in rows} == {"ten_particle", "short_chains", "pulse", "flyoff", "hertz"}, rows
+    for kind, n in rows:
+        assert int(n) == counts[kind], (kind, n, counts[kind])

@@ -29,6 +29,9 @@ FINDINGS = {
     "profile.x_front": (6.0622, 6.061505, 1e-6),
     "profile.x_rear": (1.2928, 1.292719, 1e-6),
     "profile.x_max": (2.6835, 2.683227, 1e-6),
+    # The front's and the rear's offset in Sec. VI's laws is x_max: the same last digit.
+    "pulse.front_offset": (2.6835, 2.683227, 1e-6),
+    "pulse.rear_offset": (2.6835, 2.683227, 1e-6),
     "profile.g_max": (0.5818, 0.581851, 1e-6),
     "profile.shift": (5.2515, 5.251038, 1e-6),
     "pulse.width_coefficient": (0.7302, 0.730262, 1e-6),

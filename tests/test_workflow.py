@@ -433,8 +433,10 @@ def test_the_report_names_the_laws_that_hold_and_opens_with_the_verdicts_at_a_gl
     assert rst.index("\nFindings\n") < rst.index("One verdict per claim")
     # The opening's counts are the records': the failures, and the claims the pulse is compared on.
     opening = md.split("## What was found\n")[1].split("\n## ")[0]
-    failed = sum(r["verdict"] == "fail" for r in records)
-    assert f"{failed} of {len(records)} claims fail" in opening.strip().split("\n\n")[0], opening
+    counts = sorted(((sum(r["verdict"] == v for r in records), v) for v in ("fail", "pass")), key=lambda c: -c[0])
+    (most, first), (rest, second) = counts  # the larger count first, "fail" first on a tie
+    expected = f"{most} of {len(records)} claims {first}; {rest} {second}"
+    assert expected in opening.strip().split("\n\n")[0], opening
     assert f"predicts {held} of the 20 claims" in opening
     assert rst.index("One verdict per claim") < rst.index("The laws that hold")
 
@@ -604,7 +606,7 @@ def test_a_new_scene_kind_is_four_files_and_runs_to_its_verdict(tmp_path):
         text=True,
         env={**os.environ, "PYTHONPATH": str(project)},
     )
-    assert checks.returncode == 0 and "4 passed" in checks.stdout, checks.stdout[-3000:] + checks.stderr[-2000:]
+    assert checks.returncode == 0 and "5 passed" in checks.stdout, checks.stdout[-3000:] + checks.stderr[-2000:]
     r = _run_copy(project, tmp_path)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     work = tmp_path / "work/results"
@@ -722,6 +724,10 @@ def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_p
         # A difference of two quantities of order one (pulse.energy_shed: two mean energies near
         # 0.48 E0) keeps their round-off, not its own: relative to the claim's unit, 1 v0 or E0.
         scale = 1.0 if "relation" in registry.claim(a["claim"]) else 0.0
+        # An offset fitted to positions (pulse.front_offset: x0 of x0 + c t + b t^(1/3)) keeps the
+        # positions' round-off, relative to their size: the fit range's end, in d.
+        if registry.claim(a["claim"]).get("obs_args", {}).get("term") == "offset":
+            scale = pulse["fit_range"][1]
         for key in ("simulation", "simulation_2dt"):
             assert _scaled_close(a[key], b[key], 1e-9, scale), (a["claim"], key, a[key], b[key])
     # verdicts.json holds the pulse scene's records (one per claim, a law's verdict on its limit);

@@ -581,26 +581,41 @@ def final_total_momentum(n: int) -> float:
 # ------------------------------------------------------------- Secs. VI-VII: the speed of the pulse
 
 
-def crest_speed_fit(times, crests) -> tuple[float, float]:
-    """Secs. VI-VII: "the impulse wave propagates ... at constant speed omega": the speed c of a
-    least-squares fit x = x0 + c t + b t^(1/3) to the crest's positions (the t^(1/3) term is the
-    crest's drift behind x - t, Eqs. 21 and 33), with its one-sigma fit error."""
+#: The terms of the drift law x = x0 + c t + b t^(1/3), in the order drift_law_fit gives them.
+DRIFT_TERMS = ("offset", "speed", "coefficient")
+
+
+def drift_law_fit(times, positions) -> tuple[np.ndarray, np.ndarray]:
+    """Secs. VI-VII: a least-squares fit x = x0 + c t + b t^(1/3) to positions of the pulse (its
+    crest, or an edge: Sec. VI's front and rear laws, before Eq. 34), every term free: (x0, c, b)
+    and their one-sigma fit errors, in DRIFT_TERMS' order.  c is the speed of "the impulse wave
+    propagates ... at constant speed omega"; the t^(1/3) term is the drift of Eqs. 21 and 33."""
     t = np.asarray(times, float)
     design = np.column_stack([np.ones_like(t), t, t ** (1.0 / 3.0)])
-    coef, res, *_ = np.linalg.lstsq(design, np.asarray(crests, float), rcond=None)
+    coef, res, *_ = np.linalg.lstsq(design, np.asarray(positions, float), rcond=None)
     dof = max(t.size - 3, 1)
     s2 = float(res[0]) / dof if res.size else 0.0
     cov = s2 * np.linalg.inv(design.T @ design)
-    return float(coef[1]), float(np.sqrt(cov[1, 1]))
+    return coef, np.sqrt(np.diag(cov))
 
 
 @model
 def pulse_speed(times: list[float], n: int = 7) -> float:
-    """crest_speed_fit of the paper's pulse (Eqs. 21 and 33: its crest at x_max + t - t* lambda(t))
-    at the given times."""
+    """The speed c of drift_law_fit to the paper's pulse's crest (Eqs. 21 and 33: at x_max + t -
+    t* lambda(t)) at the given times."""
     p = initial_pulse(n)
     t = np.asarray(times, float)
-    return crest_speed_fit(t, p.crest[0] + t - p.t_star * pulse.width(t, n))[0]
+    return float(drift_law_fit(t, p.crest[0] + t - p.t_star * pulse.width(t, n))[0][1])
+
+
+@model
+def edge_law_term(times: list[float], edge: str, term: str, n: int = 7) -> float:
+    """One term (DRIFT_TERMS) of drift_law_fit to the paper's front or rear (Sec. VI, Eq. 34:
+    x_max + omega t + c (omega t)^(1/3), c = (x_f - x_max - t*) lambda_0 or its x_b form) at the
+    given times: x_max of g and the unit speed, by construction of the model."""
+    t = np.asarray(times, float)
+    position = pulse.front_position(t, n) if edge == "front" else pulse.rear_position(t, n)
+    return float(drift_law_fit(t, position)[0][DRIFT_TERMS.index(term)])
 
 
 # ---------------------------------------------- Sec. VI-VII: the algebra of Eqs. 28-30 and of dg_n/dt

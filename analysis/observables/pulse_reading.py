@@ -406,12 +406,28 @@ def total_momentum(runs, scene) -> float:
     return statements.total_momentum(single_run(runs)["velocity"][-1])
 
 
+def _drift_term(runs, scene, where: str, term: str) -> Measured:
+    """One term of theory.statements.drift_law_fit to the crest's, the front's or the rear's
+    positions (``where``) over the fit range."""
+    shapes, rng = _shapes(runs, scene)
+    coef, sigma = statements.drift_law_fit([s.time for s in shapes], [getattr(s, where) for s in shapes])
+    k = statements.DRIFT_TERMS.index(term)
+    return Measured(float(coef[k]), float(sigma[k]), rng)
+
+
 @observable
 def pulse_speed(runs, scene) -> Measured:
-    """Secs. VI-VII: the crest's speed over the fit range (theory.statements.crest_speed_fit)."""
-    shapes, where = _shapes(runs, scene)
-    c, sigma = statements.crest_speed_fit([s.time for s in shapes], [s.crest for s in shapes])
-    return Measured(c, sigma, where)
+    """Secs. VI-VII: the crest's speed over the fit range (theory.statements.drift_law_fit)."""
+    return _drift_term(runs, scene, "crest", "speed")
+
+
+@observable
+def edge_law_term(runs, scene, edge: str, term: str) -> Measured:
+    """Sec. VI, Eq. 34: the offset or the speed (theory.statements.DRIFT_TERMS) of the front or the
+    rear (``edge``), every term of n = x0 + c omega t + b (omega t)^(1/3) fitted over the fit range."""
+    if edge not in ("front", "rear"):
+        raise ObservableError(f"edge_law_term reads the front or the rear, not {edge!r}")
+    return _drift_term(runs, scene, edge, term)
 
 
 # ----------------------------------------------------------------- contacts of any power (theory.hertz)
