@@ -53,8 +53,10 @@ scenes:
   short_chains:
     why: >
       Sec. IV and Figs. 4 and 6: t* and the last particle's speed need the 6- and
-      7-particle chains, Fig. 4 the chains of 10 to 20.  Each runs until its last
-      contact has opened (omega t = 21.5 for N = 20) plus one 1/omega, to omega t = 23.
+      7-particle chains, Fig. 4 the chains of 10 to 20, and its text's "greater than a
+      complete wavelength" the chains to 30 (N - 10 exceeds Eq. 34's wavelength from
+      N = 22 on).  Each runs until its last contact has opened (omega t = 31.9 for
+      N = 30) plus one 1/omega, to omega t = 33.
       The step is the scene's own, 0.0025/omega at any preset, as ten_particle's: at 0.01
       its dt^2 bound (3e-5) cannot decide shape.six_incomplete, a change of 1e-4 against
       the printed digits' 5e-5; the finer step costs 2e6 atom-steps.

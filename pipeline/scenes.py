@@ -221,13 +221,26 @@ FIG4_CHAINS = range(10, 15)
 
 
 def has_the_fig4_chains(key: str, scene: dict) -> Iterator[tuple[str, str]]:
-    """Fig. 4's claims need the chains N = 10..14 (FIG4_CHAINS)."""
-    missing = set(FIG4_CHAINS) - set(chain_lengths(scene))
+    """Fig. 4's claims need the chains N = 10..14 (FIG4_CHAINS), and fig4.full_wavelength a chain
+    whose distance N - 10 exceeds a wavelength (Eq. 34 at omega t = N) with a longer one beside it,
+    the limit it is set against."""
+    from theory.statements import half_wavelength
+
+    ns = chain_lengths(scene)
+    missing = set(FIG4_CHAINS) - set(ns)
     if missing:
         yield (
             f"{key}.n",
             f"{key}.n = {scene['n']!r} lacks {sorted(missing)}: Fig. 4's claims (fig4.*) need the chains "
             f"{FIG4_CHAINS.start}..{FIG4_CHAINS.stop - 1}",
+        )
+    first = next(n for n in range(11, 1000) if n - 10 > 2 * half_wavelength(n))
+    if not any(first <= n < max(ns) for n in ns):
+        yield (
+            f"{key}.n",
+            f"{key}.n = {scene['n']!r} has no chain a wavelength longer than 10 particles (N >= {first}) "
+            f"short of its longest: fig4.full_wavelength sets such a chain's v_10 against a longer one's; "
+            f"allowed: a chain in [{first}, max(n)) and max(n) > {first}",
         )
 
 
@@ -398,10 +411,10 @@ SCENE_KINDS = {
             has_the_fig4_chains,
         ),
         defaults={
-            "n": [6, 7, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20],
+            "n": [6, 7, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 22, 24, 26, 28, 30],
             "omega_dt": 0.0025,
             "contact_model": "pair",
-            "omega_t_end": 23.0,
+            "omega_t_end": 33.0,
             "frame_interval": 0.05,
         },
     ),

@@ -96,7 +96,8 @@ def tiny_config() -> dict:
     cfg = shipped_config()
     for ten in ("ten_particle", "ten_stiff"):
         cfg["scenes"][ten].update(omega_dt=0.01, frame_interval=0.05, omega_t_end=12.5, contact_model="pair")
-    cfg["scenes"]["short_chains"].update(n=[6, 7, 10, 11, 12, 13, 14], omega_t_end=16.5)
+    # 22 is a wavelength longer than 10 particles, 24 the limit set beside it (fig4.full_wavelength).
+    cfg["scenes"]["short_chains"].update(n=[6, 7, 10, 11, 12, 13, 14, 22, 24], omega_t_end=26.7)
     cfg["scenes"]["pulse"].update(
         n=230,
         omega_t_end=200.0,  # pulse.energy_shed's last window

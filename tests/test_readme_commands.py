@@ -439,6 +439,17 @@ def test_the_readme_quotes_the_default_run_exactly(default_run):
     assert abs(hertz["simulation"] - 1.25) <= _sigma3(hertz) and hertz["verdict"] == "fail"
 
 
+def test_the_readme_counts_the_statements_that_hold_on_the_default_run(default_run):
+    """The README's "N of the M hold": the rows of docs/claims.md judged by claims (M) whose every
+    claim passes on the default run (N), computed from the table and results/verdicts.json."""
+    from tests.test_claims_audit import AUDIT, ID, audit_rows, kind
+
+    judged = [ids for _, _, ids in audit_rows(AUDIT.read_text(encoding="utf-8")) if kind(ids) == "judged"]
+    hold = [ids for ids in judged if all(default_run[i]["verdict"] == "pass" for i in ID.findall(ids))]
+    held, of = _quoted("README.md", r"(\d+) of the (\d+) statements hold \(every claim that judges them passes\)")
+    assert (int(held), int(of)) == (len(hold), len(judged))
+
+
 #: docs/findings.md's quotes of the default run: (what the doc says, its numbers captured, and for
 #: each the run's value it quotes, from the records by claim).
 FINDINGS_QUOTES = [

@@ -501,3 +501,17 @@ def test_the_tick_label_check_sees_labels_that_run_into_each_other():
     canvas.sparse_minor_labels(ax.xaxis)
     assert canvas.tick_label_overlaps(fig) == []
     canvas.plt.close(fig)
+
+
+def test_a_records_remark_reaches_the_reader_after_its_note():
+    """n10.t_second_detachment's remark (Sec. III's slip, 2.5681 where Eq. 10 gives 3.8912) shows
+    in report.md's Notes below the note and the detail, as every record's remark does."""
+    from analysis.reporting.report import note_lines
+    from theory import registry
+
+    entry = registry.claim("n10.t_second_detachment")
+    record = {"claim": entry["id"], "verdict": "fail", "note": "A note.", "detail": "A detail."}
+    record["remark"] = entry["remark"]
+    lines = note_lines(record)
+    assert lines[0].endswith("A note.") and lines[1] == "  - A detail." and "2.5681" in lines[2], lines
+    assert note_lines({**record, "detail": None})[1:] == [f"  - {entry['remark']}"]

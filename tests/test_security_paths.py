@@ -122,6 +122,31 @@ def test_results_as_a_link_outside_is_refused_in_one_line(tmp_path, capsys):
 
 
 @pytest.mark.workflow
+@pytest.mark.parametrize("preset", [None, "fast"])
+def test_make_run_refuses_results_as_a_link_outside_before_any_job(tmp_path, preset):
+    """`make run CONFIG=... WORKDIR=...` with results/ a link out of the work dir, on a small config
+    at its own preset and at another: the preflight's one line, no traceback, nothing written
+    outside, and Snakemake never starts.  Before, a small
+    config wrote every result outside (rc 0), and the default one ended in a ValueError traceback."""
+    from tests.conftest import make
+
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    work = tmp_path / "work"
+    work.mkdir()
+    (work / "results").symlink_to(outside)
+    cfg = tiny_config()
+    if preset is not None:
+        cfg["preset"] = preset
+    (work / "c.yaml").write_text(yaml.safe_dump(cfg))
+    r = make(ROOT, "run", f"CONFIG={work / 'c.yaml'}", f"WORKDIR={work}")
+    err = r.stderr.strip().splitlines()
+    assert r.returncode == 2 and "Traceback" not in r.stdout + r.stderr, r.stdout[-2000:] + r.stderr[-2000:]
+    assert [line for line in err if "results: a symbolic link to" in line and "refused" in line], err
+    assert list(outside.iterdir()) == [] and not (work / ".snakemake/log").exists()  # Snakemake never ran
+
+
+@pytest.mark.workflow
 def test_snakemake_called_directly_refuses_results_as_a_link_outside(tmp_path):
     outside = tmp_path / "outside"
     outside.mkdir()

@@ -64,7 +64,9 @@ def test_fig4_measures_read_a_made_up_series_right():
 
 
 def test_five_particles_and_the_share_of_energy():
-    assert statements.kinetic_share_of_five([1, 1, 1, 1, 1, 0, 0]) == 1.0
+    # Particles 2-6 hold the share: the struck particle and those ahead of g's front do not.
+    assert statements.kinetic_share_of_five([0, 1, 1, 1, 1, 1, 0]) == 1.0
+    assert statements.kinetic_share_of_five([1, 1, 1, 1, 1, 0, 0]) == pytest.approx(0.8)
     assert statements.kinetic_share_of_five(np.ones(10)) == pytest.approx(0.5)
 
 

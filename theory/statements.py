@@ -144,16 +144,31 @@ def fig4_tenth_particle(chain_lengths: list[int], measure: str) -> float:
 # ------------------------------------------------------------------ Sec. IV: the shape at t*
 
 
-def kinetic_share_of_five(velocities) -> float:
-    """Sec. VI: "most of the kinetic energy in just five particles": the share of the chain's kinetic
-    energy held by its five fastest particles."""
-    e = np.sort(np.asarray(velocities, float) ** 2)
-    return float(e[-5:].sum() / e.sum())
+def kinetic_share_of_five(velocities, profile: int = 7) -> float:
+    """Sec. VI: "strongly localized with most of the kinetic energy in just five particles": the share
+    of the chain's kinetic energy held by the five particles inside g's x_b..x_f (particles 2-6 of
+    the g built from the ``profile``-chain, Sec. IV's "from the second particle to the sixth")."""
+    p = initial_pulse(profile)
+    e = np.asarray(velocities, float) ** 2
+    i = np.arange(1, e.size + 1)
+    inside = (i >= p.rear) & (i <= p.front)
+    if inside.sum() != 5:
+        raise ValueError(f"g's x_b..x_f ({p.rear:.4g}..{p.front:.4g}) holds {int(inside.sum())} particles, not five")
+    return float(e[inside].sum() / e.sum())
 
 
 def exact_velocities_at_t_star(n: int) -> np.ndarray:
     """Every particle's velocity at t* in the exact n-chain (analysis.observables.short_chain reads a run's)."""
     return solve_chain(n, times=[exact_chain(n).t_star]).velocities[0]
+
+
+@exact_solution
+def struck_particle_velocity(n: int, time: float) -> float:
+    """Sec. V, Fig. 6: "an initial impulse wave has been generated at the time t = 2/omega": the
+    struck particle's velocity at ``time`` in the exact n-chain, in v0.  Below zero, the particle
+    has handed the wave all its forward motion and moves back: the impulse travels in the
+    particles ahead of it, as a wave."""
+    return float(solve_chain(n, times=[time]).velocities[0][0])
 
 
 @exact_solution
@@ -252,13 +267,16 @@ def eq20_phases(n: int) -> list[float]:
 
 
 @exact_solution
-def eq14_residual(n: int) -> float:
+def eq14_residual(chains: list[int]) -> float:
     """Eq. 14 and Fig. 5: the largest |f_j(i) - b_ij| of the least-squares fit (Eq. 15's A_j) over
-    every particle i and mode j of the n-chain."""
-    b = impact_coefficients(n)
-    i = np.arange(1, n + 1)[:, None]
-    j = np.arange(1, n)[None, :]
-    return float(np.max(np.abs(fitted_amplitudes(n) * np.sin(phase(n, j, i)) - b)))
+    every particle i and mode j of each n-chain (Table III's 7-chain, Fig. 5's 10-chain)."""
+    worst = 0.0
+    for n in chains:
+        b = impact_coefficients(n)
+        i = np.arange(1, n + 1)[:, None]
+        j = np.arange(1, n)[None, :]
+        worst = max(worst, float(np.max(np.abs(fitted_amplitudes(n) * np.sin(phase(n, j, i)) - b))))
+    return worst
 
 
 @exact_solution
@@ -296,12 +314,27 @@ def landmarks(n: int) -> np.ndarray:
     return np.array([p.front, p.rear, *p.crest, p.integral(2)])
 
 
+def profile_change(n: int, m: int, points: int = 4001) -> float:
+    """The largest |g_m(x) - g_n(x)| of the g built from the m- and the n-chain (each zero outside
+    its x_b..x_f, both in particle numbers from the struck end), in units of the n-chain's crest:
+    what the amplitudes A_j change, summed.  (The A_j of two chains are not compared one by one:
+    they are the coefficients of different modes, j pi/m against j pi/n.)"""
+    p, q = initial_pulse(n), initial_pulse(m)
+    x = np.linspace(min(p.rear, q.rear), max(p.front, q.front), points)
+
+    def g(r):
+        return np.where((x >= r.rear) & (x <= r.front), r.g(x), 0.0)
+
+    return float(np.max(np.abs(g(q) - g(p))) / p.crest[1])
+
+
 @model
 def longer_chain_landmarks(n: int, longer: list[int]) -> float:
     """Sec. V: building g(x) from a longer chain "has little influence on the accuracy": the largest
-    relative change of g's landmarks (landmarks) over the chains ``longer`` against the n-chain's."""
+    relative change of g's landmarks (landmarks) and of g itself (profile_change, what the A_j
+    make of it) over the chains ``longer`` against the n-chain's."""
     ref = landmarks(n)
-    return float(max(np.max(np.abs(landmarks(m) / ref - 1.0)) for m in longer))
+    return float(max(max(np.max(np.abs(landmarks(m) / ref - 1.0)), profile_change(n, m)) for m in longer))
 
 
 # ------------------------------------------------------------------------- Sec. V: Eqs. 17-19

@@ -152,7 +152,8 @@ def velocities_at_t_star(run: dict) -> np.ndarray:
 
 @observable
 def five_particle_kinetic_share(runs, scene) -> float:
-    """Sec. VI: the five fastest particles' share of the kinetic energy at t*."""
+    """Sec. VI: the share of the kinetic energy at t* of the five particles inside g
+    (theory.statements.kinetic_share_of_five)."""
     return statements.kinetic_share_of_five(velocities_at_t_star(single_run(runs)))
 
 
@@ -192,6 +193,13 @@ def shape_independent_of_n(runs, scene, n: int) -> float:
     if not longer:
         raise ObservableError(f"the scene has no chain longer than {n} (it has {sorted(runs)})")
     return statements.shape_change(velocities_at_t_star(single_run(runs, n)), longer)
+
+
+@observable
+def struck_particle_velocity(runs, scene, n: int, time: float) -> float:
+    """Sec. V, Fig. 6: the struck particle's velocity at ``time`` in the n-particle run, in v0
+    (theory.statements.struck_particle_velocity)."""
+    return float(velocities_at(single_run(runs, n), [time])[0, 0])
 
 
 @observable

@@ -678,13 +678,17 @@ def window_figures_lines() -> list[str]:
 FOUND = "What was found"
 
 
-NOTES_LEAD = "Each claim's note, one sentence, then what more its record says (`detail` in verdicts.json)."
+NOTES_LEAD = (
+    "Each claim's note, one sentence, then what more its record says (`detail` in verdicts.json) and"
+    " its entry's remark (`remark`: a slip of the paper's text, a scene's choice)."
+)
 
 
 def note_lines(r: dict) -> list[str]:
-    """One claim in report.md's Notes: its note, and its detail below it where it has one."""
+    """One claim in report.md's Notes: its note, and below it its detail and its remark where it
+    has them."""
     head = f"- `{r['claim']}`, {says(r['claim'])} ({r['verdict']}): {r['note']}"
-    return [head] + ([f"  - {r['detail']}"] if r.get("detail") else [])
+    return [head] + [f"  - {r[k]}" for k in ("detail", "remark") if r.get(k)]
 
 
 def report_lines(
@@ -827,7 +831,7 @@ def front_page_rst(
         out += [title, "~" * len(title), "", why_rst(f"scenes.{scene}"), ""]
         for r in (r for r in records if r["scene"] == scene):
             out += [f"* {r['claim']}, {_rst(says(r['claim']))}: {r['verdict'].upper()}. {_rst(r['note'])}", ""]
-            out += [f"  {_rst(r['detail'])}", ""] if r.get("detail") else []
+            out += [line for k in ("detail", "remark") if r.get(k) for line in (f"  {_rst(r[k])}", "")]
             fig = f"limits/{limit_figure(r['claim'])}"
             if fig in limits:
                 out += _image(Path(results) / fig)
