@@ -13,7 +13,9 @@ import math
 import sys
 from pathlib import Path
 
-from .chain import CONTACT_EXPONENTS, write_input_files
+from theory.contact_law import exponent_allowed, exponent_range_words
+
+from .chain import write_input_files
 
 #: Keys of META["scene"] every input needs, and whether each must be a positive number.
 REQUIRED = {
@@ -47,9 +49,8 @@ def check_meta(meta) -> None:
     if sc["contact_model"] not in ("bond", "pair"):
         raise ValueError(f"scene.contact_model = {sc['contact_model']!r}: allowed values 'bond', 'pair'")
     alpha = sc.get("contact_exponent", 1.0)
-    lo, hi = CONTACT_EXPONENTS
-    if isinstance(alpha, bool) or not isinstance(alpha, (int, float)) or not lo <= alpha <= hi:  # NaN fails too
-        raise ValueError(f"scene.contact_exponent = {alpha!r}: allowed range [{lo:g}, {hi:g}]")
+    if not exponent_allowed(alpha):  # the config's range (theory.contact_law); NaN fails too
+        raise ValueError(f"scene.contact_exponent = {alpha!r}: allowed {exponent_range_words()}")
     if alpha != 1.0 and sc["contact_model"] != "pair":
         raise ValueError(f"scene.contact_exponent = {alpha!r}: needs contact_model 'pair', not {sc['contact_model']!r}")
     for key in ("frame_interval", "thermo_interval"):

@@ -19,9 +19,6 @@ from pathlib import Path
 FULL_PRECISION = "%.16e"
 
 CONTACT_MODELS = ("bond", "pair")
-#: The contact exponents alpha a pair contact k*delta^alpha may have (pair_style lepton for
-#: alpha != 1): from 1 (the paper's) to 4, theory.hertz's range for the solitary wave.
-CONTACT_EXPONENTS = (1.0, 4.0)
 
 
 def _num(x: float) -> str:

@@ -439,7 +439,7 @@ SCENE_KINDS = {
         joint_figures=("hertz_energy_ratio.png", "hertz_crest_width.png"),
         requirements=(the_wave_stays_inside_the_chain, the_wave_has_its_particles),
         # Written in the row, so that the kind and its exponent live here (config.schema.yaml holds
-        # what every scene takes); the exponent's range is theory.hertz's, where the wave exists.
+        # what every scene takes); the exponent's range is theory.contact_law's, where the wave exists.
         schema={
             "contact_model": {
                 "const": "pair",
@@ -450,7 +450,8 @@ SCENE_KINDS = {
                 "minimum": hertz.ALPHA_RANGE[0],
                 "maximum": hertz.ALPHA_RANGE[1],
                 "description": "alpha of the contact force k delta^alpha (3/2 Hertz, 2 conical asperities); "
-                "theory.hertz's range for the solitary wave: below 1.1 it is wider than 20 particles",
+                "theory.contact_law's range, where theory.hertz computes the solitary wave: below 1.1 it "
+                "is wider than 20 particles",
             },
             "n": {"type": "integer", "minimum": 2, "maximum": 100000},
             "omega_t_end": {

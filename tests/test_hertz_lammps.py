@@ -59,11 +59,37 @@ def test_a_contact_exponent_outside_its_range_is_refused(config):
     hertz = config["scenes"]["hertz"]
     hertz["contact_exponent"] = 5.0
     refused(config, "scenes.hertz.contact_exponent", "5.0", key="scenes.hertz.contact_exponent")
-    with pytest.raises(ValueError, match=r"scene.contact_exponent = nan: allowed range \[1, 4\]"):
+    with pytest.raises(ValueError, match=r"scene.contact_exponent = nan: allowed 1 or \[1.1, 4\]"):
         check_meta({"name": "x", "spacing": "dt", "inputs_sha256": "x", "scene": _scene(math.nan, 0.05)})
     with pytest.raises(ValueError, match="needs contact_model 'pair'"):
         bond = {**_scene(1.5, 0.05), "contact_model": "bond"}
         check_meta({"name": "x", "spacing": "dt", "inputs_sha256": "x", "scene": bond})
+
+
+@pytest.mark.parametrize("alpha", [1.05, 1.1, 2.5, 4.0, 4.01])
+def test_the_config_the_generator_and_theory_allow_the_same_exponents(config, alpha):
+    """One range (theory.contact_law.ALPHA_RANGE): the hertz kind's schema, the input generator's
+    check and theory.hertz's solitary wave each accept an exponent exactly when the others do,
+    at its two ends and just outside them; the generator alone also takes the paper's 1."""
+    from pipeline.config import ConfigError, check_config
+    from theory import hertz
+
+    def accepts(check, key=None) -> bool:
+        try:
+            check()
+        except ConfigError as e:  # refused for the exponent, not for what it does to another key
+            return key not in e.keys
+        except ValueError:
+            return False
+        return True
+
+    config["scenes"]["hertz"]["contact_exponent"] = alpha
+    meta = {"name": "x", "spacing": "dt", "inputs_sha256": "x", "scene": _scene(alpha, 0.05)}
+    schema = accepts(lambda: check_config(config, with_theory=False), "scenes.hertz.contact_exponent")
+    generator = accepts(lambda: check_meta(meta))
+    theory = accepts(lambda: hertz.check_alpha(alpha))
+    assert schema == generator == theory == (hertz.ALPHA_RANGE[0] <= alpha <= hertz.ALPHA_RANGE[1])
+    check_meta({**meta, "scene": _scene(1.0, 0.05)})  # the paper's linear contact
 
 
 def test_the_compression_bound_holds_in_the_laws_units(config):

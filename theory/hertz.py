@@ -50,9 +50,8 @@ from functools import lru_cache
 
 import numpy as np
 
-#: The exponents the solitary wave is computed for: below 1.1 the wave is wider than 20
-#: particles and the grid grows as 1/(alpha-1); above 4 the crest holds nearly all of it.
-ALPHA_RANGE = (1.1, 4.0)
+from .contact_law import ALPHA_RANGE  # the exponents the solitary wave is computed for (its one home)
+
 #: Grid points per particle spacing: the wave is analytic, so the spectral error falls faster
 #: than any power; 32 gives round-off (tested against 64).
 POINTS_PER_SPACING = 32
