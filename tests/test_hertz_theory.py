@@ -77,13 +77,45 @@ def test_the_waves_energy_partition_is_the_virial_ratio(alpha):
     assert hertz.energy_partition(alpha) == pytest.approx(hertz.virial_ratio(alpha), rel=1e-12)
 
 
-def test_the_speed_scales_as_the_power_of_the_crest():
-    """c = C v_max^((alpha-1)/(alpha+1)): two amplitudes a decade apart, and the integrated chain's
-    measured speed agrees with C."""
-    alpha = 1.5
-    a, b = hertz.scaled(alpha, 0.01), hertz.scaled(alpha, 0.1)
-    assert np.log(b.c / a.c) / np.log(10.0) == pytest.approx(0.2, rel=1e-12)
-    assert a.c == pytest.approx(hertz.speed_coefficient(alpha) * 0.01**0.2, rel=1e-12)
+def striker_crest_speed(alpha: float, v0: float, n: int = 60, read: tuple[int, int] = (25, 45)):
+    """The wave a striker at v0 launches on an n-chain at rest, integrated by DOP853 (rtol 1e-10):
+    its speed, the inverse slope of the crest's times at particles ``read`` (1-based) against their
+    number, and its crest velocity there, the mean of theirs; each particle's crest from the
+    parabola through its three highest samples on a grid of 500 per unit of the chain's own time."""
+    y0 = np.zeros(2 * n)
+    y0[n] = v0
+    p = hertz.speed_exponent(alpha)
+    t_end = (read[1] + 8) / (hertz.speed_coefficient(alpha) * (0.5 * v0) ** p)  # past the last read particle
+    sol = solve_ivp(
+        hertz.power_chain_rhs(alpha, n), (0, t_end), y0, method="DOP853", rtol=1e-10, atol=1e-14 * v0, dense_output=True
+    )
+    h = 0.002 * v0**-p
+    t = np.arange(0.0, t_end, h)
+    particles = np.arange(read[0] - 1, read[1])
+    velocity = sol.sol(t)[n:][particles]
+    j = np.argmax(velocity, axis=1)
+    a, b, c = (velocity[particles - particles[0], j + k] for k in (-1, 0, 1))
+    shift = 0.5 * (a - c) / (a - 2 * b + c)
+    times, crests = t[j] + shift * h, b - 0.25 * (a - c) * shift
+    return 1.0 / np.polyfit(particles, times, 1)[0], float(np.mean(crests))
+
+
+@pytest.mark.parametrize("alpha", [1.5, 2.0])
+def test_the_speed_scales_as_the_power_of_the_crest(alpha):
+    """c = C v_max^((alpha-1)/(alpha+1)), measured: the striker's impact integrated at v0 = 1 and
+    0.01 (power_chain_rhs, no theory of the wave), each wave's speed read from its crest times.  The
+    exponent between the two is the power law's scaling (exact for the equations, so to the
+    integrator's tolerance here), and each speed is the discrete wave's C v_max^p to 1e-7, where
+    Nesterenko's compacton's C is 2.4 % (alpha = 3/2) and 6 % (alpha = 2) off.  One LAMMPS run
+    cannot measure the exponent: along it the crest's exponent in time is 3e-7 (docs/hertz.md), no
+    lever arm for speed against crest."""
+    (ca, va), (cb, vb) = striker_crest_speed(alpha, 1.0), striker_crest_speed(alpha, 0.01)
+    assert vb / va == pytest.approx(0.01, rel=1e-6)  # the crest is a fixed share of v0
+    assert np.log(cb / ca) / np.log(vb / va) == pytest.approx(hertz.speed_exponent(alpha), abs=1e-8)
+    for c, v in ((ca, va), (cb, vb)):
+        measured = c / v ** hertz.speed_exponent(alpha)
+        assert measured == pytest.approx(hertz.speed_coefficient(alpha), rel=1e-7)
+        assert abs(measured / hertz.compacton_speed_coefficient(alpha) - 1) > 2e-2
 
 
 def test_the_grid_is_converged():
