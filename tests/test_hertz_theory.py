@@ -71,6 +71,102 @@ def test_the_virial_identity_holds_along_a_trajectory(alpha):
     assert np.max(np.abs(dg - wrong)) > 1e-2
 
 
+@pytest.mark.parametrize("alpha", [1.5, 2.0, 3.0])
+def test_the_identity_of_a_part_of_the_chain_has_its_two_boundary_terms(alpha):
+    """dG_ab/dt = 2K_ab - (alpha+1) U_ab + u_a F(r_(a-1)) - u_b F(r_b) for the particles a..b inside
+    an impact integrated by scipy: G over them differentiated by the five-point stencil against
+    part_virial_rate, both ends' contacts compressed at some of the times; without the boundary
+    terms (the part's own 2K - (alpha+1) U) it misses by far.  (At alpha = 1 the force's slope
+    jumps where a contact opens, so the stencil's error there is h^2: the next test's exact chain
+    checks alpha = 1.)"""
+    n, lo, hi = 30, 6, 14
+    y0 = np.zeros(2 * n)
+    y0[n] = 1.0
+    t = np.linspace(0.0, 20.0, 2001)
+    sol = solve_ivp(hertz.power_chain_rhs(alpha, n), (0.0, 20.0), y0, t_eval=t, method="DOP853", rtol=1e-12, atol=1e-14)
+    u, v = sol.y[:n], sol.y[n:]
+    g = np.sum(u[lo : hi + 1] * v[lo : hi + 1], axis=0)
+    h = t[1] - t[0]
+    dg = (g[:-4] - 8 * g[1:-3] + 8 * g[3:-1] - g[4:]) / (12 * h)
+    states = range(2, t.size - 2)
+    rate = np.array([hertz.part_virial_rate(u[:, k], v[:, k], alpha, lo, hi) for k in states])
+    scale = np.max(np.abs(rate))
+    assert np.max(np.abs(dg - rate)) < 1e-6 * scale
+    r = np.clip(u[:-1] - u[1:], 0, None)
+    assert np.max(r[lo - 1]) > 0.1 and np.max(r[hi]) > 0.1  # both boundary contacts act
+    inside = np.array(
+        [np.sum(v[lo : hi + 1, k] ** 2) - np.sum(r[lo:hi, k] ** (alpha + 1)) for k in states]
+    )  # 2K - (alpha+1) U of the part alone
+    assert np.max(np.abs(dg - inside)) > 1e-2 * scale
+    # the whole chain has no boundary term: virial_rate
+    k = t.size // 2
+    assert hertz.part_virial_rate(u[:, k], v[:, k], alpha, 0, n - 1) == pytest.approx(
+        hertz.virial_rate(u[:, k], v[:, k], alpha), rel=1e-12
+    )
+
+
+#: The windows [t, 1.25 t] over which linear_pulse_virial's numbers are read (docs/hertz.md).
+LINEAR_WINDOWS = (10.0, 20.0, 40.0, 80.0, 160.0)
+
+
+@pytest.fixture(scope="module")
+def linear_pulse():
+    """theory.hertz.linear_pulse_virial every 0.25/omega over the windows (the exact solver, 1 s)."""
+    return hertz.linear_pulse_virial(np.arange(LINEAR_WINDOWS[0], 1.25 * LINEAR_WINDOWS[-1], 0.25))
+
+
+def _windows(r, values, reduce):
+    return np.array([reduce(values[(r.times >= lo) & (r.times < 1.25 * lo)]) for lo in LINEAR_WINDOWS])
+
+
+def _rms(x):
+    return float(np.sqrt(np.mean(x**2)))
+
+
+def test_the_identity_takes_the_linear_pulse_to_equipartition(linear_pulse):
+    """At alpha = 1 (the exact solver): the identity's K/U of the pulse, 1 + (dG_p/dt - B)/(2 U_p),
+    is the pulse's own K/U to the stencil's 1e-5, and without the rear contact's term B it misses by
+    more than a tenth; its distance from 1 falls about as t^(-5/3) (the rear term as t^(-2/3)), and
+    over the last window it lies within the printed rounding of pulse.equipartition, whose statement
+    is K/U = 1 = (alpha+1)/2 in the limit of a wide pulse."""
+    from theory import registry
+
+    r = linear_pulse
+    assert np.max(np.abs(r.identity - r.ratio)) < 1e-5
+    assert np.max(np.abs((r.identity + r.rear_term) - r.ratio)) > 0.1  # "K_p - U_p = dG_p/dt / 2" is wrong
+    closed = np.mean(r.rear_term > 0)
+    assert 0.3 < closed < 0.7  # the rear contact is closed about half the time
+    spread = _windows(r, r.identity - 1.0, _rms)
+    rear = _windows(r, r.rear_term, np.mean)
+    assert np.all(np.diff(spread) < 0) and np.all(np.diff(rear) < 0)
+    slope = np.polyfit(np.log(LINEAR_WINDOWS), np.log(spread), 1)[0]
+    assert slope == pytest.approx(-5 / 3, abs=0.15), slope
+    slope = np.polyfit(np.log(LINEAR_WINDOWS), np.log(rear), 1)[0]
+    assert slope == pytest.approx(-2 / 3, abs=0.1), slope
+    entry = registry.claim("pulse.equipartition")
+    assert entry["printed"] == hertz.virial_ratio(1.0)
+    last = r.times >= 1.25 * LINEAR_WINDOWS[-2]
+    assert np.max(np.abs(r.identity[last] - entry["printed"])) < registry.rounding(entry)
+    assert np.all(r.whole > 1.0)  # the particles left behind: the whole chain stays above 1
+
+
+def test_hertz_md_quotes_the_identity_at_alpha_1(linear_pulse):
+    """docs/hertz.md's numbers of the identity at alpha = 1, each as linear_pulse_virial computes it."""
+    from tests.test_readme_commands import _quoted, _shows
+
+    r = linear_pulse
+    rear, spread = _windows(r, r.rear_term, np.mean), _windows(r, r.identity - 1.0, _rms)
+    (whole,) = _quoted("docs/hertz.md", r"the whole chain's K/U stays above 1 \(([\d.]+) at ω t = 150\)")
+    _shows(whole, r.whole[np.argmin(np.abs(r.times - 150.0))], "the whole chain's K/U at 150")
+    shown = _quoted(
+        "docs/hertz.md",
+        r"averages ([\d.]+ %) over ω t = 10-12.5 and ([\d.]+ %) over 160-200, .* K_p/U_p − 1 is "
+        r"([\d.]+ %) \(rms\) over ω t = 10-12.5 and (\S+) over 160-200",
+    )
+    for text, value, what in zip(shown, (rear[0], rear[-1], spread[0], spread[-1]), ("rear", "rear", "K/U", "K/U")):
+        _shows(text, value, what)
+
+
 @pytest.mark.parametrize("alpha", [1.1, 1.5, 2.0, 4.0])
 def test_the_waves_energy_partition_is_the_virial_ratio(alpha):
     """<K>/<U> from the profile equals (alpha+1)/2, which the identity predicts for any steady wave."""

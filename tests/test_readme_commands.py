@@ -642,7 +642,8 @@ def _beside(record: dict, observable_quantity: str) -> dict:
 def test_hertz_md_quotes_the_default_run_exactly(default_run):
     """docs/hertz.md's numbers of the default run, at alpha = 3/2 (scene hertz) and 2 (hertz_quadratic):
     its table's LAMMPS columns (K/U, the exponents, the speed coefficient, the widths, each with its
-    3 sigma, to the digits shown, and each verdict) and the impact's paragraph."""
+    3 sigma, to the digits shown, and each verdict), the impact's paragraph, and the pulse.equipartition
+    record the identity at alpha = 1 is set beside."""
     runs = {"hertz": default_run, "hertz_quadratic": _scene_run("hertz_quadratic")}
     doc = "docs/hertz.md"
     for scene, (k, s, verdict) in zip(
@@ -711,6 +712,16 @@ def test_hertz_md_quotes_the_default_run_exactly(default_run):
     for scene, values in behind.items():
         b = _beside(runs[scene]["hertz.solitary_wave"], "impact: the final velocities")
         _shows(",".join(values), b["simulation"], f"{scene}'s particles left behind")
+    # the identity at alpha = 1 beside the pulse.equipartition record (its theory: tests/test_hertz_theory.py)
+    value, sigma3, where = _quoted(
+        doc,
+        r"measures K/U between rear and front as ([\d.]+) ± ([\d.]+) \(3 sigma; its limit along the full "
+        r"chain\), the local value equal to 1 from ω t ≈ (\d+)\.",
+    )
+    eq = default_run["pulse.equipartition"]
+    _shows(value, eq["asymptotic"]["value"], "pulse.equipartition's limit")
+    _shows(sigma3, eq["asymptotic"]["three_sigma"], "its 3 sigma")
+    _shows(where, eq["printed_value_matches_at"], "where its local value is 1")
 
 
 def _pairs(shown: tuple, size: int) -> list[tuple]:

@@ -18,8 +18,11 @@ F(r_{n-1}) - F(r_n), r_n = u_n - u_{n+1} the compression of contact n,
 
 since r V'(r) = (alpha+1) V(r) for a power law (an open contact has r V' = V = 0).  For a wave
 that travels steadily, the chain at t + 1/c is the chain at t shifted by one particle, so G is
-periodic and its average over a period vanishes: <K>/<U> = (alpha+1)/2 (``virial_ratio``).
-docs/hertz.md has the derivation and what it gives at alpha = 1.
+periodic and its average over a period vanishes: <K>/<U> = (alpha+1)/2 (``virial_ratio``).  For a
+part of the chain the summation by parts leaves the terms of the two contacts just outside it
+(``part_virial_rate``); at alpha = 1, where the pulse is not steady, they say how far its K/U is
+from 1 at each time (``linear_pulse_virial``, from the exact solver).  docs/hertz.md has the
+derivation and what it gives at alpha = 1.
 
 **The discrete solitary wave.**  A wave r_n(t) = R(n - c t) of the chain
 r_n'' = F(r_{n-1}) - 2 F(r_n) + F(r_{n+1}) obeys the advance-delay equation
@@ -72,6 +75,75 @@ def virial_rate(u: np.ndarray, v: np.ndarray, alpha: float, m: float = 1.0, k: f
     kinetic = 0.5 * m * np.sum(v**2)
     potential = k * np.sum(r ** (alpha + 1.0)) / (alpha + 1.0)
     return float(2.0 * kinetic - (alpha + 1.0) * potential)
+
+
+def part_virial_rate(
+    u: np.ndarray, v: np.ndarray, alpha: float, lo: int, hi: int, m: float = 1.0, k: float = 1.0
+) -> float:
+    """dG/dt of a part of the chain, the particles lo..hi (0-based, both included), G = sum u_n p_n
+    over them: the summation by parts that gives virial_rate leaves two boundary terms,
+
+        dG/dt = 2K - (alpha+1) U + u_lo F(r_(lo-1)) - u_hi F(r_hi),
+
+    K the part's kinetic energy, U the energy of the contacts between its particles, F(r_(lo-1)) the
+    contact behind the part pushing particle lo forward and F(r_hi) the one ahead pushing hi back
+    (each absent at a free end: the whole chain has none)."""
+    r = np.clip(u[:-1] - u[1:], 0.0, None)
+    force = k * r**alpha
+    kinetic = 0.5 * m * np.sum(v[lo : hi + 1] ** 2)
+    potential = k * np.sum(r[lo:hi] ** (alpha + 1.0)) / (alpha + 1.0)
+    behind = u[lo] * force[lo - 1] if lo > 0 else 0.0
+    ahead = u[hi] * force[hi] if hi < u.size - 1 else 0.0
+    return float(2.0 * kinetic - (alpha + 1.0) * potential + behind - ahead)
+
+
+@dataclass(frozen=True)
+class LinearPulseVirial:
+    """The identity along the paper's linear chain (alpha = 1; ``linear_pulse_virial``), at each of
+    ``times``: the pulse is the particles from its rear (the last one behind the crest still moving
+    forward) to the chain's far end at rest."""
+
+    times: np.ndarray
+    ratio: np.ndarray  #: K/U of the pulse, from its two energies
+    #: K/U of the pulse as the identity gives it, 1 + (dG_p/dt - B)/(2 U_p), from G_p differentiated in
+    #: time over the same particles and B = u_a F(r_(a-1)), the rear contact's term
+    identity: np.ndarray
+    rear_term: np.ndarray  #: B/(2 U_p), the rear contact's part of it
+    whole: np.ndarray  #: K/U of the whole chain, the particles left behind included
+
+
+def linear_pulse_virial(times, h: float = 1e-3) -> LinearPulseVirial:
+    """What the identity gives for the paper's unsteady pulse (alpha = 1), from the exact solver
+    (theory.exact, a chain long enough that its far end is at rest): for the pulse, a part of the
+    chain whose contact ahead is open, part_virial_rate gives K_p - U_p = (dG_p/dt - B)/2 with B the
+    rear contact's term.  dG_p/dt is the five-point stencil of G_p at t +- h, t +- 2h over the
+    pulse's particles at t (error h^4 G^(5) between contact events, h^2 across one: 1e-6 of U_p at
+    h = 1e-3).  A steady wave would make the time average of dG_p/dt vanish and K/U = 1 = (alpha+1)/2;
+    this one is not steady, and the function says how far from 1 the identity puts it at each t."""
+    from .exact import solve_chain  # here: the registry's jobs that need no chain load no solver
+
+    times = np.asarray(times, float)
+    offsets = h * np.arange(-2, 3)
+    wanted = (times[:, None] + offsets[None, :]).ravel()
+    grid = np.unique(wanted)
+    sol = solve_chain(int(math.ceil(grid[-1])) + 100, times=grid, max_time=float(grid[-1]))
+    at = np.searchsorted(grid, wanted).reshape(times.size, 5)
+    ratio, identity, rear, whole = (np.empty(times.size) for _ in range(4))
+    for j, rows in enumerate(at):
+        u, v = sol.displacements[rows[2]], sol.velocities[rows[2]]
+        a = int(np.argmax(v))
+        while a > 0 and v[a - 1] > 0:
+            a -= 1
+        force = np.clip(u[:-1] - u[1:], 0.0, None)
+        kinetic, potential = 0.5 * np.sum(v[a:] ** 2), 0.5 * np.sum(force[a:] ** 2)
+        g = np.sum(sol.displacements[rows, a:] * sol.velocities[rows, a:], axis=1)
+        rate = (g[0] - 8 * g[1] + 8 * g[3] - g[4]) / (12 * h)
+        b = u[a] * force[a - 1] if a > 0 else 0.0
+        ratio[j] = kinetic / potential
+        identity[j] = 1.0 + (rate - b) / (2 * potential)
+        rear[j] = b / (2 * potential)
+        whole[j] = np.sum(v**2) / np.sum(force**2)
+    return LinearPulseVirial(times, ratio, identity, rear, whole)
 
 
 def largest_compression(k: float, m: float, v0: float, alpha: float) -> float:
