@@ -4,6 +4,7 @@ each against a computation that does not use it (scipy's integrator, finite diff
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 
@@ -239,6 +240,37 @@ def test_the_profiles_between_grid_points_are_the_band_limited_interpolant():
     q = 2 * np.pi * np.fft.fftfreq(n, d=1.0 / hertz.POINTS_PER_SPACING)
     direct = np.real(np.exp(1j * np.outer(x - w.xi[0], q)) @ (np.fft.fft(w.velocity) / n))
     assert np.max(np.abs(hertz.scaled(1.5, w.velocity.max()).velocity_at(x) - direct)) < 1e-10 * w.velocity.max()
+
+
+@pytest.mark.parametrize("alpha", [1.1, 1.5, 2.0, 4.0])
+def test_the_compactons_energy_partition_is_wallis_s(alpha):
+    """K/U of the compacton, integrated from its profile, against Wallis's integrals of its cos powers:
+    v = c r and c^2 = (alpha+1)/(2 alpha) r_max^(alpha-1) make it (alpha+1)^2/(4 alpha) I_p / I_q,
+    I_p = int cos^p over (-pi/2, pi/2), p = 4/(alpha-1) and q = 2(alpha+1)/(alpha-1).  It is not the
+    identity's (alpha+1)/2 (the continuum's wave does not solve the chain) and tends to it as alpha -> 1."""
+
+    def wallis(p: float) -> float:
+        return math.sqrt(math.pi) * math.gamma((p + 1) / 2) / math.gamma(p / 2 + 1)
+
+    expected = (alpha + 1) ** 2 / (4 * alpha) * wallis(4 / (alpha - 1)) / wallis(2 * (alpha + 1) / (alpha - 1))
+    got = hertz.compacton_energy_partition(alpha)
+    assert got == pytest.approx(expected, rel=1e-12)
+    assert abs(got - hertz.virial_ratio(alpha)) > 1e-3 * (alpha - 1)
+    if alpha == 1.5:
+        assert got == pytest.approx(1.157, abs=5e-4)  # Nesterenko's value the issue quotes
+
+
+def test_hertz_md_quotes_the_compactons_energy_partition():
+    """docs/hertz.md's K/U of the compacton at alpha = 3/2 and 2, in its text and its table."""
+    from tests.test_readme_commands import _quoted, _shows
+
+    for pattern in (
+        r"is K/U = \(α\+1\)³/\(2α\(α\+3\)\) \(Wallis's integrals of its cosine powers\): ([\d.]+) at α = 3/2 and "
+        r"([\d.]+) at α = 2",
+        r"\| `hertz.energy_partition` \| K/U < 1; Nesterenko ([\d.]+) \(([\d.]+) at α = 2, `continuum`\)",
+    ):
+        for text, alpha in zip(_quoted("docs/hertz.md", pattern), (1.5, 2.0)):
+            _shows(text, hertz.compacton_energy_partition(alpha), f"the compacton's K/U at {alpha}")
 
 
 def test_the_compacton_solves_nesterenkos_long_wave_equation():

@@ -92,6 +92,41 @@ def test_a_bound_is_judged_by_its_three_sigma():
     assert linear["verdict"] == "fail"
 
 
+def test_the_records_set_nesterenkos_continuum_beside_theory(monkeypatch):
+    """analysis.judging.compare.compare_scene on the exact wave (the same at dt and 2 dt, scene
+    alpha = 3/2): hertz.energy_partition carries the compacton's K/U (theory.hertz.compacton_energy_partition,
+    at the scene's exponent) as its ``continuum``, outside the simulation's tolerance where theory's
+    (alpha+1)/2 is inside, and its detail says so; hertz.solitary_wave carries its speed coefficient's
+    continuum with that quantity's ``continuum_inside`` at the top level, as a linear record carries
+    ``hsj`` and ``hsj_inside``."""
+    from analysis.judging import compare
+    from analysis.judging.verdicts import final_records
+    from analysis.records.steps import COARSE, FINE
+
+    scene = {**kind_defaults("hertz"), "omega_t_end": 300.0}
+    scene["fit_range"] = [60.0, scene["omega_t_end"]]
+    run, _ = exact_wave_run(1.5, scene)
+    cost = {"loop_s": 0.0, "atom_steps": 0}
+    fake = [{**run, "attrs": {"spacing": sp, "scene": scene, "cost": cost}} for sp in (FINE, COARSE)]
+    monkeypatch.setattr(compare, "records_of", lambda paths, expect: fake)
+    wanted = {"hertz.energy_partition", "hertz.solitary_wave"}
+    entries = [
+        {**e, "beside": e["beside"][:2]} if "beside" in e else e for e in registry.claims() if e["id"] in wanted
+    ]  # the impact's quantities left out: they integrate the chain, and are no continuum's
+    monkeypatch.setattr(compare.registry, "claims", lambda: entries)
+    records = {r["claim"]: r for r in compare.compare_scene("hertz", [])}
+    energy = records["hertz.energy_partition"]
+    assert energy["continuum"] == hertz.compacton_energy_partition(1.5)
+    assert abs(energy["simulation"] - energy["theory"]) <= energy["tolerance"] and not energy["continuum_inside"]
+    wave = records["hertz.solitary_wave"]
+    speed = wave["beside"][0]
+    assert (wave["continuum"], wave["continuum_inside"]) == (speed["continuum"], speed["continuum_inside"])
+    assert wave["continuum"] == hertz.compacton_speed_coefficient(1.5) and not wave["continuum_inside"]
+    monkeypatch.setattr(registry, "claims", lambda: entries)
+    final, _ = final_records([energy])
+    assert "The continuum (Nesterenko's long-wave wave) gives 1.15741, outside" in final[0]["detail"]
+
+
 # ------------------------------------------------------------------ the joint figures (issue 45)
 
 

@@ -661,6 +661,11 @@ def test_hertz_md_quotes_the_default_run_exactly(default_run):
         _shows(k, r["simulation"], f"{scene}'s K/U")
         _shows(s, _sigma3(r), f"{scene}'s K/U 3 sigma")
         assert verdict == r["verdict"], scene
+        # "LAMMPS's K/U lies far outside" Nesterenko's (the record's continuum, recomputed here)
+        from theory import hertz
+
+        continuum = hertz.compacton_energy_partition(shipped_config()["scenes"][scene]["contact_exponent"])
+        assert abs(r["simulation"] - continuum) > 10 * _sigma3(r), scene
     shown = _quoted(
         doc,
         r"\| `hertz.lower_diffusion` \|[^|]*\|[^|]*\| (\S+), (\S+), ± (\S+): (\w+) \| (\S+), (\S+), ± (\S+): (\w+) \|",

@@ -364,6 +364,24 @@ def compacton_width(alpha: float, fraction: float = 0.5) -> float:
     return 2.0 * math.acos(fraction ** ((alpha - 1.0) / 2.0)) / compacton_kappa(alpha)
 
 
+def compacton_energy_partition(alpha: float) -> float:
+    """<K>/<U> of Nesterenko's compacton, the continuum's value beside the discrete wave's (alpha+1)/2:
+    int v^2/2 over int r^(alpha+1)/(alpha+1) along the wave, from its profile (compacton_strain,
+    compacton_velocity: v = c r) by scipy's adaptive quadrature on its support (whose ends are
+    algebraic for alpha > 2), the same at every amplitude.  The long-wave wave solves the long-wave
+    equation, not the chain, so the identity does not hold for it; Wallis's integrals give
+    (alpha+1)^3 / (2 alpha (alpha+3)), 1.157 at alpha = 3/2 (a test checks the quadrature against them)."""
+    from scipy.integrate import quad  # here: the jobs that import the registry load no scipy
+
+    edge = (math.pi / 2) / compacton_kappa(alpha)  # the support |kappa xi| <= pi/2
+    r_max = 1.0 / compacton_speed_coefficient(alpha)  # at v_max = 1
+    kinetic = quad(lambda x: 0.5 * compacton_velocity(x, alpha, 1.0)[()] ** 2, 0.0, edge, epsabs=0, epsrel=1e-13)[0]
+    potential = quad(
+        lambda x: compacton_strain(x, alpha, r_max)[()] ** (alpha + 1) / (alpha + 1), 0.0, edge, epsabs=0, epsrel=1e-13
+    )[0]
+    return float(kinetic / potential)
+
+
 def summary(alpha: float) -> dict:
     """Everything ``python -m theory solitary`` prints: the discrete wave and the compacton."""
     w = unit_wave(alpha)
@@ -384,6 +402,7 @@ def summary(alpha: float) -> dict:
         "compacton": {
             "speed_coefficient": compacton_speed_coefficient(alpha),
             "widths": {f"{f:g}": compacton_width(alpha, f) for f in WIDTH_FRACTIONS},
+            "energy_partition": compacton_energy_partition(alpha),
             "support": math.pi / compacton_kappa(alpha),
             "source": "Nesterenko 1983, long-wave approximation",
         },

@@ -252,6 +252,13 @@ def virial_energy_ratio(alpha: float) -> float:
 
 
 @model
+def compacton_energy_ratio(alpha: float) -> float:
+    """<K>/<U> of Nesterenko's long-wave compacton (theory.hertz.compacton_energy_partition), the
+    continuum value set beside the identity's (alpha+1)/2, in the place ``hsj`` holds for the linear chain."""
+    return hertz.compacton_energy_partition(alpha)
+
+
+@model
 def solitary_wave_exponents(alpha: float) -> list[float]:
     """The exponents of the crest and of the width in time of the discrete solitary wave of contacts
     k delta^alpha (theory.hertz.unit_wave; tests propagate it unchanged): a travelling wave of fixed
@@ -341,13 +348,14 @@ def rounding(entry: dict):
     return 0.5 * 10.0 ** (exp - (entry["significant"] - 1))
 
 
-def compute(entry: dict, **scene_args):
+def compute(entry: dict, which: str = "theory", **scene_args):
     """The theory value of one claim (a float or a list of floats): at the paper's ``args``, or with
-    the arguments its ``scene_args`` names set by the scene that measures it."""
+    the arguments its ``scene_args`` names set by the scene that measures it.  ``which="continuum"``:
+    the continuum's value its ``continuum`` names instead (Nesterenko's wave for the Hertz chain)."""
     unknown = set(scene_args) - set(entry.get("scene_args", {}))
     if unknown:
         raise KeyError(f"claim {entry['id']}: no scene argument {sorted(unknown)}")
-    return THEORY[entry["theory"]](**{**entry.get("args", {}), **scene_args})
+    return THEORY[entry[which]](**{**entry.get("args", {}), **scene_args})
 
 
 #: The relations a claim can state about its one number x against the printed p (``relation.kind``):

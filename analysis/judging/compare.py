@@ -57,7 +57,15 @@ def tolerance_words(entry: dict) -> str:
 
 
 def scene_record(
-    entry: dict, theory, sim, sim_coarse, cost: dict, error_bound: float | None = None, sampling=0.0, scene=None
+    entry: dict,
+    theory,
+    sim,
+    sim_coarse,
+    cost: dict,
+    error_bound: float | None = None,
+    sampling=0.0,
+    scene=None,
+    continuum=None,
 ) -> dict:
     """One verdict record of a scene (the fields of verdicts.json, README), built by
     analysis.judging.verdicts.verdict_record from the numbers computed here: the value at dt, its one sigma.
@@ -65,7 +73,8 @@ def scene_record(
     ``sim`` and ``sim_coarse`` are values or Measured fits.  ``error_bound``: the scene's
     dt^2 error bound for unfitted numbers; a fitted value uses its own Richardson
     estimate combined in quadrature with the fit's one-sigma error.  ``scene``: the scene that
-    measured it (default: the claim's kind, the config's scene of that name).
+    measured it (default: the claim's kind, the config's scene of that name).  ``continuum``: the
+    continuum's value where the claim names one (``continuum``), set beside like ``hsj``.
     """
     fit = sim if isinstance(sim, Measured) else None
     s, sc = _num(value_of(sim)), _num(value_of(sim_coarse))
@@ -99,6 +108,7 @@ def scene_record(
         reason=reason,
         simulation_2dt=_num(sc).tolist(),
         cost=cost,
+        continuum=continuum,
         **more,
     )
 
@@ -156,8 +166,12 @@ def compare_scene(
             "contact_exponent": contact_exponent(scene),
             "frame_times": scene.get("frame_times"),
         }
-        theory = registry.compute(e, **{arg: given[what] for arg, what in e.get("scene_args", {}).items()})
-        r = scene_record(e, theory, a, b, dict(cost), error_bound=bound, sampling=samp, scene=scene_name or kind)
+        args = {arg: given[what] for arg, what in e.get("scene_args", {}).items()}
+        theory = registry.compute(e, **args)
+        continuum = registry.compute(e, "continuum", **args) if "continuum" in e else None
+        r = scene_record(
+            e, theory, a, b, dict(cost), error_bound=bound, sampling=samp, scene=scene_name or kind, continuum=continuum
+        )
         if "limit" in e:
             r["series"] = {
                 sp: [
@@ -170,7 +184,9 @@ def compare_scene(
             r["thresholds"] = edge_thresholds(e, runs, scene)
         if "beside" in e:
             r["beside"] = [beside_record(e, spec, runs, sparse, scene, given) for spec in e["beside"]]
-            r["continuum"] = r["beside"][0]["continuum"]
+            if "continuum" not in r and "continuum" in r["beside"][0]:  # the first quantity's, and its judgement
+                r["continuum"] = r["beside"][0]["continuum"]
+                r["continuum_inside"] = r["beside"][0]["continuum_inside"]
         if e.get("similarity") == "chord_counts":
             r["exact_counts"] = chord.exact_counts(runs[FINE], exact)
         if e.get("similarity") == "chord_velocities":

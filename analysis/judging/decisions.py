@@ -334,6 +334,16 @@ def beside_sentence(b: dict) -> str:
     )
 
 
+def continuum_sentence(r: dict) -> str:
+    """A claim's own continuum value (its ``continuum``: Nesterenko's wave, as HSJ's for the linear
+    chain) beside the simulation, with its relative distance."""
+    rel = relative(float(np.max(np.abs(np.subtract(r["simulation"], r["continuum"])) / np.abs(r["continuum"]))))
+    return (
+        f"The continuum (Nesterenko's long-wave wave) gives {fmt_number(r['continuum'], 6)}, "
+        f"{'within' if r['continuum_inside'] else 'outside'} the simulation's tolerance ({rel} away)."
+    )
+
+
 def detail(entry: dict, r: dict) -> str:
     """What a reader may want after the note's sentence, for a law: why no limit is determined (in
     full), the fit over the paper's range and the limit, and where the local value equals the

@@ -27,6 +27,7 @@ from analysis.judging import chord
 from analysis.judging.decisions import (
     beside_sentence,
     classify,
+    continuum_sentence,
     detail,
     law_variable,
     note,
@@ -74,9 +75,12 @@ class VerdictRecord(TypedDict, total=False):
     #: the striker's impact), each: quantity, simulation, simulation_2dt, uncertainty (one sigma),
     #: range, theory, theory_inside, and where there is one continuum, continuum_inside
     beside: list
-    continuum: (
-        float  #: the continuum's value of the first of them (Nesterenko's wave), where hsj stands for the linear chain
-    )
+    #: the continuum's value (Nesterenko's wave, where hsj stands for the linear chain): the claim's own
+    #: (its ``continuum``: the compacton's K/U), else that of the first of ``beside``
+    continuum: Any
+    #: whether it lies within the tolerance of the simulation (as hsj_inside; the first of ``beside``'s:
+    #: within its 3 sigma)
+    continuum_inside: bool
     thresholds: list  #: a pulse edge read at each crest fraction: simulation, theory, differs
     #: a law over the paper's range: value, value_2dt, three_sigma, range, verdict, tolerance
     at_paper_range: dict
@@ -130,6 +134,7 @@ def verdict_record(
     judged_by: str,
     reason: str,
     supported: bool = True,
+    continuum=None,
     **fields,
 ) -> dict:
     """The one builder of a verdict record's judgement (VerdictRecord; README, "What a verdict means").
@@ -140,7 +145,8 @@ def verdict_record(
     and the verdict "pass" when the value supports the statement with that margin
     (theory.registry.holds), never when ``supported`` is False (a law whose limit the data do not
     determine).  Where the claim gives Hinch and Saint-Jean's value, ``hsj_inside`` says whether it
-    lies within the tolerance of the simulation.  ``reason`` says in words what the uncertainty is
+    lies within the tolerance of the simulation, and so ``continuum_inside`` of a ``continuum`` value
+    (Nesterenko's, for the Hertz chain).  ``reason`` says in words what the uncertainty is
     made of (``tolerance_reason``); ``fields`` are the rest of the record (its cost, a fit's range, a
     law's limit), set beside the judgement as they are.  The callers (analysis.judging.compare.scene_record,
     law_record, theory_record, derived_record, across_record) compute the numbers; the classes and the note
@@ -169,6 +175,11 @@ def verdict_record(
     if "hsj" in entry and simulation is not None:
         record["hsj"] = entry["hsj"]
         record["hsj_inside"] = bool(supported and abs(float(value) - entry["hsj"]) <= float(tolerance))
+    if continuum is not None and simulation is not None:
+        record["continuum"] = _out(continuum)
+        record["continuum_inside"] = bool(
+            supported and np.all(np.abs(np.asarray(value, float) - np.asarray(continuum, float)) <= tolerance)
+        )
     return record
 
 
@@ -520,6 +531,8 @@ def final_records(
         more = [numbers["similarity"]["note"]] if "similarity" in numbers else []
         if "thresholds" in numbers:
             more.insert(0, threshold_sentence(numbers["thresholds"]))
+        if "continuum" in numbers and "beside" not in numbers:  # the claim's own (a beside's says it itself)
+            more.append(continuum_sentence(numbers))
         more += [beside_sentence(b) for b in numbers.get("beside", [])]
         records.append(worded(entry, numbers, tuple(more)))
     by_id = {r["claim"]: r for r in records}
