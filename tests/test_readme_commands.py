@@ -729,6 +729,40 @@ def test_hertz_md_quotes_the_default_run_exactly(default_run):
     _shows(where, eq["printed_value_matches_at"], "where its local value is 1")
 
 
+#: How far a timing docs/speed.md quotes from the default run may be from that run's, as a factor:
+#: the machine's speed moves by 10-40 % from hour to hour (docs/speed.md), and a figure of another
+#: code or another machine's load is off by more (the Hertz loops were quoted 10 to 20 times too slow).
+TIMING_FACTOR = 1.5
+
+
+def test_speed_md_quotes_the_default_runs_costs(default_run):
+    """docs/speed.md's table of LAMMPS's cost per scene lists every scene of config.yaml with the
+    default run's records' ``cost`` (loop seconds over both spacings, atom-steps): the atom-steps to
+    the digits shown (the config fixes them), the loop seconds and ns per atom-step within
+    TIMING_FACTOR; and its sentence on the Hertz scenes, their loops against pulse's."""
+    scenes = sorted(shipped_config()["scenes"])
+    by_scene = {r["scene"]: r for r in default_run.values() if r.get("scene")}
+    costs = {s: (by_scene[s] if s in by_scene else next(iter(_scene_run(s).values())))["cost"] for s in scenes}
+    text = (ROOT / "docs/speed.md").read_text(encoding="utf-8").split("| scene | LAMMPS loop (s) |", 1)[1]
+    table = text.split("\n\n", 1)[0]
+    rows = re.findall(r"^\| (\w+) \| ([\d.]+) \| ([\d.e]+) \| ([\d.e]+) \| [^|]+ \|$", table, re.M)
+    assert sorted(r[0] for r in rows) == scenes, rows
+    for scene, loop, steps, ns in rows:
+        c = costs[scene]
+        _shows(steps, c["atom_steps"], f"{scene}'s atom-steps")
+        for shown, value in ((loop, c["loop_s"]), (ns, 1e9 * c["loop_s"] / c["atom_steps"])):
+            assert 1 / TIMING_FACTOR < float(shown) / value < TIMING_FACTOR, (scene, shown, value)
+    hertz, quadratic, pulse, share = _quoted(
+        "docs/speed.md",
+        r"their loops take ([\d.]+) and ([\d.]+) s, about half of pulse's ([\d.]+) s with a (\d+)th of its atom-steps",
+    )
+    for shown, scene in ((hertz, "hertz"), (quadratic, "hertz_quadratic"), (pulse, "pulse")):
+        assert 1 / TIMING_FACTOR < float(shown) / costs[scene]["loop_s"] < TIMING_FACTOR, (scene, shown)
+    for scene in ("hertz", "hertz_quadratic"):  # "about half", in the one run
+        assert 0.35 < costs[scene]["loop_s"] / costs["pulse"]["loop_s"] < 0.75, scene
+    assert float(share) == float(f"{costs['pulse']['atom_steps'] / costs['hertz']['atom_steps']:.2g}")
+
+
 def _pairs(shown: tuple, size: int) -> list[tuple]:
     """``shown`` split into consecutive groups of ``size`` (one per scene)."""
     return [shown[i : i + size] for i in range(0, len(shown), size)]
