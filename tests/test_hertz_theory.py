@@ -4,6 +4,7 @@ each against a computation that does not use it (scipy's integrator, finite diff
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 
@@ -71,19 +72,147 @@ def test_the_virial_identity_holds_along_a_trajectory(alpha):
     assert np.max(np.abs(dg - wrong)) > 1e-2
 
 
+@pytest.mark.parametrize("alpha", [1.5, 2.0, 3.0])
+def test_the_identity_of_a_part_of_the_chain_has_its_two_boundary_terms(alpha):
+    """dG_ab/dt = 2K_ab - (alpha+1) U_ab + u_a F(r_(a-1)) - u_b F(r_b) for the particles a..b inside
+    an impact integrated by scipy: G over them differentiated by the five-point stencil against
+    part_virial_rate, both ends' contacts compressed at some of the times; without the boundary
+    terms (the part's own 2K - (alpha+1) U) it misses by far.  (At alpha = 1 the force's slope
+    jumps where a contact opens, so the stencil's error there is h^2: the next test's exact chain
+    checks alpha = 1.)"""
+    n, lo, hi = 30, 6, 14
+    y0 = np.zeros(2 * n)
+    y0[n] = 1.0
+    t = np.linspace(0.0, 20.0, 2001)
+    sol = solve_ivp(hertz.power_chain_rhs(alpha, n), (0.0, 20.0), y0, t_eval=t, method="DOP853", rtol=1e-12, atol=1e-14)
+    u, v = sol.y[:n], sol.y[n:]
+    g = np.sum(u[lo : hi + 1] * v[lo : hi + 1], axis=0)
+    h = t[1] - t[0]
+    dg = (g[:-4] - 8 * g[1:-3] + 8 * g[3:-1] - g[4:]) / (12 * h)
+    states = range(2, t.size - 2)
+    rate = np.array([hertz.part_virial_rate(u[:, k], v[:, k], alpha, lo, hi) for k in states])
+    scale = np.max(np.abs(rate))
+    assert np.max(np.abs(dg - rate)) < 1e-6 * scale
+    r = np.clip(u[:-1] - u[1:], 0, None)
+    assert np.max(r[lo - 1]) > 0.1 and np.max(r[hi]) > 0.1  # both boundary contacts act
+    inside = np.array(
+        [np.sum(v[lo : hi + 1, k] ** 2) - np.sum(r[lo:hi, k] ** (alpha + 1)) for k in states]
+    )  # 2K - (alpha+1) U of the part alone
+    assert np.max(np.abs(dg - inside)) > 1e-2 * scale
+    # the whole chain has no boundary term: virial_rate
+    k = t.size // 2
+    assert hertz.part_virial_rate(u[:, k], v[:, k], alpha, 0, n - 1) == pytest.approx(
+        hertz.virial_rate(u[:, k], v[:, k], alpha), rel=1e-12
+    )
+
+
+#: The windows [t, 1.25 t] over which linear_pulse_virial's numbers are read (docs/hertz.md).
+LINEAR_WINDOWS = (10.0, 20.0, 40.0, 80.0, 160.0)
+
+
+@pytest.fixture(scope="module")
+def linear_pulse():
+    """theory.hertz.linear_pulse_virial every 0.25/omega over the windows (the exact solver, 1 s)."""
+    return hertz.linear_pulse_virial(np.arange(LINEAR_WINDOWS[0], 1.25 * LINEAR_WINDOWS[-1], 0.25))
+
+
+def _windows(r, values, reduce):
+    return np.array([reduce(values[(r.times >= lo) & (r.times < 1.25 * lo)]) for lo in LINEAR_WINDOWS])
+
+
+def _rms(x):
+    return float(np.sqrt(np.mean(x**2)))
+
+
+def test_the_identity_takes_the_linear_pulse_to_equipartition(linear_pulse):
+    """At alpha = 1 (the exact solver): the identity's K/U of the pulse, 1 + (dG_p/dt - B)/(2 U_p),
+    is the pulse's own K/U to the stencil's 1e-5, and without the rear contact's term B it misses by
+    more than a tenth; its distance from 1 falls about as t^(-5/3) (the rear term as t^(-2/3)), and
+    over the last window it lies within the printed rounding of pulse.equipartition, whose statement
+    is K/U = 1 = (alpha+1)/2 in the limit of a wide pulse."""
+    from theory import registry
+
+    r = linear_pulse
+    assert np.max(np.abs(r.identity - r.ratio)) < 1e-5
+    assert np.max(np.abs((r.identity + r.rear_term) - r.ratio)) > 0.1  # "K_p - U_p = dG_p/dt / 2" is wrong
+    closed = np.mean(r.rear_term > 0)
+    assert 0.3 < closed < 0.7  # the rear contact is closed about half the time
+    spread = _windows(r, r.identity - 1.0, _rms)
+    rear = _windows(r, r.rear_term, np.mean)
+    assert np.all(np.diff(spread) < 0) and np.all(np.diff(rear) < 0)
+    slope = np.polyfit(np.log(LINEAR_WINDOWS), np.log(spread), 1)[0]
+    assert slope == pytest.approx(-5 / 3, abs=0.15), slope
+    slope = np.polyfit(np.log(LINEAR_WINDOWS), np.log(rear), 1)[0]
+    assert slope == pytest.approx(-2 / 3, abs=0.1), slope
+    entry = registry.claim("pulse.equipartition")
+    assert entry["printed"] == hertz.virial_ratio(1.0)
+    last = r.times >= 1.25 * LINEAR_WINDOWS[-2]
+    assert np.max(np.abs(r.identity[last] - entry["printed"])) < registry.rounding(entry)
+    assert np.all(r.whole > 1.0)  # the particles left behind: the whole chain stays above 1
+
+
+def test_hertz_md_quotes_the_identity_at_alpha_1(linear_pulse):
+    """docs/hertz.md's numbers of the identity at alpha = 1, each as linear_pulse_virial computes it."""
+    from tests.test_readme_commands import _quoted, _shows
+
+    r = linear_pulse
+    rear, spread = _windows(r, r.rear_term, np.mean), _windows(r, r.identity - 1.0, _rms)
+    (whole,) = _quoted("docs/hertz.md", r"the whole chain's K/U stays above 1 \(([\d.]+) at ω t = 150\)")
+    _shows(whole, r.whole[np.argmin(np.abs(r.times - 150.0))], "the whole chain's K/U at 150")
+    shown = _quoted(
+        "docs/hertz.md",
+        r"averages ([\d.]+ %) over ω t = 10-12.5 and ([\d.]+ %) over 160-200, .* K_p/U_p − 1 is "
+        r"([\d.]+ %) \(rms\) over ω t = 10-12.5 and (\S+) over 160-200",
+    )
+    for text, value, what in zip(shown, (rear[0], rear[-1], spread[0], spread[-1]), ("rear", "rear", "K/U", "K/U")):
+        _shows(text, value, what)
+
+
 @pytest.mark.parametrize("alpha", [1.1, 1.5, 2.0, 4.0])
 def test_the_waves_energy_partition_is_the_virial_ratio(alpha):
     """<K>/<U> from the profile equals (alpha+1)/2, which the identity predicts for any steady wave."""
     assert hertz.energy_partition(alpha) == pytest.approx(hertz.virial_ratio(alpha), rel=1e-12)
 
 
-def test_the_speed_scales_as_the_power_of_the_crest():
-    """c = C v_max^((alpha-1)/(alpha+1)): two amplitudes a decade apart, and the integrated chain's
-    measured speed agrees with C."""
-    alpha = 1.5
-    a, b = hertz.scaled(alpha, 0.01), hertz.scaled(alpha, 0.1)
-    assert np.log(b.c / a.c) / np.log(10.0) == pytest.approx(0.2, rel=1e-12)
-    assert a.c == pytest.approx(hertz.speed_coefficient(alpha) * 0.01**0.2, rel=1e-12)
+def striker_crest_speed(alpha: float, v0: float, n: int = 60, read: tuple[int, int] = (25, 45)):
+    """The wave a striker at v0 launches on an n-chain at rest, integrated by DOP853 (rtol 1e-10):
+    its speed, the inverse slope of the crest's times at particles ``read`` (1-based) against their
+    number, and its crest velocity there, the mean of theirs; each particle's crest from the
+    parabola through its three highest samples on a grid of 500 per unit of the chain's own time."""
+    y0 = np.zeros(2 * n)
+    y0[n] = v0
+    p = hertz.speed_exponent(alpha)
+    t_end = (read[1] + 8) / (hertz.speed_coefficient(alpha) * (0.5 * v0) ** p)  # past the last read particle
+    sol = solve_ivp(
+        hertz.power_chain_rhs(alpha, n), (0, t_end), y0, method="DOP853", rtol=1e-10, atol=1e-14 * v0, dense_output=True
+    )
+    h = 0.002 * v0**-p
+    t = np.arange(0.0, t_end, h)
+    particles = np.arange(read[0] - 1, read[1])
+    velocity = sol.sol(t)[n:][particles]
+    j = np.argmax(velocity, axis=1)
+    a, b, c = (velocity[particles - particles[0], j + k] for k in (-1, 0, 1))
+    shift = 0.5 * (a - c) / (a - 2 * b + c)
+    times, crests = t[j] + shift * h, b - 0.25 * (a - c) * shift
+    return 1.0 / np.polyfit(particles, times, 1)[0], float(np.mean(crests))
+
+
+@pytest.mark.parametrize("alpha", [1.5, 2.0])
+def test_the_speed_scales_as_the_power_of_the_crest(alpha):
+    """c = C v_max^((alpha-1)/(alpha+1)), measured: the striker's impact integrated at v0 = 1 and
+    0.01 (power_chain_rhs, no theory of the wave), each wave's speed read from its crest times.  The
+    exponent between the two is the power law's scaling (exact for the equations, so to the
+    integrator's tolerance here), and each speed is the discrete wave's C v_max^p to 1e-7, where
+    Nesterenko's compacton's C is 2.4 % (alpha = 3/2) and 6 % (alpha = 2) off.  One LAMMPS run
+    cannot measure the exponent: along it the crest's exponent in time is 3e-7 (docs/hertz.md), no
+    lever arm for speed against crest."""
+    (ca, va), (cb, vb) = striker_crest_speed(alpha, 1.0), striker_crest_speed(alpha, 0.01)
+    assert vb / va == pytest.approx(0.01, rel=1e-6)  # the crest is a fixed share of v0
+    assert np.log(cb / ca) / np.log(vb / va) == pytest.approx(hertz.speed_exponent(alpha), abs=1e-8)
+    for c, v in ((ca, va), (cb, vb)):
+        measured = c / v ** hertz.speed_exponent(alpha)
+        assert measured == pytest.approx(hertz.speed_coefficient(alpha), rel=1e-7)
+        assert abs(measured / hertz.compacton_speed_coefficient(alpha) - 1) > 2e-2
 
 
 def test_the_grid_is_converged():
@@ -111,6 +240,37 @@ def test_the_profiles_between_grid_points_are_the_band_limited_interpolant():
     q = 2 * np.pi * np.fft.fftfreq(n, d=1.0 / hertz.POINTS_PER_SPACING)
     direct = np.real(np.exp(1j * np.outer(x - w.xi[0], q)) @ (np.fft.fft(w.velocity) / n))
     assert np.max(np.abs(hertz.scaled(1.5, w.velocity.max()).velocity_at(x) - direct)) < 1e-10 * w.velocity.max()
+
+
+@pytest.mark.parametrize("alpha", [1.1, 1.5, 2.0, 4.0])
+def test_the_compactons_energy_partition_is_wallis_s(alpha):
+    """K/U of the compacton, integrated from its profile, against Wallis's integrals of its cos powers:
+    v = c r and c^2 = (alpha+1)/(2 alpha) r_max^(alpha-1) make it (alpha+1)^2/(4 alpha) I_p / I_q,
+    I_p = int cos^p over (-pi/2, pi/2), p = 4/(alpha-1) and q = 2(alpha+1)/(alpha-1).  It is not the
+    identity's (alpha+1)/2 (the continuum's wave does not solve the chain) and tends to it as alpha -> 1."""
+
+    def wallis(p: float) -> float:
+        return math.sqrt(math.pi) * math.gamma((p + 1) / 2) / math.gamma(p / 2 + 1)
+
+    expected = (alpha + 1) ** 2 / (4 * alpha) * wallis(4 / (alpha - 1)) / wallis(2 * (alpha + 1) / (alpha - 1))
+    got = hertz.compacton_energy_partition(alpha)
+    assert got == pytest.approx(expected, rel=1e-12)
+    assert abs(got - hertz.virial_ratio(alpha)) > 1e-3 * (alpha - 1)
+    if alpha == 1.5:
+        assert got == pytest.approx(1.157, abs=5e-4)  # Nesterenko's value the issue quotes
+
+
+def test_hertz_md_quotes_the_compactons_energy_partition():
+    """docs/hertz.md's K/U of the compacton at alpha = 3/2 and 2, in its text and its table."""
+    from tests.test_readme_commands import _quoted, _shows
+
+    for pattern in (
+        r"is K/U = \(α\+1\)³/\(2α\(α\+3\)\) \(Wallis's integrals of its cosine powers\): ([\d.]+) at α = 3/2 and "
+        r"([\d.]+) at α = 2",
+        r"\| `hertz.energy_partition` \| K/U < 1; Nesterenko ([\d.]+) \(([\d.]+) at α = 2, `continuum`\)",
+    ):
+        for text, alpha in zip(_quoted("docs/hertz.md", pattern), (1.5, 2.0)):
+            _shows(text, hertz.compacton_energy_partition(alpha), f"the compacton's K/U at {alpha}")
 
 
 def test_the_compacton_solves_nesterenkos_long_wave_equation():
