@@ -716,3 +716,189 @@ def test_hertz_md_quotes_the_default_run_exactly(default_run):
 def _pairs(shown: tuple, size: int) -> list[tuple]:
     """``shown`` split into consecutive groups of ``size`` (one per scene)."""
     return [shown[i : i + size] for i in range(0, len(shown), size)]
+
+
+def _table(doc: str, header: str) -> dict[str, list[str]]:
+    """The rows of the table of ``doc`` whose header line starts with ``header``, by first cell:
+    the other cells, stripped (fails naming the header when the doc no longer has the table)."""
+    text = (ROOT / doc).read_text(encoding="utf-8")
+    assert header in text, f"{doc} no longer has the table {header!r}: change it and this check together"
+    rows = {}
+    for line in text.split(header, 1)[1].splitlines()[2:]:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip() for c in re.split(r"(?<!\\)\|", line.strip().strip("|"))]  # "\|" is a cell's own
+        rows[cells[0]] = cells[1:]
+    return rows
+
+
+@pytest.fixture(scope="module")
+def default_plan(tmp_path_factory) -> list[dict]:
+    """The jobs of the default config's plan (``snakemake -n`` on config.yaml in an empty work
+    directory): each job's rule and outputs."""
+    from tests.conftest import BIN
+
+    work = tmp_path_factory.mktemp("plan")
+    args = [str(BIN / "snakemake"), "-n", "--cores", "1", "-s", str(ROOT / "Snakefile"), "-d", str(work)]
+    r = subprocess.run([*args, "--configfile", str(ROOT / "config.yaml")], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr[-2000:]
+    parts = re.split(r"^(?:local)?rule (\w+):$", r.stdout + r.stderr, flags=re.M)
+    jobs = []
+    for rule, block in zip(parts[1::2], parts[2::2]):
+        out = re.search(r"^\s+output: (.*)$", block, re.M)
+        jobs.append({"rule": rule, "output": out[1].split(", ") if out else []})
+    return jobs
+
+
+def test_the_docs_count_the_default_plan(default_plan):
+    """docs/speed.md's and docs/cluster.md's counts of the default plan: its jobs (and the batch jobs
+    a SLURM profile submits: all but `all`), the rules it names (every one of the plan's),
+    `simulate`'s jobs, the figures of `plot` and `verdict_figures`, the energy's chain and the long
+    preset's fly-off chains.  From the config alone: no run needed."""
+    from pipeline.runs import energy_chain
+
+    rules = Counter(job["rule"] for job in default_plan)
+    total = sum(rules.values())
+    batch, planned = map(
+        int, _quoted("docs/cluster.md", r"submits (\d+) batch jobs, one per job of its plan but `all` \((\d+) jobs")
+    )
+    assert (batch, planned) == (total - rules["all"], total), rules
+    plan = " ".join((ROOT / "docs/speed.md").read_text().split("**The plan**")[1].split("\n\n")[0].split())
+    shown, simulate = map(
+        int,
+        re.search(
+            r"^\(`snakemake -n` on config.yaml\): (\d+) jobs\. `simulate` \(one per scene and spacing, (\d+)\)", plan
+        ).groups(),
+    )
+    assert (shown, simulate) == (total, rules["simulate"]), rules
+    assert set(re.findall(r"`(\w+)`", plan)) == set(rules), set(re.findall(r"`(\w+)`", plan)) ^ set(rules)
+    (kept,) = _quoted("docs/speed.md", r"What keeps the plan at (\d+) jobs")
+    assert int(kept) == total
+    figures = {
+        rule: sum(o.endswith(".png") for j in default_plan if j["rule"] == rule for o in j["output"])
+        for rule in ("plot", "verdict_figures")
+    }
+    both, plot, verdict = map(
+        int,
+        _quoted(
+            "docs/speed.md", r"\*\*Drawing\*\*: the (\d+) figures of `plot` and `verdict_figures` \((\d+) and (\d+)\)"
+        ),
+    )
+    assert (both, plot, verdict) == (sum(figures.values()), figures["plot"], figures["verdict_figures"]), figures
+    (laws,) = _quoted("docs/speed.md", r"`verdict_figures` \(the (\d+) law figures and the glance\)")
+    assert int(laws) + 1 == figures["verdict_figures"]
+    (chain,) = _quoted("docs/speed.md", r"the energy's (\d+)-chain")
+    assert int(chain) == energy_chain(shipped_config())
+    (chains,) = _quoted("docs/speed.md", r"and (\d+) fly-off chains to N = 10\^5")
+    long_n = yaml.safe_load((ROOT / "config.yaml").read_text())["presets"]["long"]["window"]["flyoff_n"]
+    assert (int(chains), max(long_n)) == (len(long_n), 1e5)
+
+
+def test_speed_md_quotes_the_default_run_exactly(default_run):
+    """docs/speed.md's numbers of the default run, to the digits shown: each scene's atom-steps (its
+    records' cost; a variant's from its own verdicts.json), the step sweep's table
+    (results/tradeoff.json, read as the report reads it), `standard`'s atom-steps in the preset
+    table (this run's, analysis.cost.presets.run_cost), the horizon's limits at 10^4 and the
+    energy's truncation against LAMMPS's energy-share limit."""
+    from analysis.cost.presets import run_cost
+    from analysis.cost.tradeoff import cost_at_accuracy, fitted_order
+
+    doc = "docs/speed.md"
+    scenes = _table(doc, "| scene | atom-steps | what bounds its loop |")
+    config = shipped_config()
+    for scene, (steps, _) in scenes.items():
+        records = default_run if config["scenes"][scene].get("kind", scene) == scene else _scene_run(scene)
+        cost = next(r["cost"] for r in records.values() if r["scene"] == scene and r.get("judged_by") != "theory")
+        _shows(steps, cost["atom_steps"], f"{scene}'s atom-steps")
+    hertz = {s for s, sc in config["scenes"].items() if sc.get("kind", s).startswith("hertz")}
+    assert set(config["scenes"]) - hertz <= set(scenes), set(config["scenes"]) - set(scenes)
+    sweep = json.loads((ROOT / "results/tradeoff.json").read_text())
+    header = "| | 10-particle final velocities | rebound velocities, particles 1..150 of N = 300 |"
+    table = _table(doc, header)
+    assert {r["reference"] for r in sweep if r["scene"] == "rebound"} == {
+        "theory.exact, N = 300: final velocities of particles 1..150"
+    }
+    for column, case in enumerate(("ten_particle", "rebound")):
+        _shows(table["plain Verlet, error ~ (omega dt)^p"][column].split("= ")[1], fitted_order(sweep, case), case)
+        errors = table["error at omega*dt = 0.05 / 0.01 / 0.0025"][column].split(" / ")
+        for text, odt in zip(errors, (0.05, 0.01, 0.0025)):
+            (r,) = (r for r in sweep if r["scene"] == case and r["method"] == "verlet" and r["omega_dt"] == odt)
+            _shows(text, r["error_max"], f"{case}'s error at {odt}")
+        verlet, richardson = (cost_at_accuracy(sweep, case, m, 1e-6) for m in ("verlet", "richardson"))
+        _shows(table["cost of max error 1e-6, Verlet"][column].split()[0], verlet, f"{case}'s Verlet cost")
+        cost, ratio = re.match(
+            r"(\S+) \((\S+) of Verlet\)", table["same with Richardson (dt and dt/2)"][column]
+        ).groups()
+        _shows(cost, richardson, f"{case}'s Richardson cost")
+        _shows(ratio, richardson / verlet, f"{case}'s Richardson over Verlet")
+    (off,) = _quoted(doc, r"At `fast`'s 0\.05 the 10-particle velocities are off by (\S+), more than half a unit")
+    assert off == table["error at omega*dt = 0.05 / 0.01 / 0.0025"][0].split(" / ")[0] and float(off) > 5e-5
+    standard = _table(doc, "| preset | omega*dt | atom-steps | verdicts differing from precise |")["standard"]
+    assert float(standard[0]) == config["presets"][config["preset"]]["omega_dt"] and config["preset"] == "standard"
+    _shows(standard[1], run_cost(ROOT)["atom_steps"], "the default run's atom-steps")
+    a, a3, v, v3 = _quoted(doc, r"\(a: (\S+) \+- (\S+) against \S+ \+- \S+; v\(n\): (\S+) \+- (\S+) against")
+    for (value, sigma3), claim in (((a, a3), "pulse.amplitude_coefficient"), ((v, v3), "rebound.coefficient")):
+        _shows(value, default_run[claim]["asymptotic"]["value"], f"{claim} at 10^4")
+        _shows(sigma3, default_run[claim]["asymptotic"]["three_sigma"], "its 3 sigma at 10^4")
+    energy = json.loads((ROOT / "results/similarity/energy.json").read_text())
+    share = default_run["pulse.energy_share_limit"]["asymptotic"]
+    truncation, chain, limit = _quoted(
+        doc,
+        r"its truncation sigma, (\S+) at N = (\d+), is ten times below the 1 sigma of LAMMPS's energy-share "
+        r"limit \((\S+)\)",
+    )
+    assert int(chain) == energy["chain"] and share["sigma"] >= 10 * energy["sigma"]
+    _shows(truncation, energy["sigma"], "the energy's truncation sigma")
+    _shows(limit, share["sigma"], "the energy-share limit's sigma")
+
+
+def test_speed_md_quotes_make_tradeoff_exactly(default_run):
+    """docs/speed.md's numbers of `make tradeoff` (results/tradeoff_verdicts.json), where the default
+    run holds one made beside it (its selected preset's records are this run's): the preset table,
+    the cheapest preset with precise's verdicts and the ratios of atom-steps, and the count of
+    claims whose dt error is Verlet's smooth order.  Skipped where `make tradeoff` has not run."""
+    from analysis.cost.presets import REFERENCE
+
+    path = ROOT / "results/tradeoff_verdicts.json"
+    if not path.exists():
+        pytest.skip("no results/tradeoff_verdicts.json: `make tradeoff` makes it")
+    t = json.loads(path.read_text())
+    own = {r["claim"]: r for r in t["presets"][t["default"]]["records"]}
+    stale = [c for c, r in own.items() if r["verdict"] != default_run[c]["verdict"]]
+    if stale:
+        pytest.skip(f"results/tradeoff_verdicts.json is of another run ({stale[0]}): `make tradeoff` again")
+    doc = "docs/speed.md"
+    rows = _table(doc, f"| preset | omega*dt | atom-steps | verdicts differing from {REFERENCE} |")
+    assert set(rows) == set(t["presets"]), set(rows) ^ set(t["presets"])
+    for name, (odt, steps, differs) in rows.items():
+        p = t["presets"][name]
+        assert float(odt) == p["omega_dt"], name
+        _shows(steps, p["cost"]["atom_steps"], f"{name}'s atom-steps")
+        count, _, names = differs.partition(": ")
+        assert int(count) == len(t["differs"][name]) and names == ", ".join(t["differs"][name]), (name, differs)
+    cheapest, ratio, default, times = _quoted(
+        doc,
+        r"So `(\w+)` is the cheapest preset whose verdicts all equal `precise`'s \(`measured_default`\), at (\S+) "
+        r"of its atom-steps; config.yaml's default, `(\w+)`, gives them too, at (\S+) times",
+    )
+    steps = {n: p["cost"]["atom_steps"] for n, p in t["presets"].items()}
+    assert (cheapest, default) == (t["measured_default"], t["default"]) and not t["differs"][default]
+    _shows(ratio, steps[cheapest] / steps[REFERENCE], "the cheapest preset's share")
+    _shows(times, steps[default] / steps[cheapest], "the default over the cheapest")
+    # "rough flips three claims of the pulse scene; the law verdicts are the same at every preset"
+    flipped = [default_run[c] for differs in t["differs"].values() for c in differs]
+    assert {r["scene"] for r in flipped} <= {"pulse"} and not any("asymptotic" in r for r in flipped), flipped
+    smooth, rough, none = map(
+        int,
+        _quoted(
+            doc,
+            r"Verlet's 2 \(within `analysis.cost.presets.ORDER_SMOOTH`\) for (\d+) claims, .*; for (\d+) it is "
+            r"not, .*; the (\d+) others",
+        ),
+    )
+    orders = t["orders"].values()
+    assert (smooth, rough, none) == (
+        sum(bool(o and o["smooth"]) for o in orders),
+        sum(bool(o and not o["smooth"]) for o in orders),
+        sum(o is None for o in orders),
+    )
