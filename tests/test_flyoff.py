@@ -133,3 +133,17 @@ def test_a_tail_that_theory_says_still_drifts_is_not_called_converged():
     # A theory whose correction is spent by the end of the range leaves the mean converged.
     done = {"at": lambda n: 0.3725, "limit": 0.3725, "form": "logarithmic", "name": "a spent theory"}
     assert limits.extrapolate(*local, approach=done)["method"].startswith("converged")
+
+
+@exact_chains
+def test_similarity_md_quotes_the_2000_chains_energy():
+    """docs/similarity.md's energy of the `precise` and `long` presets: the exact 2000-chain's eps and
+    its 3 sigma, to the digits shown (the solve the chord law's check reads, once per process)."""
+    from tests.test_readme_commands import _quoted, _shows
+
+    e = sim.pulse_energy(2000)
+    eps, sigma3 = _quoted(
+        "docs/similarity.md", r"the `precise` and `long` presets from the 2000-chain, eps = (\S+) \+- (\S+)\."
+    )
+    _shows(eps, e["value"], "the 2000-chain's energy")
+    _shows(sigma3, limits.COVERAGE * e["sigma"], "its 3 sigma")

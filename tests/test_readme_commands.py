@@ -534,9 +534,11 @@ def _limit_quote(r: dict) -> list[float]:
     return [a["value"], a["three_sigma"], r["paper"], (a["value"] - r["paper"]) / abs(r["paper"])]
 
 
-def _window_local(r: dict, n: float) -> float:
-    """The fly-off count over N^(1/3) the moving window measured at chain length n (its local value)."""
-    law = next(x for x in json.loads((ROOT / "results/limits/laws.json").read_text()) if x["claim"] == r["claim"])
+def _window_local(r: dict, n: float, workdir: Path = ROOT) -> float:
+    """The local value of a law (the fly-off count over N^(1/3), say) the moving window measured at
+    chain length n, in workdir's run."""
+    laws = json.loads((workdir / "results/limits/laws.json").read_text())
+    law = next(x for x in laws if x["claim"] == r["claim"])
     ns, values = law["local"]["window"]["dt"][:2]
     return values[ns.index(n)]
 
@@ -595,31 +597,176 @@ SIMILARITY_ROWS = {
 
 
 def test_similarity_md_quotes_the_default_run_exactly(default_run):
-    """docs/similarity.md's numbers of the default run: its table's column "LAMMPS limit, default"
-    (each limit and its 3 sigma, to the digits shown), LAMMPS's energy limit and the default
-    exact chain's energy with its 3 sigma (results/similarity/energy.json)."""
-    from analysis.fitting.limits import COVERAGE
+    """docs/similarity.md's numbers of the default run, to the digits shown: its table's columns
+    "similarity pulse, default" and "LAMMPS limit, default" (each limit and its 3 sigma) and the
+    fly-off rows; the laws and limits it counts and how far the printed coefficients miss; LAMMPS's
+    energy limit and the default exact chain's energy with its 3 sigma (results/similarity/energy.json);
+    the profile's convergence; the fly-off counts, Fig. 12's deviations, v(N) and the count
+    exponent's tail; and the sigmas the tail model's form widens."""
+    import numpy as np
 
-    text = (ROOT / "docs/similarity.md").read_text(encoding="utf-8")
-    rows = {}
-    for line in text.split("| law | printed | similarity pulse | LAMMPS limit, default")[1].splitlines()[2:]:
-        if not line.startswith("|"):
-            break
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        rows[cells[0]] = cells[3]
+    from analysis.fitting.limits import COVERAGE
+    from analysis.judging.chord import _within
+    from theory import flyoff
+
+    doc = "docs/similarity.md"
+    rows = _table(doc, "| law | printed | similarity pulse, default | LAMMPS limit, default")
     assert set(SIMILARITY_ROWS) <= set(rows), sorted(rows)
     for law, claim in SIMILARITY_ROWS.items():
-        value, sigma3 = (part.split(":")[0].strip() for part in rows[law].split("+-"))
-        a = default_run[claim]["asymptotic"]
-        _shows(value, a["value"], f"docs/similarity.md, {law}")
-        _shows(sigma3, a["three_sigma"], f"docs/similarity.md, {law}'s 3 sigma")
-    limit, sigma3 = _quoted("docs/similarity.md", r"LAMMPS's own energy limit is (\d\.\d+) \+- (\d\.\d+)")
+        r = default_run[claim]
+        _shows(rows[law][1], r["similarity"]["value"], f"{doc}, {law}'s similarity pulse")
+        value, sigma3 = (part.split(":")[0].strip() for part in rows[law][2].split("+-"))
+        _shows(value, r["asymptotic"]["value"], f"{doc}, {law}")
+        _shows(sigma3, r["asymptotic"]["three_sigma"], f"{doc}, {law}'s 3 sigma")
+    count, exponent, fig12 = (
+        default_run[f"flyoff.{c}"] for c in ("count_coefficient", "count_exponent", "eq41_velocities")
+    )
+    chord = re.fullmatch(
+        r"chord law: no limit, (\S+) at N = 10\^4 \((\S+) at 10\^5\); every count equal",
+        rows["fly-off count / N^(1/3)"][1],
+    )
+    assert count["asymptotic"]["last"][0] == 1e4
+    _shows(chord[1], count["similarity"]["value"], "the chord law's count at 10^4")
+    _shows(chord[2], flyoff.flyoff_count(10**5, count["similarity"]["energy"]) / 1e5 ** (1 / 3), "the law at 10^5")
+    row = rows["fly-off count exponent"]
+    law, lo, hi = re.match(r"chord law: (\S+) over N = (\d+)\.\.(\d+) ", row[1]).groups()
+    _shows(law, exponent["similarity"]["value"], "the chord law's count exponent")
+    assert exponent["similarity"]["range"] == f"{float(lo):.3g}..{float(hi):.3g}", exponent["similarity"]["range"]
+    mean, sigma3 = re.match(r"the tail's mean (\S+) \+- (\S+) over the same N", row[2]).groups()
+    tail = exponent["asymptotic"]["tail_mean"]
+    _shows(mean, tail["value"], "the count exponent's tail mean")
+    _shows(sigma3, COVERAGE * tail["sigma"], "its 3 sigma")
+    row = rows["Fig. 12: largest \\|v - law\\| N^(1/6)"]
+    own, n = re.match(r"chord law: (\S+) at N = (\d+), its own lattice error", row[1]).groups()
+    first = fig12["similarity"]["per_n"][0]
+    assert int(n) == first[0]
+    _shows(own, first[2], "the chord law's own lattice error")
+    miss, chord = re.match(r"Eq\. 41 misses by (\S+); the chord law by (\S+): agrees", row[2]).groups()
+    _shows(miss, fig12["simulation"], "Eq. 41's miss")
+    _shows(chord, fig12["similarity"]["value"], "the chord law's")
+    compared = [r for r in default_run.values() if "similarity" in r]
+    laws = [r for r in compared if r["similarity"]["law"] not in ("chord_velocities", "profile_collapse")]
+    assert all(r["similarity"]["agrees"] for r in compared)
+    n_laws, n_limits = _quoted(
+        doc, r"predicts all (\d+) laws and Fig\. 12's velocities, with the energy as its only input: (\d+) limits"
+    )
+    assert (int(n_laws), int(n_limits)) == (len(laws), sum("value" in r["asymptotic"] for r in laws))
+    missed = [
+        abs(r["asymptotic"]["value"] - r["paper"]) / abs(r["paper"])
+        for r in (default_run[c] for c in SIMILARITY_ROWS.values())
+        if r["verdict"] == "fail"
+    ]
+    least, most = _quoted(doc, r"printed coefficients miss by ([\d.]+)-([\d.]+) %")
+    _shows(f"{least} %", min(missed), "the smallest miss")
+    _shows(f"{most} %", max(missed), "the largest miss")
+    limit, sigma3 = _quoted(doc, r"LAMMPS's own energy limit is (\d\.\d+) \+- (\d\.\d+)")
     _shows(limit, default_run["pulse.energy_share_limit"]["asymptotic"]["value"], "the energy limit")
     _shows(sigma3, default_run["pulse.energy_share_limit"]["asymptotic"]["three_sigma"], "its 3 sigma")
     energy = json.loads((ROOT / "results/similarity/energy.json").read_text())
-    eps, sigma3 = _quoted("docs/similarity.md", r"eps = (\d\.\d+) \+-\s?(\S+) \(3 sigma\)")
+    eps, sigma3 = _quoted(doc, r"eps = (\d\.\d+) \+-\s?(\S+) \(3 sigma\)")
     _shows(eps, energy["value"], "the default energy")
     _shows(sigma3, COVERAGE * energy["sigma"], "its 3 sigma")
+    (chain,) = _quoted(doc, r"\(`similarity.exact_chain`: (\d+) in config.yaml")
+    assert int(chain) == energy["chain"] == shipped_config()["similarity"]["exact_chain"]
+    # The profile's convergence to Ai^2 along the window (results/window/asymptotics.json).
+    conv = json.loads((ROOT / "results/window/asymptotics.json").read_text())["profile_convergence"]
+    (t, dev, *_), (t2, dev2, *_) = conv["dt"], conv["2dt"]
+    start, t0, end = _quoted(doc, r"it falls from (\S+ %) at omega t = (\d+) to (\S+ %) at 10\^4")
+    assert (float(t0), t[-1], t2[-1]) == (t[0], 1e4, 1e4)
+    _shows(start, dev[0], "the deviation at the first sample")
+    _shows(end, dev[-1], "the deviation at 10^4")
+    (level,) = _quoted(doc, r"At 2 dt \(0\.1\) it levels off \((\S+ %) at 10\^4\)")
+    _shows(level, dev2[-1], "the deviation at 2 dt")
+    # The fly-off counts (flyoff.count_coefficient's similarity: [N, LAMMPS's, the law's]).
+    counts = count["similarity"]["counts"]
+    at_100, at_1e4 = _quoted(doc, r"LAMMPS's count/N\^\(1/3\) is (\S+) at N = 100, (\S+) at 10\^4")
+    _shows(at_100, _window_local(count, 100.0), "the count at N = 100")
+    _shows(at_1e4, _window_local(count, 1e4), "the count at N = 10^4")
+    full, window, shown, at = _quoted(
+        doc,
+        r"at N = (\d+ \.\.\. \d+) \(full chains\) and N = (\d+ \.\.\. 10\^4) \(window\): ([\d, ]+) at N = "
+        r"([^,]+(?:, [^,]+)*?), where",
+    )
+    ns = [int(float(x.replace("·10^", "e").replace("10^", "1e"))) for x in at.split(", ")]
+    assert ns == [n for n, *_ in counts["window"]] and [int(x) for x in shown.split(", ")] == [
+        c for _, c, _ in counts["window"]
+    ]
+    assert all(c == law for _, c, law in counts["full"] + counts["window"])
+    assert full == f"{counts['full'][0][0]} ... {counts['full'][-1][0]}" and window == f"{ns[0]} ... 10^4"
+    assert [c for _, c in count["similarity"]["exact"]] == [c for _, c, _ in counts["full"]]  # theory.exact's
+    small, large = _quoted(doc, r"where 1\.7413 N\^\(1/3\) gives (\S+) \.\.\. (\S+)\.")
+    _shows(small, 1.7413 * ns[0] ** (1 / 3), "the printed count at the first N")
+    _shows(large, 1.7413 * ns[-1] ** (1 / 3), "the printed count at the last N")
+    # Fig. 12: LAMMPS's deviation from the chord law against the law's own, per N; Eq. 41's.
+    per_n = fig12["similarity"]["per_n"]
+    at_200, at_1000, gap, away, eq41 = _quoted(
+        doc,
+        r"chord law is (\S+) at N = 200 and (\S+) at 1000, at most (\S+) from the law's own .* the same "
+        r"particles lie (\S+) away \(it gives (\S+) N\^\(-1/6\) at the end\)",
+    )
+    assert (per_n[0][0], per_n[-1][0]) == (200, 1000)
+    _shows(at_200, per_n[0][1], "the deviation at N = 200")
+    _shows(at_1000, per_n[-1][1], "the deviation at N = 1000")
+    _shows(gap, max(abs(m - own) for _, m, own, _ in per_n), "the largest gap to the law's own")
+    _shows(away, fig12["simulation"], "Eq. 41's miss")
+    _shows(eq41, default_run["flyoff.end_velocity_coefficient"]["theory"], "Eq. 41 at the end")
+    end = default_run["flyoff.end_velocity_coefficient"]
+    law, local, pulse, limit, sigma3 = _quoted(
+        doc,
+        r"the chord law gives (\S+) at N = 10\^4 against LAMMPS's local (\S+), on its way to the similarity "
+        r"pulse's (\S+) \(LAMMPS's limit (\S+) \+- (\S+)\)",
+    )
+    assert end["similarity"]["at_largest_n"]["n"] == 1e4
+    _shows(law, end["similarity"]["at_largest_n"]["value"], "the chord law's v(N) at 10^4")
+    _shows(local, _window_local(end, 1e4), "LAMMPS's local v(N) at 10^4")
+    _shows(pulse, end["similarity"]["value"], "the similarity pulse's v(N)")
+    _shows(limit, end["asymptotic"]["value"], "LAMMPS's limit of v(N)")
+    _shows(sigma3, end["asymptotic"]["three_sigma"], "its 3 sigma")
+    # The count exponent's tail, and where the chord law comes within its 3 sigma of 1/3.
+    mean, sigma3, rel, n_last, above, again, law, mean2, reach = _quoted(
+        doc,
+        r"over N = 387\.\.7071 the tail's mean is (\S+) \+- (\S+) with no trend beyond its scatter, (\S+ %) from "
+        r"the printed 1/3\. .* at N = (\d+) the law still lies (\S+) above 1/3, more than the (\S+)\. .* "
+        r"over the same tail: (\S+) against LAMMPS's (\S+) \+- \S+, agrees\. The chord law comes within that "
+        r"3 sigma of 1/3 only from N = (\S+)\.",
+    )
+    band = COVERAGE * tail["sigma"]
+    assert float(n_last) == float(f"{exponent['asymptotic']['last'][0]:.4g}")
+    for text, value in ((mean, tail["value"]), (mean2, tail["value"]), (sigma3, band), (again, band)):
+        _shows(text, value, "the count exponent's tail mean and its 3 sigma")
+    _shows(rel, tail["value"] / exponent["paper"] - 1, "its distance from 1/3")
+    _shows(above, flyoff.count_local_exponent(exponent["asymptotic"]["last"][0]) - 1 / 3, "the chord law above 1/3")
+    _shows(law, exponent["similarity"]["value"], "the chord law's tail mean")
+    _shows(reach.replace("·10^", "e"), _within(1 / 3, band), "where the chord law reaches 1/3")
+    # The sigmas the tail model's form widens most (each limit's method names its one-sigma terms).
+    terms = {}
+    for claim in ("rebound.coefficient", "pulse.front_coefficient"):
+        a = default_run[claim]["asymptotic"]
+        terms[claim] = (
+            a,
+            {k: float(v) for k, v in re.findall(r"(fit|tail start|tail model|dt) ([\d.e+-]+\d)", a["method"])},
+        )
+    without, with_, model, fit, dt, front_without, front_with = _quoted(
+        doc,
+        r"v\(n\) \((\S+) to (\S+): the two readings differ by (\S+), against a one-sigma fit error of (\S+) and a "
+        r"dt error of (\S+)\) and the front \((\S+) to (\S+)\)",
+    )
+    a, part = terms["rebound.coefficient"]
+    _shows(
+        without,
+        COVERAGE * np.sqrt(sum(v**2 for k, v in part.items() if k != "tail model")),
+        "v(n)'s 3 sigma without the model",
+    )
+    _shows(with_, a["three_sigma"], "v(n)'s 3 sigma")
+    for text, key in ((model, "tail model"), (fit, "fit"), (dt, "dt")):
+        _shows(text, part[key], f"v(n)'s {key} sigma")
+    a, part = terms["pulse.front_coefficient"]
+    _shows(
+        front_without,
+        COVERAGE * np.sqrt(sum(v**2 for k, v in part.items() if k != "tail model")),
+        "the front's without",
+    )
+    _shows(front_with, a["three_sigma"], "the front's 3 sigma")
 
 
 def _scene_run(scene: str) -> dict:
@@ -902,3 +1049,33 @@ def test_speed_md_quotes_make_tradeoff_exactly(default_run):
         sum(bool(o and not o["smooth"]) for o in orders),
         sum(o is None for o in orders),
     )
+
+
+def test_window_md_quotes_the_default_run_exactly(default_run):
+    """docs/window.md's numbers of the default run: the cost table's row at omega t = 10^4 (the
+    default window's own record: its atoms at most, its atom-steps, and the full chain's
+    atom-steps over them, pipeline.scenes.full_chain_length) and the edges at 1 % of the crest
+    against g's (the pulse records' thresholds)."""
+    import h5py
+
+    from pipeline.scenes import full_chain_length
+
+    doc = "docs/window.md"
+    atoms, steps, ratio, _ = _table(doc, "| omega t | atoms at most | atom-steps | full chain / window")["10^4"]
+    with h5py.File(ROOT / "results/window/pulse/dt/window.h5") as f:
+        args, cost, atoms_max = json.loads(f.attrs["args"]), json.loads(f.attrs["cost"]), int(f.attrs["atoms_max"])
+    assert (args["omega_t"], args["omega_dt"]) == (1e4, 0.05), args
+    assert int(atoms) == atoms_max
+    _shows(steps, cost["atom_steps"], "the window's atom-steps at 10^4")
+    _shows(ratio.split()[0], full_chain_length(1e4) * 1e4 / 0.05 / cost["atom_steps"], "the full chain over it")
+    front, g_front, rear, g_rear = _quoted(
+        doc, r"\(front at 1 %: (\S+) against (\S+); rear at 1 %: (\S+) against (\S+)\)"
+    )
+    for (lammps, g), claim in (
+        ((front, g_front), "pulse.front_coefficient"),
+        ((rear, g_rear), "pulse.rear_coefficient"),
+    ):
+        (t,) = (t for t in default_run[claim]["thresholds"] if t["fraction"] == 0.01)
+        _shows(lammps, t["simulation"], f"{claim} at 1 %")
+        _shows(g, t["theory"], f"g's {claim} at 1 %")
+        assert t["differs"], claim
