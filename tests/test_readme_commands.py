@@ -352,20 +352,38 @@ def default_run() -> dict:
     `make run`, never by the suite: it takes about a minute, and the numbers the docs quote from it
     cannot be had from the tiny run.  Skipped, saying why, where there is no such run (a fresh
     clone); the main writer's clone, which keeps a current `make run`, runs it."""
+    return _identified_run(ROOT, shipped_config(), "make run")
+
+
+@pytest.fixture(scope="module")
+def long_run() -> dict:
+    """The long preset's run (`make run-long`, in long/results/), by claim, checked as default_run's
+    is against config.yaml at `preset: long`; skipped, saying why, where there is none (it takes
+    minutes: no suite makes it)."""
+    raw = yaml.safe_load((ROOT / "config.yaml").read_text())
+    from pipeline.scenes import complete_scenes
+
+    return _identified_run(ROOT / "long", complete_scenes({**raw, "preset": "long"}), "make run-long")
+
+
+def _identified_run(workdir: Path, config: dict, target: str) -> dict:
+    """workdir's results/verdicts.json by claim, if every record carries the identity ``config``
+    gives its scene (pipeline.runs.result_identities, computed from the config alone) and the
+    window's series that of its window; else the test skips, naming ``target``, which makes it."""
     from analysis.records.identity import identity_problem
     from pipeline.runs import result_identities
 
-    path = ROOT / "results/verdicts.json"
+    path = workdir / "results/verdicts.json"
     if not path.exists():
-        pytest.skip("no results/verdicts.json: `make run` makes the default config's run")
-    identities = result_identities(shipped_config())
+        pytest.skip(f"no {path.relative_to(ROOT)}: `{target}` on config.yaml makes it")
+    identities = result_identities(config)
     records = json.loads(path.read_text())
-    window = ROOT / "results/window/asymptotics.json"
+    window = workdir / "results/window/asymptotics.json"
     why = identity_problem(records, identities["results/verdicts.json"])
     if not why and window.exists():
         why = identity_problem(json.loads(window.read_text()), identities["results/window/asymptotics.json"])
     if why:
-        pytest.skip(f"results/ holds another config's run ({why}): `make run` on config.yaml")
+        pytest.skip(f"{path.parent.relative_to(ROOT)}/ holds another config's run ({why}): `{target}` on config.yaml")
     return {r["claim"]: r for r in records}
 
 
@@ -1079,3 +1097,95 @@ def test_window_md_quotes_the_default_run_exactly(default_run):
         _shows(lammps, t["simulation"], f"{claim} at 1 %")
         _shows(g, t["theory"], f"g's {claim} at 1 %")
         assert t["differs"], claim
+
+
+def test_the_docs_quote_the_long_run_exactly(default_run, long_run):
+    """The numbers docs/similarity.md, docs/speed.md and docs/window.md quote from `make run-long`
+    (long/results/), against that run where this project holds one: the similarity table's long
+    column, the count exponent's tail and the chord law's over it, the long run's fly-off counts and
+    count at 10^5, equipartition's limit, its readings and its local value at 10^6, the 2000-chain's
+    energy, the horizon's limits at 10^6, its window's cost row, and that its verdicts and `agrees`
+    values equal the default run's."""
+    import h5py
+    import numpy as np
+
+    from analysis.fitting.limits import COVERAGE
+    from theory import flyoff
+
+    long_root = ROOT / "long"
+    doc = "docs/similarity.md"
+    rows = _table(doc, "| law | printed | similarity pulse, default | LAMMPS limit, default")
+    for law, claim in SIMILARITY_ROWS.items():
+        value, sigma3 = (part.split(":")[0].strip() for part in rows[law][3].split("+-"))
+        a = long_run[claim]["asymptotic"]
+        _shows(value, a["value"], f"{doc}, {law} in the long run")
+        _shows(sigma3, a["three_sigma"], f"{doc}, {law}'s 3 sigma in the long run")
+    exponent = long_run["flyoff.count_exponent"]
+    law, lo, hi = re.search(r"\((\S+) over (\d+)\.\.(\d+)\)", rows["fly-off count exponent"][1]).groups()
+    _shows(law, exponent["similarity"]["value"], "the chord law's count exponent over the long tail")
+    assert exponent["similarity"]["range"] == f"{float(lo):.3g}..{float(hi):.3g}", exponent["similarity"]["range"]
+    mean, sigma3 = re.match(r"the tail's mean (\S+) \+- (\S+), no limit", rows["fly-off count exponent"][3]).groups()
+    _shows(mean, exponent["asymptotic"]["tail_mean"]["value"], "the long tail's mean")
+    _shows(sigma3, COVERAGE * exponent["asymptotic"]["tail_mean"]["sigma"], "its 3 sigma")
+    compared = [c for c, r in default_run.items() if "similarity" in r]
+    assert all(long_run[c]["similarity"]["agrees"] == default_run[c]["similarity"]["agrees"] for c in compared)
+    assert all(long_run[c]["verdict"] == default_run[c]["verdict"] for c in default_run)  # bench/horizon.py's 0 and 0
+    count = long_run["flyoff.count_coefficient"]
+    (at_1e5,) = _quoted(doc, r"\(and (\S+) at 10\^5 in the long run\)")
+    _shows(at_1e5, _window_local(count, 1e5, long_root), "the long run's count at 10^5")
+    at, shown, law = _quoted(
+        doc, r"`make run-long` adds N = (\S+ \.\.\. 10\^5): ([\d, ]+) against the law's ([\d, ]+)\."
+    )
+    added = [(n, c, lw) for n, c, lw in count["similarity"]["counts"]["window"] if n > 1e4]
+    assert at == f"{added[0][0] / 1e4:g}·10^4 ... 10^5" and added[-1][0] == 1e5, (at, added)
+    assert [int(x) for x in shown.split(", ")] == [c for _, c, _ in added]
+    assert [int(x) for x in law.split(", ")] == [lw for *_, lw in added]
+    assert [lw for *_, lw in added] == [flyoff.flyoff_count(n, count["similarity"]["energy"]) for n, *_ in added]
+    # Equipartition at 10^6: its local value, the single power's limit, its errors, the two-power reading.
+    eq = long_run["pulse.equipartition"]
+    terms = {
+        k: float(v) for k, v in re.findall(r"(fit|tail start|tail model|dt) ([\d.e+-]+\d)", eq["asymptotic"]["method"])
+    }
+    local, limit, sigma3_fit, two_power, limit2, sigma3 = _quoted(
+        doc,
+        r"local KE/PE is 1 - (\S+) at omega t = 10\^6 .* puts the limit at 1 - (\S+); its fit and tail-start "
+        r"errors alone, \+- (\S+) \(3 sigma\), .* puts this one at 1 - (\S+), and the limit is 1 - (\S+) "
+        r"\+- (\S+):",
+    )
+    laws = json.loads((long_root / "results/limits/laws.json").read_text())
+    ts, values = next(x for x in laws if x["claim"] == "pulse.equipartition")["local"]["window"]["dt"][:2]
+    assert ts[-1] == 1e6
+    _shows(local, 1 - values[-1], "KE/PE's local value at 10^6")
+    for text in (limit, limit2):
+        _shows(text, 1 - eq["asymptotic"]["value"], "equipartition's long limit")
+    _shows(sigma3, eq["asymptotic"]["three_sigma"], "its 3 sigma")
+    _shows(sigma3_fit, COVERAGE * np.hypot(terms["fit"], terms["tail start"]), "its fit and tail-start 3 sigma")
+    other = [1 - eq["asymptotic"]["value"] + sign * terms["tail model"] for sign in (1, -1)]
+    _shows(two_power, min(other, key=lambda x: abs(x - float(two_power))), "the two powers' reading")
+    # The 2000-chain's energy, beside the default's 300-chain's.
+    energy = json.loads((long_root / "results/similarity/energy.json").read_text())
+    default = json.loads((ROOT / "results/similarity/energy.json").read_text())
+    eps, sigma3 = _quoted(doc, r"the `precise` and `long` presets from the 2000-chain, eps = (\S+) \+- (\S+)\.")
+    assert energy["chain"] == 2000
+    _shows(eps, energy["value"], "the 2000-chain's energy")
+    _shows(sigma3, COVERAGE * energy["sigma"], "its 3 sigma")
+    (relative,) = _quoted(doc, r"the long run's, from the 2000-chain's, differ from it by at most (\S+) relative")
+    _shows(relative, abs(energy["value"] / default["value"] - 1), "the similarity values' largest change")
+    # docs/speed.md: "every limit at 10^4 lies within 3 sigma of the one at 10^6", and two of them.
+    for claim, r in default_run.items():
+        if "value" in r.get("asymptotic", {}):
+            assert (
+                abs(r["asymptotic"]["value"] - long_run[claim]["asymptotic"]["value"]) <= r["asymptotic"]["three_sigma"]
+            )
+    a, a3, v, v3 = _quoted(
+        "docs/speed.md", r"\(a: \S+ \+- \S+ against (\S+) \+- (\S+); v\(n\): \S+ \+- \S+ against (\S+) \+- (\S+)\)"
+    )
+    for (value, s3), claim in (((a, a3), "pulse.amplitude_coefficient"), ((v, v3), "rebound.coefficient")):
+        _shows(value, long_run[claim]["asymptotic"]["value"], f"{claim} at 10^6")
+        _shows(s3, long_run[claim]["asymptotic"]["three_sigma"], f"{claim}'s 3 sigma at 10^6")
+    # docs/window.md: the cost table's row at 10^6 (the long run's own window).
+    atoms, steps, *_ = _table("docs/window.md", "| omega t | atoms at most | atom-steps | full chain / window")["10^6"]
+    with h5py.File(long_root / "results/window/pulse/dt/window.h5") as f:
+        assert json.loads(f.attrs["args"])["omega_t"] == 1e6
+        assert int(atoms) == int(f.attrs["atoms_max"])
+        _shows(steps, json.loads(f.attrs["cost"])["atom_steps"], "the long window's atom-steps")
