@@ -1183,7 +1183,17 @@ def test_the_docs_quote_the_long_run_exactly(default_run, long_run):
     for (value, s3), claim in (((a, a3), "pulse.amplitude_coefficient"), ((v, v3), "rebound.coefficient")):
         _shows(value, long_run[claim]["asymptotic"]["value"], f"{claim} at 10^6")
         _shows(s3, long_run[claim]["asymptotic"]["three_sigma"], f"{claim}'s 3 sigma at 10^6")
-    # docs/window.md: the cost table's row at 10^6 (the long run's own window).
+    # docs/window.md: how far the long limits move from omega dt = 0.05 to 0.1, and its window's cost row.
+    moves = _quoted(
+        "docs/window.md",
+        r"between the long runs at 0\.05 and 0\.1 the amplitude, width, K_f and v\(n\) coefficients move by "
+        r"(\S+ %), (\S+ %), (\S+ %), (\S+ %) against",
+    )
+    for text, law in zip(
+        moves,
+        ("pulse.amplitude_coefficient", "pulse.width_coefficient", "pulse.momentum_coefficient", "rebound.coefficient"),
+    ):
+        _shows(text, long_run[law]["simulation_2dt"] / long_run[law]["simulation"] - 1, f"{law} at 2 dt")
     atoms, steps, *_ = _table("docs/window.md", "| omega t | atoms at most | atom-steps | full chain / window")["10^6"]
     with h5py.File(long_root / "results/window/pulse/dt/window.h5") as f:
         assert json.loads(f.attrs["args"])["omega_t"] == 1e6
