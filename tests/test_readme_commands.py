@@ -352,20 +352,38 @@ def default_run() -> dict:
     `make run`, never by the suite: it takes about a minute, and the numbers the docs quote from it
     cannot be had from the tiny run.  Skipped, saying why, where there is no such run (a fresh
     clone); the main writer's clone, which keeps a current `make run`, runs it."""
+    return _identified_run(ROOT, shipped_config(), "make run")
+
+
+@pytest.fixture(scope="module")
+def long_run() -> dict:
+    """The long preset's run (`make run-long`, in long/results/), by claim, checked as default_run's
+    is against config.yaml at `preset: long`; skipped, saying why, where there is none (it takes
+    minutes: no suite makes it)."""
+    raw = yaml.safe_load((ROOT / "config.yaml").read_text())
+    from pipeline.scenes import complete_scenes
+
+    return _identified_run(ROOT / "long", complete_scenes({**raw, "preset": "long"}), "make run-long")
+
+
+def _identified_run(workdir: Path, config: dict, target: str) -> dict:
+    """workdir's results/verdicts.json by claim, if every record carries the identity ``config``
+    gives its scene (pipeline.runs.result_identities, computed from the config alone) and the
+    window's series that of its window; else the test skips, naming ``target``, which makes it."""
     from analysis.records.identity import identity_problem
     from pipeline.runs import result_identities
 
-    path = ROOT / "results/verdicts.json"
+    path = workdir / "results/verdicts.json"
     if not path.exists():
-        pytest.skip("no results/verdicts.json: `make run` makes the default config's run")
-    identities = result_identities(shipped_config())
+        pytest.skip(f"no {path.relative_to(ROOT)}: `{target}` on config.yaml makes it")
+    identities = result_identities(config)
     records = json.loads(path.read_text())
-    window = ROOT / "results/window/asymptotics.json"
+    window = workdir / "results/window/asymptotics.json"
     why = identity_problem(records, identities["results/verdicts.json"])
     if not why and window.exists():
         why = identity_problem(json.loads(window.read_text()), identities["results/window/asymptotics.json"])
     if why:
-        pytest.skip(f"results/ holds another config's run ({why}): `make run` on config.yaml")
+        pytest.skip(f"{path.parent.relative_to(ROOT)}/ holds another config's run ({why}): `{target}` on config.yaml")
     return {r["claim"]: r for r in records}
 
 
@@ -545,9 +563,11 @@ def _limit_quote(r: dict) -> list[float]:
     return [a["value"], a["three_sigma"], r["paper"], (a["value"] - r["paper"]) / abs(r["paper"])]
 
 
-def _window_local(r: dict, n: float) -> float:
-    """The fly-off count over N^(1/3) the moving window measured at chain length n (its local value)."""
-    law = next(x for x in json.loads((ROOT / "results/limits/laws.json").read_text()) if x["claim"] == r["claim"])
+def _window_local(r: dict, n: float, workdir: Path = ROOT) -> float:
+    """The local value of a law (the fly-off count over N^(1/3), say) the moving window measured at
+    chain length n, in workdir's run."""
+    laws = json.loads((workdir / "results/limits/laws.json").read_text())
+    law = next(x for x in laws if x["claim"] == r["claim"])
     ns, values = law["local"]["window"]["dt"][:2]
     return values[ns.index(n)]
 
@@ -606,31 +626,176 @@ SIMILARITY_ROWS = {
 
 
 def test_similarity_md_quotes_the_default_run_exactly(default_run):
-    """docs/similarity.md's numbers of the default run: its table's column "LAMMPS limit, default"
-    (each limit and its 3 sigma, to the digits shown), LAMMPS's energy limit and the default
-    exact chain's energy with its 3 sigma (results/similarity/energy.json)."""
-    from analysis.fitting.limits import COVERAGE
+    """docs/similarity.md's numbers of the default run, to the digits shown: its table's columns
+    "similarity pulse, default" and "LAMMPS limit, default" (each limit and its 3 sigma) and the
+    fly-off rows; the laws and limits it counts and how far the printed coefficients miss; LAMMPS's
+    energy limit and the default exact chain's energy with its 3 sigma (results/similarity/energy.json);
+    the profile's convergence; the fly-off counts, Fig. 12's deviations, v(N) and the count
+    exponent's tail; and the sigmas the tail model's form widens."""
+    import numpy as np
 
-    text = (ROOT / "docs/similarity.md").read_text(encoding="utf-8")
-    rows = {}
-    for line in text.split("| law | printed | similarity pulse | LAMMPS limit, default")[1].splitlines()[2:]:
-        if not line.startswith("|"):
-            break
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        rows[cells[0]] = cells[3]
+    from analysis.fitting.limits import COVERAGE
+    from analysis.judging.chord import _within
+    from theory import flyoff
+
+    doc = "docs/similarity.md"
+    rows = _table(doc, "| law | printed | similarity pulse, default | LAMMPS limit, default")
     assert set(SIMILARITY_ROWS) <= set(rows), sorted(rows)
     for law, claim in SIMILARITY_ROWS.items():
-        value, sigma3 = (part.split(":")[0].strip() for part in rows[law].split("+-"))
-        a = default_run[claim]["asymptotic"]
-        _shows(value, a["value"], f"docs/similarity.md, {law}")
-        _shows(sigma3, a["three_sigma"], f"docs/similarity.md, {law}'s 3 sigma")
-    limit, sigma3 = _quoted("docs/similarity.md", r"LAMMPS's own energy limit is (\d\.\d+) \+- (\d\.\d+)")
+        r = default_run[claim]
+        _shows(rows[law][1], r["similarity"]["value"], f"{doc}, {law}'s similarity pulse")
+        value, sigma3 = (part.split(":")[0].strip() for part in rows[law][2].split("+-"))
+        _shows(value, r["asymptotic"]["value"], f"{doc}, {law}")
+        _shows(sigma3, r["asymptotic"]["three_sigma"], f"{doc}, {law}'s 3 sigma")
+    count, exponent, fig12 = (
+        default_run[f"flyoff.{c}"] for c in ("count_coefficient", "count_exponent", "eq41_velocities")
+    )
+    chord = re.fullmatch(
+        r"chord law: no limit, (\S+) at N = 10\^4 \((\S+) at 10\^5\); every count equal",
+        rows["fly-off count / N^(1/3)"][1],
+    )
+    assert count["asymptotic"]["last"][0] == 1e4
+    _shows(chord[1], count["similarity"]["value"], "the chord law's count at 10^4")
+    _shows(chord[2], flyoff.flyoff_count(10**5, count["similarity"]["energy"]) / 1e5 ** (1 / 3), "the law at 10^5")
+    row = rows["fly-off count exponent"]
+    law, lo, hi = re.match(r"chord law: (\S+) over N = (\d+)\.\.(\d+) ", row[1]).groups()
+    _shows(law, exponent["similarity"]["value"], "the chord law's count exponent")
+    assert exponent["similarity"]["range"] == f"{float(lo):.3g}..{float(hi):.3g}", exponent["similarity"]["range"]
+    mean, sigma3 = re.match(r"the tail's mean (\S+) \+- (\S+) over the same N", row[2]).groups()
+    tail = exponent["asymptotic"]["tail_mean"]
+    _shows(mean, tail["value"], "the count exponent's tail mean")
+    _shows(sigma3, COVERAGE * tail["sigma"], "its 3 sigma")
+    row = rows["Fig. 12: largest \\|v - law\\| N^(1/6)"]
+    own, n = re.match(r"chord law: (\S+) at N = (\d+), its own lattice error", row[1]).groups()
+    first = fig12["similarity"]["per_n"][0]
+    assert int(n) == first[0]
+    _shows(own, first[2], "the chord law's own lattice error")
+    miss, chord = re.match(r"Eq\. 41 misses by (\S+); the chord law by (\S+): agrees", row[2]).groups()
+    _shows(miss, fig12["simulation"], "Eq. 41's miss")
+    _shows(chord, fig12["similarity"]["value"], "the chord law's")
+    compared = [r for r in default_run.values() if "similarity" in r]
+    laws = [r for r in compared if r["similarity"]["law"] not in ("chord_velocities", "profile_collapse")]
+    assert all(r["similarity"]["agrees"] for r in compared)
+    n_laws, n_limits = _quoted(
+        doc, r"predicts all (\d+) laws and Fig\. 12's velocities, with the energy as its only input: (\d+) limits"
+    )
+    assert (int(n_laws), int(n_limits)) == (len(laws), sum("value" in r["asymptotic"] for r in laws))
+    missed = [
+        abs(r["asymptotic"]["value"] - r["paper"]) / abs(r["paper"])
+        for r in (default_run[c] for c in SIMILARITY_ROWS.values())
+        if r["verdict"] == "fail"
+    ]
+    least, most = _quoted(doc, r"printed coefficients miss by ([\d.]+)-([\d.]+) %")
+    _shows(f"{least} %", min(missed), "the smallest miss")
+    _shows(f"{most} %", max(missed), "the largest miss")
+    limit, sigma3 = _quoted(doc, r"LAMMPS's own energy limit is (\d\.\d+) \+- (\d\.\d+)")
     _shows(limit, default_run["pulse.energy_share_limit"]["asymptotic"]["value"], "the energy limit")
     _shows(sigma3, default_run["pulse.energy_share_limit"]["asymptotic"]["three_sigma"], "its 3 sigma")
     energy = json.loads((ROOT / "results/similarity/energy.json").read_text())
-    eps, sigma3 = _quoted("docs/similarity.md", r"eps = (\d\.\d+) \+-\s?(\S+) \(3 sigma\)")
+    eps, sigma3 = _quoted(doc, r"eps = (\d\.\d+) \+-\s?(\S+) \(3 sigma\)")
     _shows(eps, energy["value"], "the default energy")
     _shows(sigma3, COVERAGE * energy["sigma"], "its 3 sigma")
+    (chain,) = _quoted(doc, r"\(`similarity.exact_chain`: (\d+) in config.yaml")
+    assert int(chain) == energy["chain"] == shipped_config()["similarity"]["exact_chain"]
+    # The profile's convergence to Ai^2 along the window (results/window/asymptotics.json).
+    conv = json.loads((ROOT / "results/window/asymptotics.json").read_text())["profile_convergence"]
+    (t, dev, *_), (t2, dev2, *_) = conv["dt"], conv["2dt"]
+    start, t0, end = _quoted(doc, r"it falls from (\S+ %) at omega t = (\d+) to (\S+ %) at 10\^4")
+    assert (float(t0), t[-1], t2[-1]) == (t[0], 1e4, 1e4)
+    _shows(start, dev[0], "the deviation at the first sample")
+    _shows(end, dev[-1], "the deviation at 10^4")
+    (level,) = _quoted(doc, r"At 2 dt \(0\.1\) it levels off \((\S+ %) at 10\^4\)")
+    _shows(level, dev2[-1], "the deviation at 2 dt")
+    # The fly-off counts (flyoff.count_coefficient's similarity: [N, LAMMPS's, the law's]).
+    counts = count["similarity"]["counts"]
+    at_100, at_1e4 = _quoted(doc, r"LAMMPS's count/N\^\(1/3\) is (\S+) at N = 100, (\S+) at 10\^4")
+    _shows(at_100, _window_local(count, 100.0), "the count at N = 100")
+    _shows(at_1e4, _window_local(count, 1e4), "the count at N = 10^4")
+    full, window, shown, at = _quoted(
+        doc,
+        r"at N = (\d+ \.\.\. \d+) \(full chains\) and N = (\d+ \.\.\. 10\^4) \(window\): ([\d, ]+) at N = "
+        r"([^,]+(?:, [^,]+)*?), where",
+    )
+    ns = [int(float(x.replace("·10^", "e").replace("10^", "1e"))) for x in at.split(", ")]
+    assert ns == [n for n, *_ in counts["window"]] and [int(x) for x in shown.split(", ")] == [
+        c for _, c, _ in counts["window"]
+    ]
+    assert all(c == law for _, c, law in counts["full"] + counts["window"])
+    assert full == f"{counts['full'][0][0]} ... {counts['full'][-1][0]}" and window == f"{ns[0]} ... 10^4"
+    assert [c for _, c in count["similarity"]["exact"]] == [c for _, c, _ in counts["full"]]  # theory.exact's
+    small, large = _quoted(doc, r"where 1\.7413 N\^\(1/3\) gives (\S+) \.\.\. (\S+)\.")
+    _shows(small, 1.7413 * ns[0] ** (1 / 3), "the printed count at the first N")
+    _shows(large, 1.7413 * ns[-1] ** (1 / 3), "the printed count at the last N")
+    # Fig. 12: LAMMPS's deviation from the chord law against the law's own, per N; Eq. 41's.
+    per_n = fig12["similarity"]["per_n"]
+    at_200, at_1000, gap, away, eq41 = _quoted(
+        doc,
+        r"chord law is (\S+) at N = 200 and (\S+) at 1000, at most (\S+) from the law's own .* the same "
+        r"particles lie (\S+) away \(it gives (\S+) N\^\(-1/6\) at the end\)",
+    )
+    assert (per_n[0][0], per_n[-1][0]) == (200, 1000)
+    _shows(at_200, per_n[0][1], "the deviation at N = 200")
+    _shows(at_1000, per_n[-1][1], "the deviation at N = 1000")
+    _shows(gap, max(abs(m - own) for _, m, own, _ in per_n), "the largest gap to the law's own")
+    _shows(away, fig12["simulation"], "Eq. 41's miss")
+    _shows(eq41, default_run["flyoff.end_velocity_coefficient"]["theory"], "Eq. 41 at the end")
+    end = default_run["flyoff.end_velocity_coefficient"]
+    law, local, pulse, limit, sigma3 = _quoted(
+        doc,
+        r"the chord law gives (\S+) at N = 10\^4 against LAMMPS's local (\S+), on its way to the similarity "
+        r"pulse's (\S+) \(LAMMPS's limit (\S+) \+- (\S+)\)",
+    )
+    assert end["similarity"]["at_largest_n"]["n"] == 1e4
+    _shows(law, end["similarity"]["at_largest_n"]["value"], "the chord law's v(N) at 10^4")
+    _shows(local, _window_local(end, 1e4), "LAMMPS's local v(N) at 10^4")
+    _shows(pulse, end["similarity"]["value"], "the similarity pulse's v(N)")
+    _shows(limit, end["asymptotic"]["value"], "LAMMPS's limit of v(N)")
+    _shows(sigma3, end["asymptotic"]["three_sigma"], "its 3 sigma")
+    # The count exponent's tail, and where the chord law comes within its 3 sigma of 1/3.
+    mean, sigma3, rel, n_last, above, again, law, mean2, reach = _quoted(
+        doc,
+        r"over N = 387\.\.7071 the tail's mean is (\S+) \+- (\S+) with no trend beyond its scatter, (\S+ %) from "
+        r"the printed 1/3\. .* at N = (\d+) the law still lies (\S+) above 1/3, more than the (\S+)\. .* "
+        r"over the same tail: (\S+) against LAMMPS's (\S+) \+- \S+, agrees\. The chord law comes within that "
+        r"3 sigma of 1/3 only from N = (\S+)\.",
+    )
+    band = COVERAGE * tail["sigma"]
+    assert float(n_last) == float(f"{exponent['asymptotic']['last'][0]:.4g}")
+    for text, value in ((mean, tail["value"]), (mean2, tail["value"]), (sigma3, band), (again, band)):
+        _shows(text, value, "the count exponent's tail mean and its 3 sigma")
+    _shows(rel, tail["value"] / exponent["paper"] - 1, "its distance from 1/3")
+    _shows(above, flyoff.count_local_exponent(exponent["asymptotic"]["last"][0]) - 1 / 3, "the chord law above 1/3")
+    _shows(law, exponent["similarity"]["value"], "the chord law's tail mean")
+    _shows(reach.replace("·10^", "e"), _within(1 / 3, band), "where the chord law reaches 1/3")
+    # The sigmas the tail model's form widens most (each limit's method names its one-sigma terms).
+    terms = {}
+    for claim in ("rebound.coefficient", "pulse.front_coefficient"):
+        a = default_run[claim]["asymptotic"]
+        terms[claim] = (
+            a,
+            {k: float(v) for k, v in re.findall(r"(fit|tail start|tail model|dt) ([\d.e+-]+\d)", a["method"])},
+        )
+    without, with_, model, fit, dt, front_without, front_with = _quoted(
+        doc,
+        r"v\(n\) \((\S+) to (\S+): the two readings differ by (\S+), against a one-sigma fit error of (\S+) and a "
+        r"dt error of (\S+)\) and the front \((\S+) to (\S+)\)",
+    )
+    a, part = terms["rebound.coefficient"]
+    _shows(
+        without,
+        COVERAGE * np.sqrt(sum(v**2 for k, v in part.items() if k != "tail model")),
+        "v(n)'s 3 sigma without the model",
+    )
+    _shows(with_, a["three_sigma"], "v(n)'s 3 sigma")
+    for text, key in ((model, "tail model"), (fit, "fit"), (dt, "dt")):
+        _shows(text, part[key], f"v(n)'s {key} sigma")
+    a, part = terms["pulse.front_coefficient"]
+    _shows(
+        front_without,
+        COVERAGE * np.sqrt(sum(v**2 for k, v in part.items() if k != "tail model")),
+        "the front's without",
+    )
+    _shows(front_with, a["three_sigma"], "the front's 3 sigma")
 
 
 def _scene_run(scene: str) -> dict:
@@ -746,23 +911,15 @@ def test_hertz_md_quotes_the_default_run_exactly(default_run):
 TIMING_FACTOR = 1.5
 
 
-def test_speed_md_quotes_the_default_runs_costs(default_run):
-    """docs/speed.md's table of LAMMPS's cost per scene lists every scene of config.yaml with the
-    default run's records' ``cost`` (loop seconds over both spacings, atom-steps): the atom-steps to
-    the digits shown (the config fixes them), the loop seconds and ns per atom-step within
-    TIMING_FACTOR; and its sentence on the Hertz scenes, their loops against pulse's."""
+def test_speed_md_quotes_the_hertz_scenes_cost(default_run):
+    """docs/speed.md's sentence on the Hertz scenes against the default run's records' ``cost``
+    (loop seconds over both spacings): their loops and pulse's within TIMING_FACTOR, their ratio to
+    pulse's ("about half") and the atom-steps' ratio to the digits shown; and its per-scene table
+    lists every scene of config.yaml (its atom-steps: test_speed_md_quotes_the_default_run_exactly)."""
     scenes = sorted(shipped_config()["scenes"])
     by_scene = {r["scene"]: r for r in default_run.values() if r.get("scene")}
     costs = {s: (by_scene[s] if s in by_scene else next(iter(_scene_run(s).values())))["cost"] for s in scenes}
-    text = (ROOT / "docs/speed.md").read_text(encoding="utf-8").split("| scene | LAMMPS loop (s) |", 1)[1]
-    table = text.split("\n\n", 1)[0]
-    rows = re.findall(r"^\| (\w+) \| ([\d.]+) \| ([\d.e]+) \| ([\d.e]+) \| [^|]+ \|$", table, re.M)
-    assert sorted(r[0] for r in rows) == scenes, rows
-    for scene, loop, steps, ns in rows:
-        c = costs[scene]
-        _shows(steps, c["atom_steps"], f"{scene}'s atom-steps")
-        for shown, value in ((loop, c["loop_s"]), (ns, 1e9 * c["loop_s"] / c["atom_steps"])):
-            assert 1 / TIMING_FACTOR < float(shown) / value < TIMING_FACTOR, (scene, shown, value)
+    assert sorted(_table("docs/speed.md", "| scene | atom-steps | what bounds its loop |")) == scenes
     hertz, quadratic, pulse, share = _quoted(
         "docs/speed.md",
         r"their loops take ([\d.]+) and ([\d.]+) s, about half of pulse's ([\d.]+) s with a (\d+)th of its atom-steps",
@@ -777,3 +934,321 @@ def test_speed_md_quotes_the_default_runs_costs(default_run):
 def _pairs(shown: tuple, size: int) -> list[tuple]:
     """``shown`` split into consecutive groups of ``size`` (one per scene)."""
     return [shown[i : i + size] for i in range(0, len(shown), size)]
+
+
+def _table(doc: str, header: str) -> dict[str, list[str]]:
+    """The rows of the table of ``doc`` whose header line starts with ``header``, by first cell:
+    the other cells, stripped (fails naming the header when the doc no longer has the table)."""
+    text = (ROOT / doc).read_text(encoding="utf-8")
+    assert header in text, f"{doc} no longer has the table {header!r}: change it and this check together"
+    rows = {}
+    for line in text.split(header, 1)[1].splitlines()[2:]:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip() for c in re.split(r"(?<!\\)\|", line.strip().strip("|"))]  # "\|" is a cell's own
+        rows[cells[0]] = cells[1:]
+    return rows
+
+
+@pytest.fixture(scope="module")
+def default_plan(tmp_path_factory) -> list[dict]:
+    """The jobs of the default config's plan (``snakemake -n`` on config.yaml in an empty work
+    directory): each job's rule and outputs."""
+    from tests.conftest import BIN
+
+    work = tmp_path_factory.mktemp("plan")
+    args = [str(BIN / "snakemake"), "-n", "--cores", "1", "-s", str(ROOT / "Snakefile"), "-d", str(work)]
+    r = subprocess.run([*args, "--configfile", str(ROOT / "config.yaml")], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr[-2000:]
+    parts = re.split(r"^(?:local)?rule (\w+):$", r.stdout + r.stderr, flags=re.M)
+    jobs = []
+    for rule, block in zip(parts[1::2], parts[2::2]):
+        out = re.search(r"^\s+output: (.*)$", block, re.M)
+        jobs.append({"rule": rule, "output": out[1].split(", ") if out else []})
+    return jobs
+
+
+def test_the_docs_count_the_default_plan(default_plan):
+    """docs/speed.md's and docs/cluster.md's counts of the default plan: its jobs (and the batch jobs
+    a SLURM profile submits: all but `all`), the rules it names (every one of the plan's),
+    `simulate`'s jobs, the figures of `plot` and `verdict_figures`, the energy's chain and the long
+    preset's fly-off chains.  From the config alone: no run needed."""
+    from pipeline.runs import energy_chain
+
+    rules = Counter(job["rule"] for job in default_plan)
+    total = sum(rules.values())
+    batch, planned = map(
+        int, _quoted("docs/cluster.md", r"submits (\d+) batch jobs, one per job of its plan but `all` \((\d+) jobs")
+    )
+    assert (batch, planned) == (total - rules["all"], total), rules
+    plan = " ".join((ROOT / "docs/speed.md").read_text().split("**The plan**")[1].split("\n\n")[0].split())
+    shown, simulate = map(
+        int,
+        re.search(
+            r"^\(`snakemake -n` on config.yaml\): (\d+) jobs\. `simulate` \(one per scene and spacing, (\d+)\)", plan
+        ).groups(),
+    )
+    assert (shown, simulate) == (total, rules["simulate"]), rules
+    assert set(re.findall(r"`(\w+)`", plan)) == set(rules), set(re.findall(r"`(\w+)`", plan)) ^ set(rules)
+    (kept,) = _quoted("docs/speed.md", r"What keeps the plan at (\d+) jobs")
+    assert int(kept) == total
+    figures = {
+        rule: sum(o.endswith(".png") for j in default_plan if j["rule"] == rule for o in j["output"])
+        for rule in ("plot", "verdict_figures")
+    }
+    both, plot, verdict = map(
+        int,
+        _quoted(
+            "docs/speed.md", r"\*\*Drawing\*\*: the (\d+) figures of `plot` and `verdict_figures` \((\d+) and (\d+)\)"
+        ),
+    )
+    assert (both, plot, verdict) == (sum(figures.values()), figures["plot"], figures["verdict_figures"]), figures
+    (laws,) = _quoted("docs/speed.md", r"`verdict_figures` \(the (\d+) law figures and the glance\)")
+    assert int(laws) + 1 == figures["verdict_figures"]
+    (chain,) = _quoted("docs/speed.md", r"the energy's (\d+)-chain")
+    assert int(chain) == energy_chain(shipped_config())
+    (chains,) = _quoted("docs/speed.md", r"and (\d+) fly-off chains to N = 10\^5")
+    long_n = yaml.safe_load((ROOT / "config.yaml").read_text())["presets"]["long"]["window"]["flyoff_n"]
+    assert (int(chains), max(long_n)) == (len(long_n), 1e5)
+
+
+def test_speed_md_quotes_the_default_run_exactly(default_run):
+    """docs/speed.md's numbers of the default run, to the digits shown: each scene's atom-steps (its
+    records' cost; a variant's from its own verdicts.json), the step sweep's table
+    (results/tradeoff.json, read as the report reads it), `standard`'s atom-steps in the preset
+    table (this run's, analysis.cost.presets.run_cost), the horizon's limits at 10^4 and the
+    energy's truncation against LAMMPS's energy-share limit."""
+    from analysis.cost.presets import run_cost
+    from analysis.cost.tradeoff import cost_at_accuracy, fitted_order
+
+    doc = "docs/speed.md"
+    scenes = _table(doc, "| scene | atom-steps | what bounds its loop |")
+    config = shipped_config()
+    for scene, (steps, _) in scenes.items():
+        records = default_run if config["scenes"][scene].get("kind", scene) == scene else _scene_run(scene)
+        cost = next(r["cost"] for r in records.values() if r["scene"] == scene and r.get("judged_by") != "theory")
+        _shows(steps, cost["atom_steps"], f"{scene}'s atom-steps")
+    hertz = {s for s, sc in config["scenes"].items() if sc.get("kind", s).startswith("hertz")}
+    assert set(config["scenes"]) - hertz <= set(scenes), set(config["scenes"]) - set(scenes)
+    sweep = json.loads((ROOT / "results/tradeoff.json").read_text())
+    header = "| | 10-particle final velocities | rebound velocities, particles 1..150 of N = 300 |"
+    table = _table(doc, header)
+    assert {r["reference"] for r in sweep if r["scene"] == "rebound"} == {
+        "theory.exact, N = 300: final velocities of particles 1..150"
+    }
+    for column, case in enumerate(("ten_particle", "rebound")):
+        _shows(table["plain Verlet, error ~ (omega dt)^p"][column].split("= ")[1], fitted_order(sweep, case), case)
+        errors = table["error at omega*dt = 0.05 / 0.01 / 0.0025"][column].split(" / ")
+        for text, odt in zip(errors, (0.05, 0.01, 0.0025)):
+            (r,) = (r for r in sweep if r["scene"] == case and r["method"] == "verlet" and r["omega_dt"] == odt)
+            _shows(text, r["error_max"], f"{case}'s error at {odt}")
+        verlet, richardson = (cost_at_accuracy(sweep, case, m, 1e-6) for m in ("verlet", "richardson"))
+        _shows(table["cost of max error 1e-6, Verlet"][column].split()[0], verlet, f"{case}'s Verlet cost")
+        cost, ratio = re.match(
+            r"(\S+) \((\S+) of Verlet\)", table["same with Richardson (dt and dt/2)"][column]
+        ).groups()
+        _shows(cost, richardson, f"{case}'s Richardson cost")
+        _shows(ratio, richardson / verlet, f"{case}'s Richardson over Verlet")
+    (off,) = _quoted(doc, r"At `fast`'s 0\.05 the 10-particle velocities are off by (\S+), more than half a unit")
+    assert off == table["error at omega*dt = 0.05 / 0.01 / 0.0025"][0].split(" / ")[0] and float(off) > 5e-5
+    standard = _table(doc, "| preset | omega*dt | atom-steps | verdicts differing from precise |")["standard"]
+    assert float(standard[0]) == config["presets"][config["preset"]]["omega_dt"] and config["preset"] == "standard"
+    _shows(standard[1], run_cost(ROOT)["atom_steps"], "the default run's atom-steps")
+    a, a3, v, v3 = _quoted(doc, r"\(a: (\S+) \+- (\S+) against \S+ \+- \S+; v\(n\): (\S+) \+- (\S+) against")
+    for (value, sigma3), claim in (((a, a3), "pulse.amplitude_coefficient"), ((v, v3), "rebound.coefficient")):
+        _shows(value, default_run[claim]["asymptotic"]["value"], f"{claim} at 10^4")
+        _shows(sigma3, default_run[claim]["asymptotic"]["three_sigma"], "its 3 sigma at 10^4")
+    energy = json.loads((ROOT / "results/similarity/energy.json").read_text())
+    share = default_run["pulse.energy_share_limit"]["asymptotic"]
+    truncation, chain, limit = _quoted(
+        doc,
+        r"its truncation sigma, (\S+) at N = (\d+), is ten times below the 1 sigma of LAMMPS's energy-share "
+        r"limit \((\S+)\)",
+    )
+    assert int(chain) == energy["chain"] and share["sigma"] >= 10 * energy["sigma"]
+    _shows(truncation, energy["sigma"], "the energy's truncation sigma")
+    _shows(limit, share["sigma"], "the energy-share limit's sigma")
+
+
+def test_speed_md_quotes_make_tradeoff_exactly(default_run):
+    """docs/speed.md's numbers of `make tradeoff` (results/tradeoff_verdicts.json), where the default
+    run holds one made beside it (its selected preset's records are this run's): the preset table,
+    the cheapest preset with precise's verdicts and the ratios of atom-steps, and the count of
+    claims whose dt error is Verlet's smooth order.  Skipped where `make tradeoff` has not run."""
+    from analysis.cost.presets import REFERENCE
+
+    path = ROOT / "results/tradeoff_verdicts.json"
+    if not path.exists():
+        pytest.skip("no results/tradeoff_verdicts.json: `make tradeoff` makes it")
+    t = json.loads(path.read_text())
+    own = {r["claim"]: r for r in t["presets"][t["default"]]["records"]}
+    stale = [c for c, r in own.items() if r["verdict"] != default_run[c]["verdict"]]
+    if stale:
+        pytest.skip(f"results/tradeoff_verdicts.json is of another run ({stale[0]}): `make tradeoff` again")
+    doc = "docs/speed.md"
+    rows = _table(doc, f"| preset | omega*dt | atom-steps | verdicts differing from {REFERENCE} |")
+    assert set(rows) == set(t["presets"]), set(rows) ^ set(t["presets"])
+    for name, (odt, steps, differs) in rows.items():
+        p = t["presets"][name]
+        assert float(odt) == p["omega_dt"], name
+        _shows(steps, p["cost"]["atom_steps"], f"{name}'s atom-steps")
+        count, _, names = differs.partition(": ")
+        assert int(count) == len(t["differs"][name]) and names == ", ".join(t["differs"][name]), (name, differs)
+    cheapest, ratio, default, times = _quoted(
+        doc,
+        r"So `(\w+)` is the cheapest preset whose verdicts all equal `precise`'s \(`measured_default`\), at (\S+) "
+        r"of its atom-steps; config.yaml's default, `(\w+)`, gives them too, at (\S+) times",
+    )
+    steps = {n: p["cost"]["atom_steps"] for n, p in t["presets"].items()}
+    assert (cheapest, default) == (t["measured_default"], t["default"]) and not t["differs"][default]
+    _shows(ratio, steps[cheapest] / steps[REFERENCE], "the cheapest preset's share")
+    _shows(times, steps[default] / steps[cheapest], "the default over the cheapest")
+    # "rough flips three claims of the pulse scene; the law verdicts are the same at every preset"
+    flipped = [default_run[c] for differs in t["differs"].values() for c in differs]
+    assert {r["scene"] for r in flipped} <= {"pulse"} and not any("asymptotic" in r for r in flipped), flipped
+    smooth, rough, none = map(
+        int,
+        _quoted(
+            doc,
+            r"Verlet's 2 \(within `analysis.cost.presets.ORDER_SMOOTH`\) for (\d+) claims, .*; for (\d+) it is "
+            r"not, .*; the (\d+) others",
+        ),
+    )
+    orders = t["orders"].values()
+    assert (smooth, rough, none) == (
+        sum(bool(o and o["smooth"]) for o in orders),
+        sum(bool(o and not o["smooth"]) for o in orders),
+        sum(o is None for o in orders),
+    )
+
+
+def test_window_md_quotes_the_default_run_exactly(default_run):
+    """docs/window.md's numbers of the default run: the cost table's row at omega t = 10^4 (the
+    default window's own record: its atoms at most, its atom-steps, and the full chain's
+    atom-steps over them, pipeline.scenes.full_chain_length) and the edges at 1 % of the crest
+    against g's (the pulse records' thresholds)."""
+    import h5py
+
+    from pipeline.scenes import full_chain_length
+
+    doc = "docs/window.md"
+    atoms, steps, ratio, _ = _table(doc, "| omega t | atoms at most | atom-steps | full chain / window")["10^4"]
+    with h5py.File(ROOT / "results/window/pulse/dt/window.h5") as f:
+        args, cost, atoms_max = json.loads(f.attrs["args"]), json.loads(f.attrs["cost"]), int(f.attrs["atoms_max"])
+    assert (args["omega_t"], args["omega_dt"]) == (1e4, 0.05), args
+    assert int(atoms) == atoms_max
+    _shows(steps, cost["atom_steps"], "the window's atom-steps at 10^4")
+    _shows(ratio.split()[0], full_chain_length(1e4) * 1e4 / 0.05 / cost["atom_steps"], "the full chain over it")
+    front, g_front, rear, g_rear = _quoted(
+        doc, r"\(front at 1 %: (\S+) against (\S+); rear at 1 %: (\S+) against (\S+)\)"
+    )
+    for (lammps, g), claim in (
+        ((front, g_front), "pulse.front_coefficient"),
+        ((rear, g_rear), "pulse.rear_coefficient"),
+    ):
+        (t,) = (t for t in default_run[claim]["thresholds"] if t["fraction"] == 0.01)
+        _shows(lammps, t["simulation"], f"{claim} at 1 %")
+        _shows(g, t["theory"], f"g's {claim} at 1 %")
+        assert t["differs"], claim
+
+
+def test_the_docs_quote_the_long_run_exactly(default_run, long_run):
+    """The numbers docs/similarity.md, docs/speed.md and docs/window.md quote from `make run-long`
+    (long/results/), against that run where this project holds one: the similarity table's long
+    column, the count exponent's tail and the chord law's over it, the long run's fly-off counts and
+    count at 10^5, equipartition's limit, its readings and its local value at 10^6, the 2000-chain's
+    energy, the horizon's limits at 10^6, its window's cost row, and that its verdicts and `agrees`
+    values equal the default run's."""
+    import h5py
+    import numpy as np
+
+    from analysis.fitting.limits import COVERAGE
+    from theory import flyoff
+
+    long_root = ROOT / "long"
+    doc = "docs/similarity.md"
+    rows = _table(doc, "| law | printed | similarity pulse, default | LAMMPS limit, default")
+    for law, claim in SIMILARITY_ROWS.items():
+        value, sigma3 = (part.split(":")[0].strip() for part in rows[law][3].split("+-"))
+        a = long_run[claim]["asymptotic"]
+        _shows(value, a["value"], f"{doc}, {law} in the long run")
+        _shows(sigma3, a["three_sigma"], f"{doc}, {law}'s 3 sigma in the long run")
+    exponent = long_run["flyoff.count_exponent"]
+    law, lo, hi = re.search(r"\((\S+) over (\d+)\.\.(\d+)\)", rows["fly-off count exponent"][1]).groups()
+    _shows(law, exponent["similarity"]["value"], "the chord law's count exponent over the long tail")
+    assert exponent["similarity"]["range"] == f"{float(lo):.3g}..{float(hi):.3g}", exponent["similarity"]["range"]
+    mean, sigma3 = re.match(r"the tail's mean (\S+) \+- (\S+), no limit", rows["fly-off count exponent"][3]).groups()
+    _shows(mean, exponent["asymptotic"]["tail_mean"]["value"], "the long tail's mean")
+    _shows(sigma3, COVERAGE * exponent["asymptotic"]["tail_mean"]["sigma"], "its 3 sigma")
+    compared = [c for c, r in default_run.items() if "similarity" in r]
+    assert all(long_run[c]["similarity"]["agrees"] == default_run[c]["similarity"]["agrees"] for c in compared)
+    assert all(long_run[c]["verdict"] == default_run[c]["verdict"] for c in default_run)  # bench/horizon.py's 0 and 0
+    count = long_run["flyoff.count_coefficient"]
+    (at_1e5,) = _quoted(doc, r"\(and (\S+) at 10\^5 in the long run\)")
+    _shows(at_1e5, _window_local(count, 1e5, long_root), "the long run's count at 10^5")
+    at, shown, law = _quoted(
+        doc, r"`make run-long` adds N = (\S+ \.\.\. 10\^5): ([\d, ]+) against the law's ([\d, ]+)\."
+    )
+    added = [(n, c, lw) for n, c, lw in count["similarity"]["counts"]["window"] if n > 1e4]
+    assert at == f"{added[0][0] / 1e4:g}·10^4 ... 10^5" and added[-1][0] == 1e5, (at, added)
+    assert [int(x) for x in shown.split(", ")] == [c for _, c, _ in added]
+    assert [int(x) for x in law.split(", ")] == [lw for *_, lw in added]
+    assert [lw for *_, lw in added] == [flyoff.flyoff_count(n, count["similarity"]["energy"]) for n, *_ in added]
+    # Equipartition at 10^6: its local value, the single power's limit, its errors, the two-power reading.
+    eq = long_run["pulse.equipartition"]
+    terms = {
+        k: float(v) for k, v in re.findall(r"(fit|tail start|tail model|dt) ([\d.e+-]+\d)", eq["asymptotic"]["method"])
+    }
+    local, limit, sigma3_fit, two_power, limit2, sigma3 = _quoted(
+        doc,
+        r"local KE/PE is 1 - (\S+) at omega t = 10\^6 .* puts the limit at 1 - (\S+); its fit and tail-start "
+        r"errors alone, \+- (\S+) \(3 sigma\), .* puts this one at 1 - (\S+), and the limit is 1 - (\S+) "
+        r"\+- (\S+):",
+    )
+    laws = json.loads((long_root / "results/limits/laws.json").read_text())
+    ts, values = next(x for x in laws if x["claim"] == "pulse.equipartition")["local"]["window"]["dt"][:2]
+    assert ts[-1] == 1e6
+    _shows(local, 1 - values[-1], "KE/PE's local value at 10^6")
+    for text in (limit, limit2):
+        _shows(text, 1 - eq["asymptotic"]["value"], "equipartition's long limit")
+    _shows(sigma3, eq["asymptotic"]["three_sigma"], "its 3 sigma")
+    _shows(sigma3_fit, COVERAGE * np.hypot(terms["fit"], terms["tail start"]), "its fit and tail-start 3 sigma")
+    other = [1 - eq["asymptotic"]["value"] + sign * terms["tail model"] for sign in (1, -1)]
+    _shows(two_power, min(other, key=lambda x: abs(x - float(two_power))), "the two powers' reading")
+    # The 2000-chain's energy, beside the default's 300-chain's.
+    energy = json.loads((long_root / "results/similarity/energy.json").read_text())
+    default = json.loads((ROOT / "results/similarity/energy.json").read_text())
+    eps, sigma3 = _quoted(doc, r"the `precise` and `long` presets from the 2000-chain, eps = (\S+) \+- (\S+)\.")
+    assert energy["chain"] == 2000
+    _shows(eps, energy["value"], "the 2000-chain's energy")
+    _shows(sigma3, COVERAGE * energy["sigma"], "its 3 sigma")
+    (relative,) = _quoted(doc, r"the long run's, from the 2000-chain's, differ from it by at most (\S+) relative")
+    _shows(relative, abs(energy["value"] / default["value"] - 1), "the similarity values' largest change")
+    # docs/speed.md: "every limit at 10^4 lies within 3 sigma of the one at 10^6", and two of them.
+    for claim, r in default_run.items():
+        if "value" in r.get("asymptotic", {}):
+            assert (
+                abs(r["asymptotic"]["value"] - long_run[claim]["asymptotic"]["value"]) <= r["asymptotic"]["three_sigma"]
+            )
+    a, a3, v, v3 = _quoted(
+        "docs/speed.md", r"\(a: \S+ \+- \S+ against (\S+) \+- (\S+); v\(n\): \S+ \+- \S+ against (\S+) \+- (\S+)\)"
+    )
+    for (value, s3), claim in (((a, a3), "pulse.amplitude_coefficient"), ((v, v3), "rebound.coefficient")):
+        _shows(value, long_run[claim]["asymptotic"]["value"], f"{claim} at 10^6")
+        _shows(s3, long_run[claim]["asymptotic"]["three_sigma"], f"{claim}'s 3 sigma at 10^6")
+    # docs/window.md: how far the long limits move from omega dt = 0.05 to 0.1, and its window's cost row.
+    moves = _quoted(
+        "docs/window.md",
+        r"between the long runs at 0\.05 and 0\.1 the amplitude, width, K_f and v\(n\) coefficients move by "
+        r"(\S+ %), (\S+ %), (\S+ %), (\S+ %) against",
+    )
+    for text, law in zip(
+        moves,
+        ("pulse.amplitude_coefficient", "pulse.width_coefficient", "pulse.momentum_coefficient", "rebound.coefficient"),
+    ):
+        _shows(text, long_run[law]["simulation_2dt"] / long_run[law]["simulation"] - 1, f"{law} at 2 dt")
+    atoms, steps, *_ = _table("docs/window.md", "| omega t | atoms at most | atom-steps | full chain / window")["10^6"]
+    with h5py.File(long_root / "results/window/pulse/dt/window.h5") as f:
+        assert json.loads(f.attrs["args"])["omega_t"] == 1e6
+        assert int(atoms) == int(f.attrs["atoms_max"])
+        _shows(steps, json.loads(f.attrs["cost"])["atom_steps"], "the long window's atom-steps")
