@@ -79,6 +79,7 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("--window", type=Path, help="asymptotics.json of the moving window")
     v.add_argument("--energy", type=Path, help="the similarity pulse's energy (python -m theory energy --json)")
     v.add_argument("--identities", type=json.loads, default={}, help=IDENTITIES_HELP)
+    v.add_argument("--preset", help="the preset the run was made at, named in every record")
     vf = sub.add_parser("verdict-figures", help="the compensated figure of every law and the verdicts at a glance")
     vf.add_argument("laws", type=Path)
     vf.add_argument("outdir", type=Path, help="where the compensated figures go")
@@ -237,6 +238,8 @@ def cmd_verdicts(a) -> None:
         (scene,) = scenes
         variants[scene] = (a.variants[scene], recs)
     records, laws = final_records(scene_records, window, energy, theory, variants)
+    if a.preset is not None:
+        records = [{**r, "preset": a.preset} for r in records]
     write_json(a.out_laws, laws)
     write_json(a.out_json, records)
 

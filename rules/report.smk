@@ -39,6 +39,9 @@ rule verdicts:
         # What each variant scene changes (claims across a key read it: analysis.judging.verdicts.across_records).
         variants=lambda wc, input: ["--variant-verdicts", *input.variants, "--variants", json.dumps(VARIANT_DIFFERENCES)]
         if VARIANT_SCENES else [],
+        # Every record names the preset it was judged at: a preset's verdicts.json (make tradeoff)
+        # cannot be read as the run's.
+        preset=config["preset"],
     log:
         log_path("verdicts"),
     benchmark:
@@ -50,7 +53,7 @@ rule verdicts:
     shell:
         "python -m analysis verdicts {output.json:q} {output.laws:q} --scene-verdicts {input.scenes:q}"
         " --theory-verdicts {input.theory:q} {params.window:q} {params.energy:q} {params.variants:q}"
-        " --identities {params.identities:q}"
+        " --identities {params.identities:q} --preset {params.preset:q}"
         " > {log:q} 2>&1"
 
 

@@ -147,6 +147,11 @@ def test_every_readme_command_runs(cmd, work):
             assert (nested / name).read_bytes() == (work / "main/results/similarity" / name).read_bytes(), name
         for rel in ("ten_particle/records_2dt.h5", "window/pulse/dt/window.h5", "window/asymptotics.json"):
             assert (nested.parent / rel).read_bytes() == (work / "main/results" / rel).read_bytes(), rel
+        # Each verdicts.json names the preset of its every record: the fast preset's verdicts (which
+        # may differ from the run's) cannot be read as the run's.
+        for where, preset in (("main/results", tiny_config()["preset"]), ("main/results/presets/fast/results", "fast")):
+            records = json.loads((work / where / "verdicts.json").read_text())
+            assert records and {r["preset"] for r in records} == {preset}, where
     if cmd == "make clean":
         assert not (work / "scratch/results").exists()
 

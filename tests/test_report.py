@@ -515,3 +515,41 @@ def test_a_records_remark_reaches_the_reader_after_its_note():
     lines = note_lines(record)
     assert lines[0].endswith("A note.") and lines[1] == "  - A detail." and "2.5681" in lines[2], lines
     assert note_lines({**record, "detail": None})[1:] == [f"  - {entry['remark']}"]
+
+
+def test_report_mds_further_sections_reach_the_html_page(tmp_path, monkeypatch):
+    """The sections report.md carries beyond the verdicts (``extra``: the verdicts at every preset
+    that make tradeoff adds, the variants, the window) are on the HTML front page too, tables as
+    list-tables with a cell's own bars kept, and docutils renders the page without a warning: a
+    bar or a star of a note's text is text, not rst markup (|x| was an undefined substitution)."""
+    from docutils.core import publish_parts
+
+    monkeypatch.setattr(report, "theory_rows", lambda records: [])
+    extra = [
+        "",
+        "## Verdicts at every preset",
+        "",
+        "`make tradeoff` runs the workflow at each preset; **≠** marks a verdict that differs.",
+        "",
+        "| claim | relation | fast (omega*dt 0.05): value, Richardson, verdict |",
+        "|---|---|---|",
+        "| n10.t_star | \\|x\\| <= 0.5 | 2.5678, , pass **≠** |",
+    ]
+    record = {
+        "claim": "n10.t_star",
+        "scene": "ten_particle",
+        "paper": 2.5681,
+        "theory": 2.5678,
+        "simulation": 2.5678,
+        "uncertainty": 1e-5,
+        "verdict": "fail",
+        "note": "Does not hold: |x - 1| <= 0.001 fails, where x = a *starred* name.",
+        "cost": {"loop_s": 1.0, "atom_steps": 10},
+        "classes": {"simulation": "contradict", "theory": "contradict", "rel_simulation": 1e-4, "rel_theory": 1e-4},
+    }
+    rst = report.front_page_rst([record], {"ten_particle": {}}, tmp_path, extra=extra)
+    assert "Verdicts at every preset\n------------------------" in rst
+    assert "     - \\|x\\| <= 0.5" in rst and "pass ≠" in rst
+    html = publish_parts(rst, writer="html", settings_overrides={"report_level": 2, "halt_level": 2})["body"]
+    assert "Verdicts at every preset" in html and "<table" in html and "|x| &lt;= 0.5" in html
+    assert "|x - 1| &lt;= 0.001" in html and "problematic" not in html  # a note's bars are text

@@ -60,6 +60,9 @@ def test_no_verdict_file_can_be_read_as_another_verdict_of_a_claim(tiny_run):
                 assert "verdict" not in r and "paper_range_verdict" in r, (where, r["claim"])
             elif "verdict" in r:
                 own = final[r["claim"]]
+                assert own["preset"] == tiny_config()["preset"]  # the run's file names its preset too
+                if r.get("preset", own["preset"]) != own["preset"]:
+                    continue  # another preset's record (make tradeoff) names it
                 assert r.get("scene") != own.get("scene") or r["verdict"] == own["verdict"], (where, r["claim"])
                 checked += 1
     assert checked >= len(final) // 2, checked

@@ -61,6 +61,9 @@ class VerdictRecord(TypedDict, total=False):
     #: "lammps" (a scene measured it) or "theory" (no scene measures it: scene and simulation are
     #: null, and the verdict is theory's value against the printed one)
     judged_by: str
+    #: the preset the run was judged at (the verdicts job's --preset): a make tradeoff preset's
+    #: verdicts.json, whose verdicts may differ, names its own
+    preset: str
     derived_from: list  #: a claim about two laws: the claims whose limits it combines
     across: dict  #: a claim that a key changes nothing: the claim it compares, the key and the variant scene
     relation: dict  #: a qualitative statement's relation: kind, bound, reading (theory/claims.toml)

@@ -11,6 +11,7 @@ g(x), the laws of Secs. VI-VII); "simulation" is LAMMPS (full chains and the mov
 from __future__ import annotations
 
 import base64
+import re
 from collections import Counter
 from functools import cache
 from pathlib import Path
@@ -725,7 +726,9 @@ def report_lines(
 
 
 def _rst(text: str) -> str:
-    return text.replace("`", "``").replace("**", "").replace("*", "\\*")
+    """Markdown text as reStructuredText's: code as literal, bold dropped, and the characters rst
+    reads as markup (a star, a bar: |x| would be a substitution) escaped."""
+    return text.replace("`", "``").replace("**", "").replace("*", "\\*").replace("|", "\\|")
 
 
 def why_words(key: str) -> str:
@@ -742,7 +745,7 @@ def why_rst(key: str) -> str:
     path = "".join(f'["{part}"]' for part in key.split("."))
     return (
         "{{ snakemake.config" + path + '.get("why", "") | replace("`", "``") | replace("**", "")'
-        ' | replace("*", "\\\\*") }}'
+        ' | replace("*", "\\\\*") | replace("|", "\\\\|") }}'
     )
 
 
@@ -786,15 +789,58 @@ def _heading(title: str, underline: str = "-") -> list[str]:
     return [title, underline * len(title), ""]
 
 
+def markdown_rst(lines, results: Path) -> list[str]:
+    """report.md's further sections (``extra``: the variants, the verdicts at every preset, the
+    window, the tradeoff) on the HTML page: "##" and "###" headings, tables as list-tables, "- "
+    items, images embedded, every other line a paragraph's text, all in one model with report.md."""
+    out, table = [], []
+
+    def flush():
+        if table:
+            out.extend(["", ".. list-table::", "   :header-rows: 1", ""])
+            for row in table:
+                # A cell's own bars are escaped in markdown (\|x\|); _rst escapes them again for rst.
+                cells = [c.strip().replace("\0", "|") for c in row.replace("\\|", "\0").strip().strip("|").split("|")]
+                out.extend(("   * - " if i == 0 else "     - ") + _rst(c) for i, c in enumerate(cells))
+            out.append("")
+            table.clear()
+
+    for line in lines:
+        if line.startswith("|"):
+            if not re.fullmatch(r"\|(\s*:?-+:?\s*\|)+", line.strip()):
+                table.append(line)
+            continue
+        flush()
+        image = re.fullmatch(r"!\[[^\]]*\]\(([^)]+)\)", line.strip())
+        if line.startswith("### "):
+            out += ["", *_heading(_rst(line[4:]), "~")]
+        elif line.startswith("## "):
+            out += ["", *_heading(_rst(line[3:]))]
+        elif image and (Path(results) / image[1]).exists():
+            out += _image(Path(results) / image[1])
+        elif line.startswith("- "):
+            out.append("* " + _rst(line[2:]))
+        else:
+            out.append(_rst(line))
+    flush()
+    return out
+
+
 def front_page_rst(
-    records: list[dict], scene_info: dict[str, dict], results: Path, limit_figures=(), theory: list | None = None
+    records: list[dict],
+    scene_info: dict[str, dict],
+    results: Path,
+    limit_figures=(),
+    theory: list | None = None,
+    extra=(),
 ) -> str:
     """The HTML report's first page (Snakemake's workflow description), as report.md: what was
-    found, the glance figure, what a verdict means, the Findings, the verdict table, then every
+    found, the glance figure, what a verdict means, the Findings, the verdict table, report.md's
+    further sections (``extra``: variants, verdicts at every preset, ...; markdown_rst), then every
     claim with its note and its figures, scene by scene."""
 
     def cell(x):
-        return _rst(str(x)).replace("|", "/")
+        return _rst(str(x))
 
     theory = theory_rows(records) if theory is None else theory
     out = [
@@ -824,6 +870,7 @@ def front_page_rst(
         out += [("   * - " if i == 0 else "     - ") + h for i, h in enumerate(LAW_COLUMNS)]
         for r in laws:
             out += [("   * - " if i == 0 else "     - ") + cell(c) for i, c in enumerate(law_cells(r))]
+    out += markdown_rst(extra, results)
     out += ["", "Claims and their figures", "------------------------", ""]
     limits = set(limit_figures)
     for scene, info in scene_info.items():
@@ -851,15 +898,15 @@ def build_report(
     theory = theory_rows(records)  # once for both pages: it solves the registry's exact chains
     write_text(out_md, "\n".join(report_lines(records, scene_info, limit_figures, extra, theory)) + "\n")
     if out_rst is not None:
-        write_text(out_rst, front_page_rst(records, scene_info, Path(out_md).parent, limit_figures, theory))
+        write_text(out_rst, front_page_rst(records, scene_info, Path(out_md).parent, limit_figures, theory, extra))
 
 
 def figure_caption(records: list[dict]) -> str:
     """A figure's caption in the HTML report: the claims it shows and their verdicts."""
     lines = ["Claims shown:", ""]
-    lines += [f"* ``{r['claim']}``, {_rst(says(r['claim']))}: **{r['verdict']}**. {r['note']}" for r in records] or [
-        "* none"
-    ]
+    lines += [
+        f"* ``{r['claim']}``, {_rst(says(r['claim']))}: **{r['verdict']}**. {_rst(r['note'])}" for r in records
+    ] or ["* none"]
     return "\n".join(lines) + "\n"
 
 

@@ -43,7 +43,7 @@ def reduced_config(**lammps) -> dict:
     cfg["scenes"] = {
         "ten_particle": dict(cfg["scenes"]["ten_particle"], frame_interval=0.1, omega_t_end=12.5),
         "short_chains": dict(
-            cfg["scenes"]["short_chains"], n=[6, 7, 10, 11, 12, 13, 14], omega_t_end=16.5, frame_interval=0.1
+            cfg["scenes"]["short_chains"], n=[6, 7, 10, 11, 12, 13, 14, 22, 24], omega_t_end=26.7, frame_interval=0.1
         ),
     }
     cfg.pop("tradeoff")
