@@ -98,6 +98,9 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--window", type=Path, help="asymptotics.json, for the long-time section")
     r.add_argument("--presets-table", type=Path, help="tradeoff_verdicts.json, for the verdicts at every preset")
     r.add_argument("--variants", type=Path, nargs="+", default=[], help="the verdicts.json of each variant scene")
+    r.add_argument(
+        "--variant-keys", type=json.loads, default={}, help="JSON {scene: {key: value}}: what sets each variant apart"
+    )
     r.add_argument("--identities", type=json.loads, default={}, help=IDENTITIES_HELP)
     t = sub.add_parser("tradeoff", help="tradeoff.json and tradeoff.png")
     t.add_argument("out_json", type=Path)
@@ -288,7 +291,8 @@ def cmd_report(a) -> None:
     if a.window:
         extra += window_section(read_identified(a.window, ids.get(str(a.window)))) + window_figures_lines()
     if a.variants:
-        extra += variants_section(records, [r for f in a.variants for r in read_identified(f, ids.get(str(f)))])
+        variants = [r for f in a.variants for r in read_identified(f, ids.get(str(f)))]
+        extra += variants_section(records, variants, a.variant_keys)
     build_report(records, scenes, a.out_md, a.out_rst, a.limit_figures, extra)
     write_captions(records, scenes, a.limit_figures, a.captions)
 

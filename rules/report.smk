@@ -103,7 +103,14 @@ rule report:
         tradeoff=lambda wc, input: ["--tradeoff", input.tradeoff[0], "--presets", json.dumps(config["presets"])]
         if TR_CASES else [],
         window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
-        variants=lambda wc, input: ["--variants", *input.variants] if VARIANT_SCENES else [],
+        # Each variant with what sets it apart from its kind's scene, values and all (k = 4.0).
+        variants=lambda wc, input: [
+            "--variants",
+            *input.variants,
+            "--variant-keys",
+            json.dumps({s: {k: config["scenes"][s].get(k) for k in d["differs"]} for s, d in VARIANT_DIFFERENCES.items()}),
+        ]
+        if VARIANT_SCENES else [],
         # The verdicts at every preset once make tradeoff has made them: a parameter, not an
         # input, so that make run never starts the preset runs.
         presets=["--presets-table", TRADEOFF_VERDICTS_JSON] if os.path.exists(TRADEOFF_VERDICTS_JSON) else [],

@@ -72,3 +72,14 @@ def test_the_pareto_groups_split_the_simulated_claims():
         assert not short or registry.is_exact_solution(entry), entry["id"]  # the exact solver is its reference
     assert {g for e in simulated for g, member in presets.GROUPS.items() if member(e)} == set(presets.GROUPS)
     assert presets.group_of(registry.claim("hertz.energy_partition")) == "hertz"
+
+
+def test_a_relations_error_is_in_its_units_not_relative_to_a_vanishing_value():
+    """The Pareto figure's error of a relation's x (n7.fig6_profile: a deviation whose exact value is
+    1e-15) is its error in the claim's unit, not relative to the round-off it is compared with; a
+    printed value's error stays relative."""
+    from analysis.cost.presets import _error
+
+    assert _error(2.85e-5, 1.1e-15, scale=1.0) == pytest.approx(2.85e-5)
+    assert _error(2.5682, 2.5681) == pytest.approx(1e-4 / 2.5681)
+    assert _error(None, 1.0) is None

@@ -58,6 +58,9 @@ def test_the_variants_table_compares_like_with_like():
     assert lines[-1].endswith("| `pulse_stiff` | -0.16877 | fail | `pulse` | -0.16877 | fail |")
     assert "verdict" not in variants[1] and variants[1]["paper_range_verdict"] == "fail"
     assert report.variants_section(own, []) == []
+    # Each variant is named with what sets it apart from its kind's scene.
+    named = report.variants_section(own, variants, {"pulse_stiff": {"k": 4.0}})
+    assert named[-1].endswith("| `pulse_stiff` (k = 4.0) | -0.16877 | fail | `pulse` | -0.16877 | fail |")
 
 
 def test_every_registered_function_is_one_a_claim_or_a_kind_can_name():
@@ -303,6 +306,18 @@ def test_the_opening_counts_every_verdict_value_and_every_judge_from_the_records
     assert "1 is off in the last printed digit only" in words and "2 for another reason" in words
     assert report.verdict_counts(records[1:3]) == "2 of 2 claims pass."
     assert report.failure_counts(records[1:3]) == ""
+    # The first sentence says in words how each kind fares, its words chosen by the counts.
+    found = report.headline(records)
+    assert found.startswith("Found: of the claims on the exact short-chain solution (Secs. III-IV), all 2 fail;")
+    assert "of those on the laws' exponents, all 2 hold" in found and "of the other claims, all 1 fail" in found
+    assert report.what_was_found(records)[0].startswith(found)
+    assert [report._fares(k, 9) for k in (9, 0, 6, 3, 4)] == [
+        "all 9 hold",
+        "all 9 fail",
+        "most hold (6 of 9)",
+        "most fail (3 of 9 hold)",
+        "some hold (4 of 9)",
+    ]
 
 
 def test_report_md_opens_with_what_was_found_then_the_glance_then_what_a_verdict_means(tmp_path, monkeypatch):

@@ -113,13 +113,14 @@ def dt_order(steps: list[float], fine: list, coarse: list) -> dict | None:
     return {"order": float(p), "sigma": sigma, "smooth": bool(abs(p - 2.0) <= ORDER_SMOOTH and sigma <= ORDER_SMOOTH)}
 
 
-def _error(r: dict, reference) -> float | None:
-    """Relative error of a value against the reference (exact solver or precise + Richardson)."""
+def _error(r: dict, reference, scale: float = 0.0) -> float | None:
+    """Relative error of a value against the reference (exact solver or precise + Richardson), or
+    its error in units of ``scale`` where that is larger: a relation's x (a deviation, a difference
+    of two times) vanishes in exact arithmetic, so its size is its unit's, 1 (v0, 1/omega, the crest)."""
     if r is None or reference is None:
         return None
     a, b = np.asarray(r, float), np.asarray(reference, float)
-    # A floor for values that vanish in exact arithmetic (t*(7) - t*(6) is 1e-11): no relative size there.
-    return float(np.max(np.abs(a - b) / np.maximum(np.abs(b), 1e-6)))
+    return float(np.max(np.abs(a - b) / np.maximum(np.maximum(np.abs(b), scale), 1e-300)))
 
 
 def tradeoff_verdicts(runs: dict[str, Path], presets: dict, default: str) -> dict:
@@ -176,7 +177,7 @@ def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
                         continue
                     if n == ref and exact is None and method == "richardson":
                         continue  # the reference itself
-                    e = _error(value, reference)
+                    e = _error(value, reference, 1.0 if "relation" in entry else 0.0)
                     if e is not None:
                         errs.append(e)
                 if errs:

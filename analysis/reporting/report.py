@@ -174,6 +174,40 @@ def kind_counts(records: list[dict]) -> str:
     return "By kind, " + "; ".join(parts) + "."
 
 
+def _fares(k: int, n: int) -> str:
+    """How a group of claims fares, in plain words, from its k passing of n."""
+    if k == n:
+        return f"all {n} hold"
+    if k == 0:
+        return f"all {n} fail"
+    if 3 * k >= 2 * n:
+        return f"most hold ({k} of {n})"
+    if 3 * k <= n:
+        return f"most fail ({k} of {n} hold)"
+    return f"some hold ({k} of {n})"
+
+
+def headline(records: list[dict]) -> str:
+    """The report's first sentence: what was found in plain words, each kind of claim (CLAIM_KINDS)
+    with how it fares (_fares) and, where the similarity pulse is compared, how many it predicts;
+    every word chosen by the counts of the records."""
+    groups: dict[str, list[dict]] = {}
+    for r in records:
+        groups.setdefault(claim_kind(_entry(r["claim"])), []).append(r)
+    parts = [
+        f"of {label if label.startswith('the other') else ('the claims' if not i else 'those') + ' on ' + label}, "
+        f"{_fares(sum(r['verdict'] == 'pass' for r in groups[label]), len(groups[label]))}"
+        for i, label in enumerate(label for label, _ in CLAIM_KINDS if groups.get(label))
+    ]
+    laws = [r for r in records if "similarity" in r]
+    if laws:
+        agree = sum(bool(r["similarity"]["agrees"]) for r in laws)
+        parts.append(
+            f"and the similarity pulse, set beside them, predicts {agree} of the {len(laws)} it is compared on"
+        )
+    return ("Found: " + "; ".join(parts) + ".") if parts else ""
+
+
 def failure_counts(records: list[dict]) -> str:
     """What makes the failing claims fail, counted: the Findings' classes (``contradicted``), and for
     a contradiction what contradicts it (``evidence``)."""
@@ -230,7 +264,7 @@ def theory_rows(records: list[dict] = ()) -> list[tuple[dict, object, bool]]:
 def what_was_found(records: list[dict], theory: list | None = None) -> list[str]:
     """The report's opening paragraph: what was found, in words and counts computed from the
     records (verdicts.json) and, when given, the registry's theory rows (``theory_rows``)."""
-    words = [verdict_counts(records), kind_counts(records), failure_counts(records)]
+    words = [headline(records), verdict_counts(records), kind_counts(records), failure_counts(records)]
     laws = [r for r in records if "similarity" in r]
     if laws:
         words.append(laws_tally(laws))
@@ -534,10 +568,11 @@ VARIANTS_LEAD = (
 )
 
 
-def variant_cells(variant: dict, own: dict | None) -> tuple[str, ...]:
+def variant_cells(variant: dict, own: dict | None, apart: dict | None = None) -> tuple[str, ...]:
     """One row of the Variants table: a variant's record (its scene's verdicts.json) beside its
     kind's record in verdicts.json, on the same footing: a law's fit over the paper's range on both
-    sides (analysis.judging.verdicts.paper_range_judgement), else the value and the claim's verdict."""
+    sides (analysis.judging.verdicts.paper_range_judgement), else the value and the claim's verdict;
+    the variant named with what sets it apart (``apart``: {key: value})."""
     own = own or {}
     if "paper_range_verdict" in variant:
         mine = (variant["simulation"], variant["paper_range_verdict"])
@@ -552,7 +587,7 @@ def variant_cells(variant: dict, own: dict | None) -> tuple[str, ...]:
         f"`{variant['claim']}`",
         says(variant["claim"]),
         footing,
-        f"`{variant['scene']}`",
+        f"`{variant['scene']}`" + (" (" + ", ".join(f"{k} = {v}" for k, v in apart.items()) + ")" if apart else ""),
         fmt_number(mine[0]),
         mine[1],
         f"`{own['scene']}`" if own else "",
@@ -561,17 +596,20 @@ def variant_cells(variant: dict, own: dict | None) -> tuple[str, ...]:
     )
 
 
-def variants_section(records: list[dict], variants: list[dict]) -> list[str]:
+def variants_section(records: list[dict], variants: list[dict], keys: dict | None = None) -> list[str]:
     """The scenes of a kind beside its own (scenes: {pulse_soft: {kind: pulse, ...}}): each variant's
     record of every claim it measures (its own results/{scene}/verdicts.json) next to the record
     verdicts.json holds (the scene named after the kind, else the first of that kind), compared
-    like with like (``variant_cells``)."""
+    like with like (``variant_cells``); ``keys``: {scene: {key: value}}, what sets each variant
+    apart from its kind's scene (pipeline.scenes.variant_differences), named beside its name."""
     if not variants:
         return []
     own = {r["claim"]: r for r in records}
     lines = ["", "## Variants: other scenes of a kind", "", VARIANTS_LEAD, ""]
     lines += ["| " + " | ".join(VARIANT_COLUMNS) + " |", "|" + "---|" * len(VARIANT_COLUMNS)]
-    lines += ["| " + " | ".join(variant_cells(r, own.get(r["claim"]))) + " |" for r in variants]
+    lines += [
+        "| " + " | ".join(variant_cells(r, own.get(r["claim"]), (keys or {}).get(r["scene"]))) + " |" for r in variants
+    ]
     return lines
 
 
