@@ -67,7 +67,7 @@ run: $(STAMP)
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
-# (a few minutes on 2 cores: docs/speed.md), in long/results/ so that the default results stay.
+# (docs/speed.md), in long/results/ so that the default results stay.
 run-long: $(STAMP)
 	$(VERIFY) "$(CONFIG)" "$(WORKDIR)/long" --preset long
 	$(call unlock_stale,$(WORKDIR)/long,--config preset=long)
@@ -101,7 +101,7 @@ report: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest -n $(CORES) --dist loadgroup
 
-# Theory, config, limits, verdicts and words: no LAMMPS, no Snakemake run (about 20 s on 2 cores).
+# Theory, config, limits, verdicts and words: no LAMMPS, no Snakemake run.
 test-fast: $(STAMP)
 	$(BIN)/python -m pytest -q -n $(CORES) --dist loadgroup -m "not lammps and not workflow"
 

@@ -473,6 +473,16 @@ def test_the_readme_counts_the_statements_that_hold_on_the_default_run(default_r
     assert (int(held), int(of)) == (len(hold), len(judged))
 
 
+def test_the_readmes_words_on_what_holds_are_the_default_runs(default_run):
+    """The README's "The pulse's scaling exponents and the short-chain solution's form hold": every
+    exponent claim of the pulse's laws (pulse.*_exponent, rebound.exponent) and Eqs. 8's form
+    (n10.eq8_form) pass on the default run."""
+    _quoted("README.md", r"(The pulse's scaling exponents and the short-chain solution's form hold)")
+    named = [c for c in default_run if c.startswith("pulse.") and c.endswith("_exponent")]
+    named += ["rebound.exponent", "n10.eq8_form"]
+    assert len(named) >= 5 and all(default_run[c]["verdict"] == "pass" for c in named), named
+
+
 #: docs/findings.md's quotes of the default run: (what the doc says, its numbers captured, and for
 #: each the run's value it quotes, from the records by claim).
 FINDINGS_QUOTES = [
