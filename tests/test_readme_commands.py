@@ -795,22 +795,19 @@ def test_similarity_md_quotes_the_default_run_exactly(default_run):
         r"v\(n\) \((\S+) to (\S+): the two readings differ by (\S+), against a one-sigma fit error of (\S+) and a "
         r"dt error of (\S+)\) and the front \((\S+) to (\S+)\)",
     )
-    a, part = terms["rebound.coefficient"]
-    _shows(
-        without,
-        COVERAGE * np.sqrt(sum(v**2 for k, v in part.items() if k != "tail model")),
-        "v(n)'s 3 sigma without the model",
-    )
-    _shows(with_, a["three_sigma"], "v(n)'s 3 sigma")
+
+    def both_readings(claim: str, shown_without: str, shown_with: str) -> dict:
+        """A limit's 3 sigma without its tail model's term and with it, as the doc shows them."""
+        a, part = terms[claim]
+        without_model = COVERAGE * np.sqrt(sum(v**2 for k, v in part.items() if k != "tail model"))
+        _shows(shown_without, without_model, f"{claim}'s 3 sigma without the tail model")
+        _shows(shown_with, a["three_sigma"], f"{claim}'s 3 sigma")
+        return part
+
+    part = both_readings("rebound.coefficient", without, with_)
     for text, key in ((model, "tail model"), (fit, "fit"), (dt, "dt")):
         _shows(text, part[key], f"v(n)'s {key} sigma")
-    a, part = terms["pulse.front_coefficient"]
-    _shows(
-        front_without,
-        COVERAGE * np.sqrt(sum(v**2 for k, v in part.items() if k != "tail model")),
-        "the front's without",
-    )
-    _shows(front_with, a["three_sigma"], "the front's 3 sigma")
+    both_readings("pulse.front_coefficient", front_without, front_with)
 
 
 def _scene_run(scene: str) -> dict:
