@@ -58,8 +58,8 @@ scenes:
       N = 22 on).  Each runs until its last contact has opened (omega t = 31.9 for
       N = 30) plus one 1/omega, to omega t = 33.
       The step is the scene's own, 0.0025/omega at any preset, as ten_particle's: at 0.01
-      its dt^2 bound (3e-5) cannot decide shape.six_incomplete, a change of 1e-4 against
-      the printed digits' 5e-5; the finer step costs 2e6 atom-steps.
+      its dt^2 bound (3e-5) is a third of eta_7(t*) = 1.1e-4, which "almost zero" reads
+      against 5e-4; the finer step costs 4.6e6 atom-steps.
 
   pulse:
     why: >

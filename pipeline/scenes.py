@@ -275,9 +275,14 @@ def the_run_covers_the_claims_windows(key: str, scene: dict) -> Iterator[tuple[s
         )
 
 
+#: Frames inside the fit range: the drift law's three terms (theory.statements.drift_law_fit) with
+#: one frame left out at either end for the range's error, and a degree of freedom left over.
+FIT_FRAMES = 5
+
+
 def the_fits_have_their_points(key: str, scene: dict) -> Iterator[tuple[str, str]]:
-    """The power-law fits' range inside the run, with 3 frames in it; the rebound fit's particles
-    left behind by the pulse (n < rear(t_end))."""
+    """The power-law fits' range inside the run, with FIT_FRAMES frames in it; the rebound fit's
+    particles left behind by the pulse (n < rear(t_end))."""
     t_end = scene["omega_t_end"]
     lo, hi = scene["fit_range"]
     if not 0 < lo < hi <= t_end:
@@ -286,11 +291,11 @@ def the_fits_have_their_points(key: str, scene: dict) -> Iterator[tuple[str, str
             f"{key}.fit_range = {scene['fit_range']!r}: allowed 0 < lo < hi <= omega_t_end = {t_end!r}",
         )
     times = scene.get("frame_times", [])
-    if sum(lo <= t <= hi for t in times) < 3:
+    if sum(lo <= t <= hi for t in times) < FIT_FRAMES:
         yield (
             f"{key}.frame_times",
-            f"{key}.frame_times = {times!r}: a power-law fit needs at least 3 frames inside "
-            f"fit_range {scene['fit_range']!r}",
+            f"{key}.frame_times = {times!r}: the fits need at least {FIT_FRAMES} frames inside "
+            f"fit_range {scene['fit_range']!r} (the drift law's three terms and the range's error)",
         )
     nlo, nhi = scene["rebound_fit_range"]
     rear = rear_position(t_end)

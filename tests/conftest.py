@@ -101,7 +101,7 @@ def tiny_config() -> dict:
     cfg["scenes"]["pulse"].update(
         n=230,
         omega_t_end=200.0,  # pulse.energy_shed's last window
-        frame_times=[10, 20, 40, 70, 100],
+        frame_times=[10, 20, 40, 55, 70, 100],
         fit_range=[20, 100],
         rebound_fit_range=[10, 60],
         omega_dt=0.02,

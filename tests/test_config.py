@@ -152,7 +152,7 @@ def test_pulse_chain_too_short_for_its_run(config):
 
 def test_pulse_fit_range_needs_frames(config):
     config["scenes"]["pulse"]["frame_times"] = [10, 20, 800]
-    refused(config, "a power-law fit needs at least 3 frames inside fit_range")
+    refused(config, "the fits need at least 5 frames inside fit_range")
 
 
 def test_a_pulse_run_that_ends_before_a_claims_window_is_refused(config):

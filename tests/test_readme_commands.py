@@ -529,7 +529,7 @@ FINDINGS_QUOTES = [
         ],
     ),
     (
-        r"their offsets are (\d\.\d+) and (\d\.\d+) \(3 sigma (\d\.\d+) and (\d\.\d+)\)",
+        r"their offsets are (\d\.\d+) and (\d\.\d+) \(3 sigma (\d\.\d+) and (\d\.\d+), the fit.s and the range.s\)",
         lambda r: [
             *(r[f"pulse.{edge}_offset"]["simulation"] for edge in ("front", "rear")),
             *(3 * r[f"pulse.{edge}_offset"]["uncertainty"] for edge in ("front", "rear")),

@@ -53,6 +53,8 @@ FINDINGS = {
     "wave.eq27_residual": (0.0, 0.765129, 1e-6),
     # Eq. 16 in Eq. 19: its short modes obey the lattice's dispersion, not Eq. 19's (mode 6 of 7 by 25 %).
     "wave.eq16_solves_eq19": (0.0, 0.062125, 1e-5),
+    # The a' terms Eq. 31 drops are 9.5 % of the term kept at Fig. 8's first frame, omega t = 10.
+    "wave.eq31_dropped_terms": (0.0, 0.094572, 1e-5),
     # g^(4)/g changes sign across the core of g: Eq. 32 separates into a(t) and g(y) nowhere.
     "wave.eq32_compatibility": (0.0, 1.905671, 1e-5),
     "wave.eq32_second_term": (1.0, 2.482992, 1e-6),

@@ -321,11 +321,11 @@ def test_fig8s_record_sets_the_similarity_pulses_collapse_beside_gs():
 
 
 def test_an_outside_relation_that_fails_says_whether_its_3_sigma_decides_it():
-    """shape.six_incomplete (|x| > 5e-5): a value beyond the bound whose 3 sigma reaches inside is
+    """shape.six_incomplete (|x| > 5e-4): a value beyond the bound whose 3 sigma reaches inside is
     undecided, not the other side; a value inside the bound by its 3 sigma is the other side."""
     from analysis.judging.decisions import _beyond
 
     entry = registry.claim("shape.six_incomplete")
-    assert registry.holds(entry, 1.06e-4) and not registry.holds(entry, 1.06e-4, 1e-4)
-    assert not _beyond(entry, 1.06e-4, 1e-4)
-    assert _beyond(entry, 1e-5, 1e-5) and not _beyond(entry, 4.5e-5, 1e-5)
+    assert registry.holds(entry, 1.06e-3) and not registry.holds(entry, 1.06e-3, 1e-3)
+    assert not _beyond(entry, 1.06e-3, 1e-3)
+    assert _beyond(entry, 1e-4, 1e-4) and not _beyond(entry, 4.5e-4, 1e-4)

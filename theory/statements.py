@@ -559,15 +559,19 @@ def _pulse_terms(n: int):
 
 
 @model
-def eq31_dropped_terms(n: int, t: float) -> float:
+def eq31_dropped_terms(n: int, times: list[float]) -> float:
     """Eq. 31: "a(t) is a variable varying slowly with time, we can omit the terms involving a'":
     the largest of those terms of Eq. 30, a' (g + 2 a^2 v g'), over the pulse, against the largest of
-    the term kept, 2 a^3 g' (Eq. 29 into Eq. 28 gives g' there, where Eq. 30 prints g), at omega t,
-    with a = A t^(-1/6) of Eq. 33."""
+    the term kept, 2 a^3 g' (Eq. 29 into Eq. 28 gives g' there, where Eq. 30 prints g), at each
+    omega t of ``times``, with a = A t^(-1/6) of Eq. 33: the largest over them (the share, a'/(a^3) ~ t^(-2/3),
+    falls with time, so the earliest decides)."""
     g, g1, w = _pulse_terms(n)
-    a = float(pulse.amplitude(t, n))
-    da = -a / (6 * t)
-    return float(np.max(np.abs(da * (g + 2 * w * g1))) / np.max(np.abs(2 * a**3 * g1)))
+    shares = []
+    for t in times:
+        a = float(pulse.amplitude(t, n))
+        da = -a / (6 * t)
+        shares.append(np.max(np.abs(da * (g + 2 * w * g1))) / np.max(np.abs(2 * a**3 * g1)))
+    return float(max(shares))
 
 
 @model

@@ -408,11 +408,18 @@ def total_momentum(runs, scene) -> float:
 
 def _drift_term(runs, scene, where: str, term: str) -> Measured:
     """One term of theory.statements.drift_law_fit to the crest's, the front's or the rear's
-    positions (``where``) over the fit range."""
+    positions (``where``) over the fit range; its one sigma holds the fit's error and the range's,
+    the largest change when the first or the last frame is left out (the terms drift along the
+    range: the t^(1/3) law is not yet the pulse's)."""
     shapes, rng = _shapes(runs, scene)
-    coef, sigma = statements.drift_law_fit([s.time for s in shapes], [getattr(s, where) for s in shapes])
+    t, x = np.array([s.time for s in shapes]), np.array([getattr(s, where) for s in shapes])
     k = statements.DRIFT_TERMS.index(term)
-    return Measured(float(coef[k]), float(sigma[k]), rng)
+    coef, sigma = statements.drift_law_fit(t, x)
+    shifts = [
+        abs(statements.drift_law_fit(t[sel], x[sel])[0][k] - coef[k]) for sel in (slice(1, None), slice(None, -1))
+    ]
+    spread = max(shifts)  # the config check asks for pipeline.scenes.FIT_FRAMES frames in the range
+    return Measured(float(coef[k]), float(np.hypot(sigma[k], spread)), rng + " (with the range's error)")
 
 
 @observable
