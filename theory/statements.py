@@ -754,6 +754,29 @@ def eq30_from_eq29(n: int, t: float) -> float:
     return _relative(side - computed, computed)
 
 
+@model
+def eq32_from_eq31(n: int, t: float) -> float:
+    """Eq. 32: "Differentiating Eq. (31) with t": the printed -24 (3 g + 2 a^2 g' v) a' against the
+    time derivative, at fixed v (the moving frame of Eq. 28), of Eq. 31's left side -24 a^3 g(a^2 v)
+    divided by a^2 (the right side's derivative is a^9 g^(4), a^2 times Eq. 32's a^7 g^(4)), over
+    the pulse at omega t, the largest difference in units of the largest: zero if the printed
+    derivative is the derivative."""
+    p = initial_pulse(n)
+    s = pulse.shift(n)
+    g, g1, w = _pulse_terms(n)
+    a = float(pulse.amplitude(t, n))
+    v = w / a**2  # the pulse's support in v at omega t (y = a^2 v + shift)
+
+    def left(t_):
+        a_ = pulse.amplitude(t_, n)
+        return -24 * a_**3 * p.g(a_**2 * v + s)
+
+    da = float(central_difference(lambda r: pulse.amplitude(r, n), t, 1, TIME_STEP))
+    printed = -24 * (3 * g + 2 * a**2 * g1 * v) * da
+    computed = central_difference(left, t, 1, TIME_STEP) / a**2
+    return _relative(printed - computed, computed)
+
+
 def particle_profile_rate(n: int, t: float, printed: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """dg_n/dt of Sec. VII at the particles x inside the pulse at omega t, where
     g_n = g(a^2 (x - x_max - t) + shift): as printed, g'[-a^2 + 2 a a' (x - x_max)], or with the chain
