@@ -294,13 +294,11 @@ def test_the_opening_counts_every_verdict_value_and_every_judge_from_the_records
     assert report.verdict_counts(records) == (
         f"{fails} of {len(records)} claims fail; 2 pass; 1 undetermined (judged by LAMMPS: 5, theory alone: 1)."
     )
-    kinds = report.kind_counts(records)
-    assert (
-        "the laws' exponents: all 2 pass" in kinds
-        and "the laws' coefficients and limits: none of the 1 passes" in kinds
-    )
-    assert "the other claims: none of the 1 passes" in kinds  # the claim the registry does not hold
-    assert "the exact short-chain solution (Secs. III-IV): none of the 2 passes" in kinds
+    kinds = report.headline(records)
+    assert "of those on the laws' exponents, all 2 hold" in kinds
+    assert "of those on the laws' coefficients and limits, all 1 fail" in kinds
+    assert "of the other claims, all 1 fail" in kinds  # the claim the registry does not hold
+    assert "of the claims on the exact short-chain solution (Secs. III-IV), all 2 fail" in kinds
     words = report.failure_counts(records)
     assert words.startswith(f"Of the {len(records) - 2} that do not pass, 1 is contradicted (1 by LAMMPS alone)")
     assert "1 is off in the last printed digit only" in words and "2 for another reason" in words

@@ -158,22 +158,6 @@ def verdict_counts(records: list[dict]) -> str:
     return words + "."
 
 
-def kind_counts(records: list[dict]) -> str:
-    """How each kind of claim (CLAIM_KINDS) fares, in words: all pass, none passes, or k of n."""
-    groups: dict[str, list[dict]] = {}
-    for r in records:
-        groups.setdefault(claim_kind(_entry(r["claim"])), []).append(r)
-    parts = []
-    for label, _ in CLAIM_KINDS:
-        rs = groups.get(label, [])
-        if not rs:
-            continue
-        k, n = sum(r["verdict"] == "pass" for r in rs), len(rs)
-        how = f"all {n} pass" if k == n else f"none of the {n} passes" if k == 0 else f"{k} of {n} pass"
-        parts.append(f"{label}: {how}")
-    return "By kind, " + "; ".join(parts) + "."
-
-
 def _fares(k: int, n: int) -> str:
     """How a group of claims fares, in plain words, from its k passing of n."""
     if k == n:
@@ -189,8 +173,8 @@ def _fares(k: int, n: int) -> str:
 
 def headline(records: list[dict]) -> str:
     """The report's first sentence: what was found in plain words, each kind of claim (CLAIM_KINDS)
-    with how it fares (_fares) and, where the similarity pulse is compared, how many it predicts;
-    every word chosen by the counts of the records."""
+    with how it fares (_fares), every word chosen by the counts of the records (the similarity
+    pulse's tally follows the counts: laws_tally)."""
     groups: dict[str, list[dict]] = {}
     for r in records:
         groups.setdefault(claim_kind(_entry(r["claim"])), []).append(r)
@@ -199,12 +183,6 @@ def headline(records: list[dict]) -> str:
         f"{_fares(sum(r['verdict'] == 'pass' for r in groups[label]), len(groups[label]))}"
         for i, label in enumerate(label for label, _ in CLAIM_KINDS if groups.get(label))
     ]
-    laws = [r for r in records if "similarity" in r]
-    if laws:
-        agree = sum(bool(r["similarity"]["agrees"]) for r in laws)
-        parts.append(
-            f"and the similarity pulse, set beside them, predicts {agree} of the {len(laws)} it is compared on"
-        )
     return ("Found: " + "; ".join(parts) + ".") if parts else ""
 
 
@@ -264,7 +242,7 @@ def theory_rows(records: list[dict] = ()) -> list[tuple[dict, object, bool]]:
 def what_was_found(records: list[dict], theory: list | None = None) -> list[str]:
     """The report's opening paragraph: what was found, in words and counts computed from the
     records (verdicts.json) and, when given, the registry's theory rows (``theory_rows``)."""
-    words = [headline(records), verdict_counts(records), kind_counts(records), failure_counts(records)]
+    words = [headline(records), verdict_counts(records), failure_counts(records)]
     laws = [r for r in records if "similarity" in r]
     if laws:
         words.append(laws_tally(laws))
