@@ -130,3 +130,8 @@ def test_the_readme_counts_the_statements_as_the_table_does(rows):
     judged = kinds.count("judged") + kinds.count("in part")
     counts = tuple(int(g or 0) for g in m.groups())  # none "not yet" where the README names none
     assert counts == (len(rows), judged, kinds.count("no claim"), kinds.count("not checkable"))
+    findings = " ".join((AUDIT.parent / "findings.md").read_text(encoding="utf-8").split())
+    m = re.search(
+        r"The paper makes (\d+) statements \(\[claims\.md\]\(claims\.md\)\); (\d+) are judged by claims", findings
+    )
+    assert m and (int(m[1]), int(m[2])) == (len(rows), judged), "docs/findings.md's count of the statements"

@@ -463,14 +463,16 @@ def test_the_readme_quotes_the_default_run_exactly(default_run):
 
 
 def test_the_readme_counts_the_statements_that_hold_on_the_default_run(default_run):
-    """The README's "N of the M hold": the rows of docs/claims.md judged by claims (M) whose every
-    claim passes on the default run (N), computed from the table and results/verdicts.json."""
+    """The README's and docs/findings.md's "N of the M hold": the rows of docs/claims.md judged by
+    claims (M) whose every claim passes on the default run (N), computed from the table and
+    results/verdicts.json."""
     from tests.test_claims_audit import AUDIT, ID, audit_rows, kind
 
     judged = [ids for _, _, ids in audit_rows(AUDIT.read_text(encoding="utf-8")) if kind(ids) == "judged"]
     hold = [ids for ids in judged if all(default_run[i]["verdict"] == "pass" for i in ID.findall(ids))]
-    held, of = _quoted("README.md", r"(\d+) of the (\d+) statements hold \(every claim that judges them passes\)")
-    assert (int(held), int(of)) == (len(hold), len(judged))
+    for doc in ("README.md", "docs/findings.md"):
+        held, of = _quoted(doc, r"(\d+) of the (\d+) statements hold (?:on the default run )?\(every claim that judges")
+        assert (int(held), int(of)) == (len(hold), len(judged)), doc
 
 
 def test_the_readmes_words_on_what_holds_are_the_default_runs(default_run):
