@@ -805,6 +805,14 @@ def _heading(title: str, underline: str = "-") -> list[str]:
     return [title, underline * len(title), ""]
 
 
+def _list_table(rows, title: str = "") -> list[str]:
+    """An rst list-table, its first row the header, every cell escaped as text (_rst)."""
+    out = [f".. list-table::{' ' + title if title else ''}", "   :header-rows: 1", ""]
+    for row in rows:
+        out += [("   * - " if i == 0 else "     - ") + _rst(str(c)) for i, c in enumerate(row)]
+    return out
+
+
 def markdown_rst(lines, results: Path) -> list[str]:
     """report.md's further sections (``extra``: the variants, the verdicts at every preset, the
     window, the tradeoff) on the HTML page: "##" and "###" headings, tables as list-tables, "- "
@@ -813,12 +821,12 @@ def markdown_rst(lines, results: Path) -> list[str]:
 
     def flush():
         if table:
-            out.extend(["", ".. list-table::", "   :header-rows: 1", ""])
-            for row in table:
-                # A cell's own bars are escaped in markdown (\|x\|); _rst escapes them again for rst.
-                cells = [c.strip().replace("\0", "|") for c in row.replace("\\|", "\0").strip().strip("|").split("|")]
-                out.extend(("   * - " if i == 0 else "     - ") + _rst(c) for i, c in enumerate(cells))
-            out.append("")
+            # A cell's own bars are escaped in markdown (\|x\|); _list_table escapes them again for rst.
+            cells = [
+                [c.strip().replace("\0", "|") for c in row.replace("\\|", "\0").strip().strip("|").split("|")]
+                for row in table
+            ]
+            out.extend(["", *_list_table(cells), ""])
             table.clear()
 
     for line in lines:
@@ -855,9 +863,6 @@ def front_page_rst(
     further sections (``extra``: variants, verdicts at every preset, ...; markdown_rst), then every
     claim with its note and its figures, scene by scene."""
 
-    def cell(x):
-        return _rst(str(x))
-
     theory = theory_rows(records) if theory is None else theory
     out = [
         *_heading("Granular-chain pulse validation", "="),
@@ -875,17 +880,12 @@ def front_page_rst(
     if digits:
         out += ["", _rst(last_digit_words(digits)), ""]
     out += ["", "Verdicts", "--------", "", _rst(VERDICT_TABLE_NOTE), ""]
-    out += [".. list-table:: One verdict per claim", "   :header-rows: 1", ""]
-    for row in (VERDICT_COLUMNS, *map(verdict_cells, records)):
-        out += [("   * - " if i == 0 else "     - ") + cell(c) for i, c in enumerate(row)]
+    out += _list_table((VERDICT_COLUMNS, *map(verdict_cells, records)), "One verdict per claim")
     laws = [r for r in records if "similarity" in r]
     if laws:
         out += ["", "The laws that hold", "------------------", "", _rst(laws_intro(laws[0]["similarity"])), ""]
         out += [_rst(laws_tally(laws)), ""]
-        out += [".. list-table:: The similarity pulse against LAMMPS", "   :header-rows: 1", ""]
-        out += [("   * - " if i == 0 else "     - ") + h for i, h in enumerate(LAW_COLUMNS)]
-        for r in laws:
-            out += [("   * - " if i == 0 else "     - ") + cell(c) for i, c in enumerate(law_cells(r))]
+        out += _list_table((LAW_COLUMNS, *map(law_cells, laws)), "The similarity pulse against LAMMPS")
     out += markdown_rst(extra, results)
     out += ["", "Claims and their figures", "------------------------", ""]
     limits = set(limit_figures)
