@@ -30,6 +30,7 @@ from analysis.paths import (
     REPORT_FRONT,
     REPORT_MD,
     RESULTS,
+    SCENE_THEORY_JSON,
     SIMILARITY_DIR,
     THEORY_VERDICTS_JSON,
     TRADEOFF_DIR,
@@ -62,6 +63,7 @@ from pipeline.config import (
     lammps_command,
     merge_overrides,
     override_problems,
+    scene_atom_steps,
 )
 from pipeline.hooks import stop_reevaluation_timers
 from pipeline.runs import (
@@ -77,6 +79,7 @@ from pipeline.runs import (
     inside_workdir,
     run_scene,
     scene_exact_chains,
+    scene_theory_inputs,
     tradeoff_run,
     window_cases,
     window_job_atom_steps,

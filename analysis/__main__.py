@@ -1,9 +1,11 @@
 """Command line of the analysis stages, one sub-command per Snakemake rule.
 
 python -m analysis store OUT.h5... --runs DIR...   dumps + logs -> the OUT.h5 above each DIR, a group per run
-python -m analysis compare SCENES_JSON [--expect JSON] [--exact CHAINS.json]   every scene's verdicts
+                                                    (--runs once per OUT: each group into its OUT)
+python -m analysis compare SCENES_JSON [--expect JSON] [--exact CHAINS.json] [--theory T.json]   every scene's verdicts
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON] [--window A.json]
-python -m analysis theory-verdicts OUT_JSON   the records of the claims no scene measures
+python -m analysis theory OUT_VERDICTS OUT_SCENES SCENES_JSON [--exact CHAINS.json]   theory's numbers:
+    the records of the claims no scene measures, and each scene's theory values
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--theory-verdicts T.json]
     [--window A.json] [--energy E.json] [--variant-verdicts V.json... --variants JSON]
 python -m analysis verdict-figures LAWS_JSON OUTDIR VERDICTS_JSON GLANCE.png
@@ -43,7 +45,15 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument(
         "out", type=Path, nargs="+", help="records files (analysis.records.store), each run's in a parent of it"
     )
-    s.add_argument("--runs", type=Path, nargs="+", required=True, dest="rundirs", help="the run directories")
+    s.add_argument(
+        "--runs",
+        type=Path,
+        nargs="+",
+        action="append",
+        required=True,
+        dest="rundirs",
+        help="the run directories: once (each run into the OUT above it), or once per OUT, in OUT's order",
+    )
     c = sub.add_parser("compare", help="the verdicts of every scene, one file each")
     c.add_argument(
         "scenes",
@@ -53,6 +63,7 @@ def parser() -> argparse.ArgumentParser:
     )
     c.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     c.add_argument("--exact", type=Path, help="the exact chains' final velocities (python -m theory chains)")
+    c.add_argument("--theory", type=Path, help="the theory job's scene_theory.json (else theory is computed here)")
     f = sub.add_parser("plot", help="scene figures, each drawn by the function named after its file, and the window's")
     f.add_argument(
         "figures", type=Path, nargs="*", help="the figure files to draw (analysis.figures.plot.FIGURE_FUNCTIONS)"
@@ -62,8 +73,16 @@ def parser() -> argparse.ArgumentParser:
     f.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     f.add_argument("--window", type=Path, help="asymptotics.json of the moving window: its figures, beside it")
     f.add_argument("--kinds", type=json.loads, default={}, help="JSON {scene: kind}, for the joint figures")
-    tv = sub.add_parser("theory-verdicts", help="the records of the claims no scene measures (theory alone)")
-    tv.add_argument("out_json", type=Path)
+    tv = sub.add_parser("theory", help="the claims no scene measures (theory alone), and each scene's theory values")
+    tv.add_argument("out_json", type=Path, help="the records of the claims no scene measures")
+    tv.add_argument("out_scenes", type=Path, help="scene_theory.json: each scene's theory values")
+    tv.add_argument(
+        "scenes",
+        type=json.loads,
+        help='JSON [{"scene": NAME, "kind": KIND, "given": {chain_lengths, contact_exponent, frame_times}, '
+        '"exact": whether it reads the exact chains}, ...]',
+    )
+    tv.add_argument("--exact", type=Path, help="the exact chains' final velocities (python -m theory chains)")
     v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
     v.add_argument("out_json", type=Path)
     v.add_argument("out_laws", type=Path)
@@ -125,12 +144,26 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
-def _records_file_of(rundir: Path, outs: list[Path]) -> Path:
-    """The one records file whose directory holds ``rundir``."""
-    found = [o for o in outs if rundir.resolve().is_relative_to(o.parent.resolve())]
-    if len(found) != 1:
-        raise SystemExit(f"python -m analysis store: run directory {rundir} lies under {len(found)} of {outs}")
-    return found[0]
+def _records_files_of(groups: list[list[Path]], outs: list[Path]) -> list[tuple[Path, Path]]:
+    """(run directory, its records file) for each run: one group of run directories, each into the
+    one records file whose directory holds it; or one group per records file, in order (a scene's
+    two spacings, whose files share a directory), each run lying under its file's directory."""
+    if len(groups) == 1:
+        pairs = []
+        for d in groups[0]:
+            found = [o for o in outs if d.resolve().is_relative_to(o.parent.resolve())]
+            if len(found) != 1:
+                raise SystemExit(f"python -m analysis store: run directory {d} lies under {len(found)} of {outs}")
+            pairs.append((d, found[0]))
+        return pairs
+    if len(groups) != len(outs):
+        raise SystemExit(f"python -m analysis store: {len(groups)} --runs groups for {len(outs)} records files")
+    pairs = [(d, out) for out, group in zip(outs, groups) for d in group]
+    if stray := [str(d) for d, out in pairs if not d.resolve().is_relative_to(out.parent.resolve())]:
+        raise SystemExit(
+            f"python -m analysis store: run directories {', '.join(stray)} lie outside their records file's directory"
+        )
+    return pairs
 
 
 def cmd_store(a) -> None:
@@ -143,8 +176,7 @@ def cmd_store(a) -> None:
     from analysis.records.store import RejectedRunError, write_run_records
 
     files, rejected = {out: {} for out in a.out}, []
-    for d in a.rundirs:
-        out = _records_file_of(d, a.out)
+    for d, out in _records_files_of(a.rundirs, a.out):
         meta = read_json(d / "scene.json")
         dump = next((p for p in (d / "chain.bin", d / "chain.dump") if p.exists()), None)
         if dump is None:  # a LAMMPS that exited 0 and wrote no dump: the job fails, naming it
@@ -175,12 +207,13 @@ def cmd_compare(a) -> None:
     """Every scene's verdict records at the paper's range, one file per scene (rule compare: one
     job, its imports paid once).  The damaged records of all the scenes are refused together."""
     from analysis.judging.chord import read_exact_chains
-    from analysis.judging.compare import compare_scene
+    from analysis.judging.compare import TheoryValuesError, compare_scene
     from analysis.records.files import write_json
     from analysis.records.store import CorruptRecordError, CorruptRecordsError
 
     results, damaged = [], []
     exact = None
+    theory = read_json(a.theory) if a.theory else None
     for s in a.scenes:
         try:
             if s["exact"] and exact is None:
@@ -189,10 +222,12 @@ def cmd_compare(a) -> None:
             chains = exact if s["exact"] else None
             # Each scene's own runs: their provenance is the identity its verdicts.json carries.
             expect = None if a.expect is None else {p: a.expect[p] for p in s["runs"]}
-            records = compare_scene(s["kind"], runs, expect=expect, exact=chains, scene_name=s["scene"])
+            records = compare_scene(s["kind"], runs, expect=expect, exact=chains, scene_name=s["scene"], theory=theory)
             results.append((Path(s["out"]), records))
         except (CorruptRecordError, CorruptRecordsError) as e:
             damaged += e.errors
+        except TheoryValuesError as e:
+            raise StoredFileError(a.theory, str(e)) from None
         except ValueError as e:
             if not s["exact"]:
                 raise
@@ -247,12 +282,27 @@ def cmd_verdicts(a) -> None:
     write_json(a.out_json, records)
 
 
-def cmd_theory_verdicts(a) -> None:
-    """The records of the claims no scene measures (rule theory_verdicts: beside the runs)."""
+def cmd_theory(a) -> None:
+    """Theory's numbers, which depend on the config alone (rule theory: beside the runs, so that
+    the comparison after them costs only the measurements): the records of the claims no scene
+    measures, and each scene's theory values (analysis.judging.compare.scene_theory) with the
+    arguments they were computed for."""
+    from analysis.judging.chord import read_exact_chains
+    from analysis.judging.compare import scene_theory
     from analysis.judging.verdicts import theory_records
     from analysis.records.files import write_json
 
+    exact = read_exact_chains(a.exact) if any(s["exact"] for s in a.scenes) else None
+    scenes = {
+        s["scene"]: {
+            "kind": s["kind"],
+            "given": s["given"],
+            "claims": scene_theory(s["kind"], {**s["given"], "exact_chains": exact if s["exact"] else None}),
+        }
+        for s in a.scenes
+    }
     write_json(a.out_json, theory_records())
+    write_json(a.out_scenes, {"scenes": scenes})
 
 
 def cmd_verdict_figures(a) -> None:
@@ -375,7 +425,7 @@ COMMANDS = {
     "report": cmd_report,
     "tradeoff": cmd_tradeoff,
     "tradeoff-verdicts": cmd_tradeoff_verdicts,
-    "theory-verdicts": cmd_theory_verdicts,
+    "theory": cmd_theory,
     "window": cmd_window,
     "asymptotics": cmd_asymptotics,
 }

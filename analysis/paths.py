@@ -13,6 +13,7 @@ RESULTS = "results"
 # ---------------------------------------------------------------- one file each
 VERDICTS_JSON = "results/verdicts.json"  #: one record per claim (analysis.judging.verdicts.VerdictRecord)
 THEORY_VERDICTS_JSON = "results/theory_verdicts.json"  #: the claims no scene measures
+SCENE_THEORY_JSON = "results/scene_theory.json"  #: each scene's theory values (the theory job's)
 LAWS_JSON = "results/limits/laws.json"  #: the laws' figure data
 LIMITS_DIR = "results/limits"  #: each law's compensated figure (limit_figure)
 ASYMPTOTICS_JSON = "results/window/asymptotics.json"  #: the window's series and fits

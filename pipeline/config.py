@@ -679,16 +679,20 @@ def _tradeoff_messages(config: dict) -> list[Problem]:
     return msgs
 
 
+def scene_atom_steps(config: dict, name: str) -> float:
+    """Estimated atom-steps of a scene's runs (every chain at omega*dt and 2 omega*dt): the cost
+    guard's figure, and its simulate job's Snakemake priority, so that the longest starts first."""
+    sc = resolved_scene(config, name)
+    return sum(
+        n * run_length(kind_of(name, sc), sc, n) / (sc["omega_dt"] * f)
+        for n in chain_lengths(sc)
+        for f in SPACINGS.values()
+    )
+
+
 def atom_steps(config: dict) -> dict:
     """Estimated atom-steps of each part of a config (every run at omega*dt and 2 omega*dt)."""
-    est = {}
-    for name in config["scenes"]:
-        sc = resolved_scene(config, name)
-        est[f"scenes.{name}"] = sum(
-            n * run_length(kind_of(name, sc), sc, n) / (sc["omega_dt"] * f)
-            for n in chain_lengths(sc)
-            for f in SPACINGS.values()
-        )
+    est = {f"scenes.{name}": scene_atom_steps(config, name) for name in config["scenes"]}
     if "tradeoff" in config:
         tr = config["tradeoff"]
         est["tradeoff"] = sum(c["n"] * c["omega_t_end"] / odt for c in tr["cases"].values() for odt in tr["omega_dts"])

@@ -60,6 +60,23 @@ def scene_exact_chains(config: dict, scene: str) -> list[int]:
     return exact_chain_lengths(entries, chain_lengths(config["scenes"][scene]))
 
 
+def scene_theory_inputs(config: dict) -> list[dict]:
+    """What the theory job computes each scene's theory values for, from the config: {"scene",
+    "kind", "given" (analysis.judging.compare.scene_given, of the scene's resolved runs), "exact"
+    (whether its claims read the exact chains)} per scene.  pipeline.verify checks
+    scene_theory.json against it, and the comparison against what the scene's records give."""
+    from analysis.judging.compare import scene_given
+    from analysis.records.steps import FINE
+
+    out = []
+    for scene in sorted(config["scenes"]):
+        n = chain_lengths(config["scenes"][scene])
+        given = scene_given(n, run_scene(config, scene, n[0], FINE)["scene"])
+        kind = kind_of(scene, config["scenes"][scene])
+        out.append({"scene": scene, "kind": kind, "given": given, "exact": bool(scene_exact_chains(config, scene))})
+    return out
+
+
 def exact_chains(config: dict) -> list[int]:
     """Every exact chain the comparisons read (rule exact_chains, python -m theory chains)."""
     return sorted({n for scene in config["scenes"] for n in scene_exact_chains(config, scene)})

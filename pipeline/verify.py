@@ -35,6 +35,7 @@ from analysis.paths import (
     LAWS_JSON,
     PRESETS_DIR,
     RESULTS,
+    SCENE_THEORY_JSON,
     THEORY_VERDICTS_JSON,
     TRADEOFF_JSON,
     TRADEOFF_VERDICTS_JSON,
@@ -57,6 +58,7 @@ from .runs import (
     preset_runs,
     preset_workdir,
     result_identities,
+    scene_theory_inputs,
     window_cases,
     window_run,
 )
@@ -66,6 +68,7 @@ from .scenes import SPACINGS, complete_scenes
 JSON_OUTPUTS = (
     VERDICTS_JSON,
     THEORY_VERDICTS_JSON,
+    SCENE_THEORY_JSON,
     LAWS_JSON,
     ASYMPTOTICS_JSON,
     ENERGY_JSON,
@@ -131,6 +134,20 @@ def _theory_check(content) -> str:
     if got != want or any(r.get("judged_by") != "theory" for r in items):
         return "not the theory-alone records of the registry's claims (another version of theory/claims.toml)"
     return ""
+
+
+def _scene_theory_check(inputs: list[dict]):
+    """scene_theory.json: theory values for every scene of the config, each computed for the
+    arguments the config gives it (analysis.judging.compare.scene_theory_problem)."""
+
+    def check(content) -> str:
+        from analysis.judging.compare import scene_theory_problem
+
+        return next(
+            (why for s in inputs if (why := scene_theory_problem(content, s["scene"], s["kind"], s["given"]))), ""
+        )
+
+    return check
 
 
 def _scene_verdicts_check(expected: str, kind: str | None = None):
@@ -230,6 +247,7 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
             drop([path], why)
     checks = {rel: None for rel in JSON_OUTPUTS}
     checks[THEORY_VERDICTS_JSON] = _theory_check
+    checks[SCENE_THEORY_JSON] = _scene_theory_check(scene_theory_inputs(config))
     checks[ENERGY_JSON] = _energy_check(energy_chain(config))
     checks[EXACT_CHAINS_JSON] = _chains_check(exact_chains(config))
     from .scenes import kind_of

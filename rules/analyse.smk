@@ -1,6 +1,34 @@
 # From HDF5 records to verdicts and figures.
 
 
+# Theory's numbers, which depend on the config alone, in one job beside the runs: the claims no scene
+# measures, judged by theory alone (analysis.judging.verdicts.theory_records), and each scene's theory
+# values (analysis.judging.compare.scene_theory: the exact solver's chains, the solitary wave, ...), so
+# that the comparison after the runs costs only the measurements.  make run's preflight rebuilds
+# them when the registry's claims or a scene's arguments change.
+rule theory:
+    input:
+        exact=[EXACT_CHAINS_JSON] if THEORY_INPUTS_EXACT else [],
+    output:
+        verdicts=THEORY_VERDICTS_JSON,
+        scenes=SCENE_THEORY_JSON,
+    params:
+        scenes=json.dumps(scene_theory_inputs(config)),
+        exact=lambda wc, input: ["--exact", *input.exact] if input.exact else [],
+    log:
+        log_path("theory"),
+    benchmark:
+        bench_path("theory")
+    # Right after the exact chains, which it reads: the comparison waits for it.
+    priority: 1e9
+    resources:
+        runtime=5,
+        mem_mb=1000,
+        cpus_per_task=1,
+    shell:
+        "python -m analysis theory {output.verdicts:q} {output.scenes:q} {params.scenes:q} {params.exact:q} > {log:q} 2>&1"
+
+
 # One compare job for every scene (each a file results/{scene}/verdicts.json): a comparison costs
 # a fraction of a second, its imports half a second.  A damaged record of any scene is named and
 # removed with the others, and the next run rebuilds it.
@@ -8,6 +36,7 @@ rule compare:
     input:
         runs=[path for s in SCENES for path in scene_runs(s)],
         exact=sorted({path for s in SCENES for path in exact_chains_for(s)}),
+        theory=SCENE_THEORY_JSON,
     output:
         [scene_verdicts_path(s) for s in SCENES],
     log:
@@ -29,7 +58,8 @@ rule compare:
         expect=json.dumps({p: e for s in SCENES for p, e in expected_scene(config, s).items()}),
         exact=lambda wc, input: ["--exact", *input.exact] if input.exact else [],
     shell:
-        "python -m analysis compare {params.scenes:q} --expect {params.expect:q} {params.exact:q} > {log:q} 2>&1"
+        "python -m analysis compare {params.scenes:q} --expect {params.expect:q} {params.exact:q}"
+        " --theory {input.theory:q} > {log:q} 2>&1"
 
 
 # One plot job draws every scene figure: each by the function of analysis.figures.plot named after its

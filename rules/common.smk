@@ -21,7 +21,7 @@ def lammps_launcher(wildcards, resources):
 # its by-products, rewritten by every run.
 SIMULATE_SHELL = (
     "{{ python -m lammps_inputs.simulate {params.runs:q} --main {params.main:q} -- {params.lmp:q}"
-    " && python -m analysis store {output:q} --runs {params.dirs:q}; }} > {log:q} 2>&1"
+    " && python -m analysis store {output:q} {params.store:q}; }} > {log:q} 2>&1"
     " || {{ tail -n 25 {log:q} >&2; exit 1; }}"
 )
 
@@ -93,6 +93,10 @@ LAW_CLAIMS = law_claims([scene_kind(s) for s in PRIMARY_SCENES])
 # or the preset's).
 SIMILARITY_CHAIN = energy_chain(config)
 EXACT_CHAINS = exact_chains(config)
+
+
+# Whether a scene's theory values read the exact chains (the theory job's input then).
+THEORY_INPUTS_EXACT = any(s["exact"] for s in scene_theory_inputs(config))
 
 
 def exact_chains_for(scene):

@@ -19,7 +19,8 @@ def preset_workdir(preset):
 
 def shared_results(preset):
     """This run's results that a preset's run would make again from the same inputs: the exact
-    chains always; the similarity pulse's energy unless the preset asks for another chain
+    chains and the theory-alone verdicts always, the scenes' theory values unless the preset hands
+    a scene other arguments; the similarity pulse's energy unless the preset asks for another chain
     (precise); each records file and window record whose runs are the same under the preset (a
     scene with a step of its own, and the window, whose step no preset of make tradeoff changes);
     and the window's series when every window record and the energy are shared.  The preset's run
@@ -27,6 +28,9 @@ def shared_results(preset):
     holds the identities of its runs or its chains)."""
     other = {**config, "preset": preset}
     shared = [EXACT_CHAINS_JSON] if EXACT_CHAINS else []
+    shared.append(THEORY_VERDICTS_JSON)
+    if scene_theory_inputs(other) == scene_theory_inputs(config):
+        shared.append(SCENE_THEORY_JSON)
     energy = energy_chain(other) == SIMILARITY_CHAIN
     shared += [ENERGY_JSON] if energy else []
     for scene in SCENES:

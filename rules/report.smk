@@ -2,23 +2,6 @@
 # Findings and the verdict table first, then a section per scene.
 
 
-# The claims no scene measures, judged by theory alone (analysis.judging.verdicts.theory_records): beside
-# the runs, from the registry (make run's preflight rebuilds it when the registry's claims change).
-rule theory_verdicts:
-    output:
-        THEORY_VERDICTS_JSON,
-    log:
-        log_path("theory_verdicts"),
-    benchmark:
-        bench_path("theory_verdicts")
-    resources:
-        runtime=5,
-        mem_mb=1000,
-        cpus_per_task=1,
-    shell:
-        "python -m analysis theory-verdicts {output:q} > {log:q} 2>&1"
-
-
 rule verdicts:
     input:
         scenes=[scene_verdicts_path(s) for s in PRIMARY_SCENES],

@@ -9,7 +9,7 @@ if TR_CASES:
             [tradeoff_records_path(c) for c in TR_CASES],
         params:
             runs=json.dumps([run for c in TR_CASES for run in tradeoff_run_list(c)], sort_keys=True),
-            dirs=[d for c in TR_CASES for d in tradeoff_dirs(c)],
+            store=["--runs", *(d for c in TR_CASES for d in tradeoff_dirs(c))],
             main=lammps_main(TRADEOFF_DIR, "tradeoff"),
             lmp=lammps_launcher,
         log:

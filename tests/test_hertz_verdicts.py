@@ -4,6 +4,8 @@ crest and width; a bound (a claim with a relation) is judged by its 3 sigma."""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -115,6 +117,15 @@ def test_the_records_set_nesterenkos_continuum_beside_theory(monkeypatch):
     ]  # the impact's quantities left out: they integrate the chain, and are no continuum's
     monkeypatch.setattr(compare.registry, "claims", lambda: entries)
     records = {r["claim"]: r for r in compare.compare_scene("hertz", [])}
+    # The theory job's values (scene_theory.json) give the same records; values computed for other
+    # arguments than the scene's runs give are refused.
+    given = compare.scene_given([scene["n"]], scene)
+    values = {"scenes": {"hertz": {"kind": "hertz", "given": given, "claims": compare.scene_theory("hertz", given)}}}
+    same = compare.compare_scene("hertz", [], theory=json.loads(json.dumps(values)))
+    assert json.dumps(same, sort_keys=True) == json.dumps(list(records.values()), sort_keys=True)
+    values["scenes"]["hertz"]["given"] = {**given, "contact_exponent": 2.0}
+    with pytest.raises(compare.TheoryValuesError, match="scene hertz were computed for another kind or arguments"):
+        compare.compare_scene("hertz", [], theory=values)
     energy = records["hertz.energy_partition"]
     assert energy["continuum"] == hertz.compacton_energy_partition(1.5)
     assert abs(energy["simulation"] - energy["theory"]) <= energy["tolerance"] and not energy["continuum_inside"]
@@ -209,7 +220,7 @@ def test_the_profile_is_judged_against_the_discrete_wave_within_its_three_sigma(
     """analysis.judging.compare.beside_record on the exact wave (the same at dt and 2 dt): its speed and its
     profile's widths lie within 3 sigma of the discrete wave's and outside the compacton's; a wave
     0.3 % wider than the discrete one (its profile stretched) is outside."""
-    from analysis.judging.compare import beside_record, every_other_frame
+    from analysis.judging.compare import beside_record, claim_theory, every_other_frame
     from analysis.records.steps import COARSE, FINE
 
     scene = {**kind_defaults("hertz"), "omega_t_end": 300.0}
@@ -221,8 +232,9 @@ def test_the_profile_is_judged_against_the_discrete_wave_within_its_three_sigma(
     runs = {FINE: {scene["n"]: run}, COARSE: {scene["n"]: run}}
     sparse = {scene["n"]: every_other_frame(run)}
     entry = registry.claim("hertz.solitary_wave")
+    models = claim_theory(entry, {"contact_exponent": 1.5})["beside"]
     speed, profile = (
-        beside_record(entry, spec, runs, sparse, scene, {"contact_exponent": 1.5}) for spec in entry["beside"][:2]
+        beside_record(spec, model, runs, sparse, scene) for spec, model in zip(entry["beside"][:2], models)
     )
     assert profile["theory_inside"] is inside and not profile["continuum_inside"]
     assert speed["theory_inside"] and not speed["continuum_inside"]

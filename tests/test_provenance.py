@@ -301,3 +301,37 @@ def test_the_preflight_removes_exact_chains_of_other_lengths(tmp_path, config):
     path.write_text(json.dumps({**good, "chains": good["chains"][:-1]}))
     (line,) = verify(config, tmp_path)
     assert "similarity/exact_chains.json" in line and f"asks for {ns}" in line and not path.exists()
+
+
+def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_path, config):
+    """results/scene_theory.json (the theory job's) holds theory values for every scene, each
+    computed for the arguments the config hands it and for the registry's claims of its kind, or
+    it is named and removed before Snakemake runs: values of another config's chains, or of a
+    registry with a claim fewer, are never read as this run's."""
+    from analysis.judging.compare import scene_claims
+    from pipeline.runs import scene_theory_inputs
+    from pipeline.verify import verify
+
+    path = tmp_path / "results/scene_theory.json"
+    path.parent.mkdir(parents=True)
+    inputs = scene_theory_inputs(config)
+    good = {
+        "scenes": {
+            s["scene"]: {
+                "kind": s["kind"],
+                "given": s["given"],
+                "claims": {e["id"]: {"theory": 0.0} for e in scene_claims(s["kind"])},
+            }
+            for s in inputs
+        }
+    }
+    path.write_text(json.dumps(good))
+    assert verify(config, tmp_path) == [] and path.exists()
+    pulse = good["scenes"]["pulse"]
+    for bad, why in (
+        ({**pulse, "given": {**pulse["given"], "chain_lengths": [10]}}, "another kind or arguments"),
+        ({**pulse, "claims": dict(list(pulse["claims"].items())[:-1])}, "theory/claims.toml"),
+    ):
+        path.write_text(json.dumps({"scenes": {**good["scenes"], "pulse": bad}}))
+        (line,) = verify(config, tmp_path)
+        assert "results/scene_theory.json" in line and why in line and "removed" in line and not path.exists()

@@ -134,18 +134,20 @@ def test_every_readme_command_runs(cmd, work):
     if cmd == "make tradeoff":
         assert (work / "main/results/tradeoff_verdicts.json").exists()
         # The preset's run read this run's theory results and every record whose runs the preset
-        # leaves as they are (rules/presets.smk, shared_results): it solved no exact chain, ran
-        # no window and simulated only the scene at the preset's step.
+        # leaves as they are (rules/presets.smk, shared_results): it solved no exact chain, computed
+        # no theory, ran no window and simulated only the scene at the preset's step.
         log = (work / "main/results/presets/logs/fast.txt").read_text()
         assert "results/flyoff/records_dt.h5: " in log and "removed, so that this run rebuilds it" in log, log
         assert garbage.stat().st_size > 1000  # made again by the same run
         ran = log.split("Job stats:")[1].split("total")[0]
-        assert "simulate" in ran and "exact_chains" not in ran and "similarity_energy" not in ran, ran
+        rules = set(re.findall(r"^(\w+)\s+\d+$", ran, re.M))
+        assert "simulate" in rules and not rules & {"exact_chains", "similarity_energy", "theory"}, ran
         assert "window" not in ran and "asymptotics" not in ran, ran
-        assert re.findall(r"wildcards: scene=(\w+)", log) == ["flyoff"] * 2, log
+        assert re.findall(r"wildcards: scene=(\w+)", log) == ["flyoff"], log
         for name in ("energy.json", "exact_chains.json"):
             assert (nested / name).read_bytes() == (work / "main/results/similarity" / name).read_bytes(), name
-        for rel in ("ten_particle/records_2dt.h5", "window/pulse/dt/window.h5", "window/asymptotics.json"):
+        shared = ("ten_particle/records_2dt.h5", "window/pulse/dt/window.h5", "window/asymptotics.json")
+        for rel in (*shared, "theory_verdicts.json", "scene_theory.json"):
             assert (nested.parent / rel).read_bytes() == (work / "main/results" / rel).read_bytes(), rel
         # Each verdicts.json names the preset of its every record: the fast preset's verdicts (which
         # may differ from the run's) cannot be read as the run's.
@@ -999,7 +1001,7 @@ def test_the_docs_count_the_default_plan(default_plan):
     shown, simulate = map(
         int,
         re.search(
-            r"^\(`snakemake -n` on config.yaml\): (\d+) jobs\. `simulate` \(one per scene and spacing, (\d+)\)", plan
+            r"^\(`snakemake -n` on config.yaml\): (\d+) jobs\. `simulate` \(one per scene, (\d+)\)", plan
         ).groups(),
     )
     assert (shown, simulate) == (total, rules["simulate"]), rules

@@ -162,7 +162,7 @@ def test_lammps_message_reaches_the_rule_log_and_the_error(tmp_path):
         "echo 'ERROR: Lost atoms: original 10 current 9 (fake)' > \"$log\"; exit 1\n",
     )
     assert r.returncode != 0 and "ERROR: Lost atoms" in r.stdout + r.stderr
-    assert "ERROR: Lost atoms" in (tmp_path / "results/ten_particle/logs/simulate_dt.txt").read_text()
+    assert "ERROR: Lost atoms" in (tmp_path / "results/ten_particle/logs/simulate.txt").read_text()
 
 
 # ---------------------------------------------------------------- 14-15. interpreter and warnings
@@ -272,7 +272,7 @@ def test_a_path_outside_the_work_directory_is_refused(tmp_path):
 #: The jobs killed mid-run, one make run each, in this order: (the job's log, an output it marks as
 #: being made).  Each is a different rule, so each kill leaves a different job cut short.
 KILLED_JOBS = (
-    ("results/ten_particle/logs/simulate_2dt.txt", "results/ten_particle/records_2dt.h5"),
+    ("results/ten_particle/logs/simulate.txt", "results/ten_particle/records_2dt.h5"),
     ("results/logs/compare.txt", "results/ten_particle/verdicts.json"),
     ("results/logs/verdicts.txt", "results/verdicts.json"),
     ("results/logs/report.txt", "results/report.md"),
@@ -283,8 +283,7 @@ KILLED_JOBS = (
 @pytest.mark.lammps
 def test_four_kills_in_a_row_then_one_make_run_give_the_uninterrupted_verdicts(tiny_workflow, tiny_copy):
     """A copy of the tiny workflow with one records file gone (so that a LAMMPS job, the scenes'
-    comparison, the verdicts and the report all run again; the records at 2 dt, which no figure
-    reads, so that the figures stay): four make runs, each SIGKILLed with
+    comparison, the verdicts and the report all run again): four make runs, each SIGKILLed with
     its whole process group while a different job runs (its command started: its log rewritten,
     its output marked incomplete), then one make run.  It says nothing of --unlock, leaves no
     lock and no incomplete job, and gives the verdicts of the session's uninterrupted run.  During

@@ -566,3 +566,22 @@ def test_report_mds_further_sections_reach_the_html_page(tmp_path, monkeypatch):
     html = publish_parts(rst, writer="html", settings_overrides={"report_level": 2, "halt_level": 2})["body"]
     assert "Verdicts at every preset" in html and "<table" in html and "|x| &lt;= 0.5" in html
     assert "|x - 1| &lt;= 0.001" in html and "problematic" not in html  # a note's bars are text
+
+
+def test_log_tick_labels_are_plain_text_on_the_ticks_matplotlib_labels():
+    """analysis.figures.canvas.plain_log_labels, which save applies: a log axis keeps matplotlib's
+    ticks and the labels it chooses for them, written in plain text (10³, 2×10⁻¹) instead of mathtext."""
+    from analysis.figures.canvas import plain_log_labels, plain_number, plt, subplots
+
+    fig, ax = subplots(figsize=(4, 3))
+    ax.plot([0.2, 3e3], [1.0, 2.0])
+    ax.set_xscale("log")
+    fig.canvas.draw()
+    before = [t.get_text() for t in ax.get_xticklabels()]
+    plain_log_labels(fig)
+    fig.canvas.draw()
+    after = [t.get_text() for t in ax.get_xticklabels()]
+    plt.close(fig)
+    assert any("$" in t for t in before) and not any("$" in t for t in after)
+    assert after == [plain_number(t) for t in before] and "10³" in after and "10⁻¹" in after
+    assert plain_number(r"$\mathdefault{2\times10^{-3}}$") == "2×10⁻³" and plain_number("omega t") == "omega t"

@@ -124,3 +124,27 @@ def test_one_store_step_writes_each_run_into_the_records_file_above_it(tmp_path,
     a, b = (read_runs(out) for out in outs)
     assert list(a) == list(b) == ["dt0.01"]
     assert np.array_equal(a["dt0.01"]["velocity"], b["dt0.01"]["velocity"])
+
+
+@pytest.mark.lammps
+def test_a_store_step_with_a_group_per_records_file_writes_each_group_into_its_own(tmp_path, ten_scene):
+    """The store step of a scene's job (rule simulate): its two records files share the scene's
+    directory, so its runs come in one ``--runs`` group per file, in the files' order; a group count
+    other than the files' or a run outside its file's directory is refused before anything is written."""
+    import shutil
+
+    from analysis.__main__ import run as analysis_cli
+
+    fine = run_chain(tmp_path / "s/n10/dt", ten_scene)
+    coarse = tmp_path / "s/n10/2dt"
+    shutil.copytree(fine, coarse)
+    outs = [tmp_path / "s/records_dt.h5", tmp_path / "s/records_2dt.h5"]
+    with pytest.raises(SystemExit, match="3 --runs groups for 2 records files"):
+        analysis_cli(["store", *map(str, outs), "--runs", str(fine), "--runs", str(coarse), "--runs", str(fine)])
+    outside = run_chain(tmp_path / "elsewhere/n10/dt", ten_scene)
+    with pytest.raises(SystemExit, match="lie outside their records file's directory"):
+        analysis_cli(["store", *map(str, outs), "--runs", str(fine), "--runs", str(outside)])
+    assert not any(out.exists() for out in outs)
+    assert analysis_cli(["store", *map(str, outs), "--runs", str(fine), "--runs", str(coarse)]) == 0
+    a, b = (read_runs(out) for out in outs)
+    assert list(a) == ["n10_dt"] and list(b) == ["n10_2dt"]

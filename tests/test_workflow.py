@@ -277,8 +277,8 @@ def test_the_scheduler_starts_the_longest_window_job_first(long_dry_run):
 
 def test_a_presets_run_starts_from_what_its_runs_leave_the_same(tmp_path, default_config):
     """make tradeoff's preset runs (rules/presets.smk, shared_results) on config.yaml: each starts
-    from this run's exact chains, the records of the scenes at their own step (ten_particle, the
-    Hertz chains) and every window
+    from this run's exact chains and theory values (no preset hands a scene other arguments), the
+    records of the scenes at their own step (ten_particle, the Hertz chains) and every window
     record (no preset of make tradeoff changes the window); the energy and the window's series only
     where the preset keeps the energy's chain (fast, not precise's 2000-chain); never a scene's
     records at the preset's step."""
@@ -296,6 +296,7 @@ def test_a_presets_run_starts_from_what_its_runs_leave_the_same(tmp_path, defaul
     own_step = [s for s, sc in complete_scenes(default_config)["scenes"].items() if "omega_dt" in sc]
     assert "ten_particle" in own_step
     common = {"results/similarity/exact_chains.json", *expected_windows(default_config)}
+    common |= {"results/theory_verdicts.json", "results/scene_theory.json"}
     common |= {f"results/{s}/records_{sp}.h5" for s in own_step for sp in ("dt", "2dt")}
     assert shared["precise"] == common, shared["precise"] ^ common
     theory = {"results/similarity/energy.json", "results/window/asymptotics.json"}
@@ -674,15 +675,13 @@ def test_bench_jobs_reads_a_runs_jobs_and_their_seconds(tiny_run):
     default target, through the files each job reads."""
     import sys
 
-    from pipeline.scenes import SPACINGS
-
     r = subprocess.run(
         [sys.executable, str(ROOT / "bench/jobs.py"), str(tiny_run), "--json"], capture_output=True, text=True
     )
     assert r.returncode == 0, r.stderr
     s = json.loads(r.stdout)
     scenes = tiny_config()["scenes"]
-    assert s["rules"]["simulate"]["jobs"] == len(scenes) * len(SPACINGS)
+    assert s["rules"]["simulate"]["jobs"] == len(scenes)  # one per scene, both spacings
     assert s["rules"]["plot"]["jobs"] == 1
     assert s["jobs"] == sum(r["jobs"] for r in s["rules"].values())
     engine, loops = s["physics"]["engine"], s["physics"]["loops"]

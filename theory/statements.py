@@ -514,7 +514,8 @@ def fig8_collapse(times: list[float], window: list[float]) -> float:
     if not ts:
         raise ValueError(f"no frame time of {list(times)} inside {list(window)}")
     n = max(200, int(np.ceil(ts[-1] + 3 * ts[-1] ** (1 / 3) + 20)))
-    return collapse_deviation(solve_chain(n, times=ts).velocities, ts)
+    # Solved to the last frame only: the state at an instant is the same whatever follows it.
+    return collapse_deviation(solve_chain(n, times=ts, max_time=ts[-1]).velocities, ts)
 
 
 # ---------------------------------------------------------- Eq. 26 and Sec. VII: pairs of laws
@@ -853,7 +854,7 @@ def exact_forward_energy(chain: int, t_end: float) -> tuple[np.ndarray, np.ndarr
     """(times, forward kinetic energy) of the exact ``chain``-chain every 1/omega up to t_end (as
     often as the pulse scene's thermo rows); the chain is long enough that its far end stays at rest."""
     times = np.arange(0.0, t_end + 0.5)
-    return times, forward_kinetic_energy(solve_chain(chain, times=times).velocities)
+    return times, forward_kinetic_energy(solve_chain(chain, times=times, max_time=float(times[-1])).velocities)
 
 
 @exact_solution

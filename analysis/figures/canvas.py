@@ -11,6 +11,7 @@ laid out around its texts as drawn.
 
 from __future__ import annotations
 
+import re
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -24,6 +25,7 @@ matplotlib.rcParams["figure.dpi"] = DPI
 matplotlib.rcParams["savefig.dpi"] = DPI
 
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import LogFormatterSciNotation  # noqa: E402
 
 #: Margins of a figure in inches: left of the axes (tick labels and the y label), right, below
 #: (tick labels and the x label), above (the title), and between panels (a panel's y tick labels
@@ -90,6 +92,48 @@ def legend_beside(ax, **kwargs):
     return leg
 
 
+_SUPERSCRIPT = str.maketrans("0123456789-", "\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079\u207b")
+
+#: matplotlib's log tick labels (LogFormatterSciNotation): $\mathdefault{[-][c\times]b[^{e}]}$.
+_MATH_NUMBER = re.compile(r"\$\\mathdefault\{(-?)(?:([0-9.]+)\\times)?(\d+)(?:\^\{(-?\d+)\})?\}\$")
+
+
+def power_label(mantissa, base, exponent=None, sign: str = "") -> str:
+    """sign mantissa x base^exponent as plain text, the exponent in Unicode superscripts (2×10³),
+    which DejaVu Sans draws: a log axis' tick labels without mathtext, whose parser (pyparsing, at
+    every new label) is slower than drawing them."""
+    head = ("\u2212" if sign else "") + (f"{mantissa}\u00d7" if mantissa else "")
+    return head + str(base) + ("" if exponent is None else str(exponent).translate(_SUPERSCRIPT))
+
+
+def plain_number(label: str) -> str:
+    """A log tick label of matplotlib's (mathtext) as power_label's plain text; any other label as it is."""
+    m = _MATH_NUMBER.fullmatch(label)
+    if m is None:
+        return label
+    sign, coeff, base, exponent = m.groups()
+    return power_label(coeff, base, exponent, sign)
+
+
+class PlainLogFormatter(LogFormatterSciNotation):
+    """matplotlib's log tick labels, the same ticks labelled, in plain text (``plain_number``)."""
+
+    def __call__(self, x, pos=None):
+        return plain_number(super().__call__(x, pos))
+
+
+def plain_log_labels(fig) -> None:
+    """Every log (and symlog) axis of ``fig`` whose labels matplotlib's own formatter makes: labelled in plain
+    text by the same formatter (its class swapped, its state kept: which minor ticks it labels)."""
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            if axis.get_scale() not in ("log", "symlog"):
+                continue
+            for fmt in (axis.get_major_formatter(), axis.get_minor_formatter()):
+                if type(fmt) is LogFormatterSciNotation:
+                    fmt.__class__ = PlainLogFormatter
+
+
 def sparse_minor_labels(axis) -> None:
     """A log axis with a decade or two in view: minor tick labels at 2 and 5 times a power of ten
     only.  matplotlib labels 2, 3, 4 and 6 where fewer than two powers of ten are in view, and they
@@ -103,7 +147,7 @@ def sparse_minor_labels(axis) -> None:
             return ""
         exponent = math.floor(math.log10(value) + 1e-9)
         mantissa = round(value / 10**exponent)
-        return rf"$\mathdefault{{{mantissa}\times10^{{{exponent}}}}}$" if mantissa in (2, 5) else ""
+        return power_label(mantissa, 10, exponent) if mantissa in (2, 5) else ""
 
     axis.set_minor_formatter(FuncFormatter(label))
 
@@ -136,6 +180,7 @@ def save(fig, path: Path, title: str | None = None, metadata: dict | None = None
     if title is not None or note:
         fig.suptitle("\n".join(t for t in (title, note) if t), fontsize=10)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
+    plain_log_labels(fig)
     size = fig.get_size_inches().copy()
     room = _legend_room(fig)
     if room:

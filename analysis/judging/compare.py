@@ -113,6 +113,69 @@ def scene_record(
     )
 
 
+def scene_claims(kind: str) -> list[dict]:
+    """The registry claims a scene of this ``kind`` measures, in registry order."""
+    return [e for e in registry.claims() if e.get("scene") == kind and "observable" in e]
+
+
+def scene_given(chain_lengths, scene: dict) -> dict:
+    """What a scene hands theory (a claim's ``scene_args`` name it), the exact chains aside: its
+    chain lengths, sorted, its contact exponent and its frame times (``scene``: its resolved config,
+    as its records carry it)."""
+    return {
+        "chain_lengths": sorted(int(n) for n in chain_lengths),
+        "contact_exponent": contact_exponent(scene),
+        "frame_times": scene.get("frame_times"),
+    }
+
+
+def claim_theory(entry: dict, given: dict) -> dict:
+    """Theory's numbers for one claim a scene measures, as JSON values: its value (registry.compute
+    at the arguments its ``scene_args`` take from ``given``), the continuum's where it names one, and
+    for each quantity of its ``beside``, theory's and the continuum's values where the spec names them."""
+    args = {arg: given[what] for arg, what in entry.get("scene_args", {}).items()}
+    out = {"theory": _num(registry.compute(entry, **args)).tolist()}
+    if "continuum" in entry:
+        out["continuum"] = _num(registry.compute(entry, "continuum", **args)).tolist()
+    if "beside" in entry:
+        out["beside"] = [
+            {
+                k: _num(registry.THEORY[spec[k]](**{**entry.get("args", {}), **args, **spec.get("args", {})})).tolist()
+                for k in ("theory", "continuum")
+                if k in spec
+            }
+            for spec in entry["beside"]
+        ]
+    return out
+
+
+def scene_theory(kind: str, given: dict) -> dict:
+    """{claim id: claim_theory} of every claim a scene of this ``kind`` measures: the numbers that
+    depend on the config alone, which the theory job computes beside the runs (scene_theory.json),
+    so that the comparison after them costs only the measurements."""
+    return {e["id"]: claim_theory(e, given) for e in scene_claims(kind)}
+
+
+class TheoryValuesError(RuntimeError):
+    """scene_theory.json holds no theory values for a scene as its runs give it (scene_theory_problem)."""
+
+
+def scene_theory_problem(content, scene: str, kind: str, given: dict) -> str:
+    """Why scene_theory.json holds no theory values for ``scene`` (of ``kind``, handed ``given``,
+    scene_given's), "" when it does: the scene missing, another kind or other arguments, or claims
+    other than the registry's for the kind (an edited theory/claims.toml)."""
+    entry = (content.get("scenes") or {}).get(scene) if isinstance(content, dict) else None
+    if not isinstance(entry, dict):
+        return f"no theory values for scene {scene}"
+    if entry.get("kind") != kind or entry.get("given") != given:
+        return f"the theory values of scene {scene} were computed for another kind or arguments than the config gives"
+    got, want = sorted(entry.get("claims") or {}), sorted(e["id"] for e in scene_claims(kind))
+    if got != want:
+        odd = sorted(set(got) ^ set(want))
+        return f"the theory values of scene {scene} differ in the claims {odd} from theory/claims.toml's"
+    return ""
+
+
 def compare_scene(
     kind: str,
     run_paths: list[Path],
@@ -120,6 +183,7 @@ def compare_scene(
     expect: dict | None = None,
     exact: dict | None = None,
     scene_name: str | None = None,
+    theory: dict | None = None,
 ) -> list[dict]:
     """Verdict records for every registry claim measured by a scene of this ``kind``, each naming
     the scene (``scene_name``, default the kind: the config's scene of that name).
@@ -130,7 +194,9 @@ def compare_scene(
     record the exact solver's counts (``exact_counts``), Fig. 12's the fly-off velocities of LAMMPS
     and of the exact solver at every N (``flyoff``; analysis.judging.chord.flyoff_record).  ``exact``: the
     exact chains' final velocities, {N: v} (the exact_chains job's; analysis.judging.chord.exact_chain_lengths
-    says which), else the chains are solved here.
+    says which), else the chains are solved here.  ``theory``: the theory job's scene_theory.json,
+    whose values for this scene are used when they were computed for its runs' arguments
+    (TheoryValuesError otherwise); without it they are computed here.
     """
     runs = {FINE: {}, COARSE: {}}
     cost = cost or {"loop_s": 0.0, "atom_steps": 0}
@@ -142,7 +208,7 @@ def compare_scene(
         cost["atom_steps"] += meta["cost"]["atom_steps"]
         if meta["spacing"] == FINE:
             scene = meta["scene"]
-    entries = [e for e in registry.claims() if e.get("scene") == kind and "observable" in e]
+    entries = scene_claims(kind)
     if exact is not None:
         missing = sorted(set(chord.exact_chain_lengths(entries, runs[FINE])) - set(exact))
         if missing:
@@ -155,22 +221,30 @@ def compare_scene(
     plain = [richardson_error(value_of(a), value_of(b)).max() for a, b in measured if not isinstance(a, Measured)]
     bound = float(max(plain)) if plain else None
     sparse = {n: every_other_frame(rec) for n, rec in runs[FINE].items()}
+    name = scene_name or kind
+    given = scene_given(runs[FINE], scene)
+    if theory is None:
+        theory = scene_theory(kind, {**given, "exact_chains": exact})
+    elif why := scene_theory_problem(theory, name, kind, given):
+        raise TheoryValuesError(why)
+    else:
+        theory = theory["scenes"][name]["claims"]
     records = []
     for e, (a, b) in zip(entries, measured):
         samp = 0.0
         if not isinstance(a, Measured) and "frame_interval" in scene:
             samp = sampling_error(value_of(a), OBSERVABLES[e["observable"]](sparse, scene, **e.get("obs_args", {})))
-        given = {
-            "chain_lengths": sorted(runs[FINE]),
-            "exact_chains": exact,
-            "contact_exponent": contact_exponent(scene),
-            "frame_times": scene.get("frame_times"),
-        }
-        args = {arg: given[what] for arg, what in e.get("scene_args", {}).items()}
-        theory = registry.compute(e, **args)
-        continuum = registry.compute(e, "continuum", **args) if "continuum" in e else None
+        th = theory[e["id"]]
         r = scene_record(
-            e, theory, a, b, dict(cost), error_bound=bound, sampling=samp, scene=scene_name or kind, continuum=continuum
+            e,
+            th["theory"],
+            a,
+            b,
+            dict(cost),
+            error_bound=bound,
+            sampling=samp,
+            scene=name,
+            continuum=th.get("continuum"),
         )
         if "limit" in e:
             r["series"] = {
@@ -183,7 +257,9 @@ def compare_scene(
         if e["observable"] in ("front_coefficient", "rear_coefficient"):
             r["thresholds"] = edge_thresholds(e, runs, scene)
         if "beside" in e:
-            r["beside"] = [beside_record(e, spec, runs, sparse, scene, given) for spec in e["beside"]]
+            r["beside"] = [
+                beside_record(spec, models, runs, sparse, scene) for spec, models in zip(e["beside"], th["beside"])
+            ]
             if "continuum" not in r and "continuum" in r["beside"][0]:  # the first quantity's, and its judgement
                 r["continuum"] = r["beside"][0]["continuum"]
                 r["continuum_inside"] = r["beside"][0]["continuum_inside"]
@@ -197,12 +273,13 @@ def compare_scene(
     return records
 
 
-def beside_record(entry: dict, spec: dict, runs: dict, sparse: dict, scene: dict, given: dict) -> dict:
+def beside_record(spec: dict, models: dict, runs: dict, sparse: dict, scene: dict) -> dict:
     """One of the further quantities a claim's ``beside`` names (the solitary wave's speed
     coefficient, its profile's widths, the striker's impact): the simulation at dt with its one sigma
     (fit, Richardson and the frame sampling, the change when every other frame is dropped, in
     quadrature), theory's value and, where the spec names one, the continuum's (Nesterenko's
-    long-wave wave), and whether each lies within the simulation's 3 sigma (every element of a list)."""
+    long-wave wave), ``models`` (claim_theory's for the spec), and whether each lies within the
+    simulation's 3 sigma (every element of a list)."""
     own = spec.get("args", {})
     fine, coarse, thin = (OBSERVABLES[spec["observable"]](r, scene, **own) for r in (runs[FINE], runs[COARSE], sparse))
     value = np.asarray(fine.value, float)
@@ -211,7 +288,6 @@ def beside_record(entry: dict, spec: dict, runs: dict, sparse: dict, scene: dict
         + richardson_error(value, coarse.value) ** 2
         + sampling_error(value, thin.value) ** 2
     )
-    args = {arg: given[what] for arg, what in entry.get("scene_args", {}).items()}
     out = {
         "quantity": spec["quantity"],
         "simulation": _num(value).tolist(),
@@ -220,11 +296,9 @@ def beside_record(entry: dict, spec: dict, runs: dict, sparse: dict, scene: dict
         "range": fine.fit_range,
     }
     # theory: the discrete model's value; continuum (where there is one): the long-wave value beside it
-    for k in ("theory", "continuum"):
-        if k in spec:
-            model = np.asarray(registry.THEORY[spec[k]](**{**entry.get("args", {}), **args, **own}), float)
-            out[k] = _num(model).tolist()
-            out[f"{k}_inside"] = bool(np.all(np.abs(value - model) <= COVERAGE * sigma))
+    for k, model in models.items():
+        out[k] = model
+        out[f"{k}_inside"] = bool(np.all(np.abs(value - np.asarray(model, float)) <= COVERAGE * sigma))
     return out
 
 

@@ -107,11 +107,11 @@ def test_slurm_run_gives_the_local_verdicts(cluster, tmp_path):
     )
     assert verdicts(tmp_path / "slurm") == verdicts(tmp_path / "local")
     # The LAMMPS runs went through batch jobs: one per job of the local run's plan (rule all,
-    # which has no command, runs in Snakemake itself); a scene's chains at one spacing share one.
+    # which has no command, runs in Snakemake itself); a scene's chains at both spacings share one.
     log = (tmp_path / "slurm/results/ten_particle/n10/dt/lammps.log").read_text()
     assert "Loop time" in log
     planned = re.findall(r"^(?:local)?rule (\w+):$", local.stdout + local.stderr, re.M)
-    assert planned.count("simulate") == 4, planned
+    assert planned.count("simulate") == 2, planned
     assert batch == len(planned) - planned.count("all"), (batch, planned)
 
 
@@ -165,4 +165,4 @@ def test_a_failing_rule_surfaces_its_log_path(cluster, tmp_path):
     r = snakemake(work, reduced_config(command="false"))
     assert r.returncode != 0
     out = r.stdout + r.stderr
-    assert "logs/simulate_" in out
+    assert "logs/simulate.txt" in out
