@@ -12,10 +12,11 @@ def _write(dir_, records):
     (dir_ / "results/verdicts.json").write_text(json.dumps(records))
 
 
-def _rec(claim, scene, value, value_2dt, verdict, steps):
+def _rec(claim, scene, value, value_2dt, verdict, steps, theory=None):
     return {
         "claim": claim,
         "scene": scene,
+        "theory": theory,
         "simulation": value,
         "simulation_2dt": value_2dt,
         "uncertainty": 1e-6,
@@ -26,7 +27,8 @@ def _rec(claim, scene, value, value_2dt, verdict, steps):
 
 
 def test_orders_differences_and_the_measured_default(tmp_path):
-    """t* with error 0.3 h^2: Richardson removes it, order 2; the coarsest preset flips a verdict."""
+    """t* with error 0.3 h^2: Richardson removes it, order 2; the coarsest preset flips a verdict.
+    The Pareto error of a short-chain claim is against the exact solver's value its record carries."""
     from theory import registry
 
     exact = registry.compute(registry.claim("n10.t_star"))
@@ -36,7 +38,7 @@ def test_orders_differences_and_the_measured_default(tmp_path):
         value, coarse = exact + 0.3 * h**2, exact + 0.3 * (2 * h) ** 2
         verdict = "pass" if name == "rough" else "fail"
         d = tmp_path / name
-        _write(d, [_rec("n10.t_star", "ten_particle", value, coarse, verdict, int(1e6 / h))])
+        _write(d, [_rec("n10.t_star", "ten_particle", value, coarse, verdict, int(1e6 / h), theory=exact)])
         runs[name] = d
     result = presets.tradeoff_verdicts(runs, {n: {"omega_dt": h} for n, h in steps.items()}, "standard")
     order = result["orders"]["n10.t_star"]

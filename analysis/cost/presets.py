@@ -64,6 +64,9 @@ def preset_records(records: list[dict]) -> list[dict]:
                 "claim": r["claim"],
                 "scene": r["scene"],
                 "simulation": r["simulation"],
+                # theory's value at the scene's own arguments (the theory job's): the exact solver's
+                # for a claim whose theory is the chain's exact solution, the reference of its error
+                "theory": r.get("theory"),
                 "at_paper_range": r.get("at_paper_range", {}).get("value"),
                 # The pair Richardson combines: the paper-range fit for a law, else the value.
                 "fine": fine,
@@ -155,7 +158,8 @@ def tradeoff_verdicts(runs: dict[str, Path], presets: dict, default: str) -> dic
 
 def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
     """Each group's largest relative error at each preset, plain Verlet and Richardson, against
-    the exact solver (short chains) or the precise preset's Richardson value (everything else)."""
+    the exact solver (short chains: the record's theory value, at the scene's own chains and
+    instants) or the precise preset's Richardson value (everything else)."""
     rows = []
     groups = dict.fromkeys(group_of(registry.claim(c)) for c in by[ref])
     for group in sorted(groups, key=lambda g: (g not in GROUPS, list(GROUPS).index(g) if g in GROUPS else g)):
@@ -165,7 +169,7 @@ def pareto_points(out: dict, by: dict, names: list, ref: str) -> list[dict]:
                 errs = []
                 for c in claims:
                     entry = registry.claim(c)
-                    exact = registry.compute(entry) if registry.is_exact_solution(entry) else None
+                    exact = by[ref][c]["theory"] if registry.is_exact_solution(entry) else None
                     reference = exact if exact is not None else by[ref][c]["richardson"]
                     r = by[n][c]
                     value = (
