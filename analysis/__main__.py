@@ -7,7 +7,7 @@ python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--exp
 python -m analysis theory OUT_VERDICTS OUT_SCENES SCENES_JSON [--exact CHAINS.json]   theory's numbers:
     the records of the claims no scene measures, and each scene's theory values
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--theory-verdicts T.json]
-    [--window A.json] [--energy E.json] [--variant-verdicts V.json... --variants JSON]
+    [--scene-theory S.json] [--window A.json] [--energy E.json] [--variant-verdicts V.json... --variants JSON]
 python -m analysis verdict-figures LAWS_JSON OUTDIR VERDICTS_JSON GLANCE.png
 python -m analysis report VERDICTS_JSON OUT_MD OUT_RST --captions DIR --scenes SCENE...
 python -m analysis tradeoff OUT_JSON OUT_PNG --cases CASE=PARTICLES... --runs RECORDS.h5...
@@ -87,7 +87,12 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("out_json", type=Path)
     v.add_argument("out_laws", type=Path)
     v.add_argument("--scene-verdicts", type=Path, nargs="+", required=True)
-    v.add_argument("--theory-verdicts", type=Path, help="the theory-verdicts job's records")
+    v.add_argument("--theory-verdicts", type=Path, help="the theory job's records of the claims no scene measures")
+    v.add_argument(
+        "--scene-theory",
+        type=Path,
+        help="the theory job's scene_theory.json: the theory of the claims judged from other records",
+    )
     v.add_argument("--variant-verdicts", type=Path, nargs="*", default=[], help="the variant scenes' verdicts.json")
     v.add_argument(
         "--variants",
@@ -259,7 +264,7 @@ def cmd_plot(a) -> None:
 
 def cmd_verdicts(a) -> None:
     """verdicts.json, one record per claim, and the laws' figure data (rule verdicts)."""
-    from analysis.judging.verdicts import final_records
+    from analysis.judging.verdicts import final_records, record_theory_problem
     from analysis.records.files import write_json
 
     ids = a.identities
@@ -267,6 +272,12 @@ def cmd_verdicts(a) -> None:
     window = read_identified(a.window, ids.get(str(a.window))) if a.window else None
     energy = read_json(a.energy) if a.energy else None
     theory = read_json(a.theory_verdicts) if a.theory_verdicts else []
+    values = None
+    if a.scene_theory:
+        content = read_json(a.scene_theory)
+        if why := record_theory_problem(content):
+            raise StoredFileError(a.scene_theory, why)
+        values = content["records"]
     variants = {}
     for f in a.variant_verdicts:
         recs = {r["claim"]: r for r in read_identified(f, ids.get(str(f)))}
@@ -275,7 +286,7 @@ def cmd_verdicts(a) -> None:
             raise SystemExit(f"{f}: the records of scenes {sorted(scenes)}, not of one variant of {sorted(a.variants)}")
         (scene,) = scenes
         variants[scene] = (a.variants[scene], recs)
-    records, laws = final_records(scene_records, window, energy, theory, variants)
+    records, laws = final_records(scene_records, window, energy, theory, variants, values)
     if a.preset is not None:
         records = [{**r, "preset": a.preset} for r in records]
     write_json(a.out_laws, laws)
@@ -289,7 +300,7 @@ def cmd_theory(a) -> None:
     arguments they were computed for."""
     from analysis.judging.chord import read_exact_chains
     from analysis.judging.compare import scene_theory
-    from analysis.judging.verdicts import theory_records
+    from analysis.judging.verdicts import record_theory, theory_records
     from analysis.records.files import write_json
 
     exact = read_exact_chains(a.exact) if any(s["exact"] for s in a.scenes) else None
@@ -302,7 +313,7 @@ def cmd_theory(a) -> None:
         for s in a.scenes
     }
     write_json(a.out_json, theory_records())
-    write_json(a.out_scenes, {"scenes": scenes})
+    write_json(a.out_scenes, {"scenes": scenes, "records": record_theory()})
 
 
 def cmd_verdict_figures(a) -> None:

@@ -138,11 +138,15 @@ def _theory_check(content) -> str:
 
 def _scene_theory_check(inputs: list[dict]):
     """scene_theory.json: theory values for every scene of the config, each computed for the
-    arguments the config gives it (analysis.judging.compare.scene_theory_problem)."""
+    arguments the config gives it (analysis.judging.compare.scene_theory_problem), and those of the
+    claims judged from other records (analysis.judging.verdicts.record_theory_problem)."""
 
     def check(content) -> str:
         from analysis.judging.compare import scene_theory_problem
+        from analysis.judging.verdicts import record_theory_problem
 
+        if why := record_theory_problem(content):
+            return why
         return next(
             (why for s in inputs if (why := scene_theory_problem(content, s["scene"], s["kind"], s["given"]))), ""
         )

@@ -7,6 +7,7 @@ rule verdicts:
         scenes=[scene_verdicts_path(s) for s in PRIMARY_SCENES],
         variants=[scene_verdicts_path(s) for s in VARIANT_SCENES],
         theory=THEORY_VERDICTS_JSON,
+        scene_theory=SCENE_THEORY_JSON,
         window=[ASYMPTOTICS_JSON] if WINDOW_CASES else [],
         energy=[ENERGY_JSON] if LAW_CLAIMS else [],
     output:
@@ -35,7 +36,8 @@ rule verdicts:
         cpus_per_task=1,
     shell:
         "python -m analysis verdicts {output.json:q} {output.laws:q} --scene-verdicts {input.scenes:q}"
-        " --theory-verdicts {input.theory:q} {params.window:q} {params.energy:q} {params.variants:q}"
+        " --theory-verdicts {input.theory:q} --scene-theory {input.scene_theory:q}"
+        " {params.window:q} {params.energy:q} {params.variants:q}"
         " --identities {params.identities:q} --preset {params.preset:q}"
         " > {log:q} 2>&1"
 

@@ -305,12 +305,14 @@ def test_the_preflight_removes_exact_chains_of_other_lengths(tmp_path, config):
 
 def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_path, config):
     """results/scene_theory.json (the theory job's) holds theory values for every scene, each
-    computed for the arguments the config hands it and for the registry's claims of its kind, or
-    it is named and removed before Snakemake runs: values of another config's chains, or of a
-    registry with a claim fewer, are never read as this run's."""
+    computed for the arguments the config hands it and for the registry's claims of its kind, and
+    those of the claims judged from other records, or it is named and removed before Snakemake
+    runs: values of another config's chains, or of a registry with a claim fewer, are never read
+    as this run's."""
     from analysis.judging.compare import scene_claims
     from pipeline.runs import scene_theory_inputs
     from pipeline.verify import verify
+    from theory import registry
 
     path = tmp_path / "results/scene_theory.json"
     path.parent.mkdir(parents=True)
@@ -325,6 +327,7 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
             for s in inputs
         }
     }
+    good["records"] = {e["id"]: 0.0 for e in registry.claims() if "across" in e or "derived" in e}
     path.write_text(json.dumps(good))
     assert verify(config, tmp_path) == [] and path.exists()
     pulse = good["scenes"]["pulse"]
@@ -332,6 +335,9 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
         ({**pulse, "given": {**pulse["given"], "chain_lengths": [10]}}, "another kind or arguments"),
         ({**pulse, "claims": dict(list(pulse["claims"].items())[:-1])}, "theory/claims.toml"),
     ):
-        path.write_text(json.dumps({"scenes": {**good["scenes"], "pulse": bad}}))
+        path.write_text(json.dumps({**good, "scenes": {**good["scenes"], "pulse": bad}}))
         (line,) = verify(config, tmp_path)
         assert "results/scene_theory.json" in line and why in line and "removed" in line and not path.exists()
+    path.write_text(json.dumps({**good, "records": dict(list(good["records"].items())[1:])}))
+    (line,) = verify(config, tmp_path)
+    assert "claims judged from other records" in line and not path.exists()

@@ -1,6 +1,7 @@
 """The verdict layer: law records from limits, one record per claim, one sentence per case."""
 
 import itertools
+import json
 
 import numpy as np
 import pytest
@@ -191,6 +192,12 @@ def test_only_a_variant_that_differs_in_the_key_alone_judges_a_claim_across_it()
     assert verdicts.across_records(own, {"ten_more": (other, recs)}) == []
     (r,) = verdicts.across_records(own, {"ten_more": (dict(two, differs=["k"]), recs)})
     assert r["claim"] == entry["id"] and r["simulation"] == pytest.approx(0.0319)
+    # The theory job's values (record_theory, at the paper's arguments) are the same theory.
+    values = json.loads(json.dumps(verdicts.record_theory()))
+    (same,) = verdicts.across_records(own, {"ten_more": (dict(two, differs=["k"]), recs)}, values)
+    assert same == r and values[entry["id"]] == pytest.approx(registry.compute(entry), abs=0)
+    assert verdicts.record_theory_problem({"records": values}) == ""
+    assert "not theory/claims.toml's" in verdicts.record_theory_problem({"records": {}})
 
 
 def test_a_variants_difference_is_its_run_keys_not_its_words():

@@ -426,15 +426,36 @@ def theory_record(entry: dict) -> VerdictRecord:
     return worded(entry, numbers)
 
 
+def record_theory() -> dict:
+    """{claim id: theory's value at the paper's arguments, as JSON} of every claim judged from other
+    records (``across`` a variant scene, ``derived`` from two laws' limits): the theory job's too, so
+    that the verdicts job, on the critical path, solves nothing."""
+    return {
+        e["id"]: np.asarray(registry.compute(e), float).tolist()
+        for e in registry.claims()
+        if "across" in e or "derived" in e
+    }
+
+
+def record_theory_problem(content) -> str:
+    """Why scene_theory.json holds no record_theory for the registry's claims, "" when it does."""
+    got = content.get("records") if isinstance(content, dict) else None
+    want = sorted(e["id"] for e in registry.claims() if "across" in e or "derived" in e)
+    if not isinstance(got, dict) or sorted(got) != want:
+        return "the theory values of the claims judged from other records are not theory/claims.toml's"
+    return ""
+
+
 def theory_records() -> list[VerdictRecord]:
     """theory_record of every registry claim no scene measures, in registry order."""
     return [theory_record(e) for e in registry.claims() if registry.judged_by_theory_alone(e)]
 
 
-def derived_record(entry: dict, parts: list[dict]) -> VerdictRecord:
+def derived_record(entry: dict, parts: list[dict], theory=None) -> VerdictRecord:
     """The record of a claim about two laws at once (``derived``): the relation of their limits
     (theory.statements.COMBINATIONS), its one sigma propagated from theirs (taken independent:
-    the records hold no covariance), and the same fields as any measured record."""
+    the records hold no covariance), and the same fields as any measured record.  ``theory``: its
+    theory value (record_theory's), else computed here."""
     combine = statements.COMBINATIONS[entry["derived"]["combine"]]
     x = np.array([p["simulation"] for p in parts], float)
     sig = np.array([p["uncertainty"] for p in parts], float)
@@ -445,7 +466,7 @@ def derived_record(entry: dict, parts: list[dict]) -> VerdictRecord:
         entry,
         float(value),
         sigma,
-        theory=registry.compute(entry),
+        theory=registry.compute(entry) if theory is None else theory,
         scene=parts[0]["scene"],
         judged_by="lammps",
         reason=f"the bound the words are read as plus {limits.COVERAGE:g} x the uncertainty, propagated "
@@ -458,12 +479,13 @@ def derived_record(entry: dict, parts: list[dict]) -> VerdictRecord:
     return worded(entry, numbers)
 
 
-def across_record(entry: dict, own: dict, variant: dict, variant_scene: str) -> VerdictRecord:
+def across_record(entry: dict, own: dict, variant: dict, variant_scene: str, theory=None) -> VerdictRecord:
     """The record of a claim that a key does not change a measured claim (``across``: Sec. III's
     omega scaling out): the largest change of the claim ``across.of`` from its kind's own scene to the
     variant that differs in ``across.differs`` alone.  Both run at the same omega dt, so their dt^2
     errors are the same in scaled units: the change's own uncertainty is the Richardson error of the
-    change itself, |change(dt) - change(2 dt)|/3, not the two records' in quadrature."""
+    change itself, |change(dt) - change(2 dt)|/3, not the two records' in quadrature.  ``theory``:
+    its theory value (record_theory's), else computed here."""
     fine, coarse = (
         np.abs(np.asarray(variant[k], float) - np.asarray(own[k], float)) for k in ("simulation", "simulation_2dt")
     )
@@ -473,7 +495,7 @@ def across_record(entry: dict, own: dict, variant: dict, variant_scene: str) -> 
         entry,
         value,
         sigma,
-        theory=registry.compute(entry),
+        theory=registry.compute(entry) if theory is None else theory,
         scene=own["scene"],
         judged_by="lammps",
         reason=f"the bound the words are read as plus {limits.COVERAGE:g} x the uncertainty, the Richardson "
@@ -486,10 +508,11 @@ def across_record(entry: dict, own: dict, variant: dict, variant_scene: str) -> 
     return worded(entry, numbers)
 
 
-def across_records(by_id: dict, variants: dict) -> list[VerdictRecord]:
+def across_records(by_id: dict, variants: dict, theory: dict | None = None) -> list[VerdictRecord]:
     """Every claim ``across`` a key whose variant the config runs: ``variants`` is {scene: (its
     difference, pipeline.scenes.variant_differences, and its records by claim)}; the first variant by
-    name of the claim's kind that differs in that key alone judges it."""
+    name of the claim's kind that differs in that key alone judges it.  ``theory``: record_theory's
+    values, else each is computed."""
     out = []
     for entry in registry.claims():
         spec = entry.get("across")
@@ -498,7 +521,8 @@ def across_records(by_id: dict, variants: dict) -> list[VerdictRecord]:
         for name in sorted(variants):
             diff, recs = variants[name]
             if diff["kind"] == entry["scene"] and diff["differs"] == [spec["differs"]] and spec["of"] in recs:
-                out.append(across_record(entry, by_id[spec["of"]], recs[spec["of"]], name))
+                value = None if theory is None else theory[entry["id"]]
+                out.append(across_record(entry, by_id[spec["of"]], recs[spec["of"]], name, value))
                 break
     return out
 
@@ -509,13 +533,16 @@ def final_records(
     energy: dict | None = None,
     theory: list[dict] = (),
     variants: dict | None = None,
+    theory_values: dict | None = None,
 ) -> tuple[list[VerdictRecord], list[dict]]:
     """verdicts.json (one record per claim) and the laws' figure data; ``energy`` (the similarity
         pulse's, theory.similarity.pulse_energy) adds each law's ``similarity``.  Each record is its
         numbers (a law's from law_record, any other claim's the scene's record at the paper's range),
         then the classes and the note the decision table gives them; ``theory``, the records of the claims
     no scene measures (theory_records, the theory_verdicts job's), follow them; ``variants`` (across_records)
-    judges the claims that a key changes nothing."""
+    judges the claims that a key changes nothing; ``theory_values`` (record_theory's, the theory
+    job's) are the theory of the claims derived from two laws and across a variant, else each is
+    computed here."""
     seen, records, figures = set(), [], []
     for sr in scene_records:
         if sr["claim"] in seen:
@@ -542,8 +569,9 @@ def final_records(
     for entry in registry.claims():
         if "derived" in entry and all(c in by_id for c in entry["derived"]["of"]):
             seen.add(entry["id"])
-            records.append(derived_record(entry, [by_id[c] for c in entry["derived"]["of"]]))
-    for r in across_records(by_id, variants or {}):
+            value = None if theory_values is None else theory_values[entry["id"]]
+            records.append(derived_record(entry, [by_id[c] for c in entry["derived"]["of"]], value))
+    for r in across_records(by_id, variants or {}, theory_values):
         seen.add(r["claim"])
         records.append(r)
     for r in theory:
