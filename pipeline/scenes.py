@@ -404,7 +404,7 @@ SCENE_KINDS = {
         run_length=fixed_length,
         figures=("fig2_displacements.png", "fig3_velocities.png"),
         requirements=(runs_past_the_last_detachment, frames_resolve_the_detachments),
-        defaults={"n": 10, "omega_dt": 0.0025, "contact_model": "bond", "omega_t_end": 13.0, "frame_interval": 0.05},
+        defaults={"n": 10, "omega_dt": 0.0025, "contact_model": "pair", "omega_t_end": 13.0, "frame_interval": 0.05},
     ),
     "short_chains": SceneKind(
         run_length=fixed_length,

@@ -21,7 +21,9 @@ def test_input_is_commented_and_full_precision(ten_scene):
     for block in ("Lattice", "Contact model", "Impact", "Integrator", "Outputs"):
         assert f"# --- {block}" in text
     assert "format float %.16e" in text
-    assert "step(-r)" in text
+    # One-sided either way: the kind's default pair (harmonic/cut, cut at d) and the lepton bond.
+    assert "pair_style      harmonic/cut" in text
+    assert "step(-r)" in chain_input("ten_particle", dict(ten_scene, contact_model="bond"), "abc123")
 
 
 def test_bond_and_pair_models_give_the_same_trajectory(tmp_path, ten_scene):
