@@ -63,6 +63,7 @@ from pipeline.config import (
     lammps_command,
     merge_overrides,
     override_problems,
+    atom_steps,
     scene_atom_steps,
 )
 from pipeline.hooks import stop_reevaluation_timers

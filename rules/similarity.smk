@@ -12,6 +12,8 @@ rule similarity_energy:
         log_path("energy", SIMILARITY_DIR),
     benchmark:
         bench_path("energy", SIMILARITY_DIR)
+    # Among the first jobs, as the exact chains: the window's series and the verdicts wait for it.
+    priority: 1e9
     resources:
         runtime=10,
         mem_mb=1000,

@@ -3,6 +3,7 @@
 # tradeoff job reads whole: a fault costs the tradeoff's runs, and nothing else.
 
 if TR_CASES:
+    TRADEOFF_ATOM_STEPS = atom_steps(config)["tradeoff"]
 
     rule tradeoff_simulate:
         output:
@@ -16,6 +17,9 @@ if TR_CASES:
             log_path("simulate", TRADEOFF_DIR),
         benchmark:
             bench_path("simulate", TRADEOFF_DIR)
+        # Among the scenes' runs by its estimated atom-steps, as they are (rule simulate); the
+        # tradeoff job after it has no priority: it fills the core the figures leave at the end.
+        priority: TRADEOFF_ATOM_STEPS
         resources:
             runtime=30,
             mem_mb=2000,

@@ -52,6 +52,8 @@ rule asymptotics:
         log_path("asymptotics", WINDOW_DIR),
     benchmark:
         bench_path("asymptotics", WINDOW_DIR)
+    # As soon as the window's records are: the verdicts wait for it, the remaining runs do not.
+    priority: 1e9
     resources:
         runtime=5,
         mem_mb=2000,
