@@ -65,6 +65,7 @@ from pipeline.config import (
     override_problems,
     atom_steps,
     scene_atom_steps,
+    theory_code_sha256,
 )
 from pipeline.hooks import stop_reevaluation_timers
 from pipeline.runs import (

@@ -4,7 +4,7 @@ python -m analysis store OUT.h5... --runs DIR...   dumps + logs -> the OUT.h5 ab
                                                     (--runs once per OUT: each group into its OUT)
 python -m analysis compare SCENES_JSON [--expect JSON] [--exact CHAINS.json] [--theory T.json]   every scene's verdicts
 python -m analysis plot FIG.png... --runs RECORDS.h5... [--energy E.json] [--expect JSON] [--window A.json]
-python -m analysis theory OUT_VERDICTS OUT_SCENES SCENES_JSON [--exact CHAINS.json]   theory's numbers:
+python -m analysis theory OUT_VERDICTS OUT_SCENES SCENES_JSON [--exact CHAINS.json] [--code SHA]   theory's numbers:
     the records of the claims no scene measures, and each scene's theory values
 python -m analysis verdicts OUT_JSON OUT_LAWS --scene-verdicts V.json... [--theory-verdicts T.json]
     [--scene-theory S.json] [--window A.json] [--energy E.json] [--variant-verdicts V.json... --variants JSON]
@@ -83,6 +83,7 @@ def parser() -> argparse.ArgumentParser:
         '"exact": whether it reads the exact chains}, ...]',
     )
     tv.add_argument("--exact", type=Path, help="the exact chains' final velocities (python -m theory chains)")
+    tv.add_argument("--code", default=None, help="the stamp of theory's code (pipeline.config.theory_code_sha256)")
     v = sub.add_parser("verdicts", help="verdicts.json (one record per claim) and the laws' figure data")
     v.add_argument("out_json", type=Path)
     v.add_argument("out_laws", type=Path)
@@ -313,7 +314,7 @@ def cmd_theory(a) -> None:
         for s in a.scenes
     }
     write_json(a.out_json, theory_records())
-    write_json(a.out_scenes, {"scenes": scenes, "records": record_theory()})
+    write_json(a.out_scenes, {"scenes": scenes, "records": record_theory(), "code_sha256": a.code})
 
 
 def cmd_verdict_figures(a) -> None:

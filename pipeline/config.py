@@ -788,8 +788,22 @@ def _size_problem(config) -> list[Problem]:
 THEORY_PASSES = Path(".snakemake/gcv/theory_checks")
 #: What the theory checks read besides the config: the project's code, its claims and schema, and
 #: the pinned packages (requirements.lock); a change to any of them checks every config again.
-_THEORY_CHECK_SOURCES = ("theory/*.py", "theory/claims.toml", "pipeline/*.py", "analysis/*.py", "lammps_inputs/*.py")
+_THEORY_CHECK_SOURCES = ("theory/*.py", "theory/claims.toml", "pipeline/*.py", "analysis/**/*.py", "lammps_inputs/*.py")
 _THEORY_CHECK_SOURCES += ("config.schema.yaml", "requirements.lock")
+#: What the theory job's numbers are made by besides its arguments: theory's code and claims, the
+#: functions that hand them to it, and the pinned packages.
+_THEORY_JOB_SOURCES = ("theory/*.py", "theory/claims.toml", "analysis/judging/*.py", "requirements.lock")
+
+
+def _sources_digest(digest, patterns) -> None:
+    """Feed ``digest`` every file of ``patterns`` under the project (its path and bytes), and the
+    versions of Python, numpy and scipy as installed."""
+    from importlib.metadata import version
+
+    digest.update(f"{sys.version} numpy {version('numpy')} scipy {version('scipy')}".encode())
+    for pattern in patterns:
+        for path in sorted(ROOT.glob(pattern)):
+            digest.update(str(path.relative_to(ROOT)).encode() + b"\0" + path.read_bytes() + b"\0")
 
 
 def theory_check_key(config: dict) -> str:
@@ -797,13 +811,20 @@ def theory_check_key(config: dict) -> str:
     versions of Python, numpy and scipy as installed: the same key, the same outcome of the checks
     that solve exact chains and build g(x)."""
     import hashlib
-    from importlib.metadata import version
 
     digest = hashlib.sha256(json.dumps(config, sort_keys=True, default=repr).encode())
-    digest.update(f"{sys.version} numpy {version('numpy')} scipy {version('scipy')}".encode())
-    for pattern in _THEORY_CHECK_SOURCES:
-        for path in sorted(ROOT.glob(pattern)):
-            digest.update(str(path.relative_to(ROOT)).encode() + b"\0" + path.read_bytes() + b"\0")
+    _sources_digest(digest, _THEORY_CHECK_SOURCES)
+    return digest.hexdigest()
+
+
+def theory_code_sha256() -> str:
+    """sha256 of what the theory job's numbers are made by besides the config (_THEORY_JOB_SOURCES):
+    a param of the job, so that an edit of theory/ or of the claims makes them again (and all that
+    reads them), and the stamp scene_theory.json carries, which the preflight checks."""
+    import hashlib
+
+    digest = hashlib.sha256()
+    _sources_digest(digest, _THEORY_JOB_SOURCES)
     return digest.hexdigest()
 
 

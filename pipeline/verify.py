@@ -49,7 +49,7 @@ from analysis.paths import (
 from analysis.records.files import StoredFileError, remove_stored, stored_path_problem
 from analysis.records.identity import identity_problem
 
-from .config import THEORY_PASSES, ConfigError, check_config, load_config_file
+from .config import THEORY_PASSES, ConfigError, check_config, load_config_file, theory_code_sha256
 from .runs import (
     energy_chain,
     exact_chains,
@@ -147,6 +147,8 @@ def _scene_theory_check(inputs: list[dict]):
 
         if why := record_theory_problem(content):
             return why
+        if content.get("code_sha256") != theory_code_sha256():
+            return "made by another version of theory/ (its code or claims)"
         return next(
             (why for s in inputs if (why := scene_theory_problem(content, s["scene"], s["kind"], s["given"]))), ""
         )

@@ -5,7 +5,7 @@
 # measures, judged by theory alone (analysis.judging.verdicts.theory_records), and each scene's theory
 # values (analysis.judging.compare.scene_theory: the exact solver's chains, the solitary wave, ...), so
 # that the comparison after the runs costs only the measurements.  make run's preflight rebuilds
-# them when the registry's claims or a scene's arguments change.
+# them when a scene's arguments, the registry's claims or theory's code change (params.code).
 rule theory:
     input:
         exact=[EXACT_CHAINS_JSON] if THEORY_INPUTS_EXACT else [],
@@ -15,6 +15,8 @@ rule theory:
     params:
         scenes=json.dumps(scene_theory_inputs(config)),
         exact=lambda wc, input: ["--exact", *input.exact] if input.exact else [],
+        # theory's code and claims: an edit of them makes these numbers again, and what reads them
+        code=THEORY_CODE,
     log:
         log_path("theory"),
     benchmark:
@@ -26,7 +28,8 @@ rule theory:
         mem_mb=1000,
         cpus_per_task=1,
     shell:
-        "python -m analysis theory {output.verdicts:q} {output.scenes:q} {params.scenes:q} {params.exact:q} > {log:q} 2>&1"
+        "python -m analysis theory {output.verdicts:q} {output.scenes:q} {params.scenes:q} {params.exact:q}"
+        " --code {params.code:q} > {log:q} 2>&1"
 
 
 # One compare job for every scene (each a file results/{scene}/verdicts.json): a comparison costs

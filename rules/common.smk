@@ -95,6 +95,8 @@ SIMILARITY_CHAIN = energy_chain(config)
 EXACT_CHAINS = exact_chains(config)
 
 
+# The stamp of theory's code and claims (pipeline.config.theory_code_sha256): the theory job's.
+THEORY_CODE = theory_code_sha256()
 # Whether a scene's theory values read the exact chains (the theory job's input then).
 THEORY_INPUTS_EXACT = any(s["exact"] for s in scene_theory_inputs(config))
 

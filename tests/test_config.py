@@ -624,3 +624,32 @@ def test_the_theory_check_key_follows_the_config_and_the_code(tmp_path, config, 
     assert edited != key
     scene(config)["omega_t_end"] += 1e-9
     assert pc.theory_check_key(config) not in (key, edited)
+    # A module of a stage sub-package is read by the checks (pipeline.scenes's requirements).
+    assert any(p.startswith("analysis/") and p.count("/") == 2 for p in _sources(pc, pc._THEORY_CHECK_SOURCES))
+
+
+def _sources(pc, patterns) -> list[str]:
+    return [str(p.relative_to(pc.ROOT)) for pattern in patterns for p in pc.ROOT.glob(pattern)]
+
+
+def test_the_theory_jobs_stamp_follows_theorys_code_and_claims(tmp_path, monkeypatch):
+    """pipeline.config.theory_code_sha256, the theory job's param and scene_theory.json's stamp:
+    changed by an edit of theory/ or of the claims, not by one of a doc or of the pipeline."""
+    import shutil
+
+    import pipeline.config as pc
+
+    key = pc.theory_code_sha256()
+    for rel in _sources(pc, pc._THEORY_JOB_SOURCES):
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(pc.ROOT / rel, tmp_path / rel)
+    monkeypatch.setattr(pc, "ROOT", tmp_path)
+    assert pc.theory_code_sha256() == key
+    (tmp_path / "pipeline").mkdir()
+    (tmp_path / "pipeline/runs.py").write_text("# not theory")
+    assert pc.theory_code_sha256() == key
+    for rel in ("theory/claims.toml", "theory/pulse.py"):
+        with open(tmp_path / rel, "a") as f:
+            f.write("\n# an edit\n")
+        assert pc.theory_code_sha256() != key
+        key = pc.theory_code_sha256()

@@ -310,6 +310,7 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
     runs: values of another config's chains, or of a registry with a claim fewer, are never read
     as this run's."""
     from analysis.judging.compare import scene_claims
+    from pipeline.config import theory_code_sha256
     from pipeline.runs import scene_theory_inputs
     from pipeline.verify import verify
     from theory import registry
@@ -328,6 +329,7 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
         }
     }
     good["records"] = {e["id"]: 0.0 for e in registry.claims() if "across" in e or "derived" in e}
+    good["code_sha256"] = theory_code_sha256()
     path.write_text(json.dumps(good))
     assert verify(config, tmp_path) == [] and path.exists()
     pulse = good["scenes"]["pulse"]
@@ -341,3 +343,6 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
     path.write_text(json.dumps({**good, "records": dict(list(good["records"].items())[1:])}))
     (line,) = verify(config, tmp_path)
     assert "claims judged from other records" in line and not path.exists()
+    path.write_text(json.dumps({**good, "code_sha256": "0" * 64}))  # made before an edit of theory/
+    (line,) = verify(config, tmp_path)
+    assert "another version of theory/" in line and not path.exists()
