@@ -539,7 +539,7 @@ def final_records(
         pulse's, theory.similarity.pulse_energy) adds each law's ``similarity``.  Each record is its
         numbers (a law's from law_record, any other claim's the scene's record at the paper's range),
         then the classes and the note the decision table gives them; ``theory``, the records of the claims
-    no scene measures (theory_records, the theory_verdicts job's), follow them; ``variants`` (across_records)
+    no scene measures (theory_records, the theory job's), follow them; ``variants`` (across_records)
     judges the claims that a key changes nothing; ``theory_values`` (record_theory's, the theory
     job's) are the theory of the claims derived from two laws and across a variant, else each is
     computed here."""
