@@ -63,9 +63,9 @@ from pipeline.config import (
     lammps_command,
     merge_overrides,
     override_problems,
-    atom_steps,
     scene_atom_steps,
     theory_code_sha256,
+    tradeoff_atom_steps,
 )
 from pipeline.hooks import stop_reevaluation_timers
 from pipeline.runs import (

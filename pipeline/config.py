@@ -690,12 +690,18 @@ def scene_atom_steps(config: dict, name: str) -> float:
     )
 
 
+def tradeoff_atom_steps(config: dict) -> float:
+    """Estimated atom-steps of the tradeoff's runs (every case at every step of the sweep): the
+    cost guard's figure, and its simulate job's priority among the scenes'."""
+    tr = config["tradeoff"]
+    return sum(c["n"] * c["omega_t_end"] / odt for c in tr["cases"].values() for odt in tr["omega_dts"])
+
+
 def atom_steps(config: dict) -> dict:
     """Estimated atom-steps of each part of a config (every run at omega*dt and 2 omega*dt)."""
     est = {f"scenes.{name}": scene_atom_steps(config, name) for name in config["scenes"]}
     if "tradeoff" in config:
-        tr = config["tradeoff"]
-        est["tradeoff"] = sum(c["n"] * c["omega_t_end"] / odt for c in tr["cases"].values() for odt in tr["omega_dts"])
+        est["tradeoff"] = tradeoff_atom_steps(config)
     if "window" in config:
         est["window"] = sum(window_job_atom_steps(config, window_cases(config), s) for s in SPACINGS)
     return est

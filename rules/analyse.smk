@@ -13,7 +13,7 @@ rule theory:
         verdicts=THEORY_VERDICTS_JSON,
         scenes=SCENE_THEORY_JSON,
     params:
-        scenes=json.dumps(scene_theory_inputs(config)),
+        scenes=json.dumps(SCENE_THEORY_INPUTS),
         exact=lambda wc, input: ["--exact", *input.exact] if input.exact else [],
         # theory's code and claims: an edit of them makes these numbers again, and what reads them
         code=THEORY_CODE,

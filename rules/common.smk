@@ -97,8 +97,10 @@ EXACT_CHAINS = exact_chains(config)
 
 # The stamp of theory's code and claims (pipeline.config.theory_code_sha256): the theory job's.
 THEORY_CODE = theory_code_sha256()
-# Whether a scene's theory values read the exact chains (the theory job's input then).
-THEORY_INPUTS_EXACT = any(s["exact"] for s in scene_theory_inputs(config))
+# What the theory job computes each scene's theory values for (pipeline.runs.scene_theory_inputs),
+# and whether any reads the exact chains (the job's input then).
+SCENE_THEORY_INPUTS = scene_theory_inputs(config)
+THEORY_INPUTS_EXACT = any(s["exact"] for s in SCENE_THEORY_INPUTS)
 
 
 def exact_chains_for(scene):

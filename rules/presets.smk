@@ -29,7 +29,7 @@ def shared_results(preset):
     other = {**config, "preset": preset}
     shared = [EXACT_CHAINS_JSON] if EXACT_CHAINS else []
     shared.append(THEORY_VERDICTS_JSON)
-    if scene_theory_inputs(other) == scene_theory_inputs(config):
+    if scene_theory_inputs(other) == SCENE_THEORY_INPUTS:
         shared.append(SCENE_THEORY_JSON)
     energy = energy_chain(other) == SIMILARITY_CHAIN
     shared += [ENERGY_JSON] if energy else []

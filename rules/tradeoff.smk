@@ -3,7 +3,6 @@
 # tradeoff job reads whole: a fault costs the tradeoff's runs, and nothing else.
 
 if TR_CASES:
-    TRADEOFF_ATOM_STEPS = atom_steps(config)["tradeoff"]
 
     rule tradeoff_simulate:
         output:
@@ -19,7 +18,7 @@ if TR_CASES:
             bench_path("simulate", TRADEOFF_DIR)
         # Among the scenes' runs by its estimated atom-steps, as they are (rule simulate); the
         # tradeoff job after it has no priority: it fills the core the figures leave at the end.
-        priority: TRADEOFF_ATOM_STEPS
+        priority: tradeoff_atom_steps(config)
         resources:
             runtime=30,
             mem_mb=2000,

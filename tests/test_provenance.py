@@ -310,6 +310,7 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
     runs: values of another config's chains, or of a registry with a claim fewer, are never read
     as this run's."""
     from analysis.judging.compare import scene_claims
+    from analysis.judging.verdicts import judged_from_records
     from pipeline.config import theory_code_sha256
     from pipeline.runs import scene_theory_inputs
     from pipeline.verify import verify
@@ -328,7 +329,7 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
             for s in inputs
         }
     }
-    good["records"] = {e["id"]: 0.0 for e in registry.claims() if "across" in e or "derived" in e}
+    good["records"] = {e["id"]: 0.0 for e in registry.claims() if judged_from_records(e)}
     good["code_sha256"] = theory_code_sha256()
     path.write_text(json.dumps(good))
     assert verify(config, tmp_path) == [] and path.exists()

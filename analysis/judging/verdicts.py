@@ -426,21 +426,25 @@ def theory_record(entry: dict) -> VerdictRecord:
     return worded(entry, numbers)
 
 
+def judged_from_records(entry: dict) -> bool:
+    """Whether a claim is judged from other claims' records: ``across`` a variant scene, or
+    ``derived`` from two laws' limits."""
+    return "across" in entry or "derived" in entry
+
+
 def record_theory() -> dict:
     """{claim id: theory's value at the paper's arguments, as JSON} of every claim judged from other
-    records (``across`` a variant scene, ``derived`` from two laws' limits): the theory job's too, so
-    that the verdicts job, on the critical path, solves nothing."""
+    records (judged_from_records): the theory job's too, so that the verdicts job, on the critical
+    path, solves nothing."""
     return {
-        e["id"]: np.asarray(registry.compute(e), float).tolist()
-        for e in registry.claims()
-        if "across" in e or "derived" in e
+        e["id"]: np.asarray(registry.compute(e), float).tolist() for e in registry.claims() if judged_from_records(e)
     }
 
 
 def record_theory_problem(content) -> str:
     """Why scene_theory.json holds no record_theory for the registry's claims, "" when it does."""
     got = content.get("records") if isinstance(content, dict) else None
-    want = sorted(e["id"] for e in registry.claims() if "across" in e or "derived" in e)
+    want = sorted(e["id"] for e in registry.claims() if judged_from_records(e))
     if not isinstance(got, dict) or sorted(got) != want:
         return "the theory values of the claims judged from other records are not theory/claims.toml's"
     return ""
