@@ -42,14 +42,15 @@ $(SLURM_STAMP): $(STAMP)
 # After a kill: a lock that no running Snakemake holds is cleared, and jobs cut short rerun
 # (--rerun-incomplete); a second make run while one is going waits for nothing and fails on the lock.
 # --keep-going: a failed job stops only what depends on it, so one run names every failure.
-SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --rerun-incomplete --show-failed-logs --keep-going
+# --scheduler greedy: here only cores are limited, which the greedy choice by priority fills as
+# the default ILP scheduler does, without starting a solver at every round of the run.
+SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --rerun-incomplete --show-failed-logs --keep-going --scheduler greedy
 CONFIG ?= config.yaml
 WORKDIR ?= .
 
 # Every target that runs Snakemake starts with it: a run killed by any of them leaves the lock that
-# the next one, whichever it is, would otherwise refuse to start on.  $(call unlock_stale,DIR,ARGS).
-unlock_stale = @$(BIN)/python -m pipeline.locks "$(1)" && $(BIN)/snakemake --unlock --cores 1 -d "$(1)" \
-	  --configfile "$$(realpath "$(CONFIG)")" $(2) -q all || true
+# the next one, whichever it is, would otherwise refuse to start on.  $(call unlock_stale,DIR).
+unlock_stale = @$(BIN)/python -m pipeline.locks "$(1)"
 UNLOCK_STALE = $(call unlock_stale,$(WORKDIR))
 
 unlock-stale: $(STAMP)
@@ -70,7 +71,7 @@ run: $(STAMP)
 # (docs/speed.md), in long/results/ so that the default results stay.
 run-long: $(STAMP)
 	$(VERIFY) "$(CONFIG)" "$(WORKDIR)/long" --preset long
-	$(call unlock_stale,$(WORKDIR)/long,--config preset=long)
+	$(call unlock_stale,$(WORKDIR)/long)
 	$(SNAKEMAKE) $(SNAKEFLAGS) --directory "$(WORKDIR)/long" --configfile "$$(realpath "$(CONFIG)")" --config preset=long
 
 # Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run), and

@@ -145,3 +145,40 @@ def test_the_last_detachment_grows_with_the_chain():
     steps = [b - a for a, b in zip(last, last[1:])]
     assert min(steps) > 0.9 and max(steps) < 1.3, steps
     assert latest_detachment([3, 20, 7]) == max(last)
+
+
+def test_a_stale_lock_is_cleared_without_a_second_snakemake_and_a_running_ones_kept(tmp_path):
+    """pipeline.locks removes the lock files a killed Snakemake left (Snakemake's own
+    .snakemake/locks, which `snakemake --unlock` deletes), keeps those of a Snakemake running in the
+    directory (a stand-in process of that name), and refuses a lock directory that is a link: its
+    files may lie outside the work directory."""
+    import subprocess
+
+    from pipeline.locks import main as locks_main
+
+    work = tmp_path / "work"
+    locks = work / ".snakemake/locks"
+    locks.mkdir(parents=True)
+    for name in ("0.input.lock", "0.output.lock"):
+        (locks / name).write_text("results/verdicts.json\n")
+    fake = tmp_path / "bin/snakemake"
+    fake.parent.mkdir()
+    fake.write_text("#!/bin/sh\nsleep 120\n")
+    fake.chmod(0o755)
+    other = subprocess.Popen([str(fake)], cwd=work)
+    try:
+        assert locks_main(["locks", str(work)]) == 0
+        assert sorted(p.name for p in locks.iterdir()) == ["0.input.lock", "0.output.lock"]
+    finally:
+        other.kill()
+        other.wait()
+    assert locks_main(["locks", str(work)]) == 0 and not any(locks.iterdir())
+    assert locks_main(["locks", str(tmp_path / "nowhere")]) == 0  # a work directory not made yet
+
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    (outside / "0.output.lock").write_text("someone else's file\n")
+    locks.rmdir()
+    locks.symlink_to(outside)
+    assert locks_main(["locks", str(work)]) == 1
+    assert (outside / "0.output.lock").read_text() == "someone else's file\n"
