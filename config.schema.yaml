@@ -96,8 +96,8 @@ properties:
       omega_t: {$ref: "#/definitions/window_omega_t"}
       samples_per_decade: {type: integer, minimum: 4, maximum: 40, description: "pulse samples per decade of omega t"}
       flyoff_n: {$ref: "#/definitions/window_ends_n"}
-      run_beyond: {type: number, exclusiveMinimum: 0, maximum: 1000,
-                   description: "each fly-off chain runs to omega t = N + run_beyond * N^(1/3)"}
+      run_beyond: {type: number, minimum: 2, maximum: 1000,
+                   description: "each fly-off chain runs to omega t = N + run_beyond * N^(1/3); at least 2, twice where the exact chain's last contact opens"}
   similarity:
     type: object
     additionalProperties: false
@@ -149,7 +149,7 @@ definitions:
     additionalProperties: false
     required: [n, omega_t_end, particles]
     properties:
-      n: {type: integer, minimum: 1, maximum: 2000, description: "chain length (the exact solver's reach)"}
+      n: {type: integer, minimum: 2, maximum: 2000, description: "chain length (the exact solver's reach); a lone particle moves with no step error to measure"}
       omega_t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
       particles: {type: integer, minimum: 1, maximum: 2000, description: "particles 1..particles are compared"}
   ten_particle:
@@ -192,5 +192,5 @@ definitions:
     properties:
       <<: *common
       n: {type: array, minItems: 1, maxItems: 100, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 1000000}}
-      run_beyond: {type: number, exclusiveMinimum: 0, maximum: 1000,
-                   description: "each N-chain runs to omega t = N + run_beyond * N^(1/3)"}
+      run_beyond: {type: number, minimum: 2, maximum: 1000,
+                   description: "each N-chain runs to omega t = N + run_beyond * N^(1/3); at least 2, twice where the exact chain's last contact opens"}

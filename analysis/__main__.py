@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -198,6 +199,9 @@ def cmd_store(a) -> None:
                 spacing=meta["spacing"],
             )
         except (IncompleteRunError, BinaryDumpError) as e:
+            if not _under_results(d):
+                rejected.append(f"{e} (not under results/: left as it is)")
+                continue
             for f in (dump, d / "lammps.log"):
                 f.unlink(missing_ok=True)
             rejected.append(f"{e}; removed {dump} and its log, so that the next run simulates it again")
@@ -212,8 +216,9 @@ def cmd_store(a) -> None:
 def cmd_compare(a) -> None:
     """Every scene's verdict records at the paper's range, one file per scene (rule compare: one
     job, its imports paid once).  The damaged records of all the scenes are refused together."""
-    from analysis.judging.chord import read_exact_chains
+    from analysis.judging.chord import ExactChainsError, read_exact_chains
     from analysis.judging.compare import TheoryValuesError, compare_scene
+    from analysis.observables.measured import ObservableError
     from analysis.records.files import write_json
     from analysis.records.store import CorruptRecordError, CorruptRecordsError
 
@@ -234,11 +239,13 @@ def cmd_compare(a) -> None:
             damaged += e.errors
         except TheoryValuesError as e:
             raise StoredFileError(a.theory, str(e)) from None
-        except ValueError as e:
-            if not s["exact"]:
-                raise
-            a.exact.unlink(missing_ok=True)
-            sys.exit(f"python -m analysis compare: {e} ({a.exact}); removed it, so that the next run makes it again")
+        except ExactChainsError as e:
+            sys.exit(f"python -m analysis compare: {e}{_removed(a.exact)}")
+        except ObservableError as e:  # the runs hold too little for a claim: the scene's config, no file, is at fault
+            sys.exit(
+                f"python -m analysis compare: scene {s['scene']}: {e}; its runs are as long as the config "
+                "asks: lengthen them there (the scene's run_beyond or omega_t_end); no stored file was removed"
+            )
     if damaged:
         raise CorruptRecordsError(damaged)
     for out, records in results:
@@ -452,6 +459,23 @@ def main(argv=None) -> int:
     return 0
 
 
+def _under_results(path) -> bool:
+    """Whether ``path`` lies under the work directory's results/, its ``..`` resolved: the only
+    place a job removes a file that failed its check (one a user hands a command elsewhere is his)."""
+    return Path(os.path.normpath(Path(path).absolute())).is_relative_to(Path(RESULTS).absolute())
+
+
+def _removed(path) -> str:
+    """Remove a stored file that failed its check where it lies under results/, and say so."""
+    path = Path(path)
+    if not _under_results(path):
+        return " (not under results/: left as it is)"
+    if not os.path.lexists(path):
+        return ""
+    remove_stored(path)  # a directory or a pipe too, never a link's target
+    return "; removed it, so that the next run rebuilds it"
+
+
 def run(argv=None) -> int:
     """main, with a record that cannot be read, or a dump that is refused, removed (so the next run
     rebuilds it) and named.  Those errors are analysis.records.store's, matched only where a command loaded
@@ -459,20 +483,22 @@ def run(argv=None) -> int:
     try:
         return main(argv)
     except StoredFileError as e:  # a directory, a pipe or a link where a stored file belongs
-        if e.path.absolute().is_relative_to(Path(RESULTS).absolute()):
-            remove_stored(e.path)
-            print(f"python -m analysis: {e}; removed it, so that the next run rebuilds it", file=sys.stderr)
-        else:
-            print(f"python -m analysis: {e}", file=sys.stderr)
+        print(f"python -m analysis: {e}{_removed(e.path)}", file=sys.stderr)
         return 1
     except Exception as e:
+        measured = sys.modules.get("analysis.observables.measured")
+        if measured is not None and isinstance(e, measured.ObservableError):  # the runs hold too little
+            print(
+                f"python -m analysis: {e}; the runs are as long as the config asks: lengthen them there",
+                file=sys.stderr,
+            )
+            return 1
         store = sys.modules.get("analysis.records.store")
         if store is None:
             raise
         if isinstance(e, (store.CorruptRecordError, store.CorruptRecordsError)):
             for err in e.errors:
-                remove_stored(err.path)  # a directory or a pipe too, never a link's target
-                print(f"python -m analysis: {err}; removed it, so that the next run rebuilds it", file=sys.stderr)
+                print(f"python -m analysis: {err}{_removed(err.path)}", file=sys.stderr)
             return 1
         if isinstance(e, store.RejectedRunError):
             print(f"python -m analysis: {e}", file=sys.stderr)

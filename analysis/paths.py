@@ -8,6 +8,8 @@ parse time."""
 
 from __future__ import annotations
 
+from pathlib import PurePosixPath
+
 RESULTS = "results"
 
 # ---------------------------------------------------------------- one file each
@@ -99,6 +101,15 @@ def log_path(job: str, where: str = RESULTS) -> str:
 def bench_path(job: str, where: str = RESULTS) -> str:
     """The benchmark file of a job (Snakemake's ``benchmark``), beside its log."""
     return f"{where}/bench/{job}.tsv"
+
+
+def workflow_dirs() -> frozenset[str]:
+    """The directories of results/ that are the workflow's own (the laws, the window, theory beside
+    the runs, the tradeoff, the captions, the presets, the logs and benchmarks): no scene may take
+    one's name, since a scene's files go to results/<scene>/."""
+    own = (LIMITS_DIR, WINDOW_DIR, SIMILARITY_DIR, TRADEOFF_DIR, CAPTIONS_DIR, PRESETS_DIR)
+    own += (log_path("x"), bench_path("x"))
+    return frozenset(PurePosixPath(p).relative_to(RESULTS).parts[0] for p in own)
 
 
 # ---------------------------------------------------------------- figures and captions

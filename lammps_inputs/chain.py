@@ -99,6 +99,11 @@ def ghost_cutoff(scene: dict) -> float:
 NEIGHBOUR_SKIN = 0.3
 
 
+#: The longest rebuild clock written to LAMMPS, which reads it as a C int: a slow impactor's clock
+#: may exceed one, and a rebuild sooner than the clock asks misses no contact and changes no force.
+MAX_REBUILD_STEPS = 10**9
+
+
 def neighbour_rebuild_steps(d: float, v0_dt: float) -> int:
     """Steps between neighbour-list rebuilds that cannot miss a contact.
 
@@ -109,7 +114,7 @@ def neighbour_rebuild_steps(d: float, v0_dt: float) -> int:
     every step (LAMMPS's ``every 1 check yes``), gives the same forces to the bit: a particle
     has at most two contacts, and the sum of two forces does not depend on their order.
     """
-    return max(1, math.floor(NEIGHBOUR_SKIN * d / (4.0 * v0_dt)))
+    return max(1, min(MAX_REBUILD_STEPS, math.floor(NEIGHBOUR_SKIN * d / (4.0 * v0_dt))))
 
 
 def pair_contact(k: float, d: float, v0_dt: float, binsize: float | None = None) -> str:

@@ -24,6 +24,7 @@ from typing import NamedTuple
 import jsonschema
 import yaml
 
+from analysis.paths import workflow_dirs
 from analysis.records.files import not_a_regular_file
 from analysis.records.steps import COARSE
 from lammps_inputs.chain import contact_exponent
@@ -31,7 +32,7 @@ from lammps_inputs.window import MAX_MARGIN, MAX_TOLERANCE, MIN_TOLERANCE
 from theory import hertz
 from theory.registry import exact_chain
 
-from .runs import resolved_scene, window_cases, window_job_atom_steps
+from .runs import resolved_scene, resolved_window, window_cases, window_job_atom_steps
 from .scenes import (
     SCENE_KINDS,
     SPACINGS,
@@ -321,7 +322,18 @@ def kind_problems(scenes) -> list[Problem]:
     if not isinstance(scenes, dict):
         return []
     out = []
+    reserved = workflow_dirs()
     for name, sc in scenes.items():
+        if name in reserved:  # its files would go where the workflow keeps its own
+            out.append(
+                Problem(
+                    f"scenes.{name}",
+                    f"scenes.{name}: the name {name!r} is a directory the workflow keeps its own files in "
+                    f"(results/{name}/); allowed: any other identifier, not one of "
+                    f"{', '.join(map(repr, sorted(reserved)))}",
+                )
+            )
+            continue
         kind = kind_of(name, sc if isinstance(sc, dict) else {})
         if isinstance(kind, str) and kind in SCENE_KINDS:
             out += [
@@ -543,17 +555,19 @@ def _magnitude(log_value: float) -> str:
     return f"1e{log_value / math.log(10):.0f}"
 
 
-def scale_problems(key: str, sc: dict) -> list[Problem]:
+def scale_problems(key: str, sc: dict, fixed: tuple[str, ...] = ()) -> list[Problem]:
     """The numbers of a scene's runs that float64 cannot compute (scale_quantities outside
     FLOAT64_SAFE), each under the first key it is made of, with its value and the range: the inputs
     first, and the numbers made of them only when every input is in range.  Checked before omega is
-    computed from them, so that an overflow or a subnormal is named as such and never reaches LAMMPS."""
+    computed from them, so that an overflow or a subnormal is named as such and never reaches LAMMPS.
+    ``fixed``: keys the config does not set there (the window's k, m and d), never the one named."""
     lo, hi = FLOAT64_SAFE
     out = []
     for name, formula, keys, log_value in scale_quantities(sc):
         if math.log(lo) <= log_value <= math.log(hi) or (out and name != keys[0]):
             continue
-        where = f"{key}.{keys[0]}"
+        blamed = next((k for k in keys if k not in fixed), keys[0])
+        where = f"{key}.{blamed}"
         given = ", ".join(f"{k} = {sc[k]!r}" for k in keys if k in sc and k != "n")
         what = (
             f"{where} = {sc[keys[0]]!r}"
@@ -570,26 +584,30 @@ def scale_problems(key: str, sc: dict) -> list[Problem]:
     return out
 
 
-def _physics_messages(key: str, sc: dict) -> list[Problem]:
-    """The physics of one set of runs at ``key`` (a scene, or the tradeoff's cases): ranges given
-    backwards, the compression against the spacing, round-off of absolute positions, thermo rows."""
-    msgs = _order_messages(key, sc) or scale_problems(key, sc)
+def _physics_messages(key: str, sc: dict, fixed: tuple[str, ...] = ()) -> list[Problem]:
+    """The physics of one set of runs at ``key`` (a scene, the tradeoff's cases, the window's runs):
+    ranges given backwards, the compression against the spacing, round-off of absolute positions,
+    thermo rows.  ``fixed``: keys the config does not set at ``key`` (scale_problems)."""
+    msgs = _order_messages(key, sc) or scale_problems(key, sc, fixed)
     if msgs:
         return msgs
     alpha = contact_exponent(sc)
     # Energy bounds every compression: v0/omega for k delta, the same bound in the law's own units
     # for k delta^alpha (theory.hertz.largest_compression).
     compression = hertz.largest_compression(sc["k"], sc["m"], sc["v0"], alpha)
-    bound = "v0/omega" if alpha == 1.0 else f"((alpha+1) m v0^2/(2k))^(1/(alpha+1)) at alpha = {alpha:g}"
+    bound = "v0/omega" if alpha == 1.0 else "((alpha+1) m v0^2/(2k))^(1/(alpha+1))"
+    law = "" if alpha == 1.0 else f" at contact_exponent alpha = {alpha:g}"
+    given = f"v0 = {sc['v0']!r}, k = {sc['k']!r}, m = {sc['m']!r}"
+    lower = "" if "k" in fixed else " or raise k"
     if compression > MAX_COMPRESSION_RATIO * sc["d"]:
         msgs.append(
             Problem(
                 f"{key}.v0",
-                f"{key}: {bound} = {compression:.6g} (v0 = {sc['v0']!r}, k = {sc['k']!r}, m = {sc['m']!r}) "
-                f"is {compression / sc['d']:.3g} d; the largest compression must stay below "
-                f"{MAX_COMPRESSION_RATIO} d = {MAX_COMPRESSION_RATIO * sc['d']:.6g} so that particles "
-                f"cannot pass through each other; allowed {'v0/(omega d)' if alpha == 1.0 else bound + '/d'} in "
-                f"(0, {MAX_COMPRESSION_RATIO}]",
+                f"{key}.v0: the largest compression {bound}{law} = {compression:.6g} ({given}) is "
+                f"{compression / sc['d']:.3g} d; it must stay below {MAX_COMPRESSION_RATIO} d = "
+                f"{MAX_COMPRESSION_RATIO * sc['d']:.6g} so that particles cannot pass through each other; "
+                f"allowed: {'v0/(omega d)' if alpha == 1.0 else bound + '/d'} in (0, {MAX_COMPRESSION_RATIO}]: "
+                f"lower v0{lower}",
             )
         )
     roundoff = max(chain_lengths(sc)) * sc["d"] * 2.0**-52
@@ -597,9 +615,10 @@ def _physics_messages(key: str, sc: dict) -> list[Problem]:
         msgs.append(
             Problem(
                 f"{key}.v0",
-                f"{key}: {bound} = {compression:.6g} is only {compression / roundoff:.3g} times the "
-                f"round-off of absolute positions (N d 2^-52 = {roundoff:.3g}); allowed ratio >= "
-                f"{MIN_ROUNDOFF_RATIO:.0e}: raise v0 or lower k/m",
+                f"{key}.v0: the largest compression {bound}{law} = {compression:.6g} ({given}) is only "
+                f"{compression / roundoff:.3g} times the round-off of absolute positions (N d 2^-52 = "
+                f"{roundoff:.3g}); allowed ratio >= {MIN_ROUNDOFF_RATIO:.0e}: raise v0"
+                + ("" if "k" in fixed else " or lower k/m"),
             )
         )
     if "thermo_interval" in sc and "fit_range" in sc:
@@ -615,6 +634,15 @@ def _physics_messages(key: str, sc: dict) -> list[Problem]:
                 )
             )
     return msgs
+
+
+def window_physics(config: dict) -> dict:
+    """The window's runs as _physics_messages reads a scene: scaled units (k = m = d = 1, the
+    window's own), its v0, and as its chain the farthest site a run reaches (the pulse's front at
+    omega t, or a fly-off chain's end), whose round-off bounds the compression from below."""
+    w = resolved_window(config)
+    far = max([w["omega_t"], *w["flyoff_n"]])
+    return {"k": 1.0, "m": 1.0, "d": 1.0, "v0": w["v0"], "n": int(math.ceil(far))}
 
 
 def requirement_messages(kind: str, key: str, scene: dict) -> list[Problem]:
@@ -871,6 +899,8 @@ def check_config(config: dict, with_theory: bool = True, passes: Path | None = N
             tr = config["tradeoff"]
             lengths = [c["n"] for c in tr["cases"].values()]
             msgs += _physics_messages("tradeoff", {**{k: tr[k] for k in ("k", "m", "d", "v0")}, "n": lengths})
+        if "window" in config:
+            msgs += _physics_messages("window", window_physics(config), fixed=("k", "m", "d"))
         msgs += command_problems(config)
     if not msgs:
         msgs += cost_messages(config) + memory_messages(config)

@@ -98,7 +98,7 @@ def test_run_too_short_for_its_claims(config):
 
 def test_compression_near_the_spacing(config):
     scene(config)["v0"] = 0.5
-    refused(config, "v0/omega = 0.5", "allowed v0/(omega d) in (0, 0.1]", key="scenes.ten_particle.v0")
+    refused(config, "v0/omega = 0.5", "allowed: v0/(omega d) in (0, 0.1]", key="scenes.ten_particle.v0")
 
 
 def test_displacements_below_position_roundoff(config):
@@ -295,7 +295,10 @@ def test_a_preset_step_too_coarse_for_the_frames_is_refused_under_the_preset(con
 
 @pytest.mark.parametrize(
     "k, fragment, key",
-    [(1e-4, "the largest compression must stay below", "tradeoff.v0"), (1e-300, "the smallest number", "tradeoff.k")],
+    [
+        (1e-4, "tradeoff.v0: the largest compression v0/omega = 1 (", "tradeoff.v0"),
+        (1e-300, "the smallest number", "tradeoff.k"),
+    ],
 )
 def test_the_tradeoff_gets_the_scenes_physics_checks(config, k, fragment, key):
     """A tradeoff stiffness whose compression reaches the spacing (1e-4: v0/omega = 1 d) is refused
@@ -653,3 +656,49 @@ def test_the_theory_jobs_stamp_follows_theorys_code_and_claims(tmp_path, monkeyp
             f.write("\n# an edit\n")
         assert pc.theory_code_sha256() != key
         key = pc.theory_code_sha256()
+
+
+def test_a_flyoff_run_too_short_for_its_last_contact_is_refused_before_any_job(config):
+    """run_beyond below its floor (tests/test_flyoff.py: twice what the exact chains need), in the
+    flyoff scene and in the window alike: refused by the check, naming the key and the range (it had
+    passed, and the comparison then blamed and removed the exact chains' file)."""
+    config["scenes"]["flyoff"] = {"why": "x", "run_beyond": 0.001}
+    refused(config, "scenes.flyoff.run_beyond = 0.001", "allowed range [2, 1000]", key="scenes.flyoff.run_beyond")
+    del config["scenes"]["flyoff"]
+    config["window"]["run_beyond"] = 1.5
+    refused(config, "window.run_beyond = 1.5", "allowed range [2, 1000]", key="window.run_beyond")
+
+
+@pytest.mark.parametrize(
+    ("v0", "fragment"),
+    [(1e-150, "the impact energy m v0^2 = 1e-300"), (1e-11, "the round-off of absolute positions"), (1e-320, "1e-320")],
+)
+def test_a_window_speed_float64_cannot_run_is_refused_by_its_key(config, v0, fragment):
+    """The window's v0 passes the checks of the scenes' numbers (float64's range, the round-off of
+    the farthest site its runs reach): it had reached LAMMPS, whose neighbour clock overflowed."""
+    config["window"]["v0"] = v0
+    refused(config, "window.v0", fragment, key="window.v0")
+
+
+def test_the_neighbour_clock_of_a_slow_impactor_fits_lammps_int():
+    """A rebuild clock longer than a C int (a slow impactor) is written as the longest one LAMMPS
+    reads, which changes no force (a rebuild sooner misses nothing)."""
+    from lammps_inputs.chain import MAX_REBUILD_STEPS, neighbour_rebuild_steps
+
+    assert neighbour_rebuild_steps(1.0, 1e-150) == MAX_REBUILD_STEPS < 2**31
+    assert neighbour_rebuild_steps(1.0, 1e-4) < MAX_REBUILD_STEPS
+
+
+def test_a_tradeoff_case_of_one_particle_is_refused(config):
+    """A lone particle moves with no step error: its error exponent would be nan in the report."""
+    config["tradeoff"]["cases"]["one"] = {"n": 1, "omega_t_end": 5.0, "particles": 1}
+    refused(config, "tradeoff.cases.one.n = 1", "allowed range [2, 2000]", key="tradeoff.cases.one.n")
+
+
+@pytest.mark.parametrize("name", ["limits", "window", "similarity", "presets", "logs", "bench", "captions", "tradeoff"])
+def test_a_scene_named_after_a_workflow_directory_is_refused(config, name):
+    """A scene's files go to results/<scene>/: one named after a directory the workflow keeps its
+    own files in (analysis.paths.workflow_dirs) is refused by name (its figures had been removed
+    and made again at every run, as orphans of the other)."""
+    config["scenes"][name] = {"kind": "ten_particle", "why": "y", "k": 4.0}
+    refused(config, f"scenes.{name}: the name {name!r} is a directory the workflow keeps", key=f"scenes.{name}")

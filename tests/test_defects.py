@@ -153,8 +153,10 @@ def test_a_stale_lock_is_cleared_without_a_second_snakemake_and_a_running_ones_k
     directory (a stand-in process of that name), and refuses a lock directory that is a link: its
     files may lie outside the work directory."""
     import subprocess
+    import time
 
     from pipeline.locks import main as locks_main
+    from pipeline.locks import running_pid
 
     work = tmp_path / "work"
     locks = work / ".snakemake/locks"
@@ -167,6 +169,9 @@ def test_a_stale_lock_is_cleared_without_a_second_snakemake_and_a_running_ones_k
     fake.chmod(0o755)
     other = subprocess.Popen([str(fake)], cwd=work)
     try:
+        deadline = time.time() + 20
+        while running_pid(work.resolve()) != other.pid and time.time() < deadline:  # until its exec is done
+            time.sleep(0.01)
         assert locks_main(["locks", str(work)]) == 0
         assert sorted(p.name for p in locks.iterdir()) == ["0.input.lock", "0.output.lock"]
     finally:

@@ -147,3 +147,23 @@ def test_similarity_md_quotes_the_2000_chains_energy():
     )
     _shows(eps, e["value"], "the 2000-chain's energy")
     _shows(sigma3, limits.COVERAGE * e["sigma"], "its 3 sigma")
+
+
+def test_a_flyoff_run_of_the_shortest_allowed_length_outlasts_the_last_contact_twice():
+    """The shortest fly-off run the config allows (run_beyond, scenes and window alike) lasts twice
+    as long past N as the exact chain needs for its last contact to open, (t_last - N) / N^(1/3):
+    0.51 at N = 11, rising as slowly as a logarithm (by 0.01 a doubling at N = 1000), so that the
+    factor two holds far beyond the chains solved here."""
+    from pipeline.config import load_schema
+    from theory.exact import solve_chain
+
+    schema = load_schema()
+    floors = {
+        schema["properties"]["window"]["properties"]["run_beyond"]["minimum"],
+        schema["definitions"]["flyoff"]["properties"]["run_beyond"]["minimum"],
+    }
+    assert len(floors) == 1
+    need = {n: (solve_chain(n).last_detachment - n) / n ** (1 / 3) for n in (11, 100, 500, 1000)}
+    assert all(0.5 < c < 0.76 for c in need.values()), need
+    assert np.all(np.diff(list(need.values())) > 0)  # still rising: the margin is what covers the rest
+    assert floors.pop() >= 2 * max(need.values()), need

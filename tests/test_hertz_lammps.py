@@ -96,5 +96,7 @@ def test_the_compression_bound_holds_in_the_laws_units(config):
     """Energy bounds a contact's compression by ((alpha+1) m v0^2/(2k))^(1/(alpha+1)): at alpha = 3/2
     v0 = 0.06 gives 0.115 d, above 0.1 d, where v0/omega = 0.06 d would have let it through."""
     config["scenes"]["hertz"]["v0"] = 0.06
-    text = refused(config, "((alpha+1) m v0^2/(2k))^(1/(alpha+1)) at alpha = 1.5 = 0.115", key="scenes.hertz.v0")
-    assert "allowed ((alpha+1) m v0^2/(2k))^(1/(alpha+1)) at alpha = 1.5/d in (0, 0.1]" in text
+    text = refused(
+        config, "((alpha+1) m v0^2/(2k))^(1/(alpha+1)) at contact_exponent alpha = 1.5 = 0.115", key="scenes.hertz.v0"
+    )
+    assert "allowed: ((alpha+1) m v0^2/(2k))^(1/(alpha+1))/d in (0, 0.1]" in text

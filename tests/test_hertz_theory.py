@@ -331,3 +331,21 @@ def test_the_impact_is_the_same_in_v0_at_any_v0_and_conserves_its_energy(alpha):
     behind = 0.5 * np.sum(im.behind**2) / 0.5
     assert 0.98 < im.wave_energy < 1.0 and im.wave_energy + behind <= 1.0 + 1e-9
     assert np.all(im.behind < 0) and np.all(np.diff(im.behind) > 0)  # each slower than the next: apart
+
+
+@pytest.mark.parametrize("alpha", [2.4, 3.0, 4.0])
+def test_every_exponent_the_config_allows_gives_the_theory_jobs_numbers(config, alpha):
+    """A hertz scene at a stiff exponent the check accepts (up to ALPHA_RANGE's 4, v0 low enough for
+    the compression bound): the theory job's values for it are computed (the impact's chain had been
+    too short for a wave that fast, and the job had crashed after every LAMMPS run)."""
+    from analysis.judging.compare import scene_theory
+    from pipeline.config import check_config, complete_scenes
+    from pipeline.runs import scene_theory_inputs
+    from theory.contact_law import ALPHA_RANGE
+
+    assert ALPHA_RANGE[0] <= alpha <= ALPHA_RANGE[1]
+    config["scenes"] = {"hertz": {"why": "x", "contact_exponent": alpha, "v0": 0.001}}
+    check_config(config, with_theory=False)
+    (entry,) = scene_theory_inputs(complete_scenes(config))
+    values = scene_theory(entry["kind"], entry["given"])
+    assert values and all(v is not None for v in values.values()), values

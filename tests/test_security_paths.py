@@ -285,3 +285,27 @@ def test_the_shipped_records_are_read_as_before(tmp_path):
     write_run_records(tmp_path / "r.h5", {"n1_dt": (data, {"scene": json.dumps({"k": 1.0})})})
     run = read_runs(tmp_path / "r.h5")["n1_dt"]
     assert list(run["thermo"]["time"]) == [0.0, 1.0] and run["attrs"]["scene"] == {"k": 1.0}
+
+
+def test_a_command_removes_a_bad_file_only_under_results(tmp_path):
+    """python -m analysis names a file that fails its check wherever it lies, and removes it only
+    under the work directory's results/ (where a run rebuilds it): a file a user hands a command
+    from elsewhere is his, and a path that never existed is not said to be removed."""
+    (tmp_path / "results/window").mkdir(parents=True)
+    mine, stored = tmp_path / "mydata.h5", tmp_path / "results/window/window.h5"
+    for p in (mine, stored):
+        p.write_text("not HDF5\n")
+
+    def asymptotics(*runs):
+        args = [str(BIN / "python"), "-m", "analysis", "asymptotics", "out.json", *map(str, runs)]
+        return subprocess.run(args, cwd=tmp_path, capture_output=True, text=True)
+
+    r = asymptotics(mine)
+    assert r.returncode == 1 and str(mine) in r.stderr and "left as it is" in r.stderr and "Traceback" not in r.stderr
+    assert mine.read_text() == "not HDF5\n"
+    r = asymptotics("results/../mydata.h5")  # under results/ by its letters, outside it once resolved
+    assert r.returncode == 1 and mine.exists(), r.stderr
+    r = asymptotics("results/window/window.h5")
+    assert r.returncode == 1 and "removed it, so that the next run rebuilds it" in r.stderr and not stored.exists()
+    r = asymptotics("results/window/never.h5")
+    assert r.returncode == 1 and "never.h5" in r.stderr and "removed" not in r.stderr, r.stderr

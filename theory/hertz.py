@@ -458,17 +458,28 @@ def impact(alpha: float) -> Impact:
     used, the chain is solved."""
     from scipy.integrate import solve_ivp
 
-    alpha, n = check_alpha(alpha), IMPACT_CHAIN
-    y0 = np.zeros(2 * n)
-    y0[n] = 1.0
+    alpha = check_alpha(alpha)
     lo, hi = IMPACT_READ
     # The wave moves at C v_max^((alpha-1)/(alpha+1)) particles per unit time, v_max between v0/2
-    # and v0 = 1: at the slowest its crest is WAVE_HALF_WINDOW past hi by t_end, at the fastest
-    # the far end is still WAVE_HALF_WINDOW beyond it (checked below).
+    # and v0 = 1: at the slowest its crest is WAVE_HALF_WINDOW past hi by t_end.  The far end must
+    # stay WAVE_HALF_WINDOW beyond it (checked below): where a stiff law's wave has run closer, the
+    # chain is doubled, which changes the read particles' solution only within the integration's
+    # tolerance (the far end is at rest until the wave comes near it).
     t_end = (hi + 2 * WAVE_HALF_WINDOW) / (speed_coefficient(alpha) * 0.5 ** speed_exponent(alpha))
-    sol = solve_ivp(
-        power_chain_rhs(alpha, n), (0.0, t_end), y0, method="DOP853", rtol=1e-9, atol=1e-12, dense_output=True
-    )
+    n = IMPACT_CHAIN
+    while True:
+        y0 = np.zeros(2 * n)
+        y0[n] = 1.0
+        sol = solve_ivp(
+            power_chain_rhs(alpha, n), (0.0, t_end), y0, method="DOP853", rtol=1e-9, atol=1e-12, dense_output=True
+        )
+        u_end, v_end = sol.y[:n, -1], sol.y[n:, -1]
+        i = int(np.argmax(v_end))
+        if i < n - 2 * WAVE_HALF_WINDOW or n >= 8 * IMPACT_CHAIN:
+            break
+        n *= 2
+    if not hi + WAVE_HALF_WINDOW <= i < n - 2 * WAVE_HALF_WINDOW:
+        raise RuntimeError(f"the crest is at particle {i + 1} of {n} at t = {t_end:g}, not well past {hi}")
     t = np.linspace(0.0, t_end, int(t_end / 0.01) + 1)
     v = sol.sol(t)[n:]
     crests = []
@@ -476,10 +487,6 @@ def impact(alpha: float) -> Impact:
         j = int(np.argmax(v[p]))
         a, b, c = v[p, j - 1 : j + 2]
         crests.append(b - 0.125 * (a - c) ** 2 / (a - 2 * b + c))  # the parabola's top
-    u_end, v_end = sol.y[:n, -1], sol.y[n:, -1]
-    i = int(np.argmax(v_end))
-    if not hi + WAVE_HALF_WINDOW <= i < n - 2 * WAVE_HALF_WINDOW:
-        raise RuntimeError(f"the crest is at particle {i + 1} of {n} at t = {t_end:g}, not well past {hi}")
     lo, hi = i - WAVE_HALF_WINDOW, i + WAVE_HALF_WINDOW  # the particles lo..hi, the contacts between them
     r = np.clip(u_end[lo:hi] - u_end[lo + 1 : hi + 1], 0.0, None)
     energy = 0.5 * np.sum(v_end[lo : hi + 1] ** 2) + np.sum(r ** (alpha + 1)) / (alpha + 1)

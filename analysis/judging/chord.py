@@ -62,16 +62,22 @@ def exact_chains_of(content) -> dict:
     return chains
 
 
+class ExactChainsError(ValueError):
+    """The exact chains' file a job was handed (``python -m theory chains``'s) is at fault: it
+    cannot be read, or lacks a chain a scene needs.  The job names it and removes it, so that the
+    next run makes it again."""
+
+
 def read_exact_chains(path) -> dict:
-    """{N: final velocities} of a file ``python -m theory chains`` wrote (ValueError naming it)."""
+    """{N: final velocities} of a file ``python -m theory chains`` wrote (ExactChainsError naming it)."""
     try:
         content = read_json(path)
     except (OSError, ValueError) as e:  # json.JSONDecodeError is a ValueError
-        raise ValueError(f"{path}: not the exact chains python -m theory chains writes ({e})") from None
+        raise ExactChainsError(f"{path}: not the exact chains python -m theory chains writes ({e})") from None
     try:
         return exact_chains_of(content)
     except ValueError as e:
-        raise ValueError(f"{path}: {e}") from None
+        raise ExactChainsError(f"{path}: {e}") from None
 
 
 def finite_n(name: str, n: float, energy: float | None) -> float:

@@ -212,7 +212,7 @@ def compare_scene(
     if exact is not None:
         missing = sorted(set(chord.exact_chain_lengths(entries, runs[FINE])) - set(exact))
         if missing:
-            raise ValueError(f"the exact chains handed to scene {kind} lack N = {missing}")
+            raise chord.ExactChainsError(f"the exact chains handed to scene {kind} lack N = {missing}")
     measured = []
     for e in entries:
         measure = OBSERVABLES[e["observable"]]
