@@ -67,7 +67,7 @@ from pipeline.config import (
     theory_code_sha256,
     tradeoff_atom_steps,
 )
-from pipeline.hooks import stop_reevaluation_timers
+from pipeline.hooks import run_ended
 from pipeline.runs import (
     energy_chain,
     exact_chains,
@@ -177,11 +177,11 @@ rule all:
     default_target: True
 
 
-# A run ends when its last job does, not a second later: Snakemake's scheduler leaves a timer
-# behind that the interpreter would wait for (pipeline.hooks).
+# A run ends when its last job does, not a second later (Snakemake's scheduler leaves a timer
+# behind that the interpreter would wait for), and records what its jobs made (pipeline.hooks).
 onsuccess:
-    stop_reevaluation_timers()
+    run_ended(workflow)
 
 
 onerror:
-    stop_reevaluation_timers()
+    run_ended(workflow)

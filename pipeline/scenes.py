@@ -196,8 +196,11 @@ def largest_frame_interval(scene: dict) -> float:
 def frames_resolve_the_detachments(key: str, scene: dict) -> Iterator[tuple[str, str]]:
     """Frames close enough that interpolating them misses t* and the other frame-read values by
     less than SAMPLING_SHARE of the printed rounding (the exact solution sampled the same way)."""
+    lengths = _sampled_lengths(scene)
+    if not lengths:  # no chain whose frames are read (has_the_six_and_seven_chains names what lacks)
+        return
     h = max(scene["frame_interval"], scene["omega_dt"])  # frames come at most once a step
-    worst = max((frame_interpolation_error(n, h, scene["omega_t_end"]), n) for n in _sampled_lengths(scene))
+    worst = max((frame_interpolation_error(n, h, scene["omega_t_end"]), n) for n in lengths)
     if worst[0] > SAMPLING_SHARE * SAMPLED_ROUNDING:
         yield (
             f"{key}.frame_interval",

@@ -50,6 +50,7 @@ from analysis.records.files import StoredFileError, remove_stored, stored_path_p
 from analysis.records.identity import identity_problem
 
 from .config import THEORY_PASSES, ConfigError, check_config, load_config_file, theory_code_sha256
+from .manifest import changed_results
 from .runs import (
     energy_chain,
     exact_chains,
@@ -268,6 +269,10 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
     for rel, identity in checks.items():
         path = regular(rel)
         if path is not None and (why := _json_problem(path, identity)):
+            drop([path], why)
+    for rel, why in changed_results(workdir):  # what no check of its content names: its sha256 since it was made
+        path = regular(rel)
+        if path is not None:
             drop([path], why)
     for path, why in orphan_figures(config, workdir):
         drop([path], why, then="since no run makes it again")

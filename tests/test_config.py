@@ -702,3 +702,10 @@ def test_a_scene_named_after_a_workflow_directory_is_refused(config, name):
     and made again at every run, as orphans of the other)."""
     config["scenes"][name] = {"kind": "ten_particle", "why": "y", "k": 4.0}
     refused(config, f"scenes.{name}: the name {name!r} is a directory the workflow keeps", key=f"scenes.{name}")
+
+
+def test_short_chains_without_a_chain_whose_frames_are_read_are_refused_by_what_they_lack(config):
+    """short_chains at N = 1 alone: refused for lacking the 6- and 7-chains, in one line (the frames'
+    check had found no chain to sample, and the check had crashed on an empty max)."""
+    config["scenes"]["short_chains"]["n"] = [1]
+    refused(config, "scenes.short_chains.n = [1] lacks [6, 7]", key="scenes.short_chains.n")

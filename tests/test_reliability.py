@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import ROOT, dump_of, long_dry_run_group, run_chain, snakemake, tiny_config, with_fake_lammps
+from tests.conftest import ROOT, dump_of, long_dry_run_group, run_chain, snakemake, with_fake_lammps
 
 # ---------------------------------------------------------------- 1. sampling is part of the uncertainty
 
@@ -43,28 +43,29 @@ def test_the_sampling_error_enters_the_uncertainty():
 # ---------------------------------------------------------------- 3. N = 1 through the workflow
 
 
-@pytest.mark.workflow
 @pytest.mark.lammps
-def test_a_single_particle_runs_through_the_workflow(tmp_path):
-    """N = 1 (the tradeoff's exact case): LAMMPS gives it no temperature, the store does not call it diverged."""
-    cfg = tiny_config()
-    cfg["tradeoff"]["cases"] = {"ten_particle": {"n": 1, "omega_t_end": 2.0, "particles": 1}}
-    (tmp_path / "one.yaml").write_text(yaml.safe_dump(cfg))
-    r = snakemake(tmp_path, tmp_path / "one.yaml", "results/tradeoff.json")
-    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
-    records = json.loads((tmp_path / "results/tradeoff.json").read_text())
-    assert records and max(rec["error_max"] for rec in records) < 1e-12  # a free particle: exact
+def test_a_single_particle_runs_and_is_stored(tmp_path, ten_scene):
+    """N = 1: LAMMPS gives a lone particle no temperature, and the store neither calls its run
+    diverged nor loses its exact v0.  (No scene or tradeoff case of one particle is run by the
+    workflow: the short chains need the 6- and 7-chains, a tradeoff case has no step error to
+    measure, tests/test_config.py.)"""
+    from analysis.reading.conversion import run_record
+
+    run = run_chain(tmp_path / "n1/dt", dict(ten_scene, n=1, omega_t_end=2.0))
+    meta = json.loads((run / "scene.json").read_text())
+    data, _ = run_record(dump_of(run), run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x")
+    assert np.all(data["velocity"] == 1.0)  # a free particle, in units of v0: exact
 
 
 # ---------------------------------------------------------------- 4. a truncated dump
 
 
 @pytest.mark.lammps
-def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
+def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene, monkeypatch):
     from analysis.reading.conversion import IncompleteRunError, run_record
     from lammps_inputs.chain import frame_steps
 
-    run = run_chain(tmp_path / "n10/dt", dict(ten_scene, omega_t_end=12.0))
+    run = run_chain(tmp_path / "results/ten_particle/n10/dt", dict(ten_scene, omega_t_end=12.0))
     dump = dump_of(run)
     data = dump.read_bytes()
     frames = len(frame_steps(json.loads((run / "scene.json").read_text())["scene"]))
@@ -78,12 +79,17 @@ def test_a_dump_cut_at_a_frame_boundary_is_refused(tmp_path, ten_scene):
 
     with pytest.raises(BinaryDumpError, match=str(dump)):
         run_record(dump, run / "lammps.log", run / "chain.in", "ten_particle", meta["scene"], "x")
-    # The store job (rule store): no records file, the dump and its log removed, the dump named.
+    # The store job (rule store, in the work directory): no records file, the dump and its log
+    # removed, the dump named; the same run handed to the command from outside results/ is left.
     from analysis.__main__ import run as analysis_cli
 
-    out = tmp_path / "records_dt.h5"
-    assert analysis_cli(["store", str(out), "--runs", str(run)]) == 1
-    assert not out.exists() and not dump.exists() and not (run / "lammps.log").exists()
+    monkeypatch.chdir(tmp_path)
+    elsewhere = shutil.copytree(run, tmp_path / "mine")
+    assert analysis_cli(["store", "mine.h5", "--runs", "mine"]) == 1
+    assert not (tmp_path / "mine.h5").exists() and (elsewhere / dump.name).exists()
+    out = "results/ten_particle/records_dt.h5"
+    assert analysis_cli(["store", out, "--runs", "results/ten_particle/n10/dt"]) == 1
+    assert not (tmp_path / out).exists() and not dump.exists() and not (run / "lammps.log").exists()
 
 
 # ---------------------------------------------------------------- 6-8. non-finite, integer, duplicate keys

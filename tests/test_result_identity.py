@@ -112,3 +112,46 @@ def test_a_missing_preset_verdicts_file_is_rebuilt_with_the_table(tiny_copy, tar
             text=True,
         )
         assert any(" tradeoff tradeoff_presets " in line for line in make.stdout.splitlines()), make.stdout
+
+
+@pytest.mark.workflow
+def test_a_result_changed_since_its_job_is_named_and_removed(tiny_copy):
+    """Results whose content no check of theirs refuses: a verdict turned from fail to pass with
+    the file's time stamp kept, a figure cut short, the laws' file cut to valid JSON, and the
+    tradeoff table of another config.  The preflight names each against the sha256 the run that
+    made it recorded (pipeline.manifest) and removes it, so that the run makes it again.  A
+    Snakemake called directly afterwards on a target that does not remake them does not take the
+    edits for its own: the manifest still names them."""
+    import os
+
+    from pipeline.manifest import MANIFEST, read_manifest
+    from pipeline.verify import verify
+
+    cfg = tiny_config()
+    manifest = read_manifest(tiny_copy)
+    assert {"results/verdicts.json", "results/limits/laws.json", "results/tradeoff.json"} <= set(manifest)
+    assert not any(rel.endswith(".h5") for rel in manifest)  # the records carry their own checksums
+    verdicts = tiny_copy / "results/verdicts.json"
+    stamp = os.stat(verdicts)
+    records = json.loads(verdicts.read_text())
+    flipped = next(r for r in records if r["verdict"] == "fail")
+    flipped["verdict"] = "pass"
+    verdicts.write_text(json.dumps(records, indent=2) + "\n")
+    os.utime(verdicts, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))
+    figure = next((tiny_copy / "results/ten_particle").glob("*.png"))
+    figure.write_bytes(figure.read_bytes()[:100])
+    laws = tiny_copy / "results/limits/laws.json"
+    laws.write_text(json.dumps(json.loads(laws.read_text())[:3]))
+    tradeoff = tiny_copy / "results/tradeoff.json"
+    tradeoff.write_text(json.dumps([{"case": "one", "omega_dt": 0.01, "error_max": 0.0}]))
+    changed = {verdicts, figure, laws, tradeoff}
+
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "results/similarity/energy.json")
+    assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr, r.stderr[-2000:]
+    assert read_manifest(tiny_copy) == manifest
+    lines = verify(cfg, tiny_copy)
+    named = {tiny_copy / line.split(": ", 1)[0] for line in lines if "changed since the job" in line}
+    assert named == changed, lines
+    assert not any(p.exists() for p in changed)
+    (tiny_copy / MANIFEST).write_text("not JSON")  # a manifest that does not parse checks nothing
+    assert verify(cfg, tiny_copy) == []

@@ -330,7 +330,7 @@ def test_only_a_cluster_venv_holds_the_slurm_executor():
 
 def test_a_run_ends_without_waiting_for_the_schedulers_timer():
     """Snakemake's scheduler leaves a non-daemon timer behind that the interpreter waits for: the
-    Snakefile's onsuccess and onerror cancel it (pipeline.hooks), the scheduler's own timer as
+    Snakefile's onsuccess and onerror cancel it (pipeline.hooks.run_ended), the scheduler's own timer as
     Snakemake makes it, before it fires, and no other thread."""
     import threading
     from types import SimpleNamespace
@@ -341,7 +341,7 @@ def test_a_run_ends_without_waiting_for_the_schedulers_timer():
 
     text = (ROOT / "Snakefile").read_text()
     for hook in ("onsuccess", "onerror"):
-        assert re.search(rf"^{hook}:\n    stop_reevaluation_timers\(\)$", text, re.M), hook
+        assert re.search(rf"^{hook}:\n    run_ended\(workflow\)$", text, re.M), hook
     scheduler = SimpleNamespace(_open_jobs=threading.Semaphore(0))
     JobScheduler._schedule_reevalutation(scheduler, 60)  # the scheduler's timer, as Snakemake starts it
     other = threading.Timer(60, lambda: None)
