@@ -239,3 +239,28 @@ def test_the_profile_is_judged_against_the_discrete_wave_within_its_three_sigma(
     assert profile["theory_inside"] is inside and not profile["continuum_inside"]
     assert speed["theory_inside"] and not speed["continuum_inside"]
     assert len(profile["simulation"]) == len(profile["theory"]) == 4
+
+
+def test_a_record_judged_at_other_arguments_than_the_claims_says_so_first():
+    """A hertz scene at contact_exponent 1.1 judges the paper's Hertz statement (alpha = 3/2)
+    elsewhere: its record carries ``at`` and its note opens with the scene's argument and the
+    claim's; a scene whose chains hold all the claim's (a superset) is on the claim's footing."""
+    from analysis.judging.compare import arguments_off_the_claim
+    from analysis.judging.verdicts import verdict_record, worded
+    from theory import registry
+
+    entry = registry.claim("hertz.energy_partition")
+    given = {"contact_exponent": 1.1, "chain_lengths": [260], "frame_times": None}
+    assert arguments_off_the_claim(entry, given) == {"alpha": [1.1, 1.5]}
+    assert arguments_off_the_claim(entry, {**given, "contact_exponent": 1.5}) == {}
+    fig12 = registry.claim("flyoff.eq41_velocities")
+    ns = fig12["args"]["ns"]
+    assert arguments_off_the_claim(fig12, {"chain_lengths": sorted({*ns, 100})}) == {}
+    assert arguments_off_the_claim(fig12, {"chain_lengths": ns[:2]}) == {"ns": [ns[:2], ns]}
+    numbers = verdict_record(
+        entry, 1.05, 0.001, theory=1.05, scene="hertz", judged_by="lammps", reason="r", at={"alpha": [1.1, 1.5]}
+    )
+    rec = worded(entry, numbers)
+    assert rec["at"] == {"alpha": [1.1, 1.5]}
+    assert rec["note"].startswith("At the scene's alpha = 1.1 (the claim's: 1.5). "), rec["note"]
+    assert not worded(entry, {k: v for k, v in numbers.items() if k != "at"})["note"].startswith("At ")

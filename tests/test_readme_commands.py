@@ -283,8 +283,8 @@ def readme_counts() -> dict:
     of how many, and the registry's claims whose recomputed value differs from the printed one."""
     text = " ".join((ROOT / "README.md").read_text().split("## What it finds")[1].split("\n## ")[0].split())
     run = re.search(
-        r"On the default config (\d+) of the (\d+) claims fail and (\d+) pass "
-        r"\((\d+) judged by LAMMPS, (\d+) by theory alone\)",
+        r"On the default config (\d+) of the (\d+) claims fail and (\d+) pass; "
+        r"LAMMPS judges (\d+) of the \2, theory alone (\d+);",
         text,
     )
     theory = re.search(r"differs from (\d+) of the registry's (\d+) printed values", text)

@@ -292,7 +292,8 @@ def test_the_opening_counts_every_verdict_value_and_every_judge_from_the_records
     )
     fails = sum(r["verdict"] == "fail" for r in records)
     assert report.verdict_counts(records) == (
-        f"{fails} of {len(records)} claims fail; 2 pass; 1 undetermined (judged by LAMMPS: 5, theory alone: 1)."
+        f"{fails} of {len(records)} claims fail; 2 pass; 1 undetermined. LAMMPS judges 5 of the {len(records)}, "
+        "theory alone 1."
     )
     kinds = report.headline(records)
     assert "of those on the laws' exponents, all 2 hold" in kinds

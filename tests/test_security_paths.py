@@ -309,3 +309,14 @@ def test_a_command_removes_a_bad_file_only_under_results(tmp_path):
     assert r.returncode == 1 and "removed it, so that the next run rebuilds it" in r.stderr and not stored.exists()
     r = asymptotics("results/window/never.h5")
     assert r.returncode == 1 and "never.h5" in r.stderr and "removed" not in r.stderr, r.stderr
+
+
+def test_a_json_input_that_does_not_parse_is_one_line(tmp_path):
+    """A JSON file a command reads that does not parse (or is no UTF-8) is named in one line, not
+    json's traceback; removed only under results/."""
+    mine = tmp_path / "mine.json"
+    mine.write_text('{"a":\n')
+    args = [str(BIN / "python"), "-m", "analysis", "verdicts", "--scene-verdicts", str(mine), "--", "v.json", "l.json"]
+    r = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr
+    assert f"{mine}: not valid JSON" in r.stderr and len(r.stderr.strip().splitlines()) == 1 and mine.exists()

@@ -56,6 +56,25 @@ def tolerance_words(entry: dict) -> str:
     return f"{registry.relation_words(entry)} with a margin of 0"
 
 
+def arguments_off_the_claim(entry: dict, given: dict) -> dict:
+    """{argument: [the scene's value, the claim's]} of each argument the scene hands theory
+    (``scene_args``) that is not the one the claim is about (``args``: the paper's Hertz exponent
+    3/2; Fig. 12's chains, of which a list is covered by any list that holds them all): a record of
+    such a scene judges the statement elsewhere than the paper makes it, and says so (its ``at``,
+    and its note's first words)."""
+
+    def covers(ours, its) -> bool:
+        if isinstance(ours, list) and isinstance(its, list):
+            return {float(x) for x in its} <= {float(x) for x in ours}
+        return ours == its
+
+    return {
+        arg: [given[what], entry["args"][arg]]
+        for arg, what in entry.get("scene_args", {}).items()
+        if arg in entry.get("args", {}) and not covers(given.get(what), entry["args"][arg])
+    }
+
+
 def scene_record(
     entry: dict,
     theory,
@@ -66,6 +85,7 @@ def scene_record(
     sampling=0.0,
     scene=None,
     continuum=None,
+    **fields,
 ) -> dict:
     """One verdict record of a scene (the fields of verdicts.json, README), built by
     analysis.judging.verdicts.verdict_record from the numbers computed here: the value at dt, its one sigma.
@@ -75,6 +95,7 @@ def scene_record(
     estimate combined in quadrature with the fit's one-sigma error.  ``scene``: the scene that
     measured it (default: the claim's kind, the config's scene of that name).  ``continuum``: the
     continuum's value where the claim names one (``continuum``), set beside like ``hsj``.
+    ``fields``: more of the record, as they are (``at``: arguments_off_the_claim).
     """
     fit = sim if isinstance(sim, Measured) else None
     s, sc = _num(value_of(sim)), _num(value_of(sim_coarse))
@@ -110,6 +131,7 @@ def scene_record(
         cost=cost,
         continuum=continuum,
         **more,
+        **fields,
     )
 
 
@@ -245,6 +267,7 @@ def compare_scene(
             sampling=samp,
             scene=name,
             continuum=th.get("continuum"),
+            **({"at": off} if (off := arguments_off_the_claim(e, given)) else {}),
         )
         if "limit" in e:
             r["series"] = {

@@ -84,6 +84,9 @@ class VerdictRecord(TypedDict, total=False):
     #: whether it lies within the tolerance of the simulation (as hsj_inside; the first of ``beside``'s:
     #: within its 3 sigma)
     continuum_inside: bool
+    #: the arguments the scene ran at where the claim is about others ({argument: [the scene's, the
+    #: claim's]}: a hertz scene at another contact_exponent); the note opens with them
+    at: dict
     thresholds: list  #: a pulse edge read at each crest fraction: simulation, theory, differs
     #: a law over the paper's range: value, value_2dt, three_sigma, range, verdict, tolerance
     at_paper_range: dict
@@ -193,7 +196,11 @@ def worded(entry: dict, numbers: dict, more: tuple[str, ...] = ()) -> VerdictRec
     classes = classify(entry, numbers)
     judged = {**numbers, "classes": classes}
     detail_words = " ".join(m for m in (detail(entry, judged), *more) if m)
-    return VerdictRecord(**numbers, classes=classes, note=note(entry, judged), detail=detail_words)
+    words = note(entry, judged)
+    if numbers.get("at"):  # judged elsewhere than the paper makes the statement: said first
+        where = ", ".join(f"{arg} = {ours} (the claim's: {its})" for arg, (ours, its) in numbers["at"].items())
+        words = f"At the scene's {where}. {words}"
+    return VerdictRecord(**numbers, classes=classes, note=words, detail=detail_words)
 
 
 def _local(series, quantity: str, power: float):

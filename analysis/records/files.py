@@ -125,6 +125,14 @@ def read_stored_text(path) -> str:
     return Path(path).read_text()
 
 
+class StoredJSONError(StoredFileError, ValueError):
+    """A stored file that is not valid JSON (or not UTF-8): a StoredFileError, so that the command
+    that read it names it (and removes it under results/), and a ValueError, as json's own error is."""
+
+
 def read_json(path):
-    """A stored JSON file (read_stored_text), parsed."""
-    return json.loads(read_stored_text(path))
+    """A stored JSON file (read_stored_text), parsed (StoredJSONError naming it where it does not parse)."""
+    try:
+        return json.loads(read_stored_text(path))
+    except ValueError as e:  # json.JSONDecodeError, UnicodeDecodeError
+        raise StoredJSONError(path, f"not valid JSON ({e})") from None

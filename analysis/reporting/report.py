@@ -145,7 +145,7 @@ def _plural(n: int, word: str) -> str:
 
 def verdict_counts(records: list[dict]) -> str:
     """How many claims got each verdict, most frequent first ("23 of 33 claims fail; 10 pass"),
-    with who judged them when not every record was judged by LAMMPS."""
+    then, when not every record was judged by LAMMPS, who judged how many of all of them."""
     counts = Counter(r["verdict"] for r in records)
     order = sorted(counts, key=lambda v: (-counts[v], v))
     if not order:
@@ -153,8 +153,10 @@ def verdict_counts(records: list[dict]) -> str:
     words = f"{counts[order[0]]} of {_plural(len(records), 'claim')} {order[0]}"
     words += "".join(f"; {counts[v]} {v}" for v in order[1:])
     judges = Counter(r.get("judged_by", "lammps") for r in records)
-    if set(judges) != {"lammps"}:
-        words += " (judged by " + ", ".join(f"{JUDGES.get(j, j)}: {judges[j]}" for j in sorted(judges)) + ")"
+    if set(judges) != {"lammps"}:  # a sentence of its own: the split is of all the claims, not of the last verdict
+        first, *rest = sorted(judges)
+        words += f". {JUDGES.get(first, first)} judges {judges[first]} of the {len(records)}"
+        words += "".join(f", {JUDGES.get(j, j)} {judges[j]}" for j in rest)
     return words + "."
 
 
