@@ -47,11 +47,17 @@ $(SLURM_STAMP): $(STAMP)
 SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --rerun-incomplete --show-failed-logs --keep-going --scheduler greedy
 CONFIG ?= config.yaml
 WORKDIR ?= .
+# The two paths a user gives reach each recipe's shell through its environment ("$$CONFIG",
+# "$$WORKDIR"), never as text of its command line: a quote, a $ or a backtick in one is a character
+# of the path, not shell syntax; and $(value ...) keeps make from expanding a $ in it first.
+override CONFIG := $(value CONFIG)
+override WORKDIR := $(value WORKDIR)
+export CONFIG WORKDIR
 
 # Every target that runs Snakemake starts with it: a run killed by any of them leaves the lock that
 # the next one, whichever it is, would otherwise refuse to start on.  $(call unlock_stale,DIR).
 unlock_stale = @$(BIN)/python -m pipeline.locks "$(1)"
-UNLOCK_STALE = $(call unlock_stale,$(WORKDIR))
+UNLOCK_STALE = $(call unlock_stale,$$WORKDIR)
 
 unlock-stale: $(STAMP)
 	$(UNLOCK_STALE)
@@ -63,16 +69,16 @@ unlock-stale: $(STAMP)
 VERIFY := $(BIN)/python -m pipeline.verify
 
 run: $(STAMP)
-	$(VERIFY) "$(CONFIG)" "$(WORKDIR)"
+	$(VERIFY) "$$CONFIG" "$$WORKDIR"
 	$(UNLOCK_STALE)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --configfile "$$CONFIG"
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
 # (docs/speed.md), in long/results/ so that the default results stay.
 run-long: $(STAMP)
-	$(VERIFY) "$(CONFIG)" "$(WORKDIR)/long" --preset long
-	$(call unlock_stale,$(WORKDIR)/long)
-	$(SNAKEMAKE) $(SNAKEFLAGS) --directory "$(WORKDIR)/long" --configfile "$$(realpath "$(CONFIG)")" --config preset=long
+	$(VERIFY) "$$CONFIG" "$$WORKDIR/long" --preset long
+	$(call unlock_stale,$$WORKDIR/long)
+	$(SNAKEMAKE) $(SNAKEFLAGS) --directory "$$WORKDIR/long" --configfile "$$(realpath "$$CONFIG")" --config preset=long
 
 # Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run), and
 # the verdicts at every preset (results/tradeoff_verdicts.json), then the report with them (and
@@ -80,20 +86,20 @@ run-long: $(STAMP)
 # each preset's stored files too (--preset-runs), on every make tradeoff.
 # Every target takes CONFIG= (a config file) and WORKDIR= (where results/ goes).
 tradeoff: $(STAMP)
-	$(VERIFY) "$(CONFIG)" "$(WORKDIR)" --preset-runs
+	$(VERIFY) "$$CONFIG" "$$WORKDIR" --preset-runs
 	$(UNLOCK_STALE)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" tradeoff tradeoff_presets --configfile "$(CONFIG)"
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --forcerun report --configfile "$(CONFIG)"
-	test ! -e "$(WORKDIR)/results/report.html" || $(BIN)/snakemake --cores 1 -d "$(WORKDIR)" \
-	  --report "$$(realpath "$(WORKDIR)")/results/report.html" --configfile "$(CONFIG)"
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" tradeoff tradeoff_presets --configfile "$$CONFIG"
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --forcerun report --configfile "$$CONFIG"
+	test ! -e "$$WORKDIR/results/report.html" || $(BIN)/snakemake --cores 1 -d "$$WORKDIR" \
+	  --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
 
 # The HTML report of the results (figures and provenance), brought up to date first: a result that
 # the check removed, or one a later edit made stale, is rebuilt before the report reads it.
 report: $(STAMP)
-	$(VERIFY) "$(CONFIG)" "$(WORKDIR)"
+	$(VERIFY) "$$CONFIG" "$$WORKDIR"
 	$(UNLOCK_STALE)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$(WORKDIR)" --configfile "$(CONFIG)"
-	$(BIN)/snakemake --cores 1 -d "$(WORKDIR)" --report "$$(realpath "$(WORKDIR)")/results/report.html" --configfile "$(CONFIG)"
+	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --configfile "$$CONFIG"
+	$(BIN)/snakemake --cores 1 -d "$$WORKDIR" --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
 
 # On every core (pytest-xdist): the tiny workflow is made once for all workers, and the tests
 # that rerun or damage it each take a copy, so no test waits for another's.  --dist loadgroup:
@@ -112,7 +118,7 @@ lint: $(STAMP)
 	$(BIN)/ruff format --check .
 
 clean:
-	rm -rf "$(WORKDIR)/results" "$(WORKDIR)/long" "$(WORKDIR)/.snakemake"
+	rm -rf "$$WORKDIR/results" "$$WORKDIR/long" "$$WORKDIR/.snakemake"
 
 # The workflow through SLURM: installs Debian's SLURM, runs a one-node cluster on
 # localhost, compares with a local run, and stops every daemon it started.

@@ -70,7 +70,11 @@ def parser() -> argparse.ArgumentParser:
         "figures", type=Path, nargs="*", help="the figure files to draw (analysis.figures.plot.FIGURE_FUNCTIONS)"
     )
     f.add_argument("--runs", type=Path, nargs="*", default=[], help="the scenes' records files at dt")
-    f.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the figures that draw it")
+    f.add_argument(
+        "--energy",
+        type=Path,
+        help="the similarity pulse's energy file (theory energy --json), for the figures that draw it",
+    )
     f.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     f.add_argument("--window", type=Path, help="asymptotics.json of the moving window: its figures, beside it")
     f.add_argument("--kinds", type=json.loads, default={}, help="JSON {scene: kind}, for the joint figures")
@@ -103,7 +107,7 @@ def parser() -> argparse.ArgumentParser:
         help="JSON {scene: {kind, primary, differs}} of the variant scenes (pipeline.scenes.variant_differences)",
     )
     v.add_argument("--window", type=Path, help="asymptotics.json of the moving window")
-    v.add_argument("--energy", type=Path, help="the similarity pulse's energy (python -m theory energy --json)")
+    v.add_argument("--energy", type=Path, help="the similarity pulse's energy file (python -m theory energy --json)")
     v.add_argument("--identities", type=json.loads, default={}, help=IDENTITIES_HELP)
     v.add_argument("--preset", help="the preset the run was made at, named in every record")
     vf = sub.add_parser("verdict-figures", help="the compensated figure of every law and the verdicts at a glance")
@@ -146,7 +150,11 @@ def parser() -> argparse.ArgumentParser:
     y = sub.add_parser("asymptotics", help="long-time series and fits from window runs")
     y.add_argument("out_json", type=Path)
     y.add_argument("runs", type=Path, nargs="+")
-    y.add_argument("--energy", type=Path, help="the similarity pulse's energy, for the profile's convergence")
+    y.add_argument(
+        "--energy",
+        type=Path,
+        help="the similarity pulse's energy file (theory energy --json), for the profile's convergence",
+    )
     y.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     return p
 

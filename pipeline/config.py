@@ -15,7 +15,9 @@ import argparse
 import copy
 import json
 import math
+import os
 import shlex
+import shutil
 import sys
 from functools import cache
 from pathlib import Path
@@ -476,6 +478,17 @@ def command_problems(config: dict) -> list[Problem]:
         return [Problem("lammps.command", f"lammps.command = {command!r} does not split into words ({e})")]
     if not words:
         return [Problem("lammps.command", f"lammps.command = {command!r} is blank; allowed: a program, e.g. 'lmp'")]
+    # Where a job looks for it: the PATH Snakemake gives its jobs, this environment's bin first.
+    search = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
+    if shutil.which(words[0], path=search) is None:
+        return [
+            Problem(
+                "lammps.command",
+                f"lammps.command = {command!r}: no program {words[0]!r} on the PATH the jobs search "
+                f"({os.path.dirname(sys.executable)} first); allowed: a program found there or a path to one, "
+                "e.g. 'lmp' (the pinned LAMMPS)",
+            )
+        ]
     return []
 
 
@@ -782,9 +795,15 @@ def cost_messages(config: dict) -> list[Problem]:
         f"max_atom_steps = {limit:.3g}: the config needs about {total:.3g} atom-steps ({parts}), about "
         f"{hours:.3g} core-hours at {NS_PER_ATOM_STEP:g} ns per atom-step ({WINDOW_NS_PER_ATOM_STEP:g} in the "
         f"moving window); shrink the chains or runs, or raise "
-        f"max_atom_steps (allowed range [1e6, inf))"
+        f"max_atom_steps (allowed range {_schema_range('max_atom_steps')}) to at least {total:.3g}"
     )
     return [Problem("max_atom_steps", text)]
+
+
+def _schema_range(key: str) -> str:
+    """A top-level key's range as config.schema.yaml states it, written as the refusals write one."""
+    prop = _schema_file()["properties"][key]
+    return f"[{prop['minimum']:.3g}, {prop['maximum']:.3g}]"
 
 
 def _size_problem(config) -> list[Problem]:

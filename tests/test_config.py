@@ -308,7 +308,14 @@ def test_the_tradeoff_gets_the_scenes_physics_checks(config, k, fragment, key):
     refused(config, "tradeoff", fragment, key=key)
 
 
-@pytest.mark.parametrize("command, fragment", [('lmp "x', "does not split into words"), ("  ", "is blank")])
+@pytest.mark.parametrize(
+    "command, fragment",
+    [
+        ('lmp "x', "does not split into words"),
+        ("  ", "is blank"),
+        ("nonexistent_lmp -sf omp", "no program 'nonexistent_lmp' on the PATH the jobs search"),
+    ],
+)
 def test_the_lammps_command_is_split_once_in_the_check(config, command, fragment):
     config["lammps"]["command"] = command
     refused(config, "lammps.command", fragment, key="lammps.command")

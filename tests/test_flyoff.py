@@ -106,7 +106,13 @@ def test_the_flyoff_command_is_fast_and_says_what_it_computed():
     v = [row["v"] for row in r["velocities"]]
     assert r["count"] == flyoff.flyoff_count(100000) and v[-1] <= 0 < v[-2] and len(v) == r["count"] + 1
     assert r["velocities"][0]["particle"] == 100000 and r["energy"]["source"] == "--energy"
-    for bad in (["--n", "12"], ["--n", "1e3"], ["--n", "100", "--energy", "nan"], ["--n", "100", "--energy", "0.6"]):
+    for bad in (
+        ["--n", "12"],
+        ["--n", "1e3.5"],
+        ["--n", "1.25e1"],
+        ["--n", "100", "--energy", "nan"],
+        ["--n", "100", "--energy", "0.6"],
+    ):
         res = subprocess.run([sys.executable, "-m", "theory", "flyoff", *bad], capture_output=True, text=True)
         assert res.returncode == 2 and "allowed range" in res.stderr and "Traceback" not in res.stderr, bad
 
@@ -167,3 +173,23 @@ def test_a_flyoff_run_of_the_shortest_allowed_length_outlasts_the_last_contact_t
     assert all(0.5 < c < 0.76 for c in need.values()), need
     assert np.all(np.diff(list(need.values())) > 0)  # still rising: the margin is what covers the rest
     assert floors.pop() >= 2 * max(need.values()), need
+
+
+def test_the_theory_commands_take_their_printed_bounds_and_one_energy_chain_range():
+    """The range a refusal prints is the range taken: --n = 1e15 (flyoff's printed maximum, in float
+    notation) is taken; the energy's chain has one range, [16, 20000], for `theory energy --n` and
+    `theory flyoff --energy-chain` alike, named when refused (10 had been refused without one)."""
+    from theory.similarity import MIN_ENERGY_CHAIN
+
+    def theory(*args):
+        return subprocess.run([sys.executable, "-m", "theory", *args], capture_output=True, text=True)
+
+    from theory.__main__ import FLYOFF_N, _flyoff_n
+
+    assert _flyoff_n("1e15") == FLYOFF_N[1] == 10**15  # parsed only: the law at 1e15 takes 20 s
+    assert theory("flyoff", "--n", "1e4", "--energy", "0.48").returncode == 0
+    assert "a whole number" in theory("flyoff", "--n", "1.5").stderr
+    for args in (("energy", "--n", "10"), ("flyoff", "--n", "100", "--energy-chain", "10")):
+        r = theory(*args)
+        assert r.returncode == 2 and f"allowed range [{MIN_ENERGY_CHAIN}, 20000]" in r.stderr, r.stderr
+    assert theory("energy", "--n", str(MIN_ENERGY_CHAIN)).returncode == 0

@@ -320,3 +320,26 @@ def test_a_json_input_that_does_not_parse_is_one_line(tmp_path):
     r = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True)
     assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr
     assert f"{mine}: not valid JSON" in r.stderr and len(r.stderr.strip().splitlines()) == 1 and mine.exists()
+
+
+def test_make_takes_any_characters_in_its_paths(tmp_path):
+    """CONFIG= and WORKDIR= with a double quote, a $ and a backtick reach make's recipes as the
+    paths they are (through the environment, never as shell text; make expands no $ of them): a
+    stale lock there is cleared, make clean removes that directory's results, and a bad config of
+    such a name is read and refused by its content (a quote had been a shell syntax error, and
+    $HOME had become OME, another directory)."""
+    from tests.conftest import make
+
+    work = tmp_path / 'w"q$HOME`x'
+    (work / ".snakemake/locks").mkdir(parents=True)
+    (work / ".snakemake/locks/0.input.lock").write_text("results/verdicts.json\n")
+    (work / "results").mkdir()
+    decoy = tmp_path / 'w"qOME`x'  # where make's own expansion of $H would have pointed
+    r = make(ROOT, "unlock-stale", f"WORKDIR={work}")
+    assert r.returncode == 0 and not any((work / ".snakemake/locks").iterdir()), r.stdout + r.stderr
+    assert make(ROOT, "clean", f"WORKDIR={work}").returncode == 0
+    assert work.is_dir() and not (work / "results").exists() and not decoy.exists()
+    cfg = tmp_path / 'c"$HOME`x.yaml'
+    cfg.write_text("scenes: 5\n")
+    r = make(ROOT, "run", f"CONFIG={cfg}", f"WORKDIR={work}")
+    assert r.returncode != 0 and "has the wrong type" in r.stderr and "Syntax error" not in r.stderr, r.stderr

@@ -34,9 +34,20 @@ class _Parser(argparse.ArgumentParser):
 MAX_N = 20000
 
 
+def _whole(text: str) -> int:
+    """A whole number given as one ("1000") or in float notation ("1e15"), exact below 2^53 (ValueError else)."""
+    try:
+        return int(text)
+    except ValueError:
+        x = float(text)
+        if not (x.is_integer() and abs(x) <= 2.0**53):
+            raise ValueError(text) from None
+        return int(x)
+
+
 def _positive_int(text: str) -> int:
     try:
-        n = int(text)
+        n = _whole(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"--n = {text!r}: allowed range [1, {MAX_N}], a whole number") from None
     if not 1 <= n <= MAX_N:
@@ -59,7 +70,7 @@ FLYOFF_ENERGY_CHAIN = 300
 def _flyoff_n(text: str) -> int:
     lo, hi = FLYOFF_N
     try:
-        n = int(text)
+        n = _whole(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"--n = {text!r}: allowed range [{lo}, {hi:.0e}], a whole number") from None
     if not lo <= n <= hi:
@@ -82,11 +93,14 @@ def _energy(text: str) -> float:
     return eps
 
 
-def _energy_chain(text: str) -> int:
+def _energy_chain(text: str, option: str = "--energy-chain") -> int:
+    from .similarity import MIN_ENERGY_CHAIN
+
     n = _positive_int(text)
-    if n < 20:
+    if n < MIN_ENERGY_CHAIN:
         raise argparse.ArgumentTypeError(
-            f"--energy-chain = {n}: allowed range [20, {MAX_N}] (the energy sums the rebounds of particles 1..N/2)"
+            f"{option} = {n}: allowed range [{MIN_ENERGY_CHAIN}, {MAX_N}] (the energy sums the rebounds of "
+            f"particles 1..N/2, at least {MIN_ENERGY_CHAIN // 2})"
         )
     return n
 
@@ -164,7 +178,7 @@ def main(argv=None) -> int:
     )
     ch.add_argument("--n", type=_positive_int, nargs="+", required=True)
     g = sub.add_parser("energy", help="the pulse's energy eps from the exact N-chain's rebounds (similarity, step 6)")
-    g.add_argument("--n", type=_positive_int, required=True)
+    g.add_argument("--n", type=lambda text: _energy_chain(text, "--n"), required=True)
     g.add_argument("--json", action="store_true")
     f = sub.add_parser("flyoff", help="the chord law at the free end of an N-chain (theory.flyoff)")
     f.add_argument("--n", type=_flyoff_n, required=True)

@@ -241,6 +241,11 @@ def energy_from_rebounds(rebound_velocities) -> float:
     return float((1.0 - np.sum(v**2)) / (2.0 + _tail_factor() * _special().zeta(5.0 / 3.0, v.size + 1)))
 
 
+#: The shortest chain whose rebounds give the pulse's energy: particles 1..N/2 are summed, and at
+#: least 8 of them (the truncation's estimate halves them).
+MIN_ENERGY_CHAIN = 16
+
+
 @cache
 def pulse_energy(chain: int) -> dict:
     """eps from the exact solution of a ``chain``-particle chain (step 6).
@@ -252,7 +257,7 @@ def pulse_energy(chain: int) -> dict:
     """
     v = exact_chain(chain).final_velocities
     m = chain // 2
-    if m < 8 or np.any(v[:m] >= 0):
+    if chain < MIN_ENERGY_CHAIN or np.any(v[:m] >= 0):
         raise ValueError(f"a {chain}-particle chain leaves too few particles behind to give the pulse's energy")
     eps = energy_from_rebounds(v[:m])
     half = energy_from_rebounds(v[: m // 2])
