@@ -4,8 +4,9 @@ config, cut, or edited, whatever its time stamp) and remove it, for the run to m
 
 The records files (``.h5``) are left out: each carries its own checksums, which their reader and
 the preflight verify.  A run killed with ``kill -9`` records nothing: what its finished jobs
-made differs from the manifest, so the next preflight removes it and that run makes it again;
-nothing is believed that no recorded run made.
+rewrote differs from the manifest, so the next preflight removes it and that run makes it again.
+A result the manifest has no entry for (one that a killed run made first) is checked by its
+content alone (JSON that parses, identities), as every result was before a run recorded it.
 """
 
 from __future__ import annotations
