@@ -336,3 +336,23 @@ def test_an_outside_relation_that_fails_says_whether_its_3_sigma_decides_it():
     assert registry.holds(entry, 1.06e-3) and not registry.holds(entry, 1.06e-3, 1e-3)
     assert not _beyond(entry, 1.06e-3, 1e-3)
     assert _beyond(entry, 1e-4, 1e-4) and not _beyond(entry, 4.5e-4, 1e-4)
+
+
+def test_a_pass_within_a_margin_as_large_as_the_value_says_so():
+    """A measured value that passes only because its 3 sigma is as large as the printed value
+    (the rear's offset of a short run: 1.35 +- 2.16 against 2.6835) says so in its note; a pass
+    with a margin smaller than the value does not."""
+    from analysis.judging.verdicts import verdict_record, worded
+    from theory import registry
+
+    entry = registry.claim("pulse.rear_offset")
+
+    def record(sim, sigma):
+        return worded(
+            entry, verdict_record(entry, sim, sigma, theory=2.6832, scene="pulse", judged_by="lammps", reason="r")
+        )
+
+    weak = record(1.35, 2.16)
+    assert weak["verdict"] == "pass" and weak["note"].endswith("the run cannot tell it from 0."), weak["note"]
+    strong = record(2.683, 0.001)
+    assert strong["verdict"] == "pass" and "as large as the printed value" not in strong["note"]

@@ -189,6 +189,24 @@ def verdict_record(
     return record
 
 
+def uninformative_pass(entry: dict, numbers: dict) -> str:
+    """The clause a passing measured value's note ends with when its margin, COVERAGE sigma, is as
+    large as the printed value itself: the pass then says only that the run cannot tell the value
+    from 0 ("" otherwise, and for a relation, whose bound is its own)."""
+    paper, sigma = numbers.get("paper"), numbers.get("uncertainty")
+    if numbers.get("verdict") != "pass" or numbers.get("simulation") is None or "relation" in entry:
+        return ""
+    if not isinstance(paper, (int, float)) or not isinstance(sigma, (int, float)) or paper == 0:
+        return ""
+    margin = limits.COVERAGE * sigma
+    if margin < abs(paper):
+        return ""
+    return (
+        f"but the simulation's {limits.COVERAGE:g} sigma, {margin:.3g}, is as large as the printed value itself: "
+        "the run cannot tell it from 0"
+    )
+
+
 def worded(entry: dict, numbers: dict, more: tuple[str, ...] = ()) -> VerdictRecord:
     """A record's numbers (verdict_record's) with the claim's relation and remark, the decision
     table's classes, its note and its detail (the law's numbers, then the sentences ``more``)."""
@@ -197,6 +215,8 @@ def worded(entry: dict, numbers: dict, more: tuple[str, ...] = ()) -> VerdictRec
     judged = {**numbers, "classes": classes}
     detail_words = " ".join(m for m in (detail(entry, judged), *more) if m)
     words = note(entry, judged)
+    if weak := uninformative_pass(entry, numbers):
+        words = f"{words.rstrip('.')}; {weak}."
     if numbers.get("at"):  # judged elsewhere than the paper makes the statement: said first
         where = ", ".join(f"{arg} = {ours} (the claim's: {its})" for arg, (ours, its) in numbers["at"].items())
         words = f"At the scene's {where}. {words}"
