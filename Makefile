@@ -53,6 +53,13 @@ WORKDIR ?= .
 override CONFIG := $(value CONFIG)
 override WORKDIR := $(value WORKDIR)
 export CONFIG WORKDIR
+# An empty one would put results/ at the root of the file system (make clean would remove it there).
+ifeq ($(strip $(WORKDIR)),)
+$(error WORKDIR is empty: give a directory, e.g. WORKDIR=mine (default: .))
+endif
+ifeq ($(strip $(CONFIG)),)
+$(error CONFIG is empty: give a config file, e.g. CONFIG=my.yaml (default: config.yaml))
+endif
 
 # Every target that runs Snakemake starts with it: a run killed by any of them leaves the lock that
 # the next one, whichever it is, would otherwise refuse to start on.  $(call unlock_stale,DIR).

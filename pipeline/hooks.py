@@ -32,15 +32,23 @@ def run_ended(workflow) -> None:
     """What a run does when it ends, well or not (the Snakefile's onsuccess and onerror): its
     scheduler's timers cancelled, and the sha256 of every result its jobs made recorded in the work
     directory's manifest (pipeline.manifest), which the next preflight checks them against.  A
-    manifest that cannot be written is removed, so that nothing is checked against a stale one."""
+    manifest that cannot be written is removed: the next preflight then believes no result."""
     import sys
     from pathlib import Path
+
+    from analysis.records.files import StoredFileError, remove_stored
 
     from .manifest import MANIFEST, finished_outputs, record_made
 
     stop_reevaluation_timers()
     try:
         record_made(Path.cwd(), finished_outputs(workflow))
-    except OSError as e:
-        print(f"pipeline.hooks: {e}; the results' manifest is removed, nothing is checked against it", file=sys.stderr)
-        Path(MANIFEST).unlink(missing_ok=True)
+    except (OSError, StoredFileError) as e:
+        try:
+            remove_stored(Path(MANIFEST))
+        except StoredFileError:
+            pass
+        print(
+            f"pipeline.hooks: {e}; the results' manifest is removed: the next run makes every result again",
+            file=sys.stderr,
+        )

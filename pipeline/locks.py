@@ -31,7 +31,8 @@ def running_pid(workdir: Path) -> int | None:
             cwd = Path(os.readlink(proc / "cwd")).resolve()
         except OSError:
             continue
-        if any(part.endswith(b"snakemake") for part in cmd[:2]) and "--unlock" not in str(cmd) and cwd == workdir:
+        # snakemake, a path to it, or python -m snakemake: the program is among the first three words
+        if any(part.endswith(b"snakemake") for part in cmd[:3]) and "--unlock" not in str(cmd) and cwd == workdir:
             return int(proc.name)
     return None
 

@@ -1,12 +1,16 @@
 """The sha256 of every result a job of this work directory made, recorded when each run ends, so
-that the preflight can name a result that changed since (a file copied from another run or
-config, cut, or edited, whatever its time stamp) and remove it, for the run to make it again.
+that the preflight can name a result that no run recorded, or that changed since one did (a file
+copied from another run or config, cut, or edited, whatever its time stamp), and remove it, for
+the run to make it again.
 
-The records files (``.h5``) are left out: each carries its own checksums, which their reader and
-the preflight verify.  A run killed with ``kill -9`` records nothing: what its finished jobs
-rewrote differs from the manifest, so the next preflight removes it and that run makes it again.
-A result the manifest has no entry for (one that a killed run made first) is checked by its
-content alone (JSON that parses, identities), as every result was before a run recorded it.
+A result is a job's output by its kind: a JSON file, a figure, the report's text, anywhere under
+results/ but in a run directory's own files (each run's scene.json), the logs and benchmarks, and
+a preset's work directory (which keeps its own manifest).  The records files (``.h5``) are left
+out: each carries its own checksums, which their reader and the preflight verify.
+
+Nothing is believed that no run recorded: a result without an entry (made by a run killed before
+its end, or copied in), and every result where the manifest is missing or unreadable, is removed
+and made again.  An edit made while a run is going, before it ends, is recorded as the run's.
 """
 
 from __future__ import annotations
@@ -17,14 +21,18 @@ import os
 import stat
 from pathlib import Path
 
-from analysis.paths import RESULTS
-from analysis.records.files import write_json
+from analysis.paths import PRESETS_DIR, RESULTS
+from analysis.records.files import remove_stored, stored_path_problem, write_json
 
 #: Where a work directory keeps its manifest: {results path: sha256}, beside Snakemake's own records.
 MANIFEST = ".snakemake/gcv/manifest.json"
 
-#: Results with checksums of their own (analysis.records.store): not hashed again.
-SELF_CHECKED = (".h5",)
+#: The kinds of file a job makes, as its output, besides the records.
+RESULT_SUFFIXES = (".json", ".png", ".md", ".rst")
+#: Files and folders under results/ that no job declares as its output: each run's description
+#: (lammps_inputs writes it beside the run's dump), the logs, the benchmarks.
+NOT_RESULTS = {"scene.json"}
+NOT_RESULT_DIRS = {"logs", "bench"}
 
 
 def sha256_of(path: Path) -> str:
@@ -37,20 +45,35 @@ def sha256_of(path: Path) -> str:
 
 
 def recorded(rel: str) -> bool:
-    """Whether the manifest keeps the sha256 of the result at ``rel`` (a path relative to the work
-    directory): a result under results/ without checksums of its own."""
-    return Path(rel).parts[:1] == (RESULTS,) and not rel.endswith(SELF_CHECKED)
+    """Whether ``rel`` (a path relative to the work directory, as written: no ``..``, nothing to
+    normalise) names a result the manifest keeps the sha256 of."""
+    if not isinstance(rel, str) or os.path.isabs(rel) or os.path.normpath(rel) != rel:
+        return False
+    parts = Path(rel).parts
+    if parts[:1] != (RESULTS,) or rel.startswith(PRESETS_DIR + "/") or len(parts) < 2:
+        return False
+    return rel.endswith(RESULT_SUFFIXES) and parts[-1] not in NOT_RESULTS and not NOT_RESULT_DIRS & set(parts[1:-1])
 
 
-def read_manifest(workdir: Path) -> dict[str, str]:
-    """The work directory's manifest ({} where there is none, or one that does not parse: then
-    nothing is checked against it, and the next run that ends writes it anew)."""
-    try:
-        content = json.loads((Path(workdir) / MANIFEST).read_text())
-    except (OSError, ValueError):
-        return {}
-    ok = isinstance(content, dict) and all(isinstance(k, str) and isinstance(v, str) for k, v in content.items())
-    return content if ok else {}
+def result_files(workdir: Path) -> list[str]:
+    """Every result under the work directory's results/ (``recorded``), found without following a
+    link: a link, a pipe or a directory at a result's path is listed too, for the preflight's path
+    checks to name."""
+    workdir = Path(workdir)
+    out = []
+    top = workdir / RESULTS
+    if top.is_symlink() or not top.is_dir():
+        return out
+    for root, dirs, files in os.walk(top):  # links to directories are listed in dirs, not entered
+        here = Path(root).relative_to(workdir).as_posix()
+        if here == PRESETS_DIR or Path(here).name in NOT_RESULT_DIRS:
+            dirs[:] = []
+            continue
+        for name in dirs + files:
+            rel = f"{here}/{name}"
+            if recorded(rel) and (name in files or os.path.islink(workdir / rel)):
+                out.append(rel)
+    return sorted(out)
 
 
 def _regular(path: Path) -> bool:
@@ -60,40 +83,89 @@ def _regular(path: Path) -> bool:
         return False
 
 
+def manifest_problem(workdir: Path) -> str:
+    """Why the work directory's manifest cannot be read as one ("" when it can): missing, no regular
+    file of the work directory (looked at by lstat alone, never opened: a pipe would block), or no
+    JSON object of results to sha256s."""
+    offender, why = stored_path_problem(workdir, MANIFEST)
+    if offender is not None:
+        return f"{os.path.relpath(offender, workdir)}: {why}"
+    path = Path(workdir) / MANIFEST
+    if not path.exists():
+        return f"{MANIFEST}: missing"
+    try:
+        content = json.loads(path.read_text())
+    except (OSError, ValueError) as e:
+        return f"{MANIFEST}: not valid JSON ({e})"
+    if not (isinstance(content, dict) and all(isinstance(v, str) for v in content.values())):
+        return f"{MANIFEST}: not a mapping of results to sha256s"
+    return ""
+
+
+def read_manifest(workdir: Path) -> dict[str, str] | None:
+    """The work directory's manifest, its entries of results alone; None where it cannot be read
+    (manifest_problem)."""
+    if manifest_problem(workdir):
+        return None
+    content = json.loads((Path(workdir) / MANIFEST).read_text())
+    return {rel: sha for rel, sha in content.items() if recorded(rel)}
+
+
+def _clear_the_way(workdir: Path) -> None:
+    """Remove what stands where the manifest goes and is no regular file of the work directory (a
+    directory, a pipe, a link out of it), so that it is written as a file of its own."""
+    offender, _ = stored_path_problem(workdir, MANIFEST)
+    if offender is not None:
+        remove_stored(offender)
+
+
 def record_made(workdir: Path, made) -> int:
     """Add to the manifest the sha256 of each result in ``made`` (paths relative to the work
     directory, the outputs of the jobs this run finished), and drop the entries of results that are
-    gone; the entries of results this run did not make stay as they were.  Returns how many were
-    hashed."""
+    gone; the entries of results this run did not make stay as they were (none where the manifest
+    could not be read: those results are then made again).  Returns how many were hashed."""
     workdir = Path(workdir)
-    manifest = read_manifest(workdir)
+    manifest = read_manifest(workdir) or {}
     hashed = 0
     for rel in sorted({os.path.normpath(str(p)) for p in made}):
-        if recorded(rel) and _regular(workdir / rel):
+        if recorded(rel) and _regular(workdir / rel) and not stored_path_problem(workdir, rel)[0]:
             manifest[rel] = sha256_of(workdir / rel)
             hashed += 1
     manifest = {rel: sha for rel, sha in manifest.items() if _regular(workdir / rel)}
+    _clear_the_way(workdir)
     (workdir / MANIFEST).parent.mkdir(parents=True, exist_ok=True)
     write_json(workdir / MANIFEST, dict(sorted(manifest.items())))
     return hashed
 
 
-def changed_results(workdir: Path) -> list[tuple[str, str]]:
-    """(path, why) of each result of the work directory whose sha256 is not the one recorded when
-    a job of this work directory made it.  A missing one is no problem (it is made again); nor is a
-    path that is no regular file (the preflight's path checks name those)."""
+def unverified_results(workdir: Path) -> list[tuple[str, str]]:
+    """(path, why) of each result of the work directory that no run of it recorded as it is now: one
+    without an entry (made by a run killed before its end, or copied in), one whose sha256 is not
+    the one recorded (copied from another run or config, cut, or edited, or made again by a killed
+    run), and every one where the manifest cannot be read.  A path that is no regular file is
+    listed too, for the preflight's path checks to name."""
     workdir = Path(workdir)
+    files = result_files(workdir)
+    if not files:
+        return []
+    manifest = read_manifest(workdir)
+    if manifest is None:
+        why = f"no run of this work directory recorded it ({manifest_problem(workdir)}: the results' manifest)"
+        return [(rel, why) for rel in files]
     out = []
-    for rel, sha in read_manifest(workdir).items():
-        path = workdir / rel
-        if not recorded(rel) or not _regular(path):
-            continue
-        if sha256_of(path) != sha:
+    for rel in files:
+        if not _regular(workdir / rel):  # a link, a pipe, a directory: the preflight's path checks name it
+            out.append((rel, "a link or no regular file where a result belongs"))
+        elif rel not in manifest:
+            out.append(
+                (rel, "no run of this work directory recorded it (made by a run killed before its end, or copied in)")
+            )
+        elif sha256_of(workdir / rel) != manifest[rel]:
             out.append(
                 (
                     rel,
-                    "changed since the job of this work directory that made it (its sha256 is not the one "
-                    "recorded then: copied from another run or config, cut, or edited)",
+                    "changed since the run of this work directory that made it recorded it (its sha256 is not the "
+                    "one recorded: copied from another run or config, cut, edited, or made again by a killed run)",
                 )
             )
     return out
@@ -105,3 +177,57 @@ def finished_outputs(workflow) -> list[str]:
     before or beside a failure count too."""
     dag = workflow.dag
     return [str(f) for job in dag.finished_jobs if dag.needrun(job) for f in job.output]
+
+
+def adopt(workdir: Path, shared) -> list[str]:
+    """A preset's run starts from this run's results that it would make again from the same inputs
+    (rules/presets.smk, shared_results): each copied into the preset's work directory ``workdir``
+    with its time where the copy there differs (an equal one is left as it is, so that nothing
+    downstream of it looks stale), and recorded in that directory's manifest (a records file
+    carries its own checksums), so that its preflight believes it as a result of its own.  Returns
+    the paths copied."""
+    import shutil
+
+    workdir = Path(workdir)
+    manifest = read_manifest(workdir) or {}
+    copied = []
+    for rel in shared:
+        rel = os.path.normpath(str(rel))
+        if os.path.isabs(rel) or Path(rel).parts[:1] != (RESULTS,):
+            raise ValueError(f"{rel}: not a file of results/ a preset's run can start from")
+        dest = workdir / rel
+        offender, _ = stored_path_problem(workdir, rel)
+        if offender is not None:
+            remove_stored(offender)
+        if not (_regular(dest) and sha256_of(dest) == sha256_of(Path(rel))):
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(rel, dest)
+            copied.append(rel)
+        if recorded(rel):  # a records file carries its own checksums
+            manifest[rel] = sha256_of(dest)
+    _clear_the_way(workdir)
+    (workdir / MANIFEST).parent.mkdir(parents=True, exist_ok=True)
+    write_json(workdir / MANIFEST, dict(sorted(manifest.items())))
+    return copied
+
+
+def main(argv=None) -> int:
+    """``python -m pipeline.manifest adopt WORKDIR RESULT...``: adopt, from the current directory
+    (the run's work directory) into a preset's."""
+    import sys
+
+    argv = sys.argv[1:] if argv is None else argv
+    if len(argv) < 2 or argv[0] != "adopt":
+        print("usage: python -m pipeline.manifest adopt WORKDIR RESULT...", file=sys.stderr)
+        return 2
+    try:
+        copied = adopt(Path(argv[1]), argv[2:])
+    except (OSError, ValueError) as e:
+        print(f"python -m pipeline.manifest: {e}", file=sys.stderr)
+        return 1
+    print(f"python -m pipeline.manifest: {len(argv) - 2} shared results, {len(copied)} copied", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -50,7 +50,7 @@ from analysis.records.files import StoredFileError, remove_stored, stored_path_p
 from analysis.records.identity import identity_problem
 
 from .config import THEORY_PASSES, ConfigError, check_config, load_config_file, theory_code_sha256
-from .manifest import changed_results
+from .manifest import MANIFEST, unverified_results
 from .runs import (
     energy_chain,
     exact_chains,
@@ -270,12 +270,15 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
         path = regular(rel)
         if path is not None and (why := _json_problem(path, identity)):
             drop([path], why)
-    for rel, why in changed_results(workdir):  # what no check of its content names: its sha256 since it was made
+    for path, why in orphan_figures(config, workdir):
+        drop([path], why, then="since no run makes it again")
+    offender, why = stored_path_problem(workdir, MANIFEST)
+    if offender is not None:  # a pipe, a directory or a link out of the work dir where the manifest belongs
+        drop([offender], why, then="and every result is made again")
+    for rel, why in unverified_results(workdir):  # what no check of its content names: no run recorded it so
         path = regular(rel)
         if path is not None:
             drop([path], why)
-    for path, why in orphan_figures(config, workdir):
-        drop([path], why, then="since no run makes it again")
     return removed
 
 

@@ -66,14 +66,14 @@ rule preset_verdicts:
         runtime=60,
         mem_mb=2000,
         cpus_per_task=2,
-    # A shared file is copied only where the preset's differs (cmp), with its time: an equal one
-    # is left as it is, so that nothing downstream of it in the preset's run looks stale.
+    # A shared file is copied only where the preset's differs, with its time (an equal one is
+    # left as it is, so that nothing downstream of it in the preset's run looks stale), and
+    # recorded in the preset's manifest, so that its preflight believes it (pipeline.manifest.adopt).
     shell:
         "mkdir -p {params.workdir:q}"
-        " && for f in {input.shared:q}; do mkdir -p {params.workdir:q}/\"$(dirname \"$f\")\""
-        " && {{ cmp -s \"$f\" {params.workdir:q}/\"$f\" || cp -p \"$f\" {params.workdir:q}/\"$f\"; }} || exit 1; done"
+        " && python -m pipeline.manifest adopt {params.workdir:q} {input.shared:q} > {log:q} 2>&1"
         " && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
-        " && python -m pipeline.verify {params.workdir:q}/config.json {params.workdir:q} > {log:q} 2>&1"
+        " && python -m pipeline.verify {params.workdir:q}/config.json {params.workdir:q} >> {log:q} 2>&1"
         " && snakemake -s {params.snakefile:q} -d {params.workdir:q} --cores {threads:q}"
         " --rerun-incomplete {params.targets:q} --configfile {params.workdir:q}/config.json"
         " >> {log:q} 2>&1"

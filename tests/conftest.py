@@ -282,6 +282,14 @@ def with_fake_lammps(tmp_path: Path, script: str, target: str = "results/ten_par
     return snakemake(tmp_path, tmp_path / "c.yaml", target)
 
 
+def made_by_a_run(workdir: Path, *rels: str) -> None:
+    """Results a test writes by hand, recorded in the work directory's manifest as the hooks of the
+    run that made them would record them (pipeline.manifest): the preflight believes no other."""
+    from pipeline.manifest import record_made
+
+    record_made(workdir, rels)
+
+
 def refused(config, *fragments, key: str | None = None) -> str:
     """check_config refuses ``config`` with a message holding every fragment (key, value, range);
     every problem carries its key, which its sentence names, and ``key`` is among them."""

@@ -7,7 +7,7 @@ import pytest
 
 from pipeline.runs import result_identities, run_scene
 from pipeline.scenes import SPACINGS, chain_lengths, complete_scenes
-from tests.conftest import exact_chains
+from tests.conftest import exact_chains, made_by_a_run
 
 
 @pytest.mark.workflow
@@ -97,6 +97,9 @@ def test_figures_no_rule_makes_any_more_are_named_and_removed(tmp_path, config):
     (folder / kept).write_bytes(b"png")
     (tmp_path / "results/limits").mkdir()
     (tmp_path / "results/limits/no_such_law.png").write_bytes(b"png")
+    made_by_a_run(
+        tmp_path, f"results/ten_particle/{old}", f"results/ten_particle/{kept}", "results/limits/no_such_law.png"
+    )
     lines = verify(config, tmp_path)
     assert len(lines) == 2, lines
     assert f"results/ten_particle/{old}: a figure that no rule" in lines[0] and "kind ten_particle" in lines[0]

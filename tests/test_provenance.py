@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import ROOT, make, snakemake, tiny_config
+from tests.conftest import ROOT, made_by_a_run, make, snakemake, tiny_config
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -297,6 +297,7 @@ def test_the_preflight_removes_exact_chains_of_other_lengths(tmp_path, config):
     assert ns and all(n <= 2000 for n in ns)
     good = {"source": "theory.exact", "chains": [{"n": n, "final_velocities": [0.0] * n} for n in ns]}
     path.write_text(json.dumps(good))
+    made_by_a_run(tmp_path, "results/similarity/exact_chains.json")
     assert verify(config, tmp_path) == [] and path.exists()
     path.write_text(json.dumps({**good, "chains": good["chains"][:-1]}))
     (line,) = verify(config, tmp_path)
@@ -332,6 +333,7 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
     good["records"] = {e["id"]: 0.0 for e in registry.claims() if judged_from_records(e)}
     good["code_sha256"] = theory_code_sha256()
     path.write_text(json.dumps(good))
+    made_by_a_run(tmp_path, "results/scene_theory.json")
     assert verify(config, tmp_path) == [] and path.exists()
     pulse = good["scenes"]["pulse"]
     for bad, why in (

@@ -10,7 +10,7 @@ import pytest
 
 from analysis.records.identity import inputs_hash
 from pipeline.runs import expected_scene
-from tests.conftest import ROOT, snakemake, tiny_config
+from tests.conftest import ROOT, made_by_a_run, snakemake, tiny_config
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -75,6 +75,7 @@ def test_make_tradeoffs_preflight_checks_every_presets_stored_files(tiny_copy, c
     (pdir / "results").mkdir(parents=True)
     verdicts = pdir / "results/verdicts.json"
     verdicts.write_text(json.dumps(_sound_preset_verdicts(preset)))
+    made_by_a_run(pdir, "results/verdicts.json")
     assert verify_presets(cfg, tiny_copy) == [] and verdicts.exists()  # a sound preset run is kept
     (pdir / copied).parent.mkdir(parents=True, exist_ok=True)
     shutil.copy2(tiny_copy / copied, pdir / copied)
@@ -150,8 +151,10 @@ def test_a_result_changed_since_its_job_is_named_and_removed(tiny_copy):
     assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr, r.stderr[-2000:]
     assert read_manifest(tiny_copy) == manifest
     lines = verify(cfg, tiny_copy)
-    named = {tiny_copy / line.split(": ", 1)[0] for line in lines if "changed since the job" in line}
+    named = {tiny_copy / line.split(": ", 1)[0] for line in lines if "changed since the run" in line}
     assert named == changed, lines
     assert not any(p.exists() for p in changed)
-    (tiny_copy / MANIFEST).write_text("not JSON")  # a manifest that does not parse checks nothing
-    assert verify(cfg, tiny_copy) == []
+    (tiny_copy / MANIFEST).write_text("not JSON")  # a manifest that does not parse: no result is believed
+    lines = verify(cfg, tiny_copy)
+    assert lines and all("no run of this work directory recorded it" in line for line in lines), lines
+    assert not (tiny_copy / "results/report.md").exists()

@@ -343,3 +343,114 @@ def test_make_takes_any_characters_in_its_paths(tmp_path):
     cfg.write_text("scenes: 5\n")
     r = make(ROOT, "run", f"CONFIG={cfg}", f"WORKDIR={work}")
     assert r.returncode != 0 and "has the wrong type" in r.stderr and "Syntax error" not in r.stderr, r.stderr
+
+
+def _recorded_workdir(tmp_path, config):
+    """A work directory with one figure and one JSON result, recorded by a run (its manifest)."""
+    from tests.conftest import made_by_a_run
+
+    work = tmp_path / "work"
+    (work / "results/ten_particle").mkdir(parents=True)
+    (work / "results/ten_particle/fig2_displacements.png").write_bytes(b"png")
+    (work / "results/limits").mkdir()
+    (work / "results/limits/laws.json").write_text("[]")
+    made_by_a_run(work, "results/ten_particle/fig2_displacements.png", "results/limits/laws.json")
+    assert verify(config, work) == []
+    return work
+
+
+def test_a_manifest_entry_outside_results_removes_nothing(tmp_path, config):
+    """Entries a manifest may be given by hand (results/.. up and out of the work directory, an
+    absolute path): never taken for results, so the preflight removes nothing they name."""
+    from pipeline.manifest import MANIFEST
+
+    work = _recorded_workdir(tmp_path, config)
+    victim = tmp_path / "victim.txt"
+    victim.write_text("keep\n")
+    (work / "Snakefile").write_text("keep\n")
+    manifest = json.loads((work / MANIFEST).read_text())
+    manifest.update({"results/../../victim.txt": "0" * 64, "results/../Snakefile": "0" * 64, str(victim): "0" * 64})
+    (work / MANIFEST).write_text(json.dumps(manifest))
+    assert verify(config, work) == []
+    assert victim.read_text() == "keep\n" and (work / "Snakefile").exists()
+
+
+@pytest.mark.parametrize("what", ["missing", "not JSON", "a directory", "a pipe", "a link outside"])
+def test_no_result_is_believed_without_a_manifest_that_reads(tmp_path, config, what):
+    """The manifest missing, unreadable, or no regular file of the work directory (looked at by
+    lstat, never opened: a pipe would block): named where it is no file (and removed), and every
+    result is removed as recorded by no run, for the run to make it again."""
+    from pipeline.manifest import MANIFEST
+
+    work = _recorded_workdir(tmp_path, config)
+    manifest = work / MANIFEST
+    manifest.unlink()
+    if what == "not JSON":
+        manifest.write_text("{")
+    elif what == "a directory":
+        manifest.mkdir()
+    elif what == "a pipe":
+        os.mkfifo(manifest)
+    elif what == "a link outside":
+        (tmp_path / "elsewhere.json").write_text("{}")
+        manifest.symlink_to(tmp_path / "elsewhere.json")
+    lines = _without_blocking(lambda: verify(config, work), _open_for_writing(manifest))
+    removed = [line for line in lines if "no run of this work directory recorded it" in line]
+    assert len(removed) == 2 and not (work / "results/limits/laws.json").exists(), lines
+    if what in ("a directory", "a pipe", "a link outside"):
+        assert lines[0].startswith(f"{MANIFEST}: ") and not os.path.lexists(manifest), lines
+        assert (tmp_path / "elsewhere.json").exists() or what != "a link outside"
+
+
+def test_a_link_at_a_results_path_is_named_and_removed(tmp_path, config):
+    """A figure replaced by a link to another work directory's: named and removed (the link, not its
+    target), as every stored path that leaves the work directory; so is a pipe at the report."""
+    work = _recorded_workdir(tmp_path, config)
+    other = tmp_path / "other.png"
+    other.write_bytes(b"another config's figure")
+    fig = work / "results/ten_particle/fig2_displacements.png"
+    fig.unlink()
+    fig.symlink_to(other)
+    os.mkfifo(work / "results/report.md")
+    lines = _without_blocking(lambda: verify(config, work), _open_for_writing(work / "results/report.md"))
+    assert any(line.startswith("results/ten_particle/fig2_displacements.png: a symbolic link") for line in lines), lines
+    assert any(line.startswith("results/report.md: a pipe") for line in lines), lines
+    assert not os.path.lexists(fig) and other.exists() and not os.path.lexists(work / "results/report.md")
+
+
+def test_a_snakemake_started_as_a_python_module_holds_its_lock(tmp_path):
+    """`python -m snakemake` running in the work directory is seen as a running Snakemake: its lock
+    stays (it had been cleared, and a second run started beside it)."""
+    import sys
+
+    from pipeline.locks import main as locks_main
+    from pipeline.locks import running_pid
+
+    work = tmp_path / "work"
+    (work / ".snakemake/locks").mkdir(parents=True)
+    (work / ".snakemake/locks/0.input.lock").write_text("x\n")
+    fake = tmp_path / "mod"
+    fake.mkdir()
+    (fake / "snakemake.py").write_text("import time\ntime.sleep(120)\n")
+    env = {**os.environ, "PYTHONPATH": str(fake)}
+    other = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "1"], cwd=work, env=env)
+    try:
+        import time
+
+        deadline = time.time() + 20
+        while running_pid(work.resolve()) != other.pid and time.time() < deadline:
+            time.sleep(0.01)
+        assert running_pid(work.resolve()) == other.pid
+        assert locks_main(["locks", str(work)]) == 0 and any((work / ".snakemake/locks").iterdir())
+    finally:
+        other.kill()
+        other.wait()
+
+
+def test_an_empty_workdir_or_config_is_refused_by_make():
+    """make clean WORKDIR= would remove /results: make stops first, naming the variable."""
+    from tests.conftest import make
+
+    for var in ("WORKDIR", "CONFIG"):
+        r = make(ROOT, "clean", f"{var}=")
+        assert r.returncode != 0 and f"{var} is empty" in r.stderr, r.stderr
