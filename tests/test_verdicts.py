@@ -68,7 +68,7 @@ def test_a_truncation_in_the_last_digit():
     c = decisions.classify(entry, rec)
     assert c["theory"] == "last_digit" and c["simulation"] == "last_digit"
     text = decisions.sentence(c, entry["printed"], 0.730262, 0.730262)
-    assert "last digit" in text and "8e-05" in text and "ontradict" not in text
+    assert "last digit" in text and "0.008 %" in text and "ontradict" not in text
 
 
 CLASSES = {

@@ -222,10 +222,11 @@ def law_variable(series: str) -> str:
 
 
 def relative(r: float) -> str:
-    """A relative size in words: a percentage from 0.1 % on, else one significant figure."""
-    if r >= 1.0:
+    """A relative size in words, always a percentage: whole from 10 % on, two significant figures
+    down to 0.1 %, one below."""
+    if r >= 0.1:
         return f"{100 * r:.0f} %"
-    return f"{100 * r:.2g} %" if r >= 1e-3 else f"{r:.1g}"
+    return f"{100 * r:.2g} %" if r >= 1e-3 else f"{100 * r:.1g} %"
 
 
 def size_words(size: float, base) -> str:

@@ -52,8 +52,9 @@ def intro() -> str:
 
 
 def contradicted(records: list[dict]) -> tuple[list[str], list[str]]:
-    """The Findings' model: one sentence per contradicted claim, largest relative difference first,
-    and the claims that differ in the last printed digit only (report.md and the HTML page render it)."""
+    """The Findings' model: one sentence per contradicted claim, largest relative difference first
+    (a claim about a vanishing value, which has no relative scale, after them by its absolute
+    difference), and the claims that differ in the last printed digit only (report.md and the HTML page render it)."""
     rows, digits = [], []
     for r in records:
         # A record judged by theory alone may carry no simulation class: "agree" leaves it to theory.
@@ -65,12 +66,18 @@ def contradicted(records: list[dict]) -> tuple[list[str], list[str]]:
                 c["rel_simulation"] if c["simulation"] in ("contradict", "no_limit") else 0.0,
                 c["rel_theory"] if c["theory"] == "contradict" else 0.0,
             )
+            claimed = (
+                f"claimed {registry.relation_words(entry)}"
+                if "relation" in entry
+                else f"printed {fmt_number(entry['printed'])}"
+            )
+            printed = entry["printed"] if isinstance(entry["printed"], list) else [entry["printed"]]
+            vanishing = all(float(x) == 0 for x in printed)  # no relative scale
             rows.append(
                 (
-                    size,
-                    f"`{r['claim']}`, {says(r['claim'])} ({r['verdict']}; evidence: {evidence(entry, c)}): printed "
-                    f"{fmt_number(entry['printed'])}, {sim}theory "
-                    f"{fmt_number(r['theory'], 6)}: {size_words(size, entry['printed'])}." + _right_law(r),
+                    (vanishing, -size),
+                    f"`{r['claim']}`, {says(r['claim'])} ({r['verdict']}; evidence: {evidence(entry, c)}): {claimed}, "
+                    f"{sim}theory {fmt_number(r['theory'], 6)}: {size_words(size, entry['printed'])}." + _right_law(r),
                 )
             )
         elif "last_digit" in (c["simulation"], c["theory"]):
@@ -79,10 +86,13 @@ def contradicted(records: list[dict]) -> tuple[list[str], list[str]]:
                 c["rel_theory"] if c["theory"] == "last_digit" else 0.0,
             )
             digits.append(f"`{r['claim']}`, {says(r['claim'])} ({relative(size)})")
-    return [line for _, line in sorted(rows, key=lambda x: -x[0])], digits
+    return [line for _, line in sorted(rows, key=lambda x: x[0])], digits
 
 
-FINDINGS_LEAD = "Contradicted claims, largest relative difference first:"
+FINDINGS_LEAD = (
+    "Contradicted claims, largest relative difference first, then those about a value that vanishes "
+    "(a relation's bound, or a printed 0), largest absolute difference first:"
+)
 
 
 def last_digit_words(digits: list[str]) -> str:
