@@ -276,8 +276,8 @@ def _theory_drift(approach: dict, x_end: float, tail: dict) -> str:
         how = f"approaches its limit {limit:.4g}" + (" only logarithmically" if log else "")
         where = f"at {x_end:.3g} it gives {at:.4g}, {remaining:.2g} from it"
     return (
-        f"{approach['name']} {how}: {where}, more than 3 sigma ({COVERAGE * tail['sigma']:.2g}) of the "
-        f"tail's mean {tail['value']:.4g} over {tail['range']}"
+        f"{approach['name']} {how}: {where}, farther from the tail's mean {tail['value']:.4g} over "
+        f"{tail['range']} than that mean's own {COVERAGE:g} sigma ({COVERAGE * tail['sigma']:.2g})"
         + ("; no power-law tail describes a logarithmic approach" if log else "")
     )
 
