@@ -52,6 +52,9 @@ WORKDIR ?= .
 # of the path, not shell syntax; and $(value ...) keeps make from expanding a $ in it first.
 override CONFIG := $(value CONFIG)
 override WORKDIR := $(value WORKDIR)
+# A path that begins with "-" would read as an option to the commands it is handed to.
+override CONFIG := $(if $(filter -%,$(firstword $(CONFIG))),./$(CONFIG),$(CONFIG))
+override WORKDIR := $(if $(filter -%,$(firstword $(WORKDIR))),./$(WORKDIR),$(WORKDIR))
 export CONFIG WORKDIR
 # An empty one would put results/ at the root of the file system (make clean would remove it there).
 ifeq ($(strip $(WORKDIR)),)

@@ -454,3 +454,11 @@ def test_an_empty_workdir_or_config_is_refused_by_make():
     for var in ("WORKDIR", "CONFIG"):
         r = make(ROOT, "clean", f"{var}=")
         assert r.returncode != 0 and f"{var} is empty" in r.stderr, r.stderr
+
+
+def test_a_path_that_begins_with_a_dash_is_no_option():
+    """WORKDIR=-w reaches each command as ./-w, not as an option (rm had read it as one)."""
+    from tests.conftest import make
+
+    r = make(ROOT, "clean", "WORKDIR=-gcv-test-no-such-dir")
+    assert r.returncode == 0 and "invalid option" not in r.stderr, r.stderr
