@@ -60,6 +60,9 @@ export CONFIG WORKDIR
 ifeq ($(strip $(WORKDIR)),)
 $(error WORKDIR is empty: give a directory, e.g. WORKDIR=mine (default: .))
 endif
+ifeq ($(realpath $(WORKDIR)),/)
+$(error WORKDIR is / (the root of the file system): give a directory of its own, e.g. WORKDIR=mine)
+endif
 ifeq ($(strip $(CONFIG)),)
 $(error CONFIG is empty: give a config file, e.g. CONFIG=my.yaml (default: config.yaml))
 endif

@@ -251,8 +251,8 @@ def cmd_compare(a) -> None:
             sys.exit(f"python -m analysis compare: {e}{_removed(a.exact)}")
         except ObservableError as e:  # the runs hold too little for a claim: the scene's config, no file, is at fault
             sys.exit(
-                f"python -m analysis compare: scene {s['scene']}: {e}; its runs are as long as the config "
-                "asks: lengthen them there (the scene's run_beyond or omega_t_end); no stored file was removed"
+                f"python -m analysis compare: scene {s['scene']}: {e}; its runs are what the config asks for, "
+                "which holds too little for this measurement: change the scene there (no stored file was removed)"
             )
     if damaged:
         raise CorruptRecordsError(damaged)
@@ -468,9 +468,15 @@ def main(argv=None) -> int:
 
 
 def _under_results(path) -> bool:
-    """Whether ``path`` lies under the work directory's results/, its ``..`` resolved: the only
-    place a job removes a file that failed its check (one a user hands a command elsewhere is his)."""
-    return Path(os.path.normpath(Path(path).absolute())).is_relative_to(Path(RESULTS).absolute())
+    """Whether ``path`` lies under the work directory's results/, the only place a job removes a
+    file that failed its check (one a user hands a command elsewhere is his): by its letters, its
+    ``..`` folded, and by its folder with every link resolved, so that neither a ``..`` nor a
+    linked folder under results/ leads a removal out of it."""
+    path = Path(path)
+    results = Path(RESULTS).absolute()
+    if not Path(os.path.normpath(path.absolute())).is_relative_to(results) or results.is_symlink():
+        return False
+    return path.absolute().parent.resolve().is_relative_to(results.resolve())
 
 
 def _removed(path) -> str:
@@ -497,7 +503,8 @@ def run(argv=None) -> int:
         measured = sys.modules.get("analysis.observables.measured")
         if measured is not None and isinstance(e, measured.ObservableError):  # the runs hold too little
             print(
-                f"python -m analysis: {e}; the runs are as long as the config asks: lengthen them there",
+                f"python -m analysis: {e}; the runs are what the config asks for, which holds too little for this "
+                "measurement: change it there (no stored file was removed)",
                 file=sys.stderr,
             )
             return 1

@@ -36,16 +36,16 @@ def run_ended(workflow) -> None:
     import sys
     from pathlib import Path
 
-    from analysis.records.files import StoredFileError, remove_stored
+    from analysis.records.files import StoredFileError
 
-    from .manifest import MANIFEST, finished_outputs, record_made
+    from .manifest import clear_manifest, finished_outputs, record_made
 
     stop_reevaluation_timers()
     try:
         record_made(Path.cwd(), finished_outputs(workflow))
     except (OSError, StoredFileError) as e:
         try:
-            remove_stored(Path(MANIFEST))
+            clear_manifest(Path.cwd())
         except StoredFileError:
             pass
         print(

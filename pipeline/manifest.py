@@ -15,13 +15,15 @@ and made again.  An edit made while a run is going, before it ends, is recorded 
 
 from __future__ import annotations
 
-import hashlib
+import fcntl
 import json
 import os
 import stat
+from contextlib import contextmanager
 from pathlib import Path
 
 from analysis.paths import PRESETS_DIR, RESULTS
+from analysis.reading.conversion import sha256_of
 from analysis.records.files import remove_stored, stored_path_problem, write_json
 
 #: Where a work directory keeps its manifest: {results path: sha256}, beside Snakemake's own records.
@@ -33,15 +35,6 @@ RESULT_SUFFIXES = (".json", ".png", ".md", ".rst")
 #: (lammps_inputs writes it beside the run's dump), the logs, the benchmarks.
 NOT_RESULTS = {"scene.json"}
 NOT_RESULT_DIRS = {"logs", "bench"}
-
-
-def sha256_of(path: Path) -> str:
-    """The file's sha256, read in blocks."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def recorded(rel: str) -> bool:
@@ -57,8 +50,8 @@ def recorded(rel: str) -> bool:
 
 def result_files(workdir: Path) -> list[str]:
     """Every result under the work directory's results/ (``recorded``), found without following a
-    link: a link, a pipe or a directory at a result's path is listed too, for the preflight's path
-    checks to name."""
+    link: a link or a pipe at a result's path is listed too, for the preflight's path checks to
+    name (a directory there is walked into; the check of each stored path names it)."""
     workdir = Path(workdir)
     out = []
     top = workdir / RESULTS
@@ -117,6 +110,34 @@ def _clear_the_way(workdir: Path) -> None:
     offender, _ = stored_path_problem(workdir, MANIFEST)
     if offender is not None:
         remove_stored(offender)
+    (Path(workdir) / MANIFEST).parent.mkdir(parents=True, exist_ok=True)
+
+
+def clear_manifest(workdir: Path) -> None:
+    """Remove the manifest (so that the next preflight believes no result), never through a link
+    out of the work directory: a link there is removed itself."""
+    offender, _ = stored_path_problem(workdir, MANIFEST)
+    remove_stored(offender if offender is not None else Path(workdir) / MANIFEST)
+
+
+@contextmanager
+def _held(workdir: Path):
+    """The manifest's own lock, held while it is read, merged and written again: two runs that
+    share a work directory (Snakemake allows it where their outputs differ) and end together keep
+    both their entries."""
+    _clear_the_way(workdir)
+    lock = Path(workdir) / (MANIFEST + ".lock")
+    lock.parent.mkdir(parents=True, exist_ok=True)
+    with open(lock, "a") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
+
+
+def _write(workdir: Path, manifest: dict) -> None:
+    write_json(Path(workdir) / MANIFEST, dict(sorted(manifest.items())))
 
 
 def record_made(workdir: Path, made) -> int:
@@ -125,16 +146,14 @@ def record_made(workdir: Path, made) -> int:
     gone; the entries of results this run did not make stay as they were (none where the manifest
     could not be read: those results are then made again).  Returns how many were hashed."""
     workdir = Path(workdir)
-    manifest = read_manifest(workdir) or {}
-    hashed = 0
-    for rel in sorted({os.path.normpath(str(p)) for p in made}):
-        if recorded(rel) and _regular(workdir / rel) and not stored_path_problem(workdir, rel)[0]:
-            manifest[rel] = sha256_of(workdir / rel)
-            hashed += 1
-    manifest = {rel: sha for rel, sha in manifest.items() if _regular(workdir / rel)}
-    _clear_the_way(workdir)
-    (workdir / MANIFEST).parent.mkdir(parents=True, exist_ok=True)
-    write_json(workdir / MANIFEST, dict(sorted(manifest.items())))
+    with _held(workdir):
+        manifest = read_manifest(workdir) or {}
+        hashed = 0
+        for rel in sorted({os.path.normpath(str(p)) for p in made}):
+            if recorded(rel) and _regular(workdir / rel) and not stored_path_problem(workdir, rel)[0]:
+                manifest[rel] = sha256_of(workdir / rel)
+                hashed += 1
+        _write(workdir, {rel: sha for rel, sha in manifest.items() if _regular(workdir / rel)})
     return hashed
 
 
@@ -186,9 +205,14 @@ def adopt(workdir: Path, shared) -> list[str]:
     downstream of it looks stale), and recorded in that directory's manifest (a records file
     carries its own checksums), so that its preflight believes it as a result of its own.  Returns
     the paths copied."""
+    workdir = Path(workdir)
+    with _held(workdir):
+        return _adopt(workdir, shared)
+
+
+def _adopt(workdir: Path, shared) -> list[str]:
     import shutil
 
-    workdir = Path(workdir)
     manifest = read_manifest(workdir) or {}
     copied = []
     for rel in shared:
@@ -205,9 +229,7 @@ def adopt(workdir: Path, shared) -> list[str]:
             copied.append(rel)
         if recorded(rel):  # a records file carries its own checksums
             manifest[rel] = sha256_of(dest)
-    _clear_the_way(workdir)
-    (workdir / MANIFEST).parent.mkdir(parents=True, exist_ok=True)
-    write_json(workdir / MANIFEST, dict(sorted(manifest.items())))
+    _write(workdir, manifest)
     return copied
 
 

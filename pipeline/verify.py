@@ -229,10 +229,11 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
     workdir = Path(workdir)
     if why := results_problem(workdir):
         raise StoredFileError(workdir / RESULTS, why.split(": ", 1)[1])
-    removed = []
+    removed, named = [], set()
 
     def drop(paths: list[Path], why: str, then: str = "so that this run rebuilds it") -> None:
         for p in paths:
+            named.add(Path(p))
             if remove:
                 remove_stored(p)
         names = " and ".join(os.path.relpath(p, workdir) for p in paths)
@@ -276,6 +277,8 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
     if offender is not None:  # a pipe, a directory or a link out of the work dir where the manifest belongs
         drop([offender], why, then="and every result is made again")
     for rel, why in unverified_results(workdir):  # what no check of its content names: no run recorded it so
+        if workdir / rel in named:  # named already (remove=False leaves it in place)
+            continue
         path = regular(rel)
         if path is not None:
             drop([path], why)

@@ -189,7 +189,10 @@ def test_the_theory_commands_take_their_printed_bounds_and_one_energy_chain_rang
     assert _flyoff_n("1e15") == FLYOFF_N[1] == 10**15  # parsed only: the law at 1e15 takes 20 s
     assert theory("flyoff", "--n", "1e4", "--energy", "0.48").returncode == 0
     assert "a whole number" in theory("flyoff", "--n", "1.5").stderr
-    for args in (("energy", "--n", "10"), ("flyoff", "--n", "100", "--energy-chain", "10")):
-        r = theory(*args)
-        assert r.returncode == 2 and f"allowed range [{MIN_ENERGY_CHAIN}, 20000]" in r.stderr, r.stderr
+    for bad in ("10", "30000", "abc"):
+        for args in (("energy", "--n", bad), ("flyoff", "--n", "100", "--energy-chain", bad)):
+            r = theory(*args)
+            assert (
+                r.returncode == 2 and f"{args[-2]} = '{bad}': allowed range [{MIN_ENERGY_CHAIN}, 20000]" in r.stderr
+            ), r.stderr
     assert theory("energy", "--n", str(MIN_ENERGY_CHAIN)).returncode == 0

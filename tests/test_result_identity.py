@@ -125,6 +125,7 @@ def test_a_result_changed_since_its_job_is_named_and_removed(tiny_copy):
     edits for its own: the manifest still names them."""
     import os
 
+    from analysis.reading.conversion import sha256_of
     from pipeline.manifest import MANIFEST, read_manifest
     from pipeline.verify import verify
 
@@ -147,9 +148,18 @@ def test_a_result_changed_since_its_job_is_named_and_removed(tiny_copy):
     tradeoff.write_text(json.dumps([{"case": "one", "omega_dt": 0.01, "error_max": 0.0}]))
     changed = {verdicts, figure, laws, tradeoff}
 
-    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "results/similarity/energy.json")
-    assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr, r.stderr[-2000:]
-    assert read_manifest(tiny_copy) == manifest
+    # One job run (its run's hooks record what it made), on a target downstream of no edited file.
+    r = snakemake(
+        tiny_copy, tiny_copy / "tiny.yaml", "results/similarity/exact_chains.json", "--forcerun", "exact_chains"
+    )
+    assert r.returncode == 0 and "1 of 1 steps" in r.stdout + r.stderr, r.stderr[-2000:]
+    after = read_manifest(tiny_copy)
+    assert {str(p.relative_to(tiny_copy)): after[str(p.relative_to(tiny_copy))] for p in changed} == {
+        str(p.relative_to(tiny_copy)): manifest[str(p.relative_to(tiny_copy))] for p in changed
+    }  # the edits are not taken for the run's own
+    assert after["results/similarity/exact_chains.json"] == sha256_of(
+        tiny_copy / "results/similarity/exact_chains.json"
+    )
     lines = verify(cfg, tiny_copy)
     named = {tiny_copy / line.split(": ", 1)[0] for line in lines if "changed since the run" in line}
     assert named == changed, lines

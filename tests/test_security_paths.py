@@ -448,12 +448,13 @@ def test_a_snakemake_started_as_a_python_module_holds_its_lock(tmp_path):
 
 
 def test_an_empty_workdir_or_config_is_refused_by_make():
-    """make clean WORKDIR= would remove /results: make stops first, naming the variable."""
+    """make clean WORKDIR= (or WORKDIR=/) would remove /results: make stops first, naming the
+    variable (asked with -n, so that a make that failed to stop would still remove nothing)."""
     from tests.conftest import make
 
-    for var in ("WORKDIR", "CONFIG"):
-        r = make(ROOT, "clean", f"{var}=")
-        assert r.returncode != 0 and f"{var} is empty" in r.stderr, r.stderr
+    for var, value, words in (("WORKDIR", "", "is empty"), ("CONFIG", "", "is empty"), ("WORKDIR", "//", "is /")):
+        r = make(ROOT, "-n", "clean", f"{var}={value}")
+        assert r.returncode != 0 and f"{var} {words}" in r.stderr and "rm -rf" not in r.stdout, r.stderr
 
 
 def test_a_path_that_begins_with_a_dash_is_no_option():

@@ -96,11 +96,15 @@ def _energy(text: str) -> float:
 def _energy_chain(text: str, option: str = "--energy-chain") -> int:
     from .similarity import MIN_ENERGY_CHAIN
 
-    n = _positive_int(text)
-    if n < MIN_ENERGY_CHAIN:
+    try:
+        n = _whole(text)
+    except ValueError:
+        n = None
+    if n is None or not MIN_ENERGY_CHAIN <= n <= MAX_N:
         raise argparse.ArgumentTypeError(
-            f"{option} = {n}: allowed range [{MIN_ENERGY_CHAIN}, {MAX_N}] (the energy sums the rebounds of "
-            f"particles 1..N/2, at least {MIN_ENERGY_CHAIN // 2})"
+            f"{option} = {text!r}: allowed range [{MIN_ENERGY_CHAIN}, {MAX_N}], a whole number (the energy sums "
+            f"the rebounds of particles 1..N/2, at least {MIN_ENERGY_CHAIN // 2}; the exact solver's cost grows as "
+            "about N^1.5)"
         )
     return n
 

@@ -36,8 +36,14 @@ def energy_drift_limit(omega_dt: float) -> float:
     return omega_dt**2 + 1e-3
 
 
-def sha256(path: Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+def sha256_of(path) -> str:
+    """A file's sha256, read in blocks (a file of 10^8 bytes is never held whole): a run's input
+    in its record, each result in the work directory's manifest (pipeline.manifest)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
 def run_record(
@@ -96,7 +102,7 @@ def run_record(
         "scene": scene,
         "spacing": spacing,
         "inputs_sha256": inputs_sha256,
-        "input_sha256": sha256(lammps_input),
+        "input_sha256": sha256_of(lammps_input),
         "lammps_version": info["version"] or "unknown",
         "physical": {
             "k": scene["k"],
