@@ -305,6 +305,12 @@ def test_a_command_removes_a_bad_file_only_under_results(tmp_path):
     assert mine.read_text() == "not HDF5\n"
     r = asymptotics("results/../mydata.h5")  # under results/ by its letters, outside it once resolved
     assert r.returncode == 1 and mine.exists(), r.stderr
+    outside = tmp_path.parent / f"{tmp_path.name}_outside"
+    outside.mkdir()
+    (outside / "theirs.h5").write_text("not HDF5\n")
+    (tmp_path / "results/linked").symlink_to(outside)  # a folder under results/ that leads out of it
+    r = asymptotics("results/linked/theirs.h5")
+    assert r.returncode == 1 and "left as it is" in r.stderr and (outside / "theirs.h5").exists(), r.stderr
     r = asymptotics("results/window/window.h5")
     assert r.returncode == 1 and "removed it, so that the next run rebuilds it" in r.stderr and not stored.exists()
     r = asymptotics("results/window/never.h5")
