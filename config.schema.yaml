@@ -28,7 +28,7 @@ properties:
   preset:
     type: string
     pattern: "^[a-z][a-z0-9_]*$"
-    description: the entry of presets that gives every scene its omega_dt
+    description: "the entry of presets that gives its omega_dt to every scene that sets none of its own (ten_particle, short_chains and hertz keep theirs)"
   presets:
     type: object
     minProperties: 1
@@ -69,6 +69,7 @@ properties:
       omega_dts:
         type: array
         minItems: 3
+        uniqueItems: true
         maxItems: 100
         items: {type: number, exclusiveMinimum: 0,
                 description: "omega*dt of each run of the sweep; Verlet is stable below 1 (pipeline/config.py)"}

@@ -24,5 +24,19 @@ def main(sizes):
         )
 
 
+def chain_lengths(args) -> list[int]:
+    """The N given (positive whole numbers), or SystemExit naming the first that is not one."""
+    out = []
+    for a in args:
+        try:
+            n = int(a)
+        except ValueError:
+            n = 0
+        if n < 1:
+            sys.exit(f"bench/exact_solver.py: N = {a!r}: allowed: a whole number >= 1")
+        out.append(n)
+    return out
+
+
 if __name__ == "__main__":
-    main([int(a) for a in sys.argv[1:]] or [100, 250, 500, 1000, 2000])
+    main(chain_lengths(sys.argv[1:]) or [100, 250, 500, 1000, 2000])

@@ -460,6 +460,26 @@ def _order_messages(key: str, sc: dict) -> list[Problem]:
                 f"{sc['omega_t_end']!r}); allowed range [omega_dt, omega_t_end]",
             )
         )
+    times = sc.get("frame_times") or []
+    if times and sc.get("omega_t_end") and max(times) > sc["omega_t_end"]:
+        msgs.append(
+            Problem(
+                f"{key}.frame_times",
+                f"{key}.frame_times = {times!r}: {max(times)!r} lies beyond the run's end (omega_t_end = "
+                f"{sc['omega_t_end']!r}), where no frame is written; allowed: times in (0, omega_t_end]",
+            )
+        )
+    if len(times) > 1 and "omega_dt" in sc:
+        gaps = [b - a for a, b in zip(sorted(times), sorted(times)[1:])]
+        if min(gaps) < 2 * sc["omega_dt"]:  # two times within one step of each other (at 2 dt) are one frame
+            msgs.append(
+                Problem(
+                    f"{key}.frame_times",
+                    f"{key}.frame_times = {times!r}: two times lie {min(gaps):.3g} apart, closer than a step at "
+                    f"2 dt (2 omega_dt = {2 * sc['omega_dt']!r}), and would be one frame; allowed: times at least "
+                    "2 omega_dt apart",
+                )
+            )
     return msgs
 
 
@@ -611,7 +631,7 @@ def _physics_messages(key: str, sc: dict, fixed: tuple[str, ...] = ()) -> list[P
     bound = "v0/omega" if alpha == 1.0 else "((alpha+1) m v0^2/(2k))^(1/(alpha+1))"
     law = "" if alpha == 1.0 else f" at contact_exponent alpha = {alpha:g}"
     given = f"v0 = {sc['v0']!r}, k = {sc['k']!r}, m = {sc['m']!r}"
-    lower = "" if "k" in fixed else " or raise k"
+    lower = "" if "k" in fixed else " or raise k or d"
     if compression > MAX_COMPRESSION_RATIO * sc["d"]:
         msgs.append(
             Problem(
@@ -631,7 +651,7 @@ def _physics_messages(key: str, sc: dict, fixed: tuple[str, ...] = ()) -> list[P
                 f"{key}.v0: the largest compression {bound}{law} = {compression:.6g} ({given}) is only "
                 f"{compression / roundoff:.3g} times the round-off of absolute positions (N d 2^-52 = "
                 f"{roundoff:.3g}); allowed ratio >= {MIN_ROUNDOFF_RATIO:.0e}: raise v0"
-                + ("" if "k" in fixed else " or lower k/m"),
+                + ("" if "k" in fixed else " or lower k/m or d"),
             )
         )
     if "thermo_interval" in sc and "fit_range" in sc:

@@ -202,12 +202,19 @@ def frames_resolve_the_detachments(key: str, scene: dict) -> Iterator[tuple[str,
     h = max(scene["frame_interval"], scene["omega_dt"])  # frames come at most once a step
     worst = max((frame_interpolation_error(n, h, scene["omega_t_end"]), n) for n in lengths)
     if worst[0] > SAMPLING_SHARE * SAMPLED_ROUNDING:
+        step = scene["omega_dt"] > scene["frame_interval"]  # then the step sets the frames' spacing
+        name = "omega_dt" if step else "frame_interval"
+        allowed = (
+            f"allowed: omega_dt <= {largest_frame_interval(scene):.3g} (frames come at most once a step)"
+            if step
+            else f"allowed range [omega_dt, {largest_frame_interval(scene):.3g}]"
+        )
         yield (
-            f"{key}.frame_interval",
-            f"{key}.frame_interval = {h!r}: interpolating frames that far apart misses t* and the "
-            f"other frame-read values of the {worst[1]}-particle chain by {worst[0]:.2g} (the exact "
+            f"{key}.{name}",
+            f"{key}.{name} = {scene[name]!r}: frames {h!r} apart; interpolating frames that far apart misses t* "
+            f"and the other frame-read values of the {worst[1]}-particle chain by {worst[0]:.2g} (the exact "
             f"solution sampled the same way), above {SAMPLING_SHARE:g} of the printed rounding "
-            f"{SAMPLED_ROUNDING:g}; allowed range [omega_dt, {largest_frame_interval(scene):.3g}]",
+            f"{SAMPLED_ROUNDING:g}; {allowed}",
         )
 
 

@@ -279,7 +279,7 @@ def test_a_preset_that_is_not_selected_is_checked_at_once(config):
 
 def test_a_preset_step_too_coarse_for_the_frames_is_refused_under_the_preset(config, monkeypatch):
     """A frame-dumping scene that takes the preset's step (short_chains without its own omega_dt):
-    a preset whose step exceeds its frame interval is refused under the preset's key."""
+    a preset whose step exceeds its frame interval is refused under the preset's key, naming the step."""
     from pipeline.scenes import SCENE_KINDS
 
     monkeypatch.delitem(SCENE_KINDS["short_chains"].defaults, "omega_dt")
@@ -287,7 +287,7 @@ def test_a_preset_step_too_coarse_for_the_frames_is_refused_under_the_preset(con
     config["scenes"]["short_chains"]["frame_interval"] = 0.2
     config["presets"]["rough"]["omega_dt"] = 0.45
     config["tradeoff"]["omega_dts"].append(0.45)
-    refused(config, "presets.rough (selected by", "scenes.short_chains.frame_interval = 0.45", key="presets.rough")
+    refused(config, "presets.rough (selected by", "scenes.short_chains.omega_dt = 0.45", key="presets.rough")
 
 
 # ---------------------------------------------------------------- every section checked alike (issue 27)
@@ -716,3 +716,34 @@ def test_short_chains_without_a_chain_whose_frames_are_read_are_refused_by_what_
     check had found no chain to sample, and the check had crashed on an empty max)."""
     config["scenes"]["short_chains"]["n"] = [1]
     refused(config, "scenes.short_chains.n = [1] lacks [6, 7]", key="scenes.short_chains.n")
+
+
+def test_frame_times_beyond_the_run_or_within_a_step_are_refused(config):
+    """A pulse frame time past the run's end (its record had held the last frame instead) and two
+    times closer than a step at 2 dt (one had been dropped): refused by frame_times."""
+    pulse = config["scenes"]["pulse"]
+    end = pulse.get("omega_t_end") or 800.0
+    pulse["frame_times"] = [10, 20, 50, 100, 150, 200, 300, 500, 650, end + 100]
+    refused(config, "lies beyond the run's end", key="scenes.pulse.frame_times")
+    pulse["frame_times"] = [10, 20, 50, 100, 150, 200, 300, 500, 650, 650.004]
+    refused(config, "closer than a step at 2 dt", key="scenes.pulse.frame_times")
+
+
+def test_a_tradeoff_sweep_of_one_step_repeated_is_refused(config):
+    """omega_dts = [0.01] * 4 passed minItems and was one step: no error exponent can be fitted."""
+    config["tradeoff"]["omega_dts"] = [0.01, 0.01, 0.01, 0.01]
+    refused(config, "tradeoff.omega_dts", key="tradeoff.omega_dts")
+
+
+def test_frames_too_sparse_because_of_the_step_name_the_step(config):
+    """frame_interval 0.05 with omega_dt 0.3: the frames come once a step, so the refusal names
+    omega_dt and its bound, not a frame_interval the file does not hold."""
+    config["scenes"]["ten_particle"]["omega_dt"] = 0.3
+    text = refused(config, "scenes.ten_particle.omega_dt = 0.3", key="scenes.ten_particle.omega_dt")
+    assert "frame_interval" not in text.split("allowed")[0].split(":", 1)[0], text
+
+
+def test_the_exact_solver_bench_refuses_a_bad_chain_length_in_one_line():
+    for bad in ("0", "-5", "abc"):
+        r = subprocess.run([sys.executable, "bench/exact_solver.py", bad], cwd=ROOT, capture_output=True, text=True)
+        assert r.returncode == 1 and "Traceback" not in r.stderr and f"N = '{bad}'" in r.stderr, r.stderr

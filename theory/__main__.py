@@ -29,8 +29,8 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-#: The largest chain the exact solver is asked for: its cost grows as about N^1.5 (N = 2000
-#: takes 20 s, bench/exact_solver.py), so 20000 is about ten minutes.
+#: The largest chain the exact solver is asked for: its cost grows as about N^1.5
+#: (bench/exact_solver.py), which bounds a command's time to minutes.
 MAX_N = 20000
 
 
@@ -52,8 +52,8 @@ def _positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"--n = {text!r}: allowed range [1, {MAX_N}], a whole number") from None
     if not 1 <= n <= MAX_N:
         raise argparse.ArgumentTypeError(
-            f"--n = {n}: allowed range [1, {MAX_N}] (the exact solver's cost grows "
-            f"as about N^1.5: N = 2000 takes 20 s here)"
+            f"--n = {n}: allowed range [1, {MAX_N}] (the exact solver's cost grows as about N^1.5: "
+            "bench/exact_solver.py measures it)"
         )
     return n
 
