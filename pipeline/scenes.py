@@ -32,7 +32,7 @@ import numpy as np
 
 from analysis.observables import KIND_MODULES, OBSERVABLES
 from analysis.observables.measured import FIRST_TIME
-from analysis.observables.pulse_reading import WAVE_HALF_WINDOW, WAVE_WIDTH_FRACTION, wave_units
+from analysis.observables.pulse_reading import WAVE_BLOCKS, WAVE_HALF_WINDOW, WAVE_WIDTH_FRACTION, wave_units
 from analysis.observables.short_chain import contact_opening_time, last_velocity_at_t_star
 from analysis.records.steps import SPACINGS  # noqa: F401 (the runs of every scene: dt and 2 dt; re-exported)
 from lammps_inputs.chain import contact_exponent
@@ -355,9 +355,17 @@ def the_wave_stays_inside_the_chain(key: str, scene: dict) -> Iterator[tuple[str
         )
 
 
+def slowest_crest(alpha: float) -> float:
+    """A lower bound of the formed wave's crest after the striker's impact, in v0, at every exponent
+    the config allows: theory.hertz.impact's crest rises with alpha, from about 0.46 at 1.1, and
+    stays above this line (tests/test_hertz_theory.py), which costs the check no integration."""
+    return 0.45 + 0.15 * (alpha - hertz.ALPHA_RANGE[0])
+
+
 def the_wave_has_its_particles(key: str, scene: dict) -> Iterator[tuple[str, str]]:
-    """The fit range inside the run, and frames dense enough that each particle's crest is read from
-    three frames within its half-crest passage (the wave passes a particle in width/c)."""
+    """The fit range inside the run, frames dense enough that each particle's crest is read from
+    three frames within its half-crest passage (the wave passes a particle in width/c), and a fit
+    range the crest crosses enough particles in for the fits' blocks."""
     lo, hi = scene["fit_range"]
     t_end = scene["omega_t_end"]
     if not 0 < lo < hi <= t_end:
@@ -377,6 +385,17 @@ def the_wave_has_its_particles(key: str, scene: dict) -> Iterator[tuple[str, str
             f"{key}.frame_interval",
             f"{key}.frame_interval = {h!r}: each particle's crest is read from three frames within its "
             f"half-crest passage, {passage:.3g}/omega at the fastest; allowed range [omega_dt, {passage / 3:.3g}]",
+        )
+    # The crest passes particles at C v_max^((alpha-1)/(alpha+1)) a unit of time, v_max the formed
+    # wave's crest, above slowest_crest.
+    slowest = hertz.speed_coefficient(alpha) * (vel * slowest_crest(alpha)) ** hertz.speed_exponent(alpha) * tim
+    need = 3 * WAVE_BLOCKS + 2  # the fit's blocks of three, and a particle cut at either end
+    if 0 < lo < hi and slowest * (hi - lo) < need:
+        yield (
+            f"{key}.fit_range",
+            f"{key}.fit_range = {scene['fit_range']!r}: the wave's crest passes at least {slowest:.3g} particles "
+            f"per 1/omega, so about {slowest * (hi - lo):.3g} inside it, where its fits need {need}; allowed: "
+            f"hi - lo >= {need / slowest:.4g} (or a faster wave: a larger v0)",
         )
 
 

@@ -349,3 +349,24 @@ def test_every_exponent_the_config_allows_gives_the_theory_jobs_numbers(config, 
     (entry,) = scene_theory_inputs(complete_scenes(config))
     values = scene_theory(entry["kind"], entry["given"])
     assert values and all(v is not None for v in values.values()), values
+
+
+@pytest.mark.parametrize("alpha", [1.1, 1.5, 2.0, 3.0, 4.0])
+def test_the_checks_slowest_crest_lies_below_the_impacts_crest(alpha):
+    """The config check's bound of the formed wave's crest (pipeline.scenes.slowest_crest, which
+    sets the fewest particles a fit range sees) lies below the impact's own integration."""
+    from pipeline.scenes import slowest_crest
+
+    assert slowest_crest(alpha) < hertz.impact(alpha).crests[-1]
+
+
+@pytest.mark.parametrize(
+    "scene", [{"fit_range": [290.0, 300.0]}, {"contact_exponent": 4.0, "v0": 0.0001}], ids=["narrow", "slow"]
+)
+def test_a_fit_range_the_crest_crosses_too_few_particles_in_is_refused(config, scene):
+    """A hertz scene whose fit range the wave's crest crosses too few particles in for its fits (a
+    narrow range, or a slow wave): refused by fit_range before any run (it had failed in compare)."""
+    from tests.conftest import refused
+
+    config["scenes"] = {"hertz": {"why": "x", **scene}}
+    refused(config, "scenes.hertz.fit_range", "where its fits need", key="scenes.hertz.fit_range")
