@@ -288,11 +288,14 @@ def the_run_covers_the_claims_windows(key: str, scene: dict) -> Iterator[tuple[s
 #: Frames inside the fit range: the drift law's three terms (theory.statements.drift_law_fit) with
 #: one frame left out at either end for the range's error, and a degree of freedom left over.
 FIT_FRAMES = 5
+#: Particles in the rebound fit's range: the free power law's two terms, one particle left out at
+#: either end for the range's error, and a degree of freedom left over.
+FIT_PARTICLES = 5
 
 
 def the_fits_have_their_points(key: str, scene: dict) -> Iterator[tuple[str, str]]:
     """The power-law fits' range inside the run, with FIT_FRAMES frames in it; the rebound fit's
-    particles left behind by the pulse (n < rear(t_end))."""
+    particles left behind by the pulse (n < rear(t_end)), FIT_PARTICLES of them at least."""
     t_end = scene["omega_t_end"]
     lo, hi = scene["fit_range"]
     if not 0 < lo < hi <= t_end:
@@ -315,6 +318,13 @@ def the_fits_have_their_points(key: str, scene: dict) -> Iterator[tuple[str, str
             f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
             f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
             f"allowed 1 <= lo < hi < {rear:.1f}",
+        )
+    elif nhi - nlo + 1 < FIT_PARTICLES:
+        yield (
+            f"{key}.rebound_fit_range",
+            f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r} holds {nhi - nlo + 1} particles; the free "
+            f"power-law fit of v(n) needs at least {FIT_PARTICLES} (its two terms and the range's error): "
+            f"allowed hi - lo >= {FIT_PARTICLES - 1}",
         )
 
 

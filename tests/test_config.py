@@ -747,3 +747,12 @@ def test_the_exact_solver_bench_refuses_a_bad_chain_length_in_one_line():
     for bad in ("0", "-5", "abc"):
         r = subprocess.run([sys.executable, "bench/exact_solver.py", bad], cwd=ROOT, capture_output=True, text=True)
         assert r.returncode == 1 and "Traceback" not in r.stderr and f"N = '{bad}'" in r.stderr, r.stderr
+
+
+def test_a_rebound_fit_through_too_few_particles_is_refused(config):
+    """rebound_fit_range = [599, 600]: a free power law through two particles (its exponent had
+    flipped a verdict) is refused by the range."""
+    config["scenes"]["pulse"]["rebound_fit_range"] = [599, 600]
+    refused(config, "holds 2 particles", key="scenes.pulse.rebound_fit_range")
+    config["scenes"]["pulse"]["rebound_fit_range"] = [596, 600]
+    check_config(config, with_theory=True)
