@@ -76,32 +76,29 @@ def _regular(path: Path) -> bool:
         return False
 
 
-def manifest_problem(workdir: Path) -> str:
-    """Why the work directory's manifest cannot be read as one ("" when it can): missing, no regular
-    file of the work directory (looked at by lstat alone, never opened: a pipe would block), or no
-    JSON object of results to sha256s."""
+def _load(workdir: Path) -> tuple[dict[str, str] | None, str]:
+    """(the manifest's entries of results, "") where it reads as one, else (None, why not): missing,
+    no regular file of the work directory (looked at by lstat alone, never opened: a pipe would
+    block), or no JSON object of results to sha256s.  One read of the file either way."""
     offender, why = stored_path_problem(workdir, MANIFEST)
     if offender is not None:
-        return f"{os.path.relpath(offender, workdir)}: {why}"
+        return None, f"{os.path.relpath(offender, workdir)}: {why}"
     path = Path(workdir) / MANIFEST
     if not path.exists():
-        return f"{MANIFEST}: missing"
+        return None, f"{MANIFEST}: missing"
     try:
         content = json.loads(path.read_text())
     except (OSError, ValueError) as e:
-        return f"{MANIFEST}: not valid JSON ({e})"
+        return None, f"{MANIFEST}: not valid JSON ({e})"
     if not (isinstance(content, dict) and all(isinstance(v, str) for v in content.values())):
-        return f"{MANIFEST}: not a mapping of results to sha256s"
-    return ""
+        return None, f"{MANIFEST}: not a mapping of results to sha256s"
+    return {rel: sha for rel, sha in content.items() if recorded(rel)}, ""
 
 
 def read_manifest(workdir: Path) -> dict[str, str] | None:
     """The work directory's manifest, its entries of results alone; None where it cannot be read
-    (manifest_problem)."""
-    if manifest_problem(workdir):
-        return None
-    content = json.loads((Path(workdir) / MANIFEST).read_text())
-    return {rel: sha for rel, sha in content.items() if recorded(rel)}
+    (_load says why)."""
+    return _load(workdir)[0]
 
 
 def _clear_the_way(workdir: Path) -> None:
@@ -167,9 +164,9 @@ def unverified_results(workdir: Path) -> list[tuple[str, str]]:
     files = result_files(workdir)
     if not files:
         return []
-    manifest = read_manifest(workdir)
+    manifest, problem = _load(workdir)
     if manifest is None:
-        why = f"no run of this work directory recorded it ({manifest_problem(workdir)}: the results' manifest)"
+        why = f"no run of this work directory recorded it ({problem}: the results' manifest)"
         return [(rel, why) for rel in files]
     out = []
     for rel in files:
@@ -191,11 +188,10 @@ def unverified_results(workdir: Path) -> list[tuple[str, str]]:
 
 
 def finished_outputs(workflow) -> list[str]:
-    """The outputs of the jobs this Snakemake run finished (its DAG's jobs that needed to run and
-    did), read in the Snakefile's onsuccess and onerror: with --keep-going, those that finished
-    before or beside a failure count too."""
-    dag = workflow.dag
-    return [str(f) for job in dag.finished_jobs if dag.needrun(job) for f in job.output]
+    """The outputs of the jobs this Snakemake run finished (a DAG marks finished only the jobs it
+    ran), read in the Snakefile's onsuccess and onerror, which a run with nothing to do never
+    reaches: with --keep-going, those that finished before or beside a failure count too."""
+    return [str(f) for job in workflow.dag.finished_jobs for f in job.output]
 
 
 def adopt(workdir: Path, shared) -> list[str]:
@@ -223,12 +219,13 @@ def _adopt(workdir: Path, shared) -> list[str]:
         offender, _ = stored_path_problem(workdir, rel)
         if offender is not None:
             remove_stored(offender)
-        if not (_regular(dest) and sha256_of(dest) == sha256_of(Path(rel))):
+        sha = sha256_of(rel)
+        if not (_regular(dest) and sha256_of(dest) == sha):
             dest.parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(rel, dest)
             copied.append(rel)
         if recorded(rel):  # a records file carries its own checksums
-            manifest[rel] = sha256_of(dest)
+            manifest[rel] = sha
     _write(workdir, manifest)
     return copied
 
