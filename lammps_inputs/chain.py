@@ -196,6 +196,33 @@ neigh_modify    every 1 delay 0 check yes
     raise ValueError(f"contact_model = {model!r}; allowed: {', '.join(CONTACT_MODELS)}")
 
 
+#: The commands of an input that name a style, with the word that does (``fix ID group STYLE``),
+#: and the list of ``lmp -h`` that holds their styles ("* Pair styles:").
+STYLE_COMMANDS = {"atom_style": (1, "Atom"), "pair_style": (1, "Pair"), "bond_style": (1, "Bond")}
+STYLE_COMMANDS |= {"fix": (3, "Fix"), "compute": (3, "Compute"), "dump": (3, "Dump")}
+
+
+def styles_of(text: str) -> set[tuple[str, str]]:
+    """The styles a LAMMPS input uses: (the list of ``lmp -h`` that holds it, the style), one for
+    each command of STYLE_COMMANDS in ``text``, so that a LAMMPS can be checked for them before it runs."""
+    found = set()
+    for line in text.splitlines():
+        words = line.split("#", 1)[0].split()
+        if words and words[0] in STYLE_COMMANDS:
+            at, kind = STYLE_COMMANDS[words[0]]
+            if len(words) > at:
+                found.add((kind, words[at]))
+    return found
+
+
+def input_styles(scene: dict) -> set[tuple[str, str]]:
+    """The styles of the input of ``scene`` (a resolved run's scene with its chain length ``n``):
+    styles_of its text, which its run length does not change (a run of ten steps stands for it)."""
+    short = {**scene, "omega_t_end": 10 * scene["omega_dt"], "frame_times": []}
+    short.pop("frame_interval", None)
+    return styles_of(chain_input("check", short, ""))
+
+
 DUMP_FILES = {"binary": "chain.bin", "text": "chain.dump"}
 
 

@@ -20,6 +20,7 @@ reads every dump in full and refuses a cut one.
 
 from __future__ import annotations
 
+import functools
 import json
 import shutil
 import subprocess
@@ -68,6 +69,64 @@ def main_input(run_dirs: list[Path], home: Path) -> str:
 
 def _tail(path: Path, lines: int = 20) -> list[str]:
     return path.read_text(errors="replace").splitlines()[-lines:] if path.exists() else []
+
+
+#: The first line LAMMPS's help prints (``lmp -h``): what tells a LAMMPS from another program.
+BANNER = "Large-scale Atomic/Molecular Massively Parallel Simulator"
+#: Programs that start another: the LAMMPS of ``mpirun -np 2 lmp`` is the first later word that is
+#: a program, and it alone is asked for its help (an MPI launch may not be allowed where the check runs).
+LAUNCHERS = ("mpirun", "mpiexec", "srun")
+
+
+def lammps_program(words: list[str], search: str | None = None) -> list[str]:
+    """The LAMMPS of a launcher's words: ``words`` itself, or, after an MPI launcher
+    (LAUNCHERS), the first later word that names a program on the PATH ``search``, with the words
+    after it; its program as found there."""
+    if words and Path(words[0]).name in LAUNCHERS:
+        later = [i for i, w in enumerate(words[1:], 1) if not w.startswith("-") and shutil.which(w, path=search)]
+        words = words[later[0] :] if later else words
+    found = shutil.which(words[0], path=search) if words else None
+    return [found, *words[1:]] if found else words
+
+
+def installed_styles(words: list[str], search: str | None = None, timeout: float = 60.0) -> dict[str, set[str]] | str:
+    """The styles a LAMMPS offers, by the lists of its help (``lmp -h``: "* Pair styles:" and the
+    rest), as {"Pair": {...}, ...}; or, when ``words`` (lammps.command's) do not start a LAMMPS,
+    why not, in a phrase.  Run once per config (pipeline.config's cached checks), never in a job."""
+    return _styles_of_help(tuple(lammps_program(words, search)), timeout)
+
+
+@functools.cache
+def _styles_of_help(program: tuple[str, ...], timeout: float) -> dict[str, set[str]] | str:
+    """installed_styles' work, once per program in a process (a test session checks many configs)."""
+    import re
+
+    try:
+        done = subprocess.run(
+            [*program, "-h"],
+            capture_output=True,
+            text=True,
+            errors="replace",
+            timeout=timeout,
+            stdin=subprocess.DEVNULL,
+        )
+    except subprocess.TimeoutExpired:
+        return f"{' '.join(program)} -h did not end within {timeout:g} s"
+    except OSError as e:
+        return f"{' '.join(program)} -h could not start ({e.strerror})"
+    if BANNER not in done.stdout:
+        return f"{' '.join(program)} -h exited {done.returncode} without LAMMPS's banner ({BANNER!r}): it is no LAMMPS"
+    styles: dict[str, set[str]] = {}
+    current = None
+    for line in done.stdout.splitlines():
+        header = re.match(r"^\* (\w+) styles:?\s*$", line)
+        if header:
+            current = styles.setdefault(header.group(1), set())
+        elif line.startswith("* ") or line.startswith("Installed"):
+            current = None
+        elif current is not None:
+            current.update(line.split())
+    return styles
 
 
 def simulate(runs: list[dict], launcher: list[str], prefix: Path) -> None:

@@ -488,6 +488,54 @@ def lammps_command(config: dict) -> list[str]:
     return shlex.split(config["lammps"]["command"])
 
 
+def job_search_path() -> str:
+    """Where a job looks for a program: the PATH Snakemake gives its jobs, this environment's bin first."""
+    return os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
+
+
+def lammps_problems(config: dict) -> list[Problem]:
+    """lammps.command starts a LAMMPS that offers every style the config's inputs use (the lists
+    of its help, ``lmp -h``): a program that is no LAMMPS (``true``), or a LAMMPS built without a
+    package a scene needs (``pair_style lepton`` for a contact_exponent), is refused before any
+    run, not in its job.  It starts a program, so it is among the checks made once per config."""
+    from lammps_inputs.chain import input_styles
+    from lammps_inputs.simulate import installed_styles
+
+    from .runs import physics_of, tradeoff_run
+
+    command = config["lammps"]["command"]
+    offered = installed_styles(lammps_command(config), job_search_path())
+    if isinstance(offered, str):
+        return [
+            Problem(
+                "lammps.command",
+                f"lammps.command = {command!r}: {offered}; allowed: a LAMMPS, e.g. 'lmp' (the pinned one)",
+            )
+        ]
+    needs: dict[tuple[str, str], str] = {}
+    for name in config["scenes"]:
+        sc = physics_of(resolved_scene(config, name))
+        for n in {min(chain_lengths(sc)), max(chain_lengths(sc))}:
+            for style in input_styles({**sc, "n": n}):
+                needs.setdefault(style, f"scenes.{name}")
+    for case in config.get("tradeoff", {}).get("cases", {}):
+        run = tradeoff_run(config, case, config["tradeoff"]["omega_dts"][0])
+        for style in input_styles(run["scene"]):
+            needs.setdefault(style, f"tradeoff.cases.{case}")
+    missing = sorted(
+        (where, kind, style) for (kind, style), where in needs.items() if style not in offered.get(kind, ())
+    )
+    return [
+        Problem(
+            "lammps.command",
+            f"lammps.command = {command!r}: this LAMMPS has no {kind.lower()} style {style!r}, which {where} uses "
+            f"(its package is not built in); allowed: a LAMMPS that lists it in its help (lmp -h), e.g. 'lmp' "
+            "(the pinned one)",
+        )
+        for where, kind, style in missing
+    ]
+
+
 def command_problems(config: dict) -> list[Problem]:
     """lammps.command must split into words (a quote left open is refused here, not while the DAG
     is built) and name a program."""
@@ -498,9 +546,7 @@ def command_problems(config: dict) -> list[Problem]:
         return [Problem("lammps.command", f"lammps.command = {command!r} does not split into words ({e})")]
     if not words:
         return [Problem("lammps.command", f"lammps.command = {command!r} is blank; allowed: a program, e.g. 'lmp'")]
-    # Where a job looks for it: the PATH Snakemake gives its jobs, this environment's bin first.
-    search = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
-    if shutil.which(words[0], path=search) is None:
+    if shutil.which(words[0], path=job_search_path()) is None:
         return [
             Problem(
                 "lammps.command",
@@ -953,6 +999,7 @@ def check_config(config: dict, with_theory: bool = True, passes: Path | None = N
             msgs += requirement_messages(kind_of(name, sc), f"scenes.{name}", sc)
         if "tradeoff" in config:
             msgs += _tradeoff_messages(config)
+        msgs += lammps_problems(config)
     if not msgs:
         msgs += preset_messages(config, with_theory)
     if msgs:

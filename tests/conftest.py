@@ -272,9 +272,11 @@ def snakemake(workdir, configfile, *extra, cores: int = 2):
 
 def with_fake_lammps(tmp_path: Path, script: str, target: str = "results/ten_particle/records_dt.h5"):
     """The tiny config's ``target`` made through Snakemake with ``script`` (a shell script) as
-    lammps.command: how a test puts a LAMMPS that fails, or lies, in the workflow's place."""
+    lammps.command: how a test puts a LAMMPS that fails, or lies, in the workflow's place.  Its
+    help (``-h``, which the config check asks for) is the real LAMMPS's: the script's lies are in its runs."""
     fake = tmp_path / "fake_lmp"
-    fake.write_text(script)
+    shebang, _, body = script.partition("\n")
+    fake.write_text(f'{shebang}\n[ "$1" = -h ] && exec "{lmp()}" -h\n{body}')
     fake.chmod(0o755)
     cfg = tiny_config()
     cfg["lammps"]["command"] = str(fake)

@@ -321,6 +321,29 @@ def test_the_lammps_command_is_split_once_in_the_check(config, command, fragment
     refused(config, "lammps.command", fragment, key="lammps.command")
 
 
+def test_a_command_that_is_no_lammps_is_refused_before_any_run(config):
+    """A program that runs and exits 0 (true) passes the PATH check; its help shows no LAMMPS."""
+    config["lammps"]["command"] = "true"
+    refused(config, "lammps.command = 'true'", "without LAMMPS's banner", "it is no LAMMPS", key="lammps.command")
+
+
+def test_a_lammps_without_a_style_a_scene_uses_is_refused_by_scene_and_style(config, tmp_path):
+    """A LAMMPS built without LEPTON (its help lists no lepton style): the Hertz scenes' pair
+    lepton is named with the first scene that uses it; the scenes of the paper's contact run."""
+    from tests.conftest import lmp
+
+    fake = tmp_path / "lmp_without_lepton"
+    fake.write_text(f'#!/bin/sh\n"{lmp()}" "$@" | sed "s/lepton[^ ]*//g"\n')
+    fake.chmod(0o755)
+    config["lammps"]["command"] = str(fake)
+    text = refused(config, "no pair style 'lepton', which scenes.hertz uses", key="lammps.command")
+    assert "harmonic/cut" not in text and "bond style" not in text
+    from lammps_inputs.simulate import lammps_program
+
+    # under an MPI launcher, the LAMMPS alone is asked (the launch itself may not be allowed there)
+    assert lammps_program(["mpirun", "-np", "2", str(fake), "-sf", "omp"]) == [str(fake), "-sf", "omp"]
+
+
 def test_a_long_list_is_named_for_its_length_not_as_an_alias_bomb(config):
     config["scenes"]["flyoff"]["n"] = list(range(200, 100_200))
     text = refused(config, "scenes.flyoff.n has 100000 entries", key="scenes.flyoff.n")

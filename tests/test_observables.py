@@ -112,6 +112,20 @@ def test_rebound_fit_of_known_final_velocities():
     assert abs(pulse_reading.rebound_exponent(runs, scene).value + 5 / 6) < 1e-12
 
 
+def test_a_rebound_fit_over_a_closed_contact_names_it_and_the_step():
+    """A gap closed again in the wake (as a coarse step's oscillation does) is named by its
+    particles, with the two remedies: a smaller omega_dt or a smaller range."""
+    n = 100
+    v = -0.158 * np.arange(1, n + 1, dtype=float) ** (-5 / 6)
+    u = -np.arange(n)[::-1] * 0.01
+    u[41] = u[40]  # particles 41 and 42 touch
+    runs = {n: record([10.0], [u], [v])}
+    with pytest.raises(observables.ObservableError) as e:
+        pulse_reading.rebound_coefficient(runs, {"rebound_fit_range": [5, 60]})
+    assert "1 of them, the first between particles 41 and 42" in str(e.value)
+    assert "smaller omega_dt" in str(e.value) and "smaller rebound_fit_range" in str(e.value)
+
+
 def test_flyoff_count_and_end_velocity():
     runs = {}
     for n in (100, 200, 400):

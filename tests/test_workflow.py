@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
-from tests.conftest import long_dry_run_group, make, shipped_config, snakemake, tiny_config
+from tests.conftest import lmp, long_dry_run_group, make, shipped_config, snakemake, tiny_config
 from theory import registry
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -478,7 +478,11 @@ def test_a_failing_run_keeps_earlier_results(tiny_copy, tmp_path):
     """A LAMMPS failure fails its rule; the verdicts already computed stay as they were."""
     before = (tiny_copy / "results/verdicts.json").read_text()
     cfg = yaml.safe_load((tiny_copy / "tiny.yaml").read_text())
-    cfg["lammps"]["command"] = "false"
+    # a LAMMPS (its help passes the config check) whose every run fails
+    fake = tmp_path / "failing_lmp"
+    fake.write_text(f'#!/bin/sh\n[ "$1" = -h ] && exec "{lmp()}" -h\nexit 1\n')
+    fake.chmod(0o755)
+    cfg["lammps"]["command"] = str(fake)
     cfg["scenes"]["ten_particle"]["omega_t_end"] = 12.6  # params change: reruns everything
     (tmp_path / "broken.yaml").write_text(yaml.safe_dump(cfg))
     r = snakemake(tiny_copy, tmp_path / "broken.yaml")

@@ -265,8 +265,17 @@ def rebound_velocities(run: dict, upto: int) -> np.ndarray:
     """Final velocities of the particles 1..upto left behind by the pulse."""
     v = run["velocity"][-1, :upto]
     u = run["displacement"][-1, : upto + 1]
-    if np.any(u[:-1] - u[1:] >= 0):
-        raise ObservableError(f"a contact among particles 1..{upto} is still closed at the end")
+    closed = np.flatnonzero(u[:-1] - u[1:] >= 0)
+    if closed.size:
+        # Two causes, told apart by the step: a range the pulse has not left yet (the config
+        # check bounds it by the rear's law), or, at a coarse step, the wake's high-frequency
+        # oscillation (Verlet's error at the chain's top frequency 2 omega) closing a gap again.
+        raise ObservableError(
+            f"a contact among particles 1..{upto} is still closed at the end ({closed.size} of them, the first "
+            f"between particles {closed[0] + 1} and {closed[0] + 2}): at a coarse step (omega_dt above about "
+            "0.05, whose rerun at 2 omega_dt oscillates in the wake) use a smaller omega_dt, else a smaller "
+            "rebound_fit_range"
+        )
     return v
 
 
