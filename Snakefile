@@ -63,6 +63,7 @@ from pipeline.config import (
     lammps_command,
     merge_overrides,
     override_problems,
+    report_texts_sha256,
     scene_atom_steps,
     theory_code_sha256,
     tradeoff_atom_steps,

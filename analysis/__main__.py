@@ -241,7 +241,15 @@ def cmd_compare(a) -> None:
             chains = exact if s["exact"] else None
             # Each scene's own runs: their provenance is the identity its verdicts.json carries.
             expect = None if a.expect is None else {p: a.expect[p] for p in s["runs"]}
-            records = compare_scene(s["kind"], runs, expect=expect, exact=chains, scene_name=s["scene"], theory=theory)
+            records = compare_scene(
+                s["kind"],
+                runs,
+                expect=expect,
+                exact=chains,
+                scene_name=s["scene"],
+                theory=theory,
+                primary=s.get("primary"),
+            )
             results.append((Path(s["out"]), records))
         except (CorruptRecordError, CorruptRecordsError) as e:
             damaged += e.errors

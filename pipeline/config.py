@@ -947,6 +947,22 @@ def theory_code_sha256() -> str:
     return digest.hexdigest()
 
 
+#: The project's texts the report quotes: the README's "What a verdict means" opens both pages, and
+#: the HTML page holds the glossary (analysis.reporting.report).
+_REPORT_TEXTS = ("README.md", "docs/glossary.md")
+
+
+def report_texts_sha256() -> str:
+    """sha256 of _REPORT_TEXTS: a param of the report job, so that an edit of either makes the
+    report again, by content (a copy of the project elsewhere changes nothing)."""
+    import hashlib
+
+    digest = hashlib.sha256()
+    for rel in _REPORT_TEXTS:
+        digest.update(rel.encode() + b"\0" + (ROOT / rel).read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
 def check_config(config: dict, with_theory: bool = True, passes: Path | None = None) -> None:
     """Raise ConfigError listing every bad value; return None when the config is valid.
 

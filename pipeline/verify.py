@@ -157,7 +157,7 @@ def _scene_theory_check(inputs: list[dict]):
     return check
 
 
-def _scene_verdicts_check(expected: str, kind: str | None = None):
+def _scene_verdicts_check(expected: str, kind: str | None = None, variant: bool = False):
     """A scene's verdicts.json: its identity (``_identity_check``), the claims the registry gives
     its kind (an edited theory/claims.toml rebuilds it), and no law's record (one that carries its
     series) holding a ``verdict``: a law's scene record judges the paper's range and names it
@@ -175,12 +175,19 @@ def _scene_verdicts_check(expected: str, kind: str | None = None):
         if kind is not None and got != want:
             return f"the claims {sorted(set(got) ^ set(want))} differ from theory/claims.toml's for kind {kind}"
         old = [r.get("claim") for r in content if isinstance(r, dict) and "series" in r and "verdict" in r]
-        return (
-            f"law records ({', '.join(map(str, old))}) whose paper-range verdict is named as the claim's: "
-            "written by an older version"
-            if old
-            else ""
-        )
+        if old:
+            return (
+                f"law records ({', '.join(map(str, old))}) whose paper-range verdict is named as the claim's: "
+                "written by an older version"
+            )
+        # a variant's record of a claim that is no law names its verdict as the variant's, and a
+        # kind's own scene's holds the claim's (a scene that became, or ceased to be, a variant)
+        plain = [r for r in content if isinstance(r, dict) and "series" not in r]
+        wrong = [r.get("claim") for r in plain if ("verdict" in r) == variant]
+        if wrong:
+            was = "the claim's verdict, and this scene is a variant" if variant else "a variant's, and it is none"
+            return f"records ({', '.join(map(str, wrong))}) that hold {was}"
+        return ""
 
     return check
 
@@ -258,12 +265,15 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
     checks[SCENE_THEORY_JSON] = _scene_theory_check(scene_theory_inputs(config))
     checks[ENERGY_JSON] = _energy_check(energy_chain(config))
     checks[EXACT_CHAINS_JSON] = _chains_check(exact_chains(config))
-    from .scenes import kind_of
+    from .scenes import kind_of, variant_differences
 
     kinds = {scene_verdicts_path(scene): kind_of(scene, sc) for scene, sc in config["scenes"].items()}
+    variants = {scene_verdicts_path(scene) for scene in variant_differences(config["scenes"])}
     checks.update(
         {
-            rel: _scene_verdicts_check(identity, kinds[rel]) if rel in kinds else _identity_check(identity)
+            rel: _scene_verdicts_check(identity, kinds[rel], rel in variants)
+            if rel in kinds
+            else _identity_check(identity)
             for rel, identity in result_identities(config).items()
         }
     )

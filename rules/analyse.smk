@@ -54,7 +54,7 @@ rule compare:
         scenes=json.dumps(
             [
                 {"scene": s, "kind": scene_kind(s), "out": scene_verdicts_path(s), "runs": scene_runs(s),
-                 "exact": bool(exact_chains_for(s))}
+                 "exact": bool(exact_chains_for(s)), "primary": VARIANT_DIFFERENCES.get(s, {}).get("primary")}
                 for s in SCENES
             ]
         ),

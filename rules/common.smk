@@ -97,6 +97,8 @@ EXACT_CHAINS = exact_chains(config)
 
 # The stamp of theory's code and claims (pipeline.config.theory_code_sha256): the theory job's.
 THEORY_CODE = theory_code_sha256()
+# The stamp of the project's texts the report quotes (pipeline.config.report_texts_sha256): the report job's.
+REPORT_TEXTS = report_texts_sha256()
 # What the theory job computes each scene's theory values for (pipeline.runs.scene_theory_inputs),
 # and whether any reads the exact chains (the job's input then).
 SCENE_THEORY_INPUTS = scene_theory_inputs(config)

@@ -100,6 +100,10 @@ rule report:
         # input, so that make run never starts the preset runs.
         presets=["--presets-table", TRADEOFF_VERDICTS_JSON] if os.path.exists(TRADEOFF_VERDICTS_JSON) else [],
         identities=json.dumps(RESULT_IDENTITIES),
+        # The project's texts both pages quote, by content: the README's "What a verdict means"
+        # and the glossary, which the HTML page holds.  An edit of either makes the report again;
+        # a copy of the project elsewhere does not (as input paths they would be the project's).
+        texts=REPORT_TEXTS,
     log:
         log_path("report"),
     benchmark:

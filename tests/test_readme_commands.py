@@ -351,6 +351,21 @@ def test_findings_md_quotes_the_runs_t_star(tiny_workflow):
     assert n10 and abs(float(n10[1]) - rec["simulation"]) <= COVERAGE * max_abs(rec["uncertainty"]) + 0.5e-5
 
 
+def test_findings_md_says_which_laws_fail_over_the_papers_range(default_run):
+    """docs/findings.md's sentence on the exponents: the four exponents fail over the paper's range
+    and pass on their limits; KE/PE passes on both (the default run's paper-range verdicts)."""
+    text = " ".join((ROOT / "docs/findings.md").read_text().split())
+    assert (
+        "each of the four fails over the paper's own range" in text
+        and "KE/PE tends to 1 (Eq. 38), and passes there too" in text
+    )
+    four = ("pulse.amplitude_exponent", "pulse.width_exponent", "pulse.momentum_exponent", "rebound.exponent")
+    for claim in (*four, "pulse.equipartition"):
+        r = default_run[claim]
+        there = "fail" if claim in four else "pass"
+        assert (r["verdict"], r["at_paper_range"]["paper_range_verdict"]) == ("pass", there), claim
+
+
 @pytest.fixture(scope="module")
 def default_run() -> dict:
     """The default config's run, where this project holds one: results/verdicts.json by claim, if
@@ -852,7 +867,8 @@ def test_hertz_md_quotes_the_default_run_exactly(default_run):
         r = runs[scene]["hertz.energy_partition"]
         _shows(k, r["simulation"], f"{scene}'s K/U")
         _shows(s, _sigma3(r), f"{scene}'s K/U 3 sigma")
-        assert verdict == r["verdict"], scene
+        # the variant's record names its own verdict so (analysis.judging.verdicts.variant_judgement)
+        assert verdict == r["verdict" if scene == "hertz" else "variant_verdict"], scene
         # "LAMMPS's K/U lies far outside" Nesterenko's (the record's continuum, recomputed here)
         from theory import hertz
 
@@ -866,7 +882,8 @@ def test_hertz_md_quotes_the_default_run_exactly(default_run):
         r = runs[scene]["hertz.lower_diffusion"]
         _shows(f"{p},{q}", r["simulation"], f"{scene}'s exponents")
         _shows(s, _sigma3(r), f"{scene}'s exponents' 3 sigma")
-        assert verdict == r["verdict"], scene
+        # the variant's record names its own verdict so (analysis.judging.verdicts.variant_judgement)
+        assert verdict == r["verdict" if scene == "hertz" else "variant_verdict"], scene
     shown = _quoted(
         doc, r"\| its speed coefficient \(`beside`\) \|[^|]*\|[^|]*\| ([\d.]+) ± ([\d.]+) \| ([\d.]+) ± ([\d.]+) \|"
     )

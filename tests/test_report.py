@@ -32,7 +32,7 @@ def test_the_variants_table_compares_like_with_like():
     """A law's variant row sets the variant's fit over the paper's range beside the kind's fit over
     the same range (at_paper_range), never beside the kind's limit; any other claim's row the two
     claims' verdicts.  Both rows carry the claim's statement."""
-    from analysis.judging.verdicts import paper_range_judgement
+    from analysis.judging.verdicts import paper_range_judgement, variant_judgement
 
     law = "pulse.amplitude_exponent"
     own = [
@@ -42,21 +42,27 @@ def test_the_variants_table_compares_like_with_like():
             "scene": "pulse",
             "simulation": -0.16682,  # the limit: a different footing
             "verdict": "pass",
-            "at_paper_range": {"value": -0.16877, "verdict": "fail"},
+            "at_paper_range": {"value": -0.16877, "paper_range_verdict": "fail"},
         },
     ]
     variants = [
-        {"claim": "pulse.fig7_energy", "scene": "pulse_stiff", "simulation": 0.4800000001, "verdict": "fail"},
+        variant_judgement(
+            {"claim": "pulse.fig7_energy", "scene": "pulse_stiff", "simulation": 0.4800000001, "verdict": "fail"},
+            "pulse",
+        ),
         paper_range_judgement(
             {"claim": law, "scene": "pulse_stiff", "simulation": -0.1687700001, "verdict": "fail", "tolerance": 1e-3}
         ),
     ]
     lines = report.variants_section(own, variants)
-    assert lines[-2].startswith(f"| `pulse.fig7_energy` | {report.says('pulse.fig7_energy')} | the claim's verdict |")
+    footing = "each scene's verdict on its own runs"
+    assert lines[-2].startswith(f"| `pulse.fig7_energy` | {report.says('pulse.fig7_energy')} | {footing} |")
     assert lines[-2].endswith("| `pulse_stiff` | 0.48 | fail | `pulse` | 0.48 | fail |")
     assert lines[-1].startswith(f"| `{law}` | {report.says(law)} | the paper's range (full chains) |")
     assert lines[-1].endswith("| `pulse_stiff` | -0.16877 | fail | `pulse` | -0.16877 | fail |")
     assert "verdict" not in variants[1] and variants[1]["paper_range_verdict"] == "fail"
+    assert "verdict" not in variants[0] and variants[0]["variant_verdict"] == "fail"
+    assert "from scene pulse" in variants[0]["judges"]
     assert report.variants_section(own, []) == []
     # Each variant is named with what sets it apart from its kind's scene.
     named = report.variants_section(own, variants, {"pulse_stiff": {"k": 4.0}})
@@ -567,6 +573,34 @@ def test_report_mds_further_sections_reach_the_html_page(tmp_path, monkeypatch):
     html = publish_parts(rst, writer="html", settings_overrides={"report_level": 2, "halt_level": 2})["body"]
     assert "Verdicts at every preset" in html and "<table" in html and "|x| &lt;= 0.5" in html
     assert "|x - 1| &lt;= 0.001" in html and "problematic" not in html  # a note's bars are text
+
+
+def test_the_html_page_holds_the_glossary_its_link_names(tmp_path, monkeypatch):
+    """The HTML page is one file: its link to the glossary is to its own last section, which holds
+    every term of docs/glossary.md with its definition, rendered without a warning (a star of t*
+    is text)."""
+    from docutils.core import publish_parts
+
+    monkeypatch.setattr(report, "theory_rows", lambda records: [])
+    terms = report.glossary_terms()
+    assert len(terms) >= 10 and terms[0][0] == "t\\*" and any(t == "atom-steps" for t, _ in terms)
+    record = {
+        "claim": "n10.t_star",
+        "scene": "ten_particle",
+        "paper": 2.5681,
+        "theory": 2.5678,
+        "simulation": 2.5678,
+        "uncertainty": 1e-5,
+        "verdict": "fail",
+        "note": "A note.",
+        "cost": {"loop_s": 1.0, "atom_steps": 10},
+        "classes": {"simulation": "contradict", "theory": "contradict", "rel_simulation": 1e-4, "rel_theory": 1e-4},
+    }
+    rst = report.front_page_rst([record], {"ten_particle": {}}, tmp_path)
+    html = publish_parts(rst, writer="html", settings_overrides={"report_level": 2, "halt_level": 2})["body"]
+    assert 'href="#glossary"' in html and 'id="glossary"' in html and "problematic" not in html
+    section = html.split('id="glossary"')[1]
+    assert section.count("<dt>") == len(terms) and "<dt>t*</dt>" in section
 
 
 def test_log_tick_labels_are_plain_text_on_the_ticks_matplotlib_labels():

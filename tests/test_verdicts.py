@@ -42,7 +42,7 @@ def test_a_drifting_coefficient_fails():
     y = 1.386 * (N / 200) ** 0.02 * N ** (-1 / 6)
     r, fig = verdicts.law_record(_scene_record("flyoff.end_velocity_coefficient", N, y, y, verdict="pass"), None)
     assert r["verdict"] == "fail" and "not_extrapolable" in r["asymptotic"]
-    assert r["at_paper_range"]["verdict"] == "pass"
+    assert r["at_paper_range"]["paper_range_verdict"] == "pass"
     assert r["printed_value_matches_at"] == pytest.approx(200, rel=0.05)
 
 
@@ -262,7 +262,7 @@ def test_a_law_without_a_limit_names_why_in_one_sentence_and_keeps_the_whole_rea
         "uncertainty": 0.01,
         "verdict": "fail",
         "asymptotic": {"not_extrapolable": reason, "last": [1e4, 2.04]},
-        "at_paper_range": {"value": 1.79, "three_sigma": 0.1, "range": "N = 200..1000", "verdict": "pass"},
+        "at_paper_range": {"value": 1.79, "three_sigma": 0.1, "range": "N = 200..1000", "paper_range_verdict": "pass"},
         "printed_value_matches_at": 233.0,
     }
     r["classes"] = decisions.classify(entry, r)

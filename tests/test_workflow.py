@@ -697,6 +697,45 @@ def test_bench_jobs_reads_a_runs_jobs_and_their_seconds(tiny_run):
     assert 0 < s["critical_path_seconds"] <= s["job_seconds"]
 
 
+@pytest.mark.workflow
+@pytest.mark.lammps
+def test_a_variant_whose_verdict_differs_holds_it_as_the_variants_not_the_claims(tmp_path):
+    """ten_rough, the 10-particle chain at omega dt = 0.1 beside ten_particle's 0.01: its records
+    judge its own runs, and some of them otherwise than the claim's verdict (a coarse step's wider
+    tolerance).  So its verdicts.json holds no ``verdict``: each record names its judgement
+    ``variant_verdict`` and says whose verdict the claim's is.  A variant's file that holds a bare
+    verdict (written as the kind's own), or a kind's own file that holds none, is named and removed
+    by the preflight."""
+    from pipeline.config import complete_scenes
+    from pipeline.verify import verify
+    from tests.conftest import made_by_a_run
+
+    cfg = tiny_config()
+    ten = cfg["scenes"]["ten_particle"]
+    cfg["scenes"] = {"ten_particle": ten, "ten_rough": {**ten, "kind": "ten_particle", "omega_dt": 0.1}}
+    (tmp_path / "v.yaml").write_text(yaml.safe_dump(cfg))
+    targets = ["results/ten_particle/verdicts.json", "results/ten_rough/verdicts.json"]
+    r = snakemake(tmp_path, tmp_path / "v.yaml", *targets)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    own, rough = (json.loads((tmp_path / t).read_text()) for t in targets)
+    assert all("verdict" in x and "variant_verdict" not in x for x in own)
+    assert all("verdict" not in x and "from scene ten_particle" in x["judges"] for x in rough)
+    differ = [a["claim"] for a, b in zip(own, rough) if a["verdict"] != b["variant_verdict"]]
+    assert differ, "no claim's verdict differs at the coarse step: the case this test is about is gone"
+    made_by_a_run(tmp_path, *targets)
+    config = complete_scenes(cfg)
+    assert verify(config, tmp_path, remove=False) == []
+    for target, old, new in ((targets[1], "variant_verdict", "verdict"), (targets[0], "verdict", "variant_verdict")):
+        path = tmp_path / target
+        kept = path.read_text()
+        path.write_text(json.dumps([{new if k == old else k: v for k, v in x.items()} for x in json.loads(kept)]))
+        made_by_a_run(tmp_path, target)
+        (line,) = verify(config, tmp_path, remove=False)
+        assert target in line and ("this scene is a variant" in line) == (target == targets[1]), line
+        path.write_text(kept)
+        made_by_a_run(tmp_path, target)
+
+
 def _scaled_close(a, b, rel: float, scale: float = 0.0) -> bool:
     """a and b within ``rel`` of the larger of them, or of ``scale`` where that is larger."""
     a, b = np.atleast_1d(np.asarray(a, float)), np.atleast_1d(np.asarray(b, float))
@@ -723,10 +762,13 @@ def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_p
     with h5py.File(tmp_path / "results/pulse_stiff/records_dt.h5") as f:
         assert json.loads(f["n230_dt"].attrs["physical"])["omega"] == 2.0
     for a, b in zip(soft, stiff):
-        # A law's scene record judges the paper's range and says so: no verdict of the claim in it.
-        judged = "paper_range_verdict" if "limit" in registry.claim(a["claim"]) else "verdict"
+        # A law's scene record judges the paper's range and says so; the variant's record of any
+        # other claim holds its own verdict as the variant's: no verdict of the claim in either.
+        law = "limit" in registry.claim(a["claim"])
+        judged, judged_stiff = ("paper_range_verdict",) * 2 if law else ("verdict", "variant_verdict")
         assert judged in a and ("verdict" in a) == (judged == "verdict"), a
-        assert a[judged] == b[judged], a["claim"]
+        assert "verdict" not in b and "from scene pulse" in b["judges"] or law, b
+        assert a[judged] == b[judged_stiff], a["claim"]
         # A difference of two quantities of order one (pulse.energy_shed: two mean energies near
         # 0.48 E0) keeps their round-off, not its own: relative to the claim's unit, 1 v0 or E0.
         scale = 1.0 if "relation" in registry.claim(a["claim"]) else 0.0
@@ -755,7 +797,10 @@ def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_p
         )
         assert len(VARIANT_COLUMNS) == len(cells) and cells["scene"] == "`pulse_stiff`" and cells["kind"] == "`pulse`"
         assert cells["verdict"] == cells["kind_verdict"] and cells["value"] == cells["kind_value"], line
-        assert cells["footing"] == ("the paper's range (full chains)" if "judges" in variant else "the claim's verdict")
+        law = "paper_range_verdict" in variant
+        assert cells["footing"] == (
+            "the paper's range (full chains)" if law else "each scene's verdict on its own runs"
+        )
     dry = snakemake(tmp_path, tmp_path / "k.yaml", "-n", "--forceall", "results/report.md")
     out = dry.stdout + dry.stderr
     verdicts_job = out.split("rule verdicts:")[1].split("jobid")[0]

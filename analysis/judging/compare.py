@@ -19,7 +19,7 @@ import numpy as np
 from analysis.fitting.limits import COVERAGE
 from analysis.fitting.series import law_series
 from analysis.judging import chord
-from analysis.judging.verdicts import paper_range_judgement, verdict_record
+from analysis.judging.verdicts import paper_range_judgement, variant_judgement, verdict_record
 from analysis.observables import OBSERVABLES, Measured, value_of
 from analysis.observables.pulse_reading import EDGE_FRACTIONS, edge_coefficients
 from analysis.records.identity import KEY, inputs_hash
@@ -206,9 +206,12 @@ def compare_scene(
     exact: dict | None = None,
     scene_name: str | None = None,
     theory: dict | None = None,
+    primary: str | None = None,
 ) -> list[dict]:
     """Verdict records for every registry claim measured by a scene of this ``kind``, each naming
-    the scene (``scene_name``, default the kind: the config's scene of that name).
+    the scene (``scene_name``, default the kind: the config's scene of that name).  ``primary``:
+    for a variant scene, its kind's scene whose records verdicts.json holds; a variant's record of a
+    claim that is no law then names its judgement as the variant's (``variant_judgement``).
 
     ``run_paths``: the scene's records files at both spacings (dt and 2dt), every chain length;
     ``expect``: their provenance ({path: {group: inputs_sha256}}, analysis.records.store.check_provenance).
@@ -292,7 +295,11 @@ def compare_scene(
             r["flyoff"] = chord.flyoff_record(runs[FINE], exact)
         if expect is not None:
             r[KEY] = inputs_hash(expect)
-        records.append(paper_range_judgement(r) if "limit" in e else r)
+        if "limit" in e:
+            r = paper_range_judgement(r)
+        elif primary is not None:
+            r = variant_judgement(r, primary)
+        records.append(r)
     return records
 
 

@@ -367,7 +367,7 @@ def detail(entry: dict, r: dict) -> str:
     var = law_variable(entry["limit"]["series"])
     words.append(
         f"Over the paper's range ({a['range']}) the fit gives {a['value']:.5g} +- {a['three_sigma']:.2g} "
-        f"({a['verdict']} there); the limit is "
+        f"({a['paper_range_verdict']} there); the limit is "
         + (f"{asym['value']:.5g} +- {asym['three_sigma']:.2g} (3 sigma)." if "value" in asym else "not determined.")
     )
     m = r.get("printed_value_matches_at")

@@ -119,9 +119,21 @@ PAPER_RANGE_JUDGES = (
 def paper_range_judgement(scene_record: dict) -> dict:
     """A law's scene record with its judgement named after what it judges, the paper's range
     (PAPER_RANGE_FIELDS, each as paper_range_<field>), and ``judges`` saying so."""
+    return _judgement_named(scene_record, "paper_range", PAPER_RANGE_JUDGES)
+
+
+def variant_judgement(scene_record: dict, primary: str) -> dict:
+    """A variant scene's record of a claim that is no law (its kind's scene, ``primary``, holds the
+    claim's verdict): its judgement named variant_<field> (PAPER_RANGE_FIELDS' fields), and
+    ``judges`` saying whose verdict it is, so that no variant's file reads as the claim's verdict."""
+    judges = f"this variant scene's own runs; the claim's verdict is in results/verdicts.json, from scene {primary}"
+    return _judgement_named(scene_record, "variant", judges)
+
+
+def _judgement_named(scene_record: dict, prefix: str, judges: str) -> dict:
     out = {k: v for k, v in scene_record.items() if k not in PAPER_RANGE_FIELDS}
-    out.update({f"paper_range_{k}": scene_record[k] for k in PAPER_RANGE_FIELDS if k in scene_record})
-    return {**out, "judges": PAPER_RANGE_JUDGES}
+    out.update({f"{prefix}_{k}": scene_record[k] for k in PAPER_RANGE_FIELDS if k in scene_record})
+    return {**out, "judges": judges}
 
 
 def _out(x):
@@ -400,8 +412,8 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
             "value_2dt": scene_record.get("simulation_2dt"),
             "three_sigma": limits.COVERAGE * scene_record["uncertainty"],
             "range": scene_record.get("fit_range", ""),
-            "verdict": scene_record["paper_range_verdict"],
-            "tolerance": scene_record["paper_range_tolerance"],
+            "paper_range_verdict": scene_record["paper_range_verdict"],
+            "paper_range_tolerance": scene_record["paper_range_tolerance"],
         },
         asymptotic=asymptotic,
         printed_value_matches_at=limits.crossing(x, c, printed),

@@ -29,11 +29,44 @@ GLOSSARY = Path(__file__).resolve().parents[2] / "docs" / "glossary.md"
 GLOSSARY_WORDS = "The terms of this report (t*, the Airy length, the chord law, atom-steps, ...) are defined in"
 
 
+GLOSSARY_TITLE = "Glossary"
+
+
 def glossary_link(md: bool = True) -> str:
-    """The sentence that points to the glossary: a link from results/report.md, the project path on
-    the HTML page (one self-contained file, which links to nothing beside it)."""
+    """The sentence that points to the glossary: a link from results/report.md; on the HTML page
+    (one self-contained file, which links to nothing beside it) a link to its own copy of the
+    glossary, its last section (``glossary_rst``)."""
     rel = GLOSSARY.relative_to(GLOSSARY.parent.parent).as_posix()
-    return f"{GLOSSARY_WORDS} [{rel}](../{rel})." if md else f"{GLOSSARY_WORDS} the project's {rel}."
+    if md:
+        return f"{GLOSSARY_WORDS} [{rel}](../{rel})."
+    return f"{GLOSSARY_WORDS} the {GLOSSARY_TITLE}_ at the end of this page (the project's {rel})."
+
+
+def glossary_terms() -> list[tuple[str, str]]:
+    """docs/glossary.md's terms and their definitions, in its order: each paragraph that opens with
+    a bold term and a dash ("**t\\*** — the time ..."), its lines joined."""
+    found = []
+    for para in GLOSSARY.read_text(encoding="utf-8").split("\n\n"):
+        m = re.match(r"\*\*(.+?)\*\* — (.*)", " ".join(para.split()), re.S)
+        if m:
+            found.append((m[1], m[2]))
+    return found
+
+
+def _rst_of_markdown(text: str) -> str:
+    """A glossary paragraph's markdown as rst text: a link as its words, markdown's escaped star
+    kept as rst's (the same ``\\*``), the rest as _rst escapes it."""
+    text = re.sub(r"\[([^\]]+)\]\([^)]*\)", r"\1", text).replace("\\*", "\0")
+    return _rst(text).replace("\0", "\\*")
+
+
+def glossary_rst() -> list[str]:
+    """The HTML page's Glossary: docs/glossary.md's terms as a definition list, so that the page,
+    one file, holds what its link points to."""
+    out = _heading(GLOSSARY_TITLE)  # its title is the target the link names
+    for term, text in glossary_terms():
+        out += [_rst_of_markdown(term), "    " + _rst_of_markdown(text), ""]
+    return out
 
 
 #: The README, whose "What a verdict means" opens the report too: one text for both.
@@ -386,7 +419,7 @@ def verdict_cells(r: dict) -> tuple[str, ...]:
         fmt_number(r["theory"], 7),
         fmt_number(r["simulation"], 7) if measured else "",
         f"{COVERAGE * max_abs(r['uncertainty']):.2g}" if measured and "uncertainty" in r else "",
-        f"{a['value']:.5g} ({a['verdict']})" if a else "",
+        f"{a['value']:.5g} ({a['paper_range_verdict']})" if a else "",
         r["verdict"],
     )
 
@@ -553,8 +586,9 @@ VARIANTS_LEAD = (
     "same footing (values in the paper's scaled units, v0 and 1/omega).  A law's claim is judged on its "
     "limit, which only the kind's own scene extrapolates (along the moving window); a variant runs the "
     "full chains alone, so a law's row compares the two fits over the paper's range (each scene's "
-    "`paper_range_verdict`, and `at_paper_range` of verdicts.json), never a variant's fit with the "
-    "kind's limit.  Any other claim's row compares the two verdicts."
+    "`paper_range_verdict`, in verdicts.json under `at_paper_range`), never a variant's fit with the "
+    "kind's limit.  Any other claim's row sets the variant's verdict on its own runs (its "
+    "`variant_verdict`) beside the claim's."
 )
 
 
@@ -567,12 +601,12 @@ def variant_cells(variant: dict, own: dict | None, apart: dict | None = None) ->
     if "paper_range_verdict" in variant:
         mine = (variant["simulation"], variant["paper_range_verdict"])
         a = own.get("at_paper_range")
-        theirs = (a["value"], a["verdict"]) if a else None
+        theirs = (a["value"], a["paper_range_verdict"]) if a else None
         footing = "the paper's range (full chains)"
-    else:
-        mine = (variant["simulation"], variant["verdict"])
+    else:  # the variant's own verdict (variant_judgement) beside the claim's
+        mine = (variant["simulation"], variant["variant_verdict"])
         theirs = (own["simulation"], own["verdict"]) if "verdict" in own else None
-        footing = "the claim's verdict"
+        footing = "each scene's verdict on its own runs"
     return (
         f"`{variant['claim']}`",
         says(variant["claim"]),
@@ -912,6 +946,7 @@ def front_page_rst(
                 out += _image(Path(results) / fig)
         for fig in info.get("figures", []):
             out += _image(Path(results) / fig)
+    out += ["", *glossary_rst()]
     return "\n".join(out) + "\n"
 
 

@@ -177,3 +177,13 @@ def test_the_first_screen_shows_what_was_found_with_its_counts_and_the_glance_fi
     assert f"{failed} of {len(records)} claims fail" in words or f"{passed} of {len(records)} claims pass" in words, (
         words
     )
+
+
+def test_the_glossary_the_page_links_to_is_on_the_page(rendered):
+    """The page's link to the glossary points into the page itself, whose last section holds
+    every term of docs/glossary.md."""
+    from analysis.reporting.report import glossary_terms
+
+    _, dom = rendered
+    assert 'href="#glossary"' in dom and 'id="glossary"' in dom
+    assert dom.split('id="glossary"')[1].count("<dt>") == len(glossary_terms())
