@@ -161,10 +161,11 @@ def load_config_file(path) -> dict:
     template (its Python would run before any check) or a file that is not a mapping."""
     path = Path(path)
     what = not_a_regular_file(path)
-    if what.startswith("a pipe"):  # read once by the check, it would be empty for Snakemake
-        what += ": the workflow reads its config twice, its check and then Snakemake, so give a file"
     if what:
-        raise ConfigError([Problem("(file)", f"{what}, not a config file")], title=str(path))
+        why = f"{what}, not a config file"
+        if what.startswith("a pipe"):  # read once by the check, it would be empty for Snakemake
+            why += ": the workflow reads its config twice, its check and then Snakemake, so give a regular file"
+        raise ConfigError([Problem("(file)", why)], title=str(path))
     cfg = load_config(path)
     if not isinstance(cfg, dict):
         raise ConfigError([Problem("(top level)", "not a mapping of keys")], title=str(path))
@@ -355,16 +356,53 @@ def kind_problems(scenes) -> list[Problem]:
     return out
 
 
-def _non_finite(value, path=()) -> list[Problem]:
-    """Keys holding NaN or +-inf: jsonschema's minimum lets NaN through and every comparison fails."""
+def _non_finite_paths(value, path=()) -> list[tuple]:
+    """The paths of the keys holding NaN or +-inf."""
     if isinstance(value, dict):
-        return [m for k, v in value.items() for m in _non_finite(v, (*path, k))]
+        return [p for k, v in value.items() for p in _non_finite_paths(v, (*path, k))]
     if isinstance(value, list):
-        return [m for i, v in enumerate(value) for m in _non_finite(v, (*path, i))]
-    if isinstance(value, float) and not math.isfinite(value):
-        text = f"{_key(path)} = {value!r} is not a finite number; allowed: a finite number in the key's range"
-        return [Problem(_key(path), text)]
-    return []
+        return [p for i, v in enumerate(value) for p in _non_finite_paths(v, (*path, i))]
+    return [path] if isinstance(value, float) and not math.isfinite(value) else []
+
+
+def _at(config, path):
+    for part in path:
+        config = config[part]
+    return config
+
+
+def _non_finite(config) -> list[Problem]:
+    """Keys holding NaN or +-inf, each with its range: jsonschema's minimum lets NaN through and
+    every comparison fails, so they are refused before the schema.  The range is the schema's, read
+    off the error its bounds give the key once its number is made -inf, then +inf (one of them
+    breaks any bound a key has)."""
+    paths = _non_finite_paths(config)
+    if not paths:
+        return []
+    ranges = {}
+    for sign in (-math.inf, math.inf):
+        probe = copy.deepcopy(config)
+        for path in paths:
+            container = _at(probe, path[:-1])
+            container[path[-1]] = sign
+        try:
+            completed = complete_scenes(probe)
+            errors = _Validator(load_schema(completed.get("scenes"))).iter_errors(completed)
+            for e in errors:
+                if e.validator in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
+                    ranges.setdefault(tuple(_error_key(e)), _schema_message(e, "").split("allowed range ")[1])
+        except Exception:  # noqa: BLE001 (a config too broken to probe: the refusal needs no range)
+            pass
+    out = []
+    for path in paths:
+        value = _at(config, path)
+        sign = "-" if value < 0 else ""
+        beyond = (
+            f" (a number beyond float64's range, such as {sign}1e400, reads as {value!r})" if math.isinf(value) else ""
+        )
+        allowed = f"allowed range {ranges[path]}" if path in ranges else "allowed: a finite number"
+        out.append(Problem(_key(path), f"{_key(path)} = {value!r} is not a finite number{beyond}; {allowed}"))
+    return out
 
 
 def _is_integer(checker, instance) -> bool:
@@ -397,6 +435,20 @@ def _schema_problem(err: jsonschema.ValidationError) -> Problem:
     return Problem(key, _schema_message(err, key))
 
 
+def _yaml_number_hint(value, schema: dict) -> str:
+    """Why a number written plainly is text: YAML 1.1 (PyYAML's, Snakemake's) reads 1e-3 and 1e400
+    as strings, a float needing a dot and a signed exponent (1.0e-3)."""
+    if schema.get("type") not in ("number", "integer") or not isinstance(value, str):
+        return ""
+    try:
+        number = float(value)
+    except ValueError:
+        return ""
+    mantissa, _, exponent = value.lower().partition("e")
+    written = f"{float(mantissa):.1f}e{'' if exponent[:1] in '+-' else '+'}{exponent}" if exponent else f"{number!r}"
+    return f" (YAML reads {value} as text: write it {written}, with a dot and a signed exponent)"
+
+
 def _schema_message(err: jsonschema.ValidationError, key: str) -> str:
     value, s, v = err.instance, err.schema, err.validator
     if v == "required":
@@ -420,7 +472,7 @@ def _schema_message(err: jsonschema.ValidationError, key: str) -> str:
         return f"{key} has {len(value)} entries; allowed: at most {s['maxItems']}"
     if v == "type":
         expected = "a mapping of names to values (object)" if s["type"] == "object" else s["type"]
-        return f"{key} = {_shown(value)} has the wrong type; expected {expected}"
+        return f"{key} = {_shown(value)} has the wrong type; expected {expected}{_yaml_number_hint(value, s)}"
     if v == "maxLength":
         what = "the name" if "propertyNames" in err.schema_path else "the value"
         shown = repr(value) if len(value) <= 60 else repr(value[:40]) + "..."

@@ -24,7 +24,7 @@ from pathlib import Path
 
 from analysis.paths import PRESETS_DIR, RESULTS
 from analysis.reading.conversion import sha256_of
-from analysis.records.files import remove_stored, stored_path_problem, write_json
+from analysis.records.files import remove_stored, stored_path_problem, write_json, write_text
 
 #: Where a work directory keeps its manifest: {results path: sha256}, beside Snakemake's own records.
 MANIFEST = ".snakemake/gcv/manifest.json"
@@ -230,16 +230,31 @@ def _adopt(workdir: Path, shared) -> list[str]:
     return copied
 
 
+def write_preset_config(workdir: Path, text: str) -> Path:
+    """A preset's config, ``text`` (JSON), as ``workdir``/config.json, written atomically: a link,
+    a pipe or a directory at its path is removed first (never written through, never waited on)."""
+    path = Path(workdir) / "config.json"
+    if os.path.lexists(path) and not _regular(path):
+        remove_stored(path)
+    json.loads(text)  # the rule hands JSON: refuse anything else here, not in the preset's run
+    write_text(path, text)
+    return path
+
+
 def main(argv=None) -> int:
-    """``python -m pipeline.manifest adopt WORKDIR RESULT...``: adopt, from the current directory
-    (the run's work directory) into a preset's."""
+    """``python -m pipeline.manifest adopt WORKDIR [--config JSON] RESULT...``: a preset's work
+    directory made ready: its config written (``write_preset_config``), and the results shared
+    with it adopted, from the current directory (the run's work directory)."""
     import sys
 
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) < 2 or argv[0] != "adopt":
-        print("usage: python -m pipeline.manifest adopt WORKDIR RESULT...", file=sys.stderr)
+        print("usage: python -m pipeline.manifest adopt WORKDIR [--config JSON] RESULT...", file=sys.stderr)
         return 2
     try:
+        if argv[2:3] == ["--config"] and len(argv) > 3:
+            write_preset_config(Path(argv[1]), argv[3])
+            argv = argv[:2] + argv[4:]
         copied = adopt(Path(argv[1]), argv[2:])
     except (OSError, ValueError) as e:
         print(f"python -m pipeline.manifest: {e}", file=sys.stderr)

@@ -46,7 +46,7 @@ from analysis.paths import (
     tradeoff_records_path,
     window_path,
 )
-from analysis.records.files import StoredFileError, remove_stored, stored_path_problem
+from analysis.records.files import StoredFileError, links_leaving, remove_stored, stored_path_problem
 from analysis.records.identity import identity_problem
 
 from .config import THEORY_PASSES, ConfigError, check_config, load_config_file, theory_code_sha256
@@ -256,6 +256,8 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
         path = workdir / rel
         return path if path.exists() else None
 
+    for link in links_leaving(workdir, RESULTS):  # a folder a job writes into, or a file, anywhere under results/
+        drop([link], f"a symbolic link to {link.resolve()}, outside the work directory {workdir.resolve()}")
     for rel, kind, expect in stored_records(config):
         path = regular(rel)
         if path is not None and (why := _records_problem(path, kind, expect)):

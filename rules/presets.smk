@@ -66,14 +66,18 @@ rule preset_verdicts:
         runtime=60,
         mem_mb=2000,
         cpus_per_task=2,
-    # A shared file is copied only where the preset's differs, with its time (an equal one is
-    # left as it is, so that nothing downstream of it in the preset's run looks stale), and
-    # recorded in the preset's manifest, so that its preflight believes it (pipeline.manifest.adopt).
+    # Its config is written as a file of its own (a link or a pipe at its path is removed, never
+    # written through).  A shared file is copied only where the preset's differs, with its time (an
+    # equal one is left as it is, so that nothing downstream of it in the preset's run looks
+    # stale), and recorded in the preset's manifest, so that its preflight believes it
+    # (pipeline.manifest.adopt).  A lock that a killed make tradeoff left in the preset's directory
+    # is cleared (pipeline.locks) as make run clears its own.
     shell:
         "mkdir -p {params.workdir:q}"
-        " && python -m pipeline.manifest adopt {params.workdir:q} {input.shared:q} > {log:q} 2>&1"
-        " && printf '%s' {params.config:q} > {params.workdir:q}/config.json"
+        " && python -m pipeline.manifest adopt {params.workdir:q} --config {params.config:q} {input.shared:q}"
+        " > {log:q} 2>&1"
         " && python -m pipeline.verify {params.workdir:q}/config.json {params.workdir:q} >> {log:q} 2>&1"
+        " && python -m pipeline.locks {params.workdir:q} >> {log:q} 2>&1"
         " && snakemake -s {params.snakefile:q} -d {params.workdir:q} --cores {threads:q}"
         " --rerun-incomplete {params.targets:q} --configfile {params.workdir:q}/config.json"
         " >> {log:q} 2>&1"

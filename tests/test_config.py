@@ -1,5 +1,6 @@
 """Refusals of bad input: each names the key, the value and the allowed range."""
 
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -455,13 +456,35 @@ def test_flyoff_chains_too_short_for_the_law_are_refused(config):
     ],
 )
 def test_non_finite_numbers_are_refused(config, where, key, value):
+    """Refused with the key's range as the schema states it (k, m: (0, 1e12]; omega_t_end: (0, inf));
+    an infinity says that a number beyond float64 (1e400) reads so."""
     config[where[0]][where[1]][key] = value
-    refused(config, f"{'.'.join(where)}.{key} = {value!r}", "not a finite number")
+    text = refused(config, f"{'.'.join(where)}.{key} = {value!r}", "not a finite number", "allowed range (0, ")
+    assert ("1e400, reads as" in text) == math.isinf(value)
 
 
 def test_nan_in_a_list_is_refused(config):
     config["tradeoff"]["omega_dts"][2] = float("nan")
     refused(config, "tradeoff.omega_dts.2 = nan", "not a finite number", key="tradeoff.omega_dts.2")
+
+
+def test_a_number_beyond_float64_in_a_file_is_named_as_such(tmp_path):
+    """1.0e+400 in a config file reads as inf: the refusal says so, with the key's range; 1e400
+    and 1e-3, which YAML reads as text, are told how to write a number."""
+    from pipeline.config import ConfigError, check_config, load_config_file
+
+    def refusal(k: str) -> str:
+        text = (ROOT / "config.yaml").read_text().replace("  ten_particle:\n", f"  ten_particle:\n    k: {k}\n", 1)
+        (tmp_path / "c.yaml").write_text(text)
+        with pytest.raises(ConfigError) as e:
+            check_config(load_config_file(tmp_path / "c.yaml"))
+        return str(e.value)
+
+    text = refusal("1.0e+400")
+    assert "scenes.ten_particle.k = inf is not a finite number (a number beyond float64's range, such as 1e400" in text
+    assert "allowed range (0, 1000000000000.0]" in text
+    assert "YAML reads 1e400 as text: write it 1.0e+400, with a dot and a signed exponent" in refusal("1e400")
+    assert "YAML reads 1e-3 as text: write it 1.0e-3" in refusal("1e-3")
 
 
 @pytest.mark.parametrize("where,value", [(("ten_particle", "n"), 10.0), (("short_chains", "n"), [6.0, 7, 10])])

@@ -168,3 +168,26 @@ def test_a_result_changed_since_its_job_is_named_and_removed(tiny_copy):
     lines = verify(cfg, tiny_copy)
     assert lines and all("no run of this work directory recorded it" in line for line in lines), lines
     assert not (tiny_copy / "results/report.md").exists()
+
+
+@pytest.mark.workflow
+@pytest.mark.lammps
+def test_a_preset_run_starts_past_a_lock_a_killed_tradeoff_left(tiny_copy, tmp_path):
+    """A make tradeoff killed during a preset's run leaves that run's lock in the preset's own
+    directory (results/presets/fast/.snakemake/locks), and its config.json may be anything: the
+    next preset run clears the stale lock (pipeline.locks), writes its config as a file of its own
+    (a link there to a file outside: the file keeps its bytes), and runs to its verdicts."""
+    work = tiny_copy / "results/presets/fast"
+    locks = work / ".snakemake/locks"
+    locks.mkdir(parents=True)
+    for name in ("0.input.lock", "0.output.lock"):
+        (locks / name).write_text("results/verdicts.json\n")
+    victim = tmp_path / "victim.txt"
+    victim.write_text("kept")
+    (work / "config.json").symlink_to(victim)
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", "results/presets/fast/results/verdicts.json")
+    log = (tiny_copy / "results/presets/logs/fast.txt").read_text()
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:] + log[-3000:]
+    assert "cleared the lock left by a Snakemake that no longer runs" in log and "--unlock" not in log
+    assert victim.read_text() == "kept" and json.loads((work / "config.json").read_text())["preset"] == "fast"
+    assert json.loads((work / "results/verdicts.json").read_text())

@@ -90,10 +90,25 @@ def test_a_socket_where_a_stored_file_belongs_is_named_and_removed(tmp_path, con
     assert "results/verdicts.json: a socket" in line and not os.path.lexists(path), line
 
 
-@pytest.mark.parametrize("rel", ["results/tradeoff.json", "results/ten_particle"])
+@pytest.mark.parametrize(
+    "rel",
+    [
+        "results/tradeoff.json",
+        "results/ten_particle",
+        # folders and files a job writes into or through: its logs, benchmarks, captions, a run
+        # directory (LAMMPS's dump), a preset's config
+        "results/logs",
+        "results/ten_particle/logs",
+        "results/bench",
+        "results/captions",
+        "results/ten_particle/n10",
+        "results/presets/fast/config.json",
+    ],
+)
 def test_a_link_leaving_the_work_dir_is_removed_and_its_target_kept(tmp_path, config, rel):
-    """A link out of the work directory, at a stored file or at a directory that holds some: the
-    link is named and removed, the file outside it is never read nor touched."""
+    """A link out of the work directory, at a stored file, at a directory that holds some, or at
+    one a job writes into: the link is named and removed, the file outside it is never read nor
+    touched."""
     outside = tmp_path / "outside"
     outside.mkdir()
     (outside / "verdicts.json").write_text("[]")
@@ -469,3 +484,22 @@ def test_a_path_that_begins_with_a_dash_is_no_option():
 
     r = make(ROOT, "clean", "WORKDIR=-gcv-test-no-such-dir")
     assert r.returncode == 0 and "invalid option" not in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("what", ["link", "pipe", "directory"])
+def test_a_presets_config_is_written_as_a_file_of_its_own(tmp_path, what):
+    """make tradeoff writes each preset's config.json: through no link (the file outside keeps
+    its bytes), waiting on no pipe, in place of a directory; and refuses text that is no JSON."""
+    from pipeline.manifest import write_preset_config
+
+    outside = tmp_path / "victim.txt"
+    outside.write_text("kept")
+    work = tmp_path / "presets/fast"
+    work.mkdir(parents=True)
+    path = work / "config.json"
+    {"link": lambda: path.symlink_to(outside), "pipe": lambda: os.mkfifo(path), "directory": path.mkdir}[what]()
+    assert _without_blocking(lambda: write_preset_config(work, '{"preset": "fast"}'), _open_for_writing(path)) == path
+    assert not path.is_symlink() and json.loads(path.read_text()) == {"preset": "fast"}
+    assert outside.read_text() == "kept"
+    with pytest.raises(ValueError):
+        write_preset_config(work, "preset: fast")

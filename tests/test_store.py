@@ -148,3 +148,14 @@ def test_a_store_step_with_a_group_per_records_file_writes_each_group_into_its_o
     assert analysis_cli(["store", *map(str, outs), "--runs", str(fine), "--runs", str(coarse)]) == 0
     a, b = (read_runs(out) for out in outs)
     assert list(a) == ["n10_dt"] and list(b) == ["n10_2dt"]
+
+
+def test_a_records_file_gone_while_a_job_ran_names_that_cause(tmp_path):
+    """A records file that Snakemake found but that is gone when the job opens it (another job
+    that read it at the same time refused it) is named as missing, not as unreadable HDF5."""
+    from analysis.records.store import CorruptRecordError
+
+    with pytest.raises(
+        CorruptRecordError, match="no such file when this job opened it .*at the same time.* see the logs"
+    ):
+        read_runs(tmp_path / "records_dt.h5")

@@ -101,6 +101,24 @@ def stored_path_problem(root, rel, directory: bool = False) -> tuple[Path | None
     return (cur, f"{what} where a file belongs") if what and what != "no such file" else (None, "")
 
 
+def links_leaving(root, rel: str) -> list[Path]:
+    """Every symbolic link under ``root/rel`` (a work directory's results/) whose target lies
+    outside the work directory ``root``, found without following a link: a job would write
+    through it (a folder of logs or captions, a run directory, a preset's config), outside."""
+    root = Path(root).absolute()
+    real_root = root.resolve()
+    out = []
+    top = root / rel
+    if top.is_symlink() or not top.is_dir():
+        return out  # results/ itself is stored_path_problem's to name
+    for here, dirs, files in os.walk(top):  # a link to a directory is listed in dirs, not entered
+        for name in dirs + files:
+            path = Path(here) / name
+            if path.is_symlink() and not path.resolve().is_relative_to(real_root):
+                out.append(path)
+    return sorted(out)
+
+
 def remove_stored(path) -> None:
     """Remove a stored path that is no regular file: a link itself (never its target), a directory
     with what it holds, a pipe or a socket.  An OSError names the path and the OS's reason."""

@@ -169,6 +169,14 @@ def _open(path: Path):
     (a link, a directory, a pipe) is refused by lstat before HDF5 opens anything."""
     try:
         mode = os.lstat(path).st_mode
+    except FileNotFoundError:
+        # Its job made it and Snakemake found it: gone since, removed by another job that read it
+        # at the same time and refused it (each names why in its own log), or by a hand.
+        raise CorruptRecordError(
+            path,
+            "no such file when this job opened it (a job that read it at the same time may have refused it: "
+            "see the logs)",
+        ) from None
     except OSError as e:
         raise CorruptRecordError(path, f"not a readable HDF5 record ({e.strerror})") from None
     if not stat.S_ISREG(mode):
