@@ -389,6 +389,57 @@ def test_a_variants_figures_name_the_scene_and_what_sets_it_apart():
     assert scene_note(figures[2], figures, by_scene) is None
 
 
+def test_the_glance_figure_shades_the_side_an_inequality_allows(tmp_path):
+    """A passing inequality's point lies in its shaded region: x > 0 shades from its 3 sigma to the
+    right edge, x < 1 from the left edge to its 3 sigma; a claim of a printed value, both sides."""
+    from matplotlib.patches import Rectangle
+
+    from analysis.figures import canvas, glance
+
+    base = {"tolerance": 1e-3, "uncertainty": 3e-4, "verdict": "pass"}
+    records = [
+        {
+            **base,
+            "claim": "flyoff.fastest_at_end",
+            "paper": 0.0,
+            "simulation": 0.014,
+            "theory": 0.014,
+            "relation": {"kind": "greater"},
+        },
+        {
+            **base,
+            "claim": "pulse.energy_shed",
+            "paper": 1.0,
+            "simulation": 0.5,
+            "theory": 0.5,
+            "relation": {"kind": "less"},
+        },
+        {**base, "claim": "n10.t_star", "paper": 2.0, "simulation": 2.0001, "theory": 2.0},
+    ]
+    assert [glance._glance_row(r)["allows"] for r in records] == ["greater", "less", "within"]
+    kept = []
+    real_save = glance.save
+    glance.save = lambda fig, *a, **k: (kept.append(fig), canvas.plt.close(fig))  # noqa: E731
+    try:
+        glance.verdicts_at_a_glance(records, tmp_path / "g.png")
+    finally:
+        glance.save = real_save
+    ax = kept[0].axes[0]
+    bands = sorted(
+        (
+            (p.get_y() + p.get_height() / 2, p.get_x(), p.get_x() + p.get_width())
+            for p in ax.patches
+            if isinstance(p, Rectangle)
+        ),
+        reverse=True,
+    )  # top row first
+    lo, hi = ax.get_xlim()
+    (_, l0, r0), (_, l1, r1), (_, l2, r2) = bands
+    assert l0 == pytest.approx(1e-3) and r0 == pytest.approx(hi) and 0.014 > l0  # x > 0: right of its tolerance
+    assert l1 == pytest.approx(lo) and r1 == pytest.approx(-1e-3) and -0.5 < r1  # x < 1: the left side
+    assert (l2, r2) == pytest.approx((-1e-3 / 2, 1e-3 / 2))  # around the printed 2: its tolerance, relative
+
+
 def test_the_glance_figure_says_where_a_claim_printed_as_zero_goes(tmp_path):
     """A claim printed as 0 has no relative scale: its row is the absolute difference, and its
     tick label and the axis label say so."""

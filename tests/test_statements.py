@@ -3,9 +3,12 @@ the verdict records of the claims no scene measures (analysis.judging.verdicts.t
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
+from analysis.judging.decisions import NOTE_ENTRIES
 from analysis.judging.verdicts import theory_record, theory_records
 from theory import registry, statements
 from theory.exact import exact_chain
@@ -116,6 +119,11 @@ def test_every_claim_no_scene_measures_has_a_theory_record():
         assert r["judged_by"] == "theory" and r["scene"] is None and r["simulation"] is None
         assert r["verdict"] == ("pass" if registry.holds(entry, r["theory"]) else "fail")
         assert r["note"].count(". ") == 0 or "relation" in entry  # one sentence
+        # a list shows at most NOTE_ENTRIES of its entries there (the record's fields hold all)
+        for shown in re.findall(r"\[([^\]]*)\]", r["note"]):
+            assert len([x for x in shown.split(", ") if x != "..."]) <= NOTE_ENTRIES, (r["claim"], shown)
+    b = next(r for r in records if r["claim"] == "n7.b_coefficients")
+    assert len(b["theory"]) == 42 and "(42 entries)" in b["note"] and len(b["note"]) < 300, b["note"]
 
 
 def test_a_relation_record_says_what_it_read_into_the_words():

@@ -32,7 +32,11 @@ def _glance_row(r: dict) -> dict:
         return (float(np.broadcast_to(np.atleast_1d(np.asarray(x, float)), p.shape)[k]) - p[k]) / scale
 
     sig = np.broadcast_to(np.atleast_1d(np.asarray(r.get("uncertainty", 0.0), float)), p.shape)[k]
+    kinds = np.broadcast_to(np.atleast_1d(np.asarray(r.get("relation", {}).get("kind", "within"))), p.shape)
     row = {
+        # what passes: within the tolerance of the printed value, or beyond it on one side
+        # (an inequality, x > printed or x < printed, by more than its 3 sigma) or outside it
+        "allows": str(kinds[k]),
         "claim": r["claim"],
         "lammps": rel(s),
         "lammps_bar": COVERAGE * float(sig) / scale,
@@ -61,8 +65,21 @@ def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
     def column(key, which=rows):
         return np.array([row[key] for row in which], float)
 
+    reach = [
+        abs(row[k]) + row.get(k + "_bar", 0.0) for row in rows for k in ("lammps", "theory", "similarity") if k in row
+    ]
+    reach += [row["tolerance"] for row in rows]
+    reach = [x for x in reach if np.isfinite(x)] or [1.0]
+    edge = 2 * max(reach)
+    # The region that passes, shaded: around the printed value, or for an inequality its side, from
+    # the printed value past its 3 sigma to the edge (outside: both sides beyond the tolerance).
     tol = column("tolerance")
-    ax.barh(ypos, 2.0 * tol, left=-tol, height=0.8, color="0.85", lw=0)
+    allows = np.array([row["allows"] for row in rows])
+    left = np.select([allows == "greater", allows == "less", allows == "outside"], [tol, -edge, tol], -tol)
+    right = np.select([allows == "greater", allows == "less", allows == "outside"], [edge, -tol, edge], tol)
+    ax.barh(ypos, right - left, left=left, height=0.8, color="0.85", lw=0)
+    out = allows == "outside"
+    ax.barh(ypos[out], edge - tol[out], left=-edge, height=0.8, color="0.85", lw=0)
     ax.errorbar(column("lammps"), ypos, xerr=column("lammps_bar"), fmt="o", color="C0", ms=4, capsize=2)
     ax.plot(column("theory"), ypos - 0.15, "D", color="C5", ms=3.5, ls="")
     with_sim = [i for i, row in enumerate(rows) if "similarity" in row]
@@ -90,12 +107,7 @@ def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
         )
     ax.axvline(0.0, color="k", lw=0.8)
     ax.set_xscale("symlog", linthresh=1e-4)
-    reach = [
-        abs(row[k]) + row.get(k + "_bar", 0.0) for row in rows for k in ("lammps", "theory", "similarity") if k in row
-    ]
-    reach += [row["tolerance"] for row in rows]
-    reach = [x for x in reach if np.isfinite(x)] or [1.0]
-    ax.set_xlim(-2 * max(reach), 2 * max(reach))
+    ax.set_xlim(-edge, edge)
     ax.set_yticks(ypos, [row["claim"] + (ZERO_MARK if row["absolute"] else "") for row in rows], fontsize=7)
     ax.set_ylim(-0.7, n - 0.3)
     ax.set_xlabel(
@@ -107,7 +119,9 @@ def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
         )
     )
     handles = [
-        plt.Rectangle((0, 0), 1, 1, color="0.85", label="tolerance (rounding + 3 sigma)"),
+        plt.Rectangle(
+            (0, 0), 1, 1, color="0.85", label="passes: tolerance (rounding + 3 sigma), or an inequality's side"
+        ),
         plt.Line2D([], [], marker="o", color="C0", ls="", label="LAMMPS, 3 sigma"),
         plt.Line2D([], [], marker="D", color="C5", ls="", label="theory (paper's model)"),
         plt.Line2D([], [], marker="*", color="C2", ls="", ms=8, label="similarity pulse, 3 sigma"),
@@ -115,7 +129,7 @@ def verdicts_at_a_glance(records: list[dict], path: Path) -> list[str]:
     # Below the x label (0.8 inch under the axes, whatever their height): above them it would meet
     # the title.
     below = 0.8 / (ax.get_position().height * fig.get_size_inches()[1])
-    ax.legend(handles=handles, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -below), ncol=4, frameon=False)
+    ax.legend(handles=handles, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -below), ncol=2, frameon=False)
     claims = [row["claim"] for row in rows]
     # Laid out around the claims' names (a user's scenes name them), pass or FAIL on the right and
     # the legend below the axes.

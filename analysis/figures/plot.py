@@ -521,7 +521,13 @@ def compensated_figure(law: dict, path: Path) -> None:
         x, c, s = per_spacing[FINE]
         if s is not None and any(v > 0 for v in s):
             bars = np.asarray(s) * COVERAGE
-            ax.errorbar(x, c, yerr=bars, fmt=mark, color=color, ms=4, label=label + f", {COVERAGE:g} sigma")
+            drawn = ax.errorbar(
+                x, c, yerr=bars, fmt=mark, color=color, ms=4, elinewidth=0.8, label=label + f", {COVERAGE:g} sigma"
+            )
+            # The bars faint: an early point's 3 sigma can span the whole focused range, and the
+            # points, the limit band and the lines are what the figure is about.
+            for bar in drawn[2]:
+                bar.set_alpha(0.3)
         else:
             ax.plot(x, c, mark, color=color, ms=4, label=label)
     a = law["asymptotic"]

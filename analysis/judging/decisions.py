@@ -250,9 +250,9 @@ def sentence(classes: dict, printed, simulation, theory, why: str = "") -> str:
         None if classes["simulation"] == "no_limit" else classes["simulation_theory"],
     )
     return SENTENCES[key].format(
-        p=fmt_number(printed, 6),
-        s=fmt_number(simulation, 6),
-        t=fmt_number(theory, 6),
+        p=fmt_number(printed, 6, NOTE_ENTRIES),
+        s=fmt_number(simulation, 6, NOTE_ENTRIES),
+        t=fmt_number(theory, 6, NOTE_ENTRIES),
         why=why,
         rs=size_from(simulation, printed),
         rt=size_from(theory, printed),
@@ -283,8 +283,8 @@ def relation_sentence(entry: dict, r: dict) -> str:
             "beyond its 3 sigma" if _beyond(entry, r["simulation"], margin) else "which its 3 sigma leaves undecided"
         )
     return RELATION_SENTENCES[c["simulation"], c["theory"]].format(
-        s=fmt_number(r["simulation"], 6) if r.get("simulation") is not None else "",
-        t=fmt_number(r["theory"], 6),
+        s=fmt_number(r["simulation"], 6, NOTE_ENTRIES) if r.get("simulation") is not None else "",
+        t=fmt_number(r["theory"], 6, NOTE_ENTRIES),
         rel=registry.relation_words(entry),
         reading=entry["relation"]["reading"].rstrip("."),
         beyond=beyond,
@@ -313,7 +313,9 @@ def note(entry: dict, r: dict) -> str:
         return relation_sentence(entry, r)
     if r["classes"]["simulation"] == "none":
         return THEORY_SENTENCES[r["classes"]["theory"]].format(
-            p=fmt_number(entry["printed"], 6), t=fmt_number(r["theory"], 6), rt=size_from(r["theory"], entry["printed"])
+            p=fmt_number(entry["printed"], 6, NOTE_ENTRIES),
+            t=fmt_number(r["theory"], 6, NOTE_ENTRIES),
+            rt=size_from(r["theory"], entry["printed"]),
         )
     why = r.get("asymptotic", {}).get("not_extrapolable", "")
     return sentence(r["classes"], entry["printed"], r["simulation"], r["theory"], headline(why))
@@ -428,12 +430,21 @@ def evidence(entry: dict, classes: dict) -> str:
     return "both" if sim and th else "LAMMPS" if sim else model
 
 
-def fmt_number(x, digits=5):
-    """A number (or a list) to ``digits`` significant figures: the one format of notes and tables."""
+#: A list in a note shows this many of its entries at most (its first ones and its last): a note is
+#: one sentence, and the record's theory, simulation and paper fields hold every entry.
+NOTE_ENTRIES = 4
+
+
+def fmt_number(x, digits=5, most: int | None = None):
+    """A number (or a list) to ``digits`` significant figures: the one format of notes and tables.
+    ``most``: a longer list shows its first ``most - 1`` entries, an ellipsis and its last, with its length."""
     a = np.asarray(x, dtype=float)
     if a.ndim == 0:
         return f"{float(a):.{digits}g}"
-    return "[" + ", ".join(f"{y:.{digits - 1}g}" for y in a) + "]"
+    shown = [f"{y:.{digits - 1}g}" for y in a.ravel()]
+    if most is not None and len(shown) > most:
+        return "[" + ", ".join(shown[: most - 1]) + f", ..., {shown[-1]}] ({len(shown)} entries)"
+    return "[" + ", ".join(shown) + "]"
 
 
 def max_abs(x):
