@@ -1,0 +1,125 @@
+"""Benchmark: this tree against an earlier commit, like for like, in one run.
+
+    .venv/bin/python bench/versus.py BASE [--configfile FILE] [--repeats 3] [--skip-tests | --skip-run]
+
+BASE is a commit of this repository (e.g. the one an issue was filed at).  Its tree is checked
+out in a temporary git worktree with a .venv of its own (``make venv`` there: the same pins, an
+editable install of that tree), so that nothing of it runs this tree's code.  Then, alternating
+the two trees on the same machine in the same run (the machine is noisy: only ratios measured
+side by side mean anything):
+
+1. ``make run`` from empty results, on FILE (default: BASE's own config.yaml, so that both trees
+   run the same scenes; this tree's config.yaml may carry scenes BASE has not), each tree in a
+   work directory of its own, ``--repeats`` times: the median wall time of each and their ratio.
+2. ``make test``'s pytest (``-n`` cores, ``--dist loadgroup``) on the tests both trees have (the
+   node ids they share, by name), once per tree: wall time of each, and the ratio; and the same
+   for each tree's whole suite, with its count of tests, so that what was added is seen apart.
+
+Figures, not a test.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+CORES = os.cpu_count() or 1
+
+
+def _timed(cmd: list[str], cwd: Path, may_fail: bool = False) -> float:
+    """Wall seconds of ``cmd``; a failure ends the bench, or (``may_fail``: a test suite, whose
+    failures cost what they cost) is printed with its last line."""
+    t0 = time.perf_counter()
+    r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    took = time.perf_counter() - t0
+    if r.returncode != 0 and not may_fail:
+        sys.exit(f"bench/versus.py: {' '.join(cmd[:6])} ... in {cwd} failed:\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}")
+    if r.returncode != 0:
+        print(f"    ({cwd.name}: {r.stdout.strip().splitlines()[-1] if r.stdout.strip() else 'failed'})")
+    return took
+
+
+def base_tree(commit: str, where: Path) -> Path:
+    """A worktree of ``commit`` with its own .venv (its Makefile's ``make venv``)."""
+    tree = where / "base"
+    subprocess.run(["git", "worktree", "add", "--detach", str(tree), commit], cwd=ROOT, check=True, capture_output=True)
+    _timed(["make", "venv"], tree)
+    return tree
+
+
+def node_ids(tree: Path) -> list[str]:
+    """The suite's test ids as pytest collects them in ``tree``."""
+    r = subprocess.run(
+        [str(tree / ".venv/bin/python"), "-m", "pytest", "--collect-only", "-q", "-p", "no:cacheprovider"],
+        cwd=tree,
+        capture_output=True,
+        text=True,
+    )
+    return [line for line in r.stdout.splitlines() if "::" in line]
+
+
+def make_run(tree: Path, config: Path, work: Path) -> float:
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    return _timed(["make", "run", f"CONFIG={config}", f"WORKDIR={work}"], tree)
+
+
+def pytest(tree: Path, ids: list[str] | None) -> float:
+    """make test's pytest in ``tree`` on the node ``ids`` (None: the whole suite)."""
+    args = [str(tree / ".venv/bin/python"), "-m", "pytest", "-q", "-p", "no:cacheprovider", "-n", str(CORES)]
+    return _timed([*args, "--dist", "loadgroup", *(ids or [])], tree, may_fail=True)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="bench/versus.py", description=__doc__.split("\n\n")[0])
+    p.add_argument("base", help="the commit to compare with (e.g. 4862d2b)")
+    p.add_argument("--configfile", type=Path, help="the config both trees run (default: BASE's config.yaml)")
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--skip-tests", action="store_true", help="make run only")
+    p.add_argument("--skip-run", action="store_true", help="the tests only")
+    a = p.parse_args(argv)
+    if a.repeats < 1:
+        p.error(f"--repeats {a.repeats}: allowed range [1, inf)")
+    scratch = Path(tempfile.mkdtemp(prefix="versus-"))
+    try:
+        base = base_tree(a.base, scratch)
+        trees = {"this tree": ROOT, f"base {a.base}": base}
+        config = (a.configfile or base / "config.yaml").resolve()
+        times = {name: [] for name in trees}
+        for i in range(0 if a.skip_run else a.repeats):  # alternating: a slow spell of the machine hits both
+            for name, tree in trees.items():
+                times[name].append(make_run(tree, config, scratch / f"work_{tree.name}_{i}"))
+        if not a.skip_run:
+            print(f"make run on {config} from empty results, {a.repeats} times each, alternating (median, all):")
+            for name, ts in times.items():
+                print(f"  {name:24s} {statistics.median(ts):7.2f} s   {', '.join(f'{t:.2f}' for t in ts)}")
+            ratio = statistics.median(times["this tree"]) / statistics.median(times[f"base {a.base}"])
+            print(f"  ratio this/base: {ratio:.3f}")
+        if a.skip_tests:
+            return 0
+        ids = {name: node_ids(tree) for name, tree in trees.items()}
+        common = sorted(set(ids["this tree"]) & set(ids[f"base {a.base}"]))
+        print(f"\npytest -n {CORES} --dist loadgroup (make test's), once per tree:")
+        for label, pick in (("the tests both have", lambda name: common), ("the whole suite", lambda name: None)):
+            walls = {name: pytest(tree, pick(name)) for name, tree in trees.items()}
+            counts = {name: len(common) if pick(name) is not None else len(ids[name]) for name in trees}
+            print(f"  {label}:")
+            for name in trees:
+                print(f"    {name:24s} {walls[name]:7.1f} s   {counts[name]} tests")
+            print(f"    ratio this/base: {walls['this tree'] / walls[f'base {a.base}']:.3f}")
+    finally:
+        subprocess.run(["git", "worktree", "remove", "--force", str(scratch / "base")], cwd=ROOT, capture_output=True)
+        shutil.rmtree(scratch, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
