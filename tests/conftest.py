@@ -284,6 +284,16 @@ def with_fake_lammps(tmp_path: Path, script: str, target: str = "results/ten_par
     return snakemake(tmp_path, tmp_path / "c.yaml", target)
 
 
+def stale_lock(workdir: Path) -> Path:
+    """The lock files a killed Snakemake leaves in ``workdir`` (its .snakemake/locks, which
+    `snakemake --unlock` deletes): what pipeline.locks must clear."""
+    locks = workdir / ".snakemake/locks"
+    locks.mkdir(parents=True)
+    for name in ("0.input.lock", "0.output.lock"):
+        (locks / name).write_text("results/verdicts.json\n")
+    return locks
+
+
 def made_by_a_run(workdir: Path, *rels: str) -> None:
     """Results a test writes by hand, recorded in the work directory's manifest as the hooks of the
     run that made them would record them (pipeline.manifest): the preflight believes no other."""

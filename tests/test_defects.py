@@ -160,12 +160,10 @@ def test_a_stale_lock_is_cleared_without_a_second_snakemake_and_a_running_ones_k
 
     from pipeline.locks import main as locks_main
     from pipeline.locks import running_pid
+    from tests.conftest import stale_lock
 
     work = tmp_path / "work"
-    locks = work / ".snakemake/locks"
-    locks.mkdir(parents=True)
-    for name in ("0.input.lock", "0.output.lock"):
-        (locks / name).write_text("results/verdicts.json\n")
+    locks = stale_lock(work)
     fake = tmp_path / "bin/snakemake"
     fake.parent.mkdir()
     fake.write_text("#!/bin/sh\nsleep 120\n")

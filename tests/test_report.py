@@ -588,6 +588,22 @@ def test_a_records_remark_reaches_the_reader_after_its_note():
     assert note_lines({**record, "detail": None})[1:] == [f"  - {entry['remark']}"]
 
 
+def _t_star_record(note: str) -> dict:
+    """A failing n10.t_star record with ``note``: the one claim the front page tests draw."""
+    return {
+        "claim": "n10.t_star",
+        "scene": "ten_particle",
+        "paper": 2.5681,
+        "theory": 2.5678,
+        "simulation": 2.5678,
+        "uncertainty": 1e-5,
+        "verdict": "fail",
+        "note": note,
+        "cost": {"loop_s": 1.0, "atom_steps": 10},
+        "classes": {"simulation": "contradict", "theory": "contradict", "rel_simulation": 1e-4, "rel_theory": 1e-4},
+    }
+
+
 def test_report_mds_further_sections_reach_the_html_page(tmp_path, monkeypatch):
     """The sections report.md carries beyond the verdicts (``extra``: the verdicts at every preset
     that make tradeoff adds, the variants, the window) are on the HTML front page too, tables as
@@ -606,18 +622,7 @@ def test_report_mds_further_sections_reach_the_html_page(tmp_path, monkeypatch):
         "|---|---|---|",
         "| n10.t_star | \\|x\\| <= 0.5 | 2.5678, , pass **≠** |",
     ]
-    record = {
-        "claim": "n10.t_star",
-        "scene": "ten_particle",
-        "paper": 2.5681,
-        "theory": 2.5678,
-        "simulation": 2.5678,
-        "uncertainty": 1e-5,
-        "verdict": "fail",
-        "note": "Does not hold: |x - 1| <= 0.001 fails, where x = a *starred* name.",
-        "cost": {"loop_s": 1.0, "atom_steps": 10},
-        "classes": {"simulation": "contradict", "theory": "contradict", "rel_simulation": 1e-4, "rel_theory": 1e-4},
-    }
+    record = _t_star_record("Does not hold: |x - 1| <= 0.001 fails, where x = a *starred* name.")
     rst = report.front_page_rst([record], {"ten_particle": {}}, tmp_path, extra=extra)
     assert "Verdicts at every preset\n------------------------" in rst
     assert "     - \\|x\\| <= 0.5" in rst and "pass ≠" in rst
@@ -635,18 +640,7 @@ def test_the_html_page_holds_the_glossary_its_link_names(tmp_path, monkeypatch):
     monkeypatch.setattr(report, "theory_rows", lambda records: [])
     terms = report.glossary_terms()
     assert len(terms) >= 10 and terms[0][0] == "t\\*" and any(t == "atom-steps" for t, _ in terms)
-    record = {
-        "claim": "n10.t_star",
-        "scene": "ten_particle",
-        "paper": 2.5681,
-        "theory": 2.5678,
-        "simulation": 2.5678,
-        "uncertainty": 1e-5,
-        "verdict": "fail",
-        "note": "A note.",
-        "cost": {"loop_s": 1.0, "atom_steps": 10},
-        "classes": {"simulation": "contradict", "theory": "contradict", "rel_simulation": 1e-4, "rel_theory": 1e-4},
-    }
+    record = _t_star_record("A note.")
     rst = report.front_page_rst([record], {"ten_particle": {}}, tmp_path)
     html = publish_parts(rst, writer="html", settings_overrides={"report_level": 2, "halt_level": 2})["body"]
     assert 'href="#glossary"' in html and 'id="glossary"' in html and "problematic" not in html

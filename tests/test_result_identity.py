@@ -10,7 +10,7 @@ import pytest
 
 from analysis.records.identity import inputs_hash
 from pipeline.runs import expected_scene
-from tests.conftest import ROOT, made_by_a_run, snakemake, tiny_config
+from tests.conftest import ROOT, made_by_a_run, snakemake, stale_lock, tiny_config
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -178,10 +178,7 @@ def test_a_preset_run_starts_past_a_lock_a_killed_tradeoff_left(tiny_copy, tmp_p
     next preset run clears the stale lock (pipeline.locks), writes its config as a file of its own
     (a link there to a file outside: the file keeps its bytes), and runs to its verdicts."""
     work = tiny_copy / "results/presets/fast"
-    locks = work / ".snakemake/locks"
-    locks.mkdir(parents=True)
-    for name in ("0.input.lock", "0.output.lock"):
-        (locks / name).write_text("results/verdicts.json\n")
+    stale_lock(work)
     victim = tmp_path / "victim.txt"
     victim.write_text("kept")
     (work / "config.json").symlink_to(victim)

@@ -697,6 +697,20 @@ def test_bench_jobs_reads_a_runs_jobs_and_their_seconds(tiny_run):
     assert 0 < s["critical_path_seconds"] <= s["job_seconds"]
 
 
+def _beside_a_variant(tmp_path, kind: str, variant: str, **changes) -> tuple[dict, list[str], tuple[list, list]]:
+    """The tiny config's scene ``kind`` and a variant of it (``changes``) alone, in tmp_path/v.yaml,
+    run to their two verdicts.json: (the config, their paths, their records)."""
+    cfg = tiny_config()
+    scene = cfg["scenes"][kind]
+    cfg["scenes"] = {kind: scene, variant: {**scene, "kind": kind, **changes}}
+    (tmp_path / "v.yaml").write_text(yaml.safe_dump(cfg))
+    targets = [f"results/{kind}/verdicts.json", f"results/{variant}/verdicts.json"]
+    r = snakemake(tmp_path, tmp_path / "v.yaml", *targets)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    own, other = (json.loads((tmp_path / t).read_text()) for t in targets)
+    return cfg, targets, (own, other)
+
+
 @pytest.mark.workflow
 @pytest.mark.lammps
 def test_a_variant_whose_verdict_differs_holds_it_as_the_variants_not_the_claims(tmp_path):
@@ -710,14 +724,7 @@ def test_a_variant_whose_verdict_differs_holds_it_as_the_variants_not_the_claims
     from pipeline.verify import verify
     from tests.conftest import made_by_a_run
 
-    cfg = tiny_config()
-    ten = cfg["scenes"]["ten_particle"]
-    cfg["scenes"] = {"ten_particle": ten, "ten_rough": {**ten, "kind": "ten_particle", "omega_dt": 0.1}}
-    (tmp_path / "v.yaml").write_text(yaml.safe_dump(cfg))
-    targets = ["results/ten_particle/verdicts.json", "results/ten_rough/verdicts.json"]
-    r = snakemake(tmp_path, tmp_path / "v.yaml", *targets)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    own, rough = (json.loads((tmp_path / t).read_text()) for t in targets)
+    cfg, targets, (own, rough) = _beside_a_variant(tmp_path, "ten_particle", "ten_rough", omega_dt=0.1)
     assert all("verdict" in x and "variant_verdict" not in x for x in own)
     assert all("verdict" not in x and "from scene ten_particle" in x["judges"] for x in rough)
     differ = [a["claim"] for a, b in zip(own, rough) if a["verdict"] != b["variant_verdict"]]
@@ -749,14 +756,8 @@ def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_p
     simulation values in v0 and 1/omega to round-off (1e-9 relative), each scene in its own
     verdicts.json.  With k = 4 the step and the compressions halve, so every number LAMMPS adds
     differs; only the physics is the same."""
-    cfg = tiny_config()
+    cfg, targets, (soft, stiff) = _beside_a_variant(tmp_path, "pulse", "pulse_stiff", k=4.0)
     pulse = cfg["scenes"]["pulse"]
-    cfg["scenes"] = {"pulse": pulse, "pulse_stiff": {**pulse, "kind": "pulse", "k": 4.0}}
-    (tmp_path / "k.yaml").write_text(yaml.safe_dump(cfg))
-    targets = ["results/pulse/verdicts.json", "results/pulse_stiff/verdicts.json"]
-    r = snakemake(tmp_path, tmp_path / "k.yaml", *targets)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    soft, stiff = (json.loads((tmp_path / t).read_text()) for t in targets)
     assert [x["claim"] for x in soft] == [x["claim"] for x in stiff] and len(soft) >= 8
     assert {x["scene"] for x in soft} == {"pulse"} and {x["scene"] for x in stiff} == {"pulse_stiff"}
     with h5py.File(tmp_path / "results/pulse_stiff/records_dt.h5") as f:
@@ -801,7 +802,7 @@ def test_two_pulse_scenes_at_two_stiffnesses_give_the_same_scaled_verdicts(tmp_p
         assert cells["footing"] == (
             "the paper's range (full chains)" if law else "each scene's verdict on its own runs"
         )
-    dry = snakemake(tmp_path, tmp_path / "k.yaml", "-n", "--forceall", "results/report.md")
+    dry = snakemake(tmp_path, tmp_path / "v.yaml", "-n", "--forceall", "results/report.md")
     out = dry.stdout + dry.stderr
     verdicts_job = out.split("rule verdicts:")[1].split("jobid")[0]
     # The variant's verdicts reach the verdicts job only for the claims across a key it alone
