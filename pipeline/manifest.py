@@ -10,7 +10,8 @@ out: each carries its own checksums, which their reader and the preflight verify
 
 Nothing is believed that no run recorded: a result without an entry (made by a run killed before
 its end, or copied in), and every result where the manifest is missing or unreadable, is removed
-and made again.  An edit made while a run is going, before it ends, is recorded as the run's.
+and made again.  A result changed after its job ended, while the run went on (its time later than
+the end Snakemake recorded for the job), is not recorded either.
 """
 
 from __future__ import annotations
@@ -137,19 +138,33 @@ def _write(workdir: Path, manifest: dict) -> None:
     write_json(Path(workdir) / MANIFEST, dict(sorted(manifest.items())))
 
 
-def record_made(workdir: Path, made) -> int:
+#: How much later than its job's end a result's time may be and still be the job's (the file
+#: system's and Snakemake's clocks are one: this is the float's round-off of a time stamp).
+SAME_TIME_S = 1e-3
+
+
+def record_made(workdir: Path, made, ended: dict | None = None) -> int:
     """Add to the manifest the sha256 of each result in ``made`` (paths relative to the work
     directory, the outputs of the jobs this run finished), and drop the entries of results that are
     gone; the entries of results this run did not make stay as they were (none where the manifest
-    could not be read: those results are then made again).  Returns how many were hashed."""
+    could not be read: those results are then made again).  ``ended``: {path: the time its job
+    ended, as Snakemake recorded it}; a result changed since then (an edit while the run went on) is
+    not the job's, and gets no entry, so that the next preflight removes it.  Returns how many were
+    hashed."""
     workdir = Path(workdir)
+    ended = ended or {}
     with _held(workdir):
         manifest = read_manifest(workdir) or {}
         hashed = 0
         for rel in sorted({os.path.normpath(str(p)) for p in made}):
-            if recorded(rel) and _regular(workdir / rel) and not stored_path_problem(workdir, rel)[0]:
-                manifest[rel] = sha256_of(workdir / rel)
-                hashed += 1
+            if not recorded(rel) or not _regular(workdir / rel) or stored_path_problem(workdir, rel)[0]:
+                continue
+            end = ended.get(rel)
+            if end is not None and os.stat(workdir / rel).st_mtime > end + SAME_TIME_S:
+                manifest.pop(rel, None)  # changed after its job ended: no run made it as it is
+                continue
+            manifest[rel] = sha256_of(workdir / rel)
+            hashed += 1
         _write(workdir, {rel: sha for rel, sha in manifest.items() if _regular(workdir / rel)})
     return hashed
 
@@ -192,6 +207,20 @@ def finished_outputs(workflow) -> list[str]:
     ran), read in the Snakefile's onsuccess and onerror, which a run with nothing to do never
     reaches: with --keep-going, those that finished before or beside a failure count too."""
     return [str(f) for job in workflow.dag.finished_jobs for f in job.output]
+
+
+def job_end_times(workflow, outputs) -> dict[str, float]:
+    """{output: when its job ended}, as Snakemake's metadata of each output holds it (the time it
+    stamps the output with when the job finishes); an output without that record is left out."""
+    out = {}
+    for path in outputs:
+        try:
+            end = workflow.persistence.metadata(path).get("endtime")
+        except Exception:  # noqa: BLE001 (a record Snakemake cannot read: the result is hashed as it is)
+            end = None
+        if isinstance(end, (int, float)):
+            out[os.path.normpath(path)] = float(end)
+    return out
 
 
 def adopt(workdir: Path, shared) -> list[str]:

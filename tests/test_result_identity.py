@@ -171,6 +171,45 @@ def test_a_result_changed_since_its_job_is_named_and_removed(tiny_copy):
 
 
 @pytest.mark.workflow
+def test_a_result_changed_after_its_job_ended_is_not_recorded_as_the_runs(tiny_copy):
+    """The run's end records what its jobs made, each checked against the time Snakemake stamped
+    as its job's end (its metadata of the output): a result edited after that, while the run went
+    on, gets no entry, so that the next preflight names and removes it; one left as its job wrote
+    it is recorded."""
+    import base64
+    import os
+
+    from pipeline.manifest import job_end_times, read_manifest, record_made
+    from pipeline.verify import verify
+
+    rel = "results/similarity/exact_chains.json"
+    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", rel, "--forcerun", "exact_chains")
+    assert r.returncode == 0, r.stderr[-2000:]
+
+    class Persistence:  # Snakemake's own record of each output, as the hooks read it
+        @staticmethod
+        def metadata(path):
+            key = base64.urlsafe_b64encode(str(path).encode()).decode()
+            return json.loads((tiny_copy / ".snakemake/metadata" / key).read_text())
+
+    workflow = type("Workflow", (), {"persistence": Persistence})
+    cwd = os.getcwd()
+    os.chdir(tiny_copy)  # the hooks run in the work directory, where Snakemake's paths are relative
+    try:
+        ended = job_end_times(workflow, [rel, "results/never_made.json"])
+    finally:
+        os.chdir(cwd)
+    assert list(ended) == [rel] and abs(ended[rel] - os.stat(tiny_copy / rel).st_mtime) < 1.0
+    assert record_made(tiny_copy, [rel], ended) == 1 and rel in read_manifest(tiny_copy)
+    path = tiny_copy / rel
+    path.write_text(path.read_text().replace("1", "2", 1))  # an edit after the job, the run still going
+    os.utime(path, (ended[rel] + 5, ended[rel] + 5))
+    assert record_made(tiny_copy, [rel], ended) == 0 and rel not in read_manifest(tiny_copy)
+    (line,) = [x for x in verify(tiny_config(), tiny_copy) if x.startswith(rel)]
+    assert "no run of this work directory recorded it" in line and not path.exists(), line
+
+
+@pytest.mark.workflow
 @pytest.mark.lammps
 def test_a_preset_run_starts_past_a_lock_a_killed_tradeoff_left(tiny_copy, tmp_path):
     """A make tradeoff killed during a preset's run leaves that run's lock in the preset's own
