@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.observables import KIND_MODULES, OBSERVABLES
-from analysis.observables.measured import FIRST_TIME
+from analysis.observables.measured import FIRST_PARTICLE, FIRST_TIME
 from analysis.observables.pulse_reading import WAVE_BLOCKS, WAVE_HALF_WINDOW, WAVE_WIDTH_FRACTION, wave_units
 from analysis.observables.short_chain import contact_opening_time, last_velocity_at_t_star
 from analysis.records.steps import SPACINGS  # noqa: F401 (the runs of every scene: dt and 2 dt; re-exported)
@@ -298,10 +298,11 @@ def the_fits_have_their_points(key: str, scene: dict) -> Iterator[tuple[str, str
     particles left behind by the pulse (n < rear(t_end)), FIT_PARTICLES of them at least."""
     t_end = scene["omega_t_end"]
     lo, hi = scene["fit_range"]
-    if not 0 < lo < hi <= t_end:
+    if not FIRST_TIME <= lo < hi <= t_end:
         yield (
             f"{key}.fit_range",
-            f"{key}.fit_range = {scene['fit_range']!r}: allowed 0 < lo < hi <= omega_t_end = {t_end!r}",
+            f"{key}.fit_range = {scene['fit_range']!r}: allowed {FIRST_TIME:g} <= lo < hi <= omega_t_end = {t_end!r} "
+            f"(before omega t = {FIRST_TIME:g} the impact is still forming the pulse: the laws' series start there)",
         )
     times = scene.get("frame_times", [])
     if sum(lo <= t <= hi for t in times) < FIT_FRAMES:
@@ -312,12 +313,13 @@ def the_fits_have_their_points(key: str, scene: dict) -> Iterator[tuple[str, str
         )
     nlo, nhi = scene["rebound_fit_range"]
     rear = rear_position(t_end)
-    if not 1 <= nlo < nhi < rear:
+    if not FIRST_PARTICLE <= nlo < nhi < rear:
         yield (
             f"{key}.rebound_fit_range",
             f"{key}.rebound_fit_range = {scene['rebound_fit_range']!r}: particles must have been "
-            f"left behind by the pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r}; "
-            f"allowed 1 <= lo < hi < {rear:.1f}",
+            f"left behind by the formed pulse, whose rear is at {rear:.1f} at omega*t = {t_end!r} (the "
+            f"first {FIRST_PARTICLE - 1} are the impact's, where the laws' series start at particle {FIRST_PARTICLE}); "
+            f"allowed {FIRST_PARTICLE} <= lo < hi < {rear:.1f}",
         )
     elif nhi - nlo + 1 < FIT_PARTICLES:
         yield (

@@ -167,6 +167,21 @@ def test_rebound_range_must_lie_behind_the_pulse(config):
     refused(config, "rebound_fit_range = [20, 790]", "whose rear is at 775.8")
 
 
+@pytest.mark.parametrize(
+    "key, value, fragment",
+    [
+        ("fit_range", [1, 800], "allowed 10 <= lo < hi <= omega_t_end = 800.0"),
+        ("rebound_fit_range", [1, 600], "allowed 10 <= lo < hi < 775.8"),
+    ],
+)
+def test_a_fit_through_the_pulses_formation_is_refused(config, key, value, fragment):
+    """The impact forms the pulse before omega t = 10 and particle 10, where the laws' series
+    start: a fit range that reaches into that transient fits another thing than the law (it had
+    passed, and changed a verdict)."""
+    config["scenes"]["pulse"][key] = value
+    refused(config, f"scenes.pulse.{key} = {value!r}", fragment, key=f"scenes.pulse.{key}")
+
+
 def test_short_chains_need_six_and_seven(config):
     config["scenes"]["short_chains"]["n"] = [10, 11, 12, 13, 14]
     refused(config, "lacks [6, 7]")
