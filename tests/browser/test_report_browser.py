@@ -186,4 +186,4 @@ def test_the_glossary_the_page_links_to_is_on_the_page(rendered):
 
     _, dom = rendered
     assert 'href="#glossary"' in dom and 'id="glossary"' in dom
-    assert dom.split('id="glossary"')[1].count("<dt>") == len(glossary_terms())
+    assert dom.split('id="glossary"')[1].split("</dl>")[0].count("<dt>") == len(glossary_terms())
