@@ -66,6 +66,13 @@ endif
 ifeq ($(strip $(CONFIG)),)
 $(error CONFIG is empty: give a config file, e.g. CONFIG=my.yaml (default: config.yaml))
 endif
+# Snakemake with no core waits for ever: a whole number of cores, at least 1.
+ifeq ($(strip $(CORES)),)
+$(error CORES is empty: allowed a whole number of cores, at least 1 (default: nproc))
+endif
+ifneq ($(shell expr "$(CORES)" : '[1-9][0-9]*$$'),$(shell printf '%s' "$(CORES)" | wc -c | tr -d ' '))
+$(error CORES = '$(CORES)': allowed a whole number of cores, at least 1 (default: nproc))
+endif
 
 # Every target that runs Snakemake starts with it: a run killed by any of them leaves the lock that
 # the next one, whichever it is, would otherwise refuse to start on.  $(call unlock_stale,DIR).

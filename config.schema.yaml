@@ -60,7 +60,7 @@ properties:
     additionalProperties: false
     required: [why, k, m, d, v0, contact_model, omega_dts, cases]
     properties:
-      why: {type: string}
+      why: {type: string, maxLength: 4000}
       k: {type: number, exclusiveMinimum: 0}
       m: {type: number, exclusiveMinimum: 0}
       d: {type: number, exclusiveMinimum: 0}
@@ -85,7 +85,7 @@ properties:
     description: "the moving window (lammps_inputs/window.py): long-time laws, k = m = d = 1"
     required: [why, v0, omega_dt, tolerance, ahead, behind, omega_t, samples_per_decade, flyoff_n, run_beyond]
     properties:
-      why: {type: string}
+      why: {type: string, maxLength: 4000}
       v0: {type: number, exclusiveMinimum: 0, maximum: 0.1,
            description: "impact speed in units of omega d (k = m = d = 1); compressions stay below 0.1 d"}
       omega_dt: {$ref: "#/definitions/window_omega_dt"}
@@ -105,7 +105,7 @@ properties:
     required: [why, exact_chain]
     description: "the similarity pulse (theory/similarity.py): the pulse's energy from the exact solver"
     properties:
-      why: {type: string}
+      why: {type: string, maxLength: 4000}
       exact_chain: {$ref: "#/definitions/exact_chain"}
   scenes:
     type: object
@@ -120,7 +120,7 @@ properties:
     # cannot read from a property's name.
 
 x-common: &common
-  why: {type: string, description: "why this chain, run and output are enough"}
+  why: {type: string, maxLength: 4000, description: "why this chain, run and output are enough (at most 4000 characters: the HTML report shows it, on a line of its own)"}
   kind: {type: string, description: "the scene kind (a row of pipeline.scenes.SCENE_KINDS); default: the scene's name"}
   k: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: contact stiffness (lj units)}
   m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: particle mass (lj units)}

@@ -58,12 +58,21 @@ def parse_runs(text: str) -> list[dict]:
 
 def main_input(run_dirs: list[Path], home: Path) -> str:
     """The LAMMPS input that runs every run of ``run_dirs`` in turn, each in its directory with its
-    own log, and comes back to ``home``.  Paths are triple-quoted: LAMMPS then reads a space, a
-    quote, '#' or '$' in them as part of the path."""
+    own log, and comes back to ``home`` (the directory LAMMPS starts in) after each.  A run
+    directory under ``home`` is named relative to it, on the resolved paths (so that ``..`` walks
+    back the way it went in): LAMMPS rewrites the non-ASCII characters of its input lines, so a work
+    directory's own path (``wd_ü``) never enters the input.  Paths are triple-quoted: LAMMPS then
+    reads a space, a quote, '#' or '$' in them as part of the path."""
+    home = home.resolve()
     lines = ["# Every run of one job, in one LAMMPS process (lammps_inputs.simulate)."]
     for d in run_dirs:
-        lines += [f'shell cd """{d.resolve()}"""', "log lammps.log", "include chain.in", "clear"]
-    lines.append(f'shell cd """{home.resolve()}"""')
+        d = d.resolve()
+        if d.is_relative_to(home) and d != home:
+            rel = d.relative_to(home)
+            there, back = rel.as_posix(), "/".join([".."] * len(rel.parts))
+        else:
+            there, back = str(d), str(home)
+        lines += [f'shell cd """{there}"""', "log lammps.log", "include chain.in", "clear", f'shell cd """{back}"""']
     return "\n".join(lines) + "\n"
 
 
@@ -115,6 +124,9 @@ def _styles_of_help(program: tuple[str, ...], timeout: float) -> dict[str, set[s
     except OSError as e:
         return f"{' '.join(program)} -h could not start ({e.strerror})"
     if BANNER not in done.stdout:
+        said = next((line.strip() for line in (done.stdout + done.stderr).splitlines() if "ERROR" in line), "")
+        if said:  # a LAMMPS that refuses the command's own arguments
+            return f"{' '.join(program)} -h exited {done.returncode}: {said}"
         return f"{' '.join(program)} -h exited {done.returncode} without LAMMPS's banner ({BANNER!r}): it is no LAMMPS"
     styles: dict[str, set[str]] = {}
     current = None

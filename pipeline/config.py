@@ -146,9 +146,37 @@ def load_config(path) -> dict:
             return yaml.load(f, Loader=_StrictLoader)  # noqa: S506 (a safe loader)
     except yaml.YAMLError as e:
         raise ConfigError([Problem("(top level)", f"not valid YAML: {e}")], title=str(path)) from None
+    except RecursionError:  # the parsers recurse once per level
+        raise ConfigError([_too_deep()], title=str(path)) from None
     except UnicodeDecodeError as e:
         text = f"not UTF-8 text: byte {e.object[e.start : e.start + 1]!r} at offset {e.start} ({e.reason})"
         raise ConfigError([Problem("(file)", text)], title=str(path)) from None
+
+
+#: How deeply a config may nest lists and mappings: its own keys go four levels down
+#: (tradeoff.cases.<case>.n), a preset's five; anything far deeper is no config of this workflow.
+MAX_DEPTH = 20
+
+
+def _depth(value) -> int:
+    """How deeply ``value`` nests lists and mappings, found without recursion, in at most
+    MAX_CONFIG_VALUES steps (an alias bomb expands beyond that: its size is refused next)."""
+    deepest, stack, steps = 0, [(value, 1)], 0
+    while stack and steps < MAX_CONFIG_VALUES:
+        steps += 1
+        v, d = stack.pop()
+        if isinstance(v, dict | list):
+            deepest = max(deepest, d)
+            if d <= MAX_DEPTH:  # no need to go further than the refusal
+                stack.extend((x, d + 1) for x in (v.values() if isinstance(v, dict) else v))
+    return deepest
+
+
+def _too_deep() -> Problem:
+    return Problem(
+        "(top level)",
+        f"nests lists or mappings more than {MAX_DEPTH} deep; allowed: at most {MAX_DEPTH} (see config.yaml)",
+    )
 
 
 #: The key that makes Snakemake evaluate a config as a YTE template (Python) before any check.
@@ -169,6 +197,8 @@ def load_config_file(path) -> dict:
     cfg = load_config(path)
     if not isinstance(cfg, dict):
         raise ConfigError([Problem("(top level)", "not a mapping of keys")], title=str(path))
+    if _depth(cfg) > MAX_DEPTH:  # before anything walks it by recursion (completing, copying, checking)
+        raise ConfigError([_too_deep()], title=str(path))
     if YTE_KEY in cfg:
         text = (
             f"{YTE_KEY}: a YTE template, which Snakemake evaluates as Python before this workflow can check "
@@ -558,8 +588,8 @@ def lammps_problems(config: dict) -> list[Problem]:
     command = config["lammps"]["command"]
     words = lammps_command(config)
     pinned = os.path.join(os.path.dirname(sys.executable), "lmp")
-    if lammps_program(words, job_search_path())[:1] == [pinned]:
-        return []  # the pinned LAMMPS (requirements.lock), whose styles the suite runs, each of them
+    if lammps_program(words, job_search_path()) == [pinned]:
+        return []  # the pinned LAMMPS (requirements.lock) as it is, whose styles the suite runs, each of them
     offered = installed_styles(words, job_search_path())
     if isinstance(offered, str):
         return [
@@ -1032,7 +1062,7 @@ def check_config(config: dict, with_theory: bool = True, passes: Path | None = N
     each config whose theory checks passed: one that passed with the same code is not solved again
     (make run's preflight and Snakemake's main process then check it once).  A refused config
     leaves no key, so it is checked, and refused, every time."""
-    msgs = _size_problem(config) or _non_finite(config)
+    msgs = _size_problem(config) or ([_too_deep()] if _depth(config) > MAX_DEPTH else []) or _non_finite(config)
     if msgs:
         raise ConfigError(msgs)
     config = complete_scenes(config)  # what the workflow runs: each scene with its kind's defaults

@@ -46,7 +46,13 @@ from analysis.paths import (
     tradeoff_records_path,
     window_path,
 )
-from analysis.records.files import StoredFileError, links_leaving, remove_stored, stored_path_problem
+from analysis.records.files import (
+    StoredFileError,
+    links_leaving,
+    not_a_regular_file,
+    remove_stored,
+    stored_path_problem,
+)
 from analysis.records.identity import identity_problem
 
 from .config import THEORY_PASSES, ConfigError, check_config, load_config_file, theory_code_sha256
@@ -369,6 +375,32 @@ def verify_presets(config: dict, workdir: Path) -> list[str]:
     return out
 
 
+def workdir_problem(workdir: Path) -> str:
+    """Why ``workdir`` cannot be a work directory, in one line, or "": a path that is, or runs
+    through, something other than a directory (a file, a device); or one inside the results/ of
+    another work directory, whose every run removes what it did not make itself (the two would
+    remove each other's results at every run)."""
+    workdir = Path(workdir)
+    for p in (workdir, *workdir.parents):
+        if os.path.lexists(p) and not p.is_dir():
+            what = not_a_regular_file(p) or "a file"
+            return f"WORKDIR {workdir}: {p} is {what}, not a directory; give a directory (it is made if missing)"
+        if p.is_dir() and (p / ".snakemake").exists() and not (p / ".snakemake").is_dir():
+            return (
+                f"WORKDIR {workdir}: {p / '.snakemake'} is no directory (Snakemake keeps its records there); remove it"
+            )
+    real = workdir.resolve()
+    for p in (real, *real.parents):
+        if real.is_relative_to(p.parent / PRESETS_DIR):
+            break  # a preset's own work directory, which make tradeoff keeps there (and its preflight skips)
+        if p.name == RESULTS and (p.parent / ".snakemake").is_dir():
+            return (
+                f"WORKDIR {workdir}: it lies inside {p}, the results of the work directory {p.parent}, whose every "
+                "run removes the files it did not make; give a directory outside it"
+            )
+    return ""
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m pipeline.verify", description=__doc__.split("\n\n")[0])
     p.add_argument("config", type=Path, help="the config file the run will use")
@@ -376,6 +408,9 @@ def main(argv=None) -> int:
     p.add_argument("--preset", help="the preset the run selects (as --config preset=P)")
     p.add_argument("--preset-runs", action="store_true", help="also every preset run of make tradeoff")
     a = p.parse_args(argv)
+    if why := workdir_problem(a.workdir):
+        print(f"python -m pipeline.verify: {why}", file=sys.stderr)
+        return 2
     try:
         config = complete_scenes(load_config_file(a.config))
         if a.preset is not None:

@@ -360,6 +360,34 @@ def test_a_lammps_without_a_style_a_scene_uses_is_refused_by_scene_and_style(con
     assert lammps_program(["mpirun", "-np", "2", str(fake), "-sf", "omp"]) == [str(fake), "-sf", "omp"]
 
 
+def test_a_lammps_that_refuses_the_commands_arguments_is_refused_before_any_run(config):
+    """The pinned lmp with an argument it does not take: its own error, quoted, before any run."""
+    config["lammps"]["command"] = "lmp -nonsense"
+    refused(config, "lammps.command = 'lmp -nonsense'", "ERROR: Invalid command-line argument: -nonsense")
+
+
+def test_a_why_too_long_for_the_report_is_refused(config):
+    """A why is a line of the HTML report, whose renderer drops the whole page for a line of 10000
+    characters: at most 4000, by key."""
+    config["scenes"]["pulse"]["why"] = "word " * 2400
+    refused(config, "scenes.pulse.why", "12000 characters long; allowed: at most 4000", key="scenes.pulse.why")
+
+
+@pytest.mark.parametrize("text", ["[" * 1000 + "]" * 1000, "a: " + "{b: " * 3000 + "1" + "}" * 3000])
+def test_a_config_nested_beyond_any_of_the_workflows_is_one_line(tmp_path, text):
+    """Lists or mappings nested a thousand deep (the parsers and the checks recurse): one line."""
+    from pipeline.config import load_config_file
+
+    (tmp_path / "deep.yaml").write_text(text)
+    with pytest.raises(ConfigError, match="nests lists or mappings more than 20 deep"):
+        load_config_file(tmp_path / "deep.yaml")
+    deep = {"b": 1}
+    for _ in range(30):
+        deep = {"b": deep}
+    with pytest.raises(ConfigError, match="more than 20 deep"):
+        check_config({"scenes": {}, "x": deep})
+
+
 def test_a_long_list_is_named_for_its_length_not_as_an_alias_bomb(config):
     config["scenes"]["flyoff"]["n"] = list(range(200, 100_200))
     text = refused(config, "scenes.flyoff.n has 100000 entries", key="scenes.flyoff.n")

@@ -2,12 +2,13 @@
 second make run, orphan figures, and the check of a scene of many short chains."""
 
 import copy
+import subprocess
 
 import pytest
 
 from pipeline.runs import result_identities, run_scene
 from pipeline.scenes import SPACINGS, chain_lengths, complete_scenes
-from tests.conftest import exact_chains, made_by_a_run
+from tests.conftest import ROOT, exact_chains, made_by_a_run
 
 
 @pytest.mark.workflow
@@ -188,3 +189,11 @@ def test_a_stale_lock_is_cleared_without_a_second_snakemake_and_a_running_ones_k
     locks.symlink_to(outside)
     assert locks_main(["locks", str(work)]) == 1
     assert (outside / "0.output.lock").read_text() == "someone else's file\n"
+
+
+@pytest.mark.parametrize("cores", ["0", "-1", "1.5", "two", ""])
+def test_make_refuses_a_number_of_cores_snakemake_cannot_run_on(cores):
+    """CORES=0 had Snakemake wait for ever: every target refuses it, and any other that is no
+    whole number of at least 1, in one line before anything runs."""
+    r = subprocess.run(["make", "-n", "run", f"CORES={cores}"], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode != 0 and "allowed a whole number of cores, at least 1" in r.stderr, r.stderr

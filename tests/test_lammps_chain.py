@@ -161,7 +161,7 @@ def test_one_lammps_process_runs_every_chain_of_a_job_as_a_process_each_would(tm
     from lammps_inputs.simulate import main as simulate_main
     from pipeline.runs import with_identity
 
-    home = tmp_path / "a b'c #$x"
+    home = tmp_path / "a b'c #$x wd_ünï"  # LAMMPS rewrites the non-ASCII characters of an input line
     home.mkdir()
     runs = []
     for n in (6, 10):
@@ -180,7 +180,8 @@ def test_one_lammps_process_runs_every_chain_of_a_job_as_a_process_each_would(tm
         assert log.startswith("LAMMPS (") and "Loop time" in log and f"{run['meta']['n']} atoms" in log
         alone = run_chain(tmp_path / f"alone{run['meta']['n']}", run["meta"]["scene"])
         assert (d / "chain.bin").read_bytes() == (alone / "chain.bin").read_bytes()
-    assert 'shell cd """' in (home / "logs/lammps.in").read_text()
+    main = (home / "logs/lammps.in").read_text()
+    assert 'shell cd """n6"""' in main and 'shell cd """.."""' in main and main.isascii(), main
 
 
 def test_a_failed_run_of_a_job_is_named_with_lammps_own_words(tmp_path, ten_scene, monkeypatch):

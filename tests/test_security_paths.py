@@ -8,6 +8,7 @@ import os
 import socket
 import subprocess
 import threading
+from pathlib import Path
 
 import h5py
 import pytest
@@ -503,3 +504,32 @@ def test_a_presets_config_is_written_as_a_file_of_its_own(tmp_path, what):
     assert outside.read_text() == "kept"
     with pytest.raises(ValueError):
         write_preset_config(work, "preset: fast")
+
+
+def test_a_workdir_that_is_no_directory_or_inside_anothers_results_is_refused(tmp_path, capsys):
+    """A WORKDIR that is (or runs through) a file or a device, or whose .snakemake is a file, is
+    refused in one line; so is one inside another work directory's results/, whose every run would
+    remove the files it did not make (a preset's own directory there, make tradeoff's, is not)."""
+    cfg = str(ROOT / "config.yaml")
+    (tmp_path / "f").write_text("")
+    odd = tmp_path / "odd"
+    (odd).mkdir()
+    (odd / ".snakemake").write_text("")
+    outer = tmp_path / "outer"
+    (outer / ".snakemake").mkdir(parents=True)
+    (outer / "results").mkdir()
+    cases = {
+        tmp_path / "f": "is a file, not a directory",
+        tmp_path / "f/sub": "is a file, not a directory",
+        odd: ".snakemake is no directory",
+        outer / "results": "lies inside",
+        outer / "results/mine": "lies inside",
+    }
+    for workdir, fragment in cases.items():
+        assert verify_main([cfg, str(workdir)]) == 2, workdir
+        err = capsys.readouterr().err
+        assert fragment in err and err.count("\n") == 1 and "Traceback" not in err, err
+    from pipeline.verify import workdir_problem
+
+    assert workdir_problem(outer / "results/presets/fast") == ""  # make tradeoff's own preset directory
+    assert "a character device" in workdir_problem(Path("/dev/null"))
