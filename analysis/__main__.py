@@ -516,6 +516,15 @@ def run(argv=None) -> int:
                 file=sys.stderr,
             )
             return 1
+        window = sys.modules.get("lammps_inputs.window")
+        if window is not None and isinstance(e, window.RetiredContactError):  # the config's window, not a file
+            print(
+                f"python -m analysis: {e}; at a coarse step (window.omega_dt, rerun at twice it, near Verlet's "
+                "limit of 1) the pulse leaves an oscillation behind it that reaches the particles retired there: a "
+                "smaller window.omega_dt, or a larger window.behind (no stored file was removed)",
+                file=sys.stderr,
+            )
+            return 1
         store = sys.modules.get("analysis.records.store")
         if store is None:
             raise

@@ -237,3 +237,22 @@ def test_a_long_window_reports_its_progress_every_half_decade():
     assert 4 <= len(lines) <= 5  # omega t = 10, 32, 100, 316 (and 1000)
     assert all("atoms" in line and "atom-steps/s" in line and "s left" in line for line in lines)
     assert "omega t = 1" in lines[0]
+
+
+def test_a_retired_particle_reached_at_a_coarse_step_is_one_line(tmp_path, monkeypatch, capsys):
+    """The window job whose retired particle is reached again (window.omega_dt near Verlet's
+    limit, rerun at twice it, leaves an oscillation behind the pulse): one line with its two
+    remedies, no traceback, no stored file removed."""
+    import json
+
+    from analysis.__main__ import run
+
+    def reached(**kwargs):
+        raise RetiredContactError("particle 247 was retired ...: behind = 0.0 Airy lengths is too small a margin")
+
+    monkeypatch.setattr(window, "run_window", reached)
+    runs = [{"case": "pulse", "spacing": "2dt", "inputs_sha256": "x", "args": {"omega_t": 100.0}}]
+    assert run(["window", json.dumps(runs), str(tmp_path / "results/window/pulse/2dt/window.h5")]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "particle 247 was retired" in err, err
+    assert "a smaller window.omega_dt, or a larger window.behind" in err and "no stored file was removed" in err
