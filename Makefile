@@ -74,31 +74,27 @@ ifneq ($(shell expr "$(CORES)" : '[1-9][0-9]*$$'),$(shell printf '%s' "$(CORES)"
 $(error CORES = '$(CORES)': allowed a whole number of cores, at least 1 (default: nproc))
 endif
 
-# Every target that runs Snakemake starts with it: a run killed by any of them leaves the lock that
-# the next one, whichever it is, would otherwise refuse to start on.  $(call unlock_stale,DIR).
-unlock_stale = @$(BIN)/python -m pipeline.locks "$(1)"
-UNLOCK_STALE = $(call unlock_stale,$$WORKDIR)
-
+# A run killed by any target leaves Snakemake's lock, which the next one, whichever it is, would
+# otherwise refuse to start on: each clears it (pipeline.verify --then); this target alone too.
 unlock-stale: $(STAMP)
-	$(UNLOCK_STALE)
+	@$(BIN)/python -m pipeline.locks "$$WORKDIR"
 
 # Before Snakemake reads anything: the config checked (a YTE template, a key given twice or bytes
 # that are not UTF-8 are refused here), and every stored file of the work directory verified
 # (checksums, provenance, JSON that parses, whole dumps); what fails is named and removed, so that
-# this one run rebuilds all of it.
+# this one run rebuilds all of it.  With --then, the stale lock a killed run left is cleared and
+# Snakemake takes the check's place, holding the work directory's run lock until it ends: a
+# second target started in the same instant is refused, naming the first.
 VERIFY := $(BIN)/python -m pipeline.verify
 
 run: $(STAMP)
-	$(VERIFY) "$$CONFIG" "$$WORKDIR"
-	$(UNLOCK_STALE)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --configfile "$$CONFIG"
+	$(VERIFY) "$$CONFIG" "$$WORKDIR" --then $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --configfile "$$CONFIG"
 
 # The long preset: the moving window to omega t = 10^6 and fly-off chains to N = 10^5
 # (docs/speed.md), in long/results/ so that the default results stay.
 run-long: $(STAMP)
-	$(VERIFY) "$$CONFIG" "$$WORKDIR/long" --preset long
-	$(call unlock_stale,$$WORKDIR/long)
-	$(SNAKEMAKE) $(SNAKEFLAGS) --directory "$$WORKDIR/long" --configfile "$$(realpath "$$CONFIG")" --config preset=long
+	$(VERIFY) "$$CONFIG" "$$WORKDIR/long" --preset long --then \
+	  $(SNAKEMAKE) $(SNAKEFLAGS) --directory "$$WORKDIR/long" --configfile "$$(realpath "$$CONFIG")" --config preset=long
 
 # Speed against accuracy: results/tradeoff.json and tradeoff.png (also part of make run), and
 # the verdicts at every preset (results/tradeoff_verdicts.json), then the report with them (and
@@ -106,9 +102,8 @@ run-long: $(STAMP)
 # each preset's stored files too (--preset-runs), on every make tradeoff.
 # Every target takes CONFIG= (a config file) and WORKDIR= (where results/ goes).
 tradeoff: $(STAMP)
-	$(VERIFY) "$$CONFIG" "$$WORKDIR" --preset-runs
-	$(UNLOCK_STALE)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" tradeoff tradeoff_presets --configfile "$$CONFIG"
+	$(VERIFY) "$$CONFIG" "$$WORKDIR" --preset-runs --then \
+	  $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" tradeoff tradeoff_presets --configfile "$$CONFIG"
 	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --forcerun report --configfile "$$CONFIG"
 	test ! -e "$$WORKDIR/results/report.html" || $(BIN)/snakemake --cores 1 -d "$$WORKDIR" \
 	  --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
@@ -116,9 +111,7 @@ tradeoff: $(STAMP)
 # The HTML report of the results (figures and provenance), brought up to date first: a result that
 # the check removed, or one a later edit made stale, is rebuilt before the report reads it.
 report: $(STAMP)
-	$(VERIFY) "$$CONFIG" "$$WORKDIR"
-	$(UNLOCK_STALE)
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --configfile "$$CONFIG"
+	$(VERIFY) "$$CONFIG" "$$WORKDIR" --then $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --configfile "$$CONFIG"
 	$(BIN)/snakemake --cores 1 -d "$$WORKDIR" --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
 
 # On every core (pytest-xdist): the tiny workflow is made once for all workers, and the tests

@@ -15,9 +15,12 @@ is believed here only when it is what its place says it is:
 The dumps are no file of Snakemake's: the simulate job that writes them stores them in its
 records file and checks each one whole as it does.
 
-``python -m pipeline.verify CONFIG WORKDIR [--preset P] [--preset-runs]``: exit 0 after naming
-what it removed, 2 on a config the workflow refuses or a stored path it cannot remove (nothing
-more is removed then), 3 when another Snakemake runs in WORKDIR (its pid named; nothing touched).
+``python -m pipeline.verify CONFIG WORKDIR [--preset P] [--preset-runs] [--then COMMAND...]``:
+exit 0 after naming what it removed, 2 on a config the workflow refuses or a stored path it cannot
+remove (nothing more is removed then), 3 when another run holds WORKDIR (its pid named; nothing
+touched).  ``--then``: once all is checked, the stale Snakemake lock a killed run left is cleared
+and COMMAND (make's Snakemake) replaces this process, holding WORKDIR's run lock
+(``RUN_LOCK``) until it ends: two make runs started in the same instant cannot both pass.
 """
 
 from __future__ import annotations
@@ -401,12 +404,41 @@ def workdir_problem(workdir: Path) -> str:
     return ""
 
 
+#: The lock a make target holds on its work directory from its preflight to its Snakemake's end
+#: (``--then``): the file holds the pid of the process that holds it, which is that Snakemake's.
+RUN_LOCK = ".snakemake/gcv/run.lock"
+
+
+def hold_run_lock(workdir: Path) -> tuple[int | None, str]:
+    """(a descriptor of WORKDIR's RUN_LOCK, held, with this process's pid written in it; "") or
+    (None, the line that names the run holding it).  The kernel drops the lock with the last
+    process that holds the descriptor: a killed run leaves none behind."""
+    import fcntl
+
+    path = Path(workdir) / RUN_LOCK
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        pid = os.read(fd, 32).decode(errors="replace").strip() or "?"
+        os.close(fd)
+        return None, (
+            f"another run holds {workdir}: Snakemake pid {pid} is running there; wait for it to end, or stop it "
+            f"(kill {pid}), then run again"
+        )
+    os.ftruncate(fd, 0)
+    os.write(fd, str(os.getpid()).encode())
+    return fd, ""
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m pipeline.verify", description=__doc__.split("\n\n")[0])
     p.add_argument("config", type=Path, help="the config file the run will use")
     p.add_argument("workdir", type=Path, help="the work directory (where results/ is)")
     p.add_argument("--preset", help="the preset the run selects (as --config preset=P)")
     p.add_argument("--preset-runs", action="store_true", help="also every preset run of make tradeoff")
+    p.add_argument("--then", nargs=argparse.REMAINDER, help="the command to run in this process, holding the run lock")
     a = p.parse_args(argv)
     if why := workdir_problem(a.workdir):
         print(f"python -m pipeline.verify: {why}", file=sys.stderr)
@@ -419,6 +451,12 @@ def main(argv=None) -> int:
     except ConfigError as e:
         print(f"python -m pipeline.verify: {e}", file=sys.stderr)
         return 2
+    lock = None
+    if a.then:  # a config refused leaves nothing in the work directory, not even this lock
+        lock, why = hold_run_lock(a.workdir)
+        if lock is None:
+            print(f"python -m pipeline.verify: {why}", file=sys.stderr)
+            return 3
     from .locks import running_pid
 
     pid = running_pid(a.workdir.resolve()) if a.workdir.is_dir() else None
@@ -437,6 +475,23 @@ def main(argv=None) -> int:
         except StoredFileError as e:
             print(f"python -m pipeline.verify: {e}", file=sys.stderr)
             return 2
+    if lock is not None:
+        from .locks import LockError, clear_stale_lock
+
+        try:
+            if done := clear_stale_lock(a.workdir.resolve()):
+                print(done, file=sys.stderr)
+        except (LockError, OSError) as e:
+            print(f"python -m pipeline.verify: {e}", file=sys.stderr)
+            return 1
+        os.set_inheritable(lock, True)  # the command holds it now, until it ends
+        sys.stdout.flush()
+        sys.stderr.flush()
+        try:
+            os.execvp(a.then[0], a.then)
+        except OSError as e:
+            print(f"python -m pipeline.verify: cannot run {a.then[0]}: {e.strerror}", file=sys.stderr)
+            return 1
     return 0
 
 

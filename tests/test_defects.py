@@ -171,9 +171,10 @@ def test_a_stale_lock_is_cleared_without_a_second_snakemake_and_a_running_ones_k
     fake.chmod(0o755)
     other = subprocess.Popen([str(fake)], cwd=work)
     try:
-        deadline = time.time() + 20
+        deadline = time.time() + 60
         while running_pid(work.resolve()) != other.pid and time.time() < deadline:  # until its exec is done
             time.sleep(0.01)
+        assert running_pid(work.resolve()) == other.pid, (other.pid, other.poll())
         assert locks_main(["locks", str(work)]) == 0
         assert sorted(p.name for p in locks.iterdir()) == ["0.input.lock", "0.output.lock"]
     finally:
@@ -197,3 +198,31 @@ def test_make_refuses_a_number_of_cores_snakemake_cannot_run_on(cores):
     whole number of at least 1, in one line before anything runs."""
     r = subprocess.run(["make", "-n", "run", f"CORES={cores}"], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode != 0 and "allowed a whole number of cores, at least 1" in r.stderr, r.stderr
+
+
+def test_two_targets_started_in_the_same_instant_cannot_both_pass(tmp_path):
+    """make's preflight holds the work directory's run lock and hands it to the Snakemake that
+    replaces it (pipeline.verify --then): a second preflight meanwhile is refused naming that
+    process; once it is killed, the kernel has dropped the lock and the next run takes it."""
+    import sys
+    import time
+
+    from pipeline.verify import RUN_LOCK, hold_run_lock
+
+    work = tmp_path / "work"
+    code = (
+        "import os, sys; from pathlib import Path; from pipeline.verify import hold_run_lock; "
+        "fd, _ = hold_run_lock(Path(sys.argv[1])); os.set_inheritable(fd, True); os.execvp('sleep', ['sleep', '60'])"
+    )
+    holder = subprocess.Popen([sys.executable, "-c", code, str(work)], cwd=ROOT)
+    try:
+        deadline = time.time() + 20
+        while time.time() < deadline and not ((work / RUN_LOCK).exists() and (work / RUN_LOCK).read_text()):
+            time.sleep(0.01)
+        fd, why = hold_run_lock(work)
+        assert fd is None and f"another run holds {work}: Snakemake pid {holder.pid} is running there" in why, why
+    finally:
+        holder.kill()
+        holder.wait()
+    fd, why = hold_run_lock(work)
+    assert fd is not None and why == "" and (work / RUN_LOCK).read_text() == str(__import__("os").getpid())
