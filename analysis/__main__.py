@@ -135,7 +135,7 @@ def parser() -> argparse.ArgumentParser:
     t = sub.add_parser("tradeoff", help="tradeoff.json and tradeoff.png")
     t.add_argument("out_json", type=Path)
     t.add_argument("out_png", type=Path)
-    t.add_argument("--cases", nargs="+", required=True, help="CASE=PARTICLES")
+    t.add_argument("--cases", nargs="+", required=True, type=_case, help="CASE=PARTICLES (a whole number >= 1)")
     t.add_argument("--runs", type=Path, nargs="+", required=True)
     t.add_argument("--expect", type=json.loads, help=EXPECT_HELP)
     pv = sub.add_parser("tradeoff-verdicts", help="the verdict table at every preset and its Pareto figure")
@@ -221,6 +221,18 @@ def cmd_store(a) -> None:
         write_run_records(out, runs)
 
 
+def _case(text: str) -> tuple[str, int]:
+    """A tradeoff case as the rule hands it, CASE=PARTICLES (argparse's type: a bad one is one line)."""
+    name, _, n = text.partition("=")
+    if not name or not n.isdigit() or int(n) < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: allowed CASE=PARTICLES, PARTICLES a whole number >= 1")
+    return name, int(n)
+
+
+#: What each scene of the compare command's JSON holds (rules/analyse.smk, rule compare).
+COMPARE_SCENE_KEYS = ("scene", "kind", "out", "runs", "exact")
+
+
 def cmd_compare(a) -> None:
     """Every scene's verdict records at the paper's range, one file per scene (rule compare: one
     job, its imports paid once).  The damaged records of all the scenes are refused together."""
@@ -233,6 +245,15 @@ def cmd_compare(a) -> None:
     results, damaged = [], []
     exact = None
     theory = read_json(a.theory) if a.theory else None
+    bad = (
+        [s for s in a.scenes if not isinstance(s, dict) or set(COMPARE_SCENE_KEYS) - set(s)]
+        if isinstance(a.scenes, list)
+        else [a.scenes]
+    )
+    if bad:
+        sys.exit(
+            f"python -m analysis compare: scene {bad[0]!r}: allowed a JSON list of objects with {COMPARE_SCENE_KEYS}"
+        )
     for s in a.scenes:
         try:
             if s["exact"] and exact is None:
@@ -386,7 +407,7 @@ def cmd_tradeoff(a) -> None:
     """tradeoff.json and tradeoff.png from the sweep (rule tradeoff)."""
     from analysis.cost.tradeoff import build_tradeoff
 
-    cases = {c.split("=")[0]: int(c.split("=")[1]) for c in a.cases}
+    cases = dict(a.cases)
     build_tradeoff(cases, a.runs, a.out_json, a.out_png, a.expect)
 
 

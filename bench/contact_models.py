@@ -76,5 +76,12 @@ def main(n=20000, steps=2000):
 
 
 if __name__ == "__main__":
-    args = [int(a) for a in sys.argv[1:]]
-    main(*args)
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("n", type=int, nargs="?", default=20000, help="particles, in [2, 10^6]")
+    ap.add_argument("steps", type=int, nargs="?", default=2000, help="steps, in [1, 10^7]")
+    a = ap.parse_args()
+    if not (2 <= a.n <= 10**6 and 1 <= a.steps <= 10**7):
+        ap.error(f"N = {a.n}, STEPS = {a.steps}: allowed N in [2, 10^6], STEPS in [1, 10^7]")
+    main(a.n, a.steps)

@@ -48,4 +48,11 @@ def main(steps: int = 2000) -> None:
 
 
 if __name__ == "__main__":
-    main(*(int(a) for a in sys.argv[1:]))
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("steps", type=int, nargs="?", default=2000, help="steps of each run, in [1, 10^6]")
+    a = ap.parse_args()
+    if not 1 <= a.steps <= 10**6:
+        ap.error(f"STEPS = {a.steps}: allowed range [1, 10^6]")
+    main(a.steps)

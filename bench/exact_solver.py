@@ -24,6 +24,10 @@ def main(sizes):
         )
 
 
+#: The longest chain this bench solves: the solver's events grow as N^2 (minutes beyond this).
+MAX_N = 100_000
+
+
 def chain_lengths(args) -> list[int]:
     """The N given (positive whole numbers), or SystemExit naming the first that is not one."""
     out = []
@@ -32,8 +36,8 @@ def chain_lengths(args) -> list[int]:
             n = int(a)
         except ValueError:
             n = 0
-        if n < 1:
-            sys.exit(f"bench/exact_solver.py: N = {a!r}: allowed: a whole number >= 1")
+        if not 1 <= n <= MAX_N:
+            sys.exit(f"bench/exact_solver.py: N = {a!r}: allowed: a whole number in [1, {MAX_N}]")
         out.append(n)
     return out
 

@@ -37,7 +37,14 @@ def main(paths) -> int:
             how = "; `make run-long` makes it" if "long" in Path(p).parts else ""
             print(f"bench/horizon.py: no file {p}{how}", file=sys.stderr)
         return 2
-    runs = [law_rows(p) for p in paths]
+    try:
+        runs = [law_rows(p) for p in paths]
+    except (ValueError, KeyError, TypeError, AttributeError) as e:  # JSON, or JSON of another shape
+        print(
+            f"bench/horizon.py: {' or '.join(paths)}: not a results/verdicts.json ({type(e).__name__}: {e})",
+            file=sys.stderr,
+        )
+        return 2
     print(f"{'claim':34s} " + " | ".join(f"{Path(p).parent.parent.name or p:>24s}" for p in paths))
     for claim in runs[0]:
         print(

@@ -193,6 +193,8 @@ def main(argv=None) -> int:
     p.add_argument("--log", type=Path, help="a Snakemake log (default: the work directory's newest with jobs)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of the table")
     a = p.parse_args(argv)
+    if a.log is not None and not a.log.is_file():
+        p.error(f"--log {a.log}: no such file (a Snakemake log, .snakemake/log/*.snakemake.log)")
     s = summary(a.workdir, a.log or newest_log(a.workdir))
     if a.json:
         print(json.dumps(s, indent=1))

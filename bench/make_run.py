@@ -113,6 +113,8 @@ if __name__ == "__main__":
     ap.add_argument("--configfile", type=Path, default=ROOT / "config.yaml")
     ap.add_argument("--skip-workflow", action="store_true")
     a = ap.parse_args()
+    if not a.configfile.is_file():
+        ap.error(f"--configfile {a.configfile}: no such file")
     if not a.skip_workflow:
         workflow(a.configfile.resolve())
     dump_throughput()

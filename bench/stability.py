@@ -74,5 +74,12 @@ def large(n=100_000, steps=2000) -> None:
 
 
 if __name__ == "__main__":
-    ring(int(float(sys.argv[1])) if len(sys.argv) > 1 else 10_000_000)
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("steps", type=float, nargs="?", default=1e7, help="steps of the energy record, in [1, 10^9]")
+    a = ap.parse_args()
+    if not (1 <= a.steps <= 1e9 and float(a.steps).is_integer()):  # NaN and inf fail both
+        ap.error(f"STEPS = {a.steps!r}: allowed a whole number in [1, 10^9]")
+    ring(int(a.steps))
     large()

@@ -50,7 +50,13 @@ def _timed(cmd: list[str], cwd: Path, may_fail: bool = False) -> float:
 def base_tree(commit: str, where: Path) -> Path:
     """A worktree of ``commit`` with its own .venv (its Makefile's ``make venv``)."""
     tree = where / "base"
-    subprocess.run(["git", "worktree", "add", "--detach", str(tree), commit], cwd=ROOT, check=True, capture_output=True)
+    r = subprocess.run(
+        ["git", "worktree", "add", "--detach", str(tree), commit], cwd=ROOT, capture_output=True, text=True
+    )
+    if r.returncode != 0:
+        sys.exit(
+            f"bench/versus.py: BASE = {commit!r}: no commit of this repository ({r.stderr.strip().splitlines()[-1]})"
+        )
     _timed(["make", "venv"], tree)
     return tree
 

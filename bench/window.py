@@ -92,6 +92,11 @@ def main():
         ap.error(f"--omega-dt = {a.omega_dt}: allowed range (0, 0.5) (velocity Verlet's limit, for the 2 dt rerun)")
     if not lo < a.omega_t <= hi:
         ap.error(f"--omega-t = {a.omega_t}: allowed range (0, {hi:g}] (the config's largest window.omega_t)")
+    if a.omega_t / a.omega_dt > 2**31 - 1:  # LAMMPS counts steps in a C int
+        ap.error(
+            f"--omega-dt = {a.omega_dt}: {a.omega_t / a.omega_dt:.3g} steps to omega t = {a.omega_t:g}; "
+            "allowed at most 2^31 - 1"
+        )
     # After the checks: a refused horizon costs no LAMMPS import.
     from lammps_inputs.window import airy_length, run_window
     from pipeline.scenes import full_chain_length

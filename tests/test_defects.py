@@ -226,3 +226,19 @@ def test_two_targets_started_in_the_same_instant_cannot_both_pass(tmp_path):
         holder.wait()
     fd, why = hold_run_lock(work)
     assert fd is not None and why == "" and (work / RUN_LOCK).read_text() == str(__import__("os").getpid())
+
+
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["compare", '[{"scene": "pulse", "kind": "pulse", "out": "v.json"}]'], "allowed a JSON list of objects"),
+        (["compare", '{"a": 1}'], "allowed a JSON list of objects"),
+        (["tradeoff", "o.json", "o.png", "--cases", "ten_particle=nan", "--runs", "x.h5"], "PARTICLES a whole number"),
+    ],
+)
+def test_a_job_command_handed_bad_arguments_says_so_in_one_line(tmp_path, args, fragment):
+    """The analysis commands a rule runs, called by hand with arguments no rule writes: one line, no traceback."""
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "analysis", *args], cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode != 0 and fragment in r.stderr and "Traceback" not in r.stderr, r.stderr

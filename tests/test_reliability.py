@@ -145,6 +145,28 @@ def test_bench_window_refuses_horizons_the_config_refuses(value):
     assert r.returncode == 2 and "allowed range (0, 1e+06]" in r.stderr
 
 
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["bench/contact_models.py", "-5"], "allowed N in [2, 10^6]"),
+        (["bench/contact_power.py", "-1"], "STEPS = -1: allowed range [1, 10^6]"),
+        (["bench/stability.py", "nan"], "allowed a whole number in [1, 10^9]"),
+        (["bench/stability.py", "inf"], "allowed a whole number in [1, 10^9]"),
+        (["bench/horizon.py", "config.yaml", "config.yaml"], "not a results/verdicts.json"),
+        (["bench/jobs.py", ".", "--log", "/nonexistent.log"], "--log /nonexistent.log: no such file"),
+        (["bench/window.py", "--omega-t", "100", "--omega-dt", "1e-300"], "allowed at most 2^31 - 1"),
+        (["bench/exact_solver.py", "99999999"], "allowed: a whole number in [1, 100000]"),
+        (["bench/make_run.py", "--configfile", "/nonexistent.yaml", "--skip-workflow"], "no such file"),
+        (["bench/versus.py", "no_such_commit", "--skip-run", "--skip-tests"], "no commit of this repository"),
+    ],
+)
+def test_every_bench_script_refuses_bad_arguments_in_one_line(args, fragment):
+    """A bench script handed a bad argument (negative, NaN, inf, too large, a file of another kind,
+    a missing file, no commit) refuses it before any run, in one line, without a traceback."""
+    r = _cli(*args)
+    assert r.returncode != 0 and fragment in r.stderr and "Traceback" not in r.stderr, r.stderr[-2000:]
+
+
 # ---------------------------------------------------------------- 11. --config merges into config.yaml
 
 
