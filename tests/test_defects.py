@@ -3,6 +3,7 @@ second make run, orphan figures, and the check of a scene of many short chains."
 
 import copy
 import subprocess
+import sys
 
 import pytest
 
@@ -67,7 +68,8 @@ def test_a_second_make_run_names_the_running_one_by_its_pid(tmp_path):
 
     fake = tmp_path / "bin/snakemake"
     fake.parent.mkdir()
-    fake.write_text("#!/bin/sh\nsleep 120\n")
+    # one process, no child: a shell's child forked for `sleep` carries the script's name until it execs
+    fake.write_text(f"#!{sys.executable}\nimport time\ntime.sleep(120)\n")
     fake.chmod(0o755)
     work = tmp_path / "work"
     work.mkdir()
@@ -157,6 +159,7 @@ def test_a_stale_lock_is_cleared_without_a_second_snakemake_and_a_running_ones_k
     directory (a stand-in process of that name), and refuses a lock directory that is a link: its
     files may lie outside the work directory."""
     import subprocess
+    import sys
     import time
 
     from pipeline.locks import main as locks_main
@@ -167,7 +170,8 @@ def test_a_stale_lock_is_cleared_without_a_second_snakemake_and_a_running_ones_k
     locks = stale_lock(work)
     fake = tmp_path / "bin/snakemake"
     fake.parent.mkdir()
-    fake.write_text("#!/bin/sh\nsleep 120\n")
+    # one process, no child: a shell's child forked for `sleep` carries the script's name until it execs
+    fake.write_text(f"#!{sys.executable}\nimport time\ntime.sleep(120)\n")
     fake.chmod(0o755)
     other = subprocess.Popen([str(fake)], cwd=work)
     try:
