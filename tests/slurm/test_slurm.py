@@ -52,6 +52,16 @@ def reduced_config(**lammps) -> dict:
     return cfg
 
 
+def fake_lammps(where: Path, then: str) -> str:
+    """A lammps.command that answers the config check's ``-h`` as the pinned LAMMPS does and runs
+    ``then`` (shell) in its jobs: a LAMMPS that is slow to start, or one that fails."""
+    where.mkdir(parents=True, exist_ok=True)
+    fake = where / "fake_lmp"
+    fake.write_text(f'#!/bin/sh\n[ "$1" = -h ] && exec "{BIN / "lmp"}" -h\n{then}\n')
+    fake.chmod(0o755)
+    return str(fake)
+
+
 def snakemake(work: Path, cfg: dict, *extra, slurm=True, background=False, profile="slurm"):
     work.mkdir(parents=True, exist_ok=True)
     (work / "cfg.yaml").write_text(yaml.safe_dump(cfg))
@@ -139,7 +149,8 @@ def _running_simulate_job(deadline):
 
 def test_cancelled_job_fails_and_rerun_completes_only_what_is_missing(cluster, tmp_path):
     work = tmp_path / "cancel"
-    cfg = reduced_config(command="sleep 25 && lmp")
+    slow = fake_lammps(tmp_path, f'sleep 25\nexec "{BIN / "lmp"}" "$@"')
+    cfg = reduced_config(command=slow)
     proc = snakemake(work, cfg, background=True)
     jid = _running_simulate_job(time.time() + 120)
     assert jid, "no job started"
@@ -153,7 +164,7 @@ def test_cancelled_job_fails_and_rerun_completes_only_what_is_missing(cluster, t
 
     for records in work.glob("results/*/records_*.h5"):
         assert read_runs(records), records
-    done = snakemake(work, reduced_config(command="sleep 25 && lmp"), "--dry-run")
+    done = snakemake(work, reduced_config(command=slow), "--dry-run")
     assert done.returncode == 0
     rerun = snakemake(work, reduced_config())  # the same config but a fast command: params changed
     assert rerun.returncode == 0, rerun.stdout[-3000:]
@@ -162,7 +173,7 @@ def test_cancelled_job_fails_and_rerun_completes_only_what_is_missing(cluster, t
 
 def test_a_failing_rule_surfaces_its_log_path(cluster, tmp_path):
     work = tmp_path / "fail"
-    r = snakemake(work, reduced_config(command="false"))
+    r = snakemake(work, reduced_config(command=fake_lammps(tmp_path, "exit 1")))
     assert r.returncode != 0
     out = r.stdout + r.stderr
     assert "logs/simulate.txt" in out
