@@ -229,7 +229,8 @@ def _case(text: str) -> tuple[str, int]:
     return name, int(n)
 
 
-#: What each scene of the compare command's JSON holds (rules/analyse.smk, rule compare).
+#: What each scene of the compare command's JSON must hold (rules/analyse.smk, rule compare, writes
+#: them, and "primary", a variant's kind's scene, which may be left out).
 COMPARE_SCENE_KEYS = ("scene", "kind", "out", "runs", "exact")
 
 

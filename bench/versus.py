@@ -113,6 +113,8 @@ def main(argv=None) -> int:
             return 0
         ids = {name: node_ids(tree) for name, tree in trees.items()}
         common = sorted(set(ids["this tree"]) & set(ids[f"base {a.base}"]))
+        if not common:
+            sys.exit(f"bench/versus.py: this tree and {a.base} share no test by name: nothing to compare like for like")
         print(f"\npytest -n {CORES} --dist loadgroup (make test's), once per tree:")
         for label, pick in (("the tests both have", lambda name: common), ("the whole suite", lambda name: None)):
             walls = {name: pytest(tree, pick(name)) for name, tree in trees.items()}

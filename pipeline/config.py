@@ -468,14 +468,15 @@ def _schema_problem(err: jsonschema.ValidationError) -> Problem:
 def _yaml_number_hint(value, schema: dict) -> str:
     """Why a number written plainly is text: YAML 1.1 (PyYAML's, Snakemake's) reads 1e-3 and 1e400
     as strings, a float needing a dot and a signed exponent (1.0e-3)."""
-    if schema.get("type") not in ("number", "integer") or not isinstance(value, str):
-        return ""
+    if schema.get("type") not in ("number", "integer") or not isinstance(value, str) or "e" not in value.lower():
+        return ""  # a quoted number is text as written: no exponent to mend
     try:
-        number = float(value)
+        float(value)
     except ValueError:
         return ""
     mantissa, _, exponent = value.lower().partition("e")
-    written = f"{float(mantissa):.1f}e{'' if exponent[:1] in '+-' else '+'}{exponent}" if exponent else f"{number!r}"
+    mantissa = mantissa if "." in mantissa else f"{mantissa}.0"
+    written = f"{mantissa}e{'' if exponent[:1] in '+-' else '+'}{exponent}"
     return f" (YAML reads {value} as text: write it {written}, with a dot and a signed exponent)"
 
 
@@ -1019,7 +1020,21 @@ def theory_check_key(config: dict) -> str:
 
     digest = hashlib.sha256(json.dumps(config, sort_keys=True, default=repr).encode())
     _sources_digest(digest, _THEORY_CHECK_SOURCES)
+    digest.update(_lammps_identity(config).encode())
     return digest.hexdigest()
+
+
+def _lammps_identity(config: dict) -> str:
+    """The LAMMPS lammps.command starts, as the check found it (its real path, size and time): another
+    binary on the PATH is asked for its styles again (lammps_problems)."""
+    from lammps_inputs.simulate import lammps_program
+
+    try:
+        program = os.path.realpath(lammps_program(lammps_command(config), job_search_path())[0])
+        st = os.stat(program)
+    except (ValueError, IndexError, OSError, KeyError, TypeError):
+        return ""
+    return f"{program} {st.st_size} {st.st_mtime_ns}"
 
 
 def theory_code_sha256() -> str:

@@ -42,8 +42,7 @@ def run_ended(workflow) -> None:
 
     stop_reevaluation_timers()
     try:
-        made = finished_outputs(workflow)
-        record_made(Path.cwd(), made, job_end_times(workflow, made))
+        record_made(Path.cwd(), finished_outputs(workflow), job_end_times(workflow))
     except (OSError, StoredFileError) as e:
         try:
             clear_manifest(Path.cwd())

@@ -209,17 +209,19 @@ def finished_outputs(workflow) -> list[str]:
     return [str(f) for job in workflow.dag.finished_jobs for f in job.output]
 
 
-def job_end_times(workflow, outputs) -> dict[str, float]:
-    """{output: when its job ended}, as Snakemake's metadata of each output holds it (the time it
-    stamps the output with when the job finishes); an output without that record is left out."""
+def job_end_times(workflow) -> dict[str, float]:
+    """{output: when its job ended} of the jobs this run finished, as Snakemake's metadata of each
+    output holds it (the time it stamps the output with when the job finishes).  Snakemake reads a
+    record by its own file object (``job.output``'s, not a path); an output without one is left out."""
     out = {}
-    for path in outputs:
-        try:
-            end = workflow.persistence.metadata(path).get("endtime")
-        except Exception:  # noqa: BLE001 (a record Snakemake cannot read: the result is hashed as it is)
-            end = None
-        if isinstance(end, (int, float)):
-            out[os.path.normpath(path)] = float(end)
+    for job in workflow.dag.finished_jobs:
+        for f in job.output:
+            try:
+                end = workflow.persistence.metadata(f).get("endtime")
+            except Exception:  # noqa: BLE001 (a record Snakemake cannot read: the result is hashed as it is)
+                end = None
+            if isinstance(end, (int, float)):
+                out[os.path.normpath(str(f))] = float(end)
     return out
 
 

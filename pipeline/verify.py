@@ -18,9 +18,11 @@ records file and checks each one whole as it does.
 ``python -m pipeline.verify CONFIG WORKDIR [--preset P] [--preset-runs] [--then COMMAND...]``:
 exit 0 after naming what it removed, 2 on a config the workflow refuses or a stored path it cannot
 remove (nothing more is removed then), 3 when another run holds WORKDIR (its pid named; nothing
-touched).  ``--then``: once all is checked, the stale Snakemake lock a killed run left is cleared
-and COMMAND (make's Snakemake) replaces this process, holding WORKDIR's run lock
-(``RUN_LOCK``) until it ends: two make runs started in the same instant cannot both pass.
+touched), 1 when a stale Snakemake lock cannot be cleared or COMMAND cannot start.  ``--then``:
+once all is checked, the stale Snakemake lock a killed run left is cleared and COMMAND (make's
+Snakemake) replaces this process, holding WORKDIR's run lock (``RUN_LOCK``) until it ends: two
+make targets started in the same instant cannot both pass.  It covers a target's first Snakemake
+(the one that runs jobs); make report's and make tradeoff's later commands only make the report.
 """
 
 from __future__ import annotations
@@ -266,7 +268,7 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
         return path if path.exists() else None
 
     for link in links_leaving(workdir, RESULTS):  # a folder a job writes into, or a file, anywhere under results/
-        drop([link], f"a symbolic link to {link.resolve()}, outside the work directory {workdir.resolve()}")
+        drop([link], f"a symbolic link to {os.readlink(link)}, outside the work directory {workdir.resolve()}")
     for rel, kind, expect in stored_records(config):
         path = regular(rel)
         if path is not None and (why := _records_problem(path, kind, expect)):
@@ -388,10 +390,9 @@ def workdir_problem(workdir: Path) -> str:
         if os.path.lexists(p) and not p.is_dir():
             what = not_a_regular_file(p) or "a file"
             return f"WORKDIR {workdir}: {p} is {what}, not a directory; give a directory (it is made if missing)"
-        if p.is_dir() and (p / ".snakemake").exists() and not (p / ".snakemake").is_dir():
-            return (
-                f"WORKDIR {workdir}: {p / '.snakemake'} is no directory (Snakemake keeps its records there); remove it"
-            )
+    own = workdir / ".snakemake"
+    if os.path.lexists(own) and not own.is_dir():
+        return f"WORKDIR {workdir}: {own} is no directory (Snakemake keeps its records there); remove it"
     real = workdir.resolve()
     for p in (real, *real.parents):
         if real.is_relative_to(p.parent / PRESETS_DIR):
@@ -416,8 +417,14 @@ def hold_run_lock(workdir: Path) -> tuple[int | None, str]:
     import fcntl
 
     path = Path(workdir) / RUN_LOCK
+    for d in (Path(workdir) / ".snakemake", path.parent):  # never a folder of another place
+        if d.is_symlink():
+            return None, f"{d} is a link; remove it (the work directory keeps its own records there)"
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    try:  # never through a link: the pid it writes would replace another file's contents
+        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+    except OSError as e:
+        return None, f"{path}: {e.strerror}; remove it (the run lock is a file of the work directory's own)"
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:

@@ -171,42 +171,32 @@ def test_a_result_changed_since_its_job_is_named_and_removed(tiny_copy):
 
 
 @pytest.mark.workflow
-def test_a_result_changed_after_its_job_ended_is_not_recorded_as_the_runs(tiny_copy):
+def test_a_result_changed_after_its_job_ended_is_not_recorded_as_the_runs(tmp_path):
     """The run's end records what its jobs made, each checked against the time Snakemake stamped
-    as its job's end (its metadata of the output): a result edited after that, while the run went
-    on, gets no entry, so that the next preflight names and removes it; one left as its job wrote
-    it is recorded."""
-    import base64
-    import os
+    as its job's end (its own metadata of the output, read as the project's hook reads it): in a
+    real Snakemake run whose second job edits the first one's result, as a hand would while the
+    run goes on, that result gets no entry, so that the next preflight removes it; the second's,
+    left as its job wrote it, is recorded."""
+    from pipeline.manifest import read_manifest, unverified_results
 
-    from pipeline.manifest import job_end_times, read_manifest, record_made
-    from pipeline.verify import verify
-
-    rel = "results/similarity/exact_chains.json"
-    r = snakemake(tiny_copy, tiny_copy / "tiny.yaml", rel, "--forcerun", "exact_chains")
+    (tmp_path / "Snakefile").write_text(
+        "from pipeline.hooks import run_ended\n"
+        "onsuccess:\n    run_ended(workflow)\n"
+        "rule all:\n    input: 'results/b.json'\n"
+        "rule a:\n    output: 'results/a.json'\n    shell: 'echo 1 > {output}'\n"
+        "rule b:\n    input: 'results/a.json'\n    output: 'results/b.json'\n"
+        "    shell: 'sleep 0.05; echo 2 >> {input}; echo 3 > {output}'\n"
+    )
+    r = subprocess.run(
+        [str(ROOT / ".venv/bin/snakemake"), "-s", str(tmp_path / "Snakefile"), "-d", str(tmp_path), "--cores", "1"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr[-2000:]
-
-    class Persistence:  # Snakemake's own record of each output, as the hooks read it
-        @staticmethod
-        def metadata(path):
-            key = base64.urlsafe_b64encode(str(path).encode()).decode()
-            return json.loads((tiny_copy / ".snakemake/metadata" / key).read_text())
-
-    workflow = type("Workflow", (), {"persistence": Persistence})
-    cwd = os.getcwd()
-    os.chdir(tiny_copy)  # the hooks run in the work directory, where Snakemake's paths are relative
-    try:
-        ended = job_end_times(workflow, [rel, "results/never_made.json"])
-    finally:
-        os.chdir(cwd)
-    assert list(ended) == [rel] and abs(ended[rel] - os.stat(tiny_copy / rel).st_mtime) < 1.0
-    assert record_made(tiny_copy, [rel], ended) == 1 and rel in read_manifest(tiny_copy)
-    path = tiny_copy / rel
-    path.write_text(path.read_text().replace("1", "2", 1))  # an edit after the job, the run still going
-    os.utime(path, (ended[rel] + 5, ended[rel] + 5))
-    assert record_made(tiny_copy, [rel], ended) == 0 and rel not in read_manifest(tiny_copy)
-    (line,) = [x for x in verify(tiny_config(), tiny_copy) if x.startswith(rel)]
-    assert "no run of this work directory recorded it" in line and not path.exists(), line
+    manifest = read_manifest(tmp_path)
+    assert "results/b.json" in manifest and "results/a.json" not in manifest, manifest
+    assert [rel for rel, _ in unverified_results(tmp_path)] == ["results/a.json"]
 
 
 @pytest.mark.workflow

@@ -533,3 +533,63 @@ def test_a_workdir_that_is_no_directory_or_inside_anothers_results_is_refused(tm
 
     assert workdir_problem(outer / "results/presets/fast") == ""  # make tradeoff's own preset directory
     assert "a character device" in workdir_problem(Path("/dev/null"))
+
+
+def test_the_run_lock_is_never_taken_through_a_link(tmp_path):
+    """make's run lock (pipeline.verify.RUN_LOCK) where a link stands, at the lock file or at
+    .snakemake: refused in one line, and the file the link names keeps its bytes."""
+    from pipeline.verify import RUN_LOCK, hold_run_lock
+
+    victim = tmp_path / "victim.txt"
+    victim.write_text("kept")
+    work = tmp_path / "work"
+    (work / RUN_LOCK).parent.mkdir(parents=True)
+    (work / RUN_LOCK).symlink_to(victim)
+    fd, why = hold_run_lock(work)
+    assert fd is None and "run.lock" in why and victim.read_text() == "kept", why
+    other = tmp_path / "other"
+    (other / "elsewhere").mkdir(parents=True)
+    (other / ".snakemake").symlink_to(other / "elsewhere")
+    fd, why = hold_run_lock(other)
+    assert fd is None and ".snakemake is a link" in why and not any((other / "elsewhere").iterdir()), why
+
+
+def test_a_loop_of_links_under_results_is_named_and_removed(tmp_path, config):
+    """results/a -> b -> a leads nowhere: the preflight names and removes both links in one line
+    each (resolving them had raised)."""
+    work = tmp_path / "work"
+    (work / "results").mkdir(parents=True)
+    (work / "results/a").symlink_to("b")
+    (work / "results/b").symlink_to("a")
+    lines = verify(config, work)
+    assert sorted(line.split(":", 1)[0] for line in lines if "symbolic link" in line) == ["results/a", "results/b"]
+    assert not os.path.lexists(work / "results/a") and not os.path.lexists(work / "results/b")
+
+
+def test_make_hands_the_run_lock_to_its_snakemake(tmp_path):
+    """pipeline.verify --then COMMAND: the command replaces the check, holding the run lock with
+    its own pid (the one the refusal of a second target names) until it ends."""
+    import sys
+    import time
+
+    from pipeline.verify import RUN_LOCK, hold_run_lock
+
+    work = tmp_path / "work"
+    args = [sys.executable, "-m", "pipeline.verify", str(ROOT / "config.yaml"), str(work), "--then", "sleep", "30"]
+    held = subprocess.Popen(args, cwd=ROOT, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.time() + 120
+        while time.time() < deadline and held.poll() is None:
+            if (work / RUN_LOCK).exists() and (work / RUN_LOCK).read_text() == str(held.pid):
+                with open(f"/proc/{held.pid}/cmdline", "rb") as f:
+                    if f.read().split(b"\0")[0] == b"sleep":  # the exec is done
+                        break
+            time.sleep(0.05)
+        fd, why = hold_run_lock(work)
+        assert fd is None and f"Snakemake pid {held.pid} is running there" in why, (why, held.poll())
+    finally:
+        held.kill()
+        held.wait()
+    fd, _ = hold_run_lock(work)  # the kernel dropped it with the killed command
+    assert fd is not None
+    os.close(fd)

@@ -88,7 +88,8 @@ class VerdictRecord(TypedDict, total=False):
     #: claim's]}: a hertz scene at another contact_exponent); the note opens with them
     at: dict
     thresholds: list  #: a pulse edge read at each crest fraction: simulation, theory, differs
-    #: a law over the paper's range: value, value_2dt, three_sigma, range, verdict, tolerance
+    #: a law over the paper's range: value, value_2dt, three_sigma, range, paper_range_verdict,
+    #: paper_range_tolerance
     at_paper_range: dict
     #: a law's limit: value, three_sigma, sigma (one sigma), method, range, source; or, when the data
     #: determine none, not_extrapolable (why), last, trend_per_decade

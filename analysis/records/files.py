@@ -114,7 +114,13 @@ def links_leaving(root, rel: str) -> list[Path]:
     for here, dirs, files in os.walk(top):  # a link to a directory is listed in dirs, not entered
         for name in dirs + files:
             path = Path(here) / name
-            if path.is_symlink() and not path.resolve().is_relative_to(real_root):
+            if not path.is_symlink():
+                continue
+            try:
+                inside = path.resolve(strict=False).is_relative_to(real_root)
+            except (RuntimeError, OSError):  # a loop of links leads nowhere a job could write
+                inside = False
+            if not inside:
                 out.append(path)
     return sorted(out)
 
