@@ -38,11 +38,11 @@ def run_ended(workflow) -> None:
 
     from analysis.records.files import StoredFileError
 
-    from .manifest import clear_manifest, finished_outputs, job_end_times, record_made
+    from .manifest import clear_manifest, finished_outputs, record_made
 
     stop_reevaluation_timers()
     try:
-        record_made(Path.cwd(), finished_outputs(workflow), job_end_times(workflow))
+        record_made(Path.cwd(), finished_outputs(workflow))
     except (OSError, StoredFileError) as e:
         try:
             clear_manifest(Path.cwd())

@@ -143,16 +143,16 @@ def _write(workdir: Path, manifest: dict) -> None:
 SAME_TIME_S = 1e-3
 
 
-def record_made(workdir: Path, made, ended: dict | None = None) -> int:
+def record_made(workdir: Path, made) -> int:
     """Add to the manifest the sha256 of each result in ``made`` (paths relative to the work
     directory, the outputs of the jobs this run finished), and drop the entries of results that are
     gone; the entries of results this run did not make stay as they were (none where the manifest
-    could not be read: those results are then made again).  ``ended``: {path: the time its job
-    ended, as Snakemake recorded it}; a result changed since then (an edit while the run went on) is
-    not the job's, and gets no entry, so that the next preflight removes it.  Returns how many were
-    hashed."""
+    could not be read: those results are then made again).  ``made`` as ``finished_outputs`` gives
+    it, {path: the time its job ended}: a result changed since then (an edit while the run went on)
+    is not the job's, and gets no entry, so that the next preflight removes it.  Returns how many
+    were hashed."""
     workdir = Path(workdir)
-    ended = ended or {}
+    ended = made if isinstance(made, dict) else {}
     with _held(workdir):
         manifest = read_manifest(workdir) or {}
         hashed = 0
@@ -202,17 +202,12 @@ def unverified_results(workdir: Path) -> list[tuple[str, str]]:
     return out
 
 
-def finished_outputs(workflow) -> list[str]:
-    """The outputs of the jobs this Snakemake run finished (a DAG marks finished only the jobs it
-    ran), read in the Snakefile's onsuccess and onerror, which a run with nothing to do never
-    reaches: with --keep-going, those that finished before or beside a failure count too."""
-    return [str(f) for job in workflow.dag.finished_jobs for f in job.output]
-
-
-def job_end_times(workflow) -> dict[str, float]:
-    """{output: when its job ended} of the jobs this run finished, as Snakemake's metadata of each
-    output holds it (the time it stamps the output with when the job finishes).  Snakemake reads a
-    record by its own file object (``job.output``'s, not a path); an output without one is left out."""
+def finished_outputs(workflow) -> dict[str, float | None]:
+    """{output: when its job ended} of the jobs this Snakemake run finished (a DAG marks finished
+    only the jobs it ran), read in the Snakefile's onsuccess and onerror, which a run with nothing
+    to do never reaches: with --keep-going, those that finished before or beside a failure count
+    too.  The end is Snakemake's metadata of the output (the time it stamps it with when the job
+    finishes), read by Snakemake's own file object (``job.output``'s, not a path); None without one."""
     out = {}
     for job in workflow.dag.finished_jobs:
         for f in job.output:
@@ -220,8 +215,7 @@ def job_end_times(workflow) -> dict[str, float]:
                 end = workflow.persistence.metadata(f).get("endtime")
             except Exception:  # noqa: BLE001 (a record Snakemake cannot read: the result is hashed as it is)
                 end = None
-            if isinstance(end, (int, float)):
-                out[os.path.normpath(str(f))] = float(end)
+            out[os.path.normpath(str(f))] = float(end) if isinstance(end, (int, float)) else None
     return out
 
 
