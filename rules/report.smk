@@ -30,6 +30,9 @@ rule verdicts:
         log_path("verdicts"),
     benchmark:
         bench_path("verdicts")
+    # The run's last stretch is this job, the verdicts' figures and the report, one after the
+    # other: ahead of the scene figures (rule plot) and the tradeoff, which fill the other cores.
+    priority: 1
     resources:
         runtime=5,
         mem_mb=1000,
@@ -58,6 +61,7 @@ rule verdict_figures:
         log_path("verdict_figures"),
     benchmark:
         bench_path("verdict_figures")
+    priority: 1  # as the verdicts (above)
     resources:
         runtime=5,
         mem_mb=1000,
