@@ -10,11 +10,12 @@ chains and runs (computed from theory: the pulse front, the fly-off's shortest c
 of sampled frames).  The claims it feeds are the registry's entries naming it.  The rules,
 the config checks (pipeline/config.py turns a requirement into a refusal) and the report read
 this table.  Adding a kind is four files: its row here (with its schema), its claims in
-theory/claims.toml, an ``@observable`` function per claim and a ``@scene_figure`` function per
-figure side by side (analysis/observables/short_chain.py or analysis/observables/pulse_reading.py), and its scene in
-config.yaml; a ``@model`` theory function (theory/registry.py) if it has new theory (docs/layout.md,
-"Scenes").  The config check refuses a kind that lacks a piece, naming it (``incomplete_kind``,
-and pipeline.config.schema_problems for its schema).
+theory/claims.toml (a ``@model`` theory function in theory/registry.py, or in a theory module of
+its own, if it has new theory), an ``@observable`` function per claim and a ``@scene_figure``
+function per figure side by side in a module of analysis/observables/ (its own, or a kind's
+beside it), and its scene in config.yaml (docs/layout.md, "Scenes").  The config check refuses
+a kind that lacks a piece, naming it (``incomplete_kind``, and pipeline.config.schema_problems for
+its schema).
 """
 
 from __future__ import annotations
@@ -31,8 +32,8 @@ from pathlib import Path
 import numpy as np
 
 from analysis.observables import KIND_MODULES, OBSERVABLES
+from analysis.observables.hertz import WAVE_BLOCKS, WAVE_HALF_WINDOW, WAVE_WIDTH_FRACTION, wave_units
 from analysis.observables.measured import FIRST_PARTICLE, FIRST_TIME
-from analysis.observables.pulse_reading import WAVE_BLOCKS, WAVE_HALF_WINDOW, WAVE_WIDTH_FRACTION, wave_units
 from analysis.observables.short_chain import contact_opening_time, last_velocity_at_t_star
 from analysis.records.steps import SPACINGS  # noqa: F401 (the runs of every scene: dt and 2 dt; re-exported)
 from lammps_inputs.chain import contact_exponent
@@ -599,10 +600,10 @@ def figure_table() -> str:
 def incomplete_kind(kind: str) -> list[str]:
     """What a scene kind lacks to be run, each as a sentence naming the piece and where it goes: a
     claim in theory/claims.toml that names the kind; for each, an ``@observable`` function
-    (analysis.observables.OBSERVABLES: analysis/observables/short_chain.py, analysis/observables/pulse_reading.py) and a
-    theory function of theory/registry.py under the names it gives; for each figure of the row,
-    a ``@scene_figure`` function named after the file (analysis/figures/plot.py, or beside the observables:
-    figure_functions); its similarity figures among its figures."""
+    (analysis.observables.OBSERVABLES, from every module of analysis/observables/) and a theory
+    function (theory.registrar.THEORY, from every module of theory/) under the names it gives; for
+    each figure of the row, a ``@scene_figure`` function named after the file (analysis/figures/plot.py,
+    or beside the observables: figure_functions); its similarity figures among its figures."""
     row = SCENE_KINDS[kind]
     fed = [c for c in claims() if c.get("scene") == kind]
     out = [] if fed else [f"no claim of theory/claims.toml names scene = {kind!r}"]
@@ -621,13 +622,13 @@ def incomplete_kind(kind: str) -> list[str]:
         elif c["observable"] not in OBSERVABLES:
             out.append(f"claim {c['id']}: no @observable function {c['observable']!r} (analysis.observables)")
         if c.get("theory") not in THEORY:
-            out.append(f"claim {c['id']}: no theory function {c.get('theory')!r} in theory/registry.py")
+            out.append(f"claim {c['id']}: no theory function {c.get('theory')!r} (theory/, @model)")
     drawn = figure_functions()
     for fig in row.figures:
         if fig.rsplit(".", 1)[0] not in drawn:
             out.append(
                 f"figure {fig}: no @scene_figure function {fig.rsplit('.', 1)[0]!r} in analysis/figures/plot.py "
-                "or beside the observables (analysis/observables/short_chain.py, analysis/observables/pulse_reading.py)"
+                "or beside the observables (a module of analysis/observables/)"
             )
     out += [
         f"similarity figure {f}: not among the row's figures" for f in row.similarity_figures if f not in row.figures

@@ -11,7 +11,7 @@ import pytest
 
 from analysis.judging.compare import scene_record
 from analysis.judging.decisions import classify, detail, note
-from analysis.observables import pulse_reading as reading
+from analysis.observables import hertz as reading
 from pipeline.scenes import kind_defaults
 from theory import hertz, registry
 
@@ -50,7 +50,7 @@ def test_the_observables_recover_the_exact_wave(alpha):
     widths = reading.solitary_widths(runs, scene, fractions)
     # the crossings on cubics through four frames 0.25 apart: within 5e-5 of a particle (a crossing
     # on a straight line between two frames misses by 2e-3 at 0.9 of the crest)
-    assert np.max(np.abs(np.subtract(widths.value, registry.solitary_widths(alpha, fractions)))) < 5e-5
+    assert np.max(np.abs(np.subtract(widths.value, hertz.solitary_widths(alpha, fractions)))) < 5e-5
 
 
 def test_a_spreading_wave_is_seen_to_spread():
@@ -156,17 +156,17 @@ def test_the_energy_ratio_figure_sets_every_power_beside_its_virial_ratio(tmp_pa
     """The joint K/U figure draws, from the runs of every scene, alpha = 1 (the linear pulse, frame by
     frame), 3/2 and 2 (the exact solitary wave: its running mean ends on (alpha+1)/2), each with
     its (alpha+1)/2 line, and skips a scene of another kind."""
-    from analysis.figures import plot
+    from analysis.figures import canvas
 
     drawn = {}
-    monkeypatch.setattr(plot, "save", lambda fig, path, title=None: drawn.update(fig=fig))
+    monkeypatch.setattr(canvas, "save", lambda fig, path, title=None: drawn.update(fig=fig))
     scenes = {"pulse": ("pulse", {120: _linear_pulse_run()}), "ten": ("ten_particle", {10: _linear_pulse_run(10)})}
     for name, alpha in (("hertz", 1.5), ("hertz_quadratic", 2.0)):
         scene = {**kind_defaults("hertz"), "contact_exponent": alpha, "omega_t_end": 300.0 * (alpha - 0.5)}
         scene["fit_range"] = [60.0, scene["omega_t_end"]]
         run, _ = exact_wave_run(alpha, scene)
         scenes[name] = ("hertz", {scene["n"]: {**run, "attrs": {"scene": scene}}})
-    plot.hertz_energy_ratio(scenes["hertz"][1], tmp_path / "x.png", scenes=scenes)
+    reading.hertz_energy_ratio(scenes["hertz"][1], tmp_path / "x.png", scenes=scenes)
     ax = drawn["fig"].axes[0]
     lines = {line.get_label(): line for line in ax.get_lines()}
     for alpha, name in ((1.0, "pulse"), (1.5, "hertz"), (2.0, "hertz_quadratic")):

@@ -457,8 +457,13 @@ def test_analysis_is_in_stage_sub_packages_without_a_cycle_or_an_import_of_a_lat
         words = ast.get_docstring(ast.parse((analysis / stage / "__init__.py").read_text())) or ""
         assert "Enters:" in words and "Leaves:" in words, stage
     graph = import_graph()
+
+    def stage_of(mod: str) -> int | None:
+        parts = mod.split(".")
+        return STAGES.index(parts[1]) if parts[0] == "analysis" and len(parts) > 1 and parts[1] in STAGES else None
+
     # A scene figure beside its kind's observables is the figures stage's code: it imports that
-    # stage inside its body, and only the plot job, which draws it, runs it.
+    # stage, and the ones before it, inside its body, and only the plot job, which draws it, runs it.
     drawn = {
         (f"analysis.{path.parent.name}.{path.stem}", a.module)
         for path in analysis.glob("*/*.py")
@@ -466,12 +471,8 @@ def test_analysis_is_in_stage_sub_packages_without_a_cycle_or_an_import_of_a_lat
         if isinstance(node, ast.FunctionDef)
         and any(getattr(d, "id", "") == "scene_figure" for d in node.decorator_list)
         for a in ast.walk(node)
-        if isinstance(a, ast.ImportFrom) and (a.module or "").startswith("analysis.figures")
+        if isinstance(a, ast.ImportFrom) and (stage_of(a.module or "") or 0) <= STAGES.index("figures")
     }
-
-    def stage_of(mod: str) -> int | None:
-        parts = mod.split(".")
-        return STAGES.index(parts[1]) if parts[0] == "analysis" and len(parts) > 1 and parts[1] in STAGES else None
 
     later = [
         f"{mod} imports {dep}"
@@ -497,3 +498,52 @@ def test_the_scene_table_counts_each_kinds_claims_from_the_registry():
     assert {kind for kind, _ in rows} == {"ten_particle", "short_chains", "pulse", "flyoff", "hertz"}, rows
     for kind, n in rows:
         assert int(n) == counts[kind], (kind, n, counts[kind])
+
+
+def _named_functions(entry) -> set[tuple[str, str]]:
+    """(role, name) of every observable and theory function a claim names, its ``beside`` rows' included."""
+    out = set()
+    if isinstance(entry, dict):
+        for key, value in entry.items():
+            if key in ("observable", "theory", "continuum") and isinstance(value, str):
+                out.add(("observable" if key == "observable" else "theory", value))
+            else:
+                out |= _named_functions(value)
+    elif isinstance(entry, list):
+        for item in entry:
+            out |= _named_functions(item)
+    return out
+
+
+def test_the_hertz_kind_is_the_four_files_of_a_kind_and_its_theory_module():
+    """Where every piece of the shipped Hertz kind is defined (docs/layout.md, "Scenes"): its row in
+    pipeline/scenes.py, its claims in theory/claims.toml, its observables and figures in one module
+    of analysis/observables/, its scenes in config.yaml, and its theory functions in theory/hertz.py
+    (its own theory module), the four files a new kind touches and no other."""
+    import yaml
+
+    from analysis.figures.plot import FIGURE_FUNCTIONS
+    from analysis.observables import OBSERVABLES
+    from pipeline.scenes import SCENE_KINDS, kind_of
+    from theory.registrar import THEORY
+    from theory.registry import claims
+
+    def home(f) -> str:
+        return str(Path(inspect.getsourcefile(f)).resolve().relative_to(ROOT))
+
+    row = SCENE_KINDS["hertz"]
+    packages = ("analysis", "lammps_inputs", "pipeline", "theory")
+    code = [p for package in packages for p in (ROOT / package).rglob("*.py")]
+    rows = [p for p in code if '"hertz": SceneKind(' in p.read_text()]
+    assert [str(p.relative_to(ROOT)) for p in rows] == ["pipeline/scenes.py"]
+    fed = [c for c in claims() if c.get("scene") == "hertz"]
+    assert fed
+    named = set().union(*(_named_functions(c) for c in fed))
+    observables = {home(OBSERVABLES[n]) for role, n in named if role == "observable"}
+    theory = {home(THEORY[n]) for role, n in named if role == "theory"}
+    figures = {home(FIGURE_FUNCTIONS[Path(f).stem]) for f in row.figures}
+    requirements = {home(f) for f in (row.run_length, *row.requirements)}
+    assert observables | figures == {"analysis/observables/hertz.py"}
+    assert theory == {"theory/hertz.py"} and requirements == {"pipeline/scenes.py"}
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    assert [s for s, v in config["scenes"].items() if kind_of(s, v) == "hertz"], "no hertz scene in config.yaml"

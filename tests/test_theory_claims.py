@@ -228,6 +228,8 @@ def test_theory_imports_only_numpy_and_scipy():
         "math",
         "argparse",
         "json",
+        "pathlib",
+        "pkgutil",
         "re",
         "sys",
         "time",

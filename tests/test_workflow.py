@@ -503,8 +503,9 @@ DUMMY_FIGURE = (
 
 
 #: A new scene kind, as a contributor adds it, each file with the text it gains (after the line
-#: named, else at its end): its row with the schema of its own keys, its claim, its observable and
-#: its figure function beside it, and its scene in config.yaml (its theory is an existing function,
+#: named, else at its end; a file the tree lacks is new): its row with the schema of its own keys,
+#: its claim, its observable and its figure function beside it in a module of its own, and its
+#: scene in config.yaml (its theory is an existing function,
 #: theory.registry.first_rebound_velocity; the figure's words are its docstring, no docs row).
 NEW_KIND = {
     "pipeline/scenes.py": (
@@ -522,8 +523,11 @@ NEW_KIND = {
         'statement = "particle 1 rebounds with -0.1323 v0"\nprinted = -0.1323\ndecimals = 4\nunits = "v0"\n'
         'theory = "first_rebound_velocity"\nargs = { n = 10 }\nobservable = "dummy_rebound"\nscene = "dummy"\n',
     ),
-    "analysis/observables/short_chain.py": (
+    "analysis/observables/dummy.py": (
         None,
+        '"""The dummy kind\'s observable and figure (a module of its own: the package loads every module)."""\n\n'
+        "from analysis.observables.measured import observable, scene_figure\n"
+        "from analysis.observables.short_chain import settled_velocities\n"
         "\n\n@observable\ndef dummy_rebound(runs, scene) -> float:\n"
         '    """Particle 1\'s final velocity, read again."""\n    return float(settled_velocities(runs[10])[0])\n'
         + DUMMY_FIGURE,
@@ -547,7 +551,7 @@ def _with_new_kind(tmp_path, leave_out=()):
             text = text.replace(DUMMY_FIGURE, "")
         if rel in leave_out:
             continue
-        old = (project / rel).read_text()
+        old = (project / rel).read_text() if (project / rel).exists() else ""
         if after is None:
             new = old + text
         else:  # after the line that holds ``after``
@@ -638,7 +642,7 @@ def _edited(path: Path, project: Path) -> bool:
     "leave_out, named",
     [
         ("theory/claims.toml", "no claim of theory/claims.toml names scene = 'dummy'"),
-        ("analysis/observables/short_chain.py", "claim dummy.v1_rebound: no @observable function 'dummy_rebound'"),
+        ("analysis/observables/dummy.py", "claim dummy.v1_rebound: no @observable function 'dummy_rebound'"),
         ("figure", "figure dummy_velocity.png: no @scene_figure function 'dummy_velocity'"),
         ("theory/registry.py", "claim dummy.v1_rebound: no theory function 'dummy_rebound_theory'"),
         ("config.schema.yaml", "no schema: config.schema.yaml has no definition 'dummy'"),

@@ -54,6 +54,7 @@ from functools import lru_cache
 import numpy as np
 
 from .contact_law import ALPHA_RANGE  # the exponents the solitary wave is computed for (its one home)
+from .registrar import model
 
 #: Grid points per particle spacing: the wave is analytic, so the spectral error falls faster
 #: than any power; 32 gives round-off (tested against 64).
@@ -347,6 +348,7 @@ def compacton_strain(xi, alpha: float, r_max: float) -> np.ndarray:
     )
 
 
+@model
 def compacton_speed_coefficient(alpha: float) -> float:
     """C of the compacton: c^2 = (alpha+1)/(2 alpha) r_max^(alpha-1) and v = c r give
     c = ((alpha+1)/(2 alpha))^(1/(alpha+1)) v_max^((alpha-1)/(alpha+1)): 0.9297 for Hertz."""
@@ -491,3 +493,71 @@ def impact(alpha: float) -> Impact:
     r = np.clip(u_end[lo:hi] - u_end[lo + 1 : hi + 1], 0.0, None)
     energy = 0.5 * np.sum(v_end[lo : hi + 1] ** 2) + np.sum(r ** (alpha + 1)) / (alpha + 1)
     return Impact(np.array(crests), float(energy / 0.5), v_end[:IMPACT_BEHIND].copy())
+
+
+# ------------------------------------------------ the claims' theory functions (theory/claims.toml)
+#
+# Each registered where it is defined, as theory.statements' are: the kind's theory is this module
+# alone (the registry imports it).  compacton_speed_coefficient above is one of them.
+
+
+@model
+def virial_energy_ratio(alpha: float) -> float:
+    """<K>/<U> = (alpha+1)/2 of a steadily travelling wave of contacts k delta^alpha (the identity
+    dG/dt = 2K - (alpha+1) U; docs/hertz.md)."""
+    return virial_ratio(alpha)
+
+
+@model
+def compacton_energy_ratio(alpha: float) -> float:
+    """<K>/<U> of Nesterenko's long-wave compacton (``compacton_energy_partition``), the
+    continuum value set beside the identity's (alpha+1)/2, in the place ``hsj`` holds for the linear chain."""
+    return compacton_energy_partition(alpha)
+
+
+@model
+def solitary_wave_exponents(alpha: float) -> list[float]:
+    """The exponents of the crest and of the width in time of the discrete solitary wave of contacts
+    k delta^alpha (``unit_wave``; tests propagate it unchanged): a travelling wave of fixed
+    shape, so both are 0 for every alpha > 1 (the linear chain's are -1/6 and 1/3, Eq. 33)."""
+    unit_wave(alpha)  # the wave exists at this alpha (ValueError outside ALPHA_RANGE)
+    return [0.0, 0.0]
+
+
+@model
+def solitary_speed_coefficient(alpha: float) -> float:
+    """C in c = C v_max^((alpha-1)/(alpha+1)) of the discrete solitary wave, k = m = d = 1."""
+    return speed_coefficient(alpha)
+
+
+@model
+def solitary_widths(alpha: float, fractions: list[float]) -> list[float]:
+    """The discrete solitary wave's width in particles at each of ``fractions`` of its crest
+    (``width``): its profile, one shape per alpha."""
+    return [width(alpha, f) for f in fractions]
+
+
+@model
+def compacton_widths(alpha: float, fractions: list[float]) -> list[float]:
+    """The same widths of Nesterenko's compacton (``compacton_width``), set beside them."""
+    return [compacton_width(alpha, f) for f in fractions]
+
+
+@model
+def impact_crest(alpha: float) -> float:
+    """The crest velocity in v0 of the wave a striker of the chain's mass launches, the mean over the
+    particles IMPACT_READ (the chain integrated by DOP853: ``impact``)."""
+    return float(np.mean(impact(alpha).crests))
+
+
+@model
+def impact_energy_share(alpha: float) -> float:
+    """The share of the impact energy m v0^2/2 the formed wave carries (``impact``)."""
+    return impact(alpha).wave_energy
+
+
+@model
+def impact_left_behind(alpha: float) -> list[float]:
+    """The final velocities in v0 of the striker and the next particles (IMPACT_BEHIND)
+    that the wave leaves behind (``impact``)."""
+    return impact(alpha).behind.tolist()

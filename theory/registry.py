@@ -6,18 +6,26 @@ recomputes its claim from first principles.
 
 from __future__ import annotations
 
+import importlib
+import pkgutil
 import tomllib
 from functools import lru_cache
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 
-# theory.statements' functions register themselves in THEORY when it is imported.
-from . import flyoff, hertz, pulse, statements, wave  # noqa: F401
+from . import flyoff, pulse, wave
 from .exact import exact_chain, solve_chain
 from .modes import eigenfrequencies, impact_coefficients, to_modes
 from .profile import initial_pulse
 from .registrar import EXACT_SOLUTION, THEORY, exact_solution, model
+
+# Every module of theory/ files its claims' functions in THEORY (``@model``, ``@exact_solution``)
+# as it loads, and each is loaded here: a new kind's theory module needs no line of this file.
+for _module in pkgutil.iter_modules([str(Path(__file__).parent)]):
+    if not _module.name.startswith("_") and _module.name != "registry":
+        importlib.import_module(f"{__package__}.{_module.name}")
 
 
 @exact_solution
@@ -242,75 +250,6 @@ def law_claims(kinds) -> list[str]:
     order: each has a compensated figure (analysis.paths.limit_figure)."""
     kinds = set(kinds)
     return [c["id"] for c in claims() if "limit" in c and c.get("scene") in kinds and "observable" in c]
-
-
-@model
-def virial_energy_ratio(alpha: float) -> float:
-    """<K>/<U> = (alpha+1)/2 of a steadily travelling wave of contacts k delta^alpha (theory.hertz,
-    the identity dG/dt = 2K - (alpha+1) U; docs/hertz.md)."""
-    return hertz.virial_ratio(alpha)
-
-
-@model
-def compacton_energy_ratio(alpha: float) -> float:
-    """<K>/<U> of Nesterenko's long-wave compacton (theory.hertz.compacton_energy_partition), the
-    continuum value set beside the identity's (alpha+1)/2, in the place ``hsj`` holds for the linear chain."""
-    return hertz.compacton_energy_partition(alpha)
-
-
-@model
-def solitary_wave_exponents(alpha: float) -> list[float]:
-    """The exponents of the crest and of the width in time of the discrete solitary wave of contacts
-    k delta^alpha (theory.hertz.unit_wave; tests propagate it unchanged): a travelling wave of fixed
-    shape, so both are 0 for every alpha > 1 (the linear chain's are -1/6 and 1/3, Eq. 33)."""
-    hertz.unit_wave(alpha)  # the wave exists at this alpha (ValueError outside theory.hertz.ALPHA_RANGE)
-    return [0.0, 0.0]
-
-
-@model
-def solitary_speed_coefficient(alpha: float) -> float:
-    """C in c = C v_max^((alpha-1)/(alpha+1)) of the discrete solitary wave (theory.hertz), k = m = d = 1."""
-    return hertz.speed_coefficient(alpha)
-
-
-@model
-def compacton_speed_coefficient(alpha: float) -> float:
-    """C of Nesterenko's long-wave compacton (theory.hertz.compacton_speed_coefficient), the continuum
-    value set beside the discrete wave's."""
-    return hertz.compacton_speed_coefficient(alpha)
-
-
-@model
-def solitary_widths(alpha: float, fractions: list[float]) -> list[float]:
-    """The discrete solitary wave's width in particles at each of ``fractions`` of its crest
-    (theory.hertz.width): its profile, one shape per alpha."""
-    return [hertz.width(alpha, f) for f in fractions]
-
-
-@model
-def compacton_widths(alpha: float, fractions: list[float]) -> list[float]:
-    """The same widths of Nesterenko's compacton (theory.hertz.compacton_width), set beside them."""
-    return [hertz.compacton_width(alpha, f) for f in fractions]
-
-
-@model
-def impact_crest(alpha: float) -> float:
-    """The crest velocity in v0 of the wave a striker of the chain's mass launches, the mean over the
-    particles theory.hertz.IMPACT_READ (the chain integrated by DOP853: theory.hertz.impact)."""
-    return float(np.mean(hertz.impact(alpha).crests))
-
-
-@model
-def impact_energy_share(alpha: float) -> float:
-    """The share of the impact energy m v0^2/2 the formed wave carries (theory.hertz.impact)."""
-    return hertz.impact(alpha).wave_energy
-
-
-@model
-def impact_left_behind(alpha: float) -> list[float]:
-    """The final velocities in v0 of the striker and the next particles (theory.hertz.IMPACT_BEHIND)
-    that the wave leaves behind (theory.hertz.impact)."""
-    return hertz.impact(alpha).behind.tolist()
 
 
 def is_exact_solution(entry: dict) -> bool:
