@@ -15,6 +15,10 @@ side by side mean anything):
    node ids they share, by name), once per tree: wall time of each, and the ratio; and the same
    for each tree's whole suite, with its count of tests, so that what was added is seen apart.
 
+Both trees' .venv must hold the same packages: a .venv with more (``make venv-slurm``'s SLURM
+executor, which imports pandas at every Snakemake start) would be timed, not the code.  A
+difference is refused, naming the packages.
+
 Figures, not a test.
 """
 
@@ -61,6 +65,34 @@ def base_tree(commit: str, where: Path) -> Path:
     return tree
 
 
+def venv_packages(tree: Path) -> set[str]:
+    """The distributions ``tree``'s .venv holds, by name and version (the project's own by name only:
+    each tree installs itself)."""
+    code = (
+        "import importlib.metadata as m\n"
+        "for d in m.distributions():\n"
+        "    n = d.metadata['Name'].lower().replace('_', '-')\n"
+        "    print(n if n == 'granular-chain-validation' else f'{n}=={d.version}')"
+    )
+    r = subprocess.run([str(tree / ".venv/bin/python"), "-c", code], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"bench/versus.py: no .venv in {tree} to time ({r.stderr.strip()[-300:]}): make venv there")
+    return set(r.stdout.split())
+
+
+def unlike_venvs(this: set[str], base: set[str]) -> str | None:
+    """What makes two trees' packages differ, in one sentence, or None when they are the same."""
+    more, fewer = sorted(this - base), sorted(base - this)
+    if not more and not fewer:
+        return None
+    parts = [f"this tree's .venv has {', '.join(more)} that the base's has not"] if more else []
+    parts += [f"the base's has {', '.join(fewer)} that this tree's has not"] if fewer else []
+    return (
+        "; ".join(parts) + ": the timings would not be like for like (make venv-slurm adds the SLURM executor); "
+        "rebuild this tree's with rm -rf .venv && make venv"
+    )
+
+
 def node_ids(tree: Path) -> list[str]:
     """The suite's test ids as pytest collects them in ``tree``."""
     r = subprocess.run(
@@ -97,6 +129,9 @@ def main(argv=None) -> int:
     scratch = Path(tempfile.mkdtemp(prefix="versus-"))
     try:
         base = base_tree(a.base, scratch)
+        unlike = unlike_venvs(venv_packages(ROOT), venv_packages(base))
+        if unlike:
+            sys.exit(f"bench/versus.py: {unlike}")
         trees = {"this tree": ROOT, f"base {a.base}": base}
         config = (a.configfile or base / "config.yaml").resolve()
         times = {name: [] for name in trees}

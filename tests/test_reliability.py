@@ -167,6 +167,23 @@ def test_every_bench_script_refuses_bad_arguments_in_one_line(args, fragment):
     assert r.returncode != 0 and fragment in r.stderr and "Traceback" not in r.stderr, r.stderr[-2000:]
 
 
+def test_bench_versus_refuses_two_trees_whose_venvs_differ():
+    """bench/versus.py times code, not packages: a .venv with the SLURM executor (pandas at every
+    Snakemake start) beside one without is named, in one sentence with its remedy; equal sets pass."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("versus", ROOT / "bench/versus.py")
+    versus = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(versus)
+    here = versus.venv_packages(ROOT)
+    assert "granular-chain-validation" in here and any(p.startswith("snakemake==") for p in here)
+    assert versus.unlike_venvs(here, set(here)) is None
+    said = versus.unlike_venvs(here | {"pandas==3.1.2"}, here - {"pandas==3.1.2"})
+    assert "this tree's .venv has pandas==3.1.2 that the base's has not" in said and "make venv" in said
+    said = versus.unlike_venvs(here - {"pandas==3.1.2"}, here | {"pandas==3.1.2"})
+    assert "the base's has pandas==3.1.2 that this tree's has not" in said
+
+
 # ---------------------------------------------------------------- 11. --config merges into config.yaml
 
 
