@@ -12,8 +12,10 @@ side by side mean anything):
    run the same scenes; this tree's config.yaml may carry scenes BASE has not), each tree in a
    work directory of its own, ``--repeats`` times: the median wall time of each and their ratio.
 2. ``make test``'s pytest (``-n`` cores, ``--dist loadgroup``) on the tests both trees have (the
-   node ids they share, by name), once per tree: wall time of each, and the ratio; and the same
-   for each tree's whole suite, with its count of tests, so that what was added is seen apart.
+   node ids they share, by name), ``--repeats`` times alternating: the wall time and the tests'
+   own seconds (pytest's durations summed: setup, call and teardown; what the workers spent, which
+   the order the workers take the tests in does not move) of each, their medians and ratios; then
+   each tree's whole suite once, with its count of tests, so that what was added is seen apart.
 
 Both trees' .venv must hold the same packages: a .venv with more (``make venv-slurm``'s SLURM
 executor, which imports pandas at every Snakemake start) would be timed, not the code.  A
@@ -26,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import shutil
 import statistics
 import subprocess
@@ -38,16 +41,13 @@ ROOT = Path(__file__).resolve().parent.parent
 CORES = os.cpu_count() or 1
 
 
-def _timed(cmd: list[str], cwd: Path, may_fail: bool = False) -> float:
-    """Wall seconds of ``cmd``; a failure ends the bench, or (``may_fail``: a test suite, whose
-    failures cost what they cost) is printed with its last line."""
+def _timed(cmd: list[str], cwd: Path) -> float:
+    """Wall seconds of ``cmd``; a failure ends the bench."""
     t0 = time.perf_counter()
     r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
     took = time.perf_counter() - t0
-    if r.returncode != 0 and not may_fail:
-        sys.exit(f"bench/versus.py: {' '.join(cmd[:6])} ... in {cwd} failed:\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}")
     if r.returncode != 0:
-        print(f"    ({cwd.name}: {r.stdout.strip().splitlines()[-1] if r.stdout.strip() else 'failed'})")
+        sys.exit(f"bench/versus.py: {' '.join(cmd[:6])} ... in {cwd} failed:\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}")
     return took
 
 
@@ -110,10 +110,22 @@ def make_run(tree: Path, config: Path, work: Path) -> float:
     return _timed(["make", "run", f"CONFIG={config}", f"WORKDIR={work}"], tree)
 
 
-def pytest(tree: Path, ids: list[str] | None) -> float:
-    """make test's pytest in ``tree`` on the node ``ids`` (None: the whole suite)."""
+def test_seconds(report: str) -> float:
+    """The tests' own seconds in a pytest report of ``--durations=0``: every setup, call and teardown."""
+    return sum(float(x) for x in re.findall(r"^\s*([0-9.]+)s (?:setup|call|teardown)\s", report, re.M))
+
+
+def pytest(tree: Path, ids: list[str] | None) -> tuple[float, float]:
+    """make test's pytest in ``tree`` on the node ``ids`` (None: the whole suite): (wall seconds,
+    the tests' own seconds)."""
     args = [str(tree / ".venv/bin/python"), "-m", "pytest", "-q", "-p", "no:cacheprovider", "-n", str(CORES)]
-    return _timed([*args, "--dist", "loadgroup", *(ids or [])], tree, may_fail=True)
+    args += ["--dist", "loadgroup", "--durations=0", "--durations-min=0"]
+    t0 = time.perf_counter()
+    r = subprocess.run([*args, *(ids or [])], cwd=tree, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if r.returncode != 0:  # a failing test costs what it costs: timed all the same, and said
+        print(f"    ({tree.name}: {r.stdout.strip().splitlines()[-1] if r.stdout.strip() else 'failed'})")
+    return wall, test_seconds(r.stdout)
 
 
 def main(argv=None) -> int:
@@ -150,14 +162,26 @@ def main(argv=None) -> int:
         common = sorted(set(ids["this tree"]) & set(ids[f"base {a.base}"]))
         if not common:
             sys.exit(f"bench/versus.py: this tree and {a.base} share no test by name: nothing to compare like for like")
-        print(f"\npytest -n {CORES} --dist loadgroup (make test's), once per tree:")
-        for label, pick in (("the tests both have", lambda name: common), ("the whole suite", lambda name: None)):
-            walls = {name: pytest(tree, pick(name)) for name, tree in trees.items()}
-            counts = {name: len(common) if pick(name) is not None else len(ids[name]) for name in trees}
-            print(f"  {label}:")
+        base_name = f"base {a.base}"
+        print(f"\npytest -n {CORES} --dist loadgroup (make test's): wall seconds, and the tests' own seconds")
+        print(f"  the {len(common)} tests both have, {a.repeats} times each, alternating (median, all):")
+        runs = {name: [] for name in trees}
+        for _ in range(a.repeats):
+            for name, tree in trees.items():
+                runs[name].append(pytest(tree, common))
+        for what, k in (("wall", 0), ("tests' own", 1)):
             for name in trees:
-                print(f"    {name:24s} {walls[name]:7.1f} s   {counts[name]} tests")
-            print(f"    ratio this/base: {walls['this tree'] / walls[f'base {a.base}']:.3f}")
+                values = [r[k] for r in runs[name]]
+                listed = ", ".join(f"{v:.1f}" for v in values)
+                print(f"    {what:10s} {name:24s} {statistics.median(values):7.1f} s   {listed}")
+            ratios = [t[k] / b[k] for t, b in zip(runs["this tree"], runs[base_name]) if b[k]]
+            if ratios:
+                listed = ", ".join(f"{r:.3f}" for r in ratios)
+                print(f"    {what:10s} ratio this/base: median {statistics.median(ratios):.3f} of {listed}")
+        print("  the whole suite, once each:")
+        for name, tree in trees.items():
+            wall, own = pytest(tree, None)
+            print(f"    {name:24s} {wall:7.1f} s wall, {own:7.1f} s the tests' own   {len(ids[name])} tests")
     finally:
         subprocess.run(["git", "worktree", "remove", "--force", str(scratch / "base")], cwd=ROOT, capture_output=True)
         shutil.rmtree(scratch, ignore_errors=True)

@@ -169,7 +169,8 @@ def test_every_bench_script_refuses_bad_arguments_in_one_line(args, fragment):
 
 def test_bench_versus_refuses_two_trees_whose_venvs_differ():
     """bench/versus.py times code, not packages: a .venv with the SLURM executor (pandas at every
-    Snakemake start) beside one without is named, in one sentence with its remedy; equal sets pass."""
+    Snakemake start) beside one without is named, in one sentence with its remedy; equal sets pass.
+    The tests' own seconds are pytest's durations, summed."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location("versus", ROOT / "bench/versus.py")
@@ -182,6 +183,9 @@ def test_bench_versus_refuses_two_trees_whose_venvs_differ():
     assert "this tree's .venv has pandas==3.1.2 that the base's has not" in said and "make venv" in said
     said = versus.unlike_venvs(here - {"pandas==3.1.2"}, here | {"pandas==3.1.2"})
     assert "the base's has pandas==3.1.2 that this tree's has not" in said
+    report = "============ slowest durations ============\n2.50s call     tests/a.py::t\n0.25s setup    tests/a.py::t\n"
+    report += "0.01s teardown tests/a.py::t\n(3 durations < 0.005s hidden)\n=== 1 passed in 3.1s ===\n"
+    assert versus.test_seconds(report) == pytest.approx(2.76)
 
 
 # ---------------------------------------------------------------- 11. --config merges into config.yaml
