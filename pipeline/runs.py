@@ -62,10 +62,10 @@ def scene_exact_chains(config: dict, scene: str) -> list[int]:
 
 def scene_theory_inputs(config: dict) -> list[dict]:
     """What the theory job computes each scene's theory values for, from the config: {"scene",
-    "kind", "given" (analysis.judging.compare.scene_given, of the scene's resolved runs), "exact"
+    "kind", "given" (analysis.judging.scene_given, of the scene's resolved runs), "exact"
     (whether its claims read the exact chains)} per scene.  pipeline.verify checks
     scene_theory.json against it, and the comparison against what the scene's records give."""
-    from analysis.judging.compare import scene_given
+    from analysis.judging import scene_given
     from analysis.records.steps import FINE
 
     out = []

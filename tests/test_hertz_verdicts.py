@@ -9,6 +9,7 @@ import json
 import numpy as np
 import pytest
 
+from analysis.judging import scene_given
 from analysis.judging.compare import scene_record
 from analysis.judging.decisions import classify, detail, note
 from analysis.observables import hertz as reading
@@ -119,7 +120,7 @@ def test_the_records_set_nesterenkos_continuum_beside_theory(monkeypatch):
     records = {r["claim"]: r for r in compare.compare_scene("hertz", [])}
     # The theory job's values (scene_theory.json) give the same records; values computed for other
     # arguments than the scene's runs give are refused.
-    given = compare.scene_given([scene["n"]], scene)
+    given = scene_given([scene["n"]], scene)
     values = {"scenes": {"hertz": {"kind": "hertz", "given": given, "claims": compare.scene_theory("hertz", given)}}}
     same = compare.compare_scene("hertz", [], theory=json.loads(json.dumps(values)))
     assert json.dumps(same, sort_keys=True) == json.dumps(list(records.values()), sort_keys=True)

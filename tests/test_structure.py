@@ -267,8 +267,8 @@ def _loaded(code: str) -> set[str]:
 
 def test_parsing_the_snakefile_loads_only_its_list_of_libraries():
     """The Snakefile's imports and what its parse computes (the config check as a job runs it,
-    without the theory checks; the exact chains' list) load no library beyond PARSE_IMPORTS:
-    no matplotlib, MDAnalysis, h5py or LAMMPS."""
+    without the theory checks; the exact chains' list; what the theory job hands each scene's
+    theory) load no library beyond PARSE_IMPORTS: no matplotlib, MDAnalysis, h5py or LAMMPS."""
     text = (ROOT / "Snakefile").read_text()
     imports = "\n".join(
         block
@@ -277,7 +277,7 @@ def test_parsing_the_snakefile_loads_only_its_list_of_libraries():
     code = (
         imports
         + "\nfrom pipeline.config import load_config_file\nconfig = complete_scenes(load_config_file('config.yaml'))\n"
-        + "check_config(config, with_theory=False)\nexact_chains(config)\n"
+        + "check_config(config, with_theory=False)\nexact_chains(config)\nscene_theory_inputs(config)\n"
     )
     assert "from pipeline.config import" in imports and "from pipeline.runs import (" in imports
     assert _loaded(code) <= PARSE_IMPORTS

@@ -18,14 +18,13 @@ import numpy as np
 
 from analysis.fitting.limits import COVERAGE
 from analysis.fitting.series import law_series
-from analysis.judging import chord
+from analysis.judging import chord, scene_given
 from analysis.judging.verdicts import paper_range_judgement, variant_judgement, verdict_record
 from analysis.observables import OBSERVABLES, Measured, value_of
 from analysis.observables.pulse_reading import EDGE_FRACTIONS, edge_coefficients
 from analysis.records.identity import KEY, inputs_hash
 from analysis.records.steps import COARSE, FINE, richardson, richardson_error
 from analysis.records.store import records_of
-from lammps_inputs.chain import contact_exponent
 from theory import pulse, registry
 
 
@@ -138,17 +137,6 @@ def scene_record(
 def scene_claims(kind: str) -> list[dict]:
     """The registry claims a scene of this ``kind`` measures, in registry order."""
     return [e for e in registry.claims() if e.get("scene") == kind and "observable" in e]
-
-
-def scene_given(chain_lengths, scene: dict) -> dict:
-    """What a scene hands theory (a claim's ``scene_args`` name it), the exact chains aside: its
-    chain lengths, sorted, its contact exponent and its frame times (``scene``: its resolved config,
-    as its records carry it)."""
-    return {
-        "chain_lengths": sorted(int(n) for n in chain_lengths),
-        "contact_exponent": contact_exponent(scene),
-        "frame_times": scene.get("frame_times"),
-    }
 
 
 def claim_theory(entry: dict, given: dict) -> dict:
