@@ -83,17 +83,28 @@ def _tail(path: Path, lines: int = 20) -> list[str]:
 #: The first line LAMMPS's help prints (``lmp -h``): what tells a LAMMPS from another program.
 BANNER = "Large-scale Atomic/Molecular Massively Parallel Simulator"
 #: Programs that start another: the LAMMPS of ``mpirun -np 2 lmp`` is the first later word that is
-#: a program, and it alone is asked for its help (an MPI launch may not be allowed where the check runs).
+#: a program, and it alone is asked for its help (an MPI launch may not be allowed where the check
+#: runs); so is that of a wrapper that runs the program after it (``nice -n 5 lmp``), under a
+#: launcher or not.
 LAUNCHERS = ("mpirun", "mpiexec", "srun")
+WRAPPERS = ("nice", "ionice", "env", "time", "timeout", "taskset", "numactl", "chrt", "stdbuf", "nohup")
 
 
 def lammps_program(words: list[str], search: str | None = None) -> list[str]:
-    """The LAMMPS of a launcher's words: ``words`` itself, or, after an MPI launcher
-    (LAUNCHERS), the first later word that names a program on the PATH ``search``, with the words
-    after it; its program as found there."""
-    if words and Path(words[0]).name in LAUNCHERS:
-        later = [i for i, w in enumerate(words[1:], 1) if not w.startswith("-") and shutil.which(w, path=search)]
-        words = words[later[0] :] if later else words
+    """The LAMMPS of a launcher's words: ``words`` itself, or, after an MPI launcher or a wrapper
+    (LAUNCHERS, WRAPPERS), the first later word that names a program on the PATH ``search``, with
+    the words after it, and so on through every wrapper; its program as found there."""
+    start = 0
+    while start < len(words) and Path(words[start]).name in (*LAUNCHERS, *WRAPPERS):
+        later = [
+            i
+            for i in range(start + 1, len(words))
+            if not words[i].startswith("-") and "=" not in words[i] and shutil.which(words[i], path=search)
+        ]
+        if not later:
+            break
+        start = later[0]
+    words = words[start:]
     found = shutil.which(words[0], path=search) if words else None
     return [found, *words[1:]] if found else words
 

@@ -1,6 +1,7 @@
 """Refusals of bad input: each names the key, the value and the allowed range."""
 
 import math
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -358,6 +359,17 @@ def test_a_lammps_without_a_style_a_scene_uses_is_refused_by_scene_and_style(con
 
     # under an MPI launcher, the LAMMPS alone is asked (the launch itself may not be allowed there)
     assert lammps_program(["mpirun", "-np", "2", str(fake), "-sf", "omp"]) == [str(fake), "-sf", "omp"]
+    # and through the wrappers that run the program after them, under a launcher or not
+    nice = shutil.which("nice")
+    assert lammps_program(["mpirun", "-np", "2", "nice", "-n", "5", str(fake), "-sf", "omp"]) == [
+        str(fake),
+        "-sf",
+        "omp",
+    ]
+    assert lammps_program(["env", "OMP_NUM_THREADS=2", "nice", str(fake)]) == [str(fake)]
+    assert lammps_program(["nice"]) == [nice]  # a wrapper of nothing is what it is: no LAMMPS, said so
+    config["lammps"]["command"] = f"nice -n 5 {fake}"  # the LAMMPS after the wrapper is asked, not nice
+    refused(config, "no pair style 'lepton', which scenes.hertz uses", key="lammps.command")
 
 
 def test_a_lammps_that_refuses_the_commands_arguments_is_refused_before_any_run(config):
