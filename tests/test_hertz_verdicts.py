@@ -157,7 +157,9 @@ def test_the_energy_ratio_figure_sets_every_power_beside_its_virial_ratio(tmp_pa
     """The joint K/U figure draws, from the runs of every scene, alpha = 1 (the linear pulse, frame by
     frame), 3/2 and 2 (the exact solitary wave: its running mean ends on (alpha+1)/2), each with
     its (alpha+1)/2 line, and skips a scene of another kind."""
-    from analysis.figures import canvas
+    # plot, which the figure borrows helpers from, binds canvas.save as it loads: loaded before the
+    # patch, so that the stand-in never outlives this test in another figure of the process
+    from analysis.figures import canvas, plot  # noqa: F401
 
     drawn = {}
     monkeypatch.setattr(canvas, "save", lambda fig, path, title=None: drawn.update(fig=fig))
