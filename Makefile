@@ -83,8 +83,9 @@ unlock-stale: $(STAMP)
 # that are not UTF-8 are refused here), and every stored file of the work directory verified
 # (checksums, provenance, JSON that parses, whole dumps); what fails is named and removed, so that
 # this one run rebuilds all of it.  With --then, the stale lock a killed run left is cleared and
-# Snakemake takes the check's place, holding the work directory's run lock until it ends: a
-# second target started in the same instant is refused, naming the first.
+# the target's Snakemake calls (separated by --and-then, each after the last succeeded) run while
+# the work directory's run lock is held, the last in the check's place: a second target started
+# in the same instant, or between two calls, is refused, naming the first.
 VERIFY := $(BIN)/python -m pipeline.verify
 
 run: $(STAMP)
@@ -103,16 +104,17 @@ run-long: $(STAMP)
 # Every target takes CONFIG= (a config file) and WORKDIR= (where results/ goes).
 tradeoff: $(STAMP)
 	$(VERIFY) "$$CONFIG" "$$WORKDIR" --preset-runs --then \
-	  $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" tradeoff tradeoff_presets --configfile "$$CONFIG"
-	$(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --forcerun report --configfile "$$CONFIG"
-	test ! -e "$$WORKDIR/results/report.html" || $(BIN)/snakemake --cores 1 -d "$$WORKDIR" \
-	  --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
+	  $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" tradeoff tradeoff_presets --configfile "$$CONFIG" --and-then \
+	  $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --forcerun report --configfile "$$CONFIG" --and-then \
+	  sh -c 'test ! -e "$$WORKDIR/results/report.html" || exec "$$0" "$$@"' $(BIN)/snakemake --cores 1 \
+	  -d "$$WORKDIR" --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
 
 # The HTML report of the results (figures and provenance), brought up to date first: a result that
 # the check removed, or one a later edit made stale, is rebuilt before the report reads it.
 report: $(STAMP)
-	$(VERIFY) "$$CONFIG" "$$WORKDIR" --then $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --configfile "$$CONFIG"
-	$(BIN)/snakemake --cores 1 -d "$$WORKDIR" --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
+	$(VERIFY) "$$CONFIG" "$$WORKDIR" --then $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --configfile "$$CONFIG" \
+	  --and-then $(BIN)/snakemake --cores 1 -d "$$WORKDIR" --report "$$(realpath "$$WORKDIR")/results/report.html" \
+	  --configfile "$$CONFIG"
 
 # On every core (pytest-xdist): the tiny workflow is made once for all workers, and the tests
 # that rerun or damage it each take a copy, so no test waits for another's.  --dist loadgroup:

@@ -15,14 +15,15 @@ is believed here only when it is what its place says it is:
 The dumps are no file of Snakemake's: the simulate job that writes them stores them in its
 records file and checks each one whole as it does.
 
-``python -m pipeline.verify CONFIG WORKDIR [--preset P] [--preset-runs] [--then COMMAND...]``:
-exit 0 after naming what it removed, 2 on a config the workflow refuses or a stored path it cannot
-remove (nothing more is removed then), 3 when another run holds WORKDIR (its pid named; nothing
-touched), 1 when a stale Snakemake lock cannot be cleared or COMMAND cannot start.  ``--then``:
-once all is checked, the stale Snakemake lock a killed run left is cleared and COMMAND (make's
-Snakemake) replaces this process, holding WORKDIR's run lock (``RUN_LOCK``) until it ends: two
-make targets started in the same instant cannot both pass.  It covers a target's first Snakemake
-(the one that runs jobs); make report's and make tradeoff's later commands only make the report.
+``python -m pipeline.verify CONFIG WORKDIR [--preset P] [--preset-runs] [--then COMMAND...
+[--and-then COMMAND...]...]``: exit 0 after naming what it removed, 2 on a config the workflow
+refuses or a stored path it cannot remove (nothing more is removed then), 3 when another run holds
+WORKDIR (its pid named; nothing touched), 1 when a stale Snakemake lock cannot be cleared or a
+COMMAND cannot start; else the exit status of the first COMMAND that fails, or of the last.
+``--then``: once all is checked, the stale Snakemake lock a killed run left is cleared and the
+COMMANDs (make's Snakemake calls) run one after the other while WORKDIR's run lock (``RUN_LOCK``)
+is held, each after the last has succeeded (as ``&&``), the last replacing this process: two make
+targets started in the same instant cannot both pass, and none starts between a target's calls.
 """
 
 from __future__ import annotations
@@ -445,8 +446,15 @@ def main(argv=None) -> int:
     p.add_argument("workdir", type=Path, help="the work directory (where results/ is)")
     p.add_argument("--preset", help="the preset the run selects (as --config preset=P)")
     p.add_argument("--preset-runs", action="store_true", help="also every preset run of make tradeoff")
-    p.add_argument("--then", nargs=argparse.REMAINDER, help="the command to run in this process, holding the run lock")
+    p.add_argument(
+        "--then",
+        nargs=argparse.REMAINDER,
+        help="the commands to run holding the run lock, separated by --and-then (each after the last succeeded)",
+    )
     a = p.parse_args(argv)
+    commands = then_commands(a.then or [])
+    if a.then and not all(commands):
+        p.error(f"--then {' '.join(a.then)}: an empty command before or after {AND_THEN}")
     if why := workdir_problem(a.workdir):
         print(f"python -m pipeline.verify: {why}", file=sys.stderr)
         return 2
@@ -491,15 +499,62 @@ def main(argv=None) -> int:
         except (LockError, OSError) as e:
             print(f"python -m pipeline.verify: {e}", file=sys.stderr)
             return 1
-        os.set_inheritable(lock, True)  # the command holds it now, until it ends
+        os.set_inheritable(lock, True)  # each command holds it too, until it ends
+        for command in commands[:-1]:
+            if status := run_holding(lock, command):
+                return status
         sys.stdout.flush()
         sys.stderr.flush()
+        _name_in_lock(lock, os.getpid())
         try:
-            os.execvp(a.then[0], a.then)
+            os.execvp(commands[-1][0], commands[-1])
         except OSError as e:
-            print(f"python -m pipeline.verify: cannot run {a.then[0]}: {e.strerror}", file=sys.stderr)
+            print(f"python -m pipeline.verify: cannot run {commands[-1][0]}: {e.strerror}", file=sys.stderr)
             return 1
     return 0
+
+
+#: The word between two commands of ``--then``.
+AND_THEN = "--and-then"
+
+
+def then_commands(words: list[str]) -> list[list[str]]:
+    """``--then``'s words as its commands, split at AND_THEN (an empty one stays, to be refused)."""
+    out = [[]]
+    for w in words:
+        if w == AND_THEN:
+            out.append([])
+        else:
+            out[-1].append(w)
+    return out if words else []
+
+
+def _name_in_lock(lock: int, pid: int) -> None:
+    """Write ``pid`` in the run lock: the process a second run names (hold_run_lock) and may stop."""
+    os.ftruncate(lock, 0)
+    os.pwrite(lock, str(pid).encode(), 0)
+
+
+def run_holding(lock: int, command: list[str]) -> int:
+    """Run one of ``--then``'s commands but the last as a child that inherits the run lock, its pid
+    written in it while it runs (a killed preflight leaves the lock with the child that still works):
+    its exit status, or 1 when it cannot start."""
+    import subprocess
+
+    sys.stdout.flush()
+    sys.stderr.flush()
+    try:
+        child = subprocess.Popen(command, close_fds=False)
+    except OSError as e:
+        print(f"python -m pipeline.verify: cannot run {command[0]}: {e.strerror}", file=sys.stderr)
+        return 1
+    _name_in_lock(lock, child.pid)
+    try:
+        return child.wait()
+    except KeyboardInterrupt:  # the terminal's Ctrl-C reached the child as well: wait for its end
+        return child.wait()
+    finally:
+        _name_in_lock(lock, os.getpid())
 
 
 if __name__ == "__main__":

@@ -593,3 +593,50 @@ def test_make_hands_the_run_lock_to_its_snakemake(tmp_path):
     fd, _ = hold_run_lock(work)  # the kernel dropped it with the killed command
     assert fd is not None
     os.close(fd)
+
+
+def test_every_call_of_a_target_runs_holding_the_run_lock(tmp_path):
+    """pipeline.verify --then A --and-then B: A runs as a child holding the run lock, its pid in it
+    (a second target is refused naming A, and A keeps the lock when the preflight is killed); B
+    runs only after A succeeded, in the check's place; a failing A ends the target with its status."""
+    import contextlib
+    import signal
+    import sys
+    import time
+
+    from pipeline.verify import RUN_LOCK, hold_run_lock
+
+    def args(work, *then):
+        return [sys.executable, "-m", "pipeline.verify", str(ROOT / "config.yaml"), str(work), "--then", *then]
+
+    work = tmp_path / "work"
+    marker = tmp_path / "b_ran"
+    held = subprocess.Popen(args(work, "sleep", "30", "--and-then", "touch", str(marker)), cwd=ROOT)
+    child = None
+    try:
+        deadline = time.time() + 120
+        while time.time() < deadline and child is None and held.poll() is None:
+            if (work / RUN_LOCK).exists() and (text := (work / RUN_LOCK).read_text()) not in ("", str(held.pid)):
+                child = int(text)
+            time.sleep(0.05)
+        assert child is not None, f"no child named in the lock (preflight exit {held.poll()})"
+        fd, why = hold_run_lock(work)
+        assert fd is None and f"Snakemake pid {child} is running there" in why
+        os.kill(held.pid, signal.SIGKILL)  # the preflight killed: its child works on, and keeps the lock
+        held.wait()
+        fd, why = hold_run_lock(work)
+        assert fd is None and f"pid {child}" in why
+    finally:
+        held.kill()
+        held.wait()
+        if child:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(child, signal.SIGKILL)
+    assert not marker.exists()  # B never ran: A did not succeed
+    done = subprocess.run(args(work, "true", "--and-then", "touch", str(marker)), cwd=ROOT, capture_output=True)
+    assert done.returncode == 0 and marker.exists()
+    never = tmp_path / "never"
+    failed = subprocess.run(args(tmp_path / "w2", "sh", "-c", "exit 7", "--and-then", "touch", str(never)), cwd=ROOT)
+    assert failed.returncode == 7 and not never.exists()
+    empty = subprocess.run(args(tmp_path / "w3", "true", "--and-then"), cwd=ROOT, capture_output=True, text=True)
+    assert empty.returncode == 2 and "an empty command" in empty.stderr
