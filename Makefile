@@ -56,6 +56,10 @@ override WORKDIR := $(value WORKDIR)
 override CONFIG := $(if $(filter -%,$(firstword $(CONFIG))),./$(CONFIG),$(CONFIG))
 override WORKDIR := $(if $(filter -%,$(firstword $(WORKDIR))),./$(WORKDIR),$(WORKDIR))
 export CONFIG WORKDIR
+# Snakemake's HTML report of the work directory, a script for sh -c with Snakemake as $0 (make
+# report; make tradeoff where one exists): its path is resolved as it runs, once WORKDIR exists.
+export HTML_REPORT = exec "$$0" --cores 1 -d "$$WORKDIR" --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
+export HTML_REPORT_IF_MADE = test ! -e "$$WORKDIR/results/report.html" || $(HTML_REPORT)
 # An empty one would put results/ at the root of the file system (make clean would remove it there).
 ifeq ($(strip $(WORKDIR)),)
 $(error WORKDIR is empty: give a directory, e.g. WORKDIR=mine (default: .))
@@ -106,15 +110,13 @@ tradeoff: $(STAMP)
 	$(VERIFY) "$$CONFIG" "$$WORKDIR" --preset-runs --then \
 	  $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" tradeoff tradeoff_presets --configfile "$$CONFIG" --and-then \
 	  $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --forcerun report --configfile "$$CONFIG" --and-then \
-	  sh -c 'test ! -e "$$WORKDIR/results/report.html" || exec "$$0" "$$@"' $(BIN)/snakemake --cores 1 \
-	  -d "$$WORKDIR" --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
+	  sh -c "$$HTML_REPORT_IF_MADE" $(BIN)/snakemake
 
 # The HTML report of the results (figures and provenance), brought up to date first: a result that
 # the check removed, or one a later edit made stale, is rebuilt before the report reads it.
 report: $(STAMP)
 	$(VERIFY) "$$CONFIG" "$$WORKDIR" --then $(SNAKEMAKE) $(SNAKEFLAGS) -d "$$WORKDIR" --configfile "$$CONFIG" \
-	  --and-then $(BIN)/snakemake --cores 1 -d "$$WORKDIR" --report "$$(realpath "$$WORKDIR")/results/report.html" \
-	  --configfile "$$CONFIG"
+	  --and-then sh -c "$$HTML_REPORT" $(BIN)/snakemake
 
 # On every core (pytest-xdist): the tiny workflow is made once for all workers, and the tests
 # that rerun or damage it each take a copy, so no test waits for another's.  --dist loadgroup:

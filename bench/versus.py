@@ -17,9 +17,9 @@ side by side mean anything):
    the order the workers take the tests in does not move) of each, their medians and ratios; then
    each tree's whole suite once, with its count of tests, so that what was added is seen apart.
 
-Both trees' .venv must hold the same packages: a .venv with more (``make venv-slurm``'s SLURM
-executor, which imports pandas at every Snakemake start) would be timed, not the code.  A
-difference is refused, naming the packages.
+Both trees' .venv must hold the same packages, by name (each at its own tree's pin): a .venv with
+more (``make venv-slurm``'s SLURM executor, which imports pandas at every Snakemake start) would be
+timed, not the code.  A difference is refused, naming the packages.
 
 Figures, not a test.
 """
@@ -65,19 +65,23 @@ def base_tree(commit: str, where: Path) -> Path:
     return tree
 
 
+#: Packages of the set-up itself, not of either tree's code: make venv upgrades pip unpinned.
+SET_UP = {"pip", "setuptools", "wheel"}
+
+
 def venv_packages(tree: Path) -> set[str]:
-    """The distributions ``tree``'s .venv holds, by name and version (the project's own by name only:
-    each tree installs itself)."""
+    """The names of the distributions ``tree``'s .venv holds, the set-up's own (SET_UP) aside.  By
+    name: a version is its tree's pin (requirements.lock), part of what is compared; a package one
+    tree's .venv has and the other's has not (make venv-slurm's) is not."""
     code = (
         "import importlib.metadata as m\n"
         "for d in m.distributions():\n"
-        "    n = d.metadata['Name'].lower().replace('_', '-')\n"
-        "    print(n if n == 'granular-chain-validation' else f'{n}=={d.version}')"
+        "    print(d.metadata['Name'].lower().replace('_', '-'))"
     )
     r = subprocess.run([str(tree / ".venv/bin/python"), "-c", code], capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"bench/versus.py: no .venv in {tree} to time ({r.stderr.strip()[-300:]}): make venv there")
-    return set(r.stdout.split())
+    return set(r.stdout.split()) - SET_UP
 
 
 def unlike_venvs(this: set[str], base: set[str]) -> str | None:

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import functools
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -88,6 +89,8 @@ BANNER = "Large-scale Atomic/Molecular Massively Parallel Simulator"
 #: launcher or not.
 LAUNCHERS = ("mpirun", "mpiexec", "srun")
 WRAPPERS = ("nice", "ionice", "env", "time", "timeout", "taskset", "numactl", "chrt", "stdbuf", "nohup")
+#: env's NAME=value (a program's path may hold a "=" anywhere else).
+ASSIGNMENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*=")
 
 
 def lammps_program(words: list[str], search: str | None = None) -> list[str]:
@@ -99,7 +102,7 @@ def lammps_program(words: list[str], search: str | None = None) -> list[str]:
         later = [
             i
             for i in range(start + 1, len(words))
-            if not words[i].startswith("-") and "=" not in words[i] and shutil.which(words[i], path=search)
+            if not words[i].startswith("-") and not ASSIGNMENT.match(words[i]) and shutil.which(words[i], path=search)
         ]
         if not later:
             break
@@ -119,8 +122,6 @@ def installed_styles(words: list[str], search: str | None = None, timeout: float
 @functools.cache
 def _styles_of_help(program: tuple[str, ...], timeout: float) -> dict[str, set[str]] | str:
     """installed_styles' work, once per program in a process (a test session checks many configs)."""
-    import re
-
     try:
         done = subprocess.run(
             [*program, "-h"],

@@ -435,8 +435,7 @@ def hold_run_lock(workdir: Path) -> tuple[int | None, str]:
             f"another run holds {workdir}: Snakemake pid {pid} is running there; wait for it to end, or stop it "
             f"(kill {pid}), then run again"
         )
-    os.ftruncate(fd, 0)
-    os.write(fd, str(os.getpid()).encode())
+    _name_in_lock(fd, os.getpid())
     return fd, ""
 
 
@@ -530,15 +529,16 @@ def then_commands(words: list[str]) -> list[list[str]]:
 
 
 def _name_in_lock(lock: int, pid: int) -> None:
-    """Write ``pid`` in the run lock: the process a second run names (hold_run_lock) and may stop."""
-    os.ftruncate(lock, 0)
-    os.pwrite(lock, str(pid).encode(), 0)
+    """Write ``pid`` in the run lock: the process a second run names (hold_run_lock) and may stop.
+    One write of a fixed width, so that a second run never reads it half written (empty)."""
+    os.pwrite(lock, f"{pid:<20d}\n".encode(), 0)
+    os.ftruncate(lock, 21)
 
 
 def run_holding(lock: int, command: list[str]) -> int:
     """Run one of ``--then``'s commands but the last as a child that inherits the run lock, its pid
     written in it while it runs (a killed preflight leaves the lock with the child that still works):
-    its exit status, or 1 when it cannot start."""
+    its exit status (128 + N when signal N ended it), or 1 when it cannot start."""
     import subprocess
 
     sys.stdout.flush()
@@ -549,12 +549,14 @@ def run_holding(lock: int, command: list[str]) -> int:
         print(f"python -m pipeline.verify: cannot run {command[0]}: {e.strerror}", file=sys.stderr)
         return 1
     _name_in_lock(lock, child.pid)
-    try:
-        return child.wait()
-    except KeyboardInterrupt:  # the terminal's Ctrl-C reached the child as well: wait for its end
-        return child.wait()
-    finally:
-        _name_in_lock(lock, os.getpid())
+    while True:
+        try:
+            status = child.wait()
+            break
+        except KeyboardInterrupt:  # the terminal's Ctrl-C reached the child as well: wait for its end
+            continue
+    _name_in_lock(lock, os.getpid())
+    return 128 - status if status < 0 else status  # killed by signal N: 128 + N, as a shell says
 
 
 if __name__ == "__main__":

@@ -367,6 +367,10 @@ def test_a_lammps_without_a_style_a_scene_uses_is_refused_by_scene_and_style(con
         "omp",
     ]
     assert lammps_program(["env", "OMP_NUM_THREADS=2", "nice", str(fake)]) == [str(fake)]
+    odd = tmp_path / "a=b" / "lmp"  # a "=" in a LAMMPS's path is no env assignment
+    odd.parent.mkdir()
+    odd.symlink_to(fake)
+    assert lammps_program(["env", "OMP_NUM_THREADS=2", str(odd)]) == [str(odd)]
     assert lammps_program(["nice"]) == [nice]  # a wrapper of nothing is what it is: no LAMMPS, said so
     config["lammps"]["command"] = f"nice -n 5 {fake}"  # the LAMMPS after the wrapper is asked, not nice
     refused(config, "no pair style 'lepton', which scenes.hertz uses", key="lammps.command")

@@ -229,7 +229,7 @@ def test_two_targets_started_in_the_same_instant_cannot_both_pass(tmp_path):
         holder.kill()
         holder.wait()
     fd, why = hold_run_lock(work)
-    assert fd is not None and why == "" and (work / RUN_LOCK).read_text() == str(__import__("os").getpid())
+    assert fd is not None and why == "" and (work / RUN_LOCK).read_text().strip() == str(__import__("os").getpid())
 
 
 @pytest.mark.parametrize(

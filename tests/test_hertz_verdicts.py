@@ -1,4 +1,4 @@
-"""The Hertz chain's reading and judging without LAMMPS: the observables of analysis.observables.pulse_reading
+"""The Hertz chain's reading and judging without LAMMPS: the observables of analysis.observables.hertz
 on a chain that carries theory.hertz's exact wave recover its energy partition, speed and constant
 crest and width; a bound (a claim with a relation) is judged by its 3 sigma."""
 

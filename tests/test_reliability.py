@@ -177,12 +177,12 @@ def test_bench_versus_refuses_two_trees_whose_venvs_differ():
     versus = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(versus)
     here = versus.venv_packages(ROOT)
-    assert "granular-chain-validation" in here and any(p.startswith("snakemake==") for p in here)
+    assert {"granular-chain-validation", "snakemake"} <= here and "pip" not in here
     assert versus.unlike_venvs(here, set(here)) is None
-    said = versus.unlike_venvs(here | {"pandas==3.1.2"}, here - {"pandas==3.1.2"})
-    assert "this tree's .venv has pandas==3.1.2 that the base's has not" in said and "make venv" in said
-    said = versus.unlike_venvs(here - {"pandas==3.1.2"}, here | {"pandas==3.1.2"})
-    assert "the base's has pandas==3.1.2 that this tree's has not" in said
+    said = versus.unlike_venvs(here | {"pandas"}, here - {"pandas"})
+    assert "this tree's .venv has pandas that the base's has not" in said and "make venv" in said
+    said = versus.unlike_venvs(here - {"pandas"}, here | {"pandas"})
+    assert "the base's has pandas that this tree's has not" in said
     report = "============ slowest durations ============\n2.50s call     tests/a.py::t\n0.25s setup    tests/a.py::t\n"
     report += "0.01s teardown tests/a.py::t\n(3 durations < 0.005s hidden)\n=== 1 passed in 3.1s ===\n"
     assert versus.test_seconds(report) == pytest.approx(2.76)

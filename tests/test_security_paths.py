@@ -580,7 +580,7 @@ def test_make_hands_the_run_lock_to_its_snakemake(tmp_path):
     try:
         deadline = time.time() + 120
         while time.time() < deadline and held.poll() is None:
-            if (work / RUN_LOCK).exists() and (work / RUN_LOCK).read_text() == str(held.pid):
+            if (work / RUN_LOCK).exists() and (work / RUN_LOCK).read_text().strip() == str(held.pid):
                 with open(f"/proc/{held.pid}/cmdline", "rb") as f:
                     if f.read().split(b"\0")[0] == b"sleep":  # the exec is done
                         break
@@ -598,7 +598,8 @@ def test_make_hands_the_run_lock_to_its_snakemake(tmp_path):
 def test_every_call_of_a_target_runs_holding_the_run_lock(tmp_path):
     """pipeline.verify --then A --and-then B: A runs as a child holding the run lock, its pid in it
     (a second target is refused naming A, and A keeps the lock when the preflight is killed); B
-    runs only after A succeeded, in the check's place; a failing A ends the target with its status."""
+    runs only after A succeeded, in the check's place; a failing A ends the target with its status
+    (128 + N for a signal N)."""
     import contextlib
     import signal
     import sys
@@ -616,7 +617,8 @@ def test_every_call_of_a_target_runs_holding_the_run_lock(tmp_path):
     try:
         deadline = time.time() + 120
         while time.time() < deadline and child is None and held.poll() is None:
-            if (work / RUN_LOCK).exists() and (text := (work / RUN_LOCK).read_text()) not in ("", str(held.pid)):
+            text = (work / RUN_LOCK).read_text().strip() if (work / RUN_LOCK).exists() else ""
+            if text not in ("", str(held.pid)):
                 child = int(text)
             time.sleep(0.05)
         assert child is not None, f"no child named in the lock (preflight exit {held.poll()})"
@@ -638,5 +640,7 @@ def test_every_call_of_a_target_runs_holding_the_run_lock(tmp_path):
     never = tmp_path / "never"
     failed = subprocess.run(args(tmp_path / "w2", "sh", "-c", "exit 7", "--and-then", "touch", str(never)), cwd=ROOT)
     assert failed.returncode == 7 and not never.exists()
+    killed = subprocess.run(args(tmp_path / "w4", "sh", "-c", "kill -TERM $$", "--and-then", "true"), cwd=ROOT)
+    assert killed.returncode == 128 + 15  # as a shell says of a command that SIGTERM ended
     empty = subprocess.run(args(tmp_path / "w3", "true", "--and-then"), cwd=ROOT, capture_output=True, text=True)
     assert empty.returncode == 2 and "an empty command" in empty.stderr

@@ -88,15 +88,31 @@ def test_the_layout_table_names_every_part_of_the_tree():
 PACKAGES = ("theory", "lammps_inputs", "analysis", "pipeline")
 
 
-def import_graph() -> dict[str, set[str]]:
-    """Every project module -> the project modules it imports (at the top or inside a function)."""
+def _in_scene_figures(tree: ast.AST) -> set[int]:
+    """The ids of every node inside a ``@scene_figure`` function's body."""
+    return {
+        id(inner)
+        for node in ast.walk(tree)
+        if isinstance(node, ast.FunctionDef)
+        and any(getattr(d, "id", "") == "scene_figure" for d in node.decorator_list)
+        for inner in ast.walk(node)
+    }
+
+
+def import_graph(figures: bool | None = None) -> dict[str, set[str]]:
+    """Every project module -> the project modules it imports (at the top or inside a function);
+    ``figures`` False: the imports outside ``@scene_figure`` bodies only, True: those inside only."""
     graph = {}
     for package in PACKAGES:
         for path in (ROOT / package).rglob("*.py"):  # analysis/'s stage sub-packages too
             parts = path.relative_to(ROOT).with_suffix("").parts
             mod = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
             deps = set()
-            for node in ast.walk(ast.parse(path.read_text())):
+            tree = ast.parse(path.read_text())
+            drawn = _in_scene_figures(tree) if figures is not None else set()
+            for node in ast.walk(tree):
+                if figures is not None and (id(node) in drawn) != figures:
+                    continue
                 if isinstance(node, ast.ImportFrom):
                     base = node.module or ""
                     if node.level:  # relative: from .x import y, or from . import x
@@ -464,22 +480,21 @@ def test_analysis_is_in_stage_sub_packages_without_a_cycle_or_an_import_of_a_lat
 
     # A scene figure beside its kind's observables is the figures stage's code: it imports that
     # stage, and the ones before it, inside its body, and only the plot job, which draws it, runs it.
-    drawn = {
-        (f"analysis.{path.parent.name}.{path.stem}", a.module)
-        for path in analysis.glob("*/*.py")
-        for node in ast.parse(path.read_text()).body
-        if isinstance(node, ast.FunctionDef)
-        and any(getattr(d, "id", "") == "scene_figure" for d in node.decorator_list)
-        for a in ast.walk(node)
-        if isinstance(a, ast.ImportFrom) and (stage_of(a.module or "") or 0) <= STAGES.index("figures")
-    }
+    # Only those imports are exempt: the same module imported anywhere else in the file is not.
+    outside = import_graph(figures=False)
+    drawn = {(mod, dep) for mod, deps in import_graph(figures=True).items() for dep in deps}
+    assert [
+        f"{mod}: a scene figure imports {dep}"
+        for mod, dep in drawn
+        if stage_of(dep) is not None and stage_of(dep) > STAGES.index("figures")
+    ] == []
 
     later = [
         f"{mod} imports {dep}"
-        for mod, deps in graph.items()
+        for mod, deps in outside.items()
         if stage_of(mod) is not None
         for dep in deps
-        if stage_of(dep) is not None and stage_of(dep) > stage_of(mod) and (mod, dep) not in drawn
+        if stage_of(dep) is not None and stage_of(dep) > stage_of(mod)
     ]
     assert later == []
     assert cycles({m: d for m, d in graph.items() if m.startswith("analysis")}) == []
@@ -547,3 +562,28 @@ def test_the_hertz_kind_is_the_four_files_of_a_kind_and_its_theory_module():
     assert theory == {"theory/hertz.py"} and requirements == {"pipeline/scenes.py"}
     config = yaml.safe_load((ROOT / "config.yaml").read_text())
     assert [s for s, v in config["scenes"].items() if kind_of(s, v) == "hertz"], "no hertz scene in config.yaml"
+
+
+def test_a_module_of_figures_alone_is_a_kind_module(monkeypatch):
+    """analysis.observables loads every module of its package and counts as a kind's (KIND_MODULES,
+    whose files pipeline.scenes reads for the figures' descriptions) each one that registers an
+    observable or a scene figure: a module of figures alone is one, a module that registers nothing
+    is not."""
+    import types
+
+    from analysis import observables
+    from analysis.observables.measured import FIGURE_FUNCTIONS
+
+    figures_only, nothing = types.ModuleType("analysis.observables.figs"), types.ModuleType("analysis.observables.x")
+
+    def a_figure(runs, path):
+        """A figure."""
+
+    a_figure.__module__ = figures_only.__name__
+    monkeypatch.setitem(FIGURE_FUNCTIONS, "a_figure", a_figure)
+    assert observables.registering([figures_only, nothing]) == (figures_only,)
+    assert {m.__name__ for m in observables.KIND_MODULES} == {
+        "analysis.observables.hertz",
+        "analysis.observables.pulse_reading",
+        "analysis.observables.short_chain",
+    }

@@ -1,6 +1,7 @@
 """The registries of the project's functions by name, and the decorators that fill them where each
-function is defined: THEORY (every claim's theory function, theory.registry and theory.statements),
-and the registrar that analysis.observables.measured's observables and analysis.figures.plot's figures use too."""
+function is defined: THEORY (every claim's theory function, from any module of theory/, which
+theory.registry loads: registry.py, statements.py, hertz.py), and the registrar that the
+observables and the scene figures use too (analysis.observables.measured)."""
 
 from __future__ import annotations
 

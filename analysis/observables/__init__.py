@@ -15,12 +15,19 @@ needs no line here.  window_sampler.py reads the pulse inside the moving window.
 import importlib
 import pkgutil
 
-from analysis.observables.measured import OBSERVABLES, Measured, ObservableError, value_of
+from analysis.observables.measured import FIGURE_FUNCTIONS, OBSERVABLES, Measured, ObservableError, value_of
 
 _LOADED = tuple(importlib.import_module(f"{__name__}.{m.name}") for m in pkgutil.iter_modules(__path__))
 
-#: The modules whose ``@observable`` (and ``@scene_figure``) functions registered as they loaded:
-#: where a kind's observables live, and its figures too when they sit beside them.
-KIND_MODULES = tuple(m for m in _LOADED if any(f.__module__ == m.__name__ for f in OBSERVABLES.values()))
+
+def registering(modules) -> tuple:
+    """Those of ``modules`` whose ``@observable`` or ``@scene_figure`` functions registered as they
+    loaded (a module of figures alone included)."""
+    mine = {f.__module__ for f in (*OBSERVABLES.values(), *FIGURE_FUNCTIONS.values())}
+    return tuple(m for m in modules if m.__name__ in mine)
+
+
+#: Where a kind's observables live, and its figures too when they sit beside them.
+KIND_MODULES = registering(_LOADED)
 
 __all__ = ["KIND_MODULES", "OBSERVABLES", "Measured", "ObservableError", "value_of"]
