@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import functools
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -94,9 +95,10 @@ ASSIGNMENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*=")
 
 
 def lammps_program(words: list[str], search: str | None = None) -> list[str]:
-    """The LAMMPS of a launcher's words: ``words`` itself, or, after an MPI launcher or a wrapper
-    (LAUNCHERS, WRAPPERS), the first later word that names a program on the PATH ``search``, with
-    the words after it, and so on through every wrapper; its program as found there."""
+    """The LAMMPS of a launcher's words, whose binary is part of the config checks' key:
+    ``words`` itself, or, after an MPI launcher or a wrapper (LAUNCHERS, WRAPPERS), the first
+    later word that names a program on the PATH ``search``, with the words after it, and so on
+    through every wrapper; its program as found there."""
     start = 0
     while start < len(words) and Path(words[start]).name in (*LAUNCHERS, *WRAPPERS):
         later = [
@@ -112,16 +114,34 @@ def lammps_program(words: list[str], search: str | None = None) -> list[str]:
     return [found, *words[1:]] if found else words
 
 
+def help_command(words: list[str], search: str | None = None) -> list[str]:
+    """What is asked for the help: ``words`` as a job runs them, but an MPI launcher and its
+    options (LAUNCHERS: a launch may not be allowed where the check runs), its first program as
+    found on ``search``.  A wrapper stays, with its own arguments: they are checked with it."""
+    start = 0
+    if words and Path(words[0]).name in LAUNCHERS:
+        later = [
+            i
+            for i in range(1, len(words))
+            if not words[i].startswith("-") and not ASSIGNMENT.match(words[i]) and shutil.which(words[i], path=search)
+        ]
+        start = later[0] if later else 0
+    words = words[start:]
+    found = shutil.which(words[0], path=search) if words else None
+    return [found, *words[1:]] if found else words
+
+
 def installed_styles(words: list[str], search: str | None = None, timeout: float = 60.0) -> dict[str, set[str]] | str:
     """The styles a LAMMPS offers, by the lists of its help (``lmp -h``: "* Pair styles:" and the
     rest), as {"Pair": {...}, ...}; or, when ``words`` (lammps.command's) do not start a LAMMPS,
     why not, in a phrase.  Run once per config (pipeline.config's cached checks), never in a job."""
-    return _styles_of_help(tuple(lammps_program(words, search)), timeout)
+    return _styles_of_help(tuple(help_command(words, search)), search, timeout)
 
 
 @functools.cache
-def _styles_of_help(program: tuple[str, ...], timeout: float) -> dict[str, set[str]] | str:
-    """installed_styles' work, once per program in a process (a test session checks many configs)."""
+def _styles_of_help(program: tuple[str, ...], search: str | None, timeout: float) -> dict[str, set[str]] | str:
+    """installed_styles' work, once per program in a process (a test session checks many configs),
+    on the jobs' PATH ``search``, where a wrapper looks for the program it runs as a job's would."""
     try:
         done = subprocess.run(
             [*program, "-h"],
@@ -130,6 +150,7 @@ def _styles_of_help(program: tuple[str, ...], timeout: float) -> dict[str, set[s
             errors="replace",
             timeout=timeout,
             stdin=subprocess.DEVNULL,
+            env=None if search is None else {**os.environ, "PATH": search},
         )
     except subprocess.TimeoutExpired:
         return f"{' '.join(program)} -h did not end within {timeout:g} s"

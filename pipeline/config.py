@@ -582,14 +582,14 @@ def lammps_problems(config: dict) -> list[Problem]:
     package a scene needs (``pair_style lepton`` for a contact_exponent), is refused before any
     run, not in its job.  It starts a program, so it is among the checks made once per config."""
     from lammps_inputs.chain import input_styles
-    from lammps_inputs.simulate import installed_styles, lammps_program
+    from lammps_inputs.simulate import help_command, installed_styles
 
     from .runs import physics_of, tradeoff_run
 
     command = config["lammps"]["command"]
     words = lammps_command(config)
     pinned = os.path.join(os.path.dirname(sys.executable), "lmp")
-    if lammps_program(words, job_search_path()) == [pinned]:
+    if help_command(words, job_search_path()) == [pinned]:
         return []  # the pinned LAMMPS (requirements.lock) as it is, whose styles the suite runs, each of them
     offered = installed_styles(words, job_search_path())
     if isinstance(offered, str):

@@ -372,8 +372,26 @@ def test_a_lammps_without_a_style_a_scene_uses_is_refused_by_scene_and_style(con
     odd.symlink_to(fake)
     assert lammps_program(["env", "OMP_NUM_THREADS=2", str(odd)]) == [str(odd)]
     assert lammps_program(["nice"]) == [nice]  # a wrapper of nothing is what it is: no LAMMPS, said so
-    config["lammps"]["command"] = f"nice -n 5 {fake}"  # the LAMMPS after the wrapper is asked, not nice
+    config["lammps"]["command"] = f"nice -n 5 {fake}"  # the LAMMPS after the wrapper is asked, through it
     refused(config, "no pair style 'lepton', which scenes.hertz uses", key="lammps.command")
+
+
+@pytest.mark.parametrize("command", ["env -i lmp", "nice -n lmp", "nice nosuchlmp"])
+def test_a_wrapper_whose_own_arguments_fail_is_refused_before_any_run(config, command):
+    """A wrapper runs as the jobs would run it, its own arguments with it (env -i clears the PATH
+    the jobs find lmp on; nice -n takes lmp for its number): refused, not failed in every job."""
+    config["lammps"]["command"] = command
+    text = refused(config, f"lammps.command = {command!r}", key="lammps.command")
+    assert "-h exited" in text
+
+
+def test_the_pinned_lammps_through_a_wrapper_passes_the_check(config):
+    """nice and env before the pinned lmp, found on the jobs' PATH as a job's wrapper finds it."""
+    from pipeline.config import lammps_problems
+
+    for command in ("nice -n 5 lmp", "env OMP_NUM_THREADS=1 lmp"):
+        config["lammps"]["command"] = command
+        assert lammps_problems(config) == [], command
 
 
 def test_a_lammps_that_refuses_the_commands_arguments_is_refused_before_any_run(config):
