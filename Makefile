@@ -57,9 +57,11 @@ override CONFIG := $(if $(filter -%,$(firstword $(CONFIG))),./$(CONFIG),$(CONFIG
 override WORKDIR := $(if $(filter -%,$(firstword $(WORKDIR))),./$(WORKDIR),$(WORKDIR))
 export CONFIG WORKDIR
 # Snakemake's HTML report of the work directory, a script for sh -c with Snakemake as $0 (make
-# report; make tradeoff where one exists): its path is resolved as it runs, once WORKDIR exists.
-export HTML_REPORT = exec "$$0" --cores 1 -d "$$WORKDIR" --report "$$(realpath "$$WORKDIR")/results/report.html" --configfile "$$CONFIG"
-export HTML_REPORT_IF_MADE = test ! -e "$$WORKDIR/results/report.html" || $(HTML_REPORT)
+# report; make tradeoff where one exists), run inside WORKDIR once it exists: the report's path is
+# results/report.html as it stands, since Snakemake expands a $ or a ~ in a path it is given there.
+export HTML_REPORT = cfg=$$(realpath "$$CONFIG") && here=$$PWD && case $$0 in /*) sm=$$0 ;; *) sm=$$here/$$0 ;; esac \
+  && cd "$$WORKDIR" && exec "$$sm" --cores 1 -s "$$here/Snakefile" -d . --report results/report.html --configfile "$$cfg"
+export HTML_REPORT_IF_MADE = test ! -e "$$WORKDIR/results/report.html" || { $(HTML_REPORT); }
 # An empty one would put results/ at the root of the file system (make clean would remove it there).
 ifeq ($(strip $(WORKDIR)),)
 $(error WORKDIR is empty: give a directory, e.g. WORKDIR=mine (default: .))
@@ -76,6 +78,10 @@ $(error CORES is empty: allowed a whole number of cores, at least 1 (default: np
 endif
 ifneq ($(shell expr "$(CORES)" : '[1-9][0-9]*$$'),$(shell printf '%s' "$(CORES)" | wc -c | tr -d ' '))
 $(error CORES = '$(CORES)': allowed a whole number of cores, at least 1 (default: nproc))
+endif
+# pipeline.verify --then splits a target's Snakemake calls at this word: in SNAKEFLAGS it would cut one.
+ifneq ($(filter --and-then,$(SNAKEFLAGS)),)
+$(error SNAKEFLAGS = '$(SNAKEFLAGS)': --and-then is no Snakemake option (it separates a target's Snakemake calls); allowed: Snakemake's own options)
 endif
 
 # A run killed by any target leaves Snakemake's lock, which the next one, whichever it is, would

@@ -204,6 +204,14 @@ def test_make_refuses_a_number_of_cores_snakemake_cannot_run_on(cores):
     assert r.returncode != 0 and "allowed a whole number of cores, at least 1" in r.stderr, r.stderr
 
 
+@pytest.mark.parametrize("target", ["run", "report", "tradeoff"])
+def test_make_refuses_snakeflags_that_would_cut_a_targets_calls(target):
+    """--and-then separates a target's Snakemake calls (pipeline.verify --then): given in
+    SNAKEFLAGS it had cut the first call short, which then ran on config.yaml in the project."""
+    r = subprocess.run(["make", "-n", target, "SNAKEFLAGS=-n --and-then"], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode != 0 and "--and-then is no Snakemake option" in r.stderr and not r.stdout, r.stderr
+
+
 def test_two_targets_started_in_the_same_instant_cannot_both_pass(tmp_path):
     """make's preflight holds the work directory's run lock and hands it to the Snakemake that
     replaces it (pipeline.verify --then): a second preflight meanwhile is refused naming that

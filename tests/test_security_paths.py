@@ -367,6 +367,35 @@ def test_make_takes_any_characters_in_its_paths(tmp_path):
     assert r.returncode != 0 and "has the wrong type" in r.stderr and "Syntax error" not in r.stderr, r.stderr
 
 
+def test_the_html_report_runs_inside_the_work_directory_on_its_path_as_it_stands(tmp_path):
+    """make report's and make tradeoff's HTML report call (the Makefile's HTML_REPORT scripts, with
+    a stand-in Snakemake as $0): it runs inside WORKDIR and hands Snakemake results/report.html,
+    so that a $VAR or a ~ in WORKDIR, which Snakemake expands in a report's path, reaches nothing
+    else; make tradeoff's runs only where a report.html is."""
+    work = tmp_path / 'w d"q$HOME`id`~x'
+    (work / "results").mkdir(parents=True)
+    fake = tmp_path / "snakemake"
+    fake.write_text('#!/bin/sh\nprintf "%s\\n" "$PWD" "$@"\n')
+    fake.chmod(0o755)
+
+    def script(name):
+        show = f'show: ; @printf "%s" "$${name}"'
+        return subprocess.run(["make", "-s", "--eval", show, "show"], cwd=ROOT, capture_output=True, text=True).stdout
+
+    env = {**os.environ, "WORKDIR": str(work), "CONFIG": "config.yaml"}
+    out = subprocess.run(["sh", "-c", script("HTML_REPORT"), str(fake)], env=env, capture_output=True, text=True)
+    lines = out.stdout.splitlines()
+    assert out.returncode == 0 and lines[0] == str(work), out.stdout + out.stderr
+    assert lines[lines.index("--report") + 1] == "results/report.html" and lines[lines.index("-d") + 1] == "."
+    assert lines[lines.index("--configfile") + 1] == str(ROOT / "config.yaml")
+    if_made = ["sh", "-c", script("HTML_REPORT_IF_MADE"), str(fake)]
+    out = subprocess.run(if_made, env=env, capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout == ""  # no report.html: none made
+    (work / "results/report.html").write_text("<html/>")
+    out = subprocess.run(if_made, env=env, capture_output=True, text=True)
+    assert out.stdout.splitlines()[0] == str(work)
+
+
 def _recorded_workdir(tmp_path, config):
     """A work directory with one figure and one JSON result, recorded by a run (its manifest)."""
     from tests.conftest import made_by_a_run
