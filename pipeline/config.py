@@ -84,13 +84,37 @@ class Problem(NamedTuple):
     text: str
 
 
+#: The entries of one list a refusal names one by one; the rest are counted (a list of 5000
+#: chain lengths out of range had been 5000 lines).
+ENTRIES_NAMED = 3
+
+
+def _lines_of(problems: list[Problem]) -> list[str]:
+    """The problems' sentences, those of the entries of one list (keys ``<list>.<index>``) after the
+    first ENTRIES_NAMED counted in one line where the next would stand."""
+    lines, seen, more = [], {}, {}
+    for p in problems:
+        parent, _, last = p.key.rpartition(".")
+        if parent and last.isdigit():
+            seen[parent] = seen.get(parent, 0) + 1
+            if seen[parent] > ENTRIES_NAMED:
+                if parent not in more:
+                    more[parent] = len(lines)
+                    lines.append("")
+                continue
+        lines.append(p.text)
+    for parent, at in more.items():
+        lines[at] = f"{parent}: {seen[parent] - ENTRIES_NAMED} more entries refused as these are"
+    return lines
+
+
 class ConfigError(ValueError):
     """A config that cannot run: every problem with the key it concerns (``keys``), and in the
     text the value and the allowed range."""
 
     def __init__(self, problems: list[Problem], title: str = "invalid config"):
         self.problems = list(problems)
-        super().__init__(f"{title}:\n  " + "\n  ".join(p.text for p in self.problems))
+        super().__init__(f"{title}:\n  " + "\n  ".join(_lines_of(self.problems)))
 
     @property
     def keys(self) -> list[str]:
@@ -1122,8 +1146,11 @@ def check_config(config: dict, with_theory: bool = True, passes: Path | None = N
     if msgs:
         raise ConfigError(msgs)
     if passed is not None and with_theory:
-        passed.parent.mkdir(parents=True, exist_ok=True)
-        passed.touch()
+        try:  # a record that spares the next check its work, no more: a work directory it cannot be written in
+            passed.parent.mkdir(parents=True, exist_ok=True)  # is the run lock's to name (pipeline.verify)
+            passed.touch()
+        except OSError:
+            pass
 
 
 def preset_messages(config: dict, with_theory: bool = True) -> list[Problem]:

@@ -29,8 +29,10 @@ targets started in the same instant cannot both pass, and none starts between a 
 from __future__ import annotations
 
 import argparse
+import errno
 import json
 import os
+import stat
 import sys
 from pathlib import Path
 
@@ -387,13 +389,21 @@ def workdir_problem(workdir: Path) -> str:
     another work directory, whose every run removes what it did not make itself (the two would
     remove each other's results at every run)."""
     workdir = Path(workdir)
+    if workdir.is_symlink() and not workdir.exists():
+        return (
+            f"WORKDIR {workdir}: a link to {os.readlink(workdir)}, which does not exist; give a directory "
+            "(it is made if missing)"
+        )
     for p in (workdir, *workdir.parents):
         if os.path.lexists(p) and not p.is_dir():
             what = not_a_regular_file(p) or "a file"
             return f"WORKDIR {workdir}: {p} is {what}, not a directory; give a directory (it is made if missing)"
     own = workdir / ".snakemake"
-    if os.path.lexists(own) and not own.is_dir():
-        return f"WORKDIR {workdir}: {own} is no directory (Snakemake keeps its records there); remove it"
+    for d in (own, own / "gcv"):  # the work directory's own records: never a file, never another place's
+        if d.is_symlink():
+            return f"WORKDIR {workdir}: {d} is a link; remove it (the work directory keeps its own records there)"
+        if os.path.lexists(d) and not d.is_dir():
+            return f"WORKDIR {workdir}: {d} is no directory (Snakemake and the checks keep records there); remove it"
     real = workdir.resolve()
     for p in (real, *real.parents):
         if real.is_relative_to(p.parent / PRESETS_DIR):
@@ -421,10 +431,17 @@ def hold_run_lock(workdir: Path) -> tuple[int | None, str]:
     for d in (Path(workdir) / ".snakemake", path.parent):  # never a folder of another place
         if d.is_symlink():
             return None, f"{d} is a link; remove it (the work directory keeps its own records there)"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    try:  # never through a link: the pid it writes would replace another file's contents
-        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as e:
+        return None, f"{path.parent}: {e.strerror}; the work directory must be writable (the run keeps its lock there)"
+    if os.path.lexists(path) and not stat.S_ISREG(os.lstat(path).st_mode) and not path.is_symlink():
+        return None, f"{path} is {not_a_regular_file(path) or 'no file'}; remove it (the run lock is a file of its own)"
+    try:  # never through a link: the pid it writes would replace another file's contents
+        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_NONBLOCK, 0o644)
+    except OSError as e:
+        if e.errno in (errno.EROFS, errno.EACCES):
+            return None, f"{path}: {e.strerror}; the work directory must be writable (the run keeps its lock there)"
         return None, f"{path}: {e.strerror}; remove it (the run lock is a file of the work directory's own)"
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -465,12 +482,19 @@ def main(argv=None) -> int:
     except ConfigError as e:
         print(f"python -m pipeline.verify: {e}", file=sys.stderr)
         return 2
+    if a.preset_runs and "tradeoff" not in config:
+        print(
+            "python -m pipeline.verify: tradeoff: missing; make tradeoff needs the config's tradeoff section "
+            "(its cases and omega_dts, as config.yaml's) and its presets",
+            file=sys.stderr,
+        )
+        return 2
     lock = None
     if a.then:  # a config refused leaves nothing in the work directory, not even this lock
         lock, why = hold_run_lock(a.workdir)
         if lock is None:
             print(f"python -m pipeline.verify: {why}", file=sys.stderr)
-            return 3
+            return 3 if why.startswith("another run holds") else 2
     from .locks import running_pid
 
     pid = running_pid(a.workdir.resolve()) if a.workdir.is_dir() else None
@@ -560,4 +584,8 @@ def run_holding(lock: int, command: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    try:
+        raise SystemExit(main())
+    except KeyboardInterrupt:  # Ctrl-C before the target's Snakemake started: one line, as a shell's status
+        print("python -m pipeline.verify: interrupted; nothing ran (start the target again)", file=sys.stderr)
+        raise SystemExit(130) from None

@@ -879,3 +879,15 @@ def test_a_rebound_fit_through_too_few_particles_is_refused(config):
     refused(config, "holds 2 particles", key="scenes.pulse.rebound_fit_range")
     config["scenes"]["pulse"]["rebound_fit_range"] = [596, 600]
     check_config(config, with_theory=True)
+
+
+def test_a_long_list_out_of_range_is_refused_in_a_few_lines(config):
+    """5000 chain lengths beyond the schema's range: its count and the first entries named, the rest
+    counted in one line (each entry had been a line of its own); every problem stays in .problems."""
+    from pipeline.config import ENTRIES_NAMED
+
+    config["scenes"]["short_chains"]["n"] = list(range(6, 5001))
+    text = refused(config, "scenes.short_chains.n has 4995 entries; allowed: at most 200", key="scenes.short_chains.n")
+    assert "scenes.short_chains.n.195 = 201 is out of range" in text
+    assert f"scenes.short_chains.n: {4800 - ENTRIES_NAMED} more entries refused as these are" in text
+    assert len(text.splitlines()) < 10

@@ -673,3 +673,72 @@ def test_every_call_of_a_target_runs_holding_the_run_lock(tmp_path):
     assert killed.returncode == 128 + 15  # as a shell says of a command that SIGTERM ended
     empty = subprocess.run(args(tmp_path / "w3", "true", "--and-then"), cwd=ROOT, capture_output=True, text=True)
     assert empty.returncode == 2 and "an empty command" in empty.stderr
+
+
+def test_the_run_lock_and_the_checks_records_are_files_of_the_work_directory_or_refused(tmp_path):
+    """A run lock that is a pipe (the preflight had died on 'Illegal seek'), a .snakemake/gcv that is
+    a file or a link to another place (the theory checks' record had been written there before the
+    refusal), a WORKDIR that is a dangling link, and a work directory that cannot be written: each
+    refused in one line naming the path, before the config check writes anything."""
+    import errno
+    import sys
+
+    from pipeline.verify import RUN_LOCK, hold_run_lock, workdir_problem
+
+    work = tmp_path / "pipe"
+    (work / RUN_LOCK).parent.mkdir(parents=True)
+    os.mkfifo(work / RUN_LOCK)
+    fd, why = hold_run_lock(work)
+    assert fd is None and "run.lock is a pipe (FIFO)" in why
+    r = subprocess.run(
+        [sys.executable, "-m", "pipeline.verify", str(ROOT / "config.yaml"), str(work), "--then", "true"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert r.returncode == 2 and "a pipe (FIFO)" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    linked = tmp_path / "linked"
+    (linked / ".snakemake").mkdir(parents=True)
+    (linked / ".snakemake/gcv").symlink_to(outside)
+    assert ".snakemake/gcv is a link" in workdir_problem(linked)
+    r = subprocess.run(
+        [sys.executable, "-m", "pipeline.verify", str(ROOT / "config.yaml"), str(linked)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert r.returncode == 2 and "is a link" in r.stderr and not any(outside.iterdir()), r.stderr
+    filed = tmp_path / "filed"
+    (filed / ".snakemake").mkdir(parents=True)
+    (filed / ".snakemake/gcv").write_text("")
+    assert ".snakemake/gcv is no directory" in workdir_problem(filed)
+    dangling = tmp_path / "dangling"
+    dangling.symlink_to(tmp_path / "nowhere")
+    assert f"a link to {tmp_path / 'nowhere'}, which does not exist" in workdir_problem(dangling)
+
+    def read_only(*args, **kwargs):
+        raise OSError(errno.EROFS, os.strerror(errno.EROFS))
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(Path, "mkdir", read_only)
+        fd, why = hold_run_lock(tmp_path / "ro")
+    assert fd is None and "Read-only file system; the work directory must be writable" in why
+
+
+def test_make_tradeoff_without_a_tradeoff_section_is_refused_before_any_run(tmp_path):
+    """The preset runs need the config's tradeoff section: without it, refused in one line before
+    the three preset runs (the job had failed after them, on an empty --cases)."""
+    import sys
+
+    import yaml
+
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg.pop("tradeoff")
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    args = [sys.executable, "-m", "pipeline.verify", str(tmp_path / "c.yaml"), str(tmp_path / "w"), "--preset-runs"]
+    r = subprocess.run([*args, "--then", "true"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "tradeoff: missing; make tradeoff needs" in r.stderr, r.stderr
