@@ -160,6 +160,9 @@ def _styles_of_help(program: tuple[str, ...], search: str | None, timeout: float
         said = next((line.strip() for line in (done.stdout + done.stderr).splitlines() if "ERROR" in line), "")
         if said:  # a LAMMPS that refuses the command's own arguments
             return f"{' '.join(program)} -h exited {done.returncode}: {said}"
+        if done.returncode == 127 and len(program) > 1:  # a wrapper's "command not found"
+            first = next((line.strip() for line in done.stderr.splitlines() if line.strip()), "")
+            return f"{' '.join(program)} -h exited 127 ({first}): a program it runs is not on the jobs' PATH"
         return f"{' '.join(program)} -h exited {done.returncode} without LAMMPS's banner ({BANNER!r}): it is no LAMMPS"
     styles: dict[str, set[str]] = {}
     current = None

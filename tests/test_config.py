@@ -383,6 +383,8 @@ def test_a_wrapper_whose_own_arguments_fail_is_refused_before_any_run(config, co
     config["lammps"]["command"] = command
     text = refused(config, f"lammps.command = {command!r}", key="lammps.command")
     assert "-h exited" in text
+    if command == "nice nosuchlmp":
+        assert "a program it runs is not on the jobs' PATH" in text, text
 
 
 def test_the_pinned_lammps_through_a_wrapper_passes_the_check(config):
