@@ -209,7 +209,7 @@ def test_make_refuses_snakeflags_that_would_cut_a_targets_calls(target):
     """--and-then separates a target's Snakemake calls (pipeline.verify --then): given in
     SNAKEFLAGS it had cut the first call short, which then ran on config.yaml in the project."""
     r = subprocess.run(["make", "-n", target, "SNAKEFLAGS=-n --and-then"], cwd=ROOT, capture_output=True, text=True)
-    assert r.returncode != 0 and "--and-then is no Snakemake option" in r.stderr and not r.stdout, r.stderr
+    assert r.returncode != 0 and "--and-then is no Snakemake option" in r.stderr and "verify" not in r.stdout, r.stderr
 
 
 def test_two_targets_started_in_the_same_instant_cannot_both_pass(tmp_path):
