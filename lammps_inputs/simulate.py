@@ -94,13 +94,12 @@ WRAPPERS = ("nice", "ionice", "env", "time", "timeout", "taskset", "numactl", "c
 ASSIGNMENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*=")
 
 
-def lammps_program(words: list[str], search: str | None = None) -> list[str]:
-    """The LAMMPS of a launcher's words, whose binary is part of the config checks' key:
-    ``words`` itself, or, after an MPI launcher or a wrapper (LAUNCHERS, WRAPPERS), the first
-    later word that names a program on the PATH ``search``, with the words after it, and so on
-    through every wrapper; its program as found there."""
+def _after_starters(words: list[str], starters: tuple[str, ...], search: str | None) -> list[str]:
+    """``words`` from the first one that is no program of ``starters``: past each starter, the first
+    later word (no option, no env NAME=value) that names a program on the PATH ``search``; that
+    program as found there, with the words after it."""
     start = 0
-    while start < len(words) and Path(words[start]).name in (*LAUNCHERS, *WRAPPERS):
+    while start < len(words) and Path(words[start]).name in starters:
         later = [
             i
             for i in range(start + 1, len(words))
@@ -114,21 +113,18 @@ def lammps_program(words: list[str], search: str | None = None) -> list[str]:
     return [found, *words[1:]] if found else words
 
 
+def lammps_program(words: list[str], search: str | None = None) -> list[str]:
+    """The LAMMPS of a launcher's words, whose binary is part of the config checks' key:
+    ``words`` itself, or, after an MPI launcher or a wrapper (LAUNCHERS, WRAPPERS), the first
+    later word that names a program on the PATH ``search``, and so on through every wrapper."""
+    return _after_starters(words, (*LAUNCHERS, *WRAPPERS), search)
+
+
 def help_command(words: list[str], search: str | None = None) -> list[str]:
     """What is asked for the help: ``words`` as a job runs them, but an MPI launcher and its
     options (LAUNCHERS: a launch may not be allowed where the check runs), its first program as
     found on ``search``.  A wrapper stays, with its own arguments: they are checked with it."""
-    start = 0
-    if words and Path(words[0]).name in LAUNCHERS:
-        later = [
-            i
-            for i in range(1, len(words))
-            if not words[i].startswith("-") and not ASSIGNMENT.match(words[i]) and shutil.which(words[i], path=search)
-        ]
-        start = later[0] if later else 0
-    words = words[start:]
-    found = shutil.which(words[0], path=search) if words else None
-    return [found, *words[1:]] if found else words
+    return _after_starters(words, LAUNCHERS, search)
 
 
 def installed_styles(words: list[str], search: str | None = None, timeout: float = 60.0) -> dict[str, set[str]] | str:
