@@ -32,7 +32,6 @@ import argparse
 import errno
 import json
 import os
-import stat
 import sys
 from pathlib import Path
 
@@ -435,10 +434,10 @@ def hold_run_lock(workdir: Path) -> tuple[int | None, str]:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         return None, f"{path.parent}: {e.strerror}; the work directory must be writable (the run keeps its lock there)"
-    if os.path.lexists(path) and not stat.S_ISREG(os.lstat(path).st_mode) and not path.is_symlink():
-        return None, f"{path} is {not_a_regular_file(path) or 'no file'}; remove it (the run lock is a file of its own)"
+    if os.path.lexists(path) and not path.is_symlink() and (what := not_a_regular_file(path)):
+        return None, f"{path} is {what}; remove it (the run lock is a file of its own)"
     try:  # never through a link: the pid it writes would replace another file's contents
-        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_NONBLOCK, 0o644)
+        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
     except OSError as e:
         if e.errno in (errno.EROFS, errno.EACCES):
             return None, f"{path}: {e.strerror}; the work directory must be writable (the run keeps its lock there)"
