@@ -587,3 +587,34 @@ def test_a_module_of_figures_alone_is_a_kind_module(monkeypatch):
         "analysis.observables.pulse_reading",
         "analysis.observables.short_chain",
     }
+
+
+def _trace_files(trace: str) -> list[tuple[int, str]]:
+    """The numbered files of one trace of docs/layout.md: each hop as ``N `path```."""
+    return [(int(n), path) for n, path in re.findall(r"(?<![\w.])(\d+)\s+`([\w/.]+\.\w+)`", trace)]
+
+
+def test_the_two_traces_count_the_files_they_name():
+    """docs/layout.md's traces from a verdict to its LAMMPS input and theory function: their files
+    are numbered 1..N once each, each exists, the header states N, and the theory function each
+    names in bold is the claim's, defined in the file the trace gives it."""
+    doc = (ROOT / "docs/layout.md").read_text().split("## Two traces", 1)[1].split("\n## ", 1)[0]
+    traces = re.split(r"\n(?=\*\*)", doc)
+    traces = [t for t in traces if re.match(r"\*\*(`rebound\.coefficient`|Fig\. 12)", t)]
+    assert len(traces) == 2
+    for trace, claim_id, function in (
+        (traces[0], "rebound.coefficient", "rebound_coefficient"),
+        (traces[1], "flyoff.eq41_velocities", "flyoff_eq41_deviation"),
+    ):
+        files = _trace_files(trace)
+        numbers = [n for n, _ in files]
+        assert numbers == list(range(1, len(files) + 1)), numbers
+        paths = [p for _, p in files]
+        assert len(set(paths)) == len(paths), paths
+        assert all((ROOT / p).is_file() for p in paths), [p for p in paths if not (ROOT / p).is_file()]
+        header = trace.split("\n\n", 1)[0]
+        assert re.search(rf"\b{len(files)} (files|with the figure)", header), (header, len(files))
+        entry = next(c for c in registry.claims() if c["id"] == claim_id)
+        assert entry["theory"] == function
+        home = re.search(rf"\*\*the theory function\s+`{function}`\*\*\s+\(\d+\s+`([\w/.]+)`", trace)
+        assert home and f"def {function}(" in (ROOT / home.group(1)).read_text(), function

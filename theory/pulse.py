@@ -20,6 +20,7 @@ from functools import lru_cache
 import numpy as np
 
 from .profile import initial_pulse
+from .registrar import model
 from .wave import verlet_cubic_ratio
 
 #: The power of a in Eq. 32's balance -72 g a' ~ a^7 g''''.
@@ -32,11 +33,13 @@ FLYOFF_EXPONENT = WIDTH_EXPONENT  # half a wavelength (Sec. VII)
 FLYOFF_VELOCITY_EXPONENT = AMPLITUDE_EXPONENT  # twice the arriving crest (Eq. 41)
 
 
+@model
 def amplitude_coefficient(n: int = 7) -> float:
     """a(t) = c (omega t)^(-1/6) with a(t*) = 1: c = t*^(1/6) (Eq. 33)."""
     return initial_pulse(n).t_star ** -AMPLITUDE_EXPONENT
 
 
+@model
 def width_coefficient(n: int = 7) -> float:
     """lambda(t) = c (omega t)^(1/3) with a^2 lambda = 1: c = t*^(-1/3) (Eqs. 26, 33)."""
     return amplitude_coefficient(n) ** -2
@@ -52,6 +55,7 @@ def width(t, n: int = 7):
     return width_coefficient(n) * np.asarray(t, float) ** WIDTH_EXPONENT
 
 
+@model
 def shift(n: int = 7) -> float:
     """x_max + omega t*, the constant added to the argument of g in Eq. 21."""
     p = initial_pulse(n)
@@ -66,22 +70,26 @@ def pulse_velocity(x, t, n: int = 7):
     return np.where(inside, amplitude(t, n) * p.g(y), 0.0)
 
 
+@model
 def front_coefficient(n: int = 7) -> float:
     """n_front = x_max + omega t + c (omega t)^(1/3): c = (x_f - x_max - t*) lambda_0 (Eq. 34)."""
     return edge_coefficient(0.0, "front", n)
 
 
+@model
 def rear_coefficient(n: int = 7) -> float:
     """n_rear = x_max + omega t + c (omega t)^(1/3), c < 0: c = (x_b - x_max - t*) lambda_0."""
     return edge_coefficient(0.0, "rear", n)
 
 
+@model
 def wavelength_coefficient(n: int = 7) -> float:
     """(x_f - x_b) lambda(t) = c (omega t)^(1/3) (Eq. 34)."""
     p = initial_pulse(n)
     return (p.front - p.rear) * width_coefficient(n)
 
 
+@model
 def crest_velocity_coefficient(n: int = 7) -> float:
     """The crest velocity a(t) g(x_max) = c (omega t)^(-1/6) (Eqs. 21 and 33, the peaks of Fig. 8)."""
     return amplitude_coefficient(n) * initial_pulse(n).crest[1]
@@ -131,16 +139,19 @@ def airy_length(t) -> float:
     return float((max(float(t), 1.0) / 8.0) ** (1.0 / 3.0))
 
 
+@model
 def pulse_energy_fraction(n: int = 7) -> float:
     """E/E0 of the pulse: int g^2 (Eqs. 23-25, with E0 = 1/2 and a^2 lambda = 1)."""
     return initial_pulse(n).integral(2)
 
 
+@model
 def momentum_coefficient(n: int = 7) -> float:
     """K_f = a lambda int g = c (omega t)^(1/6) (Eq. 39)."""
     return amplitude_coefficient(n) * width_coefficient(n) * initial_pulse(n).integral(1)
 
 
+@model
 def rebound_coefficient(n: int = 7) -> float:
     """v(n) = -dK_f/dt at t = n = c n^(-5/6), c < 0 (Eq. 40)."""
     return -MOMENTUM_EXPONENT * momentum_coefficient(n)
@@ -151,11 +162,13 @@ def rebound_velocity(n_particle, n: int = 7):
     return rebound_coefficient(n) * np.asarray(n_particle, float) ** REBOUND_EXPONENT
 
 
+@model
 def flyoff_count_coefficient(n: int = 7) -> float:
     """Particles flying off the end of an N-chain: half a wavelength at t = N (Sec. VII)."""
     return 0.5 * wavelength_coefficient(n)
 
 
+@model
 def flyoff_prefactor(n: int = 7) -> float:
     """2 a(N) = c N^(-1/6): the prefactor of Eq. 41."""
     return 2.0 * amplitude_coefficient(n)
@@ -179,11 +192,13 @@ def flyoff_eq41_deviation(flying, chain_length: int, n: int = 7) -> float:
     return float(np.max(np.abs(v - eq41)) / float(chain_length) ** FLYOFF_VELOCITY_EXPONENT)
 
 
+@model
 def flyoff_end_velocity_eq41(n: int = 7) -> float:
     """Eq. 41 evaluated at the last particle n = N: coefficient of N^(-1/6)."""
     return float(flyoff_prefactor(n) * initial_pulse(n).g(shift(n)))
 
 
+@model
 def flyoff_end_velocity_crest(n: int = 7) -> float:
     """Twice the pulse crest, 2 a(N) g(x_max): the free end doubles the arriving velocity."""
     return flyoff_prefactor(n) * initial_pulse(n).crest[1]

@@ -1,6 +1,6 @@
 """The registries of the project's functions by name, and the decorators that fill them where each
 function is defined: THEORY (every claim's theory function, from any module of theory/, which
-theory.registry loads: registry.py, statements.py, hertz.py), and the registrar that the
+theory.registry loads: registry.py, pulse.py, statements.py, hertz.py), and the registrar that the
 observables and the scene figures use too (analysis.observables.measured)."""
 
 from __future__ import annotations

@@ -177,12 +177,6 @@ def profile_landmark(which: str) -> float:
     ]()
 
 
-@model
-def pulse_law(law: str) -> float:
-    """A coefficient of Secs. VI-VII, computed by theory.pulse."""
-    return float(getattr(pulse, law)())
-
-
 #: The exponents of Eqs. 33, 39-41 and Sec. VII by name; "none" for a law that tends to a constant.
 EXPONENTS = {
     "amplitude": pulse.AMPLITUDE_EXPONENT,
