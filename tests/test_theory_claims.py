@@ -2,6 +2,7 @@
 
 import ast
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -65,6 +66,10 @@ FINDINGS = {
     "wave.dg_dt_chain_rule": (0.0, 0.347567, 1e-5),
     # Particle 100 leaves 7.94/omega after n/omega: the rear's lag behind the crest.
     "rebound.ejection_time": (0.0, 7.940622, 1e-6),
+    # P_6 of the 7-chain is 3.7747e-9 where longer chains give 4.175e-9: it changes by 10.6 %.
+    "wave.P_stability": (0.0, 0.106150, 1e-6),
+    # Eq. 41's printed argument drops x_max/lambda(N) of Eq. 21's: its two forms differ.
+    "flyoff.eq41_argument": (0.0, 0.832302, 1e-6),
     # Sec. VII's Hertz chain: U > K as printed, but the virial identity gives K/U = (alpha+1)/2 = 5/4.
     "hertz.energy_partition": (1.0, 1.25, 1e-12),
 }
@@ -169,6 +174,70 @@ def test_findings_md_quotes_the_drift_velocity_and_t_star_as_theory_gives_them()
     assert count and abs(float(count[1]) - flyoff.flyoff_count(10**5) / 1e5 ** (1 / 3)) <= 0.5e-2
     ratio = re.search(r"KE/PE = (\d\.\d+) at omega t = (\d+)", text)
     assert ratio and abs(float(ratio[1]) - pulse.equipartition_ratio(float(ratio[2]))) <= 0.5e-4
+
+
+def _decimal_wave_coefficients(n: int, digits: int = 50) -> list:
+    """Eq. 18 solved in decimal arithmetic of ``digits`` digits: q_j = j pi/n, lambda_j = 2 sin(q_j/2)
+    (the free chain's eigenvalues, Table II), Gaussian elimination with partial pivoting."""
+    from decimal import Decimal, getcontext
+
+    getcontext().prec = digits + 10
+
+    def series(x, first, step):  # sum of (-1)^k x^(first+2k)/(first+2k)!
+        term, total, k = x**first / Decimal(math.factorial(first)), Decimal(0), 0
+        while abs(term) > Decimal(10) ** -(digits + 5):
+            total += term
+            k += 1
+            term = -term * x * x / ((first + 2 * k - 1) * (first + 2 * k))
+        return total
+
+    pi, last = Decimal(3), Decimal(0)
+    while pi != last:  # Newton on sin: pi = pi + sin(pi)
+        last, pi = pi, pi + series(pi, 1, 2)
+    q = [Decimal(j) * pi / n for j in range(1, n)]
+    a = [[(-1) ** (k + 1) * qj ** (2 * k) for k in range(1, n)] + [4 * series(qj / 2, 1, 2) ** 2] for qj in q]
+    m = n - 1
+    for c in range(m):
+        r = max(range(c, m), key=lambda i: abs(a[i][c]))
+        a[c], a[r] = a[r], a[c]
+        for i in range(c + 1, m):
+            f = a[i][c] / a[c][c]
+            a[i] = [x - f * y for x, y in zip(a[i], a[c])]
+    p = [Decimal(0)] * m
+    for i in reversed(range(m)):
+        p[i] = (a[i][m] - sum(a[i][k] * p[k] for k in range(i + 1, m))) / a[i][i]
+    return p
+
+
+def test_findings_md_quotes_the_p_coefficients_and_eq41s_two_forms():
+    """docs/findings.md on Eq. 18 and Eq. 41, and wave.P_stability's reading: P_6 of the 7-chain is
+    no round-off (decimal arithmetic gives numpy's value), it tends to 2/12!, P_1..P_5 change by
+    0.48 % and P_6 by 10.6 %; Eq. 41's printed form drops x_max/lambda(N) and differs from 2 V."""
+    import re
+
+    from theory import statements
+
+    text = " ".join((ROOT / "docs/findings.md").read_text().split())
+    exact = _decimal_wave_coefficients(7)
+    floats = wave.wave_coefficients(7)
+    assert abs(float(exact[5]) / floats[5] - 1) < 1e-8, (exact[5], floats[5])
+    m = re.search(
+        r"arithmetic gives the same (\d\.\d+e-9), and it tends to the Taylor coefficient 2/12! = (\d\.\d+e-9)", text
+    )
+    assert m and float(m[1]) == float(f"{floats[5]:.4e}") and float(m[2]) == float(f"{2 / 479001600:.4e}")
+    assert abs(wave.wave_coefficients(12)[5] - 2 / 479001600) < 1e-3 * floats[5]
+    m = re.search(r"P_1..P_5 \(([\d.]+) % from N = 8, 10, 12\) and not for P_6, which changes by ([\d.]+) %", text)
+    change = [statements.wave_coefficient_change(7, [8, 10, 12], t) for t in (5, 6)]
+    assert m and [float(m[1]), float(m[2])] == [round(100 * c, 2 - (c > 0.01)) for c in change], (m, change)
+    x_max = initial_pulse(7).crest[0]
+    two_forms = r"x_max/lambda\(N\), which is ([\d.]+) at N = 200 and ([\d.]+) at N = 1000\. The two differ by up to "
+    two_forms += r"([\d.]+) v0"
+    m = re.search(two_forms, text)
+    assert m and [float(g) for g in m.groups()] == [
+        round(x_max / pulse.width(200.0), 2),
+        round(x_max / pulse.width(1000.0), 2),
+        round(statements.eq41_second_equality([200, 400, 600, 800, 1000]), 2),
+    ]
 
 
 def test_findings_are_explained_by_the_printed_t_star():

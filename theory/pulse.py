@@ -175,10 +175,12 @@ def flyoff_prefactor(n: int = 7) -> float:
 
 
 def flyoff_velocity_eq41(n_particle, chain_length, n: int = 7):
-    """Eq. 41 as printed: v(n) = 2 a(N) g((n - N)/lambda(N) + x_max + t*)."""
+    """Eq. 41 as printed: v(n) = 2 a(N) g((n - N)/lambda(N) + x_max + t*), zero outside x_b <= argument
+    <= x_f as V is (Eq. 21)."""
     p = initial_pulse(n)
     y = (np.asarray(n_particle, float) - chain_length) / width(chain_length, n) + shift(n)
-    return flyoff_prefactor(n) * chain_length**FLYOFF_VELOCITY_EXPONENT * p.g(y)
+    inside = (y >= p.rear) & (y <= p.front)
+    return np.where(inside, flyoff_prefactor(n) * chain_length**FLYOFF_VELOCITY_EXPONENT * p.g(y), 0.0)
 
 
 def flyoff_eq41_deviation(flying, chain_length: int, n: int = 7) -> float:

@@ -604,6 +604,29 @@ def flyoff_fastest_at_end(ns: list[int], exact: dict | None = None) -> float:
     return min(fastest_at_end_margin(flyoff.exact_flyoff(n, exact)) for n in ns)
 
 
+@exact_solution
+def flyoff_fewest(ns: list[int], exact: dict | None = None) -> float:
+    """Sec. VII: "some particles at the end of the chain will fly off with positive velocity": how many
+    fly off the exact chains ``ns`` (theory.flyoff.flying_off: the last ones, each moving forward), at
+    its smallest over them (``exact``: their final velocities, {N: v}, where a job was handed them)."""
+    return float(min(flyoff.exact_flyoff(n, exact).size for n in ns))
+
+
+@model
+def eq41_second_equality(ns: list[int], n: int = 7) -> float:
+    """Eq. 41's second equality, v(n) = 2 V(n, N/omega) = 2 a(N) g((n - N)/lambda(N) + x_max + omega t*)
+    as printed (theory.pulse.flyoff_velocity_eq41): the largest |printed form - 2 V(n, N)| N^(1/6) over
+    the particles 1..N of the chains ``ns`` (V of Eqs. 21 and 27 at x = n, omega t = N); zero when the
+    two forms agree."""
+    gaps = []
+    for chain in ns:
+        particles = np.arange(1, chain + 1)
+        printed = pulse.flyoff_velocity_eq41(particles, chain, n)
+        twice_v = 2.0 * pulse.pulse_velocity(particles, float(chain), n)
+        gaps.append(np.max(np.abs(printed - twice_v)) / float(chain) ** pulse.FLYOFF_VELOCITY_EXPONENT)
+    return float(max(gaps))
+
+
 def total_momentum(velocities) -> float:
     """Sec. VII: "the total momentum of the system is conservation": sum of m v over the chain, in
     units of m v0 (the striker's)."""

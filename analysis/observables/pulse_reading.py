@@ -409,6 +409,13 @@ def flyoff_fastest_at_end(runs, scene) -> float:
 
 
 @observable
+def flyoff_fewest(runs, scene) -> float:
+    """Sec. VII: how many particles fly off the end, at its smallest over the chains
+    (theory.statements.flyoff_fewest)."""
+    return float(min(flyoff_velocities(runs[n]).size for n in sorted(runs)))
+
+
+@observable
 def total_momentum(runs, scene) -> float:
     """Sec. VII: the chain's total momentum at the last frame, in m v0 (theory.statements.total_momentum)."""
     return statements.total_momentum(single_run(runs)["velocity"][-1])
