@@ -358,7 +358,7 @@ def the_wave_stays_inside_the_chain(key: str, scene: dict) -> Iterator[tuple[str
         return  # the schema names it
     vel, tim = wave_units(scene)
     reach = hertz.speed_coefficient(alpha) * vel ** hertz.speed_exponent(alpha) * scene["omega_t_end"] * tim
-    need = math.ceil(reach + hertz.width(alpha, 0.01) + WAVE_HALF_WINDOW) + 1
+    need = math.ceil(reach + hertz.solitary_width(alpha, 0.01) + WAVE_HALF_WINDOW) + 1
     if scene["n"] < need:
         yield (
             f"{key}.n",
@@ -391,7 +391,7 @@ def the_wave_has_its_particles(key: str, scene: dict) -> Iterator[tuple[str, str
         return  # the schema names it
     vel, tim = wave_units(scene)
     fastest = hertz.speed_coefficient(alpha) * vel ** hertz.speed_exponent(alpha)
-    passage = hertz.width(alpha, WAVE_WIDTH_FRACTION) / fastest / tim  # in 1/omega, at v_max = v0
+    passage = hertz.solitary_width(alpha, WAVE_WIDTH_FRACTION) / fastest / tim  # in 1/omega, at v_max = v0
     h = max(scene["frame_interval"], scene["omega_dt"])
     if h > passage / 3:
         yield (

@@ -3,7 +3,7 @@
 import numpy as np
 
 from analysis.fitting.asymptotics import exponent_approach, sliding_fit_exponents
-from analysis.fitting.series import pulse_series
+from analysis.observables.pulse_reading import pulse_series
 
 
 def test_local_exponent_of_an_exact_power_law():

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from analysis.fitting import limits
+from analysis.fitting import COVERAGE, limits
 from analysis.judging import chord
 from tests.conftest import exact_chains
 from theory import flyoff
@@ -135,7 +135,7 @@ def test_a_tail_that_theory_says_still_drifts_is_not_called_converged():
     x_end = float(np.max(local[0]))
     next_decade = abs(flyoff.count_local_exponent(10 * x_end) - flyoff.count_local_exponent(x_end))
     remaining = flyoff.count_local_exponent(x_end) - 1 / 3
-    assert next_decade < remaining and remaining > limits.COVERAGE * r["tail_mean"]["sigma"]
+    assert next_decade < remaining and remaining > COVERAGE * r["tail_mean"]["sigma"]
     # A theory whose correction is spent by the end of the range leaves the mean converged.
     done = {"at": lambda n: 0.3725, "limit": 0.3725, "form": "logarithmic", "name": "a spent theory"}
     assert limits.extrapolate(*local, approach=done)["method"].startswith("converged")
@@ -152,7 +152,7 @@ def test_similarity_md_quotes_the_2000_chains_energy():
         "docs/similarity.md", r"the `precise` and `long` presets from the 2000-chain, eps = (\S+) \+- (\S+)\."
     )
     _shows(eps, e["value"], "the 2000-chain's energy")
-    _shows(sigma3, limits.COVERAGE * e["sigma"], "its 3 sigma")
+    _shows(sigma3, COVERAGE * e["sigma"], "its 3 sigma")
 
 
 def test_a_flyoff_run_of_the_shortest_allowed_length_outlasts_the_last_contact_twice():

@@ -217,12 +217,12 @@ def test_the_speed_scales_as_the_power_of_the_crest(alpha):
 
 def test_the_grid_is_converged():
     """Twice the points per spacing changes the speed coefficient and the width by round-off."""
-    coarse = (hertz.speed_coefficient(1.5), hertz.width(1.5, 0.01))
+    coarse = (hertz.speed_coefficient(1.5), hertz.solitary_width(1.5, 0.01))
     try:
         hertz.POINTS_PER_SPACING = 64
         hertz.unit_wave.cache_clear()
         hertz._spline.cache_clear()
-        fine = (hertz.speed_coefficient(1.5), hertz.width(1.5, 0.01))
+        fine = (hertz.speed_coefficient(1.5), hertz.solitary_width(1.5, 0.01))
     finally:
         hertz.POINTS_PER_SPACING = 32
         hertz.unit_wave.cache_clear()

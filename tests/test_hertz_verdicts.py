@@ -44,7 +44,7 @@ def test_the_observables_recover_the_exact_wave(alpha):
     assert speed.value == pytest.approx(hertz.speed_coefficient(alpha), rel=1e-5)
     crests = reading.wave_crests(run, scene)
     assert crests.speed.value == pytest.approx(wave.c, rel=1e-6)
-    assert np.mean(crests.width) == pytest.approx(hertz.width(alpha, reading.WAVE_WIDTH_FRACTION), rel=1e-3)
+    assert np.mean(crests.width) == pytest.approx(hertz.solitary_width(alpha, reading.WAVE_WIDTH_FRACTION), rel=1e-3)
     p, q = reading.wave_spreading_exponents(runs, scene).value
     assert abs(p) < 1e-5 and abs(q) < 1e-4
     fractions = registry.claim("hertz.solitary_wave")["beside"][1]["args"]["fractions"]

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from analysis.fitting import limits
+from analysis.fitting import COVERAGE, limits
 
 X = np.geomspace(10, 1e4, 25)
 
@@ -30,7 +30,7 @@ def test_a_tail_with_both_lattice_corrections_is_covered_by_the_model_form(b1, b
     c = 1 + b1 * x ** (-1 / 3) + b2 * x ** (-2 / 3) + sigma * np.random.default_rng(1).standard_normal(x.size)
     r = limits.extrapolate(x, c, sigma)
     assert "value" in r, r
-    assert abs(r["value"] - 1) > limits.COVERAGE * np.hypot(r["sigma_fit"], r["sigma_range"])
+    assert abs(r["value"] - 1) > COVERAGE * np.hypot(r["sigma_fit"], r["sigma_range"])
     assert r["lattice_value"] == pytest.approx(1, abs=1e-5)
     assert abs(r["value"] - 1) <= limits.limit_with_dt(r, None)["three_sigma"]
 

@@ -134,6 +134,6 @@ def test_flyoff_count_and_end_velocity():
         v[-m:] = np.linspace(0.05, 1.4 * n ** (-1 / 6), m)
         u = np.cumsum(np.full(n, 1e-3))  # every contact open
         runs[n] = record([1.0], [u], [v])
-    c = pulse_reading.flyoff_count(runs, {})
+    c = pulse_reading.flyoff_count_coefficient(runs, {})
     assert abs(c.value - 1.8) < 0.05
     assert abs(pulse_reading.flyoff_end_velocity(runs, {}).value - 1.4) < 1e-12

@@ -310,7 +310,7 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
     those of the claims judged from other records, or it is named and removed before Snakemake
     runs: values of another config's chains, or of a registry with a claim fewer, are never read
     as this run's."""
-    from analysis.judging.compare import scene_claims
+    from analysis.judging.compare import measured_claims
     from analysis.judging.verdicts import judged_from_records
     from pipeline.config import theory_code_sha256
     from pipeline.runs import scene_theory_inputs
@@ -325,7 +325,7 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
             s["scene"]: {
                 "kind": s["kind"],
                 "given": s["given"],
-                "claims": {e["id"]: {"theory": 0.0} for e in scene_claims(s["kind"])},
+                "claims": {e["id"]: {"theory": 0.0} for e in measured_claims(s["kind"])},
             }
             for s in inputs
         }

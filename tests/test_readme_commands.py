@@ -249,7 +249,7 @@ def test_the_readme_findings_are_the_workflows(tiny_workflow):
 
     import numpy as np
 
-    from analysis.fitting.limits import COVERAGE
+    from analysis.fitting import COVERAGE
     from analysis.judging.decisions import max_abs
     from theory import registry
 
@@ -336,7 +336,7 @@ def test_findings_md_quotes_the_runs_t_star(tiny_workflow):
     """docs/findings.md's LAMMPS t* of the 7-chain at the short chains' own step: the run's, to its
     digits (the tiny config runs the short chains as the default does), and the 10-chain's within
     the run's 3 sigma."""
-    from analysis.fitting.limits import COVERAGE
+    from analysis.fitting import COVERAGE
     from analysis.judging.decisions import max_abs
 
     text = " ".join((ROOT / "docs/findings.md").read_text().split())
@@ -436,7 +436,7 @@ def _shows(text: str, value: float, what: str) -> None:
 
 
 def _sigma3(r: dict) -> float:
-    from analysis.fitting.limits import COVERAGE
+    from analysis.fitting import COVERAGE
     from analysis.judging.decisions import max_abs
 
     return COVERAGE * max_abs(r["uncertainty"])
@@ -668,7 +668,7 @@ def test_similarity_md_quotes_the_default_run_exactly(default_run):
     exponent's tail; and the sigmas the tail model's form widens."""
     import numpy as np
 
-    from analysis.fitting.limits import COVERAGE
+    from analysis.fitting import COVERAGE
     from analysis.judging.chord import _within
     from theory import flyoff
 
@@ -1195,7 +1195,7 @@ def test_the_docs_quote_the_long_run_exactly(default_run, long_run):
     import h5py
     import numpy as np
 
-    from analysis.fitting.limits import COVERAGE
+    from analysis.fitting import COVERAGE
     from theory import flyoff
 
     long_root = ROOT / "long"

@@ -80,7 +80,7 @@ def test_the_layout_table_names_every_part_of_the_tree():
     for smk in (ROOT / "rules").glob("*.smk"):
         assert smk.name in table, smk.name
     for package in ("pipeline", "lammps_inputs", "bench", "analysis", "theory", "docs"):
-        for path in (*(ROOT / package).glob("*.py"), *(ROOT / package).glob("*.md")):
+        for path in (*(ROOT / package).rglob("*.py"), *(ROOT / package).glob("*.md")):
             if path.stem not in ("__init__", "__main__"):
                 assert path.name in table, f"{package}/{path.name}"
 

@@ -489,3 +489,15 @@ def test_theory_exact_prints_the_detach_times_and_flyoff_takes_the_workflows_ene
     detach = solve_chain(10).detach_times
     assert "detach times" in out and f"{round(float(detach[1]), 6)}" in out
     assert FLYOFF_ENERGY_CHAIN == shipped_config()["similarity"]["exact_chain"]
+
+
+def test_a_relation_of_an_unknown_kind_is_refused_by_name():
+    """A typo in a claim's relation kind would be read as "within" by holds: the registry refuses it,
+    naming the claim, the kind and the kinds allowed; every registered claim's kinds are known."""
+    registry.check_relations(registry.claims())
+    with pytest.raises(ValueError, match=r"claim x\.y: relation kind 'lesser': allowed within, less, greater"):
+        registry.check_relations([{"id": "x.y", "relation": {"kind": "lesser"}}])
+    with pytest.raises(ValueError, match="relation kind None"):
+        registry.check_relations([{"id": "x.y", "relation": {"bound": 0.1}}])
+    with pytest.raises(ValueError, match="'within '"):
+        registry.check_relations([{"id": "x.y", "relation": {"kind": ["less", "within "]}}])

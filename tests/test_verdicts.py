@@ -271,9 +271,10 @@ def test_a_law_without_a_limit_names_why_in_one_sentence_and_keeps_the_whole_rea
     assert "(the chord law grows without a limit, logarithmically)" in note and "2.061" not in note
     detail = decisions.detail(entry, r)
     assert detail.startswith(f"No limit: {reason}.") and "N ≈ 233" in detail
-    assert decisions.headline("from 300: the fit did not converge; more") == "the fit did not converge"
+    assert decisions.first_clause("from 300: the fit did not converge; more") == "the fit did not converge"
     assert (
-        decisions.headline("2 points over 173..548: a tail fit needs 4") == "2 points over 173..548: a tail fit needs 4"
+        decisions.first_clause("2 points over 173..548: a tail fit needs 4")
+        == "2 points over 173..548: a tail fit needs 4"
     )
 
 

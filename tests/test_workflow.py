@@ -403,7 +403,7 @@ def test_the_energy_from_the_exact_solver_agrees_with_lammps(tiny_run):
     """The pulse's energy as LAMMPS measures it, the limit of pulse.energy_share_limit (the forward
     kinetic energy over E0, which equipartition makes the pulse's energy in m v0^2), agrees with
     the exact solver's within the combined 3 sigma."""
-    from analysis.fitting.limits import COVERAGE
+    from analysis.fitting import COVERAGE
 
     exact = json.loads((tiny_run / "results/similarity/energy.json").read_text())
     records = json.loads((tiny_run / "results/verdicts.json").read_text())

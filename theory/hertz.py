@@ -318,7 +318,7 @@ def _width(wave: SolitaryWave, fraction: float) -> float:
     return float(right - left)
 
 
-def width(alpha: float, fraction: float = 0.5) -> float:
+def solitary_width(alpha: float, fraction: float = 0.5) -> float:
     """The wave's width in particles: the length over which the particle velocity stays above
     ``fraction`` of the crest (the number of particles above it, averaged over the wave's phase);
     the same at every amplitude (one shape per alpha)."""
@@ -394,7 +394,7 @@ def summary(alpha: float) -> dict:
         "speed_exponent": speed_exponent(alpha),
         "discrete": {
             "speed_coefficient": speed_coefficient(alpha),
-            "widths": {f"{f:g}": width(alpha, f) for f in WIDTH_FRACTIONS},
+            "widths": {f"{f:g}": solitary_width(alpha, f) for f in WIDTH_FRACTIONS},
             "energy_partition": energy_partition(alpha),
             "crest_strain_over_velocity": float(w.strain.max() / w.velocity.max()),
             "method": "Petviashvili iteration on R = Lambda * R^alpha (English and Pego 2005)",
@@ -534,7 +534,7 @@ def solitary_speed_coefficient(alpha: float) -> float:
 def solitary_widths(alpha: float, fractions: list[float]) -> list[float]:
     """The discrete solitary wave's width in particles at each of ``fractions`` of its crest
     (``width``): its profile, one shape per alpha."""
-    return [width(alpha, f) for f in fractions]
+    return [solitary_width(alpha, f) for f in fractions]
 
 
 @model

@@ -254,7 +254,9 @@ def is_exact_solution(entry: dict) -> bool:
 @lru_cache(maxsize=1)
 def _load() -> tuple:
     text = resources.files(__package__).joinpath("claims.toml").read_text()
-    return tuple(tomllib.loads(text)["claim"])
+    entries = tuple(tomllib.loads(text)["claim"])
+    check_relations(entries)
+    return entries
 
 
 def claims() -> list[dict]:
@@ -296,6 +298,17 @@ def compute(entry: dict, which: str = "theory", **scene_args):
 #: "less" x < p, "greater" x > p, "outside" |x - p| > bound (a change the words say there is); a list
 #: of kinds, one per element of a list-valued claim.
 RELATIONS = ("within", "less", "greater", "outside")
+
+
+def check_relations(entries) -> None:
+    """Refuse a claim whose relation has a kind not in RELATIONS, naming claim, kind and the kinds
+    allowed: ``holds`` would read an unknown kind as "within"."""
+    for entry in entries:
+        if "relation" in entry:
+            kind = entry["relation"].get("kind")
+            for k in kind if isinstance(kind, list) else [kind]:
+                if k not in RELATIONS:
+                    raise ValueError(f"claim {entry['id']}: relation kind {k!r}: allowed {', '.join(RELATIONS)}")
 
 
 def difference(entry: dict, value):

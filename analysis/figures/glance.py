@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.figures.canvas import plt, save, subplots
-from analysis.fitting.limits import COVERAGE
+from analysis.fitting import COVERAGE
 
 #: How a row whose printed value is 0 is named on the glance figure's axis (its x is absolute).
 ZERO_MARK = " (printed 0)"

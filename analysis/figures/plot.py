@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.figures.canvas import legend_below, legend_beside, plt, save, sparse_minor_labels, subplots, titled
-from analysis.fitting.limits import COVERAGE
+from analysis.fitting import COVERAGE
 from analysis.observables import KIND_MODULES  # noqa: F401 (the figures beside a kind's observables register)
 from analysis.observables import pulse_reading as reading
 from analysis.observables.measured import FIGURE_FUNCTIONS, scene_figure

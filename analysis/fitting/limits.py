@@ -24,6 +24,7 @@ import warnings
 
 import numpy as np
 
+from analysis.fitting import COVERAGE
 from analysis.records.steps import richardson_error
 
 #: Tail starts, in decades below the end of the range.
@@ -39,8 +40,6 @@ GAMMA_MIN, GAMMA_MAX, GAMMA_REL_ERROR = 0.05, 4.0, 0.5
 BINS_PER_DECADE = 8
 #: Series longer than this are binned before the fits.
 BIN_ABOVE = 200
-#: Coverage factor of a verdict.
-COVERAGE = 3.0
 
 
 def binned(x, y, per_decade: int = BINS_PER_DECADE):
@@ -163,7 +162,7 @@ def profile_start(r, c, w) -> list[float]:
 def _tail_fit(x, c, sigma, xs, absolute: bool):
     """c_inf, its one-sigma error and gamma of one tail, or the reason it does not fix them: one
     fit of tail_model from profile_start, run to the least chi^2 (FIT_TOLERANCES)."""
-    from scipy.optimize import OptimizeWarning, curve_fit  # lazy: the parse and the report read COVERAGE only
+    from scipy.optimize import OptimizeWarning, curve_fit  # lazy: a job that loads no fit needs no scipy
 
     sel = _tail(x, xs)
     xt, ct = x[sel], c[sel]
@@ -213,7 +212,7 @@ def lattice_tail_limit(x, c, sigma, xs) -> float:
     """c_inf of c_inf + b1 (x/xs)^(-1/3) + b2 (x/xs)^(-2/3) fitted to the tail x >= xs (weighted
     linear least squares, the weights those of the free fit): the limit when the tail carries
     the lattice's two corrections (theory.similarity.LATTICE_CORRECTION_EXPONENTS)."""
-    from theory.similarity import LATTICE_CORRECTION_EXPONENTS  # lazy: COVERAGE's readers need no theory
+    from theory.similarity import LATTICE_CORRECTION_EXPONENTS  # lazy: a job that loads no fit needs no theory
 
     sel = _tail(x, xs)
     w = np.ones(int(sel.sum())) if sigma is None else 1.0 / np.maximum(sigma[sel], 1e-300)

@@ -13,41 +13,12 @@ from analysis.observables.measured import (
     single_run,
 )
 from analysis.observables.pulse_reading import (
-    PulseShape,
     flyoff_velocities,
+    pulse_series,
     pulse_shape,
     rebound_velocities,
-    theory_profile,
+    shape_samples,
 )
-
-
-def pulse_series(samples: dict) -> dict:
-    """Time series of the pulse laws (Eqs. 21, 33, 34, 38, 39; Fig. 7) from samples of the pulse:
-    arrays ``time``, ``peak``, ``front``, ``rear``, ``energy_ratio`` and, where measured,
-    ``forward_momentum`` and ``forward_kinetic_energy``."""
-    p = theory_profile()
-    t = np.asarray(samples["time"], float)
-    out = {
-        "time": t,
-        "amplitude": samples["peak"] / p.crest[1],
-        "crest": np.asarray(samples["peak"], float),
-        "width": (samples["front"] - samples["rear"]) / (p.front - p.rear),
-        "front_offset": samples["front"] - p.crest[0] - t,
-        "rear_offset": samples["rear"] - p.crest[0] - t,
-        "wavelength": samples["front"] - samples["rear"],
-        "equipartition": samples["energy_ratio"],
-    }
-    if "forward_momentum" in samples:
-        out["momentum"] = samples["forward_momentum"]
-    if "forward_kinetic_energy" in samples:
-        out["forward_energy"] = samples["forward_kinetic_energy"]
-    return {k: np.asarray(v, float) for k, v in out.items()}
-
-
-def _shape_samples(shapes: list[PulseShape]) -> dict:
-    return {
-        key: np.array([getattr(s, key) for s in shapes]) for key in ("time", "peak", "front", "rear", "energy_ratio")
-    }
 
 
 def _flyoff_laws(fly: dict) -> dict:
@@ -86,7 +57,7 @@ def law_series(series: str, runs: dict, scene: dict) -> tuple:
         for k, t in enumerate(run["time"])
         if t >= FIRST_TIME - 1e-9
     ]
-    s = pulse_series(_shape_samples(shapes))
+    s = pulse_series(shape_samples(shapes))
     return s["time"], s[series], None
 
 

@@ -22,7 +22,7 @@ import inspect
 
 import numpy as np
 
-from analysis.fitting import limits
+from analysis.fitting import COVERAGE, limits
 from analysis.judging.decisions import fmt_number, max_abs
 from analysis.observables.measured import COUNT_ROUNDING_SIGMA
 from analysis.observables.pulse_reading import flyoff_velocities
@@ -117,7 +117,7 @@ def exact_counts(ns, exact: dict | None = None) -> list[list[int]]:
 def _energy_fields(energy: dict) -> dict:
     return {
         "energy": energy["value"],
-        "energy_three_sigma": limits.COVERAGE * energy["sigma"],
+        "energy_three_sigma": COVERAGE * energy["sigma"],
         "energy_source": energy["source"],
     }
 
@@ -182,7 +182,7 @@ def exponent_similarity(entry: dict, asymptotic: dict, raw: list, energy: dict) 
         "range": law["range"],
     }
     limit = flyoff.APPROACH[entry["finite_n"]][1]
-    band = limits.COVERAGE * measured["sigma"] if measured else 0.0
+    band = COVERAGE * measured["sigma"] if measured else 0.0
     reach = _within(limit, band)
     logs = (
         f"The chord law's local exponent approaches {limit:.4g} only logarithmically, as 1/ln N: "
@@ -197,14 +197,14 @@ def exponent_similarity(entry: dict, asymptotic: dict, raw: list, energy: dict) 
         )
         return rec
     combined = float(measured["sigma"])
-    agrees = abs(measured["value"] - law["value"]) <= limits.COVERAGE * combined
+    agrees = abs(measured["value"] - law["value"]) <= COVERAGE * combined
     rec.update(
         agrees=bool(agrees),
-        combined_three_sigma=limits.COVERAGE * combined,
+        combined_three_sigma=COVERAGE * combined,
         measured=measured,
         note=(
             f"The chord law's counts read the same way give {law['value']:.4g} over {law['range']}; LAMMPS's "
-            f"{measured['value']:.4g} +- {limits.COVERAGE * combined:.2g} over {measured['range']} "
+            f"{measured['value']:.4g} +- {COVERAGE * combined:.2g} over {measured['range']} "
             + ("agrees." if agrees else f"disagrees by {measured['value'] - law['value']:.3g}.")
             + f" {logs}"
         ),
@@ -253,7 +253,7 @@ def velocities_similarity(entry: dict, record: dict, energy: dict) -> dict:
             lattice = lattice_at_reach = flyoff.law_deviation(exact, n, eps)
         else:
             lattice = lattice_at_reach if lattice_at_reach is not None else flyoff.lattice_error(EXACT_REACH, eps)
-        rows.append([int(n), dev, lattice, bool(dev <= limits.COVERAGE * sigma + lattice)])
+        rows.append([int(n), dev, lattice, bool(dev <= COVERAGE * sigma + lattice)])
     value = max(r[1] for r in rows)
     agrees = all(r[3] for r in rows)
     per_n = "; ".join(f"N = {n}: {fmt_number(d, 3)} (law's own {fmt_number(lat, 2)})" for n, d, lat, _ in rows)
@@ -265,14 +265,14 @@ def velocities_similarity(entry: dict, record: dict, energy: dict) -> dict:
         "law": entry["similarity"],
         "per_n": rows,
         "agrees": bool(agrees),
-        "combined_three_sigma": limits.COVERAGE * sigma,
+        "combined_three_sigma": COVERAGE * sigma,
         "note": (
             f"The chord law (theory.flyoff) lies {fmt_number(value, 3)} from the measured v N^(1/6) at most "
             f"({per_n}); "
             + (
                 "within LAMMPS's 3 sigma plus the law's own lattice error at every N: agrees."
                 if agrees
-                else f"beyond LAMMPS's 3 sigma {limits.COVERAGE * sigma:.2g} plus the law's own error: disagrees."
+                else f"beyond LAMMPS's 3 sigma {COVERAGE * sigma:.2g} plus the law's own error: disagrees."
             )
         ),
     }

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.fitting.limits import COVERAGE
+from analysis.fitting import COVERAGE
 from analysis.fitting.series import law_series
 from analysis.judging import chord, scene_given
 from analysis.judging.verdicts import paper_range_judgement, variant_judgement, verdict_record
@@ -134,7 +134,7 @@ def scene_record(
     )
 
 
-def scene_claims(kind: str) -> list[dict]:
+def measured_claims(kind: str) -> list[dict]:
     """The registry claims a scene of this ``kind`` measures, in registry order."""
     return [e for e in registry.claims() if e.get("scene") == kind and "observable" in e]
 
@@ -163,7 +163,7 @@ def scene_theory(kind: str, given: dict) -> dict:
     """{claim id: claim_theory} of every claim a scene of this ``kind`` measures: the numbers that
     depend on the config alone, which the theory job computes beside the runs (scene_theory.json),
     so that the comparison after them costs only the measurements."""
-    return {e["id"]: claim_theory(e, given) for e in scene_claims(kind)}
+    return {e["id"]: claim_theory(e, given) for e in measured_claims(kind)}
 
 
 class TheoryValuesError(RuntimeError):
@@ -179,7 +179,7 @@ def scene_theory_problem(content, scene: str, kind: str, given: dict) -> str:
         return f"no theory values for scene {scene}"
     if entry.get("kind") != kind or entry.get("given") != given:
         return f"the theory values of scene {scene} were computed for another kind or arguments than the config gives"
-    got, want = sorted(entry.get("claims") or {}), sorted(e["id"] for e in scene_claims(kind))
+    got, want = sorted(entry.get("claims") or {}), sorted(e["id"] for e in measured_claims(kind))
     if got != want:
         odd = sorted(set(got) ^ set(want))
         return f"the theory values of scene {scene} differ in the claims {odd} from theory/claims.toml's"
@@ -221,7 +221,7 @@ def compare_scene(
         cost["atom_steps"] += meta["cost"]["atom_steps"]
         if meta["spacing"] == FINE:
             scene = meta["scene"]
-    entries = scene_claims(kind)
+    entries = measured_claims(kind)
     if exact is not None:
         missing = sorted(set(chord.exact_chain_lengths(entries, runs[FINE])) - set(exact))
         if missing:

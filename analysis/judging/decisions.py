@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from analysis.fitting.limits import COVERAGE
+from analysis.fitting import COVERAGE
 from theory import registry
 
 #: (simulation against the printed value, theory against it, simulation against theory) -> sentence.
@@ -296,7 +296,7 @@ def relation_sentence(entry: dict, r: dict) -> str:
 HEADLINE_WORDS = 5
 
 
-def headline(reason: str) -> str:
+def first_clause(reason: str) -> str:
     """A reason (a limit's not_extrapolable) as the one sentence of a note quotes it: its first
     clause, without the place it starts from ("from 100: ...") or the evidence after a colon or
     a semicolon; the whole reason is the record's detail."""
@@ -308,7 +308,7 @@ def headline(reason: str) -> str:
 
 def note(entry: dict, r: dict) -> str:
     """The record's note: the one sentence of the decision table (``sentence``); a law without a
-    limit names why in its first clause (``headline``).  Where the numbers stand: ``detail``."""
+    limit names why in its first clause (``first_clause``).  Where the numbers stand: ``detail``."""
     if "relation" in entry:
         return relation_sentence(entry, r)
     if r["classes"]["simulation"] == "none":
@@ -318,7 +318,7 @@ def note(entry: dict, r: dict) -> str:
             rt=size_from(r["theory"], entry["printed"]),
         )
     why = r.get("asymptotic", {}).get("not_extrapolable", "")
-    return sentence(r["classes"], entry["printed"], r["simulation"], r["theory"], headline(why))
+    return sentence(r["classes"], entry["printed"], r["simulation"], r["theory"], first_clause(why))
 
 
 def beside_sentence(b: dict) -> str:

@@ -22,7 +22,7 @@ from typing import Any, TypedDict
 
 import numpy as np
 
-from analysis.fitting import limits
+from analysis.fitting import COVERAGE, limits
 from analysis.judging import chord
 from analysis.judging.decisions import (
     beside_sentence,
@@ -174,7 +174,7 @@ def verdict_record(
     # An inequality's tolerance is the 3 sigma its value must clear the threshold by; a "within"
     # relation's bound stands in for the printed rounding (theory.registry.holds).
     sigma = np.asarray(uncertainty, float)
-    margin = limits.COVERAGE * sigma
+    margin = COVERAGE * sigma
     tolerance = np.asarray(registry.rounding(entry), float) + margin
     record = {
         "claim": entry["id"],
@@ -211,11 +211,11 @@ def uninformative_pass(entry: dict, numbers: dict) -> str:
         return ""
     if not isinstance(paper, (int, float)) or not isinstance(sigma, (int, float)) or paper == 0:
         return ""
-    margin = limits.COVERAGE * sigma
+    margin = COVERAGE * sigma
     if margin < abs(paper):
         return ""
     return (
-        f"but the simulation's {limits.COVERAGE:g} sigma, {margin:.3g}, is as large as the printed value itself: "
+        f"but the simulation's {COVERAGE:g} sigma, {margin:.3g}, is as large as the printed value itself: "
         "the run cannot tell it from 0"
     )
 
@@ -275,17 +275,17 @@ def similarity_record(entry: dict, asymptotic: dict, energy: dict, local: dict |
     value, sigma = similarity.law(entry["similarity"], energy["value"], energy["sigma"], FRONT_FRACTION)
     rec = {
         "value": value,
-        "three_sigma": limits.COVERAGE * sigma,
+        "three_sigma": COVERAGE * sigma,
         "sigma": sigma,
         "energy": energy["value"],
-        "energy_three_sigma": limits.COVERAGE * energy["sigma"],
+        "energy_three_sigma": COVERAGE * energy["sigma"],
         "energy_source": energy["source"],
         "law": entry["similarity"],
     }
     if "value" in asymptotic:
         combined = float(np.hypot(sigma, asymptotic["sigma"]))
-        rec["agrees"] = bool(abs(asymptotic["value"] - value) <= limits.COVERAGE * combined)
-        rec["combined_three_sigma"] = limits.COVERAGE * combined
+        rec["agrees"] = bool(abs(asymptotic["value"] - value) <= COVERAGE * combined)
+        rec["combined_three_sigma"] = COVERAGE * combined
     else:
         rec["agrees"] = False
     rec["note"] = similarity_sentence(rec, asymptotic)
@@ -315,10 +315,10 @@ def collapse_similarity(entry: dict, window: dict) -> dict:
 
     (value, frames), (coarse, _) = worst(FINE), worst(COARSE)
     sigma = float(richardson_error(value, coarse))
-    agrees = bool(registry.holds(entry, value, limits.COVERAGE * sigma))
+    agrees = bool(registry.holds(entry, value, COVERAGE * sigma))
     return {
         "value": value,
-        "three_sigma": limits.COVERAGE * sigma,
+        "three_sigma": COVERAGE * sigma,
         "sigma": sigma,
         "energy": conv["energy"],
         "law": entry["similarity"],
@@ -411,7 +411,7 @@ def law_record(scene_record: dict, window: dict | None, energy: dict | None = No
         at_paper_range={
             "value": scene_record["simulation"],
             "value_2dt": scene_record.get("simulation_2dt"),
-            "three_sigma": limits.COVERAGE * scene_record["uncertainty"],
+            "three_sigma": COVERAGE * scene_record["uncertainty"],
             "range": scene_record.get("fit_range", ""),
             "paper_range_verdict": scene_record["paper_range_verdict"],
             "paper_range_tolerance": scene_record["paper_range_tolerance"],
@@ -513,7 +513,7 @@ def derived_record(entry: dict, parts: list[dict], theory=None) -> VerdictRecord
         theory=registry.compute(entry) if theory is None else theory,
         scene=parts[0]["scene"],
         judged_by="lammps",
-        reason=f"the bound the words are read as plus {limits.COVERAGE:g} x the uncertainty, propagated "
+        reason=f"the bound the words are read as plus {COVERAGE:g} x the uncertainty, propagated "
         f"from the limits of {' and '.join(entry['derived']['of'])} (taken independent)",
         simulation_2dt=float(combine(*[p["simulation_2dt"] for p in parts])),
         cost=parts[0]["cost"],
@@ -542,7 +542,7 @@ def across_record(entry: dict, own: dict, variant: dict, variant_scene: str, the
         theory=registry.compute(entry) if theory is None else theory,
         scene=own["scene"],
         judged_by="lammps",
-        reason=f"the bound the words are read as plus {limits.COVERAGE:g} x the uncertainty, the Richardson "
+        reason=f"the bound the words are read as plus {COVERAGE:g} x the uncertainty, the Richardson "
         f"error of the change of {entry['across']['of']} from scene {own['scene']} to {variant_scene}",
         simulation_2dt=float(coarse.max()),
         cost=own["cost"],

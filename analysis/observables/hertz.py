@@ -245,7 +245,7 @@ def passage_widths(run: dict, scene: dict, crests: WaveCrests, fraction: float) 
 def solitary_widths(runs, scene, fractions) -> Measured:
     """The wave's profile, read as its width in particles at each of ``fractions`` of its crest
     (``passage_widths``): the mean over the particles of ``wave_crests``, one sigma from their
-    spread and the speed's error in quadrature.  Theory: theory.hertz.width, the discrete wave's."""
+    spread and the speed's error in quadrature.  Theory: theory.hertz.solitary_width, the discrete wave's."""
     run = single_run(runs)
     crests = wave_crests(run, scene)
     value, sigma = [], []

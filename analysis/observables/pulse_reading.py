@@ -128,11 +128,47 @@ def theory_profile():
     return initial_pulse(7)
 
 
+def pulse_series(samples: dict) -> dict:
+    """Time series of the pulse laws (Eqs. 21, 33, 34, 38, 39; Fig. 7) from samples of the pulse:
+    arrays ``time``, ``peak``, ``front``, ``rear``, ``energy_ratio`` and, where measured,
+    ``forward_momentum`` and ``forward_kinetic_energy``.  The one home of their formulas: the
+    observables over a fit range and analysis.fitting.series along a run or the window read it."""
+    p = theory_profile()
+    t = np.asarray(samples["time"], float)
+    out = {
+        "time": t,
+        "amplitude": samples["peak"] / p.crest[1],
+        "crest": np.asarray(samples["peak"], float),
+        "width": (samples["front"] - samples["rear"]) / (p.front - p.rear),
+        "front_offset": samples["front"] - p.crest[0] - t,
+        "rear_offset": samples["rear"] - p.crest[0] - t,
+        "wavelength": samples["front"] - samples["rear"],
+        "equipartition": samples["energy_ratio"],
+    }
+    if "forward_momentum" in samples:
+        out["momentum"] = samples["forward_momentum"]
+    if "forward_kinetic_energy" in samples:
+        out["forward_energy"] = samples["forward_kinetic_energy"]
+    return {k: np.asarray(v, float) for k, v in out.items()}
+
+
+def shape_samples(shapes: list[PulseShape]) -> dict:
+    """The arrays pulse_series reads, from pulse shapes."""
+    return {
+        key: np.array([getattr(s, key) for s in shapes]) for key in ("time", "peak", "front", "rear", "energy_ratio")
+    }
+
+
+def _fit_range_law(runs, scene, law: str):
+    """(omega t, the law's series of pulse_series, the range's words) over the fit range."""
+    shapes, rng = _shapes(runs, scene)
+    s = pulse_series(shape_samples(shapes))
+    return s["time"], s[law], rng
+
+
 def _amplitude_series(runs, scene):
     """(omega t, a(t) = crest / g(x_max)) over the fit range (Eq. 21)."""
-    shapes, _ = _shapes(runs, scene)
-    g_max = theory_profile().crest[1]
-    return [s.time for s in shapes], [s.peak / g_max for s in shapes]
+    return _fit_range_law(runs, scene, "amplitude")[:2]
 
 
 @observable
@@ -157,9 +193,7 @@ def amplitude_exponent(runs, scene) -> Measured:
 
 def _width_series(runs, scene):
     """(omega t, lambda(t) = wavelength / (x_f - x_b) of g) over the fit range (Eq. 34)."""
-    shapes, _ = _shapes(runs, scene)
-    p = theory_profile()
-    return [s.time for s in shapes], [(s.front - s.rear) / (p.front - p.rear) for s in shapes]
+    return _fit_range_law(runs, scene, "width")[:2]
 
 
 @observable
@@ -174,10 +208,14 @@ def width_exponent(runs, scene) -> Measured:
     return power_fit(*_width_series(runs, scene))[1]
 
 
+def _per_cube_root(runs, scene, law: str) -> Measured:
+    """The mean of a law's series over (omega t)^(1/3) across the fit range."""
+    t, y, rng = _fit_range_law(runs, scene, law)
+    return mean_of([float(v) / float(time) ** (1 / 3) for time, v in zip(t, y)], rng)
+
+
 def _offset_coefficient(runs, scene, edge: str) -> Measured:
-    shapes, rng = _shapes(runs, scene)
-    x_max = theory_profile().crest[0]
-    return mean_of([(getattr(s, edge) - x_max - s.time) / s.time ** (1 / 3) for s in shapes], rng)
+    return _per_cube_root(runs, scene, f"{edge}_offset")
 
 
 @observable
@@ -195,8 +233,7 @@ def rear_coefficient(runs, scene) -> Measured:
 @observable
 def wavelength_coefficient(runs, scene) -> Measured:
     """c in wavelength = c (omega t)^(1/3) (Eq. 34)."""
-    shapes, rng = _shapes(runs, scene)
-    return mean_of([(s.front - s.rear) / s.time ** (1 / 3) for s in shapes], rng)
+    return _per_cube_root(runs, scene, "wavelength")
 
 
 @observable
@@ -332,7 +369,7 @@ def flyoff_velocities(run: dict) -> np.ndarray:
 
 
 @observable
-def flyoff_count(runs, scene) -> Measured:
+def flyoff_count_coefficient(runs, scene) -> Measured:
     """Number of particles flying off, fitted as c N^(1/3) (Sec. VII)."""
     ns = sorted(runs)
     counts = [flyoff_velocities(runs[n]).size for n in ns]

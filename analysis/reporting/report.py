@@ -17,7 +17,7 @@ from functools import cache
 from pathlib import Path
 
 from analysis.cost.tradeoff import ORDER_FIT_MAX_DT, cost_at_accuracy, fitted_order
-from analysis.fitting.limits import COVERAGE
+from analysis.fitting import COVERAGE
 from analysis.judging.decisions import evidence, fmt_number, max_abs, relative, size_words
 from analysis.paths import GLANCE_FIGURE, WINDOW_FIGURES, caption_name, limit_figure
 from analysis.records.files import write_text
