@@ -73,7 +73,18 @@ def test_the_layout_table_names_every_part_of_the_tree():
 
     assert "(docs/layout.md)" in (ROOT / "README.md").read_text()
     table = (ROOT / "docs/layout.md").read_text().split("## Layout", 1)[1].split("\n## ", 1)[0]
-    tracked = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    git = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True)
+    # A copy of the tree that is no checkout (tests/test_workflow.py's new kind): its files are the tree.
+    skip = {".venv", "__pycache__", ".pytest_cache"}
+    tracked = (
+        git.stdout.split()
+        if git.returncode == 0
+        else [
+            str(p.relative_to(ROOT))
+            for p in ROOT.rglob("*")
+            if p.is_file() and not skip & set(p.relative_to(ROOT).parts)
+        ]
+    )
     top = {p.split("/")[0] for p in tracked} - {".gitignore", "README.md"}
     for name in sorted(top):
         assert f"`{name}" in table, name
@@ -88,31 +99,15 @@ def test_the_layout_table_names_every_part_of_the_tree():
 PACKAGES = ("theory", "lammps_inputs", "analysis", "pipeline")
 
 
-def _in_scene_figures(tree: ast.AST) -> set[int]:
-    """The ids of every node inside a ``@scene_figure`` function's body."""
-    return {
-        id(inner)
-        for node in ast.walk(tree)
-        if isinstance(node, ast.FunctionDef)
-        and any(getattr(d, "id", "") == "scene_figure" for d in node.decorator_list)
-        for inner in ast.walk(node)
-    }
-
-
-def import_graph(figures: bool | None = None) -> dict[str, set[str]]:
-    """Every project module -> the project modules it imports (at the top or inside a function);
-    ``figures`` False: the imports outside ``@scene_figure`` bodies only, True: those inside only."""
+def import_graph() -> dict[str, set[str]]:
+    """Every project module -> the project modules it imports (at the top or inside a function)."""
     graph = {}
     for package in PACKAGES:
         for path in (ROOT / package).rglob("*.py"):  # analysis/'s stage sub-packages too
             parts = path.relative_to(ROOT).with_suffix("").parts
             mod = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
             deps = set()
-            tree = ast.parse(path.read_text())
-            drawn = _in_scene_figures(tree) if figures is not None else set()
-            for node in ast.walk(tree):
-                if figures is not None and (id(node) in drawn) != figures:
-                    continue
+            for node in ast.walk(ast.parse(path.read_text())):
                 if isinstance(node, ast.ImportFrom):
                     base = node.module or ""
                     if node.level:  # relative: from .x import y, or from . import x
@@ -478,20 +473,11 @@ def test_analysis_is_in_stage_sub_packages_without_a_cycle_or_an_import_of_a_lat
         parts = mod.split(".")
         return STAGES.index(parts[1]) if parts[0] == "analysis" and len(parts) > 1 and parts[1] in STAGES else None
 
-    # A scene figure beside its kind's observables is the figures stage's code: it imports that
-    # stage, and the ones before it, inside its body, and only the plot job, which draws it, runs it.
-    # Only those imports are exempt: the same module imported anywhere else in the file is not.
-    outside = import_graph(figures=False)
-    drawn = {(mod, dep) for mod, deps in import_graph(figures=True).items() for dep in deps}
-    assert [
-        f"{mod}: a scene figure imports {dep}"
-        for mod, dep in drawn
-        if stage_of(dep) is not None and stage_of(dep) > STAGES.index("figures")
-    ] == []
-
+    # A scene figure beside its kind's observables draws with the kit the figures stage hands it
+    # (analysis.figures.plot.figure_kit): its module imports no later stage either.
     later = [
         f"{mod} imports {dep}"
-        for mod, deps in outside.items()
+        for mod, deps in graph.items()
         if stage_of(mod) is not None
         for dep in deps
         if stage_of(dep) is not None and stage_of(dep) > stage_of(mod)
@@ -582,11 +568,13 @@ def test_a_module_of_figures_alone_is_a_kind_module(monkeypatch):
     a_figure.__module__ = figures_only.__name__
     monkeypatch.setitem(FIGURE_FUNCTIONS, "a_figure", a_figure)
     assert observables.registering([figures_only, nothing]) == (figures_only,)
-    assert {m.__name__ for m in observables.KIND_MODULES} == {
-        "analysis.observables.hertz",
-        "analysis.observables.pulse_reading",
-        "analysis.observables.short_chain",
-    }
+    monkeypatch.delitem(FIGURE_FUNCTIONS, "a_figure")
+    # Every module of the package whose functions fill either registry, and the shipped kinds' among them.
+    homes = {f.__module__ for f in (*OBSERVABLES.values(), *FIGURE_FUNCTIONS.values())}
+    kinds = {m.__name__ for m in observables.KIND_MODULES}
+    assert kinds == {h for h in homes if h.startswith("analysis.observables.")}
+    shipped = ("hertz", "pulse_reading", "short_chain")
+    assert kinds >= {f"analysis.observables.{m}" for m in shipped}
 
 
 def _trace_files(trace: str) -> list[tuple[int, str]]:

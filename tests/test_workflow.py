@@ -491,25 +491,36 @@ def test_a_failing_run_keeps_earlier_results(tiny_copy, tmp_path):
     assert (tiny_copy / "results/verdicts.json").read_text() == before
 
 
-#: The new kind's figure, beside its observable: the figures stage loads inside it
-#: (analysis.figures.canvas), so that the compare job, which loads the observables, never loads it.
+#: The new kind's figure, beside its observable: it draws with the kit the figures stage hands it
+#: (analysis.figures.plot.figure_kit), so that its module imports no later stage and the compare
+#: job, which loads the observables, never loads matplotlib.
 DUMMY_FIGURE = (
-    "\n\n@scene_figure\ndef dummy_velocity(runs, path) -> None:\n"
+    "\n\n@scene_figure\ndef dummy_velocity(runs, path, kit) -> None:\n"
     '    """Sec. III, Eq. 9: particle 1\'s velocity against time."""\n'
-    "    from analysis.figures.canvas import plt, save\n\n"
-    "    fig, ax = plt.subplots()\n"
-    '    ax.plot(runs[10]["time"], runs[10]["velocity"][:, 0])\n    save(fig, path, "dummy")\n'
+    "    fig, ax = kit.subplots()\n"
+    '    ax.plot(runs[10]["time"], runs[10]["velocity"][:, 0])\n    kit.save(fig, path, "dummy")\n'
 )
 
 
+def _readme_with_one_claim_more(readme: str) -> str:
+    """The README's count of the registry's claims, one more: the new claim, whose theory agrees."""
+    return re.sub(
+        r"(\d+) of the registry's (\d+) printed values",
+        lambda m: f"{m[1]} of the registry's {int(m[2]) + 1} printed values",
+        readme,
+    )
+
+
 #: A new scene kind, as a contributor adds it, each file with the text it gains (after the line
-#: named, else at its end; a file the tree lacks is new): its row with the schema of its own keys,
-#: its claim, its observable and its figure function beside it in a module of its own, and its
-#: scene in config.yaml (its theory is an existing function,
-#: theory.registry.first_rebound_velocity; the figure's words are its docstring, no docs row).
+#: named, else at its end; a file the tree lacks is new; or the file's text made anew by a function):
+#: its row with the schema of its own keys, its claim, its observable and its figure function beside
+#: it in a module of its own, and its scene in config.yaml (its theory is an existing function,
+#: theory.registry.first_rebound_velocity; the figure's words are its docstring); the claim's two
+#: docs: the paper's statement it judges names it in docs/claims.md, and the README counts it among
+#: the registry's claims; and the kind's own module's line in docs/layout.md's map of the tree.
 NEW_KIND = {
     "pipeline/scenes.py": (
-        None,
+        "\n\nif __name__ == ",
         '\nSCENE_KINDS["dummy"] = SceneKind(run_length=fixed_length, figures=("dummy_velocity.png",),'
         " requirements=(runs_past_the_last_detachment,),"
         ' schema={"n": {"const": 10}, "omega_t_end": {"type": "number", "exclusiveMinimum": 0, "maximum": 100},'
@@ -533,6 +544,18 @@ NEW_KIND = {
         + DUMMY_FIGURE,
     ),
     "config.yaml": ("scenes:\n", "  dummy:\n    why: a new kind, its row gives every value it runs with\n\n"),
+    "docs/claims.md": (
+        None,
+        lambda old: old.replace(
+            '-0.1323" | `n10.v1_rebound` |', '-0.1323" | `n10.v1_rebound`, `dummy.v1_rebound` |', 1
+        ),
+    ),
+    "README.md": (None, _readme_with_one_claim_more),
+    # the map of the tree names every module: the kind's own module joins stage 3's list
+    "docs/layout.md": (
+        None,
+        lambda old: old.replace("and `hertz.py` (contacts", "`dummy.py` (the dummy kind) and `hertz.py` (contacts", 1),
+    ),
 }
 
 
@@ -543,16 +566,19 @@ def _with_new_kind(tmp_path, leave_out=()):
 
     project = awkward_copy(tmp_path)
     for rel, (after, text) in NEW_KIND.items():
-        if "theory/registry.py" in leave_out:  # a claim whose theory is a new function, not written
+        if "theory/registry.py" in leave_out and rel == "theory/claims.toml":  # a new theory function, not written
             text = text.replace('theory = "first_rebound_velocity"', 'theory = "dummy_rebound_theory"')
-        if "config.schema.yaml" in leave_out:  # a row that writes no schema: its name is no definition
+        if "config.schema.yaml" in leave_out and rel == "pipeline/scenes.py":  # a row without a schema
             text = re.sub(r" schema=\{.*?\}\},", "", text)
-        if "figure" in leave_out:  # the observable without the figure beside it
+        if "figure" in leave_out and rel == "analysis/observables/dummy.py":  # the observable without its figure
             text = text.replace(DUMMY_FIGURE, "")
         if rel in leave_out:
             continue
         old = (project / rel).read_text() if (project / rel).exists() else ""
-        if after is None:
+        if callable(text):
+            new = text(old)
+            assert new != old, rel
+        elif after is None:
             new = old + text
         else:  # after the line that holds ``after``
             start = old.index(after)
@@ -589,17 +615,21 @@ def _run_copy(project, tmp_path, *extra):
     )
 
 
-def test_a_new_scene_kind_is_four_files_and_runs_to_its_verdict(tmp_path):
-    """Adding a scene kind touches four files, every file of the tree counted: its row (with its
-    schema), its claim, its observable with its figure function beside it, and its scene in
-    config.yaml (its theory is an existing function), and nothing else: no docs row.  In a copy of
-    the project, the shipped config and the tests that hold the docs and the scene table to the
-    rows pass, and a config of that kind alone runs through every rule to its verdict, its figure
-    and the report."""
+def test_a_new_scene_kind_is_seven_files_and_runs_to_its_verdict(tmp_path):
+    """Adding a scene kind touches seven files, every file of the tree counted: its four pieces, its
+    row (with its schema), its claim, its observable with its figure function beside it in a module
+    of its own, and its scene in config.yaml (its theory is an existing function); its claim's two
+    docs, its id in the row of docs/claims.md for the paper's statement it judges and the README's
+    count of the registry's claims; and its module's line in docs/layout.md's map.  In a copy of
+    the project, the shipped config and every test that holds the docs, the tree and the counts to
+    the rows and the claims pass, and a config of that kind alone runs through every rule to its
+    verdict, its figure and the report."""
     project = _with_new_kind(tmp_path)
     files = [Path(d, f) for d, _, names in os.walk(project) for f in names]  # .venv, a link, not entered
     changed = sorted(str(p.relative_to(project)) for p in files if _edited(p, project))
-    assert changed == sorted(NEW_KIND) and len(changed) == 4, changed
+    assert changed == sorted(NEW_KIND) and len(changed) == 7, changed
+    # Every test that holds the docs, the tree's shape and the registry's counts to the rows and the
+    # claims, whole: the audit of the paper, the structure, the shipped config, the README's count.
     checks = subprocess.run(
         [
             str(project / ".venv/bin/python"),
@@ -608,17 +638,23 @@ def test_a_new_scene_kind_is_four_files_and_runs_to_its_verdict(tmp_path):
             "-q",
             "-p",
             "no:cacheprovider",
+            "-m",
+            "not lammps and not workflow",
+            "tests/test_claims_audit.py",
             "tests/test_structure.py",
-            "-k",
-            "figure_table or scene_table or default_config_is_valid or stage_sub_packages",
             "tests/test_config.py::test_default_config_is_valid",
+            "tests/test_theory_claims.py::test_the_readme_counts_the_printed_values_theory_reproduces",
         ],
         cwd=project,
         capture_output=True,
         text=True,
         env={**os.environ, "PYTHONPATH": str(project)},
     )
-    assert checks.returncode == 0 and "5 passed" in checks.stdout, checks.stdout[-3000:] + checks.stderr[-2000:]
+    assert checks.returncode == 0 and " failed" not in checks.stdout, checks.stdout[-3000:] + checks.stderr[-2000:]
+    whole = sum(
+        (ROOT / f).read_text().count("\ndef test_") for f in ("tests/test_claims_audit.py", "tests/test_structure.py")
+    )
+    assert int(re.search(r"(\d+) passed", checks.stdout)[1]) >= whole + 2, checks.stdout[-500:]
     r = _run_copy(project, tmp_path)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     work = tmp_path / "work/results"

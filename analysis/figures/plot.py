@@ -279,14 +279,35 @@ def fig12_flyoff(runs: dict, path: Path, energy: dict) -> None:
 #: One function per figure, named after its file (a scene kind's figures, pipeline.scenes.SCENE_KINDS).
 
 
+def figure_kit():
+    """What a scene figure defined beside its kind's observables draws with, handed to it as its
+    ``kit`` argument, so that its module imports no later stage: the canvas (``subplots``, ``save``,
+    ``legend_beside``, ``plt``), this module's ``focus_y`` and ``say_off_scale``, and the laws' series
+    (analysis.fitting.series.law_series)."""
+    from types import SimpleNamespace
+
+    from analysis.fitting.series import law_series  # lazy: only a kind's own figures read it
+
+    return SimpleNamespace(
+        subplots=subplots,
+        save=save,
+        legend_beside=legend_beside,
+        plt=plt,
+        focus_y=focus_y,
+        say_off_scale=say_off_scale,
+        law_series=law_series,
+    )
+
+
 def draw_figures(
     figures, paths, energy: dict | None = None, expect: dict | None = None, kinds: dict | None = None
 ) -> None:
     """Figures of the scenes (their rows of pipeline.scenes.SCENE_KINDS), each file
     (results/SCENE/NAME.png) drawn by the function named after it from its scene's runs at dt;
     ``energy`` (the similarity pulse's) for the functions that draw that pulse too (those taking
-    ``energy``), and every scene's runs with its kind ({scene: (kind, runs)}, from ``kinds``: {scene:
-    kind}; a scene's name where it has none) for a joint figure (those taking ``scenes``)."""
+    ``energy``), every scene's runs with its kind ({scene: (kind, runs)}, from ``kinds``: {scene:
+    kind}; a scene's name where it has none) for a joint figure (those taking ``scenes``), and
+    ``figure_kit`` to those taking ``kit``."""
     from analysis.records.store import records_of  # lazy: the law figures' job (limit_figures) reads no record
 
     by_scene: dict[str, dict] = {}
@@ -301,6 +322,8 @@ def draw_figures(
         extra = {"energy": energy} if "energy" in takes else {}
         if "scenes" in takes:
             extra["scenes"] = {s: ((kinds or {}).get(s, s), rs) for s, rs in by_scene.items()}
+        if "kit" in takes:
+            extra["kit"] = figure_kit()
         with titled(scene_note(path, figures, by_scene)):
             draw(by_scene[path.parent.name], path, **extra)
 

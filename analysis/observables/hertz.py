@@ -285,7 +285,7 @@ def _by_power(scenes: dict) -> list[tuple[float, str, str, dict]]:
 
 
 @scene_figure
-def hertz_energy_ratio(runs: dict, path: Path, scenes: dict) -> None:
+def hertz_energy_ratio(runs: dict, path: Path, scenes: dict, kit) -> None:
     """Sec. VII after Eq. 38: K/U against time at every contact power the config runs, each beside
     its (alpha+1)/2 (the virial identity, theory.hertz.virial_ratio; docs/hertz.md): for a power
     contact (alpha = 3/2, 2) the travelling wave's K/U in each frame
@@ -293,10 +293,7 @@ def hertz_energy_ratio(runs: dict, path: Path, scenes: dict) -> None:
     and its running mean from the wave's first measured passage; for the linear pulse scene
     (alpha = 1), the pulse's K/U in each of its frames, which approaches 1 as the pulse spreads (it
     is not steady; pulse.equipartition judges its limit)."""
-    from analysis.figures.canvas import legend_beside, save, subplots
-    from analysis.figures.plot import focus_y, say_off_scale
-    from analysis.fitting.series import law_series  # the linear pulse's series: only this figure reads it
-
+    subplots, save, legend_beside, law_series = kit.subplots, kit.save, kit.legend_beside, kit.law_series
     fig, ax = subplots(figsize=(6.4, 4.2))
     shown, refs, drawn = [], [], []
     for i, (alpha, name, how, rs) in enumerate(_by_power(scenes)):
@@ -322,7 +319,7 @@ def hertz_energy_ratio(runs: dict, path: Path, scenes: dict) -> None:
         refs.append(ratio)
     # The range from the formed waves on: the striker's transient would squeeze the ratios together.
     if shown:
-        say_off_scale(ax, focus_y(ax, shown, refs, drawn), "values before the wave formed")
+        kit.say_off_scale(ax, kit.focus_y(ax, shown, refs, drawn), "values before the wave formed")
     ax.set_xlabel(r"time ($\sqrt{m/(k d^{\alpha-1})}$: $1/\omega$ at $\alpha$ = 1)")
     ax.set_ylabel("K/U")
     legend_beside(ax, fontsize=7)
@@ -330,13 +327,12 @@ def hertz_energy_ratio(runs: dict, path: Path, scenes: dict) -> None:
 
 
 @scene_figure
-def hertz_profile(runs: dict, path: Path) -> None:
+def hertz_profile(runs: dict, path: Path, kit) -> None:
     """The Introduction's solitary wave: the wave's velocity profile in every frame of the fit
     range, against the distance from its
     crest X(t) = c (t - t_0) (the crest times' fit), scaled by the mean crest, on the discrete
     solitary wave (theory.hertz.unit_wave) and Nesterenko's compacton (theory.hertz.compacton_velocity)."""
-    from analysis.figures.canvas import legend_beside, save, subplots
-
+    subplots, save, legend_beside = kit.subplots, kit.save, kit.legend_beside
     run, scene, alpha = _wave_run(runs)
     crests = wave_crests(run, scene)
     vel, tim = wave_units(scene)
@@ -362,16 +358,14 @@ def hertz_profile(runs: dict, path: Path) -> None:
 
 
 @scene_figure
-def hertz_crest_width(runs: dict, path: Path, scenes: dict) -> None:
+def hertz_crest_width(runs: dict, path: Path, scenes: dict, kit) -> None:
     """Sec. VII's "lower diffusion": the crest and the width of the wave at every contact power the
     config runs, over their first values read, against time: for a power contact, as each particle
     sees the wave (the width at half the crest, wave_crests); for
     the linear pulse scene, frame by frame (a(t) and lambda(t) of Eq. 33,
     analysis.fitting.series.law_series), beside Eq. 33's (t/t_0)^(-1/6) and (t/t_0)^(1/3)
     (theory.pulse)."""
-    from analysis.figures.canvas import legend_beside, save, subplots
-    from analysis.fitting.series import law_series
-
+    subplots, save, legend_beside, law_series = kit.subplots, kit.save, kit.legend_beside, kit.law_series
     fig, ax = subplots(figsize=(6.4, 4.2))
     for i, (alpha, name, how, rs) in enumerate(_by_power(scenes)):
         color = f"C{i}"
