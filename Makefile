@@ -9,6 +9,9 @@ CORES  ?= $(shell nproc)
 # environment asks it not to (PYTHONDONTWRITEBYTECODE, set on some machines and images): else
 # every job of a run, and every Snakemake, compiles the modules it imports again.
 export PYTHONDONTWRITEBYTECODE :=
+# Every text file the workflow reads or writes is UTF-8, whatever the locale (LC_ALL=C would make
+# Python's default ASCII, and the report's first words hold a "≈").
+export PYTHONUTF8 := 1
 
 .PHONY: run run-long test test-fast lint venv venv-slurm clean report tradeoff test-slurm test-browser unlock-stale
 
@@ -140,8 +143,15 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
+# Under the run locks of WORKDIR and its long run (flock, the lock make run's preflight takes):
+# never beneath a run that is working there.
 clean:
-	rm -rf "$$WORKDIR/results" "$$WORKDIR/long" "$$WORKDIR/.snakemake"
+	@set --; for lock in "$$WORKDIR/.snakemake/gcv/run.lock" "$$WORKDIR/long/.snakemake/gcv/run.lock"; do \
+	  if [ -f "$$lock" ] && [ ! -L "$$lock" ]; then set -- "$$@" flock -n -E 75 "$$lock"; fi; done; \
+	"$$@" rm -rf "$$WORKDIR/results" "$$WORKDIR/long" "$$WORKDIR/.snakemake"; status=$$?; \
+	if [ $$status = 75 ]; then \
+	  echo "make clean: a run is working in $$WORKDIR (it holds the run lock): wait for it to end, or stop it, then clean" >&2; \
+	fi; exit $$status
 
 # The workflow through SLURM: installs Debian's SLURM, runs a one-node cluster on
 # localhost, compares with a local run, and stops every daemon it started.

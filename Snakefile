@@ -15,6 +15,11 @@ min_version("9.0")
 # time: `make run` starts .venv/bin/snakemake without activating the venv, and every job (also on
 # a SLURM node, where the job re-parses this file) must find the venv's python and lmp.
 os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
+# A job's `python -m analysis ...` runs in the work directory: it must import this project's code
+# (the venv's install of it), never a package of that name that the work directory holds.
+os.environ["PYTHONSAFEPATH"] = "1"
+# Its text files are UTF-8 whatever the locale the jobs inherit (make run sets the same).
+os.environ["PYTHONUTF8"] = "1"
 
 # Every path a rule writes comes from analysis.paths (one home of each name).
 from analysis.paths import (

@@ -16,6 +16,7 @@ import copy
 import json
 import math
 import os
+import re
 import shlex
 import shutil
 import sys
@@ -175,6 +176,42 @@ def load_config(path) -> dict:
     except UnicodeDecodeError as e:
         text = f"not UTF-8 text: byte {e.object[e.start : e.start + 1]!r} at offset {e.start} ({e.reason})"
         raise ConfigError([Problem("(file)", text)], title=str(path)) from None
+    except ConfigError:  # a key given twice, named by the parsers' hooks
+        raise
+    except ValueError as e:  # Python's int() refuses an integer of more than 4300 digits
+        why = str(e).split(";")[0]
+        raise ConfigError([Problem("(file)", f"a value no config holds ({why[:160]})")], title=str(path)) from None
+
+
+def _key_problems(config) -> list[Problem]:
+    """The first mapping key of ``config`` that is no string, as a Problem naming where it is."""
+    odd = _non_string_key(config)
+    if not odd:
+        return []
+    where, key = odd
+    at = ".".join(where) or "(top level)"
+    text = (
+        f"{at}: a key read as {key!r} ({type(key).__name__}): every key is a name, and YAML reads on, off, "
+        "yes, no, null and numbers as other values: put the key in quotes"
+    )
+    return [Problem(at, text)]
+
+
+def _non_string_key(value):
+    """(where, key) of the first mapping key that is no string (YAML reads on, off, yes, no, null,
+    1 and 1.5 as others), found without recursion in at most MAX_CONFIG_VALUES steps; else None."""
+    stack, steps = [(value, ())], 0
+    while stack and steps < MAX_CONFIG_VALUES:
+        steps += 1
+        v, where = stack.pop()
+        if isinstance(v, dict):
+            for k, x in v.items():
+                if not isinstance(k, str):
+                    return where, k
+                stack.append((x, (*where, k)))
+        elif isinstance(v, list):
+            stack.extend((x, (*where, str(i))) for i, x in enumerate(v))
+    return None
 
 
 #: How deeply a config may nest lists and mappings: its own keys go four levels down
@@ -223,6 +260,9 @@ def load_config_file(path) -> dict:
         raise ConfigError([Problem("(top level)", "not a mapping of keys")], title=str(path))
     if _depth(cfg) > MAX_DEPTH:  # before anything walks it by recursion (completing, copying, checking)
         raise ConfigError([_too_deep()], title=str(path))
+    msgs = _key_problems(cfg)
+    if msgs:
+        raise ConfigError(msgs, title=str(path))
     if YTE_KEY in cfg:
         text = (
             f"{YTE_KEY}: a YTE template, which Snakemake evaluates as Python before this workflow can check "
@@ -464,8 +504,20 @@ def _is_integer(checker, instance) -> bool:
     return isinstance(instance, int) and not isinstance(instance, bool)
 
 
+def _pattern(validator, pattern, instance, schema):
+    """JSON Schema's ``pattern`` as the schema's own regex dialect (ECMA-262) reads it, where ``$`` is
+    the end of the string: Python's ``$`` also matches before a final newline, which would let a
+    name "fast\\n" through ``^[a-z][a-z0-9_]*$``."""
+    if validator.is_type(instance, "string"):
+        ecma = pattern[:-1] + r"\Z" if pattern.endswith("$") and not pattern.endswith(r"\$") else pattern
+        if not re.search(ecma, instance):
+            yield jsonschema.ValidationError(f"{instance!r} does not match {pattern!r}")
+
+
 _Validator = jsonschema.validators.extend(
-    jsonschema.Draft7Validator, type_checker=jsonschema.Draft7Validator.TYPE_CHECKER.redefine("integer", _is_integer)
+    jsonschema.Draft7Validator,
+    validators={"pattern": _pattern},
+    type_checker=jsonschema.Draft7Validator.TYPE_CHECKER.redefine("integer", _is_integer),
 )
 
 
@@ -1101,7 +1153,12 @@ def check_config(config: dict, with_theory: bool = True, passes: Path | None = N
     each config whose theory checks passed: one that passed with the same code is not solved again
     (make run's preflight and Snakemake's main process then check it once).  A refused config
     leaves no key, so it is checked, and refused, every time."""
-    msgs = _size_problem(config) or ([_too_deep()] if _depth(config) > MAX_DEPTH else []) or _non_finite(config)
+    msgs = (
+        _size_problem(config)
+        or ([_too_deep()] if _depth(config) > MAX_DEPTH else [])
+        or _key_problems(config)
+        or _non_finite(config)
+    )
     if msgs:
         raise ConfigError(msgs)
     config = complete_scenes(config)  # what the workflow runs: each scene with its kind's defaults

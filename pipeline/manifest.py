@@ -88,9 +88,11 @@ def _load(workdir: Path) -> tuple[dict[str, str] | None, str]:
     if not path.exists():
         return None, f"{MANIFEST}: missing"
     try:
-        content = json.loads(path.read_text())
+        content = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError) as e:
         return None, f"{MANIFEST}: not valid JSON ({e})"
+    except RecursionError:  # the parser recurses once per level of nesting
+        return None, f"{MANIFEST}: not valid JSON (nested too deep to be read)"
     if not (isinstance(content, dict) and all(isinstance(v, str) for v in content.values())):
         return None, f"{MANIFEST}: not a mapping of results to sha256s"
     return {rel: sha for rel, sha in content.items() if recorded(rel)}, ""

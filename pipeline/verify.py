@@ -126,9 +126,11 @@ def _json_problem(path: Path, identity=None) -> str:
     """Why a JSON output is not to be believed: it does not parse, or it was made from other runs
     than the config gives (``identity``: a function of the parsed file giving its problem)."""
     try:
-        content = json.loads(path.read_text())
+        content = json.loads(path.read_text(encoding="utf-8"))
     except (ValueError, UnicodeDecodeError) as e:
         return f"not valid JSON ({e}): a file cut short or damaged"
+    except RecursionError:  # the parser recurses once per level of nesting
+        return "not valid JSON (nested too deep to be read): a damaged file"
     return identity(content) if identity else ""
 
 

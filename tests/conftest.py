@@ -143,13 +143,19 @@ def awkward_copy(tmp: Path) -> Path:
     return dest
 
 
-def make(project: Path, target: str, *assignments: str):
-    """``make TARGET`` in ``project`` with its .venv taken as set up (a linked one is never rebuilt)."""
+def make(project: Path, target: str, *assignments: str, env: dict | None = None):
+    """``make TARGET`` in ``project`` with its .venv taken as set up (a linked one is never rebuilt),
+    with ``env`` added to the environment."""
     return subprocess.run(
         ["make", "-C", str(project), "-o", ".venv/.installed", target, *assignments],
         capture_output=True,
         text=True,
+        env={**os.environ, **(env or {})},
     )
+
+
+#: A locale whose default text encoding is ASCII, Python's UTF-8 modes off.
+C_LOCALE = {"LC_ALL": "C", "LANG": "C", "PYTHONUTF8": "0", "PYTHONCOERCECLOCALE": "0"}
 
 
 def _shared_tmp(tmp_path_factory) -> Path:
@@ -161,6 +167,11 @@ def _shared_tmp(tmp_path_factory) -> Path:
 def _tiny_project(shared: Path) -> Path:
     """Where the tiny workflow's copy of the project lives (an awkward path)."""
     return shared / "clone" / AWKWARD / "project"
+
+
+#: The project's packages, shadowed in the tiny workflow's work directory by packages that refuse to load.
+SHADOWED = ("analysis", "theory", "lammps_inputs", "pipeline")
+SHADOW_WORDS = "a job imported a package of the work directory"
 
 
 @pytest.fixture(scope="session")
@@ -180,7 +191,13 @@ def tiny_workflow(tmp_path_factory) -> Path:
             assert project == _tiny_project(shared)
             work.mkdir(parents=True)
             (work / "tiny.yaml").write_text(yaml.safe_dump(tiny_config()))
-            r = make(project, "run", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}")
+            # A package of the project's name in the work directory, where the jobs run: a job that
+            # imported it would fail the build (test_a_job_never_imports_the_work_directorys_code).
+            for name in SHADOWED:
+                (work / name).mkdir()
+                (work / name / "__init__.py").write_text(f"raise SystemExit('{SHADOW_WORDS}')\n")
+            # In the C locale, where Python's default text encoding is ASCII: the report's words are not.
+            r = make(project, "run", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}", env=C_LOCALE)
             assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
             (work / "built").touch()
     return work
@@ -195,7 +212,12 @@ def tiny_project(tiny_workflow, tmp_path_factory) -> Path:
 def copy_of_workflow(src: Path, dest: Path) -> Path:
     """A work directory copied with its Snakemake records and file times: up to date as the
     original was, and Snakemake treats it as the same results."""
-    shutil.copytree(src, dest, symlinks=True, ignore=shutil.ignore_patterns("built", "locks"))
+
+    def ignore(folder, names):  # the build's marks, and the packages that shadow the project's (SHADOWED)
+        top = Path(folder) == Path(src)
+        return [n for n in names if n in ("built", "locks") or (top and n in SHADOWED)]
+
+    shutil.copytree(src, dest, symlinks=True, ignore=ignore)
     return dest
 
 

@@ -1,6 +1,7 @@
 """Refusals of bad input: each names the key, the value and the allowed range."""
 
 import math
+import re
 import shutil
 import subprocess
 import sys
@@ -893,3 +894,51 @@ def test_a_long_list_out_of_range_is_refused_in_a_few_lines(config):
     assert "scenes.short_chains.n.195 = 201 is out of range" in text
     assert f"scenes.short_chains.n: {4800 - ENTRIES_NAMED} more entries refused as these are" in text
     assert len(text.splitlines()) < 10
+
+
+@pytest.mark.parametrize(
+    ("text", "where", "read_as"),
+    [
+        ("scenes:\n  on:\n    kind: ten_particle\n    why: x\n", "scenes", "True (bool)"),
+        ("scenes:\n  1:\n    kind: ten_particle\n    why: x\n", "scenes", "1 (int)"),
+        ("x-anchors: {1: one, b: two}\nscenes: {}\n", "x-anchors", "1 (int)"),
+        ("scenes:\n  pulse:\n    why: x\n    null: 3\n", "scenes.pulse", "None (NoneType)"),
+    ],
+)
+def test_a_key_that_is_no_string_is_refused_by_where_it_is(tmp_path, text, where, read_as):
+    """YAML reads on, 1 and null as a bool, an int and None: as a key, one line naming where it is
+    and what it was read as, by the file's loader and by the check of a config Snakemake loaded
+    (their comparison with the names had raised a TypeError)."""
+    from pipeline.config import load_config_file
+
+    (tmp_path / "c.yaml").write_text(text)
+    with pytest.raises(ConfigError, match=rf"{where}: a key read as {re.escape(read_as)}: .*put the key in quotes"):
+        load_config_file(tmp_path / "c.yaml")
+    with pytest.raises(ConfigError, match=rf"{where}: a key read as {re.escape(read_as)}"):
+        check_config(yaml.safe_load(text))
+
+
+def test_an_integer_beyond_pythons_digits_is_one_line(tmp_path):
+    """An integer of 5000 digits (Python's int() takes 4300): one line naming the file, in YAML and JSON."""
+    from pipeline.config import load_config_file
+
+    for name, text in (("c.yaml", f"samples_per_decade: {'9' * 5000}\n"), ("c.json", f'{{"a": {"9" * 5000}}}')):
+        (tmp_path / name).write_text(text)
+        with pytest.raises(ConfigError, match=r"a value no config holds \(Exceeds the limit \(4300 digits\)"):
+            load_config_file(tmp_path / name)
+
+
+@pytest.mark.parametrize("where", ["scene", "preset", "case"])
+def test_a_name_with_a_final_newline_is_no_identifier(config, where):
+    """Python's $ matches before a final newline; the schema's names are read as its dialect reads
+    them, to the end of the string: "flyoff2\\n" is refused by name (it had reached LAMMPS)."""
+    if where == "scene":
+        config["scenes"]["flyoff2\n"] = {"kind": "flyoff", "why": "x"}
+        refused(config, "the name 'flyoff2\\n' is not an identifier", key="scenes")
+    elif where == "preset":
+        config["presets"]["fast\n"] = dict(config["presets"][config["preset"]])
+        refused(config, "'fast\\n' is not an identifier")
+    else:
+        case = next(iter(config["tradeoff"]["cases"]))
+        config["tradeoff"]["cases"][case + "\n"] = config["tradeoff"]["cases"].pop(case)
+        refused(config, f"'{case}\\n' is not an identifier")

@@ -157,9 +157,10 @@ def test_the_energy_ratio_figure_sets_every_power_beside_its_virial_ratio(tmp_pa
     """The joint K/U figure draws, from the runs of every scene, alpha = 1 (the linear pulse, frame by
     frame), 3/2 and 2 (the exact solitary wave: its running mean ends on (alpha+1)/2), each with
     its (alpha+1)/2 line, and skips a scene of another kind."""
-    # plot, which the figure borrows helpers from, binds canvas.save as it loads: loaded before the
-    # patch, so that the stand-in never outlives this test in another figure of the process
-    from analysis.figures import canvas, plot  # noqa: F401
+    # the figure draws with figure_kit's canvas, which reads canvas.save when it is made: the stand-in
+    # below is the kit's, and never outlives this test in another figure of the process
+    from analysis.figures import canvas
+    from analysis.figures.plot import figure_kit
 
     drawn = {}
     monkeypatch.setattr(canvas, "save", lambda fig, path, title=None: drawn.update(fig=fig))
@@ -169,7 +170,7 @@ def test_the_energy_ratio_figure_sets_every_power_beside_its_virial_ratio(tmp_pa
         scene["fit_range"] = [60.0, scene["omega_t_end"]]
         run, _ = exact_wave_run(alpha, scene)
         scenes[name] = ("hertz", {scene["n"]: {**run, "attrs": {"scene": scene}}})
-    reading.hertz_energy_ratio(scenes["hertz"][1], tmp_path / "x.png", scenes=scenes)
+    reading.hertz_energy_ratio(scenes["hertz"][1], tmp_path / "x.png", scenes=scenes, kit=figure_kit())
     ax = drawn["fig"].axes[0]
     lines = {line.get_label(): line for line in ax.get_lines()}
     for alpha, name in ((1.0, "pulse"), (1.5, "hertz"), (2.0, "hertz_quadratic")):

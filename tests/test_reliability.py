@@ -375,3 +375,25 @@ def test_four_kills_in_a_row_then_one_make_run_give_the_uninterrupted_verdicts(t
     assert not incomplete_outputs(tiny_copy) and not (locks.is_dir() and any(locks.iterdir()))
     strip = lambda path: [{k: v for k, v in x.items() if k != "cost"} for x in json.loads(path.read_text())]  # noqa: E731
     assert strip(tiny_copy / "results/verdicts.json") == strip(tiny_workflow / "results/verdicts.json")
+
+
+def test_make_clean_never_removes_a_work_directory_a_run_is_working_in(tmp_path):
+    """make clean takes the run lock of the work directory (and of its long run) for its removal: with
+    a run holding it, clean removes nothing and says so; once the run ends, clean removes all."""
+    import os
+
+    from pipeline.verify import hold_run_lock
+    from tests.conftest import make
+
+    for held in ("", "long"):
+        work = tmp_path / f"w{held}"
+        (work / "results").mkdir(parents=True)
+        (work / "results/verdicts.json").write_text("[]")
+        fd, why = hold_run_lock(work / held)
+        assert fd is not None, why
+        r = make(ROOT, "clean", f"WORKDIR={work}")
+        assert r.returncode != 0 and "a run is working in" in r.stderr, r.stderr
+        assert (work / "results/verdicts.json").exists()
+        os.close(fd)
+        assert make(ROOT, "clean", f"WORKDIR={work}").returncode == 0
+        assert not (work / "results").exists() and not (work / ".snakemake").exists()

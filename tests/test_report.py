@@ -13,19 +13,34 @@ from pipeline.scenes import SCENE_KINDS, figure_functions
 from theory import registry
 
 
-def test_the_html_report_fills_in_the_why_of_the_config_it_is_made_with():
+def test_the_html_report_fills_in_the_why_of_the_config_it_is_made_with(tmp_path):
     """why_rst is the Jinja expression snakemake --report renders with snakemake.config: the
-    config's why, escaped as report._rst escapes text (backticks doubled, an asterisk kept
-    literal), and nothing when the scene has none."""
+    config's why as it was written, one paragraph of escaped raw HTML, and nothing when the scene
+    has none.  A why that holds reStructuredText (an include of a file outside the work directory, a
+    raw block, across any line break docutils knows) or HTML reaches the page as text."""
+    import docutils.core
 
     class Snakemake:
         config = {"scenes": {"pulse": {"why": "a `code` t* reason"}, "flyoff": {}}}
 
     env = jinja2.Environment()
-    text = env.from_string(report.why_rst("scenes.pulse")).render(snakemake=Snakemake)
-    assert text == report._rst("a `code` t* reason") == "a ``code`` t\\* reason"
-    assert env.from_string(report.why_rst("scenes.flyoff")).render(snakemake=Snakemake) == ""
+
+    def page(key):
+        rst = env.from_string(report.why_rst(key)).render(snakemake=Snakemake)
+        return docutils.core.publish_parts(rst, writer="html")["body"]
+
+    assert page("scenes.pulse").strip() == "<p>a `code` t* reason</p>"
+    assert page("scenes.flyoff").strip() == "<p></p>"
     assert "`scenes.pulse.why`" in report.why_words("scenes.pulse")
+    secret = tmp_path / "secret.txt"
+    secret.write_text("SECRET-LINE")
+    for brk in ("\n", "\r\n", "\u2028", "\x0c", "\x85"):
+        Snakemake.config["scenes"]["pulse"]["why"] = brk.join(
+            ["x", "", ".. raw:: html", "", "   <img src=x onerror=alert(2)>", "", f".. include:: {secret}", "", "end"]
+        )
+        body = page("scenes.pulse")
+        assert "SECRET" not in body and "<img" not in body and "&lt;img src=x onerror=alert(2)&gt;" in body, repr(brk)
+        assert body.count("<p>") == 1, body
 
 
 def test_the_variants_table_compares_like_with_like():

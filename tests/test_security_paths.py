@@ -742,3 +742,18 @@ def test_make_tradeoff_without_a_tradeoff_section_is_refused_before_any_run(tmp_
     args = [sys.executable, "-m", "pipeline.verify", str(tmp_path / "c.yaml"), str(tmp_path / "w"), "--preset-runs"]
     r = subprocess.run([*args, "--then", "true"], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "tradeoff: missing; make tradeoff needs" in r.stderr, r.stderr
+
+
+def test_a_job_never_imports_the_work_directorys_code(tiny_workflow):
+    """The jobs run in the work directory: a package there of the project's name (another checkout
+    as WORKDIR) is never imported in place of the project's own.  The tiny workflow's work directory
+    holds such packages, each refusing to load, and its build ran every rule to the report, in the C
+    locale (tests/conftest.py, C_LOCALE), where Python's default text encoding is ASCII and the
+    report's words are not: every text file is read and written as UTF-8."""
+    from tests.conftest import SHADOW_WORDS, SHADOWED
+
+    for name in SHADOWED:
+        assert SHADOW_WORDS in (tiny_workflow / name / "__init__.py").read_text()
+    assert "≈" in (tiny_workflow / "results/report.md").read_text(encoding="utf-8")
+    logs = " ".join(p.read_text(errors="replace") for p in (tiny_workflow / "results/logs").rglob("*.txt"))
+    assert SHADOW_WORDS not in logs

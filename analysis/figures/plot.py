@@ -286,13 +286,14 @@ def figure_kit():
     (analysis.fitting.series.law_series)."""
     from types import SimpleNamespace
 
+    from analysis.figures import canvas  # the canvas as it is now (a test may stand in for its save)
     from analysis.fitting.series import law_series  # lazy: only a kind's own figures read it
 
     return SimpleNamespace(
-        subplots=subplots,
-        save=save,
-        legend_beside=legend_beside,
-        plt=plt,
+        subplots=canvas.subplots,
+        save=canvas.save,
+        legend_beside=canvas.legend_beside,
+        plt=canvas.plt,
         focus_y=focus_y,
         say_off_scale=say_off_scale,
         law_series=law_series,

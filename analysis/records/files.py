@@ -34,7 +34,7 @@ def atomic(path: Path) -> Iterator[Path]:
 def write_text(path: Path, text: str) -> None:
     """Write atomically: a failed write never leaves half a file."""
     with atomic(path) as tmp:
-        tmp.write_text(text)
+        tmp.write_text(text, encoding="utf-8")
 
 
 def write_json(path: Path, obj) -> None:
@@ -146,7 +146,7 @@ def read_stored_text(path) -> str:
         raise StoredFileError(path, f"{what}, where a stored file belongs")
     if os.path.islink(path) and not Path(path).resolve().is_relative_to(Path.cwd().resolve()):
         raise StoredFileError(path, f"a symbolic link to {Path(path).resolve()}, outside the work directory")
-    return Path(path).read_text()
+    return Path(path).read_text(encoding="utf-8")
 
 
 class StoredJSONError(StoredFileError, ValueError):
@@ -160,3 +160,5 @@ def read_json(path):
         return json.loads(read_stored_text(path))
     except ValueError as e:  # json.JSONDecodeError, UnicodeDecodeError
         raise StoredJSONError(path, f"not valid JSON ({e})") from None
+    except RecursionError:  # the parser recurses once per level of nesting
+        raise StoredJSONError(path, "not valid JSON (nested too deep to be read)") from None

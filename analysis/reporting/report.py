@@ -802,13 +802,17 @@ def why_words(key: str) -> str:
 def why_rst(key: str) -> str:
     """A section's ``why`` in the HTML report's front page: a Jinja expression that
     ``snakemake --report`` fills in from the config it reads then (it renders the page with
-    ``snakemake.config``), escaped as _rst escapes text, so the page shows the why of the config
-    in use without any job having read it."""
+    ``snakemake.config``), so the page shows the why of the config in use without any job having
+    read it.  The words are the user's: they enter as one paragraph of raw HTML, escaped, their
+    line breaks folded, so that no reStructuredText in them is read (an ``.. include::`` of a file
+    outside the work directory, a raw block, a role) and no HTML in them is run."""
     path = "".join(f'["{part}"]' for part in key.split("."))
-    return (
-        "{{ snakemake.config" + path + '.get("why", "") | replace("`", "``") | replace("**", "")'
-        ' | replace("*", "\\\\*") | replace("|", "\\\\|") }}'
-    )
+    folds = "".join(f' | replace("{sep}", " ")' for sep in WHY_LINE_BREAKS)
+    return ".. raw:: html\n\n   <p>{{ snakemake.config" + path + '.get("why", "")' + folds + " | e }}</p>"
+
+
+#: Every character docutils breaks a line at (str.splitlines'), as a Jinja string literal's escape.
+WHY_LINE_BREAKS = ("\\r", "\\n", "\\x0b", "\\x0c", "\\x1c", "\\x1d", "\\x1e", "\\x85", "\\u2028", "\\u2029")
 
 
 def _image(png: Path) -> list[str]:
