@@ -529,6 +529,9 @@ def run(argv=None) -> int:
     except StoredFileError as e:  # a directory, a pipe or a link where a stored file belongs
         print(f"python -m analysis: {e}{_removed(e.path)}", file=sys.stderr)
         return 1
+    except OSError as e:  # a full disk, a folder that cannot be written: the file and the OS's reason
+        print(f"python -m analysis: {f'{e.filename}: ' if e.filename else ''}{e.strerror or e}", file=sys.stderr)
+        return 1
     except Exception as e:
         measured = sys.modules.get("analysis.observables.measured")
         if measured is not None and isinstance(e, measured.ObservableError):  # the runs hold too little

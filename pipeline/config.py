@@ -699,6 +699,12 @@ def lammps_problems(config: dict) -> list[Problem]:
     ]
 
 
+#: LAMMPS's command-line switches that lammps_inputs.simulate gives every run itself (its input, its
+#: log and its screen), long and short: a command that set one would write its files elsewhere,
+#: even in the config check's ``-h``.
+WORKFLOWS_OWN_SWITCHES = ("-in", "-i", "-log", "-l", "-screen", "-sc")
+
+
 def command_problems(config: dict) -> list[Problem]:
     """lammps.command must split into words (a quote left open is refused here, not while the DAG
     is built) and name a program."""
@@ -716,6 +722,17 @@ def command_problems(config: dict) -> list[Problem]:
                 f"lammps.command = {command!r}: no program {words[0]!r} on the PATH the jobs search "
                 f"({os.path.dirname(sys.executable)} first); allowed: a program found there or a path to one, "
                 "e.g. 'lmp' (the pinned LAMMPS)",
+            )
+        ]
+    from lammps_inputs.simulate import lammps_program
+
+    own = [w for w in lammps_program(words, job_search_path())[1:] if w in WORKFLOWS_OWN_SWITCHES]
+    if own:  # LAMMPS's own arguments, past any launcher and wrapper (env -i is env's)
+        return [
+            Problem(
+                "lammps.command",
+                f"lammps.command = {command!r} sets {own[0]}, which the workflow sets itself for every run (its "
+                "input, log and screen, inside the run's directory); allowed: the command without it",
             )
         ]
     return []
@@ -1188,9 +1205,9 @@ def check_config(config: dict, with_theory: bool = True, passes: Path | None = N
     if not msgs:
         msgs += cost_messages(config) + memory_messages(config)
     passed = None
-    if not msgs and with_theory and passes is not None:
-        passed = Path(passes) / theory_check_key(config)
-        with_theory = not passed.is_file()
+    if not msgs and with_theory and passes is not None and not Path(passes).is_symlink():
+        passed = Path(passes) / theory_check_key(config)  # never a record through a link, read or written
+        with_theory = passed.is_symlink() or not passed.is_file()
     if not msgs and with_theory:
         for name in config["scenes"]:
             sc = resolved_scene(config, name)
@@ -1205,7 +1222,7 @@ def check_config(config: dict, with_theory: bool = True, passes: Path | None = N
     if passed is not None and with_theory:
         try:  # a record that spares the next check its work, no more: a work directory it cannot be written in
             passed.parent.mkdir(parents=True, exist_ok=True)  # is the run lock's to name (pipeline.verify)
-            passed.touch()
+            os.close(os.open(passed, os.O_WRONLY | os.O_CREAT | os.O_NOFOLLOW, 0o644))
         except OSError:
             pass
 

@@ -128,7 +128,9 @@ def _held(workdir: Path):
     _clear_the_way(workdir)
     lock = Path(workdir) / (MANIFEST + ".lock")
     lock.parent.mkdir(parents=True, exist_ok=True)
-    with open(lock, "a") as f:
+    if lock.is_symlink():  # the lock is a file of the work directory's own: never one a link leads to
+        lock.unlink()
+    with os.fdopen(os.open(lock, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644), "r+") as f:
         fcntl.flock(f, fcntl.LOCK_EX)
         try:
             yield

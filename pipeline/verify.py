@@ -55,10 +55,10 @@ from analysis.paths import (
 )
 from analysis.records.files import (
     StoredFileError,
-    links_leaving,
     not_a_regular_file,
     remove_stored,
     stored_path_problem,
+    stray_links,
 )
 from analysis.records.identity import identity_problem
 
@@ -271,8 +271,12 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
         path = workdir / rel
         return path if path.exists() else None
 
-    for link in links_leaving(workdir, RESULTS):  # a folder a job writes into, or a file, anywhere under results/
-        drop([link], f"a symbolic link to {os.readlink(link)}, outside the work directory {workdir.resolve()}")
+    for link, leads in stray_links(workdir, RESULTS):  # a folder a job writes into, or a file, anywhere under results/
+        if leads == "outside":
+            drop([link], f"a symbolic link to {os.readlink(link)}, outside the work directory {workdir.resolve()}")
+        else:
+            where = f"another place of {RESULTS}/, where two outputs would share files"
+            drop([link], f"a symbolic link to {os.readlink(link)}, {where}")
     for rel, kind, expect in stored_records(config):
         path = regular(rel)
         if path is not None and (why := _records_problem(path, kind, expect)):

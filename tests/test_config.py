@@ -942,3 +942,34 @@ def test_a_name_with_a_final_newline_is_no_identifier(config, where):
         case = next(iter(config["tradeoff"]["cases"]))
         config["tradeoff"]["cases"][case + "\n"] = config["tradeoff"]["cases"].pop(case)
         refused(config, f"'{case}\\n' is not an identifier")
+
+
+def test_the_theory_checks_record_is_never_kept_through_a_link(tmp_path, config):
+    """The work directory's record of passed theory checks is its own: a folder of records that is a
+    link elsewhere, or a record that is one, is neither believed nor written (the key file had been
+    written through it, outside the work directory)."""
+    import pipeline.config as pc
+
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    passes = tmp_path / "work" / pc.THEORY_PASSES
+    passes.parent.mkdir(parents=True)
+    passes.symlink_to(outside)
+    check_config(config, passes=passes)
+    assert list(outside.iterdir()) == []
+    passes.unlink()
+    passes.mkdir()
+    key = pc.theory_check_key(pc.complete_scenes(config))
+    (passes / key).symlink_to(outside / "made")
+    check_config(config, passes=passes)
+    assert not (outside / "made").exists()
+
+
+@pytest.mark.parametrize("switch", ["-log", "-l", "-screen", "-sc", "-in", "-i"])
+def test_a_lammps_command_that_sets_the_workflows_own_switches_is_refused_before_it_runs(tmp_path, config, switch):
+    """-log, -screen and -in are the workflow's for every run: a command that sets one is refused,
+    and the check never runs it (its -h had written the log it names, outside the work directory)."""
+    outside = tmp_path / "outside.log"
+    config["lammps"]["command"] = f"nice lmp {switch} {outside}"
+    refused(config, f"sets {switch}, which the workflow sets itself", key="lammps.command")
+    assert not outside.exists()

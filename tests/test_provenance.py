@@ -349,3 +349,40 @@ def test_the_preflight_removes_scene_theory_of_other_arguments_or_claims(tmp_pat
     path.write_text(json.dumps({**good, "code_sha256": "0" * 64}))  # made before an edit of theory/
     (line,) = verify(config, tmp_path)
     assert "another version of theory/" in line and not path.exists()
+
+
+def test_the_manifests_lock_is_never_taken_through_a_link(tmp_path):
+    """The manifest's own lock, a link elsewhere: the link goes and the lock is a file of the work
+    directory's own (the file it led to had been created outside)."""
+    from pipeline.manifest import MANIFEST, record_made
+
+    work = tmp_path / "work"
+    (work / "results").mkdir(parents=True)
+    lock = work / (MANIFEST + ".lock")
+    lock.parent.mkdir(parents=True)
+    lock.symlink_to(tmp_path / "outside_lock")
+    record_made(work, {})
+    assert not (tmp_path / "outside_lock").exists()
+    assert lock.is_file() and not lock.is_symlink()
+
+
+def test_json_nested_beyond_the_parsers_recursion_is_named_and_removed(tmp_path, config):
+    """A result, the manifest or a job's JSON input nested 200000 deep (the parser recurses once a
+    level; it had raised a RecursionError on every run): named as not valid JSON, and the result
+    removed so that the run rebuilds it."""
+    from analysis.records.files import StoredJSONError, read_json
+    from pipeline.manifest import MANIFEST, read_manifest
+    from pipeline.verify import verify
+
+    work = tmp_path / "work"
+    (work / "results").mkdir(parents=True)
+    (work / "results/verdicts.json").write_text("[" * 200000)
+    (line,) = [x for x in verify(config, work) if "verdicts.json" in x]
+    assert "nested too deep to be read" in line and "removed" in line, line
+    assert not (work / "results/verdicts.json").exists()
+    (work / MANIFEST).parent.mkdir(parents=True, exist_ok=True)
+    (work / MANIFEST).write_text("{" * 200000)
+    assert read_manifest(work) is None
+    (tmp_path / "in.json").write_text("[" * 200000)
+    with pytest.raises(StoredJSONError, match="nested too deep to be read"):
+        read_json(tmp_path / "in.json")

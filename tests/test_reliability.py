@@ -397,3 +397,20 @@ def test_make_clean_never_removes_a_work_directory_a_run_is_working_in(tmp_path)
         os.close(fd)
         assert make(ROOT, "clean", f"WORKDIR={work}").returncode == 0
         assert not (work / "results").exists() and not (work / ".snakemake").exists()
+
+
+def test_a_job_that_cannot_write_its_output_says_so_in_one_line(tmp_path, monkeypatch, capsys):
+    """An OS error of a job (a full disk, a folder that is a file) ends it in one line naming the
+    file and the OS's reason, not a traceback."""
+    import analysis.__main__ as cli
+    from analysis.records.files import write_text
+
+    blocked = tmp_path / "a_file"
+    blocked.write_text("x")
+    monkeypatch.setattr(cli, "main", lambda argv=None: write_text(blocked / "out.json", "{}"))
+    assert cli.run([]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"could not write {blocked / 'out.json'}" in err and "Not a directory" in err, err
+    monkeypatch.setattr(cli, "main", lambda argv=None: open(tmp_path / "none" / "x"))  # noqa: SIM115
+    assert cli.run([]) == 1
+    assert capsys.readouterr().err == f"python -m analysis: {tmp_path / 'none' / 'x'}: No such file or directory\n"

@@ -757,3 +757,18 @@ def test_a_job_never_imports_the_work_directorys_code(tiny_workflow):
     assert "≈" in (tiny_workflow / "results/report.md").read_text(encoding="utf-8")
     logs = " ".join(p.read_text(errors="replace") for p in (tiny_workflow / "results/logs").rglob("*.txt"))
     assert SHADOW_WORDS not in logs
+
+
+def test_a_link_from_one_result_to_another_is_removed_and_its_target_kept(tmp_path, config):
+    """A scene's folder that is a link to another scene's (two scenes would share one folder: each
+    run overwrote the other's inputs, each preflight removed the other's results, for ever): the
+    link is named and removed, the folder it led to kept."""
+    work = tmp_path / "work"
+    (work / "results/ten_particle").mkdir(parents=True)
+    (work / "results/ten_particle/keep.txt").write_text("mine")
+    (work / "results/ten_stiff").symlink_to("ten_particle")
+    lines = verify(config, work)
+    (line,) = [x for x in lines if "ten_stiff" in x]
+    assert "a symbolic link to ten_particle, another place of results/" in line and "removed" in line, line
+    assert not os.path.lexists(work / "results/ten_stiff")
+    assert (work / "results/ten_particle/keep.txt").read_text() == "mine"

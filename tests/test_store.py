@@ -159,3 +159,68 @@ def test_a_records_file_gone_while_a_job_ran_names_that_cause(tmp_path):
         CorruptRecordError, match="no such file when this job opened it .*at the same time.* see the logs"
     ):
         read_runs(tmp_path / "records_dt.h5")
+
+
+def _thermo_run():
+    data = {"time": np.linspace(0, 1, 3), "displacement": np.zeros((3, 2)), "velocity": np.ones((3, 2))}
+    data["thermo"] = {"time": np.arange(3.0), "forward_momentum": np.ones(3)}
+    return data
+
+
+@pytest.mark.parametrize(
+    ("damage", "named"),
+    [
+        (lambda g: g.__delitem__("thermo/forward_momentum"), "thermo/forward_momentum missing"),
+        (lambda g: g.__delitem__("thermo"), "thermo/forward_momentum, thermo/time missing"),
+    ],
+)
+def test_a_record_with_a_dataset_gone_or_added_is_named(tmp_path, damage, named):
+    """Each group lists its datasets among its checksummed attributes: a thermo series removed
+    (which had passed every check, then failed every job with a KeyError) is named."""
+    from analysis.records.store import CorruptRecordError
+
+    write_run_records(tmp_path / "r.h5", {"n2_dt": (_thermo_run(), {"scene": {"n": 2}})})
+    assert set(read_runs(tmp_path / "r.h5")["n2_dt"]["thermo"]) == {"time", "forward_momentum"}
+    with h5py.File(tmp_path / "r.h5", "a") as f:
+        damage(f["n2_dt"])
+    with pytest.raises(CorruptRecordError, match=f"/n2_dt: {named} \\(an incomplete record\\)"):
+        read_runs(tmp_path / "r.h5")
+
+
+def test_a_dataset_added_to_a_record_with_its_checksum_is_named(tmp_path):
+    """A dataset written into a record after it was made, with a valid checksum, is not the record's."""
+    from analysis.records.store import CorruptRecordError, array_digest
+
+    write_run_records(tmp_path / "r.h5", {"n2_dt": (_thermo_run(), {"scene": {"n": 2}})})
+    with h5py.File(tmp_path / "r.h5", "a") as f:
+        ds = f["n2_dt"].create_dataset("thermo/total_energy", data=np.ones(3))
+        ds.attrs["sha256"] = array_digest(np.ones(3))
+    with pytest.raises(CorruptRecordError, match="/n2_dt: thermo/total_energy not its own"):
+        read_runs(tmp_path / "r.h5")
+
+
+def test_a_window_record_with_a_dataset_gone_is_named(tmp_path):
+    """The window's record lists its datasets too: samples/crest removed is named, not read past."""
+    from types import SimpleNamespace
+
+    from analysis.records.store import CorruptRecordError, read_window, write_window
+
+    names = ("time", "peak", "crest", "rear", "front", "energy_ratio", "forward_momentum", "forward_kinetic_energy")
+    sample = {**{k: 1.0 for k in names}, "profile": np.ones(3), "profile_first": 2}
+    result = SimpleNamespace(
+        samples=[sample],
+        detach_brackets=[[0.0, 1.0]],
+        rebound_velocities=[-0.1],
+        retire_times=[1.0],
+        retire_positions=[0.5],
+        final_ids=[1.0],
+        final_displacement=[0.0],
+        final_velocity=[0.0],
+        atoms_over_time=[(0.0, 3)],
+    )
+    write_window(tmp_path / "w.h5", result, {"inputs_sha256": "a" * 64})
+    assert read_window(tmp_path / "w.h5")["samples"]["crest"].tolist() == [1.0]
+    with h5py.File(tmp_path / "w.h5", "a") as f:
+        del f["samples/crest"]
+    with pytest.raises(CorruptRecordError, match="samples/crest missing"):
+        read_window(tmp_path / "w.h5")

@@ -5,6 +5,7 @@ of the work directory, so that no read waits on a pipe, and none follows a link 
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -24,11 +25,18 @@ def atomic(path: Path) -> Iterator[Path]:
         yield tmp
         os.replace(tmp, path)
     except OSError as e:
-        tmp.unlink(missing_ok=True)
+        _discard(tmp)
         raise OSError(e.errno, f"could not write {path}: {e.strerror or e}") from None
     except BaseException:
-        tmp.unlink(missing_ok=True)
+        _discard(tmp)
         raise
+
+
+def _discard(tmp: Path) -> None:
+    """Remove a temporary file a failed write leaves, where there is one (under a folder that is a
+    file there is none, and unlink fails with another error than a missing file's)."""
+    with contextlib.suppress(OSError):
+        tmp.unlink(missing_ok=True)
 
 
 def write_text(path: Path, text: str) -> None:
@@ -101,12 +109,15 @@ def stored_path_problem(root, rel, directory: bool = False) -> tuple[Path | None
     return (cur, f"{what} where a file belongs") if what and what != "no such file" else (None, "")
 
 
-def links_leaving(root, rel: str) -> list[Path]:
-    """Every symbolic link under ``root/rel`` (a work directory's results/) whose target lies
-    outside the work directory ``root``, found without following a link: a job would write
-    through it (a folder of logs or captions, a run directory, a preset's config), outside."""
+def stray_links(root, rel: str) -> list[tuple[Path, str]]:
+    """Every symbolic link under ``root/rel`` (a work directory's results/) that a job must not write
+    through, found without following a link, with where it leads: outside the work directory
+    ``root`` ("outside"), where a job would write elsewhere (a folder of logs or captions, a run
+    directory, a preset's config); or to another place of ``rel`` ("results"), where two outputs
+    would share their files (a scene's folder a link to another scene's: each run would overwrite
+    the other's, and each preflight remove what the other made)."""
     root = Path(root).absolute()
-    real_root = root.resolve()
+    real_root, real_top = root.resolve(), (root / rel).resolve()
     out = []
     top = root / rel
     if top.is_symlink() or not top.is_dir():
@@ -117,11 +128,13 @@ def links_leaving(root, rel: str) -> list[Path]:
             if not path.is_symlink():
                 continue
             try:
-                inside = path.resolve(strict=False).is_relative_to(real_root)
+                target = path.resolve(strict=False)
             except (RuntimeError, OSError):  # a loop of links leads nowhere a job could write
-                inside = False
-            if not inside:
-                out.append(path)
+                target = None
+            if target is None or not target.is_relative_to(real_root):
+                out.append((path, "outside"))
+            elif target.is_relative_to(real_top):
+                out.append((path, "results"))
     return sorted(out)
 
 

@@ -134,10 +134,33 @@ def _write_h5(out: Path, groups: dict) -> None:
                 ds = g.create_dataset(name, data=a)
                 ds.attrs["units"] = units
                 ds.attrs["sha256"] = array_digest(a)
+            # The group's datasets by name, among its checksummed attributes: one gone is named on reading.
+            attrs = {**attrs, DATASETS: sorted(datasets)}
             stored = {key: json.dumps(val) if isinstance(val, (dict, list)) else val for key, val in attrs.items()}
             for key, val in stored.items():
                 g.attrs[key] = val
             g.attrs["attrs_sha256"] = _attrs_digest({k: _attr_value(g.attrs[k]) for k in stored})
+
+
+#: The attribute that lists a group's datasets (each path below the group).
+DATASETS = "datasets"
+
+
+def _listed(attrs: dict, found, path: Path, where: str = "") -> dict:
+    """``attrs`` without DATASETS, after checking that the datasets ``found`` are those it lists: a
+    dataset removed from a record (or one added) is a damaged record, not a run without it."""
+    listed = attrs.pop(DATASETS, None)
+    if not isinstance(listed, list):
+        raise CorruptRecordError(
+            path, f"{where or '/'} lists none of its datasets (a damaged record or an earlier layout)"
+        )
+    missing, extra = sorted(set(listed) - set(found)), sorted(set(found) - set(listed))
+    if missing or extra:
+        what = "; ".join(
+            x for x in (missing and f"{', '.join(missing)} missing", extra and f"{', '.join(extra)} not its own") if x
+        )
+        raise CorruptRecordError(path, f"{where or '/'}: {what} (an incomplete record)")
+    return attrs
 
 
 def _attr_value(val):
@@ -237,7 +260,8 @@ def _read_run_group(g, path: Path) -> dict:
     stored = g.get("thermo", getlink=True) is not None  # "in" would follow a link to see its target
     thermo = _members(_member(g, "thermo", h5py.Group, path), h5py.Dataset, path) if stored else {}
     run["thermo"] = {name: _verified(ds, path) for name, ds in thermo.items()}
-    run["attrs"] = _attrs(g, path)
+    found = [*datasets, *(f"thermo/{name}" for name in thermo)]
+    run["attrs"] = _listed(_attrs(g, path), found, path, g.name)
     return run
 
 
@@ -333,7 +357,8 @@ def read_window(path: Path, expect: dict[str, str] | None = None) -> dict:
             for group in ("rebound", "samples", "profile", "final", "atoms"):
                 members = _members(_member(f, group, h5py.Group, path), h5py.Dataset, path)
                 rec[group] = {name: _verified(ds, path) for name, ds in members.items()}
-            rec["attrs"] = _attrs(f, path)
+            found = [f"{group}/{name}" for group, members in rec.items() for name in members]
+            rec["attrs"] = _listed(_attrs(f, path), found, path)
     except CorruptRecordError:
         raise
     except Exception as e:  # as in read_runs
