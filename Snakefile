@@ -65,6 +65,7 @@ from pipeline.config import (
     ConfigError,
     check_config,
     check_config_files,
+    code_sha256,
     lammps_command,
     merge_overrides,
     override_problems,

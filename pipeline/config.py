@@ -1146,6 +1146,28 @@ def theory_code_sha256() -> str:
 _REPORT_TEXTS = ("README.md", "docs/glossary.md")
 
 
+#: The project's code each kind of job runs, beyond the config and its inputs: a job's ``code``
+#: param is its stamp (code_sha256), so that an edit of that code, or another numpy or scipy, makes
+#: its outputs again and never leaves a result an older code made.  "lammps": the jobs that run
+#: LAMMPS and store its output (the simulate job, the window's); "theory": the exact chains and the
+#: similarity pulse's energy; "analysis": every job after the runs.
+_JOB_SOURCES = {
+    "lammps": ("lammps_inputs/*.py", "analysis/reading/*.py", "analysis/records/*.py", "analysis/*.py"),
+    "theory": ("theory/*.py",),
+    "analysis": ("analysis/**/*.py", "theory/*.py", "theory/claims.toml"),
+}
+
+
+def code_sha256(jobs: str) -> str:
+    """sha256 of the code a kind of job runs (_JOB_SOURCES[jobs]) with the pinned packages and the
+    versions of Python, numpy and scipy: a param of each such job."""
+    import hashlib
+
+    digest = hashlib.sha256()
+    _sources_digest(digest, (*_JOB_SOURCES[jobs], "requirements.lock"))
+    return digest.hexdigest()
+
+
 def report_texts_sha256() -> str:
     """sha256 of _REPORT_TEXTS: a param of the report job, so that an edit of either makes the
     report again, by content (a copy of the project elsewhere changes nothing)."""

@@ -51,6 +51,7 @@ rule compare:
         mem_mb=1000,
         cpus_per_task=1,
     params:
+        code=CODE["analysis"],  # its code's stamp: an edit of it makes the outputs again
         scenes=json.dumps(
             [
                 {"scene": s, "kind": scene_kind(s), "out": scene_verdicts_path(s), "runs": scene_runs(s),
@@ -82,6 +83,7 @@ rule plot:
         scenes=[report(f"{RESULTS}/{fig}", category=fig.split("/")[0], caption=caption(fig)) for fig in scene_figures(SCENES)],
         window=[report(f"{WINDOW_DIR}/{f}", category="window") for f in WINDOW_FIGURES] if WINDOW_CASES else [],
     params:
+        code=CODE["analysis"],  # its code's stamp: an edit of it makes the outputs again
         energy=lambda wc, input: ["--energy", input.energy] if input.energy else [],
         window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
         expect=json.dumps({p: e for s in SCENES for p, e in expected_scene(config, s, [FINE]).items()}),

@@ -97,6 +97,9 @@ EXACT_CHAINS = exact_chains(config)
 
 # The stamp of theory's code and claims (pipeline.config.theory_code_sha256): the theory job's.
 THEORY_CODE = theory_code_sha256()
+# The stamps of the code each kind of job runs (pipeline.config.code_sha256), each a param of those
+# jobs: an edit of it makes their outputs again.
+CODE = {jobs: code_sha256(jobs) for jobs in ("lammps", "theory", "analysis")}
 # The stamp of the project's texts the report quotes (pipeline.config.report_texts_sha256): the report job's.
 REPORT_TEXTS = report_texts_sha256()
 # What the theory job computes each scene's theory values for (pipeline.runs.scene_theory_inputs),

@@ -50,6 +50,7 @@ rule preset_verdicts:
     output:
         f"{preset_dir('{preset}')}/{VERDICTS_JSON}",
     params:
+        code=CODE["analysis"],  # its code's stamp: an edit of it makes the outputs again
         target=VERDICTS_JSON,
         config=lambda wc: json.dumps({**config, "preset": wc.preset}, sort_keys=True),
         snakefile=workflow.main_snakefile,
@@ -90,6 +91,7 @@ rule tradeoff_verdicts:
         json=TRADEOFF_VERDICTS_JSON,
         png=report(PARETO_FIGURE, category="tradeoff"),
     params:
+        code=CODE["analysis"],  # its code's stamp: an edit of it makes the outputs again
         runs=[f"{p}={preset_workdir(p)}" for p in PRESET_RUNS],
         presets=json.dumps(config["presets"]),
         default=config["preset"],

@@ -14,6 +14,7 @@ rule verdicts:
         json=VERDICTS_JSON,
         laws=LAWS_JSON,
     params:
+        code=CODE["analysis"],  # its code's stamp: an edit of it makes the outputs again
         window=lambda wc, input: ["--window", input.window[0]] if WINDOW_CASES else [],
         energy=lambda wc, input: ["--energy", input.energy[0]] if LAW_CLAIMS else [],
         # Each scene's verdicts and the window's series checked to carry their runs' identity.
@@ -56,6 +57,7 @@ rule verdict_figures:
                 for c, f in zip(LAW_CLAIMS, LIMIT_FIGURES)],
         glance=report(f"{RESULTS}/{GLANCE_FIGURE}", category="Verdicts at a glance", caption=caption(GLANCE_FIGURE)),
     params:
+        code=CODE["analysis"],  # its code's stamp: an edit of it makes the outputs again
         outdir=LIMITS_DIR,
     log:
         log_path("verdict_figures"),
@@ -85,6 +87,7 @@ rule report:
         rst=REPORT_FRONT,
         captions=[caption_path(f) for f in scene_figures(SCENES) + LIMIT_FIGURES + [GLANCE_FIGURE]],
     params:
+        code=CODE["analysis"],  # its code's stamp: an edit of it makes the outputs again
         captions=CAPTIONS_DIR,
         scenes=SCENES,
         figures=scene_figures(SCENES),

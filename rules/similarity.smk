@@ -7,6 +7,7 @@ rule similarity_energy:
     output:
         ENERGY_JSON,
     params:
+        code=CODE["theory"],  # its code's stamp: an edit of it makes the outputs again
         chain=SIMILARITY_CHAIN,
     log:
         log_path("energy", SIMILARITY_DIR),
@@ -28,6 +29,7 @@ rule exact_chains:
     output:
         EXACT_CHAINS_JSON,
     params:
+        code=CODE["theory"],  # its code's stamp: an edit of it makes the outputs again
         n=EXACT_CHAINS,
     log:
         log_path("exact_chains", SIMILARITY_DIR),

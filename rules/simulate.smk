@@ -9,6 +9,7 @@ rule simulate:
     output:
         scene_runs("{scene}"),
     params:
+        code=CODE["lammps"],  # its code's stamp: an edit of it makes the outputs again
         runs=lambda wc: json.dumps([r for sp in SPACINGS for r in scene_run_list(wc.scene, sp)], sort_keys=True),
         # the run directories of each records file, in the outputs' order
         store=lambda wc: [w for sp in SPACINGS for w in ("--runs", *run_dirs(wc.scene, sp))],

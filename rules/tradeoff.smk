@@ -8,6 +8,7 @@ if TR_CASES:
         output:
             [tradeoff_records_path(c) for c in TR_CASES],
         params:
+            code=CODE["lammps"],  # its code's stamp: an edit of it makes the outputs again
             runs=json.dumps([run for c in TR_CASES for run in tradeoff_run_list(c)], sort_keys=True),
             store=["--runs", *(d for c in TR_CASES for d in tradeoff_dirs(c))],
             main=lammps_main(TRADEOFF_DIR, "tradeoff"),
@@ -34,6 +35,7 @@ rule tradeoff:
         json=TRADEOFF_JSON,
         png=report(TRADEOFF_FIGURE, category="tradeoff"),
     params:
+        code=CODE["analysis"],  # its code's stamp: an edit of it makes the outputs again
         cases=[f"{c}={config['tradeoff']['cases'][c]['particles']}" for c in TR_CASES],
         expect=lambda wc: json.dumps({tradeoff_records_path(c): expected_tradeoff(config, c) for c in TR_CASES}),
     log:

@@ -386,3 +386,46 @@ def test_json_nested_beyond_the_parsers_recursion_is_named_and_removed(tmp_path,
     (tmp_path / "in.json").write_text("[" * 200000)
     with pytest.raises(StoredJSONError, match="nested too deep to be read"):
         read_json(tmp_path / "in.json")
+
+
+def test_an_edit_of_the_code_a_job_runs_makes_its_outputs_again(tiny_copy, tmp_path):
+    """Each job carries the stamp of the code it runs (pipeline.config.code_sha256, its ``code``
+    param): after an edit of a figure's code (a git pull) the jobs after the runs are planned again
+    and no LAMMPS run is; after an edit of the LAMMPS input's writer, the runs are too.  A result an
+    older code made is never kept as this code's."""
+    import os
+    import subprocess
+
+    from tests.conftest import awkward_copy
+
+    project = awkward_copy(tmp_path / "p")
+
+    def planned():
+        r = subprocess.run(
+            [
+                str(project / ".venv/bin/snakemake"),
+                "-n",
+                "--cores",
+                "2",
+                "-s",
+                str(project / "Snakefile"),
+                "-d",
+                str(tiny_copy),
+                "--configfile",
+                str(tiny_copy / "tiny.yaml"),
+            ],
+            capture_output=True,
+            text=True,
+            env={**os.environ, "PYTHONPATH": str(project)},
+        )
+        assert r.returncode == 0, r.stderr[-2000:]
+        return set(re.findall(r"^rule (\w+):", r.stdout, re.M))
+
+    assert planned() == set()
+    with open(project / "analysis/figures/plot.py", "a") as f:
+        f.write("# an edit\n")
+    jobs = planned()
+    assert {"plot", "compare", "verdicts", "report"} <= jobs and "simulate" not in jobs, jobs
+    with open(project / "lammps_inputs/chain.py", "a") as f:
+        f.write("# an edit\n")
+    assert "simulate" in planned()
