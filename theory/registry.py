@@ -79,6 +79,26 @@ def jacobian_roots(n: int) -> list[float]:
 
 
 @exact_solution
+def zero_roots_rigid_motion(n: int) -> float:
+    """Sec. II: "The two zero roots represent the common rigid movement of the chain": H's null space
+    (its one eigenvector of the zero root) and the vector the 2x2 Jordan block adds (H w = the null
+    vector), each set against the rigid motion, every particle displaced alike (u = 1, v = 0) and
+    every particle moving alike (u = 0, v = 1): the larger of 1 - |cos| of the two angles, zero when
+    the zero roots are exactly the chain's common translation and drift."""
+    h = system_matrix(n)
+    _, sing, vt = np.linalg.svd(h)
+    null = vt[-1]  # the right singular vector of the one zero singular value
+    shift, drift = np.r_[np.ones(n), np.zeros(n)], np.r_[np.zeros(n), np.ones(n)]
+    w = np.linalg.lstsq(h, null, rcond=None)[0]  # H w = null: the Jordan block's second vector
+    w -= (w @ null) * null  # its part along the null vector is free
+
+    def off(vec, rigid):
+        return 1.0 - abs(vec @ rigid) / (np.linalg.norm(vec) * np.linalg.norm(rigid))
+
+    return float(max(off(null, shift), off(w, drift)))
+
+
+@exact_solution
 def b_coefficients(n: int) -> list[float]:
     """b_ij of Eq. 11 (Table III), row by row."""
     return impact_coefficients(n).ravel().tolist()
