@@ -189,18 +189,21 @@ def cmd_store(a) -> None:
     from analysis.reading.binary_dump import BinaryDumpError
     from analysis.reading.conversion import IncompleteRunError, run_record
     from analysis.records.store import RejectedRunError, write_run_records
+    from lammps_inputs.chain import DUMP_FILES, RUN_INPUT, RUN_LOG, RUN_META
 
     files, rejected = {out: {} for out in a.out}, []
     for d, out in _records_files_of(a.rundirs, a.out):
-        meta = read_json(d / "scene.json")
-        dump = next((p for p in (d / "chain.bin", d / "chain.dump") if p.exists()), None)
+        meta = read_json(d / RUN_META)
+        dump = next((d / f for f in DUMP_FILES.values() if (d / f).exists()), None)
         if dump is None:  # a LAMMPS that exited 0 and wrote no dump: the job fails, naming it
-            raise RejectedRunError(f"{d}: LAMMPS wrote no dump (chain.bin or chain.dump) although it exited 0")
+            raise RejectedRunError(
+                f"{d}: LAMMPS wrote no dump ({' or '.join(DUMP_FILES.values())}) although it exited 0"
+            )
         try:
             files[out]["_".join(d.resolve().relative_to(out.parent.resolve()).parts)] = run_record(
                 dump,
-                d / "lammps.log",
-                d / "chain.in",
+                d / RUN_LOG,
+                d / RUN_INPUT,
                 meta["name"],
                 meta["scene"],
                 meta["inputs_sha256"],
@@ -210,7 +213,7 @@ def cmd_store(a) -> None:
             if not _under_results(d):
                 rejected.append(f"{e} (not under results/: left as it is)")
                 continue
-            for f in (dump, d / "lammps.log"):
+            for f in (dump, d / RUN_LOG):
                 f.unlink(missing_ok=True)
             rejected.append(f"{e}; removed {dump} and its log, so that the next run simulates it again")
     if rejected:

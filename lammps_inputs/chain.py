@@ -223,6 +223,9 @@ def input_styles(scene: dict) -> set[tuple[str, str]]:
     return styles_of(chain_input("check", short, ""))
 
 
+#: A run directory's own files, one name each: the simulation writes them (scene.json, the run's
+#: resolved scene; the input and its data file; LAMMPS's log and its dump), the store step reads them.
+RUN_META, RUN_INPUT, RUN_DATA, RUN_LOG = "scene.json", "chain.in", "chain.data", "lammps.log"
 DUMP_FILES = {"binary": "chain.bin", "text": "chain.dump"}
 
 
@@ -240,7 +243,7 @@ dump_modify     traj colname c_u[1] ux{fmt} sort id
 
 
 def chain_input(
-    scene_name: str, scene: dict, inputs_hash: str, data_file: str = "chain.data", dump_file: str | None = None
+    scene_name: str, scene: dict, inputs_hash: str, data_file: str = RUN_DATA, dump_file: str | None = None
 ) -> str:
     """Text of the LAMMPS input script for one scene."""
     r = run_lengths(scene)
@@ -323,5 +326,5 @@ def write_input_files(meta: dict, outdir: Path) -> None:
     """Write scene.json (the resolved scene of one run), chain.in and chain.data into outdir."""
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
-    (outdir / "scene.json").write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n")
-    write_chain(meta["name"], meta["scene"], meta["inputs_sha256"], outdir / "chain.in", outdir / "chain.data")
+    (outdir / RUN_META).write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n")
+    write_chain(meta["name"], meta["scene"], meta["inputs_sha256"], outdir / RUN_INPUT, outdir / RUN_DATA)

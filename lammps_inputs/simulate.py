@@ -31,11 +31,11 @@ import time
 from pathlib import Path
 
 from .__main__ import check_meta
-from .chain import write_input_files
+from .chain import DUMP_FILES, RUN_DATA, RUN_INPUT, RUN_LOG, RUN_META, write_input_files
 
 #: What a run leaves in its directory: removed before it runs again, so that no file of an
 #: earlier run can be taken for this one's.
-RUN_FILES = ("scene.json", "chain.in", "chain.data", "chain.bin", "chain.dump", "lammps.log")
+RUN_FILES = (RUN_META, RUN_INPUT, RUN_DATA, *DUMP_FILES.values(), RUN_LOG)
 
 #: How LAMMPS's log says that a run reached its end (one line per run command).
 RUN_END = "Loop time"
@@ -74,7 +74,13 @@ def main_input(run_dirs: list[Path], home: Path) -> str:
             there, back = rel.as_posix(), "/".join([".."] * len(rel.parts))
         else:
             there, back = str(d), str(home)
-        lines += [f'shell cd """{there}"""', "log lammps.log", "include chain.in", "clear", f'shell cd """{back}"""']
+        lines += [
+            f'shell cd """{there}"""',
+            f"log {RUN_LOG}",
+            f"include {RUN_INPUT}",
+            "clear",
+            f'shell cd """{back}"""',
+        ]
     return "\n".join(lines) + "\n"
 
 
@@ -199,7 +205,7 @@ def simulate(runs: list[dict], launcher: list[str], prefix: Path) -> None:
     prefix.with_name(prefix.name + ".json").write_text(
         json.dumps({"lammps_wall_s": time.perf_counter() - started, "runs": len(runs), "launcher": launcher})
     )
-    logs = [d / "lammps.log" for d in dirs]
+    logs = [d / RUN_LOG for d in dirs]
     unfinished = [log for log in logs if RUN_END not in (log.read_text(errors="replace") if log.exists() else "")]
     if done.returncode != 0 or unfinished:
         failed = unfinished[0] if unfinished else logs[-1]

@@ -26,6 +26,7 @@ from pathlib import Path
 from analysis.paths import PRESETS_DIR, RESULTS
 from analysis.reading.conversion import sha256_of
 from analysis.records.files import remove_stored, stored_path_problem, write_json, write_text
+from lammps_inputs.chain import RUN_META
 
 #: Where a work directory keeps its manifest: {results path: sha256}, beside Snakemake's own records.
 MANIFEST = ".snakemake/gcv/manifest.json"
@@ -34,7 +35,7 @@ MANIFEST = ".snakemake/gcv/manifest.json"
 RESULT_SUFFIXES = (".json", ".png", ".md", ".rst")
 #: Files and folders under results/ that no job declares as its output: each run's description
 #: (lammps_inputs writes it beside the run's dump), the logs, the benchmarks.
-NOT_RESULTS = {"scene.json"}
+NOT_RESULTS = {RUN_META}
 NOT_RESULT_DIRS = {"logs", "bench"}
 
 
