@@ -143,15 +143,12 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-# Under the run locks of WORKDIR and its long run (flock, the lock make run's preflight takes):
-# never beneath a run that is working there.
+# Under the run locks of WORKDIR and its long run (the lock make run's preflight holds for its
+# whole run): never beneath a run that is working there.  Standard library only: no .venv needed.
 clean:
-	@set --; for lock in "$$WORKDIR/.snakemake/gcv/run.lock" "$$WORKDIR/long/.snakemake/gcv/run.lock"; do \
-	  if [ -f "$$lock" ] && [ ! -L "$$lock" ]; then set -- "$$@" flock -n -E 75 "$$lock"; fi; done; \
-	"$$@" rm -rf "$$WORKDIR/results" "$$WORKDIR/long" "$$WORKDIR/.snakemake"; status=$$?; \
-	if [ $$status = 75 ]; then \
-	  echo "make clean: a run is working in $$WORKDIR (it holds the run lock): wait for it to end, or stop it, then clean" >&2; \
-	fi; exit $$status
+	@python3 pipeline/under_locks.py "$$WORKDIR/.snakemake/gcv/run.lock" "$$WORKDIR/long/.snakemake/gcv/run.lock" \
+	  -- rm -rf "$$WORKDIR/results" "$$WORKDIR/long" "$$WORKDIR/.snakemake" \
+	  || { status=$$?; [ $$status = 75 ] && echo "make clean: $$WORKDIR not cleaned" >&2; exit $$status; }
 
 # The workflow through SLURM: installs Debian's SLURM, runs a one-node cluster on
 # localhost, compares with a local run, and stops every daemon it started.

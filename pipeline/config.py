@@ -504,14 +504,33 @@ def _is_integer(checker, instance) -> bool:
     return isinstance(instance, int) and not isinstance(instance, bool)
 
 
+def _ecma(pattern: str) -> str:
+    """A JSON Schema regex (ECMA-262) as Python reads it the same: each ``$`` that is an anchor (not
+    escaped, not inside a [...] class) becomes ``\\Z``, the end of the string, since Python's ``$``
+    also matches before a final newline, which would let a name "fast\\n" through
+    ``^[a-z][a-z0-9_]*$``."""
+    out, i, in_class = [], 0, False
+    while i < len(pattern):
+        c = pattern[i]
+        if c == "\\":
+            out.append(pattern[i : i + 2])
+            i += 2
+            continue
+        if in_class:
+            in_class = c != "]"
+        elif c == "[":
+            in_class = True
+        elif c == "$":
+            c = r"\Z"
+        out.append(c)
+        i += 1
+    return "".join(out)
+
+
 def _pattern(validator, pattern, instance, schema):
-    """JSON Schema's ``pattern`` as the schema's own regex dialect (ECMA-262) reads it, where ``$`` is
-    the end of the string: Python's ``$`` also matches before a final newline, which would let a
-    name "fast\\n" through ``^[a-z][a-z0-9_]*$``."""
-    if validator.is_type(instance, "string"):
-        ecma = pattern[:-1] + r"\Z" if pattern.endswith("$") and not pattern.endswith(r"\$") else pattern
-        if not re.search(ecma, instance):
-            yield jsonschema.ValidationError(f"{instance!r} does not match {pattern!r}")
+    """JSON Schema's ``pattern`` as the schema's own dialect reads it (_ecma)."""
+    if validator.is_type(instance, "string") and not re.search(_ecma(pattern), instance):
+        yield jsonschema.ValidationError(f"{instance!r} does not match {pattern!r}")
 
 
 _Validator = jsonschema.validators.extend(
@@ -702,7 +721,7 @@ def lammps_problems(config: dict) -> list[Problem]:
 #: LAMMPS's command-line switches that lammps_inputs.simulate gives every run itself (its input, its
 #: log and its screen), long and short: a command that set one would write its files elsewhere,
 #: even in the config check's ``-h``.
-WORKFLOWS_OWN_SWITCHES = ("-in", "-i", "-log", "-l", "-screen", "-sc")
+WORKFLOWS_OWN_SWITCHES = ("-in", "-i", "-log", "-l", "-screen", "-sc", "-plog", "-pl", "-pscreen", "-ps")
 
 
 def command_problems(config: dict) -> list[Problem]:
@@ -1149,10 +1168,27 @@ _REPORT_TEXTS = ("README.md", "docs/glossary.md")
 #: The project's code each kind of job runs, beyond the config and its inputs: a job's ``code``
 #: param is its stamp (code_sha256), so that an edit of that code, or another numpy or scipy, makes
 #: its outputs again and never leaves a result an older code made.  "lammps": the jobs that run
-#: LAMMPS and store its output (the simulate job, the window's); "theory": the exact chains and the
-#: similarity pulse's energy; "analysis": every job after the runs.
+#: LAMMPS's input files and store its output (the simulate jobs); "window": the moving window's,
+#: which samples the pulse as it runs (analysis.observables.window_sampler: the observables
+#: package loads every module it holds); "theory": the exact chains and the similarity pulse's
+#: energy; "analysis": every job after the runs.  Each covers every module its jobs import
+#: (tests/test_config.py follows their imports).
 _JOB_SOURCES = {
-    "lammps": ("lammps_inputs/*.py", "analysis/reading/*.py", "analysis/records/*.py", "analysis/*.py"),
+    "lammps": (
+        "lammps_inputs/*.py",
+        "theory/__init__.py",
+        "theory/contact_law.py",
+        "analysis/reading/*.py",
+        "analysis/records/*.py",
+        "analysis/*.py",
+    ),
+    "window": (
+        "lammps_inputs/*.py",
+        "theory/*.py",
+        "analysis/observables/*.py",
+        "analysis/records/*.py",
+        "analysis/*.py",
+    ),
     "theory": ("theory/*.py",),
     "analysis": ("analysis/**/*.py", "theory/*.py", "theory/claims.toml"),
 }

@@ -274,8 +274,11 @@ def verify(config: dict, workdir: Path, remove: bool = True) -> list[str]:
     for link, leads in stray_links(workdir, RESULTS):  # a folder a job writes into, or a file, anywhere under results/
         if leads == "outside":
             drop([link], f"a symbolic link to {os.readlink(link)}, outside the work directory {workdir.resolve()}")
-        else:
+        elif leads == "results":
             where = f"another place of {RESULTS}/, where two outputs would share files"
+            drop([link], f"a symbolic link to {os.readlink(link)}, {where}")
+        else:
+            where = "elsewhere in the work directory, which jobs would write into; the workflow makes none there"
             drop([link], f"a symbolic link to {os.readlink(link)}, {where}")
     for rel, kind, expect in stored_records(config):
         path = regular(rel)

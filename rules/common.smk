@@ -99,7 +99,7 @@ EXACT_CHAINS = exact_chains(config)
 THEORY_CODE = theory_code_sha256()
 # The stamps of the code each kind of job runs (pipeline.config.code_sha256), each a param of those
 # jobs: an edit of it makes their outputs again.
-CODE = {jobs: code_sha256(jobs) for jobs in ("lammps", "theory", "analysis")}
+CODE = {jobs: code_sha256(jobs) for jobs in ("lammps", "window", "theory", "analysis")}
 # The stamp of the project's texts the report quotes (pipeline.config.report_texts_sha256): the report job's.
 REPORT_TEXTS = report_texts_sha256()
 # What the theory job computes each scene's theory values for (pipeline.runs.scene_theory_inputs),

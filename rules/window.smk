@@ -6,7 +6,7 @@ rule window_horizon:
     output:
         window_path("pulse", "{spacing}"),
     params:
-        code=CODE["lammps"],  # its code's stamp: an edit of it makes the outputs again
+        code=CODE["window"],  # its code's stamp: an edit of it makes the outputs again
         runs=lambda wc: json.dumps([window_run(config, "pulse", wc.spacing)], sort_keys=True),
     log:
         log_path("window", f"{WINDOW_DIR}/pulse/{{spacing}}"),
@@ -27,7 +27,7 @@ rule window_ends:
     output:
         [window_path(c, "{spacing}") for c in FLYOFF_CASES],
     params:
-        code=CODE["lammps"],  # its code's stamp: an edit of it makes the outputs again
+        code=CODE["window"],  # its code's stamp: an edit of it makes the outputs again
         runs=lambda wc: json.dumps([window_run(config, c, wc.spacing) for c in FLYOFF_CASES], sort_keys=True),
     log:
         log_path("flyoff_{spacing}", WINDOW_DIR),

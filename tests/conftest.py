@@ -196,7 +196,9 @@ def tiny_workflow(tmp_path_factory) -> Path:
             for name in SHADOWED:
                 (work / name).mkdir()
                 (work / name / "__init__.py").write_text(f"raise SystemExit('{SHADOW_WORDS}')\n")
-            # In the C locale, where Python's default text encoding is ASCII: the report's words are not.
+            # In the C locale, where Python's default text encoding is ASCII and the report's words are
+            # not: make's own PYTHONUTF8 holds for every job (test_snakemake_called_directly_in_the_c_locale_...
+            # starts Snakemake without make).
             r = make(project, "run", f"CONFIG={work / 'tiny.yaml'}", f"WORKDIR={work}", env=C_LOCALE)
             assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
             (work / "built").touch()

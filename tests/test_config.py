@@ -973,3 +973,18 @@ def test_a_lammps_command_that_sets_the_workflows_own_switches_is_refused_before
     config["lammps"]["command"] = f"nice lmp {switch} {outside}"
     refused(config, f"sets {switch}, which the workflow sets itself", key="lammps.command")
     assert not outside.exists()
+
+
+@pytest.mark.parametrize(
+    ("pattern", "name"),
+    [("^[a-z][a-z0-9_]*$", "fast"), ("^a$|^b$", "b"), ("^(a$)", "a"), ("^a\\\\$", "a\\"), ("^[$]x$", "$x")],
+)
+def test_a_schema_pattern_anchors_at_the_strings_end_as_its_dialect_does(pattern, name):
+    """Every anchor $ of a schema pattern (in an alternative, a group, after an escaped backslash)
+    ends the string, as ECMA-262's does; a $ escaped or inside a class is a character."""
+    import re
+
+    from pipeline.config import _ecma
+
+    assert re.search(_ecma(pattern), name) and not re.search(_ecma(pattern), name + "\n"), _ecma(pattern)
+    assert re.search(_ecma("^a\\$$"), "a$") and re.search(_ecma("^[$]$"), "$")

@@ -15,8 +15,8 @@ from theory import registry
 
 def test_the_html_report_fills_in_the_why_of_the_config_it_is_made_with(tmp_path):
     """why_rst is the Jinja expression snakemake --report renders with snakemake.config: the
-    config's why as it was written, one paragraph of escaped raw HTML, and nothing when the scene
-    has none.  A why that holds reStructuredText (an include of a file outside the work directory, a
+    config's why as it was written, one paragraph of escaped raw HTML, and an empty one when the
+    scene has none.  A why that holds reStructuredText (an include of a file outside the work directory, a
     raw block, across any line break docutils knows) or HTML reaches the page as text."""
     import docutils.core
 

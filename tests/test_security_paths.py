@@ -747,9 +747,8 @@ def test_make_tradeoff_without_a_tradeoff_section_is_refused_before_any_run(tmp_
 def test_a_job_never_imports_the_work_directorys_code(tiny_workflow):
     """The jobs run in the work directory: a package there of the project's name (another checkout
     as WORKDIR) is never imported in place of the project's own.  The tiny workflow's work directory
-    holds such packages, each refusing to load, and its build ran every rule to the report, in the C
-    locale (tests/conftest.py, C_LOCALE), where Python's default text encoding is ASCII and the
-    report's words are not: every text file is read and written as UTF-8."""
+    holds such packages, each refusing to load, and its build ran every rule to the report, by make
+    in the C locale (tests/conftest.py, C_LOCALE), whose PYTHONUTF8 the jobs inherit."""
     from tests.conftest import SHADOW_WORDS, SHADOWED
 
     for name in SHADOWED:
@@ -761,8 +760,8 @@ def test_a_job_never_imports_the_work_directorys_code(tiny_workflow):
 
 def test_a_link_from_one_result_to_another_is_removed_and_its_target_kept(tmp_path, config):
     """A scene's folder that is a link to another scene's (two scenes would share one folder: each
-    run overwrote the other's inputs, each preflight removed the other's results, for ever): the
-    link is named and removed, the folder it led to kept."""
+    run overwrote the other's inputs, each preflight removed the other's results, for ever), or to
+    another folder of the work directory: the link is named and removed, the folder it led to kept."""
     work = tmp_path / "work"
     (work / "results/ten_particle").mkdir(parents=True)
     (work / "results/ten_particle/keep.txt").write_text("mine")
@@ -772,3 +771,37 @@ def test_a_link_from_one_result_to_another_is_removed_and_its_target_kept(tmp_pa
     assert "a symbolic link to ten_particle, another place of results/" in line and "removed" in line, line
     assert not os.path.lexists(work / "results/ten_stiff")
     assert (work / "results/ten_particle/keep.txt").read_text() == "mine"
+    # elsewhere in the work directory (with WORKDIR the checkout: its docs/), the same
+    (work / "docs").mkdir()
+    (work / "results/pulse").symlink_to("../docs")
+    (line,) = [x for x in verify(config, work) if "results/pulse" in x]
+    assert "a symbolic link to ../docs, elsewhere in the work directory" in line and "removed" in line, line
+    assert not os.path.lexists(work / "results/pulse") and (work / "docs").is_dir()
+
+
+def test_snakemake_called_directly_in_the_c_locale_writes_the_report(tiny_copy):
+    """Snakemake started without make (whose PYTHONUTF8 the tiny build has) in the C locale, Python's
+    UTF-8 modes off: its jobs still read and write UTF-8 (the Snakefile's PYTHONUTF8, the stored
+    files' own encoding), and the report, whose words hold a "≈", is written."""
+    from tests.conftest import BIN, C_LOCALE, ROOT
+
+    r = subprocess.run(
+        [
+            str(BIN / "snakemake"),
+            "--cores",
+            "2",
+            "-s",
+            str(ROOT / "Snakefile"),
+            "-d",
+            str(tiny_copy),
+            "--forcerun",
+            "report",
+            "--configfile",
+            str(tiny_copy / "tiny.yaml"),
+        ],
+        capture_output=True,
+        text=True,
+        env={**os.environ, **C_LOCALE},
+    )
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "≈" in (tiny_copy / "results/report.md").read_text(encoding="utf-8")

@@ -224,3 +224,17 @@ def test_a_window_record_with_a_dataset_gone_is_named(tmp_path):
         del f["samples/crest"]
     with pytest.raises(CorruptRecordError, match="samples/crest missing"):
         read_window(tmp_path / "w.h5")
+
+
+def test_a_dataset_added_anywhere_in_a_record_is_named(tmp_path):
+    """A dataset written beside a run's own, at the run's level or in a group of its own, with a
+    valid checksum, is not the record's: named."""
+    from analysis.records.store import CorruptRecordError, array_digest
+
+    for where in ("junk", "extra/junk"):
+        write_run_records(tmp_path / "r.h5", {"n2_dt": (_thermo_run(), {"scene": {"n": 2}})})
+        with h5py.File(tmp_path / "r.h5", "a") as f:
+            ds = f["n2_dt"].create_dataset(where, data=np.ones(2))
+            ds.attrs["sha256"] = array_digest(np.ones(2))
+        with pytest.raises(CorruptRecordError, match=f"/n2_dt: {where} not its own"):
+            read_runs(tmp_path / "r.h5")

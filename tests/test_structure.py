@@ -606,3 +606,52 @@ def test_the_two_traces_count_the_files_they_name():
         assert entry["theory"] == function
         home = re.search(rf"\*\*the theory function\s+`{function}`\*\*\s+\(\d+\s+`([\w/.]+)`", trace)
         assert home and f"def {function}(" in (ROOT / home.group(1)).read_text(), function
+
+
+#: The modules each stamped kind of job starts from (pipeline.config._JOB_SOURCES): the simulate
+#: job's LAMMPS driver and its store step, the window's driver, sampler and store; the modules of
+#: analysis/__main__.py's own imports come with them.
+JOB_ENTRIES = {
+    "lammps": (
+        "lammps_inputs.simulate",
+        "analysis.reading.binary_dump",
+        "analysis.reading.conversion",
+        "analysis.records.store",
+        "lammps_inputs.chain",
+    ),
+    "window": ("lammps_inputs.window", "analysis.observables.window_sampler", "analysis.records.store"),
+}
+
+
+def _module_files(mod: str) -> set[str]:
+    """The files Python runs to import ``mod``: its own and each enclosing package's __init__."""
+    parts, files = mod.split("."), set()
+    for i in range(1, len(parts) + 1):
+        base = ROOT.joinpath(*parts[:i])
+        files |= {str(p.relative_to(ROOT)) for p in (base.with_suffix(".py"), base / "__init__.py") if p.is_file()}
+    return files
+
+
+@pytest.mark.parametrize("jobs", sorted(JOB_ENTRIES))
+def test_a_jobs_code_stamp_covers_every_module_it_imports(jobs):
+    """A kind of job's stamp (pipeline.config.code_sha256) holds every file its modules import, at the
+    top or inside a function, with the command line's own imports: an edit of any of them makes its
+    outputs again (a sampler's edit had left the window's records as an older code made them).  A
+    package that loads every module it holds (analysis.observables) is stamped whole."""
+    from pipeline.config import _JOB_SOURCES
+
+    graph = import_graph()
+    seen, todo = set(), [*JOB_ENTRIES[jobs], *graph["analysis.__main__"] - {"analysis"}]
+    todo = [m for m in todo if not m.startswith("analysis.") or m in JOB_ENTRIES[jobs] or m.count(".") == 1]
+    while todo:
+        mod = todo.pop()
+        if mod in seen:
+            continue
+        seen.add(mod)
+        todo += [d for d in graph.get(mod, ()) if d in graph]
+    files = set().union(*map(_module_files, seen))
+    if any(f.startswith("analysis/observables/") for f in files):
+        files |= {str(p.relative_to(ROOT)) for p in (ROOT / "analysis/observables").glob("*.py")}
+    stamped = {str(p.relative_to(ROOT)) for pattern in _JOB_SOURCES[jobs] for p in ROOT.glob(pattern)}
+    assert files - stamped == set(), sorted(files - stamped)
+    assert "lammps_inputs/window.py" in files if jobs == "window" else "lammps_inputs/simulate.py" in files

@@ -621,8 +621,9 @@ def test_a_new_scene_kind_is_seven_files_and_runs_to_its_verdict(tmp_path):
     of its own, and its scene in config.yaml (its theory is an existing function); its claim's two
     docs, its id in the row of docs/claims.md for the paper's statement it judges and the README's
     count of the registry's claims; and its module's line in docs/layout.md's map.  In a copy of
-    the project, the shipped config and every test that holds the docs, the tree and the counts to
-    the rows and the claims pass, and a config of that kind alone runs through every rule to its
+    the project, the shipped config and the tests that hold the docs, the tree and the registry's
+    counts to the rows and the claims without a run pass (the README's counts of the default run's
+    verdicts need `make run`), and a config of that kind alone runs through every rule to its
     verdict, its figure and the report."""
     project = _with_new_kind(tmp_path)
     files = [Path(d, f) for d, _, names in os.walk(project) for f in names]  # .venv, a link, not entered

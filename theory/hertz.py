@@ -533,7 +533,7 @@ def solitary_speed_coefficient(alpha: float) -> float:
 @model
 def solitary_widths(alpha: float, fractions: list[float]) -> list[float]:
     """The discrete solitary wave's width in particles at each of ``fractions`` of its crest
-    (``width``): its profile, one shape per alpha."""
+    (``solitary_width``): its profile, one shape per alpha."""
     return [solitary_width(alpha, f) for f in fractions]
 
 

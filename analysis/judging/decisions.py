@@ -291,9 +291,9 @@ def relation_sentence(entry: dict, r: dict) -> str:
     )
 
 
-#: A reason's clause before its first colon is a note's headline when it has this many words; a
+#: A reason's clause before its first colon is the one a note keeps (first_clause) when it has this many words; a
 #: shorter one ("4 points over 10..100") keeps what follows the colon, to its first semicolon.
-HEADLINE_WORDS = 5
+FIRST_CLAUSE_WORDS = 5
 
 
 def first_clause(reason: str) -> str:
@@ -303,7 +303,7 @@ def first_clause(reason: str) -> str:
     head = reason.split(": ", 1)[1] if reason.startswith("from ") and ": " in reason else reason
     first = head.split("; ", 1)[0]
     before = first.split(": ", 1)[0]
-    return before if len(before.split()) >= HEADLINE_WORDS else first
+    return before if len(before.split()) >= FIRST_CLAUSE_WORDS else first
 
 
 def note(entry: dict, r: dict) -> str:

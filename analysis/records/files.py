@@ -110,12 +110,13 @@ def stored_path_problem(root, rel, directory: bool = False) -> tuple[Path | None
 
 
 def stray_links(root, rel: str) -> list[tuple[Path, str]]:
-    """Every symbolic link under ``root/rel`` (a work directory's results/) that a job must not write
-    through, found without following a link, with where it leads: outside the work directory
-    ``root`` ("outside"), where a job would write elsewhere (a folder of logs or captions, a run
-    directory, a preset's config); or to another place of ``rel`` ("results"), where two outputs
+    """Every symbolic link under ``root/rel`` (a work directory's results/), found without following
+    a link, with where it leads: the workflow makes none there, and a job would write through it.
+    "outside": out of the work directory ``root`` (a folder of logs or captions, a run directory, a
+    preset's config written elsewhere); "results": to another place of ``rel``, where two outputs
     would share their files (a scene's folder a link to another scene's: each run would overwrite
-    the other's, and each preflight remove what the other made)."""
+    the other's, and each preflight remove what the other made); "inside": elsewhere in the work
+    directory (with WORKDIR the checkout, into the project's own files)."""
     root = Path(root).absolute()
     real_root, real_top = root.resolve(), (root / rel).resolve()
     out = []
@@ -133,8 +134,8 @@ def stray_links(root, rel: str) -> list[tuple[Path, str]]:
                 target = None
             if target is None or not target.is_relative_to(real_root):
                 out.append((path, "outside"))
-            elif target.is_relative_to(real_top):
-                out.append((path, "results"))
+            else:
+                out.append((path, "results" if target.is_relative_to(real_top) else "inside"))
     return sorted(out)
 
 

@@ -12,7 +12,8 @@ per run, named after its run directory (``n840_dt``, ``dt0.01``), each laid out 
 * attributes: the scene (JSON), its name and config hash, the physical k, m, d, v0 and
   omega in lj units, the LAMMPS version, the sha256 of the generated input, the cost
   (LAMMPS's loop seconds ``loop_s``; atom-steps; MPI
-  ranks) and the energy drift of the run (analysis.reading.conversion makes the record).
+  ranks) and the energy drift of the run (analysis.reading.conversion makes the record), and
+  ``datasets``: the paths of the group's datasets, so that one removed or added is named.
 
 Every dataset carries the sha256 of its values and every group that of its attributes; a
 reader checks both (a damaged record raises CorruptRecordError naming the file).
@@ -163,6 +164,14 @@ def _listed(attrs: dict, found, path: Path, where: str = "") -> dict:
     return attrs
 
 
+def _datasets_below(group) -> list[str]:
+    """The path below ``group`` of every dataset stored in it (hard links only: a soft or external
+    link is the readers' to refuse)."""
+    found = []
+    group.visititems(lambda name, obj: found.append(name) if isinstance(obj, h5py.Dataset) else None)
+    return found
+
+
 def _attr_value(val):
     return val.item() if hasattr(val, "item") else val
 
@@ -260,8 +269,7 @@ def _read_run_group(g, path: Path) -> dict:
     stored = g.get("thermo", getlink=True) is not None  # "in" would follow a link to see its target
     thermo = _members(_member(g, "thermo", h5py.Group, path), h5py.Dataset, path) if stored else {}
     run["thermo"] = {name: _verified(ds, path) for name, ds in thermo.items()}
-    found = [*datasets, *(f"thermo/{name}" for name in thermo)]
-    run["attrs"] = _listed(_attrs(g, path), found, path, g.name)
+    run["attrs"] = _listed(_attrs(g, path), _datasets_below(g), path, g.name)
     return run
 
 
@@ -357,8 +365,7 @@ def read_window(path: Path, expect: dict[str, str] | None = None) -> dict:
             for group in ("rebound", "samples", "profile", "final", "atoms"):
                 members = _members(_member(f, group, h5py.Group, path), h5py.Dataset, path)
                 rec[group] = {name: _verified(ds, path) for name, ds in members.items()}
-            found = [f"{group}/{name}" for group, members in rec.items() for name in members]
-            rec["attrs"] = _listed(_attrs(f, path), found, path)
+            rec["attrs"] = _listed(_attrs(f, path), _datasets_below(f), path)
     except CorruptRecordError:
         raise
     except Exception as e:  # as in read_runs
