@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from analysis import observables
-from analysis.observables import pulse_reading, short_chain
+from analysis.observables import measured, pulse_reading, short_chain
 from theory.exact import solve_chain
 
 
@@ -36,10 +36,10 @@ def test_final_velocities_refuse_a_run_that_is_not_over():
 @pytest.mark.parametrize("exponent", [None, -1 / 6])
 def test_power_fit_recovers_a_known_law(exponent):
     x = np.array([10.0, 30, 100, 300, 1000])
-    c, p = pulse_reading.power_fit(x, 1.25 * x ** (-1 / 6), exponent)
+    c, p = measured.power_fit(x, 1.25 * x ** (-1 / 6), exponent)
     assert abs(c.value - 1.25) < 1e-12 and abs(p.value + 1 / 6) < 1e-12
     assert c.sigma < 1e-10 and "5 points" in c.fit_range
-    c_neg, _ = pulse_reading.power_fit(x, -0.16 * x ** (-5 / 6), None)
+    c_neg, _ = measured.power_fit(x, -0.16 * x ** (-5 / 6), None)
     assert abs(c_neg.value + 0.16) < 1e-12
 
 

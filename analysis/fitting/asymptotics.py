@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from analysis.fitting.series import window_flyoff_series, window_pulse_series
-from analysis.observables.measured import FIRST_TIME
-from analysis.observables.pulse_reading import FRONT_FRACTION, power_fit
+from analysis.observables.measured import FIRST_TIME, power_fit
+from analysis.observables.pulse_reading import FRONT_FRACTION
 from analysis.records.steps import COARSE, FINE
 from analysis.records.store import read_each, read_window, sample_profiles
 from theory import pulse, similarity

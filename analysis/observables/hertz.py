@@ -15,8 +15,16 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.observables.measured import Measured, ObservableError, observable, scene_figure, single_run
-from analysis.observables.pulse_reading import mean_of, power_fit, rebound_velocities
+from analysis.observables.measured import (
+    Measured,
+    ObservableError,
+    mean_of,
+    observable,
+    power_fit,
+    scene_figure,
+    single_run,
+)
+from analysis.observables.pulse_reading import rebound_velocities
 from lammps_inputs.chain import contact_exponent
 from theory import hertz, pulse
 

@@ -1,7 +1,8 @@
 """What every observable shares: the registry OBSERVABLES its functions enter with
 ``@observable`` (and FIGURE_FUNCTIONS, which a scene figure enters with ``@scene_figure``), the
-Measured value and its error, the scene's single run, and the instants and particles the laws'
-series start at.  analysis.observables is the complete table."""
+Measured value and its error with the two fits that make one (power_fit, mean_of: the fitting stage
+reads them too), the scene's single run, and the instants and particles the laws' series start at.
+analysis.observables is the complete table."""
 
 from __future__ import annotations
 
@@ -18,8 +19,9 @@ observable = registrar(OBSERVABLES)
 
 #: Every scene figure's function by name (a file results/SCENE/NAME.png is drawn by NAME), each
 #: registered where it is defined with ``@scene_figure``: in analysis.figures.plot, or beside its kind's
-#: observables (analysis.observables.KIND_MODULES, loading matplotlib from analysis.figures.canvas inside
-#: the function, so that a compare job never loads it): (runs, path[, energy][, scenes]) -> None.
+#: observables (analysis.observables.KIND_MODULES, drawing with the kit the figures stage hands it,
+#: analysis.figures.plot.figure_kit, so that a compare job never loads matplotlib):
+#: (runs, path[, energy][, scenes][, kit]) -> None.
 FIGURE_FUNCTIONS: dict = {}
 scene_figure = registrar(FIGURE_FUNCTIONS)
 
@@ -39,6 +41,41 @@ class Measured:
 
 def value_of(x):
     return x.value if isinstance(x, Measured) else x
+
+
+def _fit_log(lx, ly, exponent):
+    if exponent is not None:
+        r = ly - exponent * lx
+        sig = r.std(ddof=1) / np.sqrt(r.size) if r.size > 1 else 0.0
+        return float(r.mean()), float(sig), float(exponent), 0.0
+    if lx.size < 3:
+        p, lc = np.polyfit(lx, ly, 1)
+        return float(lc), 0.0, float(p), 0.0
+    (p, lc), cov = np.polyfit(lx, ly, 1, cov=True)
+    return float(lc), float(np.sqrt(cov[1, 1])), float(p), float(np.sqrt(cov[0, 0]))
+
+
+def power_fit(x, y, exponent: float | None = None, fit_range: str | None = None) -> tuple[Measured, Measured]:
+    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma fit errors; both
+    carry ``fit_range`` (default: x's range and the points).
+
+    The error is the fit's own: a law that still drifts over the range is a measurement of
+    the drift (analysis.fitting.limits), never an error bar here.
+    """
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    lx, ly = np.log(x), np.log(np.abs(y))
+    sign = float(np.sign(y[0]))
+    rng = fit_range or f"{x.min():g}..{x.max():g} ({x.size} points)"
+    lc, s_lc, p, s_p = _fit_log(lx, ly, exponent)
+    c = float(np.exp(lc))
+    return Measured(sign * c, c * s_lc, rng), Measured(p, s_p, rng)
+
+
+def mean_of(values, rng: str) -> Measured:
+    """Mean with its standard error."""
+    a = np.asarray(values, float)
+    sig = a.std(ddof=1) / np.sqrt(a.size) if a.size > 1 else 0.0
+    return Measured(float(a.mean()), float(sig), rng)
 
 
 def single_run(runs: dict, n: int | None = None) -> dict:

@@ -11,7 +11,9 @@ import numpy as np
 from analysis.observables.measured import (
     Measured,
     ObservableError,
+    mean_of,
     observable,
+    power_fit,
     single_run,
 )
 from analysis.observables.short_chain import settled_velocities
@@ -23,41 +25,6 @@ from theory.profile import initial_pulse
 #: falls to this fraction of the crest (the MD front never reaches zero; theory.pulse
 #: applies the same fraction to g when it is compared).
 FRONT_FRACTION = 0.01
-
-
-def _fit_log(lx, ly, exponent):
-    if exponent is not None:
-        r = ly - exponent * lx
-        sig = r.std(ddof=1) / np.sqrt(r.size) if r.size > 1 else 0.0
-        return float(r.mean()), float(sig), float(exponent), 0.0
-    if lx.size < 3:
-        p, lc = np.polyfit(lx, ly, 1)
-        return float(lc), 0.0, float(p), 0.0
-    (p, lc), cov = np.polyfit(lx, ly, 1, cov=True)
-    return float(lc), float(np.sqrt(cov[1, 1])), float(p), float(np.sqrt(cov[0, 0]))
-
-
-def power_fit(x, y, exponent: float | None = None, fit_range: str | None = None) -> tuple[Measured, Measured]:
-    """Fit y = c x^p in log-log; with ``exponent`` fixed, only c.  One-sigma fit errors; both
-    carry ``fit_range`` (default: x's range and the points).
-
-    The error is the fit's own: a law that still drifts over the range is a measurement of
-    the drift (analysis.fitting.limits), never an error bar here.
-    """
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    lx, ly = np.log(x), np.log(np.abs(y))
-    sign = float(np.sign(y[0]))
-    rng = fit_range or f"{x.min():g}..{x.max():g} ({x.size} points)"
-    lc, s_lc, p, s_p = _fit_log(lx, ly, exponent)
-    c = float(np.exp(lc))
-    return Measured(sign * c, c * s_lc, rng), Measured(p, s_p, rng)
-
-
-def mean_of(values, rng: str) -> Measured:
-    """Mean with its standard error."""
-    a = np.asarray(values, float)
-    sig = a.std(ddof=1) / np.sqrt(a.size) if a.size > 1 else 0.0
-    return Measured(float(a.mean()), float(sig), rng)
 
 
 @dataclass
