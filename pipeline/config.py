@@ -1153,10 +1153,15 @@ def theory_code_sha256() -> str:
     """sha256 of what the theory job's numbers are made by besides the config (_THEORY_JOB_SOURCES):
     a param of the job, so that an edit of theory/ or of the claims makes them again (and all that
     reads them), and the stamp scene_theory.json carries, which the preflight checks."""
+    return _code_digest(_THEORY_JOB_SOURCES)
+
+
+def _code_digest(patterns) -> str:
+    """sha256 of the project's files of ``patterns`` with the versions of Python, numpy and scipy."""
     import hashlib
 
     digest = hashlib.sha256()
-    _sources_digest(digest, _THEORY_JOB_SOURCES)
+    _sources_digest(digest, patterns)
     return digest.hexdigest()
 
 
@@ -1197,11 +1202,7 @@ _JOB_SOURCES = {
 def code_sha256(jobs: str) -> str:
     """sha256 of the code a kind of job runs (_JOB_SOURCES[jobs]) with the pinned packages and the
     versions of Python, numpy and scipy: a param of each such job."""
-    import hashlib
-
-    digest = hashlib.sha256()
-    _sources_digest(digest, (*_JOB_SOURCES[jobs], "requirements.lock"))
-    return digest.hexdigest()
+    return _code_digest((*_JOB_SOURCES[jobs], "requirements.lock"))
 
 
 def report_texts_sha256() -> str:

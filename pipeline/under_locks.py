@@ -19,6 +19,17 @@ import sys
 BUSY = 75
 
 
+def lock_or_holder(fd: int) -> str | None:
+    """The exclusive flock of ``fd`` taken without waiting (None), or, when another process holds
+    it, the pid that process wrote in the lock ("?" where it wrote none): the one way the run lock
+    is taken, here and by pipeline.verify."""
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        return os.read(fd, 32).decode(errors="replace").strip() or "?"
+    return None
+
+
 def main(argv: list[str]) -> int:
     if "--" not in argv or argv.index("--") == len(argv) - 1:
         print("usage: python3 pipeline/under_locks.py LOCK [LOCK ...] -- COMMAND ...", file=sys.stderr)
@@ -33,10 +44,8 @@ def main(argv: list[str]) -> int:
             fd = os.open(lock, os.O_RDONLY | os.O_NOFOLLOW)
         except OSError:
             continue
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            pid = os.read(fd, 32).decode(errors="replace").strip() or "?"
+        pid = lock_or_holder(fd)
+        if pid is not None:
             print(
                 f"{lock}: held by pid {pid}, a run is working in its work directory; wait for it to end, or stop "
                 f"it (kill {pid})",

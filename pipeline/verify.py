@@ -77,6 +77,7 @@ from .runs import (
     window_run,
 )
 from .scenes import SPACINGS, complete_scenes
+from .under_locks import lock_or_holder
 
 #: The JSON outputs that later jobs and the report read.
 JSON_OUTPUTS = (
@@ -433,7 +434,6 @@ def hold_run_lock(workdir: Path) -> tuple[int | None, str]:
     """(a descriptor of WORKDIR's RUN_LOCK, held, with this process's pid written in it; "") or
     (None, the line that names the run holding it).  The kernel drops the lock with the last
     process that holds the descriptor: a killed run leaves none behind."""
-    import fcntl
 
     path = Path(workdir) / RUN_LOCK
     for d in (Path(workdir) / ".snakemake", path.parent):  # never a folder of another place
@@ -451,10 +451,8 @@ def hold_run_lock(workdir: Path) -> tuple[int | None, str]:
         if e.errno in (errno.EROFS, errno.EACCES):
             return None, f"{path}: {e.strerror}; the work directory must be writable (the run keeps its lock there)"
         return None, f"{path}: {e.strerror}; remove it (the run lock is a file of the work directory's own)"
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        pid = os.read(fd, 32).decode(errors="replace").strip() or "?"
+    pid = lock_or_holder(fd)
+    if pid is not None:
         os.close(fd)
         return None, (
             f"another run holds {workdir}: Snakemake pid {pid} is running there; wait for it to end, or stop it "
